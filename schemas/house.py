@@ -110,6 +110,28 @@ class HouseObject(Part):
     asset: str | None = None  # a user asset file that replaces the procedural mesh
 
 
+class RealisedAttribute(Part):
+    """How one attribute value of the description shaped the house."""
+
+    attribute: str  # the feature name, e.g. "Window"
+    value: str  # the value as the description gives it, e.g. "no windows"
+    effect: str  # what the layout did, e.g. "windows: none" or "fixtures: pendant lamp x3"
+    matched: bool  # False: no rule took the value and the house ignores it
+
+
+class Lighting(Part):
+    """The house's light, read by the renderer. The sun is a directional light from
+    `sun_direction` (a unit vector pointing from the house towards the sun, y up); the ambient
+    term lights every face evenly. Colours follow the colour temperature."""
+
+    sun_intensity: float = 1.0  # multiplies the sun's colour (0: no sun reaches in)
+    ambient_intensity: float = 0.35  # multiplies the ambient colour
+    colour_temperature_k: float = 5500.0  # of the interior light (warm ~2700, cool ~6500)
+    rgb: RGB = (1.0, 1.0, 1.0)  # the colour of that temperature, max channel 1
+    sun_direction: Vec3 = Vec3(x=0.36, y=0.8, z=0.48)
+    source: str = "default"  # the Lighting value it came from, or "default"
+
+
 class House(Part):
     house_id: str
     description_id: str
@@ -120,6 +142,8 @@ class House(Part):
     attributes: list[Attribute]
     unmatched_attributes: list[Attribute]  # values the layout could not map onto a knob
     style: str | None = None
+    realised_attributes: list[RealisedAttribute] = []  # one entry per attribute value
+    lighting: Lighting = Lighting()
     rooms: list[Room]
     walls: list[Wall]
     doors: list[Door]
