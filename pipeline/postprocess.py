@@ -1,9 +1,11 @@
 """Post-processing of instruction samples (paper, appendix B "Data Postprocessing").
 
-MoveAhead downsampling, train split only: the k-th MoveAhead of an episode (k = 0, 1, ...) is
-kept when floor((k + 1) * keep) > floor(k * keep). For keep = 0.25 that is every fourth MoveAhead
-(k = 3, 7, 11, ...), as the paper's released code does; for any ratio it keeps exactly
-floor(n * keep) of an episode's n MoveAheads, with no randomness. Valid and test keep everything.
+MoveAhead downsampling, train split only, exactly as the DivScene release
+(`reformat_data/utils.py`, its `move_count % sample_rate != 1` test): the MoveAheads of an
+episode are counted from 1 and number k is kept when `k % rate == 1`, with
+rate = round(1 / keep) (halves round up). For keep = 0.25 (rate 4) that is the 1st, 5th, 9th,
+... MoveAhead; rate 1 (keep above 2/3) keeps every MoveAhead, keep = 0 none. No randomness.
+Valid and test keep everything.
 
 Conflict removal, within a house: samples with the same input (the same text and frames, by
 `input_hash`) but a different response are conflicts; the first in dataset order (episode, then
@@ -20,8 +22,21 @@ from schemas.rejection import Rejection
 from schemas.sample import Sample
 
 
+def sample_rate(keep: float) -> int | None:
+    """The release's integer sample rate for a keep share: round(1 / keep), None for keep 0."""
+    if keep <= 0.0:
+        return None
+    return max(1, math.floor(1.0 / keep + 0.5))
+
+
 def keep_moveahead(k: int, keep: float) -> bool:
-    return math.floor((k + 1) * keep + 1e-9) > math.floor(k * keep + 1e-9)
+    """Whether MoveAhead number k of an episode (counted from 1) is kept."""
+    if k < 1:
+        raise ValueError(f"keep_moveahead: MoveAheads are counted from 1, got {k}")
+    rate = sample_rate(keep)
+    if rate is None:
+        return False
+    return rate == 1 or k % rate == 1
 
 
 def response_text(sample: Sample) -> str:
@@ -62,8 +77,8 @@ class Postprocessor:
     def _keep_by_downsampling(self, sample: Sample) -> bool:
         if sample.split != "train" or sample.action != "MoveAhead":
             return True
-        k = self._moveaheads.get(sample.episode_id, 0)
-        self._moveaheads[sample.episode_id] = k + 1
+        k = self._moveaheads.get(sample.episode_id, 0) + 1
+        self._moveaheads[sample.episode_id] = k
         return keep_moveahead(k, self.moveahead_keep)
 
     def _conflict(self, sample: Sample) -> Rejection | None:

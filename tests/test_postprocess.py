@@ -5,6 +5,8 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
+import pytest
+
 from pipeline.config import Params
 from pipeline.parquet import ShardedRecordWriter, read_records, write_records
 from pipeline.paths import Artifacts
@@ -16,12 +18,16 @@ from stages import instruct, postprocess
 from tests.test_instruct import builder, make_episode
 
 
-def test_keep_every_fourth_moveahead() -> None:
-    kept = [k for k in range(16) if keep_moveahead(k, 0.25)]
-    assert kept == [3, 7, 11, 15]
-    assert sum(keep_moveahead(k, 0.4) for k in range(100)) == 40
-    assert not any(keep_moveahead(k, 0.0) for k in range(10))
-    assert all(keep_moveahead(k, 1.0) for k in range(10))
+def test_keep_moveahead_as_the_release() -> None:
+    # reformat_data/utils.py: move_count counted from 1, skipped when move_count % 4 != 1
+    kept = [k for k in range(1, 17) if keep_moveahead(k, 0.25)]
+    assert kept == [1, 5, 9, 13]
+    assert [k for k in range(1, 8) if keep_moveahead(k, 0.5)] == [1, 3, 5, 7]
+    assert [k for k in range(1, 8) if keep_moveahead(k, 0.4)] == [1, 4, 7]  # rate round(2.5) = 3
+    assert not any(keep_moveahead(k, 0.0) for k in range(1, 10))
+    assert all(keep_moveahead(k, 1.0) for k in range(1, 10))
+    with pytest.raises(ValueError, match="counted from 1"):
+        keep_moveahead(0, 0.25)
 
 
 def _samples(split: str, episode_suffix: str = "0", start=(0.0, 0.0, 0)) -> list[Sample]:
@@ -38,7 +44,9 @@ def test_downsampling_only_touches_train_moveahead() -> None:
     train = _samples("train")
     out = list(Postprocessor(0.25).process(train))
     actions = [s.action for s in out]
-    assert actions.count("MoveAhead") == 10 // 4
+    assert actions.count("MoveAhead") == 3  # numbers 1, 5 and 9 of 10
+    kept_steps = [s.step for s in out if s.action == "MoveAhead"]
+    assert kept_steps == [0, 4, 8]
     assert actions.count("RotateRight") == 1 and actions.count("Done") == 1
     valid = _samples("valid")
     assert len(list(Postprocessor(0.25).process(valid))) == len(valid)
@@ -97,7 +105,7 @@ def test_instruct_and_postprocess_stages(tmp_path: Path) -> None:
 
     post = postprocess.run(Params(), artifacts)
     assert post["samples_before"] == 13
-    assert post["actions_after"]["MoveAhead"]["count"] == 7 // 4 + 2 // 4
+    assert post["actions_after"]["MoveAhead"]["count"] == 2 + 1  # numbers 1, 5 of 7; 1 of 2
     assert post["actions_after"]["Done"]["count"] == 2
     kept = read_records(tmp_path / "postprocess" / "samples.parquet", Sample)
     assert len(kept) == post["samples_after"]
