@@ -1,0 +1,722 @@
+"""Every claim of every instruction sample, recomputed from the world the pipeline built.
+
+Independent of the writer on purpose: it imports nothing from `pipeline` or `schemas`, reads the
+Parquet files with pyarrow, parses the sentences with its own regular expressions and derives
+every fact again from the reachable grid (artifacts/grid/grids.parquet), the episodes
+(artifacts/episodes/episodes.parquet) and the steps shards (poses, actions, visibility, frames).
+A sentence it cannot parse is a false claim of kind `parse`: a template change must come with a
+change here.
+
+    python -m tests.truth.checker artifacts [--params params.yaml] [--json report.json]
+
+prints one line per claim kind (`<section> <kind>: <n> claims, <m> false`) and exits 1 when any
+claim is false. From a test: `check(Path("artifacts")).false_total == 0`.
+
+Facts, as the world defines them (headings: 0 north = +z, 90 east = +x, 180 south, 270 west):
+- the difference on a heading is (goal - agent) . unit(heading), the goal being the recommended
+  pose (episodes.goal); it prints with two decimals, "-0.00" as "0.00";
+- the cell ahead is reachable when every grid cell the step of `sim.step_m` crosses is in the
+  grid's reachable set (cell (i, j) is at origin + (i, j) * cell_size);
+- "obstacles in front of me": the cell ahead is not reachable, and the goal lies ahead (a
+  positive difference), else the obstacle is not why the agent turns;
+- "difference ... is 0.00m ... move in another direction": the difference is exactly zero;
+- MoveAhead: the difference is positive and the cell ahead reachable;
+- the other direction of a turn is the heading when the agent's run of turns ends; the goal
+  lies ahead in it (a positive difference);
+- view adjustment: the agent stands on the goal cell and its run of turns ends with Done;
+- Done: the pose is the goal pose and the step saw the target (steps.target_visible);
+- post-processing keeps train MoveAhead number k (from 1) of an episode when
+  (k - 1) % round(1 / keep) == 0, i.e. k % 4 == 1 for keep 0.25 (the DivScene release's
+  `reformat_data/utils.py`), keeps every other sample unless rejected.parquet says why.
+"""
+
+from __future__ import annotations
+
+import argparse
+import hashlib
+import json
+import re
+import sys
+from collections.abc import Iterable, Iterator, Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import pyarrow.parquet as pq
+import yaml
+
+EPS = 1e-6
+ROTATIONS = ("RotateLeft", "RotateRight")
+HEADINGS: dict[int, tuple[int, int, str]] = {
+    0: (0, 1, "north"), 90: (1, 0, "east"), 180: (0, -1, "south"), 270: (-1, 0, "west"),
+}
+IMAGE = "<image>"
+MAX_EXAMPLES = 5
+
+NUM = r"-?\d+\.\d\d"
+POS = rf"\(({NUM}), ({NUM})\)"
+# A difference: a number, or (diff_equation) "minuend - subtrahend = difference".
+DIFF = rf"((?:{NUM}) - (?:{NUM}) = (?:{NUM})|{NUM})"
+INTRO = re.compile(r"Your step length is ([\d.]+) meters, and your rotation degree is (\d+)\.")
+INFO = re.compile(
+    rf"You need to find a (.+) at the position {POS}\. To achieve this, we recommend you move to "
+    rf"the position {POS} with a rotation of (\d+)\.\nCurrently, you are at {POS} with a "
+    rf"rotation of (\d+)\.(?:\nThe difference to the target object is {DIFF}m\.)?\n\n"
+)
+HISTORY_HEADER = "The history of recent states are:\n"
+HISTORY_LINE = re.compile(
+    rf"Position: {POS}, Rotation: (\d+)(, Current View: {re.escape(IMAGE)})?(?:, Action: (\w+))?"
+)
+RESPONSES: dict[str, re.Pattern[str]] = {
+    "move": re.compile(
+        rf"1\) In the direction of my rotation, (\d+) degrees \((\w+)\), the difference to the "
+        rf"target object is {DIFF}m\. I need to move further (\w+)\.\n"
+        r"2\) There is no obstacle in front of me in recent images\.\n3\) (MoveAhead)"
+    ),
+    "done": re.compile(
+        r"1\) My position and rotation are equal to the recommended one\.\n2\) I can see the "
+        r"target (.+) in the image of the current state\.\n3\) (Done)"
+    ),
+    "rotate_zero_diff": re.compile(
+        rf"1\) In the direction of my rotation, (\d+) degrees \((\w+)\), the difference to the "
+        rf"recommended position is {DIFF}m\. Thus, I need to move in another direction, where "
+        rf"the difference is {DIFF}m, and the rotation is (\d+) degrees\.\n"
+        r"2\) Obstacles don't affect rotation\.\n3\) (\w+)"
+    ),
+    "rotate_obstacle": re.compile(
+        rf"1\) In the direction of my rotation, (\d+) degrees \((\w+)\), the difference compared "
+        rf"to the target object is {DIFF}m\.\n2\) There are obstacles in front of me, as shown "
+        r"in current images\. I need to rotate in another direction\. In the other direction, "
+        rf"the difference is {DIFF}m, and the rotation is (\d+) degrees\.\n3\) (\w+)"
+    ),
+    "rotate_view": re.compile(
+        rf"1\) My position is the same as the recommended one: {POS}\. However, my rotation is "
+        r"(\d+) degrees, facing (\w+)\. I need to adjust the rotation to center the target "
+        r"within its field of view\.\n2\) Obstacles don't affect rotation\.\n3\) (\w+)"
+    ),
+    "no_cot": re.compile(r"(MoveAhead|RotateLeft|RotateRight|Done)"),
+}
+PIXEL_COLUMNS = ("target_pixels", "target_pixel_count", "n_target_pixels")
+
+
+def fmt(value: float) -> str:
+    text = f"{value:.2f}"
+    return "0.00" if text == "-0.00" else text
+
+
+def fmt_pos(x: float, z: float) -> str:
+    return f"({fmt(x)}, {fmt(z)})"
+
+
+# ---------------------------------------------------------------------------------------------
+# The world, read straight from the tables
+
+
+@dataclass(frozen=True)
+class Grid:
+    origin_x: float
+    origin_z: float
+    cell: float
+    reachable: frozenset[tuple[int, int]]
+
+    def cell_of(self, x: float, z: float) -> tuple[int, int] | None:
+        """The cell whose centre is (x, z), None when (x, z) is no cell centre."""
+        fi = (x - self.origin_x) / self.cell
+        fj = (z - self.origin_z) / self.cell
+        i, j = round(fi), round(fj)
+        if abs(fi - i) > 1e-4 or abs(fj - j) > 1e-4:
+            return None
+        return i, j
+
+    def is_reachable(self, x: float, z: float) -> bool:
+        cell = self.cell_of(x, z)
+        return cell is not None and cell in self.reachable
+
+    def ahead_clear(self, x: float, z: float, heading: int, step_m: float) -> bool:
+        """Every cell a step of `step_m` along `heading` crosses is reachable."""
+        cell = self.cell_of(x, z)
+        if cell is None:
+            return False
+        di, dj, _ = HEADINGS[heading]
+        n = max(1, round(step_m / self.cell))
+        return all((cell[0] + k * di, cell[1] + k * dj) in self.reachable for k in range(1, n + 1))
+
+    def around(self, x: float, z: float, radius: int = 3) -> str:
+        """The grid near (x, z) as text, north up: '#' unreachable, '.' reachable, '@' here."""
+        cell = self.cell_of(x, z) or (round((x - self.origin_x) / self.cell),
+                                      round((z - self.origin_z) / self.cell))
+        rows = []
+        for j in range(cell[1] + radius, cell[1] - radius - 1, -1):
+            row = ""
+            for i in range(cell[0] - radius, cell[0] + radius + 1):
+                row += "@" if (i, j) == cell else "." if (i, j) in self.reachable else "#"
+            rows.append(row)
+        return "\n".join(rows)
+
+
+@dataclass(frozen=True)
+class StepRow:
+    step: int
+    x: float
+    z: float
+    rotation: int
+    action: str
+    success: bool
+    visible: bool
+    image_sha: str
+    target_pixels: int | None = None
+
+
+@dataclass(frozen=True)
+class EpisodeRow:
+    episode_id: str
+    house_id: str
+    split: str
+    target_type: str
+    target_x: float
+    target_z: float
+    goal_x: float
+    goal_z: float
+    goal_rotation: int
+    actions: tuple[str, ...]
+
+
+@dataclass
+class Params:
+    step_m: float = 0.25
+    history_steps: int = 8
+    history_images: int = 4
+    moveahead_keep: float = 0.25
+    min_target_pixels: int | None = None
+
+    @classmethod
+    def load(cls, path: Path | None) -> Params:
+        if path is None or not path.exists():
+            return cls()
+        raw = yaml.safe_load(path.read_text()) or {}
+        return cls(
+            step_m=float(raw.get("sim", {}).get("step_m", 0.25)),
+            history_steps=int(raw.get("instruct", {}).get("history_steps", 8)),
+            history_images=int(raw.get("instruct", {}).get("history_images", 4)),
+            moveahead_keep=float(raw.get("postprocess", {}).get("moveahead_keep", 0.25)),
+            min_target_pixels=raw.get("episodes", {}).get("min_target_pixels"),
+        )
+
+
+@dataclass
+class World:
+    grids: dict[str, Grid]
+    episodes: dict[str, EpisodeRow]
+    steps: dict[str, list[StepRow]]  # by episode, in step order
+    pixel_column: str | None = None
+
+
+def sha(data: bytes | None) -> str:
+    return hashlib.sha256(data or b"").hexdigest()
+
+
+def grids_from_table(table: Any) -> dict[str, Grid]:
+    out = {}
+    for row in table.to_pylist():
+        cells = frozenset(zip(row["cells_i"], row["cells_j"], strict=True))
+        out[row["house_id"]] = Grid(row["origin_x"], row["origin_z"], row["cell_size"], cells)
+    return out
+
+
+def episodes_from_table(table: Any) -> dict[str, EpisodeRow]:
+    out = {}
+    for row in table.to_pylist():
+        out[row["episode_id"]] = EpisodeRow(
+            row["episode_id"], row["house_id"], row["split"], row["target_type"],
+            row["target_position"]["x"], row["target_position"]["z"],
+            row["goal"]["x"], row["goal"]["z"], row["goal"]["rotation"], tuple(row["actions"]),
+        )
+    return out
+
+
+def steps_from_tables(tables: Iterable[Any]) -> tuple[dict[str, list[StepRow]], str | None]:
+    steps: dict[str, list[StepRow]] = {}
+    pixel_column = None
+    for table in tables:
+        names = set(table.column_names)
+        column = next((c for c in PIXEL_COLUMNS if c in names), None)
+        pixel_column = pixel_column or column
+        for row in table.to_pylist():
+            steps.setdefault(row["episode_id"], []).append(StepRow(
+                row["step"], row["x"], row["z"], row["rotation"], row["action"],
+                row["action_success"], row["target_visible"], sha(row["image"]["bytes"]),
+                row.get(column) if column else None,
+            ))
+    for rows in steps.values():
+        rows.sort(key=lambda s: s.step)
+    return steps, pixel_column
+
+
+def load_world(artifacts: Path) -> World:
+    shards = sorted((artifacts / "episodes" / "steps").glob("*.parquet"))
+    steps, pixel_column = steps_from_tables(pq.read_table(p) for p in shards)
+    return World(
+        grids_from_table(pq.read_table(artifacts / "grid" / "grids.parquet")),
+        episodes_from_table(pq.read_table(artifacts / "episodes" / "episodes.parquet")),
+        steps, pixel_column,
+    )
+
+
+# ---------------------------------------------------------------------------------------------
+# Claims and their tally
+
+
+@dataclass(frozen=True)
+class Claim:
+    kind: str
+    ok: bool
+    item: str  # the sample (or episode) id
+    detail: str = ""
+
+
+@dataclass
+class KindCount:
+    claims: int = 0
+    false: int = 0
+    examples: list[dict[str, str]] = field(default_factory=list)
+
+
+@dataclass
+class Report:
+    """sections: section ("instruct", "postprocess", "episodes") -> claim kind -> counts."""
+
+    sections: dict[str, dict[str, KindCount]] = field(default_factory=dict)
+    notes: list[str] = field(default_factory=list)
+
+    def add(self, section: str, claims: Iterable[Claim]) -> None:
+        kinds = self.sections.setdefault(section, {})
+        for claim in claims:
+            count = kinds.setdefault(claim.kind, KindCount())
+            count.claims += 1
+            if not claim.ok:
+                count.false += 1
+                if len(count.examples) < MAX_EXAMPLES:
+                    count.examples.append({"item": claim.item, "detail": claim.detail})
+
+    def count(self, section: str, kind: str) -> KindCount:
+        return self.sections.get(section, {}).get(kind, KindCount())
+
+    @property
+    def false_total(self) -> int:
+        return sum(c.false for kinds in self.sections.values() for c in kinds.values())
+
+    @property
+    def claims_total(self) -> int:
+        return sum(c.claims for kinds in self.sections.values() for c in kinds.values())
+
+    def lines(self) -> list[str]:
+        out = [f"{section} {kind}: {c.claims} claims, {c.false} false"
+               for section, kinds in self.sections.items() for kind, c in sorted(kinds.items())]
+        out += [f"note: {n}" for n in self.notes]
+        out.append(f"total: {self.claims_total} claims, {self.false_total} false")
+        return out
+
+    def to_json(self) -> dict[str, Any]:
+        return {
+            "claims_total": self.claims_total, "false_total": self.false_total,
+            "notes": self.notes,
+            "sections": {
+                section: {kind: {"claims": c.claims, "false": c.false, "examples": c.examples}
+                          for kind, c in sorted(kinds.items())}
+                for section, kinds in self.sections.items()
+            },
+        }
+
+
+# ---------------------------------------------------------------------------------------------
+# One sample
+
+
+def diff(heading: int, x: float, z: float, gx: float, gz: float) -> float:
+    """How far the goal still lies ahead along `heading` (negative: behind)."""
+    di, dj, _ = HEADINGS[heading]
+    return round((gx - x) * di + (gz - z) * dj, 6)
+
+
+def diff_text_ok(text: str, heading: int, x: float, z: float, gx: float, gz: float) -> bool:
+    """A printed difference: the number, or an equation on the heading's axis that holds."""
+    value = diff(heading, x, z, gx, gz)
+    if " = " not in text:
+        return text == fmt(value)
+    left, result = text.split(" = ")
+    minuend, subtrahend = left.split(" - ")
+    di, dj, _ = HEADINGS[heading]
+    agent, goal = (x, gx) if di else (z, gz)
+    want = (goal, agent) if di + dj > 0 else (agent, goal)
+    return (minuend, subtrahend, result) == (fmt(want[0]), fmt(want[1]), fmt(value))
+
+
+def heading_after(heading: int, action: str) -> int:
+    return (heading + (90 if action == "RotateRight" else -90)) % 360
+
+
+def end_of_turns(steps: Sequence[StepRow], index: int) -> tuple[int, int]:
+    """(heading, index of the first non-turn step) of the run of turns starting at `index`."""
+    heading, k = steps[index].rotation, index
+    while k < len(steps) and steps[k].action in ROTATIONS:
+        heading = heading_after(heading, steps[k].action)
+        k += 1
+    return heading, k
+
+
+def next_pose_ok(steps: Sequence[StepRow], index: int, step_m: float) -> bool:
+    """The next step's pose is where this step's action takes the agent (Done ends it)."""
+    s = steps[index]
+    if s.action == "Done":
+        return index == len(steps) - 1
+    if index + 1 >= len(steps):
+        return False
+    n = steps[index + 1]
+    if s.action == "MoveAhead":
+        di, dj, _ = HEADINGS[s.rotation]
+        return (abs(n.x - s.x - di * step_m) < EPS and abs(n.z - s.z - dj * step_m) < EPS
+                and n.rotation == s.rotation)
+    return (abs(n.x - s.x) < EPS and abs(n.z - s.z) < EPS
+            and n.rotation == heading_after(s.rotation, s.action))
+
+
+def text_of(message: dict[str, Any]) -> str:
+    return "".join(p["text"] or "" if p["type"] == "text" else IMAGE for p in message["content"])
+
+
+@dataclass
+class Context:
+    """Everything one sample's claims are checked against."""
+
+    sample: dict[str, Any]
+    episode: EpisodeRow
+    steps: list[StepRow]
+    index: int
+    grid: Grid
+    params: Params
+
+    @property
+    def step(self) -> StepRow:
+        return self.steps[self.index]
+
+    def claim(self, kind: str, ok: bool, detail: str = "") -> Claim:
+        s = self.step
+        where = (f"at ({fmt(s.x)}, {fmt(s.z)}) facing {s.rotation}, goal "
+                 f"({fmt(self.episode.goal_x)}, {fmt(self.episode.goal_z)}) "
+                 f"{self.episode.goal_rotation}")
+        return Claim(kind, bool(ok), self.sample["sample_id"], f"{detail} [{where}]" if detail
+                     else where)
+
+    def diff(self, heading: int) -> float:
+        e = self.episode
+        return diff(heading, self.step.x, self.step.z, e.goal_x, e.goal_z)
+
+    def diff_ok(self, text: str, heading: int) -> bool:
+        e = self.episode
+        return diff_text_ok(text, heading, self.step.x, self.step.z, e.goal_x, e.goal_z)
+
+    def ahead_clear(self) -> bool:
+        s = self.step
+        return self.grid.ahead_clear(s.x, s.z, s.rotation, self.params.step_m)
+
+
+def check_user(ctx: Context, text: str) -> Iterator[Claim]:
+    s, e, p = ctx.step, ctx.episode, ctx.params
+    intro = INTRO.search(text)
+    yield ctx.claim("intro", intro is not None and float(intro[1]) == p.step_m
+                    and intro[2] == "90", f"intro {intro[0] if intro else 'missing'!r}")
+    info = INFO.search(text)
+    if info is None:
+        yield ctx.claim("parse", False, "episode information not recognised")
+        return
+    (obj, tx, tz, gx, gz, grot, ax, az, arot, gold) = info.groups()
+    yield ctx.claim("target", obj == e.target_type and (tx, tz) == (fmt(e.target_x),
+                    fmt(e.target_z)), f"find a {obj} at ({tx}, {tz})")
+    yield ctx.claim("goal", (gx, gz, int(grot)) == (fmt(e.goal_x), fmt(e.goal_z),
+                    e.goal_rotation) and ctx.grid.is_reachable(e.goal_x, e.goal_z),
+                    f"recommended ({gx}, {gz}) rotation {grot}")
+    yield ctx.claim("position", (ax, az) == (fmt(s.x), fmt(s.z))
+                    and ctx.grid.is_reachable(s.x, s.z), f"currently at ({ax}, {az})")
+    yield ctx.claim("rotation", int(arot) == s.rotation, f"rotation {arot}")
+    if gold is not None:
+        yield ctx.claim("difference", ctx.diff_ok(gold, s.rotation), f"gold difference {gold}")
+    yield from check_history(ctx, text)
+
+
+def check_history(ctx: Context, text: str) -> Iterator[Claim]:
+    p = ctx.params
+    start = text.find(HISTORY_HEADER)
+    if start < 0:
+        yield ctx.claim("parse", False, "no history")
+        return
+    block = text[start + len(HISTORY_HEADER):].split("\n\n")[0]
+    window = ctx.steps[max(0, ctx.index - p.history_steps): ctx.index + 1]
+    lines = block.split("\n")
+    problems = []
+    if len(lines) != len(window):
+        problems.append(f"{len(lines)} history lines, want {len(window)}")
+    with_image = []
+    for k, (line, s) in enumerate(zip(lines, window, strict=False)):
+        m = HISTORY_LINE.fullmatch(line)
+        if m is None:
+            problems.append(f"line {k} not recognised: {line!r}")
+            continue
+        x, z, rot, image, action = m.groups()
+        last = k == len(window) - 1
+        want_action = None if last else s.action
+        if (x, z, int(rot), action) != (fmt(s.x), fmt(s.z), s.rotation, want_action):
+            problems.append(f"line {k} {line!r} but step {s.step} is ({fmt(s.x)}, {fmt(s.z)}) "
+                            f"{s.rotation} {want_action}")
+        if image:
+            with_image.append(s)
+    n_images = min(p.history_images, len(window))
+    if [s.step for s in with_image] != [s.step for s in window[len(window) - n_images:]]:
+        problems.append(f"frames at steps {[s.step for s in with_image]}, want the last "
+                        f"{n_images}")
+    yield ctx.claim("history", not problems, "; ".join(problems[:3]))
+    images = [sha(im["bytes"]) for im in ctx.sample["images"]]
+    want = [s.image_sha for s in with_image]
+    placeholders = text.count(IMAGE)
+    yield ctx.claim("images", images == want and placeholders == len(images),
+                    f"{len(images)} images, {placeholders} placeholders; "
+                    f"{sum(a != b for a, b in zip(images, want, strict=False))} differ from "
+                    f"the frames of steps {[s.step for s in with_image]}")
+
+
+def check_response(ctx: Context, text: str) -> Iterator[Claim]:
+    shape, m = next(((k, r.fullmatch(text)) for k, r in RESPONSES.items() if r.fullmatch(text)),
+                    (None, None))
+    if m is None:
+        yield ctx.claim("parse", False, f"response not recognised: {text[:80]!r}")
+        return
+    s = ctx.step
+    action = m.groups()[-1]
+    yield ctx.claim("scenario", ctx.sample["scenario"] == shape or shape == "no_cot",
+                    f"labelled {ctx.sample['scenario']}, written as {shape}")
+    yield ctx.claim("action", action == s.action == ctx.sample["action"] and s.success
+                    and next_pose_ok(ctx.steps, ctx.index, ctx.params.step_m),
+                    f"says {action}, sample {ctx.sample['action']}, step took {s.action} "
+                    f"(success {s.success})")
+    if shape in ("move", "rotate_zero_diff", "rotate_obstacle"):
+        deg, name, stated = int(m[1]), m[2], m[3]
+        further = m[4] if shape == "move" else name
+        yield ctx.claim("facing", deg == s.rotation and name == further
+                        == HEADINGS.get(deg, (0, 0, "?"))[2], f"{deg} degrees ({name})")
+        yield ctx.claim("difference", ctx.diff_ok(stated, s.rotation),
+                        f"says {stated}, is {fmt(ctx.diff(s.rotation))}")
+    if shape == "move":
+        yield from check_move(ctx)
+    elif shape in ("rotate_zero_diff", "rotate_obstacle"):
+        yield from check_turn(ctx, shape, m[4], int(m[5]))
+    elif shape == "rotate_view":
+        yield from check_view(ctx, m)
+    elif shape == "done":
+        yield from check_done(ctx, m[1])
+
+
+def check_move(ctx: Context) -> Iterator[Claim]:
+    d = ctx.diff(ctx.step.rotation)
+    yield ctx.claim("move_goal_ahead", d > EPS, f"difference {fmt(d)}")
+    yield ctx.claim("move_ahead_clear", ctx.ahead_clear(),
+                    "the cell ahead is not reachable\n" + ctx.grid.around(ctx.step.x, ctx.step.z))
+
+
+def check_turn(ctx: Context, shape: str, other_text: str, other_rot: int) -> Iterator[Claim]:
+    s = ctx.step
+    d = ctx.diff(s.rotation)
+    if shape == "rotate_zero_diff":
+        yield ctx.claim("zero_difference", abs(d) < EPS, f"difference {d}")
+    else:
+        clear = ctx.ahead_clear()
+        yield ctx.claim("obstacle_ahead", not clear,
+                        "the cell ahead is reachable\n" + ctx.grid.around(s.x, s.z))
+        yield ctx.claim("obstacle_goal_ahead", d > EPS, f"difference {fmt(d)}")
+    heading, after = end_of_turns(ctx.steps, ctx.index)
+    yield ctx.claim("other_direction", other_rot == heading and ctx.diff_ok(other_text, heading),
+                    f"says {other_text}m at {other_rot}; the turns end at {heading} with "
+                    f"{fmt(ctx.diff(heading))}m")
+    yield ctx.claim("other_goal_ahead", ctx.diff(other_rot % 360) > EPS
+                    if other_rot in HEADINGS else False,
+                    f"other direction {other_rot}: difference {other_text}")
+
+
+def check_view(ctx: Context, m: re.Match[str]) -> Iterator[Claim]:
+    s, e = ctx.step, ctx.episode
+    gx, gz, deg, name = m[1], m[2], int(m[3]), m[4]
+    yield ctx.claim("facing", deg == s.rotation and name == HEADINGS.get(deg, (0, 0, "?"))[2],
+                    f"{deg} degrees ({name})")
+    at_goal = abs(s.x - e.goal_x) < EPS and abs(s.z - e.goal_z) < EPS
+    yield ctx.claim("view_at_goal", at_goal and (gx, gz) == (fmt(e.goal_x), fmt(e.goal_z)),
+                    f"says the recommended position is ({gx}, {gz})")
+    _, after = end_of_turns(ctx.steps, ctx.index)
+    ends_done = after < len(ctx.steps) and ctx.steps[after].action == "Done"
+    yield ctx.claim("view_last_turns", ends_done, "the turns are not followed by Done")
+
+
+def check_done(ctx: Context, obj: str) -> Iterator[Claim]:
+    s, e = ctx.step, ctx.episode
+    at_goal = (abs(s.x - e.goal_x) < EPS and abs(s.z - e.goal_z) < EPS
+               and s.rotation == e.goal_rotation)
+    yield ctx.claim("done_at_goal", at_goal, "the pose is not the recommended one")
+    yield ctx.claim("done_visible", s.visible and obj == e.target_type,
+                    f"target {obj!r} visible {s.visible}")
+
+
+def check_sample(sample: dict[str, Any], world: World, params: Params) -> list[Claim]:
+    sid = sample["sample_id"]
+    episode = world.episodes.get(sample["episode_id"])
+    steps = world.steps.get(sample["episode_id"], [])
+    index = next((k for k, s in enumerate(steps) if s.step == sample["step"]), None)
+    if episode is None or index is None or episode.house_id not in world.grids:
+        return [Claim("parse", False, sid, "no episode, step or grid for this sample")]
+    ctx = Context(sample, episode, steps, index, world.grids[episode.house_id], params)
+    users = [m for m in sample["messages"] if m["role"] == "user"]
+    answers = [m for m in sample["messages"] if m["role"] == "assistant"]
+    if len(users) != 1 or len(answers) != 1:
+        return [ctx.claim("parse", False, f"{len(users)} user, {len(answers)} assistant turns")]
+    return [*check_user(ctx, text_of(users[0])), *check_response(ctx, text_of(answers[0]))]
+
+
+# ---------------------------------------------------------------------------------------------
+# Episodes and post-processing
+
+
+def moveahead_numbers(world: World) -> dict[tuple[str, int], int]:
+    """(episode, step) of every MoveAhead -> its number k in the episode, counted from 1."""
+    out = {}
+    for episode_id, steps in world.steps.items():
+        k = 0
+        for s in steps:
+            if s.action == "MoveAhead":
+                k += 1
+                out[(episode_id, s.step)] = k
+    return out
+
+
+def keeps_moveahead(k: int, keep: float) -> bool:
+    if keep <= 0:
+        return False
+    return (k - 1) % round(1 / keep) == 0
+
+
+def check_postprocess(instruct: list[dict[str, Any]], post: list[dict[str, Any]],
+                      rejected: dict[str, str], world: World, params: Params) -> list[Claim]:
+    numbers = moveahead_numbers(world)
+    kept = {s["sample_id"]: s for s in post}
+    claims = []
+    for s in instruct:
+        sid = s["sample_id"]
+        downsampled = s["split"] == "train" and s["action"] == "MoveAhead"
+        k = numbers.get((s["episode_id"], s["step"]), 0)
+        should_keep = not downsampled or keeps_moveahead(k, params.moveahead_keep)
+        if sid in kept:
+            if downsampled:
+                claims.append(Claim("post_moveahead_rule", should_keep, sid,
+                                    f"kept MoveAhead number {k} of its episode"))
+            same = (kept[sid]["input_hash"] == s["input_hash"]
+                    and kept[sid]["messages"] == s["messages"])
+            claims.append(Claim("post_unchanged", same, sid, "differs from the instruct sample"))
+        else:
+            why = rejected.get(sid)
+            claims.append(Claim("post_dropped_accounted", why is not None or not should_keep, sid,
+                                f"dropped ({s['action']}, MoveAhead number {k}) with no reason"))
+    extra = set(kept) - {s["sample_id"] for s in instruct}
+    claims += [Claim("post_unchanged", False, sid, "not an instruct sample") for sid in extra]
+    return claims
+
+
+def check_episodes(world: World, params: Params) -> tuple[list[Claim], list[str]]:
+    claims, notes = [], []
+    for episode_id, e in world.episodes.items():
+        steps = world.steps.get(episode_id, [])
+        claims.append(Claim("episode_actions", tuple(s.action for s in steps) == e.actions
+                            and [s.step for s in steps] == list(range(len(steps))), episode_id,
+                            "the steps' actions differ from the episode's"))
+    if params.min_target_pixels is not None:
+        if world.pixel_column is None:
+            notes.append("episodes.min_target_pixels is set but the steps carry no pixel count "
+                         f"(one of {', '.join(PIXEL_COLUMNS)}): Done frames' area unchecked")
+        else:
+            for episode_id, steps in world.steps.items():
+                for s in steps:
+                    if s.action == "Done":
+                        claims.append(Claim(
+                            "done_target_pixels",
+                            s.target_pixels is not None
+                            and s.target_pixels >= params.min_target_pixels,
+                            episode_id, f"{s.target_pixels} target pixels at Done"))
+    return claims, notes
+
+
+# ---------------------------------------------------------------------------------------------
+# Entry points
+
+SAMPLE_COLUMNS = ["sample_id", "episode_id", "step", "split", "action", "scenario", "messages",
+                  "images", "input_hash"]
+
+
+def read_samples(path: Path) -> Iterator[dict[str, Any]]:
+    for batch in pq.ParquetFile(path).iter_batches(batch_size=512, columns=SAMPLE_COLUMNS):
+        yield from batch.to_pylist()
+
+
+def check_samples(samples: Iterable[dict[str, Any]], world: World, params: Params,
+                  report: Report, section: str) -> list[dict[str, Any]]:
+    """Checks every sample; returns them without their frames (for the postprocess check)."""
+    light = []
+    for sample in samples:
+        report.add(section, check_sample(sample, world, params))
+        light.append({k: v for k, v in sample.items() if k != "images"})
+    return light
+
+
+def check(artifacts: Path, params_path: Path | None = None) -> Report:
+    """Every claim of artifacts/instruct and artifacts/postprocess, against the world built.
+    `params_path` defaults to the params.yaml beside `artifacts`."""
+    artifacts = Path(artifacts)
+    params = Params.load(params_path or artifacts.parent / "params.yaml")
+    world = load_world(artifacts)
+    report = Report()
+    episode_claims, notes = check_episodes(world, params)
+    report.add("episodes", episode_claims)
+    report.notes += notes
+    instruct = check_samples(read_samples(artifacts / "instruct" / "samples.parquet"), world,
+                             params, report, "instruct")
+    post_path = artifacts / "postprocess" / "samples.parquet"
+    if post_path.exists():
+        post = check_samples(read_samples(post_path), world, params, report, "postprocess")
+        rejected_path = artifacts / "postprocess" / "rejected.parquet"
+        rejected = ({r["item_id"]: r["reason"] for r in pq.read_table(rejected_path).to_pylist()}
+                    if rejected_path.exists() else {})
+        report.add("postprocess", check_postprocess(instruct, post, rejected, world, params))
+    else:
+        report.notes.append(f"{post_path}: missing, post-processing unchecked")
+    return report
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(prog="python -m tests.truth.checker", description=__doc__
+                                     .split("\n\n")[0])
+    parser.add_argument("artifacts", type=Path, help="the artifacts directory of a build")
+    parser.add_argument("--params", type=Path, default=None,
+                        help="the params.yaml of the build (default: beside ARTIFACTS)")
+    parser.add_argument("--json", type=Path, default=None,
+                        help="write counts and examples of false claims here ('-': stdout)")
+    args = parser.parse_args(argv)
+    for needed in ("grid/grids.parquet", "episodes/episodes.parquet", "instruct/samples.parquet"):
+        if not (args.artifacts / needed).exists():
+            print(f"truth checker: {args.artifacts / needed}: missing", file=sys.stderr)
+            return 2
+    report = check(args.artifacts, args.params)
+    print("\n".join(report.lines()))
+    if args.json is not None:
+        text = json.dumps(report.to_json(), indent=2)
+        if str(args.json) == "-":
+            print(text)
+        else:
+            args.json.write_text(text + "\n")
+    return 1 if report.false_total else 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
