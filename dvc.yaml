@@ -23,8 +23,7 @@ stages:
       - artifacts/descriptions/accepted.parquet
       - artifacts/descriptions/rejected.parquet
     metrics:
-      - artifacts/descriptions/metrics.json:
-          cache: false
+      - artifacts/descriptions/metrics.json
 
   layout:
     cmd: python -m stages.layout
@@ -56,8 +55,7 @@ stages:
       - artifacts/houses/rejected.parquet
       - artifacts/houses/pictures
     metrics:
-      - artifacts/houses/metrics.json:
-          cache: false
+      - artifacts/houses/metrics.json
 
   grid:
     cmd: python -m stages.grid
@@ -81,8 +79,7 @@ stages:
       - artifacts/grid/rejected.parquet
       - artifacts/grid/pictures
     metrics:
-      - artifacts/grid/metrics.json:
-          cache: false
+      - artifacts/grid/metrics.json
 
   episodes:
     cmd: python -m stages.episodes
@@ -111,8 +108,7 @@ stages:
       - artifacts/episodes/rejected.parquet
       - artifacts/episodes/pictures
     metrics:
-      - artifacts/episodes/metrics.json:
-          cache: false
+      - artifacts/episodes/metrics.json
 
   instruct:
     cmd: python -m stages.instruct
@@ -135,8 +131,7 @@ stages:
       - artifacts/instruct/samples.parquet
       - artifacts/instruct/llava.json
     metrics:
-      - artifacts/instruct/metrics.json:
-          cache: false
+      - artifacts/instruct/metrics.json
 
   postprocess:
     cmd: python -m stages.postprocess
@@ -156,8 +151,7 @@ stages:
       - artifacts/postprocess/samples.parquet
       - artifacts/postprocess/rejected.parquet
     metrics:
-      - artifacts/postprocess/metrics.json:
-          cache: false
+      - artifacts/postprocess/metrics.json
 
   eval:
     cmd: python -m stages.eval
@@ -192,10 +186,8 @@ stages:
       - artifacts/eval/oracle/episodes.parquet
       - artifacts/eval/random/episodes.parquet
     metrics:
-      - artifacts/eval/oracle/metrics.json:
-          cache: false
-      - artifacts/eval/random/metrics.json:
-          cache: false
+      - artifacts/eval/oracle/metrics.json
+      - artifacts/eval/random/metrics.json
 
   publish:
     cmd: python -m stages.publish
@@ -240,29 +232,24 @@ stages:
     # Outside artifacts/publish: that directory is one output, and a metric or plot file cannot
     # sit inside another output.
     metrics:
-      - artifacts/publish_metrics.json:
-          cache: false
+      - artifacts/publish_metrics.json
     plots:
       - artifacts/publish_plots/actions.json:
-          cache: false
           x: share_pct
           y: label
           template: bar_horizontal
           title: Action distribution before and after post-processing (%)
       - artifacts/publish_plots/scene_types.json:
-          cache: false
           x: houses
           y: scene_type
           template: bar_horizontal_sorted
           title: Top scene types under each category
       - artifacts/publish_plots/target_types.json:
-          cache: false
           x: episodes
           y: target_type
           template: bar_horizontal_sorted
           title: Most common target types
       - artifacts/publish_plots/path_length.json:
-          cache: false
           x: episodes
           y: path_length_m
           template: bar_horizontal

@@ -68,3 +68,29 @@ def _default(value: object) -> object:
     if hasattr(value, "item"):  # numpy scalars
         return value.item()
     raise TypeError(f"not JSON serialisable: {value!r}")
+
+
+def numeric_metrics(data: dict) -> dict:
+    """The numbers of a metrics dict, nested as they are: what `dvc metrics diff` and
+    `dvc exp show` compare. Strings (they repeat params or paths) and the paper's reference
+    values (keys `paper` or `paper_*`: constants, kept with the code that cites them) go."""
+    out: dict = {}
+    for key, value in data.items():
+        if key == "paper" or str(key).startswith("paper_"):
+            continue
+        if isinstance(value, dict):
+            value = numeric_metrics(value)
+            if value:
+                out[key] = value
+        elif isinstance(value, bool):
+            out[key] = int(value)
+        elif isinstance(value, int | float) or hasattr(value, "item"):
+            out[key] = value
+    return out
+
+
+def write_metrics(path: Path | str, data: dict) -> dict:
+    """Write the numbers of `data` (numeric_metrics) as JSON, atomically; returns them."""
+    numbers = numeric_metrics(data)
+    write_json(path, numbers)
+    return numbers

@@ -15,7 +15,7 @@ from pipeline.llm.base import LLMServiceError
 from pipeline.llm.factory import make_backend
 from pipeline.parquet import write_records
 from pipeline.paths import Artifacts
-from pipeline.progress import write_json
+from pipeline.progress import write_metrics
 from schemas.description import Description, RejectedDescription
 from stages.common import StageError, run_stage
 
@@ -40,8 +40,7 @@ def run(params: Params, artifacts: Artifacts) -> dict:
     out = artifacts.descriptions
     write_records(out / "accepted.parquet", Description, result.accepted)
     write_records(out / "rejected.parquet", RejectedDescription, result.rejected)
-    write_json(out / "metrics.json", result.metrics)
-    return result.metrics
+    return write_metrics(out / "metrics.json", result.metrics)
 
 
 def main(argv: list[str] | None = None) -> int:

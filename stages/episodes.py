@@ -34,7 +34,7 @@ from pipeline.parquet import (
     write_records,
 )
 from pipeline.paths import Artifacts
-from pipeline.progress import write_json
+from pipeline.progress import write_metrics
 from schemas.episode import Episode, Step
 from schemas.grid import GridRecord
 from schemas.house import HouseRow
@@ -135,7 +135,7 @@ def run(params: Params, artifacts: Artifacts) -> dict:
     write_records(out / "rejected.parquet", Rejection, skipped + rejections)
     pictures.write(out / "pictures")
     metrics = accumulator.metrics()
-    write_json(out / "metrics.json", metrics)
+    metrics = write_metrics(out / "metrics.json", metrics)
     checkpoint.finish()
     return metrics
 

@@ -20,7 +20,7 @@ from pipeline.config import GridParams, Params, SimParams
 from pipeline.grid import GridError, GridStats, ReachableGrid, compute_grid, write_grid_picture
 from pipeline.parquet import RecordFileError, RecordWriter, iter_records, write_records
 from pipeline.paths import Artifacts
-from pipeline.progress import track, write_json
+from pipeline.progress import track, write_metrics
 from schemas.grid import GridRecord
 from schemas.house import HouseRow
 from schemas.rejection import Rejection
@@ -144,7 +144,7 @@ def run(params: Params, artifacts: Artifacts) -> dict:
     write_records(out / "rejected.parquet", Rejection, rejections)
     _write_pictures(pictures, out / "pictures")
     metrics = _metrics(outcomes, params.grid.cell_size_m, params.grid.min_room_cells)
-    write_json(out / "metrics.json", metrics)
+    metrics = write_metrics(out / "metrics.json", metrics)
     checkpoint.finish()
     return metrics
 

@@ -16,7 +16,7 @@ from pipeline.parquet import (
 )
 from pipeline.paths import Artifacts
 from pipeline.postprocess import action_table
-from pipeline.progress import track, write_json
+from pipeline.progress import track, write_metrics
 from schemas.episode import Episode, Step
 from schemas.sample import Sample
 from stages.common import StageError, run_stage
@@ -58,7 +58,7 @@ def run(params: Params, artifacts: Artifacts) -> dict:
         "history_steps": params.instruct.history_steps,
         "history_images": params.instruct.history_images,
     }
-    write_json(out_dir / "metrics.json", metrics)
+    metrics = write_metrics(out_dir / "metrics.json", metrics)
     return metrics
 
 

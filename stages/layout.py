@@ -20,7 +20,7 @@ from pipeline.layout.splits import assign_splits
 from pipeline.layout.stats import LayoutStats
 from pipeline.parquet import RecordFileError, RecordWriter, iter_records, write_records
 from pipeline.paths import Artifacts
-from pipeline.progress import track, write_json
+from pipeline.progress import track, write_metrics
 from schemas.description import Description
 from schemas.house import HouseRow
 from schemas.rejection import Rejection
@@ -92,7 +92,7 @@ def run(params: Params, artifacts: Artifacts) -> dict:
     metrics["houses_wanted"] = wanted
     metrics["spare_descriptions_used"] = n_spares_used
     metrics["spare_descriptions_left"] = len(spares)
-    write_json(out / "metrics.json", metrics)
+    metrics = write_metrics(out / "metrics.json", metrics)
     checkpoint.finish()
     return metrics
 

@@ -6,7 +6,7 @@ from pipeline.config import Params
 from pipeline.parquet import IMAGE_ROWS_PER_GROUP, RecordWriter, count_rows, iter_records
 from pipeline.paths import Artifacts
 from pipeline.postprocess import Postprocessor, action_table
-from pipeline.progress import track, write_json
+from pipeline.progress import track, write_metrics
 from schemas.rejection import Rejection
 from schemas.sample import Sample
 from stages.common import run_stage
@@ -38,7 +38,7 @@ def run(params: Params, artifacts: Artifacts) -> dict:
         "actions_after": action_table(processor.counts_after),
         "paper_share_pct": PAPER_ACTIONS,
     }
-    write_json(out_dir / "metrics.json", metrics)
+    metrics = write_metrics(out_dir / "metrics.json", metrics)
     return metrics
 
 

@@ -5,7 +5,7 @@ from __future__ import annotations
 from pipeline.config import Params
 from pipeline.parquet import RecordFileError
 from pipeline.paths import Artifacts
-from pipeline.progress import write_json
+from pipeline.progress import write_metrics
 from pipeline.publish import METRICS_NAME, PublishError, publish_dataset
 from pipeline.publish.shards import ShardError
 from stages.common import StageError, run_stage
@@ -17,8 +17,7 @@ def run(params: Params, artifacts: Artifacts) -> dict:
     except (RecordFileError, ShardError, PublishError) as exc:
         raise StageError(str(exc)) from None
     # Outside artifacts/publish: the directory is one DVC output and a metric cannot live in it.
-    write_json(artifacts.root / METRICS_NAME, metrics)
-    return metrics
+    return write_metrics(artifacts.root / METRICS_NAME, metrics)
 
 
 def main(argv: list[str] | None = None) -> int:

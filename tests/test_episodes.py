@@ -400,7 +400,7 @@ def test_stage_tables_and_metrics(stage_runs):
         reason: sum(r.reason == reason for r in rejected) for reason in reasons}
     shares = metrics["action_distribution"]
     assert sum(a["count"] for a in shares.values()) == len(steps)
-    assert shares["MoveAhead"]["paper_share_pct"] == 77.94
+    assert "paper_share_pct" not in shares["MoveAhead"]  # a constant, not a metric
     assert metrics["actions_per_episode"]["mean"] == pytest.approx(
         np.mean([e.n_actions for e in episodes]), abs=1e-4)
     assert metrics["distinct_target_types"] == len({e.target_type for e in episodes})

@@ -112,7 +112,7 @@ def test_houses_table(runs: tuple[Path, Path, dict]) -> None:
     assert overall["houses"] == len(rows)
     assert sum(metrics["splits"][s]["houses"] for s in ("train", "valid", "test")) == len(rows)
     assert overall["rooms_per_house"] == pytest.approx(sum(r.n_rooms for r in rows) / len(rows))
-    assert metrics["paper"]["DivScene"]["objects_per_house"] == 111.42
+    assert "paper" not in metrics  # the reference values are constants, not metrics
     assert set(metrics["vs_paper"]) == {
         "rooms_per_house", "room_size_m2", "objects_per_house", "object_types_per_house"
     }

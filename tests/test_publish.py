@@ -332,7 +332,7 @@ def test_stage_writes_metrics_outside_the_dataset(tmp_path: Path) -> None:
     assert saved["configs"]["steps"]["validation"]["rows"] == 5
     assert saved["episodes"] == 6 and saved["houses"] == 4
     assert not (artifacts.publish / "metrics.json").exists()
-    assert saved["code_version"]
+    assert "code_version" not in saved and "params_hash" not in saved  # numbers only
 
 
 # --- loading the shards as users will -------------------------------------------------------

@@ -43,7 +43,7 @@ from pipeline.instruct.build import SampleBuilder
 from pipeline.parquet import RecordFileError, check_schema, iter_records, write_records
 from pipeline.paths import Artifacts
 from pipeline.planning import DONE, MOVE
-from pipeline.progress import write_json
+from pipeline.progress import write_metrics
 from pipeline.sim import Agent as SimAgent
 from pipeline.sim import Camera, World
 from pipeline.sim.world import SceneMeshLike
@@ -315,7 +315,7 @@ def write_results(out_dir: Path, agent: str, rows: Iterable[EvalEpisode], max_st
     out_dir.mkdir(parents=True, exist_ok=True)
     write_records(out_dir / "episodes.parquet", EvalEpisode, rows)
     metrics = summarise(agent, rows, max_steps)
-    write_json(out_dir / "metrics.json", metrics)
+    write_metrics(out_dir / "metrics.json", metrics)  # the paper's row stays in memory
     return metrics
 
 

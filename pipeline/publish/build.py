@@ -198,7 +198,8 @@ def publish_dataset(params: Params, artifacts: Artifacts, version: str | None = 
                     ) -> dict[str, Any]:
     """Publish the run's records under artifacts/publish; returns the stage metrics.
 
-    `version` is the code version recorded in the manifest and card (default: `code_version()`).
+    `version` is the code version recorded in the manifest and card (default: `code_version()`,
+    a digest of the code the stage declares).
     """
     version = version if version is not None else code_version()
     root, plots_dir = artifacts.publish, artifacts.root / PLOTS_DIR

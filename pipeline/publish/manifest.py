@@ -5,10 +5,10 @@ from __future__ import annotations
 import hashlib
 import json
 import re
-import subprocess
 from pathlib import Path, PurePosixPath
 from typing import Any
 
+import yaml
 from pydantic import BaseModel, ConfigDict, Field
 
 from pipeline.config import REPO_ROOT, Params
@@ -111,23 +111,41 @@ def params_hash(params: Params) -> str:
     return hashlib.sha256(canonical.encode()).hexdigest()
 
 
-def code_version() -> str:
-    """`git describe --always --dirty` of the repository, else the installed package version."""
-    try:
-        out = subprocess.run(
-            ["git", "-C", str(REPO_ROOT), "describe", "--always", "--dirty"],
-            capture_output=True, text=True, timeout=10, check=True,
-        )
-        if out.stdout.strip():
-            return out.stdout.strip()
-    except (OSError, subprocess.SubprocessError):
-        pass
-    from importlib.metadata import PackageNotFoundError, version
+# Files under a declared code directory that are not code: DVC ignores them too (.dvcignore).
+_NOT_CODE_DIRS = {"__pycache__"}
+_NOT_CODE_SUFFIXES = (".pyc", ".tmp")
 
-    try:
-        return f"divscene {version('divscene')}"
-    except PackageNotFoundError:
-        return "divscene (unknown version)"
+
+def declared_code(stage: str, dvc_yaml: Path = REPO_ROOT / "dvc.yaml") -> list[Path]:
+    """The source files `stage` declares as deps in dvc.yaml (directories walked), sorted;
+    artifacts (the data it reads) left out."""
+    spec = yaml.safe_load(dvc_yaml.read_text())["stages"][stage]
+    files: set[Path] = set()
+    for dep in spec.get("deps", []):
+        if dep.startswith("artifacts/"):
+            continue
+        path = dvc_yaml.parent / dep
+        if path.is_dir():
+            files.update(p for p in path.rglob("*") if p.is_file()
+                         and not _NOT_CODE_DIRS & set(p.relative_to(path).parts)
+                         and not p.name.endswith(_NOT_CODE_SUFFIXES))
+        elif path.is_file():
+            files.add(path)
+    return sorted(files)
+
+
+def code_version(stage: str = "publish", dvc_yaml: Path = REPO_ROOT / "dvc.yaml") -> str:
+    """`code-sha256:<hex>`: sha256 over the path and bytes of every code file the stage declares.
+
+    Only declared code goes in, so the same checkout gives the same string in any clone (a
+    `git describe --dirty` would change with the state of the worktree, which no stage declares,
+    and break the lock's hash of the published files), and any change to it reruns the stage.
+    """
+    digest = hashlib.sha256()
+    for path in declared_code(stage, dvc_yaml):
+        rel = path.relative_to(dvc_yaml.parent).as_posix()
+        digest.update(f"{rel}\0{sha256_file(path)}\n".encode())
+    return f"code-sha256:{digest.hexdigest()}"
 
 
 def build_manifest(root: Path, params_digest: str, version: str,
