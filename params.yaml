@@ -76,6 +76,8 @@ episodes:
   max_steps: 12
   max_retries: 5
   goal_candidates: 10
+  min_target_pixels: 100  # the least target area (pixels) a Done frame shows
+  max_actions: 20         # per episode, Done included (the DivScene release: 20)
   image_format: png
   jpeg_quality: 90
   n_pictures: 6

@@ -5,14 +5,19 @@ Per house (one `World`, built once; randomness from `item_rng(seed, "episodes", 
 - targets are objects whose vertical extent overlaps [target_min_height_m, target_max_height_m],
   grouped by display name (the open-vocabulary type the agent is asked for); the types are tried
   in a seeded order, unused types first, a used type only when no unused one is left;
-- the goal is the first of the `goal_candidates` reachable cells nearest the target's footprint
-  (within the visibility distance) from which, facing the target's bearing quantised to 90
-  degrees, the target is visible in the rendered frame;
-- the start is a reachable cell `min_steps`..`max_steps` grid steps from the goal, random heading;
-- the plan is `plan_shortest_path`; the episode is replayed by the simulator's `Agent` (every
-  MoveAhead must succeed, the target visible and in range at Done); a failure is a `Rejection`
-  and the start is drawn again, up to `max_retries` times. So is a start from which the target
-  is already visible and within range (an agent saying Done at once would succeed).
+- the goal is, of the `goal_candidates` reachable cells nearest the target's footprint (within
+  the visibility distance), the pose (facing the target's bearing quantised to 90 degrees) whose
+  frame shows the most target pixels, preferring frames where the target does not touch the
+  frame's edge when any candidate has one; it must show at least `min_target_pixels`;
+- the start is a reachable cell `min_steps`..`max_steps` grid steps from the goal; the plan is
+  `plan_explained_path` (as the DivScene release: every step toward the goal, the agent facing
+  its first step, a turn only where the cell ahead is unreachable or the difference on the
+  current axis is zero, at most one turn at the goal, and as short as the exact shortest plan
+  from that pose), at most `max_actions` actions with Done; the episode is replayed by the
+  simulator's `Agent` (every MoveAhead must succeed, the target visible and in range at Done);
+  a failure is a `Rejection` and the start is drawn again, up to `max_retries` times. So is a
+  start from which the target is already visible and within range (an agent saying Done at
+  once would succeed).
 """
 
 from __future__ import annotations
@@ -30,14 +35,13 @@ from pipeline.config import EpisodesParams, Params
 from pipeline.grid import ReachableGrid, object_footprint
 from pipeline.planning import (
     DONE,
-    HEADINGS,
     MOVE,
+    ExplainedPlanFailure,
     Plan,
     cells_within_steps,
     heading_towards,
-    plan_shortest_path,
+    plan_explained_path,
 )
-from pipeline.planning import Pose as GridPose
 from pipeline.seeding import item_rng
 from pipeline.sim import Agent, Camera, World, WorldError
 from schemas.base import Image
@@ -70,6 +74,8 @@ class HouseEpisodes:
     steps: list[Step] = field(default_factory=list)
     rejections: list[Rejection] = field(default_factory=list)
     frames_rendered: int = 0
+    done_target_pixels: list[int] = field(default_factory=list)  # per episode, in order
+    done_target_cut: list[bool] = field(default_factory=list)  # touches the frame's edge
 
 
 @dataclass(frozen=True, eq=False)
@@ -77,6 +83,8 @@ class Goal:
     cell: tuple[int, int]
     heading: int
     rgb: np.ndarray  # the frame the target was seen in: the Done step's frame, not re-rendered
+    target_pixels: int = 0
+    cut_at_edge: bool = False
 
 
 class ReplayFailure(Exception):
@@ -156,6 +164,18 @@ class HouseSim:
         distance = self.camera.distance(object_id, pose.x, pose.z)
         return distance <= self.sim.visibility_distance_m
 
+    def target_view(self, object_id: str, pose: Pose) -> tuple[np.ndarray, int, bool]:
+        """The frame's RGB, the target's pixel count and whether the target touches the frame's
+        edge; (rgb, 0, False) when the target is out of range (then it cannot be visible)."""
+        if not self.in_range(object_id, pose):
+            return self.observe(object_id, pose)[0], 0, False
+        frame = self.camera.render(pose, with_segmentation=True)
+        self.frames_rendered += 1
+        bodies = [b for b, o in self.world.body_to_object.items() if o == object_id]
+        mask = np.isin(frame.segmentation, bodies)
+        edge = bool(mask[0].any() or mask[-1].any() or mask[:, 0].any() or mask[:, -1].any())
+        return frame.rgb, int(mask.sum()), edge
+
     def observe(self, object_id: str, pose: Pose) -> tuple[np.ndarray, bool]:
         """The frame's RGB and whether the target is visible in it. The segmentation is rendered
         only when the target is in range, else it cannot be visible."""
@@ -189,22 +209,32 @@ def goal_candidate_cells(
     return [(int(cells[k, 0]), int(cells[k, 1])) for k in keep[order][:n]]
 
 
-def find_goal(house_sim: HouseSim, target: HouseObject, n_candidates: int) -> Goal | None:
-    """The first candidate cell from which, facing the target's quantised bearing, it is seen."""
+def find_goal(house_sim: HouseSim, target: HouseObject, n_candidates: int,
+              min_pixels: int) -> tuple[Goal | None, int]:
+    """The candidate pose (facing the target's quantised bearing) whose frame shows the most
+    target pixels, at least `min_pixels` (and the simulator's visibility threshold): a frame
+    where the target does not touch the edge wins over any where it does; ties go to the
+    nearer candidate. Also returns the most target pixels any candidate showed."""
     grid = house_sim.grid
     target_xz = (target.position.x, target.position.z)
     max_distance = house_sim.sim.visibility_distance_m
+    threshold = max(min_pixels, house_sim.sim.min_visible_pixels)
+    best: Goal | None = None
+    most = 0
     for i, j in goal_candidate_cells(grid, target, max_distance, n_candidates):
         heading = heading_towards(grid.position_of(i, j), target_xz)
-        rgb, visible = house_sim.observe(target.id, house_sim.pose_of(i, j, heading))
-        if visible:
-            return Goal((i, j), heading, rgb)
-    return None
+        rgb, pixels, cut = house_sim.target_view(target.id, house_sim.pose_of(i, j, heading))
+        most = max(most, pixels)
+        if pixels < threshold:
+            continue
+        if best is None or (best.cut_at_edge, -best.target_pixels) > (cut, -pixels):
+            best = Goal((i, j), heading, rgb, pixels, cut)
+    return best, most
 
 
-def sample_start(starts: np.ndarray, rng: np.random.Generator) -> GridPose:
+def sample_start_cell(starts: np.ndarray, rng: np.random.Generator) -> tuple[int, int]:
     row = starts[int(rng.integers(len(starts)))]
-    return GridPose(int(row[0]), int(row[1]), int(HEADINGS[int(rng.integers(len(HEADINGS)))]))
+    return int(row[0]), int(row[1])
 
 
 # ---------------------------------------------------------------------------------------------
@@ -306,35 +336,44 @@ def make_episode(house: House, episode_id: str, target: HouseObject, start: Pose
 def episode_for_target(
     house_sim: HouseSim, house: House, episode_id: str, target: HouseObject,
     params: EpisodesParams, rng: np.random.Generator,
-) -> tuple[Episode | None, list[Step], list[Rejection]]:
-    """An episode toward this target, or None with the rejections that explain why."""
+) -> tuple[Episode | None, list[Step], list[Rejection], Goal | None]:
+    """An episode toward this target, or None with the rejections that explain why; and the
+    goal chosen, if any."""
     target_ref = f"{house.house_id}/{target.id}"
-    goal = find_goal(house_sim, target, params.goal_candidates)
+    goal, most = find_goal(house_sim, target, params.goal_candidates, params.min_target_pixels)
     if goal is None:
         n_cells = len(goal_candidate_cells(house_sim.grid, target,
                                            house_sim.sim.visibility_distance_m,
                                            params.goal_candidates))
-        detail = (f"{target.name!r}: visible from none of the {n_cells} nearest reachable cells "
-                  f"within {house_sim.sim.visibility_distance_m} m")
-        return None, [], [_rejection(target_ref, house, "no_visible_goal", detail, episode_id)]
+        detail = (f"{target.name!r}: none of the {n_cells} nearest reachable cells within "
+                  f"{house_sim.sim.visibility_distance_m} m shows it on "
+                  f"{params.min_target_pixels} pixels (at most {most})")
+        rejection = _rejection(target_ref, house, "no_visible_goal", detail, episode_id)
+        return None, [], [rejection], None
     reachable = house_sim.grid.reachable
     starts = cells_within_steps(reachable, goal.cell, params.min_steps, params.max_steps)
     if len(starts) == 0:
         detail = (f"no reachable cell {params.min_steps}-{params.max_steps} steps from the goal "
                   f"{goal.cell}")
-        return None, [], [_rejection(target_ref, house, "no_start", detail, episode_id)]
+        return None, [], [_rejection(target_ref, house, "no_start", detail, episode_id)], goal
     goal_pose = house_sim.pose_of(*goal.cell, goal.heading)
     rejections = []
     for attempt in range(params.max_retries + 1):
-        grid_start = sample_start(starts, rng)
+        start_cell = sample_start_cell(starts, rng)
         attempt_id = f"{target_ref}/try{attempt}"  # several targets may try one episode slot
-        plan = plan_shortest_path(reachable, grid_start, goal.cell, goal.heading,
-                                  house_sim.grid.cell_size, rng)
-        if plan is None:
-            rejections.append(_rejection(attempt_id, house, "no_path",
-                                         f"no path from {grid_start} to {goal.cell}", episode_id))
+        try:
+            plan = plan_explained_path(reachable, start_cell, goal.cell, goal.heading,
+                                       house_sim.grid.cell_size, rng)
+        except ExplainedPlanFailure as failure:
+            rejections.append(_rejection(attempt_id, house, failure.reason, failure.detail,
+                                         episode_id))
             continue
-        start = house_sim.pose_of(*grid_start)
+        if len(plan.actions) > params.max_actions:
+            rejections.append(_rejection(
+                attempt_id, house, "too_many_actions", f"{len(plan.actions)} actions from "
+                f"{start_cell} (episodes.max_actions: {params.max_actions})", episode_id))
+            continue
+        start = house_sim.pose_of(*plan.poses[0])
         try:
             check_moves(house_sim, start, plan.actions, goal)
             steps = record_steps(house_sim, house, episode_id, target, start, plan.actions,
@@ -343,8 +382,9 @@ def episode_for_target(
             rejections.append(_rejection(attempt_id, house, failure.reason, failure.detail,
                                          episode_id))
             continue
-        return make_episode(house, episode_id, target, start, goal_pose, plan), steps, rejections
-    return None, [], rejections
+        episode = make_episode(house, episode_id, target, start, goal_pose, plan)
+        return episode, steps, rejections, goal
+    return None, [], rejections, goal
 
 
 def episodes_wanted(split: str, params: EpisodesParams) -> int:
@@ -370,12 +410,14 @@ def house_episodes(house: House, grid: ReachableGrid, params: Params,
                 break
             tried.add(target.id)
             episode_id = f"{house.house_id}-ep{len(result.episodes)}"
-            episode, steps, rejections = episode_for_target(house_sim, house, episode_id,
-                                                            target, ep, rng)
+            episode, steps, rejections, goal = episode_for_target(house_sim, house, episode_id,
+                                                                  target, ep, rng)
             result.rejections += rejections
-            if episode is not None:
+            if episode is not None and goal is not None:
                 result.episodes.append(episode)
                 result.steps += steps
+                result.done_target_pixels.append(goal.target_pixels)
+                result.done_target_cut.append(goal.cut_at_edge)
                 used_types.add(target.name)
         result.frames_rendered = house_sim.frames_rendered
     finally:
@@ -418,6 +460,14 @@ def _stats(values: Sequence[float]) -> dict[str, float]:
             "max": round(float(max(values)), 4)}
 
 
+def distribution(values: Sequence[float]) -> dict[str, float]:
+    """Mean, min, max and the 10th, 50th and 90th percentiles (numpy's linear rule)."""
+    out = _stats(values)
+    for name, q in (("p10", 10), ("median", 50), ("p90", 90)):
+        out[name] = round(float(np.percentile(values, q)), 4) if values else 0.0
+    return out
+
+
 def action_table(counts: Counter[str]) -> dict[str, dict[str, float]]:
     total = sum(counts.values()) or 1
     names = list(ACTION_ORDER) + sorted(set(counts) - set(ACTION_ORDER))
@@ -436,6 +486,10 @@ class MetricsAccumulator:
         self.n_actions: list[int] = []
         self.lengths: list[float] = []
         self.turns: list[int] = []
+        self.start_steps: list[int] = []
+        self.opening_turns = 0
+        self.done_pixels: list[int] = []
+        self.done_cut = 0
         self.actions: Counter[str] = Counter()
         self.reasons: Counter[str] = Counter()
         self.frames = 0
@@ -455,7 +509,11 @@ class MetricsAccumulator:
             self.n_actions.append(episode.n_actions)
             self.lengths.append(episode.shortest_path_length_m)
             self.turns.append(sum(a not in (MOVE, DONE) for a in episode.actions))
+            self.start_steps.append(len(episode.path) - 1)
+            self.opening_turns += episode.actions[0] not in (MOVE, DONE)
             self.actions.update(episode.actions)
+        self.done_pixels += result.done_target_pixels
+        self.done_cut += sum(result.done_target_cut)
         self.steps += len(result.steps)
         self.visible_steps += sum(s.target_visible for s in result.steps)
         self.add_rejections(result.rejections)
@@ -476,6 +534,11 @@ class MetricsAccumulator:
                 s: len(t) for s, t in sorted(self.types_per_split.items())},
             "actions_per_episode": _stats(self.n_actions),
             "turns_per_episode": _stats(self.turns),
+            "episodes_opening_with_a_turn": self.opening_turns,
+            # grid steps from start to goal (the paths are monotone: the Manhattan distance)
+            "start_distance_steps": distribution(self.start_steps),
+            "done_target_pixels": distribution(self.done_pixels),
+            "done_target_cut_at_edge": self.done_cut,
             "action_distribution": action_table(self.actions),
             "shortest_path_length_m": _stats(self.lengths),
             "steps": self.steps,

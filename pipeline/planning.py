@@ -422,3 +422,170 @@ def cells_within_steps(
         raise ValueError(f"min_steps/max_steps: need 0 <= min <= max, got {min_steps}, {max_steps}")
     dist = grid_distances(reachable, goal_cell, max_steps)
     return np.argwhere((dist >= min_steps) & (dist <= max_steps))
+
+
+# ---------------------------------------------------------------------------------------------
+# Plans every turn of which the chain-of-thought templates explain truthfully (the DivScene
+# release's filters: `check_reverse_move`, `get_init_rotation`, `check_rotation`)
+
+
+def goalward_headings(start: tuple[int, int], goal: tuple[int, int]) -> tuple[int, ...]:
+    """The headings that bring the agent nearer the goal from `start`: at most one per axis."""
+    di, dj = goal[0] - start[0], goal[1] - start[1]
+    headings = []
+    if dj:
+        headings.append(0 if dj > 0 else 180)
+    if di:
+        headings.append(90 if di > 0 else 270)
+    return tuple(headings)
+
+
+def axis_remaining(cell: tuple[int, int], heading: int, goal: tuple[int, int]) -> int:
+    """Grid steps still to go toward the goal along `heading` (negative: the goal is behind)."""
+    di, dj = HEADING_STEP[heading]
+    return (goal[0] - cell[0]) * di + (goal[1] - cell[1]) * dj
+
+
+def blocked_ahead(reachable: np.ndarray, cell: tuple[int, int], heading: int) -> bool:
+    """Whether the cell in front is unreachable (off the grid counts as unreachable)."""
+    di, dj = HEADING_STEP[heading]
+    i, j = cell[0] + di, cell[1] + dj
+    inside = 0 <= i < reachable.shape[0] and 0 <= j < reachable.shape[1]
+    return not (inside and reachable[i, j])
+
+
+def turn_explained(reachable: np.ndarray, cell: tuple[int, int], heading: int,
+                   goal: tuple[int, int]) -> bool:
+    """A turn away from the goal cell is explained when the difference on the current axis is
+    zero or the cell ahead is unreachable (at the goal only the last turn, the view
+    adjustment, is explained)."""
+    return axis_remaining(cell, heading, goal) == 0 or blocked_ahead(reachable, cell, heading)
+
+
+def _turn_to(current: int, target: int) -> str:
+    return RIGHT if (target - current) % 360 == 90 else LEFT
+
+
+def _monotone_search(
+    reachable: np.ndarray, start: Pose, goal_cell: tuple[int, int], goal_heading: int,
+    explained: bool,
+) -> list[str] | None:
+    """The fewest-action plan (Done excluded) that only moves toward the goal, from `start`.
+
+    With `explained`, a turn away from the goal is taken only where `turn_explained` holds,
+    and at the goal only a single final turn (the release rejects two turns before Done)."""
+    toward = goalward_headings((start.i, start.j), goal_cell)
+    heap: list[tuple[int, int, tuple[int, int, int], tuple[str, ...]]] = []
+    order = 0
+    heapq.heappush(heap, (0, order, (start.i, start.j, start.heading), ()))
+    best: dict[tuple[int, int, int], int] = {}
+    while heap:
+        cost, _, state, actions = heapq.heappop(heap)
+        if best.get(state, cost + 1) <= cost:
+            continue
+        best[state] = cost
+        i, j, heading = state
+        if (i, j) == goal_cell:
+            diff = (goal_heading - heading) % 360
+            if diff == 0:
+                return list(actions)
+            if diff != 180 or not explained:
+                final = (_turn_to(heading, goal_heading),) if diff != 180 else (RIGHT, RIGHT)
+                order += 1
+                heapq.heappush(heap, (cost + len(final), order, (i, j, goal_heading),
+                                      actions + final))
+            continue
+        moves: list[tuple[tuple[int, int, int], tuple[str, ...]]] = []
+        if heading in toward and axis_remaining((i, j), heading, goal_cell) > 0 \
+                and not blocked_ahead(reachable, (i, j), heading):
+            di, dj = HEADING_STEP[heading]
+            moves.append(((i + di, j + dj, heading), (MOVE,)))
+        if not explained or turn_explained(reachable, (i, j), heading, goal_cell):
+            for other in toward:
+                if other != heading:
+                    turns = _turn_actions(heading, other, None)
+                    moves.append(((i, j, other), tuple(turns)))
+        for next_state, step in moves:
+            if next_state not in best:
+                order += 1
+                heapq.heappush(heap, (cost + len(step), order, next_state, actions + step))
+    return None
+
+
+def _plan_from_actions(reachable: np.ndarray, start: Pose, actions: Sequence[str],
+                       cell_size: float) -> Plan:
+    replay = simulate_actions(reachable, start, actions)
+    if replay.failed:
+        raise RuntimeError(f"planner bug: MoveAhead blocked at {replay.failed}")
+    poses = [start, *replay.poses]
+    cells = [(start.i, start.j)]
+    for pose in replay.poses:
+        if (pose.i, pose.j) != cells[-1]:
+            cells.append((pose.i, pose.j))
+    n_moves = len(cells) - 1
+    return Plan(actions=[*actions, DONE], cells=cells, poses=poses,
+                n_turns=len(actions) - n_moves, length_m=n_moves * cell_size)
+
+
+class ExplainedPlanFailure(ValueError):
+    """No plan that every template explains: `reason` is a rejection reason code."""
+
+    def __init__(self, reason: str, detail: str) -> None:
+        super().__init__(f"{reason}: {detail}")
+        self.reason = reason
+        self.detail = detail
+
+
+def plan_explained_path(
+    reachable: np.ndarray,
+    start_cell: tuple[int, int],
+    goal_cell: tuple[int, int],
+    goal_heading: int,
+    cell_size: float = 0.25,
+    rng: np.random.Generator | None = None,
+) -> Plan:
+    """A shortest plan from `start_cell` whose every action the chain of thought states truly.
+
+    As the DivScene release: every MoveAhead brings the agent nearer the goal (so each
+    position lies in the rectangle of start and goal), the agent starts facing its first step
+    (so no episode opens with a turn), a turn away from the goal is taken only where the
+    difference on the current axis is zero or the cell ahead is unreachable, and at the goal
+    at most one turn, the view adjustment. Of the goal-ward start headings, the one with the
+    fewest actions is taken (a tie drawn from `rng`, else the first); the plan must be as short
+    as the exact shortest plan from that very pose (`plan_shortest_path`).
+
+    Raises `ExplainedPlanFailure` with reason `not_monotone` (no path only moves toward the
+    goal), `unexplained_turn` (every such path needs a turn no template explains) or
+    `not_shortest` (the explained plan is longer than the shortest one from its start pose).
+    """
+    reachable = _check_grid(reachable)
+    i, j = _check_cell(reachable, start_cell, "start_cell")
+    goal_cell = _check_cell(reachable, goal_cell, "goal_cell")
+    goal_heading = _check_heading(goal_heading, "goal_heading")
+    toward = goalward_headings((i, j), goal_cell)
+    if not toward:
+        raise ValueError(f"start_cell: {start_cell} is the goal cell")
+    found = []
+    for heading in toward:
+        actions = _monotone_search(reachable, Pose(i, j, heading), goal_cell, goal_heading, True)
+        if actions is not None and (not actions or actions[0] == MOVE):
+            found.append((len(actions), heading, actions))
+    if not found:
+        relaxed = any(_monotone_search(reachable, Pose(i, j, h), goal_cell, goal_heading, False)
+                      is not None for h in toward)
+        if relaxed:
+            raise ExplainedPlanFailure("unexplained_turn", f"every path from {(i, j)} toward "
+                                       f"{goal_cell} needs a turn no template explains")
+        raise ExplainedPlanFailure("not_monotone", f"no path from {(i, j)} to {goal_cell} "
+                                   "moves only toward the goal")
+    fewest = min(n for n, _, _ in found)
+    ties = [f for f in found if f[0] == fewest]
+    _, heading, actions = ties[int(rng.integers(len(ties)))] if rng is not None and \
+        len(ties) > 1 else ties[0]
+    start = Pose(i, j, heading)
+    shortest = _dijkstra(reachable, start, goal_cell, goal_heading)
+    if shortest is None or shortest[1] < len(actions):
+        best = "none" if shortest is None else shortest[1]
+        raise ExplainedPlanFailure("not_shortest", f"the explained plan from {start} has "
+                                   f"{len(actions)} actions, the shortest {best}")
+    return _plan_from_actions(reachable, start, actions, cell_size)

@@ -170,6 +170,48 @@ def test_actions_follow_the_path_and_are_shortest(houses, results):
             assert len(cells) == moves + 1
 
 
+def test_every_action_is_explained_and_episodes_open_with_a_move(houses, results, params):
+    from tests.test_explained_plans import _falsehoods
+
+    for (_, grid), result in zip(houses, results, strict=True):
+        for episode in result.episodes:
+            start = GridPose(*grid.cell_of(episode.start.x, episode.start.z),
+                             episode.start.rotation)
+            goal = grid.cell_of(episode.goal.x, episode.goal.z)
+            replay = simulate_actions(grid.reachable, start, episode.actions)
+            poses = [start, *replay.poses[:-1]]
+            assert _falsehoods(grid.reachable, poses, episode.actions, goal) == []
+            assert episode.actions[0] == MOVE
+            assert len(episode.actions) <= params.episodes.max_actions
+
+
+def test_done_frames_are_the_best_view(houses, results, params):
+    """The Done pose is the candidate showing the most target pixels (uncut first), at least
+    episodes.min_target_pixels."""
+    from pipeline.planning import heading_towards
+
+    house, grid = houses[0]
+    with World(house, params.sim) as world:
+        house_sim = HouseSim(world, grid, Camera(world))
+        assert results[0].episodes
+        for k, episode in enumerate(results[0].episodes):
+            target = next(o for o in house.objects if o.id == episode.target_object_id)
+            views = []
+            for i, j in goal_candidate_cells(grid, target, 1.5, params.episodes.goal_candidates):
+                heading = heading_towards(grid.position_of(i, j), (target.position.x,
+                                                                   target.position.z))
+                _, pixels, cut = house_sim.target_view(target.id, house_sim.pose_of(i, j, heading))
+                views.append(((i, j), pixels, cut))
+            chosen = next(v for v in views if v[0] == grid.cell_of(episode.goal.x, episode.goal.z))
+            assert chosen[1] >= params.episodes.min_target_pixels
+            assert chosen[1] == results[0].done_target_pixels[k]
+            eligible = [v for v in views if v[1] >= params.episodes.min_target_pixels]
+            if any(not v[2] for v in eligible):
+                assert not chosen[2]
+                eligible = [v for v in eligible if not v[2]]
+            assert chosen[1] == max(v[1] for v in eligible)
+
+
 def test_starts_lie_in_the_step_window(houses, results, params):
     from pipeline.planning import grid_distances
 
