@@ -11,6 +11,8 @@ The world (cell (i, j) at x = 0.25 i, z = 0.25 j; '#' the one unreachable cell, 
 
 from __future__ import annotations
 
+import functools
+import io
 from pathlib import Path
 from typing import Any
 
@@ -18,6 +20,7 @@ import pyarrow as pa
 import pyarrow.parquet as pq
 import pytest
 import yaml
+from PIL import Image
 
 from tests.truth.checker import (
     RESPONSES,
@@ -31,6 +34,7 @@ from tests.truth.checker import (
     main,
     steps_from_tables,
 )
+from tests.truth.look import contact_sheet, pick
 
 BLOCKED = {(2, 3)}
 ACTIONS = ["RotateRight", "MoveAhead", "MoveAhead", "RotateLeft", "MoveAhead", "MoveAhead",
@@ -72,8 +76,15 @@ SCENARIOS = ["rotate_obstacle", "move", "move", "rotate_zero_diff", "move", "mov
              "rotate_view", "done"]
 
 
+@functools.cache
+def png(step: int) -> bytes:
+    out = io.BytesIO()
+    Image.new("RGB", (8, 8), (30 * step, 100, 200 - 20 * step)).save(out, format="PNG")
+    return out.getvalue()
+
+
 def frame(step: int) -> dict[str, Any]:
-    return {"bytes": f"frame {step}".encode(), "path": f"{EPISODE}/{step:03d}.png"}
+    return {"bytes": png(step), "path": f"{EPISODE}/{step:03d}.png"}
 
 
 def grid_table(blocked: set[tuple[int, int]] = BLOCKED) -> pa.Table:
@@ -355,3 +366,11 @@ def test_the_checker_parses_every_response_template() -> None:
             values_ = values
         assert name in RESPONSES, f"responses.{name}: the checker has no parser for it"
         assert RESPONSES[name].fullmatch(template.format(**values_)), name
+
+
+def test_contact_sheet_shows_every_shape(tmp_path: Path) -> None:
+    samples = [sample(k) for k in range(len(ACTIONS))]
+    chosen = pick(samples, 5, seed=1)
+    assert {s["scenario"] for s in chosen} == set(SCENARIOS)
+    sheet = contact_sheet(write_artifacts(tmp_path, samples), n=5, seed=1)
+    assert sheet.height > 5 * 200 and sheet.width > 1000
