@@ -35,6 +35,7 @@ stages:
       - pipeline/parquet.py
       - schemas/base.py
       - pipeline/layout
+      - pipeline/pictures
       - prompts/objects
       - prompts/layout
       - schemas/house.py
@@ -67,7 +68,8 @@ stages:
       - pipeline/parquet.py
       - schemas/base.py
       - pipeline/grid.py
-      - pipeline/layout/pictures.py
+      - pipeline/pictures  # the grid pictures, over the house's top-down plan
+      - pipeline/layout
       - schemas/grid.py
       - artifacts/houses/houses.parquet
     params:
@@ -94,7 +96,8 @@ stages:
       - pipeline/planning.py
       - pipeline/sim
       - pipeline/grid.py
-      - pipeline/layout  # the scene meshes the frames are rendered from, and the pictures
+      - pipeline/layout  # the scene meshes the frames are rendered from
+      - pipeline/pictures
       - schemas/episode.py
       - artifacts/houses/houses.parquet
       - artifacts/grid/grids.parquet
@@ -199,9 +202,8 @@ stages:
       - pipeline/parquet.py
       - schemas/base.py
       - pipeline/publish
-      - pipeline/parquet.py
-      - pipeline/config.py
-      - schemas/base.py
+      - pipeline/pictures  # a top-down plan when layout wrote no picture
+      - pipeline/layout
       - artifacts/descriptions/metrics.json
       - artifacts/houses/houses.parquet
       - artifacts/houses/pictures

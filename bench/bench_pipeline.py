@@ -41,7 +41,7 @@ from bench.common import (
     write_params,
 )
 from pipeline.config import REPO_ROOT, Params, load_params
-from pipeline.execution import resolve_workers
+from pipeline.local_backend import resolve_workers
 from pipeline.parquet import count_rows, read_records, shard_paths, write_records
 from pipeline.paths import Artifacts
 from schemas.description import Description

@@ -40,17 +40,29 @@ def _report(paths: list[Path]) -> None:
 
 
 @show_app.command("house")
-def show_house(house_id: str, artifacts: Path = ArtifactsOpt, out: Path = OutOpt) -> None:
+def show_house(
+    house_id: str,
+    artifacts: Path = ArtifactsOpt,
+    out: Path = OutOpt,
+    params: Path = typer.Option(Path("params.yaml"), "--params",
+                                help="Its layout.assets_dir holds the objects' user assets."),
+) -> None:
     """A top-down PNG (rooms, doors, windows, labelled objects) and a GLB of one house."""
-    from pipeline.layout.pictures import show_house as _show
+    from pipeline.config import load_params
+    from pipeline.pictures.house import write_pictures
+    from pipeline.pictures.load import load_house
 
-    _report(_show(house_id, Artifacts(artifacts), out))
+    house = load_house(house_id, Artifacts(artifacts))
+    assets_dir = None
+    if any(o.asset for o in house.objects):  # only then are the params needed
+        assets_dir = load_params(params).layout.assets_dir
+    _report(write_pictures(house, Path(out), assets_dir))
 
 
 @show_app.command("grid")
 def show_grid(house_id: str, artifacts: Path = ArtifactsOpt, out: Path = OutOpt) -> None:
     """The reachable grid over the top-down plan, as a PNG."""
-    from pipeline.grid import show_grid as _show
+    from pipeline.pictures.grid import show_grid as _show
 
     _report(_show(house_id, Artifacts(artifacts), out))
 
@@ -58,7 +70,7 @@ def show_grid(house_id: str, artifacts: Path = ArtifactsOpt, out: Path = OutOpt)
 @show_app.command("episode")
 def show_episode(episode_id: str, artifacts: Path = ArtifactsOpt, out: Path = OutOpt) -> None:
     """The path on the top-down grid beside a strip of the episode's frames."""
-    from pipeline.episodes import show_episode as _show
+    from pipeline.pictures.episode import show_episode as _show
 
     _report(_show(episode_id, Artifacts(artifacts), out))
 
@@ -96,7 +108,7 @@ def eval_agent(
 def show_eval(agent: str, episode_id: str, artifacts: Path = ArtifactsOpt,
               out: Path = OutOpt) -> None:
     """The agent's path beside the shortest path on the top-down grid, as a PNG."""
-    from pipeline.evaluate.pictures import show_eval as _show
+    from pipeline.pictures.evaluation import show_eval as _show
 
     _report(_show(agent, episode_id, Artifacts(artifacts), out))
 

@@ -23,21 +23,15 @@ the raster's rounding.
 from __future__ import annotations
 
 import math
-from collections.abc import Callable
 from dataclasses import dataclass, field
-from pathlib import Path
 
 import numpy as np
-import pyarrow.parquet as pq
 import shapely
 from scipy import ndimage
 from shapely.geometry import Polygon
 
-from pipeline.parquet import RecordFileError, check_schema, iter_records
-from pipeline.paths import Artifacts
 from schemas.grid import GridRecord
 from schemas.house import House, HouseObject, Room, Wall
-from schemas.rejection import Rejection
 
 # A disc that only grazes an obstacle (overlap under 1 mm, i.e. float noise) is not blocked.
 TOUCH_TOLERANCE_M = 1e-3
@@ -332,87 +326,24 @@ def compute_grid(
 
 
 # ---------------------------------------------------------------------------------------------
-# Pictures
-
-CELL_RGBA = (20, 150, 60, 200)
-CELL_OUTLINE = (255, 255, 255, 255)
+# The rule a usable grid meets
 
 
-def plan_pixels(house: House) -> Callable[[float, float], tuple[float, float]]:
-    """The (x, z) -> pixel map of `draw_top_down(house)`, found from the function itself: the
-    rooms alone (no walls or objects, so nothing covers their edges) are drawn twice in two floor
-    colours, and the pixels that change span the floor's bounding box."""
-    from pipeline.layout.pictures import draw_top_down
-
-    def rooms_only(rgb: tuple[float, float, float]) -> np.ndarray:
-        rooms = [r.model_copy(update={"floor_rgb": rgb}) for r in house.rooms]
-        probe = house.model_copy(
-            update={"rooms": rooms, "walls": [], "doors": [], "windows": [], "objects": []}
-        )
-        return draw_top_down(probe).astype(np.int16)
-
-    a, b = rooms_only((1.0, 0.0, 1.0)), rooms_only((0.0, 1.0, 0.0))
-    rows, cols = np.nonzero(np.any(a != b, axis=2))
-    if rows.size == 0:
-        raise GridError(f"house {house.house_id}: cannot find the rooms in the top-down picture")
-    min_x, min_z, max_x, max_z = shapely.union_all([room_polygon(r) for r in house.rooms]).bounds
-    sx = (cols.max() - cols.min()) / max(max_x - min_x, 1e-9)
-    sz = (rows.max() - rows.min()) / max(max_z - min_z, 1e-9)
-    c0, r0 = float(cols.min()), float(rows.min())
-
-    def to_px(x: float, z: float) -> tuple[float, float]:
-        return c0 + (x - min_x) * sx, r0 + (max_z - z) * sz
-
-    return to_px
+@dataclass(frozen=True)
+class GridRejection:
+    reason: str  # a stable code: no_reachable_cells | room_too_few_cells
+    detail: str
 
 
-def grid_picture(house: House, grid: ReachableGrid) -> np.ndarray:
-    """The top-down plan with a dot on every reachable cell (RGB, uint8)."""
-    from PIL import Image, ImageDraw
-
-    from pipeline.layout.pictures import draw_top_down
-
-    base = Image.fromarray(draw_top_down(house)).convert("RGBA")
-    to_px = plan_pixels(house)
-    x0, _ = to_px(0.0, 0.0)
-    x1, _ = to_px(grid.cell_size, 0.0)
-    radius = max(2.0, 0.22 * abs(x1 - x0))
-    overlay = Image.new("RGBA", base.size, (0, 0, 0, 0))
-    draw = ImageDraw.Draw(overlay)
-    for i, j in grid.cells():
-        cx, cy = to_px(*grid.position_of(int(i), int(j)))
-        draw.ellipse([cx - radius, cy - radius, cx + radius, cy + radius], fill=CELL_RGBA,
-                     outline=CELL_OUTLINE)
-    return np.asarray(Image.alpha_composite(base, overlay).convert("RGB"))
-
-
-def write_grid_picture(house: House, grid: ReachableGrid, out_dir: Path) -> Path:
-    from PIL import Image
-
-    out_dir.mkdir(parents=True, exist_ok=True)
-    path = out_dir / f"{house.house_id}_grid.png"
-    Image.fromarray(grid_picture(house, grid)).save(path)
-    return path
-
-
-def load_grid(house_id: str, artifacts: Artifacts) -> GridRecord:
-    path = artifacts.grid / "grids.parquet"
-    check_schema(path, GridRecord)
-    rows = pq.read_table(path, filters=[("house_id", "=", house_id)]).to_pylist()
-    if not rows:
-        rejected = artifacts.grid / "rejected.parquet"
-        reasons = []
-        if rejected.exists():
-            reasons = [r.reason for r in iter_records(rejected, Rejection)
-                       if r.house_id == house_id]
-        why = f" (rejected: {', '.join(reasons)})" if reasons else ""
-        raise RecordFileError(f"{path}: no grid for house {house_id!r}{why}")
-    return GridRecord.model_validate(rows[0])
-
-
-def show_grid(house_id: str, artifacts: Artifacts, out_dir: Path | str) -> list[Path]:
-    """`divscene show grid`: <house_id>_grid.png, the reachable cells over the plan."""
-    from pipeline.layout.pictures import load_house
-
-    grid = ReachableGrid.from_record(load_grid(house_id, artifacts))
-    return [write_grid_picture(load_house(house_id, artifacts), grid, Path(out_dir))]
+def grid_rejection(stats: GridStats, min_room_cells: int) -> GridRejection | None:
+    """Why a grid is unusable, or None: no reachable cell at all, or a room keeps fewer than
+    `min_room_cells` cells in the kept component. The grid stage rejects such a house and
+    layout redoes it while it still can (pipeline/layout/house.py GridCheck)."""
+    if stats.n_reachable == 0:
+        return GridRejection("no_reachable_cells", "no cell is reachable")
+    small = {r: n for r, n in stats.cells_per_room.items() if n < min_room_cells}
+    if small:
+        listed = ", ".join(f"{r}: {n} cells" for r, n in small.items())
+        return GridRejection("room_too_few_cells",
+                             f"rooms under {min_room_cells} reachable cells: {listed}")
+    return None

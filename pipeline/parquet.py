@@ -147,6 +147,24 @@ def read_records(path: Path | str, model: type[R]) -> list[R]:
     return list(iter_records(path, model))
 
 
+def find_one(path: Path | str, model: type[R], key: str, value: str) -> R | None:
+    """The first record whose column `key` equals `value` (read with a filter, so only the
+    matching row groups are decoded), or None."""
+    check_schema(path, model)
+    rows = pq.read_table(path, filters=[(key, "=", value)]).to_pylist()
+    return model.model_validate(rows[0]) if rows else None
+
+
+def read_one(path: Path | str, model: type[R], key: str, value: str, what: str | None = None
+             ) -> R:
+    """The record whose `key` is `value`; a missing one is one line naming the file and the id
+    (`what` names the thing, the column by default)."""
+    record = find_one(path, model, key, value)
+    if record is None:
+        raise RecordFileError(f"{path}: no {what or key} {value!r}")
+    return record
+
+
 def count_rows(path: Path | str) -> int:
     return pq.ParquetFile(path).metadata.num_rows
 

@@ -18,6 +18,7 @@ from collections.abc import Callable, Iterator
 from typing import Any, TypeVar
 
 from pipeline.config import REPO_ROOT, ExecutionParams, ParamsError
+from pipeline.local_backend import resolve_workers
 
 T = TypeVar("T")
 U = TypeVar("U")
@@ -47,8 +48,6 @@ def _ray() -> Any:
 
 def ensure_ray(execution: ExecutionParams) -> Any:
     """The ray module, connected: to `execution.ray_address`, or to a local Ray started now."""
-    from pipeline.execution import resolve_workers
-
     ray = _ray()
     if ray.is_initialized():
         return ray

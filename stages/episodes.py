@@ -22,7 +22,6 @@ from pipeline.episodes import (
     HouseEpisodes,
     MetricsAccumulator,
     house_episodes_from_rows,
-    write_episode_picture,
 )
 from pipeline.grid import ReachableGrid
 from pipeline.parquet import (
@@ -34,6 +33,7 @@ from pipeline.parquet import (
     write_records,
 )
 from pipeline.paths import Artifacts
+from pipeline.pictures.episode import write_episode_picture
 from pipeline.progress import write_metrics
 from schemas.episode import Episode, Step
 from schemas.grid import GridRecord

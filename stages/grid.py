@@ -17,9 +17,10 @@ from pathlib import Path
 
 from pipeline.checkpoint import Checkpoint, replaced_dir
 from pipeline.config import GridParams, Params, SimParams
-from pipeline.grid import GridError, GridStats, ReachableGrid, compute_grid, write_grid_picture
+from pipeline.grid import GridError, GridStats, ReachableGrid, compute_grid, grid_rejection
 from pipeline.parquet import RecordFileError, RecordWriter, iter_records, write_records
 from pipeline.paths import Artifacts
+from pipeline.pictures.grid import write_grid_picture
 from pipeline.progress import track, write_metrics
 from schemas.grid import GridRecord
 from schemas.house import HouseRow
@@ -56,15 +57,11 @@ def grid_one(row: HouseRow, grid: GridParams, sim: SimParams) -> Outcome:
         return Outcome(house.house_id, None, _reject(house.house_id, "bad_geometry", str(exc)),
                        None, {})
     small = {r: n for r, n in stats.cells_per_room.items() if n < grid.min_room_cells}
-    if stats.n_reachable == 0:
-        rejection = _reject(house.house_id, "no_reachable_cells", "no cell is reachable")
-    elif small:
-        detail = ", ".join(f"{r}: {n} cells" for r, n in small.items())
-        rejection = _reject(house.house_id, "room_too_few_cells",
-                            f"rooms under {grid.min_room_cells} reachable cells: {detail}")
-    else:
+    unusable = grid_rejection(stats, grid.min_room_cells)
+    if unusable is None:
         record = reachable.to_record(house.house_id, house.split, stats)
         return Outcome(house.house_id, record, None, stats, small)
+    rejection = _reject(house.house_id, unusable.reason, unusable.detail)
     return Outcome(house.house_id, None, rejection, stats, small)
 
 

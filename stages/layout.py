@@ -15,11 +15,11 @@ from pipeline.checkpoint import Checkpoint, replaced_dir
 from pipeline.config import LayoutParams, Params
 from pipeline.layout.catalogue import CatalogueError, load_catalogue
 from pipeline.layout.house import GridCheck, build_house, house_id_for
-from pipeline.layout.pictures import write_pictures
 from pipeline.layout.splits import assign_splits
 from pipeline.layout.stats import LayoutStats
 from pipeline.parquet import RecordFileError, RecordWriter, iter_records, write_records
 from pipeline.paths import Artifacts
+from pipeline.pictures.house import write_pictures
 from pipeline.progress import track, write_metrics
 from schemas.description import Description
 from schemas.house import HouseRow

@@ -24,7 +24,6 @@ from pipeline.episodes import (
     next_target,
     object_overlaps_heights,
     record_steps,
-    show_episode,
     target_candidates,
     target_order,
 )
@@ -33,6 +32,7 @@ from pipeline.layout.catalogue import load_catalogue
 from pipeline.layout.house import build_house
 from pipeline.parquet import iter_sharded_records, read_records, write_records
 from pipeline.paths import Artifacts
+from pipeline.pictures.episode import show_episode
 from pipeline.planning import (
     DONE,
     LEFT,

@@ -20,11 +20,11 @@ from pipeline.evaluate.agents import (
 )
 from pipeline.evaluate.harness import evaluate, run_house, summary_lines
 from pipeline.evaluate.metrics import PAPER_RANDOM, sel, spl, summarise
-from pipeline.evaluate.pictures import show_eval
 from pipeline.grid import ReachableGrid
 from pipeline.instruct.build import SampleBuilder
 from pipeline.parquet import read_records, write_records
 from pipeline.paths import Artifacts
+from pipeline.pictures.evaluation import show_eval
 from pipeline.planning import ACTIONS, DONE, MOVE, RIGHT, plan_shortest_path
 from pipeline.planning import Pose as GridPose
 from schemas.base import Image

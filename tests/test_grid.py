@@ -414,8 +414,8 @@ def test_grid_stage_bytes_do_not_depend_on_workers(tmp_path, monkeypatch):
 
 
 def test_show_grid_reads_the_artifacts(tmp_path, monkeypatch):
-    from pipeline.grid import show_grid
     from pipeline.parquet import RecordFileError
+    from pipeline.pictures.grid import show_grid
 
     monkeypatch.setenv("DIVSCENE_NO_PROGRESS", "1")
     _, artifacts = _run_stage(tmp_path, workers=1, n_pictures=0)
@@ -426,12 +426,13 @@ def test_show_grid_reads_the_artifacts(tmp_path, monkeypatch):
 
 
 def test_grid_picture_puts_dots_on_the_cells():
-    from pipeline.grid import grid_picture, plan_pixels
+    from pipeline.pictures.grid import grid_picture
+    from pipeline.pictures.projection import plan_canvas
 
     house = two_room_house()
     grid, _ = grid_of(house)
     image = grid_picture(house, grid).astype(int)
-    to_px = plan_pixels(house)
+    to_px = plan_canvas(house).px
     green = (image[..., 1] > image[..., 0] + 60) & (image[..., 1] > image[..., 2] + 40)
     for x, z, reachable in [(1.0, 1.0, True), (4.0, 2.0, True), (0.0, 2.0, False),
                             (4.0, 1.0, False)]:

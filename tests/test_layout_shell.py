@@ -23,11 +23,11 @@ from pipeline.layout.house import (
     footprint,
 )
 from pipeline.layout.knobs import LayoutKnobs, map_attributes, match_object, singular
-from pipeline.layout.pictures import draw_top_down
 from pipeline.layout.scene import house_glb, house_meshes
 from pipeline.layout.splits import assign_splits
 from pipeline.layout.walls import FLOOR_THICKNESS_M, wall_length, wall_mesh
 from pipeline.paths import PROMPTS_DIR
+from pipeline.pictures.house import draw_top_down
 from pipeline.seeding import item_rng
 from schemas.catalogue import CatalogueFile
 from schemas.description import Attribute, Description

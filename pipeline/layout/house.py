@@ -14,7 +14,9 @@ from shapely.geometry import Polygon
 from shapely.ops import unary_union
 
 from pipeline.config import LayoutParams
+from pipeline.grid import compute_grid, grid_rejection
 from pipeline.layout.floorplan import GRID_M, PlanError, make_floor_plan, segments
+from pipeline.layout.furnish import furnish
 from pipeline.layout.knobs import LayoutKnobs, map_attributes
 from pipeline.layout.openings import place_openings
 from pipeline.layout.walls import make_rooms, make_walls
@@ -22,11 +24,6 @@ from pipeline.seeding import item_rng
 from schemas.description import Description
 from schemas.house import Door, House, HouseObject, Room
 from schemas.rejection import Rejection
-
-try:  # selection and placement come from pipeline/layout/furnish.py
-    from pipeline.layout.furnish import furnish
-except ImportError:  # pragma: no cover - only while furnish.py is missing
-    furnish = None
 
 STAGE = "layout"
 AGENT_RADIUS_M = 0.2
@@ -37,8 +34,9 @@ APPROACH_GAP_M = 0.05  # the door's approach point: this far past the agent's cl
 
 @dataclass(frozen=True)
 class GridCheck:
-    """The grid stage's own rule, applied while the house can still be redone: every room must
-    keep at least `min_room_cells` cells in the one reachable component of the house."""
+    """The grid stage's own rule (pipeline/grid.py grid_rejection), applied while the house can
+    still be redone: every room keeps at least `min_room_cells` cells in the one reachable
+    component of the house."""
 
     cell_size: float
     agent_radius: float
@@ -47,16 +45,11 @@ class GridCheck:
     step_over: float
 
     def verify(self, house: House) -> None:
-        from pipeline.grid import compute_grid  # the grid imports layout pictures
-
         _, stats = compute_grid(house, self.cell_size, self.agent_radius, self.agent_height,
                                 self.step_over)
-        short = {room: n for room, n in stats.cells_per_room.items() if n < self.min_room_cells}
-        if short:
-            listed = ", ".join(f"{room} ({n})" for room, n in sorted(short.items()))
-            raise HouseInvalid("room_unreachable",
-                               f"rooms with fewer than {self.min_room_cells} reachable cells: "
-                               f"{listed}")
+        unusable = grid_rejection(stats, self.min_room_cells)
+        if unusable is not None:
+            raise HouseInvalid(unusable.reason, unusable.detail)
 
 
 def house_id_for(index: int) -> str:
@@ -138,7 +131,7 @@ def build_house(
         rng = item_rng(run_seed, STAGE, house_id, attempt)
         try:
             house = build_shell(description, house_id, split, knobs, catalogue, params, rng)
-            objects, rejected = _furnish(house, knobs, catalogue, rng, params)
+            objects, rejected = furnish(house, knobs, catalogue, rng, params)
             house = house.model_copy(update={"objects": objects})
             check_house(house, params)
             if grid_check is not None:
@@ -149,14 +142,6 @@ def build_house(
         return house, rejected
     detail = "; ".join(f"attempt {i}: {f.reason}: {f.detail}" for i, f in enumerate(failures))
     return None, [_reject(house_id, description, failures[-1].reason, detail)]
-
-
-def _furnish(
-    house: House, knobs: LayoutKnobs, catalogue, rng: np.random.Generator, params: LayoutParams
-) -> tuple[list[HouseObject], list[Rejection]]:
-    if furnish is None:
-        return [], []
-    return furnish(house, knobs, catalogue, rng, params)
 
 
 def _reject(house_id: str, description: Description, reason: str, detail: str) -> Rejection:

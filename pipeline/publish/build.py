@@ -17,6 +17,7 @@ from PIL import Image
 from pipeline.config import Params
 from pipeline.parquet import shard_paths
 from pipeline.paths import Artifacts
+from pipeline.pictures.house import draw_top_down
 from pipeline.progress import write_json
 from pipeline.publish.card import card_data, pictures_section, render_card
 from pipeline.publish.manifest import (
@@ -30,6 +31,7 @@ from pipeline.publish.manifest import (
 from pipeline.publish.plots import write_plots
 from pipeline.publish.shards import CONFIGS, ConfigResult, ConfigSpec, write_config
 from pipeline.publish.stats import RunStats, action_rows
+from schemas.house import House
 
 METRICS_NAME = "publish_metrics.json"
 PLOTS_DIR = "publish_plots"
@@ -93,9 +95,6 @@ def _house_picture(stats: RunStats, artifacts: Artifacts, images: Path
         return picture.stem, name
     if stats.houses.first_house_json is None:
         return None
-    from pipeline.layout.pictures import draw_top_down
-    from schemas.house import House
-
     house = House.model_validate_json(stats.houses.first_house_json)
     Image.fromarray(draw_top_down(house)).save(images / name, format="PNG", optimize=False)
     return house.house_id, name

@@ -1,5 +1,5 @@
 """`divscene show eval AGENT EPISODE_ID`: the agent's path beside the shortest path, each drawn
-on the house's top-down reachable grid (pipeline/grid.py's picture)."""
+on the house's top-down reachable grid (pipeline/pictures/grid.py's picture)."""
 
 from __future__ import annotations
 
@@ -7,13 +7,14 @@ from collections.abc import Callable, Sequence
 from pathlib import Path
 
 import numpy as np
-import pyarrow.parquet as pq
 from PIL import Image, ImageDraw, ImageFont
 
-from pipeline.grid import ReachableGrid, grid_picture, load_grid, plan_pixels
-from pipeline.layout.pictures import load_house
-from pipeline.parquet import RecordFileError, check_schema
+from pipeline.grid import ReachableGrid
+from pipeline.parquet import read_one
 from pipeline.paths import Artifacts
+from pipeline.pictures.grid import grid_picture
+from pipeline.pictures.load import load_grid, load_house, load_result
+from pipeline.pictures.projection import plan_canvas
 from pipeline.sim.coords import heading_xz
 from schemas.episode import Episode, Pose
 from schemas.eval import EvalEpisode
@@ -26,22 +27,6 @@ TARGET_RGB = (250, 200, 0)
 CAPTION_PX = 94
 KEY = "black triangle: start pose; coloured triangle: end pose; yellow dot: the target"
 GAP_PX = 20
-
-
-def _one(path: Path, model: type[Episode] | type[EvalEpisode], episode_id: str
-         ) -> Episode | EvalEpisode:
-    check_schema(path, model)
-    rows = pq.read_table(path, filters=[("episode_id", "=", episode_id)]).to_pylist()
-    if not rows:
-        raise RecordFileError(f"{path}: no episode {episode_id!r}")
-    return model.model_validate(rows[0])
-
-
-def load_result(agent: str, episode_id: str, artifacts: Artifacts) -> EvalEpisode:
-    path = artifacts.eval / agent / "episodes.parquet"
-    if not path.exists():
-        raise RecordFileError(f"{path}: missing (run `divscene eval --agent {agent}` first)")
-    return _one(path, EvalEpisode, episode_id)
 
 
 def _polyline(draw: ImageDraw.ImageDraw, to_px: Callable, points: Sequence[tuple[float, float]],
@@ -95,8 +80,9 @@ def eval_picture(house: House, grid: ReachableGrid, episode: Episode, result: Ev
                  ) -> np.ndarray:
     """Two panels on the grid picture: the shortest path (left) and the agent's (right)."""
     base = Image.fromarray(grid_picture(house, grid))
-    to_px = plan_pixels(house)
-    cell_px = abs(to_px(grid.cell_size, 0.0)[0] - to_px(0.0, 0.0)[0])
+    canvas = plan_canvas(house)
+    to_px = canvas.px
+    cell_px = grid.cell_size * canvas.scale
     shortest = [grid.position_of(c.i, c.j) for c in episode.path]
     agent = [(p.x, p.z) for p in result.trajectory]
     target = (episode.target_position.x, episode.target_position.z)
@@ -123,7 +109,8 @@ def show_eval(agent: str, episode_id: str, artifacts: Artifacts, out_dir: Path |
               ) -> list[Path]:
     """<out_dir>/<episode_id>_<agent>.png: the agent's path beside the shortest path."""
     result = load_result(agent, episode_id, artifacts)
-    episode = _one(artifacts.episodes / "episodes.parquet", Episode, episode_id)
+    episode = read_one(artifacts.episodes / "episodes.parquet", Episode, "episode_id",
+                       episode_id, "episode")
     house = load_house(episode.house_id, artifacts)
     grid = ReachableGrid.from_record(load_grid(episode.house_id, artifacts))
     out_dir = Path(out_dir)

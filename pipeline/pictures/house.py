@@ -1,29 +1,28 @@
-"""Top-down pictures of houses (rooms, walls, doors, windows, labelled objects) and their GLBs.
-
-The map is drawn with north (+z) up and east (+x) to the right.
-"""
+"""The house picture: a top-down plan (rooms, walls, doors, windows, labelled objects) and the
+house's GLB. The map is drawn on pipeline/pictures/projection.py's canvas."""
 
 from __future__ import annotations
 
-import textwrap
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
-import pyarrow.parquet as pq
 from PIL import Image, ImageDraw, ImageFont
+from shapely.geometry import Polygon
 
-from pipeline.config import load_params
 from pipeline.layout.house import footprint
 from pipeline.layout.scene import house_glb
-from pipeline.parquet import RecordFileError, check_schema
 from pipeline.paths import Artifacts
-from schemas.house import House, HouseObject, HouseRow, Wall
+from pipeline.pictures.load import load_house
+from pipeline.pictures.projection import (
+    MARGIN_PX,
+    TITLE_LINE_PX,
+    PlanCanvas,
+    plan_canvas,
+    title_lines,
+)
+from schemas.house import House, HouseObject, Wall
 
-MARGIN_PX = 30
-MAP_PX = 1400  # the longer side of the house is drawn about this long
-MIN_SCALE, MAX_SCALE = 40.0, 110.0  # pixels per metre
-TITLE_WIDTH_CHARS = 110
 WALL_RGB = (40, 40, 40)
 DOOR_RGB = (150, 90, 40)
 WINDOW_RGB = (90, 170, 230)
@@ -36,18 +35,6 @@ def _font(size: int) -> ImageFont.FreeTypeFont:
 
 def _rgb255(rgb: tuple[float, float, float], lighten: float = 0.0) -> tuple[int, int, int]:
     return tuple(int(round(255 * (c + (1 - c) * lighten))) for c in rgb)  # type: ignore[return-value]
-
-
-@dataclass
-class _Canvas:
-    min_x: float
-    max_z: float
-    scale: float
-    top: int
-    width: int
-
-    def px(self, x: float, z: float) -> tuple[float, float]:
-        return (MARGIN_PX + (x - self.min_x) * self.scale, self.top + (self.max_z - z) * self.scale)
 
 
 @dataclass
@@ -64,33 +51,15 @@ class _Labels:
         return all(x1 <= a or x0 >= c or y1 <= b or y0 >= d for a, b, c, d in self.boxes)
 
 
-def _title_lines(house: House) -> list[str]:
-    n_types = len({o.object_type for o in house.objects})
-    head = (
-        f"{house.house_id}  |  {house.scene_type} ({house.category})  |  {house.split}  |  "
-        f"{len(house.rooms)} rooms, {len(house.objects)} objects of {n_types} types"
-    )
-    lines = [head, *textwrap.wrap(f'"{house.description}"', TITLE_WIDTH_CHARS)]
-    if house.style:
-        lines.append(f"style: {house.style}")
-    return lines
-
-
 def draw_top_down(house: House) -> np.ndarray:
     """An RGB image (H x W x 3, uint8) of the house seen from above."""
-    xs = [p.x for r in house.rooms for p in r.floor_polygon]
-    zs = [p.z for r in house.rooms for p in r.floor_polygon]
-    extent = max(max(xs) - min(xs), max(zs) - min(zs), 1.0)
-    scale = float(np.clip(MAP_PX / extent, MIN_SCALE, MAX_SCALE))
-    title = _title_lines(house)
+    canvas = plan_canvas(house)
+    title = title_lines(house)
     title_font = _font(16)
-    top = MARGIN_PX + 22 * len(title) + 10
-    width = max(int(2 * MARGIN_PX + (max(xs) - min(xs)) * scale), 900)
-    canvas = _Canvas(min(xs), max(zs), scale, top, width)
-    map_bottom = int(top + (max(zs) - min(zs)) * scale)
+    width = canvas.width
 
     labels = _Labels()
-    layer = Image.new("RGB", (width, map_bottom + MARGIN_PX), BACKGROUND)
+    layer = Image.new("RGB", (width, canvas.map_bottom + MARGIN_PX), BACKGROUND)
     draw = ImageDraw.Draw(layer)
     _draw_rooms(draw, house, canvas)
     _draw_objects(draw, house, canvas, labels)
@@ -101,20 +70,18 @@ def draw_top_down(house: House) -> np.ndarray:
     image.paste(layer, (0, 0))
     draw = ImageDraw.Draw(image)
     for i, line in enumerate(title):
-        draw.text((MARGIN_PX, MARGIN_PX + 22 * i), line, fill=(0, 0, 0), font=title_font)
+        draw.text((MARGIN_PX, MARGIN_PX + TITLE_LINE_PX * i), line, fill=(0, 0, 0), font=title_font)
     _draw_legend(draw, labels.legend, layer.height, width)
     return np.asarray(image)
 
 
-def _draw_rooms(draw: ImageDraw.ImageDraw, house: House, canvas: _Canvas) -> None:
+def _draw_rooms(draw: ImageDraw.ImageDraw, house: House, canvas: PlanCanvas) -> None:
     for room in house.rooms:
         pts = [canvas.px(p.x, p.z) for p in room.floor_polygon]
         draw.polygon(pts, fill=_rgb255(room.floor_rgb, lighten=0.55), outline=(150, 150, 150))
 
 
-def _draw_room_names(draw: ImageDraw.ImageDraw, house: House, canvas: _Canvas) -> None:
-    from shapely.geometry import Polygon
-
+def _draw_room_names(draw: ImageDraw.ImageDraw, house: House, canvas: PlanCanvas) -> None:
     font = _font(20)
     for room in house.rooms:
         poly = Polygon([(p.x, p.z) for p in room.floor_polygon])
@@ -124,7 +91,7 @@ def _draw_room_names(draw: ImageDraw.ImageDraw, house: House, canvas: _Canvas) -
         _outlined_text(draw, (x, y), text, font, (20, 20, 120), 3)
 
 
-def _draw_walls(draw: ImageDraw.ImageDraw, house: House, canvas: _Canvas) -> None:
+def _draw_walls(draw: ImageDraw.ImageDraw, house: House, canvas: PlanCanvas) -> None:
     width = max(3, int(round(house.walls[0].thickness_m * canvas.scale))) if house.walls else 3
     for wall in house.walls:
         draw.line(
@@ -157,7 +124,7 @@ def _draw_door(
     wall_id: str,
     offset: float,
     width: float,
-    canvas: _Canvas,
+    canvas: PlanCanvas,
 ) -> None:
     """The door leaf (or leaves) swung open into wall0's room, with its swing arc."""
     wall = next(w for w in house.walls if w.id == wall_id)
@@ -185,7 +152,7 @@ def _object_order(obj: HouseObject) -> int:
 
 
 def _draw_objects(
-    draw: ImageDraw.ImageDraw, house: House, canvas: _Canvas, labels: _Labels
+    draw: ImageDraw.ImageDraw, house: House, canvas: PlanCanvas, labels: _Labels
 ) -> None:
     font = _font(12)
     objects = sorted(house.objects, key=lambda o: (_object_order(o), o.id))
@@ -200,7 +167,7 @@ def _draw_objects(
         _label(draw, obj, canvas, labels, font)
 
 
-def _front_tick(draw: ImageDraw.ImageDraw, obj: HouseObject, canvas: _Canvas) -> None:
+def _front_tick(draw: ImageDraw.ImageDraw, obj: HouseObject, canvas: PlanCanvas) -> None:
     """A short line from the centre toward the object's front."""
     a = np.radians(obj.yaw_deg)
     front = np.array([np.sin(a), np.cos(a)])
@@ -212,7 +179,7 @@ def _front_tick(draw: ImageDraw.ImageDraw, obj: HouseObject, canvas: _Canvas) ->
 def _label(
     draw: ImageDraw.ImageDraw,
     obj: HouseObject,
-    canvas: _Canvas,
+    canvas: PlanCanvas,
     labels: _Labels,
     font: ImageFont.FreeTypeFont,
 ) -> None:
@@ -278,24 +245,11 @@ def write_pictures(house: House, out_dir: Path, assets_dir: str | None = None) -
     return [png, glb]
 
 
-def load_house(house_id: str, artifacts: Artifacts) -> House:
-    path = artifacts.houses / "houses.parquet"
-    check_schema(path, HouseRow)
-    rows = pq.read_table(path, filters=[("house_id", "=", house_id)]).to_pylist()
-    if not rows:
-        raise RecordFileError(f"{path}: no house {house_id!r}")
-    return HouseRow.model_validate(rows[0]).house()
-
-
-def show_house(
-    house_id: str, artifacts: Artifacts, out_dir: Path, assets_dir: str | None = None
-) -> list[Path]:
-    """`divscene show house`: the PNG and GLB of one house from houses.parquet. Objects with a
-    user asset need `assets_dir` (layout.assets_dir); without it, the default params' is used."""
-    house = load_house(house_id, artifacts)
-    if assets_dir is None and any(o.asset for o in house.objects):
-        assets_dir = load_params().layout.assets_dir
-    return write_pictures(house, Path(out_dir), assets_dir)
+def show_house(house_id: str, artifacts: Artifacts, out_dir: Path,
+               assets_dir: str | None = None) -> list[Path]:
+    """`divscene show house`: the PNG and GLB of one house from houses.parquet; objects with a
+    user asset need `assets_dir` (layout.assets_dir)."""
+    return write_pictures(load_house(house_id, artifacts), Path(out_dir), assets_dir)
 
 
 def _outlined_text(draw, xy: tuple[float, float], text: str, font, fill: tuple[int, int, int],
