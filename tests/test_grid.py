@@ -438,3 +438,17 @@ def test_grid_picture_puts_dots_on_the_cells():
                             (4.0, 1.0, False)]:
         c, r = (int(round(v)) for v in to_px(x, z))
         assert green[r - 1 : r + 2, c - 1 : c + 2].all() == reachable, (x, z)
+
+
+def test_layout_redoes_a_house_by_the_grid_stage_rule_and_reason():
+    from pipeline.grid import grid_rejection
+    from pipeline.layout.house import GridCheck, HouseInvalid
+
+    closed = _stage_houses()[1]
+    _, stats = compute_grid(closed, CELL, 0.2, 1.8, 0.05)
+    rule = grid_rejection(stats, min_room_cells=4)
+    assert rule is not None and rule.reason == "room_too_few_cells"
+    with pytest.raises(HouseInvalid) as caught:
+        GridCheck(CELL, 0.2, 1.8, 4, 0.05).verify(closed)
+    assert caught.value.invalid.reason == rule.reason and caught.value.invalid.detail == rule.detail
+    GridCheck(CELL, 0.2, 1.8, 4, 0.05).verify(_stage_houses()[2])  # a usable house passes
