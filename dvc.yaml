@@ -10,6 +10,7 @@ stages:
       - pipeline/config.py
       - pipeline/seeding.py
       - pipeline/parquet.py
+      - pipeline/io.py
       - schemas/base.py
       - pipeline/describe
       - pipeline/llm
@@ -33,6 +34,7 @@ stages:
       - pipeline/config.py
       - pipeline/seeding.py
       - pipeline/parquet.py
+      - pipeline/io.py
       - schemas/base.py
       - pipeline/layout
       - pipeline/pictures
@@ -66,6 +68,7 @@ stages:
       - pipeline/config.py
       - pipeline/seeding.py
       - pipeline/parquet.py
+      - pipeline/io.py
       - schemas/base.py
       - pipeline/grid.py
       - pipeline/pictures  # the grid pictures, over the house's top-down plan
@@ -91,6 +94,7 @@ stages:
       - pipeline/config.py
       - pipeline/seeding.py
       - pipeline/parquet.py
+      - pipeline/io.py
       - schemas/base.py
       - pipeline/episodes.py
       - pipeline/planning.py
@@ -121,6 +125,7 @@ stages:
       - pipeline/config.py
       - pipeline/seeding.py
       - pipeline/parquet.py
+      - pipeline/io.py
       - schemas/base.py
       - pipeline/instruct
       - prompts/instruct
@@ -144,6 +149,7 @@ stages:
       - pipeline/config.py
       - pipeline/seeding.py
       - pipeline/parquet.py
+      - pipeline/io.py
       - schemas/base.py
       - pipeline/postprocess.py
       - artifacts/instruct/samples.parquet
@@ -164,6 +170,7 @@ stages:
       - pipeline/config.py
       - pipeline/seeding.py
       - pipeline/parquet.py
+      - pipeline/io.py
       - schemas/base.py
       - pipeline/evaluate
       - pipeline/sim
@@ -200,6 +207,7 @@ stages:
       - pipeline/config.py
       - pipeline/seeding.py
       - pipeline/parquet.py
+      - pipeline/io.py
       - schemas/base.py
       - pipeline/publish
       - pipeline/pictures  # a top-down plan when layout wrote no picture

@@ -25,7 +25,6 @@ import shutil
 import sys
 import time
 from collections.abc import Callable, Iterable, Iterator
-from contextlib import contextmanager
 from dataclasses import dataclass
 from importlib import metadata
 from pathlib import Path
@@ -35,6 +34,7 @@ import yaml
 
 from pipeline.config import REPO_ROOT, ExecutionParams, Params
 from pipeline.execution import map_ordered
+from pipeline.io import atomic_file
 from pipeline.paths import Artifacts
 
 T = TypeVar("T")
@@ -222,14 +222,10 @@ def _read_header(path: Path) -> dict[str, _Stored]:
 
 
 def _write_atomic(path: Path, head: bytes, blobs: Iterable[bytes] = ()) -> None:
-    tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
-    with open(tmp, "wb") as f:
+    with atomic_file(path, "wb", fsync=True) as f:
         f.write(head)
         for blob in blobs:
             f.write(blob)
-        f.flush()
-        os.fsync(f.fileno())
-    os.replace(tmp, path)
 
 
 # --- fingerprint ---------------------------------------------------------------------------
@@ -389,22 +385,3 @@ def _alive(pid: int) -> bool:
     except PermissionError:
         return True
     return True
-
-
-@contextmanager
-def replaced_dir(final: Path) -> Iterator[Path]:
-    """A fresh temporary directory that replaces `final` as a whole when the block succeeds:
-    a kill leaves the previous directory (or none), never a partly written one."""
-    tmp = final.with_name(f".{final.name}.{os.getpid()}.tmp")
-    shutil.rmtree(tmp, ignore_errors=True)
-    tmp.mkdir(parents=True)
-    try:
-        yield tmp
-    except BaseException:
-        shutil.rmtree(tmp, ignore_errors=True)
-        raise
-    old = final.with_name(f".{final.name}.old.{os.getpid()}.tmp")
-    if final.exists():
-        os.replace(final, old)
-    os.replace(tmp, final)
-    shutil.rmtree(old, ignore_errors=True)

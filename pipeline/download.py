@@ -33,6 +33,7 @@ from rich.progress import (
     TransferSpeedColumn,
 )
 
+from pipeline.io import write_bytes
 from pipeline.publish.manifest import (
     MANIFEST_NAME,
     PARTIAL_DIR,
@@ -326,15 +327,6 @@ def _progress(enabled: bool) -> Progress:
     )
 
 
-def _write_atomic(path: Path, data: bytes) -> None:
-    tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
-    with open(tmp, "wb") as f:
-        f.write(data)
-        f.flush()
-        os.fsync(f.fileno())
-    os.replace(tmp, path)
-
-
 def _remove_empty_dirs(root: Path) -> None:
     if not root.is_dir():
         return
@@ -382,7 +374,7 @@ def download(source: str, dest: Path | str, configs: list[str] | None = None,
             task = progress.add_task("download", total=sum(f.size for f in files))
             fetcher = _Fetcher(src, dest, progress, task, retries)
             _run_all(fetcher, files, workers)
-        _write_atomic(dest / MANIFEST_NAME, raw)
+        write_bytes(dest / MANIFEST_NAME, raw, fsync=True)
         _remove_empty_dirs(dest / PARTIAL_DIR)
     finally:
         src.close()

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import os
+import shutil
 from collections.abc import Iterable, Iterator
 from pathlib import Path
 from typing import Self, TypeVar
@@ -10,6 +11,7 @@ from typing import Self, TypeVar
 import pyarrow as pa
 import pyarrow.parquet as pq
 
+from pipeline.io import fresh_temp_dir, replace_dir, temp_path
 from schemas.base import SCHEMA_NAME_KEY, SCHEMA_VERSION_KEY, Record, arrow_schema
 
 R = TypeVar("R", bound=Record)
@@ -65,7 +67,7 @@ class RecordWriter(_Atomic):
             schema = schema.with_metadata({**schema.metadata, **extra_metadata})
         self.schema = schema
         self.path.parent.mkdir(parents=True, exist_ok=True)
-        self.tmp_path = self.path.with_name(f".{self.path.name}.{os.getpid()}.tmp")
+        self.tmp_path = temp_path(self.path)
         self._writer = pq.ParquetWriter(
             self.tmp_path, self.schema, compression="zstd", write_statistics=True
         )
@@ -182,10 +184,7 @@ class ShardedRecordWriter(_Atomic):
         self.model = model
         self.rows_per_shard = rows_per_shard
         self.rows_per_group = rows_per_group
-        self.tmp_dir = self.directory.with_name(f".{self.directory.name}.{os.getpid()}.tmp")
-        if self.tmp_dir.exists():
-            _remove_tree(self.tmp_dir)
-        self.tmp_dir.mkdir(parents=True)
+        self.tmp_dir = fresh_temp_dir(self.directory)
         self._writer: RecordWriter | None = None
         self.n_shards = 0
         self.n_rows = 0
@@ -209,21 +208,12 @@ class ShardedRecordWriter(_Atomic):
         if self._writer is not None:
             self._writer.close()
             self._writer = None
-        if self.directory.exists():
-            _remove_tree(self.directory)
-        os.replace(self.tmp_dir, self.directory)
+        replace_dir(self.tmp_dir, self.directory)
 
     def abort(self) -> None:
         if self._writer is not None:
             self._writer.abort()
-        _remove_tree(self.tmp_dir)
-
-
-
-def _remove_tree(path: Path) -> None:
-    import shutil
-
-    shutil.rmtree(path, ignore_errors=True)
+        shutil.rmtree(self.tmp_dir, ignore_errors=True)
 
 
 def shard_paths(directory: Path | str) -> list[Path]:

@@ -14,7 +14,7 @@ from functools import partial
 from itertools import islice
 from pathlib import Path
 
-from pipeline.checkpoint import Checkpoint, replaced_dir
+from pipeline.checkpoint import Checkpoint
 from pipeline.config import Params
 from pipeline.episodes import (
     STAGE,
@@ -24,6 +24,7 @@ from pipeline.episodes import (
     house_episodes_from_rows,
 )
 from pipeline.grid import ReachableGrid
+from pipeline.io import atomic_dir
 from pipeline.parquet import (
     IMAGE_ROWS_PER_GROUP,
     RecordFileError,
@@ -92,7 +93,7 @@ class _Pictures:
             self.items.append((row, grid, episode, steps))
 
     def write(self, out_dir: Path) -> None:
-        with replaced_dir(out_dir) as tmp:  # a killed run leaves the old pictures, not a mix
+        with atomic_dir(out_dir) as tmp:  # a killed run leaves the old pictures, not a mix
             for row, grid, episode, steps in self.items:
                 write_episode_picture(row.house(), ReachableGrid.from_record(grid), episode,
                                       steps, tmp)

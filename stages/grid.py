@@ -15,9 +15,10 @@ from functools import partial
 from itertools import islice
 from pathlib import Path
 
-from pipeline.checkpoint import Checkpoint, replaced_dir
+from pipeline.checkpoint import Checkpoint
 from pipeline.config import GridParams, Params, SimParams
 from pipeline.grid import GridError, GridStats, ReachableGrid, compute_grid, grid_rejection
+from pipeline.io import atomic_dir
 from pipeline.parquet import RecordFileError, RecordWriter, iter_records, write_records
 from pipeline.paths import Artifacts
 from pipeline.pictures.grid import write_grid_picture
@@ -113,7 +114,7 @@ def _house_chunks(path: Path) -> Iterator[list[HouseRow]]:
 
 
 def _write_pictures(chosen: list[tuple[HouseRow, GridRecord]], out_dir: Path) -> None:
-    with replaced_dir(out_dir) as tmp:  # a killed run leaves the old pictures, not a mix
+    with atomic_dir(out_dir) as tmp:  # a killed run leaves the old pictures, not a mix
         for row, record in track(chosen, "grid pictures"):
             write_grid_picture(row.house(), ReachableGrid.from_record(record), tmp)
 

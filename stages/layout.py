@@ -11,8 +11,9 @@ from __future__ import annotations
 from functools import partial
 from pathlib import Path
 
-from pipeline.checkpoint import Checkpoint, replaced_dir
+from pipeline.checkpoint import Checkpoint
 from pipeline.config import LayoutParams, Params
+from pipeline.io import atomic_dir
 from pipeline.layout.catalogue import CatalogueError, load_catalogue
 from pipeline.layout.house import GridCheck, build_house, house_id_for
 from pipeline.layout.splits import assign_splits
@@ -113,7 +114,7 @@ def _write_split(src: Path, dst: Path, splits: dict[str, str]) -> LayoutStats:
 
 
 def _write_pictures(houses: Path, out_dir: Path, params: LayoutParams) -> None:
-    with replaced_dir(out_dir) as tmp:  # a killed run leaves the old pictures, not a mix
+    with atomic_dir(out_dir) as tmp:  # a killed run leaves the old pictures, not a mix
         if params.n_pictures == 0:
             return
         for i, row in enumerate(iter_records(houses, HouseRow)):

@@ -15,10 +15,10 @@ import yaml
 from PIL import Image as PILImage
 
 from pipeline.config import Params, PublishParams
+from pipeline.io import write_json
 from pipeline.parquet import ShardedRecordWriter, read_records, write_records
 from pipeline.paths import Artifacts
 from pipeline.postprocess import Postprocessor
-from pipeline.progress import write_json
 from pipeline.publish import publish_dataset
 from pipeline.publish.manifest import params_hash, sha256_file
 from pipeline.publish.shards import ShardError

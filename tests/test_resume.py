@@ -15,8 +15,9 @@ from pathlib import Path
 import pytest
 import yaml
 
-from pipeline.checkpoint import Checkpoint, CheckpointError, checkpoint_root, replaced_dir
+from pipeline.checkpoint import Checkpoint, CheckpointError, checkpoint_root
 from pipeline.config import REPO_ROOT, ExecutionParams, parse_params
+from pipeline.io import atomic_dir
 from pipeline.paths import Artifacts
 from stages import describe, layout
 
@@ -209,12 +210,12 @@ def test_replaced_dir_keeps_the_old_directory_on_failure(tmp_path):
     final = tmp_path / "pictures"
     final.mkdir()
     (final / "old.png").write_bytes(b"old")
-    with pytest.raises(RuntimeError), replaced_dir(final) as tmp:
+    with pytest.raises(RuntimeError), atomic_dir(final) as tmp:
         (tmp / "new.png").write_bytes(b"new")
         raise RuntimeError("killed")
     assert [p.name for p in tmp_path.iterdir()] == ["pictures"]
     assert (final / "old.png").read_bytes() == b"old"
-    with replaced_dir(final) as tmp:
+    with atomic_dir(final) as tmp:
         (tmp / "new.png").write_bytes(b"new")
     assert [p.name for p in final.iterdir()] == ["new.png"]
     assert [p.name for p in tmp_path.iterdir()] == ["pictures"]

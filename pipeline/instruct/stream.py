@@ -9,6 +9,7 @@ from itertools import groupby
 from pathlib import Path
 
 from pipeline.instruct.build import InstructError
+from pipeline.io import temp_path
 from schemas.episode import Episode, Step
 from schemas.sample import Sample
 
@@ -49,7 +50,7 @@ class JsonListWriter:
 
     def __init__(self, path: Path) -> None:
         self.path = path
-        self.tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
+        self.tmp = temp_path(path)
         self._file = self.tmp.open("w")
         self._file.write("[")
         self._first = True

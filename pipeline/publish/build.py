@@ -7,7 +7,6 @@ previous publication (or none), never a mix.
 
 from __future__ import annotations
 
-import os
 import shutil
 from pathlib import Path
 from typing import Any
@@ -15,10 +14,10 @@ from typing import Any
 from PIL import Image
 
 from pipeline.config import Params
+from pipeline.io import fresh_temp_dir, replace_dir, write_json
 from pipeline.parquet import shard_paths
 from pipeline.paths import Artifacts
 from pipeline.pictures.house import draw_top_down
-from pipeline.progress import write_json
 from pipeline.publish.card import card_data, pictures_section, render_card
 from pipeline.publish.manifest import (
     MANIFEST_NAME,
@@ -180,19 +179,6 @@ def _build(params: Params, artifacts: Artifacts, root: Path, plots_dir: Path,
     return _metrics(results, manifest, stats)
 
 
-def _staging(target: Path) -> Path:
-    path = target.with_name(f".{target.name}.{os.getpid()}.tmp")
-    shutil.rmtree(path, ignore_errors=True)
-    path.mkdir(parents=True)
-    return path
-
-
-def _swap(staging: Path, target: Path) -> None:
-    if target.exists():
-        shutil.rmtree(target)
-    os.replace(staging, target)
-
-
 def publish_dataset(params: Params, artifacts: Artifacts, version: str | None = None
                     ) -> dict[str, Any]:
     """Publish the run's records under artifacts/publish; returns the stage metrics.
@@ -202,13 +188,13 @@ def publish_dataset(params: Params, artifacts: Artifacts, version: str | None = 
     """
     version = version if version is not None else code_version()
     root, plots_dir = artifacts.publish, artifacts.root / PLOTS_DIR
-    staging, plots_staging = _staging(root), _staging(plots_dir)
+    staging, plots_staging = fresh_temp_dir(root), fresh_temp_dir(plots_dir)
     try:
         metrics = _build(params, artifacts, staging, plots_staging, version)
     except BaseException:
         shutil.rmtree(staging, ignore_errors=True)
         shutil.rmtree(plots_staging, ignore_errors=True)
         raise
-    _swap(staging, root)
-    _swap(plots_staging, plots_dir)
+    replace_dir(staging, root)
+    replace_dir(plots_staging, plots_dir)
     return metrics

@@ -10,7 +10,7 @@ from pathlib import Path
 
 from PIL import Image, ImageDraw, ImageFont
 
-from pipeline.progress import write_json
+from pipeline.io import write_json
 from pipeline.publish.stats import (
     RunStats,
     action_rows,
