@@ -25,6 +25,10 @@ Facts, as the world defines them (headings: 0 north = +z, 90 east = +x, 180 sout
   lies ahead in it (a positive difference);
 - view adjustment: the agent stands on the goal cell and its run of turns ends with Done;
 - Done: the pose is the goal pose and the step saw the target (steps.target_visible);
+- llava.json holds the samples' very turns and frame paths;
+- a Done frame shows at least `episodes.min_target_pixels` target pixels, when the param is set
+  and the build records the count (a steps column `target_pixels` or an episodes column
+  `done_target_pixels`; otherwise a note says it is unchecked);
 - post-processing keeps train MoveAhead number k (from 1) of an episode when
   (k - 1) % round(1 / keep) == 0, i.e. k % 4 == 1 for keep 0.25 (the DivScene release's
   `reformat_data/utils.py`), keeps every other sample unless rejected.parquet says why.
@@ -96,7 +100,9 @@ RESPONSES: dict[str, re.Pattern[str]] = {
     ),
     "no_cot": re.compile(r"(MoveAhead|RotateLeft|RotateRight|Done)"),
 }
+# Where a build may record the target's pixel count: per step, or per episode for its Done frame.
 PIXEL_COLUMNS = ("target_pixels", "target_pixel_count", "n_target_pixels")
+EPISODE_PIXEL_COLUMNS = ("done_target_pixels", "target_pixels")
 
 
 def fmt(value: float) -> str:
@@ -164,6 +170,7 @@ class StepRow:
     success: bool
     visible: bool
     image_sha: str
+    image_path: str | None = None
     target_pixels: int | None = None
 
 
@@ -179,6 +186,7 @@ class EpisodeRow:
     goal_z: float
     goal_rotation: int
     actions: tuple[str, ...]
+    done_pixels: int | None = None
 
 
 @dataclass
@@ -225,11 +233,13 @@ def grids_from_table(table: Any) -> dict[str, Grid]:
 
 def episodes_from_table(table: Any) -> dict[str, EpisodeRow]:
     out = {}
+    column = next((c for c in EPISODE_PIXEL_COLUMNS if c in table.column_names), None)
     for row in table.to_pylist():
         out[row["episode_id"]] = EpisodeRow(
             row["episode_id"], row["house_id"], row["split"], row["target_type"],
             row["target_position"]["x"], row["target_position"]["z"],
             row["goal"]["x"], row["goal"]["z"], row["goal"]["rotation"], tuple(row["actions"]),
+            row[column] if column else None,
         )
     return out
 
@@ -245,7 +255,7 @@ def steps_from_tables(tables: Iterable[Any]) -> tuple[dict[str, list[StepRow]], 
             steps.setdefault(row["episode_id"], []).append(StepRow(
                 row["step"], row["x"], row["z"], row["rotation"], row["action"],
                 row["action_success"], row["target_visible"], sha(row["image"]["bytes"]),
-                row.get(column) if column else None,
+                row["image"].get("path"), row.get(column) if column else None,
             ))
     for rows in steps.values():
         rows.sort(key=lambda s: s.step)
@@ -476,11 +486,14 @@ def check_history(ctx: Context, text: str) -> Iterator[Claim]:
     yield ctx.claim("history", not problems, "; ".join(problems[:3]))
     images = [sha(im["bytes"]) for im in ctx.sample["images"]]
     want = [s.image_sha for s in with_image]
+    paths_ok = [im.get("path") for im in ctx.sample["images"]] == [s.image_path
+                                                                  for s in with_image]
     placeholders = text.count(IMAGE)
-    yield ctx.claim("images", images == want and placeholders == len(images),
+    yield ctx.claim("images", images == want and paths_ok and placeholders == len(images),
                     f"{len(images)} images, {placeholders} placeholders; "
                     f"{sum(a != b for a, b in zip(images, want, strict=False))} differ from "
-                    f"the frames of steps {[s.step for s in with_image]}")
+                    f"the frames of steps {[s.step for s in with_image]}"
+                    + ("" if paths_ok else "; their paths differ"))
 
 
 def check_response(ctx: Context, text: str) -> Iterator[Claim]:
@@ -632,20 +645,47 @@ def check_episodes(world: World, params: Params) -> tuple[list[Claim], list[str]
         claims.append(Claim("episode_actions", tuple(s.action for s in steps) == e.actions
                             and [s.step for s in steps] == list(range(len(steps))), episode_id,
                             "the steps' actions differ from the episode's"))
-    if params.min_target_pixels is not None:
-        if world.pixel_column is None:
-            notes.append("episodes.min_target_pixels is set but the steps carry no pixel count "
-                         f"(one of {', '.join(PIXEL_COLUMNS)}): Done frames' area unchecked")
-        else:
-            for episode_id, steps in world.steps.items():
-                for s in steps:
-                    if s.action == "Done":
-                        claims.append(Claim(
-                            "done_target_pixels",
-                            s.target_pixels is not None
-                            and s.target_pixels >= params.min_target_pixels,
-                            episode_id, f"{s.target_pixels} target pixels at Done"))
+    if params.min_target_pixels is None:
+        return claims, notes
+    episode_column = any(e.done_pixels is not None for e in world.episodes.values())
+    if world.pixel_column is None and not episode_column:
+        notes.append("episodes.min_target_pixels is set but neither the steps "
+                     f"({', '.join(PIXEL_COLUMNS)}) nor the episodes "
+                     f"({', '.join(EPISODE_PIXEL_COLUMNS)}) carry a pixel count: the Done "
+                     "frames' target area is unchecked")
+        return claims, notes
+    for episode_id, steps in world.steps.items():
+        for s in steps:
+            if s.action != "Done":
+                continue
+            pixels = s.target_pixels if world.pixel_column else None
+            if pixels is None and episode_id in world.episodes:
+                pixels = world.episodes[episode_id].done_pixels
+            claims.append(Claim("done_target_pixels", pixels is not None
+                                and pixels >= params.min_target_pixels, episode_id,
+                                f"{pixels} target pixels at Done, want {params.min_target_pixels}"))
     return claims, notes
+
+
+def check_llava(entries: list[dict[str, Any]], samples: list[dict[str, Any]]) -> list[Claim]:
+    """llava.json says what samples.parquet says: the same turns, the same frames in order."""
+    by_id = {s["sample_id"]: s for s in samples}
+    claims = []
+    for entry in entries:
+        sid = entry.get("id", "?")
+        s = by_id.pop(sid, None)
+        if s is None:
+            claims.append(Claim("llava", False, sid, "no such sample"))
+            continue
+        turns = [(t["from"], t["value"]) for t in entry.get("conversations", [])]
+        want = [("human" if m["role"] == "user" else "gpt", text_of(m)) for m in s["messages"]]
+        paths = [im["path"] for im in s["image_paths"]]
+        image = entry.get("image", [])
+        image = [image] if isinstance(image, str) else image
+        claims.append(Claim("llava", turns == want and image == paths, sid,
+                            "turns or frames differ from the sample"))
+    claims += [Claim("llava", False, sid, "missing from llava.json") for sid in by_id]
+    return claims
 
 
 # ---------------------------------------------------------------------------------------------
@@ -666,7 +706,9 @@ def check_samples(samples: Iterable[dict[str, Any]], world: World, params: Param
     light = []
     for sample in samples:
         report.add(section, check_sample(sample, world, params))
-        light.append({k: v for k, v in sample.items() if k != "images"})
+        row = {k: v for k, v in sample.items() if k != "images"}
+        row["image_paths"] = [{"path": im.get("path")} for im in sample["images"]]
+        light.append(row)
     return light
 
 
@@ -682,6 +724,9 @@ def check(artifacts: Path, params_path: Path | None = None) -> Report:
     report.notes += notes
     instruct = check_samples(read_samples(artifacts / "instruct" / "samples.parquet"), world,
                              params, report, "instruct")
+    llava_path = artifacts / "instruct" / "llava.json"
+    if llava_path.exists():
+        report.add("instruct", check_llava(json.loads(llava_path.read_text()), instruct))
     post_path = artifacts / "postprocess" / "samples.parquet"
     if post_path.exists():
         post = check_samples(read_samples(post_path), world, params, report, "postprocess")

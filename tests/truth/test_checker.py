@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import functools
 import io
+import json
 from pathlib import Path
 from typing import Any
 
@@ -27,6 +28,7 @@ from tests.truth.checker import (
     Params,
     World,
     check,
+    check_llava,
     check_postprocess,
     check_sample,
     episodes_from_table,
@@ -97,8 +99,10 @@ def grid_table(blocked: set[tuple[int, int]] = BLOCKED) -> pa.Table:
     }])
 
 
-def episode_table(goal: tuple[float, float, int] = GOAL) -> pa.Table:
-    return pa.Table.from_pylist([{
+def episode_table(goal: tuple[float, float, int] = GOAL, done_pixels: int | None = None
+                  ) -> pa.Table:
+    extra = {} if done_pixels is None else {"done_target_pixels": done_pixels}
+    return pa.Table.from_pylist([{**extra,
         "episode_id": EPISODE, "house_id": "house-000000", "split": "train",
         "target_type": "red mug", "target_position": {"x": TARGET[0], "y": 0.9, "z": TARGET[1]},
         "start": {"x": 0.5, "z": 0.5, "rotation": 0},
@@ -306,15 +310,18 @@ def test_postprocess_keeps_moveahead_one_five_nine() -> None:
 
 
 def write_artifacts(root: Path, samples: list[dict[str, Any]], pixels: int | None = None,
-                    min_pixels: int | None = None) -> Path:
+                    min_pixels: int | None = None, done_pixels: int | None = None) -> Path:
     artifacts = root / "artifacts"
     for sub in ("grid", "episodes/steps", "instruct", "postprocess"):
         (artifacts / sub).mkdir(parents=True, exist_ok=True)
     pq.write_table(grid_table(), artifacts / "grid" / "grids.parquet")
-    pq.write_table(episode_table(), artifacts / "episodes" / "episodes.parquet")
+    pq.write_table(episode_table(done_pixels=done_pixels),
+                   artifacts / "episodes" / "episodes.parquet")
     pq.write_table(steps_table(pixels=pixels), artifacts / "episodes" / "steps" /
                    "part-00000.parquet")
     pq.write_table(pa.Table.from_pylist(samples), artifacts / "instruct" / "samples.parquet")
+    (artifacts / "instruct" / "llava.json").write_text(
+        json.dumps([llava_entry(s) for s in samples]))
     kept = [s for s in samples if s["step"] not in (2, 4, 5)]
     pq.write_table(pa.Table.from_pylist(kept), artifacts / "postprocess" / "samples.parquet")
     params: dict[str, Any] = {"sim": {"step_m": 0.25}, "postprocess": {"moveahead_keep": 0.25}}
@@ -333,6 +340,7 @@ def test_check_reads_a_build_and_counts(tmp_path: Path, capsys: pytest.CaptureFi
     assert report.count("postprocess", "difference").false == 1  # the sample was kept
     assert report.false_total == 2
     assert report.count("instruct", "obstacle_ahead").claims == 1
+    assert report.count("instruct", "llava").claims == len(ACTIONS)
     assert main([str(artifacts), "--json", str(tmp_path / "r.json")]) == 1
     out = capsys.readouterr().out
     assert "instruct difference: 6 claims, 1 false" in out
@@ -346,8 +354,30 @@ def test_done_target_pixels_when_the_param_exists(tmp_path: Path) -> None:
     report = check(write_artifacts(tmp_path, samples, pixels=150, min_pixels=100))
     assert report.count("episodes", "done_target_pixels").claims == 1
     assert report.false_total == 0
+    report = check(write_artifacts(tmp_path, samples, done_pixels=99, min_pixels=100))
+    assert report.count("episodes", "done_target_pixels").false == 1
     report = check(write_artifacts(tmp_path, samples, min_pixels=100))
     assert any("min_target_pixels" in note for note in report.notes)
+
+
+def llava_entry(s: dict[str, Any]) -> dict[str, Any]:
+    value = "".join(p["text"] if p["type"] == "text" else "<image>"
+                    for p in s["messages"][0]["content"])
+    return {"id": s["sample_id"], "image": [im["path"] for im in s["images"]],
+            "conversations": [{"from": "human", "value": value},
+                              {"from": "gpt", "value": s["messages"][1]["content"][0]["text"]}]}
+
+
+def test_llava_says_what_the_samples_say() -> None:
+    samples = [sample(k) for k in range(3)]
+    light = [{**s, "image_paths": [{"path": im["path"]} for im in s["images"]]} for s in samples]
+    entries = [llava_entry(s) for s in samples]
+    assert all(c.ok for c in check_llava(entries, light))
+    entries[1]["image"] = entries[1]["image"][::-1]
+    entries[2]["conversations"][1]["value"] = "RotateLeft"
+    del entries[0]
+    claims = check_llava(entries, light)
+    assert sorted(c.item[-4:] for c in claims if not c.ok) == ["s000", "s001", "s002"]
 
 
 def test_the_checker_parses_every_response_template() -> None:
