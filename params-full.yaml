@@ -46,7 +46,6 @@ layout:
   max_floor_coverage: 0.4
   door_clearance_m: 1.0
   max_house_attempts: 3
-  assets_dir: null
   n_pictures: 6
   split:
     test_scene_types: 81   # full scale

@@ -42,8 +42,12 @@ layout:
   max_floor_coverage: 0.4
   door_clearance_m: 1.0
   max_house_attempts: 3
-  assets_dir: null
   n_pictures: 6
+  match:            # library models (artifacts/assets) in place of procedural shapes
+    enabled: true
+    threshold: 0.5  # text x size x placement score a model needs (0-1)
+    max_stretch: 1.5  # a model's proportions change at most this much between two sides
+    openings: true  # doors and windows get the libraries' door and window models
   split:
     test_scene_types: 16
     valid_houses: 8

@@ -65,6 +65,15 @@ class SplitParams(Section):
     valid_houses: int = Field(8, ge=0, le=81)  # houses of distinct scene types
 
 
+class MatchParams(Section):
+    """Library models in place of procedural shapes (pipeline/layout/matching.py)."""
+
+    enabled: bool = True  # false: every object keeps its procedural mesh
+    threshold: float = Field(0.5, ge=0.0, le=1.0)  # a model scoring less is not used
+    max_stretch: float = Field(1.5, ge=1.0, le=4.0)  # proportions change at most this much
+    openings: bool = True  # doors and windows get the libraries' door and window models
+
+
 class LayoutParams(Section):
     wall_height_m: float = Field(2.7, ge=2.0, le=4.5)
     wall_thickness_m: float = Field(0.1, gt=0.0, le=0.5)
@@ -78,8 +87,8 @@ class LayoutParams(Section):
     max_floor_coverage: float = Field(0.4, gt=0.0, le=0.8)
     door_clearance_m: float = Field(1.0, ge=0.0, le=3.0)
     max_house_attempts: int = Field(3, ge=1, le=50)
-    assets_dir: str | None = None
     n_pictures: int = Field(6, ge=0, le=10_000)
+    match: MatchParams = Field(default_factory=MatchParams)
     split: SplitParams = Field(default_factory=SplitParams)
 
 

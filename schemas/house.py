@@ -107,7 +107,11 @@ class HouseObject(Part):
     shape: str  # the procedural mesh kind
     material: str
     rgb: RGB
-    asset: str | None = None  # a user asset file that replaces the procedural mesh
+    # the library model drawn instead of the procedural shape (pipeline/layout/matching.py),
+    # scaled to `size`; None: the procedural mesh of `shape`
+    asset_id: str | None = None
+    asset_library: str | None = None
+    match_score: float | None = None  # text x size x placement score of the match, in [0, 1]
 
 
 class RealisedAttribute(Part):

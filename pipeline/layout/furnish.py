@@ -13,7 +13,8 @@ import numpy as np
 from pipeline.config import LayoutParams
 from pipeline.layout.catalogue import Catalogue
 from pipeline.layout.knobs import LayoutKnobs
-from pipeline.layout.meshes import asset_index, asset_key
+from pipeline.layout.matching import Matcher, fit_size
+from pipeline.layout.meshes import asset_key
 from pipeline.layout.naming import Namer
 from pipeline.layout.place import (
     Failure,
@@ -38,9 +39,11 @@ FRONT_RESERVE_GAP_M = 0.5  # reserved in front of a target: its dependant's dept
 
 
 def furnish(house: House, knobs: LayoutKnobs, catalogue: Catalogue, rng: np.random.Generator,
-            params: LayoutParams) -> tuple[list[HouseObject], list[Rejection]]:
+            params: LayoutParams, matcher: Matcher | None = None,
+            ) -> tuple[list[HouseObject], list[Rejection]]:
     """The house's objects, and a Rejection for each selected object that could not be
-    placed. Uses the knobs' style, materials, colours and named objects."""
+    placed. Uses the knobs' style, materials, colours and named objects; `matcher`: the
+    library models objects are drawn with (None: procedural shapes only)."""
     if house.objects:
         raise ValueError(f"house {house.house_id}: furnish expects a house without objects")
     scene = catalogue.scene(house.scene_type)
@@ -53,9 +56,8 @@ def furnish(house: House, knobs: LayoutKnobs, catalogue: Catalogue, rng: np.rand
     picks = select_objects(house, scene, list(knobs.named_objects), rng, params, extra)
     objects: list[HouseObject] = []
     rejections: list[Rejection] = []
-    assets = asset_index(params.assets_dir) if params.assets_dir else {}
     for room in house.rooms:
-        placed, rejected = furnish_room(house, room, picks[room.id], namer, rng, params, assets)
+        placed, rejected = furnish_room(house, room, picks[room.id], namer, rng, params, matcher)
         objects += placed
         rejections += rejected
     return objects, rejections
@@ -63,12 +65,12 @@ def furnish(house: House, knobs: LayoutKnobs, catalogue: Catalogue, rng: np.rand
 
 def furnish_room(house: House, room: Room, picks: list[Pick], namer: Namer,
                  rng: np.random.Generator, params: LayoutParams,
-                 assets: dict[str, str] | None = None,
+                 matcher: Matcher | None = None,
                  ) -> tuple[list[HouseObject], list[Rejection]]:
-    """One room's objects and rejections; `assets`: asset_key(type) -> user mesh file."""
+    """One room's objects and rejections."""
     space = room_space(house, room, params.wall_height_m)
     state = new_state(space, params.max_floor_coverage)
-    items = make_items(room, picks, namer, rng, assets)
+    items = make_items(room, picks, namer, rng, matcher)
     rejections = []
     for item, placer in placement_order(items):
         result = placer(state, item, rng)
@@ -94,18 +96,26 @@ def _min_size(entry: CatalogueObject) -> tuple[float, float, float]:
 
 
 def make_items(room: Room, picks: list[Pick], namer: Namer, rng: np.random.Generator,
-               assets: dict[str, str] | None = None) -> list[Item]:
-    """One Item per object: copies of a type in a room share their size and look (a set)."""
+               matcher: Matcher | None = None) -> list[Item]:
+    """One Item per object: copies of a type in a room share their size and look (a set).
+    A matched type takes its model's proportions: its drawn size shrunk on the sides the
+    model's shape needs, within the matcher's stretch bound."""
     items = []
     for pick in picks:
-        asset = (assets or {}).get(asset_key(pick.entry.type))
         variant = namer.variant(pick.entry, rng)
-        size = _draw_size(pick.entry, rng)
+        size, min_size = _draw_size(pick.entry, rng), _min_size(pick.entry)
+        match = matcher.match(pick.entry) if matcher is not None else None
+        surfaces = None
+        if match is not None and matcher is not None and matcher.library is not None:
+            size = fit_size(match.dims_m, size, matcher.max_stretch)
+            min_size = fit_size(match.dims_m, min_size, matcher.max_stretch)
+            if pick.entry.holds:
+                surfaces = matcher.library.surfaces(match.asset_id)
         for k in range(pick.count):
             items.append(Item(
                 id=f"{room.id}/{asset_key(pick.entry.type)}-{k}", entry=pick.entry, size=size,
-                min_size=_min_size(pick.entry), name=variant.name, material=variant.material,
-                rgb=variant.rgb, named=pick.named, asset=asset))
+                min_size=min_size, name=variant.name, material=variant.material,
+                rgb=variant.rgb, named=pick.named, match=match, model_surfaces=surfaces))
     return items
 
 

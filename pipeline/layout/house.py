@@ -18,6 +18,7 @@ from pipeline.grid import compute_grid, grid_rejection
 from pipeline.layout.floorplan import GRID_M, PlanError, make_floor_plan, segments
 from pipeline.layout.furnish import furnish
 from pipeline.layout.knobs import LayoutKnobs, map_attributes
+from pipeline.layout.matching import Matcher
 from pipeline.layout.openings import place_openings
 from pipeline.layout.walls import make_rooms, make_walls
 from pipeline.seeding import item_rng
@@ -113,6 +114,7 @@ def build_house(
     *,
     house_id: str,
     grid_check: GridCheck | None = None,
+    matcher: Matcher | None = None,
 ) -> tuple[House | None, list[Rejection]]:
     """The house, with the objects furnish could not place as rejections; or None and the
     house's own rejection after `max_house_attempts` failed attempts."""
@@ -131,7 +133,7 @@ def build_house(
         rng = item_rng(run_seed, STAGE, house_id, attempt)
         try:
             house = build_shell(description, house_id, split, knobs, catalogue, params, rng)
-            objects, rejected = furnish(house, knobs, catalogue, rng, params)
+            objects, rejected = furnish(house, knobs, catalogue, rng, params, matcher)
             house = house.model_copy(update={"objects": objects})
             check_house(house, params)
             if grid_check is not None:

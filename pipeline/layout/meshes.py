@@ -13,14 +13,20 @@ from __future__ import annotations
 import functools
 import math
 import re
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 import trimesh
-import yaml
 
+from pipeline.layout.library_models import (
+    DEFAULT_ASSETS_DIR,
+    ModelLibrary,
+    UnitSurface,
+    fitted_mesh,
+    open_library,
+)
 from schemas.house import HouseObject
 
 SECTIONS = 16  # sides of round parts (a multiple of 4: the bounds are the radius)
@@ -30,7 +36,6 @@ MIRROR_RGB = (0.8, 0.86, 0.9)
 PAGES_RGB = (0.95, 0.93, 0.86)
 PICTURE_TINT = (0.9, 0.84, 0.7)
 ACCENT = 0.6  # legs, plinths and other details are this much darker
-ASSET_SUFFIXES = (".glb", ".gltf", ".obj", ".ply", ".stl")
 
 
 # ----- unit primitives: bounds exactly [-0.5, 0.5]^3, round ones around the y axis -----------
@@ -530,67 +535,29 @@ def local_mesh(shape: str, size: tuple[float, float, float], rgb: RGB,
 
 
 def object_mesh(obj: HouseObject, assets_dir: str | Path | None = None) -> trimesh.Trimesh:
-    """The object's mesh in the world frame, inside its bounding box."""
+    """The object's mesh in the world frame, filling its bounding box: its library model
+    (`asset_id`, from the asset library at `assets_dir`, default artifacts/assets) scaled to
+    the box, else the procedural mesh of its shape."""
     size = (obj.size.x, obj.size.y, obj.size.z)
-    if obj.asset:
-        mesh = _asset_mesh(obj, assets_dir)
+    if obj.asset_id:
+        mesh = fitted_mesh(_library(obj, assets_dir).load(obj.asset_id), size)
     else:
         mesh = local_mesh(obj.shape, size, obj.rgb, wall=obj.support == "wall")
     return mesh.apply_transform(object_transform(obj))
 
 
-ASSET_INDEX = "assets.yaml"  # optional: {object type: file relative to the assets dir}
+def _library(obj: HouseObject, assets_dir: str | Path | None) -> ModelLibrary:
+    root = Path(assets_dir) if assets_dir is not None else DEFAULT_ASSETS_DIR
+    library = open_library(root)
+    if library is None:
+        raise FileNotFoundError(f"object {obj.id}: drawn with library model {obj.asset_id}, "
+                                f"but {root} has no asset index (run the assets stage)")
+    return library
 
 
 def asset_key(text: str) -> str:
-    """How object types and asset file names are matched: lower case, words joined by '-'."""
+    """An object type as an id part: lower case, words joined by '-'."""
     return re.sub(r"[^a-z0-9]+", "-", text.lower()).strip("-")
-
-
-@functools.lru_cache(maxsize=8)
-def asset_index(assets_dir: str) -> dict[str, str]:
-    """asset_key(object type) -> asset file (relative to assets_dir): from assets.yaml if the
-    directory has one, else every GLB/OBJ/... file by its name ("bread rack.glb" or
-    "bread-rack.glb" is the bread rack's)."""
-    root = Path(assets_dir)
-    if not root.is_dir():
-        raise FileNotFoundError(f"layout.assets_dir: {root} is not a directory")
-    listed = root / ASSET_INDEX
-    if listed.is_file():
-        data = yaml.safe_load(listed.read_text(encoding="utf-8")) or {}
-        if not isinstance(data, dict):
-            raise ValueError(f"{listed}: must map object types to files")
-        for obj_type, rel in data.items():
-            if not (root / str(rel)).is_file():
-                raise FileNotFoundError(f"{listed}: {obj_type!r} -> {rel}: file not found")
-        return {asset_key(str(k)): str(v) for k, v in sorted(data.items())}
-    files = sorted(p for p in root.rglob("*") if p.suffix.lower() in ASSET_SUFFIXES)
-    return {asset_key(p.stem): str(p.relative_to(root)) for p in files}
-
-
-def _asset_mesh(obj: HouseObject, assets_dir: str | Path | None) -> trimesh.Trimesh:
-    """A user asset, scaled uniformly to fit the catalogue size, centred, standing at y = 0."""
-    path = Path(assets_dir or ".") / obj.asset
-    if path.suffix.lower() not in ASSET_SUFFIXES:
-        raise ValueError(f"object {obj.id}: asset {path} is not one of {ASSET_SUFFIXES}")
-    if not path.is_file():
-        raise FileNotFoundError(f"object {obj.id}: asset file {path} not found")
-    loaded = trimesh.load(path, force="mesh")
-    if not isinstance(loaded, trimesh.Trimesh) or len(loaded.faces) == 0:
-        raise ValueError(f"object {obj.id}: asset {path} holds no triangles")
-    mesh = loaded.copy()
-    if mesh.visual.kind == "texture":
-        mesh.visual = mesh.visual.to_color()
-    elif mesh.visual.kind is None:
-        rgba = [*(round(255 * c) for c in obj.rgb), 255]
-        mesh.visual.face_colors = np.tile(np.array(rgba, np.uint8), (len(mesh.faces), 1))
-    lo, hi = mesh.bounds
-    extent = np.maximum(hi - lo, 1e-9)
-    scale = float(np.min(np.array([obj.size.x, obj.size.y, obj.size.z]) / extent))
-    centre = (lo + hi) / 2
-    mesh.apply_translation([-centre[0], -lo[1], -centre[2]])
-    mesh.apply_scale(scale)
-    return mesh
 
 
 # ----- where things stand on an object --------------------------------------------------------
@@ -655,14 +622,28 @@ def local_surfaces(shape: str, size: tuple[float, float, float]) -> list[Surface
     return [Surface(-w / 2, w / 2, -d / 2, d / 2, h)]
 
 
-def support_surfaces(obj: HouseObject) -> list[Surface]:
+def model_local_surfaces(unit: Sequence[UnitSurface],
+                         size: tuple[float, float, float]) -> list[Surface]:
+    """A library model's flat places (found on the model in its unit box) at the object's
+    size."""
+    w, h, d = size
+    return [Surface(f.x0 * w, f.x1 * w, f.z0 * d, f.z1 * d, f.y * h, f.clearance * h)
+            for f in unit]
+
+
+def support_surfaces(obj: HouseObject,
+                     model_surfaces: Sequence[UnitSurface] | None = None) -> list[Surface]:
     """The object's surfaces in the world frame: rectangles as (x0, x1, z0, z1) world bounds,
-    `y` as world height."""
+    `y` as world height. `model_surfaces`: those of its library model (unit box), when it is
+    drawn with one; else those of its procedural shape."""
     out = []
     theta = math.radians(obj.yaw_deg)
     c, s = round(math.cos(theta)), round(math.sin(theta))
     bottom = obj.position.y - obj.size.y / 2
-    for f in local_surfaces(obj.shape, (obj.size.x, obj.size.y, obj.size.z)):
+    size = (obj.size.x, obj.size.y, obj.size.z)
+    local = (model_local_surfaces(model_surfaces, size) if model_surfaces is not None
+             else local_surfaces(obj.shape, size))
+    for f in local:
         xs = np.array([f.x0, f.x1, f.x1, f.x0])
         zs = np.array([f.z0, f.z0, f.z1, f.z1])
         wx = xs * c + zs * s + obj.position.x

@@ -27,6 +27,8 @@ from shapely.geometry import Point as ShapelyPoint
 from shapely.geometry import Polygon, box
 from shapely.geometry.polygon import orient
 
+from pipeline.layout.library_models import UnitSurface
+from pipeline.layout.matching import Match
 from pipeline.layout.meshes import Surface, support_surfaces
 from schemas.catalogue import CatalogueObject
 from schemas.house import RGB, House, HouseObject, Room, Vec3
@@ -91,7 +93,8 @@ class Item:
     rgb: RGB
     named: bool = False
     front_clear: float = 0.0  # floor kept free in front (beyond the shape's default)
-    asset: str | None = None  # a user mesh file (relative to layout.assets_dir)
+    match: Match | None = None  # the library model drawn instead of the procedural shape
+    model_surfaces: tuple[UnitSurface, ...] | None = None  # the model's, when it holds things
 
     def front_depth(self) -> float:
         default = FRONT_CLEAR_M if self.entry.shape in FRONT_SHAPES else 0.0
@@ -458,8 +461,10 @@ def _commit(state: RoomState, item: Item, entry: CatalogueObject, b: np.ndarray,
         position=Vec3(x=_r((b[0] + b[2]) / 2), y=_r(y0 + h / 2), z=_r((b[1] + b[3]) / 2)),
         yaw_deg=int(yaw) % 360, size=Vec3(x=_r(w), y=_r(h), z=_r(d)), support=support,
         placement=entry.placement, shape=entry.shape, material=item.material, rgb=item.rgb,
-        asset=item.asset)
-    surfaces = support_surfaces(obj) if entry.holds else []
+        asset_id=item.match.asset_id if item.match else None,
+        asset_library=item.match.library if item.match else None,
+        match_score=item.match.score if item.match else None)
+    surfaces = support_surfaces(obj, item.model_surfaces) if entry.holds else []
     state.add(Placed(obj=obj, entry=entry, box=b, y0=y0, y1=y0 + h, surfaces=surfaces))
     if free is not None:
         state.free = free

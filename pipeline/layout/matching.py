@@ -1,0 +1,408 @@
+"""Match catalogue objects (prompts/objects/) to library models (artifacts/assets/) by text, size
+and placement, and fit a matched model to an object's drawn size.
+
+Text: an IDF-weighted token overlap. The catalogue type is the query: its head noun (the last
+word, or the word before "of") weighs most, words that only say where or how a thing is (room
+and scene words, materials, colours, styles) weigh little. A model's name counts fully, its tags
+less, its category least. The text score is mostly recall of the query's weight, partly
+precision on the model's name, halved when the head noun is missing: a "desk phone" needs a
+phone. Both sides go through the same phrases, synonyms and plain-English singulars
+(prompts/layout/asset_match.yaml).
+
+Size: a model can be scaled uniformly as far as it likes, but its proportions only within
+`max_stretch` per pair of axes; the size factor falls with the distortion the catalogue's size
+ranges need beyond that and with scaling far from the model's real size.
+
+Placement: door and window models only go into openings; a floor, wall or surface object prefers
+models of its own placement.
+
+The table is computed once per run from the catalogue and the index, and depends on nothing
+else: same inputs, same table.
+"""
+
+from __future__ import annotations
+
+import functools
+import math
+import re
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from typing import TYPE_CHECKING, Protocol
+
+import yaml
+
+from pipeline.config import MatchParams
+from pipeline.layout.library_models import ModelLibrary, open_library
+from pipeline.paths import PROMPTS_DIR
+from schemas.catalogue import CatalogueObject, SizeRangeCm
+
+if TYPE_CHECKING:
+    from pipeline.layout.catalogue import Catalogue
+
+VOCAB_FILE = PROMPTS_DIR / "layout" / "asset_match.yaml"
+HEAD_WEIGHT = 3.0
+MODIFIER_WEIGHT = 0.3
+FIELD_WEIGHTS = {"name": 1.0, "tags": 0.7, "category": 0.4}
+RECALL_SHARE = 0.75  # of the text score; the rest is precision on the model's name
+NO_HEAD_FACTOR = 0.5
+CONFLICT_FACTOR = 0.5  # both sides qualify the head with words the other lacks: a magazine
+# rack is not a clothes rack
+THIN_M = 0.05  # sides thinner than this (a rug's height, a picture's depth) scale freely
+NATIVE_SCALE_SLACK = math.log(1.5)  # scaling a model this far from its real size costs nothing
+DISTORTION_COST = 0.5  # per unit of log distortion within the stretch bound
+EXCESS_COST = 3.0  # per unit of log distortion beyond the stretch bound
+SCALE_COST = 1.0  # per unit of log scale beyond the slack
+# catalogue placement kind -> model placement -> factor (missing: 0, never)
+PLACEMENT_FACTORS: dict[str, dict[str, float]] = {
+    "floor": {"floor": 1.0, "surface": 0.8, "wall": 0.6},
+    "wall": {"wall": 1.0, "floor": 0.7, "surface": 0.7, "ceiling": 0.5},
+    "on_surface": {"surface": 1.0, "floor": 0.9, "wall": 0.6},
+}
+
+
+class Model(Protocol):
+    """What matching reads of a library model (schemas/asset.py AssetRecord)."""
+
+    asset_id: str
+    library: str
+    name: str
+    category: str
+    tags: list[str]
+    width_m: float
+    height_m: float
+    depth_m: float
+    door_or_window: bool
+    placement: str
+
+
+@dataclass(frozen=True)
+class Match:
+    asset_id: str
+    library: str
+    name: str  # the model's name, for people reading the table
+    score: float
+    text: float
+    size: float  # the size factor
+    placement: float  # the placement factor
+    dims_m: tuple[float, float, float]  # the model's width, height, depth
+
+
+# ----- words -----------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class Vocabulary:
+    phrases: tuple[tuple[tuple[str, ...], tuple[str, ...]], ...]  # longest first
+    synonyms: dict[str, str]
+    stopwords: frozenset[str]
+    tag_noise: frozenset[str]
+    modifiers: frozenset[str]
+
+    def with_modifiers(self, words: Iterable[str]) -> Vocabulary:
+        extra = {self.canonical(w) for w in words}
+        return Vocabulary(self.phrases, self.synonyms, self.stopwords, self.tag_noise,
+                          self.modifiers | extra)
+
+    def canonical(self, word: str) -> str:
+        word = singular(word)
+        return self.synonyms.get(word, word)
+
+    def tokens(self, text: str) -> list[str]:
+        """Lower-case words, singular, phrases joined, synonyms mapped, stopwords and numbers
+        dropped; in order."""
+        words = [singular(w) for w in re.findall(r"[a-z0-9]+", text.lower())]
+        out: list[str] = []
+        i = 0
+        while i < len(words):
+            for phrase, token in self.phrases:
+                if tuple(words[i:i + len(phrase)]) == phrase:
+                    out.extend(token)
+                    i += len(phrase)
+                    break
+            else:
+                w = self.synonyms.get(words[i], words[i])
+                if w not in self.stopwords and not w.isdigit():
+                    out.append(w)
+                i += 1
+        return out
+
+    def head(self, text: str) -> str | None:
+        """The head noun: the word before "of" ("chest of ..." aside, a phrase), else the
+        last word."""
+        words = re.findall(r"[a-z0-9]+", text.lower())
+        if "of" in words[1:]:
+            before = " ".join(words[:words.index("of")])
+            toks = self.tokens(before)
+            whole = self.tokens(text)
+            if toks and (len(whole) != 1 or whole[0] in toks):
+                return toks[-1]
+        toks = self.tokens(text)
+        return toks[-1] if toks else None
+
+
+_IRREGULAR = {"shelves": "shelf", "knives": "knife", "leaves": "leaf", "people": "person",
+              "children": "child", "women": "woman", "men": "man", "feet": "foot",
+              "teeth": "tooth", "mice": "mouse", "geese": "goose", "dice": "die"}
+_KEEP_S = ("ss", "us", "is", "ous", "ics")
+
+
+def singular(word: str) -> str:
+    """A plain-English singular, good enough for furniture names."""
+    if word in _IRREGULAR:
+        return _IRREGULAR[word]
+    if len(word) <= 3 or word.endswith(_KEEP_S) or not word.endswith("s"):
+        return word
+    if word.endswith("ies") and len(word) > 4:
+        return word[:-3] + "y"
+    if word.endswith(("ches", "shes", "xes", "sses", "zes")):
+        return word[:-2]
+    return word[:-1]
+
+
+@functools.cache
+def load_vocabulary(path: Path = VOCAB_FILE) -> Vocabulary:
+    data = yaml.safe_load(path.read_text(encoding="utf-8")) or {}
+    for key in ("phrases", "synonyms", "stopwords", "tag_noise", "modifiers"):
+        if key not in data:
+            raise ValueError(f"{path}: missing key {key!r}")
+    words = re.compile(r"[a-z0-9]+")
+    synonyms = {singular(k): v for k, v in data["synonyms"].items()}
+    phrases = sorted(((tuple(singular(w) for w in words.findall(k.lower())),
+                       tuple(words.findall(str(v).lower())))
+                      for k, v in data["phrases"].items()), key=lambda p: (-len(p[0]), p))
+    return Vocabulary(phrases=tuple(phrases), synonyms=synonyms,
+                      stopwords=frozenset(data["stopwords"]),
+                      tag_noise=frozenset(t.lower() for t in data["tag_noise"]),
+                      modifiers=frozenset(singular(w) for w in data["modifiers"]))
+
+
+# ----- the text index --------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class _Doc:
+    name: frozenset[str]
+    name_tokens: tuple[str, ...]
+    tags: frozenset[str]
+    category: frozenset[str]
+
+
+class TextIndex:
+    """Model texts as token sets, with document frequencies over names and tags."""
+
+    def __init__(self, models: Sequence[Model], vocab: Vocabulary) -> None:
+        self.vocab = vocab
+        self.docs = []
+        for m in models:
+            name = tuple(vocab.tokens(m.name))
+            tags = frozenset(t for tag in m.tags if tag.strip().lower() not in vocab.tag_noise
+                             for t in vocab.tokens(tag))
+            self.docs.append(_Doc(frozenset(name), name, tags,
+                                  frozenset(vocab.tokens(m.category))))
+        df: dict[str, int] = {}
+        self.postings: dict[str, set[int]] = {}
+        for i, d in enumerate(self.docs):
+            for t in d.name | d.tags:
+                df[t] = df.get(t, 0) + 1
+            for t in d.name | d.tags | d.category:
+                self.postings.setdefault(t, set()).add(i)
+        n = max(len(self.docs), 1)
+        self._idf = {t: math.log(1 + n / (c + 0.5)) for t, c in df.items()}
+        self._idf_unknown = math.log(1 + n / 0.5)
+
+    def idf(self, token: str) -> float:
+        return self._idf.get(token, self._idf_unknown)
+
+    def query_weights(self, text: str) -> tuple[dict[str, float], str | None]:
+        toks = self.vocab.tokens(text)
+        head = self.vocab.head(text)
+        weights: dict[str, float] = {}
+        for t in toks:
+            role = HEAD_WEIGHT if t == head else (
+                MODIFIER_WEIGHT if t in self.vocab.modifiers else 1.0)
+            weights[t] = max(weights.get(t, 0.0), role * self.idf(t))
+        return weights, head
+
+    def score(self, weights: dict[str, float], head: str | None, i: int) -> float:
+        """Text score of model i for a query, in [0, 1]."""
+        if not weights:
+            return 0.0
+        doc = self.docs[i]
+        got = 0.0
+        for t, w in weights.items():
+            got += w * max((FIELD_WEIGHTS[f] for f, toks in
+                            (("name", doc.name), ("tags", doc.tags), ("category", doc.category))
+                            if t in toks), default=0.0)
+        recall = got / sum(weights.values())
+        name_w = [self.idf(t) * (MODIFIER_WEIGHT if t in self.vocab.modifiers else 1.0)
+                  for t in doc.name_tokens]
+        hit_w = [w for t, w in zip(doc.name_tokens, name_w, strict=True) if t in weights]
+        precision = sum(hit_w) / sum(name_w) if name_w else 0.0
+        text = RECALL_SHARE * recall + (1 - RECALL_SHARE) * precision
+        if head is not None and head not in doc.name and head not in doc.tags:
+            text *= NO_HEAD_FACTOR
+        if self._conflict(weights, head, doc):
+            text *= CONFLICT_FACTOR
+        return text
+
+    def _conflict(self, weights: dict[str, float], head: str | None, doc: _Doc) -> bool:
+        mods = self.vocab.modifiers
+        doc_extra = [t for t in doc.name_tokens if t not in weights and t not in mods]
+        query_extra = [t for t in weights if t != head and t not in mods
+                       and t not in doc.name and t not in doc.tags]
+        return bool(doc_extra) and bool(query_extra)
+
+
+# ----- size and placement -----------------------------------------------------------------
+
+
+def _log_range(lo: float, hi: float, m: float) -> tuple[float, float]:
+    return math.log(max(lo, THIN_M) / max(m, THIN_M)), math.log(max(hi, THIN_M) / max(m, THIN_M))
+
+
+def size_factor(size_cm: SizeRangeCm, dims_m: tuple[float, float, float],
+                max_stretch: float) -> float:
+    """How well a model of these dimensions can be scaled into the catalogue's size ranges:
+    1 for the right proportions at about the real size, falling with the distortion needed
+    and with scaling far from the model's own size. Thin sides do not count."""
+    ranges = [r for r in (size_cm.width, size_cm.height, size_cm.depth)]
+    intervals = [_log_range(lo / 100, hi / 100, m) for (lo, hi), m in zip(ranges, dims_m,
+                                                                           strict=True)]
+    stiff = [iv for (lo, hi), m, iv in zip(ranges, dims_m, intervals, strict=True)
+             if hi / 100 >= THIN_M and m >= THIN_M]
+    use = stiff or intervals
+    top_lo = max(a for a, _ in use)
+    low_hi = min(b for _, b in use)
+    distortion = max(0.0, top_lo - low_hi)
+    if distortion > 0:
+        scale = (top_lo + low_hi) / 2
+    else:  # any uniform scale in [top_lo, low_hi] fits: the one nearest the real size
+        scale = min(max(0.0, top_lo), low_hi)
+    excess = max(0.0, distortion - math.log(max_stretch))
+    far = max(0.0, abs(scale) - NATIVE_SCALE_SLACK)
+    return math.exp(-DISTORTION_COST * distortion - EXCESS_COST * excess - SCALE_COST * far)
+
+
+def placement_kind(placement: str) -> str:
+    return "floor" if placement.startswith("floor") else placement
+
+
+def placement_factor(entry: CatalogueObject, model: Model) -> float:
+    if model.door_or_window or model.placement == "opening":
+        return 0.0
+    return PLACEMENT_FACTORS[placement_kind(entry.placement)].get(model.placement, 0.0)
+
+
+def fit_size(dims_m: tuple[float, float, float], target: tuple[float, float, float],
+             max_stretch: float) -> tuple[float, float, float]:
+    """The size a model takes for an object drawn at `target`: inside the target box on every
+    side, the model's proportions changed by at most `max_stretch` between any two sides that
+    are not thin (those take the target's)."""
+    logs = [math.log(t / m) for t, m in zip(target, dims_m, strict=True)]
+    stiff = [i for i in range(3) if target[i] >= THIN_M and dims_m[i] >= THIN_M]
+    if stiff:
+        floor = min(logs[i] for i in stiff)
+        cap = floor + math.log(max_stretch)
+        for i in stiff:
+            logs[i] = min(logs[i], cap)
+    return tuple(round(m * math.exp(s), 4) for m, s in zip(dims_m, logs, strict=True))  # type: ignore[return-value]
+
+
+def stretch_of(dims_m: tuple[float, float, float], size: tuple[float, float, float]) -> float:
+    """The largest ratio between the per-side scales of two non-thin sides."""
+    scales = [s / m for s, m in zip(size, dims_m, strict=True) if s >= THIN_M and m >= THIN_M]
+    return max(scales) / min(scales) if len(scales) > 1 else 1.0
+
+
+# ----- the table ------------------------------------------------------------------------
+
+
+def rank(entry: CatalogueObject, models: Sequence[Model], index: TextIndex,
+         max_stretch: float) -> list[Match]:
+    """Every model with a positive score for one catalogue object, best first (ties by id)."""
+    weights, head = index.query_weights(entry.type)
+    out = []
+    candidates = set().union(*(index.postings.get(t, set()) for t in weights))
+    for i in sorted(candidates):
+        m = models[i]
+        pf = placement_factor(entry, m)
+        if pf == 0.0:
+            continue
+        text = index.score(weights, head, i)
+        if text == 0.0:
+            continue
+        dims = (m.width_m, m.height_m, m.depth_m)
+        sf = size_factor(entry.size_cm, dims, max_stretch)
+        out.append(Match(m.asset_id, m.library, m.name, round(text * sf * pf, 6),
+                         round(text, 6), round(sf, 6), pf, dims))
+    out.sort(key=lambda x: (-x.score, x.asset_id))
+    return out
+
+
+def match_table(entries: Iterable[CatalogueObject], models: Sequence[Model],
+                context_words: Iterable[str], threshold: float, max_stretch: float,
+                vocab: Vocabulary | None = None) -> dict[str, Match | None]:
+    """Catalogue type -> its best model when that scores at least `threshold`, else None.
+    `context_words`: words that say where a thing is (room and scene type names)."""
+    vocab = (vocab or load_vocabulary()).with_modifiers(
+        t for w in context_words for t in re.findall(r"[a-z0-9]+", w.lower()))
+    usable = sorted(models, key=lambda m: m.asset_id)
+    index = TextIndex(usable, vocab)
+    table: dict[str, Match | None] = {}
+    for entry in sorted(entries, key=lambda e: e.type):
+        if entry.type in table:
+            continue
+        ranked = rank(entry, usable, index, max_stretch)
+        best = ranked[0] if ranked else None
+        table[entry.type] = best if best is not None and best.score >= threshold else None
+    return table
+
+
+# ----- what layout uses --------------------------------------------------------------------
+
+
+@dataclass
+class Matcher:
+    """The run's match table and the library its models come from."""
+
+    table: dict[str, Match | None]
+    library: ModelLibrary | None
+    max_stretch: float
+
+    def match(self, entry: CatalogueObject) -> Match | None:
+        return self.table.get(entry.type)
+
+
+def context_words(catalogue: Catalogue) -> list[str]:
+    """Words of the scene and room type names that are not the head noun of any catalogue
+    type: a "bedroom floor lamp" is a floor lamp, but "closet" in "walk-in closet" stays a
+    closet."""
+    vocab = load_vocabulary()
+    heads = {vocab.head(o.type) for s in catalogue.scene_types()
+             for o in catalogue.scene(s).objects}
+    names = set(catalogue.scene_types())
+    names |= {r for s in catalogue.scene_types() for r in catalogue.scene(s).rooms}
+    words = {w for n in names for w in re.findall(r"[a-z0-9]+", n.lower())}
+    return sorted(w for w in words if vocab.canonical(w) not in heads)
+
+
+def build_matcher(library: ModelLibrary | None, catalogue: Catalogue,
+                  params: MatchParams) -> Matcher:
+    entries = [o for s in catalogue.scene_types() for o in catalogue.scene(s).objects]
+    if library is None or not params.enabled:
+        return Matcher({e.type: None for e in entries}, library, params.max_stretch)
+    table = match_table(entries, library.models, context_words(catalogue), params.threshold,
+                        params.max_stretch)
+    return Matcher(table, library, params.max_stretch)
+
+
+@functools.lru_cache(maxsize=4)
+def load_matcher(assets_dir: str, enabled: bool, threshold: float,
+                 max_stretch: float) -> Matcher:
+    """The matcher of a run, computed once per process (it depends only on the catalogue, the
+    index and these params)."""
+    from pipeline.layout.catalogue import load_catalogue
+
+    params = MatchParams(enabled=enabled, threshold=threshold, max_stretch=max_stretch)
+    return build_matcher(open_library(Path(assets_dir)), load_catalogue(), params)

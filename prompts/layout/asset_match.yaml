@@ -1,0 +1,244 @@
+# Vocabulary for matching catalogue objects (prompts/objects/) to library models by their text
+# (pipeline/layout/matching.py). Words are compared after lower-casing, splitting on anything
+# that is not a letter or digit, and a plain-English singular (shelves -> shelf, boxes -> box).
+#
+# phrases: multi-word names rewritten to one token before matching, on both sides (a "chest of
+#   drawers" is a dresser, a "tv stand" is a tv unit).
+# synonyms: word -> the canonical word both sides use.
+# stopwords: words that say nothing about what a thing is.
+# tag_noise: library tags that name the library, its tooling or an editing feature, not the model.
+# modifiers: words that say where or how a thing is, not what it is; they weigh little in the
+#   catalogue's names (room and scene words are added from the catalogue itself).
+phrases:
+  wall sconce: wall lamp
+  wall light: wall lamp
+  flat screen tv: television
+  flat screen: television
+  coat stand: coat rack
+  coat hanger: coat rack
+  hat stand: coat rack
+  towel bar: towel rail
+  towel rack: towel rail
+  cocktail drink: cocktail glass
+  bread loaf: bread
+  loaf of bread: bread
+  cactus pot: cactus
+  succulent pot: succulent
+  potted cactus: cactus
+  potted succulent: succulent
+  potted herb: plant
+  herb pot: plant
+  potted plant: plant
+  plant pot: flower pot
+  planter box: flower pot
+  bowl with fruits: fruit bowl
+  football: soccer ball
+  cutting board: chopping board
+  shopping trolley: shopping cart
+  exercise bike: fitness bike
+  stationary bike: fitness bike
+  spin bike: fitness bike
+  chest of drawers: dresser
+  tv stand: tvunit
+  tv unit: tvunit
+  tv cabinet: tvunit
+  media console: tvunit
+  entertainment center: tvunit
+  bedside table: nightstand
+  night stand: nightstand
+  bedside cabinet: nightstand
+  arm chair: armchair
+  easy chair: armchair
+  sun lounger: deckchair
+  washing machine: washer
+  clothes washer: washer
+  tumble dryer: dryer
+  clothes dryer: dryer
+  coffee machine: coffeemaker
+  coffee maker: coffeemaker
+  espresso machine: coffeemaker
+  coffee brewer: coffeemaker
+  microwave oven: microwave
+  range hood: hood
+  cooker hood: hood
+  extractor hood: hood
+  fire extinguisher: extinguisher
+  trash can: bin
+  garbage can: bin
+  waste bin: bin
+  waste basket: bin
+  wastebasket: bin
+  recycling bin: bin
+  ceiling lamp: ceilinglight
+  ceiling light: ceilinglight
+  pendant lamp: ceilinglight
+  pendant light: ceilinglight
+  house plant: plant
+  houseplant: plant
+  drum kit: drums
+  drum set: drums
+  smart tv: television
+  bath tub: bathtub
+  shower stall: shower
+  shower cabin: shower
+  water heater: boiler
+  cctv camera: securitycamera
+  security camera: securitycamera
+  surveillance camera: securitycamera
+  cuckoo clock: clock
+  wall clock: clock
+  punching bag: punchingball
+  punching ball: punchingball
+  baby crib: crib
+  ping pong table: tabletennis
+  table tennis table: tabletennis
+  pool table: billiard
+  billiard table: billiard
+  mobile phone: smartphone
+  cell phone: smartphone
+  smart phone: smartphone
+  remote control: remote
+  game console: console
+  video game console: console
+  fire hydrant: hydrant
+  street lamp: lamppost
+  street light: lamppost
+  lamp post: lamppost
+  garden bench: bench
+  park bench: bench
+  dish washer: dishwasher
+  cooking range: cooker
+  gas range: cooker
+  kitchen range: cooker
+  step ladder: ladder
+  book shelf: bookcase
+  bookshelf: bookcase
+  bookshelves: bookcase
+  picture frame: picture
+  photo frame: picture
+  wall art: picture
+  framed print: picture
+synonyms:
+  couch: sofa
+  settee: sofa
+  loveseat: sofa
+  tv: television
+  monitor: screen
+  fridge: refrigerator
+  trashcan: bin
+  dustbin: bin
+  garbage: bin
+  wardrobe: wardrobe
+  armoire: wardrobe
+  closet: wardrobe
+  cupboard: cabinet
+  sideboard: cabinet
+  buffet: cabinet
+  credenza: cabinet
+  shelving: shelf
+  shelves: shelf
+  bookcase: bookcase
+  nightstand: nightstand
+  dresser: dresser
+  chest: chest
+  lavatory: toilet
+  wc: toilet
+  washbasin: sink
+  basin: sink
+  cooktop: hob
+  stovetop: hob
+  stove: cooker
+  range: cooker
+  oven: oven
+  mug: cup
+  carpet: rug
+  doormat: mat
+  bathmat: mat
+  lamppost: lamppost
+  chandelier: ceilinglight
+  uplight: lamp
+  spotlight: spotlight
+  photo: picture
+  painting: picture
+  artwork: picture
+  poster: picture
+  print: picture
+  canvas: picture
+  laptop: laptop
+  notebook: notebook
+  computer: computer
+  pc: computer
+  imac: computer
+  iphone: smartphone
+  telephone: phone
+  loudspeaker: speaker
+  stereo: hifi
+  vase: vase
+  bike: bicycle
+  motorbike: motorcycle
+  pram: stroller
+  buggy: stroller
+  pushchair: stroller
+  cot: crib
+  footstool: ottoman
+  pouf: ottoman
+  pouffe: ottoman
+  puff: ottoman
+  ottoman: ottoman
+  bin: bin
+  trolley: cart
+  faucet: tap
+  crate: crate
+  handbag: bag
+  purse: bag
+  suitcase: suitcase
+  luggage: suitcase
+  drape: curtain
+  drapes: curtain
+  blind: blind
+  cushion: pillow
+  sneaker: shoe
+  sneakers: shoe
+  mocassin: shoe
+  slipper: shoe
+  plate: plate
+  dish: plate
+  cutlery: cutlery
+  flatware: cutlery
+  utensil: utensil
+  teapot: teapot
+  kettle: kettle
+  squeezer: juicer
+  juicer: juicer
+  heater: heater
+  radiator: radiator
+  furnace: furnace
+  workbench: workbench
+  lectern: podium
+  tablet: tablet
+  ipad: tablet
+  headphones: headphone
+  headset: headphone
+  trunck: trunk
+  flacon: bottle
+  jar: jar
+  succulent: succulent
+  cacti: cactus
+  hashtray: ashtray
+  sushi: sushi
+  garment: clothes
+  clothing: clothes
+stopwords: [a, an, and, pair, of, on, with, the, for, in, to, by, at, set, piece, new, old, small, large,
+  big, little, mini, full, type, model, unit, item, x, s, b, c, e, g, h, i, r6, cc]
+tag_noise: [blend swap, default, adjustable, scpts, haussmann, velux, yzr]
+modifiers: [modern, classic, contemporary, vintage, retro, rustic, antique, industrial, luxury,
+  simple, fancy, decorative, portable, adjustable, freestanding, standing, wooden, wood, metal,
+  plastic, glass, leather, fabric, steel, iron, oak, pine, walnut, teak, bamboo, rattan, wicker,
+  white, black, red, blue, green, grey, gray, brown, beige, yellow, pink, orange, purple, silver,
+  gold, golden, copper, brass, chrome, marble, stone, ceramic, porcelain, velvet, linen, wool,
+  cotton, round, square, rectangular, oval, tall, short, low, high, long, wide, narrow, double,
+  single, twin, triple, corner, display, storage, public, private, guest, staff, main, spare,
+  upholstered, padded, cushioned, folding, foldable, stackable, reclining, rolling, mobile,
+  electric, digital, wireless, compact, heavy, light, medium, reading, waiting, work, working,
+  commercial, professional, kids, kid, child, children, baby, toddler, adult, family, personal,
+  customer, visitor, service, serving, communal, shared]
