@@ -16,8 +16,9 @@ from pipeline.config import LayoutParams, Params
 from pipeline.io import atomic_dir
 from pipeline.layout.catalogue import CatalogueError, load_catalogue
 from pipeline.layout.house import GridCheck, build_house, house_id_for
+from pipeline.layout.matching import Matcher, load_matcher
 from pipeline.layout.splits import assign_splits
-from pipeline.layout.stats import LayoutStats
+from pipeline.layout.stats import LayoutStats, library_metrics
 from pipeline.parquet import RecordFileError, RecordWriter, iter_records, write_records
 from pipeline.paths import Artifacts
 from pipeline.pictures.house import write_pictures
@@ -32,15 +33,22 @@ ROWS_PER_GROUP = 64  # house_json is large
 
 def build_one(
     item: tuple[str, Description], params: LayoutParams, run_seed: int,
-    grid_check: GridCheck | None = None,
+    grid_check: GridCheck | None = None, assets_dir: str | None = None,
 ) -> tuple[HouseRow | None, list[Rejection]]:
     """Per-house work in the pool (top level, so it pickles)."""
     house_id, description = item
     house, rejected = build_house(
         description, "train", params, run_seed, load_catalogue(), house_id=house_id,
-        grid_check=grid_check,
+        grid_check=grid_check, matcher=_matcher(params, assets_dir),
     )
     return (HouseRow.from_house(house) if house else None), rejected
+
+
+def _matcher(params: LayoutParams, assets_dir: str | None) -> Matcher | None:
+    if assets_dir is None:
+        return None
+    m = params.match
+    return load_matcher(assets_dir, m.enabled, m.threshold, m.max_stretch)
 
 
 def _read_descriptions(path: Path) -> list[Description]:
@@ -62,7 +70,10 @@ def run(params: Params, artifacts: Artifacts) -> dict:
     grid_check = GridCheck(params.grid.cell_size_m, params.sim.agent_radius_m,
                            params.sim.agent_height_m, params.grid.min_room_cells,
                            params.grid.step_over_m)
-    fn = partial(build_one, params=params.layout, run_seed=params.seed, grid_check=grid_check)
+    assets_dir = str(artifacts.root / "assets")
+    matcher = _matcher(params.layout, assets_dir)  # once here: a bad index fails before work
+    fn = partial(build_one, params=params.layout, run_seed=params.seed, grid_check=grid_check,
+                 assets_dir=assets_dir)
     checkpoint = Checkpoint.for_stage("layout", params, artifacts)
     rejections: list[Rejection] = []
     keys: list[tuple[str, str]] = []
@@ -87,8 +98,9 @@ def run(params: Params, artifacts: Artifacts) -> dict:
     for rejection in rejections:
         stats.add_rejection(rejection, splits.get(rejection.house_id or ""))
     write_records(out / "rejected.parquet", Rejection, rejections)
-    _write_pictures(out / "houses.parquet", out / "pictures", params.layout)
+    _write_pictures(out / "houses.parquet", out / "pictures", params.layout, assets_dir)
     metrics = stats.metrics()
+    metrics["library"] = library_metrics(matcher, stats.object_types_placed)
     metrics["descriptions"] = len(descriptions)
     metrics["houses_wanted"] = wanted
     metrics["spare_descriptions_used"] = n_spares_used
@@ -113,14 +125,14 @@ def _write_split(src: Path, dst: Path, splits: dict[str, str]) -> LayoutStats:
     return stats
 
 
-def _write_pictures(houses: Path, out_dir: Path, params: LayoutParams) -> None:
+def _write_pictures(houses: Path, out_dir: Path, params: LayoutParams, assets_dir: str) -> None:
     with atomic_dir(out_dir) as tmp:  # a killed run leaves the old pictures, not a mix
         if params.n_pictures == 0:
             return
         for i, row in enumerate(iter_records(houses, HouseRow)):
             if i >= params.n_pictures:
                 break
-            write_pictures(row.house(), tmp, params.assets_dir)
+            write_pictures(row.house(), tmp, assets_dir)
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -649,17 +649,3 @@ def test_real_catalogue_yields_tens_of_thousands_of_names(real_catalogue):
     plain = Namer(real_catalogue.modifiers, None, [], [])
     names |= {plain.variant(e, rng).name for e in entries}
     assert len(names) > 20_000
-
-
-def test_user_assets_replace_procedural_meshes(tmp_path):
-    import trimesh
-
-    trimesh.creation.icosphere().export(tmp_path / "round-table.glb")
-    params = PARAMS.model_copy(update={"assets_dir": str(tmp_path)})
-    objects, _ = run(two_room_house(), 0, params=params)
-    tables = [o for o in objects if o.object_type == "round table"]
-    assert tables and all(o.asset == "round-table.glb" for o in tables)
-    assert all(o.asset is None for o in objects if o.object_type != "round table")
-    mesh = object_mesh(tables[0], assets_dir=tmp_path)
-    lo, hi = aabb(tables[0])
-    assert np.all(mesh.bounds[0] >= lo - 1e-6) and np.all(mesh.bounds[1] <= hi + 1e-6)

@@ -1,5 +1,6 @@
 """Procedural object meshes: every shape fits its box at every yaw, is closed, coloured, cheap,
-and has its parts where they belong; surfaces are real geometry; user assets are fitted."""
+and has its parts where they belong; surfaces are real geometry (library models are tested in
+tests/test_matching.py)."""
 
 from __future__ import annotations
 
@@ -23,13 +24,13 @@ EPS = 1e-6
 
 
 def make_obj(shape: str, yaw: int = 0, size=(0.8, 0.9, 0.5), pos=(1.0, 2.0),
-             support: str = "floor", asset: str | None = None, y0: float = 0.0) -> HouseObject:
+             support: str = "floor", y0: float = 0.0) -> HouseObject:
     w, h, d = size
     return HouseObject(
         id="o", object_type="thing", name="thing", room_id="r",
         position=Vec3(x=pos[0], y=y0 + h / 2, z=pos[1]), yaw_deg=yaw,
         size=Vec3(x=w, y=h, z=d), support=support, placement="floor_wall", shape=shape,
-        material="oak", rgb=(0.6, 0.4, 0.2), asset=asset)
+        material="oak", rgb=(0.6, 0.4, 0.2))
 
 
 def world_box(obj: HouseObject) -> tuple[np.ndarray, np.ndarray]:
@@ -164,42 +165,3 @@ def test_bad_shape_or_size_is_a_clear_error():
         object_mesh(make_obj("box", size=(0.0, 1.0, 1.0)))
 
 
-def test_user_asset_is_scaled_uniformly_centred_and_standing(tmp_path):
-    asset = trimesh.creation.box(extents=(2.0, 1.0, 1.0))
-    asset.apply_translation((5.0, 3.0, -2.0))  # anywhere in its own file
-    asset.export(tmp_path / "crate.glb")
-    obj = make_obj("box", yaw=90, size=(1.0, 1.0, 1.0), pos=(3.0, 4.0), asset="crate.glb")
-    mesh = object_mesh(obj, assets_dir=tmp_path)
-    lo, hi = world_box(obj)
-    assert np.all(mesh.bounds[0] >= lo - EPS) and np.all(mesh.bounds[1] <= hi + EPS)
-    assert mesh.bounds[0][1] == pytest.approx(0.0)  # stands on the floor
-    # uniform scale 0.5: width 1 (turned to z by the yaw), height 0.5, depth 0.5
-    assert sorted(np.round(mesh.extents, 6)) == [0.5, 0.5, 1.0]
-    assert mesh.extents[2] == pytest.approx(1.0)
-    assert np.allclose(mesh.bounds.mean(axis=0)[[0, 2]], [3.0, 4.0])
-
-
-def test_missing_asset_names_the_object_and_file(tmp_path):
-    with pytest.raises(FileNotFoundError, match="nothing.glb"):
-        object_mesh(make_obj("box", asset="nothing.glb"), assets_dir=tmp_path)
-
-
-def test_asset_index_by_file_name_or_listing(tmp_path):
-    from pipeline.layout.meshes import asset_index
-
-    trimesh.creation.box().export(tmp_path / "Bread Rack.glb")
-    (tmp_path / "sub").mkdir()
-    trimesh.creation.box().export(tmp_path / "sub" / "cash_register.obj")
-    (tmp_path / "notes.txt").write_text("not a mesh")
-    assert asset_index(str(tmp_path)) == {"bread-rack": "Bread Rack.glb",
-                                          "cash-register": "sub/cash_register.obj"}
-    listed = tmp_path / "listed"
-    listed.mkdir()
-    trimesh.creation.box().export(listed / "a.glb")
-    (listed / "assets.yaml").write_text("bread rack: a.glb\n")
-    assert asset_index(str(listed)) == {"bread-rack": "a.glb"}
-    broken = tmp_path / "broken"
-    broken.mkdir()
-    (broken / "assets.yaml").write_text("bread rack: missing.glb\n")
-    with pytest.raises(FileNotFoundError, match="missing.glb"):
-        asset_index(str(broken))

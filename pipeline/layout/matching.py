@@ -141,9 +141,9 @@ class Vocabulary:
         return toks[-1] if toks else None
 
 
-_IRREGULAR = {"shelves": "shelf", "knives": "knife", "leaves": "leaf", "people": "person",
-              "children": "child", "women": "woman", "men": "man", "feet": "foot",
-              "teeth": "tooth", "mice": "mouse", "geese": "goose", "dice": "die"}
+_IRREGULAR = {"clothes": "clothes", "shelves": "shelf", "knives": "knife", "leaves": "leaf",
+              "people": "person", "children": "child", "women": "woman", "men": "man",
+              "feet": "foot", "teeth": "tooth", "mice": "mouse", "geese": "goose", "dice": "die"}
 _KEEP_S = ("ss", "us", "is", "ous", "ics")
 
 
@@ -167,9 +167,9 @@ def load_vocabulary(path: Path = VOCAB_FILE) -> Vocabulary:
         if key not in data:
             raise ValueError(f"{path}: missing key {key!r}")
     words = re.compile(r"[a-z0-9]+")
-    synonyms = {singular(k): v for k, v in data["synonyms"].items()}
+    synonyms = {singular(k): singular(str(v)) for k, v in data["synonyms"].items()}
     phrases = sorted(((tuple(singular(w) for w in words.findall(k.lower())),
-                       tuple(words.findall(str(v).lower())))
+                       tuple(singular(w) for w in words.findall(str(v).lower())))
                       for k, v in data["phrases"].items()), key=lambda p: (-len(p[0]), p))
     return Vocabulary(phrases=tuple(phrases), synonyms=synonyms,
                       stopwords=frozenset(data["stopwords"]),
@@ -306,7 +306,7 @@ def fit_size(dims_m: tuple[float, float, float], target: tuple[float, float, flo
         cap = floor + math.log(max_stretch)
         for i in stiff:
             logs[i] = min(logs[i], cap)
-    return tuple(round(m * math.exp(s), 4) for m, s in zip(dims_m, logs, strict=True))  # type: ignore[return-value]
+    return tuple(round(m * math.exp(s), 5) for m, s in zip(dims_m, logs, strict=True))  # type: ignore[return-value]
 
 
 def stretch_of(dims_m: tuple[float, float, float], size: tuple[float, float, float]) -> float:

@@ -53,7 +53,8 @@ def object_mesh(obj: HouseObject, assets_dir: str | None = None) -> trimesh.Trim
 
 def house_meshes(house: House, assets_dir: str | None = None) -> list[SceneMesh]:
     """Floors, walls (with their door and window holes) and objects, in that order.
-    `assets_dir` (layout.assets_dir) resolves the objects' user asset files, if any."""
+    `assets_dir`: the asset library objects with an `asset_id` are drawn from (default
+    artifacts/assets)."""
     out = [SceneMesh("floor", room.id, floor_mesh(room)) for room in house.rooms]
     out += [SceneMesh("wall", wall.id, wall_mesh(wall)) for wall in house.walls]
     out += [SceneMesh("object", o.id, object_mesh(o, assets_dir)) for o in house.objects]

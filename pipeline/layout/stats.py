@@ -7,6 +7,7 @@ from dataclasses import dataclass, field
 
 from shapely.geometry import Polygon
 
+from pipeline.layout.matching import Matcher
 from schemas.house import House
 from schemas.rejection import Rejection
 
@@ -91,10 +92,13 @@ class LayoutStats:
     splits: dict[str, SplitStats] = field(default_factory=lambda: {s: SplitStats() for s in SPLITS})
     overall: SplitStats = field(default_factory=SplitStats)
     rejected_houses: Counter[str] = field(default_factory=Counter)
+    object_types_placed: Counter[tuple[str, bool]] = field(default_factory=Counter)
 
     def add_house(self, house: House) -> None:
         self.splits[house.split].add(house)
         self.overall.add(house)
+        self.object_types_placed.update((o.object_type, o.asset_id is not None)
+                                        for o in house.objects)
 
     def add_rejection(self, rejection: Rejection, split: str | None) -> None:
         """An unplaceable object (split: its house's) or a rejected house (split None)."""
@@ -122,3 +126,25 @@ class LayoutStats:
                 for key in COMPARED
             },
         }
+
+
+UNMATCHED_LISTED = 30
+
+
+def library_metrics(matcher: Matcher | None, placed: Counter[tuple[str, bool]]) -> dict:
+    """How many placed objects are drawn with a library model, and the most frequent types
+    that are not (with their counts)."""
+    total = sum(placed.values())
+    drawn = sum(n for (_, matched), n in placed.items() if matched)
+    unmatched = Counter({t: n for (t, matched), n in placed.items() if not matched})
+    table = matcher.table if matcher is not None else {}
+    return {
+        "models": len(matcher.library.models) if matcher and matcher.library else 0,
+        "catalogue_types_matched": sum(m is not None for m in table.values()),
+        "catalogue_types": len(table),
+        "placed_objects": total,
+        "placed_objects_with_model": drawn,
+        "placed_with_model_share": round(drawn / total, 4) if total else 0.0,
+        "top_unmatched_types": dict(sorted(unmatched.items(),
+                                           key=lambda kv: (-kv[1], kv[0]))[:UNMATCHED_LISTED]),
+    }

@@ -247,8 +247,10 @@ def write_pictures(house: House, out_dir: Path, assets_dir: str | None = None) -
 
 def show_house(house_id: str, artifacts: Artifacts, out_dir: Path,
                assets_dir: str | None = None) -> list[Path]:
-    """`divscene show house`: the PNG and GLB of one house from houses.parquet; objects with a
-    user asset need `assets_dir` (layout.assets_dir)."""
+    """`divscene show house`: the PNG and GLB of one house from houses.parquet. Objects drawn
+    with library models read them from `assets_dir` (default: the artifacts' assets/)."""
+    if assets_dir is None:
+        assets_dir = str(artifacts.root / "assets")
     return write_pictures(load_house(house_id, artifacts), Path(out_dir), assets_dir)
 
 

@@ -71,9 +71,11 @@ class ShapePart:
 def face_colours(mesh: trimesh.Trimesh) -> np.ndarray:
     """An (n_faces, 4) uint8 array of each face's colour, whatever visual the mesh carries."""
     visual = mesh.visual
-    if visual.kind == "texture":
-        visual = visual.to_color()
-    colours = np.asarray(visual.face_colors, dtype=np.uint8)
+    if visual.kind == "texture":  # the texels at the vertices' uv (to_color() has no faces)
+        vertex = np.asarray(visual.to_color().vertex_colors, dtype=np.uint8)
+        colours = trimesh.visual.color.vertex_to_face_color(vertex, mesh.faces)
+    else:
+        colours = np.asarray(visual.face_colors, dtype=np.uint8)
     if colours.shape != (len(mesh.faces), 4):
         raise WorldError(f"face colours have shape {colours.shape}, need ({len(mesh.faces)}, 4)")
     return colours

@@ -11,6 +11,8 @@
 #   catalogue's names (room and scene words are added from the catalogue itself).
 phrases:
   wall sconce: wall lamp
+  desk lamp: table lamp
+  bedside lamp: table lamp
   wall light: wall lamp
   flat screen tv: television
   flat screen: television
@@ -51,7 +53,6 @@ phrases:
   easy chair: armchair
   sun lounger: deckchair
   washing machine: washer
-  clothes washer: washer
   tumble dryer: dryer
   clothes dryer: dryer
   coffee machine: coffeemaker
@@ -111,9 +112,7 @@ phrases:
   gas range: cooker
   kitchen range: cooker
   step ladder: ladder
-  book shelf: bookcase
-  bookshelf: bookcase
-  bookshelves: bookcase
+  book shelf: shelf
   picture frame: picture
   photo frame: picture
   wall art: picture
@@ -137,7 +136,8 @@ synonyms:
   credenza: cabinet
   shelving: shelf
   shelves: shelf
-  bookcase: bookcase
+  bookcase: shelf
+  bookshelf: shelf
   nightstand: nightstand
   dresser: dresser
   chest: chest

@@ -1,0 +1,317 @@
+"""Matching catalogue objects to library models (pipeline/layout/matching.py) and drawing them
+(pipeline/layout/library_models.py, meshes.py): text, size and placement ranking, bounded
+stretch, determinism, the house JSON fields, textured meshes that fill the object's box, and
+the flat places small objects stand on."""
+
+from __future__ import annotations
+
+import itertools
+import json
+import random
+from pathlib import Path
+
+import numpy as np
+import polars as pl
+import pytest
+import trimesh
+from PIL import Image
+
+from pipeline.config import MatchParams
+from pipeline.layout.library_models import (
+    IndexedModel,
+    ModelLibrary,
+    fitted_mesh,
+    open_library,
+    unit_surfaces,
+)
+from pipeline.layout.matching import (
+    Matcher,
+    fit_size,
+    load_vocabulary,
+    match_table,
+    stretch_of,
+)
+from pipeline.layout.meshes import local_mesh, object_mesh, support_surfaces
+from schemas.catalogue import CatalogueObject
+from schemas.house import HouseObject, Vec3
+
+
+def entry(type_: str, size=((70, 90), (80, 100), (70, 90)), placement="floor_wall",
+          shape="chair") -> CatalogueObject:
+    (w, h, d) = size
+    return CatalogueObject.model_validate({
+        "type": type_, "placement": placement, "shape": shape,
+        "size_cm": {"width": list(w), "height": list(h), "depth": list(d)}})
+
+
+def model(asset_id: str, name: str, dims=(0.8, 0.9, 0.8), category="Living room",
+          tags=(), placement="floor", door=False) -> IndexedModel:
+    return IndexedModel(asset_id=asset_id, library="tiny", name=name, category=category,
+                        tags=list(tags), width_m=dims[0], height_m=dims[1], depth_m=dims[2],
+                        elevation_m=0.0, door_or_window=door,
+                        placement="opening" if door else placement,
+                        model_path=f"models/{asset_id}.glb")
+
+
+TINY = [
+    model("t.armchair", "Armchair", tags=["Seat"]),
+    model("t.chair_table", "Chair table", dims=(0.8, 0.75, 0.8), category="Kitchen"),
+    model("t.chair", "Chair", dims=(0.45, 0.9, 0.5), tags=["Seat"]),
+    model("t.tv", "Television", dims=(1.1, 0.7, 0.1), tags=["TV", "Electronics"],
+          placement="surface"),
+    model("t.phone", "Phone", dims=(0.2, 0.1, 0.2), tags=["Telephone"], placement="surface"),
+    model("t.door", "Door", dims=(0.9, 2.1, 0.15), category="Doors and windows", door=True),
+    model("t.bookcase", "Bookcase", dims=(1.0, 1.9, 0.4), tags=["Shelf"]),
+]
+
+
+def table(entries, models=TINY, threshold=0.5):
+    return match_table(entries, models, ["bedroom", "lobby"], threshold, 1.5)
+
+
+def test_armchair_finds_the_armchair_not_the_chair_table():
+    got = table([entry("armchair"), entry("lobby armchair")])
+    assert got["armchair"].asset_id == "t.armchair"
+    assert got["lobby armchair"].asset_id == "t.armchair"
+
+
+def test_head_noun_decides_a_desk_phone_is_no_tv():
+    phone = entry("desk phone", size=((18, 22), (8, 12), (18, 22)), placement="on_surface",
+                  shape="machine")
+    got = table([phone], models=[m for m in TINY if m.asset_id != "t.phone"])
+    assert got["desk phone"] is None
+    assert table([phone])["desk phone"].asset_id == "t.phone"
+
+
+def test_door_models_never_match_objects():
+    doors = [entry("door", size=((80, 100), (200, 220), (10, 20))),
+             entry("door stop", size=((5, 10), (2, 5), (5, 10)), placement="on_surface")]
+    got = table(doors, threshold=0.0)
+    assert all(m is None or m.asset_id != "t.door" for m in got.values())
+
+
+def test_aspect_mismatch_is_penalised():
+    # a long low bench is not drawn with a tall narrow bookcase, whatever the words
+    tall = [model("t.case", "Bench case", dims=(0.5, 1.9, 0.4))]
+    bench = entry("case bench", size=((150, 180), (40, 50), (40, 50)), shape="bench")
+    assert table([bench], models=tall)["case bench"] is None
+
+
+def test_synonyms_and_plurals_meet_on_both_sides():
+    got = table([entry("lobby couch", size=((180, 220), (80, 90), (80, 95)), shape="sofa"),
+                 entry("storage shelves", size=((90, 110), (180, 200), (35, 45)),
+                       shape="shelf")],
+                models=[model("t.sofa", "Sofa 3 seats", dims=(2.0, 0.85, 0.9)), *TINY])
+    assert got["lobby couch"].asset_id == "t.sofa"
+    assert got["storage shelves"].asset_id == "t.bookcase"
+
+
+def test_table_is_deterministic_whatever_the_order_of_models():
+    entries = [entry("armchair"), entry("chair"), entry("reading chair")]
+    first = table(entries)
+    shuffled = TINY[:]
+    random.Random(3).shuffle(shuffled)
+    assert table(list(reversed(entries)), models=shuffled) == first
+
+
+# A labelled set: real Sweet Home 3D names, tags and sizes; real catalogue types. True pairs
+# must match that model, false pairs must not (the type stays procedural or takes another).
+LABELLED_MODELS = [
+    model("r.clothes_rack", "Clothes rack", (1.3, 1.7, 0.5), "Bedroom", ["Clothes"]),
+    model("r.bread_box", "Bread box", (0.56, 0.28, 0.28), "Kitchen", [], "floor"),
+    model("r.washer", "Clothes washer", (0.6, 0.85, 0.6), "Bathroom", ["Appliance", "Laundry"]),
+    model("r.printer", "Inkjet printer and scanner", (0.45, 0.2, 0.35), "Office", ["Computer"],
+          "surface"),
+    model("r.towel_holder", "Paper towel holder", (0.3, 0.15, 0.12), "Kitchen", [], "surface"),
+    model("r.fridge", "Fridge", (0.6, 1.8, 0.65), "Kitchen", ["Appliance"]),
+    model("r.office_chair", "Office chair", (0.6, 1.0, 0.6), "Office", ["Seat"]),
+    model("r.bar_stool", "Bar stool", (0.4, 0.75, 0.4), "Kitchen", ["Seat"]),
+    model("r.coffee_table", "Coffee table", (1.2, 0.45, 0.6), "Living room", []),
+    model("r.bookcase", "Bookcase", (1.0, 1.9, 0.4), "Living room", ["Shelf"]),
+    model("r.tv", "Flat screen TV", (1.1, 0.7, 0.08), "Living room", ["Television"], "wall"),
+    model("r.table_lamp", "Desk lamp", (0.2, 0.45, 0.2), "Lights", [], "surface"),
+]
+LABELLED = [
+    ("stockroom garment rack", ((120, 160), (150, 180), (45, 60)), "floor_wall", "r.clothes_rack",
+     True),
+    ("magazine display rack", ((60, 90), (120, 160), (30, 45)), "floor_wall", "r.clothes_rack",
+     False),
+    ("shoe box", ((30, 35), (10, 13), (18, 22)), "on_surface", "r.bread_box", False),
+    ("under-bar glass washer", ((55, 60), (80, 85), (55, 60)), "floor_wall", "r.washer", False),
+    ("barcode scanner", ((15, 25), (10, 20), (15, 25)), "on_surface", "r.printer", False),
+    ("scalpel holder", ((10, 15), (10, 15), (8, 10)), "on_surface", "r.towel_holder", False),
+    ("lab refrigerator", ((60, 70), (170, 190), (60, 70)), "floor_wall", "r.fridge", True),
+    ("nurse office chair", ((55, 65), (90, 115), (55, 65)), "floor_middle", "r.office_chair",
+     True),
+    ("restaurant bar stool", ((35, 45), (70, 80), (35, 45)), "floor_middle", "r.bar_stool", True),
+    ("lobby coffee table", ((100, 130), (40, 50), (50, 70)), "floor_middle", "r.coffee_table",
+     True),
+    ("library bookshelf", ((90, 120), (180, 200), (30, 40)), "floor_wall", "r.bookcase", True),
+    ("break room tv", ((100, 130), (60, 80), (5, 10)), "wall", "r.tv", True),
+    ("desk phone", ((18, 22), (8, 12), (18, 22)), "on_surface", "r.tv", False),
+    ("decorative table lamp", ((20, 30), (40, 60), (20, 30)), "on_surface", "r.table_lamp", True),
+]
+
+
+@pytest.mark.parametrize(("type_", "size", "placement", "asset_id", "right"), LABELLED)
+def test_labelled_pairs(type_, size, placement, asset_id, right):
+    got = table([entry(type_, size, placement)], models=LABELLED_MODELS)[type_]
+    if right:
+        assert got is not None and got.asset_id == asset_id
+    else:
+        assert got is None or got.asset_id != asset_id
+
+
+def test_vocabulary_file_is_consistent():
+    vocab = load_vocabulary()
+    assert vocab.tokens("Chests of drawers") == ["dresser"]
+    assert vocab.tokens("TV couches") == ["television", "sofa"]
+    assert vocab.head("drum of oil") == "drum"
+    assert vocab.head("bedside nightstand") == "nightstand"
+
+
+# ----- fitting --------------------------------------------------------------------------
+
+
+def test_fitted_size_stays_in_the_box_and_within_the_stretch_bound():
+    rng = np.random.default_rng(0)
+    for _ in range(500):
+        dims = tuple(rng.uniform(0.01, 3.0, 3))
+        target = tuple(rng.uniform(0.01, 3.0, 3))
+        k = float(rng.uniform(1.0, 2.0))
+        got = fit_size(dims, target, k)
+        assert all(g <= t + 1e-4 for g, t in zip(got, target, strict=True))
+        assert stretch_of(dims, got) <= k * (1 + 1e-3)
+
+
+def test_a_model_of_the_right_proportions_takes_the_drawn_size():
+    assert fit_size((1.0, 2.0, 0.5), (0.9, 1.8, 0.45), 1.5) == (0.9, 1.8, 0.45)
+    # twice as deep as the model's proportions allow: the depth stays, the rest shrinks
+    w, h, d = fit_size((1.0, 1.0, 1.0), (2.0, 2.0, 1.0), 1.5)
+    assert d == 1.0 and w == pytest.approx(1.5) and h == pytest.approx(1.5)
+
+
+# ----- a tiny library on disk ----------------------------------------------------------
+
+
+def _textured_box(extents) -> trimesh.Trimesh:
+    mesh = trimesh.creation.box(extents=extents)
+    uv = np.random.default_rng(0).uniform(0, 1, (len(mesh.vertices), 2))
+    image = Image.fromarray(np.full((4, 4, 3), (200, 40, 40), np.uint8))
+    mesh.visual = trimesh.visual.TextureVisuals(uv=uv, image=image)
+    return mesh
+
+
+def _table_mesh(w, h, d) -> trimesh.Trimesh:
+    """A table model: a top and four legs, off-centre in its own file."""
+    mesh = local_mesh("table", (w, h, d), (0.5, 0.3, 0.1))
+    mesh.apply_translation((3.0, 1.0, -2.0))
+    return mesh
+
+
+def write_library(root: Path, models: list[IndexedModel],
+                  meshes: dict[str, trimesh.Trimesh]) -> Path:
+    (root / "models").mkdir(parents=True)
+    rows = [dict(m.__dict__) for m in models]
+    pl.DataFrame(rows).write_parquet(root / "index.parquet")
+    for asset_id, mesh in meshes.items():
+        mesh.export(root / "models" / f"{asset_id}.glb")
+    return root
+
+
+@pytest.fixture
+def library(tmp_path) -> ModelLibrary:
+    models = [model("t.armchair", "Armchair", (0.8, 0.9, 0.8)),
+              model("t.table", "Table", (1.2, 0.75, 0.8))]
+    root = write_library(tmp_path / "assets", models, {
+        "t.armchair": _textured_box((0.8, 0.9, 0.8)), "t.table": _table_mesh(1.2, 0.75, 0.8)})
+    lib = open_library(root)
+    assert lib is not None
+    return lib
+
+
+@pytest.fixture(scope="module")
+def real_catalogue():
+    from pipeline.layout.catalogue import load_catalogue
+
+    return load_catalogue()
+
+
+def obj(asset_id=None, size=(0.6, 0.8, 0.7), yaw=90) -> HouseObject:
+    return HouseObject(
+        id="room-0/armchair-0", object_type="armchair", name="oak armchair", room_id="room-0",
+        position=Vec3(x=2.0, y=size[1] / 2, z=3.0), yaw_deg=yaw,
+        size=Vec3(x=size[0], y=size[1], z=size[2]), support="floor", placement="floor_wall",
+        shape="chair", material="oak", rgb=(0.5, 0.3, 0.1), asset_id=asset_id,
+        asset_library="tiny" if asset_id else None, match_score=0.9 if asset_id else None)
+
+
+def test_house_json_records_the_match():
+    o = obj("t.armchair")
+    back = HouseObject.model_validate_json(o.model_dump_json())
+    assert (back.asset_id, back.asset_library, back.match_score) == ("t.armchair", "tiny", 0.9)
+    assert json.loads(obj().model_dump_json())["asset_id"] is None
+
+
+def test_library_mesh_is_textured_and_fills_the_box_exactly(library, tmp_path):
+    o = obj("t.armchair")
+    mesh = object_mesh(o, assets_dir=tmp_path / "assets")
+    assert mesh.visual.kind == "texture"
+    # yaw 90: width along z, depth along x
+    assert np.allclose(mesh.extents, [0.7, 0.8, 0.6], atol=1e-6)
+    assert np.allclose(mesh.bounds[0], [2.0 - 0.35, 0.0, 3.0 - 0.3], atol=1e-6)
+
+
+def test_missing_library_is_one_clear_line(tmp_path):
+    with pytest.raises(FileNotFoundError, match="asset index"):
+        object_mesh(obj("t.armchair"), assets_dir=tmp_path / "nowhere")
+
+
+def test_things_stand_on_the_model_top_not_inside_it(library):
+    unit = library.surfaces("t.table")
+    assert len(unit) == 1 and unit[0].y == pytest.approx(1.0, abs=1e-6)
+    table_obj = obj("t.table", size=(1.2, 0.75, 0.8), yaw=0)
+    (top,) = support_surfaces(table_obj, unit)
+    assert top.y == pytest.approx(0.75, abs=1e-6)
+    assert top.x1 - top.x0 > 1.0 and top.z1 - top.z0 > 0.6
+
+
+def test_shelf_levels_are_found_on_a_model():
+    shelf = fitted_mesh(local_mesh("rack", (1.0, 1.8, 0.4), (0.5, 0.5, 0.5)), (1, 1, 1))
+    levels = sorted(round(s.y, 2) for s in unit_surfaces(shelf))
+    assert len(levels) >= 4 and levels[-1] == 1.0
+
+
+def test_furnished_objects_use_the_matcher(library, real_catalogue):
+    from pipeline.layout.furnish import make_items
+    from pipeline.layout.naming import Namer
+    from pipeline.layout.select import Pick
+    from schemas.house import Room
+
+    entries = [o for s in real_catalogue.scene_types() for o in real_catalogue.scene(s).objects]
+    armchair = next(e for e in entries if e.type == "reading armchair")
+    matcher = Matcher({"reading armchair": table([armchair], models=library.models)[
+        "reading armchair"]}, library, 1.5)
+    room = Room(id="room-0", room_type="bedroom", floor_polygon=[], floor_material="oak",
+                floor_rgb=(0.5, 0.5, 0.5), wall_material="paint", wall_rgb=(0.9, 0.9, 0.9))
+    namer = Namer(real_catalogue.modifiers, None, [], [])
+    items = make_items(room, [Pick(entry=armchair, count=1)], namer, np.random.default_rng(0),
+                       matcher)
+    (item,) = items
+    assert item.match is not None and item.match.asset_id == "t.armchair"
+    assert stretch_of(item.match.dims_m, item.size) <= 1.5 + 1e-3
+
+
+def test_build_matcher_off_or_without_library_matches_nothing(real_catalogue):
+    from pipeline.layout.matching import build_matcher
+
+    m = build_matcher(None, real_catalogue, MatchParams())
+    assert m.table and all(v is None for v in m.table.values())
+
+
+def test_match_pairs_are_stable_in_itertools_order():
+    # the table does not depend on the order entries come in
+    entries = [entry("armchair"), entry("chair"), entry("bookcase", ((90, 110), (180, 200),
+                                                                      (35, 45)), shape="shelf")]
+    tables = [table(list(p)) for p in itertools.permutations(entries)]
+    assert all(t == tables[0] for t in tables)
