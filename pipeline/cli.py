@@ -44,19 +44,14 @@ def show_house(
     house_id: str,
     artifacts: Path = ArtifactsOpt,
     out: Path = OutOpt,
-    params: Path = typer.Option(Path("params.yaml"), "--params",
-                                help="Its layout.assets_dir holds the objects' user assets."),
 ) -> None:
-    """A top-down PNG (rooms, doors, windows, labelled objects) and a GLB of one house."""
-    from pipeline.config import load_params
+    """A top-down PNG (rooms, doors, windows, labelled objects) and a GLB of one house (its
+    library models from the artifacts' assets/)."""
     from pipeline.pictures.house import write_pictures
     from pipeline.pictures.load import load_house
 
     house = load_house(house_id, Artifacts(artifacts))
-    assets_dir = None
-    if any(o.asset for o in house.objects):  # only then are the params needed
-        assets_dir = load_params(params).layout.assets_dir
-    _report(write_pictures(house, Path(out), assets_dir))
+    _report(write_pictures(house, Path(out), str(Path(artifacts) / "assets")))
 
 
 @show_app.command("grid")
