@@ -26,6 +26,35 @@ stages:
     metrics:
       - artifacts/descriptions/metrics.json
 
+  assets:
+    cmd: python -m stages.assets
+    deps:
+      - stages/assets.py
+      - stages/common.py
+      - pipeline/config.py
+      - pipeline/parquet.py
+      - pipeline/checkpoint.py
+      - pipeline/execution.py
+      - pipeline/progress.py
+      - pipeline/paths.py
+      - pipeline/ray_backend.py
+      - schemas/base.py
+      - pipeline/assets
+      - schemas/asset.py
+      - schemas/rejection.py
+    params:
+      - assets
+    outs:
+      - artifacts/assets/index.parquet
+      - artifacts/assets/models
+      - artifacts/assets/textures.parquet
+      - artifacts/assets/textures
+      - artifacts/assets/rejected.parquet
+      - artifacts/assets/sources.json
+    metrics:
+      - artifacts/assets/metrics.json:
+          cache: false
+
   layout:
     cmd: python -m stages.layout
     deps:

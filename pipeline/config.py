@@ -7,7 +7,14 @@ from pathlib import Path
 from typing import Literal
 
 import yaml
-from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator
+from pydantic import (
+    BaseModel,
+    ConfigDict,
+    Field,
+    ValidationError,
+    field_validator,
+    model_validator,
+)
 
 REPO_ROOT = Path(__file__).resolve().parent.parent
 DEFAULT_PARAMS = REPO_ROOT / "params.yaml"
@@ -92,6 +99,45 @@ class LayoutParams(Section):
     split: SplitParams = Field(default_factory=SplitParams)
 
 
+class AssetSource(Section):
+    """One place models come from (pipeline/assets/sources.py)."""
+
+    kind: Literal["debian", "sh3f", "objathor"]
+    package: str | None = None  # debian: the package name
+    version: str | None = None  # debian: the exact version apt-get downloads
+    sha256: str | None = Field(None, pattern=r"^[0-9a-f]{64}$")  # debian: of the .deb
+    path: str | None = None  # sh3f: a folder of .sh3f files; objathor: a version's folder
+    max_assets: int = Field(0, ge=0)  # objathor: the first N uids in sorted order; 0: all
+
+    @model_validator(mode="after")
+    def _fields_of_kind(self) -> AssetSource:
+        needed = {"debian": ("package", "version", "sha256"), "sh3f": ("path",),
+                  "objathor": ("path",)}[self.kind]
+        missing = [name for name in needed if getattr(self, name) is None]
+        if missing:
+            raise ValueError(f"a {self.kind} source needs {', '.join(missing)}")
+        return self
+
+
+def _default_asset_sources() -> list[AssetSource]:
+    return [
+        AssetSource(kind="debian", package="sweethome3d-furniture", version="1.8-1",
+                    sha256="3ccb90c63f9525e887a767b9cd5c8b6933b8b6b2973a615a5359ee68a2118668"),
+        AssetSource(kind="debian", package="sweethome3d", version="7.0.2+dfsg-3",
+                    sha256="54bce4394ae763da1ffccff8f025565ce7161dc6934371e07480034ef155c411"),
+    ]
+
+
+class AssetsParams(Section):
+    # sources: models from assets.sources; procedural: no library, today's procedural shapes
+    library: Literal["sources", "procedural"] = "sources"
+    sources: list[AssetSource] = Field(default_factory=_default_asset_sources)
+    cache_dir: str = ".cache/assets"  # fetched packages, kept across runs
+    max_triangles: int = Field(2000, ge=12, le=1_000_000)  # per model, after decimation
+    texture_px: int = Field(256, ge=1, le=8192)  # longest side of a model's texture atlas
+    catalogue_texture_px: int = Field(512, ge=1, le=8192)  # floor / wall textures
+
+
 class SimParams(Section):
     width: int = Field(300, ge=16, le=4096)
     height: int = Field(300, ge=16, le=4096)
@@ -164,6 +210,7 @@ class Params(Section):
     seed: int = Field(0, ge=0, le=2**63 - 1)
     execution: ExecutionParams = Field(default_factory=ExecutionParams)
     describe: DescribeParams = Field(default_factory=DescribeParams)
+    assets: AssetsParams = Field(default_factory=AssetsParams)
     layout: LayoutParams = Field(default_factory=LayoutParams)
     sim: SimParams = Field(default_factory=SimParams)
     grid: GridParams = Field(default_factory=GridParams)

@@ -1,0 +1,1 @@
+"""The asset library: fetch free 3D model libraries, convert their models, index them."""

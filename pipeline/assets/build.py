@@ -1,0 +1,207 @@
+"""Library files to the asset directory: converted models, their index, the textures catalogue,
+and every model that could not be used with its reason (stage `assets`)."""
+
+from __future__ import annotations
+
+import functools
+import io
+import zipfile
+from collections import Counter
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from PIL import Image
+
+from pipeline.assets.catalogue import (
+    Catalogue,
+    CatalogueError,
+    centimetres,
+    is_true,
+    licence_id,
+    model_rotation,
+    parse_catalogue,
+    placement_of,
+    slug,
+    tags_of,
+)
+from pipeline.assets.convert import ConversionError, TargetBox, convert, glb_bytes
+from pipeline.assets.convert import load_obj_from_zip as _load_obj
+from pipeline.assets.sources import LibraryFile
+from schemas.asset import AssetRecord, TextureRecord
+from schemas.rejection import Rejection
+
+PLUGIN_CATALOGUE = "PluginFurnitureCatalog.properties"
+JAR_FURNITURE = "com/eteks/sweethome3d/io/DefaultFurnitureCatalog.properties"
+JAR_TEXTURES = "com/eteks/sweethome3d/io/DefaultTexturesCatalog.properties"
+JAR_LIBRARY = "SweetHome3D-default"
+
+
+@dataclass(frozen=True)
+class ModelJob:
+    """Everything one worker needs to convert one model (picklable)."""
+
+    asset_id: str
+    library: str
+    archive: Path
+    entry: dict[str, str]
+    licence: str
+    licence_text: str
+    source_sha256: str
+
+
+@dataclass
+class Plan:
+    jobs: list[ModelJob] = field(default_factory=list)
+    textures: list[tuple[TextureRecord, Path, str]] = field(default_factory=list)  # + member
+    rejected: list[Rejection] = field(default_factory=list)
+
+
+def reject(item_id: str, reason: str, detail: str) -> Rejection:
+    return Rejection(stage="assets", item_id=item_id, reason=reason, detail=detail)
+
+
+def plan_sweethome3d(files: list[LibraryFile]) -> Plan:
+    """The models and textures of Sweet Home 3D library files, in file then catalogue order."""
+    plan = Plan()
+    seen: set[str] = set()
+    for lib in files:
+        if lib.kind not in ("sh3f", "jar"):
+            continue
+        member = JAR_FURNITURE if lib.kind == "jar" else PLUGIN_CATALOGUE
+        try:
+            catalogue = _read_catalogue(lib.path, member)
+        except CatalogueError as exc:
+            plan.rejected.append(reject(lib.path.name, "unreadable", str(exc)))
+            continue
+        library = JAR_LIBRARY if lib.kind == "jar" else lib.path.stem
+        _plan_models(plan, catalogue, library, lib, seen)
+        if lib.kind == "jar":
+            _plan_textures(plan, lib)
+    return plan
+
+
+def _read_catalogue(archive: Path, member: str) -> Catalogue:
+    try:
+        with zipfile.ZipFile(archive) as zf, zf.open(member) as fp:
+            return parse_catalogue(fp, f"{archive.name}:{member}")
+    except (zipfile.BadZipFile, KeyError, OSError) as exc:
+        raise CatalogueError(f"{archive}: no readable {member} ({exc})") from None
+
+
+def _plan_models(plan: Plan, catalogue: Catalogue, library: str, lib: LibraryFile,
+                 seen: set[str]) -> None:
+    text = catalogue.header.get("license", "").strip()
+    ident = licence_id(text)
+    for entry in catalogue.entries:
+        asset_id = f"{slug(library)}.{slug(entry['id'].split('#')[-1])}"
+        if asset_id in seen:
+            plan.rejected.append(reject(asset_id, "duplicate", f"{entry['id']} in {lib.path.name}"
+                                        " has the id of an earlier model"))
+            continue
+        seen.add(asset_id)
+        if ident is None:
+            plan.rejected.append(reject(asset_id, "not_free_licence",
+                                        f"{lib.path.name}: licence {text!r}"))
+            continue
+        plan.jobs.append(ModelJob(asset_id, library, lib.path, entry, ident, text,
+                                  lib.source_sha256))
+
+
+def _plan_textures(plan: Plan, lib: LibraryFile) -> None:
+    try:
+        catalogue = _read_catalogue(lib.path, JAR_TEXTURES)
+    except CatalogueError as exc:
+        plan.rejected.append(reject(lib.path.name, "unreadable", str(exc)))
+        return
+    text = catalogue.header.get("license", "").strip()
+    ident = licence_id(text)
+    for entry in catalogue.entries:
+        texture_id = f"{slug(JAR_LIBRARY)}.{slug(entry['id'].split('#')[-1])}"
+        if ident is None:
+            plan.rejected.append(reject(texture_id, "not_free_licence", f"licence {text!r}"))
+            continue
+        try:
+            record = TextureRecord(
+                texture_id=texture_id, library=JAR_LIBRARY, source_id=entry["id"],
+                name=entry.get("name", ""), category=entry.get("category", ""),
+                width_m=centimetres(entry, "width"), height_m=centimetres(entry, "height"),
+                licence=ident, licence_text=text, creator=entry.get("creator", ""),
+                source_sha256=lib.source_sha256, image_path=f"textures/{texture_id}.png")
+        except CatalogueError as exc:
+            plan.rejected.append(reject(texture_id, "unreadable", str(exc)))
+            continue
+        plan.textures.append((record, lib.path, entry.get("image", "").lstrip("/")))
+
+
+@functools.lru_cache(maxsize=16)
+def _open_zip(path: Path) -> zipfile.ZipFile:
+    """One open archive per process: each worker reads many models of the same few files."""
+    return zipfile.ZipFile(path)
+
+
+def convert_job(job: ModelJob, max_triangles: int, texture_px: int,
+                models_dir: Path) -> AssetRecord | Rejection:
+    """Convert one model and write its GLB; what cannot be used comes back as a Rejection."""
+    entry = job.entry
+    try:
+        width, depth, height = (centimetres(entry, k) for k in ("width", "depth", "height"))
+        if min(width, depth, height) <= 0:
+            raise ConversionError("degenerate", f"size {width} x {depth} x {height} m")
+        elevation = centimetres(entry, "elevation", 0.0)
+        rotation = model_rotation(entry)
+        if not entry.get("model"):
+            raise ConversionError("unreadable", "no model")
+        meshes = _load_obj(_open_zip(job.archive), entry["model"])
+        mesh, n_textures = convert(meshes, TargetBox(width, height, depth, rotation),
+                                   max_triangles, texture_px)
+    except CatalogueError as exc:
+        return reject(job.asset_id, "unreadable", f"{job.archive.name} {entry['id']}: {exc}")
+    except ConversionError as exc:
+        return reject(job.asset_id, exc.reason, f"{job.archive.name} {entry['id']}: {exc}")
+    door_or_window = is_true(entry, "doorOrWindow")
+    path = f"models/{job.asset_id}.glb"
+    (models_dir / f"{job.asset_id}.glb").write_bytes(glb_bytes(mesh))
+    return AssetRecord(
+        asset_id=job.asset_id, library=job.library, source_id=entry["id"],
+        name=entry.get("name", ""), category=entry.get("category", ""), tags=tags_of(entry),
+        width_m=width, depth_m=depth, height_m=height, elevation_m=elevation,
+        door_or_window=door_or_window,
+        placement=placement_of(width, depth, height, elevation, door_or_window),
+        licence=job.licence, licence_text=job.licence_text, creator=entry.get("creator", ""),
+        source_sha256=job.source_sha256, source_triangles=sum(len(m.faces) for m in meshes),
+        triangles=len(mesh.faces), textures=n_textures, model_path=path)
+
+
+def write_texture(record: TextureRecord, archive: Path, member: str, out_dir: Path,
+                  texture_px: int) -> Rejection | None:
+    try:
+        data = _open_zip(archive).read(member)
+        image = Image.open(io.BytesIO(data))
+        image = image.convert("RGBA" if image.mode in ("RGBA", "LA", "P") else "RGB")
+    except (KeyError, OSError, ValueError) as exc:
+        return reject(record.texture_id, "unreadable", f"{archive.name}:{member}: {exc}")
+    if max(image.size) > texture_px:
+        scale = texture_px / max(image.size)
+        size = (max(1, round(image.size[0] * scale)), max(1, round(image.size[1] * scale)))
+        image = image.resize(size, Image.Resampling.LANCZOS)
+    image.save(out_dir / f"{record.texture_id}.png", format="PNG", optimize=False)
+    return None
+
+
+def summary(records: list[AssetRecord], rejected: list[Rejection],
+            textures: list[TextureRecord]) -> dict:
+    triangles = [r.triangles for r in records]
+    return {
+        "models": len(records),
+        "models_per_library": dict(sorted(Counter(r.library for r in records).items())),
+        "doors_and_windows": sum(r.door_or_window for r in records),
+        "placement": dict(sorted(Counter(r.placement for r in records).items())),
+        "rejected": len(rejected),
+        "rejected_by_reason": dict(sorted(Counter(r.reason for r in rejected).items())),
+        "triangles_total": sum(triangles),
+        "triangles_mean": round(sum(triangles) / len(triangles), 1) if triangles else 0.0,
+        "triangles_max": max(triangles, default=0),
+        "source_triangles_total": sum(r.source_triangles for r in records),
+        "textured_models": sum(r.textures > 0 for r in records),
+        "textures": len(textures),
+    }

@@ -1,0 +1,252 @@
+"""One source model to one normalised, decimated, textured GLB.
+
+The output convention (schemas/asset.py): metres, +y up, front +z, origin at the centre of the
+bottom of the bounding box, the box sized exactly to the catalogue's width x height x depth.
+Every material ends up in one texture atlas (trimesh packs flat colours as texels), so a model is
+one trimesh.Trimesh with TextureVisuals whatever its source had.
+"""
+
+from __future__ import annotations
+
+import io
+import posixpath
+import zipfile
+from dataclasses import dataclass
+
+import fast_simplification
+import numpy as np
+import trimesh
+from fast_simplification import _replay
+from PIL import Image
+from trimesh.resolvers import Resolver
+from trimesh.visual import TextureVisuals
+from trimesh.visual.material import PBRMaterial, SimpleMaterial
+
+# A box side below this share of the largest side is taken as flat (a poster, a socket plate):
+# it is centred, not stretched to the catalogue's size from nothing.
+FLAT_SHARE = 1e-4
+# A flat colour becomes a square of texels this wide in the atlas: the atlas packer leaves its
+# padding transparent black, and a bilinear or downscaled lookup must not reach it.
+SWATCH_PX = 8
+# A decimated part still above this multiple of its triangle budget is thinned (see _thin).
+THIN_ABOVE = 1.5
+
+
+class ConversionError(ValueError):
+    """A model cannot be converted; `reason` is the rejection code (unreadable, degenerate)."""
+
+    def __init__(self, reason: str, detail: str) -> None:
+        super().__init__(detail)
+        self.reason = reason
+
+
+@dataclass(frozen=True)
+class TargetBox:
+    width_m: float  # x
+    height_m: float  # y
+    depth_m: float  # z
+    rotation: list[list[float]] | None = None  # row-major 3x3, applied before fitting the box
+
+
+class ZipFolderResolver(Resolver):
+    """Reads the files an OBJ names (its MTL, the MTL's textures) from one folder of a zip."""
+
+    def __init__(self, archive: zipfile.ZipFile, folder: str) -> None:
+        self.archive = archive
+        self.folder = folder.strip("/")
+        self._lower = {n.lower(): n for n in archive.namelist()}
+
+    def get(self, name: str) -> bytes:
+        path = posixpath.normpath(posixpath.join(self.folder, name.replace("\\", "/")))
+        real = self._lower.get(path.lstrip("/").lower())
+        if real is None:
+            raise KeyError(name)
+        return self.archive.read(real)
+
+    def keys(self):  # the resolver interface; nothing iterates it here
+        return iter(())
+
+    def write(self, key: str, value: object) -> None:
+        raise OSError("read-only")
+
+    def namespaced(self, namespace: str) -> ZipFolderResolver:
+        return ZipFolderResolver(self.archive, posixpath.join(self.folder, namespace))
+
+
+def load_obj_from_zip(archive: zipfile.ZipFile, member: str) -> list[trimesh.Trimesh]:
+    """The meshes of an OBJ inside a zip, one per material, with their MTL and textures."""
+    member = member.lstrip("/")
+    try:
+        data = archive.read(member)
+    except KeyError:
+        raise ConversionError("unreadable", f"{member}: not in the archive") from None
+    resolver = ZipFolderResolver(archive, posixpath.dirname(member))
+    try:
+        scene = trimesh.load(io.BytesIO(data), file_type="obj", resolver=resolver, force="scene",
+                             group_material=True, skip_materials=False, process=False)
+    except Exception as exc:  # trimesh raises many kinds on a bad file
+        raise ConversionError("unreadable", f"{member}: {type(exc).__name__}: {exc}") from None
+    return scene_meshes(scene)
+
+
+def scene_meshes(scene: trimesh.Scene) -> list[trimesh.Trimesh]:
+    """Every triangle mesh of a scene in world coordinates, in the scene graph's order."""
+    meshes = []
+    for node in scene.graph.nodes_geometry:
+        transform, name = scene.graph[node]
+        geometry = scene.geometry[name]
+        if isinstance(geometry, trimesh.Trimesh) and len(geometry.faces):
+            mesh = geometry.copy()
+            mesh.apply_transform(transform)
+            meshes.append(mesh)
+    return meshes
+
+
+def convert(meshes: list[trimesh.Trimesh], box: TargetBox, max_triangles: int,
+            texture_px: int) -> tuple[trimesh.Trimesh, int]:
+    """The normalised single mesh, and how many texture images the source used."""
+    meshes = [m for m in meshes if len(m.faces)]
+    if not meshes:
+        raise ConversionError("degenerate", "no triangles")
+    n_textures = len({id(img) for m in meshes if (img := _image(m)) is not None})
+    meshes = [_with_texture(m, texture_px) for m in meshes]
+    meshes = _decimate_all(meshes, max_triangles)
+    mesh = trimesh.util.concatenate(meshes) if len(meshes) > 1 else meshes[0]
+    if box.rotation is not None:
+        _rotate(mesh, np.asarray(box.rotation, dtype=np.float64))
+    _fit_box(mesh, box)
+    _shrink_atlas(mesh, texture_px)
+    return mesh, n_textures
+
+
+def _image(mesh: trimesh.Trimesh) -> Image.Image | None:
+    material = getattr(mesh.visual, "material", None)
+    if isinstance(material, PBRMaterial):
+        return material.baseColorTexture
+    return getattr(material, "image", None)
+
+
+def _with_texture(mesh: trimesh.Trimesh, texture_px: int) -> trimesh.Trimesh:
+    """Textures downscaled to fit texture_px; a part without a texture (or UVs) gets a swatch of
+    its flat colour, every UV at the swatch's centre."""
+    visual = mesh.visual
+    image = _image(mesh)
+    has_uv = isinstance(visual, TextureVisuals) and visual.uv is not None and len(visual.uv)
+    if has_uv and image is not None:
+        small = _fit_image(image, texture_px)
+        material = visual.material
+        if isinstance(material, PBRMaterial):
+            material.baseColorTexture = small
+        else:
+            material.image = small
+        return mesh
+    colour = _main_colour(mesh)
+    swatch = Image.new("RGBA", (SWATCH_PX, SWATCH_PX), tuple(int(c) for c in colour))
+    material = SimpleMaterial(image=swatch)
+    uv = np.full((len(mesh.vertices), 2), 0.5)
+    mesh.visual = TextureVisuals(uv=uv, material=material)
+    return mesh
+
+
+def _main_colour(mesh: trimesh.Trimesh) -> np.ndarray:
+    material = getattr(mesh.visual, "material", None)
+    if material is not None and getattr(material, "main_color", None) is not None:
+        return np.asarray(material.main_color, dtype=np.uint8)
+    colours = getattr(mesh.visual, "face_colors", None)
+    if colours is not None and len(colours):
+        return np.asarray(colours[0], dtype=np.uint8)
+    return np.array([200, 200, 200, 255], dtype=np.uint8)
+
+
+def _fit_image(image: Image.Image, texture_px: int) -> Image.Image:
+    mode = "RGBA" if image.mode in ("RGBA", "LA", "P") else "RGB"
+    image = image.convert(mode)
+    if max(image.size) <= texture_px:
+        return image
+    scale = texture_px / max(image.size)
+    size = (max(1, round(image.size[0] * scale)), max(1, round(image.size[1] * scale)))
+    return image.resize(size, Image.Resampling.LANCZOS)
+
+
+def _decimate_all(meshes: list[trimesh.Trimesh], max_triangles: int) -> list[trimesh.Trimesh]:
+    """Each part decimated to a share of the budget that grows with the square root of its
+    triangles, so a small part (a tree's trunk beside 100k leaves) keeps its shape; materials
+    keep their own parts. A part never shrinks below 4 triangles."""
+    counts = np.array([len(m.faces) for m in meshes], dtype=np.float64)
+    if counts.sum() <= max_triangles:
+        return meshes
+    weights = np.sqrt(counts)
+    targets = np.minimum(counts, np.maximum(4, max_triangles * weights / weights.sum()))
+    return [_decimate(m, int(t)) if len(m.faces) > t else m for m, t in zip(meshes, targets,
+                                                                            strict=True)]
+
+
+def _decimate(mesh: trimesh.Trimesh, target: int) -> trimesh.Trimesh:
+    """Quadric decimation; each kept vertex keeps the UV of a source vertex collapsed into it.
+    Parts made of many separate pieces (a tree's leaves) cannot collapse far: of what is left
+    above the target, an evenly spaced subset of the triangles is kept."""
+    mesh.remove_unreferenced_vertices()
+    points = np.ascontiguousarray(mesh.vertices, dtype=np.float64)
+    faces = np.ascontiguousarray(mesh.faces, dtype=np.int32)
+    new_points, new_faces, collapses = fast_simplification.simplify(
+        points, faces, target_count=target, return_collapses=True)
+    mapping = _replay.compute_indice_mapping(collapses, len(points))
+    if mapping.max(initial=-1) + 1 != len(new_points):  # isolated points: let replay renumber
+        new_points, new_faces, mapping = fast_simplification.replay_simplification(
+            points, faces, collapses)
+    if not len(new_faces) or not np.all(np.isfinite(new_points)):
+        return _thin(mesh, target)
+    uv = mesh.visual.uv
+    new_uv = np.zeros((len(new_points), 2))
+    kept = mapping >= 0
+    new_uv[mapping[kept]] = uv[kept]  # the last source vertex mapped to each new one wins
+    visual = TextureVisuals(uv=new_uv, material=mesh.visual.material)
+    out = trimesh.Trimesh(new_points, new_faces, visual=visual, process=False)
+    return _thin(out, target) if len(out.faces) > THIN_ABOVE * target else out
+
+
+def _thin(mesh: trimesh.Trimesh, target: int) -> trimesh.Trimesh:
+    if len(mesh.faces) <= target:
+        return mesh
+    keep = np.linspace(0, len(mesh.faces) - 1, target).round().astype(np.int64)
+    out = mesh.submesh([keep], append=True, repair=False)
+    out.remove_unreferenced_vertices()
+    return out
+
+
+def _rotate(mesh: trimesh.Trimesh, rotation: np.ndarray) -> None:
+    transform = np.eye(4)
+    transform[:3, :3] = rotation
+    mesh.apply_transform(transform)  # trimesh flips the winding itself for a mirroring matrix
+
+
+def _fit_box(mesh: trimesh.Trimesh, box: TargetBox) -> None:
+    lo, hi = mesh.bounds
+    extents = hi - lo
+    if not np.all(np.isfinite(extents)) or extents.max() <= 0:
+        raise ConversionError("degenerate", f"bounding box {extents.tolist()}")
+    target = np.array([box.width_m, box.height_m, box.depth_m])
+    flat = extents < FLAT_SHARE * extents.max()
+    scale = np.where(flat, 1.0, target / np.where(flat, 1.0, extents))
+    centre = (lo + hi) / 2
+    offset = np.array([-centre[0], -lo[1], -centre[2]]) * scale
+    if flat[1]:
+        offset[1] = -centre[1]
+    transform = np.diag([*scale, 1.0])
+    transform[:3, 3] = offset
+    mesh.apply_transform(transform)
+    if mesh.area <= 0:
+        raise ConversionError("degenerate", "zero surface area")
+
+
+def _shrink_atlas(mesh: trimesh.Trimesh, texture_px: int) -> None:
+    material = mesh.visual.material
+    if isinstance(material, PBRMaterial):
+        if material.baseColorTexture is not None:
+            material.baseColorTexture = _fit_image(material.baseColorTexture, texture_px)
+    elif getattr(material, "image", None) is not None:
+        material.image = _fit_image(material.image, texture_px)
+
+
+def glb_bytes(mesh: trimesh.Trimesh) -> bytes:
+    return mesh.export(file_type="glb", include_normals=False)

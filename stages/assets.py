@@ -1,0 +1,84 @@
+"""Stage `assets`: free 3D model libraries to artifacts/assets/.
+
+Fetches `assets.sources` once into `assets.cache_dir` (Debian packages, sha256 pinned), converts
+every model (pipeline/assets/convert.py) and writes models/<asset_id>.glb, index.parquet
+(AssetRecord), textures/<texture_id>.png, textures.parquet (TextureRecord), rejected.parquet
+(Rejection: unreadable, not_free_licence, degenerate, duplicate), sources.json (each source's
+checksum, for the publish manifest) and metrics.json. With `assets.library: procedural` it
+writes the same files, empty: layout then draws today's procedural shapes.
+"""
+
+from __future__ import annotations
+
+from functools import partial
+from pathlib import Path
+
+from pipeline.assets.build import Plan, convert_job, plan_sweethome3d, summary, write_texture
+from pipeline.assets.sources import LibraryFile, SourceError, library_files
+from pipeline.checkpoint import replaced_dir
+from pipeline.config import Params
+from pipeline.execution import map_ordered
+from pipeline.parquet import write_records
+from pipeline.paths import Artifacts
+from pipeline.progress import write_json
+from schemas.asset import AssetRecord, TextureRecord
+from schemas.rejection import Rejection
+from stages.common import StageError, run_stage
+
+
+def run(params: Params, artifacts: Artifacts) -> dict:
+    settings = params.assets
+    out = artifacts.stage_dir("assets")
+    files: list[LibraryFile] = []
+    if settings.library == "sources":
+        try:
+            files = library_files(settings.sources, Path(settings.cache_dir).expanduser())
+        except SourceError as exc:
+            raise StageError(str(exc)) from None
+    plan = plan_sweethome3d(files)
+    records: list[AssetRecord] = []
+    rejected: list[Rejection] = list(plan.rejected)
+    textures: list[TextureRecord] = []
+    with replaced_dir(out / "models") as models_tmp, replaced_dir(out / "textures") as tex_tmp:
+        work = partial(convert_job, max_triangles=settings.max_triangles,
+                       texture_px=settings.texture_px, models_dir=models_tmp)
+        for result in map_ordered(work, plan.jobs, params.execution, "assets"):
+            (records if isinstance(result, AssetRecord) else rejected).append(result)
+        textures = _write_textures(plan, tex_tmp, settings.catalogue_texture_px, rejected)
+    write_records(out / "index.parquet", AssetRecord, records)
+    write_records(out / "textures.parquet", TextureRecord, textures)
+    write_records(out / "rejected.parquet", Rejection, rejected)
+    write_json(out / "sources.json", _sources(files))
+    metrics = {"library": settings.library, **summary(records, rejected, textures)}
+    write_json(out / "metrics.json", metrics)
+    return metrics
+
+
+def _write_textures(plan: Plan, out_dir: Path, texture_px: int,
+                    rejected: list[Rejection]) -> list[TextureRecord]:
+    kept = []
+    for record, archive, member in plan.textures:
+        problem = write_texture(record, archive, member, out_dir, texture_px)
+        if problem is None:
+            kept.append(record)
+        else:
+            rejected.append(problem)
+    return kept
+
+
+def _sources(files: list[LibraryFile]) -> list[dict]:
+    """One row per source the models came from: what it is and its checksum."""
+    rows: dict[str, dict] = {}
+    for lib in files:
+        row = rows.setdefault(lib.origin, {"source": lib.origin, "kind": lib.kind,
+                                           "sha256": lib.source_sha256, "files": []})
+        row["files"].append(lib.path.name)
+    return list(rows.values())
+
+
+def main(argv: list[str] | None = None) -> int:
+    return run_stage("assets", run, argv)
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -1,0 +1,317 @@
+"""The assets stage: catalogue parsing, model conversion (size, axes, origin, budget, colours),
+the stage's outputs and rejections, licences and credits, the package cache and its errors,
+and the real Sweet Home 3D libraries."""
+
+from __future__ import annotations
+
+import io
+import zipfile
+from pathlib import Path
+
+import numpy as np
+import pytest
+import trimesh
+from PIL import Image
+
+from pipeline.assets import sources as sources_mod
+from pipeline.assets.catalogue import licence_id, parse_catalogue, placement_of
+from pipeline.assets.convert import TargetBox, convert, glb_bytes, load_obj_from_zip
+from pipeline.assets.library import credits, credits_markdown, load_index, load_model
+from pipeline.assets.sources import SourceError, fetch_deb, sha256_file
+from pipeline.config import AssetSource, parse_params
+from pipeline.parquet import read_records
+from pipeline.paths import Artifacts
+from schemas.rejection import Rejection
+from stages.assets import run
+from stages.common import StageError
+
+# A raw box 2 x 4 x 1 (x, y, z) in arbitrary units, z up as many exporters write it: the top
+# face (raw +y end, y=4) is made of metal, the rest of textured wood.
+BOX_OBJ = """mtllib box.mtl
+v 10 0 0
+v 12 0 0
+v 12 4 0
+v 10 4 0
+v 10 0 1
+v 12 0 1
+v 12 4 1
+v 10 4 1
+vt 0 0
+vt 1 0
+vt 1 1
+vt 0 1
+usemtl wood
+f 1/1 2/2 6/3 5/4
+f 1/1 5/2 8/3 4/4
+f 2/1 3/2 7/3 6/4
+f 1/1 4/2 3/3 2/4
+f 5/1 6/2 7/3 8/4
+usemtl metal
+f 4/1 8/2 7/3 3/4
+"""
+BOX_MTL = """newmtl wood
+Kd 1 1 1
+map_Kd wood.png
+newmtl metal
+Kd 1 0 0
+"""
+FLAT_OBJ = "v 0 0 0\nv 1 0 0\nv 2 0 0\nf 1 2 3\n"  # all on one line: no area
+
+
+def _png() -> bytes:
+    image = Image.new("RGB", (4, 4), (30, 160, 40))
+    buf = io.BytesIO()
+    image.save(buf, format="PNG")
+    return buf.getvalue()
+
+
+def _properties(licence: str, models: list[dict[str, str]]) -> bytes:
+    lines = ["# a test catalogue", "id=Test#lib", "name=Test catalogue", f"license={licence}"]
+    for n, model in enumerate(models, start=1):
+        lines += [f"{key}#{n}={value}" for key, value in model.items()]
+    return ("\n".join(lines) + "\n").encode("latin-1")
+
+
+def _model(ident: str, name: str, obj: str, **extra: str) -> dict[str, str]:
+    return {"id": f"Test#{ident}", "name": name, "category": "Living room",
+            "tags": "Wooden, Box", "model": obj, "width": "50", "depth": "40", "height": "80",
+            "doorOrWindow": "false", "creator": "Ann Author", **extra}
+
+
+# x' = x, y' = -z, z' = y: the raw +y end becomes the front (+z), raw z-up becomes y-up.
+Z_UP_TO_Y_UP = "1 0 0 0 0 -1 0 1 0"
+
+
+def make_sh3f(path: Path, licence: str = "Creative Commons Attribution 3.0 license") -> Path:
+    models = [
+        _model("box", "Wooden box", "/test/box/box.obj", modelRotation=Z_UP_TO_Y_UP,
+               elevation="0"),
+        _model("missing", "Missing model", "/test/nothing/nothing.obj"),
+        _model("flat", "Flat thing", "/test/flat/flat.obj"),
+        _model("window", "Small window", "/test/box/box.obj", doorOrWindow="true",
+               elevation="90", creator="Bo Builder"),
+    ]
+    with zipfile.ZipFile(path, "w") as zf:
+        zf.writestr("PluginFurnitureCatalog.properties", _properties(licence, models))
+        zf.writestr("test/box/box.obj", BOX_OBJ)
+        zf.writestr("test/box/box.mtl", BOX_MTL)
+        zf.writestr("test/box/wood.png", _png())
+        zf.writestr("test/flat/flat.obj", FLAT_OBJ)
+    return path
+
+
+def _params(folder: Path, **assets: object):
+    return parse_params({"execution": {"workers": 1},
+                         "assets": {"sources": [{"kind": "sh3f", "path": str(folder)}],
+                                    **assets}})
+
+
+@pytest.fixture()
+def library(tmp_path: Path) -> Path:
+    folder = tmp_path / "libs"
+    folder.mkdir()
+    make_sh3f(folder / "TestLib.sh3f")
+    make_sh3f(folder / "NonFree.sh3f", licence="Creative Commons Attribution-NonCommercial 3.0")
+    return folder
+
+
+# ---- catalogue parsing ----------------------------------------------------------------------
+
+def test_properties_escapes_unicode_and_continuation_lines() -> None:
+    text = (b"license=Public domain\n"
+            b"id#1=A#chair\n"
+            b"name#1=Caf\\u00e9 chair \\\n    deluxe\n"
+            b"tags#1=caf\xe9, wood\\, oak\n"
+            b"category#1 : Kitchen\n"
+            b"id#3=A#table\n")
+    catalogue = parse_catalogue(io.BytesIO(text), "test")
+    assert catalogue.header == {"license": "Public domain"}
+    assert [e["id"] for e in catalogue.entries] == ["A#chair", "A#table"]
+    chair = catalogue.entries[0]
+    assert chair["name"] == "Café chair deluxe"
+    assert chair["tags"] == "café, wood, oak"  # ISO-8859-1 and an escaped comma
+    assert chair["category"] == "Kitchen"
+
+
+@pytest.mark.parametrize(("text", "ident"), [
+    ("Public domain", "cc0-1.0"),
+    ("Creative Commons Attribution 3.0 license", "cc-by-3.0"),
+    ("Creative Commons Attribution 3.0 United States license  Copyright 2008", "cc-by-3.0-us"),
+    ("GNU GPL / CC-BY 3.0  © Emmanuel Puybaret / eTeks", "cc-by-3.0"),
+    ("Creative Commons Attribution-NonCommercial 3.0", None),
+    ("CC BY-ND 4.0", None),
+    ("All rights reserved", None),
+])
+def test_licence_identifiers(text: str, ident: str | None) -> None:
+    assert licence_id(text) == ident
+
+
+def test_placement_from_size_and_elevation() -> None:
+    assert placement_of(0.9, 0.3, 1.3, 0.9, True) == "opening"
+    assert placement_of(0.6, 0.6, 0.8, 1.7, False) == "ceiling"  # a pendant lamp
+    assert placement_of(0.6, 0.4, 0.8, 1.45, False) == "wall"  # an upper cabinet
+    assert placement_of(0.1, 0.1, 0.2, 0.0, False) == "surface"  # a cup
+    assert placement_of(2.0, 0.9, 0.8, 0.0, False) == "floor"  # a sofa
+
+
+# ---- conversion -----------------------------------------------------------------------------
+
+def _box_meshes(tmp_path: Path) -> list[trimesh.Trimesh]:
+    archive = zipfile.ZipFile(make_sh3f(tmp_path / "one.sh3f"))
+    return load_obj_from_zip(archive, "/test/box/box.obj")
+
+
+def test_conversion_fits_the_box_with_y_up_front_z_and_bottom_centre_origin(
+        tmp_path: Path) -> None:
+    meshes = _box_meshes(tmp_path)
+    rotation = [[1, 0, 0], [0, 0, -1], [0, 1, 0]]
+    mesh, n_textures = convert(meshes, TargetBox(0.5, 0.8, 0.4, rotation), 1000, 64)
+    assert n_textures == 1
+    np.testing.assert_allclose(mesh.bounds, [[-0.25, 0.0, -0.2], [0.25, 0.8, 0.2]], atol=1e-9)
+    # the metal (red) face, raw +y, is now the front: every red texel sits at z = +depth/2
+    image = np.asarray(mesh.visual.material.image.convert("RGB"))
+    h, w = image.shape[:2]
+    uv = mesh.visual.uv
+    texel = image[((1 - uv[:, 1]) * h).astype(int).clip(0, h - 1),
+                  (uv[:, 0] * w).astype(int).clip(0, w - 1)]
+    red = (texel[:, 0] > 200) & (texel[:, 1] < 50)
+    assert red.any() and np.allclose(mesh.vertices[red, 2], 0.2)
+    green = (texel[:, 1] > 120) & (texel[:, 0] < 60)  # the wood texture kept too
+    assert green.any()
+
+
+def test_conversion_decimates_to_the_budget_and_is_byte_deterministic(tmp_path: Path) -> None:
+    sphere = trimesh.creation.icosphere(subdivisions=5)  # 20,480 triangles
+    sphere.visual = trimesh.visual.TextureVisuals(
+        uv=np.c_[sphere.vertices[:, 0] * 0.5 + 0.5, sphere.vertices[:, 1] * 0.5 + 0.5],
+        material=trimesh.visual.material.SimpleMaterial(image=Image.new("RGB", (512, 512),
+                                                                         (9, 9, 200))))
+    box = TargetBox(1.0, 2.0, 0.5)
+    first, _ = convert([sphere.copy()], box, 500, 64)
+    second, _ = convert([sphere.copy()], box, 500, 64)
+    assert len(first.faces) <= 500
+    assert max(first.visual.material.image.size) <= 64
+    np.testing.assert_allclose(first.extents, [1.0, 2.0, 0.5], atol=1e-9)
+    assert glb_bytes(first) == glb_bytes(second)
+
+
+# ---- the stage ------------------------------------------------------------------------------
+
+def test_stage_writes_models_index_and_rejections(library: Path, tmp_path: Path) -> None:
+    artifacts = Artifacts(tmp_path / "artifacts")
+    metrics = run(_params(library), artifacts)
+    out = artifacts.root / "assets"
+    records = load_index(out)
+    assert [r.asset_id for r in records] == ["testlib.box", "testlib.window"]
+    box, window = records
+    assert (box.library, box.name, box.category, box.tags) == (
+        "TestLib", "Wooden box", "Living room", ["Wooden", "Box"])
+    assert (box.width_m, box.depth_m, box.height_m) == (0.5, 0.4, 0.8)
+    assert (box.licence, box.creator, box.placement) == ("cc-by-3.0", "Ann Author", "floor")
+    assert box.source_sha256 == sha256_file(library / "TestLib.sh3f")
+    assert (window.door_or_window, window.placement, window.elevation_m) == (True, "opening", 0.9)
+    mesh = load_model(out, "testlib.box")
+    assert isinstance(mesh.visual, trimesh.visual.TextureVisuals)
+    assert mesh.visual.material.image is not None
+    np.testing.assert_allclose(mesh.bounds, [[-0.25, 0, -0.2], [0.25, 0.8, 0.2]], atol=1e-6)
+    assert load_model(out, "testlib.box") is mesh  # cached per process
+    rejected = {r.item_id: r.reason for r in read_records(out / "rejected.parquet", Rejection)}
+    assert rejected == {"testlib.missing": "unreadable", "testlib.flat": "degenerate",
+                        "nonfree.box": "not_free_licence", "nonfree.missing": "not_free_licence",
+                        "nonfree.flat": "not_free_licence", "nonfree.window": "not_free_licence"}
+    assert metrics["models"] == 2 and metrics["rejected_by_reason"]["not_free_licence"] == 4
+    glb = (out / "models" / "testlib.box.glb").read_bytes()
+    run(_params(library), artifacts)  # a second run: the same bytes
+    assert (out / "models" / "testlib.box.glb").read_bytes() == glb
+
+
+def test_procedural_library_writes_empty_outputs(tmp_path: Path) -> None:
+    artifacts = Artifacts(tmp_path / "artifacts")
+    params = parse_params({"assets": {"library": "procedural",
+                                      "sources": [{"kind": "sh3f", "path": "/nonexistent"}]}})
+    metrics = run(params, artifacts)
+    assert metrics["models"] == 0
+    assert load_index(artifacts.root / "assets") == []
+
+
+def test_credits_list_libraries_and_the_creators_of_models_used(library: Path,
+                                                                tmp_path: Path) -> None:
+    artifacts = Artifacts(tmp_path / "artifacts")
+    run(_params(library), artifacts)
+    records = load_index(artifacts.root / "assets")
+    used = credits(records, used=["testlib.window"])
+    assert [(c.library, c.licence, c.models_used, c.creators) for c in used] == [
+        ("TestLib", "cc-by-3.0", 1, ["Bo Builder"])]
+    table = credits_markdown(credits(records))
+    assert "| TestLib | cc-by-3.0" in table and "Ann Author, Bo Builder" in table
+
+
+# ---- sources: cache, checksums, errors ------------------------------------------------------
+
+def _deb_source(sha: str) -> AssetSource:
+    return AssetSource(kind="debian", package="some-pkg", version="1.0-1", sha256=sha)
+
+
+def test_a_cached_package_is_not_fetched_again(tmp_path: Path,
+                                               monkeypatch: pytest.MonkeyPatch) -> None:
+    deb = tmp_path / "some-pkg_1.0-1_all.deb"
+    deb.write_bytes(b"package bytes")
+    calls: list[str] = []
+    monkeypatch.setattr(sources_mod, "_apt_download", lambda *a: calls.append("fetch"))
+    assert fetch_deb(_deb_source(sha256_file(deb)), tmp_path) == deb
+    assert calls == []
+
+
+def test_a_checksum_mismatch_is_one_clear_line(tmp_path: Path) -> None:
+    (tmp_path / "some-pkg_1.0-1_all.deb").write_bytes(b"tampered")
+    with pytest.raises(SourceError) as err:
+        fetch_deb(_deb_source("0" * 64), tmp_path)
+    message = str(err.value)
+    assert "\n" not in message and "does not match the pinned" in message
+
+
+def test_no_apt_stops_the_stage_with_how_to_fetch(tmp_path: Path,
+                                                  monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.setattr(sources_mod.shutil, "which", lambda name: None)
+    params = parse_params({"assets": {"cache_dir": str(tmp_path / "cache")}})
+    with pytest.raises(StageError) as err:
+        run(params, Artifacts(tmp_path / "artifacts"))
+    message = str(err.value)
+    assert "\n" not in message
+    assert ".sh3f" in message and "assets.library: procedural" in message
+
+
+def test_a_folder_without_libraries_is_one_clear_line(tmp_path: Path) -> None:
+    with pytest.raises(StageError, match="no .sh3f file in"):
+        run(_params(tmp_path), Artifacts(tmp_path / "artifacts"))
+
+
+# ---- the real libraries ---------------------------------------------------------------------
+
+@pytest.mark.slow
+def test_real_sweethome3d_libraries(tmp_path: Path) -> None:
+    """The pinned Debian packages (fetched into the project's cache like `make repro` does):
+    the catalogues hold the models the issue counts, and the first models of each convert."""
+    from pipeline.assets.build import convert_job, plan_sweethome3d
+    from pipeline.assets.sources import library_files
+    from pipeline.config import REPO_ROOT, load_params
+
+    settings = load_params(REPO_ROOT / "params.yaml").assets
+    files = library_files(settings.sources, REPO_ROOT / settings.cache_dir)
+    plan = plan_sweethome3d(files)
+    per_library: dict[str, int] = {}
+    for job in plan.jobs:
+        per_library[job.library] = per_library.get(job.library, 0) + 1
+    assert per_library == {"BlendSwap-CC-0": 175, "BlendSwap-CC-BY": 135, "KatorLegaz": 90,
+                           "Reallusion": 25, "Scopia": 395, "SweetHome3D-default": 100}
+    assert len(plan.textures) == 26
+    first = {}
+    for job in plan.jobs:
+        first.setdefault(job.library, job)
+    for job in first.values():
+        record = convert_job(job, 500, 64, tmp_path)
+        assert not isinstance(record, Rejection), record
+        mesh = trimesh.load(tmp_path / f"{record.asset_id}.glb", force="mesh")
+        np.testing.assert_allclose(mesh.extents, [record.width_m, record.height_m,
+                                                  record.depth_m], rtol=1e-3)
+        assert abs(mesh.bounds[0][1]) < 1e-6 and len(mesh.faces) <= 500 * 1.5
