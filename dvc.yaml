@@ -37,6 +37,7 @@ stages:
       - pipeline/execution.py
       - pipeline/progress.py
       - pipeline/paths.py
+      - pipeline/local_backend.py
       - pipeline/ray_backend.py
       - schemas/base.py
       - pipeline/assets
@@ -52,8 +53,7 @@ stages:
       - artifacts/assets/rejected.parquet
       - artifacts/assets/sources.json
     metrics:
-      - artifacts/assets/metrics.json:
-          cache: false
+      - artifacts/assets/metrics.json
 
   layout:
     cmd: python -m stages.layout

@@ -20,7 +20,7 @@ from pipeline.config import Params
 from pipeline.execution import map_ordered
 from pipeline.parquet import write_records
 from pipeline.paths import Artifacts
-from pipeline.progress import write_json
+from pipeline.progress import write_json, write_metrics
 from schemas.asset import AssetRecord, TextureRecord
 from schemas.rejection import Rejection
 from stages.common import StageError, run_stage
@@ -49,9 +49,9 @@ def run(params: Params, artifacts: Artifacts) -> dict:
     write_records(out / "textures.parquet", TextureRecord, textures)
     write_records(out / "rejected.parquet", Rejection, rejected)
     write_json(out / "sources.json", _sources(files))
-    metrics = {"library": settings.library, **summary(records, rejected, textures)}
-    write_json(out / "metrics.json", metrics)
-    return metrics
+    metrics = {"procedural": settings.library == "procedural",
+               **summary(records, rejected, textures)}
+    return write_metrics(out / "metrics.json", metrics)
 
 
 def _write_textures(plan: Plan, out_dir: Path, texture_px: int,
