@@ -131,6 +131,7 @@ stages:
       - pipeline/grid.py
       - pipeline/layout  # the scene meshes the frames are rendered from
       - pipeline/pictures
+      - prompts/render  # floor, wall and outside finishes of the textured frames
       - schemas/episode.py
       - artifacts/houses/houses.parquet
       - artifacts/grid/grids.parquet
@@ -207,6 +208,7 @@ stages:
       - pipeline/grid.py
       - pipeline/planning.py
       - prompts/instruct
+      - prompts/render
       - schemas/eval.py
       - artifacts/houses/houses.parquet
       - artifacts/grid/grids.parquet

@@ -82,6 +82,11 @@ sim:
   visibility_distance_m: 1.5
   min_visible_pixels: 10
   renderer: raster    # raster (numpy, TinyRenderer's frames ~7x faster), tiny (pybullet), egl (GPU)
+  shading: textured   # raster: textured (textures, sun, sky and ground) or flat (TinyRenderer's)
+  textures_dir: artifacts/assets/textures  # the texture catalogue (assets stage)
+  sun_direction: [0.36, 0.8, 0.48]  # towards the sun, house frame (y up), when a house has none
+  light_ambient: 0.55
+  light_sun: 0.5
 
 grid:
   cell_size_m: 0.25

@@ -150,6 +150,21 @@ class SimParams(Section):
     visibility_distance_m: float = Field(1.5, gt=0.0, le=20.0)
     min_visible_pixels: int = Field(10, ge=1)
     renderer: Literal["tiny", "egl", "raster"] = "raster"  # bench/bench_renderers.py
+    # raster only: textured (textures, sun and ambient light, sky and ground) or flat
+    # (TinyRenderer's flat colours on white, as tiny and egl draw)
+    shading: Literal["textured", "flat"] = "textured"
+    textures_dir: str | None = "artifacts/assets/textures"  # the assets stage's catalogue
+    # the light when a house has no lighting record: towards the sun (house frame, y up)
+    sun_direction: tuple[float, float, float] = (0.36, 0.8, 0.48)
+    light_ambient: float = Field(0.55, ge=0.0, le=2.0)
+    light_sun: float = Field(0.5, ge=0.0, le=2.0)
+
+    @field_validator("sun_direction")
+    @classmethod
+    def _sun_is_a_direction(cls, v: tuple[float, float, float]) -> tuple[float, float, float]:
+        if sum(c * c for c in v) <= 0.0:
+            raise ValueError(f"needs a non-zero direction, got {list(v)}")
+        return v
 
 
 class GridParams(Section):

@@ -43,6 +43,7 @@ from pipeline.planning import (
 )
 from pipeline.seeding import item_rng
 from pipeline.sim import Agent, Camera, World, WorldError
+from pipeline.sim.shading import colour_stats
 from schemas.base import Image
 from schemas.episode import Cell, Episode, Pose, Step
 from schemas.grid import GridRecord
@@ -75,6 +76,8 @@ class HouseEpisodes:
     frames_rendered: int = 0
     done_target_pixels: list[int] = field(default_factory=list)  # per episode, in order
     done_target_cut: list[bool] = field(default_factory=list)  # touches the frame's edge
+    # per step frame: (distinct colours, pure-white share), for the metrics
+    frame_colours: list[tuple[int, float]] = field(default_factory=list)
 
 
 @dataclass(frozen=True, eq=False)
@@ -390,6 +393,12 @@ def episodes_wanted(split: str, params: EpisodesParams) -> int:
     return params.per_train_house if split == "train" else params.per_eval_house
 
 
+def frame_colour_stats(image: bytes) -> tuple[int, float]:
+    """(distinct colours, pure-white share) of an encoded frame (channel order does not
+    matter to either)."""
+    return colour_stats(cv2.imdecode(np.frombuffer(image, dtype=np.uint8), cv2.IMREAD_COLOR))
+
+
 def house_episodes(house: House, grid: ReachableGrid, params: Params,
                    world: World | None = None) -> HouseEpisodes:
     """All episodes of one house (the world is built here unless one is passed in)."""
@@ -419,6 +428,7 @@ def house_episodes(house: House, grid: ReachableGrid, params: Params,
                 result.done_target_cut.append(goal.cut_at_edge)
                 used_types.add(target.name)
         result.frames_rendered = house_sim.frames_rendered
+        result.frame_colours = [frame_colour_stats(s.image.bytes) for s in result.steps]
     finally:
         if own_world:
             world.close()
@@ -496,6 +506,8 @@ class MetricsAccumulator:
         self.houses_skipped = 0
         self.visible_steps = 0
         self.steps = 0
+        self.frame_colours: list[int] = []
+        self.frame_white: list[float] = []
 
     def add(self, result: HouseEpisodes) -> None:
         self.houses_per_split[result.split] += 1
@@ -515,6 +527,8 @@ class MetricsAccumulator:
         self.done_cut += sum(result.done_target_cut)
         self.steps += len(result.steps)
         self.visible_steps += sum(s.target_visible for s in result.steps)
+        self.frame_colours += [n for n, _ in result.frame_colours]
+        self.frame_white += [w for _, w in result.frame_colours]
         self.add_rejections(result.rejections)
 
     def add_rejections(self, rejections: Iterable[Rejection]) -> None:
@@ -544,4 +558,18 @@ class MetricsAccumulator:
             "steps_target_visible": self.visible_steps,
             "rejects_by_reason": dict(sorted(self.reasons.items())),
             "frames_rendered": self.frames,
+            "frame_colours": self.colour_metrics(),
+        }
+
+    def colour_metrics(self) -> dict[str, float]:
+        """Of the steps' frames: distinct colours and pure-white pixels (the white void)."""
+        if not self.frame_colours:
+            return {"frames": 0}
+        white = np.asarray(self.frame_white)
+        return {
+            "frames": len(self.frame_colours),
+            "distinct_colours_median": float(np.median(self.frame_colours)),
+            "distinct_colours_min": int(min(self.frame_colours)),
+            "white_pixels_mean_pct": round(float(white.mean()) * 100, 4),
+            "frames_over_1pct_white_pct": round(float((white > 0.01).mean()) * 100, 2),
         }

@@ -434,6 +434,8 @@ def test_stage_tables_and_metrics(stage_runs):
     assert [s.episode_id for s in steps if s.step == 0] == [e.episode_id for e in episodes]
     assert len(steps) == sum(e.n_actions for e in episodes) == metrics["steps"]
     assert metrics["episodes"] == len(episodes)
+    assert metrics["frame_colours"]["frames"] == len(steps)
+    assert metrics["frame_colours"]["distinct_colours_median"] > 50
     assert metrics["episodes_per_split"]["train"] == sum(e.split == "train" for e in episodes)
     assert metrics["houses_skipped_no_grid"] == 1
     assert [r.item_id for r in rejected if r.reason == "no_grid"] == ["house-000003"]

@@ -21,7 +21,9 @@ from schemas.house import House
 from tests.houses import real_houses as build_real_houses
 
 SIM = SimParams(renderer="tiny")  # the reference
-RASTER = SIM.model_copy(update={"renderer": "raster"})
+# the flat shading is TinyRenderer's look; the textured one (the default) is tested in
+# tests/test_textured.py against these flat frames, masks equal
+RASTER = SIM.model_copy(update={"renderer": "raster", "shading": "flat"})
 LIGHTING = Lighting(LIGHT_DIRECTION, LIGHT["lightAmbientCoeff"], LIGHT["lightDiffuseCoeff"],
                     LIGHT["lightSpecularCoeff"])
 

@@ -10,7 +10,9 @@ from typing import Literal
 import numpy as np
 import trimesh
 
+from pipeline.layout.surfaces import textured_floor, textured_wall
 from pipeline.layout.walls import floor_mesh, wall_mesh
+from pipeline.sim.textures import TextureCatalogue
 from schemas.house import House, HouseObject
 
 try:  # the object meshes come from pipeline/layout/meshes.py; boxes stand in until it exists
@@ -51,12 +53,19 @@ def object_mesh(obj: HouseObject, assets_dir: str | None = None) -> trimesh.Trim
     return _object_mesh(obj, assets_dir)
 
 
-def house_meshes(house: House, assets_dir: str | None = None) -> list[SceneMesh]:
+def house_meshes(house: House, assets_dir: str | None = None,
+                 textures: TextureCatalogue | None = None) -> list[SceneMesh]:
     """Floors, walls (with their door and window holes) and objects, in that order.
     `assets_dir`: the asset library objects with an `asset_id` are drawn from (default
-    artifacts/assets)."""
-    out = [SceneMesh("floor", room.id, floor_mesh(room)) for room in house.rooms]
-    out += [SceneMesh("wall", wall.id, wall_mesh(wall)) for wall in house.walls]
+    artifacts/assets). With a texture catalogue (sim.textures_dir) floors and walls carry
+    their finishes' textures (pipeline/layout/surfaces.py), else their flat colours."""
+    floors = [(room, floor_mesh(room)) for room in house.rooms]
+    walls = [(wall, wall_mesh(wall)) for wall in house.walls]
+    if textures is not None:
+        floors = [(room, textured_floor(mesh, room, textures)) for room, mesh in floors]
+        walls = [(wall, textured_wall(mesh, wall, textures)) for wall, mesh in walls]
+    out = [SceneMesh("floor", room.id, mesh) for room, mesh in floors]
+    out += [SceneMesh("wall", wall.id, mesh) for wall, mesh in walls]
     out += [SceneMesh("object", o.id, object_mesh(o, assets_dir)) for o in house.objects]
     return out
 

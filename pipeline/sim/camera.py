@@ -21,9 +21,14 @@ import numpy as np
 import pybullet as p
 import shapely
 
+from pipeline.config import SimParams
 from pipeline.grid import object_footprint
-from pipeline.sim.coords import heading_xz
+from pipeline.sim.coords import heading_xz, to_pybullet
+from pipeline.sim.raster import TexturedLook
+from pipeline.sim.shading import SunLight
+from pipeline.sim.textures import catalogue_or_none, load_finishes
 from pipeline.sim.world import World
+from schemas.house import House
 
 NEAR_M = 0.05
 FAR_M = 30.0
@@ -31,6 +36,30 @@ FAR_M = 30.0
 # reproducible; ambient dominates so an object's pixels keep its colour on every face.
 LIGHT_DIRECTION = (0.3, -0.4, 1.0)
 LIGHT = {"lightAmbientCoeff": 0.6, "lightDiffuseCoeff": 0.35, "lightSpecularCoeff": 0.05}
+
+
+def sun_light(house: House, sim: SimParams) -> SunLight:
+    """The house's `lighting` record when it has one, else the params' light (sim.*). The
+    record's intensities scale the params' ambient and sun relative to the record's defaults,
+    its colour tints both."""
+    record = getattr(house, "lighting", None)
+    if record is None:
+        sun = sim.sun_direction
+        return SunLight(to_pybullet(np.array(sun)).tolist(), (sim.light_ambient,) * 3,
+                        (sim.light_sun,) * 3)
+    defaults = type(record).model_fields
+    ambient = sim.light_ambient * record.ambient_intensity / defaults["ambient_intensity"].default
+    sun = sim.light_sun * record.sun_intensity / defaults["sun_intensity"].default
+    rgb = np.asarray(record.rgb, dtype=np.float64)
+    d = record.sun_direction
+    return SunLight(to_pybullet(np.array([d.x, d.y, d.z])).tolist(), tuple(ambient * rgb),
+                    tuple(sun * rgb))
+
+
+def textured_look(world: World) -> TexturedLook:
+    """What the textured raster frames of this world are drawn with."""
+    return TexturedLook(sun_light(world.house, world.sim), load_finishes().outside,
+                        catalogue_or_none(world.sim.textures_dir))
 
 
 class PoseLike(Protocol):
@@ -66,7 +95,8 @@ class Camera:
 
             self._raster = Rasterizer(world, Lighting(
                 LIGHT_DIRECTION, LIGHT["lightAmbientCoeff"], LIGHT["lightDiffuseCoeff"],
-                LIGHT["lightSpecularCoeff"]), meshes=world.meshes)
+                LIGHT["lightSpecularCoeff"]), meshes=world.meshes,
+                textured=textured_look(world) if sim.shading == "textured" else None)
 
     def view_matrix(self, pose: PoseLike) -> tuple[float, ...]:
         sim = self.world.sim

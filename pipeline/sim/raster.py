@@ -25,10 +25,22 @@ taken from the face's plane, so that coplanar faces tie exactly.
 from __future__ import annotations
 
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
+from pipeline.sim.coords import to_pybullet_faces
+from pipeline.sim.shading import (
+    MIN_COS,
+    Atlas,
+    OutsideLook,
+    SunLight,
+    outside_colours,
+    pyramid_of,
+    sky_light,
+    uv_maps,
+)
+from pipeline.sim.textures import Outside, TextureCatalogue, finish_image, tile_size
 from pipeline.sim.world import KIND_ORDER, SceneMeshLike, World, WorldError, shape_parts
 
 # TinyRenderer drops triangles whose doubled screen area is below this (degenerate).
@@ -53,6 +65,15 @@ class Lighting:
 
 
 @dataclass(frozen=True)
+class TexturedLook:
+    """How `sim.shading: textured` draws: the light, the outside, the floors' catalogue."""
+
+    sun: SunLight
+    outside: Outside | None
+    catalogue: TextureCatalogue | None
+
+
+@dataclass(frozen=True)
 class SceneTriangles:
     """A house's triangles in pybullet's frame, grouped by body (contiguous runs)."""
 
@@ -65,6 +86,7 @@ class SceneTriangles:
     chunk_size: np.ndarray  # (k,)
     chunk_centre: np.ndarray  # (k, 3) bounding-sphere centres
     chunk_radius: np.ndarray  # (k,)
+    surfaces: Surfaces | None = None  # textured shading only
 
     @property
     def n(self) -> int:
@@ -125,31 +147,142 @@ def snap_planes(normals: np.ndarray, offsets: np.ndarray,
     return normals[chosen], offsets[chosen]
 
 
+@dataclass(frozen=True)
+class Surfaces:
+    """What the textured shading needs per triangle (the last row: the background)."""
+
+    lit: np.ndarray  # (n + 1, 3) float32: face colour (0-255) or texture multiplier, times light
+    texture: np.ndarray  # (n + 1,) int64 atlas index, -1 for a face colour
+    uv: np.ndarray  # (n + 1, 2, 4) float64 point on the plane -> texture coordinates
+    density: np.ndarray  # (n + 1,) level-0 texels per metre on the face
+    atlas: Atlas
+    outside: OutsideLook | None
+
+
+@dataclass
+class _Collected:
+    corners: list = field(default_factory=list)
+    rgba: list = field(default_factory=list)
+    normals: list = field(default_factory=list)
+    bodies: list = field(default_factory=list)
+    uv: list = field(default_factory=list)  # per face (3, 2) corner uv, or None per part
+    texture: list = field(default_factory=list)  # per face image key, -1 none
+    multiplier: list = field(default_factory=list)
+    images: dict = field(default_factory=dict)  # id(image) -> (key, pyramid)
+
+
+def mesh_texture(mesh) -> tuple[object, np.ndarray, np.ndarray] | None:
+    """(image, per-vertex uv, rgb multiplier in [0, 1]) of a textured trimesh, else None."""
+    visual = mesh.visual
+    if visual.kind != "texture" or getattr(visual, "uv", None) is None:
+        return None
+    material = visual.material
+    image = getattr(material, "baseColorTexture", None)
+    factor = getattr(material, "baseColorFactor", None)
+    if image is None:
+        image = getattr(material, "image", None)
+        factor = getattr(material, "diffuse", None)
+    if image is None or len(visual.uv) != len(mesh.vertices):
+        return None
+    rgb = np.ones(3) if factor is None else np.asarray(factor, dtype=np.float64)[:3]
+    if rgb.max() > 1.0:  # trimesh keeps colours as uint8
+        rgb = rgb / 255.0
+    return image, np.asarray(visual.uv, dtype=np.float64), rgb
+
+
+def _collect(world: World, meshes: Sequence[SceneMeshLike], textured: bool) -> _Collected:
+    got = _Collected()
+    for body, mesh in _ordered_bodies(world, meshes):
+        tex = mesh_texture(mesh.mesh) if textured else None
+        if tex is not None:
+            image, vertex_uv, rgb = tex
+            if id(image) not in got.images:
+                array = np.asarray(image.convert("RGB") if hasattr(image, "convert") else image)
+                got.images[id(image)] = (len(got.images), pyramid_of(array))
+            key = got.images[id(image)][0]
+            face_uv = vertex_uv[to_pybullet_faces(mesh.mesh.faces)]
+        for part in shape_parts(mesh.mesh):
+            n = len(part.faces)
+            got.corners.append(part.vertices[part.faces])
+            got.normals.append(part.normals)
+            got.rgba.append(np.tile(part.rgba, (n, 1)))
+            got.bodies.append(np.full(n, body, dtype=np.int32))
+            if not textured:
+                continue
+            if tex is None:
+                got.uv.append(np.zeros((n, 3, 2)))
+                got.texture.append(np.full(n, -1, dtype=np.int64))
+                got.multiplier.append(np.tile(np.asarray(part.rgba[:3]), (n, 1)))
+            else:
+                got.uv.append(face_uv[part.source])
+                got.texture.append(np.full(n, key, dtype=np.int64))
+                got.multiplier.append(np.tile(rgb, (n, 1)))
+    return got
+
+
+def _surfaces(got: _Collected, keep: np.ndarray, tri: np.ndarray, normal: np.ndarray,
+              sun: SunLight, outside: Outside | None,
+              catalogue: TextureCatalogue | None) -> Surfaces:
+    pyramids = [p for _, p in sorted(got.images.values(), key=lambda kp: kp[0])]
+    texture = np.concatenate(got.texture)[keep]
+    maps, valid = uv_maps(tri, np.concatenate(got.uv)[keep])
+    rgb = np.concatenate(got.multiplier)[keep]
+    rgba = np.concatenate(got.rgba)[keep]
+    untextured = (texture < 0) | ~valid
+    # a face whose texture cannot be mapped keeps its mesh colour
+    rgb[untextured] = rgba[untextured, :3]
+    texture[untextured] = -1
+    sizes = np.array([[p.widths[0], p.heights[0]] for p in pyramids] or [[1, 1]], dtype=float)
+    scale = sizes[np.maximum(texture, 0)]
+    du = np.sqrt((maps[:, 0, :3] ** 2).sum(axis=1)) * scale[:, 0]
+    dv = np.sqrt((maps[:, 1, :3] ** 2).sum(axis=1)) * scale[:, 1]
+    look = None
+    if outside is not None:
+        ground, tile, density = -1, (1.0, 1.0), 1.0
+        if catalogue is not None:
+            image = finish_image(catalogue, outside.ground, outside.ground_rgb)
+            ground = len(pyramids)
+            pyramids.append(pyramid_of(np.asarray(image)))
+            tile = tile_size(outside.ground, catalogue)
+            density = max(image.width / tile[0], image.height / tile[1])
+        look = OutsideLook.of(outside, sun, ground, tile, density)
+    zero = np.zeros((1, 3))
+    return Surfaces(
+        lit=np.vstack([rgb * np.where(untextured, 255.0, 1.0)[:, None] * sun.of_normals(normal),
+                       zero]).astype(np.float32),
+        texture=np.r_[texture, -1],
+        uv=np.concatenate([maps, np.zeros((1, 2, 4))]),
+        density=np.r_[np.maximum(du, dv), 0.0],
+        atlas=Atlas.of(pyramids),
+        outside=look,
+    )
+
+
 def scene_triangles(world: World, lighting: Lighting,
-                    meshes: Sequence[SceneMeshLike] | None = None) -> SceneTriangles:
-    """The triangles of the world's bodies, shaded, with never-facing ones dropped."""
+                    meshes: Sequence[SceneMeshLike] | None = None,
+                    textured: TexturedLook | None = None) -> SceneTriangles:
+    """The triangles of the world's bodies, shaded, with never-facing ones dropped; with
+    `textured`, also what the textured shading needs (`SceneTriangles.surfaces`)."""
     if meshes is None:
         from pipeline.layout.scene import house_meshes
 
         meshes = house_meshes(world.house)
-    corners, rgba, normals, bodies = [], [], [], []
-    for body, mesh in _ordered_bodies(world, meshes):
-        for part in shape_parts(mesh.mesh):
-            corners.append(part.vertices[part.faces])
-            normals.append(part.normals)
-            rgba.append(np.tile(part.rgba, (len(part.faces), 1)))
-            bodies.append(np.full(len(part.faces), body, dtype=np.int32))
-    tri = np.concatenate(corners)
-    normal = np.concatenate(normals)
+    got = _collect(world, meshes, textured is not None)
+    tri = np.concatenate(got.corners)
+    normal = np.concatenate(got.normals)
     offset = np.einsum("ij,ij->i", normal, tri[:, 0])
     # the eye can stand anywhere over the house's floor plan
     lo, hi = tri[..., :2].min(axis=(0, 1)), tri[..., :2].max(axis=(0, 1))
     keep = ~never_facing(normal, offset, world.sim.eye_height_m, lo, hi)
     keep &= np.linalg.norm(normal, axis=1) > 0
     tri, normal, offset = tri[keep], normal[keep], offset[keep]
-    colour = shade(np.concatenate(rgba)[keep], normal, lighting)
+    colour = shade(np.concatenate(got.rgba)[keep], normal, lighting)
     normal, offset = snap_planes(normal, offset)
-    body = np.concatenate(bodies)[keep]
+    surfaces = None
+    if textured is not None:
+        surfaces = _surfaces(got, keep, tri, normal, textured.sun, textured.outside,
+                             textured.catalogue)
+    body = np.concatenate(got.bodies)[keep]
     starts = np.flatnonzero(np.r_[True, body[1:] != body[:-1]])
     sizes = np.diff(np.r_[starts, len(body)])
     centres, radii = [], []
@@ -164,6 +297,7 @@ def scene_triangles(world: World, lighting: Lighting,
         body=np.r_[body, np.int32(-1)].astype(np.int32),
         chunk_start=starts, chunk_size=sizes,
         chunk_centre=np.array(centres).reshape(-1, 3), chunk_radius=np.array(radii),
+        surfaces=surfaces,
     )
 
 
@@ -254,25 +388,122 @@ class Rasterizer:
     `meshes`: those the world was built from, when they are not `house_meshes(house)`."""
 
     def __init__(self, world: World, lighting: Lighting,
-                 meshes: Sequence[SceneMeshLike] | None = None) -> None:
+                 meshes: Sequence[SceneMeshLike] | None = None,
+                 textured: TexturedLook | None = None) -> None:
         self.width, self.height = world.sim.width, world.sim.height
-        self.scene = scene_triangles(world, lighting, meshes)
+        self.scene = scene_triangles(world, lighting, meshes, textured)
         if self.scene.n >= 1 << INDEX_BITS:
             raise WorldError(f"house {world.house.house_id}: {self.scene.n} triangles, the "
                              f"raster renderer takes fewer than {1 << INDEX_BITS}")
         self._zbuffer = np.empty(self.width * self.height, dtype=np.int64)
         self._ramp = np.arange(self.width * self.height * 4, dtype=np.int64)
+        # every output pixel's sample point in ndc (row 0 is the top: screen row H - 1)
+        cols, rows = np.meshgrid(np.arange(self.width), np.arange(self.height))
+        self._ndc_x = (2.0 * cols / self.width - 1.0).reshape(-1).astype(np.float32)
+        self._ndc_y = (2.0 * (self.height - 1 - rows) / self.height - 1.0).reshape(-1).astype(
+            np.float32)
+        self._visible = np.zeros(0, dtype=np.int64)
+        if self.scene.surfaces is not None:
+            self._coef = np.zeros((self.scene.n + 1, 12), dtype=np.float32)
+        self._e_len_of: tuple[float, float] | None = None
 
     def render(self, view: Sequence[float], projection: Sequence[float],
                with_segmentation: bool = False) -> tuple[np.ndarray, np.ndarray | None]:
         """(rgb (H, W, 3) uint8, body-id mask (H, W) int32 or None)."""
-        winner = self._resolve(FrameCamera.from_pybullet(view, projection))
+        camera = FrameCamera.from_pybullet(view, projection)
+        winner = self._resolve(camera)
         shape = (self.height, self.width)
-        rgb = np.take(self.scene.rgb, winner, axis=0).reshape(*shape, 3)
+        if self.scene.surfaces is None:
+            rgb = np.take(self.scene.rgb, winner, axis=0).reshape(*shape, 3)
+        else:
+            rgb = self._shade(winner, camera).reshape(*shape, 3)
         mask = self.scene.body[winner].reshape(shape) if with_segmentation else None
         return rgb, mask
 
     # -- per frame -----------------------------------------------------------------------
+
+    def _shade(self, winner: np.ndarray, camera: FrameCamera) -> np.ndarray:
+        """(H W, 3) uint8 colours: textures and light per pixel, the outside where no face is.
+
+        A pixel's point is eye + w e', e' its ray (eye-space z = -1) turned to the world, w
+        its depth, which the z-buffer holds as 1/w; a face's texture coordinates are affine
+        on its plane, so uv = (M eye + m) + w (M e'), and M e' is affine in the pixel's ndc:
+        per frame, each visible textured face gets those coefficients (`_face_coefficients`),
+        per pixel it is a few multiply-adds."""
+        s, surf = self.scene, self.scene.surfaces
+        self._ray_lengths(camera)
+        inv_w = (self._zbuffer >> INDEX_BITS).astype(np.float32)
+        w = np.float32(DEPTH_SCALE) / np.maximum(inv_w, np.float32(1.0))
+        x, y = self._ndc_x, self._ndc_y
+        r, fx, fy = camera.view[:3, :3], camera.projection[0, 0], camera.projection[1, 1]
+        # the point's height: eye + w e'_z, e'_z affine in ndc
+        height = w * (np.float32(r[0, 2] / fx) * x + np.float32(r[1, 2] / fy) * y
+                      - np.float32(r[2, 2])) + np.float32(camera.eye[2])
+        colour = np.take(surf.lit, winner, axis=0)
+        colour *= sky_light(height)[:, None]
+        tex = surf.texture[winner]
+        pix = np.flatnonzero(tex >= 0)
+        if len(pix):
+            self._face_coefficients(camera)
+            c = np.take(self._coef, winner[pix], axis=0)
+            xp, yp, e_len, wp = x[pix], y[pix], self._e_len[pix], w[pix]
+            u = c[:, 0] + wp * (c[:, 2] * xp + c[:, 3] * yp + c[:, 4])
+            v = c[:, 1] + wp * (c[:, 5] * xp + c[:, 6] * yp + c[:, 7])
+            facing = -(c[:, 8] * xp + c[:, 9] * yp + c[:, 10]) / e_len
+            foot = wp * e_len * c[:, 11] / np.maximum(facing, np.float32(MIN_COS))
+            colour[pix] *= surf.atlas.sample(tex[pix], u, v, foot)
+        if surf.outside is not None:
+            bg = np.flatnonzero(winner == s.n)
+            if len(bg):
+                d = self._rays(bg, camera)
+                colour[bg] = outside_colours(surf.outside, surf.atlas, camera.eye, d,
+                                             self._e_len[bg], self._pixel_angle(camera))
+        return np.minimum(colour, np.float32(255.0)).astype(np.uint8)  # truncates: floor
+
+    def _ray_lengths(self, camera: FrameCamera) -> None:
+        """|e| per pixel, e = (x / fx, y / fy, -1) (the same for every frame of a camera)."""
+        key = (float(camera.projection[0, 0]), float(camera.projection[1, 1]))
+        if self._e_len_of != key:
+            ex = self._ndc_x / np.float32(key[0])
+            ey = self._ndc_y / np.float32(key[1])
+            self._e_len = np.sqrt(ex * ex + ey * ey + np.float32(1.0))
+            self._e_len_of = key
+
+    def _pixel_angle(self, camera: FrameCamera) -> float:
+        return 2.0 / (camera.projection[0, 0] * self.width)
+
+    def _rays(self, pixels: np.ndarray, camera: FrameCamera) -> np.ndarray:
+        """(p, 3) world directions of the pixels' rays (eye-space z = -1)."""
+        r = camera.view[:3, :3]
+        ex = self._ndc_x[pixels] / np.float32(camera.projection[0, 0])
+        ey = self._ndc_y[pixels] / np.float32(camera.projection[1, 1])
+        return np.stack([np.float32(r[0, j]) * ex + np.float32(r[1, j]) * ey
+                         - np.float32(r[2, j]) for j in range(3)], axis=1)
+
+    def _face_coefficients(self, camera: FrameCamera) -> None:
+        """Rows of `_coef` for the textured faces that may show in this frame: (A_u, A_v,
+        the u and v rays' ndc coefficients (3 each), the facing's (3), footprint scale)."""
+        s, surf = self.scene, self.scene.surfaces
+        idx = self._visible
+        idx = idx[surf.texture[idx] >= 0]
+        m = surf.uv[idx]  # (k, 2, 4)
+        r = camera.view[:3, :3]
+        eye = camera.eye
+        fx, fy = camera.projection[0, 0], camera.projection[1, 1]
+        out = np.empty((len(idx), 12))
+        for row in range(2):
+            mk = m[:, row]
+            out[:, row] = mk[:, 0] * eye[0] + mk[:, 1] * eye[1] + mk[:, 2] * eye[2] + mk[:, 3]
+            # M e' = (M R^T) e, e = (x / fx, y / fy, -1)
+            q = [mk[:, 0] * r[j, 0] + mk[:, 1] * r[j, 1] + mk[:, 2] * r[j, 2] for j in range(3)]
+            out[:, 2 + 3 * row] = q[0] / fx
+            out[:, 3 + 3 * row] = q[1] / fy
+            out[:, 4 + 3 * row] = -q[2]
+        n = s.normals[idx]
+        q = [n[:, 0] * r[j, 0] + n[:, 1] * r[j, 1] + n[:, 2] * r[j, 2] for j in range(3)]
+        out[:, 8], out[:, 9], out[:, 10] = q[0] / fx, q[1] / fy, -q[2]
+        out[:, 11] = surf.density[idx] * self._pixel_angle(camera)
+        self._coef[idx] = out
 
     def _visible_triangles(self, camera: FrameCamera) -> np.ndarray:
         """Indices of the front-facing triangles of the bodies that reach into the frustum."""
@@ -291,6 +522,7 @@ class Rasterizer:
         """The winning triangle per output pixel (scene.n where nothing is drawn)."""
         s = self.scene
         idx = self._visible_triangles(camera)
+        self._visible = idx
         mvp = camera.mvp
         clip = s.corners[idx] @ mvp[:, :3].T + mvp[:, 3]  # (m, 3, 4)
         x, y, z, cw = clip[..., 0], clip[..., 1], clip[..., 2], clip[..., 3]

@@ -59,6 +59,7 @@ class ShapePart:
     faces: np.ndarray  # (n, 3) indices into vertices
     normals: np.ndarray  # (n, 3)
     rgba: tuple[float, float, float, float]
+    source: np.ndarray | None = None  # (n,) the mesh's face index of each face
 
     def obj_text(self) -> str:
         vertices = "".join(f"v {x:.6f} {y:.6f} {z:.6f}\n" for x, y, z in self.vertices.tolist())
@@ -110,6 +111,7 @@ def shape_parts(mesh: trimesh.Trimesh) -> list[ShapePart]:
                 faces=local.reshape(-1, 3),
                 normals=normals[chosen],
                 rgba=tuple(float(c) / 255.0 for c in colour),  # type: ignore[arg-type]
+                source=chosen,
             )
         )
     return parts
@@ -134,6 +136,16 @@ def _warn_no_egl() -> None:
     log.warning("sim.renderer=egl: the EGL plugin did not load; rendering with TinyRenderer")
 
 
+def default_meshes(house: House, sim: SimParams) -> list:
+    """house_meshes of the house, with floor and wall textures when the raster renderer
+    draws them (sim.shading: textured and a catalogue in sim.textures_dir)."""
+    from pipeline.layout.scene import house_meshes
+    from pipeline.sim.textures import catalogue_or_none
+
+    textured = sim.renderer == "raster" and sim.shading == "textured"
+    return house_meshes(house, textures=catalogue_or_none(sim.textures_dir) if textured else None)
+
+
 class World:
     """The pybullet scene of one house. Use as a context manager, or call close()."""
 
@@ -144,9 +156,7 @@ class World:
         meshes: Sequence[SceneMeshLike] | None = None,
     ) -> None:
         if meshes is None:
-            from pipeline.layout.scene import house_meshes
-
-            meshes = house_meshes(house)
+            meshes = default_meshes(house, sim)
         self.meshes = list(meshes)  # the raster renderer draws these very meshes
         self.house = house
         self.sim = sim
