@@ -158,10 +158,14 @@ stages:
       - pipeline/io.py
       - schemas/base.py
       - pipeline/instruct
+      - pipeline/grid.py
       - prompts/instruct
       - schemas/sample.py
+      - schemas/grid.py
+      - schemas/house.py  # imported by pipeline/grid.py
       - artifacts/episodes/episodes.parquet
       - artifacts/episodes/steps
+      - artifacts/grid/grids.parquet
     params:
       - instruct
       - sim.step_m

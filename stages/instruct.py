@@ -5,10 +5,12 @@ from __future__ import annotations
 from collections import Counter
 
 from pipeline.config import Params
+from pipeline.grid import ReachableGrid
 from pipeline.instruct.build import InstructError, SampleBuilder
 from pipeline.instruct.stream import JsonListWriter, episodes_with_steps, llava_record
 from pipeline.parquet import (
     IMAGE_ROWS_PER_GROUP,
+    RecordFileError,
     RecordWriter,
     count_rows,
     iter_records,
@@ -18,12 +20,22 @@ from pipeline.paths import Artifacts
 from pipeline.postprocess import action_table
 from pipeline.progress import track, write_metrics
 from schemas.episode import Episode, Step
+from schemas.grid import GridRecord
 from schemas.sample import Sample
 from stages.common import StageError, run_stage
 
 
+def read_grids(path) -> dict[str, ReachableGrid]:
+    """The houses' reachable grids: the obstacle facts the responses state."""
+    try:
+        return {r.house_id: ReachableGrid.from_record(r) for r in iter_records(path, GridRecord)}
+    except RecordFileError as exc:
+        raise StageError(str(exc)) from None
+
+
 def run(params: Params, artifacts: Artifacts) -> dict:
     episodes_path = artifacts.episodes / "episodes.parquet"
+    grids = read_grids(artifacts.grid / "grids.parquet")
     out_dir = artifacts.stage_dir("instruct")
     builder = SampleBuilder(params.instruct.variant, params.instruct.history_steps,
                             params.instruct.history_images, step_m=params.sim.step_m)
@@ -40,7 +52,11 @@ def run(params: Params, artifacts: Artifacts) -> dict:
             for episode, steps in track(pairs, "instruct: episodes",
                                         total=count_rows(episodes_path)):
                 n_episodes += 1
-                for sample in builder.samples(episode, steps, episode.scene_type):
+                grid = grids.get(episode.house_id)
+                if grid is None:
+                    raise StageError(f"grids.parquet: no grid for house {episode.house_id} of "
+                                     f"episode {episode.episode_id}")
+                for sample in builder.samples(episode, steps, episode.scene_type, grid):
                     writer.write(sample)
                     llava.write(llava_record(sample))
                     actions[sample.action] += 1

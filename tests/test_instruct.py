@@ -2,9 +2,11 @@
 
 from __future__ import annotations
 
+import numpy as np
 import pytest
 
-from pipeline.instruct.build import SampleBuilder, axis_diff
+from pipeline.grid import ReachableGrid
+from pipeline.instruct.build import SampleBuilder, UnexplainableStep, axis_diff
 from schemas.base import Image
 from schemas.episode import Cell, Episode, Pose, Step
 from schemas.house import Vec3
@@ -46,6 +48,18 @@ PAPER_ROTATE_VIEW = (
 STEP = {0: (0, 0.25), 90: (0.25, 0), 180: (0, -0.25), 270: (-0.25, 0)}
 
 
+def open_grid(blocked: tuple[tuple[float, float], ...] = ()) -> ReachableGrid:
+    """Open floor from (-2, -2) to (7.75, 7.75) m, but for the cells at the `blocked` points."""
+    reachable = np.ones((40, 40), dtype=bool)
+    grid = ReachableGrid(-2.0, -2.0, 0.25, reachable, np.full((40, 40), "room-a"))
+    for x, z in blocked:
+        reachable[grid.cell_of(x, z)] = False
+    return grid
+
+
+OPEN = open_grid()
+
+
 def make_episode(start: tuple[float, float, int], actions: list[str], goal_rotation: int,
                  target: str = "label marker") -> tuple[Episode, list[Step]]:
     x, z, r = start
@@ -84,7 +98,7 @@ def builder(variant: str = "cot") -> SampleBuilder:
 
 def test_move_and_done_reproduce_the_paper() -> None:
     episode, steps = make_episode((0.0, 0.0, 90), ["MoveAhead", "MoveAhead", "Done"], 90)
-    samples = builder().samples(episode, steps, "office")
+    samples = builder().samples(episode, steps, "office", OPEN)
     # The paper prints this one example as "0.5m"; its template and every other example use two
     # decimals, which we follow.
     assert answer(samples[0]) == PAPER_MOVE.replace("0.5m", "0.50m")
@@ -95,24 +109,24 @@ def test_move_and_done_reproduce_the_paper() -> None:
 def test_rotation_scenarios_reproduce_the_paper() -> None:
     episode, steps = make_episode((0.0, 1.0, 180), ["RotateLeft"] + ["MoveAhead"] * 5 + ["Done"],
                                   90)
-    assert answer(builder().samples(episode, steps, "office")[0]) == PAPER_ROTATE_ZERO
+    assert answer(builder().samples(episode, steps, "office", OPEN)[0]) == PAPER_ROTATE_ZERO
 
     episode, steps = make_episode(
         (1.25, 1.5, 180), ["RotateRight"] + ["MoveAhead"] * 5 + ["RotateLeft"] + ["MoveAhead"] * 6
         + ["Done"], 180)
-    first = builder().samples(episode, steps, "office")[0]
+    first = builder().samples(episode, steps, "office", open_grid(blocked=((1.25, 1.25),)))[0]
     assert first.scenario == "rotate_obstacle"
     assert answer(first) == PAPER_ROTATE_OBSTACLE
 
     episode, steps = make_episode((0.25, 1.25, 90), ["MoveAhead", "RotateRight", "Done"], 180)
-    samples = builder().samples(episode, steps, "office")
+    samples = builder().samples(episode, steps, "office", OPEN)
     assert samples[1].scenario == "rotate_view"
     assert answer(samples[1]) == PAPER_ROTATE_VIEW
 
 
 def test_history_window_at_the_start_and_later() -> None:
     episode, steps = make_episode((0.0, 0.0, 0), ["MoveAhead"] * 11 + ["Done"], 0)
-    samples = builder().samples(episode, steps, "office")
+    samples = builder().samples(episode, steps, "office", OPEN)
     first_text = "".join(p.text or "" for p in samples[0].messages[0].content)
     assert "Action:" not in first_text.split("The history of recent states are:")[1]
     assert len(samples[0].images) == 1
@@ -129,7 +143,7 @@ def test_history_window_at_the_start_and_later() -> None:
 
 def test_images_follow_placeholder_order() -> None:
     episode, steps = make_episode((0.0, 0.0, 0), ["MoveAhead"] * 6 + ["Done"], 0)
-    sample = builder().samples(episode, steps, "office")[6]
+    sample = builder().samples(episode, steps, "office", OPEN)[6]
     assert [im.bytes for im in sample.images] == [b"frame3", b"frame4", b"frame5", b"frame6"]
     n_image_parts = sum(p.type == "image" for p in sample.messages[0].content)
     assert n_image_parts == len(sample.images)
@@ -137,16 +151,16 @@ def test_images_follow_placeholder_order() -> None:
 
 def test_variants() -> None:
     episode, steps = make_episode((0.0, 0.0, 90), ["MoveAhead", "MoveAhead", "Done"], 90)
-    no_cot = builder("no_cot").samples(episode, steps, "office")
+    no_cot = builder("no_cot").samples(episode, steps, "office", OPEN)
     assert [answer(s) for s in no_cot] == ["MoveAhead", "MoveAhead", "Done"]
     user = no_cot[0].messages[0].content[-1].text
     assert user.endswith("Please generate the next step given the above states.")
 
-    gold = builder("gold_diff").samples(episode, steps, "office")[0]
+    gold = builder("gold_diff").samples(episode, steps, "office", OPEN)[0]
     gold_text = "".join(p.text or "" for p in gold.messages[0].content)
     assert "with a rotation of 90.\nThe difference to the target object is 0.50m." in gold_text
 
-    eq = builder("diff_equation").samples(episode, steps, "office")[0]
+    eq = builder("diff_equation").samples(episode, steps, "office", OPEN)[0]
     assert "the difference to the target object is 0.50 - 0.00 = 0.50m." in answer(eq)
 
 
@@ -159,7 +173,35 @@ def test_axis_diff_signs(heading: int, expected: float) -> None:
 
 def test_same_input_gives_same_hash() -> None:
     episode, steps = make_episode((0.0, 0.0, 90), ["MoveAhead", "Done"], 90)
-    a = builder().samples(episode, steps, "office")
-    b = builder().samples(episode, steps, "office")
+    a = builder().samples(episode, steps, "office", OPEN)
+    b = builder().samples(episode, steps, "office", OPEN)
     assert a[0].input_hash == b[0].input_hash
     assert a[0].input_hash != a[1].input_hash
+
+
+def test_a_turn_with_the_way_ahead_free_and_a_difference_left_raises() -> None:
+    # The obstacle example without the obstacle: "obstacles in front of me" would be false.
+    episode, steps = make_episode(
+        (1.25, 1.5, 180), ["RotateRight"] + ["MoveAhead"] * 5 + ["RotateLeft"] + ["MoveAhead"] * 6
+        + ["Done"], 180)
+    with pytest.raises(UnexplainableStep, match="Wrong rotation.*cell ahead is reachable"):
+        builder().samples(episode, steps, "office", OPEN)
+
+
+def test_false_moves_and_turns_raise() -> None:
+    # East twice then back west once: the second MoveAhead has no difference left ahead.
+    episode, steps = make_episode((0.0, 0.0, 90), ["MoveAhead", "MoveAhead", "RotateRight",
+                                                   "RotateRight", "MoveAhead", "Done"], 270)
+    with pytest.raises(UnexplainableStep, match="difference ahead is 0.00m"):
+        builder().samples(episode, steps, "office", OPEN)
+    # Two turns on the goal cell: the first is not the last before Done.
+    episode, steps = make_episode((0.0, 0.0, 90), ["MoveAhead", "RotateRight", "RotateRight",
+                                                   "Done"], 270)
+    with pytest.raises(UnexplainableStep, match="not the last before Done"):
+        builder().samples(episode, steps, "office", OPEN)
+    # A zero-difference turn toward a direction the goal is not in (east; the goal is west).
+    episode, steps = make_episode((0.0, 0.0, 0), ["RotateRight", "MoveAhead", "RotateRight",
+                                                  "RotateRight", "MoveAhead", "MoveAhead",
+                                                  "Done"], 270)
+    with pytest.raises(UnexplainableStep, match="direction turned to is -0.25m"):
+        builder().samples(episode, steps, "office", OPEN)

@@ -8,14 +8,16 @@ from pathlib import Path
 import pytest
 
 from pipeline.config import Params
+from pipeline.grid import GridStats
 from pipeline.parquet import ShardedRecordWriter, read_records, write_records
 from pipeline.paths import Artifacts
 from pipeline.postprocess import Postprocessor, keep_moveahead, response_text
 from schemas.episode import Episode, Step
+from schemas.grid import GridRecord
 from schemas.rejection import Rejection
 from schemas.sample import Sample
 from stages import instruct, postprocess
-from tests.test_instruct import builder, make_episode
+from tests.test_instruct import OPEN, builder, make_episode
 
 
 def test_keep_moveahead_as_the_release() -> None:
@@ -37,7 +39,7 @@ def _samples(split: str, episode_suffix: str = "0", start=(0.0, 0.0, 0)) -> list
                                          "episode_id": f"house-000001-ep{episode_suffix}"})
     steps = [s.model_copy(update={"split": split, "episode_id": episode.episode_id})
              for s in steps]
-    return builder().samples(episode, steps, "office")
+    return builder().samples(episode, steps, "office", OPEN)
 
 
 def test_downsampling_only_touches_train_moveahead() -> None:
@@ -83,6 +85,9 @@ def _write_episodes(root: Path) -> None:
     write_records(root / "episodes" / "episodes.parquet", Episode, episodes)
     with ShardedRecordWriter(root / "episodes" / "steps", Step, rows_per_shard=5) as writer:
         writer.write_all(steps)
+    stats = GridStats(OPEN.n_reachable, OPEN.n_reachable, OPEN.n_reachable, 0, 0)
+    write_records(root / "grid" / "grids.parquet", GridRecord,
+                  [OPEN.to_record("house-000001", "train", stats)])
 
 
 def test_instruct_and_postprocess_stages(tmp_path: Path) -> None:

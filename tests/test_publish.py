@@ -29,7 +29,7 @@ from schemas.house import House, HouseObject, HouseRow, Point, Room, Vec3
 from schemas.sample import Sample
 from stages.common import StageError
 from stages.publish import run as run_stage
-from tests.test_instruct import builder, make_episode
+from tests.test_instruct import OPEN, builder, make_episode
 
 HOUSES = [  # id, scene type, category, split
     ("house-000001", "office", "working place", "train"),
@@ -103,7 +103,7 @@ def make_run(root: Path, bad_split: bool = False) -> Artifacts:
         for episode, episode_steps in episodes_for(n, house_id, scene, category, split):
             episodes.append(episode)
             steps.extend(episode_steps)
-            samples.extend(builder().samples(episode, episode_steps, scene))
+            samples.extend(builder().samples(episode, episode_steps, scene, OPEN))
     if bad_split:
         episodes[1] = episodes[1].model_copy(update={"split": "dev"})
     write_records(artifacts.houses / "houses.parquet", HouseRow, houses)

@@ -4,6 +4,14 @@ The history window: the user turn lists the `history_steps` steps before the cur
 position, rotation and action), then the current state, which closes the history and whose action
 is the one to predict. Frames go with the last `history_images` states of that list, the current
 one included, each where its "Current View" placeholder stands.
+
+Every response is built only from facts that hold in the grid and the poses, as the DivScene
+release's `add_cot` does: MoveAhead needs a positive difference in the facing direction; a turn
+is a view adjustment only on the goal cell as the last action before Done, a zero-difference
+turn only when the difference on the current axis is zero, an obstacle turn only when the cell
+ahead is not reachable (and the goal lies ahead); the direction turned to must have the goal
+ahead. Any other step raises `UnexplainableStep` (the release's "Wrong rotation") instead of
+writing a false sentence; the episodes stage only writes plans that pass.
 """
 
 from __future__ import annotations
@@ -12,6 +20,7 @@ import hashlib
 from collections.abc import Sequence
 from dataclasses import dataclass
 
+from pipeline.grid import ReachableGrid
 from pipeline.instruct.templates import Templates, load_templates
 from schemas.base import Image
 from schemas.episode import Episode, Step
@@ -24,6 +33,10 @@ EPS = 1e-6
 
 class InstructError(ValueError):
     """An episode's steps do not fit together (gaps, wrong order, bad actions)."""
+
+
+class UnexplainableStep(InstructError):
+    """A step no response template states truly (the release's "Wrong rotation")."""
 
 
 def fmt_num(value: float) -> str:
@@ -65,20 +78,49 @@ def heading_after_turns(steps: Sequence[Step], index: int) -> int:
     return heading
 
 
-def classify(step: Step, goal: tuple[float, float], heading_diff: AxisDiff) -> str:
-    """Which response template a step gets, by the paper's rules."""
+def blocked_ahead(grid: ReachableGrid, x: float, z: float, heading: int) -> bool:
+    """Whether the cell one step ahead of (x, z) is not in the reachable set."""
+    i, j = grid.cell_of(x, z)
+    di, dj = HEADING_UNIT[heading]
+    return not grid.is_reachable(i + int(di), j + int(dj))
+
+
+def classify(episode: Episode, steps: Sequence[Step], index: int,
+             grid: ReachableGrid) -> str:
+    """Which response template the step at `index` gets; raises `UnexplainableStep` when none
+    states it truly."""
+    step = steps[index]
+    goal = (episode.goal.x, episode.goal.z)
+    here = (step.x, step.z)
+    diff = axis_diff(step.rotation, here, goal).value
+    where = (f"episode {episode.episode_id} step {step.step} ({step.action} at "
+             f"{fmt_pos(*here)} facing {step.rotation})")
+    at_goal = abs(step.x - goal[0]) < EPS and abs(step.z - goal[1]) < EPS
     if step.action == "MoveAhead":
+        if diff <= EPS:
+            raise UnexplainableStep(f"{where}: the difference ahead is {fmt_num(diff)}m")
         return "move"
     if step.action == "Done":
+        if not (at_goal and step.rotation == episode.goal.rotation and step.target_visible):
+            raise UnexplainableStep(f"{where}: not on the goal pose seeing the target")
         return "done"
     if step.action not in ROTATE:
         raise InstructError(f"step {step.step}: unknown action {step.action!r}")
-    at_goal = abs(step.x - goal[0]) < EPS and abs(step.z - goal[1]) < EPS
     if at_goal:
-        return "rotate_view"
-    if abs(heading_diff.value) < EPS:
+        if index == len(steps) - 2 and steps[-1].action == "Done":
+            return "rotate_view"
+        raise UnexplainableStep(f"{where}: Wrong rotation: a turn on the goal cell that is not "
+                                "the last before Done")
+    other = axis_diff(heading_after_turns(steps, index), here, goal).value
+    if other <= EPS:
+        raise UnexplainableStep(f"{where}: Wrong rotation: the difference in the direction "
+                                f"turned to is {fmt_num(other)}m")
+    if abs(diff) < EPS:
         return "rotate_zero_diff"
-    return "rotate_obstacle"
+    if diff > EPS and blocked_ahead(grid, step.x, step.z, step.rotation):
+        return "rotate_obstacle"
+    raise UnexplainableStep(f"{where}: Wrong rotation: the difference ahead is "
+                            f"{fmt_num(diff)}m and the cell ahead is reachable")
 
 
 class SampleBuilder:
@@ -99,13 +141,14 @@ class SampleBuilder:
             )
         return value
 
-    def response(self, episode: Episode, steps: Sequence[Step], index: int) -> tuple[str, str]:
+    def response(self, episode: Episode, steps: Sequence[Step], index: int,
+                 grid: ReachableGrid) -> tuple[str, str]:
         """(scenario, assistant text) for the step at `index`."""
         step = steps[index]
         goal = (episode.goal.x, episode.goal.z)
         here = (step.x, step.z)
         diff = axis_diff(step.rotation, here, goal)
-        scenario = classify(step, goal, diff)
+        scenario = classify(episode, steps, index, grid)
         if self.variant == "no_cot":
             return scenario, self.t.responses.no_cot.format(action=step.action)
         cardinal = self.t.cardinal_directions[step.rotation]
@@ -164,12 +207,14 @@ class SampleBuilder:
         images = [s.image for s in window if s.step in with_image]
         return _split_on_placeholder(text, t.image_placeholder, len(images)), images
 
-    def samples(self, episode: Episode, steps: Sequence[Step], scene_type: str) -> list[Sample]:
+    def samples(self, episode: Episode, steps: Sequence[Step], scene_type: str,
+                grid: ReachableGrid) -> list[Sample]:
+        """One sample per step; `grid` is the house's reachable grid (the obstacle facts)."""
         check_steps(episode, steps)
         out = []
         for index, step in enumerate(steps):
             parts, images = self.user_turn(episode, steps, index)
-            scenario, answer = self.response(episode, steps, index)
+            scenario, answer = self.response(episode, steps, index, grid)
             out.append(Sample(
                 sample_id=f"{episode.episode_id}-s{step.step:03d}",
                 episode_id=episode.episode_id, house_id=episode.house_id,
