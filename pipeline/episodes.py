@@ -173,19 +173,21 @@ class HouseSim:
             return self.observe(object_id, pose)[0], 0, False
         frame = self.camera.render(pose, with_segmentation=True)
         self.frames_rendered += 1
-        bodies = [b for b, o in self.world.body_to_object.items() if o == object_id]
-        mask = np.isin(frame.segmentation, bodies)
+        mask = frame.segmentation == self.world.object_to_body[object_id]
         edge = bool(mask[0].any() or mask[-1].any() or mask[:, 0].any() or mask[:, -1].any())
         return frame.rgb, int(mask.sum()), edge
 
-    def observe(self, object_id: str, pose: Pose) -> tuple[np.ndarray, bool]:
-        """The frame's RGB and whether the target is visible in it. The segmentation is rendered
-        only when the target is in range, else it cannot be visible."""
+    def observe(self, object_id: str, pose: Pose) -> tuple[np.ndarray, bool, int | None]:
+        """The frame's RGB, whether the target is visible in it and its pixel count. The
+        segmentation is rendered only when the target is in range (else it cannot be visible
+        and the count is None)."""
         near = self.in_range(object_id, pose)
         frame = self.camera.render(pose, with_segmentation=near)
         self.frames_rendered += 1
-        visible = near and self.camera.is_visible(object_id, pose)  # uses the frame just rendered
-        return frame.rgb, visible
+        if not near:
+            return frame.rgb, False, None
+        visible = self.camera.is_visible(object_id, pose)  # uses the frame just rendered
+        return frame.rgb, visible, self.camera.object_pixels(frame).get(object_id, 0)
 
 
 def goal_candidate_cells(
@@ -287,9 +289,9 @@ def record_steps(
         pose = agent.pose
         at_goal = agent.cell == goal.cell and agent.rotation == goal.heading
         if action == DONE and at_goal:
-            rgb, visible = goal.rgb, True
+            rgb, visible, pixels = goal.rgb, True, goal.target_pixels
         else:
-            rgb, visible = house_sim.observe(target.id, pose)
+            rgb, visible, pixels = house_sim.observe(target.id, pose)
         if n == 0 and visible and action != DONE:
             # An agent that said Done at once would succeed: not a navigation episode.
             raise ReplayFailure("start_sees_target", f"target {target.id} is already visible "
@@ -308,6 +310,7 @@ def record_steps(
             episode_id=episode_id, house_id=house.house_id, split=house.split, step=n,
             x=pose.x, z=pose.z, rotation=pose.rotation, action=action,
             action_success=result.success, target_visible=visible, image=image,
+            target_pixels=pixels,
         ))
     return steps
 

@@ -49,6 +49,7 @@ class Postprocessor:
     moveahead_keep: float
     counts_before: dict[str, int] = field(default_factory=dict)
     counts_after: dict[str, int] = field(default_factory=dict)
+    counts_after_per_split: dict[str, dict[str, int]] = field(default_factory=dict)
     downsampled: int = 0
     conflicts: int = 0
     _moveaheads: dict[str, int] = field(default_factory=dict)
@@ -72,6 +73,8 @@ class Postprocessor:
                 yield rejection
                 continue
             self.counts_after[sample.action] = self.counts_after.get(sample.action, 0) + 1
+            split = self.counts_after_per_split.setdefault(sample.split, {})
+            split[sample.action] = split.get(sample.action, 0) + 1
             yield sample
 
     def _keep_by_downsampling(self, sample: Sample) -> bool:

@@ -40,7 +40,7 @@ class Episode(Record):
 
 class Step(Record):
     SCHEMA_NAME = "step"
-    SCHEMA_VERSION = 1
+    SCHEMA_VERSION = 2
 
     episode_id: str
     house_id: str
@@ -53,3 +53,6 @@ class Step(Record):
     action_success: bool
     target_visible: bool
     image: Image
+    # the target's pixels in the frame's segmentation when it is within the visibility
+    # distance (the only frames whose mask is rendered; at Done always), else None
+    target_pixels: int | None = None

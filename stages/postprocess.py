@@ -36,6 +36,8 @@ def run(params: Params, artifacts: Artifacts) -> dict:
         "conflicts_removed": processor.conflicts,
         "actions_before": action_table(processor.counts_before),
         "actions_after": action_table(processor.counts_after),
+        "actions_after_per_split": {split: action_table(counts) for split, counts
+                                    in sorted(processor.counts_after_per_split.items())},
         "paper_share_pct": PAPER_ACTIONS,
     }
     metrics = write_metrics(out_dir / "metrics.json", metrics)

@@ -260,6 +260,8 @@ def test_steps_agree_with_their_episodes(results, params):
         assert Pose(x=first.x, z=first.z, rotation=first.rotation) == episode.start
         assert Pose(x=last.x, z=last.z, rotation=last.rotation) == episode.goal
         assert last.target_visible and all(s.action_success for s in steps)
+        assert last.target_pixels >= params.episodes.min_target_pixels
+        assert all(s.target_pixels is not None for s in steps if s.target_visible)
         for step in steps:
             assert step.image.path == f"{episode.episode_id}/{step.step:03d}.png"
             frame = cv2.imdecode(np.frombuffer(step.image.bytes, np.uint8), cv2.IMREAD_COLOR)

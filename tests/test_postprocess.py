@@ -112,5 +112,6 @@ def test_instruct_and_postprocess_stages(tmp_path: Path) -> None:
     assert post["samples_before"] == 13
     assert post["actions_after"]["MoveAhead"]["count"] == 2 + 1  # numbers 1, 5 of 7; 1 of 2
     assert post["actions_after"]["Done"]["count"] == 2
+    assert post["actions_after_per_split"]["train"]["MoveAhead"]["count"] == 3
     kept = read_records(tmp_path / "postprocess" / "samples.parquet", Sample)
     assert len(kept) == post["samples_after"]

@@ -211,7 +211,8 @@ def test_manifest_lists_every_file(published: Artifacts) -> None:
         if path.endswith(".parquet"):
             assert entry["rows"] == pq.ParquetFile(root / path).metadata.num_rows
             assert entry["schema_name"] in {"house", "episode", "step", "sample"}
-            assert entry["schema_version"] == 1
+            versions = {r.SCHEMA_NAME: r.SCHEMA_VERSION for r in (HouseRow, Episode, Step, Sample)}
+            assert entry["schema_version"] == versions[entry["schema_name"]]
             assert path.startswith(f"data/{entry['config']}/{entry['split']}-")
         else:
             assert "rows" not in entry

@@ -1,0 +1,153 @@
+"""The episodes and instruction-data figures beside the paper's, from the stages' metrics.
+
+    python -m bench.paper_table collect ARTIFACTS OUT.json   # one build's figures, kept in git
+    python -m bench.paper_table table [--sample OUT.json] [--artifacts artifacts] [--readme]
+
+`collect` reads a build's metrics.json files (episodes, postprocess, eval/random) into one small
+JSON, so a build that is not kept (the 240-house sample) still feeds the README. `table` prints
+the markdown table for the default build (`--artifacts`) and, with `--sample`, a collected one
+beside it; `--readme` writes it into README.md between the `paper-table` markers instead.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+ACTIONS = ("MoveAhead", "RotateLeft", "RotateRight", "Done")
+README = Path(__file__).resolve().parents[1] / "README.md"
+START, END = "<!-- paper-table:start -->", "<!-- paper-table:end -->"
+# The paper (section 3 and its appendix table of action shares) and the DivScene release's code
+# (sample_data/generate_trajectories.py: starts 5-12 grid steps, at most 20 actions, the agent
+# facing its first step; its released trajectories turn about 1.7 times an episode).
+PAPER = {
+    "episodes": "22,962",
+    "actions_per_episode": "about 12",
+    "turns_per_episode": "about 1.7",
+    "opening_turn_pct": "0 (faces its first step)",
+    "start_distance": "5-12",
+    "before": "77.94 / 6.89 / 6.87 / 8.30",
+    "after": "49.32 / 15.72 / 15.72 / 19.24",
+    "moveahead_kept": "1st, 5th, 9th, ...",
+    "done_pixels": "",
+    "done_cut_pct": "",
+    "random_sr": "9.26 / 6.79",
+}
+ROWS = [
+    ("episodes", "episodes"),
+    ("actions_per_episode", "actions per episode, Done included (mean)"),
+    ("turns_per_episode", "turns per episode (mean)"),
+    ("opening_turn_pct", "episodes opening with a turn (%)"),
+    ("start_distance", "start to goal, grid steps (mean; min-max)"),
+    ("before", "MoveAhead / RotateLeft / RotateRight / Done, before post-processing (%)"),
+    ("after", "the same, train after post-processing (%)"),
+    ("moveahead_kept", "MoveAheads kept in train"),
+    ("done_pixels", "target pixels in the Done frame (median; min)"),
+    ("done_cut_pct", "Done frames with the target cut by the frame's edge (%)"),
+    ("random_sr", "random agent SR, valid / test (%; episodes)"),
+]
+
+
+def _read(path: Path) -> dict:
+    try:
+        return json.loads(path.read_text())
+    except FileNotFoundError:
+        sys.exit(f"paper_table: {path}: missing (build it first)")
+
+
+def collect(artifacts: Path) -> dict:
+    """The figures of one build, from its metrics.json files."""
+    episodes = _read(artifacts / "episodes" / "metrics.json")
+    post = _read(artifacts / "postprocess" / "metrics.json")
+    random = _read(artifacts / "eval" / "random" / "metrics.json")
+    houses = sum(episodes["houses_per_split"].values())
+    n = episodes["episodes"] or 1
+    train_after = post.get("actions_after_per_split", {}).get("train", post["actions_after"])
+    return {
+        "houses": houses,
+        "episodes": episodes["episodes"],
+        "actions_per_episode": episodes["actions_per_episode"]["mean"],
+        "turns_per_episode": episodes["turns_per_episode"]["mean"],
+        "opening_turn_pct": round(100 * episodes["episodes_opening_with_a_turn"] / n, 2),
+        "start_distance": episodes["start_distance_steps"],
+        "before": {a: episodes["action_distribution"][a]["share_pct"] for a in ACTIONS},
+        "after": {a: train_after.get(a, {}).get("share_pct", 0.0) for a in ACTIONS},
+        "moveahead_keep": post["moveahead_keep"],
+        "done_pixels": episodes["done_target_pixels"],
+        "done_cut_pct": round(100 * episodes["done_target_cut_at_edge"] / n, 2),
+        "random_sr": {s: (random["splits"][s]["sr"], random["splits"][s]["episodes"])
+                      for s in ("valid", "test") if s in random["splits"]},
+    }
+
+
+def _cells(f: dict) -> dict[str, str]:
+    sr = f["random_sr"]
+    keep = f["moveahead_keep"]
+    rate = round(1 / keep) if keep else 0
+    return {
+        "episodes": f"{f['episodes']:,}",
+        "actions_per_episode": f"{f['actions_per_episode']:.2f}",
+        "turns_per_episode": f"{f['turns_per_episode']:.2f}",
+        "opening_turn_pct": f"{f['opening_turn_pct']:g}",
+        "start_distance": (f"{f['start_distance']['mean']:.2f}; "
+                           f"{f['start_distance']['min']:g}-{f['start_distance']['max']:g}"),
+        "before": " / ".join(f"{f['before'][a]:.2f}" for a in ACTIONS),
+        "after": " / ".join(f"{f['after'][a]:.2f}" for a in ACTIONS),
+        "moveahead_kept": f"k % {rate} == 1 (keep {keep:g})",
+        "done_pixels": f"{f['done_pixels']['median']:,.0f}; {f['done_pixels']['min']:,.0f}",
+        "done_cut_pct": f"{f['done_cut_pct']:g}",
+        "random_sr": " / ".join(f"{sr[s][0]:g}" for s in ("valid", "test") if s in sr)
+                     + " (" + " / ".join(str(sr[s][1]) for s in ("valid", "test") if s in sr)
+                     + ")",
+    }
+
+
+def table(default: dict, sample: dict | None) -> str:
+    columns = [("paper", PAPER), (f"ours, default ({default['houses']} houses)",
+                                  _cells(default))]
+    if sample is not None:
+        columns.append((f"ours, full-scale-shaped sample ({sample['houses']} houses)",
+                        _cells(sample)))
+    lines = ["| | " + " | ".join(name for name, _ in columns) + " |",
+             "|---" * (len(columns) + 1) + "|"]
+    for key, label in ROWS:
+        lines.append(f"| {label} | " + " | ".join(c[key] for _, c in columns) + " |")
+    return "\n".join(lines)
+
+
+def write_readme(text: str, readme: Path = README) -> None:
+    content = readme.read_text()
+    if START not in content or END not in content:
+        sys.exit(f"paper_table: {readme}: no {START} ... {END} markers")
+    head, rest = content.split(START, 1)
+    _, tail = rest.split(END, 1)
+    readme.write_text(f"{head}{START}\n{text}\n{END}{tail}")
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(prog="bench.paper_table")
+    sub = parser.add_subparsers(dest="command", required=True)
+    c = sub.add_parser("collect")
+    c.add_argument("artifacts", type=Path)
+    c.add_argument("out", type=Path)
+    t = sub.add_parser("table")
+    t.add_argument("--artifacts", type=Path, default=Path("artifacts"))
+    t.add_argument("--sample", type=Path)
+    t.add_argument("--readme", action="store_true")
+    args = parser.parse_args(argv)
+    if args.command == "collect":
+        args.out.write_text(json.dumps(collect(args.artifacts), indent=1, sort_keys=True) + "\n")
+        return 0
+    sample = json.loads(args.sample.read_text()) if args.sample else None
+    text = table(collect(args.artifacts), sample)
+    if args.readme:
+        write_readme(text)
+    else:
+        print(text)
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -1,0 +1,44 @@
+"""bench/paper_table.py: a build's metrics into the README's table beside the paper."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+from bench.paper_table import END, START, collect, table, write_readme
+
+
+def _metrics(root: Path) -> None:
+    share = {"MoveAhead": 75.0, "RotateLeft": 8.0, "RotateRight": 8.0, "Done": 9.0}
+    episodes = {
+        "houses_per_split": {"train": 3, "valid": 1}, "episodes": 10,
+        "actions_per_episode": {"mean": 11.5}, "turns_per_episode": {"mean": 1.6},
+        "episodes_opening_with_a_turn": 0,
+        "start_distance_steps": {"mean": 8.5, "min": 5, "max": 12},
+        "action_distribution": {a: {"share_pct": v} for a, v in share.items()},
+        "done_target_pixels": {"median": 6191.0, "min": 120.0}, "done_target_cut_at_edge": 3,
+    }
+    post = {"moveahead_keep": 0.25, "actions_after": {},
+            "actions_after_per_split": {"train": {"MoveAhead": {"share_pct": 49.0},
+                                                  "Done": {"share_pct": 20.0}}}}
+    random = {"splits": {"valid": {"sr": 12.5, "episodes": 8}, "test": {"sr": 6.25,
+                                                                         "episodes": 16}}}
+    for path, data in (("episodes", episodes), ("postprocess", post),
+                       ("eval/random", random)):
+        (root / path).mkdir(parents=True)
+        (root / path / "metrics.json").write_text(json.dumps(data))
+
+
+def test_collect_and_table(tmp_path: Path) -> None:
+    _metrics(tmp_path)
+    figures = collect(tmp_path)
+    assert figures["houses"] == 4 and figures["done_cut_pct"] == 30.0
+    text = table(figures, figures)
+    assert "| turns per episode (mean) | about 1.7 | 1.60 | 1.60 |" in text
+    assert "49.00 / 0.00 / 0.00 / 20.00" in text
+    assert "k % 4 == 1 (keep 0.25)" in text
+    assert "12.5 / 6.25 (8 / 16)" in text
+    readme = tmp_path / "README.md"
+    readme.write_text(f"before\n{START}\nold\n{END}\nafter\n")
+    write_readme(text, readme)
+    assert readme.read_text() == f"before\n{START}\n{text}\n{END}\nafter\n"
