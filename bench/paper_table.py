@@ -23,7 +23,10 @@ START, END = "<!-- paper-table:start -->", "<!-- paper-table:end -->"
 # (sample_data/generate_trajectories.py: starts 5-12 grid steps, at most 20 actions, the agent
 # facing its first step; its released trajectories turn about 1.7 times an episode).
 PAPER = {
+    "houses": "4,506 / 27 / 81",
     "episodes": "22,962",
+    "target_types": "5,707",
+    "frames": "about 284,000",
     "actions_per_episode": "about 12",
     "turns_per_episode": "about 1.7",
     "opening_turn_pct": "0 (faces its first step)",
@@ -36,7 +39,10 @@ PAPER = {
     "random_sr": "9.26 / 6.79",
 }
 ROWS = [
+    ("houses", "houses train / valid / test"),
     ("episodes", "episodes"),
+    ("target_types", "distinct target types"),
+    ("frames", "frames (steps)"),
     ("actions_per_episode", "actions per episode, Done included (mean)"),
     ("turns_per_episode", "turns per episode (mean)"),
     ("opening_turn_pct", "episodes opening with a turn (%)"),
@@ -67,7 +73,10 @@ def collect(artifacts: Path) -> dict:
     train_after = post.get("actions_after_per_split", {}).get("train", post["actions_after"])
     return {
         "houses": houses,
+        "houses_per_split": episodes["houses_per_split"],
         "episodes": episodes["episodes"],
+        "target_types": episodes["distinct_target_types"],
+        "frames": episodes["steps"],
         "actions_per_episode": episodes["actions_per_episode"]["mean"],
         "turns_per_episode": episodes["turns_per_episode"]["mean"],
         "opening_turn_pct": round(100 * episodes["episodes_opening_with_a_turn"] / n, 2),
@@ -86,8 +95,12 @@ def _cells(f: dict) -> dict[str, str]:
     sr = f["random_sr"]
     keep = f["moveahead_keep"]
     rate = round(1 / keep) if keep else 0
+    split = f["houses_per_split"]
     return {
+        "houses": " / ".join(f"{split.get(s, 0):,}" for s in ("train", "valid", "test")),
         "episodes": f"{f['episodes']:,}",
+        "target_types": f"{f['target_types']:,}",
+        "frames": f"{f['frames']:,}",
         "actions_per_episode": f"{f['actions_per_episode']:.2f}",
         "turns_per_episode": f"{f['turns_per_episode']:.2f}",
         "opening_turn_pct": f"{f['opening_turn_pct']:g}",

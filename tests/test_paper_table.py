@@ -12,6 +12,7 @@ def _metrics(root: Path) -> None:
     share = {"MoveAhead": 75.0, "RotateLeft": 8.0, "RotateRight": 8.0, "Done": 9.0}
     episodes = {
         "houses_per_split": {"train": 3, "valid": 1}, "episodes": 10,
+        "distinct_target_types": 9, "steps": 115,
         "actions_per_episode": {"mean": 11.5}, "turns_per_episode": {"mean": 1.6},
         "episodes_opening_with_a_turn": 0,
         "start_distance_steps": {"mean": 8.5, "min": 5, "max": 12},
@@ -37,6 +38,7 @@ def test_collect_and_table(tmp_path: Path) -> None:
     assert "| turns per episode (mean) | about 1.7 | 1.60 | 1.60 |" in text
     assert "49.00 / 0.00 / 0.00 / 20.00" in text
     assert "k % 4 == 1 (keep 0.25)" in text
+    assert "| houses train / valid / test | 4,506 / 27 / 81 | 3 / 1 / 0 | 3 / 1 / 0 |" in text
     assert "12.5 / 6.25 (8 / 16)" in text
     readme = tmp_path / "README.md"
     readme.write_text(f"before\n{START}\nold\n{END}\nafter\n")
