@@ -33,7 +33,7 @@ stages:
       - stages/common.py
       - pipeline/config.py
       - pipeline/parquet.py
-      - pipeline/checkpoint.py
+      - pipeline/io.py
       - pipeline/execution.py
       - pipeline/progress.py
       - pipeline/paths.py

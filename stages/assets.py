@@ -14,13 +14,14 @@ from functools import partial
 from pathlib import Path
 
 from pipeline.assets.build import Plan, convert_job, plan_sweethome3d, summary, write_texture
+from pipeline.assets.objathor import convert_objathor, plan_objathor
 from pipeline.assets.sources import LibraryFile, SourceError, library_files
-from pipeline.checkpoint import replaced_dir
 from pipeline.config import Params
 from pipeline.execution import map_ordered
+from pipeline.io import atomic_dir, write_json
 from pipeline.parquet import write_records
 from pipeline.paths import Artifacts
-from pipeline.progress import write_json, write_metrics
+from pipeline.progress import write_metrics
 from schemas.asset import AssetRecord, TextureRecord
 from schemas.rejection import Rejection
 from stages.common import StageError, run_stage
@@ -30,20 +31,24 @@ def run(params: Params, artifacts: Artifacts) -> dict:
     settings = params.assets
     out = artifacts.stage_dir("assets")
     files: list[LibraryFile] = []
-    if settings.library == "sources":
-        try:
+    limits = {Path(s.path).expanduser(): s.max_assets
+              for s in settings.sources if s.kind == "objathor" and s.path}
+    try:
+        if settings.library == "sources":
             files = library_files(settings.sources, Path(settings.cache_dir).expanduser())
-        except SourceError as exc:
-            raise StageError(str(exc)) from None
+        objathor = plan_objathor(files, limits)
+    except SourceError as exc:
+        raise StageError(str(exc)) from None
     plan = plan_sweethome3d(files)
     records: list[AssetRecord] = []
-    rejected: list[Rejection] = list(plan.rejected)
+    rejected: list[Rejection] = list(plan.rejected) + list(objathor.rejected)
     textures: list[TextureRecord] = []
-    with replaced_dir(out / "models") as models_tmp, replaced_dir(out / "textures") as tex_tmp:
-        work = partial(convert_job, max_triangles=settings.max_triangles,
-                       texture_px=settings.texture_px, models_dir=models_tmp)
-        for result in map_ordered(work, plan.jobs, params.execution, "assets"):
-            (records if isinstance(result, AssetRecord) else rejected).append(result)
+    with atomic_dir(out / "models") as models_tmp, atomic_dir(out / "textures") as tex_tmp:
+        for fn, jobs in ((convert_job, plan.jobs), (convert_objathor, objathor.jobs)):
+            work = partial(fn, max_triangles=settings.max_triangles,
+                           texture_px=settings.texture_px, models_dir=models_tmp)
+            for result in map_ordered(work, jobs, params.execution, "assets"):
+                (records if isinstance(result, AssetRecord) else rejected).append(result)
         textures = _write_textures(plan, tex_tmp, settings.catalogue_texture_px, rejected)
     write_records(out / "index.parquet", AssetRecord, records)
     write_records(out / "textures.parquet", TextureRecord, textures)

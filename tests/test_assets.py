@@ -4,7 +4,10 @@ and the real Sweet Home 3D libraries."""
 
 from __future__ import annotations
 
+import gzip
 import io
+import json
+import pickle
 import zipfile
 from pathlib import Path
 
@@ -315,3 +318,79 @@ def test_real_sweethome3d_libraries(tmp_path: Path) -> None:
         np.testing.assert_allclose(mesh.extents, [record.width_m, record.height_m,
                                                   record.depth_m], rtol=1e-3)
         assert abs(mesh.bounds[0][1]) < 1e-6 and len(mesh.faces) <= 500 * 1.5
+
+
+# ---- objathor -------------------------------------------------------------------------------
+
+def _objathor_asset(folder: Path, uid: str, x_offset: float) -> None:
+    """A 0.4 x 0.9 x 0.3 m box in Unity's frame, with a small bump on its forward (+z) face."""
+    box = trimesh.creation.box(extents=[0.4, 0.9, 0.3])
+    bump = trimesh.creation.box(extents=[0.1, 0.1, 0.1])
+    bump.apply_translation([0.0, 0.0, 0.2])
+    mesh = trimesh.util.concatenate([box, bump])
+    mesh.apply_translation([x_offset, 0.45, 0.0])
+    mesh.vertices[:, 0] *= -1  # to Unity's left-handed frame: a mirror image...
+    mesh.invert()  # ...whose clockwise front faces keep the right-hand normals outward
+    asset = {"name": uid,
+             "vertices": [{"x": v[0], "y": v[1], "z": v[2]} for v in mesh.vertices.tolist()],
+             "triangles": mesh.faces.reshape(-1).tolist(),
+             "uvs": [{"x": 0.5, "y": 0.5} for _ in range(len(mesh.vertices))],
+             "albedoTexturePath": f"./{uid}/albedo.png"}
+    target = folder / "assets" / uid
+    target.mkdir(parents=True)
+    with gzip.open(target / f"{uid}.pkl.gz", "wb") as fh:
+        pickle.dump(asset, fh, protocol=4)
+    Image.new("RGB", (8, 8), (200, 30, 30)).save(target / "albedo.png")
+
+
+def make_objathor(folder: Path) -> Path:
+    annotations = {
+        "aaa111": {"uid": "aaa111", "category": "cabinet", "onFloor": True,
+                   "license_info": {"license": "by", "creator_display_name": "Cy Creator"}},
+        "bbb222": {"uid": "bbb222", "category": "wall clock", "onWall": True,
+                   "license_info": {"license": "by-nc", "creator_username": "someone"}},
+        "ccc333": {"uid": "ccc333", "category": "lamp", "onFloor": True,
+                   "license_info": {"license": "cc0"}},
+    }
+    folder.mkdir(parents=True)
+    with gzip.open(folder / "annotations.json.gz", "wt") as fh:
+        json.dump(annotations, fh)
+    _objathor_asset(folder, "aaa111", 1.0)
+    _objathor_asset(folder, "bbb222", 0.0)
+    (folder / "assets" / "ccc333").mkdir(parents=True)  # annotated, but no asset file
+    return folder
+
+
+def test_objathor_folder(tmp_path: Path) -> None:
+    folder = make_objathor(tmp_path / "objathor" / "2023_09_23")
+    params = parse_params({"execution": {"workers": 1},
+                           "assets": {"sources": [{"kind": "objathor", "path": str(folder)}]}})
+    artifacts = Artifacts(tmp_path / "artifacts")
+    run(params, artifacts)
+    out = artifacts.root / "assets"
+    (record,) = load_index(out)
+    assert (record.asset_id, record.library, record.name, record.placement) == (
+        "objathor.aaa111", "objathor", "cabinet", "floor")
+    assert (record.licence, record.creator) == ("cc-by-4.0", "Cy Creator")
+    assert (record.width_m, record.height_m) == (0.4, 0.9)
+    assert record.depth_m == pytest.approx(0.4)  # the box and its bump
+    mesh = load_model(out, "objathor.aaa111")
+    np.testing.assert_allclose(mesh.bounds[0][1], 0.0, atol=1e-9)  # bottom at the origin
+    np.testing.assert_allclose(mesh.bounds.mean(axis=0)[[0, 2]], 0.0, atol=1e-9)
+    front = mesh.vertices[np.isclose(mesh.vertices[:, 2], 0.2)]
+    assert len(front) and np.abs(front[:, 0]).max() == pytest.approx(0.05)  # the bump: +z
+    assert mesh.volume > 0  # outward faces after the change of handedness
+    rejected = {r.item_id: r.reason for r in read_records(out / "rejected.parquet", Rejection)}
+    assert rejected == {"objathor.bbb222": "not_free_licence", "objathor.ccc333": "unreadable"}
+
+
+def test_objathor_pickles_that_name_code_are_refused(tmp_path: Path) -> None:
+    from pipeline.assets.convert import ConversionError
+    from pipeline.assets.objathor import load_asset
+
+    target = tmp_path / "assets" / "evil"
+    target.mkdir(parents=True)
+    with gzip.open(target / "evil.pkl.gz", "wb") as fh:
+        pickle.dump({"vertices": Path("x")}, fh)  # a class the loader must not import
+    with pytest.raises(ConversionError, match="refusing to load"):
+        load_asset(tmp_path, "evil")

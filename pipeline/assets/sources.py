@@ -116,9 +116,9 @@ def library_files(sources: list[AssetSource], cache: Path) -> list[LibraryFile]:
             root = unpack_deb(deb, source.sha256)
             files.extend(_sweethome3d_files(root, source.sha256, deb.name))
         elif source.kind == "sh3f":
-            files.extend(_sh3f_folder(Path(source.path)))
+            files.extend(_sh3f_folder(Path(source.path).expanduser()))
         else:
-            path = Path(source.path)
+            path = Path(source.path).expanduser()
             if not (path / "annotations.json.gz").is_file():
                 raise SourceError(f"assets.sources: {path} is not an objathor directory (no "
                                   f"annotations.json.gz)")
