@@ -98,11 +98,12 @@ class Vocabulary:
     stopwords: frozenset[str]
     tag_noise: frozenset[str]
     modifiers: frozenset[str]
+    generic_tags: frozenset[str] = frozenset()
 
     def with_modifiers(self, words: Iterable[str]) -> Vocabulary:
         extra = {self.canonical(w) for w in words}
         return Vocabulary(self.phrases, self.synonyms, self.stopwords, self.tag_noise,
-                          self.modifiers | extra)
+                          self.modifiers | extra, self.generic_tags)
 
     def canonical(self, word: str) -> str:
         word = singular(word)
@@ -174,7 +175,8 @@ def load_vocabulary(path: Path = VOCAB_FILE) -> Vocabulary:
     return Vocabulary(phrases=tuple(phrases), synonyms=synonyms,
                       stopwords=frozenset(data["stopwords"]),
                       tag_noise=frozenset(t.lower() for t in data["tag_noise"]),
-                      modifiers=frozenset(singular(w) for w in data["modifiers"]))
+                      modifiers=frozenset(singular(w) for w in data["modifiers"]),
+                      generic_tags=frozenset(singular(w) for w in data.get("generic_tags", [])))
 
 
 # ----- the text index --------------------------------------------------------------------
@@ -248,7 +250,9 @@ class TextIndex:
 
     def _conflict(self, weights: dict[str, float], head: str | None, doc: _Doc) -> bool:
         mods = self.vocab.modifiers
-        doc_extra = [t for t in doc.name_tokens if t not in weights and t not in mods]
+        # a tag that says what kind of thing it is ("Clothes" on a "Rack") qualifies it too
+        kinds = [t for t in sorted(doc.tags) if t not in self.vocab.generic_tags]
+        doc_extra = [t for t in (*doc.name_tokens, *kinds) if t not in weights and t not in mods]
         query_extra = [t for t in weights if t != head and t not in mods
                        and t not in doc.name and t not in doc.tags]
         return bool(doc_extra) and bool(query_extra)
@@ -345,9 +349,14 @@ def match_table(entries: Iterable[CatalogueObject], models: Sequence[Model],
                 vocab: Vocabulary | None = None) -> dict[str, Match | None]:
     """Catalogue type -> its best model when that scores at least `threshold`, else None.
     `context_words`: words that say where a thing is (room and scene type names)."""
-    vocab = (vocab or load_vocabulary()).with_modifiers(
-        t for w in context_words for t in re.findall(r"[a-z0-9]+", w.lower()))
+    base = vocab or load_vocabulary()
     usable = sorted(models, key=lambda m: m.asset_id)
+    # a place word that also names models ("clothes" of a clothing store) still says what
+    # a thing is: only the others weigh little
+    named = {t for m in usable for t in base.tokens(m.name)}
+    vocab = base.with_modifiers(
+        t for w in context_words for t in re.findall(r"[a-z0-9]+", w.lower())
+        if base.canonical(t) not in named)
     index = TextIndex(usable, vocab)
     table: dict[str, Match | None] = {}
     for entry in sorted(entries, key=lambda e: e.type):

@@ -74,6 +74,10 @@ def face_colours(mesh: trimesh.Trimesh) -> np.ndarray:
     visual = mesh.visual
     if visual.kind == "texture":  # the texels at the vertices' uv (to_color() has no faces)
         vertex = np.asarray(visual.to_color().vertex_colors, dtype=np.uint8)
+        if len(vertex) != len(mesh.vertices):  # uv missing or short: the material's colour
+            main = getattr(visual.material, "main_color", None)
+            rgba = np.asarray(main if main is not None else (128, 128, 128, 255), np.uint8)
+            vertex = np.tile(rgba[:4], (len(mesh.vertices), 1))
         colours = trimesh.visual.color.vertex_to_face_color(vertex, mesh.faces)
     else:
         colours = np.asarray(visual.face_colors, dtype=np.uint8)

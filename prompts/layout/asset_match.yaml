@@ -6,6 +6,7 @@
 #   drawers" is a dresser, a "tv stand" is a tv unit).
 # synonyms: word -> the canonical word both sides use.
 # stopwords: words that say nothing about what a thing is.
+# generic_tags: library tags that say what family a model is in, not which kind it is.
 # tag_noise: library tags that name the library, its tooling or an editing feature, not the model.
 # modifiers: words that say where or how a thing is, not what it is; they weigh little in the
 #   catalogue's names (room and scene words are added from the catalogue itself).
@@ -52,7 +53,6 @@ phrases:
   arm chair: armchair
   easy chair: armchair
   sun lounger: deckchair
-  washing machine: washer
   tumble dryer: dryer
   clothes dryer: dryer
   coffee machine: coffeemaker
@@ -242,3 +242,11 @@ modifiers: [modern, classic, contemporary, vintage, retro, rustic, antique, indu
   electric, digital, wireless, compact, heavy, light, medium, reading, waiting, work, working,
   commercial, professional, kids, kid, child, children, baby, toddler, adult, family, personal,
   customer, visitor, service, serving, communal, shared]
+generic_tags: [seat, couch, sofa, chair, table, bed, outdoor, garden, patio, deck, decoration,
+  appliance, electronics, electricity, furniture, storage, cupboard, cabinet, shelf, shelves,
+  kitchen, bathroom, bedroom, office, living, room, dining, dinner, food, drink, light, lights,
+  lamp, lighting, plant, tree, flower, toy, kid, children, child, baby, game, sport, music,
+  computer, pc, human, people, woman, man, animal, car, road, heating, security,
+  swimming, pool, japanese, entrance, front, exterior, photo,
+  picture, outlet, socket, ceiling, pendant, double, single, stereo, hifi, tv, television, lcd,
+  bookcase, bookshelf, slide, pillar, oven, cooker, refrigerator]
