@@ -16,6 +16,7 @@ from shapely.geometry import Polygon, box
 from shapely.ops import unary_union
 
 from pipeline.config import LayoutParams
+from pipeline.layout.effects import Effects
 from pipeline.layout.furnish import furnish, furnish_room, make_items
 from pipeline.layout.meshes import object_mesh, support_surfaces
 from pipeline.layout.naming import Namer
@@ -161,6 +162,8 @@ class Knobs:
     materials: list[str] = field(default_factory=list)
     colors: list[str] = field(default_factory=list)
     named_objects: list[str] = field(default_factory=list)
+    borrowed: list = field(default_factory=list)
+    effects: Effects = field(default_factory=Effects)
 
 
 # ----- hand-made houses -----------------------------------------------------------------------

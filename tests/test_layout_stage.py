@@ -134,8 +134,15 @@ def test_named_objects_and_style_reach_the_house(runs: tuple[Path, Path, dict]) 
     if bakery is not None:
         assert bakery.style == "rustic"
     garage = houses.get("garage")
-    if garage is not None:
-        assert any(a.value == "individual cubicles" for a in garage.unmatched_attributes)
+    if garage is not None:  # the configuration brings its objects, the flooring the floor
+        assert "cubicle workstation" in {o.object_type for o in garage.objects}
+        assert all(r.floor_material == "ceramic" for r in garage.rooms)
+        assert not garage.unmatched_attributes
+        assert all(r.matched for r in garage.realised_attributes)
+    bar = houses.get("bar")
+    if bar is not None:  # warm ambient light: the light record and a lamp
+        assert bar.lighting.colour_temperature_k == 3000.0
+        assert bar.lighting.source == "Lighting: warm ambient"
 
 
 def test_pictures_and_show_house(runs: tuple[Path, Path, dict], tmp_path: Path) -> None:

@@ -13,6 +13,7 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from pipeline.config import LayoutParams
+from pipeline.layout.effects import storage_room_type
 from pipeline.layout.knobs import LayoutKnobs, load_vocabulary
 
 GRID_M = 0.25
@@ -126,6 +127,8 @@ def room_count(knobs: LayoutKnobs, params: LayoutParams, rng: np.random.Generato
     `mean_rooms`."""
     if knobs.n_rooms is not None:
         return max(1, min(params.max_rooms, knobs.n_rooms))
+    if "open_plan" in knobs.effects.plan:
+        return 1  # an open plan is one room (a counted plan keeps its rooms, with wide doors)
     probs = room_count_distribution(params.mean_rooms, params.max_rooms)
     return 1 + int(rng.choice(len(probs), p=probs))
 
@@ -193,13 +196,17 @@ def _rotate(shape: Shape) -> Shape:
     return Shape(tuple((x + dx, z) for x, z in pts), tuple(r.shift(dx, 0) for r in rects))
 
 
-def room_shape(area_m2: float, params: LayoutParams, rng: np.random.Generator) -> Shape:
-    """A rectangle or (when it is big enough, with probability l_shape_fraction) an L of about
-    `area_m2`, every side within [min_side_m, max_side_m], corners on the grid."""
+def room_shape(area_m2: float, params: LayoutParams, rng: np.random.Generator,
+               want_l: bool = False) -> Shape:
+    """A rectangle or (when it is big enough, with probability l_shape_fraction, or always with
+    `want_l`) an L of about `area_m2`, every side within [min_side_m, max_side_m], corners on
+    the grid."""
     lo, hi = _units(params.min_side_m), _units(params.max_side_m)
     area = area_m2 / GRID_M**2
+    if want_l:  # an L needs room for its notch
+        area = max(area, 3 * lo * lo)
     can_l = 2 * lo <= hi and area >= 3 * lo * lo
-    if can_l and rng.random() < params.l_shape_fraction:
+    if can_l and (rng.random() < params.l_shape_fraction or want_l):
         return _random_l(area, lo, hi, rng)
     ratio = rng.uniform(1.0, 1.7)
     w = int(np.clip(round(math.sqrt(area * ratio)), lo, hi))
@@ -307,12 +314,19 @@ def make_floor_plan(
     if params.min_side_m > params.max_side_m:
         raise PlanError(f"min_side_m {params.min_side_m} exceeds max_side_m {params.max_side_m}")
     n = room_count(knobs, params, rng)
+    storage = "storage_room" in knobs.effects.plan and params.max_rooms >= 2
+    if storage:
+        n = max(n, 2)
     types = room_types_for(n, room_types, rng)
+    if storage:
+        # the attached storage room is the last, smallest room, next to the others
+        types[-1] = storage_room_type(room_types)
     # the main room (the scene type itself) is the largest
     areas = sorted((room_area_m2(knobs, params, rng) for _ in range(n)), reverse=True)
+    want_l = "l_shape" in knobs.effects.plan
     shapes: list[Shape] = []
     for i, area in enumerate(areas):
-        shape = room_shape(area, params, rng)
+        shape = room_shape(area, params, rng, want_l=want_l and i == 0)
         if i > 0:
             placed = _place(shapes, shape, rng)
             if placed is None:

@@ -7,11 +7,18 @@ as a Rejection with its reason.
 from __future__ import annotations
 
 from collections.abc import Callable
+from typing import Any
 
 import numpy as np
 
 from pipeline.config import LayoutParams
 from pipeline.layout.catalogue import Catalogue
+from pipeline.layout.effects import (
+    find_entry,
+    load_storage_room,
+    window_seat_entry,
+    window_seat_type,
+)
 from pipeline.layout.knobs import LayoutKnobs
 from pipeline.layout.matching import Matcher, fit_size
 from pipeline.layout.meshes import asset_key
@@ -53,7 +60,15 @@ def furnish(house: House, knobs: LayoutKnobs, catalogue: Catalogue, rng: np.rand
     namer = Namer(catalogue.modifiers, style, list(knobs.materials), list(knobs.colors))
     extra = {r.room_type: borrowed(catalogue, house.scene_type, r.room_type)
              for r in house.rooms}
-    picks = select_objects(house, scene, list(knobs.named_objects), rng, params, extra)
+    extra.update(_storage_objects(house, scene, catalogue))
+    named, entries = list(knobs.named_objects), list(knobs.borrowed)
+    seat: frozenset[str] = frozenset()
+    entry = window_seat_entry(catalogue) if "window_seat" in knobs.effects.plan else None
+    if entry is not None:
+        named.append(entry.type)
+        entries.append(entry)
+        seat = frozenset({entry.type})
+    picks = select_objects(house, scene, named, rng, params, extra, entries, seat)
     objects: list[HouseObject] = []
     rejections: list[Rejection] = []
     for room in house.rooms:
@@ -61,6 +76,17 @@ def furnish(house: House, knobs: LayoutKnobs, catalogue: Catalogue, rng: np.rand
         objects += placed
         rejections += rejected
     return objects, rejections
+
+
+def _storage_objects(house: House, scene: Any,
+                     catalogue: Catalogue) -> dict[str, list[CatalogueObject]]:
+    """An attached storage room the scene has no room type for holds the storage objects of
+    prompts/layout/effects.yaml (and only those)."""
+    spec = load_storage_room()
+    if spec.room_type in scene.rooms or all(r.room_type != spec.room_type for r in house.rooms):
+        return {}
+    found = [find_entry(catalogue, house.scene_type, t) for t in spec.objects]
+    return {spec.room_type: [e for e in found if e is not None]}
 
 
 def furnish_room(house: House, room: Room, picks: list[Pick], namer: Namer,
@@ -111,11 +137,13 @@ def make_items(room: Room, picks: list[Pick], namer: Namer, rng: np.random.Gener
             min_size = fit_size(match.dims_m, min_size, matcher.max_stretch)
             if pick.entry.holds:
                 surfaces = matcher.library.surfaces(match.asset_id)
+        seat = pick.entry.type == window_seat_type()
         for k in range(pick.count):
             items.append(Item(
                 id=f"{room.id}/{asset_key(pick.entry.type)}-{k}", entry=pick.entry, size=size,
                 min_size=min_size, name=variant.name, material=variant.material,
-                rgb=variant.rgb, named=pick.named, match=match, model_surfaces=surfaces))
+                rgb=variant.rgb, named=pick.named, match=match, model_surfaces=surfaces,
+                under_window=seat))
     return items
 
 

@@ -15,11 +15,13 @@ from shapely.ops import unary_union
 
 from pipeline.config import LayoutParams
 from pipeline.grid import compute_grid, grid_rejection
+from pipeline.layout.effects import make_lighting
 from pipeline.layout.floorplan import GRID_M, PlanError, make_floor_plan, segments
 from pipeline.layout.furnish import furnish
 from pipeline.layout.knobs import LayoutKnobs, map_attributes
 from pipeline.layout.matching import Matcher
 from pipeline.layout.openings import place_openings
+from pipeline.layout.realised import realised_attributes
 from pipeline.layout.walls import make_rooms, make_walls
 from pipeline.seeding import item_rng
 from schemas.description import Description
@@ -83,10 +85,14 @@ def build_shell(
     try:
         plan = make_floor_plan(knobs, list(scene.rooms), params, rng)
         segs = segments(plan)
-        openings = place_openings(plan, segs, params, rng)
+        features = knobs.effects.plan
+        openings = place_openings(plan, segs, params, rng, knobs.effects.windows,
+                                  wide_interior="open_plan" in features,
+                                  wide_all="wide_doors" in features)
     except PlanError as exc:
         raise HouseInvalid("floor_plan", str(exc)) from None
     rooms = make_rooms(plan, knobs, catalogue.modifiers, rng)
+    lighting = make_lighting(knobs.effects, float(rng.uniform(0.0, 360.0)))
     return House(
         house_id=house_id,
         description_id=description.description_id,
@@ -97,6 +103,7 @@ def build_shell(
         attributes=description.attributes,
         unmatched_attributes=knobs.unmatched,
         style=knobs.style,
+        lighting=lighting,
         rooms=rooms,
         walls=make_walls(segs, rooms, openings, params),
         doors=openings.doors,
@@ -135,6 +142,8 @@ def build_house(
             house = build_shell(description, house_id, split, knobs, catalogue, params, rng)
             objects, rejected = furnish(house, knobs, catalogue, rng, params, matcher)
             house = house.model_copy(update={"objects": objects})
+            house = house.model_copy(
+                update={"realised_attributes": realised_attributes(house, knobs, params)})
             check_house(house, params)
             if grid_check is not None:
                 grid_check.verify(house)

@@ -12,6 +12,15 @@ from typing import Any, Literal
 
 import yaml
 
+from pipeline.layout.effects import (
+    Effects,
+    ValueEffect,
+    catalogue_types,
+    entry_for,
+    house_effects,
+    matching_rules,
+    resolve_object,
+)
 from pipeline.paths import PROMPTS_DIR
 from schemas.description import Attribute
 
@@ -28,6 +37,12 @@ class LayoutKnobs:
     colors: list[str] = field(default_factory=list)  # colour names from the pools
     named_objects: list[str] = field(default_factory=list)  # the scene's catalogue base types
     unmatched: list[Attribute] = field(default_factory=list)  # values no knob took
+    # entries of named objects from other scene types (a grand piano asked of a bakery)
+    borrowed: list[Any] = field(default_factory=list)
+    floor: str | None = None  # every room's floor material
+    wall_finish: str | None = None  # every room's wall finish ("exposed brick")
+    effects: Effects = field(default_factory=Effects)  # windows, light, layout features
+    values: list[ValueEffect] = field(default_factory=list)  # per value: what it asks
 
 
 @dataclass(frozen=True)
@@ -208,18 +223,68 @@ def match_object(item: str, types: list[str]) -> str | None:
     whose head noun the phrase is ("computers" -> "desktop computer"), else the shortest type
     that mentions it ("servers" -> "server rack")."""
     item_s = singular_phrase(item)
-    by_singular = {singular_phrase(t): t for t in sorted(types)}
+    by_singular = _singular_index(tuple(sorted(types)))
     if item_s in by_singular:
         return by_singular[item_s]
-    contained = [t for s, t in by_singular.items() if s and _find(s, item_s) >= 0]
+    # the substring test first: it is cheap and the word-boundary regex is not
+    contained = [t for s, t in by_singular.items() if s and s in item_s and _find(s, item_s) >= 0]
     if contained:
         return max(contained, key=lambda t: (len(t), t))
     headed = [t for s, t in by_singular.items() if s.endswith(" " + item_s)]
     if headed:
         return min(headed, key=lambda t: (len(t), t))
-    mentioned = [t for s, t in by_singular.items() if _find(item_s, s) >= 0]
+    mentioned = [t for s, t in by_singular.items() if item_s in s and _find(item_s, s) >= 0]
     if mentioned:
         return min(mentioned, key=lambda t: (len(t), t))
+    return None
+
+
+@lru_cache(maxsize=256)
+def _singular_index(types: tuple[str, ...]) -> dict[str, str]:
+    return {singular_phrase(t): t for t in types}
+
+
+_HEAD_CUTS = (" of ", " for ", " on ", " along ", " by ", " in ", " with ", " over ", " above ",
+              " from ", " against ", " hanging ", " leaning ", " filled ", " overlooking ",
+              " facing ", " playing ", " lined ", " beneath ", " under ")
+_GROUP_WORDS = frozenset({"row", "rows", "collection", "set", "sets", "pair", "group", "line",
+                          "lines", "wall", "bank", "stack", "stacks", "pile", "piles"})
+
+
+def object_phrases(item: str) -> list[tuple[str, bool]]:
+    """The phrases an object item may name a type by, most specific first, each with whether the
+    whole catalogue may answer it (False: only the scene's own types): the item; its head before
+    "of", "for", "along" ... (the tail for "rows of chairs", the head without its group word for
+    "sofa sets"); then the head without its leading words ("leather armchairs" -> "armchairs"),
+    single words of it only within the scene unless the word is the whole head."""
+    text = f" {_norm(item)} "
+    cut = min((text.find(c) for c in _HEAD_CUTS if text.find(c) > 0), default=-1)
+    head, tail = (text[:cut], text[cut:]) if cut > 0 else (text, "")
+    words = head.split()
+    out = [(_norm(item), True)]
+    if words and words[-1] in _GROUP_WORDS:
+        if tail.startswith(" of "):
+            out.append((tail[4:].strip(), True))
+        words = words[:-1]
+    out += [(" ".join(words[i:]), len(words) - i > 1 or len(words) == 1)
+            for i in range(len(words))]
+    seen: set[str] = set()
+    kept = []
+    for phrase, anywhere in out:
+        if phrase and phrase not in seen:
+            seen.add(phrase)
+            kept.append((phrase, anywhere))
+    return kept
+
+
+def match_item(item: str, scene_types: list[str], all_types: list[str]) -> str | None:
+    """The catalogue type an object item names: the scene's types first, then the whole
+    catalogue's, each phrase of `object_phrases` in turn."""
+    for phrase, anywhere in object_phrases(item):
+        for types in (scene_types, all_types) if anywhere else (scene_types,):
+            found = match_object(phrase, types)
+            if found is not None:
+                return found
     return None
 
 
@@ -228,47 +293,110 @@ def _scene_types(scene_type: str, catalogue: Any) -> list[str]:
 
 
 def map_attributes(attributes: list[Attribute], scene_type: str, catalogue: Any) -> LayoutKnobs:
-    """Map a description's free-text attribute values onto the layout's knobs. Values no knob
-    takes end up in `unmatched`, with the attribute's name."""
+    """Map a description's free-text attribute values onto the layout's knobs and the effects of
+    prompts/layout/effects.yaml. Values that neither takes end up in `unmatched`, with the
+    attribute's name; `values` states for each value (each object item) what it asks."""
     vocab = load_vocabulary()
     modifiers = catalogue.modifiers
+    effects = house_effects(attributes, scene_type, catalogue)
+    by_attr = {id(v.attribute): v for v in effects.values}
     n_rooms: int | None = None
     size: RoomSize | None = None
     named: list[str] = []
-    unmatched: list[Attribute] = []
+    borrowed: list[Any] = []
+    values: list[ValueEffect] = []
     hits_by_attr: list[tuple[str, _StyleHits]] = []
+    scene_types = set(_scene_types(scene_type, catalogue))
     for attr in attributes:
         key = attr.name.strip().lower()
+        ve = by_attr[id(attr)]
         if key in vocab.count_attributes:
-            n_rooms = room_count(attr.value, vocab)
-            if n_rooms is None:
-                unmatched.append(attr)
+            count = room_count(attr.value, vocab)
+            n_rooms = count if count is not None else n_rooms
+            if count is not None:
+                ve.effects.insert(0, f"rooms: {count}")
         elif key in vocab.size_attributes:
-            size = room_size(attr.value, vocab)
-            if size is None:
-                unmatched.append(attr)
+            found = room_size(attr.value, vocab)
+            size = found or size
+            if found is not None:
+                ve.effects.insert(0, f"room size: {found}")
         elif key in vocab.object_attributes:
-            types = _scene_types(scene_type, catalogue)
             for item in split_objects(attr.value, vocab):
-                found = match_object(item, types)
-                if found is None:
-                    unmatched.append(Attribute(name=attr.name, value=item))
-                elif found not in named:
-                    named.append(found)
+                item_effect = ValueEffect(Attribute(name=attr.name, value=item))
+                found, plan, wall = _object_rule(item, scene_type, catalogue)
+                if wall:
+                    item_effect.effects.append(f"walls: {wall}")
+                    effects.wall = effects.wall or wall
+                for feature in sorted(plan):
+                    item_effect.effects.append(f"layout: {feature.replace('_', ' ')}")
+                    item_effect.plan.add(feature)
+                    effects.plan.add(feature)
+                if found is None and not plan:
+                    found = match_item(item, sorted(scene_types), catalogue_types(catalogue))
+                if found is not None and found not in scene_types and \
+                        found not in [b.type for b in borrowed]:
+                    borrowed.append(entry_for(catalogue, scene_type, found))
+                if found is not None:
+                    item_effect.effects.append(f"object: {found}")
+                    item_effect.objects.append(found)
+                    if found not in named:
+                        named.append(found)
+                values.append(item_effect)
+            continue
         else:
             hits = _style_hits(attr.value, modifiers)
-            if hits.style is None and not hits.materials and not hits.colors:
-                unmatched.append(attr)
+            hits.style = hits.style or _rule_style(ve)
+            ve.effects[:0] = ([f"style: {hits.style}"] if hits.style else []) + [
+                f"material: {m}" for m in hits.materials] + [f"colour: {c}" for c in hits.colors]
             hits_by_attr.append((key, hits))
+        values.append(ve)
+    for entry in effects.objects:
+        if entry.type not in named:
+            named.append(entry.type)
+        if entry.type not in scene_types and entry.type not in [b.type for b in borrowed]:
+            borrowed.append(entry)
+    for ve in values:
+        ve.effects = _unique(ve.effects)
+    unmatched = [ve.attribute for ve in values if not ve.effects]
     return LayoutKnobs(
         n_rooms=n_rooms,
         room_size=size,
         style=_pick_style(hits_by_attr, vocab),
-        materials=_unique(m for _, h in hits_by_attr for m in h.materials),
-        colors=_unique(c for _, h in hits_by_attr for c in h.colors),
+        materials=_unique([*(m for _, h in hits_by_attr for m in h.materials),
+                           *effects.materials]),
+        colors=_unique([*(c for _, h in hits_by_attr for c in h.colors), *effects.colors]),
         named_objects=named,
         unmatched=unmatched,
+        borrowed=borrowed,
+        floor=effects.floor,
+        wall_finish=effects.wall,
+        effects=effects,
+        values=values,
     )
+
+
+def _object_rule(item: str, scene_type: str,
+                 catalogue: Any) -> tuple[str | None, set[str], str | None]:
+    """The type, layout features and wall finish the "objects in the room" rules of
+    effects.yaml give an item (they come before the catalogue's names: a window seat is a layout
+    feature, not a seat)."""
+    found: str | None = None
+    plan: set[str] = set()
+    wall: str | None = None
+    for rule in matching_rules("objects in the room", item):
+        plan |= rule.plan
+        wall = wall or rule.wall
+        for spec in rule.objects:
+            entry = resolve_object(spec, scene_type, catalogue)
+            found = found or (entry.type if entry is not None else None)
+    return found, plan, wall
+
+
+def _rule_style(ve: ValueEffect) -> str | None:
+    for effect in ve.effects:
+        if effect.startswith("style: "):
+            return effect.removeprefix("style: ")
+    return None
 
 
 def _pick_style(hits_by_attr: list[tuple[str, _StyleHits]], vocab: Vocabulary) -> str | None:

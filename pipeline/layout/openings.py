@@ -10,6 +10,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from pipeline.config import LayoutParams
+from pipeline.layout.effects import WindowPlan
 from pipeline.layout.floorplan import FloorPlan, PlanError, Segment
 from schemas.house import Box2, Door, Vec3, WallOpening, Window
 
@@ -19,10 +20,10 @@ DOUBLE_DOOR_M = 2.0
 DOOR_HEIGHT_M = 2.1
 DOUBLE_DOOR_P = 0.25
 EXTRA_DOOR_P = 0.2  # for each pair of adjacent rooms the spanning tree left without a door
-WINDOW_SILL_M = 0.9
-WINDOW_TOP_M = 2.1
-WINDOW_WIDTH_M = (0.6, 1.8)
 WINDOW_EVERY_M = 2.5  # up to one window try per this much exterior wall
+MANY_WINDOWS_EVERY_M = 1.6  # "many windows": one try per this much exterior wall, always
+MIN_WINDOW_M = 0.4  # narrowest window, and the least height between sill and top
+TALL_RATIO = 1.4  # a "tall" window is at least this much higher than wide
 TOP_GAP_M = 0.2  # openings end at least this far below the top of the wall
 
 
@@ -67,8 +68,10 @@ def _random_offset(seg: Segment, width: float, rng: np.random.Generator) -> floa
     return _r(lo + 0.05 * int(rng.integers(0, steps + 1)))
 
 
-def _door_width(seg: Segment, rng: np.random.Generator) -> float:
-    if _fits(seg, DOUBLE_DOOR_M) and rng.random() < DOUBLE_DOOR_P:
+def _door_width(seg: Segment, rng: np.random.Generator, wide: bool = False) -> float:
+    """A double door where `wide` asks for it and the wall takes it, else sometimes."""
+    double = rng.random() < DOUBLE_DOOR_P
+    if _fits(seg, DOUBLE_DOOR_M) and (double or wide):
         return DOUBLE_DOOR_M
     return SINGLE_DOOR_M
 
@@ -196,17 +199,25 @@ def _tree_and_extras(
 
 
 def place_openings(
-    plan: FloorPlan, segs: list[Segment], params: LayoutParams, rng: np.random.Generator
+    plan: FloorPlan,
+    segs: list[Segment],
+    params: LayoutParams,
+    rng: np.random.Generator,
+    windows: WindowPlan | None = None,
+    wide_interior: bool = False,
+    wide_all: bool = False,
 ) -> Openings:
+    """Doors (double width between rooms with `wide_interior`, everywhere with `wide_all`, where
+    the wall takes one) and windows as `windows` plans them."""
     out = Openings()
     partners = _partners(segs)
     pairs = _door_pairs(plan, segs)
     for key in _tree_and_extras(plan, pairs, rng):
         seg = pairs[key]
-        width = _door_width(seg, rng)
+        width = _door_width(seg, rng, wide_interior or wide_all)
         _add_door(out, seg, partners[seg.id], width, _random_offset(seg, width, rng), params)
-    _exterior_door(out, plan, segs, params, rng)
-    _windows(out, segs, params, rng)
+    _exterior_door(out, plan, segs, params, rng, wide_all)
+    _windows(out, segs, params, rng, windows or WindowPlan())
     return out
 
 
@@ -230,6 +241,7 @@ def _exterior_door(
     segs: list[Segment],
     params: LayoutParams,
     rng: np.random.Generator,
+    wide: bool = False,
 ) -> None:
     """One door to the outside, in the main room if it has an exterior wall long enough."""
     outside = [s for s in segs if s.neighbor is None and _fits(s, SINGLE_DOOR_M)]
@@ -238,25 +250,70 @@ def _exterior_door(
     if not pool:
         raise PlanError("no exterior wall is long enough for an entrance door")
     seg = pool[int(rng.integers(len(pool)))]
-    width = _door_width(seg, rng)
+    width = _door_width(seg, rng, wide)
     _add_door(out, seg, None, width, _random_offset(seg, width, rng), params)
 
 
+def _on_grid(lo: float, hi: float, rng: np.random.Generator) -> float:
+    """A value of [lo, hi] on the 5 cm grid."""
+    steps = int(np.floor((hi - lo) / 0.05 + 1e-9))
+    return _r(lo + 0.05 * int(rng.integers(0, steps + 1)))
+
+
+def window_frame(plan: WindowPlan, params: LayoutParams,
+                 rng: np.random.Generator) -> tuple[float, float]:
+    """The house's window sill and top (all its windows share them), drawn from the plan's
+    ranges, the top kept TOP_GAP_M under the wall top and MIN_WINDOW_M over the sill."""
+    top = min(_on_grid(*plan.top, rng), params.wall_height_m - TOP_GAP_M)
+    sill = min(_on_grid(*plan.sill, rng), top - MIN_WINDOW_M)
+    return _r(max(sill, 0.0)), _r(top)
+
+
+def _window_tries(plan: WindowPlan, seg: Segment, rng: np.random.Generator) -> int:
+    if plan.count == "many":
+        return max(1, int(seg.length_m // MANY_WINDOWS_EVERY_M))
+    return int(rng.integers(0, 1 + int(seg.length_m // WINDOW_EVERY_M) + 1))
+
+
 def _windows(
-    out: Openings, segs: list[Segment], params: LayoutParams, rng: np.random.Generator
+    out: Openings,
+    segs: list[Segment],
+    params: LayoutParams,
+    rng: np.random.Generator,
+    plan: WindowPlan,
 ) -> None:
-    top = min(WINDOW_TOP_M, params.wall_height_m - TOP_GAP_M)
-    sill = min(WINDOW_SILL_M, top - 0.5)
-    for seg in segs:
-        if seg.neighbor is not None or not _fits(seg, WINDOW_WIDTH_M[0]):
-            continue
-        tries = int(rng.integers(0, 1 + int(seg.length_m // WINDOW_EVERY_M) + 1))
+    """Windows on the exterior walls: none, exactly one, at most one per room ("few"), the
+    usual density, or one per MANY_WINDOWS_EVERY_M of wall ("many")."""
+    if plan.count == "none":
+        return
+    sill, top = window_frame(plan, params, rng)
+    outside = [s for s in segs if s.neighbor is None and _fits(s, max(MIN_WINDOW_M, plan.width[0]))]
+    if plan.count == "one":
+        outside = [outside[int(rng.integers(len(outside)))]] if outside else []
+    lit: set[str] = set()
+    for seg in outside:
+        tries = 1 if plan.count == "one" else _window_tries(plan, seg, rng)
         for _ in range(tries):
-            hi = min(WINDOW_WIDTH_M[1], seg.length_m - 2 * MARGIN_M)
-            width = _r(round(rng.uniform(WINDOW_WIDTH_M[0], hi) / 0.05) * 0.05)
+            if plan.count in ("one", "few") and seg.room_id in lit:
+                break
+            width, win_top = _window_size(plan, seg, sill, top, rng)
             offset = _random_offset(seg, width, rng)
             if out.is_free(seg, offset, width):
-                _add_window(out, seg, width, offset, sill, top)
+                _add_window(out, seg, width, offset, sill, win_top)
+                lit.add(seg.room_id)
+
+
+def _window_size(plan: WindowPlan, seg: Segment, sill: float, top: float,
+                 rng: np.random.Generator) -> tuple[float, float]:
+    """A window's width (and top: a "square" window is as high as it is wide)."""
+    hi = max(plan.width[0], min(plan.width[1], seg.length_m - 2 * MARGIN_M))
+    width = max(MIN_WINDOW_M, _r(round(rng.uniform(plan.width[0], hi) / 0.05) * 0.05))
+    if plan.proportion == "tall":
+        width = max(MIN_WINDOW_M, min(width, _r(np.floor((top - sill) / TALL_RATIO / 0.05) * 0.05)))
+    if plan.proportion == "square":
+        top = min(top, _r(sill + width))
+        width = min(width, _r(top - sill))
+    return _r(width), _r(top)
 
 
 def _add_window(

@@ -95,6 +95,7 @@ class Item:
     front_clear: float = 0.0  # floor kept free in front (beyond the shape's default)
     match: Match | None = None  # the library model drawn instead of the procedural shape
     model_surfaces: tuple[UnitSurface, ...] | None = None  # the model's, when it holds things
+    under_window: bool = False  # a window seat: only against a wall, centred under a window
 
     def front_depth(self) -> float:
         default = FRONT_CLEAR_M if self.entry.shape in FRONT_SHAPES else 0.0
@@ -697,7 +698,17 @@ def place_floor(state: RoomState, item: Item, rng: np.random.Generator) -> House
 def _solve_floor(state: RoomState, item: Item, size: tuple[float, float, float],
                  rng: np.random.Generator) -> HouseObject | Failure:
     entry = item.entry
-    w, _, d = size
+    w, h, d = size
+    if item.under_window:
+        cands = _under_window(state.space, _edge_cands(state.space, w, d, False, step=0.05), h)
+        if len(cands.cx) == 0:
+            return Failure("no_window", f"{entry.type}: no window in the room has its sill "
+                           f"above {h:.2f} m and wall to sit against")
+        result = _best_floor(state, item, size, cands, [], rng)
+        if isinstance(result, HouseObject):
+            return result
+        return Failure("blocks_path" if result else "unplaceable",
+                       f"{entry.type}: no free floor under a window")
     targets = _targets(state, entry)
     rel = [_relation_cands(entry.relation.kind, targets, w, d, state.space)] if targets else []
     primary = {"floor_wall": lambda: _edge_cands(state.space, w, d, False),
@@ -717,6 +728,19 @@ def _solve_floor(state: RoomState, item: Item, size: tuple[float, float, float],
         return Failure("blocks_path", f"{entry.type}: every free position would cut the free "
                        "floor off a door")
     return Failure("unplaceable", f"{entry.type}: no free floor position fits it")
+
+
+def _under_window(space: RoomSpace, cands: Cands, h: float) -> Cands:
+    """The candidates whose centre lies in the zone in front of a window with its sill above
+    `h` (the zones run the window's width along the wall, WINDOW_DEPTH_M into the room)."""
+    m = WINDOW_SPAN_MARGIN_M  # the zones run this much past the window on each side
+    zones = space.windows[space.window_sills > h + 0.02] + np.array([m, m, -m, -m])
+    if len(zones) == 0 or len(cands.cx) == 0:
+        return Cands(np.zeros(0), np.zeros(0), np.zeros(0, int))
+    inside = ((cands.cx[:, None] > zones[None, :, 0]) & (cands.cx[:, None] < zones[None, :, 2])
+              & (cands.cz[:, None] > zones[None, :, 1]) & (cands.cz[:, None] < zones[None, :, 3]))
+    keep = inside.any(axis=1)
+    return Cands(cands.cx[keep], cands.cz[keep], cands.yaw[keep])
 
 
 def _targets(state: RoomState, entry: CatalogueObject) -> list[Placed]:

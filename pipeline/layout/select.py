@@ -64,19 +64,24 @@ def eligible(scene: SceneCatalogue, room_type: str) -> list[CatalogueObject]:
     return objs or [o for o in scene.objects if not o.rooms] or list(scene.objects)
 
 
-def assign_named(house: House, scene: SceneCatalogue, named: list[str]) -> dict[str, list[str]]:
+def assign_named(house: House, scene: SceneCatalogue, named: list[str],
+                 under_window: frozenset[str] = frozenset()) -> dict[str, list[str]]:
     """room id -> the named types it must hold: the main room if the type belongs there, else
-    the first room that takes it, else the main room anyway (the description asked for it)."""
+    the first room that takes it, else the main room anyway (the description asked for it).
+    Types in `under_window` (a window seat) go to the first of those rooms with a window."""
     by_type = {o.type: o for o in scene.objects}
     main = main_room(house, scene)
     rooms = [main] + [r for r in house.rooms if r.id != main.id]
+    windowed = {w.room_id for w in house.windows}
     out: dict[str, list[str]] = {r.id: [] for r in house.rooms}
     for t in named:
         entry = by_type.get(t)
         if entry is None:
             raise ValueError(f"knobs.named_objects: {t!r} is not an object of this scene type")
-        home = next((r for r in rooms if not entry.rooms or r.room_type in entry.rooms), main)
-        out[home.id].append(t)
+        homes = [r for r in rooms if not entry.rooms or r.room_type in entry.rooms] or [main]
+        if t in under_window:
+            homes = [r for r in homes if r.id in windowed] or homes
+        out[homes[0].id].append(t)
     return out
 
 
@@ -95,18 +100,29 @@ def borrowed(catalogue: Any, scene_type: str, room_type: str) -> list[CatalogueO
 def select_objects(house: House, scene: SceneCatalogue, named: list[str],
                    rng: np.random.Generator, params: LayoutParams,
                    extra: dict[str, list[CatalogueObject]] | None = None,
+                   named_entries: list[CatalogueObject] | None = None,
+                   under_window: frozenset[str] = frozenset(),
                    ) -> dict[str, list[Pick]]:
     """room id -> the picks for that room. `extra`: room type -> objects it may also take
-    (see `borrowed`). Secondary rooms go first; what they cannot hold of their density target
-    moves to the main room."""
-    named_by_room = assign_named(house, scene, named)
+    (see `borrowed`; a room type the scene does not have takes only those). `named_entries`:
+    entries of named types from outside the scene (the description asked for them; they are
+    never drawn at random). Secondary rooms go first; what they cannot hold of their density
+    target moves to the main room."""
+    have = {o.type for o in scene.objects}
+    outside = [e for e in named_entries or [] if e.type not in have]
+    named_scene = scene.model_copy(update={"objects": [*scene.objects, *outside]}) \
+        if outside else scene
+    named_by_room = assign_named(house, named_scene, named, under_window)
     main = main_room(house, scene)
     out: dict[str, list[Pick]] = {}
     deficit = 0
     for room in [r for r in house.rooms if r.id != main.id] + [main]:
-        pool = _pool(scene, room.room_type, (extra or {}).get(room.room_type, []))
+        own = (extra or {}).get(room.room_type, [])
+        pool = own if own and room.room_type not in scene.rooms else \
+            _pool(scene, room.room_type, own)
         target = _target(room, params, rng) + (deficit if room.id == main.id else 0)
-        picks = _select_room(room, pool, scene, named_by_room[room.id], target, rng, params)
+        picks = _select_room(room, pool, named_scene, named_by_room[room.id], target, rng,
+                             params)
         deficit += max(0, target - sum(p.count for p in picks))
         out[room.id] = picks
     return {room.id: out[room.id] for room in house.rooms}

@@ -56,8 +56,15 @@ class SplitStats:
     names: set[str] = field(default_factory=set)
     base_types: set[str] = field(default_factory=set)
     rejects: Counter[str] = field(default_factory=Counter)
+    attribute_values: int = 0  # entries of realised_attributes (object items one by one)
+    attribute_values_realised: int = 0
+    unmatched_values: Counter[str] = field(default_factory=Counter)  # "attribute: value"
 
     def add(self, house: House) -> None:
+        self.attribute_values += len(house.realised_attributes)
+        self.attribute_values_realised += sum(r.matched for r in house.realised_attributes)
+        self.unmatched_values.update(f"{r.attribute}: {r.value}"
+                                     for r in house.realised_attributes if not r.matched)
         self.houses += 1
         self.rooms += len(house.rooms)
         self.area_m2 += sum(
@@ -82,6 +89,13 @@ class SplitStats:
             "distinct_object_types": len(self.names),
             "distinct_base_types": len(self.base_types),
             "rejects_by_reason": dict(sorted(self.rejects.items())),
+            "attribute_values": self.attribute_values,
+            "attribute_values_realised": self.attribute_values_realised,
+            "attribute_values_unmatched_share": round(
+                1 - self.attribute_values_realised / self.attribute_values, 4)
+            if self.attribute_values else 0.0,
+            "unmatched_values_top": dict(sorted(self.unmatched_values.items(),
+                                                key=lambda kv: (-kv[1], kv[0]))[:20]),
         }
 
 

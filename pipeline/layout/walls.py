@@ -82,9 +82,12 @@ def make_rooms(
     floors = [m for m in [*knobs.materials, *style_materials] if m in fin.floor_materials]
     colors = list(knobs.colors) or style_colors
     rooms = []
+    finish = knobs.wall_finish or fin.wall_finish
     for room in plan.rooms:
         by_type = _room_floor(room.room_type, fin)
         floor = _pick(by_type or floors or list(fin.default_floors), rng)
+        if knobs.floor is not None:  # the description's flooring covers every room
+            floor = knobs.floor
         use_described = colors and rng.random() < fin.described_wall_share
         color = _pick(colors if use_described else list(fin.neutral_walls), rng)
         rooms.append(
@@ -94,7 +97,7 @@ def make_rooms(
                 floor_polygon=[Point(x=x, z=z) for x, z in room.polygon_m()],
                 floor_material=floor,
                 floor_rgb=_rgb(modifiers.rgb_of(floor)),
-                wall_material=f"{color} {fin.wall_finish}",
+                wall_material=f"{color} {finish}",
                 wall_rgb=_rgb(modifiers.rgb_of(color)),
             )
         )
