@@ -24,7 +24,8 @@ Facts, as the world defines them (headings: 0 north = +z, 90 east = +x, 180 sout
 - the other direction of a turn is the heading when the agent's run of turns ends; the goal
   lies ahead in it (a positive difference);
 - view adjustment: the agent stands on the goal cell and its run of turns ends with Done;
-- Done: the pose is the goal pose and the step saw the target (steps.target_visible);
+- Done: the pose is the goal pose, the step saw the target (steps.target_visible), and its frame
+  is not (nearly, `BLANK_SHARE`) one flat colour: "I can see the target" must hold for a viewer;
 - llava.json holds the samples' very turns and frame paths;
 - a Done frame shows at least `episodes.min_target_pixels` target pixels, when the param is set
   and the build records the count (a steps column `target_pixels` or an episodes column
@@ -38,6 +39,7 @@ from __future__ import annotations
 
 import argparse
 import hashlib
+import io
 import json
 import re
 import sys
@@ -46,10 +48,15 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+import numpy as np
 import pyarrow.parquet as pq
 import yaml
+from PIL import Image as PILImage
 
 EPS = 1e-6
+# A Done frame this much one colour shows nothing a viewer could recognise (the camera stands
+# against a surface, the target's or another's), whatever the segmentation counts.
+BLANK_SHARE = 0.99
 ROTATIONS = ("RotateLeft", "RotateRight")
 HEADINGS: dict[int, tuple[int, int, str]] = {
     0: (0, 1, "north"), 90: (1, 0, "east"), 180: (0, -1, "south"), 270: (-1, 0, "west"),
@@ -172,6 +179,7 @@ class StepRow:
     image_sha: str
     image_path: str | None = None
     target_pixels: int | None = None
+    flat_share: float | None = None  # Done steps: the share of the frame's commonest colour
 
 
 @dataclass(frozen=True)
@@ -223,6 +231,18 @@ def sha(data: bytes | None) -> str:
     return hashlib.sha256(data or b"").hexdigest()
 
 
+def flat_share(data: bytes | None) -> float | None:
+    """The share of the frame's pixels in its commonest colour (1.0: one flat colour)."""
+    if not data:
+        return None
+    try:
+        pixels = np.asarray(PILImage.open(io.BytesIO(data)).convert("RGB")).reshape(-1, 3)
+    except OSError:
+        return None
+    _, counts = np.unique(pixels, axis=0, return_counts=True)
+    return float(counts.max() / len(pixels))
+
+
 def grids_from_table(table: Any) -> dict[str, Grid]:
     out = {}
     for row in table.to_pylist():
@@ -252,10 +272,12 @@ def steps_from_tables(tables: Iterable[Any]) -> tuple[dict[str, list[StepRow]], 
         column = next((c for c in PIXEL_COLUMNS if c in names), None)
         pixel_column = pixel_column or column
         for row in table.to_pylist():
+            done = row["action"] == "Done"
             steps.setdefault(row["episode_id"], []).append(StepRow(
                 row["step"], row["x"], row["z"], row["rotation"], row["action"],
                 row["action_success"], row["target_visible"], sha(row["image"]["bytes"]),
                 row["image"].get("path"), row.get(column) if column else None,
+                flat_share(row["image"]["bytes"]) if done else None,
             ))
     for rows in steps.values():
         rows.sort(key=lambda s: s.step)
@@ -573,6 +595,8 @@ def check_done(ctx: Context, obj: str) -> Iterator[Claim]:
     yield ctx.claim("done_at_goal", at_goal, "the pose is not the recommended one")
     yield ctx.claim("done_visible", s.visible and obj == e.target_type,
                     f"target {obj!r} visible {s.visible}")
+    yield ctx.claim("done_frame_not_blank", s.flat_share is None or s.flat_share < BLANK_SHARE,
+                    f"{100 * (s.flat_share or 0):.1f}% of the Done frame is one colour")
 
 
 def check_sample(sample: dict[str, Any], world: World, params: Params) -> list[Claim]:

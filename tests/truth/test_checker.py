@@ -79,14 +79,18 @@ SCENARIOS = ["rotate_obstacle", "move", "move", "rotate_zero_diff", "move", "mov
 
 
 @functools.cache
-def png(step: int) -> bytes:
+def png(step: int, blank: bool = False) -> bytes:
+    """A frame of its own per step: a wall above a floor (or, blank, the wall only)."""
+    image = Image.new("RGB", (8, 8), (30 * step, 100, 200 - 20 * step))
+    if not blank:
+        image.paste((200, 180, 140), (0, 5, 8, 8))
     out = io.BytesIO()
-    Image.new("RGB", (8, 8), (30 * step, 100, 200 - 20 * step)).save(out, format="PNG")
+    image.save(out, format="PNG")
     return out.getvalue()
 
 
-def frame(step: int) -> dict[str, Any]:
-    return {"bytes": png(step), "path": f"{EPISODE}/{step:03d}.png"}
+def frame(step: int, blank: bool = False) -> dict[str, Any]:
+    return {"bytes": png(step, blank), "path": f"{EPISODE}/{step:03d}.png"}
 
 
 def grid_table(blocked: set[tuple[int, int]] = BLOCKED) -> pa.Table:
@@ -110,12 +114,14 @@ def episode_table(goal: tuple[float, float, int] = GOAL, done_pixels: int | None
     }])
 
 
-def steps_table(visible_at_done: bool = True, pixels: int | None = None) -> pa.Table:
+def steps_table(visible_at_done: bool = True, pixels: int | None = None,
+                blank_done: bool = False) -> pa.Table:
     rows = []
     for k, ((x, z, rot), action) in enumerate(zip(POSES, ACTIONS, strict=True)):
         row = {"episode_id": EPISODE, "house_id": "house-000000", "split": "train", "step": k,
                "x": x, "z": z, "rotation": rot, "action": action, "action_success": True,
-               "target_visible": visible_at_done and action == "Done", "image": frame(k)}
+               "target_visible": visible_at_done and action == "Done",
+               "image": frame(k, blank_done and action == "Done")}
         if pixels is not None:
             row["target_pixels"] = pixels
         rows.append(row)
@@ -171,8 +177,8 @@ def sample(index: int, user: str | None = None, response: str | None = None,
 
 
 def world(blocked: set[tuple[int, int]] = BLOCKED, goal: tuple[float, float, int] = GOAL,
-          visible_at_done: bool = True) -> World:
-    steps, column = steps_from_tables([steps_table(visible_at_done)])
+          visible_at_done: bool = True, blank_done: bool = False) -> World:
+    steps, column = steps_from_tables([steps_table(visible_at_done, blank_done=blank_done)])
     return World(grids_from_table(grid_table(blocked)), episodes_from_table(episode_table(goal)),
                  steps, column)
 
@@ -261,6 +267,9 @@ def test_done_away_from_the_goal_or_unseen() -> None:
     assert "done_at_goal" in false_kinds(sample(7), world(goal=(1.0, 1.0, 0)))
     text = RESPONSE_TEXT[7].replace("red mug", "blue mug")
     assert false_kinds(sample(7, response=text)) == {"done_visible"}
+    # The camera against a surface: one flat colour, nothing to see. (The sample shows the
+    # non-blank frame, so its images differ from the step's too.)
+    assert "done_frame_not_blank" in false_kinds(sample(7), world(blank_done=True))
 
 
 def test_wrong_position_target_and_history() -> None:
