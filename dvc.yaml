@@ -73,6 +73,8 @@ stages:
       - schemas/catalogue.py
       - pipeline/grid.py
       - artifacts/descriptions/accepted.parquet
+      - artifacts/assets/index.parquet  # models matched to catalogue objects (layout.match)
+      - artifacts/assets/models  # their flat places hold small objects
     params:
       - seed
       - layout
@@ -135,6 +137,8 @@ stages:
       - schemas/episode.py
       - artifacts/houses/houses.parquet
       - artifacts/grid/grids.parquet
+      - artifacts/assets/index.parquet  # the library models the frames draw
+      - artifacts/assets/models
     params:
       - seed
       - episodes
