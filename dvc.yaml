@@ -72,6 +72,8 @@ stages:
       - schemas/house.py
       - schemas/catalogue.py
       - pipeline/grid.py
+      - pipeline/assets/library.py
+      - schemas/asset.py
       - artifacts/descriptions/accepted.parquet
       - artifacts/assets/index.parquet  # models matched to catalogue objects (layout.match)
       - artifacts/assets/models  # their flat places hold small objects
@@ -135,10 +137,13 @@ stages:
       - pipeline/pictures
       - prompts/render  # floor, wall and outside finishes of the textured frames
       - schemas/episode.py
+      - pipeline/assets/library.py
+      - schemas/asset.py
       - artifacts/houses/houses.parquet
       - artifacts/grid/grids.parquet
       - artifacts/assets/index.parquet  # the library models the frames draw
       - artifacts/assets/models
+      - artifacts/assets/textures  # floor and wall textures (sim.textures_dir)
     params:
       - seed
       - episodes
@@ -218,9 +223,14 @@ stages:
       - prompts/instruct
       - prompts/render
       - schemas/eval.py
+      - pipeline/assets/library.py
+      - schemas/asset.py
       - artifacts/houses/houses.parquet
       - artifacts/grid/grids.parquet
       - artifacts/episodes/episodes.parquet
+      - artifacts/assets/index.parquet  # library models drawn for objects
+      - artifacts/assets/models
+      - artifacts/assets/textures  # floor and wall textures (sim.textures_dir)
     params:
       - seed
       - eval.max_steps
@@ -251,8 +261,13 @@ stages:
       - pipeline/publish
       - pipeline/pictures  # a top-down plan when layout wrote no picture
       - pipeline/layout
+      - pipeline/assets/library.py
+      - schemas/asset.py
       - artifacts/descriptions/metrics.json
       - artifacts/houses/houses.parquet
+      - artifacts/assets/index.parquet  # the card credits the models' creators
+      - artifacts/assets/textures.parquet
+      - artifacts/assets/sources.json  # the manifest records the sources' checksums
       - artifacts/houses/pictures
       - artifacts/houses/metrics.json
       - artifacts/grid/metrics.json
@@ -269,6 +284,7 @@ stages:
     params:
       - seed
       - describe
+      - assets
       - layout
       - sim
       - grid

@@ -29,7 +29,7 @@ describe:
     backoff_s: 1.0
     cache_dir: .cache/llm
 
-assets:             # free 3D model libraries (pipeline/assets/, README "Assets")
+assets:             # free 3D model libraries (pipeline/assets/, README "3D model libraries")
   library: sources  # sources: convert the models of `sources` | procedural: no library models
   sources:          # Debian's Sweet Home 3D packages, fetched once into cache_dir by apt-get
     - kind: debian

@@ -394,3 +394,23 @@ def test_objathor_pickles_that_name_code_are_refused(tmp_path: Path) -> None:
         pickle.dump({"vertices": Path("x")}, fh)  # a class the loader must not import
     with pytest.raises(ConversionError, match="refusing to load"):
         load_asset(tmp_path, "evil")
+
+
+def test_card_credits_and_manifest_sources(library: Path, tmp_path: Path) -> None:
+    from pipeline.assets.library import card_credits, source_checksums
+    from pipeline.publish.manifest import build_manifest
+
+    artifacts = Artifacts(tmp_path / "artifacts")
+    run(_params(library), artifacts)
+    out = artifacts.root / "assets"
+    card = card_credits(out, used=["testlib.box"], textures_used=True)
+    assert "| TestLib | cc-by-3.0" in card and "Ann Author" in card
+    assert "Bo Builder" not in card  # the window model appears in no house
+    assert "No library 3D models" in card_credits(tmp_path / "none", [], True)
+    sources = source_checksums(out)
+    assert [(s["source"], s["sha256"]) for s in sources] == [
+        ("NonFree.sh3f", sha256_file(library / "NonFree.sh3f")),
+        ("TestLib.sh3f", sha256_file(library / "TestLib.sh3f"))]
+    (tmp_path / "pub").mkdir()
+    manifest = build_manifest(tmp_path / "pub", "p", "v", {}, sources)
+    assert [s.sha256 for s in manifest.asset_sources] == [s["sha256"] for s in sources]

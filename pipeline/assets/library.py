@@ -124,6 +124,24 @@ def credits_markdown(credit_list: list[LibraryCredit]) -> str:
     return "\n".join(lines) + "\n"
 
 
+def card_credits(assets_dir: Path | str, used: Iterable[str], textures_used: bool) -> str:
+    """The dataset card's model and texture credits: each library that a published house draws
+    from, its licence and its creators (of the models used), and the texture catalogue's when
+    the frames are textured. Empty when there is no asset library."""
+    root = Path(assets_dir)
+    if not (root / INDEX).exists():
+        return credits_markdown([])
+    text = credits_markdown(credits(load_index(root), used))
+    if textures_used and (root / TEXTURES).exists():
+        textures = load_textures(root)
+        for library in sorted({t.library for t in textures}):
+            rows = [t for t in textures if t.library == library]
+            creators = ", ".join(sorted({t.creator for t in rows if t.creator})) or "-"
+            text += (f"\nFloor, wall and sky textures: {library}, {rows[0].licence} "
+                     f"({rows[0].licence_text}), by {creators}.\n")
+    return text
+
+
 def source_checksums(assets_dir: Path | str) -> list[dict]:
     """What the models came from, with sha256 (for the publish manifest)."""
     path = Path(assets_dir) / SOURCES

@@ -13,9 +13,10 @@ from typing import Any
 
 from PIL import Image
 
+from pipeline.assets.library import card_credits, source_checksums
 from pipeline.config import Params
 from pipeline.io import fresh_temp_dir, replace_dir, write_json
-from pipeline.parquet import shard_paths
+from pipeline.parquet import iter_records, shard_paths
 from pipeline.paths import Artifacts
 from pipeline.pictures.house import draw_top_down
 from pipeline.publish.card import card_data, pictures_section, render_card
@@ -30,7 +31,7 @@ from pipeline.publish.manifest import (
 from pipeline.publish.plots import write_plots
 from pipeline.publish.shards import CONFIGS, ConfigResult, ConfigSpec, write_config
 from pipeline.publish.stats import RunStats, action_rows
-from schemas.house import House
+from schemas.house import House, HouseRow
 
 METRICS_NAME = "publish_metrics.json"
 PLOTS_DIR = "publish_plots"
@@ -144,6 +145,15 @@ def _metrics(results: list[ConfigResult], manifest: Manifest, stats: RunStats) -
     }
 
 
+def _model_credits(params: Params, artifacts: Artifacts) -> str:
+    """Credits for the library models the published houses draw (and the textures)."""
+    used: set[str] = set()
+    for row in iter_records(artifacts.houses / "houses.parquet", HouseRow):
+        used.update(o.asset_id for o in row.house().objects if o.asset_id)
+    textured = params.sim.renderer == "raster" and params.sim.shading == "textured"
+    return card_credits(artifacts.root / "assets", used, textured and bool(params.sim.textures_dir))
+
+
 def _build(params: Params, artifacts: Artifacts, root: Path, plots_dir: Path,
            version: str) -> dict[str, Any]:
     stats = RunStats()
@@ -171,10 +181,12 @@ def _build(params: Params, artifacts: Artifacts, root: Path, plots_dir: Path,
         params_digest=digest, version=version, license_id=params.publish.license,
         image_rows=params.publish.image_rows_per_group, rows=params.publish.rows_per_group,
         plots=plots, pictures=pictures, artifacts_root=artifacts.root,
+        model_credits=_model_credits(params, artifacts),
     )
     (root / "README.md").write_text(card)
     (root / ".gitattributes").write_text(GITATTRIBUTES)
-    manifest = build_manifest(root, digest, version, _parquet_info(results))
+    manifest = build_manifest(root, digest, version, _parquet_info(results),
+                              source_checksums(artifacts.root / "assets"))
     write_json(root / MANIFEST_NAME, manifest.model_dump(mode="json", exclude_none=True))
     return _metrics(results, manifest, stats)
 

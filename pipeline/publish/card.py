@@ -220,7 +220,7 @@ def pictures_section(frames: list[tuple[int, str]], episode_id: str | None,
 def render_card(*, results: list[ConfigResult], stats: RunStats, file_sizes: dict[str, int],
                 hashed: dict[str, Any], params_digest: str, version: str, license_id: str,
                 image_rows: int, rows: int, plots: dict[str, str], pictures: str,
-                artifacts_root: Path) -> str:
+                artifacts_root: Path, model_credits: str = "") -> str:
     data = card_data()
     paper = data["paper"]
     header = yaml.safe_dump(front_matter(results, file_sizes, license_id, data), sort_keys=False,
@@ -255,6 +255,7 @@ def render_card(*, results: list[ConfigResult], stats: RunStats, file_sizes: dic
         stage_metrics=stage_metrics_section(artifacts_root, data["stage_metrics"]),
         pictures=pictures,
         license=license_id,
+        model_credits=model_credits,
         citation=(TEMPLATES / "citation.bib").read_text(),
     )
     return f"---\n{header}---\n\n{body}"

@@ -40,6 +40,17 @@ class ManifestFile(BaseModel):
     schema_version: int | None = None
 
 
+class SourceChecksum(BaseModel):
+    """Where the 3D models came from (the assets stage's sources.json)."""
+
+    model_config = ConfigDict(extra="ignore")
+
+    source: str  # the package file, .sh3f file or objathor folder
+    kind: str
+    sha256: str  # of the package or file ("" for an objathor folder: each model has its own)
+    files: list[str]
+
+
 class Manifest(BaseModel):
     model_config = ConfigDict(extra="ignore")
 
@@ -47,6 +58,7 @@ class Manifest(BaseModel):
     params_hash: str
     code_version: str
     files: list[ManifestFile]
+    asset_sources: list[SourceChecksum] = Field(default_factory=list)
 
 
 def safe_relative_path(path: str) -> PurePosixPath:
@@ -149,7 +161,8 @@ def code_version(stage: str = "publish", dvc_yaml: Path = REPO_ROOT / "dvc.yaml"
 
 
 def build_manifest(root: Path, params_digest: str, version: str,
-                   parquet_info: dict[str, dict[str, Any]]) -> Manifest:
+                   parquet_info: dict[str, dict[str, Any]],
+                   asset_sources: list[dict[str, Any]] | None = None) -> Manifest:
     """List every file under root (but the manifest itself), sorted by path.
 
     `parquet_info` carries rows, config, split and schema for the shards, keyed by path.
@@ -161,4 +174,6 @@ def build_manifest(root: Path, params_digest: str, version: str,
             continue
         files.append(ManifestFile(path=rel, size=path.stat().st_size, sha256=sha256_file(path),
                                   **parquet_info.get(rel, {})))
-    return Manifest(params_hash=params_digest, code_version=version, files=files)
+    sources = [SourceChecksum.model_validate(s) for s in asset_sources or []]
+    return Manifest(params_hash=params_digest, code_version=version, files=files,
+                    asset_sources=sources)
