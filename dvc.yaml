@@ -48,8 +48,7 @@ stages:
     outs:
       - artifacts/assets/index.parquet
       - artifacts/assets/models
-      - artifacts/assets/textures.parquet
-      - artifacts/assets/textures
+      - artifacts/assets/textures  # <texture_id>.png and textures.parquet
       - artifacts/assets/rejected.parquet
       - artifacts/assets/sources.json
     metrics:
@@ -266,7 +265,7 @@ stages:
       - artifacts/descriptions/metrics.json
       - artifacts/houses/houses.parquet
       - artifacts/assets/index.parquet  # the card credits the models' creators
-      - artifacts/assets/textures.parquet
+      - artifacts/assets/textures
       - artifacts/assets/sources.json  # the manifest records the sources' checksums
       - artifacts/houses/pictures
       - artifacts/houses/metrics.json

@@ -48,7 +48,7 @@ class TextureRecord(Record):
     SCHEMA_NAME = "asset_texture"
     SCHEMA_VERSION = 1
 
-    texture_id: str  # also the PNG's file name: textures/<texture_id>.png
+    texture_id: str  # Sweet Home 3D's id without the creator: textures/<texture_id>.png
     library: str
     source_id: str
     name: str

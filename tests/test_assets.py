@@ -308,6 +308,18 @@ def test_real_sweethome3d_libraries(tmp_path: Path) -> None:
     assert per_library == {"BlendSwap-CC-0": 175, "BlendSwap-CC-BY": 135, "KatorLegaz": 90,
                            "Reallusion": 25, "Scopia": 395, "SweetHome3D-default": 100}
     assert len(plan.textures) == 26
+    # every texture the renderer's finishes name is in the catalogue
+    import yaml
+
+    finishes = yaml.safe_load((REPO_ROOT / "prompts/render/textures.yaml").read_text())
+    def textures_named(node: object) -> set[str]:
+        if not isinstance(node, dict):
+            return set()
+        own = {node["texture"]} if isinstance(node.get("texture"), str) else set()
+        return own.union(*(textures_named(v) for v in node.values()))
+
+    named = textures_named(finishes)
+    assert named and named <= {record.texture_id for record, _, _ in plan.textures}
     first = {}
     for job in plan.jobs:
         first.setdefault(job.library, job)

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import functools
 import io
+import re
 import zipfile
 from collections import Counter
 from dataclasses import dataclass, field
@@ -116,7 +117,9 @@ def _plan_textures(plan: Plan, lib: LibraryFile) -> None:
     text = catalogue.header.get("license", "").strip()
     ident = licence_id(text)
     for entry in catalogue.entries:
-        texture_id = f"{slug(JAR_LIBRARY)}.{slug(entry['id'].split('#')[-1])}"
+        # Sweet Home 3D's own id without its creator prefix ("eTeks#woodenFloor" -> "woodenFloor"):
+        # what prompts/render/textures.yaml names
+        texture_id = re.sub(r"[^A-Za-z0-9_-]+", "_", entry["id"].split("#")[-1])
         if ident is None:
             plan.rejected.append(reject(texture_id, "not_free_licence", f"licence {text!r}"))
             continue

@@ -22,7 +22,7 @@ from pipeline.parquet import read_records
 from schemas.asset import AssetRecord, TextureRecord
 
 INDEX = "index.parquet"
-TEXTURES = "textures.parquet"
+TEXTURES = "textures/textures.parquet"  # inside the textures folder, beside the PNGs
 SOURCES = "sources.json"
 
 
