@@ -65,7 +65,8 @@ layout:
     enabled: true
     threshold: 0.5  # text x size x placement score a model needs (0-1)
     max_stretch: 1.5  # a model's proportions change at most this much between two sides
-    openings: true  # doors and windows get the libraries' door and window models
+    openings: false  # doors and windows get the libraries' door frames and windows (off until
+                     # the assets stage triangulates their concave faces: they fill the holes)
   split:
     test_scene_types: 16
     valid_houses: 8

@@ -81,6 +81,10 @@ class Door(Part):
     position: Vec3  # centre of the opening at floor level (y = 0)
     hole_polygon: list[Vec3]  # two corners in wall0's local frame (x along the wall, y up)
     clearance_boxes: list[Box2]  # floor kept free on each side of the door
+    # the library door frame drawn in the opening (layout.match.openings), scaled to it;
+    # the opening stays open: the agent walks through
+    asset_id: str | None = None
+    asset_library: str | None = None
 
 
 class Window(Part):
@@ -92,6 +96,8 @@ class Window(Part):
     top_m: float
     position: Vec3  # centre of the opening
     hole_polygon: list[Vec3]  # two corners in the wall's local frame
+    asset_id: str | None = None  # the library window model drawn in the opening, scaled to it
+    asset_library: str | None = None
 
 
 class HouseObject(Part):

@@ -48,7 +48,7 @@ def _matcher(params: LayoutParams, assets_dir: str | None) -> Matcher | None:
     if assets_dir is None:
         return None
     m = params.match
-    return load_matcher(assets_dir, m.enabled, m.threshold, m.max_stretch)
+    return load_matcher(assets_dir, m.enabled, m.threshold, m.max_stretch, m.openings)
 
 
 def _read_descriptions(path: Path) -> list[Description]:

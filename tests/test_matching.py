@@ -315,3 +315,61 @@ def test_match_pairs_are_stable_in_itertools_order():
                                                                       (35, 45)), shape="shelf")]
     tables = [table(list(p)) for p in itertools.permutations(entries)]
     assert all(t == tables[0] for t in tables)
+
+
+# ----- doors and windows -------------------------------------------------------------------
+
+
+def test_openings_take_the_nearest_proportion_within_the_stretch_bound():
+    from pipeline.layout.matching import pick_opening_model
+
+    frames = [model("t.frame", "Door frame", (0.92, 2.08, 0.1), door=True)]
+    windows = [model("t.small", "Small window", (0.9, 1.3, 0.3), door=True),
+               model("t.wide", "Double window", (1.3, 1.3, 0.3), door=True)]
+    assert pick_opening_model(frames, 1.0, 2.1, 1.5).asset_id == "t.frame"
+    assert pick_opening_model(frames, 2.0, 2.1, 1.5) is None  # a double door: 2.2x wider
+    assert pick_opening_model(windows, 1.35, 1.2, 1.5).asset_id == "t.wide"
+    assert pick_opening_model(windows, 0.8, 1.2, 1.5).asset_id == "t.small"
+
+
+def test_opening_models_fill_the_holes_of_a_real_house(tmp_path):
+    from pipeline.layout.matching import with_opening_models
+    from pipeline.layout.scene import house_meshes
+    from tests.houses import real_houses
+
+    models = [model("t.frame", "Door frame", (0.92, 2.08, 0.1), door=True),
+              model("t.window", "Window", (1.2, 1.2, 0.3), door=True),
+              model("t.round", "Round window", (1.2, 1.2, 0.3), door=True)]
+    root = write_library(tmp_path / "assets", models, {
+        m.asset_id: _textured_box((m.width_m, m.height_m, m.depth_m)) for m in models})
+    house = with_opening_models(real_houses(1, "match")[0], open_library(root), 1.5)
+    assert any(d.asset_id == "t.frame" for d in house.doors)
+    assert all(w.asset_id in ("t.window", None) for w in house.windows)
+    walls = {w.id: w for w in house.walls}
+    meshes = {m.id: m for m in house_meshes(house, assets_dir=root)}
+    for d in house.doors:
+        if d.asset_id is None:
+            assert d.width_m / d.height_m / (0.92 / 2.08) > 1.5
+            continue
+        mesh = meshes[f"{d.wall0}/{d.id}"].mesh
+        assert mesh.visual.kind == "texture"
+        assert mesh.bounds[0][1] == pytest.approx(0.0, abs=1e-6)
+        assert mesh.bounds[1][1] == pytest.approx(d.height_m, abs=1e-6)
+        wall = walls[d.wall0]
+        along_x = abs(wall.end.x - wall.start.x) > 0
+        extent = mesh.extents[0] if along_x else mesh.extents[2]
+        across = mesh.extents[2] if along_x else mesh.extents[0]
+        assert extent == pytest.approx(d.width_m, abs=1e-6)
+        assert across == pytest.approx(wall.thickness_m, abs=1e-6)
+        centre = mesh.bounds.mean(axis=0)
+        assert centre[[0, 2]] == pytest.approx([d.position.x, d.position.z], abs=1e-6)
+
+
+def test_face_colours_of_a_textured_mesh_with_short_uv():
+    from pipeline.sim.world import face_colours
+
+    mesh = _textured_box((1.0, 1.0, 1.0))
+    mesh.visual = trimesh.visual.TextureVisuals(uv=mesh.visual.uv[:4],
+                                                image=mesh.visual.material.image)
+    colours = face_colours(mesh)
+    assert colours.shape == (len(mesh.faces), 4)

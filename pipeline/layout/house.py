@@ -19,7 +19,7 @@ from pipeline.layout.effects import make_lighting
 from pipeline.layout.floorplan import GRID_M, PlanError, make_floor_plan, segments
 from pipeline.layout.furnish import furnish
 from pipeline.layout.knobs import LayoutKnobs, map_attributes
-from pipeline.layout.matching import Matcher
+from pipeline.layout.matching import Matcher, with_opening_models
 from pipeline.layout.openings import place_openings
 from pipeline.layout.realised import realised_attributes
 from pipeline.layout.walls import make_rooms, make_walls
@@ -142,6 +142,8 @@ def build_house(
             house = build_shell(description, house_id, split, knobs, catalogue, params, rng)
             objects, rejected = furnish(house, knobs, catalogue, rng, params, matcher)
             house = house.model_copy(update={"objects": objects})
+            if matcher is not None and matcher.openings:
+                house = with_opening_models(house, matcher.library, matcher.max_stretch)
             house = house.model_copy(
                 update={"realised_attributes": realised_attributes(house, knobs, params)})
             check_house(house, params)

@@ -113,6 +113,19 @@ def _loader(root: Path) -> Callable[[str], trimesh.Trimesh]:
     return load
 
 
+def opening_mesh(mesh: trimesh.Trimesh, width: float, height: float, depth: float,
+                 bottom_centre: tuple[float, float, float],
+                 along: tuple[float, float]) -> trimesh.Trimesh:
+    """A door or window model scaled into its opening: `width` along the wall (direction
+    `along`, x and z), `height` up, `depth` (the wall's thickness) across it, its bottom centre
+    at `bottom_centre`."""
+    out = fitted_mesh(mesh, (width, height, depth))
+    yaw = math.atan2(-along[1], along[0])  # the model's +x along the wall
+    pose = trimesh.transformations.rotation_matrix(yaw, [0.0, 1.0, 0.0])
+    pose[:3, 3] = bottom_centre
+    return out.apply_transform(pose)
+
+
 @functools.lru_cache(maxsize=4)
 def open_library(root: Path = DEFAULT_ASSETS_DIR) -> ModelLibrary | None:
     """The library under `root`, or None when it has no index (no assets stage run)."""

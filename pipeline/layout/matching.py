@@ -39,6 +39,7 @@ from schemas.catalogue import CatalogueObject, SizeRangeCm
 
 if TYPE_CHECKING:
     from pipeline.layout.catalogue import Catalogue
+    from schemas.house import House
 
 VOCAB_FILE = PROMPTS_DIR / "layout" / "asset_match.yaml"
 HEAD_WEIGHT = 3.0
@@ -378,6 +379,7 @@ class Matcher:
     table: dict[str, Match | None]
     library: ModelLibrary | None
     max_stretch: float
+    openings: bool = False  # doors and windows get library models
 
     def match(self, entry: CatalogueObject) -> Match | None:
         return self.table.get(entry.type)
@@ -403,15 +405,74 @@ def build_matcher(library: ModelLibrary | None, catalogue: Catalogue,
         return Matcher({e.type: None for e in entries}, library, params.max_stretch)
     table = match_table(entries, library.models, context_words(catalogue), params.threshold,
                         params.max_stretch)
-    return Matcher(table, library, params.max_stretch)
+    return Matcher(table, library, params.max_stretch, params.openings)
 
 
 @functools.lru_cache(maxsize=4)
 def load_matcher(assets_dir: str, enabled: bool, threshold: float,
-                 max_stretch: float) -> Matcher:
+                 max_stretch: float, openings: bool = False) -> Matcher:
     """The matcher of a run, computed once per process (it depends only on the catalogue, the
     index and these params)."""
     from pipeline.layout.catalogue import load_catalogue
 
-    params = MatchParams(enabled=enabled, threshold=threshold, max_stretch=max_stretch)
+    params = MatchParams(enabled=enabled, threshold=threshold, max_stretch=max_stretch,
+                         openings=openings)
     return build_matcher(open_library(Path(assets_dir)), load_catalogue(), params)
+
+
+# ----- doors and windows ------------------------------------------------------------------
+
+
+NOT_RECTANGULAR = frozenset({"triangle", "round", "rounded", "arched", "half", "turn"})
+
+
+def opening_candidates(library: ModelLibrary | None, kind: str) -> list[Model]:
+    """The library's models for an opening: door frames for doors (the opening stays open, as
+    the agent walks through it), rectangular windows for windows (the holes are rectangles);
+    by id."""
+    if library is None:
+        return []
+    vocab = load_vocabulary()
+    out = []
+    for m in library.models:
+        if not m.door_or_window:
+            continue
+        words = set(vocab.tokens(m.name))
+        if words & NOT_RECTANGULAR:
+            continue
+        if kind == "door" and {"door", "frame"} <= words:
+            out.append(m)
+        elif kind == "window" and "window" in words and "door" not in words:
+            out.append(m)
+    return sorted(out, key=lambda m: m.asset_id)
+
+
+def pick_opening_model(candidates: Sequence[Model], width_m: float, height_m: float,
+                       max_stretch: float) -> Model | None:
+    """The candidate whose width-to-height proportion is nearest the opening's, if within
+    the stretch bound (ties by id). Depth does not count: it takes the wall's thickness."""
+    best, best_d = None, math.inf
+    for m in candidates:
+        d = abs(math.log((width_m / height_m) / (m.width_m / m.height_m)))
+        if d <= math.log(max_stretch) + 1e-9 and d < best_d - 1e-12:
+            best, best_d = m, d
+    return best
+
+
+def with_opening_models(house: House, library: ModelLibrary | None,
+                        max_stretch: float) -> House:
+    """The house with a door frame in every door and a window model in every window whose
+    proportions allow one (the others stay bare holes)."""
+    frames = opening_candidates(library, "door")
+    windows = opening_candidates(library, "window")
+    doors = []
+    for d in house.doors:
+        m = pick_opening_model(frames, d.width_m, d.height_m, max_stretch)
+        doors.append(d.model_copy(update={"asset_id": m.asset_id if m else None,
+                                          "asset_library": m.library if m else None}))
+    wins = []
+    for w in house.windows:
+        m = pick_opening_model(windows, w.width_m, w.top_m - w.sill_m, max_stretch)
+        wins.append(w.model_copy(update={"asset_id": m.asset_id if m else None,
+                                         "asset_library": m.library if m else None}))
+    return house.model_copy(update={"doors": doors, "windows": wins})

@@ -4,16 +4,19 @@ collision world, the renderer, the GLB export) builds from."""
 from __future__ import annotations
 
 import io
+import math
 from dataclasses import dataclass
+from pathlib import Path
 from typing import Literal
 
 import numpy as np
 import trimesh
 
+from pipeline.layout.library_models import DEFAULT_ASSETS_DIR, open_library, opening_mesh
 from pipeline.layout.surfaces import textured_floor, textured_wall
 from pipeline.layout.walls import floor_mesh, wall_mesh
 from pipeline.sim.textures import TextureCatalogue
-from schemas.house import House, HouseObject
+from schemas.house import Door, House, HouseObject
 
 try:  # the object meshes come from pipeline/layout/meshes.py; boxes stand in until it exists
     from pipeline.layout.meshes import object_mesh as _object_mesh
@@ -66,7 +69,36 @@ def house_meshes(house: House, assets_dir: str | None = None,
         walls = [(wall, textured_wall(mesh, wall, textures)) for wall, mesh in walls]
     out = [SceneMesh("floor", room.id, mesh) for room, mesh in floors]
     out += [SceneMesh("wall", wall.id, mesh) for wall, mesh in walls]
+    out += opening_meshes(house, assets_dir)
     out += [SceneMesh("object", o.id, object_mesh(o, assets_dir)) for o in house.objects]
+    return out
+
+
+def opening_meshes(house: House, assets_dir: str | None = None) -> list[SceneMesh]:
+    """The library door frames and windows of the openings that have one (`asset_id`), as
+    structure meshes named "<wall id>/<door or window id>"."""
+    wanted = [o for o in (*house.doors, *house.windows) if o.asset_id]
+    if not wanted:
+        return []
+    root = Path(assets_dir) if assets_dir is not None else DEFAULT_ASSETS_DIR
+    library = open_library(root)
+    if library is None:
+        raise FileNotFoundError(f"house {house.house_id}: openings drawn with library models, "
+                                f"but {root} has no asset index (run the assets stage)")
+    walls = {w.id: w for w in house.walls}
+    out = []
+    for o in wanted:
+        wall = walls[o.wall0 if isinstance(o, Door) else o.wall_id]
+        along = (wall.end.x - wall.start.x, wall.end.z - wall.start.z)
+        norm = math.hypot(*along)
+        if isinstance(o, Door):
+            size, bottom = (o.width_m, o.height_m), 0.0
+        else:
+            size, bottom = (o.width_m, o.top_m - o.sill_m), o.sill_m
+        mesh = opening_mesh(library.load(o.asset_id), size[0], size[1], wall.thickness_m,
+                            (o.position.x, bottom, o.position.z),
+                            (along[0] / norm, along[1] / norm))
+        out.append(SceneMesh("wall", f"{wall.id}/{o.id}", mesh))
     return out
 
 
