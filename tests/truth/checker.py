@@ -26,6 +26,9 @@ Facts, as the world defines them (headings: 0 north = +z, 90 east = +x, 180 sout
 - view adjustment: the agent stands on the goal cell and its run of turns ends with Done;
 - Done: the pose is the goal pose, the step saw the target (steps.target_visible), and its frame
   is not (nearly, `BLANK_SHARE`) one flat colour: "I can see the target" must hold for a viewer;
+- "find a <target> at the position <p>": houses.parquet's house_json has the target object
+  (episodes.target_object_id) there under that name, and the recommended position lies within
+  `sim.visibility_distance_m` of its bounding-box footprint;
 - llava.json holds the samples' very turns and frame paths;
 - a Done frame shows at least `episodes.min_target_pixels` target pixels, when the param is set
   and the build records the count (a steps column `target_pixels` or an episodes column
@@ -41,6 +44,7 @@ import argparse
 import hashlib
 import io
 import json
+import math
 import re
 import sys
 from collections.abc import Iterable, Iterator, Sequence
@@ -195,6 +199,7 @@ class EpisodeRow:
     goal_rotation: int
     actions: tuple[str, ...]
     done_pixels: int | None = None
+    target_object_id: str = ""
 
 
 @dataclass
@@ -204,6 +209,7 @@ class Params:
     history_images: int = 4
     moveahead_keep: float = 0.25
     min_target_pixels: int | None = None
+    visibility_distance_m: float = 1.5
 
     @classmethod
     def load(cls, path: Path | None) -> Params:
@@ -216,7 +222,30 @@ class Params:
             history_images=int(raw.get("instruct", {}).get("history_images", 4)),
             moveahead_keep=float(raw.get("postprocess", {}).get("moveahead_keep", 0.25)),
             min_target_pixels=raw.get("episodes", {}).get("min_target_pixels"),
+            visibility_distance_m=float(raw.get("sim", {}).get("visibility_distance_m", 1.5)),
         )
+
+
+@dataclass(frozen=True)
+class HouseObject:
+    """An object of a house, as its house_json states it (yaw: the way its front faces)."""
+
+    name: str
+    object_type: str
+    x: float
+    z: float
+    yaw_deg: float
+    size_x: float
+    size_z: float
+
+    def distance(self, x: float, z: float) -> float:
+        """Floor distance from (x, z) to the object's bounding-box footprint (0 inside)."""
+        yaw = math.radians(self.yaw_deg)
+        dx, dz = x - self.x, z - self.z
+        across = dx * math.cos(yaw) - dz * math.sin(yaw)  # along the object's right
+        along = dx * math.sin(yaw) + dz * math.cos(yaw)  # along its front
+        return math.hypot(max(abs(across) - self.size_x / 2, 0.0),
+                          max(abs(along) - self.size_z / 2, 0.0))
 
 
 @dataclass
@@ -225,6 +254,8 @@ class World:
     episodes: dict[str, EpisodeRow]
     steps: dict[str, list[StepRow]]  # by episode, in step order
     pixel_column: str | None = None
+    # (house_id, object_id) -> object, for the episodes' targets; None: no houses table read
+    targets: dict[tuple[str, str], HouseObject] | None = None
 
 
 def sha(data: bytes | None) -> str:
@@ -259,7 +290,7 @@ def episodes_from_table(table: Any) -> dict[str, EpisodeRow]:
             row["episode_id"], row["house_id"], row["split"], row["target_type"],
             row["target_position"]["x"], row["target_position"]["z"],
             row["goal"]["x"], row["goal"]["z"], row["goal"]["rotation"], tuple(row["actions"]),
-            row[column] if column else None,
+            row[column] if column else None, row.get("target_object_id", ""),
         )
     return out
 
@@ -284,14 +315,38 @@ def steps_from_tables(tables: Iterable[Any]) -> tuple[dict[str, list[StepRow]], 
     return steps, pixel_column
 
 
+def targets_from_houses(rows: Iterable[dict[str, Any]], episodes: dict[str, EpisodeRow]
+                        ) -> dict[tuple[str, str], HouseObject]:
+    """The episodes' target objects, from rows with `house_id` and `house_json`."""
+    wanted: dict[str, set[str]] = {}
+    for e in episodes.values():
+        wanted.setdefault(e.house_id, set()).add(e.target_object_id)
+    out = {}
+    for row in rows:
+        ids = wanted.get(row["house_id"])
+        if not ids:
+            continue
+        for obj in json.loads(row["house_json"]).get("objects", []):
+            if obj.get("id") in ids:
+                out[(row["house_id"], obj["id"])] = HouseObject(
+                    obj.get("name", ""), obj.get("object_type", ""), obj["position"]["x"],
+                    obj["position"]["z"], obj.get("yaw_deg", 0), obj["size"]["x"],
+                    obj["size"]["z"])
+    return out
+
+
 def load_world(artifacts: Path) -> World:
     shards = sorted((artifacts / "episodes" / "steps").glob("*.parquet"))
     steps, pixel_column = steps_from_tables(pq.read_table(p) for p in shards)
-    return World(
-        grids_from_table(pq.read_table(artifacts / "grid" / "grids.parquet")),
-        episodes_from_table(pq.read_table(artifacts / "episodes" / "episodes.parquet")),
-        steps, pixel_column,
-    )
+    episodes = episodes_from_table(pq.read_table(artifacts / "episodes" / "episodes.parquet"))
+    houses = artifacts / "houses" / "houses.parquet"
+    targets = None
+    if houses.exists():
+        rows = (r for b in pq.ParquetFile(houses).iter_batches(
+            batch_size=64, columns=["house_id", "house_json"]) for r in b.to_pylist())
+        targets = targets_from_houses(rows, episodes)
+    return World(grids_from_table(pq.read_table(artifacts / "grid" / "grids.parquet")),
+                 episodes, steps, pixel_column, targets)
 
 
 # ---------------------------------------------------------------------------------------------
@@ -669,6 +724,9 @@ def check_episodes(world: World, params: Params) -> tuple[list[Claim], list[str]
         claims.append(Claim("episode_actions", tuple(s.action for s in steps) == e.actions
                             and [s.step for s in steps] == list(range(len(steps))), episode_id,
                             "the steps' actions differ from the episode's"))
+        if world.targets is not None:
+            claims += check_target(e, world.targets.get((e.house_id, e.target_object_id)),
+                                   params)
     if params.min_target_pixels is None:
         return claims, notes
     episode_column = any(e.done_pixels is not None for e in world.episodes.values())
@@ -689,6 +747,24 @@ def check_episodes(world: World, params: Params) -> tuple[list[Claim], list[str]
                                 and pixels >= params.min_target_pixels, episode_id,
                                 f"{pixels} target pixels at Done, want {params.min_target_pixels}"))
     return claims, notes
+
+
+def check_target(e: EpisodeRow, obj: HouseObject | None, params: Params) -> list[Claim]:
+    """"Find a <target_type> at <target_position>": the house has it there; the recommended
+    position is within the visibility distance of it."""
+    if obj is None:
+        return [Claim("target_in_house", False, e.episode_id,
+                      f"no object {e.target_object_id!r} in {e.house_id}")]
+    there = abs(obj.x - e.target_x) < 1e-4 and abs(obj.z - e.target_z) < 1e-4
+    named = e.target_type in (obj.name, obj.object_type)
+    distance = obj.distance(e.goal_x, e.goal_z)
+    return [
+        Claim("target_in_house", there and named, e.episode_id,
+              f"{e.target_type!r} at ({fmt(e.target_x)}, {fmt(e.target_z)}); the house has "
+              f"{obj.name!r} ({obj.object_type}) at ({fmt(obj.x)}, {fmt(obj.z)})"),
+        Claim("goal_in_range", distance <= params.visibility_distance_m + EPS, e.episode_id,
+              f"the recommended position is {distance:.2f} m from the target"),
+    ]
 
 
 def check_llava(entries: list[dict[str, Any]], samples: list[dict[str, Any]]) -> list[Claim]:

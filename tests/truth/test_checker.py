@@ -25,16 +25,19 @@ from PIL import Image
 
 from tests.truth.checker import (
     RESPONSES,
+    HouseObject,
     Params,
     World,
     check,
     check_llava,
     check_postprocess,
     check_sample,
+    check_target,
     episodes_from_table,
     grids_from_table,
     main,
     steps_from_tables,
+    targets_from_houses,
 )
 from tests.truth.look import contact_sheet, pick
 
@@ -108,6 +111,7 @@ def episode_table(goal: tuple[float, float, int] = GOAL, done_pixels: int | None
     extra = {} if done_pixels is None else {"done_target_pixels": done_pixels}
     return pa.Table.from_pylist([{**extra,
         "episode_id": EPISODE, "house_id": "house-000000", "split": "train",
+        "target_object_id": "room-0/mug-0",
         "target_type": "red mug", "target_position": {"x": TARGET[0], "y": 0.9, "z": TARGET[1]},
         "start": {"x": 0.5, "z": 0.5, "rotation": 0},
         "goal": {"x": goal[0], "z": goal[1], "rotation": goal[2]}, "actions": ACTIONS,
@@ -318,11 +322,46 @@ def test_postprocess_keeps_moveahead_one_five_nine() -> None:
     assert all(c.ok for c in claims)
 
 
+def houses_table(x: float = TARGET[0], name: str = "red mug") -> pa.Table:
+    mug = {"id": "room-0/mug-0", "object_type": "mug", "name": name,
+           "position": {"x": x, "y": 0.9, "z": TARGET[1]}, "yaw_deg": 90,
+           "size": {"x": 0.1, "y": 0.1, "z": 0.1}}
+    return pa.Table.from_pylist([{"house_id": "house-000000",
+                                  "house_json": json.dumps({"objects": [mug]})}])
+
+
+def test_target_is_in_the_house_and_in_range() -> None:
+    w = world()
+    e = w.episodes[EPISODE]
+    rows = houses_table().to_pylist()
+    obj = targets_from_houses(rows, w.episodes)[("house-000000", "room-0/mug-0")]
+    assert all(c.ok for c in check_target(e, obj, Params()))
+    moved = targets_from_houses(houses_table(x=4.0).to_pylist(), w.episodes)
+    kinds = {c.kind for c in check_target(e, moved[("house-000000", "room-0/mug-0")], Params())
+             if not c.ok}
+    assert kinds == {"target_in_house", "goal_in_range"}
+    renamed = targets_from_houses(houses_table(name="blue cup").to_pylist(), w.episodes)
+    assert not check_target(e, renamed[("house-000000", "room-0/mug-0")], Params())[0].ok
+    assert not check_target(e, None, Params())[0].ok
+
+
+def test_footprint_distance_turns_with_the_object() -> None:
+    # 2 m across its front, 0.5 m deep; facing north its long side runs east-west.
+    north = HouseObject("sofa", "sofa", 0.0, 0.0, 0, 2.0, 0.5)
+    east = HouseObject("sofa", "sofa", 0.0, 0.0, 90, 2.0, 0.5)
+    assert north.distance(1.5, 0.0) == pytest.approx(0.5)
+    assert east.distance(1.5, 0.0) == pytest.approx(1.25)
+    assert east.distance(0.0, 1.5) == pytest.approx(0.5)
+    assert north.distance(0.2, 0.1) == 0.0
+
+
 def write_artifacts(root: Path, samples: list[dict[str, Any]], pixels: int | None = None,
                     min_pixels: int | None = None, done_pixels: int | None = None) -> Path:
     artifacts = root / "artifacts"
     for sub in ("grid", "episodes/steps", "instruct", "postprocess"):
         (artifacts / sub).mkdir(parents=True, exist_ok=True)
+    (artifacts / "houses").mkdir(exist_ok=True)
+    pq.write_table(houses_table(), artifacts / "houses" / "houses.parquet")
     pq.write_table(grid_table(), artifacts / "grid" / "grids.parquet")
     pq.write_table(episode_table(done_pixels=done_pixels),
                    artifacts / "episodes" / "episodes.parquet")
@@ -350,6 +389,7 @@ def test_check_reads_a_build_and_counts(tmp_path: Path, capsys: pytest.CaptureFi
     assert report.false_total == 2
     assert report.count("instruct", "obstacle_ahead").claims == 1
     assert report.count("instruct", "llava").claims == len(ACTIONS)
+    assert report.count("episodes", "target_in_house").claims == 1
     assert main([str(artifacts), "--json", str(tmp_path / "r.json")]) == 1
     out = capsys.readouterr().out
     assert "instruct difference: 6 claims, 1 false" in out
