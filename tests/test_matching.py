@@ -373,3 +373,22 @@ def test_face_colours_of_a_textured_mesh_with_short_uv():
                                                 image=mesh.visual.material.image)
     colours = face_colours(mesh)
     assert colours.shape == (len(mesh.faces), 4)
+
+
+def test_head_noun_comes_before_a_preposition():
+    vocab = load_vocabulary()
+    assert vocab.head("laptop on table") == "laptop"
+    assert vocab.head("bud vase with rose") == "vase"
+    assert vocab.tokens("laptop on table") == ["laptop", "table"]
+    got = table([entry("laptop on table", ((30, 40), (2, 3), (20, 30)), "on_surface", "box")],
+                models=[model("t.table", "Table", (0.35, 0.05, 0.25), placement="surface")],
+                threshold=0.0)["laptop on table"]
+    assert got is None or got.score < 0.5
+
+
+def test_face_colours_of_a_textured_mesh_without_uv():
+    from pipeline.sim.world import face_colours
+
+    mesh = _textured_box((1.0, 1.0, 1.0))
+    mesh.visual = trimesh.visual.TextureVisuals(uv=None, image=mesh.visual.material.image)
+    assert face_colours(mesh).shape == (len(mesh.faces), 4)

@@ -130,19 +130,21 @@ class Vocabulary:
         return out
 
     def head(self, text: str) -> str | None:
-        """The head noun: the word before "of" ("chest of ..." aside, a phrase), else the
-        last word."""
+        """The head noun: the last word before a preposition ("drum of oil", "laptop on
+        table", "vase with rose"), else the last word; phrases count as one word."""
         words = re.findall(r"[a-z0-9]+", text.lower())
-        if "of" in words[1:]:
-            before = " ".join(words[:words.index("of")])
-            toks = self.tokens(before)
+        cut = next((i for i, w in enumerate(words) if i > 0 and w in PREPOSITIONS), None)
+        if cut is not None:
             whole = self.tokens(text)
-            if toks and (len(whole) != 1 or whole[0] in toks):
-                return toks[-1]
+            before = self.tokens(" ".join(words[:cut]))
+            # a phrase across the preposition ("chest of drawers") is one head
+            if before and not (len(whole) < len(before) + 1 and whole[-1] not in before):
+                return before[-1]
         toks = self.tokens(text)
         return toks[-1] if toks else None
 
 
+PREPOSITIONS = frozenset({"of", "on", "with", "for", "in", "at", "from"})
 _IRREGULAR = {"clothes": "clothes", "shelves": "shelf", "knives": "knife", "leaves": "leaf",
               "people": "person", "children": "child", "women": "woman", "men": "man",
               "feet": "foot", "teeth": "tooth", "mice": "mouse", "geese": "goose", "dice": "die"}
@@ -168,6 +170,10 @@ def load_vocabulary(path: Path = VOCAB_FILE) -> Vocabulary:
     for key in ("phrases", "synonyms", "stopwords", "tag_noise", "modifiers"):
         if key not in data:
             raise ValueError(f"{path}: missing key {key!r}")
+    for key in ("stopwords", "tag_noise", "modifiers", "generic_tags"):
+        odd = [w for w in data.get(key, []) if not isinstance(w, str)]
+        if odd:  # YAML reads a bare on/off/yes/no as a boolean
+            raise ValueError(f"{path}: {key}: quote {odd}: not words")
     words = re.compile(r"[a-z0-9]+")
     synonyms = {singular(k): singular(str(v)) for k, v in data["synonyms"].items()}
     phrases = sorted(((tuple(singular(w) for w in words.findall(k.lower())),

@@ -73,8 +73,11 @@ def face_colours(mesh: trimesh.Trimesh) -> np.ndarray:
     """An (n_faces, 4) uint8 array of each face's colour, whatever visual the mesh carries."""
     visual = mesh.visual
     if visual.kind == "texture":  # the texels at the vertices' uv (to_color() has no faces)
-        vertex = np.asarray(visual.to_color().vertex_colors, dtype=np.uint8)
-        if len(vertex) != len(mesh.vertices):  # uv missing or short: the material's colour
+        uv = getattr(visual, "uv", None)
+        image = getattr(visual.material, "image", None)
+        if uv is not None and len(uv) == len(mesh.vertices) and image is not None:
+            vertex = np.asarray(trimesh.visual.color.uv_to_color(uv, image), dtype=np.uint8)
+        else:  # no image, uv missing or short: the material's colour
             main = getattr(visual.material, "main_color", None)
             rgba = np.asarray(main if main is not None else (128, 128, 128, 255), np.uint8)
             vertex = np.tile(rgba[:4], (len(mesh.vertices), 1))

@@ -228,7 +228,7 @@ synonyms:
   sushi: sushi
   garment: clothes
   clothing: clothes
-stopwords: [a, an, and, pair, of, on, with, the, for, in, to, by, at, set, piece, new, old, small, large,
+stopwords: [a, an, and, pair, of, "on", with, the, for, in, to, by, at, set, piece, new, old, small, large,
   big, little, mini, full, type, model, unit, item, x, s, b, c, e, g, h, i, r6, cc]
 tag_noise: [blend swap, default, adjustable, scpts, haussmann, velux, yzr]
 modifiers: [modern, classic, contemporary, vintage, retro, rustic, antique, industrial, luxury,
