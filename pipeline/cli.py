@@ -70,6 +70,28 @@ def show_episode(episode_id: str, artifacts: Path = ArtifactsOpt, out: Path = Ou
     _report(_show(episode_id, Artifacts(artifacts), out))
 
 
+@show_app.command("frames")
+def show_frames(
+    artifacts: Path = ArtifactsOpt,
+    out: Path = OutOpt,
+    n: int = typer.Option(24, "--episodes", "-n", min=1, help="How many Done frames."),
+    split: str | None = typer.Option(None, "--split", help="Only this split."),
+    params: Path = typer.Option(Path("params.yaml"), "--params"),
+) -> None:
+    """A contact sheet of episodes' Done frames, each target outlined and named (frames.png)."""
+    from pipeline.config import ParamsError, load_params
+    from pipeline.parquet import RecordFileError
+    from pipeline.pictures.frames import show_frames as _show
+
+    try:
+        sim = load_params(params).sim
+        sim = sim.model_copy(update={"textures_dir": str(Path(artifacts) / "assets" / "textures")})
+        _report(_show(Artifacts(artifacts), out, sim, n, split))
+    except (ParamsError, RecordFileError) as exc:
+        typer.echo(f"show frames: {exc}", err=True)
+        raise typer.Exit(2) from None
+
+
 @app.command("eval")
 def eval_agent(
     agent: str = typer.Option(..., "--agent", help="oracle | random | forward | openai"),

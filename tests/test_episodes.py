@@ -505,3 +505,18 @@ def test_nothing_that_fails_replay_reaches_the_dataset(houses, monkeypatch):
                  if r.reason == "replay_move_failed"})
     assert reasons.count("replay_move_failed") == 2 * tried  # two attempts per target
     assert reasons.count("no_target") == result.wanted
+
+
+def test_show_frames_outlines_each_done_frames_target(stage_runs, tmp_path):
+    from pipeline.pictures.frames import OUTLINE_RGB, show_frames
+
+    (root, _), _ = stage_runs
+    episodes = read_records(root / "episodes" / "episodes.parquet", Episode)
+    [path] = show_frames(Artifacts(root), tmp_path, make_params().sim, n=4, columns=2)
+    sheet = cv2.imread(str(path))[..., ::-1]
+    size = make_params().sim.height
+    assert sheet.shape[1] == 2 * (size + 6)
+    tiles = [sheet[r * (size + 40):r * (size + 40) + size, c * (size + 6):c * (size + 6) + size]
+             for r in range(2) for c in range(2)][:min(4, len(episodes))]
+    for tile in tiles:  # every Done frame shows its target, so every tile has an outline
+        assert (tile == OUTLINE_RGB).all(axis=2).sum() > 20

@@ -54,6 +54,7 @@ DEPTH_SCALE = float(1 << 32)
 # 1/w <= 20 on a face (near plane 0.05 m), but its plane extrapolated to column 0 of the row
 # can be far larger for a face seen nearly edge-on: bound only what would overflow int64
 MAX_FIXED = float(1 << 61)
+UNTEXTURED_DENSITY = 1e6  # texels per metre given to faces without a texture
 
 
 @dataclass(frozen=True)
@@ -151,8 +152,8 @@ def snap_planes(normals: np.ndarray, offsets: np.ndarray,
 class Surfaces:
     """What the textured shading needs per triangle (the last row: the background)."""
 
-    lit: np.ndarray  # (n + 1, 3) float32: face colour (0-255) or texture multiplier, times light
-    texture: np.ndarray  # (n + 1,) int64 atlas index, -1 for a face colour
+    lit: np.ndarray  # (n + 1, 3) float32: face colour or texture multiplier (0-1), times light
+    texture: np.ndarray  # (n + 1,) int32 atlas index, 0 (one white texel) for a face colour
     uv: np.ndarray  # (n + 1, 2, 4) float64 point on the plane -> texture coordinates
     density: np.ndarray  # (n + 1,) level-0 texels per metre on the face
     atlas: Atlas
@@ -223,17 +224,20 @@ def _collect(world: World, meshes: Sequence[SceneMeshLike], textured: bool) -> _
 def _surfaces(got: _Collected, keep: np.ndarray, tri: np.ndarray, normal: np.ndarray,
               sun: SunLight, outside: Outside | None,
               catalogue: TextureCatalogue | None) -> Surfaces:
-    pyramids = [p for _, p in sorted(got.images.values(), key=lambda kp: kp[0])]
-    texture = np.concatenate(got.texture)[keep]
+    # texture 0 is one white texel: faces without a texture sample it (one path for all)
+    pyramids = [pyramid_of(np.full((1, 1, 3), 255, dtype=np.uint8))]
+    pyramids += [p for _, p in sorted(got.images.values(), key=lambda kp: kp[0])]
+    texture = np.concatenate(got.texture)[keep] + 1
     maps, valid = uv_maps(tri, np.concatenate(got.uv)[keep])
     rgb = np.concatenate(got.multiplier)[keep]
     rgba = np.concatenate(got.rgba)[keep]
-    untextured = (texture < 0) | ~valid
+    untextured = (texture == 0) | ~valid
     # a face whose texture cannot be mapped keeps its mesh colour
     rgb[untextured] = rgba[untextured, :3]
-    texture[untextured] = -1
-    sizes = np.array([[p.widths[0], p.heights[0]] for p in pyramids] or [[1, 1]], dtype=float)
-    scale = sizes[np.maximum(texture, 0)]
+    texture[untextured] = 0
+    maps[untextured] = 0.0
+    sizes = np.array([[p.widths[0], p.heights[0]] for p in pyramids], dtype=float)
+    scale = sizes[texture]
     du = np.sqrt((maps[:, 0, :3] ** 2).sum(axis=1)) * scale[:, 0]
     dv = np.sqrt((maps[:, 1, :3] ** 2).sum(axis=1)) * scale[:, 1]
     look = None
@@ -248,11 +252,12 @@ def _surfaces(got: _Collected, keep: np.ndarray, tri: np.ndarray, normal: np.nda
         look = OutsideLook.of(outside, sun, ground, tile, density)
     zero = np.zeros((1, 3))
     return Surfaces(
-        lit=np.vstack([rgb * np.where(untextured, 255.0, 1.0)[:, None] * sun.of_normals(normal),
-                       zero]).astype(np.float32),
-        texture=np.r_[texture, -1],
+        lit=np.vstack([rgb * sun.of_normals(normal), zero]).astype(np.float32),
+        texture=np.r_[texture, 0],
         uv=np.concatenate([maps, np.zeros((1, 2, 4))]),
-        density=np.r_[np.maximum(du, dv), 0.0],
+        # untextured: a footprint far above one texel, so the sampler takes its nearest path
+        density=np.r_[np.where(untextured, UNTEXTURED_DENSITY, np.maximum(du, dv)),
+                      UNTEXTURED_DENSITY],
         atlas=Atlas.of(pyramids),
         outside=look,
     )
@@ -402,7 +407,6 @@ class Rasterizer:
         self._ndc_x = (2.0 * cols / self.width - 1.0).reshape(-1).astype(np.float32)
         self._ndc_y = (2.0 * (self.height - 1 - rows) / self.height - 1.0).reshape(-1).astype(
             np.float32)
-        self._visible = np.zeros(0, dtype=np.int64)
         if self.scene.surfaces is not None:
             self._coef = np.zeros((self.scene.n + 1, 12), dtype=np.float32)
         self._e_len_of: tuple[float, float] | None = None
@@ -434,30 +438,28 @@ class Rasterizer:
         self._ray_lengths(camera)
         inv_w = (self._zbuffer >> INDEX_BITS).astype(np.float32)
         w = np.float32(DEPTH_SCALE) / np.maximum(inv_w, np.float32(1.0))
-        x, y = self._ndc_x, self._ndc_y
+        x, y, e_len = self._ndc_x, self._ndc_y, self._e_len
         r, fx, fy = camera.view[:3, :3], camera.projection[0, 0], camera.projection[1, 1]
         # the point's height: eye + w e'_z, e'_z affine in ndc
         height = w * (np.float32(r[0, 2] / fx) * x + np.float32(r[1, 2] / fy) * y
                       - np.float32(r[2, 2])) + np.float32(camera.eye[2])
+        shown = np.zeros(s.n + 1, dtype=bool)
+        shown[winner] = True
+        self._face_coefficients(camera, np.flatnonzero(shown[:-1]))
+        c = np.take(self._coef, winner, axis=0)
+        u = c[:, 0] + w * (c[:, 2] * x + c[:, 3] * y + c[:, 4])
+        v = c[:, 1] + w * (c[:, 5] * x + c[:, 6] * y + c[:, 7])
+        facing = -(c[:, 8] * x + c[:, 9] * y + c[:, 10]) / e_len
+        foot = w * e_len * c[:, 11] / np.maximum(facing, np.float32(MIN_COS))
+        texel = surf.atlas.sample(surf.texture[winner], u, v, foot)
+        texel *= sky_light(height)[:, None]
         colour = np.take(surf.lit, winner, axis=0)
-        colour *= sky_light(height)[:, None]
-        tex = surf.texture[winner]
-        pix = np.flatnonzero(tex >= 0)
-        if len(pix):
-            self._face_coefficients(camera)
-            c = np.take(self._coef, winner[pix], axis=0)
-            xp, yp, e_len, wp = x[pix], y[pix], self._e_len[pix], w[pix]
-            u = c[:, 0] + wp * (c[:, 2] * xp + c[:, 3] * yp + c[:, 4])
-            v = c[:, 1] + wp * (c[:, 5] * xp + c[:, 6] * yp + c[:, 7])
-            facing = -(c[:, 8] * xp + c[:, 9] * yp + c[:, 10]) / e_len
-            foot = wp * e_len * c[:, 11] / np.maximum(facing, np.float32(MIN_COS))
-            colour[pix] *= surf.atlas.sample(tex[pix], u, v, foot)
-        if surf.outside is not None:
+        colour *= texel
+        if surf.outside is not None and shown[-1]:
             bg = np.flatnonzero(winner == s.n)
-            if len(bg):
-                d = self._rays(bg, camera)
-                colour[bg] = outside_colours(surf.outside, surf.atlas, camera.eye, d,
-                                             self._e_len[bg], self._pixel_angle(camera))
+            d = self._rays(bg, camera)
+            colour[bg] = outside_colours(surf.outside, surf.atlas, camera.eye, d, e_len[bg],
+                                         self._pixel_angle(camera))
         return np.minimum(colour, np.float32(255.0)).astype(np.uint8)  # truncates: floor
 
     def _ray_lengths(self, camera: FrameCamera) -> None:
@@ -480,12 +482,10 @@ class Rasterizer:
         return np.stack([np.float32(r[0, j]) * ex + np.float32(r[1, j]) * ey
                          - np.float32(r[2, j]) for j in range(3)], axis=1)
 
-    def _face_coefficients(self, camera: FrameCamera) -> None:
-        """Rows of `_coef` for the textured faces that may show in this frame: (A_u, A_v,
-        the u and v rays' ndc coefficients (3 each), the facing's (3), footprint scale)."""
+    def _face_coefficients(self, camera: FrameCamera, idx: np.ndarray) -> None:
+        """Rows of `_coef` for the faces `idx` (those shown in this frame): (A_u, A_v, the u
+        and v rays' ndc coefficients (3 each), the facing's (3), footprint scale)."""
         s, surf = self.scene, self.scene.surfaces
-        idx = self._visible
-        idx = idx[surf.texture[idx] >= 0]
         m = surf.uv[idx]  # (k, 2, 4)
         r = camera.view[:3, :3]
         eye = camera.eye
@@ -522,7 +522,6 @@ class Rasterizer:
         """The winning triangle per output pixel (scene.n where nothing is drawn)."""
         s = self.scene
         idx = self._visible_triangles(camera)
-        self._visible = idx
         mvp = camera.mvp
         clip = s.corners[idx] @ mvp[:, :3].T + mvp[:, 3]  # (m, 3, 4)
         x, y, z, cw = clip[..., 0], clip[..., 1], clip[..., 2], clip[..., 3]

@@ -69,7 +69,7 @@ class Pyramid:
     heights: np.ndarray  # (levels,) int64
 
 
-@functools.lru_cache(maxsize=64)
+@functools.lru_cache(maxsize=256)  # library models have one atlas each
 def _pyramid(digest: str, shape: tuple[int, int], data: bytes) -> Pyramid:
     image = np.frombuffer(data, dtype=np.uint8).reshape(*shape, 3)
     levels = mip_levels(image)

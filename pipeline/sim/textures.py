@@ -2,11 +2,12 @@
 and mip pyramids.
 
 The catalogue is the `assets` stage's extract of Sweet Home 3D's DefaultTexturesCatalog: a
-directory of `<texture_id>.png` files and `textures.parquet` (texture_id, name, category,
-width_m, height_m of one tile, licence). prompts/render/textures.yaml maps each floor material
-and wall finish to one texture and how it is laid (tile size, contrast). A finish's image is the
-texture recoloured so that its mean is the surface's stated colour, so what the house JSON says
-of a floor's colour holds in the frames.
+directory (artifacts/assets/textures/) of `<texture_id>.png` files beside `textures.parquet`
+(schemas/asset.py TextureRecord: texture_id, name, category, width_m and height_m of a tile).
+prompts/render/textures.yaml maps each floor material and wall finish to one texture and how
+it is laid (tile size, contrast). A finish's image is the texture recoloured so that its mean
+is the surface's stated colour, so what the house JSON says of a floor's colour holds in the
+frames.
 
 Every computation here is integer or IEEE-exact float arithmetic (no transcendental functions),
 so the same inputs give the same bytes on any machine.
@@ -62,7 +63,7 @@ class TextureCatalogue:
 
 @functools.lru_cache(maxsize=4)
 def load_catalogue(directory: str) -> TextureCatalogue:
-    """The catalogue in `directory` (cached per process)."""
+    """The catalogue in `directory`, the assets stage's output (cached per process)."""
     root = Path(directory)
     index = root / INDEX_FILE
     if not index.is_file():
@@ -73,11 +74,11 @@ def load_catalogue(directory: str) -> TextureCatalogue:
         try:
             tid = str(row["texture_id"])
             width, height = float(row["width_m"]), float(row["height_m"])
+            path = root / f"{tid}.png"
         except (KeyError, TypeError, ValueError) as exc:
             raise TextureError(f"{index}: row {k}: {exc}") from None
         if not (width > 0 and height > 0):
             raise TextureError(f"{index}: row {k} ({tid}): tile size must be positive")
-        path = root / f"{tid}.png"
         try:
             with Image.open(path) as img:
                 image = np.asarray(img.convert("RGB"), dtype=np.uint8)

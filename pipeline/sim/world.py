@@ -150,7 +150,8 @@ def default_meshes(house: House, sim: SimParams) -> list:
     from pipeline.sim.textures import catalogue_or_none
 
     textured = sim.renderer == "raster" and sim.shading == "textured"
-    return house_meshes(house, textures=catalogue_or_none(sim.textures_dir) if textured else None)
+    textures = catalogue_or_none(sim.textures_dir) if textured else None
+    return house_meshes(house, textures=textures)
 
 
 class World:

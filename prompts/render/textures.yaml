@@ -1,5 +1,6 @@
 # Floor and wall textures (read by pipeline/sim/textures.py), from the texture catalogue the
-# `assets` stage extracts (Sweet Home 3D's DefaultTexturesCatalog: artifacts/assets/textures/).
+# `assets` stage extracts (Sweet Home 3D's DefaultTexturesCatalog: artifacts/assets/textures/,
+# textures.parquet beside <texture_id>.png; ids are Sweet Home 3D's, e.g. woodenFloor).
 #
 # Each finish names a texture id of the catalogue and how it is laid:
 # - tile_m: the side of one tile in metres [width, height]; omitted: the catalogue's own size;
