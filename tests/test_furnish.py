@@ -163,6 +163,7 @@ class Knobs:
     colors: list[str] = field(default_factory=list)
     named_objects: list[str] = field(default_factory=list)
     borrowed: list = field(default_factory=list)
+    accent_styles: list = field(default_factory=list)
     effects: Effects = field(default_factory=Effects)
 
 

@@ -189,15 +189,19 @@ class StorageRoom:
     scene_rooms: tuple[str, ...]  # a scene's own room types that are storage rooms
     room_type: str  # the room type when the scene has none
     objects: tuple[str, ...]  # catalogue types such a room holds
+    area_share: float  # its area, as a share of the area drawn for it
 
 
 @lru_cache(maxsize=4)
 def load_storage_room(path: Path = EFFECTS_FILE) -> StorageRoom:
     try:
         raw = yaml.safe_load(path.read_text())["storage_room"]
+        share = float(raw["area_share"])
+        if not 0 < share <= 1:
+            raise ValueError(f"storage_room.area_share: in (0, 1], got {share}")
         return StorageRoom(tuple(raw["scene_rooms"]), str(raw["room_type"]),
-                           tuple(raw["objects"]))
-    except (OSError, yaml.YAMLError, TypeError) as exc:
+                           tuple(raw["objects"]), share)
+    except (OSError, yaml.YAMLError, TypeError, ValueError) as exc:
         raise ValueError(f"{path}: cannot read storage_room: {exc}") from None
     except KeyError as exc:
         raise ValueError(f"{path}: storage_room: missing key {exc.args[0]!r}") from None
@@ -281,8 +285,10 @@ def _all_entries(catalogue: Any) -> dict[str, CatalogueObject]:
 
 
 def borrowed_entry(entry: CatalogueObject) -> CatalogueObject:
-    """A catalogue entry from another scene type, free of its room restriction and relation."""
-    return entry.model_copy(update={"rooms": [], "relation": None})
+    """A catalogue entry from another scene type, free of its room restriction and relation,
+    one or two of it (the description asked for the thing, not for its home scene's rows)."""
+    quantity = (1, max(1, min(2, entry.quantity[1])))
+    return entry.model_copy(update={"rooms": [], "relation": None, "quantity": quantity})
 
 
 def find_entry(catalogue: Any, scene_type: str, obj_type: str) -> CatalogueObject | None:

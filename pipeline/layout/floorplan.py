@@ -13,7 +13,7 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from pipeline.config import LayoutParams
-from pipeline.layout.effects import storage_room_type
+from pipeline.layout.effects import load_storage_room, storage_room_type
 from pipeline.layout.knobs import LayoutKnobs, load_vocabulary
 
 GRID_M = 0.25
@@ -323,6 +323,8 @@ def make_floor_plan(
         types[-1] = storage_room_type(room_types)
     # the main room (the scene type itself) is the largest
     areas = sorted((room_area_m2(knobs, params, rng) for _ in range(n)), reverse=True)
+    if storage:
+        areas[-1] = max(params.min_side_m**2, areas[-1] * load_storage_room().area_share)
     want_l = "l_shape" in knobs.effects.plan
     shapes: list[Shape] = []
     for i, area in enumerate(areas):

@@ -57,7 +57,8 @@ def furnish(house: House, knobs: LayoutKnobs, catalogue: Catalogue, rng: np.rand
     style = house.style or knobs.style  # the shell may draw one (naming.pick_style) and record it
     if style is not None and style not in catalogue.modifiers.styles:
         raise ValueError(f"house {house.house_id}: style {style!r} is not in the modifier pools")
-    namer = Namer(catalogue.modifiers, style, list(knobs.materials), list(knobs.colors))
+    namer = Namer(catalogue.modifiers, style, list(knobs.materials), list(knobs.colors),
+                  list(knobs.accent_styles))
     extra = {r.room_type: borrowed(catalogue, house.scene_type, r.room_type)
              for r in house.rooms}
     extra.update(_storage_objects(house, scene, catalogue))

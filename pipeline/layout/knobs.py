@@ -41,6 +41,7 @@ class LayoutKnobs:
     borrowed: list[Any] = field(default_factory=list)
     floor: str | None = None  # every room's floor material
     wall_finish: str | None = None  # every room's wall finish ("exposed brick")
+    accent_styles: list[str] = field(default_factory=list)  # the other values' styles
     effects: Effects = field(default_factory=Effects)  # windows, light, layout features
     values: list[ValueEffect] = field(default_factory=list)  # per value: what it asks
 
@@ -358,10 +359,12 @@ def map_attributes(attributes: list[Attribute], scene_type: str, catalogue: Any)
     for ve in values:
         ve.effects = _unique(ve.effects)
     unmatched = [ve.attribute for ve in values if not ve.effects]
+    style = _pick_style(hits_by_attr, vocab)
     return LayoutKnobs(
         n_rooms=n_rooms,
         room_size=size,
-        style=_pick_style(hits_by_attr, vocab),
+        style=style,
+        accent_styles=_unique(h.style for _, h in hits_by_attr if h.style and h.style != style),
         materials=_unique([*(m for _, h in hits_by_attr for m in h.materials),
                            *effects.materials]),
         colors=_unique([*(c for _, h in hits_by_attr for c in h.colors), *effects.colors]),

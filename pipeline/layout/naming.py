@@ -16,6 +16,7 @@ from schemas.catalogue import CatalogueObject
 RGB = tuple[float, float, float]
 
 P_STYLE_WORD = 0.45  # share of a styled house's objects whose name carries the style
+P_MAIN_STYLE = 0.6  # with accent styles, the share of style words that name the house style
 P_MATERIAL_WORD = 0.75
 P_COLOR_WORD = 0.5
 P_KNOB = 0.8  # how often a matching knob value wins over the object's own pool
@@ -66,9 +67,11 @@ class Namer:
     """Names objects for one house: `style` is fixed; knob materials/colours are preferred."""
 
     def __init__(self, modifiers: Any, style: str | None, materials: list[str],
-                 colors: list[str]) -> None:
+                 colors: list[str], accents: list[str] | None = None) -> None:
         self.modifiers = modifiers
         self.style = style
+        # the description's other styles (its era's, its theme's): some style words name them
+        self.accents = [a for a in accents or [] if a != style and a in modifiers.styles]
         style_spec = modifiers.styles[style] if style else None
         self.knob_materials = [m for m in materials if m in modifiers.materials]
         self.knob_colors = [c for c in colors if c in modifiers.colors]
@@ -79,8 +82,11 @@ class Namer:
         material, named_material = self._material(entry, rng)
         color = self._color(entry, material, rng)
         words: list[str] = []
-        if self.style and rng.random() < P_STYLE_WORD and self.style not in entry.type:
-            words.append(self.style)
+        style = self.style
+        if style and self.accents and rng.random() >= P_MAIN_STYLE:
+            style = _choice(self.accents, rng)
+        if style and rng.random() < P_STYLE_WORD and style not in entry.type:
+            words.append(style)
         if color and not _mentions(entry.type, color):
             words.append(color)
         if named_material and not _mentions(entry.type, material):

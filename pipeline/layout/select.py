@@ -167,7 +167,8 @@ def _select_room(room: Room, pool: list[CatalogueObject], scene: SceneCatalogue,
                  named: list[str], target: int, rng: np.random.Generator,
                  params: LayoutParams) -> list[Pick]:
     area = room_area(room)
-    n_types = int(np.clip(round(area * TYPES_PER_M2), MIN_TYPES, MAX_TYPES))
+    # the types the description names come on top of the room's own share
+    n_types = int(np.clip(round(area * TYPES_PER_M2), MIN_TYPES, MAX_TYPES)) + len(named)
     budget = _Budget(floor_m2=area * params.max_floor_coverage * FLOOR_BUDGET_SHARE,
                      wall_m=_perimeter(room) * WALL_BUDGET_SHARE)
     by_type = {o.type: o for o in scene.objects}

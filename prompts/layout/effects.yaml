@@ -31,6 +31,7 @@ storage_room:
   scene_rooms: [storage room, stockroom, storage closet, storage area, back storage, dry storage,
     cold storage, pantry, closet]
   room_type: storage room
+  area_share: 0.35  # of the floor plan's drawn area for that room: storage rooms are small
   objects: [storage shelving unit, back stock rack, metal stock shelving, moving box stack,
     shipping box stack, step ladder, storage room wall light]
 
