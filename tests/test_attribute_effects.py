@@ -256,3 +256,41 @@ def test_effects_are_deterministic(catalogue) -> None:
     one = _build(catalogue, "living room", attrs, index=4, seed=7)
     two = _build(catalogue, "living room", attrs, index=4, seed=7)
     assert one.model_dump_json() == two.model_dump_json()
+
+
+def test_free_text_nobody_planned_for_is_recorded_unmatched(catalogue) -> None:
+    house = _build(catalogue, "bakery", [("Lighting", "whatever the owner likes"),
+                                         ("Window", "no windows")])
+    lighting = _record(house, "Lighting")
+    assert not lighting.matched and lighting.effect == "none"
+    assert [(a.name, a.value) for a in house.unmatched_attributes] == [
+        ("Lighting", "whatever the owner likes")]
+    assert house.lighting.source == "default"
+
+    from pipeline.layout.stats import LayoutStats
+
+    stats = LayoutStats()
+    stats.add_house(house)
+    overall = stats.metrics()["overall"]
+    assert overall["attribute_values"] == 2 and overall["attribute_values_realised"] == 1
+    assert overall["attribute_values_unmatched_share"] == 0.5
+    assert overall["unmatched_values_top"] == {"Lighting: whatever the owner likes": 1}
+
+
+@pytest.mark.parametrize(
+    ("text", "message"),
+    [
+        ("attributes: {window: [{match: [x]}]}", "has no effect"),
+        ("attributes: {window: [{match: [x], windows: {count: lots}}]}", "count"),
+        ("attributes: {window: [{match: [x], plan: [moat]}]}", "unknown features"),
+        ("attributes: {lighting: [{match: [x], lighting: {kelvin: 90}}]}", "kelvin"),
+        ("attributes: {window: [{match: [x], colour: [red]}]}", "unknown keys"),
+        ("window: []", "attributes must map"),
+    ],
+)
+def test_a_bad_effects_file_is_one_clear_line(tmp_path, text: str, message: str) -> None:
+    path = tmp_path / "effects.yaml"
+    path.write_text(text)
+    with pytest.raises(ValueError, match=message) as info:
+        load_rules(path)
+    assert str(path) in str(info.value) and "\n" not in str(info.value)
