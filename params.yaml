@@ -109,6 +109,7 @@ episodes:
   image_format: png
   jpeg_quality: 90
   n_pictures: 6
+  prefer_library_targets: true  # library-drawn objects first among the allowed types
 
 instruct:
   history_steps: 8

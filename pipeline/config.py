@@ -185,6 +185,8 @@ class EpisodesParams(Section):
     goal_candidates: int = Field(10, ge=1, le=200)
     min_target_pixels: int = Field(100, ge=1)  # the least target area a Done frame shows
     max_actions: int = Field(20, ge=2, le=10_000)  # with Done (the DivScene release: 20)
+    # among the types the paper's rules allow, objects drawn with a library model first
+    prefer_library_targets: bool = True
     image_format: Literal["png", "jpeg"] = "png"
     jpeg_quality: int = Field(90, ge=1, le=100)
     n_pictures: int = Field(6, ge=0, le=10_000)

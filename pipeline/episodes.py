@@ -131,16 +131,22 @@ def target_order(
 
 
 def next_target(
-    order: Sequence[tuple[str, list[HouseObject]]], used_types: set[str], tried: set[str]
+    order: Sequence[tuple[str, list[HouseObject]]], used_types: set[str], tried: set[str],
+    prefer_library: bool = False,
 ) -> HouseObject | None:
-    """The first untried object of an unused type; failing that, of a used type; else None."""
+    """The first untried object of an unused type; failing that, of a used type; else None.
+    `prefer_library`: within each of the two, objects drawn with a library model first (the
+    paper's rules stand; only the order among the types they allow changes)."""
     for allow_used in (False, True):
-        for name, objects in order:
-            if (name in used_types) != allow_used:
-                continue
-            for obj in objects:
-                if obj.id not in tried:
-                    return obj
+        for library_pass in ((True, False) if prefer_library else (None,)):
+            for name, objects in order:
+                if (name in used_types) != allow_used:
+                    continue
+                for obj in objects:
+                    if library_pass is not None and (obj.asset_id is not None) != library_pass:
+                        continue
+                    if obj.id not in tried:
+                        return obj
     return None
 
 
@@ -416,7 +422,7 @@ def house_episodes(house: House, grid: ReachableGrid, params: Params,
         used_types: set[str] = set()
         tried: set[str] = set()
         while len(result.episodes) < result.wanted:
-            target = next_target(order, used_types, tried)
+            target = next_target(order, used_types, tried, ep.prefer_library_targets)
             if target is None:
                 break
             tried.add(target.id)
