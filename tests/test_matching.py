@@ -409,3 +409,23 @@ def test_library_targets_first_within_the_papers_tiers():
     assert next_target(order, {"sofa", "chair"}, set(), prefer_library=True).id == "lamp-0"
     assert next_target(order, {"sofa", "chair", "lamp"}, {"lamp-0"},
                        prefer_library=True).id == "sofa-0"
+
+
+REAL_ASSETS = Path(__file__).resolve().parent.parent / "artifacts" / "assets"
+
+
+@pytest.mark.slow
+@pytest.mark.skipif(not (REAL_ASSETS / "index.parquet").is_file(),
+                    reason="no asset library built (dvc repro -s assets)")
+def test_real_libraries_match_what_a_person_would():
+    from pipeline.layout.catalogue import load_catalogue
+    from pipeline.layout.matching import build_matcher
+
+    table = build_matcher(open_library(REAL_ASSETS), load_catalogue(), MatchParams()).table
+    expected = {"reading armchair": "armchair", "double bed": "bed", "wardrobe": "wardrobe",
+                "desk phone": "phone", "chest of drawers": "dresser", "office desk": "desk"}
+    for type_, word in expected.items():
+        assert table[type_] is not None and word in table[type_].name.lower(), type_
+    for type_ in ("popcorn machine", "gooseneck microphone", "canned tomato"):
+        got = table[type_]
+        assert got is None or not any(w in got.name.lower() for w in ("tv", "television"))
