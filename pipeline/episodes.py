@@ -49,12 +49,12 @@ from schemas.episode import Cell, Episode, Pose, Step
 from schemas.grid import GridRecord
 from schemas.house import House, HouseObject, HouseRow, Vec3
 from schemas.rejection import Rejection
+from schemas.vocab import action_table
 
 STAGE = "episodes"
 # The paper's action shares before post-processing (its appendix table), printed beside ours.
 PAPER_ACTION_SHARE_PCT = {"MoveAhead": 77.94, "RotateLeft": 6.89, "RotateRight": 6.87,
                           "Done": 8.30}
-ACTION_ORDER = ("MoveAhead", "RotateLeft", "RotateRight", "Done")
 IMAGE_EXTENSIONS = {"png": "png", "jpeg": "jpg"}
 PNG_COMPRESSION = 3  # zlib level: fixed so bytes do not follow OpenCV's default
 
@@ -486,13 +486,6 @@ def distribution(values: Sequence[float]) -> dict[str, float]:
     return out
 
 
-def action_table(counts: Counter[str]) -> dict[str, dict[str, float]]:
-    total = sum(counts.values()) or 1
-    names = list(ACTION_ORDER) + sorted(set(counts) - set(ACTION_ORDER))
-    return {a: {"count": counts.get(a, 0), "share_pct": round(100 * counts.get(a, 0) / total, 2),
-                "paper_share_pct": PAPER_ACTION_SHARE_PCT.get(a)} for a in names}
-
-
 class MetricsAccumulator:
     """Folds the houses' results into the stage's metrics without keeping the episodes."""
 
@@ -561,7 +554,7 @@ class MetricsAccumulator:
             "start_distance_steps": distribution(self.start_steps),
             "done_target_pixels": distribution(self.done_pixels),
             "done_target_cut_at_edge": self.done_cut,
-            "action_distribution": action_table(self.actions),
+            "action_distribution": action_table(self.actions, PAPER_ACTION_SHARE_PCT),
             "shortest_path_length_m": _stats(self.lengths),
             "steps": self.steps,
             "steps_target_visible": self.visible_steps,

@@ -22,11 +22,9 @@ from typing import NamedTuple
 
 import numpy as np
 
-MOVE = "MoveAhead"
-RIGHT = "RotateRight"
-LEFT = "RotateLeft"
-DONE = "Done"
-ACTIONS = (MOVE, RIGHT, LEFT, DONE)
+from schemas.vocab import ACTIONS, DONE, MOVE_AHEAD, ROTATE_LEFT, ROTATE_RIGHT
+
+MOVE, LEFT, RIGHT = MOVE_AHEAD, ROTATE_LEFT, ROTATE_RIGHT  # the planner's short names
 
 HEADINGS = (0, 90, 180, 270)
 HEADING_STEP: dict[int, tuple[int, int]] = {0: (0, 1), 90: (1, 0), 180: (0, -1), 270: (-1, 0)}

@@ -20,6 +20,7 @@ from dataclasses import dataclass, field
 
 from schemas.rejection import Rejection
 from schemas.sample import Sample
+from schemas.vocab import MOVE_AHEAD, TRAIN
 
 
 def sample_rate(keep: float) -> int | None:
@@ -78,7 +79,7 @@ class Postprocessor:
             yield sample
 
     def _keep_by_downsampling(self, sample: Sample) -> bool:
-        if sample.split != "train" or sample.action != "MoveAhead":
+        if sample.split != TRAIN or sample.action != MOVE_AHEAD:
             return True
         k = self._moveaheads.get(sample.episode_id, 0) + 1
         self._moveaheads[sample.episode_id] = k
@@ -100,12 +101,3 @@ class Postprocessor:
                    f"({sample.action} here)",
             related_id=first[0],
         )
-
-
-def action_table(counts: dict[str, int]) -> dict[str, dict[str, float]]:
-    """The paper's table form: count and share (%) of each action."""
-    total = sum(counts.values()) or 1
-    order = ["MoveAhead", "RotateLeft", "RotateRight", "Done"]
-    actions = order + sorted(set(counts) - set(order))
-    return {a: {"count": counts.get(a, 0), "share_pct": round(100 * counts.get(a, 0) / total, 2)}
-            for a in actions}

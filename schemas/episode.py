@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from schemas.base import Image, Part, Record
 from schemas.house import Vec3
+from schemas.vocab import Action, Split
 
 
 class Pose(Part):
@@ -25,7 +26,7 @@ class Episode(Record):
     house_id: str
     scene_type: str
     category: str
-    split: str
+    split: Split
     target_object_id: str
     target_type: str  # the open-vocabulary name the agent is asked to find
     target_base_type: str  # the catalogue's base type
@@ -44,12 +45,12 @@ class Step(Record):
 
     episode_id: str
     house_id: str
-    split: str
+    split: Split
     step: int
     x: float  # the agent's pose when it observed the frame and took the action
     z: float
     rotation: int
-    action: str
+    action: Action
     action_success: bool
     target_visible: bool
     image: Image

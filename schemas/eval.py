@@ -6,6 +6,7 @@ from typing import Literal
 
 from schemas.base import Record
 from schemas.episode import Pose
+from schemas.vocab import Split
 
 EndReason = Literal["done", "max_steps", "unparsable"]
 
@@ -17,7 +18,7 @@ class EvalEpisode(Record):
     agent: str
     episode_id: str
     house_id: str
-    split: str
+    split: Split
     scene_type: str
     category: str
     target_object_id: str

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from schemas.base import Record
+from schemas.vocab import Split
 
 
 class GridRecord(Record):
@@ -12,7 +13,7 @@ class GridRecord(Record):
     SCHEMA_VERSION = 1
 
     house_id: str
-    split: str
+    split: Split
     origin_x: float
     origin_z: float
     cell_size: float

@@ -10,6 +10,7 @@ from typing import Literal
 
 from schemas.base import Part, Record
 from schemas.description import Attribute
+from schemas.vocab import Split
 
 RGB = tuple[float, float, float]
 
@@ -147,7 +148,7 @@ class House(Part):
     description_id: str
     scene_type: str
     category: str
-    split: Literal["train", "valid", "test"]
+    split: Split
     description: str
     attributes: list[Attribute]
     unmatched_attributes: list[Attribute]  # values the layout could not map onto a knob
@@ -171,7 +172,7 @@ class HouseRow(Record):
     description_id: str
     scene_type: str
     category: str
-    split: str
+    split: Split
     n_rooms: int
     floor_area_m2: float
     n_objects: int

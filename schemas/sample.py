@@ -5,6 +5,7 @@ from __future__ import annotations
 from typing import Literal
 
 from schemas.base import Image, Part, Record
+from schemas.vocab import Action, Split
 
 
 class ContentPart(Part):
@@ -27,9 +28,9 @@ class Sample(Record):
     episode_id: str
     house_id: str
     scene_type: str
-    split: str
+    split: Split
     step: int
-    action: str
+    action: Action
     scenario: str  # move | done | rotate_zero_diff | rotate_obstacle | rotate_view
     variant: str
     messages: list[Message]

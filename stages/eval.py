@@ -14,14 +14,13 @@ from pipeline.grid import GridError
 from pipeline.llm.base import LLMServiceError
 from pipeline.parquet import RecordFileError
 from pipeline.paths import Artifacts
+from schemas.vocab import EVAL_SPLITS
 from stages.common import StageError, run_stage
-
-SPLITS = ("valid", "test")
 
 
 def run(params: Params, artifacts: Artifacts) -> dict:
     try:
-        return evaluate(params, artifacts, params.eval.agents, SPLITS)
+        return evaluate(params, artifacts, params.eval.agents, EVAL_SPLITS)
     except (EvalError, RecordFileError, GridError, LLMServiceError) as exc:
         raise StageError(str(exc)) from None
 

@@ -17,11 +17,11 @@ from pipeline.parquet import (
     iter_sharded_records,
 )
 from pipeline.paths import Artifacts
-from pipeline.postprocess import action_table
 from pipeline.progress import track, write_metrics
 from schemas.episode import Episode, Step
 from schemas.grid import GridRecord
 from schemas.sample import Sample
+from schemas.vocab import action_table
 from stages.common import StageError, run_stage
 
 

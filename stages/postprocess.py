@@ -5,10 +5,11 @@ from __future__ import annotations
 from pipeline.config import Params
 from pipeline.parquet import IMAGE_ROWS_PER_GROUP, RecordWriter, count_rows, iter_records
 from pipeline.paths import Artifacts
-from pipeline.postprocess import Postprocessor, action_table
+from pipeline.postprocess import Postprocessor
 from pipeline.progress import track, write_metrics
 from schemas.rejection import Rejection
 from schemas.sample import Sample
+from schemas.vocab import action_table
 from stages.common import run_stage
 
 PAPER_ACTIONS = {

@@ -21,7 +21,7 @@ import numpy as np
 
 from pipeline.config import LLMParams, Params
 from pipeline.llm.base import GenerationRequest
-from pipeline.planning import ACTIONS, DONE, LEFT, MOVE, RIGHT
+from pipeline.planning import DONE, LEFT, MOVE, RIGHT
 from pipeline.seeding import item_rng, item_seed
 from schemas.base import Image
 from schemas.episode import Episode, Pose
@@ -94,12 +94,16 @@ class OracleAgent(_OneByOne):
         return _Replay(episode.actions)
 
 
+# The random agent's draw order (fixed: the same seed gives the same episodes).
+UNIFORM_CHOICES = (MOVE, RIGHT, LEFT, DONE)
+
+
 class _Uniform:
     def __init__(self, rng: np.random.Generator) -> None:
         self.rng = rng
 
     def act(self, obs: Observation) -> Decision:
-        return Decision(ACTIONS[int(self.rng.integers(len(ACTIONS)))])
+        return Decision(UNIFORM_CHOICES[int(self.rng.integers(len(UNIFORM_CHOICES)))])
 
 
 class RandomAgent(_OneByOne):

@@ -10,8 +10,7 @@ from shapely.geometry import Polygon
 from pipeline.layout.matching import Matcher
 from schemas.house import House
 from schemas.rejection import Rejection
-
-SPLITS = ("train", "valid", "test")
+from schemas.vocab import SPLITS
 
 # The paper's tab:dataset_comparison (DivScene, Scene Collection): per-house averages over each
 # dataset. "distinct_object_types" is its "Obj. types" row.

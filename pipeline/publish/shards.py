@@ -28,11 +28,12 @@ from schemas.base import Record, arrow_schema
 from schemas.episode import Episode, Step
 from schemas.house import HouseRow
 from schemas.sample import Sample
+from schemas.vocab import HF_SPLIT_NAMES, SPLITS
 
 # Record splits and the names the published files and the card use: `datasets` and the Hub call
 # the validation split "validation"; the records' own `split` column keeps "valid".
-SPLIT_NAMES = {"train": "train", "valid": "validation", "test": "test"}
-SPLIT_ORDER = ["train", "validation", "test"]
+SPLIT_NAMES = HF_SPLIT_NAMES  # value in the records -> Hugging Face split name
+SPLIT_ORDER = [HF_SPLIT_NAMES[s] for s in SPLITS]
 READ_BATCH_ROWS = 128
 ESTIMATE_SLACK = 1.1  # headroom on the compression ratio seen so far
 CHUNK_META_BYTES = 128  # a column chunk's footer entry, besides its path and statistics

@@ -12,9 +12,8 @@ from dataclasses import dataclass, field
 
 import pyarrow as pa
 
-from pipeline.publish.shards import SPLIT_NAMES
+from schemas.vocab import HF_SPLIT_NAMES, action_table
 
-ACTION_ORDER = ["MoveAhead", "RotateLeft", "RotateRight", "Done"]
 PATH_BIN_M = 0.25  # the grid step: path lengths are multiples of it
 MAX_EXAMPLE_FRAMES = 64
 
@@ -69,7 +68,7 @@ def _columns(table: pa.Table, *names: str) -> list[list]:
 
 
 def _split_names(values: list[str]) -> list[str]:
-    return [SPLIT_NAMES[v] for v in values]
+    return [HF_SPLIT_NAMES[v] for v in values]
 
 
 @dataclass
@@ -148,10 +147,8 @@ class RunStats:
 
 def action_rows(counts: Counter[str]) -> list[tuple[str, int, float]]:
     """(action, count, share %) in the paper's order, then any other action by name."""
-    total = sum(counts.values())
-    names = ACTION_ORDER + sorted(set(counts) - set(ACTION_ORDER))
-    return [(a, counts.get(a, 0), round(100 * counts.get(a, 0) / total, 2) if total else 0.0)
-            for a in names]
+    return [(a, int(row["count"]), float(row["share_pct"]))
+            for a, row in action_table(counts).items()]
 
 
 def top_scene_types(h: HouseStats, per_category: int = 10) -> list[tuple[str, str, int]]:
