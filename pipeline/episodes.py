@@ -31,7 +31,8 @@ import numpy as np
 import shapely
 
 from pipeline.config import EpisodesParams, Params
-from pipeline.grid import ReachableGrid, object_footprint
+from pipeline.geometry import object_footprint
+from pipeline.grid import ReachableGrid
 from pipeline.planning import (
     DONE,
     MOVE,

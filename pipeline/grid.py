@@ -30,6 +30,7 @@ import shapely
 from scipy import ndimage
 from shapely.geometry import Polygon
 
+from pipeline.geometry import object_footprint, room_polygon
 from schemas.grid import GridRecord
 from schemas.house import House, HouseObject, Room, Wall
 
@@ -145,18 +146,6 @@ class ReachableGrid:
 # Footprints
 
 
-def object_footprint(obj: HouseObject) -> Polygon:
-    """The object's bounding box on the floor: size.x across its front, size.z front to back."""
-    rad = math.radians(obj.yaw_deg)
-    front = np.array([math.sin(rad), math.cos(rad)])
-    right = np.array([math.cos(rad), -math.sin(rad)])
-    centre = np.array([obj.position.x, obj.position.z])
-    hx, hz = obj.size.x / 2.0, obj.size.z / 2.0
-    corners = [centre + sx * hx * right + sz * hz * front for sx, sz in
-               ((-1, -1), (1, -1), (1, 1), (-1, 1))]
-    return Polygon(corners)
-
-
 def object_blocks(obj: HouseObject, agent_height: float, step_over: float) -> bool:
     """Whether the object reaches into the agent's height band (step_over, agent_height)."""
     bottom = obj.position.y - obj.size.y / 2.0
@@ -206,10 +195,11 @@ def obstacle_footprints(house: House, agent_height: float, step_over: float) -> 
     return polygons
 
 
-def room_polygon(room: Room) -> Polygon:
+def checked_room_polygon(room: Room) -> Polygon:
+    """The room's floor polygon, or a GridError when it is not a simple polygon with area."""
     if len(room.floor_polygon) < 3:
         raise GridError(f"room {room.id}: floor_polygon needs at least 3 points")
-    polygon = Polygon([(p.x, p.z) for p in room.floor_polygon])
+    polygon = room_polygon(room)
     if not polygon.is_valid or polygon.area <= 0:
         raise GridError(f"room {room.id}: floor_polygon is not a simple polygon with area")
     return polygon
@@ -285,7 +275,7 @@ def free_space(
         )
     if not house.rooms:
         raise GridError(f"house {house.house_id}: no rooms")
-    rooms = [room_polygon(r) for r in house.rooms]
+    rooms = [checked_room_polygon(r) for r in house.rooms]
     min_x, min_z, max_x, max_z = shapely.union_all(rooms).bounds
     first_i, n_i = _axis(min_x, max_x, cell_size)
     first_j, n_j = _axis(min_z, max_z, cell_size)

@@ -8,12 +8,12 @@ import math
 import numpy as np
 import pytest
 
+from pipeline.geometry import object_footprint
 from pipeline.grid import (
     GridError,
     ReachableGrid,
     compute_grid,
     object_blocks,
-    object_footprint,
 )
 from schemas.house import (
     Door,

@@ -12,6 +12,7 @@ import yaml
 from shapely.geometry import Polygon
 
 from pipeline.config import LayoutParams, SplitParams
+from pipeline.geometry import object_footprint as footprint
 from pipeline.layout.catalogue import Catalogue, CategoryEntry, Modifiers, SceneTypeIndex
 from pipeline.layout.floorplan import GRID_M, room_count_distribution
 from pipeline.layout.house import (
@@ -20,7 +21,6 @@ from pipeline.layout.house import (
     build_shell,
     check_house,
     connected_rooms,
-    footprint,
 )
 from pipeline.layout.knobs import LayoutKnobs, map_attributes, match_object, singular
 from pipeline.layout.scene import house_glb, house_meshes

@@ -10,10 +10,10 @@ from dataclasses import dataclass
 import numpy as np
 import shapely
 from shapely.geometry import Point as ShapelyPoint
-from shapely.geometry import Polygon
 from shapely.ops import unary_union
 
 from pipeline.config import LayoutParams
+from pipeline.geometry import object_footprint, room_polygon
 from pipeline.grid import compute_grid, grid_rejection
 from pipeline.layout.effects import make_lighting
 from pipeline.layout.floorplan import GRID_M, PlanError, make_floor_plan, segments
@@ -25,7 +25,7 @@ from pipeline.layout.realised import realised_attributes
 from pipeline.layout.walls import make_rooms, make_walls
 from pipeline.seeding import item_rng
 from schemas.description import Description
-from schemas.house import Door, House, HouseObject, Room
+from schemas.house import Door, House, Room
 from schemas.rejection import Rejection
 
 STAGE = "layout"
@@ -180,7 +180,7 @@ def check_house(house: House, params: LayoutParams) -> None:
     if unreached:
         raise HouseInvalid("rooms_disconnected", f"no door path to {', '.join(unreached)}")
     blockers = [o for o in house.objects if o.position.y - o.size.y / 2 < AGENT_HEIGHT_M]
-    obstacles = unary_union([footprint(o).buffer(AGENT_RADIUS_M, 4) for o in blockers])
+    obstacles = unary_union([object_footprint(o).buffer(AGENT_RADIUS_M, 4) for o in blockers])
     for room in house.rooms:
         _check_room(room, house.doors, obstacles, params)
 
@@ -203,31 +203,17 @@ def connected_rooms(house: House) -> set[str]:
     return seen
 
 
-def footprint(obj: HouseObject) -> Polygon:
-    """The object's floor footprint: its box turned by its yaw (clockwise seen from above)."""
-    hw, hd = obj.size.x / 2, obj.size.z / 2
-    a = np.radians(obj.yaw_deg)
-    # the object's +z (front) maps to (sin a, cos a) and its +x to (cos a, -sin a)
-    right = np.array([np.cos(a), -np.sin(a)])
-    front = np.array([np.sin(a), np.cos(a)])
-    c = np.array([obj.position.x, obj.position.z])
-    corners = [
-        c + sx * hw * right + sz * hd * front for sx, sz in ((-1, -1), (1, -1), (1, 1), (-1, 1))
-    ]
-    return Polygon(corners)
-
-
 def free_floor(room: Room, obstacles, params: LayoutParams):
     """Where the agent's centre may stand in the room: the floor shrunk by the walls' half
     thickness and the agent's radius, minus the obstacles grown by the radius."""
-    polygon = Polygon([(p.x, p.z) for p in room.floor_polygon])
+    polygon = room_polygon(room)
     inset = params.wall_thickness_m / 2 + AGENT_RADIUS_M - 1e-6
     return polygon.buffer(-inset, join_style="mitre").difference(obstacles)
 
 
 def approach_point(door: Door, room: Room, params: LayoutParams) -> ShapelyPoint:
     """A point just inside `room` in front of the door, where the agent stands to go through."""
-    polygon = Polygon([(p.x, p.z) for p in room.floor_polygon])
+    polygon = room_polygon(room)
     depth = params.wall_thickness_m / 2 + AGENT_RADIUS_M + APPROACH_GAP_M
     x, z = door.position.x, door.position.z
     for dx, dz in ((0, 1), (0, -1), (1, 0), (-1, 0)):

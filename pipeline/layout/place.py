@@ -27,6 +27,7 @@ from shapely.geometry import Point as ShapelyPoint
 from shapely.geometry import Polygon, box
 from shapely.geometry.polygon import orient
 
+from pipeline.geometry import room_polygon
 from pipeline.layout.library_models import UnitSurface
 from pipeline.layout.matching import Match
 from pipeline.layout.meshes import Surface, support_surfaces
@@ -151,7 +152,7 @@ def is_flat(entry: CatalogueObject) -> bool:
 
 
 def _polygon(room: Room) -> Polygon:
-    poly = Polygon([(p.x, p.z) for p in room.floor_polygon])
+    poly = room_polygon(room)
     if not poly.is_valid or poly.area <= 0:
         raise ValueError(f"room {room.id}: floor_polygon is not a valid polygon")
     return orient(poly, 1.0)

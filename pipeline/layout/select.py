@@ -12,9 +12,9 @@ from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
-from shapely.geometry import Polygon
 
 from pipeline.config import LayoutParams
+from pipeline.geometry import room_polygon
 from pipeline.layout.meshes import local_surfaces
 from pipeline.layout.place import is_flat
 from schemas.catalogue import CatalogueObject, SceneCatalogue
@@ -48,7 +48,7 @@ class _Budget:
 
 
 def room_area(room: Room) -> float:
-    return float(Polygon([(p.x, p.z) for p in room.floor_polygon]).area)
+    return float(room_polygon(room).area)
 
 
 def main_room(house: House, scene: SceneCatalogue) -> Room:
@@ -160,7 +160,7 @@ def _is_small(entry: CatalogueObject) -> bool:
 
 
 def _perimeter(room: Room) -> float:
-    return float(Polygon([(p.x, p.z) for p in room.floor_polygon]).length)
+    return float(room_polygon(room).length)
 
 
 def _select_room(room: Room, pool: list[CatalogueObject], scene: SceneCatalogue,

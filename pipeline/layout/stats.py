@@ -5,8 +5,7 @@ from __future__ import annotations
 from collections import Counter
 from dataclasses import dataclass, field
 
-from shapely.geometry import Polygon
-
+from pipeline.geometry import room_polygon
 from pipeline.layout.matching import Matcher
 from schemas.house import House
 from schemas.rejection import Rejection
@@ -67,7 +66,7 @@ class SplitStats:
         self.houses += 1
         self.rooms += len(house.rooms)
         self.area_m2 += sum(
-            Polygon([(p.x, p.z) for p in r.floor_polygon]).area for r in house.rooms
+            room_polygon(r).area for r in house.rooms
         )
         self.objects += len(house.objects)
         types = {o.object_type for o in house.objects}

@@ -18,11 +18,11 @@ from pathlib import Path
 
 import manifold3d
 import numpy as np
-import shapely.geometry
 import trimesh
 import yaml
 
 from pipeline.config import LayoutParams
+from pipeline.geometry import room_polygon
 from pipeline.layout.floorplan import FloorPlan, Segment
 from pipeline.layout.knobs import LayoutKnobs
 from pipeline.layout.openings import Openings
@@ -201,7 +201,7 @@ def wall_mesh(wall: Wall) -> trimesh.Trimesh:
 
 
 def floor_mesh(room: Room) -> trimesh.Trimesh:
-    polygon = shapely.geometry.Polygon([(p.x, p.z) for p in room.floor_polygon])
+    polygon = room_polygon(room)
     mesh = trimesh.creation.extrude_polygon(polygon, FLOOR_THICKNESS_M)
     # extrude_polygon builds (x, z_floor, up); map to the world's (x, y up, z)
     to_world = np.array(

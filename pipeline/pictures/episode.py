@@ -11,7 +11,8 @@ import numpy as np
 from PIL import Image, ImageDraw, ImageFont
 
 from pipeline.episodes import EpisodeError
-from pipeline.grid import ReachableGrid, object_footprint
+from pipeline.geometry import object_footprint
+from pipeline.grid import ReachableGrid
 from pipeline.paths import Artifacts
 from pipeline.pictures.grid import grid_picture
 from pipeline.pictures.load import load_episode, load_grid, load_house

@@ -8,9 +8,8 @@ from pathlib import Path
 
 import numpy as np
 from PIL import Image, ImageDraw, ImageFont
-from shapely.geometry import Polygon
 
-from pipeline.layout.house import footprint
+from pipeline.geometry import object_footprint, room_polygon
 from pipeline.layout.scene import house_glb
 from pipeline.paths import Artifacts
 from pipeline.pictures.load import load_house
@@ -84,7 +83,7 @@ def _draw_rooms(draw: ImageDraw.ImageDraw, house: House, canvas: PlanCanvas) -> 
 def _draw_room_names(draw: ImageDraw.ImageDraw, house: House, canvas: PlanCanvas) -> None:
     font = _font(20)
     for room in house.rooms:
-        poly = Polygon([(p.x, p.z) for p in room.floor_polygon])
+        poly = room_polygon(room)
         centre = poly.representative_point()
         x, y = canvas.px(centre.x, centre.y)  # shapely y is our z
         text = f"{room.room_type} ({room.id})"
@@ -157,7 +156,7 @@ def _draw_objects(
     font = _font(12)
     objects = sorted(house.objects, key=lambda o: (_object_order(o), o.id))
     for obj in objects:
-        pts = [canvas.px(x, z) for x, z in footprint(obj).exterior.coords[:-1]]
+        pts = [canvas.px(x, z) for x, z in object_footprint(obj).exterior.coords[:-1]]
         outline = (0, 0, 0) if obj.support == "floor" else (90, 90, 90)
         draw.polygon(pts, fill=_rgb255(obj.rgb, lighten=0.15), outline=outline)
         _front_tick(draw, obj, canvas)

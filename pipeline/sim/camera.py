@@ -22,7 +22,7 @@ import pybullet as p
 import shapely
 
 from pipeline.config import SimParams
-from pipeline.grid import object_footprint
+from pipeline.geometry import object_footprint
 from pipeline.sim.coords import heading_xz, to_pybullet
 from pipeline.sim.raster import TexturedLook
 from pipeline.sim.shading import SunLight
