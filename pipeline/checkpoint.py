@@ -42,8 +42,6 @@ U = TypeVar("U")
 
 DVC_FILE = REPO_ROOT / "dvc.yaml"
 FORMAT_VERSION = 1
-# Code every stage's results depend on without dvc.yaml naming it.
-SHARED_CODE = ["pipeline/config.py", "pipeline/seeding.py", "schemas"]
 PACKAGES = ["numpy", "scipy", "pybullet", "trimesh", "shapely", "manifold3d",
             "opencv-python-headless", "pillow", "pydantic"]
 # A batch file is written when any of these is reached. The seconds bound how much finished
@@ -242,7 +240,7 @@ def stage_fingerprint(stage: str, entry: dict, params: Params, artifacts: Artifa
     for name in _params(stage, entry):
         declared[name] = _lookup(values, name, stage)
     deps = {}
-    for dep in [*_deps(stage, entry), *SHARED_CODE]:
+    for dep in _deps(stage, entry):  # the stage's whole import closure (tests/test_dvc_deps.py)
         path = _artifact_path(dep, artifacts)
         deps[dep] = _tree_digest(path, data=dep.startswith("artifacts/"))
     return {

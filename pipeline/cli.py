@@ -47,17 +47,15 @@ def show_house(
 ) -> None:
     """A top-down PNG (rooms, doors, windows, labelled objects) and a GLB of one house (its
     library models from the artifacts' assets/)."""
-    from pipeline.pictures.house import write_pictures
-    from pipeline.pictures.load import load_house
+    from pipeline.pictures.show import show_house as _show
 
-    house = load_house(house_id, Artifacts(artifacts))
-    _report(write_pictures(house, Path(out), str(Path(artifacts) / "assets")))
+    _report(_show(house_id, Artifacts(artifacts), out))
 
 
 @show_app.command("grid")
 def show_grid(house_id: str, artifacts: Path = ArtifactsOpt, out: Path = OutOpt) -> None:
     """The reachable grid over the top-down plan, as a PNG."""
-    from pipeline.pictures.grid import show_grid as _show
+    from pipeline.pictures.show import show_grid as _show
 
     _report(_show(house_id, Artifacts(artifacts), out))
 
@@ -65,7 +63,7 @@ def show_grid(house_id: str, artifacts: Path = ArtifactsOpt, out: Path = OutOpt)
 @show_app.command("episode")
 def show_episode(episode_id: str, artifacts: Path = ArtifactsOpt, out: Path = OutOpt) -> None:
     """The path on the top-down grid beside a strip of the episode's frames."""
-    from pipeline.pictures.episode import show_episode as _show
+    from pipeline.pictures.show import show_episode as _show
 
     _report(_show(episode_id, Artifacts(artifacts), out))
 
@@ -125,7 +123,7 @@ def eval_agent(
 def show_eval(agent: str, episode_id: str, artifacts: Path = ArtifactsOpt,
               out: Path = OutOpt) -> None:
     """The agent's path beside the shortest path on the top-down grid, as a PNG."""
-    from pipeline.pictures.evaluation import show_eval as _show
+    from pipeline.pictures.show import show_eval as _show
 
     _report(_show(agent, episode_id, Artifacts(artifacts), out))
 

@@ -32,7 +32,7 @@ from pipeline.layout.catalogue import load_catalogue
 from pipeline.layout.house import build_house
 from pipeline.parquet import iter_sharded_records, read_records, write_records
 from pipeline.paths import Artifacts
-from pipeline.pictures.episode import show_episode
+from pipeline.pictures.show import show_episode
 from pipeline.planning import (
     DONE,
     LEFT,

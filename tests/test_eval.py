@@ -24,7 +24,7 @@ from pipeline.grid import ReachableGrid
 from pipeline.instruct.build import SampleBuilder
 from pipeline.parquet import read_records, write_records
 from pipeline.paths import Artifacts
-from pipeline.pictures.evaluation import show_eval
+from pipeline.pictures.show import show_eval
 from pipeline.planning import ACTIONS, DONE, MOVE, RIGHT, plan_shortest_path
 from pipeline.planning import Pose as GridPose
 from schemas.base import Image

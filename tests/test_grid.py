@@ -415,7 +415,7 @@ def test_grid_stage_bytes_do_not_depend_on_workers(tmp_path, monkeypatch):
 
 def test_show_grid_reads_the_artifacts(tmp_path, monkeypatch):
     from pipeline.parquet import RecordFileError
-    from pipeline.pictures.grid import show_grid
+    from pipeline.pictures.show import show_grid
 
     monkeypatch.setenv("DIVSCENE_NO_PROGRESS", "1")
     _, artifacts = _run_stage(tmp_path, workers=1, n_pictures=0)

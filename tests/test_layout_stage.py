@@ -11,7 +11,7 @@ from pipeline.config import parse_params
 from pipeline.layout.catalogue import load_catalogue
 from pipeline.parquet import RecordFileError, read_records, write_records
 from pipeline.paths import Artifacts
-from pipeline.pictures.house import show_house
+from pipeline.pictures.show import show_house
 from schemas.description import Attribute, Description
 from schemas.house import HouseRow
 from schemas.rejection import Rejection

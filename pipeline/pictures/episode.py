@@ -13,9 +13,7 @@ from PIL import Image, ImageDraw, ImageFont
 from pipeline.episodes import EpisodeError
 from pipeline.geometry import object_footprint
 from pipeline.grid import ReachableGrid
-from pipeline.paths import Artifacts
 from pipeline.pictures.grid import grid_picture
-from pipeline.pictures.load import load_episode, load_grid, load_house
 from pipeline.pictures.projection import plan_canvas
 from pipeline.sim.coords import heading_xz
 from schemas.episode import Episode, Step
@@ -107,11 +105,3 @@ def write_episode_picture(house: House, grid: ReachableGrid, episode: Episode,
     path = out_dir / f"{episode.episode_id}.png"
     Image.fromarray(episode_picture(house, grid, episode, steps)).save(path)
     return path
-
-
-def show_episode(episode_id: str, artifacts: Artifacts, out_dir: Path) -> list[Path]:
-    """`divscene show episode`: <episode_id>.png, the path on the grid beside its frames."""
-    episode, steps = load_episode(episode_id, artifacts)
-    house = load_house(episode.house_id, artifacts)
-    grid = ReachableGrid.from_record(load_grid(episode.house_id, artifacts))
-    return [write_episode_picture(house, grid, episode, steps, Path(out_dir))]

@@ -10,10 +10,7 @@ import numpy as np
 from PIL import Image, ImageDraw, ImageFont
 
 from pipeline.grid import ReachableGrid
-from pipeline.parquet import read_one
-from pipeline.paths import Artifacts
 from pipeline.pictures.grid import grid_picture
-from pipeline.pictures.load import load_grid, load_house, load_result
 from pipeline.pictures.projection import plan_canvas
 from pipeline.sim.coords import heading_xz
 from schemas.episode import Episode, Pose
@@ -105,16 +102,9 @@ def eval_picture(house: House, grid: ReachableGrid, episode: Episode, result: Ev
     return np.asarray(out)
 
 
-def show_eval(agent: str, episode_id: str, artifacts: Artifacts, out_dir: Path | str
-              ) -> list[Path]:
-    """<out_dir>/<episode_id>_<agent>.png: the agent's path beside the shortest path."""
-    result = load_result(agent, episode_id, artifacts)
-    episode = read_one(artifacts.episodes / "episodes.parquet", Episode, "episode_id",
-                       episode_id, "episode")
-    house = load_house(episode.house_id, artifacts)
-    grid = ReachableGrid.from_record(load_grid(episode.house_id, artifacts))
-    out_dir = Path(out_dir)
+def write_eval_picture(house: House, grid: ReachableGrid, episode: Episode, result: EvalEpisode,
+                       out_dir: Path) -> Path:
     out_dir.mkdir(parents=True, exist_ok=True)
-    path = out_dir / f"{episode_id}_{agent}.png"
+    path = out_dir / f"{episode.episode_id}_{result.agent}.png"
     Image.fromarray(eval_picture(house, grid, episode, result)).save(path)
-    return [path]
+    return path

@@ -8,9 +8,7 @@ import numpy as np
 from PIL import Image, ImageDraw
 
 from pipeline.grid import ReachableGrid
-from pipeline.paths import Artifacts
 from pipeline.pictures.house import draw_top_down
-from pipeline.pictures.load import load_grid, load_house
 from pipeline.pictures.projection import plan_canvas
 from schemas.house import House
 
@@ -37,9 +35,3 @@ def write_grid_picture(house: House, grid: ReachableGrid, out_dir: Path) -> Path
     path = out_dir / f"{house.house_id}_grid.png"
     Image.fromarray(grid_picture(house, grid)).save(path)
     return path
-
-
-def show_grid(house_id: str, artifacts: Artifacts, out_dir: Path | str) -> list[Path]:
-    """`divscene show grid`: <house_id>_grid.png, the reachable cells over the plan."""
-    grid = ReachableGrid.from_record(load_grid(house_id, artifacts))
-    return [write_grid_picture(load_house(house_id, artifacts), grid, Path(out_dir))]

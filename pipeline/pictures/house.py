@@ -11,8 +11,6 @@ from PIL import Image, ImageDraw, ImageFont
 
 from pipeline.geometry import object_footprint, room_polygon
 from pipeline.layout.scene import house_glb
-from pipeline.paths import Artifacts
-from pipeline.pictures.load import load_house
 from pipeline.pictures.projection import (
     MARGIN_PX,
     TITLE_LINE_PX,
@@ -242,15 +240,6 @@ def write_pictures(house: House, out_dir: Path, assets_dir: str | None = None) -
     glb = out_dir / f"{house.house_id}.glb"
     glb.write_bytes(house_glb(house, assets_dir))
     return [png, glb]
-
-
-def show_house(house_id: str, artifacts: Artifacts, out_dir: Path,
-               assets_dir: str | None = None) -> list[Path]:
-    """`divscene show house`: the PNG and GLB of one house from houses.parquet. Objects drawn
-    with library models read them from `assets_dir` (default: the artifacts' assets/)."""
-    if assets_dir is None:
-        assets_dir = str(artifacts.root / "assets")
-    return write_pictures(load_house(house_id, artifacts), Path(out_dir), assets_dir)
 
 
 def _outlined_text(draw, xy: tuple[float, float], text: str, font, fill: tuple[int, int, int],

@@ -1,9 +1,13 @@
-"""The records a `divscene show` picture needs, read from one artifacts root."""
+"""`divscene show`: the records a picture needs, read from one artifacts root, and the picture
+written (the stages draw theirs from the records they hold)."""
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import pyarrow.parquet as pq
 
+from pipeline.grid import ReachableGrid
 from pipeline.parquet import (
     RecordFileError,
     check_schema,
@@ -13,6 +17,10 @@ from pipeline.parquet import (
     shard_paths,
 )
 from pipeline.paths import Artifacts
+from pipeline.pictures.episode import write_episode_picture
+from pipeline.pictures.evaluation import write_eval_picture
+from pipeline.pictures.grid import write_grid_picture
+from pipeline.pictures.house import write_pictures
 from schemas.episode import Episode, Step
 from schemas.eval import EvalEpisode
 from schemas.grid import GridRecord
@@ -60,3 +68,37 @@ def load_result(agent: str, episode_id: str, artifacts: Artifacts) -> EvalEpisod
     if not path.exists():
         raise RecordFileError(f"{path}: missing (run `divscene eval --agent {agent}` first)")
     return read_one(path, EvalEpisode, "episode_id", episode_id, "episode")
+
+
+def show_house(house_id: str, artifacts: Artifacts, out_dir: Path | str,
+               assets_dir: str | None = None) -> list[Path]:
+    """<house_id>.png and .glb. Objects drawn with library models read them from `assets_dir`
+    (default: the artifacts' assets/)."""
+    if assets_dir is None:
+        assets_dir = str(artifacts.root / "assets")
+    return write_pictures(load_house(house_id, artifacts), Path(out_dir), assets_dir)
+
+
+def show_grid(house_id: str, artifacts: Artifacts, out_dir: Path | str) -> list[Path]:
+    """<house_id>_grid.png, the reachable cells over the plan."""
+    grid = ReachableGrid.from_record(load_grid(house_id, artifacts))
+    return [write_grid_picture(load_house(house_id, artifacts), grid, Path(out_dir))]
+
+
+def show_episode(episode_id: str, artifacts: Artifacts, out_dir: Path | str) -> list[Path]:
+    """<episode_id>.png, the path on the grid beside its frames."""
+    episode, steps = load_episode(episode_id, artifacts)
+    house = load_house(episode.house_id, artifacts)
+    grid = ReachableGrid.from_record(load_grid(episode.house_id, artifacts))
+    return [write_episode_picture(house, grid, episode, steps, Path(out_dir))]
+
+
+def show_eval(agent: str, episode_id: str, artifacts: Artifacts, out_dir: Path | str
+              ) -> list[Path]:
+    """<episode_id>_<agent>.png: the agent's path beside the shortest path."""
+    result = load_result(agent, episode_id, artifacts)
+    episode = read_one(artifacts.episodes / "episodes.parquet", Episode, "episode_id",
+                       episode_id, "episode")
+    house = load_house(episode.house_id, artifacts)
+    grid = ReachableGrid.from_record(load_grid(episode.house_id, artifacts))
+    return [write_eval_picture(house, grid, episode, result, Path(out_dir))]
