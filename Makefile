@@ -3,7 +3,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: venv repro test lint bench clean repro-full
+.PHONY: venv repro test test-fast lint bench clean repro-full
 
 venv: $(STAMP)
 
@@ -16,8 +16,13 @@ $(STAMP): pyproject.toml
 repro: venv
 	PATH="$(abspath $(BIN)):$$PATH" $(BIN)/dvc repro
 
+# Everything (CI). test-fast leaves out the tests marked slow (end-to-end stage runs, DVC, Ray):
+# the inner loop, under a minute on 2 cores.
 test: venv
 	PATH="$(abspath $(BIN)):$$PATH" $(BIN)/python -m pytest -q
+
+test-fast: venv
+	PATH="$(abspath $(BIN)):$$PATH" $(BIN)/python -m pytest -q -m "not slow"
 
 lint: venv
 	$(BIN)/ruff check .
@@ -29,9 +34,10 @@ clean:
 	rm -rf artifacts .dvc/tmp
 
 # The paper-scale build: params-full.yaml (4,614 houses split 4,506 / 27 / 81, about 23,000
-# episodes; `make bench` projects its wall time on this machine). DVC reads the stages' params
-# from params.yaml only, so the profile is copied over it for the run and your params.yaml is
-# put back on exit, whether the run succeeds, fails or is stopped with Ctrl-C (`dvc exp run -S`
+# episodes; `make bench` projects its wall time on this machine), an overlay of the keys that
+# differ. DVC reads the stages' params from params.yaml only, so your params.yaml with the
+# overlay merged in (pipeline/profile.py) is written over it for the run and yours is put back
+# on exit, whether the run succeeds, fails or is stopped with Ctrl-C (`dvc exp run -S`
 # would also leave params.yaml changed, and record an experiment). After a SIGKILL your file
 # is still in .cache/params.user.yaml: the next `make repro-full` keeps that copy (it never
 # overwrites it), resumes the build and then restores it. Afterwards dvc.lock and artifacts/
@@ -40,5 +46,7 @@ repro-full: venv
 	@set -e; mkdir -p .cache; \
 	test -f .cache/params.user.yaml || cp params.yaml .cache/params.user.yaml; \
 	trap 'mv -f .cache/params.user.yaml params.yaml' EXIT; trap 'exit 130' INT TERM HUP; \
-	cp params-full.yaml params.yaml; \
+	$(BIN)/python -m pipeline.profile .cache/params.user.yaml params-full.yaml \
+	  > .cache/params.full.yaml; \
+	cp .cache/params.full.yaml params.yaml; \
 	PATH="$(abspath $(BIN)):$$PATH" $(BIN)/dvc repro

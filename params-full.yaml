@@ -1,37 +1,14 @@
 # The paper's scale (DivScene, section 3): 4,614 accepted descriptions and houses, split
 # 4,506 train / 27 valid / 81 test (one test house for each of the 81 scene types), 5 episodes
 # per train house and 4 per valid/test house: about 23,000 episodes and, at about 12 steps an
-# episode, about 284,000 frames before post-processing. Only the keys marked `# full scale`
-# differ from params.yaml; keep the rest in step with it (`make bench` reports any other key
-# that differs). Build it with `make repro-full` (see the Makefile); `make bench` projects its
-# wall time on this machine.
-seed: 0
-
-execution:          # how work runs; never changes outputs, so no stage declares it
-  workers: 0        # 0: all cores
-  backend: local    # local | ray
-  ray_address: null
+# episode, about 284,000 frames before post-processing.
+#
+# An overlay: only the keys that differ from params.yaml, merged over it section by section
+# (pipeline/profile.py); every other key is params.yaml's. Build it with `make repro-full` (see
+# the Makefile); `make bench` projects its wall time on this machine.
 
 describe:
-  n_houses: 4614      # full scale
-  spare_fraction: 0.01  # spare descriptions for houses layout cannot make valid
-  rouge_threshold: 0.8
-  attributes_weights: [0.4, 0.5, 0.1]
-  n_exemplars: 5
-  max_candidates: 0   # 0: 20 x n_houses
-  batch_size: 64
-  llm:
-    backend: offline  # offline (a seeded sampler, not a language model) | openai
-    base_url: http://127.0.0.1:8000/v1
-    model: offline-sampler
-    temperature: 1.4
-    max_tokens: 256
-    api_key_env: OPENAI_API_KEY
-    concurrency: 4
-    timeout_s: 60
-    max_retries: 5
-    backoff_s: 1.0
-    cache_dir: .cache/llm
+  n_houses: 4614
 
 assets:             # free 3D model libraries (pipeline/assets/, README "3D model libraries")
   library: sources  # sources: convert the models of `sources` | procedural: no library models
@@ -52,86 +29,6 @@ assets:             # free 3D model libraries (pipeline/assets/, README "3D mode
   catalogue_texture_px: 512 # floor and wall textures
 
 layout:
-  wall_height_m: 2.7
-  wall_thickness_m: 0.1
-  min_side_m: 3.0
-  max_side_m: 8.0
-  mean_rooms: 2.35
-  max_rooms: 5
-  mean_room_m2: 30.0
-  l_shape_fraction: 0.25
-  objects_per_m2: 1.6
-  max_floor_coverage: 0.4
-  door_clearance_m: 1.0
-  max_house_attempts: 3
-  n_pictures: 6
   split:
-    test_scene_types: 81   # full scale
-    valid_houses: 27       # full scale
-
-sim:
-  width: 300
-  height: 300
-  fov_deg: 90
-  eye_height_m: 1.5
-  horizon_deg: 30
-  agent_radius_m: 0.2
-  agent_height_m: 1.8
-  step_m: 0.25
-  visibility_distance_m: 1.5
-  min_visible_pixels: 10
-  renderer: raster    # raster (numpy, TinyRenderer's frames ~7x faster), tiny (pybullet), egl (GPU)
-
-grid:
-  cell_size_m: 0.25
-  min_room_cells: 5
-  step_over_m: 0.05   # objects whose top is this low (rugs, mats) are walked over
-  n_pictures: 6
-
-episodes:
-  per_train_house: 5   # full scale (as the default)
-  per_eval_house: 4    # full scale (as the default)
-  target_min_height_m: 0.3
-  target_max_height_m: 2.0
-  min_steps: 5
-  max_steps: 12
-  max_retries: 5
-  goal_candidates: 10
-  min_target_pixels: 100  # the least target area (pixels) a Done frame shows
-  max_actions: 20         # per episode, Done included (the DivScene release: 20)
-  image_format: png
-  jpeg_quality: 90
-  n_pictures: 6
-
-instruct:
-  history_steps: 8
-  history_images: 4
-  variant: cot        # cot | no_cot | gold_diff | diff_equation
-
-postprocess:
-  moveahead_keep: 0.25
-
-publish:
-  shard_size_mb: 256
-  image_rows_per_group: 100
-  rows_per_group: 10000
-  license: mit      # the dataset card's licence (a Hub licence identifier)
-
-eval:
-  max_steps: 200            # decisions per episode, Done included (the paper: 200)
-  agents: [oracle, random]  # what the `eval` stage runs; `divscene eval --agent` runs any of
-                            # oracle | random | forward | openai
-  require_done: false       # true: success also needs the agent to have said Done
-  unparsable_limit: 3       # unparsable answers in a row that end an episode
-  llm:                      # the openai agent: any OpenAI-compatible vision chat server
-    backend: openai
-    base_url: http://127.0.0.1:8000/v1
-    model: gpt-4o
-    temperature: 0.0
-    max_tokens: 512
-    api_key_env: OPENAI_API_KEY
-    concurrency: 4
-    timeout_s: 60
-    max_retries: 5
-    backoff_s: 1.0
-    cache_dir: .cache/llm
+    test_scene_types: 81  # one test house for each scene type
+    valid_houses: 27

@@ -44,6 +44,7 @@ from pipeline.config import REPO_ROOT, Params, load_params
 from pipeline.local_backend import resolve_workers
 from pipeline.parquet import count_rows, read_records, shard_paths, write_records
 from pipeline.paths import Artifacts
+from pipeline.profile import load_overlaid
 from schemas.description import Description
 from schemas.grid import GridRecord
 from schemas.house import HouseRow
@@ -98,7 +99,7 @@ class PipelineRun:
 
 
 def full_profile() -> Params:
-    return load_params(FULL_PROFILE)
+    return load_overlaid(REPO_ROOT / "params.yaml", FULL_PROFILE)
 
 
 def profile_drift(full: Params, default: Params) -> dict[str, tuple[object, object]]:

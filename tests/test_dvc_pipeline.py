@@ -67,6 +67,7 @@ def test_every_stage_declares_params_that_exist() -> None:
                 assert rest[0] in section.model_fields, f"{name}: unknown params key {key}"
 
 
+@pytest.mark.slow
 def test_repro_then_param_change_reruns_what_declares_it(clone: Path) -> None:
     result = _run([str(DVC), "repro", "--single-item", "describe"], clone)
     assert result.returncode == 0, result.stdout + result.stderr
@@ -88,6 +89,7 @@ def test_repro_then_param_change_reruns_what_declares_it(clone: Path) -> None:
     shutil.copy2(REPO_ROOT / "params.yaml", clone / "params.yaml")
 
 
+@pytest.mark.slow
 def test_bad_params_stop_the_stage_with_one_line(clone: Path) -> None:
     _edit_params(clone, "describe", "rouge_threshold", 1.7)
     result = _run([sys.executable, "-m", "stages.describe"], clone)

@@ -91,6 +91,7 @@ def _assert_pulled(repo: Path, clone: Path, env: dict[str, str]) -> None:
     assert "up to date" in status, status
 
 
+@pytest.mark.slow
 def test_pull_from_a_directory_remote(pushed: tuple[Path, Path, dict[str, str]]) -> None:
     repo, _, env = pushed
     clone = _clone(repo, "clone-dir", env)
@@ -98,6 +99,7 @@ def test_pull_from_a_directory_remote(pushed: tuple[Path, Path, dict[str, str]])
     _assert_pulled(repo, clone, env)
 
 
+@pytest.mark.slow
 def test_pull_over_http(pushed: tuple[Path, Path, dict[str, str]]) -> None:
     pytest.importorskip("dvc_http", reason="DVC's http remote needs the dvc-http plugin")
     repo, remote, env = pushed

@@ -49,6 +49,7 @@ def local_ray():
     ray_backend.shutdown()
 
 
+@pytest.mark.slow
 def test_small_pipeline_same_bytes_on_ray(local_ray, tmp_path):
     roots = {}
     for name, execution in (("local", {"workers": 2}), ("ray", RAY)):
