@@ -9,10 +9,11 @@ from pathlib import Path
 
 import pytest
 
-from pipeline.config import ExecutionParams, Params, parse_params
+from pipeline.config import ExecutionParams
 from pipeline.execution import map_ordered
 from pipeline.paths import Artifacts
 from stages import describe, episodes, grid, layout
+from tests.conftest import TINY, make_params
 
 ray = pytest.importorskip("ray", reason="the ray package is not installed")
 
@@ -20,18 +21,6 @@ from pipeline import ray_backend  # noqa: E402
 
 RAY = {"workers": 2, "backend": "ray"}
 STAGES = [describe, layout, grid, episodes]
-
-
-def small_params(root: Path, execution: dict) -> Params:
-    return parse_params({
-        "seed": 11,
-        "execution": execution,
-        "describe": {"n_houses": 4, "llm": {"cache_dir": str(root / "llm")}},
-        "layout": {"n_pictures": 1, "split": {"test_scene_types": 1, "valid_houses": 1}},
-        "grid": {"n_pictures": 1},
-        "sim": {"width": 96, "height": 96},
-        "episodes": {"per_train_house": 1, "per_eval_house": 1, "n_pictures": 1},
-    })
 
 
 def outputs(root: Path) -> dict[str, bytes]:
@@ -50,22 +39,20 @@ def local_ray():
 
 
 @pytest.mark.slow
-def test_small_pipeline_same_bytes_on_ray(local_ray, tmp_path):
-    roots = {}
-    for name, execution in (("local", {"workers": 2}), ("ray", RAY)):
-        root = tmp_path / name / "artifacts"
-        params = small_params(tmp_path / name, execution)
-        for stage in STAGES:
-            stage.run(params, Artifacts(root))
-        roots[name] = root
-    local, on_ray = outputs(roots["local"]), outputs(roots["ray"])
-    assert sorted(local) == sorted(on_ray)
-    assert any(name.startswith("episodes/steps/part-") for name in local)
-    for name in local:
-        assert local[name] == on_ray[name], name
+def test_small_pipeline_same_bytes_on_ray(local_ray, tiny_run, tmp_path):
+    """The session's tiny pipeline (local, one worker) rebuilt on Ray: the same bytes."""
+    root = tmp_path / "artifacts"
+    params = make_params(TINY, execution=RAY)
+    for stage in STAGES:
+        stage.run(params, Artifacts(root))
+    for stage_dir in ("descriptions", "houses", "grid", "episodes"):
+        local, on_ray = outputs(tiny_run.artifacts.root / stage_dir), outputs(root / stage_dir)
+        assert sorted(local) == sorted(on_ray), stage_dir
+        for name in local:
+            assert local[name] == on_ray[name], f"{stage_dir}/{name}"
+    assert any(name.startswith("steps/part-") for name in outputs(root / "episodes"))
     # The checkpoints of the per-house stages are gone once the outputs are in place.
-    for name in roots:
-        assert not list((tmp_path / name / ".cache" / "checkpoints").glob("*/*")), name
+    assert not list((tmp_path / ".cache" / "checkpoints").glob("*/*"))
 
 
 def test_results_in_input_order_beyond_the_in_flight_bound(local_ray):
