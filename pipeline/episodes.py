@@ -33,6 +33,7 @@ import shapely
 from pipeline.config import EpisodesParams, Params
 from pipeline.geometry import object_footprint
 from pipeline.grid import ReachableGrid
+from pipeline.paper import action_share_pct
 from pipeline.planning import (
     DONE,
     MOVE,
@@ -53,9 +54,6 @@ from schemas.rejection import Rejection
 from schemas.vocab import action_table
 
 STAGE = "episodes"
-# The paper's action shares before post-processing (its appendix table), printed beside ours.
-PAPER_ACTION_SHARE_PCT = {"MoveAhead": 77.94, "RotateLeft": 6.89, "RotateRight": 6.87,
-                          "Done": 8.30}
 IMAGE_EXTENSIONS = {"png": "png", "jpeg": "jpg"}
 PNG_COMPRESSION = 3  # zlib level: fixed so bytes do not follow OpenCV's default
 
@@ -555,7 +553,7 @@ class MetricsAccumulator:
             "start_distance_steps": distribution(self.start_steps),
             "done_target_pixels": distribution(self.done_pixels),
             "done_target_cut_at_edge": self.done_cut,
-            "action_distribution": action_table(self.actions, PAPER_ACTION_SHARE_PCT),
+            "action_distribution": action_table(self.actions, action_share_pct("before")),
             "shortest_path_length_m": _stats(self.lengths),
             "steps": self.steps,
             "steps_target_visible": self.visible_steps,

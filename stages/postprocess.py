@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from pipeline.config import Params
+from pipeline.paper import action_share_pct
 from pipeline.parquet import IMAGE_ROWS_PER_GROUP, RecordWriter, count_rows, iter_records
 from pipeline.paths import Artifacts
 from pipeline.postprocess import Postprocessor
@@ -11,11 +12,6 @@ from schemas.rejection import Rejection
 from schemas.sample import Sample
 from schemas.vocab import action_table
 from stages.common import run_stage
-
-PAPER_ACTIONS = {
-    "before": {"MoveAhead": 77.94, "RotateLeft": 6.89, "RotateRight": 6.87, "Done": 8.30},
-    "after": {"MoveAhead": 49.32, "RotateLeft": 15.72, "RotateRight": 15.72, "Done": 19.24},
-}
 
 
 def run(params: Params, artifacts: Artifacts) -> dict:
@@ -39,7 +35,8 @@ def run(params: Params, artifacts: Artifacts) -> dict:
         "actions_after": action_table(processor.counts_after),
         "actions_after_per_split": {split: action_table(counts) for split, counts
                                     in sorted(processor.counts_after_per_split.items())},
-        "paper_share_pct": PAPER_ACTIONS,
+        "paper_share_pct": {"before": action_share_pct("before"),
+                            "after": action_share_pct("after")},
     }
     metrics = write_metrics(out_dir / "metrics.json", metrics)
     return metrics

@@ -5,6 +5,7 @@ would let DVC (and the checkpoints, which hash the same list) reuse outputs buil
 from __future__ import annotations
 
 import ast
+import re
 from pathlib import Path
 
 import yaml
@@ -44,6 +45,18 @@ def _imported(path: Path) -> set[str]:
             names.add(base)
             names.update(f"{base}.{alias.name}" for alias in node.names)
     return {n for n in names if n.split(".")[0] in PACKAGES}
+
+
+DATA_REF = re.compile(r'PROMPTS_DIR((?:\s*/\s*"[^"]+")+)')
+
+
+def data_files(path: Path) -> list[str]:
+    """The prompts/ files or folders a module names as `PROMPTS_DIR / "a" / "b"`."""
+    found = []
+    for match in DATA_REF.finditer(path.read_text()):
+        parts = re.findall(r'"([^"]+)"', match.group(1))
+        found.append("/".join(["prompts", *parts]))
+    return found
 
 
 def _has_code(path: Path) -> bool:
@@ -101,6 +114,9 @@ def deps_problems() -> list[str]:
         for path, via in sorted(import_closure(entry_file).items()):
             if path in EXEMPT:
                 continue
+            for data in data_files(ROOT / path):
+                if not _covered(data, deps):
+                    problems.append(f"dvc.yaml: stage {name}: add {data} to deps (read by {path})")
             covering = _covered(path, deps)
             if not covering:
                 problems.append(f"dvc.yaml: stage {name}: add {path} to deps (imported by {via})")
@@ -120,6 +136,7 @@ def test_the_closure_follows_in_function_and_package_imports():
     assert "pipeline/grid.py" in closure and "pipeline/pictures/house.py" in closure
     assert "pipeline/layout/__init__.py" not in closure  # a docstring only
     assert closure["pipeline/pictures/grid.py"] == "stages/grid.py"
+    assert data_files(ROOT / "pipeline" / "layout" / "walls.py") == ["prompts/layout/finishes.yaml"]
 
 
 def test_checkpoints_fingerprint_exactly_the_declared_deps(tmp_path):

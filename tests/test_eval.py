@@ -19,9 +19,10 @@ from pipeline.evaluate.agents import (
     parse_action,
 )
 from pipeline.evaluate.harness import evaluate, run_house, summary_lines
-from pipeline.evaluate.metrics import PAPER_RANDOM, sel, spl, summarise
+from pipeline.evaluate.metrics import sel, spl, summarise
 from pipeline.grid import ReachableGrid
 from pipeline.instruct.build import SampleBuilder
+from pipeline.paper import random_agent
 from pipeline.parquet import read_records, write_records
 from pipeline.paths import Artifacts
 from pipeline.pictures.show import show_eval
@@ -99,7 +100,7 @@ def test_summary_per_split_and_category_in_percent():
     assert m["splits"]["test"]["sr"] == 0.0
     assert (m["splits"]["test"]["start_visible"], m["splits"]["valid"]["start_visible"]) == (1, 0)
     assert m["all"]["episodes"] == 5 and m["all"]["sr"] == 40.0
-    assert m["paper_random"] == PAPER_RANDOM
+    assert m["paper_random"] == random_agent()
     assert "paper Random: SR 9.26" in summary_lines(m)[1]  # valid comes after test
     assert "paper_random" not in summarise("oracle", rows, 200)
 

@@ -12,13 +12,9 @@ from __future__ import annotations
 from collections import Counter, defaultdict
 from collections.abc import Iterable, Sequence
 
+from pipeline.paper import random_agent
 from schemas.eval import EvalEpisode
 
-# The paper's Random row (Table 2: validation and test): SR, SPL, SEL in percent.
-PAPER_RANDOM = {
-    "valid": {"sr": 9.26, "spl": 8.19, "sel": 9.26},
-    "test": {"sr": 6.79, "spl": 5.77, "sel": 6.79},
-}
 LENGTH_DECIMALS = 6  # path lengths are sums of 0.25 m steps: round away float noise
 
 
@@ -78,5 +74,5 @@ def summarise(agent: str, rows: Sequence[EvalEpisode], max_steps: int) -> dict:
         splits[split] = entry
     out = {"agent": agent, "max_steps": max_steps, "all": scores(rows), "splits": splits}
     if agent == "random":
-        out["paper_random"] = PAPER_RANDOM
+        out["paper_random"] = random_agent()
     return out

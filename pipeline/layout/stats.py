@@ -7,39 +7,11 @@ from dataclasses import dataclass, field
 
 from pipeline.geometry import room_polygon
 from pipeline.layout.matching import Matcher
+from pipeline.paper import dataset_comparison
 from schemas.house import House
 from schemas.rejection import Rejection
 from schemas.vocab import SPLITS
 
-# The paper's tab:dataset_comparison (DivScene, Scene Collection): per-house averages over each
-# dataset. "distinct_object_types" is its "Obj. types" row.
-PAPER_TABLE: dict[str, dict[str, float]] = {
-    "ProcTHOR": {
-        "scene_types": 4,
-        "rooms_per_house": 3.78,
-        "room_size_m2": 25.21,
-        "object_types_per_house": 16.25,
-        "objects_per_house": 35.64,
-        "distinct_object_types": 38,
-    },
-    "iTHOR": {
-        "scene_types": 4,
-        "rooms_per_house": 1.00,
-        "room_size_m2": 34.24,
-        "object_types_per_house": 30.92,
-        "objects_per_house": 47.26,
-        "distinct_object_types": 116,
-    },
-    "DivScene": {
-        "houses": 4614,
-        "scene_types": 81,
-        "rooms_per_house": 2.35,
-        "room_size_m2": 30.15,
-        "object_types_per_house": 32.17,
-        "objects_per_house": 111.42,
-        "distinct_object_types": 22696,
-    },
-}
 COMPARED = ("rooms_per_house", "room_size_m2", "objects_per_house", "object_types_per_house")
 
 
@@ -122,13 +94,14 @@ class LayoutStats:
 
     def metrics(self) -> dict[str, object]:
         overall = self.overall.summary()
-        paper = PAPER_TABLE["DivScene"]
+        table = dataset_comparison()
+        paper = table["DivScene"]
         return {
             "overall": overall,
             "splits": {name: s.summary() for name, s in self.splits.items()},
             "rejected_houses": sum(self.rejected_houses.values()),
             "rejected_houses_by_reason": dict(sorted(self.rejected_houses.items())),
-            "paper": PAPER_TABLE,
+            "paper": table,
             "vs_paper": {
                 key: {
                     "ours": overall[key],

@@ -10,6 +10,7 @@ from typing import Any
 
 import yaml
 
+from pipeline.paper import card_numbers
 from pipeline.publish.features import yaml_features
 from pipeline.publish.shards import DEFAULT_CONFIG, SPLIT_ORDER, ConfigResult
 from pipeline.publish.stats import RunStats, action_rows
@@ -20,7 +21,7 @@ MAX_METRIC_ROWS = 40
 
 
 def card_data() -> dict[str, Any]:
-    return yaml.safe_load((TEMPLATES / "card.yaml").read_text())
+    return {**yaml.safe_load((TEMPLATES / "card.yaml").read_text()), "paper": card_numbers()}
 
 
 def fmt(value: Any) -> str:
@@ -143,7 +144,8 @@ def _houses_table(stats: RunStats, paper: dict[str, Any]) -> str:
         ("object types per house", fmt(_ratio(h.object_types_per_house, h.houses)),
          fmt(paper["object_types_per_house"])),
         ("objects per house", fmt(_ratio(h.objects, h.houses)), fmt(paper["objects_per_house"])),
-        ("object types (distinct names)", fmt(len(h.object_names)), fmt(paper["object_types"])),
+        ("object types (distinct names)", fmt(len(h.object_names)),
+         fmt(paper["distinct_object_types"])),
         ("catalogue base types", fmt(len(h.object_types)), NA),
     ]
     return "\n".join(f"| {a} | {b} | {c} |" for a, b, c in rows)
