@@ -39,3 +39,13 @@ params_summary:
   - [instruct.history_images, history images]
   - [postprocess.moveahead_keep, MoveAhead kept]
   - [publish.shard_size_mb, shard size (MB)]
+
+# The paper's numbers come from prompts/paper.yaml (pipeline/paper.py).
+# Stage metrics shown in the card, in pipeline order: (stage directory, title).
+stage_metrics:
+  - [descriptions, describe]
+  - [houses, layout]
+  - [grid, grid]
+  - [episodes, episodes]
+  - [instruct, instruct]
+  - [postprocess, postprocess]
