@@ -17,6 +17,8 @@ stages:
       - pipeline/text
       - prompts/describe
       - schemas/description.py
+      - pipeline/paths.py
+      - pipeline/progress.py
     params:
       - seed
       - describe
@@ -73,6 +75,27 @@ stages:
       - pipeline/grid.py
       - pipeline/assets/library.py
       - schemas/asset.py
+      - pipeline/checkpoint.py
+      - pipeline/geometry.py
+      - prompts/paper.yaml
+      - pipeline/paper.py
+      - pipeline/paths.py
+      - pipeline/planning.py
+      - pipeline/progress.py
+      - pipeline/sim/__init__.py
+      - pipeline/sim/agent.py
+      - pipeline/sim/camera.py
+      - pipeline/sim/coords.py
+      - pipeline/sim/raster.py
+      - pipeline/sim/shading.py
+      - prompts/render/textures.yaml
+      - pipeline/sim/textures.py
+      - pipeline/sim/world.py
+      - schemas/description.py
+      - schemas/episode.py
+      - schemas/grid.py
+      - schemas/rejection.py
+      - schemas/vocab.py
       - artifacts/descriptions/accepted.parquet
       - artifacts/assets/index.parquet  # models matched to catalogue objects (layout.match)
       - artifacts/assets/models  # their flat places hold small objects
@@ -106,6 +129,31 @@ stages:
       - pipeline/pictures  # the grid pictures, over the house's top-down plan
       - pipeline/layout
       - schemas/grid.py
+      - pipeline/assets/library.py
+      - pipeline/checkpoint.py
+      - pipeline/geometry.py
+      - prompts/layout/effects.yaml
+      - prompts/layout/knobs.yaml
+      - prompts/layout/finishes.yaml
+      - pipeline/paths.py
+      - pipeline/planning.py
+      - pipeline/progress.py
+      - pipeline/sim/__init__.py
+      - pipeline/sim/agent.py
+      - pipeline/sim/camera.py
+      - pipeline/sim/coords.py
+      - pipeline/sim/raster.py
+      - pipeline/sim/shading.py
+      - prompts/render/textures.yaml
+      - pipeline/sim/textures.py
+      - pipeline/sim/world.py
+      - schemas/asset.py
+      - schemas/catalogue.py
+      - schemas/description.py
+      - schemas/episode.py
+      - schemas/house.py
+      - schemas/rejection.py
+      - schemas/vocab.py
       - artifacts/houses/houses.parquet
     params:
       - grid
@@ -138,6 +186,21 @@ stages:
       - schemas/episode.py
       - pipeline/assets/library.py
       - schemas/asset.py
+      - pipeline/checkpoint.py
+      - pipeline/geometry.py
+      - prompts/layout/effects.yaml
+      - prompts/layout/knobs.yaml
+      - prompts/layout/finishes.yaml
+      - prompts/paper.yaml
+      - pipeline/paper.py
+      - pipeline/paths.py
+      - pipeline/progress.py
+      - schemas/catalogue.py
+      - schemas/description.py
+      - schemas/grid.py
+      - schemas/house.py
+      - schemas/rejection.py
+      - schemas/vocab.py
       - artifacts/houses/houses.parquet
       - artifacts/grid/grids.parquet
       - artifacts/assets/index.parquet  # the library models the frames draw
@@ -171,6 +234,12 @@ stages:
       - schemas/sample.py
       - schemas/grid.py
       - schemas/house.py  # imported by pipeline/grid.py
+      - pipeline/geometry.py
+      - pipeline/paths.py
+      - pipeline/progress.py
+      - schemas/description.py
+      - schemas/episode.py
+      - schemas/vocab.py
       - artifacts/episodes/episodes.parquet
       - artifacts/episodes/steps
       - artifacts/grid/grids.parquet
@@ -194,6 +263,13 @@ stages:
       - pipeline/io.py
       - schemas/base.py
       - pipeline/postprocess.py
+      - prompts/paper.yaml
+      - pipeline/paper.py
+      - pipeline/paths.py
+      - pipeline/progress.py
+      - schemas/rejection.py
+      - schemas/sample.py
+      - schemas/vocab.py
       - artifacts/instruct/samples.parquet
     params:
       - seed
@@ -224,6 +300,33 @@ stages:
       - schemas/eval.py
       - pipeline/assets/library.py
       - schemas/asset.py
+      - pipeline/geometry.py
+      - prompts/layout/effects.yaml
+      - pipeline/layout/effects.py
+      - pipeline/layout/floorplan.py
+      - prompts/layout/knobs.yaml
+      - pipeline/layout/knobs.py
+      - pipeline/layout/library_models.py
+      - pipeline/layout/meshes.py
+      - pipeline/layout/openings.py
+      - pipeline/layout/scene.py
+      - pipeline/layout/surfaces.py
+      - prompts/layout/finishes.yaml
+      - pipeline/layout/walls.py
+      - pipeline/llm/base.py
+      - pipeline/llm/cache.py
+      - pipeline/llm/openai_client.py
+      - prompts/paper.yaml
+      - pipeline/paper.py
+      - pipeline/paths.py
+      - pipeline/progress.py
+      - schemas/catalogue.py
+      - schemas/description.py
+      - schemas/episode.py
+      - schemas/grid.py
+      - schemas/house.py
+      - schemas/sample.py
+      - schemas/vocab.py
       - artifacts/houses/houses.parquet
       - artifacts/grid/grids.parquet
       - artifacts/episodes/episodes.parquet
@@ -262,6 +365,32 @@ stages:
       - pipeline/layout
       - pipeline/assets/library.py
       - schemas/asset.py
+      - pipeline/geometry.py
+      - pipeline/grid.py
+      - prompts/layout/effects.yaml
+      - prompts/layout/knobs.yaml
+      - prompts/layout/finishes.yaml
+      - prompts/paper.yaml
+      - pipeline/paper.py
+      - pipeline/paths.py
+      - pipeline/planning.py
+      - pipeline/progress.py
+      - pipeline/sim/__init__.py
+      - pipeline/sim/agent.py
+      - pipeline/sim/camera.py
+      - pipeline/sim/coords.py
+      - pipeline/sim/raster.py
+      - pipeline/sim/shading.py
+      - prompts/render/textures.yaml
+      - pipeline/sim/textures.py
+      - pipeline/sim/world.py
+      - schemas/catalogue.py
+      - schemas/description.py
+      - schemas/episode.py
+      - schemas/grid.py
+      - schemas/house.py
+      - schemas/sample.py
+      - schemas/vocab.py
       - artifacts/descriptions/metrics.json
       - artifacts/houses/houses.parquet
       - artifacts/assets/index.parquet  # the card credits the models' creators

@@ -10,24 +10,6 @@
 describe:
   n_houses: 4614
 
-assets:             # free 3D model libraries (pipeline/assets/, README "3D model libraries")
-  library: sources  # sources: convert the models of `sources` | procedural: no library models
-  sources:          # Debian's Sweet Home 3D packages, fetched once into cache_dir by apt-get
-    - kind: debian
-      package: sweethome3d-furniture
-      version: 1.8-1
-      sha256: 3ccb90c63f9525e887a767b9cd5c8b6933b8b6b2973a615a5359ee68a2118668
-    - kind: debian
-      package: sweethome3d
-      version: 7.0.2+dfsg-3
-      sha256: 54bce4394ae763da1ffccff8f025565ce7161dc6934371e07480034ef155c411
-    # - {kind: sh3f, path: /folder/of/sh3f/files}
-    # - {kind: objathor, path: ~/.objathor-assets/2023_09_23, max_assets: 0}
-  cache_dir: .cache/assets
-  max_triangles: 2000       # per model, after decimation
-  texture_px: 256           # longest side of a model's texture atlas
-  catalogue_texture_px: 512 # floor and wall textures
-
 layout:
   split:
     test_scene_types: 81  # one test house for each scene type
