@@ -396,7 +396,7 @@ def test_grid_stage_writes_grids_rejections_pictures_and_metrics(tmp_path, monke
     assert sorted(p.name for p in (artifacts.grid / "pictures").iterdir()) == [
         "house-test_grid.png"]
     assert metrics["grids"] == 2 and metrics["rejected_by_reason"] == {"room_too_few_cells": 1}
-    assert metrics["houses_with_a_small_room_ids"] == ["house-closed"]
+    assert metrics["houses_with_a_small_room"] == 1  # metrics hold numbers only
     assert metrics["islands_dropped"] == 1
     assert metrics["cells_per_house"]["max"] == grids[1].n_reachable
     assert metrics["reachable_area_m2_per_house"]["max"] == pytest.approx(

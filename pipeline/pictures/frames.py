@@ -19,7 +19,7 @@ from PIL import Image, ImageDraw, ImageFont
 from pipeline.config import SimParams
 from pipeline.parquet import RecordFileError, check_schema, iter_records, shard_paths
 from pipeline.paths import Artifacts
-from pipeline.pictures.load import load_house
+from pipeline.pictures.show import load_house
 from pipeline.sim import Camera, World
 from schemas.episode import Episode, Step
 
