@@ -47,6 +47,7 @@ def _offline_cases() -> list[tuple[str, str, str]]:
     return list(cases)
 
 
+@pytest.mark.slow
 def test_every_offline_value_has_an_effect(catalogue) -> None:
     cases = _offline_cases()
     pools = {(a, v) for a, v, _ in cases}
@@ -243,6 +244,16 @@ def test_occupants_finishes_and_era(catalogue) -> None:
     assert all(r.wall_material.endswith("exposed brick") for r in house.rooms)
     assert house.style == "art deco"
     assert all(r.matched for r in house.realised_attributes)
+
+
+def test_room_size_words_size_the_rooms(catalogue) -> None:
+    def mean_area(word: str) -> float:
+        areas = [Polygon([(p.x, p.z) for p in r.floor_polygon]).area
+                 for i in range(4) for r in _build(catalogue, "office", [("Room Size", word)],
+                                                   index=i).rooms]
+        return sum(areas) / len(areas)
+
+    assert mean_area("tiny") < 0.75 * mean_area("vast")
 
 
 def test_borrowed_objects_reach_the_house(catalogue) -> None:
