@@ -4,20 +4,21 @@
 #
 # A rule: match (words or phrases, whole words, case-insensitive; hyphens also read as spaces)
 # and one or more effects:
-#   objects     objects the house must hold, in its main room. An entry is either an exact
+#   objects     objects the house is to hold, in its main room (realised_attributes says when
+#               one found no place). An entry is either an exact
 #               catalogue type ("grand piano") or {head: default}: the scene's first type whose
 #               last word is `head` (so students in a classroom get the classroom's desk), else
 #               the catalogue type `default`.
 #   plan        layout features: open_plan (one room unless the description counts rooms, wide
 #               interior doors), l_shape (the main room is an L), storage_room (an attached
-#               storage room), wide_doors (every door double width), window_seat (a bench under
+#               storage room), wide_doors (double doors where the walls take them), window_seat (a bench under
 #               a window)
 #   windows     count (none | one | few | normal | many), width [lo, hi], sill [lo, hi],
 #               top [lo, hi] in metres (top is capped below the wall top), proportion
 #               ("tall": height >= 1.4 x width, "square": height ~ width)
 #   lighting    kelvin (colour temperature), sun (sun intensity factor), ambient (factor),
 #               elevation (sun elevation, degrees)
-#   fixtures    light fixtures: like objects; they go in every room that has space for them
+#   fixtures    light fixtures, named and placed like objects (in the main room)
 #   style, materials, colors   as the catalogue's keyword_map: the style names the objects
 #               (their display names start with its words) and their materials and colours
 #   floor       the floor material of every room (a floor material of finishes.yaml)
