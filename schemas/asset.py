@@ -2,9 +2,11 @@
 pictures draw instead of procedural shapes (stage `assets`, pipeline/assets/).
 
 Models: `artifacts/assets/models/<asset_id>.glb`, one textured mesh each, in metres, +y up,
-origin at the centre of the bottom of the bounding box, sized to width_m (x) x height_m (y) x
-depth_m (z). Front: +z, the side Sweet Home 3D shows in its front view (a chair's seat, a TV's
-screen and a wardrobe's doors face +z). Colours of untextured materials are packed into the
+origin at the centre of the bottom of the bounding box, whose sides are width_m (x), height_m (y)
+and depth_m (z): the catalogue's size (the source model is scaled to it; decimation can move
+the mesh's extremes by a few millimetres, and the record gives the mesh's own size). Front: +z,
+the side Sweet Home 3D shows in its front view (a chair's seat, a TV's screen and a wardrobe's
+doors face +z). Colours of untextured materials are packed into the
 mesh's texture atlas, so every model is one trimesh with TextureVisuals (uv + image).
 """
 
@@ -28,7 +30,7 @@ class AssetRecord(Record):
     name: str
     category: str
     tags: list[str]
-    width_m: float  # along x
+    width_m: float  # along x; the GLB's own extent (the catalogue's, give or take decimation)
     depth_m: float  # along z (front is +z)
     height_m: float  # along y
     elevation_m: float  # the library's default height of the bottom above the floor

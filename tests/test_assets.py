@@ -8,6 +8,8 @@ import gzip
 import io
 import json
 import pickle
+import shutil
+import subprocess
 import zipfile
 from pathlib import Path
 
@@ -194,7 +196,9 @@ def test_conversion_decimates_to_the_budget_and_is_byte_deterministic(tmp_path: 
     second, _ = convert([sphere.copy()], box, 500, 64)
     assert len(first.faces) <= 500
     assert max(first.visual.material.image.size) <= 64
-    np.testing.assert_allclose(first.extents, [1.0, 2.0, 0.5], atol=1e-9)
+    # scaled from the source's box: decimation moves the extremes by a little
+    np.testing.assert_allclose(first.extents, [1.0, 2.0, 0.5], rtol=0.02)
+    np.testing.assert_allclose(first.bounds[0][1], 0.0)
     assert glb_bytes(first) == glb_bytes(second)
 
 
@@ -328,7 +332,7 @@ def test_real_sweethome3d_libraries(tmp_path: Path) -> None:
         assert not isinstance(record, Rejection), record
         mesh = trimesh.load(tmp_path / f"{record.asset_id}.glb", force="mesh")
         np.testing.assert_allclose(mesh.extents, [record.width_m, record.height_m,
-                                                  record.depth_m], rtol=1e-3)
+                                                  record.depth_m], atol=1e-4)
         assert abs(mesh.bounds[0][1]) < 1e-6 and len(mesh.faces) <= 500 * 1.5
 
 
@@ -426,3 +430,42 @@ def test_card_credits_and_manifest_sources(library: Path, tmp_path: Path) -> Non
     (tmp_path / "pub").mkdir()
     manifest = build_manifest(tmp_path / "pub", "p", "v", {}, sources)
     assert [s.sha256 for s in manifest.asset_sources] == [s["sha256"] for s in sources]
+
+
+@pytest.mark.skipif(shutil.which("dpkg-deb") is None, reason="needs dpkg-deb (Debian/Ubuntu)")
+def test_a_debian_package_is_unpacked_once_and_its_libraries_found(
+        tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    from pipeline.assets.sources import library_files
+
+    root = tmp_path / "pkg"
+    (root / "DEBIAN").mkdir(parents=True)
+    (root / "DEBIAN" / "control").write_text(
+        "Package: some-pkg\nVersion: 1.0-1\nArchitecture: all\nMaintainer: t <t@t>\n"
+        "Description: test\n")
+    furniture = root / "usr/share/sweethome3d/furniture"
+    furniture.mkdir(parents=True)
+    make_sh3f(furniture / "TestLib.sh3f")
+    cache = tmp_path / "cache"
+    cache.mkdir()
+    deb = cache / "some-pkg_1.0-1_all.deb"
+    subprocess.run(["dpkg-deb", "--build", "--root-owner-group", str(root), str(deb)],
+                   check=True, capture_output=True)
+    monkeypatch.setattr(sources_mod, "_apt_download", lambda *a: pytest.fail("fetched"))
+    source = _deb_source(sha256_file(deb))
+    (lib,) = library_files([source], cache)
+    assert (lib.kind, lib.path.name, lib.source_sha256) == ("sh3f", "TestLib.sh3f", source.sha256)
+    stamp = cache / "some-pkg_1.0-1_all" / ".unpacked"
+    before = stamp.stat().st_mtime_ns
+    assert library_files([source], cache) == [lib]
+    assert stamp.stat().st_mtime_ns == before  # not unpacked again
+
+
+def test_a_decimated_vertex_thrown_far_away_is_snapped_back() -> None:
+    from pipeline.assets.convert import _snap_strays
+
+    points = np.array([[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 1.0]])
+    new_points = np.array([[0.5, 0.5, 0.2], [2.0e6, 0.0, 0.0]])  # the second: a stray
+    mapping = np.array([0, 1, 1, 0])  # source vertices 1 and 2 collapsed into new vertex 1
+    fixed = _snap_strays(points, new_points, mapping)
+    np.testing.assert_allclose(fixed[0], [0.5, 0.5, 0.2])  # inside: kept where it was
+    np.testing.assert_allclose(fixed[1], [1, 1, 0])  # back on a source vertex it replaced

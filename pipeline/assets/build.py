@@ -162,6 +162,8 @@ def convert_job(job: ModelJob, max_triangles: int, texture_px: int,
     except ConversionError as exc:
         return reject(job.asset_id, exc.reason, f"{job.archive.name} {entry['id']}: {exc}")
     door_or_window = is_true(entry, "doorOrWindow")
+    # the converted model's own size: the catalogue's, give or take what decimation moved
+    width, height, depth = (round(float(v), 4) for v in mesh.extents)
     path = f"models/{job.asset_id}.glb"
     (models_dir / f"{job.asset_id}.glb").write_bytes(glb_bytes(mesh))
     return AssetRecord(

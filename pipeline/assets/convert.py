@@ -1,9 +1,9 @@
 """One source model to one normalised, decimated, textured GLB.
 
 The output convention (schemas/asset.py): metres, +y up, front +z, origin at the centre of the
-bottom of the bounding box, the box sized exactly to the catalogue's width x height x depth.
-Every material ends up in one texture atlas (trimesh packs flat colours as texels), so a model is
-one trimesh.Trimesh with TextureVisuals whatever its source had.
+bottom of the bounding box, the source model scaled from its box to the catalogue's width x
+height x depth. Every material ends up in one texture atlas (flat colours become swatches), so a
+model is one trimesh.Trimesh with TextureVisuals whatever its source had.
 """
 
 from __future__ import annotations
@@ -28,6 +28,8 @@ FLAT_SHARE = 1e-4
 # A flat colour becomes a square of texels this wide in the atlas: the atlas packer leaves its
 # padding transparent black, and a bilinear or downscaled lookup must not reach it.
 SWATCH_PX = 8
+# A decimated vertex this far (a share of the part's diagonal) outside the part's box is a stray.
+STRAY_SLACK = 0.01
 # A decimated part still above this multiple of its triangle budget is thinned (see _thin).
 THIN_ABOVE = 1.5
 
@@ -109,12 +111,14 @@ def convert(meshes: list[trimesh.Trimesh], box: TargetBox, max_triangles: int,
     if not meshes:
         raise ConversionError("degenerate", "no triangles")
     n_textures = len({id(img) for m in meshes if (img := _image(m)) is not None})
+    rotation = np.eye(3) if box.rotation is None else np.asarray(box.rotation, dtype=np.float64)
+    # the box of the source model, so that decimation never moves or rescales the result
+    source = np.vstack([m.vertices for m in meshes]) @ rotation.T
     meshes = [_with_texture(m, texture_px) for m in meshes]
     meshes = _decimate_all(meshes, max_triangles)
     mesh = trimesh.util.concatenate(meshes) if len(meshes) > 1 else meshes[0]
-    if box.rotation is not None:
-        _rotate(mesh, np.asarray(box.rotation, dtype=np.float64))
-    _fit_box(mesh, box)
+    _rotate(mesh, rotation)
+    _fit_box(mesh, box, source.min(axis=0), source.max(axis=0))
     _shrink_atlas(mesh, texture_px)
     return mesh, n_textures
 
@@ -196,6 +200,7 @@ def _decimate(mesh: trimesh.Trimesh, target: int) -> trimesh.Trimesh:
             points, faces, collapses)
     if not len(new_faces) or not np.all(np.isfinite(new_points)):
         return _thin(mesh, target)
+    new_points = _snap_strays(points, new_points, mapping)
     uv = mesh.visual.uv
     new_uv = np.zeros((len(new_points), 2))
     kept = mapping >= 0
@@ -203,6 +208,24 @@ def _decimate(mesh: trimesh.Trimesh, target: int) -> trimesh.Trimesh:
     visual = TextureVisuals(uv=new_uv, material=mesh.visual.material)
     out = trimesh.Trimesh(new_points, new_faces, visual=visual, process=False)
     return _thin(out, target) if len(out.faces) > THIN_ABOVE * target else out
+
+
+def _snap_strays(points: np.ndarray, new_points: np.ndarray, mapping: np.ndarray) -> np.ndarray:
+    """A collapse can put a vertex at the 'optimal' point of a nearly flat quadric, metres or
+    kilometres away from the part (seen on Scopia's iron bed): such a vertex goes back to the
+    position of a source vertex collapsed into it."""
+    lo, hi = points.min(axis=0), points.max(axis=0)
+    slack = STRAY_SLACK * float(np.linalg.norm(hi - lo))
+    stray = np.any((new_points < lo - slack) | (new_points > hi + slack), axis=1)
+    if not stray.any():
+        return new_points
+    source = np.full(len(new_points), -1, dtype=np.int64)
+    kept = np.flatnonzero(mapping >= 0)
+    source[mapping[kept]] = kept
+    fixed = new_points.copy()
+    rows = np.flatnonzero(stray & (source >= 0))
+    fixed[rows] = points[source[rows]]
+    return np.clip(fixed, lo, hi)
 
 
 def _thin(mesh: trimesh.Trimesh, target: int) -> trimesh.Trimesh:
@@ -215,26 +238,28 @@ def _thin(mesh: trimesh.Trimesh, target: int) -> trimesh.Trimesh:
 
 
 def _rotate(mesh: trimesh.Trimesh, rotation: np.ndarray) -> None:
+    if np.array_equal(rotation, np.eye(3)):
+        return
     transform = np.eye(4)
     transform[:3, :3] = rotation
     mesh.apply_transform(transform)  # trimesh flips the winding itself for a mirroring matrix
 
 
-def _fit_box(mesh: trimesh.Trimesh, box: TargetBox) -> None:
-    lo, hi = mesh.bounds
+def _fit_box(mesh: trimesh.Trimesh, box: TargetBox, lo: np.ndarray, hi: np.ndarray) -> None:
+    """Scale the source box [lo, hi] to the target box (the decimated mesh, whose extremes can
+    differ a little from the source's, is not stretched to it), then put the mesh's own bottom
+    centre at the origin."""
     extents = hi - lo
     if not np.all(np.isfinite(extents)) or extents.max() <= 0:
         raise ConversionError("degenerate", f"bounding box {extents.tolist()}")
     target = np.array([box.width_m, box.height_m, box.depth_m])
     flat = extents < FLAT_SHARE * extents.max()
     scale = np.where(flat, 1.0, target / np.where(flat, 1.0, extents))
-    centre = (lo + hi) / 2
-    offset = np.array([-centre[0], -lo[1], -centre[2]]) * scale
-    if flat[1]:
-        offset[1] = -centre[1]
-    transform = np.diag([*scale, 1.0])
-    transform[:3, 3] = offset
-    mesh.apply_transform(transform)
+    mesh.apply_transform(np.diag([*scale, 1.0]))
+    low, high = mesh.bounds
+    centre = (low + high) / 2
+    offset = np.array([-centre[0], -centre[1] if flat[1] else -low[1], -centre[2]])
+    mesh.apply_translation(offset)
     if mesh.area <= 0:
         raise ConversionError("degenerate", "zero surface area")
 

@@ -178,7 +178,7 @@ def convert_objathor(job: ObjathorJob, max_triangles: int, texture_px: int,
     annotation = job.annotation
     category = str(annotation.get("category") or "")
     tags = [t for t in dict.fromkeys([category, str(annotation.get("synset") or "")]) if t]
-    width, height, depth = (round(float(s), 6) for s in size)
+    width, height, depth = (round(float(v), 4) for v in out.extents)
     return AssetRecord(
         asset_id=job.asset_id, library=LIBRARY, source_id=job.uid,
         name=category or job.uid, category=category, tags=tags,
