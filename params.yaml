@@ -43,7 +43,7 @@ assets:             # free 3D model libraries (pipeline/assets/, README "3D mode
     # - {kind: sh3f, path: /folder/of/sh3f/files}
     # - {kind: objathor, path: ~/.objathor-assets/2023_09_23, max_assets: 0}
   cache_dir: .cache/assets
-  max_triangles: 2000       # per model, after decimation
+  max_triangles: 2000       # per model, after decimation (thin parts may keep more)
   texture_px: 256           # longest side of a model's texture atlas
   catalogue_texture_px: 512 # floor and wall textures
 

@@ -28,6 +28,10 @@ FLAT_SHARE = 1e-4
 # A flat colour becomes a square of texels this wide in the atlas: the atlas packer leaves its
 # padding transparent black, and a bilinear or downscaled lookup must not reach it.
 SWATCH_PX = 8
+# A decimated part whose box falls this share short of its source's on a side is decimated again
+# with twice the triangles, at most this many times.
+KEEP_SHAPE_SHORTFALL = 0.05
+KEEP_SHAPE_DOUBLINGS = 3
 # A decimated vertex this far (a share of the part's diagonal) outside the part's box is a stray.
 STRAY_SLACK = 0.01
 # A decimated part still above this multiple of its triangle budget is thinned (see _thin).
@@ -181,8 +185,22 @@ def _decimate_all(meshes: list[trimesh.Trimesh], max_triangles: int) -> list[tri
         return meshes
     weights = np.sqrt(counts)
     targets = np.minimum(counts, np.maximum(4, max_triangles * weights / weights.sum()))
-    return [_decimate(m, int(t)) if len(m.faces) > t else m for m, t in zip(meshes, targets,
-                                                                            strict=True)]
+    return [_decimate_keeping_shape(m, int(t)) if len(m.faces) > t else m
+            for m, t in zip(meshes, targets, strict=True)]
+
+
+def _decimate_keeping_shape(mesh: trimesh.Trimesh, target: int) -> trimesh.Trimesh:
+    """Decimation collapses thin long parts (a table's legs) into nothing: while the result's
+    box falls short of the part's on a side, the part gets twice the triangles (at most
+    KEEP_SHAPE_DOUBLINGS times, then the last result stands)."""
+    extents = mesh.extents
+    out = _decimate(mesh.copy(), target)
+    for _ in range(KEEP_SHAPE_DOUBLINGS):
+        if np.all(out.extents >= (1 - KEEP_SHAPE_SHORTFALL) * extents) or target >= len(mesh.faces):
+            break
+        target = min(2 * target, len(mesh.faces))
+        out = _decimate(mesh.copy(), target) if target < len(mesh.faces) else mesh
+    return out
 
 
 def _decimate(mesh: trimesh.Trimesh, target: int) -> trimesh.Trimesh:

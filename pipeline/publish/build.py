@@ -149,7 +149,10 @@ def _model_credits(params: Params, artifacts: Artifacts) -> str:
     """Credits for the library models the published houses draw (and the textures)."""
     used: set[str] = set()
     for row in iter_records(artifacts.houses / "houses.parquet", HouseRow):
-        used.update(o.asset_id for o in row.house().objects if o.asset_id)
+        house = row.house()
+        for item in (*house.objects, *house.doors, *house.windows):
+            if item.asset_id:
+                used.add(item.asset_id)
     textured = params.sim.renderer == "raster" and params.sim.shading == "textured"
     return card_credits(artifacts.root / "assets", used, textured and bool(params.sim.textures_dir))
 
