@@ -333,7 +333,10 @@ def test_real_sweethome3d_libraries(tmp_path: Path) -> None:
         mesh = trimesh.load(tmp_path / f"{record.asset_id}.glb", force="mesh")
         np.testing.assert_allclose(mesh.extents, [record.width_m, record.height_m,
                                                   record.depth_m], atol=1e-4)
-        assert abs(mesh.bounds[0][1]) < 1e-6 and len(mesh.faces) <= 500 * 1.5
+        assert abs(mesh.bounds[0][1]) < 1e-6
+        assert len(mesh.faces) <= 500 * 8  # thin parts keep at most 8 times their share
+        want = [float(job.entry[k]) / 100 for k in ("width", "height", "depth")]
+        np.testing.assert_allclose(mesh.extents, want, rtol=0.05)  # decimation kept the shape
 
 
 # ---- objathor -------------------------------------------------------------------------------
