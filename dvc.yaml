@@ -240,6 +240,7 @@ stages:
       - schemas/description.py
       - schemas/episode.py
       - schemas/vocab.py
+      - pipeline/planning.py
       - artifacts/episodes/episodes.parquet
       - artifacts/episodes/steps
       - artifacts/grid/grids.parquet

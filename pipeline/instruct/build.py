@@ -22,12 +22,12 @@ from dataclasses import dataclass
 
 from pipeline.grid import ReachableGrid
 from pipeline.instruct.templates import Templates, load_templates
+from pipeline.planning import HEADING_STEP
 from schemas.base import Image
 from schemas.episode import Episode, Step
 from schemas.sample import ContentPart, Message, Sample
+from schemas.vocab import DONE, MOVE_AHEAD, ROTATE_RIGHT, ROTATIONS
 
-ROTATE = {"RotateLeft", "RotateRight"}
-HEADING_UNIT = {0: (0.0, 1.0), 90: (1.0, 0.0), 180: (0.0, -1.0), 270: (-1.0, 0.0)}
 EPS = 1e-6
 
 
@@ -58,7 +58,7 @@ class AxisDiff:
 
 
 def axis_diff(heading: int, agent: tuple[float, float], goal: tuple[float, float]) -> AxisDiff:
-    ux, uz = HEADING_UNIT[heading]
+    ux, uz = HEADING_STEP[heading]
     if ux:
         a, g = agent[0], goal[0]
     else:
@@ -72,8 +72,8 @@ def heading_after_turns(steps: Sequence[Step], index: int) -> int:
     """The heading the agent has when the run of rotations starting at `index` is over."""
     heading = steps[index].rotation
     k = index
-    while k < len(steps) and steps[k].action in ROTATE:
-        heading = (heading + (90 if steps[k].action == "RotateRight" else -90)) % 360
+    while k < len(steps) and steps[k].action in ROTATIONS:
+        heading = (heading + (90 if steps[k].action == ROTATE_RIGHT else -90)) % 360
         k += 1
     return heading
 
@@ -81,7 +81,7 @@ def heading_after_turns(steps: Sequence[Step], index: int) -> int:
 def blocked_ahead(grid: ReachableGrid, x: float, z: float, heading: int) -> bool:
     """Whether the cell one step ahead of (x, z) is not in the reachable set."""
     i, j = grid.cell_of(x, z)
-    di, dj = HEADING_UNIT[heading]
+    di, dj = HEADING_STEP[heading]
     return not grid.is_reachable(i + int(di), j + int(dj))
 
 
@@ -96,18 +96,18 @@ def classify(episode: Episode, steps: Sequence[Step], index: int,
     where = (f"episode {episode.episode_id} step {step.step} ({step.action} at "
              f"{fmt_pos(*here)} facing {step.rotation})")
     at_goal = abs(step.x - goal[0]) < EPS and abs(step.z - goal[1]) < EPS
-    if step.action == "MoveAhead":
+    if step.action == MOVE_AHEAD:
         if diff <= EPS:
             raise UnexplainableStep(f"{where}: the difference ahead is {fmt_num(diff)}m")
         return "move"
-    if step.action == "Done":
+    if step.action == DONE:
         if not (at_goal and step.rotation == episode.goal.rotation and step.target_visible):
             raise UnexplainableStep(f"{where}: not on the goal pose seeing the target")
         return "done"
-    if step.action not in ROTATE:
+    if step.action not in ROTATIONS:
         raise InstructError(f"step {step.step}: unknown action {step.action!r}")
     if at_goal:
-        if index == len(steps) - 2 and steps[-1].action == "Done":
+        if index == len(steps) - 2 and steps[-1].action == DONE:
             return "rotate_view"
         raise UnexplainableStep(f"{where}: Wrong rotation: a turn on the goal cell that is not "
                                 "the last before Done")
