@@ -240,7 +240,7 @@ modifiers: [modern, classic, contemporary, vintage, retro, rustic, antique, indu
   single, twin, triple, corner, display, storage, public, private, guest, staff, main, spare,
   upholstered, padded, cushioned, folding, foldable, stackable, reclining, rolling, mobile,
   electric, digital, wireless, compact, heavy, light, medium, reading, waiting, work, working,
-  commercial, professional, kids, kid, child, children, baby, toddler, adult, family, personal,
+  commercial, professional, adult, family, personal,
   customer, visitor, service, serving, communal, shared]
 generic_tags: [seat, couch, sofa, chair, table, bed, outdoor, garden, patio, deck, decoration,
   appliance, electronics, electricity, furniture, storage, cupboard, cabinet, shelf, shelves,
