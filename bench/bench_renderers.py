@@ -1,11 +1,15 @@
-"""TinyRenderer against the numpy rasteriser (`sim.renderer: raster`), side by side in one run.
+"""TinyRenderer against the numpy rasteriser (`sim.renderer: raster`, flat: TinyRenderer's look,
+and textured: the default), side by side in one run.
 
 Same houses (describe + layout stages run with the default params, as bench_render builds
 them), same seeded poses on reachable cells, 300x300. For every house:
-- frames per CPU second of this process (both renderers are single-threaded, so this is per
+- frames per CPU second of this process (the renderers are single-threaded, so this is per
   core and other work on the machine does not count), with and without the segmentation mask,
   for TinyRenderer, for TinyRenderer on meshes whose never-facing triangles are cut (the cheap
-  win: undersides below eye height, tops above it) and for the rasteriser;
+  win: undersides below eye height, tops above it), for the flat rasteriser (today's untextured
+  frames) and the textured one (textures from sim.textures_dir, light, sky and ground);
+- the textured frames' masks against the flat ones', and both frames' distinct colours and
+  pure-white pixels;
 - setup: the world build, and the rasteriser's triangle collection;
 - agreement on the same frames: mask pixels (body ids, and objects only: walls, floors and
   background as -1), the visible-object sets, RGB where both masks show the same body.
@@ -35,6 +39,8 @@ from pipeline.layout.scene import SceneMesh, house_meshes
 from pipeline.sim import Camera, World
 from pipeline.sim.coords import to_pybullet, to_pybullet_faces
 from pipeline.sim.raster import never_facing
+from pipeline.sim.shading import colour_stats
+from pipeline.sim.textures import catalogue_or_none
 from schemas.episode import Pose
 from schemas.house import House
 
@@ -96,25 +102,51 @@ def timed_world(house: House, sim: SimParams, meshes: list[SceneMesh]) -> tuple[
 def measure_house(house: House, sim: SimParams, n_frames: int) -> dict:
     meshes = house_meshes(house)
     poses = poses_for(house, sim, n_frames)
-    raster_sim = sim.model_copy(update={"renderer": "raster"})
+    raster_sim = sim.model_copy(update={"renderer": "raster", "shading": "flat"})
+    textured_sim = sim.model_copy(update={"renderer": "raster", "shading": "textured"})
+    catalogue = catalogue_or_none(sim.textures_dir)
     row: dict = {"house_id": house.house_id, "rooms": len(house.rooms),
-                 "objects": len(house.objects)}
+                 "objects": len(house.objects), "textures": catalogue is not None}
     tiny_world, row["world_s"] = timed_world(house, sim, meshes)
     raster_world, _ = timed_world(house, raster_sim, meshes)
+    textured_world, _ = timed_world(house, textured_sim, house_meshes(house, textures=catalogue))
     cut = cut_never_facing(meshes, sim.eye_height_m)
     cut_world, _ = timed_world(house, sim, cut)
-    with tiny_world, raster_world, cut_world:
+    with tiny_world, raster_world, cut_world, textured_world:
         tiny, cut_tiny = Camera(tiny_world), Camera(cut_world)
         start = time.process_time()
         raster = Camera(raster_world)  # collects and shades the triangles
         row["raster_setup_s"] = time.process_time() - start
+        start = time.process_time()
+        textured = Camera(textured_world)  # and the textures, their mip pyramids
+        row["textured_setup_s"] = time.process_time() - start
         row["triangles"] = sum(len(m.mesh.faces) for m in meshes)
         row["triangles_cut"] = sum(len(m.mesh.faces) for m in cut)
-        for name, camera in (("tiny", tiny), ("tiny_cut", cut_tiny), ("raster", raster)):
+        for name, camera in (("tiny", tiny), ("tiny_cut", cut_tiny), ("raster", raster),
+                             ("textured", textured)):
             row[f"{name}_fps"] = fps(camera, poses, False)
             row[f"{name}_fps_with_mask"] = fps(camera, poses, True)
         row.update(agreement(tiny, raster, poses))
+        row.update(look(raster, textured, poses))
     return {k: round(v, 4) if isinstance(v, float) else v for k, v in row.items()}
+
+
+def look(flat: Camera, textured: Camera, poses: list[Pose]) -> dict:
+    """Masks of the textured frames against the flat ones (the same, by construction), and
+    the frames' distinct colours and pure-white pixels, flat and textured."""
+    same, colours, white = [], {"flat": [], "textured": []}, {"flat": [], "textured": []}
+    for pose in poses:
+        a, b = flat.render(pose, True), textured.render(pose, True)
+        same.append(bool(np.array_equal(a.segmentation, b.segmentation)))
+        for name, frame in (("flat", a), ("textured", b)):
+            n, w = colour_stats(frame.rgb)
+            colours[name].append(n)
+            white[name].append(w)
+    out: dict = {"textured_masks_equal": statistics.fmean(same)}
+    for name in colours:
+        out[f"{name}_colours_median"] = float(statistics.median(colours[name]))
+        out[f"{name}_white_pct"] = 100.0 * statistics.fmean(white[name])
+    return out
 
 
 def summarise(rows: list[dict]) -> dict:
@@ -122,7 +154,7 @@ def summarise(rows: list[dict]) -> dict:
         return {"houses": 0}
     out: dict = {"houses": len(rows)}
     for key in rows[0]:
-        if key in ("house_id", "rooms"):
+        if key in ("house_id", "rooms", "textures"):
             continue
         values = [r[key] for r in rows]
         out[key] = {"mean": round(statistics.fmean(values), 4), "min": min(values),
@@ -131,18 +163,22 @@ def summarise(rows: list[dict]) -> dict:
         ratios = [r[f"raster_fps{mask}"] / r[f"tiny_fps{mask}"] for r in rows]
         out[f"speedup{mask}"] = {"mean": round(statistics.fmean(ratios), 2),
                                  "min": round(min(ratios), 2), "max": round(max(ratios), 2)}
+        ratios = [r[f"textured_fps{mask}"] / r[f"raster_fps{mask}"] for r in rows]
+        out[f"textured_vs_flat{mask}"] = {"mean": round(statistics.fmean(ratios), 2),
+                                          "min": round(min(ratios), 2),
+                                          "max": round(max(ratios), 2)}
     return out
 
 
 def projection(summary: dict, cores: int) -> dict:
     """Full-scale render time: every frame with its mask (episodes need it for visibility)."""
     out = {}
-    for name in ("tiny", "raster"):
+    for name in ("tiny", "raster", "textured"):
         rate = summary[f"{name}_fps_with_mask"]["mean"]
         frames_h = FULL_SCALE_FRAMES / (rate * cores) / 3600.0
         setup = summary["world_s"]["mean"]
-        if name == "raster":
-            setup += summary["raster_setup_s"]["mean"]
+        if name != "tiny":
+            setup += summary[f"{name}_setup_s"]["mean"]
         out[name] = {"frames_hours": round(frames_h, 3),
                      "setup_hours": round(FULL_SCALE_HOUSES * setup / cores / 3600.0, 3)}
     return out
@@ -174,9 +210,12 @@ def main() -> int:
     RESULTS.parent.mkdir(parents=True, exist_ok=True)
     RESULTS.write_text(json.dumps(result, indent=2, sort_keys=True) + "\n")
     keys = ("tiny_fps", "tiny_fps_with_mask", "tiny_cut_fps", "raster_fps",
-            "raster_fps_with_mask", "speedup", "speedup_with_mask", "mask_objects_min",
+            "raster_fps_with_mask", "textured_fps", "textured_fps_with_mask", "speedup",
+            "speedup_with_mask", "textured_vs_flat_with_mask", "mask_objects_min",
             "mask_body_mean", "visible_sets_equal", "rgb_within_2_mean", "world_s",
-            "raster_setup_s")
+            "raster_setup_s", "textured_setup_s", "textured_masks_equal",
+            "flat_colours_median", "textured_colours_median", "flat_white_pct",
+            "textured_white_pct")
     print(json.dumps({
         "default": {k: default[k] for k in keys},
         "full_scale": {k: result["full_scale"].get(k) for k in keys},

@@ -44,7 +44,7 @@ from pipeline.planning import (
     plan_explained_path,
 )
 from pipeline.seeding import item_rng
-from pipeline.sim import Agent, Camera, World, WorldError
+from pipeline.sim import Agent, Camera, Frame, World, WorldError
 from pipeline.sim.shading import colour_stats
 from schemas.base import Image
 from schemas.episode import Cell, Episode, Pose, Step
@@ -171,16 +171,18 @@ class HouseSim:
         distance = self.camera.distance(object_id, pose.x, pose.z)
         return distance <= self.sim.visibility_distance_m
 
-    def target_view(self, object_id: str, pose: Pose) -> tuple[np.ndarray, int, bool]:
-        """The frame's RGB, the target's pixel count and whether the target touches the frame's
-        edge; (rgb, 0, False) when the target is out of range (then it cannot be visible)."""
-        if not self.in_range(object_id, pose):
-            return self.observe(object_id, pose)[0], 0, False
-        frame = self.camera.render(pose, with_segmentation=True)
+    def target_view(self, object_id: str, pose: Pose) -> tuple[Frame, int, bool]:
+        """The frame (its rgb shaded when first read), the target's pixel count and whether
+        the target touches the frame's edge; (frame, 0, False) when the target is out of range
+        (then it cannot be visible)."""
+        near = self.in_range(object_id, pose)
+        frame = self.camera.render(pose, with_segmentation=near)
         self.frames_rendered += 1
+        if not near:
+            return frame, 0, False
         mask = frame.segmentation == self.world.object_to_body[object_id]
         edge = bool(mask[0].any() or mask[-1].any() or mask[:, 0].any() or mask[:, -1].any())
-        return frame.rgb, int(mask.sum()), edge
+        return frame, int(mask.sum()), edge
 
     def observe(self, object_id: str, pose: Pose) -> tuple[np.ndarray, bool, int | None]:
         """The frame's RGB, whether the target is visible in it and its pixel count. The
@@ -228,17 +230,20 @@ def find_goal(house_sim: HouseSim, target: HouseObject, n_candidates: int,
     target_xz = (target.position.x, target.position.z)
     max_distance = house_sim.sim.visibility_distance_m
     threshold = max(min_pixels, house_sim.sim.min_visible_pixels)
-    best: Goal | None = None
+    best: tuple[tuple[int, int], int, Frame, int, bool] | None = None
     most = 0
     for i, j in goal_candidate_cells(grid, target, max_distance, n_candidates):
         heading = heading_towards(grid.position_of(i, j), target_xz)
-        rgb, pixels, cut = house_sim.target_view(target.id, house_sim.pose_of(i, j, heading))
+        frame, pixels, cut = house_sim.target_view(target.id, house_sim.pose_of(i, j, heading))
         most = max(most, pixels)
         if pixels < threshold:
             continue
-        if best is None or (best.cut_at_edge, -best.target_pixels) > (cut, -pixels):
-            best = Goal((i, j), heading, rgb, pixels, cut)
-    return best, most
+        if best is None or (best[4], -best[3]) > (cut, -pixels):
+            best = ((i, j), heading, frame, pixels, cut)
+    if best is None:
+        return None, most
+    cell, heading, frame, pixels, cut = best
+    return Goal(cell, heading, frame.rgb, pixels, cut), most  # only the chosen frame is shaded
 
 
 def sample_start_cell(starts: np.ndarray, rng: np.random.Generator) -> tuple[int, int]:

@@ -14,7 +14,7 @@ An object is visible from a pose when both hold:
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from collections.abc import Callable
 from typing import Protocol
 
 import numpy as np
@@ -68,11 +68,28 @@ class PoseLike(Protocol):
     rotation: int
 
 
-@dataclass(frozen=True, eq=False)
 class Frame:
-    rgb: np.ndarray  # (H, W, 3) uint8
-    segmentation: np.ndarray | None  # (H, W) int32 body ids, -1 for background
-    pose: tuple[float, float, int]
+    """One rendered view: `rgb` (H, W, 3) uint8, `segmentation` (H, W) int32 body ids (-1 for
+    background) or None, `pose`. The rgb may be shaded when first read (`shade`): checks that
+    need only the mask never pay for the textured shading."""
+
+    __slots__ = ("_rgb", "_shade", "segmentation", "pose")
+
+    def __init__(self, rgb: np.ndarray | None = None, segmentation: np.ndarray | None = None,
+                 pose: tuple[float, float, int] = (0.0, 0.0, 0),
+                 shade: Callable[[], np.ndarray] | None = None) -> None:
+        if (rgb is None) == (shade is None):
+            raise ValueError("Frame: give the rgb or a function that shades it, not both")
+        self._rgb, self._shade = rgb, shade
+        self.segmentation = segmentation
+        self.pose = pose
+
+    @property
+    def rgb(self) -> np.ndarray:
+        if self._rgb is None:
+            self._rgb = self._shade()
+            self._shade = None
+        return self._rgb
 
 
 def pose_key(pose: PoseLike) -> tuple[float, float, int]:
@@ -113,9 +130,9 @@ class Camera:
         if self.world.closed:
             raise RuntimeError("render: the world is closed")
         if self._raster is not None:
-            rgb, mask = self._raster.render(self.view_matrix(pose), self.projection,
-                                            with_segmentation)
-            frame = Frame(rgb=rgb, segmentation=mask, pose=pose_key(pose))
+            shade, mask = self._raster.render_lazy(self.view_matrix(pose), self.projection,
+                                                   with_segmentation)
+            frame = Frame(segmentation=mask, pose=pose_key(pose), shade=shade)
             if with_segmentation:
                 self._last = frame
             return frame

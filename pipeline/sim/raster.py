@@ -24,7 +24,7 @@ taken from the face's plane, so that coplanar faces tie exactly.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -311,11 +311,41 @@ def _matrix(values: Sequence[float]) -> np.ndarray:
     return np.asarray(values, dtype=np.float64).reshape(4, 4).T
 
 
+def _all3(flags: np.ndarray) -> np.ndarray:
+    """(m, 3) bool -> (m,): all three (elementwise: numpy's reductions over a short axis are
+    slow)."""
+    return flags[:, 0] & flags[:, 1] & flags[:, 2]
+
+
+def _min3(values: np.ndarray) -> np.ndarray:
+    return np.minimum(np.minimum(values[:, 0], values[:, 1]), values[:, 2])
+
+
+def _max3(values: np.ndarray) -> np.ndarray:
+    return np.maximum(np.maximum(values[:, 0], values[:, 1]), values[:, 2])
+
+
+def _order3(values: np.ndarray) -> np.ndarray:
+    """(m, 3) indices sorting each row ascending, ties in their first order: insertion sort
+    as a fixed network (the same as a stable argsort, on every machine)."""
+    m = len(values)
+    order = np.tile(np.arange(3), (m, 1))
+    rows = np.arange(m)
+    for a, b in ((0, 1), (1, 2), (0, 1)):
+        swap = values[rows, order[:, b]] < values[rows, order[:, a]]
+        first = np.where(swap, order[:, b], order[:, a])
+        order[:, b] = np.where(swap, order[:, a], order[:, b])
+        order[:, a] = first
+    return order
+
+
 def _clip_near(clip: np.ndarray, index: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Triangles (m, 3, 4) in clip space cut at the near plane (z + w >= 0), as TinyRenderer
     cuts them: the part in front, fanned into one or two triangles, each keeping its index."""
     d = clip[..., 2] + clip[..., 3]
     inside = (clip[..., 3] > 0) & (d > 0)
+    if _all3(inside).all():
+        return clip, index
     n_in = inside.sum(axis=1)
     whole = n_in == 3
     out_tris, out_index = [clip[whole]], [index[whole]]
@@ -414,19 +444,28 @@ class Rasterizer:
     def render(self, view: Sequence[float], projection: Sequence[float],
                with_segmentation: bool = False) -> tuple[np.ndarray, np.ndarray | None]:
         """(rgb (H, W, 3) uint8, body-id mask (H, W) int32 or None)."""
+        shade, mask = self.render_lazy(view, projection, with_segmentation)
+        return shade(), mask
+
+    def render_lazy(self, view: Sequence[float], projection: Sequence[float],
+                    with_segmentation: bool = False
+                    ) -> tuple[Callable[[], np.ndarray], np.ndarray | None]:
+        """(a function that shades the frame's rgb, the mask): the z-buffer is resolved now,
+        the textured shading only when the rgb is asked for (visibility needs only the mask).
+        The same bytes whenever it is called."""
         camera = FrameCamera.from_pybullet(view, projection)
         winner = self._resolve(camera)
         shape = (self.height, self.width)
+        mask = self.scene.body[winner].reshape(shape) if with_segmentation else None
         if self.scene.surfaces is None:
             rgb = np.take(self.scene.rgb, winner, axis=0).reshape(*shape, 3)
-        else:
-            rgb = self._shade(winner, camera).reshape(*shape, 3)
-        mask = self.scene.body[winner].reshape(shape) if with_segmentation else None
-        return rgb, mask
+            return (lambda: rgb), mask
+        depth = self._zbuffer >> INDEX_BITS  # the z-buffer is reused by the next frame
+        return (lambda: self._shade(winner, depth, camera).reshape(*shape, 3)), mask
 
     # -- per frame -----------------------------------------------------------------------
 
-    def _shade(self, winner: np.ndarray, camera: FrameCamera) -> np.ndarray:
+    def _shade(self, winner: np.ndarray, depth: np.ndarray, camera: FrameCamera) -> np.ndarray:
         """(H W, 3) uint8 colours: textures and light per pixel, the outside where no face is.
 
         A pixel's point is eye + w e', e' its ray (eye-space z = -1) turned to the world, w
@@ -436,7 +475,7 @@ class Rasterizer:
         per pixel it is a few multiply-adds."""
         s, surf = self.scene, self.scene.surfaces
         self._ray_lengths(camera)
-        inv_w = (self._zbuffer >> INDEX_BITS).astype(np.float32)
+        inv_w = depth.astype(np.float32)  # 1/w in fixed point
         w = np.float32(DEPTH_SCALE) / np.maximum(inv_w, np.float32(1.0))
         x, y, e_len = self._ndc_x, self._ndc_y, self._e_len
         r, fx, fy = camera.view[:3, :3], camera.projection[0, 0], camera.projection[1, 1]
@@ -525,9 +564,11 @@ class Rasterizer:
         mvp = camera.mvp
         clip = s.corners[idx] @ mvp[:, :3].T + mvp[:, 3]  # (m, 3, 4)
         x, y, z, cw = clip[..., 0], clip[..., 1], clip[..., 2], clip[..., 3]
-        outside = ((x < -cw).all(1) | (x > cw).all(1) | (y < -cw).all(1) | (y > cw).all(1)
-                   | (z < -cw).all(1) | (z > cw).all(1))
-        clip, idx = _clip_near(clip[~outside], idx[~outside])
+        outside = (_all3(x < -cw) | _all3(x > cw) | _all3(y < -cw) | _all3(y > cw)
+                   | _all3(z < -cw) | _all3(z > cw))
+        if outside.any():
+            clip, idx = clip[~outside], idx[~outside]
+        clip, idx = _clip_near(clip, idx)
         zbuf = self._zbuffer
         zbuf.fill(s.n)  # depth 0 behind everything, the background's index
         if len(idx):
@@ -544,8 +585,8 @@ class Rasterizer:
         area = ((sx[:, 1] - sx[:, 0]) * (sy[:, 2] - sy[:, 0])
                 - (sx[:, 2] - sx[:, 0]) * (sy[:, 1] - sy[:, 0]))
         keep = ((np.abs(area) > MIN_DOUBLE_AREA)
-                & (np.ceil(sy.min(1)) <= np.minimum(sy.max(1), h - 1))
-                & (np.ceil(sx.min(1)) <= np.minimum(sx.max(1), w - 1)))
+                & (np.ceil(_min3(sy)) <= np.minimum(_max3(sy), h - 1))
+                & (np.ceil(_min3(sx)) <= np.minimum(_max3(sx), w - 1)))
         if not keep.all():
             sx, sy, idx, clip = sx[keep], sy[keep], idx[keep], clip[keep]
         spans = _spans(sx, sy, w, h)
@@ -587,7 +628,7 @@ def _spans(sx: np.ndarray, sy: np.ndarray, w: int, h: int) -> Spans:
     rows lie between the long edge and one short edge, so a row's covered samples are the
     integers between the two edges' crossings of it (both ends included)."""
     m = len(sx)
-    order = np.argsort(sy, axis=1)
+    order = _order3(sy)
     ys = np.take_along_axis(sy, order, axis=1)
     xs = np.take_along_axis(sx, order, axis=1)
     lo_x, mid_x, hi_x = xs[:, 0], xs[:, 1], xs[:, 2]
