@@ -178,6 +178,13 @@ def test_lighting_brings_fixtures_and_the_light_record(catalogue) -> None:
     assert dusk.lighting.colour_temperature_k == 2600
 
 
+def test_fixtures_light_every_room(catalogue) -> None:
+    house = _build(catalogue, "living room", [("Lighting", "industrial cage"),
+                                              ("Number of Rooms", "three rooms")])
+    lit = {o.room_id for o in house.objects if o.object_type == "caged wall light"}
+    assert len(house.rooms) == 3 and len(lit) >= 2
+
+
 def test_open_plan_is_one_room_or_wide_openings(catalogue) -> None:
     for i in range(3):
         house = _build(catalogue, "office", [("Configurations", "an open-plan layout")], index=i)

@@ -81,6 +81,7 @@ class Effects:
     lighting_source: str = "default"
     plan: set[str] = field(default_factory=set)
     objects: list[CatalogueObject] = field(default_factory=list)  # entries, borrowed included
+    fixtures: list[str] = field(default_factory=list)  # light fixture types: in every room
     style: str | None = None
     materials: list[str] = field(default_factory=list)
     colors: list[str] = field(default_factory=list)
@@ -354,6 +355,8 @@ def _apply_rule(rule: Rule, ve: ValueEffect, out: Effects, window: dict[str, Any
         if entry is None:
             continue
         kind = "fixture" if spec in rule.fixtures else "object"
+        if kind == "fixture" and entry.type not in out.fixtures:
+            out.fixtures.append(entry.type)
         ve.effects.append(f"{kind}: {entry.type}")
         ve.objects.append(entry.type)
         if entry.type not in have:

@@ -69,7 +69,8 @@ def furnish(house: House, knobs: LayoutKnobs, catalogue: Catalogue, rng: np.rand
         named.append(entry.type)
         entries.append(entry)
         seat = frozenset({entry.type})
-    picks = select_objects(house, scene, named, rng, params, extra, entries, seat)
+    fixtures = frozenset(knobs.effects.fixtures)  # light fixtures light every room
+    picks = select_objects(house, scene, named, rng, params, extra, entries, seat, fixtures)
     objects: list[HouseObject] = []
     rejections: list[Rejection] = []
     for room in house.rooms:

@@ -65,10 +65,12 @@ def eligible(scene: SceneCatalogue, room_type: str) -> list[CatalogueObject]:
 
 
 def assign_named(house: House, scene: SceneCatalogue, named: list[str],
-                 under_window: frozenset[str] = frozenset()) -> dict[str, list[str]]:
+                 under_window: frozenset[str] = frozenset(),
+                 every_room: frozenset[str] = frozenset()) -> dict[str, list[str]]:
     """room id -> the named types it must hold: the main room if the type belongs there, else
     the first room that takes it, else the main room anyway (the description asked for it).
-    Types in `under_window` (a window seat) go to the first of those rooms with a window."""
+    Types in `under_window` (a window seat) go to the first of those rooms with a window, types
+    in `every_room` (light fixtures) to every room that takes them."""
     by_type = {o.type: o for o in scene.objects}
     main = main_room(house, scene)
     rooms = [main] + [r for r in house.rooms if r.id != main.id]
@@ -81,7 +83,8 @@ def assign_named(house: House, scene: SceneCatalogue, named: list[str],
         homes = [r for r in rooms if not entry.rooms or r.room_type in entry.rooms] or [main]
         if t in under_window:
             homes = [r for r in homes if r.id in windowed] or homes
-        out[homes[0].id].append(t)
+        for home in homes if t in every_room else homes[:1]:
+            out[home.id].append(t)
     return out
 
 
@@ -102,6 +105,7 @@ def select_objects(house: House, scene: SceneCatalogue, named: list[str],
                    extra: dict[str, list[CatalogueObject]] | None = None,
                    named_entries: list[CatalogueObject] | None = None,
                    under_window: frozenset[str] = frozenset(),
+                   every_room: frozenset[str] = frozenset(),
                    ) -> dict[str, list[Pick]]:
     """room id -> the picks for that room. `extra`: room type -> objects it may also take
     (see `borrowed`; a room type the scene does not have takes only those). `named_entries`:
@@ -112,7 +116,7 @@ def select_objects(house: House, scene: SceneCatalogue, named: list[str],
     outside = [e for e in named_entries or [] if e.type not in have]
     named_scene = scene.model_copy(update={"objects": [*scene.objects, *outside]}) \
         if outside else scene
-    named_by_room = assign_named(house, named_scene, named, under_window)
+    named_by_room = assign_named(house, named_scene, named, under_window, every_room)
     main = main_room(house, scene)
     out: dict[str, list[Pick]] = {}
     deficit = 0
