@@ -2,6 +2,23 @@
 # the params keys it reads. `execution.*` is left out everywhere: outputs are byte-identical
 # whatever the number of workers or the backend.
 stages:
+  # params.yaml as a whole (every section, unknown ones included) before any stage removes or
+  # rewrites an output: a broken rule stops `dvc repro` here (see stages/check.py).
+  check:
+    cmd: python -m stages.check
+    deps:
+      - stages/check.py
+      - stages/common.py
+      - pipeline/config.py
+      - pipeline/paths.py
+      - pipeline/progress.py
+      - prompts/describe/scene_types.yaml
+    params:
+      - params.yaml:
+    outs:
+      - artifacts/check/params.ok:
+          persist: true
+
   describe:
     cmd: python -m stages.describe
     deps:
@@ -19,14 +36,18 @@ stages:
       - schemas/description.py
       - pipeline/paths.py
       - pipeline/progress.py
+      - artifacts/check/params.ok
     params:
       - seed
       - describe
     outs:
-      - artifacts/descriptions/accepted.parquet
-      - artifacts/descriptions/rejected.parquet
+      - artifacts/descriptions/accepted.parquet:
+          persist: true
+      - artifacts/descriptions/rejected.parquet:
+          persist: true
     metrics:
-      - artifacts/descriptions/metrics.json
+      - artifacts/descriptions/metrics.json:
+          persist: true
 
   assets:
     cmd: python -m stages.assets
@@ -109,11 +130,15 @@ stages:
       - sim.agent_radius_m
       - sim.agent_height_m
     outs:
-      - artifacts/houses/houses.parquet
-      - artifacts/houses/rejected.parquet
-      - artifacts/houses/pictures
+      - artifacts/houses/houses.parquet:
+          persist: true
+      - artifacts/houses/rejected.parquet:
+          persist: true
+      - artifacts/houses/pictures:
+          persist: true
     metrics:
-      - artifacts/houses/metrics.json
+      - artifacts/houses/metrics.json:
+          persist: true
 
   grid:
     cmd: python -m stages.grid
@@ -160,11 +185,15 @@ stages:
       - sim.agent_radius_m
       - sim.agent_height_m
     outs:
-      - artifacts/grid/grids.parquet
-      - artifacts/grid/rejected.parquet
-      - artifacts/grid/pictures
+      - artifacts/grid/grids.parquet:
+          persist: true
+      - artifacts/grid/rejected.parquet:
+          persist: true
+      - artifacts/grid/pictures:
+          persist: true
     metrics:
-      - artifacts/grid/metrics.json
+      - artifacts/grid/metrics.json:
+          persist: true
 
   episodes:
     cmd: python -m stages.episodes
@@ -211,12 +240,17 @@ stages:
       - episodes
       - sim
     outs:
-      - artifacts/episodes/episodes.parquet
-      - artifacts/episodes/steps
-      - artifacts/episodes/rejected.parquet
-      - artifacts/episodes/pictures
+      - artifacts/episodes/episodes.parquet:
+          persist: true
+      - artifacts/episodes/steps:
+          persist: true
+      - artifacts/episodes/rejected.parquet:
+          persist: true
+      - artifacts/episodes/pictures:
+          persist: true
     metrics:
-      - artifacts/episodes/metrics.json
+      - artifacts/episodes/metrics.json:
+          persist: true
 
   instruct:
     cmd: python -m stages.instruct
@@ -248,10 +282,13 @@ stages:
       - instruct
       - sim.step_m
     outs:
-      - artifacts/instruct/samples.parquet
-      - artifacts/instruct/llava.json
+      - artifacts/instruct/samples.parquet:
+          persist: true
+      - artifacts/instruct/llava.json:
+          persist: true
     metrics:
-      - artifacts/instruct/metrics.json
+      - artifacts/instruct/metrics.json:
+          persist: true
 
   postprocess:
     cmd: python -m stages.postprocess
@@ -276,10 +313,13 @@ stages:
       - seed
       - postprocess
     outs:
-      - artifacts/postprocess/samples.parquet
-      - artifacts/postprocess/rejected.parquet
+      - artifacts/postprocess/samples.parquet:
+          persist: true
+      - artifacts/postprocess/rejected.parquet:
+          persist: true
     metrics:
-      - artifacts/postprocess/metrics.json
+      - artifacts/postprocess/metrics.json:
+          persist: true
 
   eval:
     cmd: python -m stages.eval
@@ -345,11 +385,15 @@ stages:
       - instruct.history_images
       - instruct.variant
     outs:
-      - artifacts/eval/oracle/episodes.parquet
-      - artifacts/eval/random/episodes.parquet
+      - artifacts/eval/oracle/episodes.parquet:
+          persist: true
+      - artifacts/eval/random/episodes.parquet:
+          persist: true
     metrics:
-      - artifacts/eval/oracle/metrics.json
-      - artifacts/eval/random/metrics.json
+      - artifacts/eval/oracle/metrics.json:
+          persist: true
+      - artifacts/eval/random/metrics.json:
+          persist: true
 
   publish:
     cmd: python -m stages.publish
@@ -422,28 +466,34 @@ stages:
       - postprocess
       - publish
     outs:
-      - artifacts/publish
+      - artifacts/publish:
+          persist: true
     # Outside artifacts/publish: that directory is one output, and a metric or plot file cannot
     # sit inside another output.
     metrics:
-      - artifacts/publish_metrics.json
+      - artifacts/publish_metrics.json:
+          persist: true
     plots:
       - artifacts/publish_plots/actions.json:
+          persist: true
           x: share_pct
           y: label
           template: bar_horizontal
           title: Action distribution before and after post-processing (%)
       - artifacts/publish_plots/scene_types.json:
+          persist: true
           x: houses
           y: scene_type
           template: bar_horizontal_sorted
           title: Top scene types under each category
       - artifacts/publish_plots/target_types.json:
+          persist: true
           x: episodes
           y: target_type
           template: bar_horizontal_sorted
           title: Most common target types
       - artifacts/publish_plots/path_length.json:
+          persist: true
           x: episodes
           y: path_length_m
           template: bar_horizontal

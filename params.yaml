@@ -27,6 +27,7 @@ describe:
     timeout_s: 60
     max_retries: 5
     backoff_s: 1.0
+    max_consecutive_failures: 20  # unusable answers in a row (errors, garbage): the run stops
     cache_dir: .cache/llm
 
 assets:             # free 3D model libraries (pipeline/assets/, README "3D model libraries")
@@ -142,4 +143,5 @@ eval:
     timeout_s: 60
     max_retries: 5
     backoff_s: 1.0
+    max_consecutive_failures: 20
     cache_dir: .cache/llm

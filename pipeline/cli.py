@@ -3,14 +3,19 @@
 from __future__ import annotations
 
 import importlib
+from collections.abc import Iterator
+from contextlib import contextmanager
+from importlib.metadata import PackageNotFoundError, version
 from pathlib import Path
 
 import typer
 
+from pipeline.config import ParamsError
+from pipeline.parquet import RecordFileError
 from pipeline.paths import Artifacts
 
 app = typer.Typer(help="Build, inspect and fetch DivScene-style navigation datasets.",
-                  no_args_is_help=True)
+                  no_args_is_help=True, pretty_exceptions_show_locals=False)
 show_app = typer.Typer(help="Write pictures of houses, grids and episodes.", no_args_is_help=True)
 app.add_typer(show_app, name="show")
 
@@ -19,6 +24,41 @@ STAGES = [
 ]
 ArtifactsOpt = typer.Option(Path("artifacts"), "--artifacts", help="The artifacts root.")
 OutOpt = typer.Option(Path("pictures"), "--out", "-o", help="Where to write the pictures.")
+
+
+def package_version() -> str:
+    try:
+        return version("divscene")
+    except PackageNotFoundError:  # run from a checkout that was never installed
+        return "unknown"
+
+
+def _print_version(value: bool) -> None:
+    if value:
+        typer.echo(f"divscene {package_version()}")
+        raise typer.Exit()
+
+
+@app.callback()
+def main(
+    show_version: bool = typer.Option(False, "--version", callback=_print_version,
+                                      is_eager=True, help="Print the version and exit."),
+) -> None:
+    """Build, inspect and fetch DivScene-style navigation datasets."""
+
+
+@contextmanager
+def one_line_errors(command: str) -> Iterator[None]:
+    """What the user can fix (a missing file or record, a bad param or path) as one line on
+    stderr and exit status 2, not a traceback."""
+    try:
+        yield
+    except (ParamsError, RecordFileError, FileNotFoundError, NotADirectoryError,
+            IsADirectoryError, PermissionError, FileExistsError) as exc:
+        message = f"{exc.filename}: {exc.strerror}" if isinstance(exc, OSError) \
+            and exc.filename and exc.strerror else str(exc)
+        typer.echo(f"{command}: {' '.join(message.split())}", err=True)
+        raise typer.Exit(2) from None
 
 
 @app.command()
@@ -49,7 +89,8 @@ def show_house(
     library models from the artifacts' assets/)."""
     from pipeline.pictures.show import show_house as _show
 
-    _report(_show(house_id, Artifacts(artifacts), out))
+    with one_line_errors("show house"):
+        _report(_show(house_id, Artifacts(artifacts), out))
 
 
 @show_app.command("grid")
@@ -57,7 +98,8 @@ def show_grid(house_id: str, artifacts: Path = ArtifactsOpt, out: Path = OutOpt)
     """The reachable grid over the top-down plan, as a PNG."""
     from pipeline.pictures.show import show_grid as _show
 
-    _report(_show(house_id, Artifacts(artifacts), out))
+    with one_line_errors("show grid"):
+        _report(_show(house_id, Artifacts(artifacts), out))
 
 
 @show_app.command("episode")
@@ -65,7 +107,8 @@ def show_episode(episode_id: str, artifacts: Path = ArtifactsOpt, out: Path = Ou
     """The path on the top-down grid beside a strip of the episode's frames."""
     from pipeline.pictures.show import show_episode as _show
 
-    _report(_show(episode_id, Artifacts(artifacts), out))
+    with one_line_errors("show episode"):
+        _report(_show(episode_id, Artifacts(artifacts), out))
 
 
 @show_app.command("frames")
@@ -104,10 +147,9 @@ def eval_agent(
                                         help="openai: overrides eval.llm.base_url."),
 ) -> None:
     """Run an agent on episodes and write <out>/<agent>/episodes.parquet and metrics.json."""
-    from pipeline.config import ParamsError, load_params
+    from pipeline.config import load_params
     from pipeline.evaluate.harness import EvalError, evaluate_command, summary_lines
     from pipeline.llm.base import LLMServiceError
-    from pipeline.parquet import RecordFileError
 
     try:
         metrics = evaluate_command(load_params(params), Artifacts(artifacts), agent, split,
@@ -125,7 +167,36 @@ def show_eval(agent: str, episode_id: str, artifacts: Path = ArtifactsOpt,
     """The agent's path beside the shortest path on the top-down grid, as a PNG."""
     from pipeline.pictures.show import show_eval as _show
 
-    _report(_show(agent, episode_id, Artifacts(artifacts), out))
+    with one_line_errors("show eval"):
+        _report(_show(agent, episode_id, Artifacts(artifacts), out))
+
+
+export_app = typer.Typer(help="Write the dataset in other tools' formats.",
+                         no_args_is_help=True)
+app.add_typer(export_app, name="export")
+
+
+@export_app.command("llava")
+def export_llava(
+    dest: Path = typer.Argument(..., help="Where to write llava.json and the frames."),
+    artifacts: Path = ArtifactsOpt,
+    postprocessed: bool = typer.Option(True, "--postprocessed/--full",
+                                       help="The downsampled samples (default) or all."),
+) -> None:
+    """llava.json (the DivScene release's conversation format) and the frames it points at,
+    at the relative paths its `image` entries name."""
+    from pipeline.instruct.export import ExportError
+    from pipeline.instruct.export import export_llava as _export
+
+    root = Artifacts(artifacts)
+    samples = (root.postprocess if postprocessed else root.instruct) / "samples.parquet"
+    with one_line_errors("export llava"):
+        try:
+            report = _export(samples, dest)
+        except ExportError as exc:
+            typer.echo(f"export llava: {exc}", err=True)
+            raise typer.Exit(2) from None
+    typer.echo(f"{dest / 'llava.json'}: {report.samples} samples, {report.frames} frames")
 
 
 @app.command()
@@ -141,12 +212,13 @@ def download(
     from pipeline.download import DownloadError
     from pipeline.download import download as _download
 
-    try:
-        report = _download(source, dest, configs=config or None, splits=split or None,
-                           workers=workers)
-    except DownloadError as exc:
-        typer.echo(f"download: {exc}", err=True)
-        raise typer.Exit(1) from None
+    with one_line_errors("download"):
+        try:
+            report = _download(source, dest, configs=config or None, splits=split or None,
+                               workers=workers)
+        except DownloadError as exc:
+            typer.echo(f"download: {exc}", err=True)
+            raise typer.Exit(1) from None
     typer.echo(f"{dest}: {report.files} files verified ({report.fetched} fetched, "
                f"{report.bytes:,} bytes; {report.skipped} already there)")
 

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 from pathlib import Path
 from typing import Literal
+from urllib.parse import urlsplit
 
 import yaml
 from pydantic import (
@@ -25,7 +26,9 @@ class ParamsError(ValueError):
 
 
 class Section(BaseModel):
-    model_config = ConfigDict(extra="forbid")
+    # strict: `n_houses: true` or `seed: "3"` is an error, not a quiet 1 or 3 (a float key still
+    # takes an integer)
+    model_config = ConfigDict(extra="forbid", strict=True)
 
 
 class ExecutionParams(Section):
@@ -45,6 +48,8 @@ class LLMParams(Section):
     timeout_s: float = Field(60.0, gt=0, le=3600)
     max_retries: int = Field(5, ge=0, le=50)
     backoff_s: float = Field(1.0, ge=0.0, le=600)
+    # answers in a row that give nothing usable (errors, garbage): the run stops with one line
+    max_consecutive_failures: int = Field(20, ge=1, le=100_000)
     cache_dir: str = ".cache/llm"
 
 
@@ -285,16 +290,67 @@ def _bound(key: str, which: str) -> float | None:
     return None
 
 
+def _not_above(low_key: str, low: float, high_key: str, high: float) -> str | None:
+    if low > high:
+        return f"{low_key}: must not exceed {high_key} ({high:g}), got {low:g}"
+    return None
+
+
+def _url_error(key: str, url: str) -> str | None:
+    parts = urlsplit(url)
+    if parts.scheme not in ("http", "https") or not parts.hostname:
+        return f"{key}: must be an http(s) URL with a host"
+    if parts.username is not None or parts.password is not None:
+        # it would reach dvc.lock and the dataset card; the key comes from the environment
+        return f"{key}: must not hold credentials (user:key@); set api_key_env instead"
+    return None
+
+
+def scene_type_count(path: Path = REPO_ROOT / "prompts" / "describe" / "scene_types.yaml") -> int:
+    data = yaml.safe_load(path.read_text())
+    return sum(len(c["scene_types"]) for c in data["categories"])
+
+
+def cross_field_errors(p: Params) -> list[str]:
+    """The rules that tie one key to another or to the vocabulary, one line each."""
+    lay, ep, split = p.layout, p.episodes, p.layout.split
+    types = scene_type_count()
+    errors = [
+        _not_above("layout.min_side_m", lay.min_side_m, "layout.max_side_m", lay.max_side_m),
+        _not_above("layout.mean_rooms", lay.mean_rooms, "layout.max_rooms", lay.max_rooms),
+        _not_above("episodes.target_min_height_m", ep.target_min_height_m,
+                   "episodes.target_max_height_m", ep.target_max_height_m),
+        _not_above("episodes.min_steps", ep.min_steps, "episodes.max_steps", ep.max_steps),
+        _not_above("sim.eye_height_m", p.sim.eye_height_m, "sim.agent_height_m",
+                   p.sim.agent_height_m),
+        _not_above("layout.split.test_scene_types", split.test_scene_types,
+                   "the scene types in prompts/describe/scene_types.yaml", types),
+        _not_above("layout.split.valid_houses", split.valid_houses,
+                   "the scene types in prompts/describe/scene_types.yaml", types),
+        _url_error("describe.llm.base_url", p.describe.llm.base_url),
+        _url_error("eval.llm.base_url", p.eval.llm.base_url),
+    ]
+    if lay.assets_dir is not None and not Path(lay.assets_dir).is_dir():
+        errors.append(f"layout.assets_dir: {lay.assets_dir} is not a directory")
+    return [e for e in errors if e]
+
+
 def parse_params(data: object, source: str = "params.yaml") -> Params:
+    """Validate params as a whole: every section (execution included), unknown sections, types,
+    ranges, then the rules across keys. Raises ParamsError, one line per broken key."""
     if data is None:
         data = {}
     if not isinstance(data, dict):
         raise ParamsError(f"{source}: the top level must be a mapping of sections")
     try:
-        return Params.model_validate(data)
+        params = Params.model_validate(data)
     except ValidationError as exc:
         lines = [_describe_error(e) for e in exc.errors()]
         raise ParamsError("\n".join(lines)) from None
+    errors = cross_field_errors(params)
+    if errors:
+        raise ParamsError("\n".join(errors))
+    return params
 
 
 def load_params(path: Path | str = DEFAULT_PARAMS) -> Params:

@@ -7,10 +7,20 @@ every path in it is checked before anything is written. Each file is written to
 manifest, so no file ever sits under its final name half-written. A partial file left by an
 interrupted run is resumed; a file that fails verification is fetched once more from scratch,
 then the download fails naming it.
+
+One run at a time per DEST (a lock file, `DEST/.download.lock`; a second run fails with one
+line). The bytes are verified by reading the file back, not from what the transfer saw, before
+the rename. Nothing is written through a symlink inside DEST (a `DEST/.partial` or a directory
+of the dataset that is a symlink stops the run), and a body that is an HTML page where the
+manifest names another file (a login or error page) is named as such and deleted, not kept as
+a partial to resume. A download of some configs only rewrites the card's front matter to the
+configs and splits it fetched, so `datasets.load_dataset(DEST, config)` loads them, and the
+manifest written to DEST lists exactly what is there.
 """
 
 from __future__ import annotations
 
+import fcntl
 import hashlib
 import os
 import threading
@@ -24,6 +34,7 @@ from typing import BinaryIO
 from urllib.parse import quote
 
 import httpx
+import yaml
 from rich.progress import (
     BarColumn,
     DownloadColumn,
@@ -33,10 +44,12 @@ from rich.progress import (
     TransferSpeedColumn,
 )
 
-from pipeline.io import write_bytes
+from pipeline.io import write_bytes, write_json
 from pipeline.publish.manifest import (
+    LOCK_NAME,
     MANIFEST_NAME,
     PARTIAL_DIR,
+    Manifest,
     ManifestError,
     ManifestFile,
     parse_manifest,
@@ -48,10 +61,17 @@ DEFAULT_WORKERS = 4
 RETRIES = 3  # failed transfers per file, each resuming where the last stopped
 BACKOFF_S = 0.2
 SPLIT_ALIASES = {"valid": "validation", "val": "validation"}
+CARD_NAME = "README.md"
+_HTML_STARTS = (b"<!doctype html", b"<html", b"<head", b"<body")
+_HTML_SUFFIXES = (".html", ".htm", ".md", ".txt")
 
 
 class DownloadError(RuntimeError):
     """The download cannot complete; the message names the file and what went wrong."""
+
+
+class _NotTheFile(DownloadError):
+    """The source sent something that is plainly not the file (an HTML page)."""
 
 
 class _TransferFailed(Exception):
@@ -219,6 +239,45 @@ def _check_inside(dest: Path, files: list[ManifestFile]) -> None:
             raise DownloadError(f"manifest path {entry.path!r} resolves outside {dest}: refusing")
 
 
+def _refuse_symlinks(dest: Path, path: Path) -> None:
+    """Every component of `path` below `dest` that exists must not be a symlink."""
+    rel = path.relative_to(dest)
+    current = dest
+    for part in rel.parts:
+        current = current / part
+        if current.is_symlink():
+            raise DownloadError(f"{current}: is a symlink inside {dest}; refusing to write "
+                                "through it (remove it and rerun)")
+
+
+@contextmanager
+def dest_lock(dest: Path) -> Iterator[None]:
+    """An exclusive lock on DEST for the whole run, or DownloadError when another run has it."""
+    path = dest / LOCK_NAME
+    _refuse_symlinks(dest, path)
+    fd = os.open(path, os.O_RDWR | os.O_CREAT | os.O_NOFOLLOW, 0o644)
+    try:
+        try:
+            fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+            # the holder removes the file as it finishes: a lock on a removed file is no lock
+            if os.fstat(fd).st_ino != os.stat(path, follow_symlinks=False).st_ino:
+                raise BlockingIOError
+        except (BlockingIOError, FileNotFoundError):
+            raise DownloadError(f"{dest}: another download into it is running (lock {path}); "
+                                "wait for it to finish") from None
+        try:
+            yield
+        finally:
+            path.unlink(missing_ok=True)  # while still held, so DEST ends as the dataset
+    finally:
+        os.close(fd)  # releases the lock
+
+
+def _looks_like_html(first: bytes, entry: ManifestFile) -> bool:
+    return not entry.path.lower().endswith(_HTML_SUFFIXES) \
+        and first.lstrip()[:16].lower().startswith(_HTML_STARTS)
+
+
 def _matches(path: Path, entry: ManifestFile) -> bool:
     return path.is_file() and path.stat().st_size == entry.size \
         and sha256_file(path) == entry.sha256
@@ -246,11 +305,18 @@ class _Fetcher:
                 self.skipped += 1
             return
         partial = self.dest / PARTIAL_DIR / entry.path
+        _refuse_symlinks(self.dest, partial)
+        _refuse_symlinks(self.dest, final)
         got = (0, "")
         for attempt in range(2):
             if attempt:  # the bytes did not verify: once more from scratch
                 partial.unlink(missing_ok=True)
-            got = self._transfer(entry, partial)
+            try:
+                self._transfer(entry, partial)
+            except _NotTheFile:
+                partial.unlink(missing_ok=True)
+                raise
+            got = (partial.stat().st_size, sha256_file(partial))  # the file, not the stream
             if got == (entry.size, entry.sha256):
                 final.parent.mkdir(parents=True, exist_ok=True)
                 os.replace(partial, final)
@@ -282,7 +348,8 @@ class _Fetcher:
         state = self._resume_state(entry, partial)
         self._advance(state.size)
         failures = 0
-        with open(partial, "ab") as out:
+        fd = os.open(partial, os.O_WRONLY | os.O_CREAT | os.O_APPEND | os.O_NOFOLLOW, 0o644)
+        with os.fdopen(fd, "ab") as out:
             while state.size < entry.size:  # an empty file needs no transfer at all
                 try:
                     self._receive(entry, out, state)
@@ -309,6 +376,10 @@ class _Fetcher:
                 self._advance(-state.size)
                 state.reset()
             for chunk in chunks:
+                if state.size == 0 and _looks_like_html(chunk, entry):
+                    start = " ".join(chunk[:60].decode("utf-8", "replace").split())
+                    raise _NotTheFile(f"{entry.path}: the source sent an HTML page, not this "
+                                      f"file ({start}...); not kept")
                 out.write(chunk)
                 out.flush()
                 state.add(chunk)
@@ -360,6 +431,8 @@ def download(source: str, dest: Path | str, configs: list[str] | None = None,
     if workers < 1:
         raise DownloadError(f"--workers must be at least 1, got {workers}")
     dest = Path(dest)
+    if dest.exists() and not dest.is_dir():
+        raise DownloadError(f"{dest}: exists and is not a directory")
     src = open_source(str(source), timeout_s)
     try:
         raw = src.read(MANIFEST_NAME)
@@ -370,16 +443,61 @@ def download(source: str, dest: Path | str, configs: list[str] | None = None,
         files = select(manifest.files, configs, splits)
         _check_inside(dest, files)
         dest.mkdir(parents=True, exist_ok=True)
-        with _progress(show_progress) as progress:
-            task = progress.add_task("download", total=sum(f.size for f in files))
-            fetcher = _Fetcher(src, dest, progress, task, retries)
-            _run_all(fetcher, files, workers)
-        write_bytes(dest / MANIFEST_NAME, raw, fsync=True)
-        _remove_empty_dirs(dest / PARTIAL_DIR)
+        with dest_lock(dest):
+            with _progress(show_progress) as progress:
+                task = progress.add_task("download", total=sum(f.size for f in files))
+                fetcher = _Fetcher(src, dest, progress, task, retries)
+                _run_all(fetcher, files, workers)
+            _refuse_symlinks(dest, dest / MANIFEST_NAME)
+            if len(files) == len(manifest.files):
+                write_bytes(dest / MANIFEST_NAME, raw, fsync=True)
+            else:
+                _write_partial_manifest(dest, manifest, files)
+            _remove_empty_dirs(dest / PARTIAL_DIR)
     finally:
         src.close()
     return DownloadReport(files=len(files), fetched=fetcher.fetched, skipped=fetcher.skipped,
                           bytes=fetcher.bytes)
+
+
+def _card_for(card: str, files: list[ManifestFile]) -> str:
+    """The card with its front matter's `configs` (and `dataset_info`) cut to what was fetched."""
+    if not card.startswith("---\n") or "\n---\n" not in card[4:]:
+        return card
+    head, body = card[4:].split("\n---\n", 1)
+    meta = yaml.safe_load(head) or {}
+    fetched = {(f.config, f.split) for f in files if f.config}
+    kept = []
+    for entry in meta.get("configs", []):
+        data_files = [d for d in entry.get("data_files", [])
+                      if (entry.get("config_name"), d.get("split")) in fetched]
+        if data_files:
+            kept.append({**entry, "data_files": data_files})
+    meta["configs"] = kept
+    if isinstance(meta.get("dataset_info"), list):
+        names = {e["config_name"] for e in kept}
+        meta["dataset_info"] = [d for d in meta["dataset_info"] if d.get("config_name") in names]
+        for info in meta["dataset_info"]:
+            if isinstance(info.get("splits"), list):
+                info["splits"] = [s for s in info["splits"]
+                                  if (info["config_name"], s.get("name")) in fetched]
+    header = yaml.safe_dump(meta, sort_keys=False, allow_unicode=True, width=1000)
+    return f"---\n{header}---\n{body}"
+
+
+def _write_partial_manifest(dest: Path, manifest: Manifest, files: list[ManifestFile]) -> None:
+    """A card naming only the fetched configs and a manifest of exactly the files in DEST."""
+    entries = []
+    for entry in files:
+        if entry.path == CARD_NAME and (dest / CARD_NAME).is_file():
+            card = _card_for((dest / CARD_NAME).read_text(encoding="utf-8"), files)
+            write_bytes(dest / CARD_NAME, card.encode("utf-8"), fsync=True)
+            path = dest / CARD_NAME
+            entry = entry.model_copy(update={"size": path.stat().st_size,
+                                             "sha256": sha256_file(path)})
+        entries.append(entry)
+    subset = manifest.model_copy(update={"files": entries})
+    write_json(dest / MANIFEST_NAME, subset.model_dump(mode="json", exclude_none=True))
 
 
 def verify_tree(dest: Path | str) -> list[str]:

@@ -367,7 +367,8 @@ def test_exhausted_candidates_fail_with_counts(tmp_path: Path) -> None:
             return [GenerationResult(r.request_id, "I love houses!", None) for r in requests]
 
     with pytest.raises(DescribeError, match=r"max_candidates=120 .* step1_unparsable 39"):
-        generate_descriptions(make_params(100, max_candidates=120), Rambler())
+        generate_descriptions(make_params(100, max_candidates=120,  # not stopped earlier
+                                          llm={"max_consecutive_failures": 1000}), Rambler())
 
 
 def test_backend_contract_and_service_errors(tmp_path: Path, monkeypatch) -> None:

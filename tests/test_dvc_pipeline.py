@@ -59,6 +59,9 @@ def test_every_stage_declares_params_that_exist() -> None:
     fields = Params.model_fields
     for name, stage in stages.items():
         for key in stage.get("params", []):
+            if isinstance(key, dict):  # a whole params file (the check stage)
+                assert key == {"params.yaml": None}, f"{name}: {key}"
+                continue
             head, *rest = str(key).split(".")
             assert head in fields, f"{name}: unknown params key {key}"
             assert head != "execution", f"{name}: execution.* must not invalidate outputs"

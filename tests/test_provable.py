@@ -55,7 +55,7 @@ def _dvc(args: list[str], cwd: Path, env: dict[str, str]) -> str:
 
 def _merge(base: dict, overlay: dict) -> dict:
     for key, value in overlay.items():
-        base[key] = _merge(base[key], value) if isinstance(value, dict) else value
+        base[key] = _merge(base.get(key, {}), value) if isinstance(value, dict) else value
     return base
 
 
@@ -121,7 +121,7 @@ def test_push_then_pull_restores_everything(built) -> None:
         assert (clone / path).exists(), path
     shown = json.loads(_dvc(["metrics", "show", "--json"], clone, env))
     files = next(iter(shown.values()))["data"]
-    assert len(files) == 9, sorted(files)
+    assert len(files) == 9, sorted(files)  # every stage's metrics
     for name, entry in files.items():
         assert "error" not in entry, (name, entry)
         leaves = _leaves(entry["data"])
@@ -133,3 +133,61 @@ def _leaves(data: object) -> list:
     if isinstance(data, dict):
         return [leaf for value in data.values() for leaf in _leaves(value)]
     return [data]
+
+
+def _tree(root: Path) -> dict[str, bytes]:
+    return {p.relative_to(root).as_posix(): p.read_bytes()
+            for p in sorted((root / "artifacts").rglob("*")) if p.is_file()}
+
+
+def _edit(clone: Path, overlay: dict) -> None:
+    params = _merge(yaml.safe_load((clone / "params.yaml").read_text()), overlay)
+    (clone / "params.yaml").write_text(yaml.safe_dump(params, sort_keys=False))
+
+
+@pytest.mark.parametrize(("overlay", "message"), [
+    ({"layout": {"min_side_m": 3.5, "max_side_m": 3.0}},
+     "layout.min_side_m: must not exceed layout.max_side_m"),
+    ({"execution": {"workers": -1}}, "execution.workers: must be between 0 and 256"),
+    ({"describe": {"n_houses": True}}, "describe.n_houses: input should be a valid integer"),
+    ({"extras": {"note": 1}}, "extras: unknown key"),
+])
+def test_bad_params_stop_repro_before_any_output_goes(built, overlay, message) -> None:
+    repo, _, env = built
+    clone = _clone(repo, f"bad-{message.split(':')[0]}", env)
+    _dvc(["pull", "-q"], clone, env)
+    before = _tree(clone)
+    assert "up to date" in _dvc(["repro"], clone, env)  # pulled: nothing to rebuild
+    _edit(clone, overlay)
+    done = subprocess.run([str(BIN / "dvc"), "repro"], cwd=clone, env=env,
+                          capture_output=True, text=True, timeout=300)
+    assert done.returncode != 0
+    errors = [line for line in done.stderr.splitlines() if line.startswith("check: ")]
+    assert len(errors) == 1 and message in errors[0], done.stderr
+    assert "Traceback" not in done.stderr
+    assert _tree(clone) == before  # every output and metric still there, byte for byte
+
+
+def test_a_stage_that_crashes_keeps_its_previous_outputs(built) -> None:
+    """DVC removes a stage's outputs before its command runs unless they persist: a describe
+    whose LLM server is down fails after that point and must leave the last good files."""
+    repo, _, env = built
+    clone = _clone(repo, "crash", env)
+    _dvc(["pull", "-q"], clone, env)
+    before = _tree(clone)
+    # more houses than scene types: describe must ask the (absent) server for the rest
+    _edit(clone, {"describe": {"n_houses": 90, "llm": {
+        "backend": "openai", "base_url": "http://127.0.0.1:9/v1", "max_retries": 0}}})
+    done = subprocess.run([str(BIN / "dvc"), "repro"], cwd=clone, env=env,
+                          capture_output=True, text=True, timeout=300)
+    assert done.returncode != 0, done.stdout
+    assert "describe: the openai backend is unusable: cannot connect" in done.stderr, done.stderr
+    assert _tree(clone) == before
+    _run(["git", "checkout", "params.yaml"], clone, env)
+    # check passed on the edited params, so only it is stale; its receipt has the same bytes,
+    # so a repro reruns it alone and the lock again describes the files in place
+    assert set(json.loads(_dvc(["status", "--json"], clone, env))) == {"check"}
+    again = _dvc(["repro"], clone, env)
+    assert "Running stage 'describe'" not in again, again
+    assert "up to date" in _dvc(["status"], clone, env)
+    assert _tree(clone) == before

@@ -107,6 +107,7 @@ class _Run:
         self.wanted = descriptions_wanted(d, len(vocab.scene_types))
         self.limit = d.max_candidates or 20 * self.wanted
         self.n_candidates = 0
+        self.failures_in_a_row: list[str] = []  # details of the answers failed since the last good
 
     def steps(self) -> Iterator[str]:
         """Makes and judges candidates; yields each candidate id once it is judged."""
@@ -124,7 +125,23 @@ class _Run:
             _check_results(batch, results, self.backend)
             for cand, res in zip(batch, results, strict=True):
                 self._judge(cand, res)
+                self._stop_after_failures_in_a_row(cand.candidate_id)
                 yield cand.candidate_id
+
+    def _stop_after_failures_in_a_row(self, judged: str) -> None:
+        """A server that answers but never usefully (errors, garbage) ends the run after
+        `describe.llm.max_consecutive_failures` answers in a row, not after max_candidates."""
+        last = self.rejected[-1] if self.rejected else None
+        # a near duplicate is a good answer, only too close to another
+        if last is None or last.description_id != judged or last.reason == NEAR_DUPLICATE:
+            self.failures_in_a_row.clear()
+            return
+        self.failures_in_a_row.append(f"{last.reason}: {last.detail}")
+        limit = self.params.describe.llm.max_consecutive_failures
+        if len(self.failures_in_a_row) >= limit:
+            raise DescribeError(
+                f"describe.llm.max_consecutive_failures: {limit} answers in a row failed, the "
+                f"last: {' '.join(self.failures_in_a_row[-1].split())[:300]}")
 
     def _accept_bare(self, index: int, scene: str, category: str) -> None:
         cid = candidate_id(index)

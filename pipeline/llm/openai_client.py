@@ -16,15 +16,25 @@ status, or all timeouts) - except malformed responses, which stay per-item failu
 server did answer. Successes are cached as they arrive, so a rerun after the error resumes.
 
 The API key is read from the environment once, sent only in the Authorization header, and
-replaced by *** in every error and log text; it is never part of a cache key or cache file.
+replaced by *** in every error and log text and in every answer (a server that echoes it back);
+it is never part of a cache key or cache file. A base_url holding credentials is refused.
+
+Answers are bounded before anything parses them: the body is read in chunks and abandoned past
+`response_bytes(max_tokens)` bytes or `timeout_s` seconds in total (httpx's timeout is per read,
+so a server dripping bytes would never hit it); the content must hold at most
+`CHARS_PER_TOKEN * max_tokens` characters and `max_tokens` words, and is normalised (Unicode
+NFC, control characters and NUL out) before it is cached or returned. A body over a bound is a
+malformed response.
 """
 
 from __future__ import annotations
 
+import json
 import logging
 import os
 import threading
 import time
+import unicodedata
 from collections.abc import Sequence
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, replace
@@ -45,6 +55,27 @@ log = logging.getLogger(__name__)
 MAX_WAIT_S = 120.0  # upper bound on any single wait, whatever Retry-After or the backoff say
 FATAL_STATUS = {401, 403, 404}
 SNIPPET_CHARS = 200
+# A token is a few characters; 16 is generous for any tokenizer and any script.
+CHARS_PER_TOKEN = 16
+JSON_OVERHEAD_BYTES = 16_384  # ids, usage, finish_reason, escapes around the content
+
+
+def response_bytes(max_tokens: int) -> int:
+    """The largest body read for a completion of `max_tokens` tokens (UTF-8, JSON-escaped)."""
+    return JSON_OVERHEAD_BYTES + 4 * 2 * CHARS_PER_TOKEN * max_tokens
+
+
+def normalise_text(text: str) -> str:
+    """NFC, and every control character but newline and tab removed (NUL included)."""
+    text = unicodedata.normalize("NFC", text)
+    return "".join(c for c in text if c in "\n\t" or unicodedata.category(c) != "Cc")
+
+
+class _Overrun(Exception):
+    """The body went past the byte or time bound while being read."""
+
+    def __init__(self, failure: _Failure) -> None:
+        self.failure = failure
 
 
 @dataclass(frozen=True)
@@ -168,7 +199,10 @@ class OpenAIChatBackend:
 
     def _attempt(self, client: httpx.Client, body: dict) -> str | _Failure:
         try:
-            resp = client.post(self._url, json=body)
+            with client.stream("POST", self._url, json=body) as resp:
+                data = self._read_bounded(resp)
+        except _Overrun as over:
+            return over.failure
         except (httpx.ConnectError, httpx.ConnectTimeout) as exc:
             return _Failure("connect", _one_line(exc))
         except httpx.TimeoutException:
@@ -177,12 +211,37 @@ class OpenAIChatBackend:
             return _Failure("transport", _one_line(exc))
         if not resp.is_success:
             return _Failure(
-                "http", self._http_detail(resp), resp.status_code, _retry_after(resp.headers)
+                "http", self._http_detail(resp, data), resp.status_code, _retry_after(resp.headers)
             )
-        return _content(resp)
+        content = _content(data)
+        if isinstance(content, _Failure):
+            return content
+        return self._bounded_content(self._redact(normalise_text(content)))
 
-    def _http_detail(self, resp: httpx.Response) -> str:
-        detail = _error_text(resp)
+    def _read_bounded(self, resp: httpx.Response) -> bytes:
+        limit = response_bytes(self._params.max_tokens)
+        deadline = time.monotonic() + self._params.timeout_s
+        chunks, size = [], 0
+        for chunk in resp.iter_bytes():
+            size += len(chunk)
+            if size > limit:
+                raise _Overrun(_Failure("malformed", f"body over {limit:,} bytes "
+                                        f"(the bound for max_tokens={self._params.max_tokens})"))
+            if time.monotonic() > deadline:
+                raise _Overrun(_Failure("timeout", f"body not complete within "
+                                        f"timeout_s={self._params.timeout_s}"))
+            chunks.append(chunk)
+        return b"".join(chunks)
+
+    def _bounded_content(self, content: str) -> str | _Failure:
+        n = self._params.max_tokens
+        if len(content) > CHARS_PER_TOKEN * n or len(content.split()) > n:
+            return _Failure("malformed", f"content of {len(content):,} characters and "
+                            f"{len(content.split()):,} words is longer than max_tokens={n} allows")
+        return content
+
+    def _http_detail(self, resp: httpx.Response, data: bytes) -> str:
+        detail = self._redact(_error_text(data, resp.reason_phrase))
         if resp.status_code in (401, 403):
             state = "set" if self._secret else "not set"
             detail += f" (check the API key in ${self._key_env}, which is {state})"
@@ -225,6 +284,9 @@ def _check_params(params: Any) -> None:
     parts = urlsplit(params.base_url)
     if parts.scheme not in ("http", "https") or not parts.hostname:
         raise ValueError(f"llm.base_url must be an http(s) URL with a host: {params.base_url!r}")
+    if parts.username is not None or parts.password is not None:
+        raise ValueError("llm.base_url must not hold credentials (user:key@); the key comes "
+                         "from the environment variable named by llm.api_key_env")
     if not params.model:
         raise ValueError("llm.model must not be empty")
     if params.concurrency < 1:
@@ -246,15 +308,19 @@ def _describe(f: _Failure, retries: int, url: str) -> str:
     return f"malformed response: {f.detail} ({url}{after})"
 
 
-def _content(resp: httpx.Response) -> str | _Failure:
+def _text(body: bytes) -> str:
+    return body.decode("utf-8", errors="replace")
+
+
+def _content(body: bytes) -> str | _Failure:
     try:
-        data = resp.json()
+        data = json.loads(body)
     except ValueError as exc:
-        return _Failure("malformed", f"not JSON ({_one_line(exc)}): {_snippet(resp.text)}")
+        return _Failure("malformed", f"not JSON ({_one_line(exc)}): {_snippet(_text(body))}")
     try:
         content = data["choices"][0]["message"]["content"]
     except (KeyError, IndexError, TypeError):
-        return _Failure("malformed", f"no choices[0].message.content in {_snippet(resp.text)}")
+        return _Failure("malformed", f"no choices[0].message.content in {_snippet(_text(body))}")
     if not isinstance(content, str):
         return _Failure(
             "malformed", f"choices[0].message.content is {type(content).__name__}, not a string"
@@ -262,15 +328,15 @@ def _content(resp: httpx.Response) -> str | _Failure:
     return content
 
 
-def _error_text(resp: httpx.Response) -> str:
+def _error_text(body: bytes, reason: str) -> str:
     """The server's own error message when it sent the OpenAI error shape, else the body."""
     try:
-        message = resp.json()["error"]["message"]
+        message = json.loads(body)["error"]["message"]
         if isinstance(message, str):
-            return _snippet(message)
+            return _snippet(normalise_text(message))
     except (ValueError, KeyError, TypeError):
         pass
-    return _snippet(resp.text) or resp.reason_phrase
+    return _snippet(normalise_text(_text(body))) or reason
 
 
 def _retry_after(headers: httpx.Headers) -> float | None:

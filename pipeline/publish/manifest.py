@@ -16,6 +16,7 @@ from pipeline.config import REPO_ROOT, Params
 MANIFEST_NAME = "manifest.json"
 MANIFEST_VERSION = 1
 PARTIAL_DIR = ".partial"
+LOCK_NAME = ".download.lock"  # `divscene download` holds it on DEST for the whole run
 # Sections that do not shape the published files are left out of the params hash: `execution`
 # never changes outputs (a run with more workers publishes the same bytes) and `eval` runs after.
 UNHASHED_SECTIONS = ("execution", "eval")
@@ -76,7 +77,7 @@ def safe_relative_path(path: str) -> PurePosixPath:
         parts = path.split("/")
         if any(p in ("", ".", "..") for p in parts):
             reason = "has an empty, '.' or '..' component"
-        elif parts[0] == PARTIAL_DIR or path == MANIFEST_NAME:
+        elif parts[0] == PARTIAL_DIR or path in (MANIFEST_NAME, LOCK_NAME):
             reason = f"uses the reserved name {parts[0]!r}"
     if reason:
         raise ManifestError(f"manifest path {path!r} {reason}: refusing to write outside the root")
