@@ -11,7 +11,7 @@ stages:
       - stages/common.py
       - pipeline/config.py
       - pipeline/paths.py
-      - pipeline/progress.py
+      - pipeline/io.py
       - prompts/describe/scene_types.yaml
     params:
       - params.yaml:
@@ -58,7 +58,7 @@ stages:
       - pipeline/parquet.py
       - pipeline/io.py
       - pipeline/execution.py
-      - pipeline/progress.py
+      - pipeline/io.py
       - pipeline/paths.py
       - pipeline/local_backend.py
       - pipeline/ray_backend.py
@@ -66,16 +66,23 @@ stages:
       - pipeline/assets
       - schemas/asset.py
       - schemas/rejection.py
+      - artifacts/check/params.ok
     params:
       - assets
     outs:
-      - artifacts/assets/index.parquet
-      - artifacts/assets/models
-      - artifacts/assets/textures  # <texture_id>.png and textures.parquet
-      - artifacts/assets/rejected.parquet
-      - artifacts/assets/sources.json
+      - artifacts/assets/index.parquet:
+          persist: true
+      - artifacts/assets/models:
+          persist: true
+      - artifacts/assets/textures:  # <texture_id>.png and textures.parquet
+          persist: true
+      - artifacts/assets/rejected.parquet:
+          persist: true
+      - artifacts/assets/sources.json:
+          persist: true
     metrics:
-      - artifacts/assets/metrics.json
+      - artifacts/assets/metrics.json:
+          persist: true
 
   layout:
     cmd: python -m stages.layout

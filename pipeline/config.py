@@ -4,7 +4,7 @@ run before any work, with one line that names the key."""
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Literal
+from typing import Literal, get_args
 from urllib.parse import urlsplit
 
 import yaml
@@ -13,6 +13,7 @@ from pydantic import (
     ConfigDict,
     Field,
     ValidationError,
+    ValidationInfo,
     field_validator,
     model_validator,
 )
@@ -26,9 +27,23 @@ class ParamsError(ValueError):
 
 
 class Section(BaseModel):
-    # strict: `n_houses: true` or `seed: "3"` is an error, not a quiet 1 or 3 (a float key still
-    # takes an integer)
-    model_config = ConfigDict(extra="forbid", strict=True)
+    model_config = ConfigDict(extra="forbid")
+
+    @field_validator("*", mode="before")
+    @classmethod
+    def _numbers_are_numbers(cls, value: object, info: ValidationInfo) -> object:
+        """`n_houses: true` or `seed: "3"` is an error, not a quiet 1 or 3 (YAML gives bools
+        and strings as such; pydantic's lax mode would turn them into numbers)."""
+        annotation = cls.model_fields[info.field_name].annotation
+        kinds = {k for k in (annotation, *get_args(annotation)) if isinstance(k, type)}
+        if value is None or kinds - {int, float, bool, type(None)}:
+            return value  # not a plain number or flag: pydantic's own rules
+        if bool in kinds and not isinstance(value, bool):
+            raise ValueError(f"input should be a valid boolean, got {value!r}")
+        if kinds & {int, float} and isinstance(value, bool | str):
+            kind = "integer" if int in kinds else "number"
+            raise ValueError(f"input should be a valid {kind}, got {value!r}")
+        return value
 
 
 class ExecutionParams(Section):
@@ -330,8 +345,6 @@ def cross_field_errors(p: Params) -> list[str]:
         _url_error("describe.llm.base_url", p.describe.llm.base_url),
         _url_error("eval.llm.base_url", p.eval.llm.base_url),
     ]
-    if lay.assets_dir is not None and not Path(lay.assets_dir).is_dir():
-        errors.append(f"layout.assets_dir: {lay.assets_dir} is not a directory")
     return [e for e in errors if e]
 
 

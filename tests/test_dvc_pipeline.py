@@ -72,12 +72,12 @@ def test_every_stage_declares_params_that_exist() -> None:
 
 @pytest.mark.slow
 def test_repro_then_param_change_reruns_what_declares_it(clone: Path) -> None:
-    result = _run([str(DVC), "repro", "--single-item", "describe"], clone)
+    result = _run([str(DVC), "repro", "describe"], clone)  # check first
     assert result.returncode == 0, result.stdout + result.stderr
     assert (clone / "artifacts/descriptions/accepted.parquet").exists()
     assert "describe" not in _stale_stages(clone)
 
-    again = _run([str(DVC), "repro", "--single-item", "describe"], clone)
+    again = _run([str(DVC), "repro", "describe"], clone)  # check first
     assert "didn't change, skipping" in again.stdout
 
     _edit_params(clone, "describe", "rouge_threshold", 0.7)

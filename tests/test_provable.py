@@ -23,9 +23,10 @@ pytestmark = pytest.mark.slow
 
 BIN = Path(sys.executable).parent
 TINY = {
+    "assets": {"library": "procedural"},  # no model libraries to fetch
     "describe": {"n_houses": 8},
     "layout": {"n_pictures": 1, "split": {"test_scene_types": 2, "valid_houses": 2}},
-    "sim": {"width": 48, "height": 48},
+    "sim": {"width": 48, "height": 48, "shading": "flat"},  # textured needs library textures
     "grid": {"n_pictures": 1},
     "episodes": {"per_train_house": 1, "per_eval_house": 1, "n_pictures": 1},
     "eval": {"max_steps": 40},

@@ -45,8 +45,6 @@ BAD_PARAMS = [
     ({"execution": {"workers": -1}}, "execution.workers: must be between 0 and 256"),
     ({"execution": {"backend": "slurm"}}, "execution.backend: input should be 'local'"),
     ({"extras": {"a": 1}}, "extras: unknown key"),
-    ({"layout": {"assets_dir": "/no/such/dir"}},
-     "layout.assets_dir: /no/such/dir is not a directory"),
     ({"describe": {"llm": {"base_url": "http://user:sk-secret@example.com/v1"}}},
      "describe.llm.base_url: must not hold credentials"),
     ({"eval": {"llm": {"base_url": "ftp://example.com"}}},
@@ -174,11 +172,10 @@ def test_export_llava_writes_every_frame_llava_json_names(tmp_path: Path) -> Non
     from pipeline.instruct.export import export_llava
     from pipeline.parquet import write_records
     from schemas.sample import Sample
-    from tests.test_instruct import builder, make_episode
+    from tests.test_instruct import OPEN, builder, make_episode
 
-    episode, steps = make_episode((0.0, 0.0, 90), ["MoveAhead", "RotateRight", "MoveAhead",
-                                                   "Done"], 180)
-    samples = list(builder().samples(episode, steps, episode.scene_type))
+    episode, steps = make_episode((0.0, 0.0, 90), ["MoveAhead", "MoveAhead", "Done"], 90)
+    samples = list(builder().samples(episode, steps, "office", OPEN))
     write_records(tmp_path / "samples.parquet", Sample, samples)
     report = export_llava(tmp_path / "samples.parquet", tmp_path / "out")
     records = json.loads((tmp_path / "out" / "llava.json").read_text())
