@@ -58,7 +58,7 @@ stages:
       - pipeline/parquet.py
       - pipeline/io.py
       - pipeline/execution.py
-      - pipeline/io.py
+      - pipeline/progress.py
       - pipeline/paths.py
       - pipeline/local_backend.py
       - pipeline/ray_backend.py

@@ -81,8 +81,11 @@ def test_several_broken_rules_give_one_line_each() -> None:
 
 
 def test_the_shipped_profiles_pass_every_rule() -> None:
-    for name in ("params.yaml", "params-full.yaml"):
-        parse_params(yaml.safe_load((DEFAULT_PARAMS.parent / name).read_text()), name)
+    from pipeline.profile import merged_data
+
+    parse_params(yaml.safe_load(DEFAULT_PARAMS.read_text()))
+    parse_params(merged_data(DEFAULT_PARAMS, DEFAULT_PARAMS.parent / "params-full.yaml"),
+                 "params-full.yaml")
 
 
 def _cli(args: list[str], cwd: Path) -> subprocess.CompletedProcess:
