@@ -122,7 +122,10 @@ def test_push_then_pull_restores_everything(built) -> None:
         assert (clone / path).exists(), path
     shown = json.loads(_dvc(["metrics", "show", "--json"], clone, env))
     files = next(iter(shown.values()))["data"]
-    assert len(files) == 9, sorted(files)  # every stage's metrics
+    stages = yaml.safe_load((repo / "dvc.yaml").read_text())["stages"].values()
+    declared = {next(iter(m)) if isinstance(m, dict) else m
+                for stage in stages for m in stage.get("metrics", [])}
+    assert set(files) == declared and len(declared) >= 9  # every stage's metrics
     for name, entry in files.items():
         assert "error" not in entry, (name, entry)
         leaves = _leaves(entry["data"])
