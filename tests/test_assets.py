@@ -153,8 +153,9 @@ def test_licence_identifiers(text: str, ident: str | None) -> None:
 
 def test_placement_from_size_and_elevation() -> None:
     assert placement_of(0.9, 0.3, 1.3, 0.9, True) == "opening"
-    assert placement_of(0.6, 0.6, 0.8, 1.7, False) == "ceiling"  # a pendant lamp
-    assert placement_of(0.6, 0.4, 0.8, 1.45, False) == "wall"  # an upper cabinet
+    assert placement_of(0.6, 0.6, 0.8, 1.7, False, "Lights") == "ceiling"  # a pendant lamp
+    assert placement_of(1.3, 1.3, 1.7, 1.3, False, "Living room") == "ceiling"  # deep: hung
+    assert placement_of(0.6, 0.4, 0.86, 1.45, False, "Kitchen") == "wall"  # an upper cabinet
     assert placement_of(0.1, 0.1, 0.2, 0.0, False) == "surface"  # a cup
     assert placement_of(2.0, 0.9, 0.8, 0.0, False) == "floor"  # a sofa
 

@@ -80,8 +80,9 @@ def is_true(entry: dict[str, str], key: str) -> bool:
 
 
 # Where a model goes, from what the catalogue says of it (Sweet Home 3D has no such field):
-# doors and windows fill openings; a model hung high whose top nears a ceiling hangs from it;
-# one raised above the floor and shallow hangs on a wall; a small low one stands on furniture.
+# doors and windows fill openings; a light (or a deep model) hung high whose top nears a ceiling
+# hangs from it; one raised above the floor and shallow hangs on a wall (an upper cabinet); a
+# small low one stands on furniture.
 CEILING_MIN_ELEVATION_M = 1.2
 CEILING_MIN_TOP_M = 2.3
 WALL_MIN_ELEVATION_M = 0.05
@@ -91,10 +92,11 @@ SURFACE_MAX_HEIGHT_M = 0.5
 
 
 def placement_of(width_m: float, depth_m: float, height_m: float, elevation_m: float,
-                 door_or_window: bool) -> Placement:
+                 door_or_window: bool, category: str = "") -> Placement:
     if door_or_window:
         return "opening"
-    if elevation_m >= CEILING_MIN_ELEVATION_M and elevation_m + height_m >= CEILING_MIN_TOP_M:
+    high = elevation_m >= CEILING_MIN_ELEVATION_M and elevation_m + height_m >= CEILING_MIN_TOP_M
+    if high and (category.lower() == "lights" or depth_m > WALL_MAX_DEPTH_M):
         return "ceiling"
     if elevation_m >= WALL_MIN_ELEVATION_M and depth_m <= WALL_MAX_DEPTH_M:
         return "wall"
