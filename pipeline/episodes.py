@@ -77,6 +77,7 @@ class HouseEpisodes:
     done_target_cut: list[bool] = field(default_factory=list)  # touches the frame's edge
     # per step frame: (distinct colours, pure-white share), for the metrics
     frame_colours: list[tuple[int, float]] = field(default_factory=list)
+    library_targets: int = 0  # episodes whose target is drawn with a library model
 
 
 @dataclass(frozen=True, eq=False)
@@ -439,6 +440,7 @@ def house_episodes(house: House, grid: ReachableGrid, params: Params,
                 result.steps += steps
                 result.done_target_pixels.append(goal.target_pixels)
                 result.done_target_cut.append(goal.cut_at_edge)
+                result.library_targets += target.asset_id is not None
                 used_types.add(target.name)
         result.frames_rendered = house_sim.frames_rendered
         result.frame_colours = [frame_colour_stats(s.image.bytes) for s in result.steps]
@@ -508,6 +510,7 @@ class MetricsAccumulator:
         self.actions: Counter[str] = Counter()
         self.reasons: Counter[str] = Counter()
         self.frames = 0
+        self.library_targets = 0
         self.short_houses = 0
         self.houses_skipped = 0
         self.visible_steps = 0
@@ -529,6 +532,7 @@ class MetricsAccumulator:
             self.start_steps.append(len(episode.path) - 1)
             self.opening_turns += episode.actions[0] not in (MOVE, DONE)
             self.actions.update(episode.actions)
+        self.library_targets += result.library_targets
         self.done_pixels += result.done_target_pixels
         self.done_cut += sum(result.done_target_cut)
         self.steps += len(result.steps)
@@ -549,6 +553,9 @@ class MetricsAccumulator:
             "houses_skipped_no_grid": self.houses_skipped,
             "houses_short_of_episodes": self.short_houses,
             "distinct_target_types": len(self.types),
+            "targets_with_library_model": self.library_targets,
+            "targets_with_library_model_share": round(self.library_targets / n_episodes, 4)
+            if n_episodes else 0.0,
             "distinct_target_types_per_split": {
                 s: len(t) for s, t in sorted(self.types_per_split.items())},
             "actions_per_episode": _stats(self.n_actions),
