@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from schemas.base import Image, Part, Record
 from schemas.house import Vec3
-from schemas.vocab import Action, Split
+from schemas.vocab import Split, StepAction
 
 
 class Pose(Part):
@@ -50,7 +50,7 @@ class Step(Record):
     x: float  # the agent's pose when it observed the frame and took the action
     z: float
     rotation: int
-    action: Action
+    action: StepAction
     action_success: bool
     target_visible: bool
     image: Image

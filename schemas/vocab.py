@@ -13,6 +13,8 @@ DONE = "Done"
 ACTIONS: tuple[str, ...] = (MOVE_AHEAD, ROTATE_LEFT, ROTATE_RIGHT, DONE)
 ROTATIONS = frozenset({ROTATE_LEFT, ROTATE_RIGHT})
 Action = Literal["MoveAhead", "RotateLeft", "RotateRight", "Done"]
+# A step's action; "" only for the state an agent is still deciding on (eval), never written.
+StepAction = Literal["MoveAhead", "RotateLeft", "RotateRight", "Done", ""]
 
 TRAIN, VALID, TEST = "train", "valid", "test"
 SPLITS: tuple[str, ...] = (TRAIN, VALID, TEST)

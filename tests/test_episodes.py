@@ -417,6 +417,7 @@ def stage_runs(tmp_path_factory, houses):
     return roots, metrics
 
 
+@pytest.mark.slow
 def test_stage_outputs_identical_for_workers_and_reruns(stage_runs):
     (one, two), (m1, m2) = stage_runs
     assert m1 == m2
@@ -427,6 +428,7 @@ def test_stage_outputs_identical_for_workers_and_reruns(stage_runs):
     assert outputs(one) == first
 
 
+@pytest.mark.slow
 def test_stage_tables_and_metrics(stage_runs):
     (root, _), (metrics, _) = stage_runs
     out = root / "episodes"
@@ -455,6 +457,7 @@ def test_stage_tables_and_metrics(stage_runs):
     assert sorted(p.name for p in (out / "pictures").iterdir()) == [f"{episodes[0].episode_id}.png"]
 
 
+@pytest.mark.slow
 def test_show_episode(stage_runs, tmp_path):
     (root, _), _ = stage_runs
     episode = read_records(root / "episodes" / "episodes.parquet", Episode)[-1]
@@ -507,6 +510,7 @@ def test_nothing_that_fails_replay_reaches_the_dataset(houses, monkeypatch):
     assert reasons.count("no_target") == result.wanted
 
 
+@pytest.mark.slow
 def test_show_frames_outlines_each_done_frames_target(stage_runs, tmp_path):
     from pipeline.pictures.frames import OUTLINE_RGB, show_frames
 

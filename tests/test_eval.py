@@ -204,6 +204,7 @@ def stage_metrics(dataset) -> dict:
     return eval_stage.run(make_params(), artifacts)
 
 
+@pytest.mark.slow
 def test_oracle_scores_100_on_every_split_and_category(dataset, stage_metrics):
     artifacts, _ = dataset
     oracle = stage_metrics["oracle"]
@@ -223,6 +224,7 @@ def test_oracle_scores_100_on_every_split_and_category(dataset, stage_metrics):
         assert len(row.trajectory) == len(ep.actions) + 1
 
 
+@pytest.mark.slow
 def test_random_agent_runs_are_reproducible(dataset, stage_metrics, tmp_path):
     artifacts, _ = dataset
     random = stage_metrics["random"]
@@ -241,6 +243,7 @@ def test_random_agent_runs_are_reproducible(dataset, stage_metrics, tmp_path):
         assert row.spl <= 1.0 and (row.spl > 0) == row.success
 
 
+@pytest.mark.slow
 def test_forward_agent_walks_until_the_step_limit(dataset, tmp_path):
     artifacts, _ = dataset
     params = make_params(eval={"max_steps": 30})
@@ -274,6 +277,7 @@ class _Scripted:
                          answer="?") for _, obs in batch]
 
 
+@pytest.mark.slow
 def test_unparsable_answers_are_counted_and_not_fatal(dataset):
     artifacts, worlds = dataset
     house, grid = worlds["house-v"]
@@ -296,6 +300,7 @@ def test_unparsable_answers_are_counted_and_not_fatal(dataset):
     assert not ended.success  # whether or not the target is in view: no Done
 
 
+@pytest.mark.slow
 def test_bad_inputs_are_named(dataset, tmp_path):
     artifacts, _ = dataset
     with pytest.raises(EvalError, match="unknown agent 'walker'"):
@@ -316,6 +321,7 @@ def test_bad_inputs_are_named(dataset, tmp_path):
     assert eval_stage.main(["--artifacts", str(broken)]) == 2
 
 
+@pytest.mark.slow
 def test_the_instruction_never_shows_the_current_action(dataset):
     artifacts, _ = dataset
     episode = read_records(artifacts.episodes / "episodes.parquet", Episode)[0]
@@ -334,6 +340,7 @@ def test_the_instruction_never_shows_the_current_action(dataset):
     assert text.rstrip().endswith("3) Decide the action.")
 
 
+@pytest.mark.slow
 def test_show_eval_draws_both_paths(dataset, stage_metrics, tmp_path):
     artifacts, _ = dataset
     episode = read_records(artifacts.episodes / "episodes.parquet", Episode)[0]
@@ -375,6 +382,7 @@ def planner_responder(grid: ReachableGrid, garbage_first: int):
     return respond
 
 
+@pytest.mark.slow
 def test_openai_agent_runs_an_episode_against_a_local_server(dataset, tmp_path, monkeypatch):
     artifacts, worlds = dataset
     _, grid = worlds["house-v"]
@@ -402,6 +410,7 @@ def test_openai_agent_runs_an_episode_against_a_local_server(dataset, tmp_path, 
         assert text.count("Position:") == min(9, history + 1)
 
 
+@pytest.mark.slow
 def test_cli_eval_and_show_eval(dataset, tmp_path):
     from typer.testing import CliRunner
 

@@ -119,6 +119,7 @@ def _square_with_seed(run_seed: int, item: int) -> tuple[int, int]:
     return item, int(item_rng(run_seed, "test", item).integers(1_000_000))
 
 
+@pytest.mark.slow
 def test_pool_results_equal_single_worker() -> None:
     fn = functools.partial(_square_with_seed, 7)
     one = list(map_ordered(fn, range(40), ExecutionParams(workers=1)))

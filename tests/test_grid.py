@@ -404,6 +404,7 @@ def test_grid_stage_writes_grids_rejections_pictures_and_metrics(tmp_path, monke
     assert (artifacts.grid / "metrics.json").exists()
 
 
+@pytest.mark.slow
 def test_grid_stage_bytes_do_not_depend_on_workers(tmp_path, monkeypatch):
     monkeypatch.setenv("DIVSCENE_NO_PROGRESS", "1")
     _, one = _run_stage(tmp_path, workers=1, n_pictures=0)

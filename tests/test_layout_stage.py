@@ -82,6 +82,7 @@ def runs(tmp_path_factory: pytest.TempPathFactory) -> tuple[Path, Path, dict]:
     return one, two, metrics
 
 
+@pytest.mark.slow
 def test_identical_bytes_for_any_workers_and_reruns(runs: tuple[Path, Path, dict]) -> None:
     one, two, _ = runs
     first = _outputs(one)
@@ -90,6 +91,7 @@ def test_identical_bytes_for_any_workers_and_reruns(runs: tuple[Path, Path, dict
     assert _outputs(one) == first
 
 
+@pytest.mark.slow
 def test_houses_table(runs: tuple[Path, Path, dict]) -> None:
     one, _, metrics = runs
     rows = read_records(one / "houses" / "houses.parquet", HouseRow)
@@ -120,6 +122,7 @@ def test_houses_table(runs: tuple[Path, Path, dict]) -> None:
     assert on_disk["overall"] == overall
 
 
+@pytest.mark.slow
 def test_named_objects_and_style_reach_the_house(runs: tuple[Path, Path, dict]) -> None:
     one, _, _ = runs
     houses = {r.scene_type: r.house() for r in read_records(one / "houses" / "houses.parquet",
@@ -145,6 +148,7 @@ def test_named_objects_and_style_reach_the_house(runs: tuple[Path, Path, dict]) 
         assert bar.lighting.source == "Lighting: warm ambient"
 
 
+@pytest.mark.slow
 def test_pictures_and_show_house(runs: tuple[Path, Path, dict], tmp_path: Path) -> None:
     one, _, _ = runs
     pictures = sorted(p.name for p in (one / "houses" / "pictures").iterdir())

@@ -111,6 +111,7 @@ def views(houses) -> list[View]:
     return out
 
 
+@pytest.mark.slow
 def test_object_masks_agree_on_every_view(views):
     for v in views:
         tiny, raster = v.objects_of[v.tiny.segmentation], v.objects_of[v.raster.segmentation]

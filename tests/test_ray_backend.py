@@ -55,12 +55,14 @@ def test_small_pipeline_same_bytes_on_ray(local_ray, tiny_run, tmp_path):
     assert not list((tmp_path / ".cache" / "checkpoints").glob("*/*"))
 
 
+@pytest.mark.slow
 def test_results_in_input_order_beyond_the_in_flight_bound(local_ray):
     items = list(range(40))  # more than IN_FLIGHT_PER_CPU x 2 CPUs
     got = list(map_ordered(partial(pow, exp=2), items, ExecutionParams(**RAY), "squares"))
     assert got == [i * i for i in items]
 
 
+@pytest.mark.slow
 def test_a_task_error_is_the_original_exception(local_ray):
     with pytest.raises(ValueError, match="invalid literal"):
         list(map_ordered(partial(int, base=10), ["1", "x", "3"], ExecutionParams(**RAY)))

@@ -88,6 +88,7 @@ def wait_for_batches(proc: subprocess.Popen, artifacts: Artifacts, n: int, timeo
     pytest.fail(f"no {n} checkpoint batches after {timeout_s} s")
 
 
+@pytest.mark.slow
 def test_killed_layout_resumes_to_the_same_bytes(tmp_path):
     clean_params, clean = prepare(tmp_path / "clean")
     assert layout.main(["--params", str(clean_params), "--artifacts", str(clean.root)]) == 0
