@@ -75,10 +75,10 @@ def poses_for(house: House, sim: SimParams, n: int) -> list[Pose]:
 
 def frame_rate(camera: Camera, poses: list[Pose], segmentation: bool) -> tuple[float, float]:
     """(frames per CPU second, frames per wall second)."""
-    camera.render(poses[0], segmentation)  # warm up
+    _ = camera.render(poses[0], segmentation).rgb  # warm up
     cpu, wall = time.process_time(), time.perf_counter()
     for pose in poses:
-        camera.render(pose, segmentation)
+        _ = camera.render(pose, segmentation).rgb  # the raster renderer shades it when read
     return (len(poses) / (time.process_time() - cpu), len(poses) / (time.perf_counter() - wall))
 
 

@@ -65,10 +65,10 @@ def cut_never_facing(meshes: list[SceneMesh], eye_height: float) -> list[SceneMe
 
 
 def fps(camera: Camera, poses: list[Pose], segmentation: bool) -> float:
-    camera.render(poses[0], segmentation)  # warm up
+    _ = camera.render(poses[0], segmentation).rgb  # warm up
     start = time.process_time()
     for pose in poses:
-        camera.render(pose, segmentation)
+        _ = camera.render(pose, segmentation).rgb  # the rgb is shaded when read
     return len(poses) / (time.process_time() - start)
 
 

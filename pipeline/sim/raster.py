@@ -55,6 +55,7 @@ DEPTH_SCALE = float(1 << 32)
 # can be far larger for a face seen nearly edge-on: bound only what would overflow int64
 MAX_FIXED = float(1 << 61)
 UNTEXTURED_DENSITY = 1e6  # texels per metre given to faces without a texture
+COEFFICIENTS = 10  # per face and frame, for the textured shading
 
 
 @dataclass(frozen=True)
@@ -438,7 +439,7 @@ class Rasterizer:
         self._ndc_y = (2.0 * (self.height - 1 - rows) / self.height - 1.0).reshape(-1).astype(
             np.float32)
         if self.scene.surfaces is not None:
-            self._coef = np.zeros((self.scene.n + 1, 12), dtype=np.float32)
+            self._coef = np.zeros((self.scene.n + 1, COEFFICIENTS), dtype=np.float32)
         self._e_len_of: tuple[float, float] | None = None
 
     def render(self, view: Sequence[float], projection: Sequence[float],
@@ -488,8 +489,10 @@ class Rasterizer:
         c = np.take(self._coef, winner, axis=0)
         u = c[:, 0] + w * (c[:, 2] * x + c[:, 3] * y + c[:, 4])
         v = c[:, 1] + w * (c[:, 5] * x + c[:, 6] * y + c[:, 7])
-        facing = -(c[:, 8] * x + c[:, 9] * y + c[:, 10]) / e_len
-        foot = w * e_len * c[:, 11] / np.maximum(facing, np.float32(MIN_COS))
+        # the plane n.p = offset at distance D from the eye: n.(w e') = -D, so the ray meets
+        # the face at cos = D / |w e'|
+        dist = w * e_len
+        foot = dist * c[:, 9] / np.maximum(c[:, 8] / dist, np.float32(MIN_COS))
         texel = surf.atlas.sample(surf.texture[winner], u, v, foot)
         texel *= sky_light(height)[:, None]
         colour = np.take(surf.lit, winner, axis=0)
@@ -523,13 +526,14 @@ class Rasterizer:
 
     def _face_coefficients(self, camera: FrameCamera, idx: np.ndarray) -> None:
         """Rows of `_coef` for the faces `idx` (those shown in this frame): (A_u, A_v, the u
-        and v rays' ndc coefficients (3 each), the facing's (3), footprint scale)."""
+        and v rays' ndc coefficients (3 each), the plane's distance from the eye, footprint
+        scale)."""
         s, surf = self.scene, self.scene.surfaces
         m = surf.uv[idx]  # (k, 2, 4)
         r = camera.view[:3, :3]
         eye = camera.eye
         fx, fy = camera.projection[0, 0], camera.projection[1, 1]
-        out = np.empty((len(idx), 12))
+        out = np.empty((len(idx), COEFFICIENTS))
         for row in range(2):
             mk = m[:, row]
             out[:, row] = mk[:, 0] * eye[0] + mk[:, 1] * eye[1] + mk[:, 2] * eye[2] + mk[:, 3]
@@ -539,9 +543,8 @@ class Rasterizer:
             out[:, 3 + 3 * row] = q[1] / fy
             out[:, 4 + 3 * row] = -q[2]
         n = s.normals[idx]
-        q = [n[:, 0] * r[j, 0] + n[:, 1] * r[j, 1] + n[:, 2] * r[j, 2] for j in range(3)]
-        out[:, 8], out[:, 9], out[:, 10] = q[0] / fx, q[1] / fy, -q[2]
-        out[:, 11] = surf.density[idx] * self._pixel_angle(camera)
+        out[:, 8] = n[:, 0] * eye[0] + n[:, 1] * eye[1] + n[:, 2] * eye[2] - s.offsets[idx]
+        out[:, 9] = surf.density[idx] * self._pixel_angle(camera)
         self._coef[idx] = out
 
     def _visible_triangles(self, camera: FrameCamera) -> np.ndarray:
