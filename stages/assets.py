@@ -5,7 +5,8 @@ every model (pipeline/assets/convert.py) and writes models/<asset_id>.glb, index
 (AssetRecord), textures/ (<texture_id>.png and textures.parquet: TextureRecord), rejected.parquet
 (Rejection: unreadable, not_free_licence, degenerate, duplicate), sources.json (each source's
 checksum, for the publish manifest) and metrics.json. With `assets.library: procedural` it
-writes the same files, empty: layout then draws today's procedural shapes.
+writes them empty (and no textures.parquet): layout then draws today's procedural shapes and
+the renderer flat floors and walls.
 """
 
 from __future__ import annotations
@@ -50,7 +51,8 @@ def run(params: Params, artifacts: Artifacts) -> dict:
             for result in map_ordered(work, jobs, params.execution, "assets"):
                 (records if isinstance(result, AssetRecord) else rejected).append(result)
         textures = _write_textures(plan, tex_tmp, settings.catalogue_texture_px, rejected)
-        write_records(tex_tmp / "textures.parquet", TextureRecord, textures)
+        if textures:  # none (procedural): no catalogue, so the renderer draws flat colours
+            write_records(tex_tmp / "textures.parquet", TextureRecord, textures)
     write_records(out / "index.parquet", AssetRecord, records)
     write_records(out / "rejected.parquet", Rejection, rejected)
     write_json(out / "sources.json", _sources(files))

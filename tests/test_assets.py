@@ -240,6 +240,9 @@ def test_procedural_library_writes_empty_outputs(tmp_path: Path) -> None:
     metrics = run(params, artifacts)
     assert metrics["models"] == 0
     assert load_index(artifacts.root / "assets") == []
+    from pipeline.sim.textures import catalogue_or_none
+
+    assert catalogue_or_none(str(artifacts.root / "assets" / "textures")) is None  # flat
 
 
 def test_credits_list_libraries_and_the_creators_of_models_used(library: Path,
