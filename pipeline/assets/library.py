@@ -137,7 +137,7 @@ def card_credits(assets_dir: Path | str, used: Iterable[str], textures_used: boo
         for library in sorted({t.library for t in textures}):
             rows = [t for t in textures if t.library == library]
             creators = ", ".join(sorted({t.creator for t in rows if t.creator})) or "-"
-            text += (f"\nFloor, wall and sky textures: {library}, {rows[0].licence} "
+            text += (f"\nFloor, wall and ground textures: {library}, {rows[0].licence} "
                      f"({rows[0].licence_text}), by {creators}.\n")
     return text
 
