@@ -254,7 +254,7 @@ def _surfaces(got: _Collected, keep: np.ndarray, tri: np.ndarray, normal: np.nda
     zero = np.zeros((1, 3))
     return Surfaces(
         lit=np.vstack([rgb * sun.of_normals(normal), zero]).astype(np.float32),
-        texture=np.r_[texture, 0],
+        texture=np.r_[texture, 0].astype(np.int32),
         uv=np.concatenate([maps, np.zeros((1, 2, 4))]),
         # untextured: a footprint far above one texel, so the sampler takes its nearest path
         density=np.r_[np.where(untextured, UNTEXTURED_DENSITY, np.maximum(du, dv)),

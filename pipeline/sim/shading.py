@@ -129,8 +129,8 @@ class Atlas:
         level where one texel covers about `footprint` level-0 texels, the nearest texel, or
         where a texel covers more than a pixel (footprint < 1), bilinear between four."""
         level = np.frexp(footprint)[1] - 2  # footprint in [2^k, 2^(k+1)): level k - 1
-        level = np.clip(level, 0, self.last_level[texture])
-        row = texture.astype(np.int32) * np.int32(self.depth) + level
+        level = np.minimum(np.maximum(level, 0), self.last_level[texture])
+        row = texture * np.int32(self.depth) + level
         w, h = self.widths[row], self.heights[row]
         wf, hf = self.widths_f[row], self.heights_f[row]
         # the fraction of a tile, as texels; row 0 of an image is its top (v = 1)
@@ -229,7 +229,7 @@ def outside_colours(look: OutsideLook, atlas: Atlas, eye: np.ndarray, d: np.ndar
         dist = t * d_len[down]
         if look.ground_texture >= 0:
             foot = dist * pixel_angle / np.maximum(-up[down], MIN_COS) * look.ground_density
-            texture = np.full(len(down), look.ground_texture, dtype=np.int64)
+            texture = np.full(len(down), look.ground_texture, dtype=np.int32)
             base = atlas.sample(texture, x / look.ground_tile[0], y / look.ground_tile[1], foot)
             ground = base * look.ground_light
         else:
