@@ -134,6 +134,7 @@ def test_no_windows_means_no_windows(catalogue) -> None:
         assert _record(house, "Window").matched
 
 
+@pytest.mark.slow
 def test_window_counts_follow_few_and_many(catalogue) -> None:
     counts = {}
     for word in ("few", "many"):
@@ -152,6 +153,7 @@ def test_window_counts_follow_few_and_many(catalogue) -> None:
     assert counts["many"] > 2 * counts["few"]
 
 
+@pytest.mark.slow
 def test_window_sills_and_tops_vary_with_seed_and_attribute(catalogue) -> None:
     frames = set()
     for i in range(6):
@@ -253,6 +255,7 @@ def test_occupants_finishes_and_era(catalogue) -> None:
     assert all(r.matched for r in house.realised_attributes)
 
 
+@pytest.mark.slow
 def test_room_size_words_size_the_rooms(catalogue) -> None:
     def mean_area(word: str) -> float:
         areas = [Polygon([(p.x, p.z) for p in r.floor_polygon]).area

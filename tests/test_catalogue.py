@@ -266,6 +266,7 @@ BROKEN_STORE = {
 
 
 @pytest.mark.parametrize("case", sorted(BROKEN_STORE))
+@pytest.mark.slow
 def test_a_broken_store_file_names_the_file_and_field(tmp_path: Path, case: str) -> None:
     change, words = BROKEN_STORE[case]
     prompts = _copy_prompts(tmp_path)

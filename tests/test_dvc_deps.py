@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import ast
 import re
+from functools import cache
 from pathlib import Path
 
 import yaml
@@ -30,6 +31,7 @@ def _package_of(path: Path) -> str:
     return ".".join(parts[:-1] if parts[-1] == "__init__" else parts[:-1])
 
 
+@cache
 def _imported(path: Path) -> set[str]:
     """Every module an `import` anywhere in the file names (in-function imports included)."""
     names: set[str] = set()

@@ -388,6 +388,7 @@ def run(house: House, seed: int = 0, knobs: Knobs | None = None, params=PARAMS,
 # ----- tests on the hand-made houses ------------------------------------------------------------
 
 
+@pytest.mark.slow
 def test_the_checks_catch_broken_layouts():
     house = two_room_house()
     objects, rejections = run(house, 0)
@@ -627,6 +628,7 @@ def _real_house(catalogue, scene_type: str, seed: int):
 
 
 @pytest.mark.parametrize("scene_type", REAL_SCENES)
+@pytest.mark.slow
 def test_real_catalogue_houses_are_valid(real_catalogue, scene_type):
     if scene_type not in real_catalogue.scene_types():
         pytest.skip(f"{scene_type} not in the catalogue")

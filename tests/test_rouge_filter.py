@@ -64,6 +64,7 @@ def corpus() -> list[str]:
 
 
 @pytest.mark.parametrize("threshold", [0.5, 0.7, 0.8, 0.95])
+@pytest.mark.slow
 def test_accepted_set_matches_reference(corpus: list[str], threshold: float) -> None:
     expected = greedy_filter_reference(corpus, threshold)
     assert greedy_filter(corpus, threshold) == expected
@@ -71,6 +72,7 @@ def test_accepted_set_matches_reference(corpus: list[str], threshold: float) -> 
 
 
 @pytest.mark.parametrize("threshold", [0.7, 0.8])
+@pytest.mark.slow
 def test_preaccepted_texts_are_respected(corpus: list[str], threshold: float) -> None:
     preaccepted = list(SCENES) + ["a rustic bakery with brick walls and wooden shelves", ""]
     expected = greedy_filter_reference(corpus, threshold, preaccepted)
