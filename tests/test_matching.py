@@ -429,3 +429,11 @@ def test_real_libraries_match_what_a_person_would():
     for type_ in ("popcorn machine", "gooseneck microphone", "canned tomato"):
         got = table[type_]
         assert got is None or not any(w in got.name.lower() for w in ("tv", "television"))
+
+
+def test_library_models_take_the_colour_their_name_states(library, tmp_path):
+    from pipeline.sim.world import face_colours
+
+    red = obj("t.armchair").model_copy(update={"rgb": (0.2, 0.4, 0.3)})  # the box is red
+    colours = face_colours(object_mesh(red, assets_dir=tmp_path / "assets"))[:, :3] / 255.0
+    assert np.allclose(colours.mean(axis=0), (0.2, 0.4, 0.3), atol=0.02)

@@ -113,6 +113,36 @@ def _loader(root: Path) -> Callable[[str], trimesh.Trimesh]:
     return load
 
 
+MAX_TINT_GAIN = 3.0  # per channel: a near-black model is not lifted to any colour
+
+
+def tinted(mesh: trimesh.Trimesh, rgb: tuple[float, float, float]) -> trimesh.Trimesh:
+    """The model with its texture scaled per channel so that its area-weighted mean colour is
+    `rgb` (the object's material or colour, which its name states), its texture's detail kept.
+    Meshes without a texture image are returned as they are."""
+    visual = mesh.visual
+    image = getattr(getattr(visual, "material", None), "image", None)
+    uv = getattr(visual, "uv", None)
+    if visual.kind != "texture" or image is None or uv is None or len(uv) != len(mesh.vertices):
+        return mesh
+    pixels = np.asarray(image.convert("RGBA"), dtype=np.float64)
+    h, w = pixels.shape[:2]
+    centre = np.asarray(uv, dtype=np.float64)[mesh.faces].mean(axis=1) % 1.0
+    px = np.clip((centre[:, 0] * w).astype(int), 0, w - 1)
+    py = np.clip(((1.0 - centre[:, 1]) * h).astype(int), 0, h - 1)
+    weights = mesh.area_faces / max(float(mesh.area_faces.sum()), 1e-12)
+    mean = (pixels[py, px, :3] * weights[:, None]).sum(axis=0) / 255.0
+    gain = np.clip(np.asarray(rgb, dtype=np.float64) / np.maximum(mean, 1e-3), 0.0,
+                   MAX_TINT_GAIN)
+    pixels[..., :3] = np.clip(pixels[..., :3] * gain, 0, 255)
+    from PIL import Image
+
+    out = mesh.copy()
+    out.visual = trimesh.visual.TextureVisuals(
+        uv=np.asarray(uv), image=Image.fromarray(pixels.round().astype(np.uint8), "RGBA"))
+    return out
+
+
 def opening_mesh(mesh: trimesh.Trimesh, width: float, height: float, depth: float,
                  bottom_centre: tuple[float, float, float],
                  along: tuple[float, float]) -> trimesh.Trimesh:

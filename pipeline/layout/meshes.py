@@ -26,6 +26,7 @@ from pipeline.layout.library_models import (
     UnitSurface,
     fitted_mesh,
     open_library,
+    tinted,
 )
 from schemas.house import HouseObject
 
@@ -537,10 +538,11 @@ def local_mesh(shape: str, size: tuple[float, float, float], rgb: RGB,
 def object_mesh(obj: HouseObject, assets_dir: str | Path | None = None) -> trimesh.Trimesh:
     """The object's mesh in the world frame, filling its bounding box: its library model
     (`asset_id`, from the asset library at `assets_dir`, default artifacts/assets) scaled to
-    the box, else the procedural mesh of its shape."""
+    the box and tinted to the object's colour, else the procedural mesh of its shape."""
     size = (obj.size.x, obj.size.y, obj.size.z)
     if obj.asset_id:
-        mesh = fitted_mesh(_library(obj, assets_dir).load(obj.asset_id), size)
+        # tinted to the object's material or colour: the name states it
+        mesh = tinted(fitted_mesh(_library(obj, assets_dir).load(obj.asset_id), size), obj.rgb)
     else:
         mesh = local_mesh(obj.shape, size, obj.rgb, wall=obj.support == "wall")
     return mesh.apply_transform(object_transform(obj))
