@@ -124,6 +124,9 @@ stages:
       - schemas/grid.py
       - schemas/rejection.py
       - schemas/vocab.py
+      - pipeline/llm/base.py  # layout.planner: llm (pipeline/layout/planner/)
+      - pipeline/llm/cache.py
+      - pipeline/llm/openai_client.py
       - artifacts/descriptions/accepted.parquet
       - artifacts/assets/index.parquet  # models matched to catalogue objects (layout.match)
       - artifacts/assets/models  # their flat places hold small objects

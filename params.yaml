@@ -71,6 +71,21 @@ layout:
   split:
     test_scene_types: 16
     valid_houses: 8
+  planner: catalogue  # catalogue | llm: a model plans materials, objects and constraints
+                      # (README "Planning houses with a local model"); the catalogue fills in
+  llm:                # the planner's server (layout.planner: llm), any OpenAI-compatible one
+    backend: openai
+    base_url: http://127.0.0.1:8000/v1
+    model: qwen2.5-7b-instruct
+    temperature: 0.0
+    max_tokens: 1024
+    api_key_env: OPENAI_API_KEY
+    concurrency: 4
+    timeout_s: 60
+    max_retries: 5
+    backoff_s: 1.0
+    max_consecutive_failures: 20
+    cache_dir: .cache/llm
 
 sim:
   width: 300

@@ -101,6 +101,16 @@ class MatchParams(Section):
     openings: bool = False  # doors and windows get the libraries' door frames and windows
 
 
+class LayoutLLMParams(LLMParams):
+    """The layout planner's server (layout.planner: llm): a chat model, not the offline
+    sampler; its own defaults, so an overlay that sets only base_url keeps them."""
+
+    backend: Literal["offline", "openai"] = "openai"
+    model: str = "qwen2.5-7b-instruct"
+    temperature: float = Field(0.0, ge=0.0, le=2.0)
+    max_tokens: int = Field(1024, ge=16, le=8192)
+
+
 class LayoutParams(Section):
     wall_height_m: float = Field(2.7, ge=2.0, le=4.5)
     wall_thickness_m: float = Field(0.1, gt=0.0, le=0.5)
@@ -117,6 +127,10 @@ class LayoutParams(Section):
     n_pictures: int = Field(6, ge=0, le=10_000)
     match: MatchParams = Field(default_factory=MatchParams)
     split: SplitParams = Field(default_factory=SplitParams)
+    # catalogue: the keyword catalogue plans every house; llm: a language model plans materials,
+    # objects and constraints (pipeline/layout/planner/), the catalogue fills what it gets wrong
+    planner: Literal["catalogue", "llm"] = "catalogue"
+    llm: LayoutLLMParams = Field(default_factory=LayoutLLMParams)
 
 
 class AssetSource(Section):
@@ -344,6 +358,9 @@ def cross_field_errors(p: Params) -> list[str]:
                    "the scene types in prompts/describe/scene_types.yaml", types),
         _url_error("describe.llm.base_url", p.describe.llm.base_url),
         _url_error("eval.llm.base_url", p.eval.llm.base_url),
+        _url_error("layout.llm.base_url", p.layout.llm.base_url),
+        "layout.llm.backend: the planner needs a chat model (openai), not the offline sampler"
+        if p.layout.planner == "llm" and p.layout.llm.backend != "openai" else None,
     ]
     return [e for e in errors if e]
 

@@ -8,6 +8,8 @@ from __future__ import annotations
 
 from typing import Literal
 
+from pydantic import model_serializer
+
 from schemas.base import Part, Record
 from schemas.description import Attribute
 from schemas.vocab import Split
@@ -143,6 +145,20 @@ class Lighting(Part):
     source: str = "default"  # the Lighting value it came from, or "default"
 
 
+class PlannerSource(Part):
+    """Which parts of a house the language-model planner chose (layout.planner: llm) and which
+    the catalogue filled in; room ids, and room/object-name keys for constraints."""
+
+    model: str
+    materials_model: list[str] = []
+    materials_fallback: list[str] = []
+    objects_model: list[str] = []  # rooms furnished with the model's objects
+    objects_fallback: list[str] = []  # rooms the catalogue furnished
+    constraints_model: list[str] = []
+    constraints_fallback: list[str] = []
+    rejected: int = 0  # answer items rejected (rejected.parquet, reason planner_*)
+
+
 class House(Part):
     house_id: str
     description_id: str
@@ -160,6 +176,14 @@ class House(Part):
     doors: list[Door]
     windows: list[Window]
     objects: list[HouseObject]
+    planner: PlannerSource | None = None  # None (and left out of the JSON): the catalogue's
+
+    @model_serializer(mode="wrap")
+    def _without_absent_planner(self, handler):  # catalogue houses keep their exact JSON
+        data = handler(self)
+        if isinstance(data, dict) and data.get("planner", 0) is None:
+            del data["planner"]
+        return data
 
 
 class HouseRow(Record):

@@ -17,8 +17,11 @@ from pipeline.io import atomic_dir
 from pipeline.layout.catalogue import CatalogueError, load_catalogue
 from pipeline.layout.house import GridCheck, build_house, house_id_for
 from pipeline.layout.matching import Matcher, load_matcher
+from pipeline.layout.planner.metrics import PlannerShares
+from pipeline.layout.planner.plan import Planner, PlannerStopped
 from pipeline.layout.splits import assign_splits
 from pipeline.layout.stats import LayoutStats, library_metrics
+from pipeline.llm.openai_client import OpenAIChatBackend
 from pipeline.parquet import RecordFileError, RecordWriter, iter_records, write_records
 from pipeline.paths import Artifacts
 from pipeline.pictures.house import write_pictures
@@ -37,11 +40,28 @@ def build_one(
 ) -> tuple[HouseRow | None, list[Rejection]]:
     """Per-house work in the pool (top level, so it pickles)."""
     house_id, description = item
-    house, rejected = build_house(
-        description, "train", params, run_seed, load_catalogue(), house_id=house_id,
-        grid_check=grid_check, matcher=_matcher(params, assets_dir),
-    )
+    try:
+        house, rejected = build_house(
+            description, "train", params, run_seed, load_catalogue(), house_id=house_id,
+            grid_check=grid_check, matcher=_matcher(params, assets_dir),
+            planner=_planner(params, run_seed),
+        )
+    except PlannerStopped as exc:
+        raise StageError(str(exc)) from None
     return (HouseRow.from_house(house) if house else None), rejected
+
+
+_PLANNERS: dict[str, Planner] = {}
+
+
+def _planner(params: LayoutParams, run_seed: int) -> Planner | None:
+    """The process's planner (it counts failed answers in a row), None for the catalogue's."""
+    if params.planner != "llm":
+        return None
+    key = f"{run_seed}/{params.model_dump_json()}"
+    if key not in _PLANNERS:
+        _PLANNERS[key] = Planner(OpenAIChatBackend(params.llm), params, run_seed)
+    return _PLANNERS[key]
 
 
 def _matcher(params: LayoutParams, assets_dir: str | None) -> Matcher | None:
@@ -93,7 +113,8 @@ def run(params: Params, artifacts: Artifacts) -> dict:
             pending, spares = spares[:missing], spares[missing:]
             n_spares_used += len(pending)
     splits = assign_splits(keys, params.layout.split, params.seed)
-    stats = _write_split(unsplit, out / "houses.parquet", splits)
+    shares = PlannerShares()
+    stats = _write_split(unsplit, out / "houses.parquet", splits, shares)
     unsplit.unlink()
     for rejection in rejections:
         stats.add_rejection(rejection, splits.get(rejection.house_id or ""))
@@ -101,6 +122,8 @@ def run(params: Params, artifacts: Artifacts) -> dict:
     _write_pictures(out / "houses.parquet", out / "pictures", params.layout, assets_dir)
     metrics = stats.metrics()
     metrics["library"] = library_metrics(matcher, stats.object_types_placed)
+    if params.layout.planner == "llm":
+        metrics["planner"] = shares.metrics()
     metrics["descriptions"] = len(descriptions)
     metrics["houses_wanted"] = wanted
     metrics["spare_descriptions_used"] = n_spares_used
@@ -114,7 +137,8 @@ def _house_id(item: tuple[str, Description]) -> str:
     return item[0]
 
 
-def _write_split(src: Path, dst: Path, splits: dict[str, str]) -> LayoutStats:
+def _write_split(src: Path, dst: Path, splits: dict[str, str],
+                 shares: PlannerShares) -> LayoutStats:
     """Copy the houses with their splits filled in, accumulating statistics on the way."""
     stats = LayoutStats()
     with RecordWriter(dst, HouseRow, rows_per_group=ROWS_PER_GROUP) as writer:
@@ -122,6 +146,7 @@ def _write_split(src: Path, dst: Path, splits: dict[str, str]) -> LayoutStats:
             house = row.house().model_copy(update={"split": splits[row.house_id]})
             writer.write(HouseRow.from_house(house))
             stats.add_house(house)
+            shares.add_house(house)
     return stats
 
 

@@ -47,10 +47,12 @@ FRONT_RESERVE_GAP_M = 0.5  # reserved in front of a target: its dependant's dept
 
 def furnish(house: House, knobs: LayoutKnobs, catalogue: Catalogue, rng: np.random.Generator,
             params: LayoutParams, matcher: Matcher | None = None,
+            planned: dict[str, list[Pick]] | None = None,
             ) -> tuple[list[HouseObject], list[Rejection]]:
     """The house's objects, and a Rejection for each selected object that could not be
     placed. Uses the knobs' style, materials, colours and named objects; `matcher`: the
-    library models objects are drawn with (None: procedural shapes only)."""
+    library models objects are drawn with (None: procedural shapes only); `planned`: room id
+    -> the language-model planner's objects, in place of the catalogue's for those rooms."""
     if house.objects:
         raise ValueError(f"house {house.house_id}: furnish expects a house without objects")
     scene = catalogue.scene(house.scene_type)
@@ -71,6 +73,7 @@ def furnish(house: House, knobs: LayoutKnobs, catalogue: Catalogue, rng: np.rand
         seat = frozenset({entry.type})
     fixtures = frozenset(knobs.effects.fixtures)  # light fixtures light every room
     picks = select_objects(house, scene, named, rng, params, extra, entries, seat, fixtures)
+    picks.update(planned or {})  # after the draw, so the catalogue's rooms draw the same
     objects: list[HouseObject] = []
     rejections: list[Rejection] = []
     for room in house.rooms:

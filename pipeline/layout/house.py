@@ -21,6 +21,7 @@ from pipeline.layout.furnish import furnish
 from pipeline.layout.knobs import LayoutKnobs, map_attributes
 from pipeline.layout.matching import Matcher, with_opening_models
 from pipeline.layout.openings import place_openings
+from pipeline.layout.planner.plan import Planner
 from pipeline.layout.realised import realised_attributes
 from pipeline.layout.walls import make_rooms, make_walls
 from pipeline.seeding import item_rng
@@ -122,6 +123,7 @@ def build_house(
     house_id: str,
     grid_check: GridCheck | None = None,
     matcher: Matcher | None = None,
+    planner: Planner | None = None,
 ) -> tuple[House | None, list[Rejection]]:
     """The house, with the objects furnish could not place as rejections; or None and the
     house's own rejection after `max_house_attempts` failed attempts."""
@@ -140,7 +142,14 @@ def build_house(
         rng = item_rng(run_seed, STAGE, house_id, attempt)
         try:
             house = build_shell(description, house_id, split, knobs, catalogue, params, rng)
-            objects, rejected = furnish(house, knobs, catalogue, rng, params, matcher)
+            planned, rejected = None, []
+            if planner is not None:  # layout.planner: llm
+                outcome = planner.plan(house, catalogue.scene(description.scene_type),
+                                       catalogue.modifiers, attempt, knobs.floor is not None,
+                                       knobs.wall_finish is not None)
+                house, planned, rejected = outcome.house, outcome.picks, outcome.rejections
+            objects, unplaced = furnish(house, knobs, catalogue, rng, params, matcher, planned)
+            rejected = rejected + unplaced
             house = house.model_copy(update={"objects": objects})
             if matcher is not None and matcher.openings:
                 house = with_opening_models(house, matcher.library, matcher.max_stretch)

@@ -1,0 +1,106 @@
+"""Canned answers for the layout planner's prompts (prompts/layout/planner/), served by the
+fake OpenAI-compatible server of tests/fake_openai_server.py over real HTTP.
+
+Each house gets one scenario: chosen by `scenario_of(description)` (a fixed one in unit tests,
+by the description's hash in the end-to-end run). The answers are built from the prompt itself
+(its room ids and sizes), as a model that read it would.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import re
+
+from tests.fake_openai_server import Behaviour, last_user_text, sleep
+
+SCENARIOS = ("good", "malformed", "partial", "absurd", "unknown_rooms", "timeout")
+TIMEOUT_SLEEP_S = 3.0  # longer than the tests' layout.llm.timeout_s
+
+GOOD_OBJECTS = [
+    {"name": "oak reading table", "size_cm": [120, 75, 70], "count": 1, "on": "floor"},
+    {"name": "upholstered armchair", "size_cm": [75, 90, 80], "count": 2, "on": "floor"},
+    {"name": "brass floor lamp", "size_cm": [40, 160, 40], "count": 1, "on": "floor"},
+    {"name": "framed botanical print", "size_cm": [60, 80, 3], "count": 1, "on": "wall"},
+    {"name": "ceramic teapot", "size_cm": [22, 18, 15], "count": 1,
+     "on": "on top of oak reading table"},
+]
+GOOD_CONSTRAINTS = [
+    ("oak reading table", "middle", None, None),
+    ("upholstered armchair", "middle", "around", "oak reading table"),
+    ("brass floor lamp", "corner", "near", "upholstered armchair"),
+]
+
+
+def by_hash(description: str) -> str:
+    digest = hashlib.sha256(description.encode()).digest()
+    return SCENARIOS[digest[0] % len(SCENARIOS)]
+
+
+def description_of(prompt: str) -> str:
+    m = re.search(r'described as: "(.*)"\.', prompt)
+    return m.group(1) if m else ""
+
+
+def rooms_of(prompt: str) -> list[str]:
+    return re.findall(r"^- (room-\d+):? ", prompt, flags=re.M)
+
+
+def make_responder(scenario_of=by_hash):
+    def respond(body: dict) -> str | Behaviour:
+        prompt = last_user_text(body)
+        scenario = scenario_of(description_of(prompt))
+        rooms = rooms_of(prompt)
+        if scenario == "timeout":
+            return sleep(TIMEOUT_SLEEP_S)
+        if scenario == "malformed":
+            return '{"rooms": [{"room": "' + rooms[0] + '", "floor": oak'  # cut off, no JSON
+        step = next(s for s in ("materials", "object selection", "placement constraints")
+                    if f"plan, {s}" in prompt)
+        answer = {"materials": _materials, "object selection": _objects,
+                  "placement constraints": _constraints}[step](scenario, rooms)
+        return "```json\n" + json.dumps(answer) + "\n```"
+    return respond
+
+
+def _materials(scenario: str, rooms: list[str]) -> dict:
+    out = [{"room": r, "floor": "walnut", "wall": "wood panelling"} for r in rooms]
+    if scenario == "partial":
+        out = out[:1]
+        out[0]["wall"] = "chocolate"  # not an allowed wall material
+    if scenario == "unknown_rooms":
+        out.append({"room": "room-ballroom", "floor": "marble", "wall": "stone"})
+    return {"rooms": out}
+
+
+def _objects(scenario: str, rooms: list[str]) -> dict:
+    objs = [dict(o) for o in GOOD_OBJECTS]
+    if scenario == "absurd":
+        objs += [{"name": "velvet sofa", "size_cm": [4000, 80, 90], "count": 1, "on": "floor"},
+                 {"name": "bed", "size_cm": [200, 1, 160], "count": 1, "on": "floor"},
+                 {"name": "tiny rug", "size_cm": [0.5, 1, 0.5], "count": 50, "on": "floor"}]
+        objs[0]["count"] = 99  # repaired to the bound
+    if scenario == "unknown_rooms":
+        objs.append({"name": "chess set", "size_cm": [40, 8, 40], "count": 1,
+                     "on": "on top of grand piano"})
+        return {"rooms": [{"room": "room-ballroom", "objects": objs}]
+                + [{"room": r, "objects": objs} for r in rooms]}
+    if scenario == "partial":
+        return {"rooms": [{"room": rooms[0], "objects": objs[:3] + [{"name": "rug"}]}]}
+    return {"rooms": [{"room": r, "objects": objs} for r in rooms]}
+
+
+def _constraints(scenario: str, rooms: list[str]) -> dict:
+    out = []
+    for r in rooms:
+        for name, where, rel, of in GOOD_CONSTRAINTS:
+            c = {"room": r, "object": name, "where": where}
+            if rel:
+                c.update(relation=rel, of=of)
+            out.append(c)
+    if scenario == "partial":
+        out = out[:1]
+    if scenario in ("absurd", "unknown_rooms") and out:
+        out[1] = dict(out[1], relation="levitating above")
+        out.append({"room": rooms[0], "object": "grand piano", "where": "edge"})
+    return {"constraints": out}
