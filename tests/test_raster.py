@@ -119,6 +119,7 @@ def test_object_masks_agree_on_every_view(views):
     assert len(views) >= 60
 
 
+@pytest.mark.slow
 def test_body_masks_agree_on_average(views):
     """Body ids too, walls and floors included; overlapping coplanar wall ends z-fight in
     TinyRenderer, so single views may differ there."""

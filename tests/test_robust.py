@@ -104,6 +104,7 @@ def _one_line(done: subprocess.CompletedProcess, *needles: str) -> None:
         assert needle in lines[0], lines[0]
 
 
+@pytest.mark.slow
 def test_a_bad_params_file_stops_a_stage_with_one_line(tmp_path: Path) -> None:
     params = tmp_path / "params.yaml"
     params.write_text(yaml.safe_dump(_merged({"episodes": {"min_steps": 13}})))
@@ -120,10 +121,12 @@ def test_a_bad_params_file_stops_a_stage_with_one_line(tmp_path: Path) -> None:
     (["show", "eval", "random", "nope"], ("show eval:", "episodes.parquet")),
     (["eval", "--agent", "oracle", "--params", "missing.yaml"], ("eval:", "missing.yaml")),
 ])
+@pytest.mark.slow
 def test_cli_errors_are_one_line(tmp_path: Path, args: list[str], needles: tuple) -> None:
     _one_line(_cli([*args, "--artifacts", str(tmp_path / "none")], tmp_path), *needles)
 
 
+@pytest.mark.slow
 def test_show_an_unknown_house_of_a_real_run_is_one_line(tmp_path: Path) -> None:
     from pipeline.parquet import write_records
     from schemas.house import HouseRow
@@ -136,6 +139,7 @@ def test_show_an_unknown_house_of_a_real_run_is_one_line(tmp_path: Path) -> None
     _one_line(done, "show house:", "no house 'house-999999'")
 
 
+@pytest.mark.slow
 def test_download_into_a_file_is_one_line(tmp_path: Path) -> None:
     (tmp_path / "src").mkdir()
     (tmp_path / "src" / "manifest.json").write_text(
@@ -171,6 +175,7 @@ def test_readme_commands_work_in_a_plain_shell() -> None:
     assert done.stdout.startswith("divscene ")
 
 
+@pytest.mark.slow
 def test_export_llava_writes_every_frame_llava_json_names(tmp_path: Path) -> None:
     from pipeline.instruct.export import export_llava
     from pipeline.parquet import write_records
