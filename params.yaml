@@ -71,7 +71,7 @@ layout:
   split:
     test_scene_types: 16
     valid_houses: 8
-  planner: catalogue  # catalogue | llm: a model plans materials, objects and constraints
+  planner: catalogue  # catalogue | llm: a model plans rooms, materials, objects, constraints
                       # (README "Planning houses with a local model"); the catalogue fills in
   llm:                # the planner's server (layout.planner: llm), any OpenAI-compatible one
     backend: openai

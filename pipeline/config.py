@@ -127,8 +127,8 @@ class LayoutParams(Section):
     n_pictures: int = Field(6, ge=0, le=10_000)
     match: MatchParams = Field(default_factory=MatchParams)
     split: SplitParams = Field(default_factory=SplitParams)
-    # catalogue: the keyword catalogue plans every house; llm: a language model plans materials,
-    # objects and constraints (pipeline/layout/planner/), the catalogue fills what it gets wrong
+    # catalogue: the keyword catalogue plans every house; llm: a language model plans the rooms,
+    # materials, objects and constraints (pipeline/layout/planner/), the catalogue fills the rest
     planner: Literal["catalogue", "llm"] = "catalogue"
     llm: LayoutLLMParams = Field(default_factory=LayoutLLMParams)
 

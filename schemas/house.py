@@ -150,6 +150,7 @@ class PlannerSource(Part):
     the catalogue filled in; room ids, and room/object-name keys for constraints."""
 
     model: str
+    floor_plan_from_model: bool = False  # False: the catalogue's floor plan (and openings)
     materials_model: list[str] = []
     materials_fallback: list[str] = []
     objects_model: list[str] = []  # rooms furnished with the model's objects

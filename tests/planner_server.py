@@ -46,6 +46,11 @@ def rooms_of(prompt: str) -> list[str]:
     return re.findall(r"^- (room-\d+):? ", prompt, flags=re.M)
 
 
+def types_of(prompt: str) -> list[str]:
+    m = re.search(r"comes from this list: (.*) \(the first", prompt)
+    return m.group(1).split(", ") if m else []
+
+
 def make_responder(scenario_of=by_hash):
     def respond(body: dict) -> str | Behaviour:
         prompt = last_user_text(body)
@@ -54,13 +59,28 @@ def make_responder(scenario_of=by_hash):
         if scenario == "timeout":
             return sleep(TIMEOUT_SLEEP_S)
         if scenario == "malformed":
-            return '{"rooms": [{"room": "' + rooms[0] + '", "floor": oak'  # cut off, no JSON
+            return '{"rooms": [{"room": "room-0", "floor": oak'  # cut off, not JSON
+        if "plan, floor plan" in prompt:
+            return json.dumps(_floor_plan(scenario, types_of(prompt)))
         step = next(s for s in ("materials", "object selection", "placement constraints")
                     if f"plan, {s}" in prompt)
         answer = {"materials": _materials, "object selection": _objects,
                   "placement constraints": _constraints}[step](scenario, rooms)
         return "```json\n" + json.dumps(answer) + "\n```"
     return respond
+
+
+def _floor_plan(scenario: str, types: list[str]) -> dict:
+    main, other = types[0], types[-1]
+    rooms = [{"type": main, "rect": [0, 0, 5, 4]}, {"type": other, "rect": [5, 0, 8.5, 3.5]}]
+    if scenario == "partial":
+        rooms = [*rooms, {"type": other}]  # the third has no rectangle
+    if scenario == "absurd":
+        rooms += [{"type": main, "rect": [0, 4, 40, 8]}, {"type": other, "rect": [0, 4, 3.1, 7]}]
+    if scenario == "unknown_rooms":
+        rooms += [{"type": "ballroom", "rect": [0, 4, 5, 8]},
+                  {"type": other, "rect": [20, 20, 24, 24]}, {"type": other, "rect": [1, 1, 4, 4]}]
+    return {"rooms": rooms}
 
 
 def _materials(scenario: str, rooms: list[str]) -> dict:

@@ -52,8 +52,12 @@ def _planned(rejections: list[Rejection]) -> dict[str, list[str]]:
 def test_a_good_answer_furnishes_the_house_with_the_models_objects(tmp_path):
     with running_server(make_responder(lambda _: "good")) as server:
         house, rejections = _build(_params(server, tmp_path))
-        assert len(server.requests) == 3  # materials, objects, constraints
+        assert len(server.requests) == 4  # floor plan, materials, objects, constraints
     assert house is not None and house.planner is not None
+    assert house.planner.floor_plan_from_model
+    assert [r.room_type for r in house.rooms] == [SCENE, "storage room"]
+    xs = sorted({p.x for r in house.rooms for p in r.floor_polygon})
+    assert xs == [0.0, 5.0, 8.5]  # the model's rectangles
     rooms = [r.id for r in house.rooms]
     assert house.planner.objects_model == rooms and house.planner.materials_model == rooms
     assert {r.floor_material for r in house.rooms} == {"walnut"}
@@ -72,11 +76,13 @@ def test_a_good_answer_furnishes_the_house_with_the_models_objects(tmp_path):
 @pytest.mark.parametrize(("scenario", "reasons"), [
     ("malformed", {"planner_unusable_answer"}),
     ("timeout", {"planner_unusable_answer"}),
-    ("partial", {"planner_room_missing", "planner_unknown_material", "planner_invalid_object"}),
+    ("partial", {"planner_room_missing", "planner_unknown_material", "planner_invalid_object",
+                 "planner_invalid_item"}),
     ("absurd", {"planner_size_out_of_bounds", "planner_count_over_bound",
-                "planner_unknown_constraint", "planner_unknown_object"}),
+                "planner_unknown_constraint", "planner_unknown_object", "planner_off_lattice"}),
     ("unknown_rooms", {"planner_unknown_room", "planner_unknown_support",
-                       "planner_unknown_constraint"}),
+                       "planner_unknown_constraint", "planner_unknown_room_type",
+                       "planner_unconnected", "planner_overlap"}),
 ])
 def test_bad_answers_are_rejected_item_by_item_and_the_catalogue_fills_in(
         tmp_path, scenario, reasons):

@@ -16,7 +16,7 @@ from pipeline.config import LayoutParams
 from pipeline.geometry import object_footprint, room_polygon
 from pipeline.grid import compute_grid, grid_rejection
 from pipeline.layout.effects import make_lighting
-from pipeline.layout.floorplan import GRID_M, PlanError, make_floor_plan, segments
+from pipeline.layout.floorplan import GRID_M, FloorPlan, PlanError, make_floor_plan, segments
 from pipeline.layout.furnish import furnish
 from pipeline.layout.knobs import LayoutKnobs, map_attributes
 from pipeline.layout.matching import Matcher, with_opening_models
@@ -80,11 +80,13 @@ def build_shell(
     catalogue,
     params: LayoutParams,
     rng: np.random.Generator,
+    plan: FloorPlan | None = None,
 ) -> House:
-    """Rooms, walls, doors and windows, no objects yet."""
+    """Rooms, walls, doors and windows, no objects yet; `plan`: the planner's floor plan in
+    place of the catalogue's."""
     scene = catalogue.scene(description.scene_type)
     try:
-        plan = make_floor_plan(knobs, list(scene.rooms), params, rng)
+        plan = plan or make_floor_plan(knobs, list(scene.rooms), params, rng)
         segs = segments(plan)
         features = knobs.effects.plan
         openings = place_openings(plan, segs, params, rng, knobs.effects.windows,
@@ -141,13 +143,22 @@ def build_house(
     for attempt in range(params.max_house_attempts):
         rng = item_rng(run_seed, STAGE, house_id, attempt)
         try:
-            house = build_shell(description, house_id, split, knobs, catalogue, params, rng)
-            planned, rejected = None, []
+            plan, rejected = None, []
+            if planner is not None and _model_may_plan_floor(knobs, attempt, params):
+                plan, rejected = planner.floor_plan(
+                    house_id, description.scene_type, description.text,
+                    catalogue.scene(description.scene_type), attempt)
+            house = build_shell(description, house_id, split, knobs, catalogue, params, rng,
+                                plan)
+            planned = None
             if planner is not None:  # layout.planner: llm
                 outcome = planner.plan(house, catalogue.scene(description.scene_type),
                                        catalogue.modifiers, attempt, knobs.floor is not None,
-                                       knobs.wall_finish is not None)
-                house, planned, rejected = outcome.house, outcome.picks, outcome.rejections
+                                       knobs.wall_finish is not None, plan is not None)
+                rejected = rejected + outcome.rejections
+                source = outcome.house.planner.model_copy(update={"rejected": len(rejected)})
+                house = outcome.house.model_copy(update={"planner": source})
+                planned = outcome.picks
             objects, unplaced = furnish(house, knobs, catalogue, rng, params, matcher, planned)
             rejected = rejected + unplaced
             house = house.model_copy(update={"objects": objects})
@@ -164,6 +175,15 @@ def build_house(
         return house, rejected
     detail = "; ".join(f"attempt {i}: {f.reason}: {f.detail}" for i, f in enumerate(failures))
     return None, [_reject(house_id, description, failures[-1].reason, detail)]
+
+
+def _model_may_plan_floor(knobs: LayoutKnobs, attempt: int, params: LayoutParams) -> bool:
+    """The model plans the floor unless the description fixes the plan (a room count, an L,
+    a storage room: the catalogue's plan realises those), and not on the last of several
+    attempts, which falls back to the catalogue's plan."""
+    fixed = knobs.n_rooms is not None or {"l_shape", "storage_room"} & set(knobs.effects.plan)
+    return not fixed and (attempt < params.max_house_attempts - 1
+                          or params.max_house_attempts == 1)
 
 
 def _reject(house_id: str, description: Description, reason: str, detail: str) -> Rejection:

@@ -6,7 +6,7 @@ from dataclasses import dataclass, field
 
 from schemas.house import House
 
-PARTS = ("materials", "objects", "constraints")
+PARTS = ("floor_plan", "materials", "objects", "constraints")
 
 
 @dataclass
@@ -21,7 +21,8 @@ class PlannerShares:
         src = house.planner
         if src is None:
             return
-        for part in PARTS:
+        self.counts["floor_plan"][0 if src.floor_plan_from_model else 1] += 1
+        for part in PARTS[1:]:
             self.counts[part][0] += len(getattr(src, f"{part}_model"))
             self.counts[part][1] += len(getattr(src, f"{part}_fallback"))
         model_rooms = set(src.objects_model)

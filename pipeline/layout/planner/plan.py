@@ -12,6 +12,7 @@ from pydantic import BaseModel, ValidationError
 
 from pipeline.config import LayoutParams
 from pipeline.geometry import room_polygon
+from pipeline.layout.floorplan import FloorPlan
 from pipeline.layout.planner.answers import (
     AnswerError,
     Constraint,
@@ -24,6 +25,7 @@ from pipeline.layout.planner.answers import (
     one_line,
     parse_answer,
 )
+from pipeline.layout.planner.floor import FloorAnswer, check_floor_plan
 from pipeline.layout.planner.rules import (
     PLANNER_DIR,
     Bounds,
@@ -78,14 +80,39 @@ class Planner:
         self.run_seed = run_seed
         self.bounds: Bounds = load_bounds()
         self.templates = {s: Template((PLANNER_DIR / f"{s}.txt").read_text())
-                          for s in ("materials", "objects", "constraints")}
+                          for s in ("floor_plan", "materials", "objects", "constraints")}
         self._failed_in_row = 0
 
+    def floor_plan(self, house_id: str, scene_type: str, description: str,
+                   scene: SceneCatalogue, attempt: int) -> tuple[FloorPlan | None,
+                                                                 list[Rejection]]:
+        """Step 1: the model's plan of the rooms that pass, or None (the catalogue plans)."""
+        rejections: list[Rejection] = []
+
+        def reject(item: str, reason: str, detail: str) -> None:
+            rejections.append(_rejection(house_id, "floor_plan", item, reason, detail, None))
+
+        lay = self.params
+        text = self.templates["floor_plan"].substitute(
+            scene_type=scene_type, description=description, max_rooms=lay.max_rooms,
+            room_types=", ".join(scene.rooms), min_side=f"{lay.min_side_m:g}",
+            max_side=f"{lay.max_side_m:g}")
+        try:
+            answer = self.ask(house_id, "floor_plan", attempt, text, FloorAnswer)
+        except AnswerError as exc:
+            reject("answer", "unusable_answer", f"{exc}; the catalogue plans the floor")
+            return None, rejections
+        plan = check_floor_plan(list(answer.rooms), list(scene.rooms), lay, reject)
+        if plan is None:
+            reject("answer", "plan_empty", "no room passed; the catalogue plans the floor")
+        return plan, rejections
+
     def plan(self, house: House, scene: SceneCatalogue, modifiers, attempt: int,
-             keep_floor: bool, keep_walls: bool) -> PlanOutcome:
+             keep_floor: bool, keep_walls: bool, plan_from_model: bool = False) -> PlanOutcome:
         """`keep_floor`/`keep_walls`: the description names them, so the model may not change
         them (its choice is rejected as contradicting the description)."""
         run = _Run(self, house, scene, modifiers, attempt)
+        run.source.floor_plan_from_model = plan_from_model
         run.materials(keep_floor, keep_walls)
         drafts = run.objects()
         if drafts:
@@ -138,10 +165,7 @@ class _Run:
 
     def reject(self, step: str, item: str, reason: str, detail: str, room: str | None = None,
                ) -> None:
-        self.rejections.append(Rejection(
-            stage=STAGE, item_id=f"{self.house.house_id}/planner/{step}/{item}",
-            house_id=self.house.house_id, reason=f"planner_{reason}",
-            detail=f"{step}: {detail}", related_id=room))
+        self.rejections.append(_rejection(self.house.house_id, step, item, reason, detail, room))
 
     def fill(self, template: str, **extra: str) -> str:
         return self.p.templates[template].substitute(
@@ -432,6 +456,13 @@ class _Run:
                 else f"{area:.1f} m2"
             lines.append(f"- {r.id}: {r.room_type}, {extent}")
         return "\n".join(lines)
+
+
+def _rejection(house_id: str, step: str, item: str, reason: str, detail: str,
+               room: str | None) -> Rejection:
+    return Rejection(stage=STAGE, item_id=f"{house_id}/planner/{step}/{item}",
+                     house_id=house_id, reason=f"planner_{reason}", detail=f"{step}: {detail}",
+                     related_id=room)
 
 
 def _support(on: str) -> str | None:
