@@ -150,7 +150,9 @@ class PlannerSource(Part):
     the catalogue filled in; room ids, and room/object-name keys for constraints."""
 
     model: str
-    floor_plan_from_model: bool = False  # False: the catalogue's floor plan (and openings)
+    floor_plan_from_model: bool = False  # False: the catalogue's floor plan
+    doors_model: list[str] = []  # "room-0|room-1": interior doors where the model put them
+    doors_fallback: list[str] = []  # doors the catalogue placed (or added to join all rooms)
     materials_model: list[str] = []
     materials_fallback: list[str] = []
     objects_model: list[str] = []  # rooms furnished with the model's objects

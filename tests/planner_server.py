@@ -60,6 +60,8 @@ def make_responder(scenario_of=by_hash):
             return sleep(TIMEOUT_SLEEP_S)
         if scenario == "malformed":
             return '{"rooms": [{"room": "room-0", "floor": oak'  # cut off, not JSON
+        if "plan, doors" in prompt:
+            return json.dumps(_doors(scenario, prompt))
         if "plan, floor plan" in prompt:
             return json.dumps(_floor_plan(scenario, types_of(prompt)))
         step = next(s for s in ("materials", "object selection", "placement constraints")
@@ -81,6 +83,16 @@ def _floor_plan(scenario: str, types: list[str]) -> dict:
         rooms += [{"type": "ballroom", "rect": [0, 4, 5, 8]},
                   {"type": other, "rect": [20, 20, 24, 24]}, {"type": other, "rect": [1, 1, 4, 4]}]
     return {"rooms": rooms}
+
+
+def _doors(scenario: str, prompt: str) -> dict:
+    pairs = re.findall(r"^- (room-\d+) and (room-\d+)$", prompt, flags=re.M)
+    doors = [{"between": list(p)} for p in pairs]
+    if scenario == "unknown_rooms":
+        doors += [{"between": ["room-0", "room-ballroom"]}, {"between": ["room-0", "room-9"]}]
+    if scenario == "partial":
+        doors = doors[:1] + [{"between": ["room-0"]}]
+    return {"doors": doors}
 
 
 def _materials(scenario: str, rooms: list[str]) -> dict:

@@ -6,10 +6,13 @@ import importlib
 import shutil
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from pipeline.layout.catalogue import load_catalogue
+from pipeline.layout.floorplan import FloorPlan, PlanRoom, rectangle, segments
 from pipeline.layout.house import build_house
+from pipeline.layout.openings import place_openings
 from pipeline.layout.planner.plan import Planner, PlannerStopped
 from pipeline.llm.factory import make_backend
 from pipeline.parquet import iter_records
@@ -52,12 +55,13 @@ def _planned(rejections: list[Rejection]) -> dict[str, list[str]]:
 def test_a_good_answer_furnishes_the_house_with_the_models_objects(tmp_path):
     with running_server(make_responder(lambda _: "good")) as server:
         house, rejections = _build(_params(server, tmp_path))
-        assert len(server.requests) == 4  # floor plan, materials, objects, constraints
+        assert len(server.requests) == 5  # floor plan, doors, materials, objects, constraints
     assert house is not None and house.planner is not None
     assert house.planner.floor_plan_from_model
     assert [r.room_type for r in house.rooms] == [SCENE, "storage room"]
     xs = sorted({p.x for r in house.rooms for p in r.floor_polygon})
     assert xs == [0.0, 5.0, 8.5]  # the model's rectangles
+    assert house.planner.doors_model == ["room-0|room-1"] and not house.planner.doors_fallback
     rooms = [r.id for r in house.rooms]
     assert house.planner.objects_model == rooms and house.planner.materials_model == rooms
     assert {r.floor_material for r in house.rooms} == {"walnut"}
@@ -161,3 +165,25 @@ def test_with_the_llm_planner_the_pipeline_runs_through_to_publish(tmp_path):
     named = {o.object_type for r in houses for o in r.house().objects}
     assert named & GOOD_NAMES  # the model's open vocabulary reached the houses
     assert any((tmp_path / "art" / "publish").rglob("*.parquet"))
+
+
+def test_doors_the_model_asks_for_between_rooms_apart_are_rejected_and_the_tree_completes(
+        tmp_path):
+    rooms = tuple(PlanRoom(f"room-{i}", SCENE, rectangle(16, 16).shift(16 * i, 0))
+                  for i in range(3))  # three 4 m rooms in a row
+    plan = FloorPlan(rooms)
+    segs = segments(plan)
+    answer = '{"doors": [{"between": ["room-2", "room-0"]}, {"between": ["room-2", "room-1"]}]}'
+    with running_server(lambda _: answer) as server:
+        params = _params(server, tmp_path)
+        planner = Planner(make_backend(params.layout.llm), params.layout, params.seed)
+        d = Description(description_id="desc-1", scene_type=SCENE, category="working place",
+                        attributes=[], text="a row of studios", backend="t", model="t",
+                        raw_output="")
+        found, rejections = planner.doors("house-1", d, plan, segs, 0)
+    assert found == [("room-1", "room-2")]
+    assert [r.reason for r in rejections] == ["planner_no_shared_wall"]
+    openings = place_openings(plan, segs, params.layout, np.random.default_rng(0),
+                              connections=found)
+    joined = sorted((d.room0, d.room1) for d in openings.doors if d.room1 is not None)
+    assert joined == [("room-0", "room-1"), ("room-1", "room-2")]  # room-0 joined by the tree

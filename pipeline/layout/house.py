@@ -5,6 +5,7 @@ rejected with its reason."""
 from __future__ import annotations
 
 from collections import deque
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
@@ -16,7 +17,14 @@ from pipeline.config import LayoutParams
 from pipeline.geometry import object_footprint, room_polygon
 from pipeline.grid import compute_grid, grid_rejection
 from pipeline.layout.effects import make_lighting
-from pipeline.layout.floorplan import GRID_M, FloorPlan, PlanError, make_floor_plan, segments
+from pipeline.layout.floorplan import (
+    GRID_M,
+    FloorPlan,
+    PlanError,
+    Segment,
+    make_floor_plan,
+    segments,
+)
 from pipeline.layout.furnish import furnish
 from pipeline.layout.knobs import LayoutKnobs, map_attributes
 from pipeline.layout.matching import Matcher, with_opening_models
@@ -81,9 +89,10 @@ def build_shell(
     params: LayoutParams,
     rng: np.random.Generator,
     plan: FloorPlan | None = None,
+    connect: Callable[[FloorPlan, list[Segment]], list[tuple[str, str]] | None] | None = None,
 ) -> House:
     """Rooms, walls, doors and windows, no objects yet; `plan`: the planner's floor plan in
-    place of the catalogue's."""
+    place of the catalogue's; `connect`: the planner's choice of the rooms doors join."""
     scene = catalogue.scene(description.scene_type)
     try:
         plan = plan or make_floor_plan(knobs, list(scene.rooms), params, rng)
@@ -91,7 +100,8 @@ def build_shell(
         features = knobs.effects.plan
         openings = place_openings(plan, segs, params, rng, knobs.effects.windows,
                                   wide_interior="open_plan" in features,
-                                  wide_all="wide_doors" in features)
+                                  wide_all="wide_doors" in features,
+                                  connections=connect(plan, segs) if connect else None)
     except PlanError as exc:
         raise HouseInvalid("floor_plan", str(exc)) from None
     rooms = make_rooms(plan, knobs, catalogue.modifiers, rng)
@@ -148,13 +158,16 @@ def build_house(
                 plan, rejected = planner.floor_plan(
                     house_id, description.scene_type, description.text,
                     catalogue.scene(description.scene_type), attempt)
+            doors: list[tuple[str, str]] = []  # the pairs of rooms the planner's doors join
+            connect = None if planner is None else \
+                _door_chooser(planner, house_id, description, attempt, rejected, doors)
             house = build_shell(description, house_id, split, knobs, catalogue, params, rng,
-                                plan)
+                                plan, connect)
             planned = None
             if planner is not None:  # layout.planner: llm
                 outcome = planner.plan(house, catalogue.scene(description.scene_type),
                                        catalogue.modifiers, attempt, knobs.floor is not None,
-                                       knobs.wall_finish is not None, plan is not None)
+                                       knobs.wall_finish is not None, plan is not None, doors)
                 rejected = rejected + outcome.rejections
                 source = outcome.house.planner.model_copy(update={"rejected": len(rejected)})
                 house = outcome.house.model_copy(update={"planner": source})
@@ -175,6 +188,18 @@ def build_house(
         return house, rejected
     detail = "; ".join(f"attempt {i}: {f.reason}: {f.detail}" for i, f in enumerate(failures))
     return None, [_reject(house_id, description, failures[-1].reason, detail)]
+
+
+def _door_chooser(planner: Planner, house_id: str, description: Description, attempt: int,
+                  rejected: list[Rejection], doors: list[tuple[str, str]],
+                  ) -> Callable[[FloorPlan, list[Segment]], list[tuple[str, str]] | None]:
+    """build_shell's `connect`: asks the planner, keeps its rejections and chosen pairs."""
+    def connect(plan: FloorPlan, segs: list[Segment]) -> list[tuple[str, str]] | None:
+        found, why = planner.doors(house_id, description, plan, segs, attempt)
+        rejected.extend(why)
+        doors.extend(found or [])
+        return found
+    return connect
 
 
 def _model_may_plan_floor(knobs: LayoutKnobs, attempt: int, params: LayoutParams) -> bool:

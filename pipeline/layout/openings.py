@@ -198,6 +198,33 @@ def _tree_and_extras(
     return sorted(chosen)
 
 
+def door_pairs(plan: FloorPlan, segs: list[Segment]) -> list[tuple[str, str]]:
+    """The pairs of rooms (lower-numbered first) whose shared wall takes a door."""
+    return sorted(_door_pairs(plan, segs))
+
+
+def _completed(plan: FloorPlan, pairs: dict[tuple[str, str], Segment],
+               connections: list[tuple[str, str]]) -> list[tuple[str, str]]:
+    """The given pairs, then the first other pairs that join rooms still apart."""
+    parent = {r.id: r.id for r in plan.rooms}
+
+    def root(x: str) -> str:
+        while parent[x] != x:
+            x = parent[x]
+        return x
+
+    chosen = sorted(set(connections))
+    for a, b in chosen:
+        parent[root(a)] = root(b)
+    for a, b in sorted(pairs):
+        if root(a) != root(b):
+            parent[root(a)] = root(b)
+            chosen.append((a, b))
+    if len({root(r.id) for r in plan.rooms}) > 1:
+        raise PlanError("the rooms' shared walls are too short to connect them all by doors")
+    return sorted(chosen)
+
+
 def place_openings(
     plan: FloorPlan,
     segs: list[Segment],
@@ -206,13 +233,18 @@ def place_openings(
     windows: WindowPlan | None = None,
     wide_interior: bool = False,
     wide_all: bool = False,
+    connections: list[tuple[str, str]] | None = None,
 ) -> Openings:
     """Doors (double width between rooms with `wide_interior`, everywhere with `wide_all`, where
-    the wall takes one) and windows as `windows` plans them."""
+    the wall takes one) and windows as `windows` plans them. `connections`: the pairs of rooms
+    (keys of `door_pairs`) the layout planner joined, in place of the random tree; the rooms
+    they leave apart are joined as the tree would."""
     out = Openings()
     partners = _partners(segs)
     pairs = _door_pairs(plan, segs)
-    for key in _tree_and_extras(plan, pairs, rng):
+    chosen = _tree_and_extras(plan, pairs, rng) if connections is None else \
+        _completed(plan, pairs, connections)
+    for key in chosen:
         seg = pairs[key]
         width = _door_width(seg, rng, wide_interior or wide_all)
         _add_door(out, seg, partners[seg.id], width, _random_offset(seg, width, rng), params)

@@ -16,6 +16,14 @@ class _Strict(BaseModel):
     model_config = ConfigDict(extra="ignore", str_strip_whitespace=True)
 
 
+class DoorPair(_Strict):
+    between: tuple[str, str]
+
+
+class DoorsAnswer(_Strict):
+    doors: list[Any]
+
+
 class RoomMaterials(_Strict):
     room: str
     floor: str

@@ -12,11 +12,14 @@ from pydantic import BaseModel, ValidationError
 
 from pipeline.config import LayoutParams
 from pipeline.geometry import room_polygon
-from pipeline.layout.floorplan import FloorPlan
+from pipeline.layout.floorplan import FloorPlan, Segment
+from pipeline.layout.openings import door_pairs
 from pipeline.layout.planner.answers import (
     AnswerError,
     Constraint,
     ConstraintsAnswer,
+    DoorPair,
+    DoorsAnswer,
     MaterialsAnswer,
     ObjectsAnswer,
     PlannedObject,
@@ -80,7 +83,8 @@ class Planner:
         self.run_seed = run_seed
         self.bounds: Bounds = load_bounds()
         self.templates = {s: Template((PLANNER_DIR / f"{s}.txt").read_text())
-                          for s in ("floor_plan", "materials", "objects", "constraints")}
+                          for s in ("floor_plan", "doors", "materials", "objects",
+                                    "constraints")}
         self._failed_in_row = 0
 
     def floor_plan(self, house_id: str, scene_type: str, description: str,
@@ -107,12 +111,58 @@ class Planner:
             reject("answer", "plan_empty", "no room passed; the catalogue plans the floor")
         return plan, rejections
 
+    def doors(self, house_id: str, description, plan: FloorPlan, segs: list[Segment],
+              attempt: int) -> tuple[list[tuple[str, str]] | None, list[Rejection]]:
+        """Step 3: the pairs of rooms the model joins by doors (each a pair whose wall takes
+        one), or None when none passes (the catalogue's random tree)."""
+        rejections: list[Rejection] = []
+
+        def reject(item: str, reason: str, detail: str) -> None:
+            rejections.append(_rejection(house_id, "doors", item, reason, detail, None))
+
+        if len(plan.rooms) < 2:
+            return None, rejections  # nothing to ask: only the entrance
+        allowed = door_pairs(plan, segs)
+        text = self.templates["doors"].substitute(
+            scene_type=description.scene_type, description=description.text,
+            rooms="\n".join(f"- {r.id}: {r.room_type}" for r in plan.rooms),
+            pairs="\n".join(f"- {a} and {b}" for a, b in allowed))
+        try:
+            answer = self.ask(house_id, "doors", attempt, text, DoorsAnswer)
+        except AnswerError as exc:
+            reject("answer", "unusable_answer", f"{exc}; the catalogue places the doors")
+            return None, rejections
+        order = {r.id: i for i, r in enumerate(plan.rooms)}
+        found: list[tuple[str, str]] = []
+        for i, raw in enumerate(answer.doors):
+            try:
+                a, b = DoorPair.model_validate(raw).between
+            except ValidationError as exc:
+                reject(str(i), "invalid_item", one_line(exc))
+                continue
+            if a not in order or b not in order:
+                reject(str(i), "unknown_room", f"{a!r}-{b!r}: not rooms of the plan")
+                continue
+            key = (a, b) if order[a] < order[b] else (b, a)
+            if key not in allowed:
+                reject(str(i), "no_shared_wall", f"{a}-{b} share no wall that takes a door")
+            elif key not in found:
+                found.append(key)
+        return (found or None), rejections
+
     def plan(self, house: House, scene: SceneCatalogue, modifiers, attempt: int,
-             keep_floor: bool, keep_walls: bool, plan_from_model: bool = False) -> PlanOutcome:
+             keep_floor: bool, keep_walls: bool, plan_from_model: bool = False,
+             model_doors: list[tuple[str, str]] | None = None) -> PlanOutcome:
         """`keep_floor`/`keep_walls`: the description names them, so the model may not change
         them (its choice is rejected as contradicting the description)."""
         run = _Run(self, house, scene, modifiers, attempt)
         run.source.floor_plan_from_model = plan_from_model
+        for d in house.doors:
+            if d.room1 is not None:
+                pair = tuple(sorted((d.room0, d.room1)))
+                side = run.source.doors_model if pair in (model_doors or []) else \
+                    run.source.doors_fallback
+                side.append(f"{pair[0]}|{pair[1]}")
         run.materials(keep_floor, keep_walls)
         drafts = run.objects()
         if drafts:
