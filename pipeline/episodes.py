@@ -86,7 +86,11 @@ class Goal:
     heading: int
     rgb: np.ndarray  # the frame the target was seen in: the Done step's frame, not re-rendered
     target_pixels: int = 0
-    cut_at_edge: bool = False
+    cut_edges: int = 0  # how many of the frame's four edges the target touches
+
+    @property
+    def cut_at_edge(self) -> bool:
+        return self.cut_edges > 0
 
 
 class ReplayFailure(Exception):
@@ -172,18 +176,18 @@ class HouseSim:
         distance = self.camera.distance(object_id, pose.x, pose.z)
         return distance <= self.sim.visibility_distance_m
 
-    def target_view(self, object_id: str, pose: Pose) -> tuple[Frame, int, bool]:
-        """The frame (its rgb shaded when first read), the target's pixel count and whether
-        the target touches the frame's edge; (frame, 0, False) when the target is out of range
+    def target_view(self, object_id: str, pose: Pose) -> tuple[Frame, int, int]:
+        """The frame (its rgb shaded when first read), the target's pixel count and how many of
+        the frame's four edges the target touches; (frame, 0, 0) when the target is out of range
         (then it cannot be visible)."""
         near = self.in_range(object_id, pose)
         frame = self.camera.render(pose, with_segmentation=near)
         self.frames_rendered += 1
         if not near:
-            return frame, 0, False
+            return frame, 0, 0
         mask = frame.segmentation == self.world.object_to_body[object_id]
-        edge = bool(mask[0].any() or mask[-1].any() or mask[:, 0].any() or mask[:, -1].any())
-        return frame, int(mask.sum()), edge
+        edges = sum(bool(side.any()) for side in (mask[0], mask[-1], mask[:, 0], mask[:, -1]))
+        return frame, int(mask.sum()), edges
 
     def observe(self, object_id: str, pose: Pose) -> tuple[np.ndarray, bool, int | None]:
         """The frame's RGB, whether the target is visible in it and its pixel count. The
@@ -224,27 +228,29 @@ def goal_candidate_cells(
 def find_goal(house_sim: HouseSim, target: HouseObject, n_candidates: int,
               min_pixels: int) -> tuple[Goal | None, int]:
     """The candidate pose (facing the target's quantised bearing) whose frame shows the most
-    target pixels, at least `min_pixels` (and the simulator's visibility threshold): a frame
-    where the target does not touch the edge wins over any where it does; ties go to the
-    nearer candidate. Also returns the most target pixels any candidate showed."""
+    target pixels, at least `min_pixels` (and the simulator's visibility threshold), among the
+    frames that cut the target at the fewest of their four edges: an uncut view wins whenever a
+    candidate has one, and a target touching one edge wins over one filling the frame. Ties go
+    to the nearer candidate. Also returns the most target pixels any candidate showed."""
     grid = house_sim.grid
     target_xz = (target.position.x, target.position.z)
     max_distance = house_sim.sim.visibility_distance_m
     threshold = max(min_pixels, house_sim.sim.min_visible_pixels)
-    best: tuple[tuple[int, int], int, Frame, int, bool] | None = None
+    best: tuple[tuple[int, int], int, Frame, int, int] | None = None
     most = 0
     for i, j in goal_candidate_cells(grid, target, max_distance, n_candidates):
         heading = heading_towards(grid.position_of(i, j), target_xz)
-        frame, pixels, cut = house_sim.target_view(target.id, house_sim.pose_of(i, j, heading))
+        frame, pixels, edges = house_sim.target_view(target.id,
+                                                     house_sim.pose_of(i, j, heading))
         most = max(most, pixels)
         if pixels < threshold:
             continue
-        if best is None or (best[4], -best[3]) > (cut, -pixels):
-            best = ((i, j), heading, frame, pixels, cut)
+        if best is None or (best[4], -best[3]) > (edges, -pixels):
+            best = ((i, j), heading, frame, pixels, edges)
     if best is None:
         return None, most
-    cell, heading, frame, pixels, cut = best
-    return Goal(cell, heading, frame.rgb, pixels, cut), most  # only the chosen frame is shaded
+    cell, heading, frame, pixels, edges = best
+    return Goal(cell, heading, frame.rgb, pixels, edges), most  # only the chosen frame is shaded
 
 
 def sample_start_cell(starts: np.ndarray, rng: np.random.Generator) -> tuple[int, int]:

@@ -186,8 +186,8 @@ def test_every_action_is_explained_and_episodes_open_with_a_move(houses, results
 
 
 def test_done_frames_are_the_best_view(houses, results, params):
-    """The Done pose is the candidate showing the most target pixels (uncut first), at least
-    episodes.min_target_pixels."""
+    """The Done pose is the candidate showing the most target pixels among those cutting the
+    target at the fewest frame edges (uncut first), at least episodes.min_target_pixels."""
     from pipeline.planning import heading_towards
 
     house, grid = houses[0]
@@ -200,16 +200,16 @@ def test_done_frames_are_the_best_view(houses, results, params):
             for i, j in goal_candidate_cells(grid, target, 1.5, params.episodes.goal_candidates):
                 heading = heading_towards(grid.position_of(i, j), (target.position.x,
                                                                    target.position.z))
-                _, pixels, cut = house_sim.target_view(target.id, house_sim.pose_of(i, j, heading))
-                views.append(((i, j), pixels, cut))
+                _, pixels, edges = house_sim.target_view(target.id,
+                                                         house_sim.pose_of(i, j, heading))
+                views.append(((i, j), pixels, edges))
             chosen = next(v for v in views if v[0] == grid.cell_of(episode.goal.x, episode.goal.z))
             assert chosen[1] >= params.episodes.min_target_pixels
             assert chosen[1] == results[0].done_target_pixels[k]
             eligible = [v for v in views if v[1] >= params.episodes.min_target_pixels]
-            if any(not v[2] for v in eligible):
-                assert not chosen[2]
-                eligible = [v for v in eligible if not v[2]]
-            assert chosen[1] == max(v[1] for v in eligible)
+            fewest = min(v[2] for v in eligible)
+            assert chosen[2] == fewest
+            assert chosen[1] == max(v[1] for v in eligible if v[2] == fewest)
 
 
 def test_starts_lie_in_the_step_window(houses, results, params):
