@@ -230,8 +230,10 @@ def find_goal(house_sim: HouseSim, target: HouseObject, n_candidates: int,
     """The candidate pose (facing the target's quantised bearing) whose frame shows the most
     target pixels, at least `min_pixels` (and the simulator's visibility threshold), among the
     frames that cut the target at the fewest of their four edges: an uncut view wins whenever a
-    candidate has one, and a target touching one edge wins over one filling the frame. Ties go
-    to the nearer candidate. Also returns the most target pixels any candidate showed."""
+    candidate has one, and a target touching one edge wins over one spanning the frame. A frame
+    the target touches at all four edges is no view of it (the camera faces its side) and never
+    chosen. Ties go to the nearer candidate. Also returns the most target pixels any candidate
+    showed."""
     grid = house_sim.grid
     target_xz = (target.position.x, target.position.z)
     max_distance = house_sim.sim.visibility_distance_m
@@ -243,7 +245,7 @@ def find_goal(house_sim: HouseSim, target: HouseObject, n_candidates: int,
         frame, pixels, edges = house_sim.target_view(target.id,
                                                      house_sim.pose_of(i, j, heading))
         most = max(most, pixels)
-        if pixels < threshold:
+        if pixels < threshold or edges == 4:
             continue
         if best is None or (best[4], -best[3]) > (edges, -pixels):
             best = ((i, j), heading, frame, pixels, edges)
@@ -369,7 +371,8 @@ def episode_for_target(
                                            params.goal_candidates))
         detail = (f"{target.name!r}: none of the {n_cells} nearest reachable cells within "
                   f"{house_sim.sim.visibility_distance_m} m shows it on "
-                  f"{params.min_target_pixels} pixels (at most {most})")
+                  f"{params.min_target_pixels} pixels without it spanning the frame (the most "
+                  f"any showed: {most})")
         rejection = _rejection(target_ref, house, "no_visible_goal", detail, episode_id)
         return None, [], [rejection], None
     reachable = house_sim.grid.reachable

@@ -187,7 +187,8 @@ def test_every_action_is_explained_and_episodes_open_with_a_move(houses, results
 
 def test_done_frames_are_the_best_view(houses, results, params):
     """The Done pose is the candidate showing the most target pixels among those cutting the
-    target at the fewest frame edges (uncut first), at least episodes.min_target_pixels."""
+    target at the fewest frame edges (uncut first, never all four), at least
+    episodes.min_target_pixels."""
     from pipeline.planning import heading_towards
 
     house, grid = houses[0]
@@ -206,7 +207,8 @@ def test_done_frames_are_the_best_view(houses, results, params):
             chosen = next(v for v in views if v[0] == grid.cell_of(episode.goal.x, episode.goal.z))
             assert chosen[1] >= params.episodes.min_target_pixels
             assert chosen[1] == results[0].done_target_pixels[k]
-            eligible = [v for v in views if v[1] >= params.episodes.min_target_pixels]
+            eligible = [v for v in views if v[1] >= params.episodes.min_target_pixels
+                        and v[2] < 4]
             fewest = min(v[2] for v in eligible)
             assert chosen[2] == fewest
             assert chosen[1] == max(v[1] for v in eligible if v[2] == fewest)
