@@ -490,7 +490,9 @@ def test_a_failed_replay_is_resampled_and_kept(houses, params, monkeypatch):
     assert len(failed) == 1 and failed[0].related_id == f"{house.house_id}-ep0"
     assert failed[0].item_id.endswith("/try0")
     assert len(result.episodes) == result.wanted
-    assert result.episodes[0].start == calls[1]  # the episode starts where the retry started
+    # the episode starts where a retry started (a retry's replay may fail in turn, e.g. when its
+    # start already sees the target, so not necessarily the first retry)
+    assert result.episodes[0].start in calls[1:]
 
 
 def test_nothing_that_fails_replay_reaches_the_dataset(houses, monkeypatch):
