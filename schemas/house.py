@@ -153,6 +153,8 @@ class PlannerSource(Part):
     floor_plan_from_model: bool = False  # False: the catalogue's floor plan
     doors_model: list[str] = []  # "room-0|room-1": interior doors where the model put them
     doors_fallback: list[str] = []  # doors the catalogue placed (or added to join all rooms)
+    windows_model: list[str] = []  # rooms whose window count the model chose
+    windows_fallback: list[str] = []
     materials_model: list[str] = []
     materials_fallback: list[str] = []
     objects_model: list[str] = []  # rooms furnished with the model's objects

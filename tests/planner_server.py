@@ -60,6 +60,8 @@ def make_responder(scenario_of=by_hash):
             return sleep(TIMEOUT_SLEEP_S)
         if scenario == "malformed":
             return '{"rooms": [{"room": "room-0", "floor": oak'  # cut off, not JSON
+        if "plan, windows" in prompt:
+            return json.dumps(_windows(scenario, rooms))
         if "plan, doors" in prompt:
             return json.dumps(_doors(scenario, prompt))
         if "plan, floor plan" in prompt:
@@ -93,6 +95,17 @@ def _doors(scenario: str, prompt: str) -> dict:
     if scenario == "partial":
         doors = doors[:1] + [{"between": ["room-0"]}]
     return {"doors": doors}
+
+
+def _windows(scenario: str, rooms: list[str]) -> dict:
+    out = [{"room": r, "count": 1} for r in rooms]
+    if scenario == "absurd":
+        out[0]["count"] = 50
+    if scenario == "partial":
+        out = out[:1]
+    if scenario == "unknown_rooms":
+        out.append({"room": "room-ballroom", "count": 3})
+    return {"windows": out}
 
 
 def _materials(scenario: str, rooms: list[str]) -> dict:

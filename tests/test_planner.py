@@ -55,14 +55,17 @@ def _planned(rejections: list[Rejection]) -> dict[str, list[str]]:
 def test_a_good_answer_furnishes_the_house_with_the_models_objects(tmp_path):
     with running_server(make_responder(lambda _: "good")) as server:
         house, rejections = _build(_params(server, tmp_path))
-        assert len(server.requests) == 5  # floor plan, doors, materials, objects, constraints
+        assert len(server.requests) == 6  # plan, doors, windows, materials, objects, constraints
     assert house is not None and house.planner is not None
+    rooms = [r.id for r in house.rooms]
     assert house.planner.floor_plan_from_model
     assert [r.room_type for r in house.rooms] == [SCENE, "storage room"]
     xs = sorted({p.x for r in house.rooms for p in r.floor_polygon})
     assert xs == [0.0, 5.0, 8.5]  # the model's rectangles
     assert house.planner.doors_model == ["room-0|room-1"] and not house.planner.doors_fallback
-    rooms = [r.id for r in house.rooms]
+    assert house.planner.windows_model == rooms
+    per_room = [sum(w.room_id == r for w in house.windows) for r in rooms]
+    assert all(n <= 1 for n in per_room) and sum(per_room) >= 1  # the model's one per room
     assert house.planner.objects_model == rooms and house.planner.materials_model == rooms
     assert {r.floor_material for r in house.rooms} == {"walnut"}
     assert all(r.wall_material.endswith("wood panelling") for r in house.rooms)

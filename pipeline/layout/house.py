@@ -90,9 +90,11 @@ def build_shell(
     rng: np.random.Generator,
     plan: FloorPlan | None = None,
     connect: Callable[[FloorPlan, list[Segment]], list[tuple[str, str]] | None] | None = None,
+    light: Callable[[FloorPlan, list[Segment]], dict[str, int]] | None = None,
 ) -> House:
     """Rooms, walls, doors and windows, no objects yet; `plan`: the planner's floor plan in
-    place of the catalogue's; `connect`: the planner's choice of the rooms doors join."""
+    place of the catalogue's; `connect`: the planner's choice of the rooms doors join; `light`:
+its most windows per room."""
     scene = catalogue.scene(description.scene_type)
     try:
         plan = plan or make_floor_plan(knobs, list(scene.rooms), params, rng)
@@ -101,7 +103,8 @@ def build_shell(
         openings = place_openings(plan, segs, params, rng, knobs.effects.windows,
                                   wide_interior="open_plan" in features,
                                   wide_all="wide_doors" in features,
-                                  connections=connect(plan, segs) if connect else None)
+                                  connections=connect(plan, segs) if connect else None,
+                                  windows_per_room=light(plan, segs) if light else None)
     except PlanError as exc:
         raise HouseInvalid("floor_plan", str(exc)) from None
     rooms = make_rooms(plan, knobs, catalogue.modifiers, rng)
@@ -159,15 +162,21 @@ def build_house(
                     house_id, description.scene_type, description.text,
                     catalogue.scene(description.scene_type), attempt)
             doors: list[tuple[str, str]] = []  # the pairs of rooms the planner's doors join
-            connect = None if planner is None else \
-                _door_chooser(planner, house_id, description, attempt, rejected, doors)
+            windows: dict[str, int] = {}  # the planner's most windows per room
+            connect = light = None
+            if planner is not None:
+                connect = _door_chooser(planner, house_id, description, attempt, rejected, doors)
+                if not knobs.effects.windows.set_by:  # the description says nothing on windows
+                    light = _window_chooser(planner, house_id, description, attempt, rejected,
+                                            windows)
             house = build_shell(description, house_id, split, knobs, catalogue, params, rng,
-                                plan, connect)
+                                plan, connect, light)
             planned = None
             if planner is not None:  # layout.planner: llm
                 outcome = planner.plan(house, catalogue.scene(description.scene_type),
                                        catalogue.modifiers, attempt, knobs.floor is not None,
-                                       knobs.wall_finish is not None, plan is not None, doors)
+                                       knobs.wall_finish is not None, plan is not None, doors,
+                                       windows)
                 rejected = rejected + outcome.rejections
                 source = outcome.house.planner.model_copy(update={"rejected": len(rejected)})
                 house = outcome.house.model_copy(update={"planner": source})
@@ -200,6 +209,18 @@ def _door_chooser(planner: Planner, house_id: str, description: Description, att
         doors.extend(found or [])
         return found
     return connect
+
+
+def _window_chooser(planner: Planner, house_id: str, description: Description, attempt: int,
+                    rejected: list[Rejection], windows: dict[str, int],
+                    ) -> Callable[[FloorPlan, list[Segment]], dict[str, int]]:
+    """build_shell's `light`: asks the planner, keeps its rejections and counts."""
+    def light(plan: FloorPlan, segs: list[Segment]) -> dict[str, int]:
+        found, why = planner.windows(house_id, description, plan, segs, attempt)
+        rejected.extend(why)
+        windows.update(found)
+        return found
+    return light
 
 
 def _model_may_plan_floor(knobs: LayoutKnobs, attempt: int, params: LayoutParams) -> bool:

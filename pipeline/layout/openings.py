@@ -234,11 +234,13 @@ def place_openings(
     wide_interior: bool = False,
     wide_all: bool = False,
     connections: list[tuple[str, str]] | None = None,
+    windows_per_room: dict[str, int] | None = None,
 ) -> Openings:
     """Doors (double width between rooms with `wide_interior`, everywhere with `wide_all`, where
     the wall takes one) and windows as `windows` plans them. `connections`: the pairs of rooms
     (keys of `door_pairs`) the layout planner joined, in place of the random tree; the rooms
-    they leave apart are joined as the tree would."""
+    they leave apart are joined as the tree would. `windows_per_room`: the most windows the
+    planner wants in a room (0: none); rooms it leaves out follow `windows`."""
     out = Openings()
     partners = _partners(segs)
     pairs = _door_pairs(plan, segs)
@@ -249,7 +251,7 @@ def place_openings(
         width = _door_width(seg, rng, wide_interior or wide_all)
         _add_door(out, seg, partners[seg.id], width, _random_offset(seg, width, rng), params)
     _exterior_door(out, plan, segs, params, rng, wide_all)
-    _windows(out, segs, params, rng, windows or WindowPlan())
+    _windows(out, segs, params, rng, windows or WindowPlan(), windows_per_room or {})
     return out
 
 
@@ -313,9 +315,12 @@ def _windows(
     params: LayoutParams,
     rng: np.random.Generator,
     plan: WindowPlan,
+    per_room: dict[str, int] | None = None,
 ) -> None:
     """Windows on the exterior walls: none, exactly one, at most one per room ("few"), the
-    usual density, or one per MANY_WINDOWS_EVERY_M of wall ("many")."""
+    usual density, or one per MANY_WINDOWS_EVERY_M of wall ("many"); at most `per_room[r]`
+    in room r."""
+    per_room = per_room or {}
     if plan.count == "none":
         return
     sill, top = window_frame(plan, params, rng)
@@ -323,16 +328,21 @@ def _windows(
     if plan.count == "one":
         outside = [outside[int(rng.integers(len(outside)))]] if outside else []
     lit: set[str] = set()
+    placed: dict[str, int] = {}
     for seg in outside:
         tries = 1 if plan.count == "one" else _window_tries(plan, seg, rng)
         for _ in range(tries):
             if plan.count in ("one", "few") and seg.room_id in lit:
+                break
+            cap = per_room.get(seg.room_id)
+            if cap is not None and placed.get(seg.room_id, 0) >= cap:
                 break
             width, win_top = _window_size(plan, seg, sill, top, rng)
             offset = _random_offset(seg, width, rng)
             if out.is_free(seg, offset, width):
                 _add_window(out, seg, width, offset, sill, win_top)
                 lit.add(seg.room_id)
+                placed[seg.room_id] = placed.get(seg.room_id, 0) + 1
 
 
 def _window_size(plan: WindowPlan, seg: Segment, sill: float, top: float,

@@ -24,6 +24,15 @@ class DoorsAnswer(_Strict):
     doors: list[Any]
 
 
+class RoomWindows(_Strict):
+    room: str
+    count: int = Field(ge=0)
+
+
+class WindowsAnswer(_Strict):
+    windows: list[Any]
+
+
 class RoomMaterials(_Strict):
     room: str
     floor: str

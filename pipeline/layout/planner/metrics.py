@@ -6,7 +6,7 @@ from dataclasses import dataclass, field
 
 from schemas.house import House
 
-PARTS = ("floor_plan", "doors", "materials", "objects", "constraints")
+PARTS = ("floor_plan", "doors", "windows", "materials", "objects", "constraints")
 
 
 @dataclass

@@ -25,6 +25,8 @@ from pipeline.layout.planner.answers import (
     PlannedObject,
     RoomMaterials,
     RoomObjects,
+    RoomWindows,
+    WindowsAnswer,
     one_line,
     parse_answer,
 )
@@ -83,7 +85,7 @@ class Planner:
         self.run_seed = run_seed
         self.bounds: Bounds = load_bounds()
         self.templates = {s: Template((PLANNER_DIR / f"{s}.txt").read_text())
-                          for s in ("floor_plan", "doors", "materials", "objects",
+                          for s in ("floor_plan", "doors", "windows", "materials", "objects",
                                     "constraints")}
         self._failed_in_row = 0
 
@@ -150,13 +152,64 @@ class Planner:
                 found.append(key)
         return (found or None), rejections
 
+    def windows(self, house_id: str, description, plan: FloorPlan, segs: list[Segment],
+                attempt: int) -> tuple[dict[str, int], list[Rejection]]:
+        """Step 4: the most windows the model wants per room with outside walls (rooms it
+        leaves out, or gets wrong, keep the catalogue's rules)."""
+        rejections: list[Rejection] = []
+
+        def reject(item: str, reason: str, detail: str, room: str | None = None) -> None:
+            rejections.append(_rejection(house_id, "windows", item, reason, detail, room))
+
+        outside: dict[str, float] = {}
+        for s in segs:
+            if s.neighbor is None:
+                outside[s.room_id] = outside.get(s.room_id, 0.0) + s.length_m
+        rooms = "\n".join(f"- {r.id}: {r.room_type}, {outside.get(r.id, 0.0):g} m outside"
+                           for r in plan.rooms)
+        text = self.templates["windows"].substitute(
+            scene_type=description.scene_type, description=description.text, rooms=rooms,
+            max_windows=self.bounds.max_windows_per_room)
+        try:
+            answer = self.ask(house_id, "windows", attempt, text, WindowsAnswer)
+        except AnswerError as exc:
+            reject("answer", "unusable_answer", f"{exc}; the catalogue places the windows")
+            return {}, rejections
+        known = {r.id for r in plan.rooms}
+        found: dict[str, int] = {}
+        for i, raw in enumerate(answer.windows):
+            try:
+                item = RoomWindows.model_validate(raw)
+            except ValidationError as exc:
+                reject(str(i), "invalid_item", one_line(exc))
+                continue
+            if item.room not in known or item.room in found:
+                reject(str(i), "unknown_room", f"{item.room!r}: not a room of the plan, or "
+                       f"named twice")
+                continue
+            count = item.count
+            if count > 0 and outside.get(item.room, 0.0) == 0.0:
+                reject(str(i), "no_exterior_wall", f"{item.room} has no outside wall for "
+                       f"{count} window(s)", item.room)
+                continue
+            if count > self.bounds.max_windows_per_room:
+                reject(str(i), "count_over_bound", f"{item.room}: {count} windows, repaired "
+                       f"to {self.bounds.max_windows_per_room}", item.room)
+                count = self.bounds.max_windows_per_room
+            found[item.room] = count
+        return found, rejections
+
     def plan(self, house: House, scene: SceneCatalogue, modifiers, attempt: int,
              keep_floor: bool, keep_walls: bool, plan_from_model: bool = False,
-             model_doors: list[tuple[str, str]] | None = None) -> PlanOutcome:
+             model_doors: list[tuple[str, str]] | None = None,
+             model_windows: dict[str, int] | None = None) -> PlanOutcome:
         """`keep_floor`/`keep_walls`: the description names them, so the model may not change
         them (its choice is rejected as contradicting the description)."""
         run = _Run(self, house, scene, modifiers, attempt)
         run.source.floor_plan_from_model = plan_from_model
+        for r in house.rooms:
+            (run.source.windows_model if r.id in (model_windows or {}) else
+             run.source.windows_fallback).append(r.id)
         for d in house.doors:
             if d.room1 is not None:
                 pair = tuple(sorted((d.room0, d.room1)))

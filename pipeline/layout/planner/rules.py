@@ -30,6 +30,7 @@ class Bounds:
     wall_materials: tuple[str, ...]
     where: dict[str, str]
     relations: dict[str, str]
+    max_windows_per_room: int
 
 
 @cache
@@ -46,6 +47,7 @@ def load_bounds(path: Path = BOUNDS_FILE) -> Bounds:
             wall_materials=tuple(str(m) for m in d["wall_materials"]),
             where={str(k): str(v) for k, v in d["where"].items()},
             relations={str(k): str(v) for k, v in d["relations"].items()},
+            max_windows_per_room=int(d["max_windows_per_room"]),
         )
     except (OSError, yaml.YAMLError, KeyError, TypeError, AttributeError, ValueError) as exc:
         raise ValueError(f"{path}: cannot read the planner's bounds: {exc}") from None

@@ -93,3 +93,5 @@ relations:
   facing: facing
   beside: beside
   aligned: aligned
+
+max_windows_per_room: 6
