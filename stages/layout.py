@@ -14,8 +14,9 @@ from pathlib import Path
 from pipeline.checkpoint import Checkpoint
 from pipeline.config import LayoutParams, Params
 from pipeline.io import atomic_dir
+from pipeline.layout.body import Body
 from pipeline.layout.catalogue import CatalogueError, load_catalogue
-from pipeline.layout.house import GridCheck, build_house, house_id_for
+from pipeline.layout.house import build_house, house_id_for
 from pipeline.layout.matching import Matcher, load_matcher
 from pipeline.layout.planner.metrics import PlannerShares
 from pipeline.layout.planner.plan import Planner, PlannerStopped
@@ -35,15 +36,15 @@ ROWS_PER_GROUP = 64  # house_json is large
 
 
 def build_one(
-    item: tuple[str, Description], params: LayoutParams, run_seed: int,
-    grid_check: GridCheck | None = None, assets_dir: str | None = None,
+    item: tuple[str, Description], params: LayoutParams, run_seed: int, body: Body,
+    assets_dir: str | None = None,
 ) -> tuple[HouseRow | None, list[Rejection]]:
     """Per-house work in the pool (top level, so it pickles)."""
     house_id, description = item
     try:
         house, rejected = build_house(
             description, "train", params, run_seed, load_catalogue(), house_id=house_id,
-            grid_check=grid_check, matcher=_matcher(params, assets_dir),
+            body=body, grid_check=True, matcher=_matcher(params, assets_dir),
             planner=_planner(params, run_seed),
         )
     except PlannerStopped as exc:
@@ -87,12 +88,10 @@ def run(params: Params, artifacts: Artifacts) -> dict:
     out = artifacts.stage_dir("houses")
     unsplit = out / "houses.unsplit.parquet"
     items = [(house_id_for(i), d) for i, d in enumerate(descriptions)]
-    grid_check = GridCheck(params.grid.cell_size_m, params.sim.agent_radius_m,
-                           params.sim.agent_height_m, params.grid.min_room_cells,
-                           params.grid.step_over_m)
     assets_dir = str(artifacts.root / "assets")
     matcher = _matcher(params.layout, assets_dir)  # once here: a bad index fails before work
-    fn = partial(build_one, params=params.layout, run_seed=params.seed, grid_check=grid_check,
+    fn = partial(build_one, params=params.layout, run_seed=params.seed,
+                 body=Body.from_params(params),
                  assets_dir=assets_dir)
     checkpoint = Checkpoint.for_stage("layout", params, artifacts)
     rejections: list[Rejection] = []

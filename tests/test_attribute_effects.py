@@ -12,6 +12,7 @@ from shapely.geometry import Point as ShapelyPoint
 
 from pipeline.config import load_params
 from pipeline.describe.vocab import load_vocabulary
+from pipeline.layout.body import Body
 from pipeline.layout.catalogue import load_catalogue
 from pipeline.layout.effects import (
     _all_entries,
@@ -113,8 +114,9 @@ def _build(catalogue, scene: str, attrs: list[tuple[str, str]], index: int = 1,
         category=catalogue.category_of(scene),
         attributes=[Attribute(name=n, value=v) for n, v in attrs], text=f"a {scene}",
         backend="test", model="test", raw_output="")
-    house, _ = build_house(description, "train", load_params().layout, seed, catalogue,
-                           house_id=f"house-{index:06d}")
+    params = load_params()
+    house, _ = build_house(description, "train", params.layout, seed, catalogue,
+                           house_id=f"house-{index:06d}", body=Body.from_params(params))
     assert house is not None
     return house
 

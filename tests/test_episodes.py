@@ -28,6 +28,7 @@ from pipeline.episodes import (
     target_order,
 )
 from pipeline.grid import ReachableGrid, compute_grid
+from pipeline.layout.body import Body
 from pipeline.layout.catalogue import load_catalogue
 from pipeline.layout.house import build_house
 from pipeline.parquet import iter_sharded_records, read_records, write_records
@@ -81,7 +82,7 @@ def build_houses(params: Params) -> list[House]:
             text=f"a small {scene_type}", backend="test", model="test", raw_output="",
         )
         house, _ = build_house(description, split, params.layout, params.seed, catalogue,
-                               house_id=f"house-{k:06d}")
+                               house_id=f"house-{k:06d}", body=Body.from_params(params))
         assert house is not None, f"the layout code built no {scene_type}"
         houses.append(house)
     return houses

@@ -9,7 +9,7 @@ import re
 import pytest
 from PIL import Image as PILImage
 
-from pipeline.config import LLMParams, Params, ParamsError, parse_params
+from pipeline.config import LLMParams, Params, ParamsError, load_params, parse_params
 from pipeline.evaluate.agents import (
     Decision,
     EvalError,
@@ -325,7 +325,7 @@ def test_bad_inputs_are_named(dataset, tmp_path):
 def test_the_instruction_never_shows_the_current_action(dataset):
     artifacts, _ = dataset
     episode = read_records(artifacts.episodes / "episodes.parquet", Episode)[0]
-    builder = SampleBuilder("cot", 8, 4)
+    builder = SampleBuilder("cot", 8, 4, load_params().sim.step_m)
 
     def steps(current_action: str) -> list[Step]:
         return [Step(episode_id=episode.episode_id, house_id=episode.house_id, split="valid",

@@ -15,7 +15,8 @@ from shapely.geometry import Point as ShapelyPoint
 from shapely.geometry import Polygon, box
 from shapely.ops import unary_union
 
-from pipeline.config import LayoutParams
+from pipeline.config import LayoutParams, load_params, parse_params
+from pipeline.layout.body import Body
 from pipeline.layout.effects import Effects
 from pipeline.layout.furnish import furnish, furnish_room, make_items
 from pipeline.layout.meshes import object_mesh, support_surfaces
@@ -243,6 +244,7 @@ def l_shaped_house() -> House:
 
 
 PARAMS = LayoutParams()
+BODY = Body.from_params(load_params())
 
 
 # ----- independent checks -------------------------------------------------------------------
@@ -343,21 +345,24 @@ def assert_coverage(house: House, objects: list[HouseObject], limit: float) -> N
         assert used <= limit * area + 1e-6, room.id
 
 
-def assert_floor_connected(house: House, objects: list[HouseObject]) -> None:
-    """For each room: the agent's free floor around every door is one and the same piece."""
-    blockers = unary_union([footprint(o).buffer(AGENT_R) for o in objects if bottom(o) < 1.8])
+def assert_floor_connected(house: House, objects: list[HouseObject],
+                           radius: float = AGENT_R) -> None:
+    """For each room: the free floor of an agent of `radius` around every door is one and the
+    same piece."""
+    blockers = unary_union([footprint(o).buffer(radius) for o in objects if bottom(o) < 1.8])
+    probe_m = T / 2 + radius + 0.05
     for room in house.rooms:
         poly = Polygon([(p.x, p.z) for p in room.floor_polygon])
-        free = poly.buffer(-(T / 2 + AGENT_R), join_style="mitre").difference(blockers)
+        free = poly.buffer(-(T / 2 + radius), join_style="mitre").difference(blockers)
         parts = list(getattr(free, "geoms", [free]))
         homes = set()
         for door in house.doors:
             if room.id not in (door.room0, door.room1):
                 continue
             x, z = door.position.x, door.position.z
-            probe = next(ShapelyPoint(x + dx * 0.3, z + dz * 0.3)
+            probe = next(ShapelyPoint(x + dx * probe_m, z + dz * probe_m)
                          for dx, dz in ((0, 1), (0, -1), (1, 0), (-1, 0))
-                         if poly.contains(ShapelyPoint(x + dx * 0.3, z + dz * 0.3)))
+                         if poly.contains(ShapelyPoint(x + dx * probe_m, z + dz * probe_m)))
             home = [k for k, p in enumerate(parts) if p.intersects(probe)]
             assert home, f"{door.id} blocked in {room.id}"
             homes.add(home[0])
@@ -381,8 +386,8 @@ def assert_valid(house: House, objects: list[HouseObject], rejections) -> None:
 
 
 def run(house: House, seed: int = 0, knobs: Knobs | None = None, params=PARAMS,
-        catalogue=CATALOGUE):
-    return furnish(house, knobs or Knobs(), catalogue, np.random.default_rng(seed), params)
+        catalogue=CATALOGUE, body: Body = BODY):
+    return furnish(house, knobs or Knobs(), catalogue, np.random.default_rng(seed), params, body)
 
 
 # ----- tests on the hand-made houses ------------------------------------------------------------
@@ -450,16 +455,32 @@ def test_named_objects_are_included_in_the_main_room():
             assert any(o.object_type == t and o.room_id == "room-0" for o in objects), (seed, t)
 
 
+def test_the_agent_radius_param_spaces_the_furniture():
+    """sim.agent_radius_m reaches placement: furnished for a 0.3 m agent, the room's free floor
+    is one piece for that agent; furnished for the default 0.2 m, the same room is not."""
+    wide = Body.from_params(parse_params({"sim": {"agent_radius_m": 0.3}}))
+    assert wide.agent_radius_m == 0.3 and BODY.agent_radius_m == AGENT_R
+    house = l_shaped_house()
+    for seed in (0, 1):
+        objects, _ = run(house, seed, body=wide)
+        assert len(objects) >= 20
+        assert_floor_connected(house, objects, radius=0.3)
+        narrow, _ = run(house, seed)
+        assert_floor_connected(house, narrow)
+        with pytest.raises(AssertionError, match="unreachable free floor"):
+            assert_floor_connected(house, narrow, radius=0.3)
+
+
 def test_every_selected_object_is_placed_or_rejected():
     house = two_room_house()
     rng = np.random.default_rng(5)
     namer = Namer(CATALOGUE.modifiers, None, [], [])
-    picks = select_objects(house, SHOP, [], rng, PARAMS)
+    picks = select_objects(house, SHOP, [], rng, PARAMS, BODY.step_over_m)
     for room in house.rooms:
         expected = {i.id for i in make_items(room, picks[room.id], namer,
                                              np.random.default_rng(9))}
         placed, rejected = furnish_room(house, room, picks[room.id], namer,
-                                        np.random.default_rng(9), PARAMS)
+                                        np.random.default_rng(9), PARAMS, BODY)
         got = [o.id for o in placed] + [r.item_id for r in rejected]
         assert sorted(got) == sorted(expected)
 
@@ -636,7 +657,7 @@ def test_real_catalogue_houses_are_valid(real_catalogue, scene_type):
     scene = real_catalogue.scene(scene_type)
     named = [o.type for o in scene.objects if o.placement == "floor_wall"][:1]
     knobs = knobs.__class__(**{**knobs.__dict__, "named_objects": named})
-    objects, rejections = furnish(house, knobs, real_catalogue, rng, PARAMS)
+    objects, rejections = furnish(house, knobs, real_catalogue, rng, PARAMS, BODY)
     assert len(objects) >= 15
     assert len({o.object_type for o in objects}) >= 8
     assert all(any(o.object_type == t for o in objects) for t in named)

@@ -443,13 +443,16 @@ def test_grid_picture_puts_dots_on_the_cells():
 
 def test_layout_redoes_a_house_by_the_grid_stage_rule_and_reason():
     from pipeline.grid import grid_rejection
-    from pipeline.layout.house import GridCheck, HouseInvalid
+    from pipeline.layout.body import Body
+    from pipeline.layout.house import HouseInvalid, verify_grid
 
+    body = Body(agent_radius_m=0.2, agent_height_m=1.8, step_over_m=0.05, cell_size_m=CELL,
+                min_room_cells=4)
     closed = _stage_houses()[1]
     _, stats = compute_grid(closed, CELL, 0.2, 1.8, 0.05)
     rule = grid_rejection(stats, min_room_cells=4)
     assert rule is not None and rule.reason == "room_too_few_cells"
     with pytest.raises(HouseInvalid) as caught:
-        GridCheck(CELL, 0.2, 1.8, 4, 0.05).verify(closed)
+        verify_grid(closed, body)
     assert caught.value.invalid.reason == rule.reason and caught.value.invalid.detail == rule.detail
-    GridCheck(CELL, 0.2, 1.8, 4, 0.05).verify(_stage_houses()[2])  # a usable house passes
+    verify_grid(_stage_houses()[2], body)  # a usable house passes

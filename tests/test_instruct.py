@@ -5,6 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from pipeline.config import load_params
 from pipeline.grid import ReachableGrid
 from pipeline.instruct.build import SampleBuilder, UnexplainableStep, axis_diff
 from schemas.base import Image
@@ -93,7 +94,8 @@ def answer(sample) -> str:
 
 
 def builder(variant: str = "cot") -> SampleBuilder:
-    return SampleBuilder(variant=variant, history_steps=8, history_images=4)
+    return SampleBuilder(variant=variant, history_steps=8, history_images=4,
+                         step_m=load_params().sim.step_m)
 
 
 def test_move_and_done_reproduce_the_paper() -> None:

@@ -11,8 +11,9 @@ import trimesh
 import yaml
 from shapely.geometry import Polygon
 
-from pipeline.config import LayoutParams, SplitParams
+from pipeline.config import LayoutParams, SplitParams, load_params
 from pipeline.geometry import object_footprint as footprint
+from pipeline.layout.body import Body
 from pipeline.layout.catalogue import Catalogue, CategoryEntry, Modifiers, SceneTypeIndex
 from pipeline.layout.floorplan import GRID_M, room_count_distribution
 from pipeline.layout.house import (
@@ -34,6 +35,7 @@ from schemas.description import Attribute, Description
 from schemas.house import House, HouseObject, Vec3, Wall
 
 PARAMS = LayoutParams()
+BODY = Body.from_params(load_params())
 
 OBJECTS = [
     ("desktop computer", "on_surface"),
@@ -170,7 +172,7 @@ def test_rooms_connected_through_doors_with_an_entrance(shells: list[House]) -> 
         assert connected_rooms(house) == {r.id for r in house.rooms}
         entrances = [d for d in house.doors if d.room1 is None]
         assert entrances and all(d.wall1 is None for d in entrances)
-        check_house(house, PARAMS)  # an empty shell is valid
+        check_house(house, PARAMS, BODY)  # an empty shell is valid
 
 
 # --- openings --------------------------------------------------------------------------------
@@ -327,11 +329,11 @@ def test_check_house_rejects_blocked_doors_and_rooms(shells: list[House]) -> Non
     room, door = house.rooms[0], house.doors[0]
     blocker = _box_object(house, room.id, door.position.x, door.position.z, 1.2, 1.2)
     with pytest.raises(HouseInvalid) as err:
-        check_house(house.model_copy(update={"objects": [blocker]}), PARAMS)
+        check_house(house.model_copy(update={"objects": [blocker]}), PARAMS, BODY)
     assert err.value.invalid.reason == "door_blocked"
 
     # three walls of objects boxing in the doorway's approach point: a pocket of < 5 cells
-    p = approach_point(door, room, PARAMS)
+    p = approach_point(door, room, PARAMS, BODY)
     u = np.array([p.x - door.position.x, p.y - door.position.z])
     u = u / np.linalg.norm(u)
     v = np.array([-u[1], u[0]])
@@ -345,10 +347,10 @@ def test_check_house_rejects_blocked_doors_and_rooms(shells: list[House]) -> Non
         w, d = (along_u, along_v) if abs(u[0]) > 0.5 else (along_v, along_u)
         boxes.append(_box_object(house, room.id, p.x + centre[0], p.y + centre[1], w, d))
     with pytest.raises(HouseInvalid) as err:
-        check_house(house.model_copy(update={"objects": boxes}), PARAMS)
+        check_house(house.model_copy(update={"objects": boxes}), PARAMS, BODY)
     assert err.value.invalid.reason == "room_blocked"
     # without the far wall the pocket opens onto the room
-    check_house(house.model_copy(update={"objects": boxes[1:]}), PARAMS)
+    check_house(house.model_copy(update={"objects": boxes[1:]}), PARAMS, BODY)
 
 
 def test_footprint_turns_with_yaw(shells: list[House]) -> None:

@@ -9,6 +9,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from pipeline.layout.body import Body
 from pipeline.layout.catalogue import load_catalogue
 from pipeline.layout.floorplan import FloorPlan, PlanRoom, rectangle, segments
 from pipeline.layout.house import build_house
@@ -41,7 +42,7 @@ def _build(params, text: str = "a cosy art studio"):
                     model="test", raw_output="")
     planner = Planner(make_backend(params.layout.llm), params.layout, params.seed)
     return build_house(d, "train", params.layout, params.seed, cat, house_id="house-000001",
-                       planner=planner)
+                       body=Body.from_params(params), planner=planner)
 
 
 def _planned(rejections: list[Rejection]) -> dict[str, list[str]]:

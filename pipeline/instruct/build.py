@@ -125,7 +125,7 @@ def classify(episode: Episode, steps: Sequence[Step], index: int,
 
 class SampleBuilder:
     def __init__(self, variant: str, history_steps: int, history_images: int,
-                 step_m: float = 0.25, templates: Templates | None = None) -> None:
+                 step_m: float, templates: Templates | None = None) -> None:
         self.variant = variant
         self.history_steps = history_steps
         self.history_images = history_images

@@ -12,6 +12,7 @@ from typing import Any
 import numpy as np
 
 from pipeline.config import LayoutParams
+from pipeline.layout.body import Body
 from pipeline.layout.catalogue import Catalogue
 from pipeline.layout.effects import (
     find_entry,
@@ -46,13 +47,14 @@ FRONT_RESERVE_GAP_M = 0.5  # reserved in front of a target: its dependant's dept
 
 
 def furnish(house: House, knobs: LayoutKnobs, catalogue: Catalogue, rng: np.random.Generator,
-            params: LayoutParams, matcher: Matcher | None = None,
+            params: LayoutParams, body: Body, matcher: Matcher | None = None,
             planned: dict[str, list[Pick]] | None = None,
             ) -> tuple[list[HouseObject], list[Rejection]]:
     """The house's objects, and a Rejection for each selected object that could not be
-    placed. Uses the knobs' style, materials, colours and named objects; `matcher`: the
-    library models objects are drawn with (None: procedural shapes only); `planned`: room id
-    -> the language-model planner's objects, in place of the catalogue's for those rooms."""
+    placed, spaced for the agent `body`. Uses the knobs' style, materials, colours and named
+    objects; `matcher`: the library models objects are drawn with (None: procedural shapes
+    only); `planned`: room id -> the language-model planner's objects, in place of the
+    catalogue's for those rooms."""
     if house.objects:
         raise ValueError(f"house {house.house_id}: furnish expects a house without objects")
     scene = catalogue.scene(house.scene_type)
@@ -72,12 +74,14 @@ def furnish(house: House, knobs: LayoutKnobs, catalogue: Catalogue, rng: np.rand
         entries.append(entry)
         seat = frozenset({entry.type})
     fixtures = frozenset(knobs.effects.fixtures)  # light fixtures light every room
-    picks = select_objects(house, scene, named, rng, params, extra, entries, seat, fixtures)
+    picks = select_objects(house, scene, named, rng, params, body.step_over_m, extra, entries,
+                           seat, fixtures)
     picks.update(planned or {})  # after the draw, so the catalogue's rooms draw the same
     objects: list[HouseObject] = []
     rejections: list[Rejection] = []
     for room in house.rooms:
-        placed, rejected = furnish_room(house, room, picks[room.id], namer, rng, params, matcher)
+        placed, rejected = furnish_room(house, room, picks[room.id], namer, rng, params, body,
+                                         matcher)
         objects += placed
         rejections += rejected
     return objects, rejections
@@ -95,15 +99,15 @@ def _storage_objects(house: House, scene: Any,
 
 
 def furnish_room(house: House, room: Room, picks: list[Pick], namer: Namer,
-                 rng: np.random.Generator, params: LayoutParams,
+                 rng: np.random.Generator, params: LayoutParams, body: Body,
                  matcher: Matcher | None = None,
                  ) -> tuple[list[HouseObject], list[Rejection]]:
     """One room's objects and rejections."""
-    space = room_space(house, room, params.wall_height_m)
+    space = room_space(house, room, params.wall_height_m, body)
     state = new_state(space, params.max_floor_coverage)
     items = make_items(room, picks, namer, rng, matcher)
     rejections = []
-    for item, placer in placement_order(items):
+    for item, placer in placement_order(items, body.step_over_m):
         result = placer(state, item, rng)
         if isinstance(result, Failure):
             rejections.append(Rejection(
@@ -176,7 +180,7 @@ def _relation_depth(entry: CatalogueObject, present: dict[str, CatalogueObject])
     return depth
 
 
-def placement_order(items: list[Item]) -> list[tuple[Item, Placer]]:
+def placement_order(items: list[Item], step_over_m: float) -> list[tuple[Item, Placer]]:
     """Floor objects (relation targets before the objects related to them, then named, then
     large first), wall objects (named, then wide first), small objects (named first, one of
     each type per round so a shortage of surface spreads over the types)."""
@@ -186,7 +190,7 @@ def placement_order(items: list[Item]) -> list[tuple[Item, Placer]]:
     wall = [i for i in items if i.entry.placement == "wall"]
     small = [i for i in items if i.entry.placement == "on_surface"]
     # rugs go last: they take what floor is left
-    floor.sort(key=lambda i: (is_flat(i.entry), _relation_depth(i.entry, present),
+    floor.sort(key=lambda i: (is_flat(i.entry, step_over_m), _relation_depth(i.entry, present),
                               not i.named, -i.size[0] * i.size[2], i.id))
     wall.sort(key=lambda i: (not i.named, -i.size[0], i.id))
     small = _round_robin(small)

@@ -16,9 +16,9 @@ from shapely.ops import unary_union
 from pipeline.config import LayoutParams
 from pipeline.geometry import object_footprint, room_polygon
 from pipeline.grid import compute_grid, grid_rejection
+from pipeline.layout.body import Body
 from pipeline.layout.effects import make_lighting
 from pipeline.layout.floorplan import (
-    GRID_M,
     FloorPlan,
     PlanError,
     Segment,
@@ -38,30 +38,18 @@ from schemas.house import Door, House, Room
 from schemas.rejection import Rejection
 
 STAGE = "layout"
-AGENT_RADIUS_M = 0.2
-AGENT_HEIGHT_M = 1.8  # objects whose bottom is lower than this block the agent
-MIN_FREE_CELLS = 5  # grid cells (GRID_M apart) of free floor each room needs near its doors
 APPROACH_GAP_M = 0.05  # the door's approach point: this far past the agent's clearance
 
 
-@dataclass(frozen=True)
-class GridCheck:
+def verify_grid(house: House, body: Body) -> None:
     """The grid stage's own rule (pipeline/grid.py grid_rejection), applied while the house can
-    still be redone: every room keeps at least `min_room_cells` cells in the one reachable
+    still be redone: every room keeps at least `body.min_room_cells` cells in the one reachable
     component of the house."""
-
-    cell_size: float
-    agent_radius: float
-    agent_height: float
-    min_room_cells: int
-    step_over: float
-
-    def verify(self, house: House) -> None:
-        _, stats = compute_grid(house, self.cell_size, self.agent_radius, self.agent_height,
-                                self.step_over)
-        unusable = grid_rejection(stats, self.min_room_cells)
-        if unusable is not None:
-            raise HouseInvalid(unusable.reason, unusable.detail)
+    _, stats = compute_grid(house, body.cell_size_m, body.agent_radius_m, body.agent_height_m,
+                            body.step_over_m)
+    unusable = grid_rejection(stats, body.min_room_cells)
+    if unusable is not None:
+        raise HouseInvalid(unusable.reason, unusable.detail)
 
 
 def house_id_for(index: int) -> str:
@@ -136,11 +124,13 @@ def build_house(
     catalogue,
     *,
     house_id: str,
-    grid_check: GridCheck | None = None,
+    body: Body,
+    grid_check: bool = False,
     matcher: Matcher | None = None,
     planner: Planner | None = None,
 ) -> tuple[House | None, list[Rejection]]:
-    """The house, with the objects furnish could not place as rejections; or None and the
+    """The house, furnished for the agent `body` (and, with `grid_check`, passing the grid
+    stage's rule), with the objects furnish could not place as rejections; or None and the
     house's own rejection after `max_house_attempts` failed attempts."""
     if description.scene_type not in catalogue.scene_types():
         return None, [
@@ -181,16 +171,17 @@ def build_house(
                 source = outcome.house.planner.model_copy(update={"rejected": len(rejected)})
                 house = outcome.house.model_copy(update={"planner": source})
                 planned = outcome.picks
-            objects, unplaced = furnish(house, knobs, catalogue, rng, params, matcher, planned)
+            objects, unplaced = furnish(house, knobs, catalogue, rng, params, body, matcher,
+                                        planned)
             rejected = rejected + unplaced
             house = house.model_copy(update={"objects": objects})
             if matcher is not None and matcher.openings:
                 house = with_opening_models(house, matcher.library, matcher.max_stretch)
             house = house.model_copy(
                 update={"realised_attributes": realised_attributes(house, knobs, params)})
-            check_house(house, params)
-            if grid_check is not None:
-                grid_check.verify(house)
+            check_house(house, params, body)
+            if grid_check:
+                verify_grid(house, body)
         except HouseInvalid as exc:
             failures.append(exc.invalid)
             continue
@@ -246,18 +237,20 @@ def _reject(house_id: str, description: Description, reason: str, detail: str) -
 # --- validity --------------------------------------------------------------------------------
 
 
-def check_house(house: House, params: LayoutParams) -> None:
+def check_house(house: House, params: LayoutParams, body: Body) -> None:
     """Raise HouseInvalid unless the rooms are connected through doors, a door leads outside,
-    and every room keeps free floor (for an agent of AGENT_RADIUS_M) joining all its doors."""
+    and every room keeps free floor (for the agent `body`) joining all its doors."""
     if not any(d.room1 is None for d in house.doors):
         raise HouseInvalid("no_exterior_door", "no door leads outside")
     unreached = sorted(set(r.id for r in house.rooms) - connected_rooms(house))
     if unreached:
         raise HouseInvalid("rooms_disconnected", f"no door path to {', '.join(unreached)}")
-    blockers = [o for o in house.objects if o.position.y - o.size.y / 2 < AGENT_HEIGHT_M]
-    obstacles = unary_union([object_footprint(o).buffer(AGENT_RADIUS_M, 4) for o in blockers])
+    blockers = [o for o in house.objects
+                if o.position.y - o.size.y / 2 < body.agent_height_m]
+    obstacles = unary_union([object_footprint(o).buffer(body.agent_radius_m, 4)
+                             for o in blockers])
     for room in house.rooms:
-        _check_room(room, house.doors, obstacles, params)
+        _check_room(room, house.doors, obstacles, params, body)
 
 
 def connected_rooms(house: House) -> set[str]:
@@ -278,18 +271,18 @@ def connected_rooms(house: House) -> set[str]:
     return seen
 
 
-def free_floor(room: Room, obstacles, params: LayoutParams):
+def free_floor(room: Room, obstacles, params: LayoutParams, body: Body):
     """Where the agent's centre may stand in the room: the floor shrunk by the walls' half
     thickness and the agent's radius, minus the obstacles grown by the radius."""
     polygon = room_polygon(room)
-    inset = params.wall_thickness_m / 2 + AGENT_RADIUS_M - 1e-6
+    inset = params.wall_thickness_m / 2 + body.agent_radius_m - 1e-6
     return polygon.buffer(-inset, join_style="mitre").difference(obstacles)
 
 
-def approach_point(door: Door, room: Room, params: LayoutParams) -> ShapelyPoint:
+def approach_point(door: Door, room: Room, params: LayoutParams, body: Body) -> ShapelyPoint:
     """A point just inside `room` in front of the door, where the agent stands to go through."""
     polygon = room_polygon(room)
-    depth = params.wall_thickness_m / 2 + AGENT_RADIUS_M + APPROACH_GAP_M
+    depth = params.wall_thickness_m / 2 + body.agent_radius_m + APPROACH_GAP_M
     x, z = door.position.x, door.position.z
     for dx, dz in ((0, 1), (0, -1), (1, 0), (-1, 0)):
         p = ShapelyPoint(x + dx * depth, z + dz * depth)
@@ -298,33 +291,34 @@ def approach_point(door: Door, room: Room, params: LayoutParams) -> ShapelyPoint
     raise HouseInvalid("door_misplaced", f"{door.id} is not on a wall of {room.id}")
 
 
-def _check_room(room: Room, doors: list[Door], obstacles, params: LayoutParams) -> None:
-    free = free_floor(room, obstacles, params)
+def _check_room(room: Room, doors: list[Door], obstacles, params: LayoutParams,
+                body: Body) -> None:
+    free = free_floor(room, obstacles, params, body)
     parts = list(getattr(free, "geoms", [free]))
     mine = [d for d in doors if room.id in (d.room0, d.room1)]
     if not mine:
         raise HouseInvalid("room_without_door", f"{room.id} has no door")
     homes = set()
     for door in mine:
-        p = approach_point(door, room, params)
+        p = approach_point(door, room, params, body)
         home = [i for i, part in enumerate(parts) if part.intersects(p)]
         if not home:
             raise HouseInvalid("door_blocked", f"{door.id} is blocked inside {room.id}")
         homes.add(home[0])
     if len(homes) > 1:
         raise HouseInvalid("room_split", f"objects cut {room.id} between its doors")
-    cells = grid_cells_in(parts[homes.pop()])
-    if cells < MIN_FREE_CELLS:
+    cells = grid_cells_in(parts[homes.pop()], body.cell_size_m)
+    if cells < body.min_room_cells:
         raise HouseInvalid("room_blocked", f"{room.id} has {cells} free cells near its doors")
 
 
-def grid_cells_in(area) -> int:
-    """How many grid points (multiples of GRID_M) lie in the area, boundary included."""
+def grid_cells_in(area, cell_m: float) -> int:
+    """How many grid points (multiples of `cell_m`) lie in the area, boundary included."""
     if area.is_empty:
         return 0
     x0, z0, x1, z1 = area.bounds
-    xs = np.arange(np.ceil(x0 / GRID_M - 1e-9), np.floor(x1 / GRID_M + 1e-9) + 1) * GRID_M
-    zs = np.arange(np.ceil(z0 / GRID_M - 1e-9), np.floor(z1 / GRID_M + 1e-9) + 1) * GRID_M
+    xs = np.arange(np.ceil(x0 / cell_m - 1e-9), np.floor(x1 / cell_m + 1e-9) + 1) * cell_m
+    zs = np.arange(np.ceil(z0 / cell_m - 1e-9), np.floor(z1 / cell_m + 1e-9) + 1) * cell_m
     if len(xs) == 0 or len(zs) == 0:
         return 0
     gx, gz = np.meshgrid(xs, zs)

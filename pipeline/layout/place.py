@@ -6,7 +6,7 @@ Hard constraints: inside the room's walls; no 2D footprint overlap (all yaws are
 degrees, so footprints are axis-aligned boxes and the tests are vectorised over candidates); door
 clearance boxes kept free; tall objects not in front of windows; fronts of cabinets, shelves and
 the like kept clear; the floor coverage limit; and the free floor (for an agent of
-AGENT_RADIUS_M, with PATH_MARGIN_M to spare) staying one piece that reaches every door, checked
+the Body's radius, with PATH_MARGIN_M to spare) staying one piece that reaches every door, checked
 with shapely for the chosen pose. Soft constraints, scored: the catalogue relation (around, near,
 far_from, in_front_of, facing, beside, aligned), the placement kind (against a wall, in a corner,
 in the middle), spreading out, and a seeded jitter.
@@ -28,15 +28,14 @@ from shapely.geometry import Polygon, box
 from shapely.geometry.polygon import orient
 
 from pipeline.geometry import room_polygon
+from pipeline.layout.body import Body
 from pipeline.layout.library_models import UnitSurface
 from pipeline.layout.matching import Match
 from pipeline.layout.meshes import Surface, support_surfaces
 from schemas.catalogue import CatalogueObject
 from schemas.house import RGB, House, HouseObject, Room, Vec3
 
-AGENT_RADIUS_M = 0.2
 PATH_MARGIN_M = 0.05  # passages stay at least 2 * (radius + margin) wide
-AGENT_HEIGHT_M = 1.8  # objects whose bottom is below this block the agent
 APPROACH_GAP_M = 0.1  # door approach points: this far past the agent's clearance from the wall
 GAP_M = 0.03  # between floor footprints
 WALL_GAP_M = 0.01  # between a floor object's back and the wall
@@ -49,7 +48,6 @@ WINDOW_DEPTH_M = 0.5  # tall objects stay this far from a window's wall
 WINDOW_SPAN_MARGIN_M = 0.1
 DOOR_SPAN_MARGIN_M = 0.1  # wall objects stay this far from a door's frame
 MIDDLE_MARGIN_M = 0.4  # "in the middle": this far from every wall
-FLAT_M = 0.05  # floor objects at most this tall are walked over (rugs, mats)
 MIN_PART_M2 = 0.0625  # free-floor pieces smaller than one grid cell do not count
 CONNECT_TRIES = 8
 STEP_MAX_M, STEP_MIN_M = 0.25, 0.1
@@ -140,15 +138,16 @@ class RoomSpace:
     approach: list[ShapelyPoint]  # one per door of the room
     ceiling: float
     step: float
+    body: Body
 
 
 # ----- the room's geometry ------------------------------------------------------------------
 
 
-def is_flat(entry: CatalogueObject) -> bool:
+def is_flat(entry: CatalogueObject, step_over_m: float) -> bool:
     """Rugs and mats: walked over, so they do not count toward the floor coverage limit (they
     still may not overlap other objects, and still count as obstacles for connectivity)."""
-    return entry.placement != "on_surface" and entry.size_cm.height[1] / 100 <= FLAT_M
+    return entry.placement != "on_surface" and entry.size_cm.height[1] / 100 <= step_over_m
 
 
 def _polygon(room: Room) -> Polygon:
@@ -214,7 +213,7 @@ def _edge_box(e: Edge, u0: float, u1: float, depth: float, offset: float = 0.0) 
     return np.array([v0, u0, v1, u1])
 
 
-def room_space(house: House, room: Room, wall_height_m: float) -> RoomSpace:
+def room_space(house: House, room: Room, wall_height_m: float, body: Body) -> RoomSpace:
     poly = _polygon(room)
     walls = [w for w in house.walls if w.room_id == room.id]
     inset = max((w.thickness_m for w in walls), default=0.0) / 2  # walls.py: inner face at t/2
@@ -223,11 +222,11 @@ def room_space(house: House, room: Room, wall_height_m: float) -> RoomSpace:
         raise ValueError(f"room {room.id}: no floor left inside its walls")
     edges = _edges(usable, room.id)
     tol = inset + 0.06
-    keep_free, approach = _doors(house, room, poly, edges, inset, tol)
+    keep_free, approach = _doors(house, room, poly, edges, inset, tol, body.agent_radius_m)
     windows, sills = _windows(house, room, edges, tol)
     bx = usable.bounds
     side = max(bx[2] - bx[0], bx[3] - bx[1])
-    walkable = usable.buffer(-AGENT_RADIUS_M, join_style="mitre")
+    walkable = usable.buffer(-body.agent_radius_m, join_style="mitre")
     return RoomSpace(
         room=room, usable=usable, is_rect=abs(usable.area - box(*bx).area) < 1e-9,
         notches=_notches(usable),
@@ -236,15 +235,15 @@ def room_space(house: House, room: Room, wall_height_m: float) -> RoomSpace:
         windows=np.array(windows, float).reshape(-1, 4), window_sills=np.array(sills, float),
         walkable=walkable, approach=approach,
         ceiling=min((w.height_m for w in walls), default=wall_height_m),
-        step=float(np.clip(side / 20, STEP_MIN_M, STEP_MAX_M)),
+        step=float(np.clip(side / 20, STEP_MIN_M, STEP_MAX_M)), body=body,
     )
 
 
 def _doors(house: House, room: Room, poly: Polygon, edges: list[Edge], inset: float,
-           tol: float) -> tuple[list[np.ndarray], list[ShapelyPoint]]:
+           tol: float, agent_radius_m: float) -> tuple[list[np.ndarray], list[ShapelyPoint]]:
     keep_free: list[np.ndarray] = []
     approach: list[ShapelyPoint] = []
-    depth = inset + AGENT_RADIUS_M + APPROACH_GAP_M
+    depth = inset + agent_radius_m + APPROACH_GAP_M
     for door in house.doors:
         if room.id not in (door.room0, door.room1):
             continue
@@ -445,8 +444,9 @@ def _keeps_floor(state: RoomState, b: np.ndarray) -> tuple[bool, tuple[object, o
     footprint b; and the free floor with it, (strict, loose)."""
     space = state.space
     strict, loose = state.free or (space.walkable, space.walkable)
-    grown = _grown(b, AGENT_RADIUS_M + PATH_MARGIN_M)
-    after = (strict.difference(grown), loose.difference(_grown(b, AGENT_RADIUS_M)))
+    radius = space.body.agent_radius_m
+    grown = _grown(b, radius + PATH_MARGIN_M)
+    after = (strict.difference(grown), loose.difference(_grown(b, radius)))
     # an obstacle strictly inside the free floor only punches a hole in it
     if shapely.contains_properly(strict, grown) and not any(grown.intersects(p)
                                                             for p in space.approach):
@@ -470,7 +470,7 @@ def _commit(state: RoomState, item: Item, entry: CatalogueObject, b: np.ndarray,
     state.add(Placed(obj=obj, entry=entry, box=b, y0=y0, y1=y0 + h, surfaces=surfaces))
     if free is not None:
         state.free = free
-    if support == "floor" and not is_flat(entry):
+    if support == "floor" and not is_flat(entry, state.space.body.step_over_m):
         state.coverage_m2 += w * d
         if item.front_depth() > 0:
             zone = _front_zone(b[None, :], np.array([yaw]), item.front_depth())[0]
@@ -684,7 +684,8 @@ def place_floor(state: RoomState, item: Item, rng: np.random.Generator) -> House
     failure = Failure("unplaceable", f"{item.entry.type}: no free floor position fits it")
     for size in sizes:
         w, _, d = size
-        if not is_flat(item.entry) and state.coverage_m2 + w * d > limit + EPS:
+        flat = is_flat(item.entry, space.body.step_over_m)
+        if not flat and state.coverage_m2 + w * d > limit + EPS:
             failure = Failure("coverage_limit",
                               f"{item.entry.type}: the room's floor is {state.coverage_m2:.1f} of "
                               f"{limit:.1f} m2 covered; {w * d:.2f} m2 more would pass the limit")
@@ -916,7 +917,7 @@ def place_wall(state: RoomState, item: Item, rng: np.random.Generator) -> HouseO
                 break
             if best is not None and score[k] <= best[0]:
                 break
-            if y0 >= AGENT_HEIGHT_M:
+            if y0 >= state.space.body.agent_height_m:
                 best = (float(score[k]), int(k), li, None)
                 break
             keeps, merged = _keeps_floor(state, boxes[k])

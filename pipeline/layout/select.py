@@ -42,6 +42,7 @@ class Pick:
 class _Budget:
     floor_m2: float
     wall_m: float
+    step_over_m: float  # floor objects no taller are walked over (place.is_flat)
     surface_m2: float = 0.0
     count: int = 0
     picks: dict[str, Pick] = field(default_factory=dict)
@@ -101,7 +102,7 @@ def borrowed(catalogue: Any, scene_type: str, room_type: str) -> list[CatalogueO
 
 
 def select_objects(house: House, scene: SceneCatalogue, named: list[str],
-                   rng: np.random.Generator, params: LayoutParams,
+                   rng: np.random.Generator, params: LayoutParams, step_over_m: float,
                    extra: dict[str, list[CatalogueObject]] | None = None,
                    named_entries: list[CatalogueObject] | None = None,
                    under_window: frozenset[str] = frozenset(),
@@ -126,7 +127,7 @@ def select_objects(house: House, scene: SceneCatalogue, named: list[str],
             _pool(scene, room.room_type, own)
         target = _target(room, params, rng) + (deficit if room.id == main.id else 0)
         picks = _select_room(room, pool, named_scene, named_by_room[room.id], target, rng,
-                             params)
+                             params, step_over_m)
         deficit += max(0, target - sum(p.count for p in picks))
         out[room.id] = picks
     return {room.id: out[room.id] for room in house.rooms}
@@ -169,12 +170,12 @@ def _perimeter(room: Room) -> float:
 
 def _select_room(room: Room, pool: list[CatalogueObject], scene: SceneCatalogue,
                  named: list[str], target: int, rng: np.random.Generator,
-                 params: LayoutParams) -> list[Pick]:
+                 params: LayoutParams, step_over_m: float) -> list[Pick]:
     area = room_area(room)
     # the types the description names come on top of the room's own share
     n_types = int(np.clip(round(area * TYPES_PER_M2), MIN_TYPES, MAX_TYPES)) + len(named)
     budget = _Budget(floor_m2=area * params.max_floor_coverage * FLOOR_BUDGET_SHARE,
-                     wall_m=_perimeter(room) * WALL_BUDGET_SHARE)
+                     wall_m=_perimeter(room) * WALL_BUDGET_SHARE, step_over_m=step_over_m)
     by_type = {o.type: o for o in scene.objects}
     for t in named:
         _add_named(by_type[t], pool, budget, rng)
@@ -223,7 +224,7 @@ def _take(budget: _Budget, entry: CatalogueObject, count: int, named: bool = Fal
         budget.surface_m2 -= count * _footprint(entry)
     elif entry.placement == "wall":
         budget.wall_m -= count * _mean_m(entry.size_cm.width)
-    elif not is_flat(entry):
+    elif not is_flat(entry, budget.step_over_m):
         budget.floor_m2 -= count * _footprint(entry)
     if entry.holds:
         budget.surface_m2 += count * _surface_area(entry) * SURFACE_SHARE
@@ -235,7 +236,7 @@ def _fit_count(entry: CatalogueObject, count: int, budget: _Budget) -> int:
         left, each = budget.surface_m2, _footprint(entry)
     elif entry.placement == "wall":
         left, each = budget.wall_m, _mean_m(entry.size_cm.width)
-    elif is_flat(entry):
+    elif is_flat(entry, budget.step_over_m):
         return count
     else:
         left, each = budget.floor_m2, _footprint(entry)
