@@ -328,7 +328,7 @@ class GridRejection:
 def grid_rejection(stats: GridStats, min_room_cells: int) -> GridRejection | None:
     """Why a grid is unusable, or None: no reachable cell at all, or a room keeps fewer than
     `min_room_cells` cells in the kept component. The grid stage rejects such a house and
-    layout redoes it while it still can (pipeline/layout/house.py GridCheck)."""
+    layout redoes it while it still can (pipeline/layout/house.py verify_grid)."""
     if stats.n_reachable == 0:
         return GridRejection("no_reachable_cells", "no cell is reachable")
     small = {r: n for r, n in stats.cells_per_room.items() if n < min_room_cells}
