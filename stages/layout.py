@@ -30,6 +30,7 @@ from pipeline.progress import track, write_metrics
 from schemas.description import Description
 from schemas.house import HouseRow
 from schemas.rejection import Rejection
+from schemas.vocab import TRAIN
 from stages.common import StageError, run_stage
 
 ROWS_PER_GROUP = 64  # house_json is large
@@ -39,11 +40,12 @@ def build_one(
     item: tuple[str, Description], params: LayoutParams, run_seed: int, body: Body,
     assets_dir: str | None = None,
 ) -> tuple[HouseRow | None, list[Rejection]]:
-    """Per-house work in the pool (top level, so it pickles)."""
+    """Per-house work in the pool (top level, so it pickles); the split is a placeholder until
+    assign_splits, which needs every house built."""
     house_id, description = item
     try:
         house, rejected = build_house(
-            description, "train", params, run_seed, load_catalogue(), house_id=house_id,
+            description, TRAIN, params, run_seed, load_catalogue(), house_id=house_id,
             body=body, grid_check=True, matcher=_matcher(params, assets_dir),
             planner=_planner(params, run_seed),
         )
