@@ -34,7 +34,7 @@ from pathlib import Path
 import numpy as np
 import pybullet as p
 
-from pipeline.config import SimParams, load_params
+from pipeline.config import GridParams, SimParams, load_params
 from pipeline.grid import compute_grid
 from pipeline.layout.scene import house_meshes
 from pipeline.parquet import read_records
@@ -65,7 +65,8 @@ def make_houses(n: int, workers: int) -> list[House]:
 
 
 def poses_for(house: House, sim: SimParams, n: int) -> list[Pose]:
-    grid, _ = compute_grid(house, 0.25, sim.agent_radius_m, sim.agent_height_m)
+    grid, _ = compute_grid(house, 0.25, sim.agent_radius_m, sim.agent_height_m,
+                           GridParams().step_over_m)
     cells = grid.cells()
     rng = np.random.default_rng(SEED)
     picks = rng.integers(0, len(cells), n)
@@ -84,7 +85,8 @@ def frame_rate(camera: Camera, poses: list[Pose], segmentation: bool) -> tuple[f
 
 def measure_house(house: House, sim: SimParams, n_frames: int) -> dict:
     t0 = time.perf_counter()
-    grid, _ = compute_grid(house, 0.25, sim.agent_radius_m, sim.agent_height_m)
+    grid, _ = compute_grid(house, 0.25, sim.agent_radius_m, sim.agent_height_m,
+                           GridParams().step_over_m)
     t1 = time.perf_counter()
     meshes = house_meshes(house)
     t2 = time.perf_counter()

@@ -294,7 +294,7 @@ def compute_grid(
     cell_size: float,
     agent_radius: float,
     agent_height: float,
-    step_over: float = 0.05,
+    step_over: float,
 ) -> tuple[ReachableGrid, GridStats]:
     """The reachable grid of a house (see the module docstring for the rule)."""
     space = free_space(house, cell_size, agent_radius, agent_height, step_over)

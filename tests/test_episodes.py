@@ -338,7 +338,7 @@ def test_goal_candidates_prefer_the_targets_room():
     picture = box_object("picture-0", "room-a", 3.93, 3.2, (0.8, 0.5, 0.04), yaw=270,
                          bottom=1.0, support="wall")
     house = two_room_house([picture])
-    grid = compute_grid(house, 0.25, 0.2, 1.8)[0]
+    grid = compute_grid(house, 0.25, 0.2, 1.8, 0.05)[0]
     cells = goal_candidate_cells(grid, picture, 1.5, 10)
     assert len(cells) == 10
     assert all(grid.room_of[c] == "room-a" for c in cells)

@@ -27,7 +27,7 @@ from schemas.house import (
     Window,
 )
 
-RADIUS, HEIGHT, CELL = 0.2, 1.8, 0.25
+RADIUS, HEIGHT, CELL, STEP_OVER = 0.2, 1.8, 0.25, 0.05
 THICK = 0.1
 
 
@@ -131,7 +131,7 @@ def furnished_objects() -> list[HouseObject]:
 
 
 def grid_of(house: House) -> tuple[ReachableGrid, object]:
-    return compute_grid(house, CELL, RADIUS, HEIGHT)
+    return compute_grid(house, CELL, RADIUS, HEIGHT, STEP_OVER)
 
 
 # ---------------------------------------------------------------------------------------------
@@ -284,7 +284,7 @@ def test_bad_geometry_is_named():
     with pytest.raises(GridError, match="room-b"):
         grid_of(house)
     with pytest.raises(GridError, match="agent_height"):
-        compute_grid(two_room_house(), CELL, RADIUS, 0.01)
+        compute_grid(two_room_house(), CELL, RADIUS, 0.01, STEP_OVER)
 
 
 # ---------------------------------------------------------------------------------------------

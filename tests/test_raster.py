@@ -10,7 +10,7 @@ from dataclasses import dataclass
 import numpy as np
 import pytest
 
-from pipeline.config import SimParams, parse_params
+from pipeline.config import GridParams, SimParams, parse_params
 from pipeline.grid import compute_grid
 from pipeline.layout.scene import house_meshes
 from pipeline.sim import Camera, World, WorldError
@@ -46,7 +46,8 @@ def poses_in(house: House, rng: np.random.Generator) -> list[tuple[str, Pose]]:
     (so objects are visible); poses 3 and 6 cm from a wall's face, facing it (the near plane,
     5 cm, cuts it); poses 2 cm from a wall's face, looking along it (its plane passes by the
     eye, seen edge-on)."""
-    grid, _ = compute_grid(house, 0.25, SIM.agent_radius_m, SIM.agent_height_m)
+    grid, _ = compute_grid(house, 0.25, SIM.agent_radius_m, SIM.agent_height_m,
+                           GridParams().step_over_m)
     cells = grid.cells()
     spots = np.array([grid.position_of(i, j) for i, j in cells])
     poses = []
