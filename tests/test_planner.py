@@ -191,3 +191,20 @@ def test_doors_the_model_asks_for_between_rooms_apart_are_rejected_and_the_tree_
                               connections=found)
     joined = sorted((d.room0, d.room1) for d in openings.doors if d.room1 is not None)
     assert joined == [("room-0", "room-1"), ("room-1", "room-2")]  # room-0 joined by the tree
+
+
+def test_model_named_objects_get_a_library_model_by_the_same_score():
+    from types import SimpleNamespace
+
+    from pipeline.layout.matching import Matcher
+    from tests.test_matching import TINY as MODELS
+    from tests.test_matching import entry
+
+    library = SimpleNamespace(models=MODELS)
+    armchair = entry("upholstered armchair", size=((70, 80), (85, 95), (75, 85)))
+    vase = entry("glazed flower vase", size=((20, 20), (40, 40), (20, 20)), shape="cylinder")
+    matcher = Matcher({}, library, 1.5, threshold=0.5, context=("lobby",))  # type: ignore
+    found = matcher.match(armchair)
+    assert found is not None and found.asset_id == "t.armchair"
+    assert matcher.match(vase) is None  # no vase in the library: the procedural cylinder
+    assert Matcher({}, library, 1.5).match(armchair) is None  # library off: no threshold

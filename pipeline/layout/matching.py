@@ -26,7 +26,7 @@ import functools
 import math
 import re
 from collections.abc import Iterable, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import TYPE_CHECKING, Protocol
 
@@ -351,11 +351,9 @@ def rank(entry: CatalogueObject, models: Sequence[Model], index: TextIndex,
     return out
 
 
-def match_table(entries: Iterable[CatalogueObject], models: Sequence[Model],
-                context_words: Iterable[str], threshold: float, max_stretch: float,
-                vocab: Vocabulary | None = None) -> dict[str, Match | None]:
-    """Catalogue type -> its best model when that scores at least `threshold`, else None.
-    `context_words`: words that say where a thing is (room and scene type names)."""
+def text_index(models: Sequence[Model], context_words: Iterable[str],
+               vocab: Vocabulary | None = None) -> tuple[list[Model], TextIndex]:
+    """The models in asset order and their text index."""
     base = vocab or load_vocabulary()
     usable = sorted(models, key=lambda m: m.asset_id)
     # a place word that also names models ("clothes" of a clothing store) still says what
@@ -364,7 +362,15 @@ def match_table(entries: Iterable[CatalogueObject], models: Sequence[Model],
     vocab = base.with_modifiers(
         t for w in context_words for t in re.findall(r"[a-z0-9]+", w.lower())
         if base.canonical(t) not in named)
-    index = TextIndex(usable, vocab)
+    return usable, TextIndex(usable, vocab)
+
+
+def match_table(entries: Iterable[CatalogueObject], models: Sequence[Model],
+                context_words: Iterable[str], threshold: float, max_stretch: float,
+                vocab: Vocabulary | None = None) -> dict[str, Match | None]:
+    """Catalogue type -> its best model when that scores at least `threshold`, else None.
+    `context_words`: words that say where a thing is (room and scene type names)."""
+    usable, index = text_index(models, context_words, vocab)
     table: dict[str, Match | None] = {}
     for entry in sorted(entries, key=lambda e: e.type):
         if entry.type in table:
@@ -386,9 +392,25 @@ class Matcher:
     library: ModelLibrary | None
     max_stretch: float
     openings: bool = False  # doors and windows get library models
+    # objects outside the catalogue (the layout planner's, layout.planner: llm) are matched
+    # when first seen, by the same score and threshold
+    threshold: float = float("inf")  # none (the library is off)
+    context: tuple[str, ...] = ()
+    _open: dict[str, Match | None] = field(default_factory=dict, repr=False)
+    _index: tuple[list[Model], TextIndex] | None = field(default=None, repr=False)
 
     def match(self, entry: CatalogueObject) -> Match | None:
-        return self.table.get(entry.type)
+        if entry.type in self.table or self.library is None or not self.library.models:
+            return self.table.get(entry.type)
+        key = entry.model_dump_json()
+        if key not in self._open:
+            if self._index is None:
+                self._index = text_index(self.library.models, self.context)
+            ranked = rank(entry, self._index[0], self._index[1], self.max_stretch)
+            best = ranked[0] if ranked else None
+            self._open[key] = best if best is not None and best.score >= self.threshold \
+                else None
+        return self._open[key]
 
 
 def context_words(catalogue: Catalogue) -> list[str]:
@@ -409,9 +431,10 @@ def build_matcher(library: ModelLibrary | None, catalogue: Catalogue,
     entries = [o for s in catalogue.scene_types() for o in catalogue.scene(s).objects]
     if library is None or not params.enabled:
         return Matcher({e.type: None for e in entries}, library, params.max_stretch)
-    table = match_table(entries, library.models, context_words(catalogue), params.threshold,
-                        params.max_stretch)
-    return Matcher(table, library, params.max_stretch, params.openings)
+    context = context_words(catalogue)
+    table = match_table(entries, library.models, context, params.threshold, params.max_stretch)
+    return Matcher(table, library, params.max_stretch, params.openings, params.threshold,
+                   tuple(context))
 
 
 @functools.lru_cache(maxsize=4)
