@@ -159,7 +159,7 @@ def _model_credits(params: Params, artifacts: Artifacts) -> str:
 
 def _build(params: Params, artifacts: Artifacts, root: Path, plots_dir: Path,
            version: str) -> dict[str, Any]:
-    stats = RunStats()
+    stats = RunStats(path_bin_m=params.sim.step_m)
     pictured = _first_png(artifacts.episodes / "pictures")
     if pictured is not None:  # show the frames of the episode that has a picture
         stats.steps.example_episode = pictured.stem

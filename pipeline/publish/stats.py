@@ -14,7 +14,6 @@ import pyarrow as pa
 
 from schemas.vocab import HF_SPLIT_NAMES, action_table
 
-PATH_BIN_M = 0.25  # the grid step: path lengths are multiples of it
 MAX_EXAMPLE_FRAMES = 64
 
 
@@ -37,6 +36,7 @@ class HouseStats:
 
 @dataclass
 class EpisodeStats:
+    path_bin_m: float  # the agent's step (sim.step_m): path lengths are multiples of it
     per_split: Counter[str] = field(default_factory=Counter)
     actions_per_split: Counter[str] = field(default_factory=Counter)
     length_m_per_split: defaultdict[str, float] = field(default_factory=lambda: defaultdict(float))
@@ -73,11 +73,15 @@ def _split_names(values: list[str]) -> list[str]:
 
 @dataclass
 class RunStats:
+    path_bin_m: float  # the episodes' path-length histogram bin: sim.step_m
     houses: HouseStats = field(default_factory=HouseStats)
-    episodes: EpisodeStats = field(default_factory=EpisodeStats)
+    episodes: EpisodeStats = field(init=False)
     steps: StepStats = field(default_factory=StepStats)
     samples: dict[str, SampleStats] = field(
         default_factory=lambda: {"sft": SampleStats(), "sft_full": SampleStats()})
+
+    def __post_init__(self) -> None:
+        self.episodes = EpisodeStats(self.path_bin_m)
 
     def observe(self, config: str, table: pa.Table) -> None:
         if config == "houses":
@@ -115,7 +119,7 @@ class RunStats:
             e.per_split[split] += 1
             e.actions_per_split[split] += n
             e.length_m_per_split[split] += metres
-            e.path_bins[round(metres / PATH_BIN_M)] += 1
+            e.path_bins[round(metres / e.path_bin_m)] += 1
         e.target_types.update(targets)
         e.scene_targets.update(zip(scenes, targets, strict=True))
 
@@ -172,4 +176,4 @@ def path_histogram(e: EpisodeStats) -> list[tuple[float, int]]:
     if not e.path_bins:
         return []
     lo, hi = min(e.path_bins), max(e.path_bins)
-    return [(round(b * PATH_BIN_M, 2), e.path_bins.get(b, 0)) for b in range(lo, hi + 1)]
+    return [(round(b * e.path_bin_m, 2), e.path_bins.get(b, 0)) for b in range(lo, hi + 1)]
