@@ -45,6 +45,8 @@ assets:             # free 3D model libraries (pipeline/assets/, README "3D mode
     # - {kind: objathor, path: ~/.objathor-assets/2023_09_23, max_assets: 0}
   cache_dir: .cache/assets
   max_triangles: 2000       # per model, after decimation (thin parts may keep more)
+  full_budget_side_m: 1.5   # models smaller than this (largest side) get proportionally fewer
+  min_triangles: 200        # but at least this many (a cup needs no sofa's triangles)
   texture_px: 256           # longest side of a model's texture atlas
   catalogue_texture_px: 512 # floor and wall textures
 

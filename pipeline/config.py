@@ -168,8 +168,18 @@ class AssetsParams(Section):
     sources: list[AssetSource] = Field(default_factory=_default_asset_sources)
     cache_dir: str = ".cache/assets"  # fetched packages, kept across runs
     max_triangles: int = Field(2000, ge=12, le=1_000_000)  # per model, after decimation
+    # smaller models get proportionally fewer: max_triangles from this largest side up
+    full_budget_side_m: float = Field(1.5, gt=0.0, le=100.0)
+    min_triangles: int = Field(200, ge=12, le=1_000_000)  # the fewest a model is given
     texture_px: int = Field(256, ge=1, le=8192)  # longest side of a model's texture atlas
     catalogue_texture_px: int = Field(512, ge=1, le=8192)  # floor / wall textures
+
+    @model_validator(mode="after")
+    def _budget_order(self) -> AssetsParams:
+        if self.min_triangles > self.max_triangles:
+            raise ValueError(f"min_triangles ({self.min_triangles}) exceeds max_triangles "
+                             f"({self.max_triangles})")
+        return self
 
 
 class SimParams(Section):

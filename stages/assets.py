@@ -15,6 +15,7 @@ from functools import partial
 from pathlib import Path
 
 from pipeline.assets.build import Plan, convert_job, plan_sweethome3d, summary, write_texture
+from pipeline.assets.convert import TriangleBudget
 from pipeline.assets.objathor import convert_objathor, plan_objathor
 from pipeline.assets.sources import LibraryFile, SourceError, library_files
 from pipeline.config import Params
@@ -46,7 +47,9 @@ def run(params: Params, artifacts: Artifacts) -> dict:
     textures: list[TextureRecord] = []
     with atomic_dir(out / "models") as models_tmp, atomic_dir(out / "textures") as tex_tmp:
         for fn, jobs in ((convert_job, plan.jobs), (convert_objathor, objathor.jobs)):
-            work = partial(fn, max_triangles=settings.max_triangles,
+            work = partial(fn, budget=TriangleBudget(settings.max_triangles,
+                                                     settings.min_triangles,
+                                                     settings.full_budget_side_m),
                            texture_px=settings.texture_px, models_dir=models_tmp)
             for result in map_ordered(work, jobs, params.execution, "assets"):
                 (records if isinstance(result, AssetRecord) else rejected).append(result)

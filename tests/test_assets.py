@@ -20,7 +20,13 @@ from PIL import Image
 
 from pipeline.assets import sources as sources_mod
 from pipeline.assets.catalogue import licence_id, parse_catalogue, placement_of
-from pipeline.assets.convert import TargetBox, convert, glb_bytes, load_obj_from_zip
+from pipeline.assets.convert import (
+    TargetBox,
+    TriangleBudget,
+    convert,
+    glb_bytes,
+    load_obj_from_zip,
+)
 from pipeline.assets.library import credits, credits_markdown, load_index, load_model
 from pipeline.assets.sources import SourceError, fetch_deb, sha256_file
 from pipeline.config import AssetSource, parse_params
@@ -332,7 +338,7 @@ def test_real_sweethome3d_libraries(tmp_path: Path) -> None:
     for job in plan.jobs:
         first.setdefault(job.library, job)
     for job in first.values():
-        record = convert_job(job, 500, 64, tmp_path)
+        record = convert_job(job, TriangleBudget(500, 12, 1.0), 64, tmp_path)
         assert not isinstance(record, Rejection), record
         mesh = trimesh.load(tmp_path / f"{record.asset_id}.glb", force="mesh")
         np.testing.assert_allclose(mesh.extents, [record.width_m, record.height_m,
@@ -476,3 +482,17 @@ def test_a_decimated_vertex_thrown_far_away_is_snapped_back() -> None:
     fixed = _snap_strays(points, new_points, mapping)
     np.testing.assert_allclose(fixed[0], [0.5, 0.5, 0.2])  # inside: kept where it was
     np.testing.assert_allclose(fixed[1], [1, 1, 0])  # back on a source vertex it replaced
+
+
+def test_triangle_budget_scales_with_the_largest_side() -> None:
+    budget = TriangleBudget(2000, 200, 1.5)
+    assert budget.of(TargetBox(2.0, 0.9, 0.9)) == 2000  # a sofa: the whole budget
+    assert budget.of(TargetBox(0.75, 0.4, 0.3)) == 1000  # half the full side: half of it
+    assert budget.of(TargetBox(0.08, 0.1, 0.08)) == 200  # a cup: the floor
+
+
+def test_small_model_is_decimated_to_its_budget() -> None:
+    sphere = trimesh.creation.icosphere(subdivisions=4, radius=0.05)  # 5,120 triangles
+    box = TargetBox(0.1, 0.1, 0.1)
+    mesh, _ = convert([sphere], box, TriangleBudget(2000, 200, 1.5).of(box), 64)
+    assert len(mesh.faces) <= 400

@@ -25,7 +25,13 @@ from pipeline.assets.catalogue import (
     slug,
     tags_of,
 )
-from pipeline.assets.convert import ConversionError, TargetBox, convert, glb_bytes
+from pipeline.assets.convert import (
+    ConversionError,
+    TargetBox,
+    TriangleBudget,
+    convert,
+    glb_bytes,
+)
 from pipeline.assets.convert import load_obj_from_zip as _load_obj
 from pipeline.assets.sources import LibraryFile
 from schemas.asset import AssetRecord, TextureRecord
@@ -142,7 +148,7 @@ def _open_zip(path: Path) -> zipfile.ZipFile:
     return zipfile.ZipFile(path)
 
 
-def convert_job(job: ModelJob, max_triangles: int, texture_px: int,
+def convert_job(job: ModelJob, budget: TriangleBudget, texture_px: int,
                 models_dir: Path) -> AssetRecord | Rejection:
     """Convert one model and write its GLB; what cannot be used comes back as a Rejection."""
     entry = job.entry
@@ -155,8 +161,8 @@ def convert_job(job: ModelJob, max_triangles: int, texture_px: int,
         if not entry.get("model"):
             raise ConversionError("unreadable", "no model")
         meshes = _load_obj(_open_zip(job.archive), entry["model"])
-        mesh, n_textures = convert(meshes, TargetBox(width, height, depth, rotation),
-                                   max_triangles, texture_px)
+        box = TargetBox(width, height, depth, rotation)
+        mesh, n_textures = convert(meshes, box, budget.of(box), texture_px)
     except CatalogueError as exc:
         return reject(job.asset_id, "unreadable", f"{job.archive.name} {entry['id']}: {exc}")
     except ConversionError as exc:

@@ -54,6 +54,22 @@ class TargetBox:
     rotation: list[list[float]] | None = None  # row-major 3x3, applied before fitting the box
 
 
+@dataclass(frozen=True)
+class TriangleBudget:
+    """Triangles a model may keep: `max_triangles` for a model whose largest side is at least
+    `full_side_m`, proportionally fewer for smaller ones, never fewer than `min_triangles`
+    (a cup is drawn a few pixels wide: it needs no sofa's triangles)."""
+
+    max_triangles: int
+    min_triangles: int
+    full_side_m: float
+
+    def of(self, box: TargetBox) -> int:
+        side = max(box.width_m, box.height_m, box.depth_m)
+        share = min(1.0, side / self.full_side_m)
+        return max(self.min_triangles, min(self.max_triangles, round(self.max_triangles * share)))
+
+
 class ZipFolderResolver(Resolver):
     """Reads the files an OBJ names (its MTL, the MTL's textures) from one folder of a zip."""
 

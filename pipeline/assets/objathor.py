@@ -30,7 +30,13 @@ from trimesh.visual import TextureVisuals
 from trimesh.visual.material import SimpleMaterial
 
 from pipeline.assets.catalogue import licence_id, placement_of, slug
-from pipeline.assets.convert import ConversionError, TargetBox, convert, glb_bytes
+from pipeline.assets.convert import (
+    ConversionError,
+    TargetBox,
+    TriangleBudget,
+    convert,
+    glb_bytes,
+)
 from pipeline.assets.sources import LibraryFile, SourceError, sha256_file
 from schemas.asset import AssetRecord, Placement
 from schemas.rejection import Rejection
@@ -163,7 +169,7 @@ def _placement(annotation: dict, size: np.ndarray) -> Placement:
     return placement_of(size[0], size[2], size[1], 0.0, False)
 
 
-def convert_objathor(job: ObjathorJob, max_triangles: int, texture_px: int,
+def convert_objathor(job: ObjathorJob, budget: TriangleBudget, texture_px: int,
                      models_dir: Path) -> AssetRecord | Rejection:
     """One objathor asset to a GLB, kept at its own size (objathor's are in metres)."""
     try:
@@ -171,7 +177,7 @@ def convert_objathor(job: ObjathorJob, max_triangles: int, texture_px: int,
         size = mesh.extents if len(mesh.faces) else np.zeros(3)
         source_triangles = len(mesh.faces)
         box = TargetBox(width_m=float(size[0]), height_m=float(size[1]), depth_m=float(size[2]))
-        out, n_textures = convert([mesh], box, max_triangles, texture_px)
+        out, n_textures = convert([mesh], box, budget.of(box), texture_px)
     except ConversionError as exc:
         return _reject(job.asset_id, exc.reason, f"objathor {job.uid}: {exc}")
     (models_dir / f"{job.asset_id}.glb").write_bytes(glb_bytes(out))
