@@ -7,6 +7,7 @@ import shutil
 from pathlib import Path
 
 import numpy as np
+import pyarrow.parquet as pq
 import pytest
 
 from pipeline.layout.body import Body
@@ -168,6 +169,10 @@ def test_with_the_llm_planner_the_pipeline_runs_through_to_publish(tmp_path):
     houses = list(iter_records(tmp_path / "art" / "houses" / "houses.parquet", HouseRow))
     named = {o.object_type for r in houses for o in r.house().objects}
     assert named & GOOD_NAMES  # the model's open vocabulary reached the houses
+    episodes = pq.read_table(tmp_path / "art" / "episodes" / "episodes.parquet")
+    assert set(episodes.column("target_type").to_pylist()) & GOOD_NAMES  # and the targets
+    samples = pq.read_table(tmp_path / "art" / "instruct" / "samples.parquet").to_pylist()
+    assert any(n in str(s) for s in samples for n in GOOD_NAMES)  # and the instructions
     assert any((tmp_path / "art" / "publish").rglob("*.parquet"))
 
 
