@@ -476,33 +476,51 @@ class Rasterizer:
         per pixel it is a few multiply-adds."""
         s, surf = self.scene, self.scene.surfaces
         self._ray_lengths(camera)
-        inv_w = depth.astype(np.float32)  # 1/w in fixed point
+        texture = surf.texture[winner]
+        # pixels of faces with a texture; the rest sample no texture (texture 0, one white
+        # texel: the same bytes as sampling it) and the background gets the outside
+        tex = np.flatnonzero(texture)
+        plain = np.flatnonzero((texture == 0) & (winner < s.n))
+        colour = np.zeros((len(winner), 3), dtype=np.float32)
+        if len(tex):
+            w, height = self._depth_and_height(depth, camera, tex)
+            shown = np.zeros(s.n + 1, dtype=bool)
+            shown[winner[tex]] = True
+            self._face_coefficients(camera, np.flatnonzero(shown[:-1]))
+            face = winner[tex]
+            c = np.take(self._coef, face, axis=0)
+            x, y, e_len = self._ndc_x[tex], self._ndc_y[tex], self._e_len[tex]
+            u = c[:, 0] + w * (c[:, 2] * x + c[:, 3] * y + c[:, 4])
+            v = c[:, 1] + w * (c[:, 5] * x + c[:, 6] * y + c[:, 7])
+            # the plane n.p = offset at distance D from the eye: n.(w e') = -D, so the ray
+            # meets the face at cos = D / |w e'|
+            dist = w * e_len
+            foot = dist * c[:, 9] / np.maximum(c[:, 8] / dist, np.float32(MIN_COS))
+            texel = surf.atlas.sample(texture[tex], u, v, foot)
+            texel *= sky_light(height)[:, None]
+            colour[tex] = np.take(surf.lit, face, axis=0) * texel
+        if len(plain):
+            _, height = self._depth_and_height(depth, camera, plain)
+            white = np.float32(255.0) * sky_light(height)
+            colour[plain] = np.take(surf.lit, winner[plain], axis=0) * white[:, None]
+        if surf.outside is not None:
+            bg = np.flatnonzero(winner == s.n)
+            if len(bg):
+                d = self._rays(bg, camera)
+                colour[bg] = outside_colours(surf.outside, surf.atlas, camera.eye, d,
+                                             self._e_len[bg], self._pixel_angle(camera))
+        return np.minimum(colour, np.float32(255.0)).astype(np.uint8)  # truncates: floor
+
+    def _depth_and_height(self, depth: np.ndarray, camera: FrameCamera,
+                          pixels: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """(w, the point's height) of these pixels: eye + w e'_z, e'_z affine in ndc."""
+        inv_w = depth[pixels].astype(np.float32)  # 1/w in fixed point
         w = np.float32(DEPTH_SCALE) / np.maximum(inv_w, np.float32(1.0))
-        x, y, e_len = self._ndc_x, self._ndc_y, self._e_len
+        x, y = self._ndc_x[pixels], self._ndc_y[pixels]
         r, fx, fy = camera.view[:3, :3], camera.projection[0, 0], camera.projection[1, 1]
-        # the point's height: eye + w e'_z, e'_z affine in ndc
         height = w * (np.float32(r[0, 2] / fx) * x + np.float32(r[1, 2] / fy) * y
                       - np.float32(r[2, 2])) + np.float32(camera.eye[2])
-        shown = np.zeros(s.n + 1, dtype=bool)
-        shown[winner] = True
-        self._face_coefficients(camera, np.flatnonzero(shown[:-1]))
-        c = np.take(self._coef, winner, axis=0)
-        u = c[:, 0] + w * (c[:, 2] * x + c[:, 3] * y + c[:, 4])
-        v = c[:, 1] + w * (c[:, 5] * x + c[:, 6] * y + c[:, 7])
-        # the plane n.p = offset at distance D from the eye: n.(w e') = -D, so the ray meets
-        # the face at cos = D / |w e'|
-        dist = w * e_len
-        foot = dist * c[:, 9] / np.maximum(c[:, 8] / dist, np.float32(MIN_COS))
-        texel = surf.atlas.sample(surf.texture[winner], u, v, foot)
-        texel *= sky_light(height)[:, None]
-        colour = np.take(surf.lit, winner, axis=0)
-        colour *= texel
-        if surf.outside is not None and shown[-1]:
-            bg = np.flatnonzero(winner == s.n)
-            d = self._rays(bg, camera)
-            colour[bg] = outside_colours(surf.outside, surf.atlas, camera.eye, d, e_len[bg],
-                                         self._pixel_angle(camera))
-        return np.minimum(colour, np.float32(255.0)).astype(np.uint8)  # truncates: floor
+        return w, height
 
     def _ray_lengths(self, camera: FrameCamera) -> None:
         """|e| per pixel, e = (x / fx, y / fy, -1) (the same for every frame of a camera)."""
