@@ -17,6 +17,10 @@ Then the ratio and the projected render time of the full-scale profile (about 28
 4,614 houses) on this machine's cores.
 
     .venv/bin/python -m bench.bench_renderers [--houses 12] [--frames 40]
+        [--houses-from artifacts/houses/houses.parquet]
+
+`--houses-from`: the first --houses houses of a build (the default build's houses, with their
+library models from artifacts/assets) instead of building new ones.
 
 Writes bench/results/renderers.json.
 """
@@ -36,13 +40,14 @@ import numpy as np
 from bench.bench_render import make_houses, poses_for
 from pipeline.config import SimParams
 from pipeline.layout.scene import SceneMesh, house_meshes
+from pipeline.parquet import read_records
 from pipeline.sim import Camera, World
 from pipeline.sim.coords import to_pybullet, to_pybullet_faces
 from pipeline.sim.raster import never_facing
 from pipeline.sim.shading import colour_stats
 from pipeline.sim.textures import catalogue_or_none
 from schemas.episode import Pose
-from schemas.house import House
+from schemas.house import House, HouseRow
 
 RESULTS = Path(__file__).parent / "results" / "renderers.json"
 FULL_SCALE_FRAMES = 284_000
@@ -189,9 +194,15 @@ def main() -> int:
     parser.add_argument("--houses", type=int, default=12)
     parser.add_argument("--frames", type=int, default=40)
     parser.add_argument("--workers", type=int, default=2, help="for building the houses")
+    parser.add_argument("--houses-from", type=Path, default=None,
+                        help="a houses.parquet to take the houses from")
     args = parser.parse_args()
     os.environ.setdefault("DIVSCENE_NO_PROGRESS", "1")
-    houses = make_houses(args.houses, args.workers)
+    if args.houses_from is not None:
+        rows = read_records(args.houses_from, HouseRow)[:args.houses]
+        houses = [r.house() for r in rows]
+    else:
+        houses = make_houses(args.houses, args.workers)
     sim = SimParams(renderer="tiny")
     rows = [measure_house(h, sim, args.frames) for h in houses]
     full = [r for r in rows if 2 <= r["rooms"] <= 3 and r["objects"] >= 100]
@@ -202,6 +213,7 @@ def main() -> int:
         "cpus": cores,
         "resolution": [sim.width, sim.height],
         "frames_per_house": args.frames,
+        "houses_from": str(args.houses_from) if args.houses_from else "built (describe, layout)",
         "default": default,
         "full_scale": summarise(full),
         "full_scale_projection": projection(default, cores),

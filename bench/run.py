@@ -235,8 +235,9 @@ def renderer_ratio(houses: list[House]) -> dict | None:
     sim = SimParams(renderer="tiny")  # bench_renderers compares it with raster
     rows = [bench_renderers.measure_house(h, sim, RENDER_FRAMES) for h in houses]
     summary = bench_renderers.summarise(rows)
-    keys = ("tiny_fps_with_mask", "raster_fps_with_mask", "speedup_with_mask",
-            "mask_objects_min", "visible_sets_equal")
+    keys = ("tiny_fps_with_mask", "raster_fps_with_mask", "textured_fps_with_mask",
+            "speedup_with_mask", "textured_vs_flat_with_mask", "triangles",
+            "mask_objects_min", "visible_sets_equal", "textured_masks_equal")
     return {"houses": len(rows), "frames_per_house": RENDER_FRAMES,
             **{k: summary[k]["mean"] for k in keys if k in summary}}
 
