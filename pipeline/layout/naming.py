@@ -11,6 +11,7 @@ from typing import Any
 
 import numpy as np
 
+from pipeline.layout.shapes import load_shape_rules
 from schemas.catalogue import CatalogueObject
 
 RGB = tuple[float, float, float]
@@ -23,21 +24,6 @@ P_KNOB = 0.8  # how often a matching knob value wins over the object's own pool
 P_DRAWN_STYLE = 0.7  # houses whose description names no style still get one this often
 # Materials on which a colour word reads naturally ("navy blue velvet", "red plastic").
 COLORABLE_FAMILIES = frozenset({"fabric", "leather", "plastic", "ceramic"})
-# Material families plausible for each mesh kind: used to pick a render material (never named)
-# for objects whose catalogue entry lists no materials, and to accept a knob material of the
-# same family as one the object lists.
-SHAPE_FAMILIES: dict[str, tuple[str, ...]] = {
-    "box": ("wood", "other"), "table": ("wood", "stone", "metal"), "desk": ("wood", "metal"),
-    "counter": ("wood", "stone"), "shelf": ("wood", "metal"), "cabinet": ("wood", "metal"),
-    "chair": ("wood", "metal", "plastic"), "stool": ("wood", "metal"),
-    "sofa": ("fabric", "leather"), "bed": ("wood", "fabric"), "lamp": ("metal", "ceramic"),
-    "cylinder": ("metal", "plastic", "ceramic"), "sphere": ("plastic", "glass"),
-    "plant": ("ceramic",), "screen": ("plastic", "metal"), "frame": ("wood", "metal"),
-    "rug": ("fabric",), "bin": ("metal", "plastic"), "machine": ("metal", "plastic"),
-    "rack": ("metal", "wood"), "bench": ("wood", "metal"), "bottle": ("glass", "plastic"),
-    "bowl": ("ceramic", "glass"), "book": ("other",), "basket": ("wood", "fabric"),
-    "bag": ("fabric", "leather"), "mirror": ("glass",), "sign": ("wood", "metal", "plastic"),
-}
 NEUTRAL_RGB: RGB = (0.7, 0.68, 0.64)
 
 
@@ -114,7 +100,8 @@ class Namer:
             if preferred and rng.random() < P_KNOB:
                 return _choice(preferred, rng), rng.random() < P_MATERIAL_WORD
             return _choice(own, rng), rng.random() < P_MATERIAL_WORD
-        families = set(SHAPE_FAMILIES.get(entry.shape, ("other",)))
+        # the kind's plausible families (prompts/layout/shapes.yaml)
+        families = set(load_shape_rules().families.get(entry.shape, ("other",)))
         fitting = [m for m in self.style_materials if self._family(m) in families]
         if not fitting:
             fitting = sorted(m for m, spec in self.modifiers.materials.items()

@@ -32,6 +32,7 @@ from pipeline.layout.body import Body
 from pipeline.layout.library_models import UnitSurface
 from pipeline.layout.matching import Match
 from pipeline.layout.meshes import Surface, support_surfaces
+from pipeline.layout.shapes import load_shape_rules
 from schemas.catalogue import CatalogueObject
 from schemas.house import RGB, House, HouseObject, Room, Vec3
 
@@ -42,8 +43,6 @@ WALL_GAP_M = 0.01  # between a floor object's back and the wall
 HANG_GAP_M = 0.002  # between a wall object's back and the wall
 SMALL_GAP_M = 0.01  # between small objects, and from a surface's edge
 FRONT_CLEAR_M = 0.35  # kept free in front of cabinets, shelves, counters ...
-FRONT_SHAPES = frozenset({"shelf", "cabinet", "counter", "desk", "machine", "rack", "bed",
-                          "sofa", "screen"})
 WINDOW_DEPTH_M = 0.5  # tall objects stay this far from a window's wall
 WINDOW_SPAN_MARGIN_M = 0.1
 DOOR_SPAN_MARGIN_M = 0.1  # wall objects stay this far from a door's frame
@@ -63,11 +62,6 @@ ADJACENT_M = 0.35  # around / beside: footprints this close
 FRONT_REACH_M = 1.2  # in_front_of: at most this far in front
 FACING_REACH_M = 5.0
 ALIGN_TOL_M = 0.02
-# Centre heights of wall objects by shape (metres); shelves draw within a range.
-HANG_HEIGHT_M = {"frame": 1.5, "mirror": 1.45, "sign": 1.75, "rack": 1.5, "cabinet": 1.75,
-                 "screen": 1.3, "lamp": 1.75, "machine": 2.0, "plant": 1.6}
-SHELF_HEIGHT_M = (1.2, 1.6)
-DEFAULT_HANG_M = 1.5
 EPS = 1e-9
 
 W_RELATION, W_KIND, W_SPREAD, W_JITTER = 100.0, 10.0, 1.0, 0.6
@@ -76,7 +70,6 @@ W_CENTRE = 0.5
 W_SQUARE = 2.0  # a coffee table in front of a sofa lies along it
 W_FRONT = 2.0  # for objects one faces: open floor ahead of the front
 FRONT_REACH_SCORE_M = 2.0
-FACED_SHAPES = FRONT_SHAPES | {"chair", "bench", "stool", "table"}
 
 
 @dataclass
@@ -97,7 +90,7 @@ class Item:
     under_window: bool = False  # a window seat: only against a wall, centred under a window
 
     def front_depth(self) -> float:
-        default = FRONT_CLEAR_M if self.entry.shape in FRONT_SHAPES else 0.0
+        default = FRONT_CLEAR_M if self.entry.shape in load_shape_rules().front else 0.0
         return max(default, self.front_clear)
 
 
@@ -846,7 +839,7 @@ def _floor_score(state: RoomState, entry: CatalogueObject, boxes: np.ndarray, ya
     others = state.boxes(state.floor_idx())
     if len(others):
         score += W_SPREAD * np.minimum(_gap(boxes, others).min(axis=1), 1.5)
-    if entry.shape in FACED_SHAPES:
+    if entry.shape in load_shape_rules().faced:
         score += W_FRONT * _front_space(space, boxes, yaw, others) / FRONT_REACH_SCORE_M
     return score, rel_by_target
 
@@ -881,9 +874,8 @@ def _front_space(space: RoomSpace, b: np.ndarray, yaw: np.ndarray,
 
 
 def hang_height(shape: str, rng: np.random.Generator) -> float:
-    if shape == "shelf":
-        return float(rng.uniform(*SHELF_HEIGHT_M))
-    return HANG_HEIGHT_M.get(shape, DEFAULT_HANG_M)
+    """The kind's wall centre height (prompts/layout/shapes.yaml hang_m)."""
+    return load_shape_rules().hang_height(shape, rng)
 
 
 def place_wall(state: RoomState, item: Item, rng: np.random.Generator) -> HouseObject | Failure:
