@@ -423,13 +423,13 @@ def frame_colour_stats(image: bytes) -> tuple[int, float]:
 
 
 def house_episodes(house: House, grid: ReachableGrid, params: Params,
-                   world: World | None = None) -> HouseEpisodes:
+                   world: World | None = None, assets_dir: str | None = None) -> HouseEpisodes:
     """All episodes of one house (the world is built here unless one is passed in)."""
     ep = params.episodes
     rng = item_rng(params.seed, STAGE, house.house_id)
     result = HouseEpisodes(house.house_id, house.split, episodes_wanted(house.split, ep))
     own_world = world is None
-    world = world if world is not None else World(house, params.sim)
+    world = world if world is not None else World(house, params.sim, assets_dir=assets_dir)
     try:
         house_sim = HouseSim(world, grid, Camera(world))
         order = target_order(target_candidates(house, ep), rng)
@@ -464,7 +464,8 @@ def house_episodes(house: House, grid: ReachableGrid, params: Params,
     return result
 
 
-def house_episodes_from_rows(item: tuple[HouseRow, GridRecord], params: Params) -> HouseEpisodes:
+def house_episodes_from_rows(item: tuple[HouseRow, GridRecord], params: Params,
+                             assets_dir: str | None = None) -> HouseEpisodes:
     """`house_episodes` of one (houses.parquet row, grids.parquet row) pair: the pool's unit."""
     row, record = item
     if row.house_id != record.house_id:
@@ -474,7 +475,8 @@ def house_episodes_from_rows(item: tuple[HouseRow, GridRecord], params: Params) 
                            f"{record.split!r} in grids.parquet")
     house = row.house()
     try:
-        return house_episodes(house, ReachableGrid.from_record(record), params)
+        return house_episodes(house, ReachableGrid.from_record(record), params,
+                              assets_dir=assets_dir)
     except WorldError as exc:
         result = HouseEpisodes(house.house_id, house.split, episodes_wanted(house.split,
                                                                             params.episodes))

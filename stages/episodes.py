@@ -110,7 +110,8 @@ def run(params: Params, artifacts: Artifacts) -> dict:
     except RecordFileError as exc:
         raise StageError(str(exc)) from None
     out = artifacts.stage_dir("episodes")
-    fn = partial(house_episodes_from_rows, params=params)
+    fn = partial(house_episodes_from_rows, params=params,
+                 assets_dir=str(artifacts.root / "assets"))
     checkpoint = Checkpoint.for_stage(STAGE, params, artifacts)
     accumulator = MetricsAccumulator()
     skipped: list[Rejection] = []

@@ -215,20 +215,23 @@ def run_agent(agent: Agent, world: World, camera: Camera, grid: ReachableGrid,
 
 def run_house(house: House, grid: ReachableGrid, episodes: Sequence[Episode],
               agents: Sequence[Agent], params: Params,
-              meshes: Sequence[SceneMeshLike] | None = None) -> dict[str, list[EvalEpisode]]:
+              meshes: Sequence[SceneMeshLike] | None = None,
+              assets_dir: str | None = None) -> dict[str, list[EvalEpisode]]:
     """Every agent on one house's episodes; the world is built once (meshes: for tests)."""
-    with World(house, params.sim, meshes=meshes) as world:
+    with World(house, params.sim, meshes=meshes, assets_dir=assets_dir) as world:
         camera = Camera(world)
         return {agent.name: run_agent(agent, world, camera, grid, episodes, params)
                 for agent in agents}
 
 
 def run_task(task: HouseTask, agent_names: Sequence[str], params: Params,
-             cache_dir: Path | None = None) -> dict[str, list[EvalEpisode]]:
+             cache_dir: Path | None = None,
+             assets_dir: str | None = None) -> dict[str, list[EvalEpisode]]:
     """A pool worker's unit of work (top level, so it pickles)."""
     agents = [make_agent(name, params, cache_dir) for name in agent_names]
     grid = ReachableGrid.from_record(task.grid)
-    return run_house(task.house.house(), grid, task.episodes, agents, params)
+    return run_house(task.house.house(), grid, task.episodes, agents, params,
+                     assets_dir=assets_dir)
 
 
 # ---------------------------------------------------------------------------------------------
@@ -296,7 +299,8 @@ def evaluate(params: Params, artifacts: Artifacts, agents: Sequence[str], splits
         raise EvalError(f"{artifacts.episodes / 'episodes.parquet'}: no episodes in split(s) "
                         f"{', '.join(splits)}")
     tasks = house_tasks(artifacts.houses, artifacts.grid, episodes)
-    fn = partial(run_task, agent_names=list(agents), params=params, cache_dir=cache_dir)
+    fn = partial(run_task, agent_names=list(agents), params=params, cache_dir=cache_dir,
+                 assets_dir=str(artifacts.root / "assets"))
     results: dict[str, list[EvalEpisode]] = {name: [] for name in agents}
     for per_agent in map_ordered(fn, tasks, params.execution, "eval: houses"):
         for name, rows in per_agent.items():

@@ -143,15 +143,16 @@ def _warn_no_egl() -> None:
     log.warning("sim.renderer=egl: the EGL plugin did not load; rendering with TinyRenderer")
 
 
-def default_meshes(house: House, sim: SimParams) -> list:
+def default_meshes(house: House, sim: SimParams, assets_dir: str | None = None) -> list:
     """house_meshes of the house, with floor and wall textures when the raster renderer
-    draws them (sim.shading: textured and a catalogue in sim.textures_dir)."""
+    draws them (sim.shading: textured and a catalogue in sim.textures_dir); library models
+    come from `assets_dir` (the run's artifacts/assets)."""
     from pipeline.layout.scene import house_meshes
     from pipeline.sim.textures import catalogue_or_none
 
     textured = sim.renderer == "raster" and sim.shading == "textured"
     textures = catalogue_or_none(sim.textures_dir) if textured else None
-    return house_meshes(house, textures=textures)
+    return house_meshes(house, assets_dir, textures=textures)
 
 
 class World:
@@ -162,9 +163,10 @@ class World:
         house: House,
         sim: SimParams,
         meshes: Sequence[SceneMeshLike] | None = None,
+        assets_dir: str | None = None,
     ) -> None:
         if meshes is None:
-            meshes = default_meshes(house, sim)
+            meshes = default_meshes(house, sim, assets_dir)
         self.meshes = list(meshes)  # the raster renderer draws these very meshes
         self.house = house
         self.sim = sim
