@@ -112,6 +112,7 @@ stages:
       - pipeline/progress.py
       - pipeline/sim/__init__.py
       - pipeline/sim/agent.py
+      - pipeline/sim/bullet.py
       - pipeline/sim/camera.py
       - pipeline/sim/coords.py
       - pipeline/sim/raster.py
@@ -175,6 +176,7 @@ stages:
       - pipeline/progress.py
       - pipeline/sim/__init__.py
       - pipeline/sim/agent.py
+      - pipeline/sim/bullet.py
       - pipeline/sim/camera.py
       - pipeline/sim/coords.py
       - pipeline/sim/raster.py
@@ -432,6 +434,7 @@ stages:
       - pipeline/progress.py
       - pipeline/sim/__init__.py
       - pipeline/sim/agent.py
+      - pipeline/sim/bullet.py
       - pipeline/sim/camera.py
       - pipeline/sim/coords.py
       - pipeline/sim/raster.py

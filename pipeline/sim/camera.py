@@ -18,11 +18,11 @@ from collections.abc import Callable
 from typing import Protocol
 
 import numpy as np
-import pybullet as p
 import shapely
 
 from pipeline.config import SimParams
 from pipeline.geometry import object_footprint
+from pipeline.sim.bullet import p
 from pipeline.sim.coords import heading_xz, to_pybullet
 from pipeline.sim.raster import TexturedLook
 from pipeline.sim.shading import SunLight

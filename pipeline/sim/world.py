@@ -25,10 +25,10 @@ from dataclasses import dataclass
 from typing import Protocol
 
 import numpy as np
-import pybullet as p
 import trimesh
 
 from pipeline.config import SimParams
+from pipeline.sim.bullet import p
 from pipeline.sim.coords import to_pybullet, to_pybullet_faces, yaw_quaternion
 from schemas.house import House, HouseObject
 
