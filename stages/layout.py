@@ -8,6 +8,7 @@ metrics.json. See pipeline/layout/house.py.
 
 from __future__ import annotations
 
+import sys
 from functools import partial
 from pathlib import Path
 
@@ -20,7 +21,7 @@ from pipeline.layout.house import build_house, house_id_for
 from pipeline.layout.matching import Matcher, load_matcher
 from pipeline.layout.planner.metrics import PlannerShares
 from pipeline.layout.planner.plan import Planner, PlannerStopped
-from pipeline.layout.splits import assign_splits
+from pipeline.layout.splits import assign_splits, split_requests
 from pipeline.layout.stats import LayoutStats, library_metrics
 from pipeline.llm.openai_client import OpenAIChatBackend
 from pipeline.parquet import RecordFileError, RecordWriter, iter_records, write_records
@@ -127,6 +128,11 @@ def run(params: Params, artifacts: Artifacts) -> dict:
         metrics["planner"] = shares.metrics()
     metrics["descriptions"] = len(descriptions)
     metrics["houses_wanted"] = wanted
+    metrics["split_requests"] = requests = split_requests(len(keys), params.layout.split)
+    if requests["capped"]:
+        print(f"layout: {len(keys)} houses: each evaluation split capped at "
+              f"{requests['eval_cap']} houses (a quarter), fewer than layout.split asks",
+              file=sys.stderr)
     metrics["spare_descriptions_used"] = n_spares_used
     metrics["spare_descriptions_left"] = len(spares)
     metrics = write_metrics(out / "metrics.json", metrics)

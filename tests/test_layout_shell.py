@@ -25,7 +25,7 @@ from pipeline.layout.house import (
 )
 from pipeline.layout.knobs import LayoutKnobs, map_attributes, match_object, singular
 from pipeline.layout.scene import house_glb, house_meshes
-from pipeline.layout.splits import assign_splits
+from pipeline.layout.splits import assign_splits, split_requests
 from pipeline.layout.walls import FLOOR_THICKNESS_M, wall_length, wall_mesh
 from pipeline.paths import PROMPTS_DIR
 from pipeline.pictures.house import draw_top_down
@@ -474,3 +474,11 @@ def test_plurals_and_object_matching() -> None:
     assert match_object("computers", types) == "desktop computer"
     assert match_object("servers", types) == "server rack"
     assert match_object("pianos", types) is None
+
+
+def test_the_eval_cap_is_reported_when_it_bites() -> None:
+    params = SplitParams(test_scene_types=16, valid_houses=8)
+    small = split_requests(10, params)
+    assert small == {"test_scene_types_asked": 16, "valid_houses_asked": 8, "eval_cap": 2,
+                     "capped": 1}
+    assert split_requests(100, params)["capped"] == 0

@@ -17,6 +17,20 @@ from pipeline.seeding import item_rng
 MAX_EVAL_SHARE = 0.25
 
 
+def eval_cap(n_houses: int) -> int:
+    """The most houses one evaluation split may take out of n_houses."""
+    return int(n_houses * MAX_EVAL_SHARE)
+
+
+def split_requests(n_houses: int, params: SplitParams) -> dict[str, int]:
+    """What the params asked of each evaluation split and what the cap allowed, for the metrics
+    (a small run gets fewer test and valid houses than asked: said, not silent)."""
+    cap = eval_cap(n_houses)
+    return {"test_scene_types_asked": params.test_scene_types,
+            "valid_houses_asked": params.valid_houses, "eval_cap": cap,
+            "capped": int(params.test_scene_types > cap or params.valid_houses > cap)}
+
+
 def assign_splits(
     houses: list[tuple[str, str]], params: SplitParams, run_seed: int
 ) -> dict[str, str]:
@@ -26,7 +40,7 @@ def assign_splits(
         by_type[scene_type].append(house_id)
     if len({house_id for house_id, _ in houses}) != len(houses):
         raise ValueError("assign_splits: duplicate house ids")
-    cap = int(len(houses) * MAX_EVAL_SHARE)
+    cap = eval_cap(len(houses))
     rng = item_rng(run_seed, "layout", "splits")
     split = {house_id: "train" for house_id, _ in houses}
     test = _one_per_type(by_type, min(params.test_scene_types, cap), rng)
