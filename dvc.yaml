@@ -115,6 +115,7 @@ stages:
       - pipeline/sim/bullet.py
       - pipeline/sim/camera.py
       - pipeline/sim/coords.py
+      - pipeline/sim/kernels.py
       - pipeline/sim/raster.py
       - pipeline/sim/shading.py
       - prompts/render/textures.yaml
@@ -179,6 +180,7 @@ stages:
       - pipeline/sim/bullet.py
       - pipeline/sim/camera.py
       - pipeline/sim/coords.py
+      - pipeline/sim/kernels.py
       - pipeline/sim/raster.py
       - pipeline/sim/shading.py
       - prompts/render/textures.yaml
@@ -437,6 +439,7 @@ stages:
       - pipeline/sim/bullet.py
       - pipeline/sim/camera.py
       - pipeline/sim/coords.py
+      - pipeline/sim/kernels.py
       - pipeline/sim/raster.py
       - pipeline/sim/shading.py
       - prompts/render/textures.yaml

@@ -15,7 +15,8 @@ from PIL import Image
 from pipeline.config import SimParams
 from pipeline.layout.walls import load_finishes as load_layout_finishes
 from pipeline.sim import Camera, World
-from pipeline.sim.shading import colour_stats
+from pipeline.sim.kernels import sample_texel
+from pipeline.sim.shading import Atlas, colour_stats, pyramid_of
 from pipeline.sim.textures import INDEX_FILE, load_finishes, mip_levels
 from schemas.episode import Pose
 from tests.test_grid import furnished_objects, two_room_house
@@ -168,3 +169,25 @@ def test_colour_stats_count_colours_and_white():
     rgb[5, 5] = (1, 2, 3)
     rgb[6, 6] = (3, 2, 1)
     assert colour_stats(rgb) == (4, 0.2)
+
+
+def test_the_compiled_sampler_gives_the_numpy_samplers_bytes():
+    """kernels.sample_texel, pixel by pixel, against Atlas.sample on whole arrays: the same
+    float32 values for nearest and bilinear texels at every mip level."""
+    rng = np.random.default_rng(3)
+    atlas = Atlas.of([pyramid_of(rng.integers(0, 256, shape, dtype=np.uint8))
+                      for shape in ((1, 1, 3), (37, 64, 3), (128, 96, 3))])
+    n = 4000
+    texture = rng.integers(0, 3, n).astype(np.int32)
+    u = rng.uniform(-20.0, 20.0, n).astype(np.float32)
+    v = rng.uniform(-20.0, 20.0, n).astype(np.float32)
+    foot = np.exp2(rng.uniform(-3.0, 9.0, n)).astype(np.float32)
+    expected = atlas.sample(texture, u, v, foot)
+    got = np.empty((n, 3), dtype=np.float32)
+    texels = atlas.texels.view(np.uint8).reshape(-1, 4)
+    for k in range(n):
+        sample_texel(texels, atlas.depth, atlas.offsets, atlas.widths, atlas.heights,
+                     atlas.widths_f, atlas.heights_f, atlas.last_level, int(texture[k]), u[k],
+                     v[k], foot[k], got[k])
+    assert (foot < 1.0).sum() > 500 and (foot > 8.0).sum() > 500
+    assert np.array_equal(got, expected)

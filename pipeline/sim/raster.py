@@ -17,9 +17,10 @@ Per house, the triangles are collected once from the same parts the World gave p
 (`pipeline.sim.world.shape_parts`), grouped by body, with triangles that can face the eye from
 no agent position (undersides below eye height, tops above it) dropped. Per frame: bodies
 outside the view frustum are skipped, the rest are culled per triangle, and every covered
-(row, triangle) pair becomes a horizontal span of pixels; all fragments of all spans resolve in
-one scatter-max over a 64-bit key (1/w in fixed point above, triangle index below), with 1/w
-taken from the face's plane, so that coplanar faces tie exactly.
+(row, triangle) pair becomes a horizontal span of pixels; every fragment keeps the larger of
+its 64-bit key (1/w in fixed point above, triangle index below) and the z-buffer's, with 1/w
+taken from the face's plane, so that coplanar faces tie exactly. The per-fragment and per-pixel
+loops are compiled (`pipeline/sim/kernels.py`, numba); the per-triangle work stays numpy.
 """
 
 from __future__ import annotations
@@ -30,14 +31,16 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from pipeline.sim.coords import to_pybullet_faces
+from pipeline.sim.kernels import draw_triangles, mark_textured_faces, shade_faces
 from pipeline.sim.shading import (
+    FLOOR_SKY_LIGHT,
     MIN_COS,
+    SKY_LIGHT_HEIGHT_M,
     Atlas,
     OutsideLook,
     SunLight,
     outside_colours,
     pyramid_of,
-    sky_light,
     uv_maps,
 )
 from pipeline.sim.textures import Outside, TextureCatalogue, finish_image, tile_size
@@ -326,20 +329,6 @@ def _max3(values: np.ndarray) -> np.ndarray:
     return np.maximum(np.maximum(values[:, 0], values[:, 1]), values[:, 2])
 
 
-def _order3(values: np.ndarray) -> np.ndarray:
-    """(m, 3) indices sorting each row ascending, ties in their first order: insertion sort
-    as a fixed network (the same as a stable argsort, on every machine)."""
-    m = len(values)
-    order = np.tile(np.arange(3), (m, 1))
-    rows = np.arange(m)
-    for a, b in ((0, 1), (1, 2), (0, 1)):
-        swap = values[rows, order[:, b]] < values[rows, order[:, a]]
-        first = np.where(swap, order[:, b], order[:, a])
-        order[:, b] = np.where(swap, order[:, a], order[:, b])
-        order[:, a] = first
-    return order
-
-
 def _clip_near(clip: np.ndarray, index: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Triangles (m, 3, 4) in clip space cut at the near plane (z + w >= 0), as TinyRenderer
     cuts them: the part in front, fanned into one or two triangles, each keeping its index."""
@@ -432,7 +421,6 @@ class Rasterizer:
             raise WorldError(f"house {world.house.house_id}: {self.scene.n} triangles, the "
                              f"raster renderer takes fewer than {1 << INDEX_BITS}")
         self._zbuffer = np.empty(self.width * self.height, dtype=np.int64)
-        self._ramp = np.arange(self.width * self.height * 4, dtype=np.int64)
         # every output pixel's sample point in ndc (row 0 is the top: screen row H - 1)
         cols, rows = np.meshgrid(np.arange(self.width), np.arange(self.height))
         self._ndc_x = (2.0 * cols / self.width - 1.0).reshape(-1).astype(np.float32)
@@ -476,51 +464,28 @@ class Rasterizer:
         per pixel it is a few multiply-adds."""
         s, surf = self.scene, self.scene.surfaces
         self._ray_lengths(camera)
-        texture = surf.texture[winner]
-        # pixels of faces with a texture; the rest sample no texture (texture 0, one white
-        # texel: the same bytes as sampling it) and the background gets the outside
-        tex = np.flatnonzero(texture)
-        plain = np.flatnonzero((texture == 0) & (winner < s.n))
-        colour = np.zeros((len(winner), 3), dtype=np.float32)
-        if len(tex):
-            w, height = self._depth_and_height(depth, camera, tex)
-            shown = np.zeros(s.n + 1, dtype=bool)
-            shown[winner[tex]] = True
-            self._face_coefficients(camera, np.flatnonzero(shown[:-1]))
-            face = winner[tex]
-            c = np.take(self._coef, face, axis=0)
-            x, y, e_len = self._ndc_x[tex], self._ndc_y[tex], self._e_len[tex]
-            u = c[:, 0] + w * (c[:, 2] * x + c[:, 3] * y + c[:, 4])
-            v = c[:, 1] + w * (c[:, 5] * x + c[:, 6] * y + c[:, 7])
-            # the plane n.p = offset at distance D from the eye: n.(w e') = -D, so the ray
-            # meets the face at cos = D / |w e'|
-            dist = w * e_len
-            foot = dist * c[:, 9] / np.maximum(c[:, 8] / dist, np.float32(MIN_COS))
-            texel = surf.atlas.sample(texture[tex], u, v, foot)
-            texel *= sky_light(height)[:, None]
-            colour[tex] = np.take(surf.lit, face, axis=0) * texel
-        if len(plain):
-            _, height = self._depth_and_height(depth, camera, plain)
-            white = np.float32(255.0) * sky_light(height)
-            colour[plain] = np.take(surf.lit, winner[plain], axis=0) * white[:, None]
+        shown = np.zeros(s.n + 1, dtype=bool)
+        mark_textured_faces(winner, surf.texture, shown)
+        self._face_coefficients(camera, np.flatnonzero(shown))
+        r, fx, fy = camera.view[:3, :3], camera.projection[0, 0], camera.projection[1, 1]
+        atlas = surf.atlas
+        out = np.zeros((len(winner), 3), dtype=np.uint8)  # black: no outside, no face
+        shade_faces(winner, depth, s.n, surf.texture, self._coef, surf.lit, self._ndc_x,
+                    self._ndc_y, self._e_len, np.float32(r[0, 2] / fx),
+                    np.float32(r[1, 2] / fy), np.float32(r[2, 2]), np.float32(camera.eye[2]),
+                    np.float32(DEPTH_SCALE), np.float32(MIN_COS), np.float32(FLOOR_SKY_LIGHT),
+                    np.float32((1.0 - FLOOR_SKY_LIGHT) / SKY_LIGHT_HEIGHT_M),
+                    np.float32(SKY_LIGHT_HEIGHT_M), atlas.texels.view(np.uint8).reshape(-1, 4),
+                    atlas.depth, atlas.offsets, atlas.widths, atlas.heights, atlas.widths_f,
+                    atlas.heights_f, atlas.last_level, out)
         if surf.outside is not None:
             bg = np.flatnonzero(winner == s.n)
             if len(bg):
                 d = self._rays(bg, camera)
-                colour[bg] = outside_colours(surf.outside, surf.atlas, camera.eye, d,
-                                             self._e_len[bg], self._pixel_angle(camera))
-        return np.minimum(colour, np.float32(255.0)).astype(np.uint8)  # truncates: floor
-
-    def _depth_and_height(self, depth: np.ndarray, camera: FrameCamera,
-                          pixels: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """(w, the point's height) of these pixels: eye + w e'_z, e'_z affine in ndc."""
-        inv_w = depth[pixels].astype(np.float32)  # 1/w in fixed point
-        w = np.float32(DEPTH_SCALE) / np.maximum(inv_w, np.float32(1.0))
-        x, y = self._ndc_x[pixels], self._ndc_y[pixels]
-        r, fx, fy = camera.view[:3, :3], camera.projection[0, 0], camera.projection[1, 1]
-        height = w * (np.float32(r[0, 2] / fx) * x + np.float32(r[1, 2] / fy) * y
-                      - np.float32(r[2, 2])) + np.float32(camera.eye[2])
-        return w, height
+                colour = outside_colours(surf.outside, atlas, camera.eye, d, self._e_len[bg],
+                                         self._pixel_angle(camera)).astype(np.float32)
+                out[bg] = np.minimum(colour, np.float32(255.0)).astype(np.uint8)  # floor
+        return out
 
     def _ray_lengths(self, camera: FrameCamera) -> None:
         """|e| per pixel, e = (x / fx, y / fy, -1) (the same for every frame of a camera)."""
@@ -610,99 +575,20 @@ class Rasterizer:
                 & (np.ceil(_min3(sx)) <= np.minimum(_max3(sx), w - 1)))
         if not keep.all():
             sx, sy, idx, clip = sx[keep], sy[keep], idx[keep], clip[keep]
-        spans = _spans(sx, sy, w, h)
-        if not len(spans.count):
-            return
         s = self.scene
         plane = camera.inverse_depth_planes(s.normals[idx], s.offsets[idx], w, h)
-        pixel, key = _fragments(spans, plane, idx, w, h, self.ramp)
+        far_key = np.iinfo(np.int64).min
         if (clip[..., 2] > clip[..., 3]).any():  # TinyRenderer drops fragments beyond far
-            near_enough = key >= (int(_fixed(np.array([1.0 / camera.far]))[0]) << INDEX_BITS)
-            pixel, key = pixel[near_enough], key[near_enough]
-        np.maximum.at(zbuf, pixel, key)
-
-    def ramp(self, n: int) -> np.ndarray:
-        """0, 1, ..., n - 1 (a cached array: the fragment count varies per frame)."""
-        if n > len(self._ramp):
-            self._ramp = np.arange(n, dtype=np.int64)
-        return self._ramp[:n]
+            far_key = int(_fixed(np.array([1.0 / camera.far]))[0]) << INDEX_BITS
+        with np.errstate(over="ignore"):
+            step = _fixed(plane[:, 0]) << INDEX_BITS
+        draw_triangles(np.ascontiguousarray(sx), np.ascontiguousarray(sy), step,
+                       np.ascontiguousarray(plane[:, 1]), np.ascontiguousarray(plane[:, 2]),
+                       idx.astype(np.int64), w, h, np.int64(far_key), DEPTH_SCALE, MAX_FIXED,
+                       INDEX_BITS, zbuf)
 
 
 def _fixed(values: np.ndarray) -> np.ndarray:
     """1/w values (or their steps per column) as fixed-point integers."""
     scaled = np.clip(np.asarray(values) * DEPTH_SCALE, -MAX_FIXED, MAX_FIXED)
     return np.rint(scaled).astype(np.int64)
-
-
-@dataclass(frozen=True)
-class Spans:
-    """Horizontal runs of covered samples: row, first column and length, and their triangle."""
-
-    tri: np.ndarray
-    row: np.ndarray
-    col: np.ndarray
-    count: np.ndarray
-
-
-def _spans(sx: np.ndarray, sy: np.ndarray, w: int, h: int) -> Spans:
-    """Each triangle split at its middle vertex into a lower and an upper part; each part's
-    rows lie between the long edge and one short edge, so a row's covered samples are the
-    integers between the two edges' crossings of it (both ends included)."""
-    m = len(sx)
-    order = _order3(sy)
-    ys = np.take_along_axis(sy, order, axis=1)
-    xs = np.take_along_axis(sx, order, axis=1)
-    lo_x, mid_x, hi_x = xs[:, 0], xs[:, 1], xs[:, 2]
-    lo_y, mid_y, hi_y = ys[:, 0], ys[:, 1], ys[:, 2]
-    long_slope = (hi_x - lo_x) / (hi_y - lo_y)  # a triangle with area has hi_y > lo_y
-    with np.errstate(divide="ignore", invalid="ignore"):
-        low_slope = (mid_x - lo_x) / (mid_y - lo_y)
-        high_slope = (hi_x - mid_x) / (hi_y - mid_y)
-    # every edge's crossing is slope * y + (x - slope * y) of its lower end, so an edge that
-    # two triangles share gives both the same bits and leaves no crack between them
-    long_q = lo_x - long_slope * lo_y
-    low_q = np.where(mid_y > lo_y, lo_x - low_slope * lo_y, mid_x)
-    high_q = np.where(hi_y > mid_y, mid_x - high_slope * mid_y, mid_x)
-    # a horizontal short edge is crossed only on its own row, where it ends at the middle vertex
-    low_slope = np.where(mid_y > lo_y, low_slope, 0.0)
-    high_slope = np.where(hi_y > mid_y, high_slope, 0.0)
-    split = np.floor(mid_y)
-    first = np.maximum(np.concatenate([np.ceil(lo_y), split + 1.0]), 0).astype(np.int64)
-    last = np.minimum(np.concatenate([split, np.floor(hi_y)]), h - 1).astype(np.int64)
-    p1 = np.concatenate([long_slope, long_slope])
-    q1 = np.concatenate([long_q, long_q])
-    p2 = np.concatenate([low_slope, high_slope])
-    q2 = np.concatenate([low_q, high_q])
-    tri = np.concatenate([np.arange(m), np.arange(m)])
-    n_rows = np.maximum(last - first + 1, 0)
-    start = np.cumsum(n_rows) - n_rows
-    row = np.arange(int(n_rows.sum()), dtype=np.int64) + np.repeat(first - start, n_rows)
-    y = row.astype(np.float64)
-    b1 = np.repeat(p1, n_rows) * y + np.repeat(q1, n_rows)
-    b2 = np.repeat(p2, n_rows) * y + np.repeat(q2, n_rows)
-    col_lo = np.maximum(np.ceil(np.minimum(b1, b2)), 0).astype(np.int64)
-    col_hi = np.minimum(np.floor(np.maximum(b1, b2)), w - 1).astype(np.int64)
-    count = col_hi - col_lo + 1
-    live = count > 0
-    return Spans(tri=np.repeat(tri, n_rows)[live], row=row[live], col=col_lo[live],
-                 count=count[live])
-
-
-def _fragments(spans: Spans, plane: np.ndarray, idx: np.ndarray, w: int, h: int,
-               ramp_of) -> tuple[np.ndarray, np.ndarray]:
-    """(output pixel, key) of every fragment: key = (fixed(a) x + fixed(b y + c)) << bits | i.
-    The same pixel of two faces on one plane gets the same depth bits, whatever their spans.
-    Products and sums may wrap around int64 on the way; the keys themselves fit, and
-    wrapping arithmetic is exact modulo 2**64."""
-    a, b, c = plane[spans.tri, 0], plane[spans.tri, 1], plane[spans.tri, 2]
-    count = spans.count
-    start = np.cumsum(count) - count
-    ramp = ramp_of(int(start[-1] + count[-1]))
-    with np.errstate(over="ignore"):
-        step = _fixed(a) << INDEX_BITS
-        row_key = (_fixed(b * spans.row + c) << INDEX_BITS) | idx[spans.tri]
-        # column = ramp - start + first column, so step * column + row_key is
-        first_key = row_key + step * (spans.col - start)
-        pixel = np.repeat((h - 1 - spans.row) * w + spans.col - start, count) + ramp
-        key = np.repeat(step, count) * ramp + np.repeat(first_key, count)
-    return pixel, key

@@ -37,13 +37,6 @@ FLOOR_SKY_LIGHT = 0.8
 SKY_LIGHT_HEIGHT_M = 1.6
 
 
-def sky_light(height: np.ndarray) -> np.ndarray:
-    """(p,) float32 light factor of points at these heights (m above the floor)."""
-    rise = np.clip(height, np.float32(0.0), np.float32(SKY_LIGHT_HEIGHT_M))
-    return np.float32(FLOOR_SKY_LIGHT) + rise * np.float32(
-        (1.0 - FLOOR_SKY_LIGHT) / SKY_LIGHT_HEIGHT_M)
-
-
 @dataclass(frozen=True)
 class SunLight:
     """Towards the sun (pybullet frame), and the ambient and sun colours (linear multipliers)."""

@@ -1,0 +1,212 @@
+"""Compiled per-pixel loops of the raster renderer (numba, `cache=True`: compiled once per
+machine into __pycache__, then loaded in a fraction of a second).
+
+Each kernel does, pixel by pixel, exactly the element-wise IEEE arithmetic that the numpy
+formulation it replaces did on whole arrays, in the same order and the same precision (float32
+where that was float32), with no fastmath (no reassociation, no fused multiply-add) and
+numpy's error model (a division by zero gives inf or nan, as in numpy, not an exception): the
+frames are the same bytes as the numpy code's, on every machine. `tests/test_textured.py`
+checks the texture sampler against `Atlas.sample`, the numpy reference.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit
+
+F0 = np.float32(0.0)
+F1 = np.float32(1.0)
+HALF = np.float32(0.5)
+F255 = np.float32(255.0)
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def _level(footprint: float, last: int) -> int:
+    """frexp's exponent - 2, clamped to [0, last]: the level where a texel covers about
+    `footprint` level-0 texels (Atlas.sample's rule)."""
+    level = math.frexp(footprint)[1] - 2
+    if level < 0:
+        return 0
+    return min(level, last)
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def sample_texel(texels: np.ndarray, depth: int, offsets: np.ndarray, widths: np.ndarray,
+                 heights: np.ndarray, widths_f: np.ndarray, heights_f: np.ndarray,
+                 last_level: np.ndarray, texture: int, u: np.float32, v: np.float32,
+                 footprint: np.float32, out: np.ndarray) -> None:
+    """One pixel of `Atlas.sample` (float32 u, v, footprint) into out[0:3]; texels (m, 4)
+    uint8."""
+    row = texture * depth + _level(footprint, last_level[texture])
+    w = np.int64(widths[row])
+    h = np.int64(heights[row])
+    wf = widths_f[row]
+    hf = heights_f[row]
+    fu = (u - np.floor(u)) * wf
+    fv = (np.ceil(v) - v) * hf
+    base = np.int64(offsets[row])
+    if footprint < F1:
+        fu = fu - HALF
+        fv = fv - HALF
+        c0f = np.floor(fu)
+        r0f = np.floor(fv)
+        a = fu - c0f
+        b = fv - r0f
+        c0 = np.int64(np.int32(c0f))
+        r0 = np.int64(np.int32(r0f))
+        if c0 < 0:
+            c0 += w
+        if r0 < 0:
+            r0 += h
+        c1 = 0 if c0 + 1 >= w else c0 + 1
+        r1 = 0 if r0 + 1 >= h else r0 + 1
+        top = base + r0 * w
+        low = base + r1 * w
+        for k in range(3):
+            t00 = np.float32(texels[top + c0, k])
+            t01 = np.float32(texels[top + c1, k])
+            t10 = np.float32(texels[low + c0, k])
+            t11 = np.float32(texels[low + c1, k])
+            upper = t00 + (t01 - t00) * a
+            lower = t10 + (t11 - t10) * a
+            out[k] = upper + (lower - upper) * b
+        return
+    limit_u = wf - F1
+    limit_v = hf - F1
+    col = np.int64(np.int32(fu if fu < limit_u else limit_u))
+    line = np.int64(np.int32(fv if fv < limit_v else limit_v))
+    at = base + line * w + col
+    for k in range(3):
+        out[k] = np.float32(texels[at, k])
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def mark_textured_faces(winner: np.ndarray, texture: np.ndarray, shown: np.ndarray) -> None:
+    """shown[f] = True for every face f with a texture that wins a pixel."""
+    for p in range(winner.shape[0]):
+        f = winner[p]
+        if texture[f] != 0:
+            shown[f] = True
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def shade_faces(winner: np.ndarray, depth: np.ndarray, background: int, texture: np.ndarray,
+                coef: np.ndarray, lit: np.ndarray, ndc_x: np.ndarray, ndc_y: np.ndarray,
+                e_len: np.ndarray, height_x: np.float32, height_y: np.float32,
+                height_z: np.float32, eye_z: np.float32, depth_scale: np.float32,
+                min_cos: np.float32, floor_light: np.float32, light_rise: np.float32,
+                light_top: np.float32, texels: np.ndarray, levels: int, offsets: np.ndarray,
+                widths: np.ndarray, heights: np.ndarray, widths_f: np.ndarray,
+                heights_f: np.ndarray, last_level: np.ndarray, out: np.ndarray) -> None:
+    """out[p] (uint8 rgb) of every pixel whose winner is a face (not `background`): its
+    texel (or white for a face without texture) times the sky light at its height times the
+    face's light, as `Rasterizer._shade` defines them."""
+    texel = np.empty(3, dtype=np.float32)
+    for p in range(winner.shape[0]):
+        f = winner[p]
+        if f == background:
+            continue
+        inv_w = np.float32(depth[p])
+        w = depth_scale / (inv_w if inv_w > F1 else F1)
+        x = ndc_x[p]
+        y = ndc_y[p]
+        height = w * (height_x * x + height_y * y - height_z) + eye_z
+        rise = F0 if height < F0 else height
+        rise = light_top if rise > light_top else rise
+        sky = floor_light + rise * light_rise
+        t = texture[f]
+        if t == 0:
+            white = F255 * sky
+            for k in range(3):
+                c = lit[f, k] * white
+                out[p, k] = np.uint8(c if c < F255 else F255)
+            continue
+        u = coef[f, 0] + w * (coef[f, 2] * x + coef[f, 3] * y + coef[f, 4])
+        v = coef[f, 1] + w * (coef[f, 5] * x + coef[f, 6] * y + coef[f, 7])
+        dist = w * e_len[p]
+        slant = coef[f, 8] / dist
+        footprint = dist * coef[f, 9] / (slant if slant > min_cos else min_cos)
+        sample_texel(texels, levels, offsets, widths, heights, widths_f, heights_f,
+                     last_level, t, u, v, footprint, texel)
+        for k in range(3):
+            c = lit[f, k] * (texel[k] * sky)
+            out[p, k] = np.uint8(c if c < F255 else F255)
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def _fixed(value: float, depth_scale: float, limit: float) -> np.int64:
+    """raster._fixed of one value: 1/w (or its step) in fixed point, bounded by +-limit."""
+    scaled = value * depth_scale
+    if scaled < -limit:
+        scaled = -limit
+    elif scaled > limit:
+        scaled = limit
+    return np.int64(np.rint(scaled))
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def draw_triangles(sx: np.ndarray, sy: np.ndarray, step: np.ndarray, plane_b: np.ndarray,
+                   plane_c: np.ndarray, index: np.ndarray, width: int, height: int,
+                   far_key: np.int64, depth_scale: float, limit: float, index_bits: int,
+                   zbuf: np.ndarray) -> None:
+    """Scan-convert the triangles (screen corners sx, sy (m, 3)) into the z-buffer: every
+    fragment's key, (fixed(b y + c) << index_bits | index) + step x, where it beats the
+    buffer's; keys below `far_key` dropped. Each triangle is split at its middle vertex into
+    a lower and an upper part; each part's rows lie between the long edge and one short edge,
+    so a row's covered samples are the integers between the two edges' crossings of it (both
+    ends included). Every edge's crossing is slope * y + (x - slope * y) of its lower end, so
+    an edge that two triangles share gives both the same bits and leaves no crack between
+    them; a horizontal short edge is crossed only on its own row, where it ends at the middle
+    vertex. Keys wrap around int64 on the way (exact modulo 2**64; the keys themselves fit),
+    and the same pixel of two faces on one plane gets the same depth bits."""
+    for t in range(sx.shape[0]):
+        # the stable sort of the three corners by y (raster._order3's network)
+        o0, o1, o2 = 0, 1, 2
+        if sy[t, o1] < sy[t, o0]:
+            o0, o1 = o1, o0
+        if sy[t, o2] < sy[t, o1]:
+            o1, o2 = o2, o1
+        if sy[t, o1] < sy[t, o0]:
+            o0, o1 = o1, o0
+        lo_x, mid_x, hi_x = sx[t, o0], sx[t, o1], sx[t, o2]
+        lo_y, mid_y, hi_y = sy[t, o0], sy[t, o1], sy[t, o2]
+        long_slope = (hi_x - lo_x) / (hi_y - lo_y)
+        long_q = lo_x - long_slope * lo_y
+        if mid_y > lo_y:
+            low_slope = (mid_x - lo_x) / (mid_y - lo_y)
+            low_q = lo_x - low_slope * lo_y
+        else:
+            low_slope, low_q = 0.0, mid_x
+        if hi_y > mid_y:
+            high_slope = (hi_x - mid_x) / (hi_y - mid_y)
+            high_q = mid_x - high_slope * mid_y
+        else:
+            high_slope, high_q = 0.0, mid_x
+        split = np.floor(mid_y)
+        tri_step = step[t]
+        b, c, tri = plane_b[t], plane_c[t], np.int64(index[t])
+        for part in range(2):
+            if part == 0:
+                first_f, last_f, p2, q2 = np.ceil(lo_y), split, low_slope, low_q
+            else:
+                first_f, last_f, p2, q2 = split + 1.0, np.floor(hi_y), high_slope, high_q
+            first = np.int64(first_f if first_f > 0.0 else 0.0)
+            last = np.int64(last_f if last_f < height - 1 else height - 1)
+            for row in range(first, last + 1):
+                y = np.float64(row)
+                b1 = long_slope * y + long_q
+                b2 = p2 * y + q2
+                lo_f = np.ceil(b1 if b1 < b2 else b2)
+                hi_f = np.floor(b1 if b1 > b2 else b2)
+                col_lo = np.int64(lo_f if lo_f > 0.0 else 0.0)
+                col_hi = np.int64(hi_f if hi_f < width - 1 else width - 1)
+                if col_hi < col_lo:
+                    continue
+                row_key = (_fixed(b * y + c, depth_scale, limit) << index_bits) | tri
+                base = (height - 1 - row) * width
+                for col in range(col_lo, col_hi + 1):
+                    key = row_key + tri_step * col
+                    if key >= far_key and key > zbuf[base + col]:
+                        zbuf[base + col] = key
