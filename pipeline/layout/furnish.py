@@ -35,7 +35,12 @@ from pipeline.layout.place import (
     place_wall,
     room_space,
 )
-from pipeline.layout.select import Pick, borrowed, select_objects
+from pipeline.layout.select import (
+    LibraryPreference,
+    Pick,
+    borrowed,
+    select_objects,
+)
 from schemas.catalogue import CatalogueObject
 from schemas.house import House, HouseObject, Room
 from schemas.rejection import Rejection
@@ -43,6 +48,7 @@ from schemas.rejection import Rejection
 STAGE = "layout"
 Placer = Callable[[RoomState, Item, np.random.Generator], "HouseObject | Failure"]
 MAX_RELATION_DEPTH = 5
+PREFER_WEIGHT = 100.0  # a type a library model draws comes this many times as likely early
 FRONT_RESERVE_GAP_M = 0.5  # reserved in front of a target: its dependant's depth plus this
 
 
@@ -75,7 +81,7 @@ def furnish(house: House, knobs: LayoutKnobs, catalogue: Catalogue, rng: np.rand
         seat = frozenset({entry.type})
     fixtures = frozenset(knobs.effects.fixtures)  # light fixtures light every room
     picks = select_objects(house, scene, named, rng, params, body.step_over_m, extra, entries,
-                           seat, fixtures)
+                           seat, fixtures, _preference(matcher, params))
     picks.update(planned or {})  # after the draw, so the catalogue's rooms draw the same
     objects: list[HouseObject] = []
     rejections: list[Rejection] = []
@@ -85,6 +91,17 @@ def furnish(house: House, knobs: LayoutKnobs, catalogue: Catalogue, rng: np.rand
         objects += placed
         rejections += rejected
     return objects, rejections
+
+
+def _preference(matcher: Matcher | None, params: LayoutParams) -> LibraryPreference | None:
+    """How the draw prefers types a library model draws (`layout.match.prefer_library`);
+    none without a library."""
+    share = params.match.prefer_library
+    if share == 0.0 or matcher is None or matcher.library is None or \
+            not matcher.library.models:
+        return None
+    return LibraryPreference(lambda entry: matcher.match(entry) is not None, share,
+                             PREFER_WEIGHT)
 
 
 def _storage_objects(house: House, scene: Any,

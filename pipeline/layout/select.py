@@ -3,11 +3,16 @@
 of ~2.35 rooms x 30 m2), many types rather than many copies, the catalogue's quantities and room
 restrictions honoured, floor and wall capacity budgeted, and the objects the description names
 always included (in the main room first).
+
+With a library (`layout.match.prefer_library` above 1), types that a library model draws are
+preferred, as Holodeck chooses among the objects its asset library has: they are that many times
+as likely to come early in the room's draw, and a room's counts grow on them first.
 """
 
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -31,6 +36,19 @@ ORDER_DECAY = 0.06  # earlier catalogue entries (the scene's signature objects) 
 FLOOR_TYPES_SHARE = 0.5  # the first pass stops adding floor and wall types at this share
 
 
+
+@dataclass(frozen=True)
+class LibraryPreference:
+    """How a room's draw prefers the types a library model draws (`has_model`): each other
+    type, unless it holds small objects, is left out of the room's pool with probability
+    `leave_out`, and the drawn types come `weight` times as likely early in the draw order;
+    counts grow on them first."""
+
+    has_model: Callable[[CatalogueObject], bool]
+    leave_out: float
+    weight: float
+
+
 @dataclass
 class Pick:
     entry: CatalogueObject
@@ -46,6 +64,7 @@ class _Budget:
     surface_m2: float = 0.0
     count: int = 0
     picks: dict[str, Pick] = field(default_factory=dict)
+    preferred: Callable[[CatalogueObject], bool] | None = None  # counts grow on these first
 
 
 def room_area(room: Room) -> float:
@@ -107,12 +126,15 @@ def select_objects(house: House, scene: SceneCatalogue, named: list[str],
                    named_entries: list[CatalogueObject] | None = None,
                    under_window: frozenset[str] = frozenset(),
                    every_room: frozenset[str] = frozenset(),
+                   preference: LibraryPreference | None = None,
                    ) -> dict[str, list[Pick]]:
     """room id -> the picks for that room. `extra`: room type -> objects it may also take
     (see `borrowed`; a room type the scene does not have takes only those). `named_entries`:
     entries of named types from outside the scene (the description asked for them; they are
-    never drawn at random). Secondary rooms go first; what they cannot hold of their density
-    target moves to the main room."""
+    never drawn at random). `preference`: how the draw prefers types a library
+    model draws (None: it does not).
+    Secondary rooms go first; what they cannot hold of their density target moves to the
+    main room."""
     have = {o.type for o in scene.objects}
     outside = [e for e in named_entries or [] if e.type not in have]
     named_scene = scene.model_copy(update={"objects": [*scene.objects, *outside]}) \
@@ -127,7 +149,7 @@ def select_objects(house: House, scene: SceneCatalogue, named: list[str],
             _pool(scene, room.room_type, own)
         target = _target(room, params, rng) + (deficit if room.id == main.id else 0)
         picks = _select_room(room, pool, named_scene, named_by_room[room.id], target, rng,
-                             params, step_over_m)
+                             params, step_over_m, preference)
         deficit += max(0, target - sum(p.count for p in picks))
         out[room.id] = picks
     return {room.id: out[room.id] for room in house.rooms}
@@ -170,16 +192,20 @@ def _perimeter(room: Room) -> float:
 
 def _select_room(room: Room, pool: list[CatalogueObject], scene: SceneCatalogue,
                  named: list[str], target: int, rng: np.random.Generator,
-                 params: LayoutParams, step_over_m: float) -> list[Pick]:
+                 params: LayoutParams, step_over_m: float,
+                 preference: LibraryPreference | None = None) -> list[Pick]:
     area = room_area(room)
     # the types the description names come on top of the room's own share
     n_types = int(np.clip(round(area * TYPES_PER_M2), MIN_TYPES, MAX_TYPES)) + len(named)
     budget = _Budget(floor_m2=area * params.max_floor_coverage * FLOOR_BUDGET_SHARE,
-                     wall_m=_perimeter(room) * WALL_BUDGET_SHARE, step_over_m=step_over_m)
+                     wall_m=_perimeter(room) * WALL_BUDGET_SHARE, step_over_m=step_over_m,
+                     preferred=None if preference is None else preference.has_model)
     by_type = {o.type: o for o in scene.objects}
     for t in named:
         _add_named(by_type[t], pool, budget, rng)
-    order = _ordered(pool, rng)
+    if preference is not None:
+        pool = _leave_out(pool, preference, rng)
+    order = _ordered(pool, rng, preference)
     large = [o for o in order if not _is_small(o)]
     small = [o for o in order if _is_small(o)]
     for entry in large:
@@ -196,9 +222,22 @@ def _select_room(room: Room, pool: list[CatalogueObject], scene: SceneCatalogue,
     return list(budget.picks.values())
 
 
-def _ordered(pool: list[CatalogueObject], rng: np.random.Generator) -> list[CatalogueObject]:
-    """A weighted random order (Gumbel top-k): the catalogue's first objects usually lead."""
-    weights = np.array([1.0 / (1.0 + ORDER_DECAY * i) for i in range(len(pool))])
+def _leave_out(pool: list[CatalogueObject], preference: LibraryPreference,
+               rng: np.random.Generator) -> list[CatalogueObject]:
+    """The pool without a seeded share of the types no library model draws (holders stay:
+    the small objects stand on them)."""
+    draws = rng.random(len(pool))
+    return [e for e, u in zip(pool, draws, strict=True)
+            if e.holds or preference.has_model(e) or u >= preference.leave_out]
+
+
+def _ordered(pool: list[CatalogueObject], rng: np.random.Generator,
+             preference: LibraryPreference | None = None) -> list[CatalogueObject]:
+    """A weighted random order (Gumbel top-k): the catalogue's first objects usually lead,
+    and the preferred ones."""
+    weights = np.array([(preference.weight if preference is not None and
+                         preference.has_model(e) else 1.0) / (1.0 + ORDER_DECAY * i)
+                        for i, e in enumerate(pool)])
     keys = np.log(weights) + rng.gumbel(size=len(pool))
     return [pool[i] for i in np.argsort(-keys, kind="stable")]
 
@@ -275,9 +314,18 @@ def _try_add(entry: CatalogueObject, pool: list[CatalogueObject], budget: _Budge
         return
     if entry.relation is not None:
         _add_relation_target(entry, pool, budget, rng)
-    count = _fit_count(entry, _draw_count(entry, rng), budget)
+    count = _fit_count(entry, _first_count(entry, budget, rng), budget)
     if count > 0:
         _take(budget, entry, count)
+
+
+def _first_count(entry: CatalogueObject, budget: _Budget, rng: np.random.Generator) -> int:
+    """The drawn count; a type the preference passes over takes its catalogue minimum (the
+    draw still happens, so the stream of random numbers stays the same)."""
+    count = _draw_count(entry, rng)
+    if budget.preferred is not None and not budget.preferred(entry):
+        return max(1, entry.quantity[0])
+    return count
 
 
 def _add_small_types(small: list[CatalogueObject], budget: _Budget, n_types: int,
@@ -289,20 +337,26 @@ def _add_small_types(small: list[CatalogueObject], budget: _Budget, n_types: int
             continue
         if not any(entry.type in p.entry.holds for p in budget.picks.values()):
             continue
-        count = _fit_count(entry, _draw_count(entry, rng), budget)
+        count = _fit_count(entry, _first_count(entry, budget, rng), budget)
         if count > 0:
             _take(budget, entry, count)
 
 
 def _raise_counts(budget: _Budget, target: int) -> None:
     """Round-robin one more of each small type (then any type) up to its catalogue maximum,
-    until the room reaches its target count or nothing fits."""
-    for kinds in (("on_surface",), ("on_surface", "wall", "floor_wall", "floor_middle",
-                                    "floor_corner")):
+    until the room reaches its target count or nothing fits; the preferred types first."""
+    phases = [(("on_surface",), p) for p in (True, False)] + [
+        (("on_surface", "wall", "floor_wall", "floor_middle", "floor_corner"), p)
+        for p in (True, False)]
+    for kinds, only_preferred in phases:
+        if only_preferred and budget.preferred is None:
+            continue
+        group = [p for p in budget.picks.values()
+                 if not only_preferred or budget.preferred(p.entry)]
         grew = True
         while budget.count < target and grew:
             grew = False
-            for pick in list(budget.picks.values()):
+            for pick in group:
                 if budget.count >= target:
                     return
                 e = pick.entry

@@ -130,6 +130,9 @@ def library_metrics(matcher: Matcher | None, placed: Counter[tuple[str, bool]]) 
         "placed_objects": total,
         "placed_objects_with_model": drawn,
         "placed_with_model_share": round(drawn / total, 4) if total else 0.0,
+        # the vocabulary the preference for library types narrows (layout.match.prefer_library)
+        "placed_types": len({t for t, _ in placed}),
+        "placed_types_with_model": len({t for t, matched in placed if matched}),
         "top_unmatched_types": dict(sorted(unmatched.items(),
                                            key=lambda kv: (-kv[1], kv[0]))[:UNMATCHED_LISTED]),
     }
