@@ -11,14 +11,12 @@ import random
 from pathlib import Path
 
 import numpy as np
-import polars as pl
 import pytest
 import trimesh
 from PIL import Image
 
 from pipeline.config import MatchParams
 from pipeline.layout.library_models import (
-    IndexedModel,
     ModelLibrary,
     fitted_mesh,
     open_library,
@@ -32,6 +30,8 @@ from pipeline.layout.matching import (
     stretch_of,
 )
 from pipeline.layout.meshes import local_mesh, object_mesh, support_surfaces
+from pipeline.parquet import write_records
+from schemas.asset import AssetRecord
 from schemas.catalogue import CatalogueObject
 from schemas.house import HouseObject, Vec3
 
@@ -45,12 +45,14 @@ def entry(type_: str, size=((70, 90), (80, 100), (70, 90)), placement="floor_wal
 
 
 def model(asset_id: str, name: str, dims=(0.8, 0.9, 0.8), category="Living room",
-          tags=(), placement="floor", door=False) -> IndexedModel:
-    return IndexedModel(asset_id=asset_id, library="tiny", name=name, category=category,
-                        tags=list(tags), width_m=dims[0], height_m=dims[1], depth_m=dims[2],
-                        elevation_m=0.0, door_or_window=door,
-                        placement="opening" if door else placement,
-                        model_path=f"models/{asset_id}.glb")
+          tags=(), placement="floor", door=False) -> AssetRecord:
+    return AssetRecord(asset_id=asset_id, library="tiny", source_id=asset_id, name=name,
+                       category=category, tags=list(tags), width_m=dims[0], height_m=dims[1],
+                       depth_m=dims[2], elevation_m=0.0, door_or_window=door,
+                       placement="opening" if door else placement, licence="cc0-1.0",
+                       licence_text="CC0", creator="tests", source_sha256="0" * 64,
+                       source_triangles=12, triangles=12, textures=0,
+                       model_path=f"models/{asset_id}.glb")
 
 
 TINY = [
@@ -209,11 +211,10 @@ def _table_mesh(w, h, d) -> trimesh.Trimesh:
     return mesh
 
 
-def write_library(root: Path, models: list[IndexedModel],
+def write_library(root: Path, models: list[AssetRecord],
                   meshes: dict[str, trimesh.Trimesh]) -> Path:
     (root / "models").mkdir(parents=True)
-    rows = [dict(m.__dict__) for m in models]
-    pl.DataFrame(rows).write_parquet(root / "index.parquet")
+    write_records(root / "index.parquet", AssetRecord, models)
     for asset_id, mesh in meshes.items():
         mesh.export(root / "models" / f"{asset_id}.glb")
     return root

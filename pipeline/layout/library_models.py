@@ -19,7 +19,9 @@ from pathlib import Path
 import numpy as np
 import trimesh
 
+from pipeline.assets.library import AssetLibraryError, load_index, load_model
 from pipeline.config import REPO_ROOT
+from schemas.asset import AssetRecord
 
 DEFAULT_ASSETS_DIR = REPO_ROOT / "artifacts" / "assets"
 INDEX_FILE = "index.parquet"
@@ -27,24 +29,6 @@ SURFACE_GRID = 24  # vertical rays per side when finding where things stand on a
 UP_NORMAL_Y = 0.8  # a face this close to horizontal holds things
 LEVEL_TOL = 0.03  # of the model's height: hits this close are one level
 MIN_SURFACE_SHARE = 0.04  # of the footprint: smaller flat places hold nothing
-
-
-@dataclass(frozen=True)
-class IndexedModel:
-    """One row of the asset index, the fields layout reads."""
-
-    asset_id: str
-    library: str
-    name: str
-    category: str
-    tags: list[str]
-    width_m: float
-    height_m: float
-    depth_m: float
-    elevation_m: float
-    door_or_window: bool
-    placement: str
-    model_path: str
 
 
 @dataclass(frozen=True)
@@ -62,9 +46,9 @@ class UnitSurface:
 
 @dataclass
 class ModelLibrary:
-    models: list[IndexedModel]
+    models: list[AssetRecord]
     load: Callable[[str], trimesh.Trimesh]  # asset_id -> the model at its own size
-    _by_id: dict[str, IndexedModel] = field(default_factory=dict, repr=False)
+    _by_id: dict[str, AssetRecord] = field(default_factory=dict, repr=False)
     _surfaces: dict[str, tuple[UnitSurface, ...]] = field(default_factory=dict, repr=False)
 
     def __post_init__(self) -> None:
@@ -77,40 +61,23 @@ class ModelLibrary:
             self._surfaces[asset_id] = tuple(unit_surfaces(unit))
         return self._surfaces[asset_id]
 
-    def model(self, asset_id: str) -> IndexedModel:
+    def model(self, asset_id: str) -> AssetRecord:
         try:
             return self._by_id[asset_id]
         except KeyError:
             raise KeyError(f"asset {asset_id!r} is not in the asset index") from None
 
 
-def read_index(root: Path) -> list[IndexedModel]:
-    import polars as pl
-
-    frame = pl.read_parquet(root / INDEX_FILE)
-    names = [f for f in IndexedModel.__dataclass_fields__]
-    missing = [n for n in names if n not in frame.columns]
-    if missing:
-        raise ValueError(f"{root / INDEX_FILE}: missing columns {missing}")
-    return [IndexedModel(**{k: row[k] for k in names}) for row in frame.iter_rows(named=True)]
+def read_index(root: Path) -> list[AssetRecord]:
+    """The asset index (schemas/asset.py); a file that is not one is one line naming it."""
+    try:
+        return load_index(root)
+    except (AssetLibraryError, ValueError) as exc:
+        raise ValueError(f"{root / INDEX_FILE}: {exc}") from None
 
 
 def _loader(root: Path) -> Callable[[str], trimesh.Trimesh]:
-    try:
-        from pipeline.assets.library import load_model
-    except ImportError:  # the assets stage's API; read the GLB directly until it exists
-        load_model = None
-
-    @functools.lru_cache(maxsize=512)
-    def load(asset_id: str) -> trimesh.Trimesh:
-        if load_model is not None:
-            return load_model(root, asset_id)
-        loaded = trimesh.load(root / "models" / f"{asset_id}.glb", force="mesh")
-        if not isinstance(loaded, trimesh.Trimesh) or len(loaded.faces) == 0:
-            raise ValueError(f"asset {asset_id}: its model holds no triangles")
-        return loaded
-
-    return load
+    return functools.partial(load_model, root)  # cached per process there
 
 
 MAX_TINT_GAIN = 3.0  # per channel: a near-black model is not lifted to any colour

@@ -28,13 +28,14 @@ import re
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import TYPE_CHECKING, Protocol
+from typing import TYPE_CHECKING
 
 import yaml
 
 from pipeline.config import MatchParams
 from pipeline.layout.library_models import ModelLibrary, open_library
 from pipeline.paths import PROMPTS_DIR
+from schemas.asset import AssetRecord
 from schemas.catalogue import CatalogueObject, SizeRangeCm
 
 if TYPE_CHECKING:
@@ -60,21 +61,6 @@ PLACEMENT_FACTORS: dict[str, dict[str, float]] = {
     "wall": {"wall": 1.0, "floor": 0.7, "surface": 0.7, "ceiling": 0.5},
     "on_surface": {"surface": 1.0, "floor": 0.9, "wall": 0.6},
 }
-
-
-class Model(Protocol):
-    """What matching reads of a library model (schemas/asset.py AssetRecord)."""
-
-    asset_id: str
-    library: str
-    name: str
-    category: str
-    tags: list[str]
-    width_m: float
-    height_m: float
-    depth_m: float
-    door_or_window: bool
-    placement: str
 
 
 @dataclass(frozen=True)
@@ -200,7 +186,7 @@ class _Doc:
 class TextIndex:
     """Model texts as token sets, with document frequencies over names and tags."""
 
-    def __init__(self, models: Sequence[Model], vocab: Vocabulary) -> None:
+    def __init__(self, models: Sequence[AssetRecord], vocab: Vocabulary) -> None:
         self.vocab = vocab
         self.docs = []
         for m in models:
@@ -299,7 +285,7 @@ def placement_kind(placement: str) -> str:
     return "floor" if placement.startswith("floor") else placement
 
 
-def placement_factor(entry: CatalogueObject, model: Model) -> float:
+def placement_factor(entry: CatalogueObject, model: AssetRecord) -> float:
     if model.door_or_window or model.placement == "opening":
         return 0.0
     return PLACEMENT_FACTORS[placement_kind(entry.placement)].get(model.placement, 0.0)
@@ -329,7 +315,7 @@ def stretch_of(dims_m: tuple[float, float, float], size: tuple[float, float, flo
 # ----- the table ------------------------------------------------------------------------
 
 
-def rank(entry: CatalogueObject, models: Sequence[Model], index: TextIndex,
+def rank(entry: CatalogueObject, models: Sequence[AssetRecord], index: TextIndex,
          max_stretch: float) -> list[Match]:
     """Every model with a positive score for one catalogue object, best first (ties by id)."""
     weights, head = index.query_weights(entry.type)
@@ -351,8 +337,8 @@ def rank(entry: CatalogueObject, models: Sequence[Model], index: TextIndex,
     return out
 
 
-def text_index(models: Sequence[Model], context_words: Iterable[str],
-               vocab: Vocabulary | None = None) -> tuple[list[Model], TextIndex]:
+def text_index(models: Sequence[AssetRecord], context_words: Iterable[str],
+               vocab: Vocabulary | None = None) -> tuple[list[AssetRecord], TextIndex]:
     """The models in asset order and their text index."""
     base = vocab or load_vocabulary()
     usable = sorted(models, key=lambda m: m.asset_id)
@@ -365,7 +351,7 @@ def text_index(models: Sequence[Model], context_words: Iterable[str],
     return usable, TextIndex(usable, vocab)
 
 
-def match_table(entries: Iterable[CatalogueObject], models: Sequence[Model],
+def match_table(entries: Iterable[CatalogueObject], models: Sequence[AssetRecord],
                 context_words: Iterable[str], threshold: float, max_stretch: float,
                 vocab: Vocabulary | None = None) -> dict[str, Match | None]:
     """Catalogue type -> its best model when that scores at least `threshold`, else None.
@@ -397,7 +383,7 @@ class Matcher:
     threshold: float = float("inf")  # none (the library is off)
     context: tuple[str, ...] = ()
     _open: dict[str, Match | None] = field(default_factory=dict, repr=False)
-    _index: tuple[list[Model], TextIndex] | None = field(default=None, repr=False)
+    _index: tuple[list[AssetRecord], TextIndex] | None = field(default=None, repr=False)
 
     def match(self, entry: CatalogueObject) -> Match | None:
         if entry.type in self.table or self.library is None or not self.library.models:
@@ -455,7 +441,7 @@ def load_matcher(assets_dir: str, enabled: bool, threshold: float,
 NOT_RECTANGULAR = frozenset({"triangle", "round", "rounded", "arched", "half", "turn"})
 
 
-def opening_candidates(library: ModelLibrary | None, kind: str) -> list[Model]:
+def opening_candidates(library: ModelLibrary | None, kind: str) -> list[AssetRecord]:
     """The library's models for an opening: door frames for doors (the opening stays open, as
     the agent walks through it), rectangular windows for windows (the holes are rectangles);
     by id."""
@@ -476,8 +462,8 @@ def opening_candidates(library: ModelLibrary | None, kind: str) -> list[Model]:
     return sorted(out, key=lambda m: m.asset_id)
 
 
-def pick_opening_model(candidates: Sequence[Model], width_m: float, height_m: float,
-                       max_stretch: float) -> Model | None:
+def pick_opening_model(candidates: Sequence[AssetRecord], width_m: float, height_m: float,
+                       max_stretch: float) -> AssetRecord | None:
     """The candidate whose width-to-height proportion is nearest the opening's, if within
     the stretch bound (ties by id). Depth does not count: it takes the wall's thickness."""
     best, best_d = None, math.inf
