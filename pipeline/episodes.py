@@ -55,7 +55,12 @@ from schemas.vocab import action_table
 
 STAGE = "episodes"
 IMAGE_EXTENSIONS = {"png": "png", "jpeg": "jpg"}
-PNG_COMPRESSION = 3  # zlib level: fixed so bytes do not follow OpenCV's default
+# PNG: zlib level 1 and no row filter, fixed so bytes do not follow OpenCV's defaults. On the
+# textured frames (nearest texels repeat along rows, texture noise defeats the predictors) no
+# filter is both the fastest and the smallest: 2.4 ms and 82 KiB a frame against 6.1 ms and
+# 100 KiB with level 3 and the adaptive filters (bench/bench_renderers.py, "png"). Lossless.
+PNG_COMPRESSION = 1
+PNG_FILTER = cv2.IMWRITE_PNG_FILTER_NONE
 
 
 class EpisodeError(ValueError):
@@ -189,6 +194,15 @@ class HouseSim:
         edges = sum(bool(side.any()) for side in (mask[0], mask[-1], mask[:, 0], mask[:, -1]))
         return frame, int(mask.sum()), edges
 
+    def target_bound(self, object_id: str, pose: Pose) -> int | None:
+        """At least the target's pixel count in the pose's frame, from its silhouette alone
+        (0 out of range, where it cannot be visible); None when the renderer has no
+        silhouette pass."""
+        if not self.in_range(object_id, pose):
+            return 0
+        silhouette = self.camera.silhouette(object_id, pose)
+        return None if silhouette is None else int(silhouette.sum())
+
     def observe(self, object_id: str, pose: Pose) -> tuple[np.ndarray, bool, int | None]:
         """The frame's RGB, whether the target is visible in it and its pixel count. The
         segmentation is rendered only when the target is in range (else it cannot be visible
@@ -233,23 +247,36 @@ def find_goal(house_sim: HouseSim, target: HouseObject, n_candidates: int,
     candidate has one, and a target touching one edge wins over one spanning the frame. A frame
     the target touches at all four edges is no view of it (the camera faces its side) and never
     chosen. Ties go to the nearer candidate. Also returns the most target pixels any candidate
-    showed."""
+    showed (when no goal is found; with a goal, at most that).
+
+    A candidate is rendered only when it can win: its target's silhouette alone (a bound on
+    the target's pixels in the frame) must reach the threshold and, once an uncut view is
+    chosen, exceed its pixels; the choice is the one rendering every candidate gives."""
     grid = house_sim.grid
     target_xz = (target.position.x, target.position.z)
     max_distance = house_sim.sim.visibility_distance_m
     threshold = max(min_pixels, house_sim.sim.min_visible_pixels)
     best: tuple[tuple[int, int], int, Frame, int, int] | None = None
     most = 0
+    unrendered: list[tuple[int, Pose]] = []  # (bound, pose) of candidates that cannot win
     for i, j in goal_candidate_cells(grid, target, max_distance, n_candidates):
         heading = heading_towards(grid.position_of(i, j), target_xz)
-        frame, pixels, edges = house_sim.target_view(target.id,
-                                                     house_sim.pose_of(i, j, heading))
+        pose = house_sim.pose_of(i, j, heading)
+        bound = house_sim.target_bound(target.id, pose)
+        if bound is not None and (bound < threshold or (
+                best is not None and best[4] == 0 and bound <= best[3])):
+            unrendered.append((bound, pose))
+            continue
+        frame, pixels, edges = house_sim.target_view(target.id, pose)
         most = max(most, pixels)
         if pixels < threshold or edges == 4:
             continue
         if best is None or (best[4], -best[3]) > (edges, -pixels):
             best = ((i, j), heading, frame, pixels, edges)
     if best is None:
+        for bound, pose in unrendered:  # the most pixels shown, for the rejection's detail
+            if bound > most:
+                most = max(most, house_sim.target_view(target.id, pose)[1])
         return None, most
     cell, heading, frame, pixels, edges = best
     return Goal(cell, heading, frame.rgb, pixels, edges), most  # only the chosen frame is shaded
@@ -268,7 +295,8 @@ def encode_frame(rgb: np.ndarray, image_format: str, jpeg_quality: int) -> bytes
     """An RGB frame as PNG or JPEG bytes (OpenCV; the same frame always gives the same bytes)."""
     bgr = cv2.cvtColor(rgb, cv2.COLOR_RGB2BGR)
     if image_format == "png":
-        ok, data = cv2.imencode(".png", bgr, [cv2.IMWRITE_PNG_COMPRESSION, PNG_COMPRESSION])
+        ok, data = cv2.imencode(".png", bgr, [cv2.IMWRITE_PNG_COMPRESSION, PNG_COMPRESSION,
+                                              cv2.IMWRITE_PNG_FILTER, PNG_FILTER])
     elif image_format == "jpeg":
         ok, data = cv2.imencode(".jpg", bgr, [cv2.IMWRITE_JPEG_QUALITY, jpeg_quality])
     else:
@@ -296,14 +324,15 @@ def check_moves(house_sim: HouseSim, start: Pose, actions: Sequence[str], goal: 
 def record_steps(
     house_sim: HouseSim, house: House, episode_id: str, target: HouseObject, start: Pose,
     actions: Sequence[str], goal: Goal, params: EpisodesParams,
-) -> list[Step]:
-    """Replay with frames: one Step per action, with the frame the agent saw before acting.
+) -> tuple[list[Step], list[tuple[int, float]]]:
+    """Replay with frames: one Step per action, with the frame the agent saw before acting;
+    and each stored frame's (distinct colours, pure-white share).
 
     At Done on the goal pose the frame is the one `find_goal` saw the target in from that very
     pose (same world, same camera), so it is not rendered twice."""
     agent = Agent(house_sim.world, house_sim.grid, start, house_sim.camera)
     extension = IMAGE_EXTENSIONS[params.image_format]
-    steps = []
+    steps, colours = [], []
     for n, action in enumerate(actions):
         pose = agent.pose
         at_goal = agent.cell == goal.cell and agent.rotation == goal.heading
@@ -325,13 +354,14 @@ def record_steps(
             raise ReplayFailure("replay_move_failed", f"MoveAhead at step {n} was blocked")
         image = Image(bytes=encode_frame(rgb, params.image_format, params.jpeg_quality),
                       path=f"{episode_id}/{n:03d}.{extension}")
+        colours.append(stored_colour_stats(rgb, image.bytes, params.image_format))
         steps.append(Step(
             episode_id=episode_id, house_id=house.house_id, split=house.split, step=n,
             x=pose.x, z=pose.z, rotation=pose.rotation, action=action,
             action_success=result.success, target_visible=visible, image=image,
             target_pixels=pixels,
         ))
-    return steps
+    return steps, colours
 
 
 # ---------------------------------------------------------------------------------------------
@@ -360,9 +390,10 @@ def make_episode(house: House, episode_id: str, target: HouseObject, start: Pose
 def episode_for_target(
     house_sim: HouseSim, house: House, episode_id: str, target: HouseObject,
     params: EpisodesParams, rng: np.random.Generator,
-) -> tuple[Episode | None, list[Step], list[Rejection], Goal | None]:
-    """An episode toward this target, or None with the rejections that explain why; and the
-    goal chosen, if any."""
+) -> tuple[Episode | None, list[Step], list[tuple[int, float]], list[Rejection],
+           Goal | None]:
+    """An episode toward this target and its steps with their frames' colour stats, or None
+    with the rejections that explain why; and the goal chosen, if any."""
     target_ref = f"{house.house_id}/{target.id}"
     goal, most = find_goal(house_sim, target, params.goal_candidates, params.min_target_pixels)
     if goal is None:
@@ -374,13 +405,13 @@ def episode_for_target(
                   f"{params.min_target_pixels} pixels without it spanning the frame (the most "
                   f"any showed: {most})")
         rejection = _rejection(target_ref, house, "no_visible_goal", detail, episode_id)
-        return None, [], [rejection], None
+        return None, [], [], [rejection], None
     reachable = house_sim.grid.reachable
     starts = cells_within_steps(reachable, goal.cell, params.min_steps, params.max_steps)
     if len(starts) == 0:
         detail = (f"no reachable cell {params.min_steps}-{params.max_steps} steps from the goal "
                   f"{goal.cell}")
-        return None, [], [_rejection(target_ref, house, "no_start", detail, episode_id)], goal
+        return None, [], [], [_rejection(target_ref, house, "no_start", detail, episode_id)], goal
     goal_pose = house_sim.pose_of(*goal.cell, goal.heading)
     rejections = []
     for attempt in range(params.max_retries + 1):
@@ -401,24 +432,26 @@ def episode_for_target(
         start = house_sim.pose_of(*plan.poses[0])
         try:
             check_moves(house_sim, start, plan.actions, goal)
-            steps = record_steps(house_sim, house, episode_id, target, start, plan.actions,
+            steps, colours = record_steps(house_sim, house, episode_id, target, start, plan.actions,
                                  goal, params)
         except ReplayFailure as failure:
             rejections.append(_rejection(attempt_id, house, failure.reason, failure.detail,
                                          episode_id))
             continue
         episode = make_episode(house, episode_id, target, start, goal_pose, plan)
-        return episode, steps, rejections, goal
-    return None, [], rejections, goal
+        return episode, steps, colours, rejections, goal
+    return None, [], [], rejections, goal
 
 
 def episodes_wanted(split: str, params: EpisodesParams) -> int:
     return params.per_train_house if split == "train" else params.per_eval_house
 
 
-def frame_colour_stats(image: bytes) -> tuple[int, float]:
-    """(distinct colours, pure-white share) of an encoded frame (channel order does not
-    matter to either)."""
+def stored_colour_stats(rgb: np.ndarray, image: bytes, image_format: str) -> tuple[int, float]:
+    """(distinct colours, pure-white share) of a frame as stored: a PNG holds the rgb's very
+    pixels (lossless), a JPEG is decoded (channel order matters to neither)."""
+    if image_format == "png":
+        return colour_stats(rgb)
     return colour_stats(cv2.imdecode(np.frombuffer(image, dtype=np.uint8), cv2.IMREAD_COLOR))
 
 
@@ -441,18 +474,18 @@ def house_episodes(house: House, grid: ReachableGrid, params: Params,
                 break
             tried.add(target.id)
             episode_id = f"{house.house_id}-ep{len(result.episodes)}"
-            episode, steps, rejections, goal = episode_for_target(house_sim, house, episode_id,
-                                                                  target, ep, rng)
+            episode, steps, colours, rejections, goal = episode_for_target(
+                house_sim, house, episode_id, target, ep, rng)
             result.rejections += rejections
             if episode is not None and goal is not None:
                 result.episodes.append(episode)
                 result.steps += steps
+                result.frame_colours += colours
                 result.done_target_pixels.append(goal.target_pixels)
                 result.done_target_cut.append(goal.cut_at_edge)
                 result.library_targets += target.asset_id is not None
                 used_types.add(target.name)
         result.frames_rendered = house_sim.frames_rendered
-        result.frame_colours = [frame_colour_stats(s.image.bytes) for s in result.steps]
     finally:
         if own_world:
             world.close()

@@ -19,11 +19,13 @@ from pipeline.episodes import (
     ReplayFailure,
     check_moves,
     encode_frame,
+    find_goal,
     goal_candidate_cells,
     house_episodes,
     next_target,
     object_overlaps_heights,
     record_steps,
+    stored_colour_stats,
     target_candidates,
     target_order,
 )
@@ -215,6 +217,38 @@ def test_done_frames_are_the_best_view(houses, results, params):
             assert chosen[1] == max(v[1] for v in eligible if v[2] == fewest)
 
 
+def test_the_goal_search_skips_only_candidates_that_cannot_win(houses, params, monkeypatch):
+    """Every target's silhouette covers its pixels in the frame, and the search that renders
+    only the candidates whose silhouette can win chooses what rendering them all chooses."""
+    house, grid = houses[0]
+    ep = params.episodes
+    with World(house, params.sim) as world:
+        house_sim = HouseSim(world, grid, Camera(world))
+        targets = target_candidates(house, ep)[:12]
+        for target in targets:
+            for i, j in goal_candidate_cells(grid, target, 1.5, ep.goal_candidates)[:3]:
+                pose = house_sim.pose_of(i, j, 90)
+                silhouette = house_sim.camera.silhouette(target.id, pose)
+                frame = house_sim.camera.render(pose, with_segmentation=True)
+                mask = frame.segmentation == world.object_to_body[target.id]
+                assert not (mask & ~silhouette).any()
+        pruned = [find_goal(house_sim, t, ep.goal_candidates, ep.min_target_pixels)
+                  for t in targets]
+        rendered_pruned = house_sim.frames_rendered
+        monkeypatch.setattr(HouseSim, "target_bound", lambda self, object_id, pose: None)
+        full = [find_goal(house_sim, t, ep.goal_candidates, ep.min_target_pixels)
+                for t in targets]
+    assert house_sim.frames_rendered - rendered_pruned > rendered_pruned > 0  # fewer renders
+    for (a, most_a), (b, most_b) in zip(pruned, full, strict=True):
+        assert (a is None) == (b is None)
+        if a is None:
+            assert most_a == most_b
+        else:
+            assert (a.cell, a.heading, a.target_pixels, a.cut_edges) == (
+                b.cell, b.heading, b.target_pixels, b.cut_edges)
+            assert np.array_equal(a.rgb, b.rgb)
+
+
 def test_starts_lie_in_the_step_window(houses, results, params):
     from pipeline.planning import grid_distances
 
@@ -380,6 +414,10 @@ def test_encode_frame_png_and_jpeg():
     assert png == encode_frame(rgb.copy(), "png", 90)
     back = cv2.imdecode(np.frombuffer(png, np.uint8), cv2.IMREAD_COLOR)
     assert np.array_equal(back[..., ::-1], rgb)
+    rgb[3, 4] = 255
+    png = encode_frame(rgb, "png", 90)
+    assert stored_colour_stats(rgb, png, "png") == stored_colour_stats(rgb, png, "jpeg") == (
+        2, 1 / 600)
     jpeg = encode_frame(rgb, "jpeg", 80)
     assert jpeg[:2] == b"\xff\xd8" and jpeg == encode_frame(rgb, "jpeg", 80)
     with pytest.raises(ValueError, match="image_format"):

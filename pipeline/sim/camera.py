@@ -159,6 +159,15 @@ class Camera:
             self._last = frame
         return frame
 
+    def silhouette(self, object_id: str, pose: PoseLike) -> np.ndarray | None:
+        """(H, W) bool, the pixels the object would cover from this pose were nothing in front
+        of it (a superset of its pixels in the frame's mask), at a fraction of a frame's
+        cost; None with TinyRenderer, which has no such pass."""
+        if self._raster is None:
+            return None
+        return self._raster.silhouette(self.view_matrix(pose), self.projection,
+                                       self.world.object_to_body[object_id])
+
     def object_pixels(self, frame: Frame) -> dict[str, int]:
         """Pixels per object in the frame's segmentation mask (objects with none left out)."""
         if frame.segmentation is None:

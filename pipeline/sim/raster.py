@@ -429,6 +429,9 @@ class Rasterizer:
         if self.scene.surfaces is not None:
             self._coef = np.zeros((self.scene.n + 1, COEFFICIENTS), dtype=np.float32)
         self._e_len_of: tuple[float, float] | None = None
+        self._body_chunks: dict[int, list[int]] = {}
+        for k, first in enumerate(self.scene.chunk_start):
+            self._body_chunks.setdefault(int(self.scene.body[first]), []).append(k)
 
     def render(self, view: Sequence[float], projection: Sequence[float],
                with_segmentation: bool = False) -> tuple[np.ndarray, np.ndarray | None]:
@@ -530,23 +533,45 @@ class Rasterizer:
         out[:, 9] = surf.density[idx] * self._pixel_angle(camera)
         self._coef[idx] = out
 
-    def _visible_triangles(self, camera: FrameCamera) -> np.ndarray:
-        """Indices of the front-facing triangles of the bodies that reach into the frustum."""
+    def silhouette(self, view: Sequence[float], projection: Sequence[float],
+                   body: int) -> np.ndarray:
+        """(H, W) bool: the pixels the body would cover were nothing in front of it, drawn
+        from its own triangles by the same rules (so a superset of its pixels in the
+        frame's mask: a bound for the goal search, at a fraction of a frame's cost)."""
+        camera = FrameCamera.from_pybullet(view, projection)
+        chunks = self._body_chunks.get(body)
+        if chunks is None:
+            return np.zeros((self.height, self.width), dtype=bool)
+        winner = self._resolve(camera, chunks)
+        return (winner != self.scene.n).reshape(self.height, self.width)
+
+    def _visible_triangles(self, camera: FrameCamera,
+                           only: list[int] | None = None) -> np.ndarray:
+        """Indices of the front-facing triangles of the bodies that reach into the frustum
+        (of the body chunks `only`, when given)."""
         s = self.scene
         mvp = camera.mvp
         planes = np.stack([mvp[3] + mvp[0], mvp[3] - mvp[0], mvp[3] + mvp[1],
                            mvp[3] - mvp[1], mvp[3] + mvp[2], mvp[3] - mvp[2]])
         planes /= np.linalg.norm(planes[:, :3], axis=1, keepdims=True)
-        dist = s.chunk_centre @ planes[:, :3].T + planes[:, 3]
-        chunks = np.all(dist >= -s.chunk_radius[:, None], axis=1)
-        idx = np.flatnonzero(np.repeat(chunks, s.chunk_size))
+        if only is None:
+            dist = s.chunk_centre @ planes[:, :3].T + planes[:, 3]
+            chunks = np.all(dist >= -s.chunk_radius[:, None], axis=1)
+            idx = np.flatnonzero(np.repeat(chunks, s.chunk_size))
+        else:
+            dist = s.chunk_centre[only] @ planes[:, :3].T + planes[:, 3]
+            inside = np.all(dist >= -s.chunk_radius[only][:, None], axis=1)
+            kept = [k for k, keep in zip(only, inside, strict=True) if keep]
+            idx = np.concatenate([np.arange(s.chunk_start[k], s.chunk_start[k] + s.chunk_size[k])
+                                  for k in kept] or [np.zeros(0, dtype=np.int64)])
         facing = s.normals[idx] @ camera.eye > s.offsets[idx]
         return idx[facing]
 
-    def _resolve(self, camera: FrameCamera) -> np.ndarray:
-        """The winning triangle per output pixel (scene.n where nothing is drawn)."""
+    def _resolve(self, camera: FrameCamera, only: list[int] | None = None) -> np.ndarray:
+        """The winning triangle per output pixel (scene.n where nothing is drawn); of the
+        body chunks `only`, when given."""
         s = self.scene
-        idx = self._visible_triangles(camera)
+        idx = self._visible_triangles(camera, only)
         mvp = camera.mvp
         clip = s.corners[idx] @ mvp[:, :3].T + mvp[:, 3]  # (m, 3, 4)
         x, y, z, cw = clip[..., 0], clip[..., 1], clip[..., 2], clip[..., 3]
