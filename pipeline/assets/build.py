@@ -160,7 +160,8 @@ def convert_job(job: ModelJob, budget: TriangleBudget, texture_px: int,
         rotation = model_rotation(entry)
         if not entry.get("model"):
             raise ConversionError("unreadable", "no model")
-        meshes = _load_obj(_open_zip(job.archive), entry["model"])
+        meshes = _load_obj(_open_zip(job.archive), entry["model"],
+                           drop_glass=is_true(entry, "doorOrWindow"))
         box = TargetBox(width, height, depth, rotation)
         mesh, n_textures = convert(meshes, box, budget.of(box), texture_px)
     except CatalogueError as exc:

@@ -22,6 +22,9 @@ from trimesh.resolvers import Resolver
 from trimesh.visual import TextureVisuals
 from trimesh.visual.material import PBRMaterial, SimpleMaterial
 
+from pipeline.assets.glass import without_glass, without_window_panes
+from pipeline.assets.polygons import triangulate_concave_faces
+
 # A box side below this share of the largest side is taken as flat (a poster, a socket plate):
 # it is centred, not stretched to the catalogue's size from nothing.
 FLAT_SHARE = 1e-4
@@ -95,20 +98,27 @@ class ZipFolderResolver(Resolver):
         return ZipFolderResolver(self.archive, posixpath.join(self.folder, namespace))
 
 
-def load_obj_from_zip(archive: zipfile.ZipFile, member: str) -> list[trimesh.Trimesh]:
-    """The meshes of an OBJ inside a zip, one per material, with their MTL and textures."""
+def load_obj_from_zip(archive: zipfile.ZipFile, member: str,
+                      drop_glass: bool = False) -> list[trimesh.Trimesh]:
+    """The meshes of an OBJ inside a zip, one per material, with their MTL and textures;
+    concave faces triangulated on their plane (pipeline/assets/polygons.py). `drop_glass`
+    (doors and windows): without their panes and see-through materials (glass.py)."""
     member = member.lstrip("/")
     try:
         data = archive.read(member)
     except KeyError:
         raise ConversionError("unreadable", f"{member}: not in the archive") from None
     resolver = ZipFolderResolver(archive, posixpath.dirname(member))
+    text, _ = triangulate_concave_faces(trimesh.util.decode_text(data))
+    if drop_glass:
+        text, _ = without_window_panes(text)
     try:
-        scene = trimesh.load(io.BytesIO(data), file_type="obj", resolver=resolver, force="scene",
+        scene = trimesh.load(io.StringIO(text), file_type="obj", resolver=resolver, force="scene",
                              group_material=True, skip_materials=False, process=False)
     except Exception as exc:  # trimesh raises many kinds on a bad file
         raise ConversionError("unreadable", f"{member}: {type(exc).__name__}: {exc}") from None
-    return scene_meshes(scene)
+    meshes = scene_meshes(scene)
+    return without_glass(meshes)[0] if drop_glass else meshes
 
 
 def scene_meshes(scene: trimesh.Scene) -> list[trimesh.Trimesh]:
