@@ -11,6 +11,8 @@ them), same seeded poses on reachable cells, 300x300. For every house:
 - the textured frames' masks against the flat ones', and both frames' distinct colours and
   pure-white pixels;
 - setup: the world build, and the rasteriser's triangle collection;
+- PNG encoding of the textured frames, as the episodes stage writes them (zlib level 1, no row
+  filter) against the earlier setting (level 3, libpng's adaptive filters): ms and KiB a frame;
 - agreement on the same frames: mask pixels (body ids, and objects only: walls, floors and
   background as -1), the visible-object sets, RGB where both masks show the same body.
 Then the ratio and the projected render time of the full-scale profile (about 284,000 frames,
@@ -35,10 +37,12 @@ import statistics
 import time
 from pathlib import Path
 
+import cv2
 import numpy as np
 
 from bench.bench_render import make_houses, poses_for
 from pipeline.config import SimParams
+from pipeline.episodes import encode_frame
 from pipeline.layout.scene import SceneMesh, house_meshes
 from pipeline.parquet import read_records
 from pipeline.sim import Camera, World
@@ -133,6 +137,7 @@ def measure_house(house: House, sim: SimParams, n_frames: int) -> dict:
             row[f"{name}_fps_with_mask"] = fps(camera, poses, True)
         row.update(agreement(tiny, raster, poses))
         row.update(look(raster, textured, poses))
+        row.update(png_cost([textured.render(pose).rgb for pose in poses]))
     return {k: round(v, 4) if isinstance(v, float) else v for k, v in row.items()}
 
 
@@ -151,6 +156,22 @@ def look(flat: Camera, textured: Camera, poses: list[Pose]) -> dict:
     for name in colours:
         out[f"{name}_colours_median"] = float(statistics.median(colours[name]))
         out[f"{name}_white_pct"] = 100.0 * statistics.fmean(white[name])
+    return out
+
+
+def png_cost(frames: list[np.ndarray]) -> dict:
+    """CPU ms and KiB a frame of the stage's PNG encoding and of the earlier one."""
+    def earlier(rgb: np.ndarray) -> bytes:
+        bgr = cv2.cvtColor(rgb, cv2.COLOR_RGB2BGR)
+        return cv2.imencode(".png", bgr, [cv2.IMWRITE_PNG_COMPRESSION, 3])[1].tobytes()
+
+    out = {}
+    for name, encode in (("png", lambda rgb: encode_frame(rgb, "png", 0)),
+                         ("png_level3_filtered", earlier)):
+        start = time.process_time()
+        size = sum(len(encode(rgb)) for rgb in frames)
+        out[f"{name}_ms"] = 1000.0 * (time.process_time() - start) / len(frames)
+        out[f"{name}_kib"] = size / len(frames) / 1024.0
     return out
 
 
@@ -227,7 +248,8 @@ def main() -> int:
             "mask_body_mean", "visible_sets_equal", "rgb_within_2_mean", "world_s",
             "raster_setup_s", "textured_setup_s", "textured_masks_equal",
             "flat_colours_median", "textured_colours_median", "flat_white_pct",
-            "textured_white_pct")
+            "textured_white_pct", "png_ms", "png_kib", "png_level3_filtered_ms",
+            "png_level3_filtered_kib")
     print(json.dumps({
         "default": {k: default[k] for k in keys},
         "full_scale": {k: result["full_scale"].get(k) for k in keys},

@@ -13,10 +13,11 @@ rules, so frames and segmentation masks agree pixel for pixel up to rounding at 
 - the mask holds body ids (`World.body_to_object` and `World.structure_bodies`), -1 where no
   surface is hit, which is white in the image.
 
-Per house, the triangles are collected once from the same parts the World gave pybullet
-(`pipeline.sim.world.shape_parts`), grouped by body, with triangles that can face the eye from
-no agent position (undersides below eye height, tops above it) dropped. Per frame: bodies
-outside the view frustum are skipped, the rest are culled per triangle, and every covered
+Per house, the triangles are collected once from the same parts the World gives pybullet
+(`pipeline.sim.world.shape_faces`: `shape_parts`' faces, in order), grouped by body, with
+triangles that can face the eye from no agent position (undersides below eye height, tops
+above it) dropped. Per frame: bodies outside the view frustum are skipped, the rest are culled
+per triangle, and every covered
 (row, triangle) pair becomes a horizontal span of pixels; every fragment keeps the larger of
 its 64-bit key (1/w in fixed point above, triangle index below) and the z-buffer's, with 1/w
 taken from the face's plane, so that coplanar faces tie exactly. The per-fragment and per-pixel
@@ -44,7 +45,7 @@ from pipeline.sim.shading import (
     uv_maps,
 )
 from pipeline.sim.textures import Outside, TextureCatalogue, finish_image, tile_size
-from pipeline.sim.world import KIND_ORDER, SceneMeshLike, World, WorldError, shape_parts
+from pipeline.sim.world import KIND_ORDER, SceneMeshLike, World, WorldError, shape_faces
 
 # TinyRenderer drops triangles whose doubled screen area is below this (degenerate).
 MIN_DOUBLE_AREA = 1e-2
@@ -206,22 +207,22 @@ def _collect(world: World, meshes: Sequence[SceneMeshLike], textured: bool) -> _
                 got.images[id(image)] = (len(got.images), pyramid_of(array))
             key = got.images[id(image)][0]
             face_uv = vertex_uv[to_pybullet_faces(mesh.mesh.faces)]
-        for part in shape_parts(mesh.mesh):
-            n = len(part.faces)
-            got.corners.append(part.vertices[part.faces])
-            got.normals.append(part.normals)
-            got.rgba.append(np.tile(part.rgba, (n, 1)))
-            got.bodies.append(np.full(n, body, dtype=np.int32))
-            if not textured:
-                continue
-            if tex is None:
-                got.uv.append(np.zeros((n, 3, 2)))
-                got.texture.append(np.full(n, -1, dtype=np.int64))
-                got.multiplier.append(np.tile(np.asarray(part.rgba[:3]), (n, 1)))
-            else:
-                got.uv.append(face_uv[part.source])
-                got.texture.append(np.full(n, key, dtype=np.int64))
-                got.multiplier.append(np.tile(rgb, (n, 1)))
+        faces = shape_faces(mesh.mesh)
+        n = len(faces.source)
+        got.corners.append(faces.corners)
+        got.normals.append(faces.normals)
+        got.rgba.append(faces.rgba)
+        got.bodies.append(np.full(n, body, dtype=np.int32))
+        if not textured:
+            continue
+        if tex is None:
+            got.uv.append(np.zeros((n, 3, 2)))
+            got.texture.append(np.full(n, -1, dtype=np.int64))
+            got.multiplier.append(faces.rgba[:, :3])
+        else:
+            got.uv.append(face_uv[faces.source])
+            got.texture.append(np.full(n, key, dtype=np.int64))
+            got.multiplier.append(np.tile(rgb, (n, 1)))
     return got
 
 

@@ -89,16 +89,34 @@ def face_colours(mesh: trimesh.Trimesh) -> np.ndarray:
     return colours
 
 
+def _packed(colours: np.ndarray) -> np.ndarray:
+    """(n, 4) uint8 rows as uint32, big-endian: sorted as the rows sort lexicographically."""
+    c = colours.astype(np.uint32)
+    return (c[:, 0] << 24) | (c[:, 1] << 16) | (c[:, 2] << 8) | c[:, 3]
+
+
 def _coarsen(colours: np.ndarray) -> np.ndarray:
     shift = 0
-    while len(np.unique(colours, axis=0)) > MAX_COLOURS_PER_MESH and shift < 7:
+    while len(np.unique(_packed(colours))) > MAX_COLOURS_PER_MESH and shift < 7:
         shift += 1
         colours = ((colours >> shift) << shift) | (1 << (shift - 1))
     return colours
 
 
-def shape_parts(mesh: trimesh.Trimesh) -> list[ShapePart]:
-    """A house-frame mesh as flat-shaded single-colour parts in pybullet's frame."""
+@dataclass(frozen=True)
+class ShapeFaces:
+    """A mesh's faces as `shape_parts` gives them, part after part, without the per-part
+    vertex lists (what the raster renderer reads)."""
+
+    corners: np.ndarray  # (n, 3, 3) pybullet frame
+    normals: np.ndarray  # (n, 3)
+    rgba: np.ndarray  # (n, 4) float64 in [0, 1], the part's colour
+    source: np.ndarray  # (n,) the mesh's face index of each face
+
+
+def _faces_by_colour(mesh: trimesh.Trimesh) -> tuple[np.ndarray, ...]:
+    """(vertices, faces, corners, normals, the colours (k, 4) uint8 in order, each face's
+    colour index)."""
     vertices = to_pybullet(mesh.vertices)
     faces = to_pybullet_faces(mesh.faces)
     corners = vertices[faces]  # (n, 3, 3)
@@ -106,8 +124,21 @@ def shape_parts(mesh: trimesh.Trimesh) -> list[ShapePart]:
     length = np.linalg.norm(normals, axis=1, keepdims=True)
     normals = np.divide(normals, length, out=np.zeros_like(normals), where=length > 0)
     colours = _coarsen(face_colours(mesh))
-    unique, inverse = np.unique(colours, axis=0, return_inverse=True)
-    inverse = inverse.reshape(-1)
+    _, first, inverse = np.unique(_packed(colours), return_index=True, return_inverse=True)
+    return vertices, faces, corners, normals, colours[first], inverse.reshape(-1)
+
+
+def shape_faces(mesh: trimesh.Trimesh) -> ShapeFaces:
+    """The faces of `shape_parts(mesh)`, in its order (by colour, then the mesh's order)."""
+    _, _, corners, normals, colours, inverse = _faces_by_colour(mesh)
+    order = np.argsort(inverse, kind="stable")
+    return ShapeFaces(corners=corners[order], normals=normals[order],
+                      rgba=colours[inverse[order]].astype(np.float64) / 255.0, source=order)
+
+
+def shape_parts(mesh: trimesh.Trimesh) -> list[ShapePart]:
+    """A house-frame mesh as flat-shaded single-colour parts in pybullet's frame."""
+    vertices, faces, _, normals, unique, inverse = _faces_by_colour(mesh)
     parts = []
     for k, colour in enumerate(unique):
         chosen = np.flatnonzero(inverse == k)
