@@ -210,3 +210,120 @@ def draw_triangles(sx: np.ndarray, sy: np.ndarray, step: np.ndarray, plane_b: np
                     key = row_key + tri_step * col
                     if key >= far_key and key > zbuf[base + col]:
                         zbuf[base + col] = key
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def _edge_point(clip: np.ndarray, t: int, i: int, j: int, di: float, dj: float,
+                out: np.ndarray) -> None:
+    """Where the edge from corner i to corner j of triangle t crosses the near plane:
+    (c_i d_j - c_j d_i) / (d_j - d_i), per component."""
+    for k in range(4):
+        out[k] = (clip[t, i, k] * dj - clip[t, j, k] * di) / (dj - di)
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def _emit(a: np.ndarray, b: np.ndarray, c: np.ndarray, source: int, half_w: float,
+          half_h: float, width: int, height: int, min_area: float, sx: np.ndarray,
+          sy: np.ndarray, index: np.ndarray, n: int) -> tuple[int, bool]:
+    """Project a clip-space triangle to the screen and keep it (at row n) unless it is
+    degenerate or covers no sample: (rows used, whether a corner lies beyond far)."""
+    for k, v in enumerate((a, b, c)):
+        inv_w = 1.0 / v[3]
+        sx[n, k] = (v[0] * inv_w + 1.0) * half_w
+        sy[n, k] = (v[1] * inv_w + 1.0) * half_h
+    x0, x1, x2 = sx[n, 0], sx[n, 1], sx[n, 2]
+    y0, y1, y2 = sy[n, 0], sy[n, 1], sy[n, 2]
+    area = (x1 - x0) * (y2 - y0) - (x2 - x0) * (y1 - y0)
+    if not abs(area) > min_area:  # a nan area is dropped too
+        return n, False
+    lo_y = min(min(y0, y1), y2)
+    hi_y = max(max(y0, y1), y2)
+    lo_x = min(min(x0, x1), x2)
+    hi_x = max(max(x0, x1), x2)
+    if not (np.ceil(lo_y) <= min(hi_y, height - 1) and np.ceil(lo_x) <= min(hi_x, width - 1)):
+        return n, False
+    index[n] = source
+    beyond = a[2] > a[3] or b[2] > b[3] or c[2] > c[3]
+    return n + 1, beyond
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def _category(clip: np.ndarray, t: int) -> int:
+    """0: outside the view or behind the near plane; 1, 2, 3: corners in front of it."""
+    for axis in range(3):  # the six frustum planes: all three corners outside one of them
+        w0, w1, w2 = clip[t, 0, 3], clip[t, 1, 3], clip[t, 2, 3]
+        v0, v1, v2 = clip[t, 0, axis], clip[t, 1, axis], clip[t, 2, axis]
+        if (v0 < -w0 and v1 < -w1 and v2 < -w2) or (v0 > w0 and v1 > w1 and v2 > w2):
+            return 0
+    n_in = 0
+    for k in range(3):
+        n_in += clip[t, k, 3] > 0 and clip[t, k, 2] + clip[t, k, 3] > 0
+    return n_in
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def clip_and_project(clip: np.ndarray, source: np.ndarray, width: int, height: int,
+                     min_area: float, sx: np.ndarray, sy: np.ndarray,
+                     index: np.ndarray) -> tuple[int, bool]:
+    """The triangles (m, 3, 4) in clip space that reach into the view, cut at the near plane
+    (z + w >= 0) as TinyRenderer cuts them (the part in front, fanned into one or two
+    triangles, each keeping its source index) and projected to the screen; those with area
+    that cover a sample are written to sx, sy (2m, 3) and index (2m,). Returns (how many,
+    whether any corner of them lies beyond the far plane). The element-wise arithmetic and
+    the order of raster's numpy formulation (whole triangles, then the cut ones with one
+    corner in front, then the first and then the second halves of those with two)."""
+    half_w = width / 2.0
+    half_h = height / 2.0
+    m = clip.shape[0]
+    category = np.empty(m, dtype=np.int64)
+    for t in range(m):
+        category[t] = _category(clip, t)
+    n = 0
+    far = False
+    a = np.empty(4)
+    b = np.empty(4)
+    c = np.empty(4)
+    ab = np.empty(4)
+    ac = np.empty(4)
+    for stage in range(4):  # whole, one in front, two in front (first half), (second half)
+        wanted = 3 if stage == 0 else (1 if stage == 1 else 2)
+        for t in range(m):
+            if category[t] != wanted:
+                continue
+            if stage == 0:
+                for k in range(4):
+                    a[k], b[k], c[k] = clip[t, 0, k], clip[t, 1, k], clip[t, 2, k]
+                n, beyond = _emit(a, b, c, source[t], half_w, half_h, width, height,
+                                  min_area, sx, sy, index, n)
+                far = far or beyond
+                continue
+            d0 = clip[t, 0, 2] + clip[t, 0, 3]
+            d1 = clip[t, 1, 2] + clip[t, 1, 3]
+            d2 = clip[t, 2, 2] + clip[t, 2, 3]
+            in0 = clip[t, 0, 3] > 0 and d0 > 0
+            in1 = clip[t, 1, 3] > 0 and d1 > 0
+            # the odd corner (the lone one in front, or the lone one behind) first
+            if wanted == 1:
+                i = 0 if in0 else (1 if in1 else 2)
+            else:
+                i = 0 if not in0 else (1 if not in1 else 2)
+            j, k3 = (i + 1) % 3, (i + 2) % 3
+            dist = (d0, d1, d2)
+            _edge_point(clip, t, i, j, dist[i], dist[j], ab)
+            _edge_point(clip, t, i, k3, dist[i], dist[k3], ac)
+            if stage == 1:  # a in front: one smaller triangle a, ab, ac
+                for k in range(4):
+                    a[k] = clip[t, i, k]
+                n, beyond = _emit(a, ab, ac, source[t], half_w, half_h, width, height,
+                                  min_area, sx, sy, index, n)
+            else:  # a behind: the quad ab, b, c, ac as two triangles
+                for k in range(4):
+                    b[k], c[k] = clip[t, j, k], clip[t, k3, k]
+                if stage == 2:
+                    n, beyond = _emit(ab, b, c, source[t], half_w, half_h, width, height,
+                                      min_area, sx, sy, index, n)
+                else:
+                    n, beyond = _emit(ab, c, ac, source[t], half_w, half_h, width, height,
+                                      min_area, sx, sy, index, n)
+            far = far or beyond
+    return n, far

@@ -32,7 +32,12 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from pipeline.sim.coords import to_pybullet_faces
-from pipeline.sim.kernels import draw_triangles, mark_textured_faces, shade_faces
+from pipeline.sim.kernels import (
+    clip_and_project,
+    draw_triangles,
+    mark_textured_faces,
+    shade_faces,
+)
 from pipeline.sim.shading import (
     FLOOR_SKY_LIGHT,
     MIN_COS,
@@ -316,54 +321,6 @@ def _matrix(values: Sequence[float]) -> np.ndarray:
     return np.asarray(values, dtype=np.float64).reshape(4, 4).T
 
 
-def _all3(flags: np.ndarray) -> np.ndarray:
-    """(m, 3) bool -> (m,): all three (elementwise: numpy's reductions over a short axis are
-    slow)."""
-    return flags[:, 0] & flags[:, 1] & flags[:, 2]
-
-
-def _min3(values: np.ndarray) -> np.ndarray:
-    return np.minimum(np.minimum(values[:, 0], values[:, 1]), values[:, 2])
-
-
-def _max3(values: np.ndarray) -> np.ndarray:
-    return np.maximum(np.maximum(values[:, 0], values[:, 1]), values[:, 2])
-
-
-def _clip_near(clip: np.ndarray, index: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Triangles (m, 3, 4) in clip space cut at the near plane (z + w >= 0), as TinyRenderer
-    cuts them: the part in front, fanned into one or two triangles, each keeping its index."""
-    d = clip[..., 2] + clip[..., 3]
-    inside = (clip[..., 3] > 0) & (d > 0)
-    if _all3(inside).all():
-        return clip, index
-    n_in = inside.sum(axis=1)
-    whole = n_in == 3
-    out_tris, out_index = [clip[whole]], [index[whole]]
-    for n_keep in (1, 2):
-        sel = np.flatnonzero(n_in == n_keep)
-        if not len(sel):
-            continue
-        tris, dist, ins = clip[sel], d[sel], inside[sel]
-        # rotate each triangle so that its odd vertex (the lone inside or outside one) is first
-        odd = np.argmax(ins if n_keep == 1 else ~ins, axis=1)
-        order = (odd[:, None] + np.arange(3)) % 3
-        tris = np.take_along_axis(tris, order[:, :, None], axis=1)
-        dist = np.take_along_axis(dist, order, axis=1)
-        a, b, c = tris[:, 0], tris[:, 1], tris[:, 2]
-        da, db, dc = dist[:, :1], dist[:, 1:2], dist[:, 2:]
-        ab = (a * db - b * da) / (db - da)  # where the edge a-b crosses the plane
-        ac = (a * dc - c * da) / (dc - da)
-        if n_keep == 1:  # a inside: one smaller triangle
-            out_tris.append(np.stack([a, ab, ac], axis=1))
-            out_index.append(index[sel])
-        else:  # a outside: the quad ab, b, c, ac as two triangles
-            out_tris.append(np.stack([ab, b, c], axis=1))
-            out_tris.append(np.stack([ab, c, ac], axis=1))
-            out_index += [index[sel], index[sel]]
-    return np.concatenate(out_tris), np.concatenate(out_index)
-
-
 @dataclass(frozen=True)
 class FrameCamera:
     """One frame's camera: pybullet's matrices as 4x4 arrays, and what follows from them."""
@@ -575,43 +532,34 @@ class Rasterizer:
         idx = self._visible_triangles(camera, only)
         mvp = camera.mvp
         clip = s.corners[idx] @ mvp[:, :3].T + mvp[:, 3]  # (m, 3, 4)
-        x, y, z, cw = clip[..., 0], clip[..., 1], clip[..., 2], clip[..., 3]
-        outside = (_all3(x < -cw) | _all3(x > cw) | _all3(y < -cw) | _all3(y > cw)
-                   | _all3(z < -cw) | _all3(z > cw))
-        if outside.any():
-            clip, idx = clip[~outside], idx[~outside]
-        clip, idx = _clip_near(clip, idx)
         zbuf = self._zbuffer
         zbuf.fill(s.n)  # depth 0 behind everything, the background's index
         if len(idx):
-            self._draw(clip, idx, camera, zbuf)
+            self._draw(np.ascontiguousarray(clip), idx.astype(np.int64), camera, zbuf)
         return zbuf & INDEX_MASK
 
     def _draw(self, clip: np.ndarray, idx: np.ndarray, camera: FrameCamera,
               zbuf: np.ndarray) -> None:
-        """Scatter every fragment's key (fixed-point 1/w above, triangle index below)."""
+        """Cut, project and scan the triangles: every fragment's key (fixed-point 1/w above,
+        triangle index below) where it beats the z-buffer's."""
         w, h = self.width, self.height
-        inv_w = 1.0 / clip[..., 3]
-        sx = (clip[..., 0] * inv_w + 1.0) * (w / 2.0)
-        sy = (clip[..., 1] * inv_w + 1.0) * (h / 2.0)
-        area = ((sx[:, 1] - sx[:, 0]) * (sy[:, 2] - sy[:, 0])
-                - (sx[:, 2] - sx[:, 0]) * (sy[:, 1] - sy[:, 0]))
-        keep = ((np.abs(area) > MIN_DOUBLE_AREA)
-                & (np.ceil(_min3(sy)) <= np.minimum(_max3(sy), h - 1))
-                & (np.ceil(_min3(sx)) <= np.minimum(_max3(sx), w - 1)))
-        if not keep.all():
-            sx, sy, idx, clip = sx[keep], sy[keep], idx[keep], clip[keep]
+        sx = np.empty((2 * len(idx), 3))
+        sy = np.empty((2 * len(idx), 3))
+        kept = np.empty(2 * len(idx), dtype=np.int64)
+        n, beyond_far = clip_and_project(clip, idx, w, h, MIN_DOUBLE_AREA, sx, sy, kept)
+        if not n:
+            return
+        sx, sy, idx = sx[:n], sy[:n], kept[:n]
         s = self.scene
         plane = camera.inverse_depth_planes(s.normals[idx], s.offsets[idx], w, h)
         far_key = np.iinfo(np.int64).min
-        if (clip[..., 2] > clip[..., 3]).any():  # TinyRenderer drops fragments beyond far
+        if beyond_far:  # TinyRenderer drops fragments beyond far
             far_key = int(_fixed(np.array([1.0 / camera.far]))[0]) << INDEX_BITS
         with np.errstate(over="ignore"):
             step = _fixed(plane[:, 0]) << INDEX_BITS
-        draw_triangles(np.ascontiguousarray(sx), np.ascontiguousarray(sy), step,
-                       np.ascontiguousarray(plane[:, 1]), np.ascontiguousarray(plane[:, 2]),
-                       idx.astype(np.int64), w, h, np.int64(far_key), DEPTH_SCALE, MAX_FIXED,
-                       INDEX_BITS, zbuf)
+        draw_triangles(sx, sy, step, np.ascontiguousarray(plane[:, 1]),
+                       np.ascontiguousarray(plane[:, 2]), idx, w, h, np.int64(far_key),
+                       DEPTH_SCALE, MAX_FIXED, INDEX_BITS, zbuf)
 
 
 def _fixed(values: np.ndarray) -> np.ndarray:
