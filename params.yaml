@@ -70,7 +70,7 @@ layout:
     max_stretch: 1.5  # a model's proportions change at most this much between two sides
     openings: false  # doors and windows get the libraries' door frames and windows (off until
                      # the assets stage triangulates their concave faces: they fill the holes)
-    prefer_library: 0.65  # share of the types without a model a room leaves out (holders stay);
+    prefer_library: 0.7  # share of the types without a model a room leaves out (holders stay);
                           # the draw prefers types with one, as Holodeck draws from its assets (0: off)
   split:
     test_scene_types: 16

@@ -101,7 +101,7 @@ class MatchParams(Section):
     openings: bool = False  # doors and windows get the libraries' door frames and windows
     # the share of the types without a library model a room leaves out (holders stay); the
     # rest of the draw prefers the types with one (0: no preference)
-    prefer_library: float = Field(0.65, ge=0.0, le=1.0)
+    prefer_library: float = Field(0.7, ge=0.0, le=1.0)
 
 
 class LayoutLLMParams(LLMParams):

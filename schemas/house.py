@@ -121,6 +121,10 @@ class HouseObject(Part):
     asset_id: str | None = None
     asset_library: str | None = None
     match_score: float | None = None  # text x size x placement score of the match, in [0, 1]
+    # the model turned before scaling: which of its axes become the object's x, y, z ("zyx":
+    # a stapler turned a quarter about the vertical; "xzy": a lying book stood up); None: as
+    # its library has it (pipeline/layout/library_models.py `turned`)
+    asset_axes: str | None = None
 
 
 class RealisedAttribute(Part):

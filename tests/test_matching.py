@@ -5,6 +5,7 @@ the flat places small objects stand on."""
 
 from __future__ import annotations
 
+import dataclasses
 import itertools
 import json
 import random
@@ -18,8 +19,11 @@ from PIL import Image
 from pipeline.config import MatchParams
 from pipeline.layout.library_models import (
     ModelLibrary,
+    axes_matrix,
     fitted_mesh,
     open_library,
+    turned,
+    turned_dims,
     unit_surfaces,
 )
 from pipeline.layout.matching import (
@@ -132,6 +136,12 @@ LABELLED_MODELS = [
     model("r.bookcase", "Bookcase", (1.0, 1.9, 0.4), "Living room", ["Shelf"]),
     model("r.tv", "Flat screen TV", (1.1, 0.7, 0.08), "Living room", ["Television"], "wall"),
     model("r.table_lamp", "Desk lamp", (0.2, 0.45, 0.2), "Lights", [], "surface"),
+    model("r.book", "Book", (0.28, 0.024, 0.18), "Miscellaneous", [], "surface"),  # lies open
+    model("r.laptop", "Laptop", (0.34, 0.27, 0.25), "Office", [], "surface"),  # open
+    model("r.stapler", "Stapler", (0.03, 0.035, 0.115), "Office", [], "surface"),  # along z
+    model("r.rug", "Rug", (2.0, 0.01, 1.4), "Living room", [], "floor"),
+    model("r.handbag", "Handbag", (0.26, 0.19, 0.12), "Bedroom", [], "surface"),
+    model("r.keyboard", "Keyboard", (0.8, 0.08, 0.25), "Living room", [], "floor"),
 ]
 LABELLED = [
     ("stockroom garment rack", ((120, 160), (150, 180), (45, 60)), "floor_wall", "r.clothes_rack",
@@ -152,12 +162,29 @@ LABELLED = [
     ("break room tv", ((100, 130), (60, 80), (5, 10)), "wall", "r.tv", True),
     ("desk phone", ((18, 22), (8, 12), (18, 22)), "on_surface", "r.tv", False),
     ("decorative table lamp", ((20, 30), (40, 60), (20, 30)), "on_surface", "r.table_lamp", True),
+    # a side thin on one of them only counts: the lying book's 2.4 cm never becomes 28
+    ("cookbook", ((20, 25), (26, 30), (3, 4)), "on_surface", "r.book", False),
+    ("recipe book", ((20, 28), (3, 5), (15, 22)), "on_surface", "r.book", True),
+    ("laptop", ((30, 38), (2, 3), (22, 26)), "on_surface", "r.laptop", False),  # closed
+    ("living room rug", ((180, 220), (1, 2), (120, 150)), "floor_middle", "r.rug", True),
+    # a stapler has no front: its model turns a quarter to lie along the desk's width
+    ("desk stapler", ((15, 20), (6, 8), (4, 5)), "on_surface", "r.stapler", True),
+    ("fertilizer bag", ((40, 50), (60, 70), (15, 20)), "on_surface", "r.handbag", False),
+    ("leather handbag", ((25, 30), (18, 22), (10, 14)), "on_surface", "r.handbag", True),
+    # the Keyboard model is a synthesizer's (asset_match.yaml model_names)
+    ("computer keyboard", ((40, 45), (2, 4), (12, 15)), "on_surface", "r.keyboard", False),
+    ("synthesizer keyboard", ((90, 100), (8, 12), (25, 35)), "floor_middle", "r.keyboard",
+     True),
 ]
 
 
 @pytest.mark.parametrize(("type_", "size", "placement", "asset_id", "right"), LABELLED)
 def test_labelled_pairs(type_, size, placement, asset_id, right):
-    got = table([entry(type_, size, placement)], models=LABELLED_MODELS)[type_]
+    vocab = load_vocabulary()
+    names = {"r.keyboard": vocab.model_names["katorlegaz.midi_keyboard"]}
+    named = dataclasses.replace(vocab, model_names=names)
+    got = match_table([entry(type_, size, placement)], LABELLED_MODELS, ["bedroom", "lobby"],
+                      0.5, 1.5, named)[type_]
     if right:
         assert got is not None and got.asset_id == asset_id
     else:
@@ -245,6 +272,33 @@ def obj(asset_id=None, size=(0.6, 0.8, 0.7), yaw=90) -> HouseObject:
         size=Vec3(x=size[0], y=size[1], z=size[2]), support="floor", placement="floor_wall",
         shape="chair", material="oak", rgb=(0.5, 0.3, 0.1), asset_id=asset_id,
         asset_library="tiny" if asset_id else None, match_score=0.9 if asset_id else None)
+
+
+def test_a_turned_stapler_is_drawn_along_its_box(library, tmp_path):
+    models = [model("t.stapler", "Stapler", (0.03, 0.035, 0.115), "Office", [], "surface")]
+    got = match_table([entry("stapler", ((15, 20), (6, 8), (4, 5)), "on_surface")], models,
+                      [], 0.5, 1.5)["stapler"]
+    assert got is not None and got.axes == "zyx"
+    assert got.dims_m == (0.115, 0.035, 0.03)
+    root = write_library(tmp_path / "lib", models,
+                         {"t.stapler": _textured_box((0.03, 0.035, 0.115))})
+    size = fit_size(got.dims_m, (0.17, 0.07, 0.045), 1.5)
+    o = obj("t.stapler", size=size, yaw=0).model_copy(update={"asset_axes": got.axes})
+    back = HouseObject.model_validate_json(o.model_dump_json())
+    assert back.asset_axes == "zyx"
+    mesh = object_mesh(back, root)
+    assert mesh.extents == pytest.approx(size, abs=1e-6)
+
+
+def test_axes_turn_a_model_and_never_mirror_it():
+    for axes in ("xyz", "zyx", "xzy", "yxz", "yzx", "zxy"):
+        rot = axes_matrix(axes)
+        assert np.linalg.det(rot) == pytest.approx(1.0)
+        box = trimesh.creation.box(extents=(0.1, 0.2, 0.3))
+        assert tuple(turned(box, axes).extents) == pytest.approx(
+            turned_dims((0.1, 0.2, 0.3), axes))
+    with pytest.raises(ValueError, match="not a permutation"):
+        axes_matrix("xxz")
 
 
 def test_house_json_records_the_match():
@@ -424,12 +478,18 @@ def test_real_libraries_match_what_a_person_would():
 
     table = build_matcher(open_library(REAL_ASSETS), load_catalogue(), MatchParams()).table
     expected = {"reading armchair": "armchair", "double bed": "bed", "wardrobe": "wardrobe",
-                "desk phone": "phone", "chest of drawers": "dresser", "office desk": "desk"}
+                "desk phone": "phone", "chest of drawers": "dresser", "office desk": "desk",
+                "souvenir mug": "mug", "martini glass": "cocktail", "stapler": "stapler",
+                "wall cabinet": "upper cabinet", "hallway sconce": "wall light"}
     for type_, word in expected.items():
         assert table[type_] is not None and word in table[type_].name.lower(), type_
     for type_ in ("popcorn machine", "gooseneck microphone", "canned tomato"):
         got = table[type_]
         assert got is None or not any(w in got.name.lower() for w in ("tv", "television"))
+    wrong = {"computer keyboard": "keyboard", "fertilizer bag": "handbag", "cookbook": "book",
+             "souvenir mug": "plastic cup", "round brush set": "toilet brush"}
+    for type_, word in wrong.items():
+        assert table[type_] is None or word not in table[type_].name.lower(), type_
 
 
 def test_library_models_take_the_colour_their_name_states(library, tmp_path):

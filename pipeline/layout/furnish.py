@@ -162,7 +162,7 @@ def make_items(room: Room, picks: list[Pick], namer: Namer, rng: np.random.Gener
             size = fit_size(match.dims_m, size, matcher.max_stretch)
             min_size = fit_size(match.dims_m, min_size, matcher.max_stretch)
             if pick.entry.holds:
-                surfaces = matcher.library.surfaces(match.asset_id)
+                surfaces = matcher.library.surfaces(match.asset_id, match.axes)
         seat = pick.entry.type == window_seat_type()
         for k in range(pick.count):
             items.append(Item(

@@ -54,12 +54,14 @@ class ModelLibrary:
     def __post_init__(self) -> None:
         self._by_id = {m.asset_id: m for m in self.models}
 
-    def surfaces(self, asset_id: str) -> tuple[UnitSurface, ...]:
-        """Where things stand on a model, in the unit box (computed once per process)."""
-        if asset_id not in self._surfaces:
-            unit = fitted_mesh(self.load(asset_id), (1.0, 1.0, 1.0))
-            self._surfaces[asset_id] = tuple(unit_surfaces(unit))
-        return self._surfaces[asset_id]
+    def surfaces(self, asset_id: str, axes: str | None = None) -> tuple[UnitSurface, ...]:
+        """Where things stand on a model (turned by `axes`), in the unit box (computed once
+        per process)."""
+        key = f"{asset_id}/{axes or AXES}"
+        if key not in self._surfaces:
+            unit = fitted_mesh(turned(self.load(asset_id), axes), (1.0, 1.0, 1.0))
+            self._surfaces[key] = tuple(unit_surfaces(unit))
+        return self._surfaces[key]
 
     def model(self, asset_id: str) -> AssetRecord:
         try:
@@ -133,6 +135,36 @@ def open_library(root: Path = DEFAULT_ASSETS_DIR) -> ModelLibrary | None:
 
 
 # ----- meshes in an object's box -----------------------------------------------------------
+
+AXES = "xyz"  # a model as its library has it
+
+
+def axes_matrix(axes: str) -> np.ndarray:
+    """The rotation that puts the model's axes `axes[i]` along the object's axis i (an odd
+    permutation turns the new x round, so the matrix is a rotation, never a mirror)."""
+    if sorted(axes) != ["x", "y", "z"]:
+        raise ValueError(f"asset axes {axes!r}: not a permutation of 'xyz'")
+    rot = np.zeros((3, 3))
+    for i, a in enumerate(axes):
+        rot[i, "xyz".index(a)] = 1.0
+    if np.linalg.det(rot) < 0:
+        rot[0] *= -1.0
+    return rot
+
+
+def turned_dims(dims: tuple[float, float, float], axes: str) -> tuple[float, float, float]:
+    return tuple(dims["xyz".index(a)] for a in axes)  # type: ignore[return-value]
+
+
+def turned(mesh: trimesh.Trimesh, axes: str | None) -> trimesh.Trimesh:
+    """The model with its axes put along the object's (see `axes_matrix`); as it is for None
+    or "xyz"."""
+    if axes is None or axes == AXES:
+        return mesh
+    pose = np.eye(4)
+    pose[:3, :3] = axes_matrix(axes)
+    return mesh.copy().apply_transform(pose)
+
 
 
 def fitted_mesh(mesh: trimesh.Trimesh, size: tuple[float, float, float]) -> trimesh.Trimesh:

@@ -33,7 +33,7 @@ from typing import TYPE_CHECKING
 import yaml
 
 from pipeline.config import MatchParams
-from pipeline.layout.library_models import ModelLibrary, open_library
+from pipeline.layout.library_models import AXES, ModelLibrary, open_library, turned_dims
 from pipeline.paths import PROMPTS_DIR
 from schemas.asset import AssetRecord
 from schemas.catalogue import CatalogueObject, SizeRangeCm
@@ -50,7 +50,8 @@ RECALL_SHARE = 0.75  # of the text score; the rest is precision on the model's n
 NO_HEAD_FACTOR = 0.5
 CONFLICT_FACTOR = 0.5  # both sides qualify the head with words the other lacks: a magazine
 # rack is not a clothes rack
-THIN_M = 0.05  # sides thinner than this (a rug's height, a picture's depth) scale freely
+MIN_SIDE_M = 0.005  # sizes are compared down to half a centimetre
+THIN_M = 0.05  # sides this thin on both sides (a rug's height, a picture's depth) scale freely
 NATIVE_SCALE_SLACK = math.log(1.5)  # scaling a model this far from its real size costs nothing
 DISTORTION_COST = 0.5  # per unit of log distortion within the stretch bound
 EXCESS_COST = 3.0  # per unit of log distortion beyond the stretch bound
@@ -72,7 +73,8 @@ class Match:
     text: float
     size: float  # the size factor
     placement: float  # the placement factor
-    dims_m: tuple[float, float, float]  # the model's width, height, depth
+    dims_m: tuple[float, float, float]  # the model's width, height, depth, turned by `axes`
+    axes: str = AXES  # the model turned before scaling (library_models.turned)
 
 
 # ----- words -----------------------------------------------------------------------------
@@ -86,11 +88,30 @@ class Vocabulary:
     tag_noise: frozenset[str]
     modifiers: frozenset[str]
     generic_tags: frozenset[str] = frozenset()
+    # asset id -> what the model is, where its library's name says less ("Keyboard": a
+    # synthesizer's)
+    model_names: dict[str, str] = field(default_factory=dict)
+    # head nouns whose models may be turned to the catalogue's pose: any way (a book lies or
+    # stands), or only about the vertical (a stapler has no front)
+    any_pose: frozenset[str] = frozenset()
+    any_yaw: frozenset[str] = frozenset()
 
     def with_modifiers(self, words: Iterable[str]) -> Vocabulary:
         extra = {self.canonical(w) for w in words}
         return Vocabulary(self.phrases, self.synonyms, self.stopwords, self.tag_noise,
-                          self.modifiers | extra, self.generic_tags)
+                          self.modifiers | extra, self.generic_tags, self.model_names,
+                          self.any_pose, self.any_yaw)
+
+    def poses(self, head: str | None) -> tuple[str, ...]:
+        """The axes a model of this head noun may be drawn with, the library's own first."""
+        if head in self.any_pose:
+            return (AXES, "zyx", "xzy", "yxz", "yzx", "zxy")
+        if head in self.any_yaw:
+            return (AXES, "zyx")
+        return (AXES,)
+
+    def model_name(self, model: AssetRecord) -> str:
+        return self.model_names.get(model.asset_id, model.name)
 
     def canonical(self, word: str) -> str:
         word = singular(word)
@@ -156,10 +177,13 @@ def load_vocabulary(path: Path = VOCAB_FILE) -> Vocabulary:
     for key in ("phrases", "synonyms", "stopwords", "tag_noise", "modifiers"):
         if key not in data:
             raise ValueError(f"{path}: missing key {key!r}")
-    for key in ("stopwords", "tag_noise", "modifiers", "generic_tags"):
+    for key in ("stopwords", "tag_noise", "modifiers", "generic_tags", "any_pose", "any_yaw"):
         odd = [w for w in data.get(key, []) if not isinstance(w, str)]
         if odd:  # YAML reads a bare on/off/yes/no as a boolean
             raise ValueError(f"{path}: {key}: quote {odd}: not words")
+    names = data.get("model_names", {}) or {}
+    if not all(isinstance(k, str) and isinstance(v, str) for k, v in names.items()):
+        raise ValueError(f"{path}: model_names: asset id -> name, both strings")
     words = re.compile(r"[a-z0-9]+")
     synonyms = {singular(k): singular(str(v)) for k, v in data["synonyms"].items()}
     phrases = sorted(((tuple(singular(w) for w in words.findall(k.lower())),
@@ -169,7 +193,10 @@ def load_vocabulary(path: Path = VOCAB_FILE) -> Vocabulary:
                       stopwords=frozenset(data["stopwords"]),
                       tag_noise=frozenset(t.lower() for t in data["tag_noise"]),
                       modifiers=frozenset(singular(w) for w in data["modifiers"]),
-                      generic_tags=frozenset(singular(w) for w in data.get("generic_tags", [])))
+                      generic_tags=frozenset(singular(w) for w in data.get("generic_tags", [])),
+                      model_names=dict(names),
+                      any_pose=frozenset(singular(w) for w in data.get("any_pose", [])),
+                      any_yaw=frozenset(singular(w) for w in data.get("any_yaw", [])))
 
 
 # ----- the text index --------------------------------------------------------------------
@@ -190,7 +217,7 @@ class TextIndex:
         self.vocab = vocab
         self.docs = []
         for m in models:
-            name = tuple(vocab.tokens(m.name))
+            name = tuple(vocab.tokens(vocab.model_name(m)))
             tags = frozenset(t for tag in m.tags if tag.strip().lower() not in vocab.tag_noise
                              for t in vocab.tokens(tag))
             self.docs.append(_Doc(frozenset(name), name, tags,
@@ -255,19 +282,22 @@ class TextIndex:
 
 
 def _log_range(lo: float, hi: float, m: float) -> tuple[float, float]:
-    return math.log(max(lo, THIN_M) / max(m, THIN_M)), math.log(max(hi, THIN_M) / max(m, THIN_M))
+    return math.log(max(lo, MIN_SIDE_M) / max(m, MIN_SIDE_M)), \
+        math.log(max(hi, MIN_SIDE_M) / max(m, MIN_SIDE_M))
 
 
 def size_factor(size_cm: SizeRangeCm, dims_m: tuple[float, float, float],
                 max_stretch: float) -> float:
     """How well a model of these dimensions can be scaled into the catalogue's size ranges:
     1 for the right proportions at about the real size, falling with the distortion needed
-    and with scaling far from the model's own size. Thin sides do not count."""
+    and with scaling far from the model's own size. A side thin on both the model and the
+    catalogue (a rug's height, a picture's depth) does not count; a side thin on one of them
+    only does (a lying book's 2 cm would have to become a standing book's 28)."""
     ranges = [r for r in (size_cm.width, size_cm.height, size_cm.depth)]
     intervals = [_log_range(lo / 100, hi / 100, m) for (lo, hi), m in zip(ranges, dims_m,
                                                                            strict=True)]
-    stiff = [iv for (lo, hi), m, iv in zip(ranges, dims_m, intervals, strict=True)
-             if hi / 100 >= THIN_M and m >= THIN_M]
+    stiff = [iv for (lo, _), m, iv in zip(ranges, dims_m, intervals, strict=True)
+             if lo / 100 >= THIN_M or m >= THIN_M]
     use = stiff or intervals
     top_lo = max(a for a, _ in use)
     low_hi = min(b for _, b in use)
@@ -319,6 +349,7 @@ def rank(entry: CatalogueObject, models: Sequence[AssetRecord], index: TextIndex
          max_stretch: float) -> list[Match]:
     """Every model with a positive score for one catalogue object, best first (ties by id)."""
     weights, head = index.query_weights(entry.type)
+    poses = index.vocab.poses(head)
     out = []
     candidates = set().union(*(index.postings.get(t, set()) for t in weights))
     for i in sorted(candidates):
@@ -329,10 +360,12 @@ def rank(entry: CatalogueObject, models: Sequence[AssetRecord], index: TextIndex
         text = index.score(weights, head, i)
         if text == 0.0:
             continue
-        dims = (m.width_m, m.height_m, m.depth_m)
-        sf = size_factor(entry.size_cm, dims, max_stretch)
+        own = (m.width_m, m.height_m, m.depth_m)
+        # the pose that fits best; the library's own on a tie
+        sf, axes = max(((size_factor(entry.size_cm, turned_dims(own, a), max_stretch), -k, a)
+                        for k, a in enumerate(poses)))[::2]
         out.append(Match(m.asset_id, m.library, m.name, round(text * sf * pf, 6),
-                         round(text, 6), round(sf, 6), pf, dims))
+                         round(text, 6), round(sf, 6), pf, turned_dims(own, axes), axes))
     out.sort(key=lambda x: (-x.score, x.asset_id))
     return out
 
@@ -344,7 +377,7 @@ def text_index(models: Sequence[AssetRecord], context_words: Iterable[str],
     usable = sorted(models, key=lambda m: m.asset_id)
     # a place word that also names models ("clothes" of a clothing store) still says what
     # a thing is: only the others weigh little
-    named = {t for m in usable for t in base.tokens(m.name)}
+    named = {t for m in usable for t in base.tokens(base.model_name(m))}
     vocab = base.with_modifiers(
         t for w in context_words for t in re.findall(r"[a-z0-9]+", w.lower())
         if base.canonical(t) not in named)

@@ -27,6 +27,7 @@ from pipeline.layout.library_models import (
     fitted_mesh,
     open_library,
     tinted,
+    turned,
 )
 from schemas.house import HouseObject
 
@@ -542,7 +543,8 @@ def object_mesh(obj: HouseObject, assets_dir: str | Path | None = None) -> trime
     size = (obj.size.x, obj.size.y, obj.size.z)
     if obj.asset_id:
         # tinted to the object's material or colour: the name states it
-        mesh = tinted(fitted_mesh(_library(obj, assets_dir).load(obj.asset_id), size), obj.rgb)
+        model = turned(_library(obj, assets_dir).load(obj.asset_id), obj.asset_axes)
+        mesh = tinted(fitted_mesh(model, size), obj.rgb)
     else:
         mesh = local_mesh(obj.shape, size, obj.rgb, wall=obj.support == "wall")
     return mesh.apply_transform(object_transform(obj))

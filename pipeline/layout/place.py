@@ -29,7 +29,7 @@ from shapely.geometry.polygon import orient
 
 from pipeline.geometry import room_polygon
 from pipeline.layout.body import Body
-from pipeline.layout.library_models import UnitSurface
+from pipeline.layout.library_models import AXES, UnitSurface
 from pipeline.layout.matching import Match
 from pipeline.layout.meshes import Surface, support_surfaces
 from pipeline.layout.shapes import load_shape_rules
@@ -458,7 +458,8 @@ def _commit(state: RoomState, item: Item, entry: CatalogueObject, b: np.ndarray,
         placement=entry.placement, shape=entry.shape, material=item.material, rgb=item.rgb,
         asset_id=item.match.asset_id if item.match else None,
         asset_library=item.match.library if item.match else None,
-        match_score=item.match.score if item.match else None)
+        match_score=item.match.score if item.match else None,
+        asset_axes=item.match.axes if item.match and item.match.axes != AXES else None)
     surfaces = support_surfaces(obj, item.model_surfaces) if entry.holds else []
     state.add(Placed(obj=obj, entry=entry, box=b, y0=y0, y1=y0 + h, surfaces=surfaces))
     if free is not None:

@@ -8,6 +8,9 @@
 # stopwords: words that say nothing about what a thing is.
 # generic_tags: library tags that say what family a model is in, not which kind it is.
 # tag_noise: library tags that name the library, its tooling or an editing feature, not the model.
+# (any_pose and any_yaw: see the end of the file.)
+# model_names: asset id -> what the model is, where its library's name says less than the
+#   model shows (matching reads this name instead).
 # modifiers: words that say where or how a thing is, not what it is; they weigh little in the
 #   catalogue's names (room and scene words are added from the catalogue itself).
 phrases:
@@ -23,6 +26,23 @@ phrases:
   towel bar: towel rail
   towel rack: towel rail
   cocktail drink: cocktail glass
+  coffee mug: mug
+  martini glass: cocktail glass
+  synthesizer keyboard: synthesizer
+  keyboard synthesizer: synthesizer
+  upper cabinet: wall cabinet
+  sconce: wall lamp
+  laundry hamper: clothes basket
+  hamper: clothes basket
+  front load washer: washing machine
+  clothes washer: washing machine
+  clothes washing machine: washing machine
+  full body mannequin: mannequin
+  orchid growing pot: orchid
+  potted orchid: orchid
+  cosmetics pot: cosmetics jar
+  spa product jar: cosmetics jar
+  cream jar: cosmetics jar
   bread loaf: bread
   loaf of bread: bread
   cactus pot: cactus
@@ -150,7 +170,6 @@ synonyms:
   stove: cooker
   range: cooker
   oven: oven
-  mug: cup
   carpet: rug
   doormat: mat
   bathmat: mat
@@ -159,6 +178,11 @@ synonyms:
   uplight: lamp
   spotlight: spotlight
   photo: picture
+  portrait: picture
+  cookbook: book
+  storybook: book
+  novel: book
+  textbook: book
   painting: picture
   artwork: picture
   poster: picture
@@ -189,8 +213,7 @@ synonyms:
   trolley: cart
   faucet: tap
   crate: crate
-  handbag: bag
-  purse: bag
+  purse: handbag
   suitcase: suitcase
   luggage: suitcase
   drape: curtain
@@ -250,3 +273,13 @@ generic_tags: [seat, couch, sofa, chair, table, bed, outdoor, garden, patio, dec
   swimming, pool, japanese, entrance, front, exterior, photo,
   picture, outlet, socket, ceiling, pendant, double, single, stereo, hifi, tv, television, lcd,
   bookcase, bookshelf, slide, pillar, oven, cooker, refrigerator]
+model_names:
+  katorlegaz.midi_keyboard: synthesizer  # a musical keyboard, not a computer's
+# any_pose: head nouns whose models may be turned any way to the catalogue's box, since the
+#   thing lies or stands alike (a tennis racket; not the book, whose model lies open).
+# any_yaw: head nouns whose models may be turned a quarter about the vertical: they have no
+#   front (a stapler, a tray).
+any_pose: [tablet, smartphone, racket, newspaper, ruler, pencil, remote]
+any_yaw: [book, stapler, tray, backpack, box, crate, basket, bin, cushion, pillow, towel, bowl, plate,
+  suitcase, briefcase, bag, handbag, puzzle, chessboard, board,
+  scissors, knife, fork, spoon, cutlery, bread, butter, soap, sponge, comb, candle]
