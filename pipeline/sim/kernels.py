@@ -327,3 +327,21 @@ def clip_and_project(clip: np.ndarray, source: np.ndarray, width: int, height: i
                                       min_area, sx, sy, index, n)
             far = far or beyond
     return n, far
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def count_colours(rgb: np.ndarray, seen: np.ndarray) -> tuple[int, int]:
+    """(distinct colours, pure-white pixels) of (p, 3) uint8 pixels; `seen` (2**24,) bool all
+    False, and left so."""
+    distinct = 0
+    white = 0
+    for p in range(rgb.shape[0]):
+        key = (np.int64(rgb[p, 0]) << 16) | (np.int64(rgb[p, 1]) << 8) | np.int64(rgb[p, 2])
+        if key == 0xFFFFFF:
+            white += 1
+        if not seen[key]:
+            seen[key] = True
+            distinct += 1
+    for p in range(rgb.shape[0]):
+        seen[(np.int64(rgb[p, 0]) << 16) | (np.int64(rgb[p, 1]) << 8) | np.int64(rgb[p, 2])] = False
+    return distinct, white

@@ -23,6 +23,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from pipeline.sim.kernels import count_colours
 from pipeline.sim.textures import Outside, mip_levels
 
 # Slant beyond which the mip level stops growing: grazing floors blur a little, not to grey.
@@ -234,7 +235,14 @@ def outside_colours(look: OutsideLook, atlas: Atlas, eye: np.ndarray, d: np.ndar
 
 def colour_stats(rgb: np.ndarray) -> tuple[int, float]:
     """(distinct colours, share of pure-white pixels) of an (H, W, 3) uint8 frame."""
-    flat = np.ascontiguousarray(rgb, dtype=np.uint8).reshape(-1, 3).astype(np.uint32)
-    packed = np.sort((flat[:, 0] << 16) | (flat[:, 1] << 8) | flat[:, 2])
-    distinct = 1 + int(np.count_nonzero(packed[1:] != packed[:-1])) if len(packed) else 0
-    return distinct, float(np.mean(packed == 0xFFFFFF)) if len(packed) else 0.0
+    flat = np.ascontiguousarray(rgb, dtype=np.uint8).reshape(-1, 3)
+    if not len(flat):
+        return 0, 0.0
+    distinct, white = count_colours(flat, _seen_colours())
+    return distinct, white / len(flat)
+
+
+@functools.cache
+def _seen_colours() -> np.ndarray:
+    """One flag per 24-bit colour (16 MB, once per process), all False between calls."""
+    return np.zeros(1 << 24, dtype=bool)
