@@ -16,7 +16,8 @@ from pipeline.config import SimParams
 from pipeline.layout.walls import load_finishes as load_layout_finishes
 from pipeline.sim import Camera, World
 from pipeline.sim.kernels import sample_texel
-from pipeline.sim.shading import Atlas, colour_stats, pyramid_of
+from pipeline.sim.raster import FrameCamera
+from pipeline.sim.shading import Atlas, colour_stats, outside_colours, pyramid_of
 from pipeline.sim.textures import INDEX_FILE, load_finishes, mip_levels
 from schemas.episode import Pose
 from tests.test_grid import furnished_objects, two_room_house
@@ -191,3 +192,27 @@ def test_the_compiled_sampler_gives_the_numpy_samplers_bytes():
                      v[k], foot[k], got[k])
     assert (foot < 1.0).sum() > 500 and (foot > 8.0).sum() > 500
     assert np.array_equal(got, expected)
+
+
+def test_the_compiled_outside_is_the_numpy_outside(house, catalogue_dir):
+    """kernels.shade_outside against shading.outside_colours on every background pixel of
+    frames that look out of the window and the door (sky and textured ground)."""
+    textured, _ = sims(catalogue_dir)
+    with World(house, textured) as world:
+        camera = Camera(world)
+        raster = camera._raster
+        compared = 0
+        for pose in POSES:
+            frame = camera.render(pose, True)
+            rgb = frame.rgb  # shaded now: the ray lengths are set
+            view = FrameCamera.from_pybullet(camera.view_matrix(pose), camera.projection)
+            bg = np.flatnonzero(frame.segmentation.reshape(-1) < 0)
+            if not len(bg):
+                continue
+            colours = outside_colours(raster.scene.surfaces.outside, raster.scene.surfaces.atlas,
+                                      view.eye, raster.rays(bg, view), raster._e_len[bg],
+                                      raster._pixel_angle(view)).astype(np.float32)
+            expected = np.minimum(colours, np.float32(255.0)).astype(np.uint8)
+            assert np.array_equal(rgb.reshape(-1, 3)[bg], expected), pose
+            compared += len(bg)
+        assert compared > 1000

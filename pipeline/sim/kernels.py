@@ -345,3 +345,107 @@ def count_colours(rgb: np.ndarray, seen: np.ndarray) -> tuple[int, int]:
     for p in range(rgb.shape[0]):
         seen[(np.int64(rgb[p, 0]) << 16) | (np.int64(rgb[p, 1]) << 8) | np.int64(rgb[p, 2])] = False
     return distinct, white
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def _sample_texel64(texels: np.ndarray, depth: int, offsets: np.ndarray, widths: np.ndarray,
+                    heights: np.ndarray, widths_f: np.ndarray, heights_f: np.ndarray,
+                    last_level: np.ndarray, texture: int, u: float, v: float,
+                    footprint: float, out: np.ndarray) -> None:
+    """`Atlas.sample` of one pixel with float64 u, v, footprint (numpy promotes the float32
+    level sizes to float64 then; a bilinear texel is rounded to float32 as it is stored)."""
+    row = texture * depth + _level(footprint, last_level[texture])
+    w = np.int64(widths[row])
+    h = np.int64(heights[row])
+    wf = np.float64(widths_f[row])
+    hf = np.float64(heights_f[row])
+    fu = (u - np.floor(u)) * wf
+    fv = (np.ceil(v) - v) * hf
+    base = np.int64(offsets[row])
+    if footprint < 1.0:
+        fu = fu - 0.5
+        fv = fv - 0.5
+        c0f = np.floor(fu)
+        r0f = np.floor(fv)
+        a = fu - c0f
+        b = fv - r0f
+        c0 = np.int64(np.int32(c0f))
+        r0 = np.int64(np.int32(r0f))
+        if c0 < 0:
+            c0 += w
+        if r0 < 0:
+            r0 += h
+        c1 = 0 if c0 + 1 >= w else c0 + 1
+        r1 = 0 if r0 + 1 >= h else r0 + 1
+        top = base + r0 * w
+        low = base + r1 * w
+        for k in range(3):
+            t00 = np.float32(texels[top + c0, k])
+            t01 = np.float32(texels[top + c1, k])
+            t10 = np.float32(texels[low + c0, k])
+            t11 = np.float32(texels[low + c1, k])
+            upper = np.float64(t00) + np.float64(t01 - t00) * a
+            lower = np.float64(t10) + np.float64(t11 - t10) * a
+            out[k] = np.float32(upper + (lower - upper) * b)
+        return
+    limit_u = np.float64(widths_f[row] - F1)
+    limit_v = np.float64(heights_f[row] - F1)
+    col = np.int64(np.int32(fu if fu < limit_u else limit_u))
+    line = np.int64(np.int32(fv if fv < limit_v else limit_v))
+    at = base + line * w + col
+    for k in range(3):
+        out[k] = np.float32(texels[at, k])
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def shade_outside(winner: np.ndarray, background: int, ndc_x: np.ndarray, ndc_y: np.ndarray,
+                  e_len: np.ndarray, rotation: np.ndarray, fx: np.float32, fy: np.float32,
+                  eye: np.ndarray, horizon: np.ndarray, zenith: np.ndarray,
+                  ground_rgb: np.ndarray, ground_light: np.ndarray, haze_m: float,
+                  ground_texture: int, tile_u: float, tile_v: float, density: float,
+                  pixel_angle: float, sky_span: np.float32, min_cos: np.float32,
+                  texels: np.ndarray, levels: int, offsets: np.ndarray, widths: np.ndarray,
+                  heights: np.ndarray, widths_f: np.ndarray, heights_f: np.ndarray,
+                  last_level: np.ndarray, out: np.ndarray) -> None:
+    """out[p] (uint8 rgb) of every pixel whose ray hits nothing: `shading.outside_colours`
+    of its ray (float32, `Rasterizer._rays`), pixel by pixel in the same precisions."""
+    texel = np.empty(3, dtype=np.float32)
+    colour = np.empty(3)
+    for p in range(winner.shape[0]):
+        if winner[p] != background:
+            continue
+        ex = ndc_x[p] / fx
+        ey = ndc_y[p] / fy
+        dx = rotation[0, 0] * ex + rotation[1, 0] * ey - rotation[2, 0]
+        dy = rotation[0, 1] * ex + rotation[1, 1] * ey - rotation[2, 1]
+        dz = rotation[0, 2] * ex + rotation[1, 2] * ey - rotation[2, 2]
+        d_len = e_len[p]
+        up = dz / d_len
+        if up >= F0:
+            s = up / sky_span
+            s = s if s < F1 else F1
+            for k in range(3):
+                colour[k] = horizon[k] + (zenith[k] - horizon[k]) * np.float64(s)
+        else:
+            t = -eye[2] / np.float64(dz)
+            x = eye[0] + t * np.float64(dx)
+            y = eye[1] + t * np.float64(dy)
+            dist = t * np.float64(d_len)
+            if ground_texture >= 0:
+                slant = -up
+                slant = slant if slant > min_cos else min_cos
+                footprint = dist * pixel_angle / np.float64(slant) * density
+                _sample_texel64(texels, levels, offsets, widths, heights, widths_f,
+                                heights_f, last_level, ground_texture, x / tile_u, y / tile_v,
+                                footprint, texel)
+                for k in range(3):
+                    colour[k] = np.float64(texel[k]) * ground_light[k]
+            else:
+                for k in range(3):
+                    colour[k] = ground_rgb[k] * ground_light[k]
+            haze = dist / (dist + haze_m)
+            for k in range(3):
+                colour[k] = colour[k] * (1.0 - haze) + horizon[k] * haze
+        for k in range(3):
+            c = np.float32(colour[k])
+            out[p, k] = np.uint8(c if c < F255 else F255)

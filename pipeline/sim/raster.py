@@ -37,15 +37,16 @@ from pipeline.sim.kernels import (
     draw_triangles,
     mark_textured_faces,
     shade_faces,
+    shade_outside,
 )
 from pipeline.sim.shading import (
     FLOOR_SKY_LIGHT,
     MIN_COS,
     SKY_LIGHT_HEIGHT_M,
+    SKY_SPAN,
     Atlas,
     OutsideLook,
     SunLight,
-    outside_colours,
     pyramid_of,
     uv_maps,
 )
@@ -439,13 +440,17 @@ class Rasterizer:
                     np.float32(SKY_LIGHT_HEIGHT_M), atlas.texels.view(np.uint8).reshape(-1, 4),
                     atlas.depth, atlas.offsets, atlas.widths, atlas.heights, atlas.widths_f,
                     atlas.heights_f, atlas.last_level, out)
-        if surf.outside is not None:
-            bg = np.flatnonzero(winner == s.n)
-            if len(bg):
-                d = self._rays(bg, camera)
-                colour = outside_colours(surf.outside, atlas, camera.eye, d, self._e_len[bg],
-                                         self._pixel_angle(camera)).astype(np.float32)
-                out[bg] = np.minimum(colour, np.float32(255.0)).astype(np.uint8)  # floor
+        look = surf.outside
+        if look is not None:  # shading.outside_colours, pixel by pixel
+            shade_outside(winner, s.n, self._ndc_x, self._ndc_y, self._e_len,
+                          r.astype(np.float32), np.float32(fx), np.float32(fy), camera.eye,
+                          look.horizon, look.zenith, look.ground_rgb, look.ground_light,
+                          float(look.haze_m), look.ground_texture, float(look.ground_tile[0]),
+                          float(look.ground_tile[1]), float(look.ground_density),
+                          float(self._pixel_angle(camera)), np.float32(SKY_SPAN),
+                          np.float32(MIN_COS), atlas.texels.view(np.uint8).reshape(-1, 4),
+                          atlas.depth, atlas.offsets, atlas.widths, atlas.heights,
+                          atlas.widths_f, atlas.heights_f, atlas.last_level, out)
         return out
 
     def _ray_lengths(self, camera: FrameCamera) -> None:
@@ -460,8 +465,9 @@ class Rasterizer:
     def _pixel_angle(self, camera: FrameCamera) -> float:
         return 2.0 / (camera.projection[0, 0] * self.width)
 
-    def _rays(self, pixels: np.ndarray, camera: FrameCamera) -> np.ndarray:
-        """(p, 3) world directions of the pixels' rays (eye-space z = -1)."""
+    def rays(self, pixels: np.ndarray, camera: FrameCamera) -> np.ndarray:
+        """(p, 3) float32 world directions of the pixels' rays (eye-space z = -1), as
+        `kernels.shade_outside` computes them (the numpy reference its tests use)."""
         r = camera.view[:3, :3]
         ex = self._ndc_x[pixels] / np.float32(camera.projection[0, 0])
         ey = self._ndc_y[pixels] / np.float32(camera.projection[1, 1])

@@ -209,7 +209,8 @@ class OutsideLook:
 
 def outside_colours(look: OutsideLook, atlas: Atlas, eye: np.ndarray, d: np.ndarray,
                     d_len: np.ndarray, pixel_angle: float) -> np.ndarray:
-    """(p, 3) colours of rays (p, 3) that hit nothing: ground below the horizon, sky above."""
+    """(p, 3) colours of rays (p, 3) that hit nothing: ground below the horizon, sky above.
+    The numpy reference of `kernels.shade_outside`, which the renderer runs (tested equal)."""
     out = np.empty((len(d), 3), dtype=np.float64)
     up = d[:, 2] / d_len
     sky = up >= 0.0
