@@ -68,8 +68,8 @@ layout:
     enabled: true
     threshold: 0.5  # text x size x placement score a model needs (0-1)
     max_stretch: 1.5  # a model's proportions change at most this much between two sides
-    openings: false  # doors and windows get the libraries' door frames and windows (off until
-                     # the assets stage triangulates their concave faces: they fill the holes)
+    openings: true   # doors get the libraries' door frames (their clear passage fitted to the
+                     # hole), windows their window models (glass left out: the outside shows)
     prefer_library: 0.7  # share of the types without a model a room leaves out (holders stay);
                           # the draw prefers types with one, as Holodeck draws from its assets (0: off)
   split:

@@ -98,7 +98,7 @@ class MatchParams(Section):
     enabled: bool = True  # false: every object keeps its procedural mesh
     threshold: float = Field(0.5, ge=0.0, le=1.0)  # a model scoring less is not used
     max_stretch: float = Field(1.5, ge=1.0, le=4.0)  # proportions change at most this much
-    openings: bool = False  # doors and windows get the libraries' door frames and windows
+    openings: bool = True  # doors and windows get the libraries' door frames and windows
     # the share of the types without a library model a room leaves out (holders stay); the
     # rest of the draw prefers the types with one (0: no preference)
     prefer_library: float = Field(0.7, ge=0.0, le=1.0)

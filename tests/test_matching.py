@@ -387,37 +387,66 @@ def test_openings_take_the_nearest_proportion_within_the_stretch_bound():
     assert pick_opening_model(windows, 0.8, 1.2, 1.5).asset_id == "t.small"
 
 
+def frame_model_mesh(w=0.92, h=2.08, d=0.1, post=0.06) -> trimesh.Trimesh:
+    """A door frame: two posts and a lintel around a (w - 2 post) x (h - post) passage."""
+    parts = [trimesh.creation.box(extents=(post, h, d)) for _ in range(2)]
+    parts[0].apply_translation((-(w - post) / 2, h / 2, 0))
+    parts[1].apply_translation(((w - post) / 2, h / 2, 0))
+    lintel = trimesh.creation.box(extents=(w - 2 * post, post, d))
+    lintel.apply_translation((0, h - post / 2, 0))
+    mesh = trimesh.util.concatenate([*parts, lintel])
+    textured = _textured_box((1, 1, 1))
+    mesh.visual = trimesh.visual.TextureVisuals(
+        uv=np.random.default_rng(0).uniform(0, 1, (len(mesh.vertices), 2)),
+        image=textured.visual.material.image)
+    return mesh
+
+
 def test_opening_models_fill_the_holes_of_a_real_house(tmp_path):
+    from pipeline.layout.library_models import FRAME_PROUD_M
     from pipeline.layout.matching import with_opening_models
     from pipeline.layout.scene import house_meshes
     from tests.houses import real_houses
 
     models = [model("t.frame", "Door frame", (0.92, 2.08, 0.1), door=True),
+              model("t.slab", "Door frame slab", (0.92, 2.08, 0.1), door=True),  # no passage
               model("t.window", "Window", (1.2, 1.2, 0.3), door=True),
               model("t.round", "Round window", (1.2, 1.2, 0.3), door=True)]
-    root = write_library(tmp_path / "assets", models, {
-        m.asset_id: _textured_box((m.width_m, m.height_m, m.depth_m)) for m in models})
+    meshes_of = {m.asset_id: _textured_box((m.width_m, m.height_m, m.depth_m)) for m in models}
+    meshes_of["t.frame"] = frame_model_mesh()
+    root = write_library(tmp_path / "assets", models, meshes_of)
     house = with_opening_models(real_houses(1, "match")[0], open_library(root), 1.5)
     assert any(d.asset_id == "t.frame" for d in house.doors)
+    assert all(d.asset_id in ("t.frame", None) for d in house.doors)
     assert all(w.asset_id in ("t.window", None) for w in house.windows)
     walls = {w.id: w for w in house.walls}
     meshes = {m.id: m for m in house_meshes(house, assets_dir=root)}
+    passage = (0.92 - 0.12, 2.08 - 0.06)
     for d in house.doors:
         if d.asset_id is None:
-            assert d.width_m / d.height_m / (0.92 / 2.08) > 1.5
+            assert d.width_m / d.height_m / (passage[0] / passage[1]) > 1.5
             continue
         mesh = meshes[f"{d.wall0}/{d.id}"].mesh
         assert mesh.visual.kind == "texture"
-        assert mesh.bounds[0][1] == pytest.approx(0.0, abs=1e-6)
-        assert mesh.bounds[1][1] == pytest.approx(d.height_m, abs=1e-6)
         wall = walls[d.wall0]
-        along_x = abs(wall.end.x - wall.start.x) > 0
-        extent = mesh.extents[0] if along_x else mesh.extents[2]
-        across = mesh.extents[2] if along_x else mesh.extents[0]
-        assert extent == pytest.approx(d.width_m, abs=1e-6)
-        assert across == pytest.approx(wall.thickness_m, abs=1e-6)
-        centre = mesh.bounds.mean(axis=0)
-        assert centre[[0, 2]] == pytest.approx([d.position.x, d.position.z], abs=1e-6)
+        along = np.array([wall.end.x - wall.start.x, wall.end.z - wall.start.z])
+        along /= np.linalg.norm(along)
+        # the frame in the door's own frame: u along the wall from its centre, y up, n across
+        rel = mesh.vertices[:, [0, 2]] - [d.position.x, d.position.z]
+        u, n = rel @ along, rel @ np.array([-along[1], along[0]])
+        y = mesh.vertices[:, 1]
+        assert y.min() == pytest.approx(0.0, abs=1e-6)
+        # its clear passage is the door's hole, FRAME_PROUD_M inside it; posts and lintel
+        # lie in the wall around the hole
+        tri_u, tri_y = u[mesh.faces], y[mesh.faces]
+        post = np.abs(tri_u).min(axis=1)
+        in_passage = (post < d.width_m / 2 - FRAME_PROUD_M - 1e-6) & \
+            (tri_y.min(axis=1) < d.height_m - FRAME_PROUD_M - 1e-6)
+        assert not in_passage.any()
+        assert u.min() < -d.width_m / 2 and u.max() > d.width_m / 2 and y.max() > d.height_m
+        assert np.abs(u).min() == pytest.approx(d.width_m / 2 - FRAME_PROUD_M, abs=1e-6)
+        assert n.max() - n.min() == pytest.approx(wall.thickness_m + 2 * FRAME_PROUD_M,
+                                                  abs=1e-6)
 
 
 def test_face_colours_of_a_textured_mesh_with_short_uv():

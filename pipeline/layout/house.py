@@ -176,7 +176,7 @@ def build_house(
             rejected = rejected + unplaced
             house = house.model_copy(update={"objects": objects})
             if matcher is not None and matcher.openings:
-                house = with_opening_models(house, matcher.library, matcher.max_stretch)
+                house = with_opening_models(house, matcher.library, matcher.max_stretch, body)
             house = house.model_copy(
                 update={"realised_attributes": realised_attributes(house, knobs, params)})
             check_house(house, params, body)

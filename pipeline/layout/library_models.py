@@ -50,6 +50,7 @@ class ModelLibrary:
     load: Callable[[str], trimesh.Trimesh]  # asset_id -> the model at its own size
     _by_id: dict[str, AssetRecord] = field(default_factory=dict, repr=False)
     _surfaces: dict[str, tuple[UnitSurface, ...]] = field(default_factory=dict, repr=False)
+    _passages: dict[str, Passage | None] = field(default_factory=dict, repr=False)
 
     def __post_init__(self) -> None:
         self._by_id = {m.asset_id: m for m in self.models}
@@ -62,6 +63,12 @@ class ModelLibrary:
             unit = fitted_mesh(turned(self.load(asset_id), axes), (1.0, 1.0, 1.0))
             self._surfaces[key] = tuple(unit_surfaces(unit))
         return self._surfaces[key]
+
+    def passage(self, asset_id: str) -> Passage | None:
+        """A door frame's clear passage (frame_passage), computed once per process."""
+        if asset_id not in self._passages:
+            self._passages[asset_id] = frame_passage(self.load(asset_id))
+        return self._passages[asset_id]
 
     def model(self, asset_id: str) -> AssetRecord:
         try:
@@ -112,17 +119,124 @@ def tinted(mesh: trimesh.Trimesh, rgb: tuple[float, float, float]) -> trimesh.Tr
     return out
 
 
-def opening_mesh(mesh: trimesh.Trimesh, width: float, height: float, depth: float,
-                 bottom_centre: tuple[float, float, float],
-                 along: tuple[float, float]) -> trimesh.Trimesh:
-    """A door or window model scaled into its opening: `width` along the wall (direction
-    `along`, x and z), `height` up, `depth` (the wall's thickness) across it, its bottom centre
-    at `bottom_centre`."""
-    out = fitted_mesh(mesh, (width, height, depth))
+# ----- doors and windows in their openings ------------------------------------------------
+
+# A door frame's faces stand this far proud of the wall's faces and into the passage: clear of
+# the wall for the depth test, and under the grid's touch tolerance (pipeline/grid.py,
+# TOUCH_TOLERANCE_M: 1 mm), so the passage the grid lets the agent through is the one drawn.
+FRAME_PROUD_M = 0.0005
+# A window model stands this far inside its hole on each side, so its outer faces do not
+# z-fight with the hole's reveal.
+WINDOW_INSET_M = 0.001
+# Shares of a frame's height at which its clear width is measured (the narrowest counts).
+PASSAGE_HEIGHTS = (0.05, 0.3, 0.6, 0.85)
+
+
+@dataclass(frozen=True)
+class Passage:
+    """The clear opening through a door frame seen from its front, in the model's own frame
+    (x from its centre, y from its bottom): nothing of the model is in x0 < x < x1, y < top."""
+
+    x0: float
+    x1: float
+    top: float
+
+    @property
+    def width(self) -> float:
+        return self.x1 - self.x0
+
+
+def _cuts(tri: np.ndarray, axis: int, at: float) -> np.ndarray:
+    """(k, 2) intervals, along the other axis, where the line `coordinate[axis] = at` crosses
+    the 2-D triangles `tri` (n, 3, 2): what a ray along z through that line hits."""
+    other = 1 - axis
+    a, b = tri, np.roll(tri, -1, axis=1)  # the three edges of each triangle
+    da, db = a[..., axis] - at, b[..., axis] - at
+    crosses = (da * db <= 0) & (da != db)
+    t = np.where(crosses, da / np.where(da != db, da - db, 1.0), 0.0)
+    x = a[..., other] + t * (b[..., other] - a[..., other])
+    flat = (da == 0) & (db == 0)  # an edge lying on the line
+    lo = np.where(crosses, x, np.inf)
+    hi = np.where(crosses, x, -np.inf)
+    lo = np.minimum(lo, np.where(flat, np.minimum(a[..., other], b[..., other]), np.inf))
+    hi = np.maximum(hi, np.where(flat, np.maximum(a[..., other], b[..., other]), -np.inf))
+    lo, hi = lo.min(axis=1), hi.max(axis=1)
+    keep = lo <= hi
+    return np.stack([lo[keep], hi[keep]], axis=1)
+
+
+def _free_run(cuts: np.ndarray, centre: float) -> tuple[float, float] | None:
+    """The gap between the cuts around `centre`, or None when a cut covers it or one side is
+    open."""
+    if len(cuts) == 0 or np.any((cuts[:, 0] <= centre) & (cuts[:, 1] >= centre)):
+        return None
+    left, right = cuts[cuts[:, 1] < centre, 1], cuts[cuts[:, 0] > centre, 0]
+    if not len(left) or not len(right):
+        return None
+    return float(left.max()), float(right.min())
+
+
+def frame_passage(mesh: trimesh.Trimesh) -> Passage | None:
+    """The clear passage of a door frame model (at its own size, bottom centre at the origin,
+    front +z): the narrowest gap between its posts at PASSAGE_HEIGHTS, up to the lowest
+    point of its lintel over that gap. None when the model is no frame (a leaf or a bar across
+    the middle, no post on a side, nothing over the gap)."""
+    tri = np.asarray(mesh.triangles)[:, :, :2]  # seen along z
+    lo, hi = mesh.bounds
+    centre, height = (lo[0] + hi[0]) / 2, hi[1] - lo[1]
+    x0, x1 = -np.inf, np.inf
+    for share in PASSAGE_HEIGHTS:
+        run = _free_run(_cuts(tri, 1, lo[1] + share * height), centre)
+        if run is None:
+            return None
+        x0, x1 = max(x0, run[0]), min(x1, run[1])
+    if x1 <= x0:
+        return None
+    top = np.inf
+    for x in np.linspace(x0, x1, 7)[1:-1]:
+        cuts = _cuts(tri, 0, float(x))
+        above = cuts[cuts[:, 1] > lo[1] + max(PASSAGE_HEIGHTS) * height]
+        if np.any(cuts[:, 0] < lo[1] + max(PASSAGE_HEIGHTS) * height) or not len(above):
+            return None
+        top = min(top, float(above[:, 0].min()))
+    return Passage(x0=float(x0), x1=float(x1), top=float(top - lo[1]))
+
+
+def _placed(mesh: trimesh.Trimesh, bottom_centre: tuple[float, float, float],
+            along: tuple[float, float]) -> trimesh.Trimesh:
     yaw = math.atan2(-along[1], along[0])  # the model's +x along the wall
     pose = trimesh.transformations.rotation_matrix(yaw, [0.0, 1.0, 0.0])
     pose[:3, 3] = bottom_centre
-    return out.apply_transform(pose)
+    return mesh.apply_transform(pose)
+
+
+def opening_mesh(mesh: trimesh.Trimesh, width: float, height: float, depth: float,
+                 bottom_centre: tuple[float, float, float],
+                 along: tuple[float, float]) -> trimesh.Trimesh:
+    """A window model scaled into its hole (WINDOW_INSET_M inside it): `width` along the wall
+    (direction `along`, x and z), `height` up, `depth` (the wall's thickness) across it, its
+    bottom centre at `bottom_centre`."""
+    inset = WINDOW_INSET_M
+    out = fitted_mesh(mesh, (width - 2 * inset, height - 2 * inset, depth))
+    out.apply_translation([0.0, inset, 0.0])
+    return _placed(out, bottom_centre, along)
+
+
+def door_frame_mesh(mesh: trimesh.Trimesh, passage: Passage, width: float, height: float,
+                    depth: float, bottom_centre: tuple[float, float, float],
+                    along: tuple[float, float]) -> trimesh.Trimesh:
+    """A door frame scaled so that its clear passage is the door's hole (`width` x `height`,
+    FRAME_PROUD_M inside it): its posts and lintel lie in the wall around the hole, its faces
+    FRAME_PROUD_M proud of the wall's (`depth`: the wall's thickness), so the hole the grid
+    walks through stays clear. Bottom centre of the hole at `bottom_centre`."""
+    out = mesh.copy()
+    lo, hi = out.bounds
+    out.apply_translation([-(passage.x0 + passage.x1) / 2, -lo[1], -(lo[2] + hi[2]) / 2])
+    scale = [(width - 2 * FRAME_PROUD_M) / passage.width,
+             (height - FRAME_PROUD_M) / passage.top,
+             (depth + 2 * FRAME_PROUD_M) / max(hi[2] - lo[2], 1e-9)]
+    out.apply_transform(np.diag([*scale, 1.0]))
+    return _placed(out, bottom_centre, along)
 
 
 @functools.lru_cache(maxsize=4)

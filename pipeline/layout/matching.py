@@ -39,6 +39,7 @@ from schemas.asset import AssetRecord
 from schemas.catalogue import CatalogueObject, SizeRangeCm
 
 if TYPE_CHECKING:
+    from pipeline.layout.body import Body
     from pipeline.layout.catalogue import Catalogue
     from schemas.house import House
 
@@ -507,11 +508,16 @@ def pick_opening_model(candidates: Sequence[AssetRecord], width_m: float, height
     return best
 
 
-def with_opening_models(house: House, library: ModelLibrary | None,
-                        max_stretch: float) -> House:
+def with_opening_models(house: House, library: ModelLibrary | None, max_stretch: float,
+                        body: Body | None = None) -> House:
     """The house with a door frame in every door and a window model in every window whose
-    proportions allow one (the others stay bare holes)."""
-    frames = opening_candidates(library, "door")
+    proportions allow one (the others stay bare holes). A frame's proportions are those of its
+    clear passage, which is fitted to the door's hole (library_models.door_frame_mesh). A
+    window the agent can walk through (`body`: its sill at most step_over, its top at least the
+    agent's height; the grid cuts it out as it does a door) keeps no model."""
+    frames = [m.model_copy(update={"width_m": p.width, "height_m": p.top})
+              for m in opening_candidates(library, "door")
+              if library is not None and (p := library.passage(m.asset_id)) is not None]
     windows = opening_candidates(library, "window")
     doors = []
     for d in house.doors:
@@ -520,7 +526,10 @@ def with_opening_models(house: House, library: ModelLibrary | None,
                                           "asset_library": m.library if m else None}))
     wins = []
     for w in house.windows:
-        m = pick_opening_model(windows, w.width_m, w.top_m - w.sill_m, max_stretch)
+        walkable = body is not None and w.sill_m <= body.step_over_m \
+            and w.top_m >= body.agent_height_m
+        m = None if walkable else pick_opening_model(windows, w.width_m, w.top_m - w.sill_m,
+                                                     max_stretch)
         wins.append(w.model_copy(update={"asset_id": m.asset_id if m else None,
                                          "asset_library": m.library if m else None}))
     return house.model_copy(update={"doors": doors, "windows": wins})

@@ -12,7 +12,12 @@ from typing import Literal
 import numpy as np
 import trimesh
 
-from pipeline.layout.library_models import DEFAULT_ASSETS_DIR, open_library, opening_mesh
+from pipeline.layout.library_models import (
+    DEFAULT_ASSETS_DIR,
+    door_frame_mesh,
+    open_library,
+    opening_mesh,
+)
 from pipeline.layout.surfaces import textured_floor, textured_wall
 from pipeline.layout.walls import floor_mesh, wall_mesh
 from pipeline.sim.textures import TextureCatalogue
@@ -76,7 +81,8 @@ def house_meshes(house: House, assets_dir: str | None = None,
 
 def opening_meshes(house: House, assets_dir: str | None = None) -> list[SceneMesh]:
     """The library door frames and windows of the openings that have one (`asset_id`), as
-    structure meshes named "<wall id>/<door or window id>"."""
+    structure meshes named "<wall id>/<door or window id>": a frame around its door's hole
+    (its passage is the hole), a window inside its hole."""
     wanted = [o for o in (*house.doors, *house.windows) if o.asset_id]
     if not wanted:
         return []
@@ -91,13 +97,19 @@ def opening_meshes(house: House, assets_dir: str | None = None) -> list[SceneMes
         wall = walls[o.wall0 if isinstance(o, Door) else o.wall_id]
         along = (wall.end.x - wall.start.x, wall.end.z - wall.start.z)
         norm = math.hypot(*along)
+        direction = (along[0] / norm, along[1] / norm)
         if isinstance(o, Door):
-            size, bottom = (o.width_m, o.height_m), 0.0
+            passage = library.passage(o.asset_id)
+            if passage is None:
+                raise ValueError(f"house {house.house_id}: {o.id}'s model {o.asset_id} is not "
+                                 "a door frame (no clear passage)")
+            mesh = door_frame_mesh(library.load(o.asset_id), passage, o.width_m, o.height_m,
+                                   wall.thickness_m, (o.position.x, 0.0, o.position.z),
+                                   direction)
         else:
-            size, bottom = (o.width_m, o.top_m - o.sill_m), o.sill_m
-        mesh = opening_mesh(library.load(o.asset_id), size[0], size[1], wall.thickness_m,
-                            (o.position.x, bottom, o.position.z),
-                            (along[0] / norm, along[1] / norm))
+            mesh = opening_mesh(library.load(o.asset_id), o.width_m, o.top_m - o.sill_m,
+                                wall.thickness_m, (o.position.x, o.sill_m, o.position.z),
+                                direction)
         out.append(SceneMesh("wall", f"{wall.id}/{o.id}", mesh))
     return out
 
