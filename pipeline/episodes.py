@@ -249,37 +249,45 @@ def find_goal(house_sim: HouseSim, target: HouseObject, n_candidates: int,
     chosen. Ties go to the nearer candidate. Also returns the most target pixels any candidate
     showed (when no goal is found; with a goal, at most that).
 
-    A candidate is rendered only when it can win: its target's silhouette alone (a bound on
-    the target's pixels in the frame) must reach the threshold and, once an uncut view is
-    chosen, exceed its pixels; the choice is the one rendering every candidate gives."""
+    A candidate is rendered only when it can win: candidates go from the largest bound on the
+    target's pixels (its silhouette alone, drawn without the rest of the scene) down, and
+    once an uncut view is chosen, the rest (bounds below its pixels, or equal and farther)
+    cannot beat it; nor can a bound under the threshold. The choice is the one rendering
+    every candidate in order gives."""
     grid = house_sim.grid
     target_xz = (target.position.x, target.position.z)
     max_distance = house_sim.sim.visibility_distance_m
     threshold = max(min_pixels, house_sim.sim.min_visible_pixels)
-    best: tuple[tuple[int, int], int, Frame, int, int] | None = None
-    most = 0
-    unrendered: list[tuple[int, Pose]] = []  # (bound, pose) of candidates that cannot win
-    for i, j in goal_candidate_cells(grid, target, max_distance, n_candidates):
+    candidates = []  # (bound or None, order, cell, heading, pose)
+    for order, (i, j) in enumerate(goal_candidate_cells(grid, target, max_distance,
+                                                        n_candidates)):
         heading = heading_towards(grid.position_of(i, j), target_xz)
         pose = house_sim.pose_of(i, j, heading)
-        bound = house_sim.target_bound(target.id, pose)
+        candidates.append((house_sim.target_bound(target.id, pose), order, (i, j), heading, pose))
+    if all(c[0] is not None for c in candidates):
+        candidates.sort(key=lambda c: (-c[0], c[1]))
+    best: tuple[tuple[int, int, int], tuple[int, int], int, Frame] | None = None
+    most = 0
+    unrendered: list[tuple[int, Pose]] = []  # (bound, pose) of candidates that cannot win
+    for bound, order, cell, heading, pose in candidates:
+        # best[0] is (edges, -pixels, order): the least wins
         if bound is not None and (bound < threshold or (
-                best is not None and best[4] == 0 and bound <= best[3])):
+                best is not None and best[0][0] == 0 and (-bound, order) > best[0][1:])):
             unrendered.append((bound, pose))
             continue
         frame, pixels, edges = house_sim.target_view(target.id, pose)
         most = max(most, pixels)
         if pixels < threshold or edges == 4:
             continue
-        if best is None or (best[4], -best[3]) > (edges, -pixels):
-            best = ((i, j), heading, frame, pixels, edges)
+        if best is None or (edges, -pixels, order) < best[0]:
+            best = ((edges, -pixels, order), cell, heading, frame)
     if best is None:
         for bound, pose in unrendered:  # the most pixels shown, for the rejection's detail
             if bound > most:
                 most = max(most, house_sim.target_view(target.id, pose)[1])
         return None, most
-    cell, heading, frame, pixels, edges = best
-    return Goal(cell, heading, frame.rgb, pixels, edges), most  # only the chosen frame is shaded
+    (edges, pixels, _), cell, heading, frame = best
+    return Goal(cell, heading, frame.rgb, -pixels, edges), most  # only the chosen is shaded
 
 
 def sample_start_cell(starts: np.ndarray, rng: np.random.Generator) -> tuple[int, int]:

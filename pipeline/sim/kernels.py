@@ -11,8 +11,6 @@ checks the texture sampler against `Atlas.sample`, the numpy reference.
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 from numba import njit
 
@@ -25,11 +23,14 @@ F255 = np.float32(255.0)
 @njit(cache=True, nogil=True, error_model="numpy")
 def _level(footprint: float, last: int) -> int:
     """frexp's exponent - 2, clamped to [0, last]: the level where a texel covers about
-    `footprint` level-0 texels (Atlas.sample's rule)."""
-    level = math.frexp(footprint)[1] - 2
-    if level < 0:
-        return 0
-    return min(level, last)
+    `footprint` level-0 texels (Atlas.sample's rule; counted by doubling, which is exact and
+    faster than numba's frexp). A nan footprint gets level 0, as frexp's exponent 0 gives."""
+    level = 0
+    threshold = 4.0
+    while footprint >= threshold and level < last:
+        level += 1
+        threshold *= 2.0
+    return level
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
