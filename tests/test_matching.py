@@ -142,6 +142,7 @@ LABELLED_MODELS = [
     model("r.rug", "Rug", (2.0, 0.01, 1.4), "Living room", [], "floor"),
     model("r.handbag", "Handbag", (0.26, 0.19, 0.12), "Bedroom", [], "surface"),
     model("r.keyboard", "Keyboard", (0.8, 0.08, 0.25), "Living room", [], "floor"),
+    model("r.stool", "Stool", (0.4, 0.45, 0.4), "Kitchen", [], "floor"),
 ]
 LABELLED = [
     ("stockroom garment rack", ((120, 160), (150, 180), (45, 60)), "floor_wall", "r.clothes_rack",
@@ -175,6 +176,11 @@ LABELLED = [
     ("computer keyboard", ((40, 45), (2, 4), (12, 15)), "on_surface", "r.keyboard", False),
     ("synthesizer keyboard", ((90, 100), (8, 12), (25, 35)), "floor_middle", "r.keyboard",
      True),
+    # what a type says comes with it must be there, if models are named after it
+    ("coffee table with stools", ((100, 130), (40, 50), (50, 70)), "floor_middle",
+     "r.coffee_table", False),
+    ("coffee table with glass top", ((100, 130), (40, 50), (50, 70)), "floor_middle",
+     "r.coffee_table", True),
 ]
 
 
@@ -516,7 +522,10 @@ def test_real_libraries_match_what_a_person_would():
         got = table[type_]
         assert got is None or not any(w in got.name.lower() for w in ("tv", "television"))
     wrong = {"computer keyboard": "keyboard", "fertilizer bag": "handbag", "cookbook": "book",
-             "souvenir mug": "plastic cup", "round brush set": "toilet brush"}
+             "souvenir mug": "plastic cup", "round brush set": "toilet brush",
+             "electric kettle": "espresso", "hurricane lantern": "stone",
+             "exhibit pedestal": "lamp", "kitchen island with stools": "island",
+             "sneakers pair": "woman"}
     for type_, word in wrong.items():
         assert table[type_] is None or word not in table[type_].name.lower(), type_
 

@@ -230,6 +230,7 @@ class TextIndex:
                 df[t] = df.get(t, 0) + 1
             for t in d.name | d.tags | d.category:
                 self.postings.setdefault(t, set()).add(i)
+        self.name_words = frozenset(t for d in self.docs for t in d.name)
         n = max(len(self.docs), 1)
         self._idf = {t: math.log(1 + n / (c + 0.5)) for t, c in df.items()}
         self._idf_unknown = math.log(1 + n / 0.5)
@@ -247,7 +248,18 @@ class TextIndex:
             weights[t] = max(weights.get(t, 0.0), role * self.idf(t))
         return weights, head
 
-    def score(self, weights: dict[str, float], head: str | None, i: int) -> float:
+    def companions(self, text: str) -> frozenset[str]:
+        """Things a type says come with it ("kitchen island with stools"): the words after
+        "with" that name models of their own. A model without them scores half; parts no
+        model is named after (a lamp's shade, a cup's lid) do not count."""
+        words = re.findall(r"[a-z0-9]+", text.lower())
+        if "with" not in words[1:]:
+            return frozenset()
+        after = " ".join(words[words.index("with", 1) + 1:])
+        return frozenset(t for t in self.vocab.tokens(after) if t in self.name_words)
+
+    def score(self, weights: dict[str, float], head: str | None, i: int,
+              companions: frozenset[str] = frozenset()) -> float:
         """Text score of model i for a query, in [0, 1]."""
         if not weights:
             return 0.0
@@ -267,6 +279,8 @@ class TextIndex:
             text *= NO_HEAD_FACTOR
         if self._conflict(weights, head, doc):
             text *= CONFLICT_FACTOR
+        if any(t not in doc.name and t not in doc.tags for t in companions):
+            text *= NO_HEAD_FACTOR
         return text
 
     def _conflict(self, weights: dict[str, float], head: str | None, doc: _Doc) -> bool:
@@ -350,6 +364,7 @@ def rank(entry: CatalogueObject, models: Sequence[AssetRecord], index: TextIndex
          max_stretch: float) -> list[Match]:
     """Every model with a positive score for one catalogue object, best first (ties by id)."""
     weights, head = index.query_weights(entry.type)
+    companions = index.companions(entry.type)
     poses = index.vocab.poses(head)
     out = []
     candidates = set().union(*(index.postings.get(t, set()) for t in weights))
@@ -358,7 +373,7 @@ def rank(entry: CatalogueObject, models: Sequence[AssetRecord], index: TextIndex
         pf = placement_factor(entry, m)
         if pf == 0.0:
             continue
-        text = index.score(weights, head, i)
+        text = index.score(weights, head, i, companions)
         if text == 0.0:
             continue
         own = (m.width_m, m.height_m, m.depth_m)

@@ -33,6 +33,8 @@ phrases:
   upper cabinet: wall cabinet
   sconce: wall lamp
   laundry hamper: clothes basket
+  laundry basket: clothes basket
+  perfume bottle: flacon
   hamper: clothes basket
   front load washer: washing machine
   clothes washer: washing machine
@@ -220,10 +222,6 @@ synonyms:
   drapes: curtain
   blind: blind
   cushion: pillow
-  sneaker: shoe
-  sneakers: shoe
-  mocassin: shoe
-  slipper: shoe
   plate: plate
   dish: plate
   cutlery: cutlery
@@ -243,7 +241,6 @@ synonyms:
   headphones: headphone
   headset: headphone
   trunck: trunk
-  flacon: bottle
   jar: jar
   succulent: succulent
   cacti: cactus
@@ -275,6 +272,11 @@ generic_tags: [seat, couch, sofa, chair, table, bed, outdoor, garden, patio, dec
   bookcase, bookshelf, slide, pillar, oven, cooker, refrigerator]
 model_names:
   katorlegaz.midi_keyboard: synthesizer  # a musical keyboard, not a computer's
+  blendswap_cc_by.espressokettle: moka pot  # a stovetop espresso maker, not an electric kettle
+  blendswap_cc_0.lantern: japanese stone lantern  # a garden lantern of stone
+  blendswap_cc_0.stonelantern: japanese stone lantern
+  katorlegaz.pedestal_vase_lamp: vase table lamp  # a lamp, no exhibit pedestal
+  scopia.woman_shoes: high heel shoes  # a pair of women's high heels
 # any_pose: head nouns whose models may be turned any way to the catalogue's box, since the
 #   thing lies or stands alike (a tennis racket; not the book, whose model lies open).
 # any_yaw: head nouns whose models may be turned a quarter about the vertical: they have no
