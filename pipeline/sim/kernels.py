@@ -263,10 +263,12 @@ def _category(clip: np.ndarray, t: int) -> int:
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
-def clip_and_project(clip: np.ndarray, source: np.ndarray, width: int, height: int,
-                     min_area: float, sx: np.ndarray, sy: np.ndarray,
+def clip_and_project(corners: np.ndarray, source: np.ndarray, mvp: np.ndarray, width: int,
+                     height: int, min_area: float, sx: np.ndarray, sy: np.ndarray,
                      index: np.ndarray) -> tuple[int, bool]:
-    """The triangles (m, 3, 4) in clip space that reach into the view, cut at the near plane
+    """The triangles corners[source] (world points, (n, 3, 3)) taken to clip space by `mvp`
+    (each coordinate's products summed in index order, no fused multiply-add) that reach
+    into the view, cut at the near plane
     (z + w >= 0) as TinyRenderer cuts them (the part in front, fanned into one or two
     triangles, each keeping its source index) and projected to the screen; those with area
     that cover a sample are written to sx, sy (2m, 3) and index (2m,). Returns (how many,
@@ -275,7 +277,13 @@ def clip_and_project(clip: np.ndarray, source: np.ndarray, width: int, height: i
     corner in front, then the first and then the second halves of those with two)."""
     half_w = width / 2.0
     half_h = height / 2.0
-    m = clip.shape[0]
+    m = source.shape[0]
+    clip = np.empty((m, 3, 4))
+    for t in range(m):
+        for v in range(3):
+            x, y, z = corners[source[t], v, 0], corners[source[t], v, 1], corners[source[t], v, 2]
+            for j in range(4):
+                clip[t, v, j] = x * mvp[j, 0] + y * mvp[j, 1] + z * mvp[j, 2] + mvp[j, 3]
     category = np.empty(m, dtype=np.int64)
     for t in range(m):
         category[t] = _category(clip, t)

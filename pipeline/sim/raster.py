@@ -105,11 +105,27 @@ class SceneTriangles:
         return len(self.corners)
 
 
+def dot(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """a @ b, (n, k) by (k, m) or (k,), as element-wise products summed in index order: the
+    same bits on every machine (BLAS picks per CPU how to sum, with or without fused
+    multiply-adds)."""
+    a, b = np.asarray(a, dtype=np.float64), np.asarray(b, dtype=np.float64)
+    if b.ndim == 1:
+        out = a[..., 0] * b[0]
+        for k in range(1, len(b)):
+            out = out + a[..., k] * b[k]
+        return out
+    out = a[..., 0, None] * b[0]
+    for k in range(1, len(b)):
+        out = out + a[..., k, None] * b[k]
+    return out
+
+
 def shade(rgba: np.ndarray, normals: np.ndarray, lighting: Lighting) -> np.ndarray:
     """TinyRenderer's colour of flat faces: (n, 3) uint8 from (n, 4) rgba in [0, 1]."""
     light = np.asarray(lighting.direction, dtype=np.float64)
     light = light / np.linalg.norm(light)
-    cos = normals @ light
+    cos = dot(normals, light)
     reflected = normals * (2.0 * cos)[:, None] - light
     length = np.linalg.norm(reflected, axis=1)
     up = np.divide(reflected[:, 2], length, out=np.zeros_like(length), where=length > 0)
@@ -286,7 +302,8 @@ def scene_triangles(world: World, lighting: Lighting,
     got = _collect(world, meshes, textured is not None)
     tri = np.concatenate(got.corners)
     normal = np.concatenate(got.normals)
-    offset = np.einsum("ij,ij->i", normal, tri[:, 0])
+    first = tri[:, 0]
+    offset = normal[:, 0] * first[:, 0] + normal[:, 1] * first[:, 1] + normal[:, 2] * first[:, 2]
     # the eye can stand anywhere over the house's floor plan
     lo, hi = tri[..., :2].min(axis=(0, 1)), tri[..., :2].max(axis=(0, 1))
     keep = ~never_facing(normal, offset, world.sim.eye_height_m, lo, hi)
@@ -340,12 +357,12 @@ class FrameCamera:
 
     @property
     def mvp(self) -> np.ndarray:
-        return self.projection @ self.view
+        return dot(self.projection, self.view)
 
     @property
     def eye(self) -> np.ndarray:
         rotation, shift = self.view[:3, :3], self.view[:3, 3]
-        return -rotation.T @ shift
+        return -dot(rotation.T, shift)
 
     @property
     def far(self) -> float:
@@ -357,8 +374,8 @@ class FrameCamera:
         """(m, 3) coefficients (a, b, c) of 1/w = a x + b y + c over the screen for faces on
         the planes n.q = offset. From the plane alone, so coplanar faces get the same."""
         rotation, shift = self.view[:3, :3], self.view[:3, 3]
-        n_eye = normals @ rotation.T
-        d_eye = offsets + n_eye @ shift  # < 0 for a plane that faces the eye
+        n_eye = dot(normals, rotation.T)
+        d_eye = offsets + dot(n_eye, shift)  # < 0 for a plane that faces the eye
         fx, fy = self.projection[0, 0], self.projection[1, 1]
         # the ray through ndc (u, v) is w (u / fx, v / fy, -1); u = 2 x / width - 1
         a = 2.0 * n_eye[:, 0] / (fx * width * d_eye)
@@ -519,16 +536,16 @@ class Rasterizer:
                            mvp[3] - mvp[1], mvp[3] + mvp[2], mvp[3] - mvp[2]])
         planes /= np.linalg.norm(planes[:, :3], axis=1, keepdims=True)
         if only is None:
-            dist = s.chunk_centre @ planes[:, :3].T + planes[:, 3]
+            dist = dot(s.chunk_centre, planes[:, :3].T) + planes[:, 3]
             chunks = np.all(dist >= -s.chunk_radius[:, None], axis=1)
             idx = np.flatnonzero(np.repeat(chunks, s.chunk_size))
         else:
-            dist = s.chunk_centre[only] @ planes[:, :3].T + planes[:, 3]
+            dist = dot(s.chunk_centre[only], planes[:, :3].T) + planes[:, 3]
             inside = np.all(dist >= -s.chunk_radius[only][:, None], axis=1)
             kept = [k for k, keep in zip(only, inside, strict=True) if keep]
             idx = np.concatenate([np.arange(s.chunk_start[k], s.chunk_start[k] + s.chunk_size[k])
                                   for k in kept] or [np.zeros(0, dtype=np.int64)])
-        facing = s.normals[idx] @ camera.eye > s.offsets[idx]
+        facing = dot(s.normals[idx], camera.eye) > s.offsets[idx]
         return idx[facing]
 
     def _resolve(self, camera: FrameCamera, only: list[int] | None = None) -> np.ndarray:
@@ -536,23 +553,21 @@ class Rasterizer:
         body chunks `only`, when given."""
         s = self.scene
         idx = self._visible_triangles(camera, only)
-        mvp = camera.mvp
-        clip = s.corners[idx] @ mvp[:, :3].T + mvp[:, 3]  # (m, 3, 4)
         zbuf = self._zbuffer
         zbuf.fill(s.n)  # depth 0 behind everything, the background's index
         if len(idx):
-            self._draw(np.ascontiguousarray(clip), idx.astype(np.int64), camera, zbuf)
+            self._draw(idx.astype(np.int64), camera, zbuf)
         return zbuf & INDEX_MASK
 
-    def _draw(self, clip: np.ndarray, idx: np.ndarray, camera: FrameCamera,
-              zbuf: np.ndarray) -> None:
-        """Cut, project and scan the triangles: every fragment's key (fixed-point 1/w above,
-        triangle index below) where it beats the z-buffer's."""
+    def _draw(self, idx: np.ndarray, camera: FrameCamera, zbuf: np.ndarray) -> None:
+        """Transform, cut, project and scan the triangles: every fragment's key (fixed-point
+        1/w above, triangle index below) where it beats the z-buffer's."""
         w, h = self.width, self.height
         sx = np.empty((2 * len(idx), 3))
         sy = np.empty((2 * len(idx), 3))
         kept = np.empty(2 * len(idx), dtype=np.int64)
-        n, beyond_far = clip_and_project(clip, idx, w, h, MIN_DOUBLE_AREA, sx, sy, kept)
+        n, beyond_far = clip_and_project(self.scene.corners, idx, camera.mvp, w, h,
+                                         MIN_DOUBLE_AREA, sx, sy, kept)
         if not n:
             return
         sx, sy, idx = sx[:n], sy[:n], kept[:n]
