@@ -170,8 +170,13 @@ def snap_planes(normals: np.ndarray, offsets: np.ndarray,
     plane, so coplanar faces tie exactly and the later one wins, as in TinyRenderer, instead
     of rounding picking a winner pixel by pixel."""
     planes = np.round(np.c_[normals, offsets], decimals)
-    _, first, group = np.unique(planes, axis=0, return_index=True, return_inverse=True)
-    chosen = first[group.reshape(-1)]
+    # each face takes the first face of its group of equal rows (np.unique(axis=0)'s
+    # return_index, by a stable lexsort: a third of its time)
+    order = np.lexsort(planes.T[::-1])
+    sorted_planes = planes[order]
+    new = np.r_[True, (sorted_planes[1:] != sorted_planes[:-1]).any(axis=1)]
+    chosen = np.empty(len(planes), dtype=np.int64)
+    chosen[order] = np.repeat(order[new], np.diff(np.r_[np.flatnonzero(new), len(planes)]))
     return normals[chosen], offsets[chosen]
 
 
@@ -318,12 +323,13 @@ def scene_triangles(world: World, lighting: Lighting,
     body = np.concatenate(got.bodies)[keep]
     starts = np.flatnonzero(np.r_[True, body[1:] != body[:-1]])
     sizes = np.diff(np.r_[starts, len(body)])
-    centres, radii = [], []
-    for start, size in zip(starts, sizes, strict=True):
-        points = tri[start:start + size].reshape(-1, 3)
-        centre = (points.min(axis=0) + points.max(axis=0)) / 2.0
-        centres.append(centre)
-        radii.append(np.linalg.norm(points - centre, axis=1).max())
+    # each body's bounding sphere: the centre of its box, the farthest corner's distance
+    points = tri.reshape(-1, 3)
+    centres = (np.minimum.reduceat(points, 3 * starts) + np.maximum.reduceat(points, 3 * starts)
+               ) / 2.0 if len(starts) else np.zeros((0, 3))
+    d = points - np.repeat(centres, 3 * sizes, axis=0)
+    radii = (np.maximum.reduceat(np.sqrt(d[:, 0] * d[:, 0] + d[:, 1] * d[:, 1] + d[:, 2] * d[:, 2]),
+                                 3 * starts) if len(starts) else np.zeros(0))
     return SceneTriangles(
         corners=tri, normals=normal, offsets=offset,
         rgb=np.vstack([colour, np.array(BACKGROUND_RGB, dtype=np.uint8)]),

@@ -25,6 +25,7 @@ import numpy as np
 
 from pipeline.sim.kernels import count_colours
 from pipeline.sim.textures import Outside, mip_levels
+from pipeline.sim.world import cross
 
 # Slant beyond which the mip level stops growing: grazing floors blur a little, not to grey.
 MIN_COS = 0.35
@@ -61,6 +62,13 @@ class Pyramid:
     offsets: np.ndarray  # (levels,) int64 first texel of each level
     widths: np.ndarray  # (levels,) int64
     heights: np.ndarray  # (levels,) int64
+
+    @functools.cached_property
+    def rgba(self) -> np.ndarray:
+        """(m,) uint32: the texels' bytes R, G, B, 255 (Atlas's layout)."""
+        rgba = np.concatenate([self.texels, np.full((len(self.texels), 1), 255, np.uint8)],
+                              axis=1)
+        return np.ascontiguousarray(rgba).view(np.uint32).reshape(-1)
 
 
 @functools.lru_cache(maxsize=256)  # library models have one atlas each
@@ -109,10 +117,8 @@ class Atlas:
             widths.append(np.r_[p.widths, np.repeat(p.widths[-1:], pad)])
             heights.append(np.r_[p.heights, np.repeat(p.heights[-1:], pad)])
             base += len(p.texels)
-        rgb = np.concatenate([p.texels for p in pyramids])
-        rgba = np.concatenate([rgb, np.full((len(rgb), 1), 255, np.uint8)], axis=1)
         w, h = np.concatenate(widths), np.concatenate(heights)
-        return cls(np.ascontiguousarray(rgba).view(np.uint32).reshape(-1), depth,
+        return cls(np.concatenate([p.rgba for p in pyramids]), depth,
                    np.concatenate(offsets).astype(np.int32), w.astype(np.int32), h,
                    w.astype(np.float32), h.astype(np.float32),
                    np.array([len(p.offsets) - 1 for p in pyramids], dtype=np.int32))
@@ -168,8 +174,8 @@ def uv_maps(corners: np.ndarray, uv: np.ndarray) -> tuple[np.ndarray, np.ndarray
     everywhere)."""
     a = corners[:, 1] - corners[:, 0]
     b = corners[:, 2] - corners[:, 0]
-    c = np.cross(a, b)
-    bc, ca = np.cross(b, c), np.cross(c, a)
+    c = cross(a, b)
+    bc, ca = cross(b, c), cross(c, a)
     det = a[:, 0] * bc[:, 0] + a[:, 1] * bc[:, 1] + a[:, 2] * bc[:, 2]
     valid = np.abs(det) > 1e-18
     det = np.where(valid, det, 1.0)

@@ -114,13 +114,19 @@ class ShapeFaces:
     source: np.ndarray  # (n,) the mesh's face index of each face
 
 
+def cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """np.cross of (n, 3) rows, the same products and differences without its overhead."""
+    return np.stack([a[:, 1] * b[:, 2] - a[:, 2] * b[:, 1], a[:, 2] * b[:, 0] - a[:, 0] * b[:, 2],
+                     a[:, 0] * b[:, 1] - a[:, 1] * b[:, 0]], axis=1)
+
+
 def _faces_by_colour(mesh: trimesh.Trimesh) -> tuple[np.ndarray, ...]:
     """(vertices, faces, corners, normals, the colours (k, 4) uint8 in order, each face's
     colour index)."""
     vertices = to_pybullet(mesh.vertices)
     faces = to_pybullet_faces(mesh.faces)
     corners = vertices[faces]  # (n, 3, 3)
-    normals = np.cross(corners[:, 1] - corners[:, 0], corners[:, 2] - corners[:, 0])
+    normals = cross(corners[:, 1] - corners[:, 0], corners[:, 2] - corners[:, 0])
     length = np.linalg.norm(normals, axis=1, keepdims=True)
     normals = np.divide(normals, length, out=np.zeros_like(normals), where=length > 0)
     colours = _coarsen(face_colours(mesh))
