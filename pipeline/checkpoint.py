@@ -24,6 +24,7 @@ import re
 import shutil
 import sys
 import time
+from collections import deque
 from collections.abc import Callable, Iterable, Iterator
 from dataclasses import dataclass
 from importlib import metadata
@@ -53,6 +54,9 @@ SECONDS_ENV = "DIVSCENE_CHECKPOINT_SECONDS"
 SAMPLE_BYTES = 2**20  # of a large data file, the first and last MiB are hashed
 FINGERPRINT_FILE = "fingerprint.json"
 _TEMP_NAME = re.compile(r"^\..+\.(\d+)\.tmp$")  # .<name>.<pid>.tmp, as every writer names them
+
+
+_DONE = object()
 
 
 class CheckpointError(RuntimeError):
@@ -108,23 +112,47 @@ class Checkpoint:
         return len(self._index)
 
     def map(self, fn: Callable[[T], U], items: Iterable[T], key_of: Callable[[T], str],
-            execution: ExecutionParams | None = None, description: str = "items"
-            ) -> Iterator[U]:
+            execution: ExecutionParams | None = None, description: str = "items",
+            total: int | None = None) -> Iterator[U]:
         """Like map_ordered(fn, items, ...), but items whose key is stored are loaded rather
-        than computed, and each computed result is stored. Keys are unique across the stage."""
-        items = list(items)
-        keys = [key_of(item) for item in items]
-        if len(set(keys)) != len(keys):
-            dup = next(k for k in keys if keys.count(k) > 1)
-            raise CheckpointError(f"{self.stage}: two items with the key {dup!r}")
-        todo = [item for key, item in zip(keys, items, strict=True) if key not in self._index]
-        computed = map_ordered(fn, todo, execution, description)
+        than computed, and each computed result is stored. Items stream: only those in flight
+        on the backend are held, and of the rest only their keys. Keys are unique across the
+        stage."""
+        source = iter(items)
+        order: deque[tuple[str, bool]] = deque()  # (key, stored) of items read, not yet yielded
+        todo: deque[T] = deque()  # items read, to compute, not yet handed to the backend
+        seen: set[str] = set()
+
+        def read_one() -> bool:
+            item = next(source, _DONE)
+            if item is _DONE:
+                return False
+            key = key_of(item)
+            if key in seen:
+                raise CheckpointError(f"{self.stage}: two items with the key {key!r}")
+            seen.add(key)
+            stored = key in self._index
+            order.append((key, stored))
+            if not stored:
+                todo.append(item)
+            return True
+
+        def to_compute() -> Iterator[T]:  # read by the backend as it hands out work
+            while todo or read_one():
+                if todo:
+                    yield todo.popleft()
+
+        if total is not None:
+            total = max(0, total - self.finished)
+        computed = map_ordered(fn, to_compute(), execution, description, total)
         try:
-            for key in keys:
-                if key in self._index:
+            while order or read_one():
+                key, stored = order.popleft()
+                if stored:
                     self.reused += 1
                     yield self._load(key)
                     continue
+                # The backend's next result is this item's: both keep the input order.
                 blob = pickle.dumps(next(computed), protocol=pickle.HIGHEST_PROTOCOL)
                 self._store(key, blob)
                 self.computed += 1

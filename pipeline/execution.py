@@ -1,9 +1,13 @@
 """Run per-item work on the backend `execution.backend` names; results come back in input order,
-so outputs do not depend on the number of workers or the backend."""
+so outputs do not depend on the number of workers or the backend.
+
+Items stream: a backend reads its iterator only as it hands out work, a bounded number of items
+ahead of the results taken (a few per worker), so a stage passes a generator over a file of any
+size and never chunks by hand."""
 
 from __future__ import annotations
 
-from collections.abc import Callable, Iterable, Iterator
+from collections.abc import Callable, Iterable, Iterator, Sized
 from typing import TypeVar
 
 from pipeline.config import ExecutionParams
@@ -14,8 +18,9 @@ from pipeline.ray_backend import map_ordered_ray
 T = TypeVar("T")
 U = TypeVar("U")
 
-Backend = Callable[[Callable[[T], U], list[T], ExecutionParams], Iterator[U]]
-# Every backend: fn over a list of items, yielding results in input order.
+Backend = Callable[[Callable[[T], U], Iterable[T], ExecutionParams], Iterator[U]]
+# Every backend: fn over an iterable of items, read lazily with bounded look-ahead, yielding
+# results in input order.
 BACKENDS: dict[str, Backend] = {"local": map_ordered_local, "ray": map_ordered_ray}
 
 
@@ -26,10 +31,11 @@ def map_ordered(
     description: str = "items",
     total: int | None = None,
 ) -> Iterator[U]:
-    """fn over items, in order, with a progress bar. fn must be a picklable top-level callable
-    (a function or functools.partial of one) when more than one worker is used."""
+    """fn over items, in order, with a progress bar (of `total` items, when given or when items
+    has a length). fn must be a picklable top-level callable (a function or functools.partial
+    of one) when more than one worker is used."""
     execution = execution or ExecutionParams()
-    items = list(items)
-    total = len(items) if total is None else total
+    if total is None and isinstance(items, Sized):
+        total = len(items)
     backend = BACKENDS[execution.backend]
     yield from track(backend(fn, items, execution), description, total)

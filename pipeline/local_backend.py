@@ -1,13 +1,16 @@
 """The `local` execution backend: per-item work in this process (one worker) or in a process
-pool, results in input order."""
+pool, results in input order. Items are read from their iterator as work is handed out, at most
+`look_ahead(workers)` ahead of the results taken, so a stream of any length is held a few items
+at a time."""
 
 from __future__ import annotations
 
 import multiprocessing
 import os
 from collections import deque
-from collections.abc import Callable, Iterator
+from collections.abc import Callable, Iterable, Iterator
 from concurrent.futures import Future, ProcessPoolExecutor
+from itertools import chain, islice
 from typing import TypeVar
 
 from pipeline.config import ExecutionParams
@@ -22,29 +25,38 @@ def resolve_workers(workers: int) -> int:
     return workers if workers > 0 else (os.cpu_count() or 1)
 
 
-def map_ordered_local(fn: Callable[[T], U], items: list[T], execution: ExecutionParams
+def look_ahead(workers: int) -> int:
+    """Items in flight at most: submitted or running, their results not yet taken."""
+    return workers * IN_FLIGHT_PER_WORKER
+
+
+def map_ordered_local(fn: Callable[[T], U], items: Iterable[T], execution: ExecutionParams
                       ) -> Iterator[U]:
-    workers = min(resolve_workers(execution.workers), max(1, len(items)))
+    workers = resolve_workers(execution.workers)
+    items = iter(items)
     if workers == 1:
         return map(fn, items)
-    return _pool_map(fn, items, workers)
+    head = list(islice(items, 2))
+    if len(head) < 2:  # nothing to share: no pool to start
+        return map(fn, head)
+    return _pool_map(fn, chain(head, items), workers)
 
 
-def _pool_map(fn: Callable[[T], U], items: list[T], workers: int) -> Iterator[U]:
+def _pool_map(fn: Callable[[T], U], items: Iterator[T], workers: int) -> Iterator[U]:
     context = multiprocessing.get_context("forkserver")
     in_flight: deque[Future[U]] = deque()
-    pending = iter(items)
-    with ProcessPoolExecutor(max_workers=workers, mp_context=context) as pool:
-        for item in pending:
+    pool = ProcessPoolExecutor(max_workers=workers, mp_context=context)
+    try:
+        for item in islice(items, look_ahead(workers)):
             in_flight.append(pool.submit(fn, item))
-            if len(in_flight) >= workers * IN_FLIGHT_PER_WORKER:
-                break
         while in_flight:
-            result = in_flight.popleft().result()
-            nxt = next(pending, _DONE)
+            result = in_flight.popleft().result()  # a task's error: its own exception here
+            nxt = next(items, _DONE)
             if nxt is not _DONE:
                 in_flight.append(pool.submit(fn, nxt))
             yield result
+    finally:  # done, failed or closed early: what was not started is dropped, not run
+        pool.shutdown(wait=True, cancel_futures=True)
 
 
 _DONE = object()

@@ -14,7 +14,8 @@ import atexit
 import logging
 import pickle
 from collections import deque
-from collections.abc import Callable, Iterator
+from collections.abc import Callable, Iterable, Iterator
+from itertools import chain, islice
 from typing import Any, TypeVar
 
 from pipeline.config import REPO_ROOT, ExecutionParams, ParamsError
@@ -81,11 +82,15 @@ def _call_pickled(fn: Callable[[T], U], item: T) -> bytes:
     return pickle.dumps(fn(item), protocol=pickle.HIGHEST_PROTOCOL)
 
 
-def map_ordered_ray(fn: Callable[[T], U], items: list[T], execution: ExecutionParams
+def map_ordered_ray(fn: Callable[[T], U], items: Iterable[T], execution: ExecutionParams
                     ) -> Iterator[U]:
-    """fn over items as Ray tasks, at most IN_FLIGHT_PER_CPU per cluster CPU in flight, results
-    yielded in input order. A task's exception is raised here as the original exception type."""
-    if not items:
+    """fn over items as Ray tasks, at most IN_FLIGHT_PER_CPU per cluster CPU in flight (items
+    are read from their iterator only as tasks are submitted), results yielded in input order.
+    A task's exception is raised here as the original exception type. No items: Ray is not
+    started."""
+    items = iter(items)
+    first = next(items, _DONE)
+    if first is _DONE:
         return
     ray = ensure_ray(execution)
     global _task
@@ -95,15 +100,12 @@ def map_ordered_ray(fn: Callable[[T], U], items: list[T], execution: ExecutionPa
     fn_ref = ray.put(fn)  # shipped once, not with every task
     limit = max(1, int(ray.cluster_resources().get("CPU", 1))) * IN_FLIGHT_PER_CPU
     in_flight: deque = deque()
-    pending = iter(items)
-    for item in pending:
-        in_flight.append(task.remote(fn_ref, item))
-        if len(in_flight) >= limit:
-            break
     try:
+        for item in islice(chain([first], items), limit):
+            in_flight.append(task.remote(fn_ref, item))
         while in_flight:
             ref = in_flight.popleft()
-            nxt = next(pending, _DONE)
+            nxt = next(items, _DONE)
             if nxt is not _DONE:
                 in_flight.append(task.remote(fn_ref, nxt))
             yield pickle.loads(_get(ray, ref))

@@ -11,7 +11,6 @@ from __future__ import annotations
 
 from collections.abc import Iterator
 from functools import partial
-from itertools import islice
 from pathlib import Path
 
 from pipeline.checkpoint import Checkpoint
@@ -31,6 +30,7 @@ from pipeline.parquet import (
     RecordWriter,
     ShardedRecordWriter,
     iter_records,
+    read_one,
     write_records,
 )
 from pipeline.paths import Artifacts
@@ -43,9 +43,6 @@ from schemas.rejection import Rejection
 from stages.common import StageError, run_stage
 
 STEPS_PER_SHARD = 2000
-# Houses handed to the pool at a time: map_ordered lists its items, and a house row carries the
-# whole house as JSON, so a full-scale run is fed in chunks.
-HOUSES_PER_CHUNK = 512
 
 
 def read_grids(path: Path) -> dict[str, GridRecord]:
@@ -57,46 +54,45 @@ def read_grids(path: Path) -> dict[str, GridRecord]:
     return grids
 
 
-def _chunks(houses: Path, grids: dict[str, GridRecord], skipped: list[Rejection]
-            ) -> Iterator[list[tuple[HouseRow, GridRecord]]]:
-    """(house, grid) pairs in house order, in chunks; houses without a grid go to `skipped`."""
+def _pairs(houses: Path, grids: dict[str, GridRecord], skipped: list[Rejection]
+           ) -> Iterator[tuple[HouseRow, GridRecord]]:
+    """(house, grid) pairs in house order, streamed; houses without a grid go to `skipped`."""
     seen: set[str] = set()
-    rows = iter_records(houses, HouseRow)
-    while chunk := list(islice(rows, HOUSES_PER_CHUNK)):
-        items = []
-        for row in chunk:
-            seen.add(row.house_id)
-            if row.house_id in grids:
-                items.append((row, grids[row.house_id]))
-            else:
-                skipped.append(Rejection(
-                    stage=STAGE, item_id=row.house_id, house_id=row.house_id, reason="no_grid",
-                    detail="the grid stage gave this house no grid (see grid/rejected.parquet)"))
-        yield items
+    for row in iter_records(houses, HouseRow):
+        seen.add(row.house_id)
+        if row.house_id in grids:
+            yield row, grids[row.house_id]
+        else:
+            skipped.append(Rejection(
+                stage=STAGE, item_id=row.house_id, house_id=row.house_id, reason="no_grid",
+                detail="the grid stage gave this house no grid (see grid/rejected.parquet)"))
     unknown = sorted(set(grids) - seen)
     if unknown:
         raise StageError(f"grids.parquet: grids for houses not in houses.parquet: {unknown[:5]}")
 
 
 class _Pictures:
-    """Keeps what the first n episodes' pictures need while the results stream past."""
+    """Keeps what the first n episodes' pictures need while the results stream past; their
+    houses are read again when the pictures are drawn, so the stream keeps none."""
 
     def __init__(self, n: int) -> None:
         self.n = n
-        self.items: list[tuple[HouseRow, GridRecord, Episode, list[Step]]] = []
+        self.items: list[tuple[Episode, list[Step]]] = []
 
-    def add(self, row: HouseRow, grid: GridRecord, result: HouseEpisodes) -> None:
+    def add(self, result: HouseEpisodes) -> None:
         for episode in result.episodes:
             if len(self.items) >= self.n:
                 return
             steps = [s for s in result.steps if s.episode_id == episode.episode_id]
-            self.items.append((row, grid, episode, steps))
+            self.items.append((episode, steps))
 
-    def write(self, out_dir: Path) -> None:
+    def write(self, out_dir: Path, houses: Path, grids: dict[str, GridRecord]) -> None:
         with atomic_dir(out_dir) as tmp:  # a killed run leaves the old pictures, not a mix
-            for row, grid, episode, steps in self.items:
-                write_episode_picture(row.house(), ReachableGrid.from_record(grid), episode,
-                                      steps, tmp)
+            for episode, steps in self.items:
+                house = read_one(houses, HouseRow, "house_id", episode.house_id, "house")
+                write_episode_picture(house.house(),
+                                      ReachableGrid.from_record(grids[episode.house_id]),
+                                      episode, steps, tmp)
 
 
 def _house_id(item: tuple[HouseRow, GridRecord]) -> str:
@@ -121,21 +117,20 @@ def run(params: Params, artifacts: Artifacts) -> dict:
         with RecordWriter(out / "episodes.parquet", Episode, rows_per_group=1000) as episodes, \
                 ShardedRecordWriter(out / "steps", Step, rows_per_shard=STEPS_PER_SHARD,
                                     rows_per_group=IMAGE_ROWS_PER_GROUP) as steps:
-            for items in _chunks(houses_path, grids, skipped):
-                results = checkpoint.map(fn, items, _house_id, params.execution,
-                                         "episodes: houses")
-                for (row, grid), result in zip(items, results, strict=True):
-                    episodes.write_all(result.episodes)
-                    steps.write_all(result.steps)
-                    rejections += result.rejections
-                    accumulator.add(result)
-                    pictures.add(row, grid, result)
+            total = len(grids)
+            for result in checkpoint.map(fn, _pairs(houses_path, grids, skipped), _house_id,
+                                         params.execution, "episodes: houses", total):
+                episodes.write_all(result.episodes)
+                steps.write_all(result.steps)
+                rejections += result.rejections
+                accumulator.add(result)
+                pictures.add(result)
+        accumulator.houses_skipped = len(skipped)
+        accumulator.add_rejections(skipped)
+        write_records(out / "rejected.parquet", Rejection, skipped + rejections)
+        pictures.write(out / "pictures", houses_path, grids)
     except (RecordFileError, EpisodeError) as exc:
         raise StageError(str(exc)) from None
-    accumulator.houses_skipped = len(skipped)
-    accumulator.add_rejections(skipped)
-    write_records(out / "rejected.parquet", Rejection, skipped + rejections)
-    pictures.write(out / "pictures")
     metrics = accumulator.metrics()
     metrics = write_metrics(out / "metrics.json", metrics)
     checkpoint.finish()

@@ -9,17 +9,22 @@ get no grid row and no episodes), pictures/ (<house_id>_grid.png for the first
 from __future__ import annotations
 
 import statistics
-from collections.abc import Iterator
 from dataclasses import dataclass, replace
 from functools import partial
-from itertools import islice
 from pathlib import Path
 
 from pipeline.checkpoint import Checkpoint
 from pipeline.config import GridParams, Params, SimParams
 from pipeline.grid import GridError, GridStats, ReachableGrid, compute_grid, grid_rejection
 from pipeline.io import atomic_dir
-from pipeline.parquet import RecordFileError, RecordWriter, iter_records, write_records
+from pipeline.parquet import (
+    RecordFileError,
+    RecordWriter,
+    check_schema,
+    iter_records,
+    read_one,
+    write_records,
+)
 from pipeline.paths import Artifacts
 from pipeline.pictures.grid import write_grid_picture
 from pipeline.progress import track, write_metrics
@@ -29,7 +34,6 @@ from schemas.rejection import Rejection
 from stages.common import StageError, run_stage
 
 STAGE = "grid"
-HOUSES_PER_CHUNK = 512  # house rows carry the whole house as JSON
 ROWS_PER_GROUP = 256
 
 
@@ -103,20 +107,13 @@ def _metrics(outcomes: list[Outcome], cell: float, min_room_cells: int) -> dict:
     }
 
 
-def _house_chunks(path: Path) -> Iterator[list[HouseRow]]:
-    """Houses in order, a chunk at a time: memory holds one chunk of house JSON, not all."""
-    try:
-        rows = iter_records(path, HouseRow)
-        while chunk := list(islice(rows, HOUSES_PER_CHUNK)):
-            yield chunk
-    except RecordFileError as exc:
-        raise StageError(str(exc)) from None
-
-
-def _write_pictures(chosen: list[tuple[HouseRow, GridRecord]], out_dir: Path) -> None:
+def _write_pictures(chosen: list[GridRecord], houses: Path, out_dir: Path) -> None:
+    """The chosen grids' pictures; their houses are read again, one each, so the stream of
+    houses kept none."""
     with atomic_dir(out_dir) as tmp:  # a killed run leaves the old pictures, not a mix
-        for row, record in track(chosen, "grid pictures"):
-            write_grid_picture(row.house(), ReachableGrid.from_record(record), tmp)
+        for record in track(chosen, "grid pictures"):
+            house = read_one(houses, HouseRow, "house_id", record.house_id, "house").house()
+            write_grid_picture(house, ReachableGrid.from_record(record), tmp)
 
 
 def _house_id(row: HouseRow) -> str:
@@ -127,20 +124,25 @@ def run(params: Params, artifacts: Artifacts) -> dict:
     out = artifacts.stage_dir("grid")
     fn = partial(grid_one, grid=params.grid, sim=params.sim)
     checkpoint = Checkpoint.for_stage(STAGE, params, artifacts)
+    houses = artifacts.houses / "houses.parquet"
     outcomes: list[Outcome] = []
-    pictures: list[tuple[HouseRow, GridRecord]] = []
-    with RecordWriter(out / "grids.parquet", GridRecord, rows_per_group=ROWS_PER_GROUP) as w:
-        for rows in _house_chunks(artifacts.houses / "houses.parquet"):
-            results = checkpoint.map(fn, rows, _house_id, params.execution, "grid")
-            for row, outcome in zip(rows, results, strict=True):
+    pictures: list[GridRecord] = []
+    try:
+        with RecordWriter(out / "grids.parquet", GridRecord,
+                          rows_per_group=ROWS_PER_GROUP) as w:
+            total = check_schema(houses, HouseRow).metadata.num_rows
+            rows = iter_records(houses, HouseRow)
+            for outcome in checkpoint.map(fn, rows, _house_id, params.execution, "grid", total):
                 if outcome.record is not None:
                     w.write(outcome.record)
                     if len(pictures) < params.grid.n_pictures:
-                        pictures.append((row, outcome.record))
+                        pictures.append(outcome.record)
                 outcomes.append(replace(outcome, record=None))  # the metrics, not the cells
-    rejections = [o.rejection for o in outcomes if o.rejection is not None]
-    write_records(out / "rejected.parquet", Rejection, rejections)
-    _write_pictures(pictures, out / "pictures")
+        rejections = [o.rejection for o in outcomes if o.rejection is not None]
+        write_records(out / "rejected.parquet", Rejection, rejections)
+        _write_pictures(pictures, houses, out / "pictures")
+    except RecordFileError as exc:
+        raise StageError(str(exc)) from None
     metrics = _metrics(outcomes, params.grid.cell_size_m, params.grid.min_room_cells)
     metrics = write_metrics(out / "metrics.json", metrics)
     checkpoint.finish()
