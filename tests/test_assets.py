@@ -29,12 +29,13 @@ from pipeline.assets.convert import (
 )
 from pipeline.assets.library import credits, credits_markdown, load_index, load_model
 from pipeline.assets.sources import SourceError, fetch_deb, sha256_file
-from pipeline.config import AssetSource, parse_params
+from pipeline.config import AssetSource
 from pipeline.parquet import read_records
 from pipeline.paths import Artifacts
 from schemas.rejection import Rejection
 from stages.assets import run
 from stages.common import StageError
+from tests.conftest import make_params
 
 # A raw box 2 x 4 x 1 (x, y, z) in arbitrary units, z up as many exporters write it: the top
 # face (raw +y end, y=4) is made of metal, the rest of textured wood.
@@ -112,9 +113,8 @@ def make_sh3f(path: Path, licence: str = "Creative Commons Attribution 3.0 licen
 
 
 def _params(folder: Path, **assets: object):
-    return parse_params({"execution": {"workers": 1},
-                         "assets": {"sources": [{"kind": "sh3f", "path": str(folder)}],
-                                    **assets}})
+    return make_params(execution={"workers": 1},
+                       assets={"sources": [{"kind": "sh3f", "path": str(folder)}], **assets})
 
 
 @pytest.fixture()
@@ -241,7 +241,7 @@ def test_stage_writes_models_index_and_rejections(library: Path, tmp_path: Path)
 
 def test_procedural_library_writes_empty_outputs(tmp_path: Path) -> None:
     artifacts = Artifacts(tmp_path / "artifacts")
-    params = parse_params({"assets": {"library": "procedural",
+    params = make_params({"assets": {"library": "procedural",
                                       "sources": [{"kind": "sh3f", "path": "/nonexistent"}]}})
     metrics = run(params, artifacts)
     assert metrics["models"] == 0
@@ -290,7 +290,7 @@ def test_a_checksum_mismatch_is_one_clear_line(tmp_path: Path) -> None:
 def test_no_apt_stops_the_stage_with_how_to_fetch(tmp_path: Path,
                                                   monkeypatch: pytest.MonkeyPatch) -> None:
     monkeypatch.setattr(sources_mod.shutil, "which", lambda name: None)
-    params = parse_params({"assets": {"cache_dir": str(tmp_path / "cache")}})
+    params = make_params({"assets": {"cache_dir": str(tmp_path / "cache")}})
     with pytest.raises(StageError) as err:
         run(params, Artifacts(tmp_path / "artifacts"))
     message = str(err.value)
@@ -392,7 +392,7 @@ def make_objathor(folder: Path) -> Path:
 
 def test_objathor_folder(tmp_path: Path) -> None:
     folder = make_objathor(tmp_path / "objathor" / "2023_09_23")
-    params = parse_params({"execution": {"workers": 1},
+    params = make_params({"execution": {"workers": 1},
                            "assets": {"sources": [{"kind": "objathor", "path": str(folder)}]}})
     artifacts = Artifacts(tmp_path / "artifacts")
     run(params, artifacts)

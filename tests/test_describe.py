@@ -34,6 +34,7 @@ from pipeline.paths import Artifacts
 from schemas.description import Description, RejectedDescription
 from stages import describe as stage
 from stages.common import StageError
+from tests.conftest import make_params
 from tests.fake_openai_server import running_server, status
 
 VOCAB = load_vocabulary()
@@ -44,10 +45,9 @@ PAPER_INSTRUCTION = (
 )
 
 
-def make_params(n_houses: int, **describe: object) -> Params:
+def describe_params(n_houses: int, **describe: object) -> Params:
     """Params with no spare descriptions unless a test asks (test_spares_for_layout does)."""
-    describe = {"n_houses": n_houses, "spare_fraction": 0.0, **describe}
-    return Params.model_validate({"describe": describe})
+    return make_params(describe={"n_houses": n_houses, "spare_fraction": 0.0, **describe})
 
 
 # --- vocabulary --------------------------------------------------------------------------------
@@ -265,7 +265,7 @@ def files(root: Path) -> dict[str, bytes]:
 
 def test_stage_end_to_end(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
     monkeypatch.setenv("DIVSCENE_NO_PROGRESS", "1")
-    params = make_params(300)
+    params = describe_params(300)
     accepted, rejected = run_stage(params, tmp_path / "a")
     assert len(accepted) == 300
     bare = accepted[:81]
@@ -314,7 +314,7 @@ def test_fewer_houses_than_scene_types_asks_no_model() -> None:
         def generate(self, requests: Sequence[GenerationRequest]) -> list[GenerationResult]:
             raise AssertionError("no model call expected")
 
-    result = generate_descriptions(make_params(10), NoCalls())
+    result = generate_descriptions(describe_params(10), NoCalls())
     assert [d.text for d in result.accepted] == [s.name for s in VOCAB.scene_types[:10]]
     assert result.rejected == [] and result.metrics["candidates_generated"] == 0
 
@@ -339,7 +339,7 @@ class FlakyBackend:
 
 def test_llm_errors_are_rejected_and_batches_never_overshoot() -> None:
     backend = FlakyBackend()
-    result = generate_descriptions(make_params(140, batch_size=16), backend)
+    result = generate_descriptions(describe_params(140, batch_size=16), backend)
     assert len(result.accepted) == 140
     errors = [r for r in result.rejected if r.reason == "llm_error"]
     assert errors and all(r.detail == "HTTP 400: bad" and r.raw_output == "" for r in errors)
@@ -356,8 +356,8 @@ def test_batch_results_do_not_depend_on_batch_backend_order() -> None:
         def generate(self, requests):  # type: ignore[override]
             return list(reversed(super().generate(list(reversed(requests)))))
 
-    a = generate_descriptions(make_params(130, batch_size=8), OfflineSampler())
-    b = generate_descriptions(make_params(130, batch_size=8), Reversed())
+    a = generate_descriptions(describe_params(130, batch_size=8), OfflineSampler())
+    b = generate_descriptions(describe_params(130, batch_size=8), Reversed())
     assert a.accepted == b.accepted and a.rejected == b.rejected
 
 
@@ -367,7 +367,7 @@ def test_exhausted_candidates_fail_with_counts(tmp_path: Path) -> None:
             return [GenerationResult(r.request_id, "I love houses!", None) for r in requests]
 
     with pytest.raises(DescribeError, match=r"max_candidates=120 .* step1_unparsable 39"):
-        generate_descriptions(make_params(100, max_candidates=120,  # not stopped earlier
+        generate_descriptions(describe_params(100, max_candidates=120,  # not stopped earlier
                                           llm={"max_consecutive_failures": 1000}), Rambler())
 
 
@@ -377,7 +377,7 @@ def test_backend_contract_and_service_errors(tmp_path: Path, monkeypatch) -> Non
             return list(reversed(super().generate(requests)))
 
     with pytest.raises(DescribeError, match="request order"):
-        generate_descriptions(make_params(90), Shuffled())
+        generate_descriptions(describe_params(90), Shuffled())
 
     class Down(OfflineSampler):
         name = "down"
@@ -387,7 +387,7 @@ def test_backend_contract_and_service_errors(tmp_path: Path, monkeypatch) -> Non
 
     monkeypatch.setattr(stage, "make_backend", lambda llm, cache: Down())
     with pytest.raises(StageError, match="down backend is unusable: cannot connect"):
-        stage.run(make_params(90), Artifacts(tmp_path))
+        stage.run(describe_params(90), Artifacts(tmp_path))
     assert not (Artifacts(tmp_path).descriptions / "accepted.parquet").exists()
 
 
@@ -410,7 +410,7 @@ def test_stage_with_openai_backend_over_http(tmp_path: Path, monkeypatch) -> Non
             "max_retries": 0,
             "concurrency": 4,
         }
-        params = make_params(130, batch_size=16, llm=llm)
+        params = describe_params(130, batch_size=16, llm=llm)
         accepted, rejected = run_stage(params, tmp_path / "a")
         n_requests = len(server.requests)
         first = files(tmp_path / "a")
@@ -434,7 +434,7 @@ def test_stage_with_openai_backend_over_http(tmp_path: Path, monkeypatch) -> Non
 
 def test_spares_for_layout(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
     monkeypatch.setenv("DIVSCENE_NO_PROGRESS", "1")
-    accepted, _ = run_stage(make_params(120, spare_fraction=0.05), tmp_path / "a")
+    accepted, _ = run_stage(describe_params(120, spare_fraction=0.05), tmp_path / "a")
     assert len(accepted) == 120 + 6
-    bare_only, _ = run_stage(make_params(50, spare_fraction=0.05), tmp_path / "b")
+    bare_only, _ = run_stage(describe_params(50, spare_fraction=0.05), tmp_path / "b")
     assert len(bare_only) == 50  # only bare scene types: nothing to spare

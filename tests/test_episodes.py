@@ -54,12 +54,14 @@ from schemas.grid import GridRecord
 from schemas.house import House, HouseRow
 from schemas.rejection import Rejection
 from stages.episodes import run
+from tests.conftest import make_params
 
 # Small frames keep the renders cheap; visibility still needs min_visible_pixels of the target.
 PARAMS = {
     "seed": 5,
     "sim": {"width": 128, "height": 128},
     "episodes": {"per_train_house": 3, "per_eval_house": 2, "n_pictures": 1},
+    "execution": {"workers": 1},
 }
 SPECS = [  # scene type, split, attributes
     ("bedroom", "train", [("Number of Rooms", "single room"), ("Room Size", "cozy")]),
@@ -67,10 +69,6 @@ SPECS = [  # scene type, split, attributes
     ("kitchen", "valid", [("Number of Rooms", "single room"), ("Room Size", "small")]),
     ("bakery", "test", [("Number of Rooms", "single room"), ("Room Size", "small")]),
 ]
-
-
-def make_params(**execution) -> Params:
-    return parse_params({**PARAMS, "execution": execution or {"workers": 1}})
 
 
 def build_houses(params: Params) -> list[House]:
@@ -97,7 +95,7 @@ def grid_for(house: House, params: Params) -> ReachableGrid:
 
 @pytest.fixture(scope="module")
 def params() -> Params:
-    return make_params()
+    return make_params(PARAMS)
 
 
 @pytest.fixture(scope="module")
@@ -336,7 +334,7 @@ def test_same_house_same_bytes(houses, results, params):
 
 def test_target_order_tries_unused_types_first(houses):
     house, _ = houses[0]
-    candidates = target_candidates(house, make_params().episodes)
+    candidates = target_candidates(house, make_params(PARAMS).episodes)
     order = target_order(candidates, item_rng(0, "t"))
     assert order == target_order(candidates, item_rng(0, "t"))
     assert sorted(name for name, _ in order) == sorted({o.name for o in candidates})
@@ -452,7 +450,7 @@ def stage_runs(tmp_path_factory, houses):
     roots = [tmp_path_factory.mktemp(name) for name in ("one", "two")]
     metrics = []
     for root, workers in zip(roots, (1, 2), strict=True):
-        params = make_params(workers=workers)
+        params = make_params(PARAMS, execution={"workers": workers})
         write_inputs(root, small, params)
         metrics.append(run(params, Artifacts(root)))
     return roots, metrics
@@ -465,7 +463,7 @@ def test_stage_outputs_identical_for_workers_and_reruns(stage_runs):
     first = outputs(one)
     assert first == outputs(two)
     assert any(name.startswith("steps/part-") for name in first)
-    run(make_params(), Artifacts(one))
+    run(make_params(PARAMS), Artifacts(one))
     assert outputs(one) == first
 
 
@@ -559,9 +557,9 @@ def test_show_frames_outlines_each_done_frames_target(stage_runs, tmp_path):
 
     (root, _), _ = stage_runs
     episodes = read_records(root / "episodes" / "episodes.parquet", Episode)
-    [path] = show_frames(Artifacts(root), tmp_path, make_params().sim, n=4, columns=2)
+    [path] = show_frames(Artifacts(root), tmp_path, make_params(PARAMS).sim, n=4, columns=2)
     sheet = cv2.imread(str(path))[..., ::-1]
-    size = make_params().sim.height
+    size = make_params(PARAMS).sim.height
     assert sheet.shape[1] == 2 * (size + 6)
     tiles = [sheet[r * (size + 40):r * (size + 40) + size, c * (size + 6):c * (size + 6) + size]
              for r in range(2) for c in range(2)][:min(4, len(episodes))]

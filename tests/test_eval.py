@@ -9,7 +9,7 @@ import re
 import pytest
 from PIL import Image as PILImage
 
-from pipeline.config import LLMParams, Params, ParamsError, load_params, parse_params
+from pipeline.config import LLMParams, ParamsError, load_params, parse_params
 from pipeline.evaluate.agents import (
     Decision,
     EvalError,
@@ -36,17 +36,11 @@ from schemas.house import House, HouseRow
 from stages import episodes as episodes_stage
 from stages import eval as eval_stage
 from stages import grid as grid_stage
+from tests.conftest import make_params
 from tests.fake_openai_server import running_server
 from tests.test_grid import furnished_objects, two_room_house
 
 BASE = {"execution": {"workers": 1}, "episodes": {"per_eval_house": 2}}
-
-
-def make_params(**sections: dict) -> Params:
-    data = {k: dict(v) for k, v in BASE.items()}
-    for name, values in sections.items():
-        data.setdefault(name, {}).update(values)
-    return parse_params(data)
 
 
 # ---------------------------------------------------------------------------------------------
@@ -185,7 +179,7 @@ def _house(house_id: str, split: str, category: str) -> House:
 def dataset(tmp_path_factory) -> tuple[Artifacts, dict[str, tuple[House, ReachableGrid]]]:
     """Two hand-built houses through the real `grid` and `episodes` stages."""
     artifacts = Artifacts(tmp_path_factory.mktemp("artifacts"))
-    params = make_params(grid={"n_pictures": 0}, episodes={"n_pictures": 0})
+    params = make_params(BASE, grid={"n_pictures": 0}, episodes={"n_pictures": 0})
     houses = [_house("house-v", "valid", "home"), _house("house-t", "test", "store")]
     write_records(artifacts.houses / "houses.parquet", HouseRow,
                   [HouseRow.from_house(h) for h in houses])
@@ -201,7 +195,7 @@ def dataset(tmp_path_factory) -> tuple[Artifacts, dict[str, tuple[House, Reachab
 def stage_metrics(dataset) -> dict:
     """The DVC stage on the dataset: oracle and random on valid and test."""
     artifacts, _ = dataset
-    return eval_stage.run(make_params(), artifacts)
+    return eval_stage.run(make_params(BASE), artifacts)
 
 
 @pytest.mark.slow
@@ -231,7 +225,7 @@ def test_random_agent_runs_are_reproducible(dataset, stage_metrics, tmp_path):
     assert random["paper_random"]["test"]["sr"] == 6.79
     assert (artifacts.eval / "random" / "metrics.json").exists()
     first = read_records(artifacts.eval / "random" / "episodes.parquet", EvalEpisode)
-    evaluate(make_params(), artifacts, ["random"], ["valid", "test"], out_root=tmp_path / "a")
+    evaluate(make_params(BASE), artifacts, ["random"], ["valid", "test"], out_root=tmp_path / "a")
     again = read_records(tmp_path / "a" / "random" / "episodes.parquet", EvalEpisode)
     assert again == first
     evaluate(parse_params({**BASE, "seed": 7}), artifacts, ["random"], ["valid", "test"],
@@ -246,7 +240,7 @@ def test_random_agent_runs_are_reproducible(dataset, stage_metrics, tmp_path):
 @pytest.mark.slow
 def test_forward_agent_walks_until_the_step_limit(dataset, tmp_path):
     artifacts, _ = dataset
-    params = make_params(eval={"max_steps": 30})
+    params = make_params(BASE, eval={"max_steps": 30})
     metrics = evaluate(params, artifacts, ["forward"], ["valid"], limit=1, out_root=tmp_path)
     assert metrics["forward"]["splits"]["valid"]["episodes"] == 1
     (row,) = read_records(tmp_path / "forward" / "episodes.parquet", EvalEpisode)
@@ -283,7 +277,7 @@ def test_unparsable_answers_are_counted_and_not_fatal(dataset):
     house, grid = worlds["house-v"]
     (episode,) = [e for e in read_records(artifacts.episodes / "episodes.parquet", Episode)
                   if e.house_id == "house-v"][:1]
-    params = make_params(eval={"unparsable_limit": 3})
+    params = make_params(BASE, eval={"unparsable_limit": 3})
     script = [None, *episode.actions[:1], None, None, *episode.actions[1:]]
     stuck = [None, None, None, MOVE]
     results = run_house(house, grid, [episode, episode], [_Scripted(script)], params)
@@ -293,7 +287,7 @@ def test_unparsable_answers_are_counted_and_not_fatal(dataset):
     gt = len(episode.actions) - 1
     assert row.sel == pytest.approx(gt / (gt + 3))  # but they spend steps
     assert row.trajectory[0] == row.trajectory[1] == episode.start
-    strict = make_params(eval={"unparsable_limit": 3, "require_done": True})
+    strict = make_params(BASE, eval={"unparsable_limit": 3, "require_done": True})
     ended = run_house(house, grid, [episode], [_Scripted(stuck)], strict)["scripted"][0]
     assert ended.end_reason == "unparsable" and ended.actions == ["Unparsable"] * 3
     assert ended.final_pose == episode.start
@@ -304,9 +298,9 @@ def test_unparsable_answers_are_counted_and_not_fatal(dataset):
 def test_bad_inputs_are_named(dataset, tmp_path):
     artifacts, _ = dataset
     with pytest.raises(EvalError, match="unknown agent 'walker'"):
-        evaluate(make_params(), artifacts, ["walker"], ["valid"], out_root=tmp_path)
+        evaluate(make_params(BASE), artifacts, ["walker"], ["valid"], out_root=tmp_path)
     with pytest.raises(EvalError, match="no episodes in split"):
-        evaluate(make_params(), artifacts, ["oracle"], ["train"], out_root=tmp_path)
+        evaluate(make_params(BASE), artifacts, ["oracle"], ["train"], out_root=tmp_path)
     with pytest.raises(ParamsError, match="eval.agents"):
         parse_params({"eval": {"agents": ["oracle", "walker"]}})
     broken = Artifacts(tmp_path / "broken")
@@ -317,7 +311,7 @@ def test_bad_inputs_are_named(dataset, tmp_path):
     write_records(broken.grid / "grids.parquet", GridRecord,
                   read_records(artifacts.grid / "grids.parquet", GridRecord)[:1])
     with pytest.raises(EvalError, match=r"grids.parquet: no house 'house-t'"):
-        evaluate(make_params(), broken, ["oracle"], ["valid", "test"], out_root=tmp_path)
+        evaluate(make_params(BASE), broken, ["oracle"], ["valid", "test"], out_root=tmp_path)
     assert eval_stage.main(["--artifacts", str(broken)]) == 2
 
 
@@ -391,7 +385,7 @@ def test_openai_agent_runs_an_episode_against_a_local_server(dataset, tmp_path, 
         llm = LLMParams(backend="openai", base_url=server.base_url, model="fake-vlm",
                         temperature=0.0, max_tokens=64, api_key_env="DIVSCENE_TEST_EVAL_KEY",
                         max_retries=0, backoff_s=0.0, cache_dir=str(tmp_path / "cache"))
-        params = make_params(eval={"llm": llm.model_dump()})
+        params = make_params(BASE, eval={"llm": llm.model_dump()})
         metrics = evaluate(params, artifacts, ["openai"], ["valid"], limit=1,
                            out_root=tmp_path / "out", cache_dir=tmp_path / "cache")
         requests = [r.body for r in server.requests]
