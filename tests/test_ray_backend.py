@@ -14,6 +14,7 @@ from pipeline.execution import map_ordered
 from pipeline.paths import Artifacts
 from stages import describe, episodes, grid, layout
 from tests.conftest import TINY, make_params
+from tests.test_execution import Counted
 
 ray = pytest.importorskip("ray", reason="the ray package is not installed")
 
@@ -70,3 +71,13 @@ def test_a_task_error_is_the_original_exception(local_ray):
 
 def test_no_items_start_no_tasks():
     assert list(ray_backend.map_ordered_ray(abs, [], ExecutionParams(**RAY))) == []
+
+
+@pytest.mark.slow
+def test_items_are_read_only_as_tasks_are_submitted(local_ray):
+    source = Counted(100)
+    limit = int(ray.cluster_resources()["CPU"]) * ray_backend.IN_FLIGHT_PER_CPU
+    results = map_ordered(partial(pow, exp=2), iter(source), ExecutionParams(**RAY))
+    for k, result in enumerate(results, start=1):
+        assert result == (k - 1) ** 2
+        assert source.taken <= min(100, k + limit), (k, source.taken)
