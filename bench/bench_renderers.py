@@ -45,6 +45,7 @@ from pipeline.config import SimParams
 from pipeline.episodes import encode_frame
 from pipeline.layout.scene import SceneMesh, house_meshes
 from pipeline.parquet import read_records
+from pipeline.paths import Artifacts
 from pipeline.sim import Camera, World
 from pipeline.sim.coords import to_pybullet, to_pybullet_faces
 from pipeline.sim.raster import never_facing
@@ -113,7 +114,7 @@ def measure_house(house: House, sim: SimParams, n_frames: int) -> dict:
     poses = poses_for(house, sim, n_frames)
     raster_sim = sim.model_copy(update={"renderer": "raster", "shading": "flat"})
     textured_sim = sim.model_copy(update={"renderer": "raster", "shading": "textured"})
-    catalogue = catalogue_or_none(sim.textures_dir)
+    catalogue = catalogue_or_none(Artifacts().run_assets(sim).textures)
     row: dict = {"house_id": house.house_id, "rooms": len(house.rooms),
                  "objects": len(house.objects), "textures": catalogue is not None}
     tiny_world, row["world_s"] = timed_world(house, sim, meshes)

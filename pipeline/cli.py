@@ -125,9 +125,7 @@ def show_frames(
     from pipeline.pictures.frames import show_frames as _show
 
     try:
-        sim = load_params(params).sim
-        sim = sim.model_copy(update={"textures_dir": str(Path(artifacts) / "assets" / "textures")})
-        _report(_show(Artifacts(artifacts), out, sim, n, split))
+        _report(_show(Artifacts(artifacts), out, load_params(params).sim, n, split))
     except (ParamsError, RecordFileError) as exc:
         typer.echo(f"show frames: {exc}", err=True)
         raise typer.Exit(2) from None

@@ -19,6 +19,7 @@ from pydantic import (
 )
 
 REPO_ROOT = Path(__file__).resolve().parent.parent
+ARTIFACTS_PREFIX = "artifacts/"  # a params path starting so lies under the run's artifacts root
 DEFAULT_PARAMS = REPO_ROOT / "params.yaml"
 
 
@@ -200,11 +201,20 @@ class SimParams(Section):
     # raster only: textured (textures, sun and ambient light, sky and ground) or flat
     # (TinyRenderer's flat colours on white, as tiny and egl draw)
     shading: Literal["textured", "flat"] = "textured"
-    textures_dir: str | None = "artifacts/assets/textures"  # the assets stage's catalogue
+    # the assets stage's catalogue; `artifacts/...` is under the run's artifacts root
+    textures_dir: str | None = "artifacts/assets/textures"
     # the light when a house has no lighting record: towards the sun (house frame, y up)
     sun_direction: tuple[float, float, float] = (0.36, 0.8, 0.48)
     light_ambient: float = Field(0.55, ge=0.0, le=2.0)
     light_sun: float = Field(0.5, ge=0.0, le=2.0)
+
+    @field_validator("textures_dir")
+    @classmethod
+    def _textures_under_the_root(cls, v: str | None) -> str | None:
+        if v is None or v.startswith(ARTIFACTS_PREFIX) or Path(v).is_absolute():
+            return v
+        raise ValueError(f"must be null, an absolute path or one under {ARTIFACTS_PREFIX} (the "
+                         f"run's artifacts root), got {v!r}")
 
     @field_validator("sun_direction")
     @classmethod

@@ -34,6 +34,7 @@ from pipeline.config import EpisodesParams, Params
 from pipeline.geometry import object_footprint
 from pipeline.grid import ReachableGrid
 from pipeline.paper import action_share_pct
+from pipeline.paths import RunAssets
 from pipeline.planning import (
     DONE,
     MOVE,
@@ -464,13 +465,14 @@ def stored_colour_stats(rgb: np.ndarray, image: bytes, image_format: str) -> tup
 
 
 def house_episodes(house: House, grid: ReachableGrid, params: Params,
-                   world: World | None = None, assets_dir: str | None = None) -> HouseEpisodes:
+                   world: World | None = None, assets: RunAssets | None = None
+                   ) -> HouseEpisodes:
     """All episodes of one house (the world is built here unless one is passed in)."""
     ep = params.episodes
     rng = item_rng(params.seed, STAGE, house.house_id)
     result = HouseEpisodes(house.house_id, house.split, episodes_wanted(house.split, ep))
     own_world = world is None
-    world = world if world is not None else World(house, params.sim, assets_dir=assets_dir)
+    world = world if world is not None else World(house, params.sim, assets=assets)
     try:
         house_sim = HouseSim(world, grid, Camera(world))
         order = target_order(target_candidates(house, ep), rng)
@@ -506,7 +508,7 @@ def house_episodes(house: House, grid: ReachableGrid, params: Params,
 
 
 def house_episodes_from_rows(item: tuple[HouseRow, GridRecord], params: Params,
-                             assets_dir: str | None = None) -> HouseEpisodes:
+                             assets: RunAssets | None = None) -> HouseEpisodes:
     """`house_episodes` of one (houses.parquet row, grids.parquet row) pair: the pool's unit."""
     row, record = item
     if row.house_id != record.house_id:
@@ -516,8 +518,7 @@ def house_episodes_from_rows(item: tuple[HouseRow, GridRecord], params: Params,
                            f"{record.split!r} in grids.parquet")
     house = row.house()
     try:
-        return house_episodes(house, ReachableGrid.from_record(record), params,
-                              assets_dir=assets_dir)
+        return house_episodes(house, ReachableGrid.from_record(record), params, assets=assets)
     except WorldError as exc:
         result = HouseEpisodes(house.house_id, house.split, episodes_wanted(house.split,
                                                                             params.episodes))

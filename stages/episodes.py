@@ -107,7 +107,7 @@ def run(params: Params, artifacts: Artifacts) -> dict:
         raise StageError(str(exc)) from None
     out = artifacts.stage_dir("episodes")
     fn = partial(house_episodes_from_rows, params=params,
-                 assets_dir=str(artifacts.root / "assets"))
+                 assets=artifacts.run_assets(params.sim))
     checkpoint = Checkpoint.for_stage(STAGE, params, artifacts)
     accumulator = MetricsAccumulator()
     skipped: list[Rejection] = []

@@ -91,7 +91,7 @@ def run(params: Params, artifacts: Artifacts) -> dict:
     out = artifacts.stage_dir("houses")
     unsplit = out / "houses.unsplit.parquet"
     items = [(house_id_for(i), d) for i, d in enumerate(descriptions)]
-    assets_dir = str(artifacts.root / "assets")
+    assets_dir = str(artifacts.assets)
     matcher = _matcher(params.layout, assets_dir)  # once here: a bad index fails before work
     fn = partial(build_one, params=params.layout, run_seed=params.seed,
                  body=Body.from_params(params),

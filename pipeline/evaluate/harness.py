@@ -41,7 +41,7 @@ from pipeline.execution import map_ordered
 from pipeline.grid import ReachableGrid
 from pipeline.instruct.build import SampleBuilder
 from pipeline.parquet import RecordFileError, check_schema, iter_records, write_records
-from pipeline.paths import Artifacts
+from pipeline.paths import Artifacts, RunAssets
 from pipeline.planning import DONE, MOVE
 from pipeline.progress import write_metrics
 from pipeline.sim import Agent as SimAgent
@@ -216,9 +216,9 @@ def run_agent(agent: Agent, world: World, camera: Camera, grid: ReachableGrid,
 def run_house(house: House, grid: ReachableGrid, episodes: Sequence[Episode],
               agents: Sequence[Agent], params: Params,
               meshes: Sequence[SceneMeshLike] | None = None,
-              assets_dir: str | None = None) -> dict[str, list[EvalEpisode]]:
+              assets: RunAssets | None = None) -> dict[str, list[EvalEpisode]]:
     """Every agent on one house's episodes; the world is built once (meshes: for tests)."""
-    with World(house, params.sim, meshes=meshes, assets_dir=assets_dir) as world:
+    with World(house, params.sim, meshes=meshes, assets=assets) as world:
         camera = Camera(world)
         return {agent.name: run_agent(agent, world, camera, grid, episodes, params)
                 for agent in agents}
@@ -226,12 +226,11 @@ def run_house(house: House, grid: ReachableGrid, episodes: Sequence[Episode],
 
 def run_task(task: HouseTask, agent_names: Sequence[str], params: Params,
              cache_dir: Path | None = None,
-             assets_dir: str | None = None) -> dict[str, list[EvalEpisode]]:
+             assets: RunAssets | None = None) -> dict[str, list[EvalEpisode]]:
     """A pool worker's unit of work (top level, so it pickles)."""
     agents = [make_agent(name, params, cache_dir) for name in agent_names]
     grid = ReachableGrid.from_record(task.grid)
-    return run_house(task.house.house(), grid, task.episodes, agents, params,
-                     assets_dir=assets_dir)
+    return run_house(task.house.house(), grid, task.episodes, agents, params, assets=assets)
 
 
 # ---------------------------------------------------------------------------------------------
@@ -300,7 +299,7 @@ def evaluate(params: Params, artifacts: Artifacts, agents: Sequence[str], splits
                         f"{', '.join(splits)}")
     tasks = house_tasks(artifacts.houses, artifacts.grid, episodes)
     fn = partial(run_task, agent_names=list(agents), params=params, cache_dir=cache_dir,
-                 assets_dir=str(artifacts.root / "assets"))
+                 assets=artifacts.run_assets(params.sim))
     results: dict[str, list[EvalEpisode]] = {name: [] for name in agents}
     for per_agent in map_ordered(fn, tasks, params.execution, "eval: houses"):
         for name, rows in per_agent.items():

@@ -81,7 +81,7 @@ def outlined_frames(episodes: list[Episode], steps: dict[str, Step], artifacts: 
     drawn = {}
     for house_id, group in sorted(by_house.items()):
         house = load_house(house_id, artifacts)
-        with World(house, sim, assets_dir=str(artifacts.root / "assets")) as world:
+        with World(house, sim, assets=artifacts.run_assets(sim)) as world:
             camera = Camera(world)
             for episode in group:
                 frame = camera.render(episode.goal, with_segmentation=True)

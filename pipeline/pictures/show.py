@@ -75,7 +75,7 @@ def show_house(house_id: str, artifacts: Artifacts, out_dir: Path | str,
     """<house_id>.png and .glb. Objects drawn with library models read them from `assets_dir`
     (default: the artifacts' assets/)."""
     if assets_dir is None:
-        assets_dir = str(artifacts.root / "assets")
+        assets_dir = str(artifacts.assets)
     return write_pictures(load_house(house_id, artifacts), Path(out_dir), assets_dir)
 
 

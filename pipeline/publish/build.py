@@ -154,7 +154,7 @@ def _model_credits(params: Params, artifacts: Artifacts) -> str:
             if item.asset_id:
                 used.add(item.asset_id)
     textured = params.sim.renderer == "raster" and params.sim.shading == "textured"
-    return card_credits(artifacts.root / "assets", used, textured and bool(params.sim.textures_dir))
+    return card_credits(artifacts.assets, used, textured and bool(params.sim.textures_dir))
 
 
 def _build(params: Params, artifacts: Artifacts, root: Path, plots_dir: Path,

@@ -59,7 +59,7 @@ def sun_light(house: House, sim: SimParams) -> SunLight:
 def textured_look(world: World) -> TexturedLook:
     """What the textured raster frames of this world are drawn with."""
     return TexturedLook(sun_light(world.house, world.sim), load_finishes().outside,
-                        catalogue_or_none(world.sim.textures_dir))
+                        catalogue_or_none(world.assets.textures))
 
 
 class PoseLike(Protocol):

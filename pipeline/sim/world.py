@@ -28,6 +28,7 @@ import numpy as np
 import trimesh
 
 from pipeline.config import SimParams
+from pipeline.paths import Artifacts, RunAssets
 from pipeline.sim.bullet import p
 from pipeline.sim.coords import to_pybullet, to_pybullet_faces, yaw_quaternion
 from schemas.house import House, HouseObject
@@ -180,16 +181,16 @@ def _warn_no_egl() -> None:
     log.warning("sim.renderer=egl: the EGL plugin did not load; rendering with TinyRenderer")
 
 
-def default_meshes(house: House, sim: SimParams, assets_dir: str | None = None) -> list:
+def default_meshes(house: House, sim: SimParams, assets: RunAssets) -> list:
     """house_meshes of the house, with floor and wall textures when the raster renderer
-    draws them (sim.shading: textured and a catalogue in sim.textures_dir); library models
-    come from `assets_dir` (the run's artifacts/assets)."""
+    draws them (sim.shading: textured and a catalogue in the run's sim.textures_dir); library
+    models come from the run's asset library."""
     from pipeline.layout.scene import house_meshes
     from pipeline.sim.textures import catalogue_or_none
 
     textured = sim.renderer == "raster" and sim.shading == "textured"
-    textures = catalogue_or_none(sim.textures_dir) if textured else None
-    return house_meshes(house, assets_dir, textures=textures)
+    textures = catalogue_or_none(assets.textures) if textured else None
+    return house_meshes(house, assets.library, textures=textures)
 
 
 class World:
@@ -200,10 +201,12 @@ class World:
         house: House,
         sim: SimParams,
         meshes: Sequence[SceneMeshLike] | None = None,
-        assets_dir: str | None = None,
+        assets: RunAssets | None = None,
     ) -> None:
+        # what the run draws from: its own artifacts root's (default: the repository's)
+        self.assets = assets if assets is not None else Artifacts().run_assets(sim)
         if meshes is None:
-            meshes = default_meshes(house, sim, assets_dir)
+            meshes = default_meshes(house, sim, self.assets)
         self.meshes = list(meshes)  # the raster renderer draws these very meshes
         self.house = house
         self.sim = sim
