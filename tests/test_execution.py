@@ -7,11 +7,18 @@ from __future__ import annotations
 from collections.abc import Iterator
 
 import pytest
+import yaml
 
 from pipeline.checkpoint import Checkpoint
 from pipeline.config import ExecutionParams
 from pipeline.execution import map_ordered
+from pipeline.grid import compute_grid
 from pipeline.local_backend import look_ahead
+from pipeline.parquet import write_records
+from schemas.grid import GridRecord
+from schemas.house import HouseRow
+from stages import episodes
+from tests.test_grid import furnished_objects, two_room_house
 
 
 class Counted:
@@ -94,3 +101,25 @@ def test_checkpoint_map_streams_and_holds_only_keys_of_reused_items(tmp_path):
     for k, (_, taken) in enumerate(seen, start=1):
         # reused items are never sent to the pool; each in-flight one may bring a reused one
         assert taken <= min(40, k + 2 * look_ahead(2) + 1), (k, taken)
+
+
+def test_a_pool_workers_error_reaches_the_stage_as_one_line(tmp_path, capsys):
+    """Two houses whose grids name another split, on 2 workers: the first worker's
+    EpisodeError stops the stage with its one line, no traceback."""
+    root = tmp_path / "artifacts"
+    houses = [two_room_house(furnished_objects()).model_copy(
+        update={"house_id": f"house-{k}", "split": "train"}) for k in range(2)]
+    write_records(root / "houses" / "houses.parquet", HouseRow,
+                  [HouseRow.from_house(h) for h in houses])
+    grids = []
+    for house in houses:
+        reachable, stats = compute_grid(house, 0.25, 0.2, 1.8, 0.05)
+        grids.append(reachable.to_record(house.house_id, "valid", stats))
+    write_records(root / "grid" / "grids.parquet", GridRecord, grids)
+    params = tmp_path / "params.yaml"
+    params.write_text(yaml.safe_dump({"execution": {"workers": 2}}))
+    assert episodes.main(["--params", str(params), "--artifacts", str(root)]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert err == ["episodes: house house-0: split 'train' in houses.parquet but 'valid' in "
+                   "grids.parquet"]
+    assert not (root / "episodes" / "episodes.parquet").exists()
