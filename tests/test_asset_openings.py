@@ -148,3 +148,20 @@ def test_the_real_door_frame_and_windows_are_open(tmp_path: Path) -> None:
             assert hits_along_z(mesh, x, y) == 0, (asset_id, x, y)
         for x, y in solid_points:
             assert hits_along_z(mesh, x, y) > 0, (asset_id, x, y)
+
+
+def test_materials_named_without_an_mtl_take_java3ds_defaults(tmp_path: Path) -> None:
+    """Sweet Home 3D's default catalogue says `usemtl white` with no MTL file; an MTL's own
+    definition wins over the default of the same name."""
+    two = ("v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 2 0 0\nv 3 0 0\nv 3 1 0\nv 2 1 0\n"
+           "usemtl white\nf 1 2 3 4\nusemtl red\nf 5 6 7 8\n")
+    archive = _zip(tmp_path, {"a/bare.obj": two, "a/own.obj": "mtllib own.mtl\n" + two,
+                              "a/own.mtl": "newmtl white\nKd 0 0 1\n"})
+
+    def colours(member: str) -> set[tuple[int, ...]]:
+        meshes = load_obj_from_zip(archive, member)
+        return {tuple(int(c) for c in m.visual.material.main_color[:3]) for m in meshes}
+
+    red = (197, 0, 0)  # Java 3D's red: Kd 0.7714 0 0
+    assert colours("a/bare.obj") == {(255, 255, 255), red}
+    assert colours("a/own.obj") == {(0, 0, 255), red}

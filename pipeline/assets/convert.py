@@ -8,10 +8,13 @@ model is one trimesh.Trimesh with TextureVisuals whatever its source had.
 
 from __future__ import annotations
 
+import functools
 import io
 import posixpath
+import re
 import zipfile
 from dataclasses import dataclass
+from pathlib import Path
 
 import fast_simplification
 import numpy as np
@@ -39,6 +42,10 @@ KEEP_SHAPE_DOUBLINGS = 3
 STRAY_SLACK = 0.01
 # A decimated part still above this multiple of its triangle budget is thinned (see _thin).
 THIN_ABOVE = 1.5
+
+
+# Java 3D's default OBJ materials (with_default_materials)
+DEFAULT_MTL = Path(__file__).with_name("java3d_materials.mtl")
 
 
 class ConversionError(ValueError):
@@ -74,14 +81,19 @@ class TriangleBudget:
 
 
 class ZipFolderResolver(Resolver):
-    """Reads the files an OBJ names (its MTL, the MTL's textures) from one folder of a zip."""
+    """Reads the files an OBJ names (its MTL, the MTL's textures) from one folder of a zip;
+    `overrides` serves some names with other bytes (an MTL completed with default materials)."""
 
-    def __init__(self, archive: zipfile.ZipFile, folder: str) -> None:
+    def __init__(self, archive: zipfile.ZipFile, folder: str,
+                 overrides: dict[str, bytes] | None = None) -> None:
         self.archive = archive
         self.folder = folder.strip("/")
+        self.overrides = dict(overrides or {})
         self._lower = {n.lower(): n for n in archive.namelist()}
 
     def get(self, name: str) -> bytes:
+        if name in self.overrides:
+            return self.overrides[name]
         path = posixpath.normpath(posixpath.join(self.folder, name.replace("\\", "/")))
         real = self._lower.get(path.lstrip("/").lower())
         if real is None:
@@ -110,6 +122,7 @@ def load_obj_from_zip(archive: zipfile.ZipFile, member: str,
         raise ConversionError("unreadable", f"{member}: not in the archive") from None
     resolver = ZipFolderResolver(archive, posixpath.dirname(member))
     text, _ = triangulate_concave_faces(trimesh.util.decode_text(data))
+    text = with_default_materials(text, resolver)
     if drop_glass:
         text, _ = without_window_panes(text)
     try:
@@ -119,6 +132,42 @@ def load_obj_from_zip(archive: zipfile.ZipFile, member: str,
         raise ConversionError("unreadable", f"{member}: {type(exc).__name__}: {exc}") from None
     meshes = scene_meshes(scene)
     return without_glass(meshes)[0] if drop_glass else meshes
+
+
+_MTLLIB = re.compile(r"\nmtllib[ \t]+(.+?)[ \t]*(?=\n)")
+_USEMTL = re.compile(r"\nusemtl[ \t]+(.+?)[ \t]*(?=\n)")
+_NEWMTL = re.compile(r"^newmtl[ \t]+(.+?)[ \t]*$", re.MULTILINE)
+
+
+@functools.cache
+def default_materials() -> dict[str, str]:
+    """Java 3D's default OBJ materials by name (java3d_materials.mtl), each its MTL block."""
+    text = DEFAULT_MTL.read_text()
+    marks = list(_NEWMTL.finditer(text))
+    ends = [m.start() for m in marks[1:]] + [len(text)]
+    return {m.group(1): text[m.start():end].strip() + "\n" for m, end in zip(marks, ends,
+                                                                           strict=True)}
+
+
+def with_default_materials(text: str, resolver: ZipFolderResolver) -> str:
+    """Sweet Home 3D (through Java 3D's OBJ loader) knows materials by name without an MTL
+    file: its default catalogue's models say `usemtl white` and ship none. The materials an
+    OBJ uses that its MTL does not define are added from Java 3D's defaults (the MTL served
+    with them appended; an OBJ without an MTL gets one), so such a model keeps its colours."""
+    used = set(_USEMTL.findall(text))
+    library = _MTLLIB.search(text)
+    name = library.group(1) if library else DEFAULT_MTL.name
+    try:
+        own = resolver.get(name) if library else b""
+    except KeyError:
+        own = b""
+    defined = set(_NEWMTL.findall(trimesh.util.decode_text(own))) if own else set()
+    defaults = default_materials()
+    extra = [defaults[m] for m in sorted(used - defined) if m in defaults]
+    if not extra:
+        return text
+    resolver.overrides[name] = own + ("\n" + "".join(extra)).encode()
+    return text if library else f"\nmtllib {name}{text}"
 
 
 def scene_meshes(scene: trimesh.Scene) -> list[trimesh.Trimesh]:
