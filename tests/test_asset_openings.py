@@ -165,3 +165,25 @@ def test_materials_named_without_an_mtl_take_java3ds_defaults(tmp_path: Path) ->
     red = (197, 0, 0)  # Java 3D's red: Kd 0.7714 0 0
     assert colours("a/bare.obj") == {(255, 255, 255), red}
     assert colours("a/own.obj") == {(0, 0, 255), red}
+
+
+def test_a_converted_model_is_drawn_at_its_texture_colours(tmp_path: Path) -> None:
+    """The colours live in the atlas: the material's factor, which the textured renderer
+    multiplies every texel by, is white (trimesh's default grey drew models at 40%)."""
+    from pipeline.assets.library import load_model
+    from pipeline.layout.library_models import tinted
+    from pipeline.sim.raster import mesh_texture
+
+    archive = _zip(tmp_path, {"d/frame.obj": "mtllib frame.mtl\n" + FRAME_OBJ,
+                              "d/frame.mtl": FRAME_MTL})
+    mesh, _ = convert(load_obj_from_zip(archive, "d/frame.obj"), TargetBox(1, 2, 0.1), 100, 64)
+    (tmp_path / "models").mkdir()
+    (tmp_path / "models" / "t.frame.glb").write_bytes(mesh.export(file_type="glb"))
+    loaded = load_model(tmp_path, "t.frame")
+    image, _, factor = mesh_texture(loaded)
+    assert factor.tolist() == [1.0, 1.0, 1.0]
+    assert np.asarray(image.convert("RGB")).min() == 255  # Kd 1 1 1: white
+    image, _, factor = mesh_texture(tinted(loaded, (0.5, 0.2, 0.1)))
+    assert factor.tolist() == [1.0, 1.0, 1.0]
+    assert np.asarray(image.convert("RGB")).reshape(-1, 3).mean(axis=0) / 255 == \
+        pytest.approx((0.5, 0.2, 0.1), abs=0.01)

@@ -199,6 +199,7 @@ def convert(meshes: list[trimesh.Trimesh], box: TargetBox, max_triangles: int,
     _rotate(mesh, rotation)
     _fit_box(mesh, box, source.min(axis=0), source.max(axis=0))
     _shrink_atlas(mesh, texture_px)
+    _colour_in_texture_only(mesh)
     return mesh, n_textures
 
 
@@ -364,6 +365,17 @@ def _shrink_atlas(mesh: trimesh.Trimesh, texture_px: int) -> None:
             material.baseColorTexture = _fit_image(material.baseColorTexture, texture_px)
     elif getattr(material, "image", None) is not None:
         material.image = _fit_image(material.image, texture_px)
+
+
+def _colour_in_texture_only(mesh: trimesh.Trimesh) -> None:
+    """The model's colours are all in its atlas (flat colours as swatches): its material's
+    colour factor is white. trimesh gives a new material (a swatch's, the packed atlas's) its
+    default grey (102), which glTF's baseColorFactor then multiplies every texel by (0.4)."""
+    material = mesh.visual.material
+    if isinstance(material, PBRMaterial):
+        material.baseColorFactor = np.array([255, 255, 255, 255], dtype=np.uint8)
+    else:
+        material.diffuse = np.array([255, 255, 255, 255], dtype=np.uint8)
 
 
 def glb_bytes(mesh: trimesh.Trimesh) -> bytes:

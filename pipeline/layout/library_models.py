@@ -114,8 +114,11 @@ def tinted(mesh: trimesh.Trimesh, rgb: tuple[float, float, float]) -> trimesh.Tr
     from PIL import Image
 
     out = mesh.copy()
-    out.visual = trimesh.visual.TextureVisuals(
-        uv=np.asarray(uv), image=Image.fromarray(pixels.round().astype(np.uint8), "RGBA"))
+    # a white colour factor: trimesh's default (grey 102) would darken every texel to 0.4
+    material = trimesh.visual.material.SimpleMaterial(
+        image=Image.fromarray(pixels.round().astype(np.uint8), "RGBA"),
+        diffuse=(255, 255, 255, 255))
+    out.visual = trimesh.visual.TextureVisuals(uv=np.asarray(uv), material=material)
     return out
 
 
