@@ -44,6 +44,8 @@ class AssetRecord(Record):
     triangles: int  # after decimation
     textures: int  # texture images the source model uses (0: colours only)
     model_path: str  # relative to the assets directory: models/<asset_id>.glb
+    concave_faces: int = 0  # source faces triangulated on their plane (pipeline/assets/polygons)
+    glass_triangles: int = 0  # left out of a door or window (pipeline/assets/glass.py)
 
 
 class TextureRecord(Record):

@@ -12,7 +12,7 @@ import trimesh
 from shapely.geometry import Polygon
 from shapely.ops import unary_union
 
-from pipeline.assets.convert import TargetBox, convert, load_obj_from_zip
+from pipeline.assets.convert import TargetBox, convert, load_obj_from_zip, read_obj
 from pipeline.assets.glass import material_alpha, without_window_panes
 from pipeline.assets.polygons import triangulate_concave_faces, triangulate_polygon
 from schemas.rejection import Rejection
@@ -105,7 +105,8 @@ def test_a_windows_glass_is_dropped_and_its_frame_kept(tmp_path: Path) -> None:
     kept = load_obj_from_zip(archive, "w/window.obj")
     opaque = trimesh.util.concatenate(kept)
     assert hits_along_z(opaque, 0.4, 0.55) == 2  # furniture keeps its glass: two panes
-    meshes = load_obj_from_zip(archive, "w/window.obj", drop_glass=True)
+    meshes, read = read_obj(archive, "w/window.obj", drop_glass=True)
+    assert (read.concave_faces, read.glass_triangles) == (1, 4)  # the ring; two panes
     mesh, _ = convert(meshes, TargetBox(1.0, 1.0, 0.1), 1000, 64)
     assert hits_along_z(mesh, -0.1, 0.55) == 0  # the pane's place (now centred at x = 0)
     assert hits_along_z(mesh, -0.45, 0.45) == 1 and hits_along_z(mesh, 0.0, 0.95) == 1
@@ -113,7 +114,7 @@ def test_a_windows_glass_is_dropped_and_its_frame_kept(tmp_path: Path) -> None:
 
 def test_glass_rules() -> None:
     text, dropped = without_window_panes(WINDOW_OBJ)
-    assert dropped == 1 and "f 17 18 19 20" not in text and "f 13 14 15 16" in text
+    assert dropped == 2 and "f 17 18 19 20" not in text and "f 13 14 15 16" in text
     assert without_window_panes(FRAME_OBJ) == (FRAME_OBJ, 0)
     glass = trimesh.visual.material.SimpleMaterial(d=["0.3"])
     assert material_alpha(glass) == pytest.approx(0.3)

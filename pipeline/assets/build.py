@@ -32,7 +32,7 @@ from pipeline.assets.convert import (
     convert,
     glb_bytes,
 )
-from pipeline.assets.convert import load_obj_from_zip as _load_obj
+from pipeline.assets.convert import read_obj as _read_obj
 from pipeline.assets.sources import LibraryFile
 from schemas.asset import AssetRecord, TextureRecord
 from schemas.rejection import Rejection
@@ -160,8 +160,8 @@ def convert_job(job: ModelJob, budget: TriangleBudget, texture_px: int,
         rotation = model_rotation(entry)
         if not entry.get("model"):
             raise ConversionError("unreadable", "no model")
-        meshes = _load_obj(_open_zip(job.archive), entry["model"],
-                           drop_glass=is_true(entry, "doorOrWindow"))
+        meshes, read = _read_obj(_open_zip(job.archive), entry["model"],
+                                 drop_glass=is_true(entry, "doorOrWindow"))
         box = TargetBox(width, height, depth, rotation)
         mesh, n_textures = convert(meshes, box, budget.of(box), texture_px)
     except CatalogueError as exc:
@@ -182,7 +182,8 @@ def convert_job(job: ModelJob, budget: TriangleBudget, texture_px: int,
                                entry.get("category", "")),
         licence=job.licence, licence_text=job.licence_text, creator=entry.get("creator", ""),
         source_sha256=job.source_sha256, source_triangles=sum(len(m.faces) for m in meshes),
-        triangles=len(mesh.faces), textures=n_textures, model_path=path)
+        triangles=len(mesh.faces), textures=n_textures, model_path=path,
+        concave_faces=read.concave_faces, glass_triangles=read.glass_triangles)
 
 
 def write_texture(record: TextureRecord, archive: Path, member: str, out_dir: Path,
@@ -216,5 +217,10 @@ def summary(records: list[AssetRecord], rejected: list[Rejection],
         "triangles_max": max(triangles, default=0),
         "source_triangles_total": sum(r.source_triangles for r in records),
         "textured_models": sum(r.textures > 0 for r in records),
+        "concave_faces": sum(r.concave_faces for r in records),
+        "models_with_concave_faces": sum(r.concave_faces > 0 for r in records),
+        "doors_and_windows_with_concave_faces": sum(r.concave_faces > 0 and r.door_or_window
+                                                    for r in records),
+        "glass_triangles_left_out": sum(r.glass_triangles for r in records),
         "textures": len(textures),
     }

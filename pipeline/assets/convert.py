@@ -110,8 +110,20 @@ class ZipFolderResolver(Resolver):
         return ZipFolderResolver(self.archive, posixpath.join(self.folder, namespace))
 
 
+@dataclass(frozen=True)
+class ReadStats:
+    concave_faces: int  # faces triangulated on their plane instead of fanned
+    glass_triangles: int  # of panes and see-through materials, left out (drop_glass)
+
+
 def load_obj_from_zip(archive: zipfile.ZipFile, member: str,
                       drop_glass: bool = False) -> list[trimesh.Trimesh]:
+    """The meshes of an OBJ inside a zip (read_obj without its counts)."""
+    return read_obj(archive, member, drop_glass)[0]
+
+
+def read_obj(archive: zipfile.ZipFile, member: str,
+             drop_glass: bool = False) -> tuple[list[trimesh.Trimesh], ReadStats]:
     """The meshes of an OBJ inside a zip, one per material, with their MTL and textures;
     concave faces triangulated on their plane (pipeline/assets/polygons.py). `drop_glass`
     (doors and windows): without their panes and see-through materials (glass.py)."""
@@ -121,17 +133,21 @@ def load_obj_from_zip(archive: zipfile.ZipFile, member: str,
     except KeyError:
         raise ConversionError("unreadable", f"{member}: not in the archive") from None
     resolver = ZipFolderResolver(archive, posixpath.dirname(member))
-    text, _ = triangulate_concave_faces(trimesh.util.decode_text(data))
+    text, polygons = triangulate_concave_faces(trimesh.util.decode_text(data))
     text = with_default_materials(text, resolver)
+    panes = 0
     if drop_glass:
-        text, _ = without_window_panes(text)
+        text, panes = without_window_panes(text)
     try:
         scene = trimesh.load(io.StringIO(text), file_type="obj", resolver=resolver, force="scene",
                              group_material=True, skip_materials=False, process=False)
     except Exception as exc:  # trimesh raises many kinds on a bad file
         raise ConversionError("unreadable", f"{member}: {type(exc).__name__}: {exc}") from None
     meshes = scene_meshes(scene)
-    return without_glass(meshes)[0] if drop_glass else meshes
+    glass = 0
+    if drop_glass:
+        meshes, glass = without_glass(meshes)
+    return meshes, ReadStats(polygons.concave - polygons.failed, glass + panes)
 
 
 _MTLLIB = re.compile(r"\nmtllib[ \t]+(.+?)[ \t]*(?=\n)")

@@ -25,7 +25,8 @@ _FACE = re.compile(r"^f[ \t].*$\n?", re.MULTILINE)
 
 
 def without_window_panes(text: str) -> tuple[str, int]:
-    """The OBJ text without the faces of its window-pane groups, and how many were dropped."""
+    """The OBJ text without the faces of its window-pane groups, and how many triangles they
+    made (a face of k corners: k - 2)."""
     marks = list(_GROUP.finditer(text))
     if not any(_is_pane(m.group(1)) for m in marks):
         return text, 0
@@ -35,9 +36,8 @@ def without_window_panes(text: str) -> tuple[str, int]:
             continue
         end = marks[k + 1].start() if k + 1 < len(marks) else len(text)
         section = text[mark.start():end]
-        kept, n = _FACE.subn("", section)
-        out += [text[last:mark.start()], kept]
-        dropped += n
+        dropped += sum(max(0, len(f.split()) - 3) for f in _FACE.findall(section))
+        out += [text[last:mark.start()], _FACE.sub("", section)]
         last = end
     out.append(text[last:])
     return "".join(out), dropped
