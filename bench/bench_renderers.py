@@ -10,7 +10,8 @@ them), same seeded poses on reachable cells, 300x300. For every house:
   frames) and the textured one (textures from sim.textures_dir, light, sky and ground);
 - the textured frames' masks against the flat ones', and both frames' distinct colours and
   pure-white pixels;
-- setup: the world build, and the rasteriser's triangle collection;
+- setup: the world build (with pybullet's visual shapes for TinyRenderer, without for the
+  rasteriser), and the rasteriser's triangle collection;
 - PNG encoding of the textured frames, as the episodes stage writes them (zlib level 1, no row
   filter) against the earlier setting (level 3, libpng's adaptive filters): ms and KiB a frame;
 - agreement on the same frames: mask pixels (body ids, and objects only: walls, floors and
@@ -118,7 +119,7 @@ def measure_house(house: House, sim: SimParams, n_frames: int) -> dict:
     row: dict = {"house_id": house.house_id, "rooms": len(house.rooms),
                  "objects": len(house.objects), "textures": catalogue is not None}
     tiny_world, row["world_s"] = timed_world(house, sim, meshes)
-    raster_world, _ = timed_world(house, raster_sim, meshes)
+    raster_world, row["raster_world_s"] = timed_world(house, raster_sim, meshes)
     textured_world, _ = timed_world(house, textured_sim, house_meshes(house, textures=catalogue))
     cut = cut_never_facing(meshes, sim.eye_height_m)
     cut_world, _ = timed_world(house, sim, cut)
@@ -203,7 +204,8 @@ def projection(summary: dict, cores: int) -> dict:
     for name in ("tiny", "raster", "textured"):
         rate = summary[f"{name}_fps_with_mask"]["mean"]
         frames_h = FULL_SCALE_FRAMES / (rate * cores) / 3600.0
-        setup = summary["world_s"]["mean"]
+        # the raster renderers' worlds carry no pybullet visual shapes (built faster)
+        setup = summary["world_s" if name == "tiny" else "raster_world_s"]["mean"]
         if name != "tiny":
             setup += summary[f"{name}_setup_s"]["mean"]
         out[name] = {"frames_hours": round(frames_h, 3),
@@ -247,6 +249,7 @@ def main() -> int:
             "raster_fps_with_mask", "textured_fps", "textured_fps_with_mask", "speedup",
             "speedup_with_mask", "textured_vs_flat_with_mask", "mask_objects_min",
             "mask_body_mean", "visible_sets_equal", "rgb_within_2_mean", "world_s",
+            "raster_world_s",
             "raster_setup_s", "textured_setup_s", "textured_masks_equal",
             "flat_colours_median", "textured_colours_median", "flat_white_pct",
             "textured_white_pct", "png_ms", "png_kib", "png_level3_filtered_ms",
