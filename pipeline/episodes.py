@@ -213,8 +213,9 @@ class HouseSim:
         self.frames_rendered += 1
         if not near:
             return frame.rgb, False, None
-        visible = self.camera.is_visible(object_id, pose)  # uses the frame just rendered
-        return frame.rgb, visible, self.camera.object_pixels(frame).get(object_id, 0)
+        # Camera.is_visible's rule (in range, at least sim.min_visible_pixels), from one count
+        pixels = int(np.count_nonzero(frame.segmentation == self.world.object_to_body[object_id]))
+        return frame.rgb, pixels >= self.sim.min_visible_pixels, pixels
 
 
 def goal_candidate_cells(
