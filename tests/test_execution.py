@@ -18,6 +18,7 @@ from pipeline.parquet import write_records
 from schemas.grid import GridRecord
 from schemas.house import HouseRow
 from stages import episodes
+from tests.pool_work import fail_on_three, square
 from tests.test_grid import furnished_objects, two_room_house
 
 
@@ -32,16 +33,6 @@ class Counted:
         for i in range(self.n):
             self.taken += 1
             yield i
-
-
-def square(x: int) -> int:
-    return x * x
-
-
-def fail_on_three(x: int) -> int:
-    if x == 3:
-        raise ValueError("item 3 is bad")
-    return x
 
 
 def consumed_per_result(results: Iterator[int], source: Counted) -> list[tuple[int, int]]:
@@ -103,6 +94,7 @@ def test_checkpoint_map_streams_and_holds_only_keys_of_reused_items(tmp_path):
         assert taken <= min(40, k + 2 * look_ahead(2) + 1), (k, taken)
 
 
+@pytest.mark.slow  # a stage on a pool: the workers import the whole episodes code
 def test_a_pool_workers_error_reaches_the_stage_as_one_line(tmp_path, capsys):
     """Two houses whose grids name another split, on 2 workers: the first worker's
     EpisodeError stops the stage with its one line, no traceback."""
