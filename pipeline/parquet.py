@@ -132,9 +132,12 @@ def check_schema(path: Path | str, model: type[Record]) -> pq.ParquetFile:
     return pf
 
 
-def iter_records(path: Path | str, model: type[R], batch_size: int = 1000) -> Iterator[R]:
-    """Stream records back, validated against the model; a bad row names its file and index."""
+def iter_records(path: Path | str, model: type[R], batch_size: int | None = None
+                 ) -> Iterator[R]:
+    """Stream records back, validated against the model, `batch_size` rows decoded at a time
+    (default: the model's ROWS_PER_READ); a bad row names its file and index."""
     pf = check_schema(path, model)
+    batch_size = batch_size or model.ROWS_PER_READ
     index = 0
     for batch in pf.iter_batches(batch_size=batch_size, use_threads=False):
         for row in batch.to_pylist():

@@ -25,6 +25,8 @@ class Record(BaseModel):
     model_config = ConfigDict(extra="forbid")
     SCHEMA_NAME: ClassVar[str] = ""
     SCHEMA_VERSION: ClassVar[int] = 1
+    # rows a streaming reader decodes at a time; records that carry a whole house read fewer
+    ROWS_PER_READ: ClassVar[int] = 1000
 
 
 class Part(BaseModel):

@@ -200,6 +200,7 @@ class HouseRow(Record):
 
     SCHEMA_NAME = "house"
     SCHEMA_VERSION = 1
+    ROWS_PER_READ = 64  # each row holds the whole house as JSON
 
     house_id: str
     description_id: str
