@@ -101,7 +101,8 @@ def _preference(matcher: Matcher | None, params: LayoutParams) -> LibraryPrefere
             not matcher.library.models:
         return None
     return LibraryPreference(lambda entry: matcher.match(entry) is not None, share,
-                             PREFER_WEIGHT)
+                             PREFER_WEIGHT, params.match.library_copies,
+                             params.match.library_share)
 
 
 def _storage_objects(house: House, scene: Any,

@@ -4,9 +4,9 @@ of ~2.35 rooms x 30 m2), many types rather than many copies, the catalogue's qua
 restrictions honoured, floor and wall capacity budgeted, and the objects the description names
 always included (in the main room first).
 
-With a library (`layout.match.prefer_library` above 1), types that a library model draws are
-preferred, as Holodeck chooses among the objects its asset library has: they are that many times
-as likely to come early in the room's draw, and a room's counts grow on them first.
+With a library (`layout.match.prefer_library` above 0), types that a library model draws are
+preferred, as Holodeck chooses among the objects its asset library has, mostly by their counts
+(`LibraryPreference`): the others keep their place in the draw with small counts.
 """
 
 from __future__ import annotations
@@ -41,12 +41,23 @@ FLOOR_TYPES_SHARE = 0.5  # the first pass stops adding floor and wall types at t
 class LibraryPreference:
     """How a room's draw prefers the types a library model draws (`has_model`): each other
     type, unless it holds small objects, is left out of the room's pool with probability
-    `leave_out`, and the drawn types come `weight` times as likely early in the draw order;
-    counts grow on them first."""
+    `leave_out`, and the drawn types come `weight` times as likely early in the draw order.
+    The preference acts on counts most: counts grow on the drawn types first, a small one (on
+    surfaces) up to `copies` times its catalogue maximum; the other types start at their
+    catalogue minimum and grow to the middle of their range at most, and a room short of its
+    target takes more types before it takes more copies of those."""
 
     has_model: Callable[[CatalogueObject], bool]
     leave_out: float
     weight: float
+    copies: float = 1.0
+    share: float = 0.0
+
+    def max_count(self, entry: CatalogueObject) -> int:
+        """The most copies of `entry` a room takes."""
+        hi = max(1, entry.quantity[1])
+        more = self.has_model(entry) and _is_small(entry)
+        return max(hi, math.floor(hi * self.copies)) if more else hi
 
 
 @dataclass
@@ -64,7 +75,20 @@ class _Budget:
     surface_m2: float = 0.0
     count: int = 0
     picks: dict[str, Pick] = field(default_factory=dict)
-    preferred: Callable[[CatalogueObject], bool] | None = None  # counts grow on these first
+    preference: LibraryPreference | None = None  # counts grow on its types first
+    drawn: int = 0  # of `count`, the objects of the preference's types
+
+    def preferred(self, entry: CatalogueObject) -> bool:
+        return self.preference is not None and self.preference.has_model(entry)
+
+    def max_count(self, entry: CatalogueObject) -> int:
+        return max(1, entry.quantity[1]) if self.preference is None else \
+            self.preference.max_count(entry)
+
+    def may_grow(self, entry: CatalogueObject) -> bool:
+        """One more of `entry` keeps the room's drawn share at the preference's `share`."""
+        return self.preference is None or self.preferred(entry) or \
+            self.drawn >= self.preference.share * (self.count + 1)
 
 
 def room_area(room: Room) -> float:
@@ -199,7 +223,7 @@ def _select_room(room: Room, pool: list[CatalogueObject], scene: SceneCatalogue,
     n_types = int(np.clip(round(area * TYPES_PER_M2), MIN_TYPES, MAX_TYPES)) + len(named)
     budget = _Budget(floor_m2=area * params.max_floor_coverage * FLOOR_BUDGET_SHARE,
                      wall_m=_perimeter(room) * WALL_BUDGET_SHARE, step_over_m=step_over_m,
-                     preferred=None if preference is None else preference.has_model)
+                     preference=preference)
     by_type = {o.type: o for o in scene.objects}
     for t in named:
         _add_named(by_type[t], pool, budget, rng)
@@ -213,7 +237,9 @@ def _select_room(room: Room, pool: list[CatalogueObject], scene: SceneCatalogue,
             break
         _try_add(entry, pool, budget, rng)
     _add_small_types(small, budget, n_types, rng)
-    _raise_counts(budget, target)
+    # with a preference the types without a model keep small counts: more types come before
+    # more copies of them
+    _raise_counts(budget, target, preferred_only=preference is not None)
     if budget.count < target:  # the types so far cannot reach the density: take more
         for entry in large:
             _try_add(entry, pool, budget, rng)
@@ -259,6 +285,7 @@ def _take(budget: _Budget, entry: CatalogueObject, count: int, named: bool = Fal
         pick.count += count
         pick.named = pick.named or named
     budget.count += count
+    budget.drawn += count if budget.preferred(entry) else 0
     if _is_small(entry):
         budget.surface_m2 -= count * _footprint(entry)
     elif entry.placement == "wall":
@@ -303,7 +330,7 @@ def _add_relation_target(entry: CatalogueObject, pool: list[CatalogueObject], bu
     target = next((o for o in pool if o.type == entry.relation.of), None)
     if target is None or target.type in budget.picks:
         return
-    count = _fit_count(target, _draw_count(target, rng), budget)
+    count = _fit_count(target, _first_count(target, budget, rng), budget)
     if count > 0:
         _take(budget, target, count)
 
@@ -323,9 +350,9 @@ def _first_count(entry: CatalogueObject, budget: _Budget, rng: np.random.Generat
     """The drawn count; a type the preference passes over takes its catalogue minimum (the
     draw still happens, so the stream of random numbers stays the same)."""
     count = _draw_count(entry, rng)
-    if budget.preferred is not None and not budget.preferred(entry):
-        return max(1, entry.quantity[0])
-    return count
+    if budget.preference is None:
+        return count
+    return count if budget.preferred(entry) else max(1, entry.quantity[0])
 
 
 def _add_small_types(small: list[CatalogueObject], budget: _Budget, n_types: int,
@@ -342,14 +369,15 @@ def _add_small_types(small: list[CatalogueObject], budget: _Budget, n_types: int
             _take(budget, entry, count)
 
 
-def _raise_counts(budget: _Budget, target: int) -> None:
-    """Round-robin one more of each small type (then any type) up to its catalogue maximum,
-    until the room reaches its target count or nothing fits; the preferred types first."""
-    phases = [(("on_surface",), p) for p in (True, False)] + [
-        (("on_surface", "wall", "floor_wall", "floor_middle", "floor_corner"), p)
-        for p in (True, False)]
+def _raise_counts(budget: _Budget, target: int, preferred_only: bool = False) -> None:
+    """Round-robin one more of each small type (then any type) up to its maximum
+    (`_Budget.max_count`), until the room reaches its target count or nothing fits; the
+    preferred types first (only those if `preferred_only`)."""
+    every = ("on_surface", "wall", "floor_wall", "floor_middle", "floor_corner")
+    phases = [(kinds, p) for p in (True, False) for kinds in (("on_surface",), every)
+              if p or not preferred_only]
     for kinds, only_preferred in phases:
-        if only_preferred and budget.preferred is None:
+        if only_preferred and budget.preference is None:
             continue
         group = [p for p in budget.picks.values()
                  if not only_preferred or budget.preferred(p.entry)]
@@ -360,7 +388,7 @@ def _raise_counts(budget: _Budget, target: int) -> None:
                 if budget.count >= target:
                     return
                 e = pick.entry
-                if e.placement in kinds and pick.count < e.quantity[1] and \
-                        _fit_count(e, 1, budget) == 1:
+                if e.placement in kinds and pick.count < budget.max_count(e) and \
+                        budget.may_grow(e) and _fit_count(e, 1, budget) == 1:
                     _take(budget, e, 1)
                     grew = True
