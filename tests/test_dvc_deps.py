@@ -11,6 +11,8 @@ from pathlib import Path
 
 import yaml
 
+from tests.conftest import make_params
+
 ROOT = Path(__file__).resolve().parents[1]
 PACKAGES = ("pipeline", "stages", "schemas")
 # Where per-item work runs; outputs are byte-identical whatever the backend (as for the
@@ -143,10 +145,9 @@ def test_the_closure_follows_in_function_and_package_imports():
 
 def test_checkpoints_fingerprint_exactly_the_declared_deps(tmp_path):
     from pipeline.checkpoint import stage_fingerprint
-    from pipeline.config import parse_params
     from pipeline.paths import Artifacts
 
     entry = _stages()["grid"]
-    fingerprint = stage_fingerprint("grid", entry, parse_params({}), Artifacts(tmp_path))
+    fingerprint = stage_fingerprint("grid", entry, make_params(), Artifacts(tmp_path))
     listed = [d if isinstance(d, str) else next(iter(d)) for d in entry["deps"]]
     assert sorted(fingerprint["deps"]) == sorted(set(listed))

@@ -11,7 +11,7 @@ import cv2
 import numpy as np
 import pytest
 
-from pipeline.config import Params, parse_params
+from pipeline.config import Params
 from pipeline.episodes import (
     Goal,
     HouseEpisodes,
@@ -535,7 +535,7 @@ def test_a_failed_replay_is_resampled_and_kept(houses, params, monkeypatch):
 def test_nothing_that_fails_replay_reaches_the_dataset(houses, monkeypatch):
     import pipeline.episodes as episodes
 
-    params = parse_params({**PARAMS, "episodes": {**PARAMS["episodes"], "max_retries": 1}})
+    params = make_params(PARAMS, episodes={"max_retries": 1})
     house, grid = houses[0]
 
     def always_fails(*args, **kwargs):

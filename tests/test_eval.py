@@ -9,7 +9,7 @@ import re
 import pytest
 from PIL import Image as PILImage
 
-from pipeline.config import LLMParams, ParamsError, load_params, parse_params
+from pipeline.config import LLMParams, ParamsError, load_params
 from pipeline.evaluate.agents import (
     Decision,
     EvalError,
@@ -228,7 +228,7 @@ def test_random_agent_runs_are_reproducible(dataset, stage_metrics, tmp_path):
     evaluate(make_params(BASE), artifacts, ["random"], ["valid", "test"], out_root=tmp_path / "a")
     again = read_records(tmp_path / "a" / "random" / "episodes.parquet", EvalEpisode)
     assert again == first
-    evaluate(parse_params({**BASE, "seed": 7}), artifacts, ["random"], ["valid", "test"],
+    evaluate(make_params(BASE, seed=7), artifacts, ["random"], ["valid", "test"],
              out_root=tmp_path / "b")
     other = read_records(tmp_path / "b" / "random" / "episodes.parquet", EvalEpisode)
     assert [r.actions for r in other] != [r.actions for r in first]
@@ -302,7 +302,7 @@ def test_bad_inputs_are_named(dataset, tmp_path):
     with pytest.raises(EvalError, match="no episodes in split"):
         evaluate(make_params(BASE), artifacts, ["oracle"], ["train"], out_root=tmp_path)
     with pytest.raises(ParamsError, match="eval.agents"):
-        parse_params({"eval": {"agents": ["oracle", "walker"]}})
+        make_params({"eval": {"agents": ["oracle", "walker"]}})
     broken = Artifacts(tmp_path / "broken")
     eps = read_records(artifacts.episodes / "episodes.parquet", Episode)
     write_records(broken.episodes / "episodes.parquet", Episode, eps)

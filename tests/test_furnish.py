@@ -15,7 +15,7 @@ from shapely.geometry import Point as ShapelyPoint
 from shapely.geometry import Polygon, box
 from shapely.ops import unary_union
 
-from pipeline.config import LayoutParams, load_params, parse_params
+from pipeline.config import LayoutParams, load_params
 from pipeline.layout.body import Body
 from pipeline.layout.effects import Effects
 from pipeline.layout.furnish import furnish, furnish_room, make_items
@@ -36,6 +36,7 @@ from schemas.house import (
     Wall,
     Window,
 )
+from tests.conftest import make_params
 
 REASONS = {"unplaceable", "blocks_path", "coverage_limit", "no_surface", "no_wall_space"}
 T = 0.1  # wall thickness
@@ -458,7 +459,7 @@ def test_named_objects_are_included_in_the_main_room():
 def test_the_agent_radius_param_spaces_the_furniture():
     """sim.agent_radius_m reaches placement: furnished for a 0.3 m agent, the room's free floor
     is one piece for that agent; furnished for the default 0.2 m, the same room is not."""
-    wide = Body.from_params(parse_params({"sim": {"agent_radius_m": 0.3}}))
+    wide = Body.from_params(make_params({"sim": {"agent_radius_m": 0.3}}))
     assert wide.agent_radius_m == 0.3 and BODY.agent_radius_m == AGENT_R
     house = l_shaped_house()
     for seed in (0, 1):

@@ -26,6 +26,7 @@ from schemas.house import (
     WallOpening,
     Window,
 )
+from tests.conftest import make_params
 
 RADIUS, HEIGHT, CELL, STEP_OVER = 0.2, 1.8, 0.25, 0.05
 THICK = 0.1
@@ -368,7 +369,6 @@ def _stage_houses() -> list[House]:
 
 
 def _run_stage(tmp_path, workers: int, n_pictures: int = 1) -> tuple[dict, object]:
-    from pipeline.config import parse_params
     from pipeline.parquet import write_records
     from pipeline.paths import Artifacts
     from schemas.house import HouseRow
@@ -377,7 +377,7 @@ def _run_stage(tmp_path, workers: int, n_pictures: int = 1) -> tuple[dict, objec
     artifacts = Artifacts(tmp_path / f"artifacts-{workers}")
     write_records(artifacts.houses / "houses.parquet", HouseRow,
                   [HouseRow.from_house(h) for h in _stage_houses()])
-    params = parse_params({"execution": {"workers": workers}, "grid": {"n_pictures": n_pictures}})
+    params = make_params({"execution": {"workers": workers}, "grid": {"n_pictures": n_pictures}})
     return grid_stage.run(params, artifacts), artifacts
 
 

@@ -7,7 +7,6 @@ from pathlib import Path
 
 import pytest
 
-from pipeline.config import parse_params
 from pipeline.layout.catalogue import load_catalogue
 from pipeline.parquet import RecordFileError, read_records, write_records
 from pipeline.paths import Artifacts
@@ -17,6 +16,7 @@ from schemas.house import HouseRow
 from schemas.rejection import Rejection
 from stages.common import StageError
 from stages.layout import run
+from tests.conftest import make_params
 
 SCENES = [
     ("bakery", [("Room Style", "rustic"), ("Objects in the Room", "bread racks, a cash register")]),
@@ -56,7 +56,7 @@ def _run(root: Path, workers: int) -> dict:
     artifacts = Artifacts(root)
     if not (artifacts.descriptions / "accepted.parquet").exists():
         write_records(artifacts.descriptions / "accepted.parquet", Description, _descriptions())
-    params = parse_params(
+    params = make_params(
         {
             "seed": 3,
             "execution": {"workers": workers},
@@ -165,7 +165,7 @@ def test_pictures_and_show_house(runs: tuple[Path, Path, dict], tmp_path: Path) 
 
 def test_missing_descriptions_is_a_clear_error(tmp_path: Path) -> None:
     with pytest.raises(StageError, match="accepted.parquet: missing"):
-        run(parse_params({}), Artifacts(tmp_path))
+        run(make_params(), Artifacts(tmp_path))
 
 
 def test_a_house_that_cannot_be_made_is_replaced_by_a_spare(tmp_path: Path) -> None:
@@ -175,7 +175,7 @@ def test_a_house_that_cannot_be_made_is_replaced_by_a_spare(tmp_path: Path) -> N
     artifacts = Artifacts(tmp_path)
     write_records(artifacts.descriptions / "accepted.parquet", Description,
                   [descriptions[0], broken, descriptions[2], descriptions[3]])
-    params = parse_params({"describe": {"n_houses": 3}, "execution": {"workers": 1},
+    params = make_params({"describe": {"n_houses": 3}, "execution": {"workers": 1},
                            "layout": {"n_pictures": 0,
                                       "split": {"test_scene_types": 0, "valid_houses": 0}}})
     metrics = run(params, artifacts)

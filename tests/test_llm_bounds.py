@@ -12,10 +12,11 @@ from pathlib import Path
 
 import pytest
 
-from pipeline.config import LLMParams, Params
+from pipeline.config import LLMParams
 from pipeline.describe.generate import DescribeError, generate_descriptions
 from pipeline.llm.base import GenerationRequest, LLMServiceError
 from pipeline.llm.openai_client import OpenAIChatBackend, response_bytes
+from tests.conftest import make_params
 from tests.fake_openai_server import completion, ok, raw, running_server
 
 KEY_ENV = "DIVSCENE_TEST_BOUNDS_KEY"
@@ -90,7 +91,7 @@ def test_a_server_that_only_sends_garbage_stops_the_run(tmp_path: Path) -> None:
     with running_server(lambda body: "I cannot help with that.") as server:
         llm = {"backend": "openai", "base_url": server.base_url, "model": "fake",
                "cache_dir": str(tmp_path), "max_retries": 0, "max_consecutive_failures": 5}
-        params = Params.model_validate({"describe": {"n_houses": 200, "batch_size": 8,
+        params = make_params({"describe": {"n_houses": 200, "batch_size": 8,
                                                      "spare_fraction": 0.0, "llm": llm}})
         with pytest.raises(DescribeError) as info:
             generate_descriptions(params, OpenAIChatBackend(params.describe.llm, tmp_path))
