@@ -74,6 +74,8 @@ layout:
                           # the draw prefers types with one, as Holodeck draws from its assets (0: off)
     library_copies: 4.0   # a small type a model draws takes up to this many times its catalogue
                           # maximum (the preference on; the room's budgets still hold)
+    library_max_copies: 30  # but at most this many of one type in a room (the catalogue's largest
+                            # quantity), unless the catalogue itself allows more
     library_share: 0.3    # a room raises counts of types without a model only while this share
                           # of its objects stays drawn with one (the preference on)
   split:

@@ -90,6 +90,10 @@ def test_max_count_by_kind():
     assert pref.max_count(BY_TYPE["cup"]) == 15  # small, a model: 2.5 x its maximum (6)
     assert pref.max_count(BY_TYPE["cafe chair"]) == 6  # floor, a model: its catalogue maximum
     assert pref.max_count(BY_TYPE["book"]) == 10  # no model: its catalogue maximum
+    capped = LibraryPreference(_has_model, 0.0, 100.0, 2.5, max_copies=8)
+    assert capped.max_count(BY_TYPE["cup"]) == 8  # more copies, but not past the cap
+    tight = LibraryPreference(_has_model, 0.0, 100.0, 2.5, max_copies=2)
+    assert tight.max_count(BY_TYPE["cup"]) == 6  # never below its own catalogue maximum
 
 
 def test_counts_stay_within_the_preference_limits():

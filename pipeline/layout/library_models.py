@@ -92,9 +92,21 @@ def _loader(root: Path) -> Callable[[str], trimesh.Trimesh]:
 MAX_TINT_GAIN = 3.0  # per channel: a near-black model is not lifted to any colour
 
 
+def _tint_gain(mean: np.ndarray, rgb: tuple[float, float, float]) -> np.ndarray:
+    return np.clip(np.asarray(rgb, dtype=np.float64) / np.maximum(mean, 1e-3), 0.0,
+                   MAX_TINT_GAIN)
+
+
+def _tint_offset(mean: np.ndarray, rgb: tuple[float, float, float]) -> np.ndarray:
+    """What a capped gain leaves short of `rgb`, added to every texel: a near-black model
+    named "oak" is drawn oak-coloured, not black (its detail scaled by the capped gain)."""
+    return np.maximum(np.asarray(rgb, dtype=np.float64) - mean * _tint_gain(mean, rgb), 0.0)
+
+
 def tinted(mesh: trimesh.Trimesh, rgb: tuple[float, float, float]) -> trimesh.Trimesh:
     """The model with its texture scaled per channel so that its area-weighted mean colour is
-    `rgb` (the object's material or colour, which its name states), its texture's detail kept.
+    `rgb` (the object's material or colour, which its name states), its texture's detail kept;
+    where the gain is capped (a near-black model), the rest is added as an offset.
     Meshes without a texture image are returned as they are."""
     visual = mesh.visual
     image = getattr(getattr(visual, "material", None), "image", None)
@@ -108,9 +120,8 @@ def tinted(mesh: trimesh.Trimesh, rgb: tuple[float, float, float]) -> trimesh.Tr
     py = np.clip(((1.0 - centre[:, 1]) * h).astype(int), 0, h - 1)
     weights = mesh.area_faces / max(float(mesh.area_faces.sum()), 1e-12)
     mean = (pixels[py, px, :3] * weights[:, None]).sum(axis=0) / 255.0
-    gain = np.clip(np.asarray(rgb, dtype=np.float64) / np.maximum(mean, 1e-3), 0.0,
-                   MAX_TINT_GAIN)
-    pixels[..., :3] = np.clip(pixels[..., :3] * gain, 0, 255)
+    pixels[..., :3] = np.clip(pixels[..., :3] * _tint_gain(mean, rgb) +
+                              _tint_offset(mean, rgb) * 255.0, 0, 255)
     from PIL import Image
 
     out = mesh.copy()

@@ -52,12 +52,16 @@ class LibraryPreference:
     weight: float
     copies: float = 1.0
     share: float = 0.0
+    max_copies: int = 30
 
     def max_count(self, entry: CatalogueObject) -> int:
-        """The most copies of `entry` a room takes."""
+        """The most copies of `entry` a room takes: more of a small model-drawn type, but
+        never more than `max_copies` (or its own catalogue maximum, if that is more)."""
         hi = max(1, entry.quantity[1])
         more = self.has_model(entry) and _is_small(entry)
-        return max(hi, math.floor(hi * self.copies)) if more else hi
+        if not more:
+            return hi
+        return max(hi, min(math.floor(hi * self.copies), self.max_copies))
 
 
 @dataclass
