@@ -496,3 +496,19 @@ def test_small_model_is_decimated_to_its_budget() -> None:
     box = TargetBox(0.1, 0.1, 0.1)
     mesh, _ = convert([sphere], box, TriangleBudget(2000, 200, 1.5).of(box), 64)
     assert len(mesh.faces) <= 400
+
+
+def test_thinning_keeps_whole_parts_and_leaves_no_holes() -> None:
+    """What decimation cannot reduce is thinned by dropping the smallest parts whole: the big
+    part stays closed (an evenly spaced subset of triangles left holes in a desk)."""
+    from pipeline.assets.convert import _thin
+
+    body = trimesh.creation.icosphere(subdivisions=3)  # 1,280 faces, one closed part
+    bits = [trimesh.creation.box((0.05, 0.05, 0.05)).apply_translation((1.5 + 0.1 * i, 0, 0))
+            for i in range(100)]  # 1,200 faces in 100 small parts
+    mesh = trimesh.util.concatenate([*bits, body])
+    out = _thin(mesh, 1500)
+    assert len(out.faces) <= 1500
+    parts = out.split(only_watertight=False)
+    assert max(len(p.faces) for p in parts) == 1280 and all(p.is_watertight for p in parts)
+    assert len(parts) == 1 + (1500 - 1280) // 12

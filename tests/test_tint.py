@@ -38,5 +38,6 @@ def test_the_model_takes_the_named_colour(texel: tuple[int, int, int]) -> None:
 
 
 def test_detail_survives_the_tint() -> None:
-    image = tinted(_textured_box((60, 45, 30), detail=True), OAK).visual.material.image.convert("RGB")
+    mesh = tinted(_textured_box((60, 45, 30), detail=True), OAK)
+    image = mesh.visual.material.image.convert("RGB")
     assert len(np.unique(np.asarray(image).reshape(-1, 3), axis=0)) == 2

@@ -339,12 +339,30 @@ def _snap_strays(points: np.ndarray, new_points: np.ndarray, mapping: np.ndarray
 
 
 def _thin(mesh: trimesh.Trimesh, target: int) -> trimesh.Trimesh:
+    """What decimation cannot bring to the target: whole parts, largest area first, while they
+    fit (the largest always). Small parts (a desk's carvings, some of a plant's leaves) go and
+    the parts kept stay closed; an evenly spaced subset of the triangles left holes that showed
+    the inside of a desk."""
     if len(mesh.faces) <= target:
         return mesh
-    keep = np.linspace(0, len(mesh.faces) - 1, target).round().astype(np.int64)
+    labels = part_labels(mesh)
+    n_parts = int(labels.max()) + 1
+    area = np.bincount(labels, weights=mesh.area_faces, minlength=n_parts)
+    count = np.bincount(labels, minlength=n_parts)
+    order = np.lexsort((np.arange(n_parts), -area))  # largest first; ties by first face
+    fits = order[np.cumsum(count[order]) <= target]
+    keep = np.flatnonzero(np.isin(labels, fits if len(fits) else order[:1]))
     out = mesh.submesh([keep], append=True, repair=False)
     out.remove_unreferenced_vertices()
     return out
+
+
+def part_labels(mesh: trimesh.Trimesh) -> np.ndarray:
+    """Each face's connected part, by shared vertex positions (a UV seam splits no part)."""
+    merged = trimesh.Trimesh(mesh.vertices, mesh.faces, process=False)
+    merged.merge_vertices(merge_tex=True, merge_norm=True)
+    return trimesh.graph.connected_component_labels(merged.face_adjacency,
+                                                    node_count=len(merged.faces))
 
 
 def _rotate(mesh: trimesh.Trimesh, rotation: np.ndarray) -> None:
