@@ -70,13 +70,13 @@ layout:
     max_stretch: 1.5  # a model's proportions change at most this much between two sides
     openings: true   # doors get the libraries' door frames (their clear passage fitted to the
                      # hole), windows their window models (glass left out: the outside shows)
-    prefer_library: 0.1  # share of the types without a model a room leaves out (holders stay);
+    prefer_library: 0.2  # share of the types without a model a room leaves out (holders stay);
                           # the draw prefers types with one, as Holodeck draws from its assets (0: off)
     library_copies: 4.0   # a small type a model draws takes up to this many times its catalogue
                           # maximum (the preference on; the room's budgets still hold)
     library_max_copies: 30  # but at most this many of one type in a room (the catalogue's largest
                             # quantity), unless the catalogue itself allows more
-    library_share: 0.3    # a room raises counts of types without a model only while this share
+    library_share: 0.4    # a room raises counts of types without a model only while this share
                           # of its objects stays drawn with one (the preference on)
   split:
     test_scene_types: 16

@@ -102,7 +102,7 @@ class MatchParams(Section):
     openings: bool = True  # doors and windows get the libraries' door frames and windows
     # the share of the types without a library model a room leaves out (holders stay); the
     # rest of the draw prefers the types with one (0: no preference)
-    prefer_library: float = Field(0.1, ge=0.0, le=1.0)
+    prefer_library: float = Field(0.2, ge=0.0, le=1.0)
     # with the preference on, a small type (on surfaces) a model draws takes up to this many
     # times its catalogue maximum copies, within the room's budgets
     library_copies: float = Field(4.0, ge=1.0, le=10.0)
@@ -111,7 +111,7 @@ class MatchParams(Section):
     library_max_copies: int = Field(30, ge=1)
     # and a room raises the counts of the types without one only while the share of its
     # objects a model draws stays at least this
-    library_share: float = Field(0.3, ge=0.0, le=1.0)
+    library_share: float = Field(0.4, ge=0.0, le=1.0)
 
 
 class LayoutLLMParams(LLMParams):
