@@ -172,6 +172,8 @@ stages:
       - prompts/layout/effects.yaml
       - prompts/layout/knobs.yaml
       - prompts/layout/finishes.yaml
+      - prompts/layout/shapes.yaml
+      - prompts/objects
       - pipeline/paths.py
       - pipeline/planning.py
       - pipeline/progress.py
@@ -234,6 +236,8 @@ stages:
       - prompts/layout/effects.yaml
       - prompts/layout/knobs.yaml
       - prompts/layout/finishes.yaml
+      - prompts/layout/shapes.yaml
+      - prompts/objects
       - prompts/paper.yaml
       - pipeline/paper.py
       - pipeline/paths.py
@@ -367,6 +371,11 @@ stages:
       - pipeline/layout/scene.py
       - pipeline/layout/surfaces.py
       - prompts/layout/finishes.yaml
+      - prompts/layout/shapes.yaml
+      - prompts/objects
+      - pipeline/layout/catalogue.py
+      - pipeline/layout/naming.py
+      - pipeline/layout/shapes.py
       - pipeline/layout/walls.py
       - pipeline/llm/base.py
       - pipeline/llm/cache.py
@@ -429,6 +438,8 @@ stages:
       - prompts/layout/effects.yaml
       - prompts/layout/knobs.yaml
       - prompts/layout/finishes.yaml
+      - prompts/layout/shapes.yaml
+      - prompts/objects
       - prompts/paper.yaml
       - pipeline/paper.py
       - pipeline/paths.py

@@ -41,3 +41,16 @@ def test_detail_survives_the_tint() -> None:
     mesh = tinted(_textured_box((60, 45, 30), detail=True), OAK)
     image = mesh.visual.material.image.convert("RGB")
     assert len(np.unique(np.asarray(image).reshape(-1, 3), axis=0)) == 2
+
+
+def test_only_a_stated_colour_tints_the_model() -> None:
+    """The model takes the colour its name states; a plain "basketball" keeps its own orange
+    (the catalogue's silent render material, white melamine, drew a white basketball)."""
+    from pipeline.layout.catalogue import load_catalogue
+    from pipeline.layout.naming import name_states_colour
+
+    colors = load_catalogue().modifiers.colors
+    assert not name_states_colour("basketball", "melamine", colors)
+    assert name_states_colour("oak steamer trunk", "oak", colors)
+    assert name_states_colour("white upholstered dining chair", "velvet", colors)
+    assert not name_states_colour("victorian cocktail drink", "laminate", colors)

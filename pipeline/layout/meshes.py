@@ -20,6 +20,7 @@ from pathlib import Path
 import numpy as np
 import trimesh
 
+from pipeline.layout.catalogue import load_catalogue
 from pipeline.layout.library_models import (
     DEFAULT_ASSETS_DIR,
     ModelLibrary,
@@ -29,6 +30,7 @@ from pipeline.layout.library_models import (
     tinted,
     turned,
 )
+from pipeline.layout.naming import name_states_colour
 from schemas.house import HouseObject
 
 SECTIONS = 16  # sides of round parts (a multiple of 4: the bounds are the radius)
@@ -539,12 +541,14 @@ def local_mesh(shape: str, size: tuple[float, float, float], rgb: RGB,
 def object_mesh(obj: HouseObject, assets_dir: str | Path | None = None) -> trimesh.Trimesh:
     """The object's mesh in the world frame, filling its bounding box: its library model
     (`asset_id`, from the asset library at `assets_dir`, default artifacts/assets) scaled to
-    the box and tinted to the object's colour, else the procedural mesh of its shape."""
+    the box and tinted to the object's colour where its name states one, else the procedural
+    mesh of its shape."""
     size = (obj.size.x, obj.size.y, obj.size.z)
     if obj.asset_id:
-        # tinted to the object's material or colour: the name states it
         model = turned(_library(obj, assets_dir).load(obj.asset_id), obj.asset_axes)
-        mesh = tinted(fitted_mesh(model, size), obj.rgb)
+        mesh = fitted_mesh(model, size)
+        if name_states_colour(obj.name, obj.material, load_catalogue().modifiers.colors):
+            mesh = tinted(mesh, obj.rgb)  # "oak trunk": the name says it, the model shows it
     else:
         mesh = local_mesh(obj.shape, size, obj.rgb, wall=obj.support == "wall")
     return mesh.apply_transform(object_transform(obj))

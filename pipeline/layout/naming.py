@@ -6,6 +6,7 @@ follows the named colour if there is one, else the material.
 
 from __future__ import annotations
 
+from collections.abc import Iterable
 from dataclasses import dataclass
 from typing import Any
 
@@ -123,6 +124,13 @@ class Namer:
         if preferred and (not own or rng.random() < P_KNOB):
             return _choice(preferred, rng)
         return _choice(own, rng) if own else None
+
+
+def name_states_colour(name: str, material: str, colors: Iterable[str]) -> bool:
+    """Whether an object's name says its colour or its material (the Namer writes the word), so
+    its library model is drawn in it; a plain "basketball" keeps its model's own orange."""
+    return (bool(material) and _mentions(name, material)) or \
+        any(_mentions(name, color) for color in colors)
 
 
 def _mentions(base: str, word: str) -> bool:
