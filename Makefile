@@ -17,12 +17,12 @@ repro: venv
 	PATH="$(abspath $(BIN)):$$PATH" $(BIN)/dvc repro
 
 # Everything (CI). test-fast leaves out the tests marked slow (end-to-end stage runs, DVC, Ray):
-# the inner loop, under a minute on 2 cores.
+# the inner loop, under a minute on 2 cores (pytest-xdist: one process a core).
 test: venv
 	PATH="$(abspath $(BIN)):$$PATH" $(BIN)/python -m pytest -q
 
 test-fast: venv
-	PATH="$(abspath $(BIN)):$$PATH" $(BIN)/python -m pytest -q -m "not slow"
+	PATH="$(abspath $(BIN)):$$PATH" $(BIN)/python -m pytest -q -m "not slow" -n auto
 
 lint: venv
 	$(BIN)/ruff check .
