@@ -2,7 +2,9 @@
 runs it, on a temporary params file and artifacts root), measured for wall time, CPU time and
 peak memory; and the projected wall time of the full-scale profile (params-full.yaml).
 
-The sample: `describe` runs at full scale (it takes seconds), and the other stages run on
+The sample: `describe` and `assets` run at full scale (neither grows with the houses: the
+asset library is the same for any number of them), every sample root reads that one library
+(a link to it), and the other stages run on
 `--houses` of its descriptions, evenly spaced, so the sample has the full run's mix of bare and
 generated descriptions. The sample's split keeps a few valid/test houses, so that `eval` has
 episodes. Pictures are off (a fixed cost of a few houses, not a per-item one).
@@ -13,7 +15,7 @@ Projection, at the same worker count, for a machine with no other load: each sta
 is not scaled up), evaluated at the full-scale items and spread over the stage's workers. Items
 at full scale come from params-full.yaml (houses; episodes = train houses x per_train_house +
 eval houses x per_eval_house) and the sample's own ratios (frames per episode; samples =
-frames). `describe` is measured at full scale, not projected.
+frames). `describe` and `assets` are measured at full scale, not projected.
 
     .venv/bin/python -m bench.bench_pipeline [--houses 24] [--small-houses 8] [--workers 0]
 
@@ -51,7 +53,8 @@ from schemas.house import HouseRow
 
 FULL_PROFILE = REPO_ROOT / "params-full.yaml"
 RESULTS = Path(__file__).parent / "results" / "pipeline.json"
-# dvc.yaml's order; describe is measured at full scale, not on the sample
+# dvc.yaml's order; describe and assets are measured at full scale, not on the sample
+FULL_SCALE_STAGES = ("describe", "assets")
 SAMPLE_STAGES = ("layout", "grid", "episodes", "instruct", "postprocess", "eval", "publish")
 POOLED = {"layout", "grid", "episodes", "eval"}  # stages whose per-house work uses the pool
 # keys the full profile is meant to change; any other difference from params.yaml is reported
@@ -176,6 +179,8 @@ def count_items(stage: str, artifacts: Artifacts) -> tuple[dict[str, int], str]:
     a = artifacts
     if stage == "describe":
         return {"descriptions": count_rows(a.descriptions / "accepted.parquet")}, "descriptions"
+    if stage == "assets":
+        return {"models": count_rows(a.assets / "index.parquet")}, "models"
     if stage == "layout":
         return {"houses": count_rows(a.houses / "houses.parquet")}, "houses"
     if stage == "grid":
@@ -200,7 +205,8 @@ def count_items(stage: str, artifacts: Artifacts) -> tuple[dict[str, int], str]:
 
 
 def _stage_output(stage: str, artifacts: Artifacts) -> Path:
-    return {"describe": artifacts.descriptions, "layout": artifacts.houses,
+    return {"describe": artifacts.descriptions, "assets": artifacts.assets,
+            "layout": artifacts.houses,
             "grid": artifacts.grid}.get(stage, artifacts.root / stage)
 
 
@@ -216,10 +222,21 @@ def run_stage(stage: str, params: Params, root: Path) -> StageRun:
                     tree_bytes(_stage_output(stage, artifacts)))
 
 
-def run_full_describe(full: Params, work: Path, workers: int) -> tuple[Path, StageRun]:
-    """describe at full scale (its own root); returns the root and the measured run."""
+def run_full_scale(full: Params, work: Path, workers: int) -> tuple[Path, list[StageRun]]:
+    """describe and assets at full scale (their own root); returns the root and the measured
+    runs. The samples link to this root's asset library (see `link_assets`)."""
     root = work / "full" / "artifacts"
-    return root, run_stage("describe", with_workers(full, workers), root)
+    return root, [run_stage(stage, with_workers(full, workers), root)
+                  for stage in FULL_SCALE_STAGES]
+
+
+def link_assets(full_root: Path, root: Path) -> None:
+    """The full-scale root's asset library under a sample root: layout matches against it and
+    the renderer draws its models and textures, as in the full build."""
+    link = Artifacts(root).assets
+    link.parent.mkdir(parents=True, exist_ok=True)
+    if not link.exists():
+        link.symlink_to(Artifacts(full_root).assets.resolve(), target_is_directory=True)
 
 
 def run_sample(full: Params, full_root: Path, root: Path, n_houses: int, workers: int,
@@ -238,6 +255,7 @@ def run_side_by_side(full: Params, full_root: Path, runs: list[tuple[Path, int]]
     out = []
     for root, workers in runs:
         sample_descriptions(full_root, root, n_houses, spread)
+        link_assets(full_root, root)
         out.append(PipelineRun(root, resolve_workers(workers)))
     for stage in stages:
         for (root, workers), run in zip(runs, out, strict=True):
@@ -245,12 +263,13 @@ def run_side_by_side(full: Params, full_root: Path, runs: list[tuple[Path, int]]
     return out
 
 
-def full_scale_items(full: Params, sample: PipelineRun) -> dict[str, int]:
+def full_scale_items(full: Params, sample: PipelineRun) -> dict[str, int | None]:
     """Each stage's items (in its rate's unit) at full scale; frames from the sample's ratio."""
     counts = full_scale_counts(full)
     frames = full_scale_frames(full, sample)
     return {
         "describe": counts["descriptions"], "layout": counts["houses"],
+        "assets": None,  # the library's models, whatever the houses: measured at full scale
         "grid": counts["houses"], "episodes": counts["episodes"], "instruct": frames,
         "postprocess": frames, "eval": counts["eval_episodes"] * len(full.eval.agents),
         "publish": frames,
@@ -293,16 +312,19 @@ def projected_seconds(fixed_cpu: float, per_item_cpu: float, items: int, workers
     return (fixed_cpu + per_item_cpu * items) / workers
 
 
-def projection(describe: StageRun, sample: PipelineRun, full: Params,
+def projection(at_full_scale: list[StageRun], sample: PipelineRun, full: Params,
                small: PipelineRun | None = None, startup: dict[str, float] | None = None
                ) -> dict:
-    """Each stage's projected full-scale seconds (see `fit` and `projected_seconds`)."""
+    """Each stage's projected full-scale seconds (see `fit` and `projected_seconds`); the
+    `at_full_scale` runs (describe, assets) count as measured."""
     items = full_scale_items(full, sample)
     rows = []
-    for run in [describe, *sample.stages]:
+    for run in [*at_full_scale, *sample.stages]:
         fixed, per_item, how = fit(run, small.get(run.stage) if small else None,
                                    (startup or {}).get(run.stage, 0.0))
         n = items[run.stage]
+        if n is None:
+            n = run.items[run.unit]
         if n == run.items[run.unit]:
             how = "measured at full scale"
         scale = n / max(1, run.items[run.unit])
@@ -347,7 +369,7 @@ def main() -> int:
     full = full_profile()
     with tempfile.TemporaryDirectory(prefix="divscene-bench-") as tmp:
         work = Path(tmp)
-        full_root, describe = run_full_describe(full, work, args.workers)
+        full_root, at_full_scale = run_full_scale(full, work, args.workers)
         sample = run_sample(full, full_root, work / "sample" / "artifacts", args.houses,
                             args.workers)
         small = run_sample(full, full_root, work / "small" / "artifacts", args.small_houses,
@@ -356,9 +378,9 @@ def main() -> int:
     result = {
         "houses": args.houses,
         "small_houses": args.small_houses,
-        "stages": [describe.as_dict()] + [s.as_dict() for s in sample.stages],
+        "stages": [s.as_dict() for s in at_full_scale] + [s.as_dict() for s in sample.stages],
         "small_stages": [s.as_dict() for s in small.stages],
-        "projection": projection(describe, sample, full, small, startup),
+        "projection": projection(at_full_scale, sample, full, small, startup),
         "profile_drift": profile_drift(full, load_params()),
     }
     RESULTS.parent.mkdir(parents=True, exist_ok=True)

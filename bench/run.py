@@ -1,7 +1,8 @@
 """`make bench`: every stage on a fixed sample, the full-scale projection, and the side-by-side
 ratios, in one run.
 
-1. The pipeline on the sample (bench/bench_pipeline.py): `describe` at full scale, then the
+1. The pipeline on the sample (bench/bench_pipeline.py): `describe` and `assets` at full scale
+   (every sample reads that asset library), then the
    other stages on `--houses` houses, each stage in its own process, all cores; items per
    second and peak memory per stage; the projected wall time of params-full.yaml.
 2. The same pipeline on 1 worker, on the same sample, each stage run right after its
@@ -45,10 +46,11 @@ from bench.bench_pipeline import (
     fit,
     full_profile,
     full_scale_counts,
+    link_assets,
     profile_drift,
     projected_seconds,
     projection,
-    run_full_describe,
+    run_full_scale,
     run_sample,
     run_side_by_side,
     run_stage,
@@ -96,19 +98,20 @@ def run_all(houses: int, small_houses: int, console: Console) -> dict:
                     "profile_drift": profile_drift(full, load_params())}
     with tempfile.TemporaryDirectory(prefix="divscene-bench-") as tmp:
         work = Path(tmp)
-        console.print("describe at full scale ...")
-        full_root, describe = run_full_describe(full, work, 0)
+        console.print("describe and assets at full scale ...")
+        full_root, at_full_scale = run_full_scale(full, work, 0)
         console.print(f"the pipeline on {houses} houses, all cores and 1 worker in turn ...")
         fast, slow = run_side_by_side(full, full_root, [(work / "all" / "artifacts", 0),
                                                         (work / "one" / "artifacts", 1)], houses)
         console.print(f"the pipeline on {small_houses} houses ...")
         small = run_sample(full, full_root, work / "small" / "artifacts", small_houses, 0,
                            spread=houses)
-        result["stages"] = [describe.as_dict()] + [s.as_dict() for s in fast.stages]
+        result["stages"] = ([s.as_dict() for s in at_full_scale]
+                            + [s.as_dict() for s in fast.stages])
         result["small_stages"] = [s.as_dict() for s in small.stages]
         startup = {stage: startup_cpu(stage) for stage in SAMPLE_STAGES}
         result["startup_cpu_s"] = {k: round(v, 2) for k, v in startup.items()}
-        result["projection"] = projection(describe, fast, full, small, startup)
+        result["projection"] = projection(at_full_scale, fast, full, small, startup)
         result["workers_comparison"] = workers_comparison(fast, slow)
         result["memory"] = memory_flatness(small, fast)
         console.print("episodes on the other renderer ...")
@@ -184,6 +187,7 @@ def renderer_episodes(full: Params, fast: PipelineRun, small: PipelineRun, proj:
     houses = len(read_records(fast.root / "houses" / "houses.parquet", HouseRow))
     root = work / "artifacts"
     subset_houses(fast.root, root, houses)
+    link_assets(fast.root, root)
     params = sample_params(full, houses, 0)
     params = params.model_copy(update={"sim": params.sim.model_copy(update={"renderer": other})})
     run = run_stage("episodes", params, root)
@@ -403,8 +407,9 @@ def _md_table(header: list[str], rows: list[list[str]]) -> list[str]:
 
 def markdown(result: dict) -> str:
     lines = [f"Measured with `make bench` on {machine_line(result['machine'])}.", "",
-             f"Stages on a sample of {result['houses']} houses (`describe` at full scale), "
-             "each in its own process, and the projected wall time of the full-scale profile "
+             f"Stages on a sample of {result['houses']} houses (`describe` and `assets` at "
+             "full scale), each in its own process, and the projected wall time of the "
+             "full-scale profile "
              f"(same workers, no other load: each stage's CPU time fitted as fixed + per item "
              f"through this sample and one of {result['small_houses']} houses, evaluated at "
              f"the full-scale items and spread over the workers):",

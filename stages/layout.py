@@ -18,6 +18,7 @@ from pipeline.io import atomic_dir
 from pipeline.layout.body import Body
 from pipeline.layout.catalogue import CatalogueError, load_catalogue
 from pipeline.layout.house import build_house, house_id_for
+from pipeline.layout.library_models import INDEX_FILE as LIBRARY_INDEX
 from pipeline.layout.matching import Matcher, load_matcher
 from pipeline.layout.planner.metrics import PlannerShares
 from pipeline.layout.planner.plan import Planner, PlannerStopped
@@ -84,6 +85,7 @@ def _read_descriptions(path: Path) -> list[Description]:
 
 def run(params: Params, artifacts: Artifacts) -> dict:
     descriptions = _read_descriptions(artifacts.descriptions / "accepted.parquet")
+    _require_library_index(artifacts.assets)
     try:
         load_catalogue()
     except CatalogueError as exc:
@@ -138,6 +140,14 @@ def run(params: Params, artifacts: Artifacts) -> dict:
     metrics = write_metrics(out / "metrics.json", metrics)
     checkpoint.finish()
     return metrics
+
+
+def _require_library_index(assets: Path) -> None:
+    """The assets stage's index, even an empty one (assets.library: procedural): without it
+    every object would silently keep its procedural shape."""
+    if not (assets / LIBRARY_INDEX).is_file():
+        raise StageError(f"{assets / LIBRARY_INDEX}: missing; run the assets stage first "
+                         "(`dvc repro assets`; `assets.library: procedural` for no library)")
 
 
 def _house_id(item: tuple[str, Description]) -> str:

@@ -31,13 +31,21 @@ def make_params(base: dict[str, Any] | None = None, **sections: Any) -> Params:
 # The tiny pipeline: a few houses (every split), small frames, one worker.
 TINY = {
     "describe": {"n_houses": 6, "spare_fraction": 0.0},
+    "assets": {"library": "procedural"},
     "layout": {"n_pictures": 1, "split": {"test_scene_types": 1, "valid_houses": 1}},
     "grid": {"n_pictures": 1},
     "sim": {"width": 128, "height": 128},
     "episodes": {"per_train_house": 2, "per_eval_house": 1, "n_pictures": 1},
     "execution": {"workers": 1},
 }
-TINY_STAGES = ("describe", "layout", "grid", "episodes", "instruct", "postprocess")
+TINY_STAGES = ("describe", "assets", "layout", "grid", "episodes", "instruct", "postprocess")
+
+
+def procedural_assets(artifacts: Artifacts) -> None:
+    """The assets stage's outputs with no library (an empty index), which layout requires."""
+    import stages.assets
+
+    stages.assets.run(make_params({"assets": {"library": "procedural"}}), artifacts)
 
 
 @dataclass(frozen=True)

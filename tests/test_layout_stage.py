@@ -16,7 +16,7 @@ from schemas.house import HouseRow
 from schemas.rejection import Rejection
 from stages.common import StageError
 from stages.layout import run
-from tests.conftest import make_params
+from tests.conftest import make_params, procedural_assets
 
 SCENES = [
     ("bakery", [("Room Style", "rustic"), ("Objects in the Room", "bread racks, a cash register")]),
@@ -56,6 +56,7 @@ def _run(root: Path, workers: int) -> dict:
     artifacts = Artifacts(root)
     if not (artifacts.descriptions / "accepted.parquet").exists():
         write_records(artifacts.descriptions / "accepted.parquet", Description, _descriptions())
+        procedural_assets(artifacts)
     params = make_params(
         {
             "seed": 3,
@@ -168,6 +169,15 @@ def test_missing_descriptions_is_a_clear_error(tmp_path: Path) -> None:
         run(make_params(), Artifacts(tmp_path))
 
 
+def test_missing_library_index_is_a_clear_error(tmp_path: Path) -> None:
+    """Without the assets stage's index layout would silently draw every object procedurally."""
+    artifacts = Artifacts(tmp_path)
+    write_records(artifacts.descriptions / "accepted.parquet", Description, _descriptions()[:1])
+    with pytest.raises(StageError, match=r"assets/index.parquet: missing; run the assets stage"):
+        run(make_params({"describe": {"n_houses": 1}}), artifacts)
+    assert not (tmp_path / "houses").exists()
+
+
 def test_a_house_that_cannot_be_made_is_replaced_by_a_spare(tmp_path: Path) -> None:
     """A rejected house is kept with its reason and the next spare description takes its place."""
     descriptions = _descriptions()[:4]
@@ -175,6 +185,7 @@ def test_a_house_that_cannot_be_made_is_replaced_by_a_spare(tmp_path: Path) -> N
     artifacts = Artifacts(tmp_path)
     write_records(artifacts.descriptions / "accepted.parquet", Description,
                   [descriptions[0], broken, descriptions[2], descriptions[3]])
+    procedural_assets(artifacts)
     params = make_params({"describe": {"n_houses": 3}, "execution": {"workers": 1},
                            "layout": {"n_pictures": 0,
                                       "split": {"test_scene_types": 0, "valid_houses": 0}}})

@@ -143,8 +143,9 @@ def test_the_layout_stage_is_byte_identical_for_one_and_two_workers(tmp_path):
             "cache_dir": str(tmp_path / "cache")}}}
         one = make_params(base)
         two = make_params(base, execution={"workers": 2})
-        _run_stages(one, tmp_path / "a", ("describe",))
-        shutil.copytree(tmp_path / "a" / "descriptions", tmp_path / "b" / "descriptions")
+        _run_stages(one, tmp_path / "a", ("describe", "assets"))
+        for stage in ("descriptions", "assets"):
+            shutil.copytree(tmp_path / "a" / stage, tmp_path / "b" / stage)
         metrics = _run_stages(one, tmp_path / "a", ("layout",))["layout"]
         _run_stages(two, tmp_path / "b", ("layout",))
     for name in ("houses.parquet", "rejected.parquet"):
@@ -163,7 +164,7 @@ def test_with_the_llm_planner_the_pipeline_runs_through_to_publish(tmp_path):
         params = make_params({**TINY, "layout": {**TINY["layout"], "planner": "llm", "llm": {
             "base_url": server.base_url, "timeout_s": 0.5, "max_retries": 0,
             "cache_dir": str(tmp_path / "cache")}}})
-        stages = ("describe", "layout", "grid", "episodes", "instruct", "postprocess",
+        stages = ("describe", "assets", "layout", "grid", "episodes", "instruct", "postprocess",
                   "publish")
         _run_stages(params, tmp_path / "art", stages)
     houses = list(iter_records(tmp_path / "art" / "houses" / "houses.parquet", HouseRow))

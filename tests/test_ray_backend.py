@@ -12,7 +12,7 @@ import pytest
 from pipeline.config import ExecutionParams
 from pipeline.execution import map_ordered
 from pipeline.paths import Artifacts
-from stages import describe, episodes, grid, layout
+from stages import assets, describe, episodes, grid, layout
 from tests.conftest import TINY, make_params
 from tests.test_execution import Counted
 
@@ -21,7 +21,7 @@ ray = pytest.importorskip("ray", reason="the ray package is not installed")
 from pipeline import ray_backend  # noqa: E402
 
 RAY = {"workers": 2, "backend": "ray"}
-STAGES = [describe, layout, grid, episodes]
+STAGES = [describe, assets, layout, grid, episodes]
 
 
 def outputs(root: Path) -> dict[str, bytes]:

@@ -20,6 +20,7 @@ from pipeline.config import REPO_ROOT, ExecutionParams, parse_params
 from pipeline.io import atomic_dir
 from pipeline.paths import Artifacts
 from stages import describe, layout
+from tests.conftest import procedural_assets
 
 N_HOUSES = 20
 PARAMS = {
@@ -41,13 +42,15 @@ def write_params(base: Path) -> Path:
 
 
 def prepare(base: Path) -> tuple[Path, Artifacts]:
-    """params.yaml and the descriptions the layout stage reads, under base."""
+    """params.yaml and the descriptions and (procedural) asset index the layout stage reads,
+    under base."""
     base.mkdir(parents=True, exist_ok=True)
     params_path = write_params(base)
     from pipeline.config import load_params
 
     artifacts = Artifacts(base / "artifacts")
     describe.run(load_params(params_path), artifacts)
+    procedural_assets(artifacts)
     return params_path, artifacts
 
 
