@@ -34,6 +34,36 @@ def _level(footprint: float, last: int) -> int:
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
+def _bilinear_rows(base: int, w: int, h: int, c0f: float, r0f: float
+                   ) -> tuple[int, int, int, int]:
+    """(top row + c0, top row + c1, low row + c0, low row + c1): the four texels around a
+    bilinear sample whose top-left cell is (floor column c0f, floor row r0f), wrapped (both
+    samplers share it; only the weights' precision differs)."""
+    c0 = np.int64(np.int32(c0f))
+    r0 = np.int64(np.int32(r0f))
+    if c0 < 0:
+        c0 += w
+    if r0 < 0:
+        r0 += h
+    c1 = 0 if c0 + 1 >= w else c0 + 1
+    r1 = 0 if r0 + 1 >= h else r0 + 1
+    top = base + r0 * w
+    low = base + r1 * w
+    return top + c0, top + c1, low + c0, low + c1
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def _nearest_texel(texels: np.ndarray, base: int, w: int, fu: float, fv: float,
+                   limit_u: float, limit_v: float, out: np.ndarray) -> None:
+    """out[0:3] = the texel at (fu, fv), clamped below the limits (the footprint >= 1 path)."""
+    col = np.int64(np.int32(fu if fu < limit_u else limit_u))
+    line = np.int64(np.int32(fv if fv < limit_v else limit_v))
+    at = base + line * w + col
+    for k in range(3):
+        out[k] = np.float32(texels[at, k])
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
 def sample_texel(texels: np.ndarray, depth: int, offsets: np.ndarray, widths: np.ndarray,
                  heights: np.ndarray, widths_f: np.ndarray, heights_f: np.ndarray,
                  last_level: np.ndarray, texture: int, u: np.float32, v: np.float32,
@@ -55,32 +85,17 @@ def sample_texel(texels: np.ndarray, depth: int, offsets: np.ndarray, widths: np
         r0f = np.floor(fv)
         a = fu - c0f
         b = fv - r0f
-        c0 = np.int64(np.int32(c0f))
-        r0 = np.int64(np.int32(r0f))
-        if c0 < 0:
-            c0 += w
-        if r0 < 0:
-            r0 += h
-        c1 = 0 if c0 + 1 >= w else c0 + 1
-        r1 = 0 if r0 + 1 >= h else r0 + 1
-        top = base + r0 * w
-        low = base + r1 * w
+        i00, i01, i10, i11 = _bilinear_rows(base, w, h, c0f, r0f)
         for k in range(3):
-            t00 = np.float32(texels[top + c0, k])
-            t01 = np.float32(texels[top + c1, k])
-            t10 = np.float32(texels[low + c0, k])
-            t11 = np.float32(texels[low + c1, k])
+            t00 = np.float32(texels[i00, k])
+            t01 = np.float32(texels[i01, k])
+            t10 = np.float32(texels[i10, k])
+            t11 = np.float32(texels[i11, k])
             upper = t00 + (t01 - t00) * a
             lower = t10 + (t11 - t10) * a
             out[k] = upper + (lower - upper) * b
         return
-    limit_u = wf - F1
-    limit_v = hf - F1
-    col = np.int64(np.int32(fu if fu < limit_u else limit_u))
-    line = np.int64(np.int32(fv if fv < limit_v else limit_v))
-    at = base + line * w + col
-    for k in range(3):
-        out[k] = np.float32(texels[at, k])
+    _nearest_texel(texels, base, w, fu, fv, wf - F1, hf - F1, out)
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
@@ -378,32 +393,18 @@ def _sample_texel64(texels: np.ndarray, depth: int, offsets: np.ndarray, widths:
         r0f = np.floor(fv)
         a = fu - c0f
         b = fv - r0f
-        c0 = np.int64(np.int32(c0f))
-        r0 = np.int64(np.int32(r0f))
-        if c0 < 0:
-            c0 += w
-        if r0 < 0:
-            r0 += h
-        c1 = 0 if c0 + 1 >= w else c0 + 1
-        r1 = 0 if r0 + 1 >= h else r0 + 1
-        top = base + r0 * w
-        low = base + r1 * w
+        i00, i01, i10, i11 = _bilinear_rows(base, w, h, c0f, r0f)
         for k in range(3):
-            t00 = np.float32(texels[top + c0, k])
-            t01 = np.float32(texels[top + c1, k])
-            t10 = np.float32(texels[low + c0, k])
-            t11 = np.float32(texels[low + c1, k])
+            t00 = np.float32(texels[i00, k])
+            t01 = np.float32(texels[i01, k])
+            t10 = np.float32(texels[i10, k])
+            t11 = np.float32(texels[i11, k])
             upper = np.float64(t00) + np.float64(t01 - t00) * a
             lower = np.float64(t10) + np.float64(t11 - t10) * a
             out[k] = np.float32(upper + (lower - upper) * b)
         return
-    limit_u = np.float64(widths_f[row] - F1)
-    limit_v = np.float64(heights_f[row] - F1)
-    col = np.int64(np.int32(fu if fu < limit_u else limit_u))
-    line = np.int64(np.int32(fv if fv < limit_v else limit_v))
-    at = base + line * w + col
-    for k in range(3):
-        out[k] = np.float32(texels[at, k])
+    _nearest_texel(texels, base, w, fu, fv, np.float64(widths_f[row] - F1),
+                   np.float64(heights_f[row] - F1), out)
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
