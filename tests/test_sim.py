@@ -30,7 +30,9 @@ SIM = SimParams()
 STEP_OVER = 0.05
 
 def make_world(house: House, sim: SimParams = SIM) -> World:
-    return World(house, sim)  # meshes from pipeline/layout/scene.py's house_meshes
+    # meshes from pipeline/layout/scene.py's house_meshes; the pybullet scene too, which the
+    # grid is checked against below (the raster renderer itself needs none)
+    return World(house, sim, physics=True)
 
 
 # ---------------------------------------------------------------------------------------------
@@ -83,6 +85,19 @@ def test_every_object_is_a_body_and_maps_back(world, house):
     assert len(world.structure_bodies) == len(house.rooms) + len(house.walls)
     n_bodies = p.getNumBodies(physicsClientId=world.client)
     assert n_bodies == len(house.objects) + len(house.rooms) + len(house.walls)
+
+
+def test_a_raster_world_without_pybullet_has_the_same_bodies_and_frames(world, camera, house):
+    with World(house, SIM) as bare:
+        assert not bare.physics and bare.client == -1
+        assert bare.body_to_object == world.body_to_object
+        assert bare.structure_bodies == world.structure_bodies
+        pose = Pose(x=2.0, z=1.0, rotation=90)
+        a, b = camera.render(pose, with_segmentation=True), Camera(bare).render(pose, True)
+        assert np.array_equal(a.rgb, b.rgb) and np.array_equal(a.segmentation, b.segmentation)
+    assert bare.closed
+    with pytest.raises(ValueError, match="physics=False"):
+        Camera(World(house, SIM.model_copy(update={"renderer": "tiny"}), physics=False))
 
 
 def test_facing_east_looks_toward_plus_x(world, camera):

@@ -538,6 +538,11 @@ def local_mesh(shape: str, size: tuple[float, float, float], rgb: RGB,
                            process=False)
 
 
+# A mesh's metadata key: meshes that carry the same value have the same faces in the same
+# order with the same texture and uv, so the same face colours (pipeline/sim caches them).
+LOOK_KEY = "divscene_look"
+
+
 def object_mesh(obj: HouseObject, assets_dir: str | Path | None = None) -> trimesh.Trimesh:
     """The object's mesh in the world frame, filling its bounding box: its library model
     (`asset_id`, from the asset library at `assets_dir`, default artifacts/assets) scaled to
@@ -549,6 +554,9 @@ def object_mesh(obj: HouseObject, assets_dir: str | Path | None = None) -> trime
         mesh = fitted_mesh(model, size)
         if name_states_colour(obj.name, obj.material, load_catalogue().modifiers.colors):
             mesh = tinted(mesh, obj.rgb)  # "oak trunk": the name says it, the model shows it
+        else:  # its faces' colours are the model's whatever its size and pose
+            root = Path(assets_dir) if assets_dir is not None else DEFAULT_ASSETS_DIR
+            mesh.metadata[LOOK_KEY] = (str(root), obj.asset_id, obj.asset_axes)
     else:
         mesh = local_mesh(obj.shape, size, obj.rgb, wall=obj.support == "wall")
     return mesh.apply_transform(object_transform(obj))

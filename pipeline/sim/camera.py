@@ -107,6 +107,9 @@ class Camera:
         self.footprints = {oid: object_footprint(o) for oid, o in world.objects.items()}
         self._last: Frame | None = None
         self._raster = None
+        if sim.renderer != "raster" and not world.physics:
+            raise ValueError(f"Camera: sim.renderer {sim.renderer} draws with pybullet, but the "
+                             "world was built without its pybullet scene (physics=False)")
         if sim.renderer == "raster":  # pipeline/sim/raster.py: TinyRenderer's frames, faster
             from pipeline.sim.raster import Lighting, Rasterizer
 

@@ -46,12 +46,20 @@ from pipeline.sim.shading import (
     SKY_SPAN,
     Atlas,
     OutsideLook,
+    Pyramid,
     SunLight,
     pyramid_of,
     uv_maps,
 )
 from pipeline.sim.textures import Outside, TextureCatalogue, finish_image, tile_size
-from pipeline.sim.world import KIND_ORDER, SceneMeshLike, World, WorldError, shape_faces
+from pipeline.sim.world import (
+    KIND_ORDER,
+    LOOK_KEY,
+    SceneMeshLike,
+    World,
+    WorldError,
+    shape_faces,
+)
 
 # TinyRenderer drops triangles whose doubled screen area is below this (degenerate).
 MIN_DOUBLE_AREA = 1e-2
@@ -223,16 +231,34 @@ def mesh_texture(mesh) -> tuple[object, np.ndarray, np.ndarray] | None:
     return image, np.asarray(visual.uv, dtype=np.float64), rgb
 
 
+_LOOK_PYRAMIDS: dict[tuple, Pyramid] = {}  # look key -> its texture's pyramid
+MAX_LOOK_PYRAMIDS = 4096
+
+
+def _image_pyramid(image: object, look: tuple | None) -> Pyramid:
+    """The image's mip pyramid; built once per process for a library model's look
+    (pipeline/layout/meshes.py LOOK_KEY: the same look, the same texture)."""
+    if look is not None and look in _LOOK_PYRAMIDS:
+        return _LOOK_PYRAMIDS[look]
+    pyramid = pyramid_of(np.asarray(image.convert("RGB") if hasattr(image, "convert") else image))
+    if look is not None:
+        if len(_LOOK_PYRAMIDS) >= MAX_LOOK_PYRAMIDS:
+            _LOOK_PYRAMIDS.clear()
+        _LOOK_PYRAMIDS[look] = pyramid
+    return pyramid
+
+
 def _collect(world: World, meshes: Sequence[SceneMeshLike], textured: bool) -> _Collected:
     got = _Collected()
     for body, mesh in _ordered_bodies(world, meshes):
         tex = mesh_texture(mesh.mesh) if textured else None
         if tex is not None:
             image, vertex_uv, rgb = tex
-            if id(image) not in got.images:
-                array = np.asarray(image.convert("RGB") if hasattr(image, "convert") else image)
-                got.images[id(image)] = (len(got.images), pyramid_of(array))
-            key = got.images[id(image)][0]
+            look = mesh.mesh.metadata.get(LOOK_KEY)  # copies of one model share one texture
+            image_key = id(image) if look is None else look
+            if image_key not in got.images:
+                got.images[image_key] = (len(got.images), _image_pyramid(image, look))
+            key = got.images[image_key][0]
             face_uv = vertex_uv[to_pybullet_faces(mesh.mesh.faces)]
         faces = shape_faces(mesh.mesh)
         n = len(faces.source)

@@ -1,9 +1,11 @@
 """A house as a pybullet scene: built once, then rendered from as many poses as needed.
 
-One pybullet DIRECT client per World. Floors and walls are static bodies whose visual and
-collision shapes are their meshes (walls keep their door and window holes); every object is one
-static body whose visual shapes are its mesh, one shape per colour, and whose collision shape is
-its bounding box, the same box the reachable grid uses as its footprint. `body_to_object` maps a
+One pybullet DIRECT client per World, when pybullet draws the frames or a caller asks for the
+physical scene (`World(physics=True)`; the raster renderer needs none). Floors and walls are
+static bodies whose visual and collision shapes are their meshes (walls keep their door and
+window holes); every object is one static body whose visual shapes are its mesh, one shape per
+colour, and whose collision shape is its bounding box, the same box the reachable grid uses as
+its footprint. `body_to_object` maps a
 body id (what a segmentation mask holds) to the object id.
 
 Visual shapes go through temporary OBJ files, not `createVisualShape(vertices=...)`: the EGL
@@ -20,7 +22,7 @@ import functools
 import logging
 import pkgutil
 import tempfile
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import Protocol
 
@@ -28,6 +30,7 @@ import numpy as np
 import trimesh
 
 from pipeline.config import SimParams
+from pipeline.layout.meshes import LOOK_KEY
 from pipeline.paths import Artifacts, RunAssets
 from pipeline.sim.bullet import p
 from pipeline.sim.coords import to_pybullet, to_pybullet_faces, yaw_quaternion
@@ -130,9 +133,32 @@ def _faces_by_colour(mesh: trimesh.Trimesh) -> tuple[np.ndarray, ...]:
     normals = cross(corners[:, 1] - corners[:, 0], corners[:, 2] - corners[:, 0])
     length = np.linalg.norm(normals, axis=1, keepdims=True)
     normals = np.divide(normals, length, out=np.zeros_like(normals), where=length > 0)
+    unique, inverse = _colour_groups(mesh)
+    return vertices, faces, corners, normals, unique, inverse
+
+
+# (look key, faces) -> (unique colours, each face's index): a library model's faces' colours
+# do not depend on its size or pose, and the same model stands in many houses
+_GROUPS: dict[tuple, tuple[np.ndarray, np.ndarray]] = {}
+MAX_GROUPS = 8192
+
+
+def _colour_groups(mesh: trimesh.Trimesh) -> tuple[np.ndarray, np.ndarray]:
+    """(the colours (k, 4) uint8 in order, each face's colour index), cached per process for
+    meshes whose metadata carries a look key (pipeline/layout/meshes.py LOOK_KEY)."""
+    look = mesh.metadata.get(LOOK_KEY)
+    key = None if look is None else (look, len(mesh.faces))
+    if key is not None and key in _GROUPS:
+        return _GROUPS[key]
     colours = _coarsen(face_colours(mesh))
     _, first, inverse = np.unique(_packed(colours), return_index=True, return_inverse=True)
-    return vertices, faces, corners, normals, colours[first], inverse.reshape(-1)
+    groups = (colours[first], inverse.reshape(-1))
+    if key is not None:
+        if len(_GROUPS) >= MAX_GROUPS:
+            _GROUPS.clear()
+        groups[0].flags.writeable = groups[1].flags.writeable = False
+        _GROUPS[key] = groups
+    return groups
 
 
 def shape_faces(mesh: trimesh.Trimesh) -> ShapeFaces:
@@ -194,7 +220,12 @@ def default_meshes(house: House, sim: SimParams, assets: RunAssets) -> list:
 
 
 class World:
-    """The pybullet scene of one house. Use as a context manager, or call close()."""
+    """The scene of one house. Use as a context manager, or call close().
+
+    `physics`: build the pybullet scene (default: only when pybullet draws the frames,
+    sim.renderer tiny or egl). The raster renderer needs only the body ids, which are given in
+    the same order pybullet gives them, so the scene is not built for it: building it was a
+    sixth of a house's setup."""
 
     def __init__(
         self,
@@ -202,6 +233,7 @@ class World:
         sim: SimParams,
         meshes: Sequence[SceneMeshLike] | None = None,
         assets: RunAssets | None = None,
+        physics: bool | None = None,
     ) -> None:
         # what the run draws from: its own artifacts root's (default: the repository's)
         self.assets = assets if assets is not None else Artifacts().run_assets(sim)
@@ -214,13 +246,18 @@ class World:
         self.body_to_object: dict[int, str] = {}
         self.object_to_body: dict[str, int] = {}
         self.structure_bodies: dict[int, str] = {}  # floors and walls: body id -> room/wall id
-        self.client = p.connect(p.DIRECT)
+        self.physics = sim.renderer != "raster" if physics is None else physics
+        self.client = p.connect(p.DIRECT) if self.physics else -1
+        self._closed = False
+        self._n_bodies = 0
         self._n_files = 0
         # pybullet only needs visual shapes when it renders the frames itself
         self._visuals = sim.renderer != "raster"
         try:
-            p.setPhysicsEngineParameter(enableFileCaching=0, physicsClientId=self.client)
-            self.renderer = pick_renderer(sim.renderer, self.client)
+            self.renderer = -1
+            if self.physics:
+                p.setPhysicsEngineParameter(enableFileCaching=0, physicsClientId=self.client)
+                self.renderer = pick_renderer(sim.renderer, self.client)
             with tempfile.TemporaryDirectory(prefix="divscene-world-") as tmp:
                 self._tmp = tmp
                 for scene_mesh in sorted(self.meshes, key=lambda m: KIND_ORDER.get(m.kind, 3)):
@@ -245,11 +282,12 @@ class World:
                 raise WorldError(f"{where}: no such object in the house")
             if scene_mesh.id in self.object_to_body:
                 raise WorldError(f"{where}: a second mesh for the same object")
-            body = self._body(scene_mesh.mesh, self._box_collider(obj), where)
+            body = self._body(scene_mesh.mesh, lambda: self._box_collider(obj), where)
             self.body_to_object[body] = obj.id
             self.object_to_body[obj.id] = body
         elif scene_mesh.kind in ("floor", "wall"):
-            body = self._body(scene_mesh.mesh, self._mesh_collider(scene_mesh.mesh), where)
+            body = self._body(scene_mesh.mesh, lambda: self._mesh_collider(scene_mesh.mesh),
+                              where)
             self.structure_bodies[body] = scene_mesh.id
         else:
             raise WorldError(f"{where}: kind must be floor, wall or object")
@@ -286,7 +324,11 @@ class World:
             raise WorldError(f"{where}: pybullet refused a visual shape")
         return shape
 
-    def _body(self, mesh: trimesh.Trimesh, collider: int, where: str) -> int:
+    def _body(self, mesh: trimesh.Trimesh, make_collider: Callable[[], int], where: str) -> int:
+        if not self.physics:  # pybullet's ids: 0, 1, 2, ... in the order bodies are made
+            self._n_bodies += 1
+            return self._n_bodies - 1
+        collider = make_collider()
         if collider < 0:
             raise WorldError(f"{where}: pybullet refused the collision shape")
         if not self._visuals:
@@ -315,9 +357,10 @@ class World:
 
     @property
     def closed(self) -> bool:
-        return self.client < 0
+        return self._closed
 
     def close(self) -> None:
+        self._closed = True
         if self.client >= 0:
             p.disconnect(physicsClientId=self.client)
             self.client = -1
