@@ -5,8 +5,8 @@ physical scene (`World(physics=True)`; the raster renderer needs none). Floors a
 static bodies whose visual and collision shapes are their meshes (walls keep their door and
 window holes); every object is one static body whose visual shapes are its mesh, one shape per
 colour, and whose collision shape is its bounding box, the same box the reachable grid uses as
-its footprint. `body_to_object` maps a
-body id (what a segmentation mask holds) to the object id.
+its footprint. `body_to_object` maps a body id (what a segmentation mask holds) to the object
+id.
 
 Visual shapes go through temporary OBJ files, not `createVisualShape(vertices=...)`: the EGL
 plugin cannot draw vertex-array meshes (it segfaults on them), and the files build faster
