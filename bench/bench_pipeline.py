@@ -56,6 +56,9 @@ RESULTS = Path(__file__).parent / "results" / "pipeline.json"
 # dvc.yaml's order; describe and assets are measured at full scale, not on the sample
 FULL_SCALE_STAGES = ("describe", "assets")
 SAMPLE_STAGES = ("layout", "grid", "episodes", "instruct", "postprocess", "eval", "publish")
+# Stages that warm per-process caches over their first houses (each library model is loaded,
+# measured and prepared once per process): fitted through a larger sample (--large-houses).
+LARGE_STAGES = ("layout", "grid", "episodes")
 POOLED = {"layout", "grid", "episodes", "eval"}  # stages whose per-house work uses the pool
 # keys the full profile is meant to change; any other difference from params.yaml is reported
 FULL_SCALE_KEYS = {"describe.n_houses", "layout.split.test_scene_types",
@@ -312,16 +315,29 @@ def projected_seconds(fixed_cpu: float, per_item_cpu: float, items: int, workers
     return (fixed_cpu + per_item_cpu * items) / workers
 
 
+def fit_pair(stage: str, sample: PipelineRun, small: PipelineRun | None,
+             large: PipelineRun | None) -> tuple[StageRun, StageRun | None]:
+    """(the larger run, the smaller run) a stage's fit goes through: the large sample and the
+    sample where the large one ran the stage, else the sample and the small one."""
+    run = sample.stage(stage)
+    if large is not None and large.get(stage) is not None:
+        return large.stage(stage), run
+    return run, small.get(stage) if small else None
+
+
 def projection(at_full_scale: list[StageRun], sample: PipelineRun, full: Params,
-               small: PipelineRun | None = None, startup: dict[str, float] | None = None
-               ) -> dict:
+               small: PipelineRun | None = None, startup: dict[str, float] | None = None,
+               large: PipelineRun | None = None) -> dict:
     """Each stage's projected full-scale seconds (see `fit` and `projected_seconds`); the
-    `at_full_scale` runs (describe, assets) count as measured."""
+    `at_full_scale` runs (describe, assets) count as measured. `large`: a larger sample of
+    the stages whose per-process caches (library models, match tables, textures) make a small
+    sample's per-house cost too high (LARGE_STAGES); their fit goes through it and the sample."""
     items = full_scale_items(full, sample)
     rows = []
-    for run in [*at_full_scale, *sample.stages]:
-        fixed, per_item, how = fit(run, small.get(run.stage) if small else None,
-                                   (startup or {}).get(run.stage, 0.0))
+    pairs = [(run, None) for run in at_full_scale]
+    pairs += [fit_pair(run.stage, sample, small, large) for run in sample.stages]
+    for run, smaller in pairs:
+        fixed, per_item, how = fit(run, smaller, (startup or {}).get(run.stage, 0.0))
         n = items[run.stage]
         if n is None:
             n = run.items[run.unit]
@@ -364,6 +380,8 @@ def main() -> int:
     parser.add_argument("--houses", type=int, default=24)
     parser.add_argument("--small-houses", type=int, default=8,
                         help="the second sample size, for each stage's fixed cost")
+    parser.add_argument("--large-houses", type=int, default=72,
+                        help="the larger sample of LARGE_STAGES (0: none)")
     parser.add_argument("--workers", type=int, default=0, help="0: all cores")
     args = parser.parse_args()
     full = full_profile()
@@ -374,13 +392,17 @@ def main() -> int:
                             args.workers)
         small = run_sample(full, full_root, work / "small" / "artifacts", args.small_houses,
                            args.workers, spread=args.houses)
+        large = (run_sample(full, full_root, work / "large" / "artifacts", args.large_houses,
+                            args.workers, stages=LARGE_STAGES) if args.large_houses else None)
         startup = {stage: startup_cpu(stage) for stage in SAMPLE_STAGES}
     result = {
         "houses": args.houses,
         "small_houses": args.small_houses,
         "stages": [s.as_dict() for s in at_full_scale] + [s.as_dict() for s in sample.stages],
         "small_stages": [s.as_dict() for s in small.stages],
-        "projection": projection(at_full_scale, sample, full, small, startup),
+        "large_houses": args.large_houses,
+        "large_stages": [s.as_dict() for s in large.stages] if large else [],
+        "projection": projection(at_full_scale, sample, full, small, startup, large),
         "profile_drift": profile_drift(full, load_params()),
     }
     RESULTS.parent.mkdir(parents=True, exist_ok=True)

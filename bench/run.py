@@ -11,12 +11,14 @@ ratios, in one run.
 3. The pipeline on the sample's first `--small-houses` houses (all cores): the second point of each
    stage's fixed + per-item fit the projection uses, and the memory-flatness check (every
    stage's peak memory at both sample sizes; the episodes stage is the heaviest).
+3b. layout, grid and episodes on `--large-houses` houses: the other point of their fit (they
+   prepare each library model once per process, which a small sample pays per house).
 4. The episodes stage on the other renderer (if `sim.renderer` offers `raster`), same sample.
 5. The ROUGE-L filter against the plain rouge-score loop (bench/bench_rouge.py), the planner
    against a plain BFS on the same graph (bench/bench_planner.py), and TinyRenderer against
    the rasteriser on a few sample houses (bench/bench_renderers.py, if present).
 
-    .venv/bin/python -m bench.run [--houses 24] [--small-houses 8]
+    .venv/bin/python -m bench.run [--houses 24] [--small-houses 8] [--large-houses 72]
 
 Prints rich tables and writes bench/results/bench.json and bench/results/bench.md (the table
 README carries). Timings on a shared machine are noisy: ratios are measured in the same run.
@@ -39,6 +41,7 @@ from rich.table import Table
 
 from bench import bench_planner, bench_rouge
 from bench.bench_pipeline import (
+    LARGE_STAGES,
     SAMPLE_STAGES,
     PipelineRun,
     StageRun,
@@ -75,12 +78,14 @@ def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--houses", type=int, default=24)
     parser.add_argument("--small-houses", type=int, default=8)
+    parser.add_argument("--large-houses", type=int, default=72,
+                        help="the larger sample of layout, grid and episodes (0: none)")
     args = parser.parse_args()
     if not 4 <= args.small_houses < args.houses:  # 4: the split's cap leaves an eval house
         parser.error("need 4 <= --small-houses < --houses")
     os.environ.setdefault("DIVSCENE_NO_PROGRESS", "1")
     console = Console(width=None if sys.stdout.isatty() else 150)
-    result = run_all(args.houses, args.small_houses, console)
+    result = run_all(args.houses, args.small_houses, console, args.large_houses)
     RESULTS_DIR.mkdir(parents=True, exist_ok=True)
     (RESULTS_DIR / "bench.json").write_text(json.dumps(result, indent=2, sort_keys=True) + "\n")
     (RESULTS_DIR / "bench.md").write_text(markdown(result))
@@ -89,11 +94,12 @@ def main() -> int:
     return 0 if result["workers_comparison"]["outputs"]["identical"] else 1
 
 
-def run_all(houses: int, small_houses: int, console: Console) -> dict:
+def run_all(houses: int, small_houses: int, console: Console, large_houses: int = 0) -> dict:
     started = time.perf_counter()
     load_before = os.getloadavg()
     full = full_profile()
     result: dict = {"machine": machine_info(), "houses": houses, "small_houses": small_houses,
+                    "large_houses": large_houses,
                     "full_scale_counts": full_scale_counts(full),
                     "profile_drift": profile_drift(full, load_params())}
     with tempfile.TemporaryDirectory(prefix="divscene-bench-") as tmp:
@@ -109,9 +115,15 @@ def run_all(houses: int, small_houses: int, console: Console) -> dict:
         result["stages"] = ([s.as_dict() for s in at_full_scale]
                             + [s.as_dict() for s in fast.stages])
         result["small_stages"] = [s.as_dict() for s in small.stages]
+        large = None
+        if large_houses:
+            console.print(f"{', '.join(LARGE_STAGES)} on {large_houses} houses ...")
+            large = run_sample(full, full_root, work / "large" / "artifacts", large_houses, 0,
+                               stages=LARGE_STAGES)
+            result["large_stages"] = [s.as_dict() for s in large.stages]
         startup = {stage: startup_cpu(stage) for stage in SAMPLE_STAGES}
         result["startup_cpu_s"] = {k: round(v, 2) for k, v in startup.items()}
-        result["projection"] = projection(at_full_scale, fast, full, small, startup)
+        result["projection"] = projection(at_full_scale, fast, full, small, startup, large)
         result["workers_comparison"] = workers_comparison(fast, slow)
         result["memory"] = memory_flatness(small, fast)
         console.print("episodes on the other renderer ...")
@@ -411,8 +423,11 @@ def markdown(result: dict) -> str:
              "full scale), each in its own process, and the projected wall time of the "
              "full-scale profile "
              f"(same workers, no other load: each stage's CPU time fitted as fixed + per item "
-             f"through this sample and one of {result['small_houses']} houses, evaluated at "
-             f"the full-scale items and spread over the workers):",
+             f"through this sample and one of {result['small_houses']} houses"
+             + (f"; {', '.join(LARGE_STAGES)}, whose per-process caches of the library models "
+                f"warm over the first houses, through this sample and one of "
+                f"{result['large_houses']} houses" if result.get("large_houses") else "")
+             + ", evaluated at the full-scale items and spread over the workers):",
              ""]
     lines += _md_table(STAGE_HEADER, stage_rows(result))
     lines += ["", "Side by side, measured in the same run:", ""]
