@@ -278,6 +278,23 @@ def _category(clip: np.ndarray, t: int) -> int:
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
+def facing_triangles(chunk_start: np.ndarray, chunk_size: np.ndarray, chunks: np.ndarray,
+                     normals: np.ndarray, offsets: np.ndarray, eye: np.ndarray,
+                     out: np.ndarray) -> int:
+    """The triangles of the chunks `chunks` (in order) whose plane faces the eye, normal . eye
+    > offset (summed in index order, as raster.dot sums), written to out; returns how many."""
+    n = 0
+    ex, ey, ez = eye[0], eye[1], eye[2]
+    for k in chunks:
+        first = chunk_start[k]
+        for t in range(first, first + chunk_size[k]):
+            if normals[t, 0] * ex + normals[t, 1] * ey + normals[t, 2] * ez > offsets[t]:
+                out[n] = t
+                n += 1
+    return n
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
 def clip_and_project(corners: np.ndarray, source: np.ndarray, mvp: np.ndarray, width: int,
                      height: int, min_area: float, sx: np.ndarray, sy: np.ndarray,
                      index: np.ndarray) -> tuple[int, bool]:

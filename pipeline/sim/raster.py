@@ -35,6 +35,7 @@ from pipeline.sim.coords import to_pybullet_faces
 from pipeline.sim.kernels import (
     clip_and_project,
     draw_triangles,
+    facing_triangles,
     mark_textured_faces,
     shade_faces,
     shade_outside,
@@ -429,6 +430,7 @@ class Rasterizer:
             raise WorldError(f"house {world.house.house_id}: {self.scene.n} triangles, the "
                              f"raster renderer takes fewer than {1 << INDEX_BITS}")
         self._zbuffer = np.empty(self.width * self.height, dtype=np.int64)
+        self._facing = np.empty(self.scene.n, dtype=np.int64)  # a frame's facing triangles
         # every output pixel's sample point in ndc (row 0 is the top: screen row H - 1)
         cols, rows = np.meshgrid(np.arange(self.width), np.arange(self.height))
         self._ndc_x = (2.0 * cols / self.width - 1.0).reshape(-1).astype(np.float32)
@@ -567,18 +569,12 @@ class Rasterizer:
         planes = np.stack([mvp[3] + mvp[0], mvp[3] - mvp[0], mvp[3] + mvp[1],
                            mvp[3] - mvp[1], mvp[3] + mvp[2], mvp[3] - mvp[2]])
         planes /= np.linalg.norm(planes[:, :3], axis=1, keepdims=True)
-        if only is None:
-            dist = dot(s.chunk_centre, planes[:, :3].T) + planes[:, 3]
-            chunks = np.all(dist >= -s.chunk_radius[:, None], axis=1)
-            idx = np.flatnonzero(np.repeat(chunks, s.chunk_size))
-        else:
-            dist = dot(s.chunk_centre[only], planes[:, :3].T) + planes[:, 3]
-            inside = np.all(dist >= -s.chunk_radius[only][:, None], axis=1)
-            kept = [k for k, keep in zip(only, inside, strict=True) if keep]
-            idx = np.concatenate([np.arange(s.chunk_start[k], s.chunk_start[k] + s.chunk_size[k])
-                                  for k in kept] or [np.zeros(0, dtype=np.int64)])
-        facing = dot(s.normals[idx], camera.eye) > s.offsets[idx]
-        return idx[facing]
+        chunks = np.arange(len(s.chunk_start)) if only is None else np.asarray(only, np.int64)
+        dist = dot(s.chunk_centre[chunks], planes[:, :3].T) + planes[:, 3]
+        chunks = chunks[np.all(dist >= -s.chunk_radius[chunks][:, None], axis=1)]
+        n = facing_triangles(s.chunk_start, s.chunk_size, chunks, s.normals, s.offsets,
+                             np.ascontiguousarray(camera.eye, dtype=np.float64), self._facing)
+        return self._facing[:n]
 
     def _resolve(self, camera: FrameCamera, only: list[int] | None = None) -> np.ndarray:
         """The winning triangle per output pixel (scene.n where nothing is drawn); of the
