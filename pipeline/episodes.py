@@ -44,6 +44,7 @@ from pipeline.planning import (
     heading_towards,
     plan_explained_path,
 )
+from pipeline.png import encode_png
 from pipeline.seeding import item_rng
 from pipeline.sim import Agent, Camera, Frame, World, WorldError
 from pipeline.sim.shading import colour_stats
@@ -56,14 +57,6 @@ from schemas.vocab import action_table
 
 STAGE = "episodes"
 IMAGE_EXTENSIONS = {"png": "png", "jpeg": "jpg"}
-# PNG: zlib level 1 and no row filter, fixed so bytes do not follow OpenCV's defaults. On the
-# textured frames (nearest texels repeat along rows, texture noise defeats the predictors) no
-# filter is both the fastest and the smallest: 2.4 ms and 82 KiB a frame against 6.1 ms and
-# 100 KiB with level 3 and the adaptive filters (bench/bench_renderers.py, "png"). Lossless.
-PNG_COMPRESSION = 1
-PNG_FILTER = cv2.IMWRITE_PNG_FILTER_NONE
-
-
 class EpisodeError(ValueError):
     """The inputs of the episodes stage do not fit together; the message names the house."""
 
@@ -302,15 +295,14 @@ def sample_start_cell(starts: np.ndarray, rng: np.random.Generator) -> tuple[int
 
 
 def encode_frame(rgb: np.ndarray, image_format: str, jpeg_quality: int) -> bytes:
-    """An RGB frame as PNG or JPEG bytes (OpenCV; the same frame always gives the same bytes)."""
-    bgr = cv2.cvtColor(rgb, cv2.COLOR_RGB2BGR)
+    """An RGB frame as PNG (pipeline/png.py: libdeflate, no row filter) or JPEG (OpenCV) bytes;
+    the same frame always gives the same bytes."""
     if image_format == "png":
-        ok, data = cv2.imencode(".png", bgr, [cv2.IMWRITE_PNG_COMPRESSION, PNG_COMPRESSION,
-                                              cv2.IMWRITE_PNG_FILTER, PNG_FILTER])
-    elif image_format == "jpeg":
-        ok, data = cv2.imencode(".jpg", bgr, [cv2.IMWRITE_JPEG_QUALITY, jpeg_quality])
-    else:
+        return encode_png(rgb)
+    if image_format != "jpeg":
         raise ValueError(f"episodes.image_format: must be png or jpeg, got {image_format!r}")
+    ok, data = cv2.imencode(".jpg", cv2.cvtColor(rgb, cv2.COLOR_RGB2BGR),
+                            [cv2.IMWRITE_JPEG_QUALITY, jpeg_quality])
     if not ok:
         raise RuntimeError(f"cv2.imencode failed for a {rgb.shape} frame as {image_format}")
     return data.tobytes()
