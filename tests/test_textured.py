@@ -216,3 +216,19 @@ def test_the_compiled_outside_is_the_numpy_outside(house, catalogue_dir):
             assert np.array_equal(rgb.reshape(-1, 3)[bg], expected), pose
             compared += len(bg)
         assert compared > 1000
+
+
+def test_face_coefficients_kernel_equals_its_numpy_reference(house, catalogue_dir):
+    from pipeline.sim.raster import FrameCamera
+
+    textured, _ = sims(catalogue_dir)
+    with World(house, textured) as world:
+        camera = Camera(world)
+        raster = camera._raster
+        faces = np.arange(raster.scene.n, dtype=np.int64)
+        for pose in POSES[::3]:
+            frame_camera = FrameCamera.from_pybullet(camera.view_matrix(pose), camera.projection)
+            raster._coef[:] = np.nan
+            raster._face_coefficients(frame_camera, faces)
+            expected = raster._face_coefficients_reference(frame_camera, faces)
+            assert np.array_equal(raster._coef[:-1], expected), pose

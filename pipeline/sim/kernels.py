@@ -108,6 +108,29 @@ def mark_textured_faces(winner: np.ndarray, texture: np.ndarray, shown: np.ndarr
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
+def face_coefficients(faces: np.ndarray, uv: np.ndarray, normals: np.ndarray,
+                      offsets: np.ndarray, density: np.ndarray, eye: np.ndarray, r: np.ndarray,
+                      fx: float, fy: float, pixel_angle: float, coef: np.ndarray) -> None:
+    """coef[f] for the faces f: (A_u, A_v, the u and v rays' ndc coefficients (3 each), the
+    plane's distance from the eye, footprint scale), in float64 summed in index order as
+    Rasterizer._face_coefficients' numpy reference does, stored as float32."""
+    for i in range(faces.shape[0]):
+        f = faces[i]
+        for row in range(2):
+            m0, m1, m2, m3 = uv[f, row, 0], uv[f, row, 1], uv[f, row, 2], uv[f, row, 3]
+            coef[f, row] = m0 * eye[0] + m1 * eye[1] + m2 * eye[2] + m3
+            q0 = m0 * r[0, 0] + m1 * r[0, 1] + m2 * r[0, 2]
+            q1 = m0 * r[1, 0] + m1 * r[1, 1] + m2 * r[1, 2]
+            q2 = m0 * r[2, 0] + m1 * r[2, 1] + m2 * r[2, 2]
+            coef[f, 2 + 3 * row] = q0 / fx
+            coef[f, 3 + 3 * row] = q1 / fy
+            coef[f, 4 + 3 * row] = -q2
+        coef[f, 8] = (normals[f, 0] * eye[0] + normals[f, 1] * eye[1] + normals[f, 2] * eye[2]
+                      - offsets[f])
+        coef[f, 9] = density[f] * pixel_angle
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
 def shade_faces(winner: np.ndarray, depth: np.ndarray, background: int, texture: np.ndarray,
                 coef: np.ndarray, lit: np.ndarray, ndc_x: np.ndarray, ndc_y: np.ndarray,
                 e_len: np.ndarray, height_x: np.float32, height_y: np.float32,

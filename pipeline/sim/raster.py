@@ -35,6 +35,7 @@ from pipeline.sim.coords import to_pybullet_faces
 from pipeline.sim.kernels import (
     clip_and_project,
     draw_triangles,
+    face_coefficients,
     facing_triangles,
     mark_textured_faces,
     shade_faces,
@@ -526,9 +527,18 @@ class Rasterizer:
                          - np.float32(r[2, j]) for j in range(3)], axis=1)
 
     def _face_coefficients(self, camera: FrameCamera, idx: np.ndarray) -> None:
-        """Rows of `_coef` for the faces `idx` (those shown in this frame): (A_u, A_v, the u
-        and v rays' ndc coefficients (3 each), the plane's distance from the eye, footprint
-        scale)."""
+        """Rows of `_coef` for the faces `idx` (those shown in this frame), by
+        `kernels.face_coefficients`; `_face_coefficients_reference` is its numpy twin."""
+        s, surf = self.scene, self.scene.surfaces
+        face_coefficients(idx, surf.uv, s.normals, s.offsets, surf.density,
+                          np.ascontiguousarray(camera.eye, dtype=np.float64),
+                          np.ascontiguousarray(camera.view[:3, :3]),
+                          float(camera.projection[0, 0]), float(camera.projection[1, 1]),
+                          float(self._pixel_angle(camera)), self._coef)
+
+    def _face_coefficients_reference(self, camera: FrameCamera, idx: np.ndarray) -> np.ndarray:
+        """The rows of `_coef` for the faces `idx`: (A_u, A_v, the u and v rays' ndc
+        coefficients (3 each), the plane's distance from the eye, footprint scale)."""
         s, surf = self.scene, self.scene.surfaces
         m = surf.uv[idx]  # (k, 2, 4)
         r = camera.view[:3, :3]
@@ -546,7 +556,7 @@ class Rasterizer:
         n = s.normals[idx]
         out[:, 8] = n[:, 0] * eye[0] + n[:, 1] * eye[1] + n[:, 2] * eye[2] - s.offsets[idx]
         out[:, 9] = surf.density[idx] * self._pixel_angle(camera)
-        self._coef[idx] = out
+        return out.astype(np.float32)
 
     def silhouette(self, view: Sequence[float], projection: Sequence[float],
                    body: int) -> np.ndarray:
