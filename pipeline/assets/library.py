@@ -53,7 +53,12 @@ def load_textures(assets_dir: Path | str) -> list[TextureRecord]:
 def load_model(assets_dir: Path | str, asset_id: str) -> trimesh.Trimesh:
     """The model as one textured mesh. Cached per process: treat it as read-only (copy it
     before transforming it)."""
-    return _model(str((Path(assets_dir) / "models" / f"{asset_id}.glb").resolve()))
+    return _model(_model_path(str(assets_dir), asset_id))
+
+
+@functools.lru_cache(maxsize=8192)
+def _model_path(assets_dir: str, asset_id: str) -> str:  # resolve() stats every component
+    return str((Path(assets_dir) / "models" / f"{asset_id}.glb").resolve())
 
 
 @functools.lru_cache(maxsize=2048)

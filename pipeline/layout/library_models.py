@@ -297,13 +297,26 @@ def turned(mesh: trimesh.Trimesh, axes: str | None) -> trimesh.Trimesh:
 
 def fitted_mesh(mesh: trimesh.Trimesh, size: tuple[float, float, float]) -> trimesh.Trimesh:
     """A copy of the model scaled per side to exactly `size` (w, h, d), bottom centre at the
-    origin; textures and colours as loaded."""
-    out = mesh.copy()
-    lo, hi = out.bounds
+    origin; textures and colours as loaded (a texture's image is shared, not copied: treat it
+    as read-only)."""
+    lo, hi = mesh.bounds
     extent = np.maximum(hi - lo, 1e-9)
-    out.apply_translation([-(lo[0] + hi[0]) / 2, -lo[1], -(lo[2] + hi[2]) / 2])
-    out.apply_transform(np.diag([*(np.asarray(size, float) / extent), 1.0]))
-    return out
+    shift = np.array([-(lo[0] + hi[0]) / 2, -lo[1], -(lo[2] + hi[2]) / 2])
+    scale = np.asarray(size, float) / extent
+    # the sums apply_translation and apply_transform(diag(scale)) compute (their products with
+    # 0 and 1 add nothing; + 0.0 gives their +0 for -0), without copying the texture
+    vertices = ((np.asarray(mesh.vertices) + shift) + 0.0) * scale + 0.0
+    return trimesh.Trimesh(vertices=vertices, faces=np.array(mesh.faces), visual=_visual_of(mesh),
+                           metadata=dict(mesh.metadata), process=False)
+
+
+def _visual_of(mesh: trimesh.Trimesh):
+    """A copy of the mesh's visual sharing its texture image (uv and colours copied)."""
+    visual = mesh.visual
+    if visual.kind == "texture":
+        uv = None if visual.uv is None else np.array(visual.uv)
+        return trimesh.visual.TextureVisuals(uv=uv, material=visual.material)
+    return visual.copy()
 
 
 def _vertical_hits(tri: np.ndarray, px: np.ndarray, pz: np.ndarray

@@ -552,7 +552,7 @@ def object_mesh(obj: HouseObject, assets_dir: str | Path | None = None) -> trime
     if obj.asset_id:
         model = turned(_library(obj, assets_dir).load(obj.asset_id), obj.asset_axes)
         mesh = fitted_mesh(model, size)
-        if name_states_colour(obj.name, obj.material, load_catalogue().modifiers.colors):
+        if _states_colour(obj.name, obj.material):
             mesh = tinted(mesh, obj.rgb)  # "oak trunk": the name says it, the model shows it
         else:  # its faces' colours are the model's whatever its size and pose
             root = Path(assets_dir) if assets_dir is not None else DEFAULT_ASSETS_DIR
@@ -560,6 +560,11 @@ def object_mesh(obj: HouseObject, assets_dir: str | Path | None = None) -> trime
     else:
         mesh = local_mesh(obj.shape, size, obj.rgb, wall=obj.support == "wall")
     return mesh.apply_transform(object_transform(obj))
+
+
+@functools.lru_cache(maxsize=65536)
+def _states_colour(name: str, material: str) -> bool:
+    return name_states_colour(name, material, load_catalogue().modifiers.colors)
 
 
 def _library(obj: HouseObject, assets_dir: str | Path | None) -> ModelLibrary:
