@@ -223,3 +223,31 @@ def test_never_facing_cuts_undersides_below_and_tops_above_the_eye():
 
 def test_params_take_the_raster_renderer():
     assert parse_params({"sim": {"renderer": "raster"}}).sim.renderer == "raster"
+
+
+def test_depth_plane_kernel_equals_its_numpy_reference():
+    import pybullet as p
+
+    from pipeline.sim.kernels import depth_planes
+    from pipeline.sim.raster import DEPTH_SCALE, INDEX_BITS, MAX_FIXED, FrameCamera, _fixed
+
+    rng = np.random.default_rng(5)
+    normals = rng.normal(size=(500, 3))
+    normals /= np.linalg.norm(normals, axis=1, keepdims=True)
+    offsets = rng.uniform(-5, 5, 500)
+    sim = SimParams()
+    camera = Camera.__new__(Camera)  # only its matrices: no world needed
+    camera.world = type("W", (), {"sim": sim})()
+    for pose in (Pose(x=1.3, z=2.2, rotation=0), Pose(x=-4.0, z=0.7, rotation=270)):
+        projection = p.computeProjectionMatrixFOV(sim.fov_deg, 1.0, 0.05, 30.0)
+        fc = FrameCamera.from_pybullet(camera.view_matrix(pose), projection)
+        index = np.arange(500, dtype=np.int64)
+        plane = fc.inverse_depth_planes(normals, offsets, 300, 300)
+        step, b, c = np.empty(500, dtype=np.int64), np.empty(500), np.empty(500)
+        depth_planes(index, normals, offsets, np.ascontiguousarray(fc.view[:3, :3]),
+                     np.ascontiguousarray(fc.view[:3, 3]), float(fc.projection[0, 0]),
+                     float(fc.projection[1, 1]), 300, 300, DEPTH_SCALE, MAX_FIXED, INDEX_BITS,
+                     step, b, c)
+        with np.errstate(over="ignore"):
+            assert np.array_equal(step, _fixed(plane[:, 0]) << INDEX_BITS)
+        assert np.array_equal(b, plane[:, 1]) and np.array_equal(c, plane[:, 2])

@@ -190,6 +190,27 @@ def _fixed(value: float, depth_scale: float, limit: float) -> np.int64:
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
+def depth_planes(index: np.ndarray, normals: np.ndarray, offsets: np.ndarray,
+                 rotation: np.ndarray, shift: np.ndarray, fx: float, fy: float, width: int,
+                 height: int, depth_scale: float, limit: float, index_bits: int,
+                 step: np.ndarray, plane_b: np.ndarray, plane_c: np.ndarray) -> None:
+    """FrameCamera.inverse_depth_planes of the faces `index` (1/w = a x + b y + c on the
+    screen), with a as draw_triangles' per-column key step (_fixed(a) << index_bits): the same
+    sums in the same order as the numpy reference."""
+    for i in range(index.shape[0]):
+        t = index[i]
+        n0, n1, n2 = normals[t, 0], normals[t, 1], normals[t, 2]
+        e0 = n0 * rotation[0, 0] + n1 * rotation[0, 1] + n2 * rotation[0, 2]
+        e1 = n0 * rotation[1, 0] + n1 * rotation[1, 1] + n2 * rotation[1, 2]
+        e2 = n0 * rotation[2, 0] + n1 * rotation[2, 1] + n2 * rotation[2, 2]
+        d = offsets[t] + (e0 * shift[0] + e1 * shift[1] + e2 * shift[2])
+        a = 2.0 * e0 / (fx * width * d)
+        plane_b[i] = 2.0 * e1 / (fy * height * d)
+        plane_c[i] = -(e0 / fx + e1 / fy + e2) / d
+        step[i] = _fixed(a, depth_scale, limit) << index_bits
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
 def draw_triangles(sx: np.ndarray, sy: np.ndarray, step: np.ndarray, plane_b: np.ndarray,
                    plane_c: np.ndarray, index: np.ndarray, width: int, height: int,
                    far_key: np.int64, depth_scale: float, limit: float, index_bits: int,

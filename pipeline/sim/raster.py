@@ -34,6 +34,7 @@ import numpy as np
 from pipeline.sim.coords import to_pybullet_faces
 from pipeline.sim.kernels import (
     clip_and_project,
+    depth_planes,
     draw_triangles,
     face_coefficients,
     facing_triangles,
@@ -610,14 +611,15 @@ class Rasterizer:
             return
         sx, sy, idx = sx[:n], sy[:n], kept[:n]
         s = self.scene
-        plane = camera.inverse_depth_planes(s.normals[idx], s.offsets[idx], w, h)
+        step, plane_b, plane_c = np.empty(n, dtype=np.int64), np.empty(n), np.empty(n)
+        depth_planes(idx, s.normals, s.offsets, np.ascontiguousarray(camera.view[:3, :3]),
+                     np.ascontiguousarray(camera.view[:3, 3]), float(camera.projection[0, 0]),
+                     float(camera.projection[1, 1]), w, h, DEPTH_SCALE, MAX_FIXED, INDEX_BITS,
+                     step, plane_b, plane_c)
         far_key = np.iinfo(np.int64).min
         if beyond_far:  # TinyRenderer drops fragments beyond far
             far_key = int(_fixed(np.array([1.0 / camera.far]))[0]) << INDEX_BITS
-        with np.errstate(over="ignore"):
-            step = _fixed(plane[:, 0]) << INDEX_BITS
-        draw_triangles(sx, sy, step, np.ascontiguousarray(plane[:, 1]),
-                       np.ascontiguousarray(plane[:, 2]), idx, w, h, np.int64(far_key),
+        draw_triangles(sx, sy, step, plane_b, plane_c, idx, w, h, np.int64(far_key),
                        DEPTH_SCALE, MAX_FIXED, INDEX_BITS, zbuf)
 
 
