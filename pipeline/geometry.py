@@ -27,3 +27,14 @@ def object_footprint(obj: HouseObject) -> Polygon:
     corners = [centre + sx * hx * right + sz * hz * front for sx, sz in
                ((-1, -1), (1, -1), (1, 1), (-1, 1))]
     return Polygon(corners)
+
+
+def affine(points: np.ndarray, matrix: np.ndarray) -> np.ndarray:
+    """(n, 3) points under a 4x4 affine matrix: each coordinate's products summed in index
+    order, then the translation (no BLAS, which picks per CPU how to sum)."""
+    p = np.asarray(points, dtype=np.float64)
+    m = np.asarray(matrix, dtype=np.float64)
+    out = np.empty_like(p)
+    for j in range(3):
+        out[:, j] = p[:, 0] * m[j, 0] + p[:, 1] * m[j, 1] + p[:, 2] * m[j, 2] + m[j, 3]
+    return out

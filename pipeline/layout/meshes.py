@@ -20,6 +20,7 @@ from pathlib import Path
 import numpy as np
 import trimesh
 
+from pipeline.geometry import affine
 from pipeline.layout.catalogue import load_catalogue
 from pipeline.layout.library_models import (
     DEFAULT_ASSETS_DIR,
@@ -559,7 +560,8 @@ def object_mesh(obj: HouseObject, assets_dir: str | Path | None = None) -> trime
             mesh.metadata[LOOK_KEY] = (str(root), obj.asset_id, obj.asset_axes)
     else:
         mesh = local_mesh(obj.shape, size, obj.rgb, wall=obj.support == "wall")
-    return mesh.apply_transform(object_transform(obj))
+    mesh.vertices = affine(mesh.vertices, object_transform(obj))  # a rotation: no flip
+    return mesh
 
 
 @functools.lru_cache(maxsize=65536)
