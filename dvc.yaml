@@ -299,6 +299,7 @@ stages:
     params:
       - instruct
       - sim.step_m
+    # The samples hold no frames: their images refer to artifacts/episodes/steps by path.
     outs:
       - artifacts/instruct/samples.parquet:
           persist: true
@@ -330,6 +331,7 @@ stages:
     params:
       - seed
       - postprocess
+    # The samples pass their frame references through (no frames here either).
     outs:
       - artifacts/postprocess/samples.parquet:
           persist: true
@@ -429,6 +431,7 @@ stages:
       - pipeline/io.py
       - schemas/base.py
       - pipeline/publish
+      - pipeline/frames.py
       - pipeline/pictures  # a top-down plan when layout wrote no picture
       - pipeline/layout
       - pipeline/assets/library.py
@@ -472,7 +475,7 @@ stages:
       - artifacts/houses/metrics.json
       - artifacts/grid/metrics.json
       - artifacts/episodes/episodes.parquet
-      - artifacts/episodes/steps
+      - artifacts/episodes/steps  # the steps config, and the frames sft and sft_full embed
       - artifacts/episodes/pictures
       - artifacts/episodes/metrics.json
       - artifacts/instruct/samples.parquet

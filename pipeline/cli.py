@@ -190,7 +190,7 @@ def export_llava(
     samples = (root.postprocess if postprocessed else root.instruct) / "samples.parquet"
     with one_line_errors("export llava"):
         try:
-            report = _export(samples, dest)
+            report = _export(samples, root.episodes / "steps", dest)
         except ExportError as exc:
             typer.echo(f"export llava: {exc}", err=True)
             raise typer.Exit(2) from None

@@ -105,7 +105,15 @@ def arrow_schema(model: type[Record]) -> pa.Schema:
 
 
 class Image(Part):
-    """An encoded image in the Hugging Face `Image` layout: a struct of bytes and path."""
+    """An encoded image in the Hugging Face `Image` layout: a struct of bytes and path.
+
+    With `bytes` None it is a reference: `path` names a frame stored elsewhere (a sample's
+    reference to its step's frame, see `schemas/sample.py`).
+    """
 
     bytes: builtins.bytes | None = None
     path: str | None = None
+
+    def reference(self) -> Image:
+        """The same image without its bytes: a reference by `path`."""
+        return Image(path=self.path)

@@ -1,4 +1,15 @@
-"""Instruction-tuning samples: the output of `instruct` and `postprocess`."""
+"""Instruction-tuning samples: the output of `instruct` and `postprocess`, and the rows of the
+published `sft` and `sft_full` configs.
+
+`images` holds the sample's frames in the order of its image parts. In the stages' own files
+(`artifacts/instruct/samples.parquet`, `artifacts/postprocess/samples.parquet`) every image is a
+reference to the frame of a step: `path` is that step's `image.path`
+(`"<episode_id>/<step:03d>.png"`) and `bytes` is None, so the frames are stored once, in
+`artifacts/episodes/steps`. `publish` resolves the references, streaming the steps alongside
+the samples (both in episode order), and embeds the bytes in the rows it publishes. The Arrow
+schema is the same either way (`bytes` is nullable), so the published rows keep this schema's
+name and version. `input_hash` hashes the frames' bytes, not their paths.
+"""
 
 from __future__ import annotations
 
@@ -34,5 +45,6 @@ class Sample(Record):
     scenario: str  # move | done | rotate_zero_diff | rotate_obstacle | rotate_view
     variant: str
     messages: list[Message]
-    images: list[Image]  # in the order the image parts appear in the user turn
+    images: list[Image]  # in the order of the user turn's image parts; references
+    # (path, no bytes) in the stages' files, with bytes in the published rows
     input_hash: str  # sha256 of the user text and the frames' bytes

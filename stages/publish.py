@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from pipeline.config import Params
+from pipeline.frames import FrameError
 from pipeline.parquet import RecordFileError
 from pipeline.paths import Artifacts
 from pipeline.progress import write_metrics
@@ -14,7 +15,7 @@ from stages.common import StageError, run_stage
 def run(params: Params, artifacts: Artifacts) -> dict:
     try:
         metrics = publish_dataset(params, artifacts)
-    except (RecordFileError, ShardError, PublishError) as exc:
+    except (RecordFileError, ShardError, PublishError, FrameError) as exc:
         raise StageError(str(exc)) from None
     # Outside artifacts/publish: the directory is one DVC output and a metric cannot live in it.
     return write_metrics(artifacts.root / METRICS_NAME, metrics)

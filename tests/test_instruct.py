@@ -2,12 +2,14 @@
 
 from __future__ import annotations
 
+import hashlib
+
 import numpy as np
 import pytest
 
 from pipeline.config import load_params
 from pipeline.grid import ReachableGrid
-from pipeline.instruct.build import SampleBuilder, UnexplainableStep, axis_diff
+from pipeline.instruct.build import InstructError, SampleBuilder, UnexplainableStep, axis_diff
 from schemas.base import Image
 from schemas.episode import Cell, Episode, Pose, Step
 from schemas.house import Vec3
@@ -146,9 +148,53 @@ def test_history_window_at_the_start_and_later() -> None:
 def test_images_follow_placeholder_order() -> None:
     episode, steps = make_episode((0.0, 0.0, 0), ["MoveAhead"] * 6 + ["Done"], 0)
     sample = builder().samples(episode, steps, "office", OPEN)[6]
-    assert [im.bytes for im in sample.images] == [b"frame3", b"frame4", b"frame5", b"frame6"]
+    assert [im.path for im in sample.images] == [f"ep/{k:03d}.png" for k in range(3, 7)]
     n_image_parts = sum(p.type == "image" for p in sample.messages[0].content)
     assert n_image_parts == len(sample.images)
+
+
+def test_samples_refer_to_the_steps_frames_without_their_bytes() -> None:
+    episode, steps = make_episode((0.0, 0.0, 0), ["MoveAhead"] * 6 + ["Done"], 0)
+    samples = builder().samples(episode, steps, "office", OPEN)
+    frames = {s.image.path: s.image.bytes for s in steps}
+    assert all(im.bytes is None and im.path in frames for s in samples for im in s.images)
+    # the user turn (what an agent is shown, pipeline/evaluate) keeps the bytes
+    _, shown = builder().user_turn(episode, steps, 6)
+    assert [im.bytes for im in shown] == [b"frame3", b"frame4", b"frame5", b"frame6"]
+
+
+def test_input_hash_covers_the_frames_bytes_as_before() -> None:
+    """The hash postprocess's conflict filter keys on: sha256 of the text parts in order, then
+    of each frame's sha256, taken over the bytes the references name (values pinned from the
+    code that still copied the frames into the samples)."""
+    episode, steps = make_episode((0.0, 0.0, 0), ["MoveAhead"] * 6 + ["Done"], 0)
+    samples = builder().samples(episode, steps, "office", OPEN)
+    assert samples[0].input_hash == (
+        "cb6baa7950273ff88babfd429d62e3ac85905b4a883c670af01b5a0f5721044b")
+    assert samples[6].input_hash == (
+        "fc112fd8c24b29d853e95c9de33f91387a5620cd74eaa90c3974b329843522af")
+    frames = {s.image.path: s.image.bytes for s in steps}
+    for sample in samples:
+        digest = hashlib.sha256()
+        for part in sample.messages[0].content:
+            digest.update(b"T" if part.type == "text" else b"I")
+            digest.update((part.text or "").encode())
+        for image in sample.images:
+            digest.update(hashlib.sha256(frames[image.path]).digest())
+        assert sample.input_hash == digest.hexdigest()
+    # other bytes at the same paths: another hash
+    changed = [s.model_copy(update={"image": Image(bytes=s.image.bytes + b"!",
+                                                   path=s.image.path)}) for s in steps]
+    again = builder().samples(episode, changed, "office", OPEN)
+    assert [s.input_hash for s in again] != [s.input_hash for s in samples]
+    assert [s.images for s in again] == [s.images for s in samples]
+
+
+def test_a_frame_without_a_path_cannot_be_referred_to() -> None:
+    episode, steps = make_episode((0.0, 0.0, 90), ["MoveAhead", "Done"], 90)
+    steps[1] = steps[1].model_copy(update={"image": Image(bytes=b"frame1")})
+    with pytest.raises(InstructError, match="step 1's frame has no path"):
+        builder().samples(episode, steps, "office", OPEN)
 
 
 def test_variants() -> None:

@@ -5,6 +5,7 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
+import pyarrow.parquet as pq
 import pytest
 
 from pipeline.config import Params
@@ -97,6 +98,13 @@ def test_instruct_and_postprocess_stages(tmp_path: Path) -> None:
     assert metrics["samples"] == 13 and metrics["episodes"] == 2
     samples = read_records(tmp_path / "instruct" / "samples.parquet", Sample)
     assert [s.step for s in samples[:8]] == list(range(8))
+    # no frame bytes: every image refers to its step's frame by path
+    images = pq.read_table(tmp_path / "instruct" / "samples.parquet",
+                           columns=["images"]).column("images").combine_chunks().flatten()
+    assert len(images) == sum(len(s.images) for s in samples) > 0
+    assert images.field("bytes").null_count == len(images)
+    assert all(im.path == f"ep/{s.step - k:03d}.png" for s in samples
+               for k, im in enumerate(reversed(s.images)))
     llava = json.loads((tmp_path / "instruct" / "llava.json").read_text())
     assert len(llava) == 13
     first = llava[3]
@@ -115,3 +123,6 @@ def test_instruct_and_postprocess_stages(tmp_path: Path) -> None:
     assert post["actions_after_per_split"]["train"]["MoveAhead"]["count"] == 3
     kept = read_records(tmp_path / "postprocess" / "samples.parquet", Sample)
     assert len(kept) == post["samples_after"]
+    by_id = {s.sample_id: s for s in samples}
+    assert all(s.images == by_id[s.sample_id].images for s in kept)  # references passed on
+    assert all(im.bytes is None for s in kept for im in s.images)

@@ -318,6 +318,62 @@ def test_bad_split_names_file_and_row(tmp_path: Path) -> None:
     assert not list(tmp_path.glob(".publish*"))
 
 
+def _frames(artifacts: Artifacts) -> dict[tuple[str, str], bytes]:
+    return {(s.episode_id, s.image.path): s.image.bytes
+            for s in _steps_by_key(artifacts).values()}
+
+
+def test_samples_hold_references_and_the_published_rows_the_steps_frames(published: Artifacts
+                                                                          ) -> None:
+    frames = _frames(published)
+    for config, source in [("sft", published.postprocess), ("sft_full", published.instruct)]:
+        samples = {s.sample_id: s for s in read_records(source / "samples.parquet", Sample)}
+        assert all(im.bytes is None for s in samples.values() for im in s.images)
+        rows = [r for f in shard_files(published, config) for r in pq.read_table(f).to_pylist()]
+        assert sorted(r["sample_id"] for r in rows) == sorted(samples)
+        for row in rows:
+            sample = samples[row["sample_id"]]
+            assert [im["path"] for im in row["images"]] == [im.path for im in sample.images]
+            assert [im["bytes"] for im in row["images"]] == [
+                frames[(sample.episode_id, im.path)] for im in sample.images]
+            assert row["input_hash"] == sample.input_hash
+
+
+def _rewrite_steps(artifacts: Artifacts, steps: list[Step]) -> None:
+    with ShardedRecordWriter(artifacts.episodes / "steps", Step, rows_per_shard=10,
+                             rows_per_group=5) as writer:
+        writer.write_all(steps)
+
+
+def test_a_missing_frame_stops_publish_with_one_line(tmp_path: Path) -> None:
+    artifacts = make_run(tmp_path)
+    steps = list(_steps_by_key(artifacts).values())
+    # the last step of house-000002-ep1 (its Done): steps config publishes, sft cannot
+    gone = next(k for k, s in enumerate(steps) if s.episode_id == "house-000002-ep1"
+                and s.action == "Done")
+    lost = steps.pop(gone)
+    _rewrite_steps(artifacts, steps)
+    with pytest.raises(StageError) as failure:
+        run_stage(small_params(), artifacts)
+    message = str(failure.value)
+    assert "\n" not in message
+    assert message == (f"sample house-000002-ep1-s{lost.step:03d}: frame {lost.image.path} is "
+                       f"missing in {artifacts.episodes / 'steps'} (episode house-000002-ep1)")
+    assert not artifacts.publish.exists() and not list(tmp_path.glob(".publish*"))
+
+
+def test_samples_in_another_order_than_the_steps_stop_publish(tmp_path: Path) -> None:
+    artifacts = make_run(tmp_path)
+    steps = list(_steps_by_key(artifacts).values())
+    ep0 = [s for s in steps if s.episode_id == "house-000001-ep0"]
+    ep1 = [s for s in steps if s.episode_id == "house-000001-ep1"]
+    _rewrite_steps(artifacts, ep1 + ep0 + steps[len(ep0) + len(ep1):])
+    with pytest.raises(StageError, match=r"^sample house-000001-ep1-s000: frame "
+                       r"house-000001-ep1/0\.png: .* passed episode house-000001-ep1 already "
+                       r"\(the samples are not in the steps' episode order\)$"):
+        run_stage(small_params(), artifacts)
+
+
 def test_stage_reports_missing_inputs(tmp_path: Path) -> None:
     artifacts = make_run(tmp_path)
     (artifacts.postprocess / "samples.parquet").unlink()
@@ -415,10 +471,12 @@ def test_polars_reads_the_same_rows(published: Artifacts) -> None:
     source = read_records(published.instruct / "samples.parquet", Sample)
     assert sorted(frame["sample_id"].to_list()) == sorted(s.sample_id for s in source)
     by_id = {s.sample_id: s for s in source}
+    frames = _frames(published)
     for row in frame.head(5).to_dicts():
         expected = by_id[row["sample_id"]]
         assert row["action"] == expected.action
-        assert [im["bytes"] for im in row["images"]] == [im.bytes for im in expected.images]
+        assert [im["bytes"] for im in row["images"]] == [
+            frames[(expected.episode_id, im.path)] for im in expected.images]
 
 
 def test_duckdb_sql_reads_the_same_rows(published: Artifacts) -> None:

@@ -178,14 +178,18 @@ def test_readme_commands_work_in_a_plain_shell() -> None:
 @pytest.mark.slow
 def test_export_llava_writes_every_frame_llava_json_names(tmp_path: Path) -> None:
     from pipeline.instruct.export import export_llava
-    from pipeline.parquet import write_records
+    from pipeline.parquet import ShardedRecordWriter, write_records
+    from schemas.episode import Step
     from schemas.sample import Sample
     from tests.test_instruct import OPEN, builder, make_episode
 
     episode, steps = make_episode((0.0, 0.0, 90), ["MoveAhead", "MoveAhead", "Done"], 90)
     samples = list(builder().samples(episode, steps, "office", OPEN))
     write_records(tmp_path / "samples.parquet", Sample, samples)
-    report = export_llava(tmp_path / "samples.parquet", tmp_path / "out")
+    steps_dir = tmp_path / "episodes" / "steps"
+    with ShardedRecordWriter(steps_dir, Step, rows_per_shard=2) as writer:
+        writer.write_all(steps)
+    report = export_llava(tmp_path / "samples.parquet", steps_dir, tmp_path / "out")
     records = json.loads((tmp_path / "out" / "llava.json").read_text())
     assert report.samples == len(records) == len(samples)
     frames = {s.image.path: s.image.bytes for s in steps}
@@ -197,3 +201,11 @@ def test_export_llava_writes_every_frame_llava_json_names(tmp_path: Path) -> Non
     done = _cli(["export", "llava", str(tmp_path / "file"), "--artifacts", str(tmp_path)],
                 tmp_path)
     _one_line(done, "export llava:", "not a directory")
+    # the samples' frames are the steps': one missing is one line naming sample and frame
+    write_records(tmp_path / "postprocess" / "samples.parquet", Sample, samples)
+    with ShardedRecordWriter(steps_dir, Step) as writer:
+        writer.write_all(steps[:2])
+    done = _cli(["export", "llava", str(tmp_path / "again"), "--artifacts", str(tmp_path)],
+                tmp_path)
+    _one_line(done, "export llava:", f"sample {samples[2].sample_id}: frame ep/002.png is "
+              "missing in")

@@ -209,7 +209,10 @@ class SampleBuilder:
 
     def samples(self, episode: Episode, steps: Sequence[Step], scene_type: str,
                 grid: ReachableGrid) -> list[Sample]:
-        """One sample per step; `grid` is the house's reachable grid (the obstacle facts)."""
+        """One sample per step; `grid` is the house's reachable grid (the obstacle facts).
+
+        The samples' images are references to the steps' frames (their paths, no bytes);
+        `input_hash` is taken over the frames' bytes."""
         check_steps(episode, steps)
         out = []
         for index, step in enumerate(steps):
@@ -224,7 +227,7 @@ class SampleBuilder:
                     Message(role="user", content=parts),
                     Message(role="assistant", content=[ContentPart(type="text", text=answer)]),
                 ],
-                images=images,
+                images=[image.reference() for image in images],
                 input_hash=input_hash(parts, images),
             ))
         return out
@@ -263,3 +266,7 @@ def check_steps(episode: Episode, steps: Sequence[Step]) -> None:
     if [s.action for s in steps] != list(episode.actions):
         raise InstructError(f"episode {episode.episode_id}: step actions differ from the "
                             "episode's action list")
+    unnamed = next((s.step for s in steps if not s.image.path), None)
+    if unnamed is not None:
+        raise InstructError(f"episode {episode.episode_id}: step {unnamed}'s frame has no path "
+                            "(a sample refers to its frames by path)")

@@ -1,12 +1,13 @@
 """`divscene export llava DEST`: the LLaVA conversation file together with the frames its
-`image` entries point at, as the DivScene release ships them (paths relative to DEST)."""
+`image` entries point at, as the DivScene release ships them (paths relative to DEST). The
+samples refer to their frames; the bytes come from the episodes' steps."""
 
 from __future__ import annotations
 
-import hashlib
 from dataclasses import dataclass
 from pathlib import Path
 
+from pipeline.frames import FrameError, StepFrames
 from pipeline.instruct.stream import JsonListWriter, llava_record
 from pipeline.io import write_bytes
 from pipeline.parquet import iter_records
@@ -36,29 +37,33 @@ def _write_frame(dest: Path, rel: str, data: bytes) -> None:
     write_bytes(target, data)
 
 
-def export_llava(samples: Path, dest: Path) -> ExportReport:
-    """DEST/llava.json and every frame it names, written once each from the samples' bytes."""
+def export_llava(samples: Path, steps: Path, dest: Path) -> ExportReport:
+    """DEST/llava.json and every frame it names, written once each: the samples' references
+    resolved against the episodes' steps (`steps`, the shards' directory), both read in order."""
     if dest.exists() and not dest.is_dir():
         raise ExportError(f"{dest}: exists and is not a directory")
+    frames = StepFrames(steps)
     dest.mkdir(parents=True, exist_ok=True)
-    frames: dict[str, str] = {}  # path -> sha256 of the bytes written there
+    written: dict[str, str] = {}  # path -> the episode whose frame was written there
     n = 0
     with JsonListWriter(dest / LLAVA_NAME) as out:
         for sample in iter_records(samples, Sample):
             for image in sample.images:
-                if image.path is None or image.bytes is None:
-                    raise ExportError(f"sample {sample.sample_id}: a frame without path or bytes")
-                digest = hashlib.sha256(image.bytes).hexdigest()
-                seen = frames.get(image.path)
-                if seen is None:
-                    try:
-                        _write_frame(dest, image.path, image.bytes)
-                    except ManifestError as exc:
-                        raise ExportError(f"sample {sample.sample_id}: {exc}") from None
-                    frames[image.path] = digest
-                elif seen != digest:
-                    raise ExportError(f"sample {sample.sample_id}: frame {image.path} has "
-                                      "different bytes than in an earlier sample")
+                try:
+                    data = frames.frame(sample.sample_id, sample.episode_id, image.path)
+                except FrameError as exc:
+                    raise ExportError(str(exc)) from None
+                seen = written.get(image.path)
+                if seen == sample.episode_id:
+                    continue
+                if seen is not None:
+                    raise ExportError(f"sample {sample.sample_id}: frame {image.path} names "
+                                      f"frames of two episodes, {seen} and {sample.episode_id}")
+                try:
+                    _write_frame(dest, image.path, data)
+                except ManifestError as exc:
+                    raise ExportError(f"sample {sample.sample_id}: {exc}") from None
+                written[image.path] = sample.episode_id
             out.write(llava_record(sample))
             n += 1
-    return ExportReport(samples=n, frames=len(frames))
+    return ExportReport(samples=n, frames=len(written))

@@ -15,6 +15,7 @@ from PIL import Image
 
 from pipeline.assets.library import card_credits, source_checksums
 from pipeline.config import Params
+from pipeline.frames import StepFrames
 from pipeline.io import fresh_temp_dir, replace_dir, write_json
 from pipeline.parquet import iter_records, shard_paths
 from pipeline.paths import Artifacts
@@ -166,7 +167,8 @@ def _build(params: Params, artifacts: Artifacts, root: Path, plots_dir: Path,
     results = []
     for spec in CONFIGS:
         paths = sources(spec, artifacts)
-        result = write_config(spec, paths, root, params.publish, stats.observe)
+        frames = StepFrames(artifacts.episodes / "steps") if spec.references else None
+        result = write_config(spec, paths, root, params.publish, stats.observe, frames)
         if not result.splits:
             names = ", ".join(str(p) for p in paths) or "no files"
             raise PublishError(f"config {spec.name}: no rows to publish ({names})")

@@ -6,6 +6,10 @@ of a fixed number of rows; memory holds at most one row group per split. A shard
 the row group that would push it past `shard_size_mb`, estimated from the bytes written so far (the
 compression ratio seen on earlier groups); a shard only exceeds the limit when it holds a single
 row group that is larger on its own.
+
+The samples of `sft` and `sft_full` refer to their frames (`schemas/sample.py`): each batch gets
+the bytes from the steps shards, read alongside in the same episode order (`pipeline/frames.py`),
+so the published rows embed every frame and memory holds one episode's frames besides the batch.
 """
 
 from __future__ import annotations
@@ -21,6 +25,7 @@ import pyarrow.compute as pc
 import pyarrow.parquet as pq
 
 from pipeline.config import PublishParams
+from pipeline.frames import StepFrames
 from pipeline.parquet import check_schema
 from pipeline.progress import track
 from pipeline.publish.features import hf_schema
@@ -49,14 +54,16 @@ class ConfigSpec:
     name: str
     model: type[Record]
     frames: bool  # rows carry images: small row groups
+    # the source rows' images are references to the steps' frames: publish embeds their bytes
+    references: bool = False
 
 
 CONFIGS = [
     ConfigSpec("houses", HouseRow, frames=False),
     ConfigSpec("episodes", Episode, frames=False),
     ConfigSpec("steps", Step, frames=True),
-    ConfigSpec("sft", Sample, frames=True),
-    ConfigSpec("sft_full", Sample, frames=True),
+    ConfigSpec("sft", Sample, frames=True, references=True),
+    ConfigSpec("sft_full", Sample, frames=True, references=True),
 ]
 DEFAULT_CONFIG = "sft"
 
@@ -257,8 +264,12 @@ Observer = Callable[[str, pa.Table], None]
 
 
 def write_config(spec: ConfigSpec, sources: list[Path], root: Path, params: PublishParams,
-                 observe: Observer | None = None) -> ConfigResult:
-    """Publish one config's records under `root/data/<config>/`, one writer per split."""
+                 observe: Observer | None = None, frames: StepFrames | None = None
+                 ) -> ConfigResult:
+    """Publish one config's records under `root/data/<config>/`, one writer per split; a
+    config whose rows refer to frames gets their bytes from `frames` (the steps)."""
+    if spec.references and frames is None:
+        raise ValueError(f"config {spec.name}: its images are references, give the steps' frames")
     schema = hf_schema(arrow_schema(spec.model))
     group_rows = params.image_rows_per_group if spec.frames else params.rows_per_group
     shard_bytes = int(params.shard_size_mb * 1024 * 1024)
@@ -267,6 +278,8 @@ def write_config(spec: ConfigSpec, sources: list[Path], root: Path, params: Publ
     for path, start, table in _batches(sources, spec.model, f"publish: {spec.name} (batches)"):
         _check_splits(path, start, table.column("split"))
         table = table.cast(schema)
+        if frames is not None:
+            table = frames.embed(table)
         if observe is not None:
             observe(spec.name, table)
         for value, split in SPLIT_NAMES.items():

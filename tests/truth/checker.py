@@ -30,6 +30,10 @@ Facts, as the world defines them (headings: 0 north = +z, 90 east = +x, 180 sout
   (episodes.target_object_id) there under that name, and the recommended position lies within
   `sim.visibility_distance_m` of its bounding-box footprint;
 - llava.json holds the samples' very turns and frame paths;
+- a sample's frame is the step's: its bytes, or, for a reference (a path and no bytes, as the
+  stages write them), the frame the steps hold at that path, read here from the steps shards;
+- the published `sft` and `sft_full` rows (when artifacts/publish holds them) are the
+  postprocess and instruct samples, every frame embedded with the bytes of the step's frame;
 - a Done frame shows at least `episodes.min_target_pixels` target pixels, when the param is set
   and the build records the count (a steps column `target_pixels` or an episodes column
   `done_target_pixels`; otherwise a note says it is unchecked);
@@ -47,7 +51,7 @@ import json
 import math
 import re
 import sys
-from collections.abc import Iterable, Iterator, Sequence
+from collections.abc import Callable, Iterable, Iterator, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -256,6 +260,19 @@ class World:
     pixel_column: str | None = None
     # (house_id, object_id) -> object, for the episodes' targets; None: no houses table read
     targets: dict[tuple[str, str], HouseObject] | None = None
+    # (episode, a frame's path) -> the sha256 of the frame's bytes, from the steps
+    frames: dict[tuple[str, str], str] = field(init=False)
+
+    def __post_init__(self) -> None:
+        self.frames = {(episode, s.image_path): s.image_sha
+                       for episode, rows in self.steps.items() for s in rows if s.image_path}
+
+    def frame_sha(self, image: dict[str, Any], episode_id: str) -> str | None:
+        """The sha256 of a sample's image: of its bytes, or, for a reference (no bytes), of the
+        frame the steps of the sample's episode hold at its path (None: none there)."""
+        if image.get("bytes") is not None:
+            return sha(image["bytes"])
+        return self.frames.get((episode_id, image.get("path") or ""))
 
 
 def sha(data: bytes | None) -> str:
@@ -332,6 +349,22 @@ def targets_from_houses(rows: Iterable[dict[str, Any]], episodes: dict[str, Epis
                     obj.get("name", ""), obj.get("object_type", ""), obj["position"]["x"],
                     obj["position"]["z"], obj.get("yaw_deg", 0), obj["size"]["x"],
                     obj["size"]["z"])
+    return out
+
+
+def read_frames(artifacts: Path, wanted: Iterable[tuple[str, str]]
+                ) -> dict[tuple[str, str], bytes]:
+    """The bytes of the steps' frames at `wanted` ((episode, path) pairs; those the steps
+    hold), read from the steps shards a batch at a time."""
+    wanted = set(wanted)
+    out: dict[tuple[str, str], bytes] = {}
+    for shard in sorted((artifacts / "episodes" / "steps").glob("*.parquet")):
+        for batch in pq.ParquetFile(shard).iter_batches(batch_size=256,
+                                                        columns=["episode_id", "image"]):
+            for row in batch.to_pylist():
+                key = (row["episode_id"], row["image"]["path"])
+                if key in wanted:
+                    out[key] = row["image"]["bytes"]
     return out
 
 
@@ -481,6 +514,7 @@ class Context:
     index: int
     grid: Grid
     params: Params
+    frame_sha: Callable[[dict[str, Any], str], str | None]
 
     @property
     def step(self) -> StepRow:
@@ -561,16 +595,19 @@ def check_history(ctx: Context, text: str) -> Iterator[Claim]:
         problems.append(f"frames at steps {[s.step for s in with_image]}, want the last "
                         f"{n_images}")
     yield ctx.claim("history", not problems, "; ".join(problems[:3]))
-    images = [sha(im["bytes"]) for im in ctx.sample["images"]]
+    images = [ctx.frame_sha(im, ctx.episode.episode_id) for im in ctx.sample["images"]]
     want = [s.image_sha for s in with_image]
     paths_ok = [im.get("path") for im in ctx.sample["images"]] == [s.image_path
                                                                   for s in with_image]
+    missing = [im.get("path") for im, h in zip(ctx.sample["images"], images, strict=True)
+               if h is None]
     placeholders = text.count(IMAGE)
     yield ctx.claim("images", images == want and paths_ok and placeholders == len(images),
                     f"{len(images)} images, {placeholders} placeholders; "
                     f"{sum(a != b for a, b in zip(images, want, strict=False))} differ from "
                     f"the frames of steps {[s.step for s in with_image]}"
-                    + ("" if paths_ok else "; their paths differ"))
+                    + ("" if paths_ok else "; their paths differ")
+                    + (f"; no frame in the steps at {missing}" if missing else ""))
 
 
 def check_response(ctx: Context, text: str) -> Iterator[Claim]:
@@ -661,7 +698,8 @@ def check_sample(sample: dict[str, Any], world: World, params: Params) -> list[C
     index = next((k for k, s in enumerate(steps) if s.step == sample["step"]), None)
     if episode is None or index is None or episode.house_id not in world.grids:
         return [Claim("parse", False, sid, "no episode, step or grid for this sample")]
-    ctx = Context(sample, episode, steps, index, world.grids[episode.house_id], params)
+    ctx = Context(sample, episode, steps, index, world.grids[episode.house_id], params,
+                  world.frame_sha)
     users = [m for m in sample["messages"] if m["role"] == "user"]
     answers = [m for m in sample["messages"] if m["role"] == "assistant"]
     if len(users) != 1 or len(answers) != 1:
@@ -788,6 +826,30 @@ def check_llava(entries: list[dict[str, Any]], samples: list[dict[str, Any]]) ->
     return claims
 
 
+def check_published(rows: Iterable[dict[str, Any]], source: list[dict[str, Any]],
+                    world: World) -> list[Claim]:
+    """The published rows of a config are its source samples (`source`, without frames), each
+    once, with the bytes of the steps' frames embedded at the paths the samples name."""
+    by_id = {s["sample_id"]: s for s in source}
+    claims = []
+    for row in rows:
+        sid = row["sample_id"]
+        s = by_id.pop(sid, None)
+        paths = [im.get("path") for im in row["images"]]
+        same = s is not None and (row["messages"], row["input_hash"], paths) == (
+            s["messages"], s["input_hash"], [im["path"] for im in s["image_paths"]])
+        claims.append(Claim("published_rows", same, sid, "not a sample of the source, or once "
+                            "more" if s is None else "differs from its sample"))
+        stored = [world.frames.get((row["episode_id"], p or "")) for p in paths]
+        wrong = [p for im, p, h in zip(row["images"], paths, stored, strict=True)
+                 if im.get("bytes") is None or h is None or sha(im["bytes"]) != h]
+        claims.append(Claim("published_frames", not wrong, sid,
+                            f"frames without the bytes of the steps' frame: {wrong[:3]}"))
+    claims += [Claim("published_rows", False, sid, "missing from the published config")
+               for sid in by_id]
+    return claims
+
+
 # ---------------------------------------------------------------------------------------------
 # Entry points
 
@@ -795,9 +857,19 @@ SAMPLE_COLUMNS = ["sample_id", "episode_id", "step", "split", "action", "scenari
                   "images", "input_hash"]
 
 
-def read_samples(path: Path) -> Iterator[dict[str, Any]]:
-    for batch in pq.ParquetFile(path).iter_batches(batch_size=512, columns=SAMPLE_COLUMNS):
+def read_samples(path: Path, batch_size: int = 512) -> Iterator[dict[str, Any]]:
+    for batch in pq.ParquetFile(path).iter_batches(batch_size=batch_size,
+                                                   columns=SAMPLE_COLUMNS):
         yield from batch.to_pylist()
+
+
+def read_published(artifacts: Path, config: str) -> Iterator[dict[str, Any]] | None:
+    """The rows of a published config (artifacts/publish/data/<config>/), None when not
+    published; a few rows at a time, each carrying its frames."""
+    shards = sorted((artifacts / "publish" / "data" / config).glob("*.parquet"))
+    if not shards:
+        return None
+    return (row for shard in shards for row in read_samples(shard, batch_size=32))
 
 
 def check_samples(samples: Iterable[dict[str, Any]], world: World, params: Params,
@@ -835,7 +907,14 @@ def check(artifacts: Path, params_path: Path | None = None) -> Report:
                     if rejected_path.exists() else {})
         report.add("postprocess", check_postprocess(instruct, post, rejected, world, params))
     else:
+        post = None
         report.notes.append(f"{post_path}: missing, post-processing unchecked")
+    for config, source in (("sft", post), ("sft_full", instruct)):
+        rows = read_published(artifacts, config)
+        if rows is None or source is None:
+            report.notes.append(f"{artifacts / 'publish'}: no {config} config, unchecked")
+            continue
+        report.add("publish", check_published(rows, source, world))
     return report
 
 

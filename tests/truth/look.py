@@ -2,10 +2,11 @@
 
     python -m tests.truth.look artifacts [--n 10] [--seed 0] [--source instruct] [--out look.png]
 
-One row per sample: the sample's frames in order (the current view last, outlined), the
-reachable grid around the agent (north up; grey: unreachable, the agent a red triangle pointing
-where it faces, the recommended cell magenta), and, wrapped beside them, the episode's facts and
-the assistant's answer, with the checker's false claims in red. The samples are drawn with a
+One row per sample: the sample's frames in order (the current view last, outlined; a reference's
+frame read from the steps), the reachable grid around the agent (north up; grey: unreachable,
+the agent a red triangle pointing where it faces, the recommended cell magenta), and, wrapped
+beside them, the episode's facts and the assistant's answer, with the checker's false claims in
+red. The samples are drawn with a
 seeded generator, two per response shape when there are enough, so every kind of sentence shows.
 Like the checker, it imports nothing from `pipeline`.
 """
@@ -29,6 +30,7 @@ from tests.truth.checker import (
     World,
     check_sample,
     load_world,
+    read_frames,
     read_samples,
     text_of,
 )
@@ -81,12 +83,24 @@ def grid_picture(grid: Grid, x: float, z: float, heading: int, goal: tuple[float
     return img
 
 
+def frame_tile(data: bytes | None) -> Image.Image:
+    """A frame at tile size; a frame the steps do not hold is a grey tile."""
+    if data is None:
+        return Image.new("RGB", (FRAME, FRAME), (128, 128, 128))
+    return Image.open(io.BytesIO(data)).convert("RGB").resize((FRAME, FRAME))
+
+
 def row_picture(sample: dict[str, Any], world: World, params: Params,
-                font: ImageFont.ImageFont) -> Image.Image:
+                font: ImageFont.ImageFont,
+                stored: dict[tuple[str, str], bytes] | None = None) -> Image.Image:
+    """`stored`: the steps' frames by (episode, path), for the sample's references (images
+    without bytes)."""
     episode = world.episodes[sample["episode_id"]]
     step = next(s for s in world.steps[sample["episode_id"]] if s.step == sample["step"])
     grid = world.grids[episode.house_id]
-    frames = [Image.open(io.BytesIO(im["bytes"])).convert("RGB").resize((FRAME, FRAME))
+    stored = stored or {}
+    frames = [frame_tile(im["bytes"] if im.get("bytes") is not None
+                         else stored.get((sample["episode_id"], im.get("path") or "")))
               for im in sample["images"]]
     minimap = grid_picture(grid, step.x, step.z, step.rotation, (episode.goal_x, episode.goal_z))
     answer = text_of(next(m for m in sample["messages"] if m["role"] == "assistant"))
@@ -131,8 +145,10 @@ def contact_sheet(artifacts: Path, n: int = 10, seed: int = 0, source: str = "in
              pq.read_table(path, columns=["sample_id", "scenario"]).to_pylist()]
     chosen = {s["sample_id"] for s in pick(light, n, seed)}
     samples = [s for s in read_samples(path) if s["sample_id"] in chosen]
+    stored = read_frames(artifacts, ((s["episode_id"], im["path"]) for s in samples
+                                     for im in s["images"] if im.get("bytes") is None))
     font = ImageFont.load_default(size=15)
-    rows = [row_picture(s, world, params, font) for s in samples]
+    rows = [row_picture(s, world, params, font, stored) for s in samples]
     sheet = Image.new("RGB", (max(r.width for r in rows), sum(r.height for r in rows)), "white")
     top = 0
     for r in rows:

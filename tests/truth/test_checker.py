@@ -453,3 +453,62 @@ def test_contact_sheet_shows_every_shape(tmp_path: Path) -> None:
     assert {s["scenario"] for s in chosen} == set(SCENARIOS)
     sheet = contact_sheet(write_artifacts(tmp_path, samples), n=5, seed=1)
     assert sheet.height > 5 * 200 and sheet.width > 1000
+
+
+def reference(s: dict[str, Any]) -> dict[str, Any]:
+    """The sample as the stages write it: each image a path, no bytes."""
+    return {**s, "images": [{"bytes": None, "path": im["path"]} for im in s["images"]]}
+
+
+def test_references_are_resolved_through_the_steps() -> None:
+    w = world()
+    for index in range(len(ACTIONS)):
+        assert false_kinds(reference(sample(index)), w) == set(), index
+    # a path the steps do not hold, or another step's frame
+    wrong = reference(sample(5))
+    wrong["images"][1]["path"] = f"{EPISODE}/099.png"
+    claims = [c for c in check_sample(wrong, w, Params()) if not c.ok]
+    assert [c.kind for c in claims] == ["images"]
+    assert f"no frame in the steps at ['{EPISODE}/099.png']" in claims[0].detail
+    assert false_kinds(reference(sample(5, images=[1, 3, 4, 5])), w) == {"images"}
+    # the path of the right frame in another episode does not resolve
+    other = {**reference(sample(5)), "episode_id": "house-000000-ep9"}
+    assert w.frame_sha(other["images"][0], "house-000000-ep9") is None
+
+
+def write_published(artifacts: Path, config: str, rows: list[dict[str, Any]]) -> None:
+    directory = artifacts / "publish" / "data" / config
+    directory.mkdir(parents=True, exist_ok=True)
+    pq.write_table(pa.Table.from_pylist(rows), directory / "train-00000-of-00001.parquet")
+
+
+def test_published_rows_embed_the_steps_frames(tmp_path: Path) -> None:
+    full = [sample(k) for k in range(len(ACTIONS))]  # frames embedded, as publish writes them
+    artifacts = write_artifacts(tmp_path, [reference(s) for s in full])
+    report = check(artifacts)
+    assert report.false_total == 0
+    assert report.count("instruct", "images").claims == len(ACTIONS)
+    assert any("no sft config" in note for note in report.notes)
+    kept = [s for s in full if s["step"] not in (2, 4, 5)]
+    write_published(artifacts, "sft", kept)
+    write_published(artifacts, "sft_full", full)
+    report = check(artifacts)
+    assert report.false_total == 0
+    assert report.count("publish", "published_frames").claims == len(kept) + len(full)
+    # another step's frame at the right path, a row changed, a row missing
+    bad = [dict(s) for s in full[:-1]]
+    bad[1] = {**bad[1], "images": [{**frame(0), "bytes": frame(3)["bytes"]}]
+              + bad[1]["images"][1:]}
+    bad[2] = {**bad[2], "input_hash": "other"}
+    write_published(artifacts, "sft_full", bad)
+    report = check(artifacts)
+    assert report.count("publish", "published_frames").false == 1
+    assert report.count("publish", "published_rows").false == 2  # row 2, and the Done missing
+    assert report.false_total == 3
+
+
+def test_contact_sheet_reads_referenced_frames(tmp_path: Path) -> None:
+    samples = [reference(sample(k)) for k in range(len(ACTIONS))]
+    sheet = contact_sheet(write_artifacts(tmp_path, samples), n=2, seed=1)
+    # the frames are drawn from the steps: the first tile is not the grey of a missing frame
+    assert sheet.getpixel((20, 20)) != (128, 128, 128)
