@@ -192,9 +192,13 @@ def test_input_hash_covers_the_frames_bytes_as_before() -> None:
 
 def test_a_frame_without_a_path_cannot_be_referred_to() -> None:
     episode, steps = make_episode((0.0, 0.0, 90), ["MoveAhead", "Done"], 90)
-    steps[1] = steps[1].model_copy(update={"image": Image(bytes=b"frame1")})
+    unnamed = steps[:1] + [steps[1].model_copy(update={"image": Image(bytes=b"frame1")})]
     with pytest.raises(InstructError, match="step 1's frame has no path"):
-        builder().samples(episode, steps, "office", OPEN)
+        builder().samples(episode, unnamed, "office", OPEN)
+    same = steps[:1] + [steps[1].model_copy(update={"image": Image(bytes=b"frame1",
+                                                                   path=steps[0].image.path)})]
+    with pytest.raises(InstructError, match="steps 0 and 1 have the same frame path ep/000.png"):
+        builder().samples(episode, same, "office", OPEN)
 
 
 def test_variants() -> None:

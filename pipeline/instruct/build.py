@@ -214,6 +214,7 @@ class SampleBuilder:
         The samples' images are references to the steps' frames (their paths, no bytes);
         `input_hash` is taken over the frames' bytes."""
         check_steps(episode, steps)
+        digests = {s.image.path: frame_digest(s.image) for s in steps}  # each frame hashed once
         out = []
         for index, step in enumerate(steps):
             parts, images = self.user_turn(episode, steps, index)
@@ -228,7 +229,7 @@ class SampleBuilder:
                     Message(role="assistant", content=[ContentPart(type="text", text=answer)]),
                 ],
                 images=[image.reference() for image in images],
-                input_hash=input_hash(parts, images),
+                input_hash=input_hash(parts, [digests[image.path] for image in images]),
             ))
         return out
 
@@ -247,14 +248,20 @@ def _split_on_placeholder(text: str, placeholder: str, n_images: int) -> list[Co
     return parts
 
 
-def input_hash(parts: Sequence[ContentPart], images: Sequence[Image]) -> str:
-    """A hash of everything the model sees: the text in order and the frames' bytes."""
+def frame_digest(image: Image) -> bytes:
+    """The sha256 of a frame's bytes, as `input_hash` takes it."""
+    return hashlib.sha256(image.bytes or b"").digest()
+
+
+def input_hash(parts: Sequence[ContentPart], frame_digests: Sequence[bytes]) -> str:
+    """A hash of everything the model sees: the text in order, then the frames' bytes (each by
+    its `frame_digest`, in the order shown)."""
     digest = hashlib.sha256()
     for part in parts:
         digest.update(b"T" if part.type == "text" else b"I")
         digest.update((part.text or "").encode())
-    for image in images:
-        digest.update(hashlib.sha256(image.bytes or b"").digest())
+    for frame in frame_digests:
+        digest.update(frame)
     return digest.hexdigest()
 
 
@@ -270,3 +277,8 @@ def check_steps(episode: Episode, steps: Sequence[Step]) -> None:
     if unnamed is not None:
         raise InstructError(f"episode {episode.episode_id}: step {unnamed}'s frame has no path "
                             "(a sample refers to its frames by path)")
+    first: dict[str | None, int] = {}
+    for s in steps:
+        if first.setdefault(s.image.path, s.step) != s.step:
+            raise InstructError(f"episode {episode.episode_id}: steps {first[s.image.path]} and "
+                                f"{s.step} have the same frame path {s.image.path}")
