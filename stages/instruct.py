@@ -9,7 +9,6 @@ from pipeline.grid import ReachableGrid
 from pipeline.instruct.build import InstructError, SampleBuilder
 from pipeline.instruct.stream import JsonListWriter, episodes_with_steps, llava_record
 from pipeline.parquet import (
-    IMAGE_ROWS_PER_GROUP,
     RecordFileError,
     RecordWriter,
     count_rows,
@@ -46,8 +45,8 @@ def run(params: Params, artifacts: Artifacts) -> dict:
     pairs = episodes_with_steps(iter_records(episodes_path, Episode),
                                 iter_sharded_records(artifacts.episodes / "steps", Step))
     try:
-        with RecordWriter(out_dir / "samples.parquet", Sample,
-                          rows_per_group=IMAGE_ROWS_PER_GROUP) as writer, \
+        # the samples hold no frames (references only): row groups of the default size
+        with RecordWriter(out_dir / "samples.parquet", Sample) as writer, \
                 JsonListWriter(out_dir / "llava.json") as llava:
             for episode, steps in track(pairs, "instruct: episodes",
                                         total=count_rows(episodes_path)):

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from pipeline.config import Params
 from pipeline.paper import action_share_pct
-from pipeline.parquet import IMAGE_ROWS_PER_GROUP, RecordWriter, count_rows, iter_records
+from pipeline.parquet import RecordWriter, count_rows, iter_records
 from pipeline.paths import Artifacts
 from pipeline.postprocess import Postprocessor
 from pipeline.progress import track, write_metrics
@@ -18,10 +18,9 @@ def run(params: Params, artifacts: Artifacts) -> dict:
     source = artifacts.instruct / "samples.parquet"
     out_dir = artifacts.stage_dir("postprocess")
     processor = Postprocessor(params.postprocess.moveahead_keep)
-    samples = track(iter_records(source, Sample, batch_size=200), "postprocess: samples",
+    samples = track(iter_records(source, Sample), "postprocess: samples",
                     total=count_rows(source))
-    with RecordWriter(out_dir / "samples.parquet", Sample,
-                      rows_per_group=IMAGE_ROWS_PER_GROUP) as kept, \
+    with RecordWriter(out_dir / "samples.parquet", Sample) as kept, \
             RecordWriter(out_dir / "rejected.parquet", Rejection) as rejected:
         for item in processor.process(samples):
             (rejected if isinstance(item, Rejection) else kept).write(item)
