@@ -7,7 +7,10 @@ previous publication (or none), never a mix.
 
 from __future__ import annotations
 
+import multiprocessing
+import os
 import shutil
+from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
 from typing import Any
 
@@ -17,9 +20,11 @@ from pipeline.assets.library import card_credits, source_checksums
 from pipeline.config import Params
 from pipeline.frames import StepFrames
 from pipeline.io import fresh_temp_dir, replace_dir, write_json
+from pipeline.local_backend import resolve_workers
 from pipeline.parquet import iter_records, shard_paths
 from pipeline.paths import Artifacts
 from pipeline.pictures.house import draw_top_down
+from pipeline.progress import track
 from pipeline.publish.card import card_data, pictures_section, render_card
 from pipeline.publish.manifest import (
     MANIFEST_NAME,
@@ -158,21 +163,65 @@ def _model_credits(params: Params, artifacts: Artifacts) -> str:
     return card_credits(artifacts.assets, used, textured and bool(params.sim.textures_dir))
 
 
+def _config(spec: ConfigSpec, params: Params, artifacts: Artifacts, root: Path,
+            stats: RunStats) -> tuple[ConfigResult, RunStats]:
+    """One config's shards under root, observed into `stats`; (its result, the stats)."""
+    paths = sources(spec, artifacts)
+    frames = StepFrames(artifacts.episodes / "steps") if spec.references else None
+    result = write_config(spec, paths, root, params.publish, stats.observe, frames)
+    if not result.splits:
+        names = ", ".join(str(p) for p in paths) or "no files"
+        raise PublishError(f"config {spec.name}: no rows to publish ({names})")
+    return result, stats
+
+
+def _config_quietly(*args: Any) -> tuple[ConfigResult, RunStats]:
+    """`_config` in a pool worker: the parent shows one bar over the configs."""
+    os.environ["DIVSCENE_NO_PROGRESS"] = "1"
+    return _config(*args)
+
+
+# the configs with frames first: with two workers, steps and sft_full (the largest) run side
+# by side
+LONGEST_FIRST = ("steps", "sft_full", "sft", "episodes", "houses")
+
+
+def _write_configs(params: Params, artifacts: Artifacts, root: Path,
+                   stats: RunStats) -> list[ConfigResult]:
+    """Every config's shards, each config in its own process when there are several workers
+    (each writes its own files, so the bytes do not depend on the workers); the stats each
+    config observed are taken back into `stats`. Results in CONFIGS order."""
+    workers = min(resolve_workers(params.execution.workers), len(CONFIGS))
+    specs = sorted(CONFIGS, key=lambda c: LONGEST_FIRST.index(c.name))
+    if workers == 1:
+        done = {c.name: _config(c, params, artifacts, root, stats)[0] for c in specs}
+        return [done[c.name] for c in CONFIGS]
+    context = multiprocessing.get_context("forkserver")
+    with ProcessPoolExecutor(max_workers=workers, mp_context=context) as pool:
+        futures = {c.name: pool.submit(_config_quietly, c, params, artifacts, root, stats)
+                   for c in specs}
+        for name in track([c.name for c in specs], "publish: configs"):
+            result, seen = futures[name].result()
+            _take_stats(stats, seen, name)
+            futures[name] = result
+    return [futures[c.name] for c in CONFIGS]
+
+
+def _take_stats(stats: RunStats, seen: RunStats, config: str) -> None:
+    """The part of a worker's stats its config observed (RunStats.observe's dispatch)."""
+    if config in ("houses", "episodes", "steps"):
+        setattr(stats, config, getattr(seen, config))
+    else:
+        stats.samples[config] = seen.samples[config]
+
+
 def _build(params: Params, artifacts: Artifacts, root: Path, plots_dir: Path,
            version: str) -> dict[str, Any]:
     stats = RunStats(path_bin_m=params.sim.step_m)
     pictured = _first_png(artifacts.episodes / "pictures")
     if pictured is not None:  # show the frames of the episode that has a picture
         stats.steps.example_episode = pictured.stem
-    results = []
-    for spec in CONFIGS:
-        paths = sources(spec, artifacts)
-        frames = StepFrames(artifacts.episodes / "steps") if spec.references else None
-        result = write_config(spec, paths, root, params.publish, stats.observe, frames)
-        if not result.splits:
-            names = ", ".join(str(p) for p in paths) or "no files"
-            raise PublishError(f"config {spec.name}: no rows to publish ({names})")
-        results.append(result)
+    results = _write_configs(params, artifacts, root, stats)
     data = card_data()
     images = root / "images"
     pictures = _pictures(stats, artifacts, images)
