@@ -194,7 +194,7 @@ def scene_meshes(scene: trimesh.Scene) -> list[trimesh.Trimesh]:
         geometry = scene.geometry[name]
         if isinstance(geometry, trimesh.Trimesh) and len(geometry.faces):
             mesh = geometry.copy()
-            mesh.apply_transform(transform)
+            apply_transform(mesh, transform)
             meshes.append(mesh)
     return meshes
 
@@ -208,7 +208,7 @@ def convert(meshes: list[trimesh.Trimesh], box: TargetBox, max_triangles: int,
     n_textures = len({id(img) for m in meshes if (img := _image(m)) is not None})
     rotation = np.eye(3) if box.rotation is None else np.asarray(box.rotation, dtype=np.float64)
     # the box of the source model, so that decimation never moves or rescales the result
-    source = np.vstack([m.vertices for m in meshes]) @ rotation.T
+    source = transform_points(np.vstack([m.vertices for m in meshes]), rotation)
     meshes = [_with_texture(m, texture_px) for m in meshes]
     meshes = _decimate_all(meshes, max_triangles)
     mesh = trimesh.util.concatenate(meshes) if len(meshes) > 1 else meshes[0]
@@ -325,7 +325,8 @@ def _snap_strays(points: np.ndarray, new_points: np.ndarray, mapping: np.ndarray
     kilometres away from the part (seen on Scopia's iron bed): such a vertex goes back to the
     position of a source vertex collapsed into it."""
     lo, hi = points.min(axis=0), points.max(axis=0)
-    slack = STRAY_SLACK * float(np.linalg.norm(hi - lo))
+    side = hi - lo  # its length summed in a fixed order (np.linalg.norm: OpenBLAS, see below)
+    slack = STRAY_SLACK * float(np.sqrt(side[0] * side[0] + side[1] * side[1] + side[2] * side[2]))
     stray = np.any((new_points < lo - slack) | (new_points > hi + slack), axis=1)
     if not stray.any():
         return new_points
@@ -368,9 +369,41 @@ def part_labels(mesh: trimesh.Trimesh) -> np.ndarray:
 def _rotate(mesh: trimesh.Trimesh, rotation: np.ndarray) -> None:
     if np.array_equal(rotation, np.eye(3)):
         return
-    transform = np.eye(4)
-    transform[:3, :3] = rotation
-    mesh.apply_transform(transform)  # trimesh flips the winding itself for a mirroring matrix
+    apply_transform(mesh, rotation)
+
+
+def transform_points(points: np.ndarray, matrix: np.ndarray) -> np.ndarray:
+    """(n, 3) points by a (3, 3) or (4, 4) matrix, each coordinate x*m0 + y*m1 + z*m2 (+ m3) in
+    elementwise float64 ufuncs, so the same bits on every machine. trimesh's apply_transform
+    and `@` hand the product to OpenBLAS, whose kernel (Haswell, SkylakeX, ..., picked per CPU
+    at run time) sums in its own order, with or without FMA, so a rotated model's vertices
+    could differ in the last bit from one machine to another (a scale or a shift alone is
+    exact in any order)."""
+    points = np.asarray(points, dtype=np.float64)
+    m = np.asarray(matrix, dtype=np.float64)
+    x, y, z = points[:, 0], points[:, 1], points[:, 2]
+    out = np.empty_like(points)
+    for i in range(3):
+        out[:, i] = x * m[i, 0] + y * m[i, 1] + z * m[i, 2]
+        if m.shape == (4, 4):
+            out[:, i] += m[i, 3]
+    return out
+
+
+def apply_transform(mesh: trimesh.Trimesh, matrix: np.ndarray) -> None:
+    """mesh.apply_transform by transform_points: the vertices moved, the winding flipped for a
+    mirroring matrix (as trimesh does), the caches dropped (the GLB stores no normals)."""
+    m = np.asarray(matrix, dtype=np.float64)
+    if np.array_equal(m, np.eye(len(m))):
+        return
+    a = m[:3, :3]  # its determinant, by cofactors (np.linalg.det: LAPACK)
+    det = (a[0, 0] * (a[1, 1] * a[2, 2] - a[1, 2] * a[2, 1])
+           - a[0, 1] * (a[1, 0] * a[2, 2] - a[1, 2] * a[2, 0])
+           + a[0, 2] * (a[1, 0] * a[2, 1] - a[1, 1] * a[2, 0]))
+    vertices = transform_points(mesh.vertices, m)
+    if det < 0:
+        mesh.faces = np.ascontiguousarray(mesh.faces[:, ::-1])
+    mesh.vertices = vertices
 
 
 def _fit_box(mesh: trimesh.Trimesh, box: TargetBox, lo: np.ndarray, hi: np.ndarray) -> None:
@@ -383,11 +416,13 @@ def _fit_box(mesh: trimesh.Trimesh, box: TargetBox, lo: np.ndarray, hi: np.ndarr
     target = np.array([box.width_m, box.height_m, box.depth_m])
     flat = extents < FLAT_SHARE * extents.max()
     scale = np.where(flat, 1.0, target / np.where(flat, 1.0, extents))
-    mesh.apply_transform(np.diag([*scale, 1.0]))
+    apply_transform(mesh, np.diag([*scale, 1.0]))
     low, high = mesh.bounds
     centre = (low + high) / 2
     offset = np.array([-centre[0], -centre[1] if flat[1] else -low[1], -centre[2]])
-    mesh.apply_translation(offset)
+    shift = np.eye(4)
+    shift[:3, 3] = offset
+    apply_transform(mesh, shift)
     if mesh.area <= 0:
         raise ConversionError("degenerate", "zero surface area")
 

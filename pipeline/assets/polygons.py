@@ -186,6 +186,14 @@ def _convex(poly: np.ndarray) -> np.ndarray:
     return flat | (left & (winding < 3 * np.pi))
 
 
+def _dot(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """The dot product along the last axis (3), as elementwise products and sums in a fixed
+    order. `@` and np.linalg.norm of a vector go to OpenBLAS, whose kernel (picked per CPU at
+    run time) sums in its own order, with or without FMA: the last bit of the projected corners
+    then depends on the machine, and with it which ear the triangulator cuts."""
+    return a[..., 0] * b[..., 0] + a[..., 1] * b[..., 1] + a[..., 2] * b[..., 2]
+
+
 def _newell(poly: np.ndarray) -> np.ndarray:
     return _cross(poly, np.roll(poly, -1, axis=1)).sum(axis=1)
 
@@ -194,15 +202,15 @@ def triangulate_polygon(points: np.ndarray) -> list[tuple[int, int, int]] | None
     """Triangles (corner indices, wound as the face) covering a planar polygon of (n, 3)
     points, by ear clipping on its plane; None when it has no plane or cannot be cut."""
     normal = _newell(points[None])[0]
-    length = float(np.linalg.norm(normal))
+    length = float(np.sqrt(_dot(normal, normal)))
     if length == 0.0:
         return None
     w = normal / length
     helper = np.eye(3)[int(np.argmin(np.abs(w)))]
     u = _cross(helper, w)
-    u /= np.linalg.norm(u)
+    u /= np.sqrt(_dot(u, u))
     v = _cross(w, u)  # (u, v, w) right-handed: the face winds counter-clockwise in (u, v)
-    flat = np.stack([points @ u, points @ v], axis=1)
+    flat = np.stack([_dot(points, u), _dot(points, v)], axis=1)
     try:
         triangles = np.asarray(manifold3d.triangulate([flat]), dtype=np.int64)
     except (RuntimeError, ValueError):
