@@ -8,6 +8,7 @@ model is one trimesh.Trimesh with TextureVisuals whatever its source had.
 
 from __future__ import annotations
 
+import contextlib
 import functools
 import io
 import posixpath
@@ -19,6 +20,8 @@ from pathlib import Path
 import fast_simplification
 import numpy as np
 import trimesh
+import trimesh.exchange.obj
+import trimesh.path.packing
 from fast_simplification import _replay
 from PIL import Image
 from trimesh.resolvers import Resolver
@@ -139,8 +142,10 @@ def read_obj(archive: zipfile.ZipFile, member: str,
     if drop_glass:
         text, panes = without_window_panes(text)
     try:
-        scene = trimesh.load(io.StringIO(text), file_type="obj", resolver=resolver, force="scene",
-                             group_material=True, skip_materials=False, process=False)
+        with _stable_sorts():
+            scene = trimesh.load(io.StringIO(text), file_type="obj", resolver=resolver,
+                                 force="scene", group_material=True, skip_materials=False,
+                                 process=False)
     except Exception as exc:  # trimesh raises many kinds on a bad file
         raise ConversionError("unreadable", f"{member}: {type(exc).__name__}: {exc}") from None
     meshes = scene_meshes(scene)
@@ -148,6 +153,52 @@ def read_obj(archive: zipfile.ZipFile, member: str,
     if drop_glass:
         meshes, glass = without_glass(meshes)
     return meshes, ReadStats(polygons.concave - polygons.failed, glass + panes)
+
+
+_UNMERGE_FACES = trimesh.exchange.obj.unmerge_faces
+
+
+def _canonical_unmerge_faces(faces, *args, **kwargs):
+    """trimesh's unmerge_faces (one vertex per distinct (v, vt, vn) of the OBJ's corners), its
+    vertices put in (v, vt, vn) order. trimesh orders them by `v` alone with numpy's default
+    argsort, which is not stable: the order it leaves among the copies of a vertex (one per UV)
+    depends on the SIMD sort numpy picks for the CPU (AVX-512, AVX2, none), and decimation
+    then collapses another mesh."""
+    result = _UNMERGE_FACES(faces, *args, **kwargs)
+    if kwargs.get("maintain_faces"):
+        return result
+    new_faces, columns = result[0], result[1:]
+    order = np.lexsort(columns[::-1])  # the rows are distinct: one order, whatever the sort
+    rank = np.empty_like(order)
+    rank[order] = np.arange(len(order))
+    return [rank[new_faces], *(c[order] for c in columns)]
+
+
+class _NumpyStableArgsort:
+    """numpy, but argsort is stable: what trimesh's rectangle packer sees while a model's
+    textures are packed into one atlas. It inserts them largest first by np.argsort, and the
+    order among equal sizes (a model's 8 px swatches) would follow the CPU's SIMD sort."""
+
+    def __getattr__(self, name: str) -> object:
+        return getattr(np, name)
+
+    @staticmethod
+    def argsort(a, axis=-1, kind=None, order=None):
+        return np.argsort(a, axis=axis, kind="stable", order=order)
+
+
+@contextlib.contextmanager
+def _stable_sorts():
+    """trimesh's OBJ loader and atlas packer with orders that do not depend on the CPU (see
+    _canonical_unmerge_faces and _NumpyStableArgsort). It sets module attributes, so it is
+    not for threads: the stage's workers are processes."""
+    trimesh.exchange.obj.unmerge_faces = _canonical_unmerge_faces
+    trimesh.path.packing.np = _NumpyStableArgsort()
+    try:
+        yield
+    finally:
+        trimesh.exchange.obj.unmerge_faces = _UNMERGE_FACES
+        trimesh.path.packing.np = np
 
 
 _MTLLIB = re.compile(r"\nmtllib[ \t]+(.+?)[ \t]*(?=\n)")
@@ -211,7 +262,8 @@ def convert(meshes: list[trimesh.Trimesh], box: TargetBox, max_triangles: int,
     source = transform_points(np.vstack([m.vertices for m in meshes]), rotation)
     meshes = [_with_texture(m, texture_px) for m in meshes]
     meshes = _decimate_all(meshes, max_triangles)
-    mesh = trimesh.util.concatenate(meshes) if len(meshes) > 1 else meshes[0]
+    with _stable_sorts():  # the atlas's packing order
+        mesh = trimesh.util.concatenate(meshes) if len(meshes) > 1 else meshes[0]
     _rotate(mesh, rotation)
     _fit_box(mesh, box, source.min(axis=0), source.max(axis=0))
     _shrink_atlas(mesh, texture_px)
