@@ -47,6 +47,7 @@ from pipeline.local_backend import resolve_workers
 from pipeline.parquet import count_rows, read_records, shard_paths, write_records
 from pipeline.paths import Artifacts
 from pipeline.profile import load_overlaid
+from pipeline.publish.build import TIMINGS_ENV
 from schemas.description import Description
 from schemas.grid import GridRecord
 from schemas.house import HouseRow
@@ -60,6 +61,9 @@ SAMPLE_STAGES = ("layout", "grid", "episodes", "instruct", "postprocess", "eval"
 # measured and prepared once per process): fitted through a larger sample (--large-houses).
 LARGE_STAGES = ("layout", "grid", "episodes")
 POOLED = {"layout", "grid", "episodes", "eval"}  # stages whose per-house work uses the pool
+# publish runs each config in its own process (as many at once as workers): its projection is
+# the serial rest plus the configs scheduled over the workers in the stage's order
+SIDE_BY_SIDE = {"publish"}
 # keys the full profile is meant to change; any other difference from params.yaml is reported
 FULL_SCALE_KEYS = {"describe.n_houses", "layout.split.test_scene_types",
                    "layout.split.valid_houses", "episodes.per_train_house",
@@ -77,6 +81,7 @@ class StageRun:
     unit: str  # the kind of item the rate and the projection use
     measurement: Measurement
     output_bytes: int
+    parts_cpu_s: dict[str, float] = field(default_factory=dict)  # publish: CPU s per config
 
     @property
     def rate(self) -> float:
@@ -85,7 +90,8 @@ class StageRun:
     def as_dict(self) -> dict:
         return {"stage": self.stage, "workers": self.workers, "items": self.items,
                 "unit": self.unit, "rate_per_s": round(self.rate, 3),
-                "output_bytes": self.output_bytes, **asdict(self.measurement)}
+                "output_bytes": self.output_bytes, **asdict(self.measurement),
+                **({"parts_cpu_s": self.parts_cpu_s} if self.parts_cpu_s else {})}
 
 
 @dataclass
@@ -216,13 +222,17 @@ def _stage_output(stage: str, artifacts: Artifacts) -> Path:
 def run_stage(stage: str, params: Params, root: Path) -> StageRun:
     """One stage in its own process on params (written beside root) and artifacts root."""
     params_path = write_params(root.parent / f"params-{stage}.yaml", params)
-    measurement = run_measured(stage_command(stage, params_path, root))
+    timings = root.parent / f"timings-{stage}.json"
+    timings.unlink(missing_ok=True)
+    measurement = run_measured(stage_command(stage, params_path, root),
+                               env={TIMINGS_ENV: str(timings)})
     artifacts = Artifacts(root)
     items, unit = count_items(stage, artifacts)
-    pooled = stage in POOLED
+    pooled = stage in POOLED or stage in SIDE_BY_SIDE
     workers = resolve_workers(params.execution.workers) if pooled else 1
+    parts = json.loads(timings.read_text())["config_cpu_s"] if timings.exists() else {}
     return StageRun(stage, workers, items, unit, measurement,
-                    tree_bytes(_stage_output(stage, artifacts)))
+                    tree_bytes(_stage_output(stage, artifacts)), parts)
 
 
 def run_full_scale(full: Params, work: Path, workers: int) -> tuple[Path, list[StageRun]]:
@@ -294,9 +304,16 @@ def fit(big: StageRun, small: StageRun | None, startup_cpu: float = 0.0
     the last house's straggling. With one size, or a slope the noise made non-positive (the
     per-item cost is below the noise of the fixed one): the CPU time less `startup_cpu` (the
     stage process's own start, a part of the fixed cost), per item: an upper bound."""
-    n2, c2 = big.items[big.unit], big.measurement.cpu_s
+    small_point = None if small is None else (small.items[small.unit], small.measurement.cpu_s)
+    return fit_line((big.items[big.unit], big.measurement.cpu_s), small_point, startup_cpu)
+
+
+def fit_line(big: tuple[int, float], small: tuple[int, float] | None,
+             startup_cpu: float = 0.0) -> tuple[float, float, str]:
+    """`fit` on (items, CPU seconds) points."""
+    n2, c2 = big
     if small is not None:
-        n1, c1 = small.items[small.unit], small.measurement.cpu_s
+        n1, c1 = small
         if n2 > n1 and c2 > c1:
             per_item = (c2 - c1) / (n2 - n1)
             return max(0.0, c2 - per_item * n2), per_item, "two sizes"
@@ -313,6 +330,31 @@ def projected_seconds(fixed_cpu: float, per_item_cpu: float, items: int, workers
     """Wall seconds on an otherwise idle machine: the CPU work spread over the stage's
     workers (a pool stage keeps them all busy: its CPU time is close to wall x workers)."""
     return (fixed_cpu + per_item_cpu * items) / workers
+
+
+def side_by_side_seconds(big: StageRun, small: StageRun | None, items: int,
+                         startup_cpu: float = 0.0) -> float:
+    """Wall seconds of a stage whose parts (publish's configs) each run in their own process,
+    as many at once as workers, handed out in the stage's order: the serial rest of its CPU
+    (start, card, plots, manifest) plus the parts' makespan, each part's CPU and the rest
+    fitted as `fit` fits a stage's."""
+    n2 = big.items[big.unit]
+    n1 = small.items[small.unit] if small is not None else 0
+    small_parts = small.parts_cpu_s if small is not None else {}
+
+    def at_full_scale(cpu_big: float, cpu_small: float | None, floor: float) -> float:
+        fixed, per_item, _ = fit_line((n2, cpu_big),
+                                      None if cpu_small is None else (n1, cpu_small), floor)
+        return fixed + per_item * items
+
+    rest_small = (small.measurement.cpu_s - sum(small_parts.values())
+                  if small is not None and small_parts else None)
+    seconds = at_full_scale(big.measurement.cpu_s - sum(big.parts_cpu_s.values()), rest_small,
+                            startup_cpu)
+    lanes = [0.0] * max(1, min(big.workers, len(big.parts_cpu_s)))
+    for name, cpu in big.parts_cpu_s.items():  # the order the pool was handed them
+        lanes[lanes.index(min(lanes))] += at_full_scale(cpu, small_parts.get(name), 0.0)
+    return seconds + max(lanes)
 
 
 def fit_pair(stage: str, sample: PipelineRun, small: PipelineRun | None,
@@ -344,12 +386,18 @@ def projection(at_full_scale: list[StageRun], sample: PipelineRun, full: Params,
         if n == run.items[run.unit]:
             how = "measured at full scale"
         scale = n / max(1, run.items[run.unit])
+        if how == "measured at full scale":
+            seconds = run.measurement.wall_s
+        elif run.parts_cpu_s:
+            seconds = side_by_side_seconds(run, smaller, n, (startup or {}).get(run.stage, 0.0))
+            how += ", configs side by side"
+        else:
+            seconds = projected_seconds(fixed, per_item, n, run.workers)
         rows.append({
             "stage": run.stage, "unit": run.unit, "workers": run.workers,
             "full_scale_items": n, "fit": how, "fixed_cpu_s": round(fixed, 2),
             "cpu_s_per_item": round(per_item, 6),
-            "projected_s": round(run.measurement.wall_s if how == "measured at full scale"
-                                 else projected_seconds(fixed, per_item, n, run.workers), 1),
+            "projected_s": round(seconds, 1),
             "projected_output_gb": round(run.output_bytes * scale / 2**30, 2),
         })
     counts = full_scale_counts(full)

@@ -427,7 +427,9 @@ def markdown(result: dict) -> str:
              + (f"; {', '.join(LARGE_STAGES)}, whose per-process caches of the library models "
                 f"warm over the first houses, through this sample and one of "
                 f"{result['large_houses']} houses" if result.get("large_houses") else "")
-             + ", evaluated at the full-scale items and spread over the workers):",
+             + ", evaluated at the full-scale items and spread over the workers; publish, "
+               "whose configs each run in their own process, as its serial rest plus each "
+               "config's fitted CPU scheduled over the workers in the stage's order):",
              ""]
     lines += _md_table(STAGE_HEADER, stage_rows(result))
     lines += ["", "Side by side, measured in the same run:", ""]

@@ -20,6 +20,7 @@ from pipeline.parquet import ShardedRecordWriter, read_records, write_records
 from pipeline.paths import Artifacts
 from pipeline.postprocess import Postprocessor
 from pipeline.publish import publish_dataset
+from pipeline.publish.build import LONGEST_FIRST, TIMINGS_ENV
 from pipeline.publish.manifest import params_hash, sha256_file
 from pipeline.publish.shards import ShardError
 from schemas.base import Image
@@ -228,14 +229,20 @@ def test_params_hash_ignores_execution_and_eval_only() -> None:
     assert params_hash(base) != params_hash(small_params(license="cc-by-4.0"))
 
 
-def test_identical_params_give_identical_bytes(tmp_path: Path, published: Artifacts) -> None:
+def test_identical_params_give_identical_bytes(tmp_path: Path, published: Artifacts,
+                                              monkeypatch: pytest.MonkeyPatch) -> None:
     artifacts = make_run(tmp_path / "again")
     params = small_params()
     params = params.model_copy(update={"execution": params.execution.model_copy(
         update={"workers": 3})})
+    timings = tmp_path / "timings.json"  # what make bench reads: times beside, not in, the run
+    monkeypatch.setenv(TIMINGS_ENV, str(timings))
     publish_dataset(params, artifacts, version=VERSION)
     first = tree_digest(artifacts.publish)
     assert first == tree_digest(published.publish)
+    written = json.loads(timings.read_text())
+    assert written["order"] == list(LONGEST_FIRST)  # the order the pool is handed them
+    assert all(written["config_cpu_s"][name] > 0 for name in LONGEST_FIRST)
     publish_dataset(params, artifacts, version=VERSION)  # republish over the previous one
     assert tree_digest(artifacts.publish) == first
     assert tree_digest(artifacts.root / "publish_plots") == tree_digest(

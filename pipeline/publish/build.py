@@ -7,9 +7,11 @@ previous publication (or none), never a mix.
 
 from __future__ import annotations
 
+import json
 import multiprocessing
 import os
 import shutil
+import time
 from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
 from typing import Any
@@ -40,6 +42,9 @@ from pipeline.publish.stats import RunStats, action_rows
 from schemas.house import House, HouseRow
 
 METRICS_NAME = "publish_metrics.json"
+# a file to write each config's CPU seconds to (make bench's projection runs the configs side by
+# side as the pool does); never under artifacts: times are not outputs
+TIMINGS_ENV = "DIVSCENE_PUBLISH_TIMINGS"
 PLOTS_DIR = "publish_plots"
 N_EXAMPLE_FRAMES = 4
 GITATTRIBUTES = "*.parquet filter=lfs diff=lfs merge=lfs -text\n" \
@@ -164,18 +169,20 @@ def _model_credits(params: Params, artifacts: Artifacts) -> str:
 
 
 def _config(spec: ConfigSpec, params: Params, artifacts: Artifacts, root: Path,
-            stats: RunStats) -> tuple[ConfigResult, RunStats]:
-    """One config's shards under root, observed into `stats`; (its result, the stats)."""
+            stats: RunStats) -> tuple[ConfigResult, RunStats, float]:
+    """One config's shards under root, observed into `stats`; (its result, the stats, the CPU
+    seconds its process spent on it)."""
+    start = time.process_time()
     paths = sources(spec, artifacts)
     frames = StepFrames(artifacts.episodes / "steps") if spec.references else None
     result = write_config(spec, paths, root, params.publish, stats.observe, frames)
     if not result.splits:
         names = ", ".join(str(p) for p in paths) or "no files"
         raise PublishError(f"config {spec.name}: no rows to publish ({names})")
-    return result, stats
+    return result, stats, time.process_time() - start
 
 
-def _config_quietly(*args: Any) -> tuple[ConfigResult, RunStats]:
+def _config_quietly(*args: Any) -> tuple[ConfigResult, RunStats, float]:
     """`_config` in a pool worker: the parent shows one bar over the configs."""
     os.environ["DIVSCENE_NO_PROGRESS"] = "1"
     return _config(*args)
@@ -193,18 +200,28 @@ def _write_configs(params: Params, artifacts: Artifacts, root: Path,
     config observed are taken back into `stats`. Results in CONFIGS order."""
     workers = min(resolve_workers(params.execution.workers), len(CONFIGS))
     specs = sorted(CONFIGS, key=lambda c: LONGEST_FIRST.index(c.name))
+    done: dict[str, ConfigResult] = {}
+    cpu: dict[str, float] = {}
     if workers == 1:
-        done = {c.name: _config(c, params, artifacts, root, stats)[0] for c in specs}
-        return [done[c.name] for c in CONFIGS]
-    context = multiprocessing.get_context("forkserver")
-    with ProcessPoolExecutor(max_workers=workers, mp_context=context) as pool:
-        futures = {c.name: pool.submit(_config_quietly, c, params, artifacts, root, stats)
-                   for c in specs}
-        for name in track([c.name for c in specs], "publish: configs"):
-            result, seen = futures[name].result()
-            _take_stats(stats, seen, name)
-            futures[name] = result
-    return [futures[c.name] for c in CONFIGS]
+        for c in specs:
+            done[c.name], _, cpu[c.name] = _config(c, params, artifacts, root, stats)
+    else:
+        context = multiprocessing.get_context("forkserver")
+        with ProcessPoolExecutor(max_workers=workers, mp_context=context) as pool:
+            futures = {c.name: pool.submit(_config_quietly, c, params, artifacts, root, stats)
+                       for c in specs}
+            for name in track([c.name for c in specs], "publish: configs"):
+                done[name], seen, cpu[name] = futures[name].result()
+                _take_stats(stats, seen, name)
+    _write_timings(cpu)
+    return [done[c.name] for c in CONFIGS]
+
+
+def _write_timings(cpu: dict[str, float]) -> None:
+    """Each config's CPU seconds, in pool order, to the file TIMINGS_ENV names (if set)."""
+    path = os.environ.get(TIMINGS_ENV)
+    if path:
+        Path(path).write_text(json.dumps({"order": list(cpu), "config_cpu_s": cpu}))
 
 
 def _take_stats(stats: RunStats, seen: RunStats, config: str) -> None:

@@ -1,0 +1,44 @@
+"""make bench's full-scale projection: the fit of a stage's CPU through two sample sizes, and
+publish's configs scheduled side by side over the workers."""
+
+from __future__ import annotations
+
+import pytest
+
+from bench.bench_pipeline import StageRun, fit_line, side_by_side_seconds
+from bench.common import Measurement
+
+
+def stage_run(samples: int, cpu_s: float, parts: dict[str, float], workers: int = 2
+              ) -> StageRun:
+    measurement = Measurement(wall_s=cpu_s, cpu_s=cpu_s, peak_process_mb=0.0, peak_main_mb=0.0,
+                              peak_tree_mb=0.0, processes=1)
+    return StageRun("publish", workers, {"samples": samples}, "samples", measurement, 0, parts)
+
+
+def test_a_line_through_two_sizes_keeps_the_fixed_cost_fixed() -> None:
+    assert fit_line((300, 7.0), (100, 3.0)) == (1.0, 0.02, "two sizes")
+    # a slope the noise made negative: an upper bound, the start-up cost held out
+    fixed, per_item, how = fit_line((300, 7.0), (100, 8.0), startup_cpu=1.0)
+    assert (fixed, per_item * 300, how) == (1.0, 6.0, "upper bound")
+
+
+def test_configs_side_by_side_add_the_rest_and_the_longest_lane() -> None:
+    # CPU s per config at n samples: steps 0.5 + 0.01 n, sft_full 0.5 + 0.02 n, sft 0.01 n,
+    # episodes and houses 0.1 + 0.0001 n; the rest (start, card, manifest) 2 + 0.001 n
+    def parts(n: int) -> dict[str, float]:
+        return {"steps": 0.5 + 0.01 * n, "sft_full": 0.5 + 0.02 * n, "sft": 0.01 * n,
+                "episodes": 0.1 + 0.0001 * n, "houses": 0.1 + 0.0001 * n}
+
+    big = stage_run(1000, 2 + 0.001 * 1000 + sum(parts(1000).values()), parts(1000))
+    small = stage_run(100, 2 + 0.001 * 100 + sum(parts(100).values()), parts(100))
+    n = 10_000
+    rest = 2 + 0.001 * n
+    steps, sft_full, sft, small_config = 0.5 + 0.01 * n, 0.5 + 0.02 * n, 0.01 * n, 1.1
+    # lane 1: steps, then sft (steps ends first: 100.5 < 200.5), then episodes (the lanes
+    # tie at 200.5: the first); lane 2: sft_full, then houses
+    lanes = (steps + sft + small_config, sft_full + small_config)
+    assert side_by_side_seconds(big, small, n) == pytest.approx(rest + max(lanes), rel=1e-3)
+    one = stage_run(1000, big.measurement.cpu_s, parts(1000), workers=1)  # one after another
+    serial = rest + steps + sft_full + sft + 2 * small_config
+    assert side_by_side_seconds(one, small, n) == pytest.approx(serial, rel=1e-3)
