@@ -35,6 +35,7 @@ from pipeline.publish.manifest import (
     code_version,
     hashed_params,
     params_hash,
+    sha256_file,
 )
 from pipeline.publish.plots import write_plots
 from pipeline.publish.shards import CONFIGS, ConfigResult, ConfigSpec, write_config
@@ -179,6 +180,9 @@ def _config(spec: ConfigSpec, params: Params, artifacts: Artifacts, root: Path,
     if not result.splits:
         names = ", ".join(str(p) for p in paths) or "no files"
         raise PublishError(f"config {spec.name}: no rows to publish ({names})")
+    for shards in result.shards.values():  # hashed here, in the config's own process
+        for shard in shards:
+            shard.sha256 = sha256_file(root / shard.path)
     return result, stats, time.process_time() - start
 
 
@@ -257,7 +261,9 @@ def _build(params: Params, artifacts: Artifacts, root: Path, plots_dir: Path,
     (root / "README.md").write_text(card)
     (root / ".gitattributes").write_text(GITATTRIBUTES)
     manifest = build_manifest(root, digest, version, _parquet_info(results),
-                              source_checksums(artifacts.root / "assets"))
+                              source_checksums(artifacts.root / "assets"),
+                              {s.path: s.sha256 for r in results
+                               for shards in r.shards.values() for s in shards})
     write_json(root / MANIFEST_NAME, manifest.model_dump(mode="json", exclude_none=True))
     return _metrics(results, manifest, stats)
 

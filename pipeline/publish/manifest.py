@@ -163,17 +163,21 @@ def code_version(stage: str = "publish", dvc_yaml: Path = REPO_ROOT / "dvc.yaml"
 
 def build_manifest(root: Path, params_digest: str, version: str,
                    parquet_info: dict[str, dict[str, Any]],
-                   asset_sources: list[dict[str, Any]] | None = None) -> Manifest:
+                   asset_sources: list[dict[str, Any]] | None = None,
+                   digests: dict[str, str] | None = None) -> Manifest:
     """List every file under root (but the manifest itself), sorted by path.
 
-    `parquet_info` carries rows, config, split and schema for the shards, keyed by path.
+    `parquet_info` carries rows, config, split and schema for the shards, keyed by path;
+    `digests` the sha256 of files already hashed (the shards, by the processes that wrote them).
     """
+    known = digests or {}
     files = []
     paths = {p.relative_to(root).as_posix(): p for p in root.rglob("*") if p.is_file()}
     for rel, path in sorted(paths.items()):
         if rel == MANIFEST_NAME:
             continue
-        files.append(ManifestFile(path=rel, size=path.stat().st_size, sha256=sha256_file(path),
+        files.append(ManifestFile(path=rel, size=path.stat().st_size,
+                                  sha256=known.get(rel) or sha256_file(path),
                                   **parquet_info.get(rel, {})))
     sources = [SourceChecksum.model_validate(s) for s in asset_sources or []]
     return Manifest(params_hash=params_digest, code_version=version, files=files,

@@ -73,6 +73,7 @@ class ShardInfo:
     path: str  # relative to the dataset root
     rows: int
     num_bytes: int  # in-memory Arrow bytes, as the Hub's `num_bytes`
+    sha256: str = ""  # of the file, once written (the manifest's)
 
 
 @dataclass
