@@ -57,9 +57,11 @@ RESULTS = Path(__file__).parent / "results" / "pipeline.json"
 # dvc.yaml's order; describe and assets are measured at full scale, not on the sample
 FULL_SCALE_STAGES = ("describe", "assets")
 SAMPLE_STAGES = ("layout", "grid", "episodes", "instruct", "postprocess", "eval", "publish")
-# Stages that warm per-process caches over their first houses (each library model is loaded,
-# measured and prepared once per process): fitted through a larger sample (--large-houses).
-LARGE_STAGES = ("layout", "grid", "episodes")
+# Every sample stage is also run on a larger sample (--large-houses) and fitted through it and
+# the sample: layout, grid and episodes warm per-process caches over their first houses (each
+# library model is loaded, measured and prepared once per process), and the later stages' cost
+# per item is below the noise of their fixed cost between 8 and 24 houses.
+LARGE_STAGES = SAMPLE_STAGES
 POOLED = {"layout", "grid", "episodes", "eval"}  # stages whose per-house work uses the pool
 # publish runs each config in its own process (as many at once as workers): its projection is
 # the serial rest plus the configs scheduled over the workers in the stage's order

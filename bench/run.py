@@ -11,8 +11,9 @@ ratios, in one run.
 3. The pipeline on the sample's first `--small-houses` houses (all cores): the second point of each
    stage's fixed + per-item fit the projection uses, and the memory-flatness check (every
    stage's peak memory at both sample sizes; the episodes stage is the heaviest).
-3b. layout, grid and episodes on `--large-houses` houses: the other point of their fit (they
-   prepare each library model once per process, which a small sample pays per house).
+3b. every sample stage on `--large-houses` houses: the other point of their fit (layout, grid
+   and episodes prepare each library model once per process, which a small sample pays per
+   house; the later stages' per-item cost hides in the noise of their fixed cost at 8 houses).
 4. The episodes stage on the other renderer (if `sim.renderer` offers `raster`), same sample.
 5. The ROUGE-L filter against the plain rouge-score loop (bench/bench_rouge.py), the planner
    against a plain BFS on the same graph (bench/bench_planner.py), and TinyRenderer against
@@ -79,7 +80,7 @@ def main() -> int:
     parser.add_argument("--houses", type=int, default=24)
     parser.add_argument("--small-houses", type=int, default=8)
     parser.add_argument("--large-houses", type=int, default=72,
-                        help="the larger sample of layout, grid and episodes (0: none)")
+                        help="the larger sample every sample stage is fitted through (0: none)")
     args = parser.parse_args()
     if not 4 <= args.small_houses < args.houses:  # 4: the split's cap leaves an eval house
         parser.error("need 4 <= --small-houses < --houses")
@@ -424,9 +425,10 @@ def markdown(result: dict) -> str:
              "full-scale profile "
              f"(same workers, no other load: each stage's CPU time fitted as fixed + per item "
              f"through this sample and one of {result['small_houses']} houses"
-             + (f"; {', '.join(LARGE_STAGES)}, whose per-process caches of the library models "
-                f"warm over the first houses, through this sample and one of "
-                f"{result['large_houses']} houses" if result.get("large_houses") else "")
+             + (f"; as layout, grid and episodes warm per-process caches of the library "
+                f"models over their first houses and the later stages' per-item cost is small "
+                f"beside their fixed cost, {', '.join(LARGE_STAGES)} through this sample and "
+                f"one of {result['large_houses']} houses" if result.get("large_houses") else "")
              + ", evaluated at the full-scale items and spread over the workers; publish, "
                "whose configs each run in their own process, as its serial rest plus each "
                "config's fitted CPU scheduled over the workers in the stage's order):",
