@@ -1,7 +1,9 @@
 """The `local` execution backend: per-item work in this process (one worker) or in a process
 pool, results in input order. Items are read from their iterator as work is handed out, at most
 `look_ahead(workers)` ahead of the results taken, so a stream of any length is held a few items
-at a time."""
+at a time. Work is handed out whenever a worker frees up, not only when the oldest item is
+done: a slow item (a 50k-face model, a large house) holds back the results behind it, not the
+other workers."""
 
 from __future__ import annotations
 
@@ -9,7 +11,7 @@ import multiprocessing
 import os
 from collections import deque
 from collections.abc import Callable, Iterable, Iterator
-from concurrent.futures import Future, ProcessPoolExecutor
+from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
 from itertools import chain, islice
 from typing import TypeVar
 
@@ -18,7 +20,8 @@ from pipeline.config import ExecutionParams
 T = TypeVar("T")
 U = TypeVar("U")
 
-IN_FLIGHT_PER_WORKER = 4
+IN_FLIGHT_PER_WORKER = 8  # submitted items whose results are not taken yet, per worker
+BUSY_PER_WORKER = 2  # of those, not done yet: one running and one queued, per worker
 
 
 def resolve_workers(workers: int) -> int:
@@ -44,19 +47,34 @@ def map_ordered_local(fn: Callable[[T], U], items: Iterable[T], execution: Execu
 
 def _pool_map(fn: Callable[[T], U], items: Iterator[T], workers: int) -> Iterator[U]:
     context = multiprocessing.get_context("forkserver")
-    in_flight: deque[Future[U]] = deque()
+    in_flight: deque[Future[U]] = deque()  # input order
     pool = ProcessPoolExecutor(max_workers=workers, mp_context=context)
+    exhausted = False
     try:
-        for item in islice(items, look_ahead(workers)):
-            in_flight.append(pool.submit(fn, item))
-        while in_flight:
-            result = in_flight.popleft().result()  # a task's error: its own exception here
-            nxt = next(items, _DONE)
-            if nxt is not _DONE:
-                in_flight.append(pool.submit(fn, nxt))
-            yield result
+        while True:
+            exhausted = exhausted or _hand_out(pool, fn, items, in_flight, workers)
+            if not in_flight:
+                return
+            if not in_flight[0].done():
+                wait([f for f in in_flight if not f.done()], return_when=FIRST_COMPLETED)
+                continue
+            yield in_flight.popleft().result()  # a task's error: its own exception here
     finally:  # done, failed or closed early: what was not started is dropped, not run
         pool.shutdown(wait=True, cancel_futures=True)
+
+
+def _hand_out(pool: ProcessPoolExecutor, fn: Callable[[T], U], items: Iterator[T],
+              in_flight: deque[Future[U]], workers: int) -> bool:
+    """Submit items while fewer than BUSY_PER_WORKER a worker are unfinished and the results
+    not taken stay within look_ahead; True once the items ran out."""
+    busy = sum(not f.done() for f in in_flight)
+    while busy < BUSY_PER_WORKER * workers and len(in_flight) < look_ahead(workers):
+        item = next(items, _DONE)
+        if item is _DONE:
+            return True
+        in_flight.append(pool.submit(fn, item))
+        busy += 1
+    return False
 
 
 _DONE = object()

@@ -18,7 +18,7 @@ from pipeline.parquet import write_records
 from schemas.grid import GridRecord
 from schemas.house import HouseRow
 from stages import episodes
-from tests.pool_work import fail_on_three, square
+from tests.pool_work import fail_on_three, first_waits_for, square
 from tests.test_grid import furnished_objects, two_room_house
 
 
@@ -51,6 +51,16 @@ def test_in_order_with_bounded_look_ahead(workers):
         assert taken <= min(100, k + bound), (k, taken)
     if workers > 1:  # the pool did read ahead: work was handed out before it was asked for
         assert seen[0][1] > 1
+
+
+def test_a_slow_item_holds_back_its_results_not_the_other_workers(tmp_path):
+    # item 0 runs until item 12 has run: more than the 2 x 4 items the pool once kept in
+    # flight behind the oldest one, fewer than look_ahead(2)
+    until = 12
+    assert until < look_ahead(2)
+    items = [(i, str(tmp_path), until) for i in range(30)]
+    assert list(map_ordered(first_waits_for, items, ExecutionParams(workers=2))) == list(
+        range(30))
 
 
 def test_a_consumer_that_stops_leaves_the_rest_unread():
