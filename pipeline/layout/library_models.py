@@ -51,6 +51,8 @@ class ModelLibrary:
     _by_id: dict[str, AssetRecord] = field(default_factory=dict, repr=False)
     _surfaces: dict[str, tuple[UnitSurface, ...]] = field(default_factory=dict, repr=False)
     _passages: dict[str, Passage | None] = field(default_factory=dict, repr=False)
+    # what other modules derive from the whole library once per process (opening candidates)
+    derived: dict[str, object] = field(default_factory=dict, repr=False)
 
     def __post_init__(self) -> None:
         self._by_id = {m.asset_id: m for m in self.models}

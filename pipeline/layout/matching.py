@@ -493,9 +493,16 @@ NOT_RECTANGULAR = frozenset({"triangle", "round", "rounded", "arched", "half", "
 def opening_candidates(library: ModelLibrary | None, kind: str) -> list[AssetRecord]:
     """The library's models for an opening: door frames for doors (the opening stays open, as
     the agent walks through it), rectangular windows for windows (the holes are rectangles);
-    by id."""
+    by id; worked out once per process and kind."""
     if library is None:
         return []
+    key = f"opening_candidates/{kind}"
+    if key not in library.derived:
+        library.derived[key] = _opening_candidates(library, kind)
+    return list(library.derived[key])  # type: ignore[call-overload]
+
+
+def _opening_candidates(library: ModelLibrary, kind: str) -> list[AssetRecord]:
     vocab = load_vocabulary()
     out = []
     for m in library.models:
@@ -523,6 +530,18 @@ def pick_opening_model(candidates: Sequence[AssetRecord], width_m: float, height
     return best
 
 
+def _door_frames(library: ModelLibrary | None) -> list[AssetRecord]:
+    """The door frame candidates, each sized as its clear passage (once per process)."""
+    if library is None:
+        return []
+    if "door_frames" not in library.derived:
+        library.derived["door_frames"] = [
+            m.model_copy(update={"width_m": p.width, "height_m": p.top})
+            for m in opening_candidates(library, "door")
+            if (p := library.passage(m.asset_id)) is not None]
+    return library.derived["door_frames"]  # type: ignore[return-value]
+
+
 def with_opening_models(house: House, library: ModelLibrary | None, max_stretch: float,
                         body: Body | None = None) -> House:
     """The house with a door frame in every door and a window model in every window whose
@@ -530,9 +549,7 @@ def with_opening_models(house: House, library: ModelLibrary | None, max_stretch:
     clear passage, which is fitted to the door's hole (library_models.door_frame_mesh). A
     window the agent can walk through (`body`: its sill at most step_over, its top at least the
     agent's height; the grid cuts it out as it does a door) keeps no model."""
-    frames = [m.model_copy(update={"width_m": p.width, "height_m": p.top})
-              for m in opening_candidates(library, "door")
-              if library is not None and (p := library.passage(m.asset_id)) is not None]
+    frames = _door_frames(library)
     windows = opening_candidates(library, "window")
     doors = []
     for d in house.doors:
