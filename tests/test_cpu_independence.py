@@ -1,4 +1,5 @@
-"""The same models convert to the same GLB bytes whatever CPU kernels numpy and OpenBLAS pick.
+"""The same models convert to the same GLB bytes, and a house renders the same frames,
+whatever CPU kernels numpy, OpenBLAS and numba pick.
 
 numpy dispatches its loops and its sorts to the best SIMD the CPU has (x86-64-v4 with AVX-512,
 v3 with AVX2, the v2 baseline), and its OpenBLAS picks a GEMM/GEMV/dot kernel per CPU
@@ -6,7 +7,12 @@ v3 with AVX2, the v2 baseline), and its OpenBLAS picks a GEMM/GEMV/dot kernel pe
 so two processes on this one machine stand in for two machines: a few real models that each
 came out different (a concave face projected on its plane through BLAS, the copies of a
 vertex ordered by an unstable SIMD argsort, an atlas packed in such an order) are
-converted in each, and their bytes compared. Each of them differed before its fix.
+converted in each, and their bytes compared. Each of them differed before its fix. numba
+compiles the renderer's kernels for the host CPU (AVX-512, AVX2, FMA...); NUMBA_CPU_NAME=x86-64
+compiles them for the plain x86-64 target instead, and the frames (textured, lit, with masks)
+must come out the same. Frames are quantised (8-bit colours, fixed-point depths), so a last-bit
+difference rarely shows: even every kernel compiled with fastmath gave these poses the same
+bytes on both targets. What this catches is a result that depends on the CPU by more.
 """
 
 from __future__ import annotations
@@ -103,3 +109,53 @@ def test_models_convert_to_the_same_bytes_on_other_cpu_kernels(tmp_path: Path) -
     differ = [f"{asset_id} ({why})" for asset_id, why in MODELS.items()
               if (best / f"{asset_id}.glb").read_bytes() != (low / f"{asset_id}.glb").read_bytes()]
     assert not differ, f"differ between {mine} and {pinned}: {differ}"
+
+
+def frames_main(catalogue: str) -> None:
+    """In the subprocess: sha256 of a furnished two-room house's textured frames and masks from
+    a dozen poses; print it with the kernels in use."""
+    import hashlib
+
+    import numba
+    from numpy.lib.introspect import opt_func_info
+
+    from pipeline.config import SimParams
+    from pipeline.sim import Camera, World
+    from tests.test_grid import furnished_objects, two_room_house
+    from tests.test_textured import POSES
+
+    digest = hashlib.sha256()
+    sim = SimParams(shading="textured", textures_dir=catalogue)
+    with World(two_room_house(furnished_objects()), sim) as world:
+        camera = Camera(world)
+        for pose in POSES:
+            frame = camera.render(pose, with_segmentation=True)
+            digest.update(frame.rgb.tobytes())
+            digest.update(frame.segmentation.tobytes())
+            digest.update(camera._raster._zbuffer.tobytes())  # fixed-point depths: finer
+    add = opt_func_info(func_name="^add$")["add"]["ddd"]["current"]
+    print(json.dumps({"frames": digest.hexdigest(), "numpy_add": add,
+                      "numba_cpu": numba.config.CPU_NAME or "host"}))
+
+
+@pytest.mark.slow
+@pytest.mark.skipif(platform.machine() not in ("x86_64", "AMD64"),
+                    reason="the kernels pinned here are x86-64's")
+def test_frames_are_the_same_bytes_on_other_cpu_kernels(tmp_path: Path) -> None:
+    from tests.test_textured import write_checker_catalogue
+
+    catalogue = write_checker_catalogue(tmp_path)
+
+    def frames(env: dict[str, str]) -> dict:
+        code = f"from tests.test_cpu_independence import frames_main; frames_main({catalogue!r})"
+        run = subprocess.run([sys.executable, "-c", code], cwd=REPO_ROOT, capture_output=True,
+                             text=True, env={**os.environ, **env}, timeout=600)
+        assert run.returncode == 0, run.stderr
+        return json.loads(run.stdout.strip().splitlines()[-1])
+
+    mine = frames({})
+    pinned = frames({"NPY_DISABLE_CPU_FEATURES": " ".join(_numpy_targets()),
+                     "OPENBLAS_CORETYPE": "Prescott", "NUMBA_CPU_NAME": "x86-64",
+                     "NUMBA_CACHE_DIR": str(tmp_path / "numba-x86-64")})
+    assert pinned["numpy_add"].startswith("baseline") and pinned["numba_cpu"] == "x86-64", pinned
+    assert mine["frames"] == pinned["frames"], (mine, pinned)

@@ -5,6 +5,7 @@ frames are deterministic, and the finishes data covers every floor material."""
 from __future__ import annotations
 
 import math
+from pathlib import Path
 
 import numpy as np
 import pyarrow as pa
@@ -33,8 +34,11 @@ def checker(bright: tuple[int, int, int], dark: tuple[int, int, int]) -> np.ndar
 
 @pytest.fixture(scope="module")
 def catalogue_dir(tmp_path_factory) -> str:
-    """Every texture the finishes name, as a 1 m checker."""
-    root = tmp_path_factory.mktemp("textures")
+    return write_checker_catalogue(tmp_path_factory.mktemp("textures"))
+
+
+def write_checker_catalogue(root: Path) -> str:
+    """Every texture the finishes name, as a 1 m checker, in a catalogue folder at root."""
     fin = load_finishes()
     ids = {f.texture for f in [*fin.floors.values(), *fin.walls.values(), fin.default_floor,
                                fin.default_wall, fin.outside.ground]}
