@@ -24,7 +24,7 @@ from pipeline.config import SimParams
 from pipeline.geometry import object_footprint
 from pipeline.sim.bullet import p
 from pipeline.sim.coords import heading_xz, to_pybullet
-from pipeline.sim.raster import TexturedLook
+from pipeline.sim.raster import Rect, TexturedLook
 from pipeline.sim.shading import SunLight
 from pipeline.sim.textures import catalogue_or_none, load_finishes
 from pipeline.sim.world import World
@@ -170,6 +170,24 @@ class Camera:
             return None
         return self._raster.silhouette(self.view_matrix(pose), self.projection,
                                        self.world.object_to_body[object_id])
+
+    def silhouette_extent(self, object_id: str, pose: PoseLike
+                          ) -> tuple[int, Rect | None] | None:
+        """The silhouette's pixel count and bounding rectangle ((rows, columns) of output
+        pixels, ends excluded; None when empty), None with TinyRenderer."""
+        if self._raster is None:
+            return None
+        return self._raster.silhouette_extent(self.view_matrix(pose), self.projection,
+                                              self.world.object_to_body[object_id])
+
+    def object_mask(self, object_id: str, pose: PoseLike, rect: Rect) -> np.ndarray | None:
+        """The object's pixels in the pose's frame mask inside `rect` (rows, columns), drawn
+        only there: where its silhouette's rectangle bounds it, the whole of its mask at a
+        fraction of a frame's cost. None with TinyRenderer."""
+        if self._raster is None:
+            return None
+        return self._raster.body_mask(self.view_matrix(pose), self.projection,
+                                      self.world.object_to_body[object_id], rect)
 
     def object_pixels(self, frame: Frame) -> dict[str, int]:
         """Pixels per object in the frame's segmentation mask (objects with none left out)."""

@@ -213,11 +213,15 @@ def depth_planes(index: np.ndarray, normals: np.ndarray, offsets: np.ndarray,
 @njit(cache=True, nogil=True, error_model="numpy")
 def draw_triangles(sx: np.ndarray, sy: np.ndarray, step: np.ndarray, plane_b: np.ndarray,
                    plane_c: np.ndarray, index: np.ndarray, width: int, height: int,
+                   row_lo: int, row_hi: int, col_lo: int, col_hi: int,
                    far_key: np.int64, depth_scale: float, limit: float, index_bits: int,
                    zbuf: np.ndarray) -> None:
     """Scan-convert the triangles (screen corners sx, sy (m, 3)) into the z-buffer: every
     fragment's key, (fixed(b y + c) << index_bits | index) + step x, where it beats the
-    buffer's; keys below `far_key` dropped. Each triangle is split at its middle vertex into
+    buffer's; keys below `far_key` dropped. Only the screen rows row_lo..row_hi and columns
+    col_lo..col_hi (inclusive; the whole screen is 0..height - 1, 0..width - 1) are drawn: a
+    fragment's key does not depend on where its span starts, so inside them the buffer ends
+    as a whole frame's does. Each triangle is split at its middle vertex into
     a lower and an upper part; each part's rows lie between the long edge and one short edge,
     so a row's covered samples are the integers between the two edges' crossings of it (both
     ends included). Every edge's crossing is slope * y + (x - slope * y) of its lower end, so
@@ -256,21 +260,21 @@ def draw_triangles(sx: np.ndarray, sy: np.ndarray, step: np.ndarray, plane_b: np
                 first_f, last_f, p2, q2 = np.ceil(lo_y), split, low_slope, low_q
             else:
                 first_f, last_f, p2, q2 = split + 1.0, np.floor(hi_y), high_slope, high_q
-            first = np.int64(first_f if first_f > 0.0 else 0.0)
-            last = np.int64(last_f if last_f < height - 1 else height - 1)
+            first = np.int64(first_f if first_f > row_lo else row_lo)
+            last = np.int64(last_f if last_f < row_hi else row_hi)
             for row in range(first, last + 1):
                 y = np.float64(row)
                 b1 = long_slope * y + long_q
                 b2 = p2 * y + q2
                 lo_f = np.ceil(b1 if b1 < b2 else b2)
                 hi_f = np.floor(b1 if b1 > b2 else b2)
-                col_lo = np.int64(lo_f if lo_f > 0.0 else 0.0)
-                col_hi = np.int64(hi_f if hi_f < width - 1 else width - 1)
-                if col_hi < col_lo:
+                span_lo = np.int64(lo_f if lo_f > col_lo else col_lo)
+                span_hi = np.int64(hi_f if hi_f < col_hi else col_hi)
+                if span_hi < span_lo:
                     continue
                 row_key = (_fixed(b * y + c, depth_scale, limit) << index_bits) | tri
                 base = (height - 1 - row) * width
-                for col in range(col_lo, col_hi + 1):
+                for col in range(span_lo, span_hi + 1):
                     key = row_key + tri_step * col
                     if key >= far_key and key > zbuf[base + col]:
                         zbuf[base + col] = key

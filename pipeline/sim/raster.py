@@ -77,6 +77,12 @@ DEPTH_SCALE = float(1 << 32)
 MAX_FIXED = float(1 << 61)
 UNTEXTURED_DENSITY = 1e6  # texels per metre given to faces without a texture
 COEFFICIENTS = 10  # per face and frame, for the textured shading
+# A scissor's frustum reaches this many pixels past its rectangle: the chunk test is exact
+# in real arithmetic, the margin covers rounding at the rectangle's edges.
+SCISSOR_MARGIN_PX = 1.0
+
+# (first row, end row, first column, end column) of output pixels, ends excluded
+Rect = tuple[int, int, int, int]
 
 
 @dataclass(frozen=True)
@@ -571,14 +577,46 @@ class Rasterizer:
         winner = self._resolve(camera, chunks)
         return (winner != self.scene.n).reshape(self.height, self.width)
 
-    def _visible_triangles(self, camera: FrameCamera,
-                           only: list[int] | None = None) -> np.ndarray:
+    def silhouette_extent(self, view: Sequence[float], projection: Sequence[float],
+                          body: int) -> tuple[int, Rect | None]:
+        """The silhouette's pixel count and bounding rectangle (None when it is empty): the
+        body's pixels in the frame lie inside it, so `body_mask` there tells them all."""
+        silhouette = self.silhouette(view, projection, body)
+        rows = np.flatnonzero(silhouette.any(axis=1))
+        if not len(rows):
+            return 0, None
+        cols = np.flatnonzero(silhouette.any(axis=0))
+        rect = (int(rows[0]), int(rows[-1]) + 1, int(cols[0]), int(cols[-1]) + 1)
+        return int(np.count_nonzero(silhouette)), rect
+
+    def body_mask(self, view: Sequence[float], projection: Sequence[float], body: int,
+                  rect: Rect) -> np.ndarray:
+        """(rows, columns) bool of `rect`: where the frame's mask holds the body, drawn only
+        inside the rectangle (a scissor). A pixel's winner depends only on the fragments at
+        that pixel, so this is the whole frame's mask cut to the rectangle."""
+        camera = FrameCamera.from_pybullet(view, projection)
+        winner = self._resolve(camera, rect=rect)
+        return self.scene.body[winner] == body
+
+    def _visible_triangles(self, camera: FrameCamera, only: list[int] | None = None,
+                           rect: Rect | None = None) -> np.ndarray:
         """Indices of the front-facing triangles of the bodies that reach into the frustum
-        (of the body chunks `only`, when given)."""
+        (of the body chunks `only`, when given; the frustum of the pixels `rect` and a
+        margin, when given)."""
         s = self.scene
         mvp = camera.mvp
-        planes = np.stack([mvp[3] + mvp[0], mvp[3] - mvp[0], mvp[3] + mvp[1],
-                           mvp[3] - mvp[1], mvp[3] + mvp[2], mvp[3] - mvp[2]])
+        if rect is None:
+            planes = np.stack([mvp[3] + mvp[0], mvp[3] - mvp[0], mvp[3] + mvp[1],
+                               mvp[3] - mvp[1], mvp[3] + mvp[2], mvp[3] - mvp[2]])
+        else:  # ndc bounds of the rectangle's samples (x = W/2 (ndc + 1), row = H - 1 - y)
+            (x_lo, x_hi), (y_lo, y_hi) = self._screen_bounds(rect)
+            ndc = [2.0 * v / size - 1.0 for v, size in (
+                (x_lo - SCISSOR_MARGIN_PX, self.width), (x_hi + SCISSOR_MARGIN_PX, self.width),
+                (y_lo - SCISSOR_MARGIN_PX, self.height),
+                (y_hi + SCISSOR_MARGIN_PX, self.height))]
+            planes = np.stack([mvp[0] - ndc[0] * mvp[3], ndc[1] * mvp[3] - mvp[0],
+                               mvp[1] - ndc[2] * mvp[3], ndc[3] * mvp[3] - mvp[1],
+                               mvp[3] + mvp[2], mvp[3] - mvp[2]])
         planes /= np.linalg.norm(planes[:, :3], axis=1, keepdims=True)
         chunks = np.arange(len(s.chunk_start)) if only is None else np.asarray(only, np.int64)
         dist = dot(s.chunk_centre[chunks], planes[:, :3].T) + planes[:, 3]
@@ -587,21 +625,39 @@ class Rasterizer:
                              np.ascontiguousarray(camera.eye, dtype=np.float64), self._facing)
         return self._facing[:n]
 
-    def _resolve(self, camera: FrameCamera, only: list[int] | None = None) -> np.ndarray:
-        """The winning triangle per output pixel (scene.n where nothing is drawn); of the
-        body chunks `only`, when given."""
-        s = self.scene
-        idx = self._visible_triangles(camera, only)
-        zbuf = self._zbuffer
-        zbuf.fill(s.n)  # depth 0 behind everything, the background's index
-        if len(idx):
-            self._draw(idx.astype(np.int64), camera, zbuf)
-        return zbuf & INDEX_MASK
+    def _screen_bounds(self, rect: Rect) -> tuple[tuple[int, int], tuple[int, int]]:
+        """((first, last) screen column, (first, last) screen row) of the output pixels
+        `rect`, both ends included."""
+        r0, r1, c0, c1 = rect
+        return (c0, c1 - 1), (self.height - r1, self.height - 1 - r0)
 
-    def _draw(self, idx: np.ndarray, camera: FrameCamera, zbuf: np.ndarray) -> None:
+    def _resolve(self, camera: FrameCamera, only: list[int] | None = None,
+                 rect: Rect | None = None) -> np.ndarray:
+        """The winning triangle per output pixel (scene.n where nothing is drawn); of the
+        body chunks `only`, when given; of the pixels `rect` alone ((rows, columns)), when
+        given."""
+        s = self.scene
+        idx = self._visible_triangles(camera, only, rect)
+        zbuf = self._zbuffer
+        if rect is None:
+            zbuf.fill(s.n)  # depth 0 behind everything, the background's index
+        else:
+            view = zbuf.reshape(self.height, self.width)[rect[0]:rect[1], rect[2]:rect[3]]
+            view.fill(s.n)
+        if len(idx):
+            self._draw(idx.astype(np.int64), camera, zbuf, rect)
+        if rect is None:
+            return zbuf & INDEX_MASK
+        return view & INDEX_MASK
+
+    def _draw(self, idx: np.ndarray, camera: FrameCamera, zbuf: np.ndarray,
+              rect: Rect | None = None) -> None:
         """Transform, cut, project and scan the triangles: every fragment's key (fixed-point
-        1/w above, triangle index below) where it beats the z-buffer's."""
+        1/w above, triangle index below) where it beats the z-buffer's (inside `rect` alone,
+        when given)."""
         w, h = self.width, self.height
+        (x_lo, x_hi), (y_lo, y_hi) = ((0, w - 1), (0, h - 1)) if rect is None else (
+            self._screen_bounds(rect))
         sx = np.empty((2 * len(idx), 3))
         sy = np.empty((2 * len(idx), 3))
         kept = np.empty(2 * len(idx), dtype=np.int64)
@@ -619,8 +675,8 @@ class Rasterizer:
         far_key = np.iinfo(np.int64).min
         if beyond_far:  # TinyRenderer drops fragments beyond far
             far_key = int(_fixed(np.array([1.0 / camera.far]))[0]) << INDEX_BITS
-        draw_triangles(sx, sy, step, plane_b, plane_c, idx, w, h, np.int64(far_key),
-                       DEPTH_SCALE, MAX_FIXED, INDEX_BITS, zbuf)
+        draw_triangles(sx, sy, step, plane_b, plane_c, idx, w, h, y_lo, y_hi, x_lo, x_hi,
+                       np.int64(far_key), DEPTH_SCALE, MAX_FIXED, INDEX_BITS, zbuf)
 
 
 def _fixed(values: np.ndarray) -> np.ndarray:
