@@ -47,6 +47,7 @@ from pipeline.planning import (
 from pipeline.png import encode_png
 from pipeline.seeding import item_rng
 from pipeline.sim import Agent, Camera, Frame, World, WorldError
+from pipeline.sim.raster import Rect
 from pipeline.sim.shading import colour_stats
 from schemas.base import Image
 from schemas.episode import Cell, Episode, Pose, Step
@@ -185,17 +186,26 @@ class HouseSim:
         if not near:
             return frame, 0, 0
         mask = frame.segmentation == self.world.object_to_body[object_id]
-        edges = sum(bool(side.any()) for side in (mask[0], mask[-1], mask[:, 0], mask[:, -1]))
-        return frame, int(mask.sum()), edges
+        height, width = mask.shape
+        return frame, int(mask.sum()), edges_touched(mask, (0, height, 0, width), height, width)
 
-    def target_bound(self, object_id: str, pose: Pose) -> int | None:
-        """At least the target's pixel count in the pose's frame, from its silhouette alone
-        (0 out of range, where it cannot be visible); None when the renderer has no
+    def target_extent(self, object_id: str, pose: Pose) -> tuple[int, Rect | None] | None:
+        """At least the target's pixel count in the pose's frame and a rectangle holding
+        all its pixels, from its silhouette alone ((0, None) out of range, where it cannot
+        be visible, or when the silhouette is empty); None when the renderer has no
         silhouette pass."""
         if not self.in_range(object_id, pose):
-            return 0
-        silhouette = self.camera.silhouette(object_id, pose)
-        return None if silhouette is None else int(silhouette.sum())
+            return 0, None
+        return self.camera.silhouette_extent(object_id, pose)
+
+    def target_count(self, object_id: str, pose: Pose, rect: Rect) -> tuple[int, int]:
+        """`target_view`'s pixel count and cut edges, from the frame drawn only inside
+        `rect`, which must hold all the target's pixels (`target_extent`'s): the same
+        numbers at a fraction of a frame's cost. Counted as a frame rendered (one view)."""
+        self.frames_rendered += 1
+        mask = self.camera.object_mask(object_id, pose, rect)
+        return int(np.count_nonzero(mask)), edges_touched(mask, rect, self.camera.height,
+                                                          self.camera.width)
 
     def observe(self, object_id: str, pose: Pose) -> tuple[np.ndarray, bool, int | None]:
         """The frame's RGB, whether the target is visible in it and its pixel count. The
@@ -209,6 +219,16 @@ class HouseSim:
         # Camera.is_visible's rule (in range, at least sim.min_visible_pixels), from one count
         pixels = int(np.count_nonzero(frame.segmentation == self.world.object_to_body[object_id]))
         return frame.rgb, pixels >= self.sim.min_visible_pixels, pixels
+
+
+def edges_touched(mask: np.ndarray, rect: Rect, height: int, width: int) -> int:
+    """How many of the (height, width) frame's four edges the object's mask touches: `mask`
+    covers the frame's pixels `rect` (rows, columns; the whole frame, or its silhouette's
+    rectangle, outside which it has none)."""
+    r0, r1, c0, c1 = rect
+    return sum(on_edge and bool(side.any()) for on_edge, side in (
+        (r0 == 0, mask[0]), (r1 == height, mask[-1]), (c0 == 0, mask[:, 0]),
+        (c1 == width, mask[:, -1])))
 
 
 def goal_candidate_cells(
@@ -248,40 +268,52 @@ def find_goal(house_sim: HouseSim, target: HouseObject, n_candidates: int,
     target's pixels (its silhouette alone, drawn without the rest of the scene) down, and
     once an uncut view is chosen, the rest (bounds below its pixels, or equal and farther)
     cannot beat it; nor can a bound under the threshold. The choice is the one rendering
-    every candidate in order gives."""
+    every candidate in order gives. A candidate's frame is drawn only inside its
+    silhouette's rectangle, which holds all the target's pixels (the counts and edges are
+    the whole frame's); the chosen one is rendered whole once, for its rgb."""
     grid = house_sim.grid
     target_xz = (target.position.x, target.position.z)
     max_distance = house_sim.sim.visibility_distance_m
     threshold = max(min_pixels, house_sim.sim.min_visible_pixels)
-    candidates = []  # (bound or None, order, cell, heading, pose)
+    candidates = []  # (bound or None, order, cell, heading, pose, rect or None)
     for order, (i, j) in enumerate(goal_candidate_cells(grid, target, max_distance,
                                                         n_candidates)):
         heading = heading_towards(grid.position_of(i, j), target_xz)
         pose = house_sim.pose_of(i, j, heading)
-        candidates.append((house_sim.target_bound(target.id, pose), order, (i, j), heading, pose))
+        extent = house_sim.target_extent(target.id, pose)
+        bound, rect = (None, None) if extent is None else extent
+        candidates.append((bound, order, (i, j), heading, pose, rect))
     if all(c[0] is not None for c in candidates):
         candidates.sort(key=lambda c: (-c[0], c[1]))
-    best: tuple[tuple[int, int, int], tuple[int, int], int, Frame] | None = None
+
+    def view(pose: Pose, rect: Rect | None) -> tuple[Frame | None, int, int]:
+        if rect is None:  # no silhouette pass (a bound of 0 is never rendered)
+            return house_sim.target_view(target.id, pose)
+        return None, *house_sim.target_count(target.id, pose, rect)
+
+    best: tuple[tuple[int, int, int], tuple[int, int], int, Pose, Frame | None] | None = None
     most = 0
-    unrendered: list[tuple[int, Pose]] = []  # (bound, pose) of candidates that cannot win
-    for bound, order, cell, heading, pose in candidates:
+    unrendered: list[tuple[int, Pose, Rect | None]] = []  # candidates that cannot win
+    for bound, order, cell, heading, pose, rect in candidates:
         # best[0] is (edges, -pixels, order): the least wins
         if bound is not None and (bound < threshold or (
                 best is not None and best[0][0] == 0 and (-bound, order) > best[0][1:])):
-            unrendered.append((bound, pose))
+            unrendered.append((bound, pose, rect))
             continue
-        frame, pixels, edges = house_sim.target_view(target.id, pose)
+        frame, pixels, edges = view(pose, rect)
         most = max(most, pixels)
         if pixels < threshold or edges == 4:
             continue
         if best is None or (edges, -pixels, order) < best[0]:
-            best = ((edges, -pixels, order), cell, heading, frame)
+            best = ((edges, -pixels, order), cell, heading, pose, frame)
     if best is None:
-        for bound, pose in unrendered:  # the most pixels shown, for the rejection's detail
+        for bound, pose, rect in unrendered:  # the most pixels shown, for the rejection's detail
             if bound > most:
-                most = max(most, house_sim.target_view(target.id, pose)[1])
+                most = max(most, view(pose, rect)[1])
         return None, most
-    (edges, pixels, _), cell, heading, frame = best
+    (edges, pixels, _), cell, heading, pose, frame = best
+    if frame is None:  # the same frame, whole; a view already counted in frames_rendered
+        frame = house_sim.camera.render(pose)
     return Goal(cell, heading, frame.rgb, -pixels, edges), most  # only the chosen is shaded
 
 

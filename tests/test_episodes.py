@@ -233,7 +233,7 @@ def test_the_goal_search_skips_only_candidates_that_cannot_win(houses, params, m
         pruned = [find_goal(house_sim, t, ep.goal_candidates, ep.min_target_pixels)
                   for t in targets]
         rendered_pruned = house_sim.frames_rendered
-        monkeypatch.setattr(HouseSim, "target_bound", lambda self, object_id, pose: None)
+        monkeypatch.setattr(HouseSim, "target_extent", lambda self, object_id, pose: None)
         full = [find_goal(house_sim, t, ep.goal_candidates, ep.min_target_pixels)
                 for t in targets]
     assert house_sim.frames_rendered - rendered_pruned > rendered_pruned > 0  # fewer renders
@@ -242,6 +242,45 @@ def test_the_goal_search_skips_only_candidates_that_cannot_win(houses, params, m
         if a is None:
             assert most_a == most_b
         else:
+            assert (a.cell, a.heading, a.target_pixels, a.cut_edges) == (
+                b.cell, b.heading, b.target_pixels, b.cut_edges)
+            assert np.array_equal(a.rgb, b.rgb)
+
+
+def test_the_scissored_goal_search_chooses_what_whole_frames_choose(houses, params,
+                                                                   monkeypatch):
+    """Counting each candidate's target pixels and cut edges in its frame drawn only inside
+    the target's silhouette rectangle chooses the goal (pose, pixels, edges, the Done frame's
+    rgb) and the most pixels seen that whole frames give, with as many frames rendered."""
+    house, grid = houses[0]
+    ep = params.episodes
+    scissored_views = []
+    count = HouseSim.target_count
+
+    def counting(self, object_id, pose, rect):
+        scissored_views.append((rect[1] - rect[0]) * (rect[3] - rect[2]))
+        return count(self, object_id, pose, rect)
+
+    with World(house, params.sim) as world:
+        house_sim = HouseSim(world, grid, Camera(world))
+        targets = target_candidates(house, ep)[:12]
+        monkeypatch.setattr(HouseSim, "target_count", counting)
+        scissored = [find_goal(house_sim, t, ep.goal_candidates, ep.min_target_pixels)
+                     for t in targets]
+        rendered_scissored = house_sim.frames_rendered
+        monkeypatch.setattr(HouseSim, "target_count",
+                            lambda self, object_id, pose, rect: self.target_view(object_id,
+                                                                                 pose)[1:])
+        whole = [find_goal(house_sim, t, ep.goal_candidates, ep.min_target_pixels)
+                 for t in targets]
+    assert house_sim.frames_rendered == 2 * rendered_scissored
+    frame = params.sim.width * params.sim.height
+    assert len(scissored_views) > 10 and min(scissored_views) < frame  # the scissor was used
+    assert any(goal is not None for goal, _ in scissored)
+    for (a, most_a), (b, most_b) in zip(scissored, whole, strict=True):
+        assert most_a == most_b
+        assert (a is None) == (b is None)
+        if a is not None:
             assert (a.cell, a.heading, a.target_pixels, a.cut_edges) == (
                 b.cell, b.heading, b.target_pixels, b.cut_edges)
             assert np.array_equal(a.rgb, b.rgb)

@@ -15,7 +15,7 @@ from pipeline.grid import compute_grid
 from pipeline.layout.scene import house_meshes
 from pipeline.sim import Camera, World, WorldError
 from pipeline.sim.camera import LIGHT, LIGHT_DIRECTION, Frame
-from pipeline.sim.raster import Lighting, Rasterizer, never_facing
+from pipeline.sim.raster import FrameCamera, Lighting, Rasterizer, never_facing
 from schemas.episode import Pose
 from schemas.house import House
 from tests.houses import real_houses as build_real_houses
@@ -202,6 +202,46 @@ def test_frame_contract_and_determinism(houses):
         ids = set(np.unique(frame.segmentation)) - {-1}
         assert ids <= set(world.body_to_object) | set(world.structure_bodies)
         assert camera.object_pixels(frame)  # some object shows
+
+
+def test_a_scissored_frame_is_the_whole_frame_inside_its_rectangle(houses):
+    """Drawn only inside a rectangle (chunks culled to its frustum, spans clamped to it), the
+    z-buffer's winners there are the whole frame's: on every object's silhouette rectangle
+    (`object_mask`, what the goal search counts, which must hold all the object's pixels)
+    and on rectangles at the frame's corners, inside it and of one pixel."""
+    rng = np.random.default_rng(3)
+    h, w = SIM.height, SIM.width
+    objects = culled = 0
+    for house in houses[:2]:
+        with World(house, RASTER) as world:
+            camera = Camera(world)
+            raster = camera._raster
+            for _, pose in poses_in(house, rng):
+                frame_camera = FrameCamera.from_pybullet(camera.view_matrix(pose),
+                                                         camera.projection)
+                whole = raster._resolve(frame_camera).reshape(h, w)
+                mask = raster.scene.body[whole]
+                for object_id, body in world.object_to_body.items():
+                    count, rect = camera.silhouette_extent(object_id, pose)
+                    pixels = mask == body
+                    if rect is None:
+                        assert count == 0 and not pixels.any()
+                        continue
+                    r0, r1, c0, c1 = rect
+                    part = camera.object_mask(object_id, pose, rect)
+                    assert np.array_equal(part, pixels[r0:r1, c0:c1])
+                    assert count >= part.sum() == pixels.sum()
+                    objects += 1
+                y, x = rng.integers(1, h), rng.integers(1, w)
+                rects = [(0, y, 0, x), (0, y, x, w), (y, h, 0, x), (y, h, x, w),
+                         (y - 1, y, x, x + 1), (min(y, h // 2), max(y, h // 2) + 1,
+                                                min(x, w // 2), max(x, w // 2) + 1)]
+                for r0, r1, c0, c1 in rects:
+                    part = raster._resolve(frame_camera, rect=(r0, r1, c0, c1))
+                    assert np.array_equal(part, whole[r0:r1, c0:c1]), (house.house_id, pose)
+                    culled += len(raster._visible_triangles(frame_camera, rect=(r0, r1, c0, c1))
+                                  ) < len(raster._visible_triangles(frame_camera))
+    assert objects > 50 and culled > 50  # the scissor drew fewer triangles on most
 
 
 def test_a_world_built_from_other_meshes_is_refused(houses):
