@@ -42,6 +42,7 @@ from pipeline.sim.kernels import (
     shade_faces,
     shade_outside,
 )
+from pipeline.sim.scene_kernels import first_of_plane
 from pipeline.sim.shading import (
     FLOOR_SKY_LIGHT,
     MIN_COS,
@@ -185,7 +186,17 @@ def snap_planes(normals: np.ndarray, offsets: np.ndarray,
                 decimals: int = 6) -> tuple[np.ndarray, np.ndarray]:
     """Faces on the same plane (to `decimals`) share one exact plane. Depth comes from the
     plane, so coplanar faces tie exactly and the later one wins, as in TinyRenderer, instead
-    of rounding picking a winner pixel by pixel."""
+    of rounding picking a winner pixel by pixel. Each face takes the first face of its plane
+    (scene_kernels.first_of_plane; `snap_planes_reference` is the numpy reference)."""
+    chosen = first_of_plane(np.ascontiguousarray(normals, dtype=np.float64),
+                            np.ascontiguousarray(offsets, dtype=np.float64),
+                            float(10.0 ** decimals))
+    return normals[chosen], offsets[chosen]
+
+
+def snap_planes_reference(normals: np.ndarray, offsets: np.ndarray,
+                          decimals: int = 6) -> tuple[np.ndarray, np.ndarray]:
+    """`snap_planes` in numpy."""
     planes = np.round(np.c_[normals, offsets], decimals)
     # each face takes the first face of its group of equal rows (np.unique(axis=0)'s
     # return_index, by a stable lexsort: a third of its time)
@@ -345,7 +356,9 @@ def scene_triangles(world: World, lighting: Lighting,
     first = tri[:, 0]
     offset = normal[:, 0] * first[:, 0] + normal[:, 1] * first[:, 1] + normal[:, 2] * first[:, 2]
     # the eye can stand anywhere over the house's floor plan
-    lo, hi = tri[..., :2].min(axis=(0, 1)), tri[..., :2].max(axis=(0, 1))
+    # (the reductions of whole columns: over two axes of a strided view numpy takes 30x longer)
+    xs, ys = tri[:, :, 0].reshape(-1), tri[:, :, 1].reshape(-1)
+    lo, hi = np.array([xs.min(), ys.min()]), np.array([xs.max(), ys.max()])
     keep = ~never_facing(normal, offset, world.sim.eye_height_m, lo, hi)
     keep &= np.linalg.norm(normal, axis=1) > 0
     tri, normal, offset = tri[keep], normal[keep], offset[keep]

@@ -24,6 +24,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from pipeline.sim.kernels import count_colours
+from pipeline.sim.scene_kernels import uv_maps_into
 from pipeline.sim.textures import Outside, mip_levels
 from pipeline.sim.world import cross
 
@@ -171,7 +172,17 @@ def uv_maps(corners: np.ndarray, uv: np.ndarray) -> tuple[np.ndarray, np.ndarray
     """Per triangle, the affine map from a point on its plane to its texture coordinates:
     (maps (n, 2, 4): uv = maps[:, :, :3] . p + maps[:, :, 3]; valid (n,) bool). Solved from the
     corners with the normal as third axis (the adjugate, not LAPACK, for the same bits
-    everywhere)."""
+    everywhere). Compiled (scene_kernels.uv_maps_into); `uv_maps_reference` is the numpy."""
+    n = len(corners)
+    maps = np.empty((n, 2, 4), dtype=np.float64)
+    valid = np.empty(n, dtype=np.bool_)
+    uv_maps_into(np.ascontiguousarray(corners, dtype=np.float64),
+                 np.ascontiguousarray(uv, dtype=np.float64), maps, valid)
+    return maps, valid
+
+
+def uv_maps_reference(corners: np.ndarray, uv: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """`uv_maps` in numpy."""
     a = corners[:, 1] - corners[:, 0]
     b = corners[:, 2] - corners[:, 0]
     c = cross(a, b)

@@ -1,0 +1,87 @@
+"""Compiled per-triangle loops of the raster renderer's per-house setup (numba, `cache=True`).
+
+As in `pipeline/sim/kernels.py`: each kernel does, triangle by triangle, exactly the
+element-wise IEEE arithmetic of the numpy function it replaces (kept as its reference and
+tested equal in tests/test_raster.py), in the same order, with no fastmath (no reassociation,
+no fused multiply-add) and numpy's error model.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numba import njit
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def first_of_plane(normals: np.ndarray, offsets: np.ndarray, scale: float) -> np.ndarray:
+    """(n,) int64: for each face, the first face whose plane (normal and offset rounded as
+    np.round(x, decimals) does: rint(x * scale) / scale) equals its own (==, so -0.0 is 0.0;
+    a plane with a nan is its own). `raster.snap_planes_reference` by a hash table instead of
+    a sort."""
+    n = normals.shape[0]
+    keys = np.empty((n, 4), dtype=np.float64)
+    for i in range(n):
+        for k in range(3):
+            # + 0.0 turns -0.0 into 0.0: equal keys, equal bits for the hash
+            keys[i, k] = np.rint(normals[i, k] * scale) / scale + 0.0
+        keys[i, 3] = np.rint(offsets[i] * scale) / scale + 0.0
+    bits = keys.view(np.uint64)
+    size = 1
+    while size < 2 * n:
+        size *= 2
+    mask = np.uint64(size - 1)
+    table = np.full(size, -1, dtype=np.int64)
+    chosen = np.empty(n, dtype=np.int64)
+    for i in range(n):
+        k0, k1, k2, k3 = keys[i, 0], keys[i, 1], keys[i, 2], keys[i, 3]
+        if k0 != k0 or k1 != k1 or k2 != k2 or k3 != k3:
+            chosen[i] = i
+            continue
+        h = np.uint64(1469598103934665603)
+        for k in range(4):
+            h = (h ^ bits[i, k]) * np.uint64(1099511628211)
+            h ^= h >> np.uint64(29)
+        slot = h & mask
+        while True:
+            j = table[slot]
+            if j < 0:
+                table[slot] = i
+                chosen[i] = i
+                break
+            if keys[j, 0] == k0 and keys[j, 1] == k1 and keys[j, 2] == k2 and keys[j, 3] == k3:
+                chosen[i] = j
+                break
+            slot = (slot + np.uint64(1)) & mask
+    return chosen
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def uv_maps_into(corners: np.ndarray, uv: np.ndarray, maps: np.ndarray,
+                 valid: np.ndarray) -> None:
+    """`shading.uv_maps_reference` triangle by triangle into maps (n, 2, 4) and valid (n,)."""
+    for t in range(corners.shape[0]):
+        p0x, p0y, p0z = corners[t, 0, 0], corners[t, 0, 1], corners[t, 0, 2]
+        ax, ay, az = corners[t, 1, 0] - p0x, corners[t, 1, 1] - p0y, corners[t, 1, 2] - p0z
+        bx, by, bz = corners[t, 2, 0] - p0x, corners[t, 2, 1] - p0y, corners[t, 2, 2] - p0z
+        cx, cy, cz = ay * bz - az * by, az * bx - ax * bz, ax * by - ay * bx
+        bc0, bc1, bc2 = by * cz - bz * cy, bz * cx - bx * cz, bx * cy - by * cx
+        ca0, ca1, ca2 = cy * az - cz * ay, cz * ax - cx * az, cx * ay - cy * ax
+        det = ax * bc0 + ay * bc1 + az * bc2
+        ok = abs(det) > 1e-18
+        valid[t] = ok
+        if not ok:
+            for r in range(2):
+                for k in range(4):
+                    maps[t, r, k] = 0.0
+            continue
+        for r in range(2):
+            u0 = uv[t, 0, r]
+            d1 = uv[t, 1, r] - u0
+            d2 = uv[t, 2, r] - u0
+            l0 = (d1 * bc0 + d2 * ca0) / det
+            l1 = (d1 * bc1 + d2 * ca1) / det
+            l2 = (d1 * bc2 + d2 * ca2) / det
+            maps[t, r, 0] = l0
+            maps[t, r, 1] = l1
+            maps[t, r, 2] = l2
+            maps[t, r, 3] = u0 - (l0 * p0x + l1 * p0y + l2 * p0z)

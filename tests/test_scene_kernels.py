@@ -1,0 +1,97 @@
+"""The raster renderer's compiled per-house setup (pipeline/sim/scene_kernels.py) against the
+numpy references it replaced: the same bits, on synthetic edge cases and on a textured house's
+own triangles."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from pipeline.config import SimParams
+from pipeline.sim import Camera, World
+from pipeline.sim import raster as raster_module
+from pipeline.sim.raster import snap_planes, snap_planes_reference
+from pipeline.sim.shading import uv_maps, uv_maps_reference
+from tests.test_grid import furnished_objects, two_room_house
+from tests.test_textured import catalogue_dir  # noqa: F401 (a fixture)
+
+
+@pytest.fixture(scope="module")
+def house():
+    return two_room_house(furnished_objects())
+
+
+def _same(a: np.ndarray, b: np.ndarray) -> bool:
+    return a.dtype == b.dtype and a.shape == b.shape and a.tobytes() == b.tobytes()
+
+
+def tricky_planes(rng: np.random.Generator, n: int = 20000) -> tuple[np.ndarray, np.ndarray]:
+    """Unit-ish normals and offsets with many repeats, values that differ below the rounding,
+    halfway cases of the rounding, signed zeros and a few nans."""
+    base = rng.normal(size=(300, 3))
+    base /= np.sqrt((base * base).sum(axis=1))[:, None]
+    base[:40] = np.round(base[:40])  # axis-aligned: zeros
+    normals = base[rng.integers(0, len(base), n)].copy()
+    normals += rng.choice([0.0, 1e-9, -1e-9, 4e-7], size=(n, 3))
+    offsets = rng.choice(np.round(rng.uniform(-5, 5, 50), 3), n)
+    offsets += rng.choice([0.0, 1e-10, 5e-7, -5e-7], size=n)
+    halfway = rng.random(n) < 0.05
+    offsets[halfway] = (np.floor(offsets[halfway] * 1e6) + 0.5) / 1e6
+    zeros = rng.random((n, 3)) < 0.05
+    normals[zeros] = rng.choice([0.0, -0.0], size=zeros.sum())
+    offsets[rng.random(n) < 0.02] = -0.0
+    normals[rng.integers(0, n, 5), rng.integers(0, 3, 5)] = np.nan
+    offsets[rng.integers(0, n, 3)] = np.nan
+    return normals, offsets
+
+
+def test_snap_planes_kernel_equals_its_numpy_reference():
+    rng = np.random.default_rng(7)
+    normals, offsets = tricky_planes(rng)
+    for decimals in (6, 3):
+        got = snap_planes(normals, offsets, decimals)
+        expected = snap_planes_reference(normals, offsets, decimals)
+        assert _same(got[0], expected[0]) and _same(got[1], expected[1])
+    # the cases the kernel must get right do occur
+    snapped, _ = snap_planes(normals, offsets)
+    assert (snapped != normals).any(axis=1).sum() > 1000
+    assert len(snap_planes(np.zeros((0, 3)), np.zeros(0))[0]) == 0
+
+
+def tricky_triangles(rng: np.random.Generator, n: int = 5000) -> tuple[np.ndarray, np.ndarray]:
+    corners = rng.uniform(-10, 10, (n, 3, 3))
+    corners[: n // 10, 2] = corners[: n // 10, 0]  # degenerate: det 0
+    corners[n // 10: n // 5, 2] = corners[n // 10: n // 5, 0] + 1e-7  # tiny
+    uv = rng.uniform(-3, 3, (n, 3, 2))
+    corners[rng.integers(0, n, 3), 1, 0] = np.nan
+    return corners, uv
+
+
+def test_uv_maps_kernel_equals_its_numpy_reference():
+    corners, uv = tricky_triangles(np.random.default_rng(11))
+    maps, valid = uv_maps(corners, uv)
+    ref_maps, ref_valid = uv_maps_reference(corners, uv)
+    assert _same(maps, ref_maps) and _same(valid, ref_valid)
+    assert (~valid).sum() >= 500 and valid.sum() >= 4000
+
+
+def _scene_arrays(scene) -> list[np.ndarray]:
+    out = [scene.corners, scene.normals, scene.offsets, scene.rgb, scene.body, scene.chunk_start,
+           scene.chunk_size, scene.chunk_centre, scene.chunk_radius]
+    if scene.surfaces is not None:
+        s = scene.surfaces
+        out += [s.lit, s.texture, s.uv, s.density, s.atlas.texels, s.atlas.offsets]
+    return [np.asarray(a) for a in out]
+
+
+def test_a_textured_scene_is_the_same_with_the_numpy_references(house, catalogue_dir,  # noqa: F811
+                                                                 monkeypatch):
+    sim = SimParams(shading="textured", textures_dir=catalogue_dir)
+    with World(house, sim) as world:
+        compiled = Camera(world)._raster.scene
+        monkeypatch.setattr(raster_module, "snap_planes", snap_planes_reference)
+        monkeypatch.setattr(raster_module, "uv_maps", uv_maps_reference)
+        reference = Camera(world)._raster.scene
+    assert compiled.surfaces is not None and compiled.n > 100
+    for got, expected in zip(_scene_arrays(compiled), _scene_arrays(reference), strict=True):
+        assert _same(got, expected)
