@@ -6,12 +6,17 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+import trimesh
+from PIL import Image
 
 from pipeline.config import SimParams
+from pipeline.layout.meshes import LOOK_KEY
+from pipeline.layout.scene import SceneMesh, house_meshes, object_pose
 from pipeline.sim import Camera, World
 from pipeline.sim import raster as raster_module
-from pipeline.sim.raster import snap_planes, snap_planes_reference
+from pipeline.sim.raster import _collect, _collect_reference, snap_planes, snap_planes_reference
 from pipeline.sim.shading import uv_maps, uv_maps_reference
+from pipeline.sim.textures import load_catalogue
 from tests.test_grid import furnished_objects, two_room_house
 from tests.test_textured import catalogue_dir  # noqa: F401 (a fixture)
 
@@ -95,3 +100,55 @@ def test_a_textured_scene_is_the_same_with_the_numpy_references(house, catalogue
     assert compiled.surfaces is not None and compiled.n > 100
     for got, expected in zip(_scene_arrays(compiled), _scene_arrays(reference), strict=True):
         assert _same(got, expected)
+
+
+def _model(seed: int) -> trimesh.Trimesh:
+    """A library-like model: a textured sphere whose faces sample several texel colours."""
+    rng = np.random.default_rng(seed)
+    mesh = trimesh.creation.icosphere(subdivisions=2)
+    image = Image.fromarray(rng.integers(0, 4, (4, 4, 3), dtype=np.uint8) * 60, "RGB")
+    mesh.visual = trimesh.visual.TextureVisuals(
+        uv=rng.uniform(0, 1, (len(mesh.vertices), 2)), image=image)
+    return mesh
+
+
+def looked_meshes(house, catalogue: str) -> list[SceneMesh]:
+    """The house's textured floors and walls; its objects drawn with two library-like models
+    (a look key each, as pipeline/layout/meshes.py gives them) at their poses and sizes, and
+    every third object with its procedural mesh."""
+    models = [_model(1), _model(2)]
+    procedural = {obj.id for obj in house.objects[::3]}
+    out = [m for m in house_meshes(house, textures=load_catalogue(catalogue))
+           if m.kind != "object" or m.id in procedural]
+    for k, obj in enumerate(house.objects):
+        if k % 3 == 0:
+            continue
+        model = models[k % 2]
+        mesh = trimesh.Trimesh(model.vertices * [obj.size.x, obj.size.y, obj.size.z] / 2,
+                               model.faces, visual=model.visual.copy(), process=False)
+        mesh.vertices = trimesh.transform_points(mesh.vertices, object_pose(obj))
+        mesh.metadata[LOOK_KEY] = ("test-library", f"model-{k % 2}", "xyz")
+        out.append(SceneMesh("object", obj.id, mesh))
+    return out
+
+
+@pytest.mark.parametrize("textured", [True, False])
+def test_collected_faces_are_the_numpy_references(house, catalogue_dir,  # noqa: F811
+                                                  textured):
+    """scene_kernels.gather_faces over the face orders (cached per look: collected twice)
+    against shape_faces mesh by mesh."""
+    sim = SimParams(shading="textured" if textured else "flat", textures_dir=catalogue_dir)
+    meshes = looked_meshes(house, catalogue_dir)
+    assert sum(LOOK_KEY in m.mesh.metadata for m in meshes) >= 4
+    with World(house, sim, meshes=meshes) as world:
+        for _ in range(2):
+            got = _collect(world, meshes, textured)
+            expected = _collect_reference(world, meshes, textured)
+            for name in ("corners", "normals", "offsets", "nonzero", "rgba", "bodies", "uv",
+                         "texture", "multiplier"):
+                a, b = getattr(got, name), getattr(expected, name)
+                assert (a is None) == (b is None) == (not textured and name in
+                                                       ("uv", "texture", "multiplier")), name
+                assert a is None or _same(a, b), name
+            assert got.images.keys() == expected.images.keys()
+    assert len(np.unique(got.rgba, axis=0)) > 10 and (~got.nonzero).sum() == 0

@@ -42,7 +42,7 @@ from pipeline.sim.kernels import (
     shade_faces,
     shade_outside,
 )
-from pipeline.sim.scene_kernels import first_of_plane
+from pipeline.sim.scene_kernels import first_of_plane, gather_faces
 from pipeline.sim.shading import (
     FLOOR_SKY_LIGHT,
     MIN_COS,
@@ -62,6 +62,7 @@ from pipeline.sim.world import (
     SceneMeshLike,
     World,
     WorldError,
+    face_order,
     shape_faces,
 )
 
@@ -222,14 +223,19 @@ class Surfaces:
 
 @dataclass
 class _Collected:
-    corners: list = field(default_factory=list)
-    rgba: list = field(default_factory=list)
-    normals: list = field(default_factory=list)
-    bodies: list = field(default_factory=list)
-    uv: list = field(default_factory=list)  # per face (3, 2) corner uv, or None per part
-    texture: list = field(default_factory=list)  # per face image key, -1 none
-    multiplier: list = field(default_factory=list)
-    images: dict = field(default_factory=dict)  # id(image) -> (key, pyramid)
+    """Every face of the house's bodies, body after body, each body's in `shape_faces`' order
+    (uv, texture and multiplier only for the textured shading)."""
+
+    corners: np.ndarray  # (n, 3, 3) pybullet frame
+    normals: np.ndarray  # (n, 3) unit, zero for a degenerate face
+    offsets: np.ndarray  # (n,) normal . corner 0
+    nonzero: np.ndarray  # (n,) bool: the normal is not zero
+    rgba: np.ndarray  # (n, 4) float64 in [0, 1]
+    bodies: np.ndarray  # (n,) int32
+    uv: np.ndarray | None = None  # (n, 3, 2) corner uv, zero without a texture
+    texture: np.ndarray | None = None  # (n,) int64 image key, -1 none
+    multiplier: np.ndarray | None = None  # (n, 3)
+    images: dict = field(default_factory=dict)  # id(image) or look -> (key, pyramid)
 
 
 def mesh_texture(mesh) -> tuple[object, np.ndarray, np.ndarray] | None:
@@ -268,34 +274,97 @@ def _image_pyramid(image: object, look: tuple | None) -> Pyramid:
     return pyramid
 
 
+def _textures(body_meshes: list[tuple[int, SceneMeshLike]], images: dict
+              ) -> list[tuple[int, np.ndarray, np.ndarray] | None]:
+    """Per mesh (image key, per-vertex uv, rgb multiplier) or None; `images` gets each image's
+    (key, pyramid), keys in order of first use."""
+    out = []
+    for _, mesh in body_meshes:
+        tex = mesh_texture(mesh.mesh)
+        if tex is None:
+            out.append(None)
+            continue
+        image, vertex_uv, rgb = tex
+        look = mesh.mesh.metadata.get(LOOK_KEY)  # copies of one model share one texture
+        image_key = id(image) if look is None else look
+        if image_key not in images:
+            images[image_key] = (len(images), _image_pyramid(image, look))
+        out.append((images[image_key][0], vertex_uv, rgb))
+    return out
+
+
 def _collect(world: World, meshes: Sequence[SceneMeshLike], textured: bool) -> _Collected:
-    got = _Collected()
-    for body, mesh in _ordered_bodies(world, meshes):
-        tex = mesh_texture(mesh.mesh) if textured else None
-        if tex is not None:
-            image, vertex_uv, rgb = tex
-            look = mesh.mesh.metadata.get(LOOK_KEY)  # copies of one model share one texture
-            image_key = id(image) if look is None else look
-            if image_key not in got.images:
-                got.images[image_key] = (len(got.images), _image_pyramid(image, look))
-            key = got.images[image_key][0]
-            face_uv = vertex_uv[to_pybullet_faces(mesh.mesh.faces)]
+    """The faces gathered by one compiled pass over all meshes (scene_kernels.gather_faces)
+    from each mesh's pose-free `face_order`; `_collect_reference` is the numpy reference."""
+    body_meshes = _ordered_bodies(world, meshes)
+    images: dict = {}
+    textures = _textures(body_meshes, images) if textured else None
+    orders = [face_order(mesh.mesh) for _, mesh in body_meshes]
+    vertices = [np.asarray(mesh.mesh.vertices, dtype=np.float64) for _, mesh in body_meshes]
+    counts = np.array([len(o.faces) for o in orders], dtype=np.int64)
+    starts = np.cumsum([0] + [len(v) for v in vertices[:-1]], dtype=np.int64)
+    faces = (np.concatenate([o.faces for o in orders]).astype(np.int64, copy=False)
+             + np.repeat(starts, counts)[:, None])
+    rgba = np.concatenate([o.palette[o.colour] for o in orders])
+    n = len(faces)
+    corners = np.empty((n, 3, 3))
+    normals = np.empty((n, 3))
+    offsets = np.empty(n)
+    nonzero = np.empty(n, dtype=np.bool_)
+    uv = np.zeros((n if textured else 0, 3, 2))
+    vertex_uv = (np.concatenate([np.zeros((len(v), 2)) if t is None else t[1]
+                                 for v, t in zip(vertices, textures, strict=True)])
+                 if textures is not None else np.zeros((0, 2)))
+    gather_faces(np.concatenate(vertices), vertex_uv, faces, corners, normals, offsets, nonzero,
+                 uv)
+    got = _Collected(corners=corners, normals=normals, offsets=offsets, nonzero=nonzero,
+                     rgba=rgba, bodies=np.repeat(np.array([b for b, _ in body_meshes],
+                                                          dtype=np.int32), counts),
+                     images=images)
+    if textures is None:
+        return got
+    got.uv = uv
+    got.texture = np.repeat(np.array([-1 if t is None else t[0] for t in textures],
+                                     dtype=np.int64), counts)
+    got.multiplier = np.repeat(np.array([np.zeros(3) if t is None else t[2] for t in textures],
+                                        dtype=np.float64).reshape(-1, 3), counts, axis=0)
+    plain = got.texture < 0
+    got.multiplier[plain] = rgba[plain, :3]
+    return got
+
+
+def _collect_reference(world: World, meshes: Sequence[SceneMeshLike],
+                       textured: bool) -> _Collected:
+    """`_collect` from `shape_faces`, mesh by mesh in numpy."""
+    corners, normals, rgba, bodies, uvs, texture, multiplier = [], [], [], [], [], [], []
+    body_meshes = _ordered_bodies(world, meshes)
+    images: dict = {}
+    textures = _textures(body_meshes, images) if textured else [None] * len(body_meshes)
+    for (body, mesh), tex in zip(body_meshes, textures, strict=True):
         faces = shape_faces(mesh.mesh)
         n = len(faces.source)
-        got.corners.append(faces.corners)
-        got.normals.append(faces.normals)
-        got.rgba.append(faces.rgba)
-        got.bodies.append(np.full(n, body, dtype=np.int32))
-        if not textured:
-            continue
+        corners.append(faces.corners)
+        normals.append(faces.normals)
+        rgba.append(faces.rgba)
+        bodies.append(np.full(n, body, dtype=np.int32))
         if tex is None:
-            got.uv.append(np.zeros((n, 3, 2)))
-            got.texture.append(np.full(n, -1, dtype=np.int64))
-            got.multiplier.append(faces.rgba[:, :3])
+            uvs.append(np.zeros((n, 3, 2)))
+            texture.append(np.full(n, -1, dtype=np.int64))
+            multiplier.append(faces.rgba[:, :3])
         else:
-            got.uv.append(face_uv[faces.source])
-            got.texture.append(np.full(n, key, dtype=np.int64))
-            got.multiplier.append(np.tile(rgb, (n, 1)))
+            key, vertex_uv, rgb = tex
+            uvs.append(vertex_uv[to_pybullet_faces(mesh.mesh.faces)][faces.source])
+            texture.append(np.full(n, key, dtype=np.int64))
+            multiplier.append(np.tile(rgb, (n, 1)))
+    tri, normal = np.concatenate(corners), np.concatenate(normals)
+    first = tri[:, 0]
+    offset = normal[:, 0] * first[:, 0] + normal[:, 1] * first[:, 1] + normal[:, 2] * first[:, 2]
+    got = _Collected(corners=tri, normals=normal, offsets=offset,
+                     nonzero=np.linalg.norm(normal, axis=1) > 0, rgba=np.concatenate(rgba),
+                     bodies=np.concatenate(bodies), images=images)
+    if textured:
+        got.uv, got.texture = np.concatenate(uvs), np.concatenate(texture)
+        got.multiplier = np.concatenate(multiplier)
     return got
 
 
@@ -305,10 +374,10 @@ def _surfaces(got: _Collected, keep: np.ndarray, tri: np.ndarray, normal: np.nda
     # texture 0 is one white texel: faces without a texture sample it (one path for all)
     pyramids = [pyramid_of(np.full((1, 1, 3), 255, dtype=np.uint8))]
     pyramids += [p for _, p in sorted(got.images.values(), key=lambda kp: kp[0])]
-    texture = np.concatenate(got.texture)[keep] + 1
-    maps, valid = uv_maps(tri, np.concatenate(got.uv)[keep])
-    rgb = np.concatenate(got.multiplier)[keep]
-    rgba = np.concatenate(got.rgba)[keep]
+    texture = got.texture[keep] + 1
+    maps, valid = uv_maps(tri, got.uv[keep])
+    rgb = got.multiplier[keep]
+    rgba = got.rgba[keep]
     untextured = (texture == 0) | ~valid
     # a face whose texture cannot be mapped keeps its mesh colour
     rgb[untextured] = rgba[untextured, :3]
@@ -351,24 +420,21 @@ def scene_triangles(world: World, lighting: Lighting,
 
         meshes = house_meshes(world.house)
     got = _collect(world, meshes, textured is not None)
-    tri = np.concatenate(got.corners)
-    normal = np.concatenate(got.normals)
-    first = tri[:, 0]
-    offset = normal[:, 0] * first[:, 0] + normal[:, 1] * first[:, 1] + normal[:, 2] * first[:, 2]
+    tri, normal, offset = got.corners, got.normals, got.offsets
     # the eye can stand anywhere over the house's floor plan
     # (the reductions of whole columns: over two axes of a strided view numpy takes 30x longer)
     xs, ys = tri[:, :, 0].reshape(-1), tri[:, :, 1].reshape(-1)
     lo, hi = np.array([xs.min(), ys.min()]), np.array([xs.max(), ys.max()])
     keep = ~never_facing(normal, offset, world.sim.eye_height_m, lo, hi)
-    keep &= np.linalg.norm(normal, axis=1) > 0
+    keep &= got.nonzero
     tri, normal, offset = tri[keep], normal[keep], offset[keep]
-    colour = shade(np.concatenate(got.rgba)[keep], normal, lighting)
+    colour = shade(got.rgba[keep], normal, lighting)
     normal, offset = snap_planes(normal, offset)
     surfaces = None
     if textured is not None:
         surfaces = _surfaces(got, keep, tri, normal, textured.sun, textured.outside,
                              textured.catalogue)
-    body = np.concatenate(got.bodies)[keep]
+    body = got.bodies[keep]
     starts = np.flatnonzero(np.r_[True, body[1:] != body[:-1]])
     sizes = np.diff(np.r_[starts, len(body)])
     # each body's bounding sphere: the centre of its box, the farthest corner's distance

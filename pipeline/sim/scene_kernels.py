@@ -85,3 +85,36 @@ def uv_maps_into(corners: np.ndarray, uv: np.ndarray, maps: np.ndarray,
             maps[t, r, 1] = l1
             maps[t, r, 2] = l2
             maps[t, r, 3] = u0 - (l0 * p0x + l1 * p0y + l2 * p0z)
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def gather_faces(vertices: np.ndarray, uv: np.ndarray, faces: np.ndarray, corners: np.ndarray,
+                 normals: np.ndarray, offsets: np.ndarray, nonzero: np.ndarray,
+                 face_uv: np.ndarray) -> None:
+    """Per face of `faces` (n, 3) (rows of `vertices` (m, 3), house frame): its corners in
+    pybullet's frame (n, 3, 3), its unit normal as `world.shape_faces` computes it (the cross
+    product of the edges from corner 0 over its length, zero for a zero length), its plane's
+    offset (normal . corner 0, as `raster.scene_triangles` sums it), whether the unit normal's
+    length (np.linalg.norm's sum) is above 0, and, when `face_uv` has rows, its corners' uv."""
+    with_uv = face_uv.shape[0] > 0
+    for t in range(faces.shape[0]):
+        for j in range(3):
+            v = faces[t, j]
+            corners[t, j, 0] = vertices[v, 0]
+            corners[t, j, 1] = vertices[v, 2]  # house (x, y, z) is pybullet (x, z, y)
+            corners[t, j, 2] = vertices[v, 1]
+            if with_uv:
+                face_uv[t, j, 0] = uv[v, 0]
+                face_uv[t, j, 1] = uv[v, 1]
+        p0x, p0y, p0z = corners[t, 0, 0], corners[t, 0, 1], corners[t, 0, 2]
+        ax, ay, az = corners[t, 1, 0] - p0x, corners[t, 1, 1] - p0y, corners[t, 1, 2] - p0z
+        bx, by, bz = corners[t, 2, 0] - p0x, corners[t, 2, 1] - p0y, corners[t, 2, 2] - p0z
+        nx, ny, nz = ay * bz - az * by, az * bx - ax * bz, ax * by - ay * bx
+        length = np.sqrt(nx * nx + ny * ny + nz * nz)
+        if length > 0:
+            nx, ny, nz = nx / length, ny / length, nz / length
+        else:
+            nx, ny, nz = 0.0, 0.0, 0.0
+        normals[t, 0], normals[t, 1], normals[t, 2] = nx, ny, nz
+        offsets[t] = nx * p0x + ny * p0y + nz * p0z
+        nonzero[t] = np.sqrt(nx * nx + ny * ny + nz * nz) > 0

@@ -161,6 +161,40 @@ def _colour_groups(mesh: trimesh.Trimesh) -> tuple[np.ndarray, np.ndarray]:
     return groups
 
 
+@dataclass(frozen=True)
+class FaceOrder:
+    """What of `shape_faces(mesh)` does not depend on where the mesh stands: its faces in
+    that order (by colour, then the mesh's order) and their colours."""
+
+    faces: np.ndarray  # (n, 3) int64 indices into the mesh's vertices, pybullet's winding
+    colour: np.ndarray  # (n,) each face's row of `palette`
+    palette: np.ndarray  # (k, 4) float64 in [0, 1], the parts' colours
+    source: np.ndarray  # (n,) the mesh's face index of each face
+
+
+_ORDERS: dict[tuple, FaceOrder] = {}  # (look key, faces) -> FaceOrder, as _GROUPS
+
+
+def face_order(mesh: trimesh.Trimesh) -> FaceOrder:
+    """The mesh's FaceOrder, cached per process for meshes whose metadata carries a look key:
+    the raster renderer gathers the corners itself (pipeline/sim/scene_kernels.py)."""
+    look = mesh.metadata.get(LOOK_KEY)
+    key = None if look is None else (look, len(mesh.faces))
+    if key is not None and key in _ORDERS:
+        return _ORDERS[key]
+    colours, inverse = _colour_groups(mesh)
+    order = np.argsort(inverse, kind="stable")
+    out = FaceOrder(faces=to_pybullet_faces(mesh.faces)[order], colour=inverse[order],
+                    palette=colours.astype(np.float64) / 255.0, source=order)
+    if key is not None:
+        if len(_ORDERS) >= MAX_GROUPS:
+            _ORDERS.clear()
+        for a in (out.faces, out.colour, out.palette, out.source):
+            a.flags.writeable = False
+        _ORDERS[key] = out
+    return out
+
+
 def shape_faces(mesh: trimesh.Trimesh) -> ShapeFaces:
     """The faces of `shape_parts(mesh)`, in its order (by colour, then the mesh's order)."""
     _, _, corners, normals, colours, inverse = _faces_by_colour(mesh)
