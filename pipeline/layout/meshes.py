@@ -23,6 +23,7 @@ import trimesh
 from pipeline.geometry import affine
 from pipeline.layout.catalogue import load_catalogue
 from pipeline.layout.library_models import (
+    AXES,
     DEFAULT_ASSETS_DIR,
     ModelLibrary,
     UnitSurface,
@@ -512,8 +513,15 @@ BUILDERS: dict[str, Builder] = {
 
 def object_transform(obj: HouseObject) -> np.ndarray:
     """4x4 from the object's frame (bottom centre at the origin, front +z) to the world."""
-    matrix = trimesh.transformations.rotation_matrix(math.radians(obj.yaw_deg), [0, 1, 0])
+    matrix = _yaw_rotation(float(obj.yaw_deg)).copy()
     matrix[:3, 3] = [obj.position.x, obj.position.y - obj.size.y / 2, obj.position.z]
+    return matrix
+
+
+@functools.lru_cache(maxsize=4096)  # yaws are few (mostly multiples of 90 degrees)
+def _yaw_rotation(yaw_deg: float) -> np.ndarray:
+    matrix = trimesh.transformations.rotation_matrix(math.radians(yaw_deg), [0, 1, 0])
+    matrix.flags.writeable = False
     return matrix
 
 
@@ -551,7 +559,7 @@ def object_mesh(obj: HouseObject, assets_dir: str | Path | None = None) -> trime
     mesh of its shape."""
     size = (obj.size.x, obj.size.y, obj.size.z)
     if obj.asset_id:
-        model = turned(_library(obj, assets_dir).load(obj.asset_id), obj.asset_axes)
+        model = _turned_model(obj, assets_dir)
         mesh = fitted_mesh(model, size)
         if _states_colour(obj.name, obj.material):
             mesh = tinted(mesh, obj.rgb)  # "oak trunk": the name says it, the model shows it
@@ -562,6 +570,25 @@ def object_mesh(obj: HouseObject, assets_dir: str | Path | None = None) -> trime
         mesh = local_mesh(obj.shape, size, obj.rgb, wall=obj.support == "wall")
     mesh.vertices = affine(mesh.vertices, object_transform(obj))  # a rotation: no flip
     return mesh
+
+
+# (assets root, asset id, axes) -> the library model turned by the axes (a copy of the model:
+# turning it per object was a tenth of the object meshes' time); read-only like the models
+_TURNED: dict[tuple[str, str, str], trimesh.Trimesh] = {}
+MAX_TURNED = 2048
+
+
+def _turned_model(obj: HouseObject, assets_dir: str | Path | None) -> trimesh.Trimesh:
+    model = _library(obj, assets_dir).load(obj.asset_id)
+    if obj.asset_axes is None or obj.asset_axes == AXES:
+        return model
+    root = Path(assets_dir) if assets_dir is not None else DEFAULT_ASSETS_DIR
+    key = (str(root), obj.asset_id, obj.asset_axes)
+    if key not in _TURNED:
+        if len(_TURNED) >= MAX_TURNED:
+            _TURNED.clear()
+        _TURNED[key] = turned(model, obj.asset_axes)
+    return _TURNED[key]
 
 
 @functools.lru_cache(maxsize=65536)
