@@ -152,3 +152,26 @@ def test_collected_faces_are_the_numpy_references(house, catalogue_dir,  # noqa:
                 assert a is None or _same(a, b), name
             assert got.images.keys() == expected.images.keys()
     assert len(np.unique(got.rgba, axis=0)) > 10 and (~got.nonzero).sum() == 0
+
+
+def test_texel_face_colours_are_trimeshs():
+    """world.face_colours (compiled) against face_colours_reference (trimesh's uv_to_color and
+    vertex_to_face_color) on uv inside, outside and halfway between texels, images of odd
+    sizes and modes."""
+    from pipeline.sim.world import face_colours, face_colours_reference
+
+    rng = np.random.default_rng(5)
+    for h, w, mode in ((7, 5, "RGB"), (64, 33, "RGBA"), (1, 1, "RGB"), (16, 16, "L")):
+        n = 3000
+        uv = rng.uniform(-3.0, 3.0, (n, 2))
+        half = rng.random(n) < 0.2  # u (w - 1) on a texel's edge
+        uv[half, 0] = (rng.integers(-40, 40, half.sum()) + 0.5) / max(w - 1, 1)
+        uv[rng.random(n) < 0.05] = rng.choice([0.0, -0.0, 1.0], size=2)
+        pixels = rng.integers(0, 256, (h, w, 4), dtype=np.uint8)
+        image = Image.fromarray(pixels, "RGBA").convert(mode)
+        faces = rng.integers(0, n, (5000, 3))
+        mesh = trimesh.Trimesh(rng.normal(size=(n, 3)), faces, process=False,
+                               visual=trimesh.visual.TextureVisuals(uv=uv, image=image))
+        got, expected = face_colours(mesh), face_colours_reference(mesh)
+        assert _same(got, expected), (h, w, mode)
+        assert len(np.unique(got, axis=0)) > min(100, h * w // 2)

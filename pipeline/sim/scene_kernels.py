@@ -118,3 +118,26 @@ def gather_faces(vertices: np.ndarray, uv: np.ndarray, faces: np.ndarray, corner
         normals[t, 0], normals[t, 1], normals[t, 2] = nx, ny, nz
         offsets[t] = nx * p0x + ny * p0y + nz * p0z
         nonzero[t] = np.sqrt(nx * nx + ny * ny + nz * nz) > 0
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def texel_face_colours(uv: np.ndarray, image: np.ndarray, faces: np.ndarray) -> np.ndarray:
+    """(n, 4) uint8: each face's colour from the texels at its corners' uv in `image`
+    (h, w, 4) uint8, as trimesh's uv_to_color then vertex_to_face_color give it (the texel
+    nearest (u (w - 1), (1 - v) (h - 1)) wrapped; the corners' mean, truncated)."""
+    h, w = image.shape[0], image.shape[1]
+    rows = np.empty(uv.shape[0], dtype=np.int64)
+    cols = np.empty(uv.shape[0], dtype=np.int64)
+    for v in range(uv.shape[0]):
+        x = (uv[v, 0] * (w - 1)) % w
+        y = ((1 - uv[v, 1]) * (h - 1)) % h
+        cols[v] = np.int64(np.rint(x)) % w
+        rows[v] = np.int64(np.rint(y)) % h
+    out = np.empty((faces.shape[0], 4), dtype=np.uint8)
+    for f in range(faces.shape[0]):
+        a, b, c = faces[f, 0], faces[f, 1], faces[f, 2]
+        for k in range(4):
+            total = (np.float64(image[rows[a], cols[a], k]) + np.float64(image[rows[b], cols[b], k])
+                     + np.float64(image[rows[c], cols[c], k]))
+            out[f, k] = np.uint8(total / 3.0)
+    return out

@@ -34,6 +34,7 @@ from pipeline.layout.meshes import LOOK_KEY
 from pipeline.paths import Artifacts, RunAssets
 from pipeline.sim.bullet import p
 from pipeline.sim.coords import to_pybullet, to_pybullet_faces, yaw_quaternion
+from pipeline.sim.scene_kernels import texel_face_colours
 from schemas.house import House, HouseObject
 
 log = logging.getLogger(__name__)
@@ -74,7 +75,26 @@ class ShapePart:
 
 
 def face_colours(mesh: trimesh.Trimesh) -> np.ndarray:
-    """An (n_faces, 4) uint8 array of each face's colour, whatever visual the mesh carries."""
+    """An (n_faces, 4) uint8 array of each face's colour, whatever visual the mesh carries;
+    the texels of a texture compiled (scene_kernels.texel_face_colours, `face_colours_reference`
+    the numpy)."""
+    visual = mesh.visual
+    if visual.kind == "texture":
+        uv = getattr(visual, "uv", None)
+        image = getattr(visual.material, "image", None)
+        if uv is not None and len(uv) == len(mesh.vertices) and image is not None:
+            colours = texel_face_colours(np.ascontiguousarray(uv, dtype=np.float64),
+                                         np.ascontiguousarray(image.convert("RGBA")),
+                                         np.ascontiguousarray(mesh.faces, dtype=np.int64))
+            if colours.shape != (len(mesh.faces), 4):
+                raise WorldError(f"face colours have shape {colours.shape}, "
+                                 f"need ({len(mesh.faces)}, 4)")
+            return colours
+    return face_colours_reference(mesh)
+
+
+def face_colours_reference(mesh: trimesh.Trimesh) -> np.ndarray:
+    """`face_colours` by trimesh's own functions."""
     visual = mesh.visual
     if visual.kind == "texture":  # the texels at the vertices' uv (to_color() has no faces)
         uv = getattr(visual, "uv", None)
