@@ -175,3 +175,17 @@ def test_texel_face_colours_are_trimeshs():
         got, expected = face_colours(mesh), face_colours_reference(mesh)
         assert _same(got, expected), (h, w, mode)
         assert len(np.unique(got, axis=0)) > min(100, h * w // 2)
+
+
+def test_tinted_pixels_by_table_are_the_float_images():
+    """library_models.tinted_pixels (a table per channel) against the whole image in float64,
+    with gains and offsets that clip at both ends and land on halves."""
+    from pipeline.layout.library_models import tinted_pixels, tinted_pixels_reference
+
+    rng = np.random.default_rng(9)
+    rgba = rng.integers(0, 256, (37, 61, 4), dtype=np.uint8)
+    for gain, offset in ((rng.uniform(0, 3, 3), rng.uniform(0, 80, 3)),
+                         (np.array([0.5, 1.0, 2.5]), np.array([0.0, 0.5, 100.0])),
+                         (np.zeros(3), np.array([255.5, 0.0, -3.0]))):
+        assert _same(tinted_pixels(rgba, gain, offset),
+                     tinted_pixels_reference(rgba, gain, offset))

@@ -105,6 +105,27 @@ def _tint_offset(mean: np.ndarray, rgb: tuple[float, float, float]) -> np.ndarra
     return np.maximum(np.asarray(rgb, dtype=np.float64) - mean * _tint_gain(mean, rgb), 0.0)
 
 
+def tinted_pixels(rgba: np.ndarray, gain: np.ndarray, offset: np.ndarray) -> np.ndarray:
+    """(h, w, 4) uint8: each colour channel k of `rgba` (h, w, 4) uint8 as
+    round(clip(value * gain[k] + offset[k], 0, 255)), alpha kept. By a table of the 256 values
+    per channel: the same sums as `tinted_pixels_reference` (the whole image in float64)
+    at a fraction of the time."""
+    levels = np.arange(256, dtype=np.float64)[:, None]
+    table = np.clip(levels * gain + offset, 0, 255).round().astype(np.uint8)  # (256, 3)
+    out = np.empty_like(rgba)
+    for k in range(3):
+        out[..., k] = table[:, k][rgba[..., k]]
+    out[..., 3] = rgba[..., 3]
+    return out
+
+
+def tinted_pixels_reference(rgba: np.ndarray, gain: np.ndarray,
+                            offset: np.ndarray) -> np.ndarray:
+    pixels = rgba.astype(np.float64)
+    pixels[..., :3] = np.clip(pixels[..., :3] * gain + offset, 0, 255)
+    return pixels.round().astype(np.uint8)
+
+
 def tinted(mesh: trimesh.Trimesh, rgb: tuple[float, float, float]) -> trimesh.Trimesh:
     """The model with its texture scaled per channel so that its area-weighted mean colour is
     `rgb` (the object's material or colour, which its name states), its texture's detail kept;
@@ -115,21 +136,20 @@ def tinted(mesh: trimesh.Trimesh, rgb: tuple[float, float, float]) -> trimesh.Tr
     uv = getattr(visual, "uv", None)
     if visual.kind != "texture" or image is None or uv is None or len(uv) != len(mesh.vertices):
         return mesh
-    pixels = np.asarray(image.convert("RGBA"), dtype=np.float64)
+    pixels = np.asarray(image.convert("RGBA"))
     h, w = pixels.shape[:2]
     centre = np.asarray(uv, dtype=np.float64)[mesh.faces].mean(axis=1) % 1.0
     px = np.clip((centre[:, 0] * w).astype(int), 0, w - 1)
     py = np.clip(((1.0 - centre[:, 1]) * h).astype(int), 0, h - 1)
     weights = mesh.area_faces / max(float(mesh.area_faces.sum()), 1e-12)
-    mean = (pixels[py, px, :3] * weights[:, None]).sum(axis=0) / 255.0
-    pixels[..., :3] = np.clip(pixels[..., :3] * _tint_gain(mean, rgb) +
-                              _tint_offset(mean, rgb) * 255.0, 0, 255)
+    mean = (pixels[py, px, :3].astype(np.float64) * weights[:, None]).sum(axis=0) / 255.0
+    pixels = tinted_pixels(pixels, _tint_gain(mean, rgb), _tint_offset(mean, rgb) * 255.0)
     from PIL import Image
 
     out = mesh.copy()
     # a white colour factor: trimesh's default (grey 102) would darken every texel to 0.4
     material = trimesh.visual.material.SimpleMaterial(
-        image=Image.fromarray(pixels.round().astype(np.uint8), "RGBA"),
+        image=Image.fromarray(pixels, "RGBA"),
         diffuse=(255, 255, 255, 255))
     out.visual = trimesh.visual.TextureVisuals(uv=np.asarray(uv), material=material)
     return out
