@@ -189,3 +189,27 @@ def test_tinted_pixels_by_table_are_the_float_images():
                          (np.zeros(3), np.array([255.5, 0.0, -3.0]))):
         assert _same(tinted_pixels(rgba, gain, offset),
                      tinted_pixels_reference(rgba, gain, offset))
+
+
+def test_colour_groups_kernel_equals_its_numpy_reference():
+    """scene_kernels.colour_groups against world.colour_groups_reference: few colours, many
+    (coarsened by 1 to 7 bits), one, one face."""
+    from pipeline.sim.scene_kernels import colour_groups
+    from pipeline.sim.world import MAX_COLOURS_PER_MESH, colour_groups_reference
+
+    rng = np.random.default_rng(13)
+    cases = [rng.integers(0, 256, (1, 4)), np.tile([[7, 8, 9, 255]], (50, 1))]
+    palette = rng.integers(0, 256, (300, 4))
+    for k in (3, 16, 17, 40, 300):
+        cases.append(palette[rng.integers(0, k, 2000)])
+    for spread in (4, 12, 40, 128, 256):  # colours near each other need more bits dropped
+        cases.append(rng.integers(100, 100 + spread, (3000, 4)).clip(0, 255))
+    coarsened = 0
+    for colours in cases:
+        colours = np.ascontiguousarray(colours, dtype=np.uint8)
+        got = colour_groups(colours, MAX_COLOURS_PER_MESH)
+        expected = colour_groups_reference(colours)
+        assert _same(got[0], expected[0]) and _same(got[1], expected[1])
+        assert len(got[0]) <= MAX_COLOURS_PER_MESH
+        coarsened += not np.array_equal(got[0][got[1]], colours)
+    assert coarsened >= 5

@@ -141,3 +141,36 @@ def texel_face_colours(uv: np.ndarray, image: np.ndarray, faces: np.ndarray) -> 
                      + np.float64(image[rows[c], cols[c], k]))
             out[f, k] = np.uint8(total / 3.0)
     return out
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def colour_groups(colours: np.ndarray, max_colours: int) -> tuple[np.ndarray, np.ndarray]:
+    """(the distinct colours (k, 4) uint8 in order, each face's index among them) of face
+    colours (n, 4) uint8, coarsened while more than `max_colours` (a shift of 1 to 7 bits,
+    the dropped bits set to their middle): `world.colour_groups_reference`, which sorts the
+    rows by their big-endian uint32 and keeps each one's first face, in one compiled pass."""
+    n = colours.shape[0]
+    c = colours.copy()
+    packed = np.empty(n, dtype=np.uint32)
+    shift = 0
+    while True:
+        for i in range(n):
+            packed[i] = ((np.uint32(c[i, 0]) << 24) | (np.uint32(c[i, 1]) << 16)
+                         | (np.uint32(c[i, 2]) << 8) | np.uint32(c[i, 3]))
+        distinct = np.unique(packed)
+        if len(distinct) <= max_colours or shift >= 7:
+            break
+        shift += 1
+        low = np.uint8(1 << (shift - 1))
+        for i in range(n):
+            for k in range(4):
+                c[i, k] = np.uint8((c[i, k] >> shift) << shift) | low
+    inverse = np.searchsorted(distinct, packed).astype(np.int64)
+    first = np.full(len(distinct), -1, dtype=np.int64)
+    for i in range(n):
+        if first[inverse[i]] < 0:
+            first[inverse[i]] = i
+    unique = np.empty((len(distinct), 4), dtype=np.uint8)
+    for j in range(len(distinct)):
+        unique[j] = c[first[j]]
+    return unique, inverse

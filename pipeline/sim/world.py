@@ -34,7 +34,7 @@ from pipeline.layout.meshes import LOOK_KEY
 from pipeline.paths import Artifacts, RunAssets
 from pipeline.sim.bullet import p
 from pipeline.sim.coords import to_pybullet, to_pybullet_faces, yaw_quaternion
-from pipeline.sim.scene_kernels import texel_face_colours
+from pipeline.sim.scene_kernels import colour_groups, texel_face_colours
 from schemas.house import House, HouseObject
 
 log = logging.getLogger(__name__)
@@ -157,6 +157,15 @@ def _faces_by_colour(mesh: trimesh.Trimesh) -> tuple[np.ndarray, ...]:
     return vertices, faces, corners, normals, unique, inverse
 
 
+def colour_groups_reference(colours: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(the colours (k, 4) uint8 in order, each face's colour index) of (n, 4) uint8 face
+    colours, coarsened to at most MAX_COLOURS_PER_MESH where it can be; the numpy reference of
+    scene_kernels.colour_groups, which `_colour_groups` runs."""
+    colours = _coarsen(colours)
+    _, first, inverse = np.unique(_packed(colours), return_index=True, return_inverse=True)
+    return colours[first], inverse.reshape(-1)
+
+
 # (look key, faces) -> (unique colours, each face's index): a library model's faces' colours
 # do not depend on its size or pose, and the same model stands in many houses
 _GROUPS: dict[tuple, tuple[np.ndarray, np.ndarray]] = {}
@@ -170,9 +179,8 @@ def _colour_groups(mesh: trimesh.Trimesh) -> tuple[np.ndarray, np.ndarray]:
     key = None if look is None else (look, len(mesh.faces))
     if key is not None and key in _GROUPS:
         return _GROUPS[key]
-    colours = _coarsen(face_colours(mesh))
-    _, first, inverse = np.unique(_packed(colours), return_index=True, return_inverse=True)
-    groups = (colours[first], inverse.reshape(-1))
+    groups = colour_groups(np.ascontiguousarray(face_colours(mesh), dtype=np.uint8),
+                           MAX_COLOURS_PER_MESH)
     if key is not None:
         if len(_GROUPS) >= MAX_GROUPS:
             _GROUPS.clear()
