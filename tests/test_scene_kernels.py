@@ -91,11 +91,25 @@ def _scene_arrays(scene) -> list[np.ndarray]:
 
 def test_a_textured_scene_is_the_same_with_the_numpy_references(house, catalogue_dir,  # noqa: F811
                                                                  monkeypatch):
+    """The whole scene (library-like models with look keys, textured walls and floors)
+    built with every compiled setup step and with every numpy reference, caches emptied."""
+    from pipeline.sim import world as world_module
+    from pipeline.sim.raster import shade_reference
+    from pipeline.sim.world import colour_groups_reference, face_colours_reference
+
     sim = SimParams(shading="textured", textures_dir=catalogue_dir)
-    with World(house, sim) as world:
+    meshes = looked_meshes(house, catalogue_dir)
+    with World(house, sim, meshes=meshes) as world:
         compiled = Camera(world)._raster.scene
-        monkeypatch.setattr(raster_module, "snap_planes", snap_planes_reference)
-        monkeypatch.setattr(raster_module, "uv_maps", uv_maps_reference)
+        for name, reference in (("snap_planes", snap_planes_reference),
+                                ("uv_maps", uv_maps_reference), ("shade", shade_reference),
+                                ("_collect", _collect_reference)):
+            monkeypatch.setattr(raster_module, name, reference)
+        monkeypatch.setattr(world_module, "face_colours", face_colours_reference)
+        monkeypatch.setattr(world_module, "colour_groups",
+                            lambda colours, _: colour_groups_reference(colours))
+        monkeypatch.setattr(world_module, "_GROUPS", {})
+        monkeypatch.setattr(world_module, "_ORDERS", {})
         reference = Camera(world)._raster.scene
     assert compiled.surfaces is not None and compiled.n > 100
     for got, expected in zip(_scene_arrays(compiled), _scene_arrays(reference), strict=True):
@@ -213,3 +227,22 @@ def test_colour_groups_kernel_equals_its_numpy_reference():
         assert len(got[0]) <= MAX_COLOURS_PER_MESH
         coarsened += not np.array_equal(got[0][got[1]], colours)
     assert coarsened >= 5
+
+
+def test_flat_shading_kernel_equals_its_numpy_reference():
+    """raster.shade (scene_kernels.flat_colours) against shade_reference: random and
+    axis-aligned normals (signed zeros, faces away from the light, zero normals), colours at
+    0 and 1, lightings that saturate."""
+    from pipeline.sim.raster import Lighting, shade, shade_reference
+
+    rng = np.random.default_rng(17)
+    n = 20000
+    normals = rng.normal(size=(n, 3))
+    normals /= np.sqrt((normals * normals).sum(axis=1))[:, None]
+    normals[: n // 4] = np.round(normals[: n // 4])
+    normals[n // 4: n // 4 + 100] = rng.choice([0.0, -0.0], size=(100, 3))
+    rgba = rng.uniform(0, 1, (n, 4))
+    rgba[rng.random((n, 4)) < 0.1] = rng.choice([0.0, 1.0])
+    for lighting in (Lighting((0.4, -0.3, 0.86), 0.6, 0.35, 0.05),
+                     Lighting((0.0, 0.0, 1.0), 0.9, 0.8, 0.7), Lighting((1.0, 2.0, -3.0), 0, 1, 1)):
+        assert _same(shade(rgba, normals, lighting), shade_reference(rgba, normals, lighting))

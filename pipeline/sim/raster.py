@@ -42,7 +42,7 @@ from pipeline.sim.kernels import (
     shade_faces,
     shade_outside,
 )
-from pipeline.sim.scene_kernels import first_of_plane, gather_faces
+from pipeline.sim.scene_kernels import first_of_plane, flat_colours, gather_faces
 from pipeline.sim.shading import (
     FLOOR_SKY_LIGHT,
     MIN_COS,
@@ -141,7 +141,21 @@ def dot(a: np.ndarray, b: np.ndarray) -> np.ndarray:
 
 
 def shade(rgba: np.ndarray, normals: np.ndarray, lighting: Lighting) -> np.ndarray:
-    """TinyRenderer's colour of flat faces: (n, 3) uint8 from (n, 4) rgba in [0, 1]."""
+    """TinyRenderer's colour of flat faces: (n, 3) uint8 from (n, 4) rgba in [0, 1]. Compiled
+    (scene_kernels.flat_colours); `shade_reference` is the numpy."""
+    if SPECULAR_EXPONENT != 2.0:  # the kernel squares
+        return shade_reference(rgba, normals, lighting)
+    light = np.asarray(lighting.direction, dtype=np.float64)
+    light = light / np.linalg.norm(light)
+    out = np.empty((len(rgba), 3), dtype=np.uint8)
+    flat_colours(np.ascontiguousarray(rgba, dtype=np.float64),
+                 np.ascontiguousarray(normals, dtype=np.float64), light,
+                 float(lighting.ambient), float(lighting.diffuse), float(lighting.specular), out)
+    return out
+
+
+def shade_reference(rgba: np.ndarray, normals: np.ndarray, lighting: Lighting) -> np.ndarray:
+    """`shade` in numpy."""
     light = np.asarray(lighting.direction, dtype=np.float64)
     light = light / np.linalg.norm(light)
     cos = dot(normals, light)

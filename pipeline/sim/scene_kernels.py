@@ -174,3 +174,30 @@ def colour_groups(colours: np.ndarray, max_colours: int) -> tuple[np.ndarray, np
     for j in range(len(distinct)):
         unique[j] = c[first[j]]
     return unique, inverse
+
+
+@njit(cache=True, nogil=True, error_model="numpy", inline="always")
+def _maximum(a: float, b: float) -> float:
+    """np.maximum of two values: a nan propagates, and of equal values (0.0 and -0.0) b."""
+    return a if (a > b or a != a) else b
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def flat_colours(rgba: np.ndarray, normals: np.ndarray, light: np.ndarray, ambient: float,
+                 diffuse: float, specular: float, out: np.ndarray) -> None:
+    """`raster.shade_reference` face by face into out (n, 3) uint8 (`light`: unit, towards
+    the light; the specular exponent 2)."""
+    l0, l1, l2 = light[0], light[1], light[2]
+    for f in range(rgba.shape[0]):
+        n0, n1, n2 = normals[f, 0], normals[f, 1], normals[f, 2]
+        cos = n0 * l0 + n1 * l1 + n2 * l2
+        twice = 2.0 * cos
+        r0, r1, r2 = n0 * twice - l0, n1 * twice - l1, n2 * twice - l2
+        length = np.sqrt(r0 * r0 + r1 * r1 + r2 * r2)
+        up = r2 / length if length > 0 else 0.0
+        up = _maximum(up, 0.0)
+        lit = diffuse * _maximum(cos, 0.0) + specular * (up * up)
+        for k in range(3):
+            base = np.floor(rgba[f, k] * 255.0)
+            c = np.floor(np.float32(ambient * base + lit * base))
+            out[f, k] = np.uint8(c if c < np.float32(255.0) else np.float32(255.0))
