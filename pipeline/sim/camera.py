@@ -19,6 +19,7 @@ from typing import Protocol
 
 import numpy as np
 import shapely
+from shapely.geometry import Polygon
 
 from pipeline.config import SimParams
 from pipeline.geometry import object_footprint
@@ -104,7 +105,7 @@ class Camera:
         self.projection = p.computeProjectionMatrixFOV(
             sim.fov_deg, sim.width / sim.height, NEAR_M, FAR_M
         )
-        self.footprints = {oid: object_footprint(o) for oid, o in world.objects.items()}
+        self._footprints: dict[str, Polygon] = {}  # built when first asked for (few are)
         self._last: Frame | None = None
         self._raster = None
         if sim.renderer != "raster" and not world.physics:
@@ -200,7 +201,15 @@ class Camera:
 
     def distance(self, object_id: str, x: float, z: float) -> float:
         """Floor-plane distance from (x, z) to the object's footprint (0 inside it)."""
-        return float(shapely.distance(shapely.Point(x, z), self.footprints[object_id]))
+        return float(shapely.distance(shapely.Point(x, z), self.footprint(object_id)))
+
+    def footprint(self, object_id: str) -> Polygon:
+        """The object's floor footprint (pipeline.geometry.object_footprint)."""
+        polygon = self._footprints.get(object_id)
+        if polygon is None:
+            polygon = object_footprint(self.world.objects[object_id])
+            self._footprints[object_id] = polygon
+        return polygon
 
     def visible_objects(self, frame: Frame, pose: PoseLike) -> dict[str, int]:
         """The objects visible in this frame from this pose, with their pixel counts."""
@@ -214,7 +223,7 @@ class Camera:
 
     def is_visible(self, object_id: str, pose: PoseLike) -> bool:
         """Renders the pose's frame with segmentation unless it was the last one rendered."""
-        if object_id not in self.footprints:
+        if object_id not in self.world.objects:
             raise KeyError(f"is_visible: no object {object_id!r} in house "
                            f"{self.world.house.house_id}")
         sim = self.world.sim
