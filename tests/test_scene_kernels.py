@@ -103,7 +103,8 @@ def test_a_textured_scene_is_the_same_with_the_numpy_references(house, catalogue
         compiled = Camera(world)._raster.scene
         for name, reference in (("snap_planes", snap_planes_reference),
                                 ("uv_maps", uv_maps_reference), ("shade", shade_reference),
-                                ("_collect", _collect_reference)):
+                                ("_collect", _collect_reference),
+                                ("_surface_faces", raster_module._surface_faces_reference)):
             monkeypatch.setattr(raster_module, name, reference)
         monkeypatch.setattr(world_module, "face_colours", face_colours_reference)
         monkeypatch.setattr(world_module, "colour_groups",
@@ -246,3 +247,28 @@ def test_flat_shading_kernel_equals_its_numpy_reference():
     for lighting in (Lighting((0.4, -0.3, 0.86), 0.6, 0.35, 0.05),
                      Lighting((0.0, 0.0, 1.0), 0.9, 0.8, 0.7), Lighting((1.0, 2.0, -3.0), 0, 1, 1)):
         assert _same(shade(rgba, normals, lighting), shade_reference(rgba, normals, lighting))
+
+
+def test_surface_faces_kernel_equals_its_numpy_reference(house, catalogue_dir):  # noqa: F811
+    """raster._surface_faces (scene_kernels.surface_faces) against its numpy reference on a
+    house's collected faces: textured, untextured and degenerate (unmappable) ones."""
+    from pipeline.sim.shading import SunLight
+
+    sim = SimParams(shading="textured", textures_dir=catalogue_dir)
+    meshes = looked_meshes(house, catalogue_dir)
+    rng = np.random.default_rng(19)
+    with World(house, sim, meshes=meshes) as world:
+        got = _collect(world, meshes, True)
+    got.corners[::50, 2] = got.corners[::50, 0]  # no uv map
+    keep = rng.random(len(got.corners)) < 0.8
+    sizes = rng.integers(1, 512, (len(got.images) + 1, 2)).astype(float)
+    for sun in (SunLight((0.36, 0.8, 0.48), (0.55, 0.5, 0.6), (0.5, 0.45, 0.4)),
+                SunLight((0.0, -1.0, 0.2), (1.0, 1.0, 1.0), (0.0, 2.0, 0.0))):
+        compiled = raster_module._surface_faces(got, keep, got.corners[keep],
+                                                got.normals[keep], sizes, sun)
+        expected = raster_module._surface_faces_reference(got, keep, got.corners[keep],
+                                                          got.normals[keep], sizes, sun)
+        for a, b in zip(compiled, expected, strict=True):
+            assert _same(a, b)
+    texture = compiled[1]
+    assert (texture > 0).sum() > 100 and (texture[:-1] == 0).sum() > 50

@@ -42,7 +42,12 @@ from pipeline.sim.kernels import (
     shade_faces,
     shade_outside,
 )
-from pipeline.sim.scene_kernels import first_of_plane, flat_colours, gather_faces
+from pipeline.sim.scene_kernels import (
+    first_of_plane,
+    flat_colours,
+    gather_faces,
+    surface_faces,
+)
 from pipeline.sim.shading import (
     FLOOR_SKY_LIGHT,
     MIN_COS,
@@ -388,19 +393,8 @@ def _surfaces(got: _Collected, keep: np.ndarray, tri: np.ndarray, normal: np.nda
     # texture 0 is one white texel: faces without a texture sample it (one path for all)
     pyramids = [pyramid_of(np.full((1, 1, 3), 255, dtype=np.uint8))]
     pyramids += [p for _, p in sorted(got.images.values(), key=lambda kp: kp[0])]
-    texture = got.texture[keep] + 1
-    maps, valid = uv_maps(tri, got.uv[keep])
-    rgb = got.multiplier[keep]
-    rgba = got.rgba[keep]
-    untextured = (texture == 0) | ~valid
-    # a face whose texture cannot be mapped keeps its mesh colour
-    rgb[untextured] = rgba[untextured, :3]
-    texture[untextured] = 0
-    maps[untextured] = 0.0
     sizes = np.array([[p.widths[0], p.heights[0]] for p in pyramids], dtype=float)
-    scale = sizes[texture]
-    du = np.sqrt((maps[:, 0, :3] ** 2).sum(axis=1)) * scale[:, 0]
-    dv = np.sqrt((maps[:, 1, :3] ** 2).sum(axis=1)) * scale[:, 1]
+    faces = _surface_faces(got, keep, tri, normal, sizes, sun)
     look = None
     if outside is not None:
         ground, tile, density = -1, (1.0, 1.0), 1.0
@@ -411,17 +405,53 @@ def _surfaces(got: _Collected, keep: np.ndarray, tri: np.ndarray, normal: np.nda
             tile = tile_size(outside.ground, catalogue)
             density = max(image.width / tile[0], image.height / tile[1])
         look = OutsideLook.of(outside, sun, ground, tile, density)
+    return Surfaces(lit=faces[0], texture=faces[1], uv=faces[2], density=faces[3],
+                    atlas=Atlas.of(pyramids), outside=look)
+
+
+def _surface_faces(got: _Collected, keep: np.ndarray, tri: np.ndarray, normal: np.ndarray,
+                   sizes: np.ndarray, sun: SunLight
+                   ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """Surfaces' (lit, texture, uv, density) of the kept faces, the background's row last
+    (texture sizes (k, 2): each atlas texture's level 0). Compiled
+    (scene_kernels.surface_faces); `_surface_faces_reference` is the numpy."""
+    maps, valid = uv_maps(tri, got.uv[keep])
+    n = len(maps)
+    lit = np.empty((n + 1, 3), dtype=np.float32)
+    texture = np.empty(n + 1, dtype=np.int32)
+    uv = np.empty((n + 1, 2, 4))
+    density = np.empty(n + 1)
+    surface_faces(np.flatnonzero(keep), got.texture, valid, maps, got.multiplier, got.rgba,
+                  np.ascontiguousarray(sizes, dtype=np.float64),
+                  np.ascontiguousarray(normal, dtype=np.float64), sun.unit_direction(),
+                  np.asarray(sun.ambient, dtype=np.float64),
+                  np.asarray(sun.sun, dtype=np.float64), UNTEXTURED_DENSITY, lit, texture, uv,
+                  density)
+    return lit, texture, uv, density
+
+
+def _surface_faces_reference(got: _Collected, keep: np.ndarray, tri: np.ndarray,
+                             normal: np.ndarray, sizes: np.ndarray, sun: SunLight
+                             ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    texture = got.texture[keep] + 1
+    maps, valid = uv_maps(tri, got.uv[keep])
+    rgb = got.multiplier[keep]
+    rgba = got.rgba[keep]
+    untextured = (texture == 0) | ~valid
+    # a face whose texture cannot be mapped keeps its mesh colour
+    rgb[untextured] = rgba[untextured, :3]
+    texture[untextured] = 0
+    maps[untextured] = 0.0
+    scale = sizes[texture]
+    du = np.sqrt((maps[:, 0, :3] ** 2).sum(axis=1)) * scale[:, 0]
+    dv = np.sqrt((maps[:, 1, :3] ** 2).sum(axis=1)) * scale[:, 1]
     zero = np.zeros((1, 3))
-    return Surfaces(
-        lit=np.vstack([rgb * sun.of_normals(normal), zero]).astype(np.float32),
-        texture=np.r_[texture, 0].astype(np.int32),
-        uv=np.concatenate([maps, np.zeros((1, 2, 4))]),
-        # untextured: a footprint far above one texel, so the sampler takes its nearest path
-        density=np.r_[np.where(untextured, UNTEXTURED_DENSITY, np.maximum(du, dv)),
-                      UNTEXTURED_DENSITY],
-        atlas=Atlas.of(pyramids),
-        outside=look,
-    )
+    return (np.vstack([rgb * sun.of_normals(normal), zero]).astype(np.float32),
+            np.r_[texture, 0].astype(np.int32), np.concatenate([maps, np.zeros((1, 2, 4))]),
+            # untextured: a footprint far above one texel, so the sampler takes its nearest
+            # path
+            np.r_[np.where(untextured, UNTEXTURED_DENSITY, np.maximum(du, dv)),
+                  UNTEXTURED_DENSITY])
 
 
 def scene_triangles(world: World, lighting: Lighting,

@@ -201,3 +201,52 @@ def flat_colours(rgba: np.ndarray, normals: np.ndarray, light: np.ndarray, ambie
             base = np.floor(rgba[f, k] * 255.0)
             c = np.floor(np.float32(ambient * base + lit * base))
             out[f, k] = np.uint8(c if c < np.float32(255.0) else np.float32(255.0))
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def surface_faces(index: np.ndarray, texture: np.ndarray, valid: np.ndarray, maps: np.ndarray,
+                  multiplier: np.ndarray, rgba: np.ndarray, sizes: np.ndarray,
+                  normals: np.ndarray, sun_dir: np.ndarray, ambient: np.ndarray,
+                  sun: np.ndarray, untextured_density: float, lit: np.ndarray,
+                  texture_out: np.ndarray, uv: np.ndarray, density: np.ndarray) -> None:
+    """`raster._surface_faces_reference` face by face: for the n faces `index` (rows of
+    `texture`, the image keys, -1 none, of `multiplier` and of `rgba`; their uv `maps` valid
+    or not), into the (n + 1)-row outputs (the last row the
+    background's): the light times the multiplier (or the mesh colour of a face drawn
+    without its texture) as float32, the atlas index, the uv map (zero without a texture)
+    and the level-0 texels per metre."""
+    n = index.shape[0]
+    d0, d1, d2 = sun_dir[0], sun_dir[1], sun_dir[2]
+    for f in range(n):
+        g = index[f]
+        t = texture[g] + 1
+        plain = t == 0 or not valid[f]
+        if plain:
+            t = 0
+        texture_out[f] = np.int32(t)
+        cos = normals[f, 0] * d0 + normals[f, 1] * d1 + normals[f, 2] * d2
+        bright = _maximum(cos, 0.0)
+        for k in range(3):
+            rgb = rgba[g, k] if plain else multiplier[g, k]
+            lit[f, k] = np.float32(rgb * (ambient[k] + bright * sun[k]))
+        if plain:
+            for r in range(2):
+                for k in range(4):
+                    uv[f, r, k] = 0.0
+            density[f] = untextured_density
+            continue
+        for r in range(2):
+            for k in range(4):
+                uv[f, r, k] = maps[f, r, k]
+        m0, m1, m2 = maps[f, 0, 0], maps[f, 0, 1], maps[f, 0, 2]
+        du = np.sqrt(m0 * m0 + m1 * m1 + m2 * m2) * sizes[t, 0]
+        m0, m1, m2 = maps[f, 1, 0], maps[f, 1, 1], maps[f, 1, 2]
+        dv = np.sqrt(m0 * m0 + m1 * m1 + m2 * m2) * sizes[t, 1]
+        density[f] = _maximum(du, dv)
+    for k in range(3):
+        lit[n, k] = np.float32(0.0)
+    texture_out[n] = 0
+    for r in range(2):
+        for k in range(4):
+            uv[n, r, k] = 0.0
+    density[n] = untextured_density

@@ -48,10 +48,13 @@ class SunLight:
     ambient: tuple[float, float, float]
     sun: tuple[float, float, float]
 
+    def unit_direction(self) -> np.ndarray:
+        d = np.asarray(self.direction, dtype=np.float64)
+        return d / np.sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2])
+
     def of_normals(self, normals: np.ndarray) -> np.ndarray:
         """(n, 3) light per face from unit normals."""
-        d = np.asarray(self.direction, dtype=np.float64)
-        d = d / np.sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2])
+        d = self.unit_direction()
         cos = normals[:, 0] * d[0] + normals[:, 1] * d[1] + normals[:, 2] * d[2]
         lit = np.maximum(cos, 0.0)[:, None] * np.asarray(self.sun)[None, :]
         return np.asarray(self.ambient)[None, :] + lit
