@@ -121,6 +121,7 @@ stages:
       - prompts/render/textures.yaml
       - pipeline/sim/textures.py
       - pipeline/sim/world.py
+      - pipeline/sim/scene_kernels.py
       - schemas/description.py
       - schemas/episode.py
       - schemas/grid.py
@@ -188,6 +189,7 @@ stages:
       - prompts/render/textures.yaml
       - pipeline/sim/textures.py
       - pipeline/sim/world.py
+      - pipeline/sim/scene_kernels.py
       - schemas/asset.py
       - schemas/catalogue.py
       - schemas/description.py
@@ -222,6 +224,7 @@ stages:
       - pipeline/io.py
       - schemas/base.py
       - pipeline/episodes.py
+      - pipeline/png.py
       - pipeline/planning.py
       - pipeline/sim
       - pipeline/grid.py
@@ -459,6 +462,7 @@ stages:
       - prompts/render/textures.yaml
       - pipeline/sim/textures.py
       - pipeline/sim/world.py
+      - pipeline/sim/scene_kernels.py
       - schemas/catalogue.py
       - schemas/description.py
       - schemas/episode.py
