@@ -536,3 +536,20 @@ def test_library_models_take_the_colour_their_name_states(library, tmp_path):
     red = obj("t.armchair").model_copy(update={"rgb": (0.2, 0.4, 0.3)})  # the box is red
     colours = face_colours(object_mesh(red, assets_dir=tmp_path / "assets"))[:, :3] / 255.0
     assert np.allclose(colours.mean(axis=0), (0.2, 0.4, 0.3), atol=0.02)
+
+
+def test_the_glb_of_a_house_is_the_same_bytes_wherever_its_library_lies(library, tmp_path):
+    """The renderers key a model's look by its library's path; the GLB must not carry it."""
+    import shutil
+
+    from pipeline.layout.scene import house_glb
+    from tests.houses import real_houses
+
+    house = real_houses(1, "glb-path")[0]
+    armchair = obj("t.armchair").model_copy(update={"room_id": house.rooms[0].id,
+                                                   "name": "armchair"})  # the model's own look
+    house = house.model_copy(update={"objects": [armchair]})
+    elsewhere = shutil.copytree(tmp_path / "assets", tmp_path / "elsewhere" / "assets")
+    here, there = house_glb(house, str(tmp_path / "assets")), house_glb(house, str(elsewhere))
+    assert b"glTF" == here[:4] and str(tmp_path).encode() not in here
+    assert here == there

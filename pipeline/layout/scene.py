@@ -18,15 +18,11 @@ from pipeline.layout.library_models import (
     open_library,
     opening_mesh,
 )
+from pipeline.layout.meshes import LOOK_KEY, object_mesh
 from pipeline.layout.surfaces import textured_floor, textured_wall
 from pipeline.layout.walls import floor_mesh, wall_mesh
 from pipeline.sim.textures import TextureCatalogue
 from schemas.house import Door, House, HouseObject
-
-try:  # the object meshes come from pipeline/layout/meshes.py; boxes stand in until it exists
-    from pipeline.layout.meshes import object_mesh as _object_mesh
-except ImportError:  # pragma: no cover - only while meshes.py is missing
-    _object_mesh = None
 
 
 @dataclass(frozen=True)
@@ -42,23 +38,6 @@ def object_pose(obj: HouseObject) -> np.ndarray:
     pose = trimesh.transformations.rotation_matrix(np.radians(obj.yaw_deg), [0.0, 1.0, 0.0])
     pose[:3, 3] = [obj.position.x, obj.position.y, obj.position.z]
     return pose
-
-
-def box_mesh(obj: HouseObject) -> trimesh.Trimesh:
-    """The object's bounding box, coloured: the stand-in when no procedural mesh exists."""
-    mesh = trimesh.creation.box(extents=[obj.size.x, obj.size.y, obj.size.z])
-    mesh.apply_transform(object_pose(obj))
-    color = np.array([*(int(round(c * 255)) for c in obj.rgb), 255], dtype=np.uint8)
-    mesh.visual = trimesh.visual.ColorVisuals(
-        mesh, face_colors=np.tile(color, (len(mesh.faces), 1))
-    )
-    return mesh
-
-
-def object_mesh(obj: HouseObject, assets_dir: str | None = None) -> trimesh.Trimesh:
-    if _object_mesh is None:
-        return box_mesh(obj)
-    return _object_mesh(obj, assets_dir)
 
 
 def house_meshes(house: House, assets_dir: str | None = None,
@@ -125,6 +104,7 @@ def house_scene(house: House, assets_dir: str | None = None) -> trimesh.Scene:
     scene = trimesh.Scene()
     for item in house_meshes(house, assets_dir):
         mesh = item.mesh.copy()
+        mesh.metadata.pop(LOOK_KEY, None)  # the renderers' cache key holds a local path
         mesh.apply_transform(GLTF_FROM_HOUSE)
         scene.add_geometry(mesh, node_name=f"{item.kind}:{item.id}", geom_name=item.id)
     return scene
