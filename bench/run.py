@@ -418,17 +418,27 @@ def _md_table(header: list[str], rows: list[list[str]]) -> list[str]:
     return lines
 
 
+def _fit_text(result: dict) -> str:
+    """How the projection's per-stage fit was made, in words."""
+    small, large = result["small_houses"], result.get("large_houses")
+    why = ("layout, grid and episodes warm per-process caches of the library models over their "
+           "first houses and the later stages' per-item cost is small beside their fixed cost")
+    if large and set(LARGE_STAGES) == set(SAMPLE_STAGES):
+        return (f"each stage's CPU time fitted as fixed + per item through this sample and one "
+                f"of {large} houses, not the memory table's {small}, as {why}")
+    text = ("each stage's CPU time fitted as fixed + per item through this sample and one of "
+            f"{small} houses")
+    if large:
+        text += f"; as {why}, {', '.join(LARGE_STAGES)} through this sample and one of {large}"
+    return text
+
+
 def markdown(result: dict) -> str:
     lines = [f"Measured with `make bench` on {machine_line(result['machine'])}.", "",
              f"Stages on a sample of {result['houses']} houses (`describe` and `assets` at "
              "full scale), each in its own process, and the projected wall time of the "
              "full-scale profile "
-             f"(same workers, no other load: each stage's CPU time fitted as fixed + per item "
-             f"through this sample and one of {result['small_houses']} houses"
-             + (f"; as layout, grid and episodes warm per-process caches of the library "
-                f"models over their first houses and the later stages' per-item cost is small "
-                f"beside their fixed cost, {', '.join(LARGE_STAGES)} through this sample and "
-                f"one of {result['large_houses']} houses" if result.get("large_houses") else "")
+             f"(same workers, no other load: {_fit_text(result)}"
              + ", evaluated at the full-scale items and spread over the workers; publish, "
                "whose configs each run in their own process, as its serial rest plus each "
                "config's fitted CPU scheduled over the workers in the stage's order):",
