@@ -12,6 +12,7 @@ from PIL import Image
 from pipeline.config import SimParams
 from pipeline.layout.meshes import LOOK_KEY
 from pipeline.layout.scene import SceneMesh, house_meshes, object_pose
+from pipeline.memo import BoundedMemo
 from pipeline.sim import Camera, World
 from pipeline.sim import raster as raster_module
 from pipeline.sim.raster import _collect, _collect_reference, snap_planes, snap_planes_reference
@@ -109,8 +110,8 @@ def test_a_textured_scene_is_the_same_with_the_numpy_references(house, catalogue
         monkeypatch.setattr(world_module, "face_colours", face_colours_reference)
         monkeypatch.setattr(world_module, "colour_groups",
                             lambda colours, _: colour_groups_reference(colours))
-        monkeypatch.setattr(world_module, "_GROUPS", {})
-        monkeypatch.setattr(world_module, "_ORDERS", {})
+        monkeypatch.setattr(world_module, "_GROUPS", BoundedMemo(world_module.MAX_GROUPS))
+        monkeypatch.setattr(world_module, "_ORDERS", BoundedMemo(world_module.MAX_GROUPS))
         reference = Camera(world)._raster.scene
     assert compiled.surfaces is not None and compiled.n > 100
     for got, expected in zip(_scene_arrays(compiled), _scene_arrays(reference), strict=True):

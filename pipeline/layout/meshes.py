@@ -33,6 +33,7 @@ from pipeline.layout.library_models import (
     turned,
 )
 from pipeline.layout.naming import name_states_colour
+from pipeline.memo import BoundedMemo
 from schemas.house import HouseObject
 
 SECTIONS = 16  # sides of round parts (a multiple of 4: the bounds are the radius)
@@ -574,8 +575,8 @@ def object_mesh(obj: HouseObject, assets_dir: str | Path | None = None) -> trime
 
 # (assets root, asset id, axes) -> the library model turned by the axes (a copy of the model:
 # turning it per object was a tenth of the object meshes' time); read-only like the models
-_TURNED: dict[tuple[str, str, str], trimesh.Trimesh] = {}
 MAX_TURNED = 2048
+_TURNED: BoundedMemo[tuple[str, str, str], trimesh.Trimesh] = BoundedMemo(MAX_TURNED)
 
 
 def _turned_model(obj: HouseObject, assets_dir: str | Path | None) -> trimesh.Trimesh:
@@ -583,13 +584,8 @@ def _turned_model(obj: HouseObject, assets_dir: str | Path | None) -> trimesh.Tr
     if obj.asset_axes is None or obj.asset_axes == AXES:
         return model
     root = Path(assets_dir) if assets_dir is not None else DEFAULT_ASSETS_DIR
-    key = (str(root), obj.asset_id, obj.asset_axes)
-    if key not in _TURNED:
-        if len(_TURNED) >= MAX_TURNED:
-            _TURNED.clear()
-        _TURNED[key] = turned(model, obj.asset_axes)
-    return _TURNED[key]
-
+    return _TURNED.get((str(root), obj.asset_id, obj.asset_axes),
+                       lambda: turned(model, obj.asset_axes))
 
 @functools.lru_cache(maxsize=65536)
 def _states_colour(name: str, material: str) -> bool:

@@ -31,6 +31,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from pipeline.memo import BoundedMemo
 from pipeline.sim.coords import to_pybullet_faces
 from pipeline.sim.kernels import (
     clip_and_project,
@@ -74,7 +75,8 @@ from pipeline.sim.world import (
 # TinyRenderer drops triangles whose doubled screen area is below this (degenerate).
 MIN_DOUBLE_AREA = 1e-2
 BACKGROUND_RGB = (255, 255, 255)
-SPECULAR_EXPONENT = 2.0  # TinyRenderer's value when a model has no specular map
+# TinyRenderer's value when a model has no specular map (scene_kernels.flat_colours squares)
+SPECULAR_EXPONENT = 2.0
 # z-buffer keys: 1/w in fixed point (DEPTH_SCALE per unit) above INDEX_BITS of triangle index
 INDEX_BITS = 24
 INDEX_MASK = (1 << INDEX_BITS) - 1
@@ -148,8 +150,6 @@ def dot(a: np.ndarray, b: np.ndarray) -> np.ndarray:
 def shade(rgba: np.ndarray, normals: np.ndarray, lighting: Lighting) -> np.ndarray:
     """TinyRenderer's colour of flat faces: (n, 3) uint8 from (n, 4) rgba in [0, 1]. Compiled
     (scene_kernels.flat_colours); `shade_reference` is the numpy."""
-    if SPECULAR_EXPONENT != 2.0:  # the kernel squares
-        return shade_reference(rgba, normals, lighting)
     light = np.asarray(lighting.direction, dtype=np.float64)
     light = light / np.linalg.norm(light)
     out = np.empty((len(rgba), 3), dtype=np.uint8)
@@ -276,22 +276,18 @@ def mesh_texture(mesh) -> tuple[object, np.ndarray, np.ndarray] | None:
     return image, np.asarray(visual.uv, dtype=np.float64), rgb
 
 
-_LOOK_PYRAMIDS: dict[tuple, Pyramid] = {}  # look key -> its texture's pyramid
 MAX_LOOK_PYRAMIDS = 4096
+_LOOK_PYRAMIDS: BoundedMemo[tuple, Pyramid] = BoundedMemo(MAX_LOOK_PYRAMIDS)  # look -> pyramid
 
 
 def _image_pyramid(image: object, look: tuple | None) -> Pyramid:
     """The image's mip pyramid; built once per process for a library model's look
     (pipeline/layout/meshes.py LOOK_KEY: the same look, the same texture)."""
-    if look is not None and look in _LOOK_PYRAMIDS:
-        return _LOOK_PYRAMIDS[look]
-    pyramid = pyramid_of(np.asarray(image.convert("RGB") if hasattr(image, "convert") else image))
-    if look is not None:
-        if len(_LOOK_PYRAMIDS) >= MAX_LOOK_PYRAMIDS:
-            _LOOK_PYRAMIDS.clear()
-        _LOOK_PYRAMIDS[look] = pyramid
-    return pyramid
+    def build() -> Pyramid:
+        return pyramid_of(np.asarray(image.convert("RGB") if hasattr(image, "convert")
+                                     else image))
 
+    return build() if look is None else _LOOK_PYRAMIDS.get(look, build)
 
 def _textures(body_meshes: list[tuple[int, SceneMeshLike]], images: dict
               ) -> list[tuple[int, np.ndarray, np.ndarray] | None]:

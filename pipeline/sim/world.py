@@ -24,19 +24,21 @@ import pkgutil
 import tempfile
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
-from typing import Protocol
+from typing import Protocol, TypeVar
 
 import numpy as np
 import trimesh
 
 from pipeline.config import SimParams
 from pipeline.layout.meshes import LOOK_KEY
+from pipeline.memo import BoundedMemo
 from pipeline.paths import Artifacts, RunAssets
 from pipeline.sim.bullet import p
 from pipeline.sim.coords import to_pybullet, to_pybullet_faces, yaw_quaternion
 from pipeline.sim.scene_kernels import colour_groups, texel_face_colours
 from schemas.house import House, HouseObject
 
+T = TypeVar("T")
 log = logging.getLogger(__name__)
 
 # A mesh with more distinct face colours than this has its colours coarsened (textured assets).
@@ -168,26 +170,32 @@ def colour_groups_reference(colours: np.ndarray) -> tuple[np.ndarray, np.ndarray
 
 # (look key, faces) -> (unique colours, each face's index): a library model's faces' colours
 # do not depend on its size or pose, and the same model stands in many houses
-_GROUPS: dict[tuple, tuple[np.ndarray, np.ndarray]] = {}
 MAX_GROUPS = 8192
+_GROUPS: BoundedMemo[tuple, tuple[np.ndarray, np.ndarray]] = BoundedMemo(MAX_GROUPS)
+
+
+def _per_look(memo: BoundedMemo, mesh: trimesh.Trimesh, build: Callable[[], T],
+              arrays: Callable[[T], Sequence[np.ndarray]]) -> T:
+    """`build()`, once per process for meshes whose metadata carries a look key
+    (pipeline/layout/meshes.py LOOK_KEY), its `arrays` then read-only as they are shared."""
+    look = mesh.metadata.get(LOOK_KEY)
+    if look is None:
+        return build()
+
+    def shared() -> T:
+        value = build()
+        for a in arrays(value):
+            a.flags.writeable = False
+        return value
+
+    return memo.get((look, len(mesh.faces)), shared)
 
 
 def _colour_groups(mesh: trimesh.Trimesh) -> tuple[np.ndarray, np.ndarray]:
-    """(the colours (k, 4) uint8 in order, each face's colour index), cached per process for
-    meshes whose metadata carries a look key (pipeline/layout/meshes.py LOOK_KEY)."""
-    look = mesh.metadata.get(LOOK_KEY)
-    key = None if look is None else (look, len(mesh.faces))
-    if key is not None and key in _GROUPS:
-        return _GROUPS[key]
-    groups = colour_groups(np.ascontiguousarray(face_colours(mesh), dtype=np.uint8),
-                           MAX_COLOURS_PER_MESH)
-    if key is not None:
-        if len(_GROUPS) >= MAX_GROUPS:
-            _GROUPS.clear()
-        groups[0].flags.writeable = groups[1].flags.writeable = False
-        _GROUPS[key] = groups
-    return groups
-
+    """(the colours (k, 4) uint8 in order, each face's colour index), cached per look."""
+    return _per_look(_GROUPS, mesh, lambda: colour_groups(
+        np.ascontiguousarray(face_colours(mesh), dtype=np.uint8), MAX_COLOURS_PER_MESH),
+        lambda groups: groups)
 
 @dataclass(frozen=True)
 class FaceOrder:
@@ -200,28 +208,19 @@ class FaceOrder:
     source: np.ndarray  # (n,) the mesh's face index of each face
 
 
-_ORDERS: dict[tuple, FaceOrder] = {}  # (look key, faces) -> FaceOrder, as _GROUPS
+_ORDERS: BoundedMemo[tuple, FaceOrder] = BoundedMemo(MAX_GROUPS)  # as _GROUPS
 
 
 def face_order(mesh: trimesh.Trimesh) -> FaceOrder:
-    """The mesh's FaceOrder, cached per process for meshes whose metadata carries a look key:
-    the raster renderer gathers the corners itself (pipeline/sim/scene_kernels.py)."""
-    look = mesh.metadata.get(LOOK_KEY)
-    key = None if look is None else (look, len(mesh.faces))
-    if key is not None and key in _ORDERS:
-        return _ORDERS[key]
-    colours, inverse = _colour_groups(mesh)
-    order = np.argsort(inverse, kind="stable")
-    out = FaceOrder(faces=to_pybullet_faces(mesh.faces)[order], colour=inverse[order],
-                    palette=colours.astype(np.float64) / 255.0, source=order)
-    if key is not None:
-        if len(_ORDERS) >= MAX_GROUPS:
-            _ORDERS.clear()
-        for a in (out.faces, out.colour, out.palette, out.source):
-            a.flags.writeable = False
-        _ORDERS[key] = out
-    return out
+    """The mesh's FaceOrder, cached per look: the raster renderer gathers the corners itself
+    (pipeline/sim/scene_kernels.py)."""
+    def build() -> FaceOrder:
+        colours, inverse = _colour_groups(mesh)
+        order = np.argsort(inverse, kind="stable")
+        return FaceOrder(faces=to_pybullet_faces(mesh.faces)[order], colour=inverse[order],
+                         palette=colours.astype(np.float64) / 255.0, source=order)
 
+    return _per_look(_ORDERS, mesh, build, lambda o: (o.faces, o.colour, o.palette, o.source))
 
 def shape_faces(mesh: trimesh.Trimesh) -> ShapeFaces:
     """The faces of `shape_parts(mesh)`, in its order (by colour, then the mesh's order)."""
