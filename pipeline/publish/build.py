@@ -216,7 +216,7 @@ def _write_configs(params: Params, artifacts: Artifacts, root: Path,
                        for c in specs}
             for name in track([c.name for c in specs], "publish: configs"):
                 done[name], seen, cpu[name] = futures[name].result()
-                _take_stats(stats, seen, name)
+                stats.take(seen, name)
     _write_timings(cpu)
     return [done[c.name] for c in CONFIGS]
 
@@ -226,14 +226,6 @@ def _write_timings(cpu: dict[str, float]) -> None:
     path = os.environ.get(TIMINGS_ENV)
     if path:
         Path(path).write_text(json.dumps({"order": list(cpu), "config_cpu_s": cpu}))
-
-
-def _take_stats(stats: RunStats, seen: RunStats, config: str) -> None:
-    """The part of a worker's stats its config observed (RunStats.observe's dispatch)."""
-    if config in ("houses", "episodes", "steps"):
-        setattr(stats, config, getattr(seen, config))
-    else:
-        stats.samples[config] = seen.samples[config]
 
 
 def _build(params: Params, artifacts: Artifacts, root: Path, plots_dir: Path,

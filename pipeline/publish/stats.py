@@ -93,6 +93,13 @@ class RunStats:
         else:
             self._samples(self.samples[config], table)
 
+    def take(self, seen: RunStats, config: str) -> None:
+        """What `config` observed into `seen` (a pool worker's copy), as `observe` dispatches."""
+        if config in ("houses", "episodes", "steps"):
+            setattr(self, config, getattr(seen, config))
+        else:
+            self.samples[config] = seen.samples[config]
+
     def _houses(self, table: pa.Table) -> None:
         h = self.houses
         splits, rooms, area, objects, types, categories, scenes, house_json = _columns(
