@@ -90,6 +90,7 @@ stages:
       - stages/layout.py
       - stages/common.py
       - pipeline/config.py
+      - pipeline/memo.py
       - pipeline/seeding.py
       - pipeline/parquet.py
       - pipeline/io.py
@@ -159,6 +160,7 @@ stages:
       - stages/grid.py
       - stages/common.py
       - pipeline/config.py
+      - pipeline/memo.py
       - pipeline/seeding.py
       - pipeline/parquet.py
       - pipeline/io.py
@@ -219,6 +221,7 @@ stages:
       - stages/episodes.py
       - stages/common.py
       - pipeline/config.py
+      - pipeline/memo.py
       - pipeline/seeding.py
       - pipeline/parquet.py
       - pipeline/io.py
@@ -350,6 +353,7 @@ stages:
       - stages/eval.py
       - stages/common.py
       - pipeline/config.py
+      - pipeline/memo.py
       - pipeline/seeding.py
       - pipeline/parquet.py
       - pipeline/io.py
@@ -429,6 +433,7 @@ stages:
       - stages/publish.py
       - stages/common.py
       - pipeline/config.py
+      - pipeline/memo.py
       - pipeline/seeding.py
       - pipeline/parquet.py
       - pipeline/io.py
