@@ -62,6 +62,7 @@ stages:
       - pipeline/paths.py
       - pipeline/local_backend.py
       - pipeline/ray_backend.py
+      - pipeline/ray_files.py
       - schemas/base.py
       - pipeline/assets
       - schemas/asset.py
@@ -88,6 +89,7 @@ stages:
     cmd: python -m stages.layout
     deps:
       - stages/layout.py
+      - pipeline/layout_task.py
       - stages/common.py
       - pipeline/config.py
       - pipeline/memo.py
@@ -158,6 +160,7 @@ stages:
     cmd: python -m stages.grid
     deps:
       - stages/grid.py
+      - pipeline/grid_task.py
       - stages/common.py
       - pipeline/config.py
       - pipeline/memo.py

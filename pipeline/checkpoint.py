@@ -25,7 +25,7 @@ import shutil
 import sys
 import time
 from collections import deque
-from collections.abc import Callable, Iterable, Iterator
+from collections.abc import Callable, Iterable, Iterator, Sequence
 from dataclasses import dataclass
 from importlib import metadata
 from pathlib import Path
@@ -113,11 +113,11 @@ class Checkpoint:
 
     def map(self, fn: Callable[[T], U], items: Iterable[T], key_of: Callable[[T], str],
             execution: ExecutionParams | None = None, description: str = "items",
-            total: int | None = None) -> Iterator[U]:
+            total: int | None = None, files: Sequence[str | None] = ()) -> Iterator[U]:
         """Like map_ordered(fn, items, ...), but items whose key is stored are loaded rather
         than computed, and each computed result is stored. Items stream: only those in flight
         on the backend are held, and of the rest only their keys. Keys are unique across the
-        stage."""
+        stage. `files`: as map_ordered's."""
         source = iter(items)
         order: deque[tuple[str, bool]] = deque()  # (key, stored) of items read, not yet yielded
         todo: deque[T] = deque()  # items read, to compute, not yet handed to the backend
@@ -144,7 +144,7 @@ class Checkpoint:
 
         if total is not None:
             total = max(0, total - self.finished)
-        computed = map_ordered(fn, to_compute(), execution, description, total)
+        computed = map_ordered(fn, to_compute(), execution, description, total, files)
         try:
             while order or read_one():
                 key, stored = order.popleft()

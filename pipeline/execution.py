@@ -7,7 +7,8 @@ size and never chunks by hand."""
 
 from __future__ import annotations
 
-from collections.abc import Callable, Iterable, Iterator, Sized
+import os
+from collections.abc import Callable, Iterable, Iterator, Sequence, Sized
 from typing import TypeVar
 
 from pipeline.config import ExecutionParams
@@ -18,9 +19,11 @@ from pipeline.ray_backend import map_ordered_ray
 T = TypeVar("T")
 U = TypeVar("U")
 
-Backend = Callable[[Callable[[T], U], Iterable[T], ExecutionParams], Iterator[U]]
+Files = Sequence[str | os.PathLike | None]
+Backend = Callable[[Callable[[T], U], Iterable[T], ExecutionParams, Files], Iterator[U]]
 # Every backend: fn over an iterable of items, read lazily with bounded look-ahead, yielding
-# results in input order.
+# results in input order; `files` are the paths fn's arguments name that it reads (a backend
+# whose workers share no disk with this process carries them there).
 BACKENDS: dict[str, Backend] = {"local": map_ordered_local, "ray": map_ordered_ray}
 
 
@@ -30,12 +33,15 @@ def map_ordered(
     execution: ExecutionParams | None = None,
     description: str = "items",
     total: int | None = None,
+    files: Files = (),
 ) -> Iterator[U]:
     """fn over items, in order, with a progress bar (of `total` items, when given or when items
     has a length). fn must be a picklable top-level callable (a function or functools.partial
-    of one) when more than one worker is used."""
+    of one, defined in an importable module, not a stage run as `__main__`) when more than one
+    worker is used. `files`: the folders and files fn reads by the paths its arguments hold
+    (the asset library, the textures), which a Ray cluster's workers get a copy of."""
     execution = execution or ExecutionParams()
     if total is None and isinstance(items, Sized):
         total = len(items)
     backend = BACKENDS[execution.backend]
-    yield from track(backend(fn, items, execution), description, total)
+    yield from track(backend(fn, items, execution, files), description, total)

@@ -10,7 +10,7 @@ from __future__ import annotations
 import multiprocessing
 import os
 from collections import deque
-from collections.abc import Callable, Iterable, Iterator
+from collections.abc import Callable, Iterable, Iterator, Sequence
 from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
 from itertools import chain, islice
 from typing import TypeVar
@@ -33,8 +33,9 @@ def look_ahead(workers: int) -> int:
     return workers * IN_FLIGHT_PER_WORKER
 
 
-def map_ordered_local(fn: Callable[[T], U], items: Iterable[T], execution: ExecutionParams
-                      ) -> Iterator[U]:
+def map_ordered_local(fn: Callable[[T], U], items: Iterable[T], execution: ExecutionParams,
+                      files: Sequence[object] = ()) -> Iterator[U]:
+    """`files` is ignored: every worker reads this machine's disk."""
     workers = resolve_workers(execution.workers)
     items = iter(items)
     if workers == 1:

@@ -106,8 +106,8 @@ def run(params: Params, artifacts: Artifacts) -> dict:
     except RecordFileError as exc:
         raise StageError(str(exc)) from None
     out = artifacts.stage_dir("episodes")
-    fn = partial(house_episodes_from_rows, params=params,
-                 assets=artifacts.run_assets(params.sim))
+    assets = artifacts.run_assets(params.sim)
+    fn = partial(house_episodes_from_rows, params=params, assets=assets)
     checkpoint = Checkpoint.for_stage(STAGE, params, artifacts)
     accumulator = MetricsAccumulator()
     skipped: list[Rejection] = []
@@ -119,7 +119,8 @@ def run(params: Params, artifacts: Artifacts) -> dict:
                                     rows_per_group=IMAGE_ROWS_PER_GROUP) as steps:
             total = len(grids)
             for result in checkpoint.map(fn, _pairs(houses_path, grids, skipped), _house_id,
-                                         params.execution, "episodes: houses", total):
+                                         params.execution, "episodes: houses", total,
+                                         files=[assets.library, assets.textures]):
                 episodes.write_all(result.episodes)
                 steps.write_all(result.steps)
                 rejections += result.rejections

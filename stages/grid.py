@@ -9,13 +9,14 @@ get no grid row and no episodes), pictures/ (<house_id>_grid.png for the first
 from __future__ import annotations
 
 import statistics
-from dataclasses import dataclass, replace
+from dataclasses import replace
 from functools import partial
 from pathlib import Path
 
 from pipeline.checkpoint import Checkpoint
-from pipeline.config import GridParams, Params, SimParams
-from pipeline.grid import GridError, GridStats, ReachableGrid, compute_grid, grid_rejection
+from pipeline.config import Params
+from pipeline.grid import ReachableGrid
+from pipeline.grid_task import STAGE, Outcome, grid_one
 from pipeline.io import atomic_dir
 from pipeline.parquet import (
     RecordFileError,
@@ -33,41 +34,7 @@ from schemas.house import HouseRow
 from schemas.rejection import Rejection
 from stages.common import StageError, run_stage
 
-STAGE = "grid"
 ROWS_PER_GROUP = 256
-
-
-@dataclass(frozen=True)
-class Outcome:
-    house_id: str
-    record: GridRecord | None
-    rejection: Rejection | None
-    stats: GridStats | None
-    small_rooms: dict[str, int]  # rooms under grid.min_room_cells: reachable cells
-
-
-def _reject(house_id: str, reason: str, detail: str) -> Rejection:
-    return Rejection(stage=STAGE, item_id=house_id, house_id=house_id, reason=reason,
-                     detail=detail)
-
-
-def grid_one(row: HouseRow, grid: GridParams, sim: SimParams) -> Outcome:
-    """Per-house work in the pool (top level, so it pickles)."""
-    house = row.house()
-    try:
-        reachable, stats = compute_grid(
-            house, grid.cell_size_m, sim.agent_radius_m, sim.agent_height_m, grid.step_over_m
-        )
-    except GridError as exc:
-        return Outcome(house.house_id, None, _reject(house.house_id, "bad_geometry", str(exc)),
-                       None, {})
-    small = {r: n for r, n in stats.cells_per_room.items() if n < grid.min_room_cells}
-    unusable = grid_rejection(stats, grid.min_room_cells)
-    if unusable is None:
-        record = reachable.to_record(house.house_id, house.split, stats)
-        return Outcome(house.house_id, record, None, stats, small)
-    rejection = _reject(house.house_id, unusable.reason, unusable.detail)
-    return Outcome(house.house_id, None, rejection, stats, small)
 
 
 def _summary(values: list[float]) -> dict:

@@ -17,14 +17,13 @@ from pipeline.config import LayoutParams, Params
 from pipeline.io import atomic_dir
 from pipeline.layout.body import Body
 from pipeline.layout.catalogue import CatalogueError, load_catalogue
-from pipeline.layout.house import build_house, house_id_for
+from pipeline.layout.house import house_id_for
 from pipeline.layout.library_models import INDEX_FILE as LIBRARY_INDEX
-from pipeline.layout.matching import Matcher, load_matcher
 from pipeline.layout.planner.metrics import PlannerShares
-from pipeline.layout.planner.plan import Planner, PlannerStopped
+from pipeline.layout.planner.plan import PlannerStopped
 from pipeline.layout.splits import assign_splits, split_requests
 from pipeline.layout.stats import LayoutStats, library_metrics
-from pipeline.llm.openai_client import OpenAIChatBackend
+from pipeline.layout_task import build_one, matcher
 from pipeline.parquet import RecordFileError, RecordWriter, iter_records, write_records
 from pipeline.paths import Artifacts
 from pipeline.pictures.house import write_pictures
@@ -32,48 +31,9 @@ from pipeline.progress import track, write_metrics
 from schemas.description import Description
 from schemas.house import HouseRow
 from schemas.rejection import Rejection
-from schemas.vocab import TRAIN
 from stages.common import StageError, run_stage
 
 ROWS_PER_GROUP = 64  # house_json is large
-
-
-def build_one(
-    item: tuple[str, Description], params: LayoutParams, run_seed: int, body: Body,
-    assets_dir: str | None = None,
-) -> tuple[HouseRow | None, list[Rejection]]:
-    """Per-house work in the pool (top level, so it pickles); the split is a placeholder until
-    assign_splits, which needs every house built."""
-    house_id, description = item
-    try:
-        house, rejected = build_house(
-            description, TRAIN, params, run_seed, load_catalogue(), house_id=house_id,
-            body=body, grid_check=True, matcher=_matcher(params, assets_dir),
-            planner=_planner(params, run_seed),
-        )
-    except PlannerStopped as exc:
-        raise StageError(str(exc)) from None
-    return (HouseRow.from_house(house) if house else None), rejected
-
-
-_PLANNERS: dict[str, Planner] = {}
-
-
-def _planner(params: LayoutParams, run_seed: int) -> Planner | None:
-    """The process's planner (it counts failed answers in a row), None for the catalogue's."""
-    if params.planner != "llm":
-        return None
-    key = f"{run_seed}/{params.model_dump_json()}"
-    if key not in _PLANNERS:
-        _PLANNERS[key] = Planner(OpenAIChatBackend(params.llm), params, run_seed)
-    return _PLANNERS[key]
-
-
-def _matcher(params: LayoutParams, assets_dir: str | None) -> Matcher | None:
-    if assets_dir is None:
-        return None
-    m = params.match
-    return load_matcher(assets_dir, m.enabled, m.threshold, m.max_stretch, m.openings)
 
 
 def _read_descriptions(path: Path) -> list[Description]:
@@ -94,7 +54,7 @@ def run(params: Params, artifacts: Artifacts) -> dict:
     unsplit = out / "houses.unsplit.parquet"
     items = [(house_id_for(i), d) for i, d in enumerate(descriptions)]
     assets_dir = str(artifacts.assets)
-    matcher = _matcher(params.layout, assets_dir)  # once here: a bad index fails before work
+    library = matcher(params.layout, assets_dir)  # once here: a bad index fails before work
     fn = partial(build_one, params=params.layout, run_seed=params.seed,
                  body=Body.from_params(params),
                  assets_dir=assets_dir)
@@ -107,12 +67,15 @@ def run(params: Params, artifacts: Artifacts) -> dict:
     n_spares_used = 0
     with RecordWriter(unsplit, HouseRow, rows_per_group=ROWS_PER_GROUP) as writer:
         while pending:
-            for row, rejected in checkpoint.map(fn, pending, _house_id, params.execution,
-                                                "layout"):
-                if row is not None:
-                    writer.write(row)
-                    keys.append((row.house_id, row.scene_type))
-                rejections.extend(rejected)
+            try:
+                for row, rejected in checkpoint.map(fn, pending, _house_id, params.execution,
+                                                    "layout", files=[assets_dir]):
+                    if row is not None:
+                        writer.write(row)
+                        keys.append((row.house_id, row.scene_type))
+                    rejections.extend(rejected)
+            except PlannerStopped as exc:
+                raise StageError(str(exc)) from None
             missing = wanted - len(keys)
             pending, spares = spares[:missing], spares[missing:]
             n_spares_used += len(pending)
@@ -125,7 +88,7 @@ def run(params: Params, artifacts: Artifacts) -> dict:
     write_records(out / "rejected.parquet", Rejection, rejections)
     _write_pictures(out / "houses.parquet", out / "pictures", params.layout, assets_dir)
     metrics = stats.metrics()
-    metrics["library"] = library_metrics(matcher, stats.object_types_placed)
+    metrics["library"] = library_metrics(library, stats.object_types_placed)
     if params.layout.planner == "llm":
         metrics["planner"] = shares.metrics()
     metrics["descriptions"] = len(descriptions)

@@ -17,7 +17,8 @@ ROOT = Path(__file__).resolve().parents[1]
 PACKAGES = ("pipeline", "stages", "schemas")
 # Where per-item work runs; outputs are byte-identical whatever the backend (as for the
 # undeclared `execution.*` params), so a stage does not rerun when these change.
-EXEMPT = {"pipeline/execution.py", "pipeline/local_backend.py", "pipeline/ray_backend.py"}
+EXEMPT = {"pipeline/execution.py", "pipeline/local_backend.py", "pipeline/ray_backend.py",
+          "pipeline/ray_files.py"}
 
 
 def _module_path(module: str) -> Path | None:

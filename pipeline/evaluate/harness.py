@@ -298,10 +298,12 @@ def evaluate(params: Params, artifacts: Artifacts, agents: Sequence[str], splits
         raise EvalError(f"{artifacts.episodes / 'episodes.parquet'}: no episodes in split(s) "
                         f"{', '.join(splits)}")
     tasks = house_tasks(artifacts.houses, artifacts.grid, episodes)
+    assets = artifacts.run_assets(params.sim)
     fn = partial(run_task, agent_names=list(agents), params=params, cache_dir=cache_dir,
-                 assets=artifacts.run_assets(params.sim))
+                 assets=assets)
     results: dict[str, list[EvalEpisode]] = {name: [] for name in agents}
-    for per_agent in map_ordered(fn, tasks, params.execution, "eval: houses"):
+    for per_agent in map_ordered(fn, tasks, params.execution, "eval: houses",
+                                 files=[assets.library, assets.textures]):
         for name, rows in per_agent.items():
             results[name].extend(rows)
     order = {ep.episode_id: k for k, ep in enumerate(episodes)}
