@@ -71,9 +71,10 @@ def ensure_ray(execution: ExecutionParams) -> Any:
         return ray
     global _started_here
     quiet = {"include_dashboard": False, "log_to_driver": False, "logging_level": logging.ERROR}
+    if execution.ray_address:
+        check_reachable(execution.ray_address)
     try:
         if execution.ray_address:
-            check_reachable(execution.ray_address)
             runtime_env = {"working_dir": str(REPO_ROOT), "excludes": UPLOAD_EXCLUDES}
             ray.init(address=execution.ray_address, runtime_env=runtime_env, **quiet)
         else:
@@ -121,10 +122,11 @@ def shutdown() -> None:
 
 
 def _call_pickled(fn: Callable[[T], U], shipped: list[Shipped], item: T) -> bytes:
-    if shipped:
+    if shipped:  # this node's copies stand in for the driver's paths, in fn and in the item
         import ray
 
-        fn = relocate(fn, {s.path: materialise(s, ray.get) for s in shipped})
+        where = {s.path: materialise(s, ray.get) for s in shipped}
+        fn, item = relocate(fn, where), relocate(item, where)
     return pickle.dumps(fn(item), protocol=pickle.HIGHEST_PROTOCOL)
 
 

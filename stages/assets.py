@@ -14,7 +14,14 @@ from __future__ import annotations
 from functools import partial
 from pathlib import Path
 
-from pipeline.assets.build import Plan, convert_job, plan_sweethome3d, summary, write_texture
+from pipeline.assets.build import (
+    Plan,
+    convert_job,
+    converted,
+    plan_sweethome3d,
+    summary,
+    write_texture,
+)
 from pipeline.assets.convert import TriangleBudget
 from pipeline.assets.objathor import convert_objathor, plan_objathor
 from pipeline.assets.sources import LibraryFile, SourceError, library_files
@@ -47,11 +54,17 @@ def run(params: Params, artifacts: Artifacts) -> dict:
     textures: list[TextureRecord] = []
     with atomic_dir(out / "models") as models_tmp, atomic_dir(out / "textures") as tex_tmp:
         for fn, jobs in ((convert_job, plan.jobs), (convert_objathor, objathor.jobs)):
-            work = partial(fn, budget=TriangleBudget(settings.max_triangles,
-                                                     settings.min_triangles,
-                                                     settings.full_budget_side_m),
-                           texture_px=settings.texture_px, models_dir=models_tmp)
-            for result in map_ordered(work, jobs, params.execution, "assets"):
+            # the worker returns each model's bytes; only this process writes models/
+            work = partial(converted, fn, budget=TriangleBudget(settings.max_triangles,
+                                                                settings.min_triangles,
+                                                                settings.full_budget_side_m),
+                           texture_px=settings.texture_px)
+            sources = sorted({str(j.archive if hasattr(j, "archive") else j.folder)
+                              for j in jobs})
+            for result, glb in map_ordered(work, jobs, params.execution, "assets",
+                                           files=sources):
+                if glb is not None:
+                    (models_tmp / f"{result.asset_id}.glb").write_bytes(glb)
                 (records if isinstance(result, AssetRecord) else rejected).append(result)
         textures = _write_textures(plan, tex_tmp, settings.catalogue_texture_px, rejected)
         if textures:  # none (procedural): no catalogue, so the renderer draws flat colours

@@ -6,10 +6,13 @@ from __future__ import annotations
 import functools
 import io
 import re
+import tempfile
 import zipfile
 from collections import Counter
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Any
 
 from PIL import Image
 
@@ -224,3 +227,14 @@ def summary(records: list[AssetRecord], rejected: list[Rejection],
         "glass_triangles_left_out": sum(r.glass_triangles for r in records),
         "textures": len(textures),
     }
+
+
+def converted(convert: Callable[..., AssetRecord | Rejection], job: ModelJob | Any,
+              **kwargs: Any) -> tuple[AssetRecord | Rejection, bytes | None]:
+    """`convert(job, models_dir=..., **kwargs)` in a scratch folder of the worker's, returning
+    the GLB's bytes with the record: the stage writes them, so a worker on another machine
+    (a Ray cluster's) writes nothing of the outputs."""
+    with tempfile.TemporaryDirectory(prefix="divscene-asset-") as tmp:
+        result = convert(job, models_dir=Path(tmp), **kwargs)
+        glb = Path(tmp) / f"{job.asset_id}.glb"
+        return result, (glb.read_bytes() if glb.is_file() else None)
