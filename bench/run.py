@@ -18,6 +18,9 @@ ratios, in one run.
 5. The ROUGE-L filter against the plain rouge-score loop (bench/bench_rouge.py), the planner
    against a plain BFS on the same graph (bench/bench_planner.py), and TinyRenderer against
    the rasteriser on a few sample houses (bench/bench_renderers.py, if present).
+6. layout, grid and episodes on a few sample houses on the local backend and on a 2-node Ray
+   cluster started with `ray start`, side by side: Ray's overhead per house
+   (bench/bench_ray.py).
 
     .venv/bin/python -m bench.run [--houses 24] [--small-houses 8] [--large-houses 72]
 
@@ -40,7 +43,7 @@ import numpy as np
 from rich.console import Console
 from rich.table import Table
 
-from bench import bench_planner, bench_rouge
+from bench import bench_planner, bench_ray, bench_rouge
 from bench.bench_pipeline import (
     LARGE_STAGES,
     SAMPLE_STAGES,
@@ -63,6 +66,7 @@ from bench.bench_pipeline import (
     subset_houses,
 )
 from bench.common import machine_info, machine_line
+from pipeline.paths import Artifacts
 from pipeline.config import Params, SimParams, load_params
 from pipeline.parquet import read_records
 from pipeline.planning import bfs_reference, plan_shortest_path
@@ -72,6 +76,7 @@ RESULTS_DIR = Path(__file__).parent / "results"
 ROUGE_N = 2_000  # candidates for our filter; the plain loop is measured on ROUGE_REF_N
 ROUGE_REF_N = 1_000
 RENDER_HOUSES = 3
+RAY_HOUSES = 8  # the local backend beside a 2-node Ray cluster (bench/bench_ray.py)
 RENDER_FRAMES = 20
 
 
@@ -132,6 +137,8 @@ def run_all(houses: int, small_houses: int, console: Console, large_houses: int 
                                                         work / "render")
         sample_houses = [r.house() for r in
                          read_records(fast.root / "houses" / "houses.parquet", HouseRow)]
+        console.print(f"local backend and a 2-node Ray cluster on {RAY_HOUSES} houses ...")
+        result["ray"] = bench_ray.run(RAY_HOUSES, Artifacts(full_root).assets)
     console.print("ROUGE-L filter, planner and renderers ...")
     result["rouge"] = rouge_ratio()
     result["planner"] = planner_ratio()
@@ -449,6 +456,9 @@ def markdown(result: dict) -> str:
     lines += ["", "Peak resident memory at the two sample sizes (streaming writes; a pool "
               "worker holds one house's world at a time):", ""]
     lines += _md_table(memory_header(result), memory_rows(result))
+    if "ray" in result:
+        lines += ["", "The same sample on the local backend and on a 2-node Ray cluster "
+                  "(bench/bench_ray.py):", "", bench_ray.table(result["ray"])]
     lines += [""] + [line + "\n" for line in _notes(result)]
     return "\n".join(lines).rstrip() + "\n"
 

@@ -81,3 +81,16 @@ def test_items_are_read_only_as_tasks_are_submitted(local_ray):
     for k, result in enumerate(results, start=1):
         assert result == (k - 1) ** 2
         assert source.taken <= min(100, k + limit), (k, source.taken)
+
+
+def _defined_in_main(item: int) -> int:
+    return item
+
+
+_defined_in_main.__module__ = "__main__"  # as a stage module's function under `python -m`
+
+
+def test_work_defined_in_main_is_refused_with_the_fix() -> None:
+    with pytest.raises(ray_backend.RayBackendError, match="importable module"):
+        ray_backend.require_importable(partial(_defined_in_main))
+    ray_backend.require_importable(partial(pow, exp=2))
