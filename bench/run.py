@@ -66,9 +66,9 @@ from bench.bench_pipeline import (
     subset_houses,
 )
 from bench.common import machine_info, machine_line
-from pipeline.paths import Artifacts
 from pipeline.config import Params, SimParams, load_params
 from pipeline.parquet import read_records
+from pipeline.paths import Artifacts
 from pipeline.planning import bfs_reference, plan_shortest_path
 from schemas.house import House, HouseRow
 
