@@ -39,6 +39,9 @@ SMALL = {
     "episodes": {"per_train_house": 2, "per_eval_house": 1, "n_pictures": 1},
     "eval": {"max_steps": 30},
 }
+# The stages that map per-item work (and what they need); instruct, postprocess and publish run
+# in the driver alone whatever the backend.
+STAGES = ["assets", "layout", "grid", "episodes", "eval"]
 TEXTURES = ["beigeTile", "blackAndWhiteTiles", "darkBlueTile", "grass", "greyTile",
             "lightBlueTile", "marbleWall", "oldWoodenFloor", "pavingStone", "pebbles",
             "redTiles", "roughcast", "stone", "stoneTiles", "woodenFloor"]
@@ -106,7 +109,7 @@ def world(tmp_path_factory: pytest.TempPathFactory):
         "assets": {"sources": [{"kind": "sh3f", "path": str(libs)}]},
         "sim": {"textures_dir": str(textures)}})
     local = make_repo(tmp / "local", profile, env)
-    dvc(["repro", "-q"], local, env)
+    dvc(["repro", "-q", *STAGES], local, env)
     cluster = Cluster(hidden=[tmp, REPO_ROOT / "artifacts", REPO_ROOT / ".cache"])
     try:
         cluster.start_head()
@@ -132,33 +135,42 @@ def _no_disk_of_the_driver(cluster: Cluster, paths: list[Path]) -> list[bool]:
     return eval(done.stdout.strip().splitlines()[-1])  # a list of booleans
 
 
-@pytest.mark.slow
-def test_dvc_repro_on_a_cluster_that_shares_no_disk_writes_the_local_bytes(world) -> None:
-    tmp, env, local, ray_profile, cluster = world
+@pytest.fixture(scope="module")
+def on_ray(world) -> tuple[Path, dict[str, str]]:
+    """The same profile's `dvc repro` with backend ray on the cluster."""
+    tmp, env, _, ray_profile, cluster = world
     repo = make_repo(tmp / "on-ray", ray_profile, env)
-    sources = tmp / "sources"
-    if cluster.isolation == "unshare":  # the worker node cannot read any of them
-        seen = _no_disk_of_the_driver(cluster, [repo / "params.yaml", sources, local])
+    if cluster.isolation == "unshare":  # the worker node cannot read any of the driver's files
+        seen = _no_disk_of_the_driver(cluster, [repo / "params.yaml", tmp / "sources",
+                                                tmp / "local"])
         assert seen == [False, False, False]
     env = {**env, "RAY_AUTH_TOKEN": cluster.env["RAY_AUTH_TOKEN"]}
-    dvc(["repro", "-q"], repo, env)
-    assert_same_trees(tree(local), tree(repo))
-    assert (repo / "artifacts/assets/models").is_dir()
-    assert list((repo / "artifacts/assets/models").glob("*.glb"))  # a real library shipped
+    dvc(["repro", "-q", *STAGES], repo, env)
+    return repo, env
 
 
 @pytest.mark.slow
-def test_a_worker_node_killed_during_episodes_changes_no_byte(world) -> None:
-    tmp, env, local, ray_profile, cluster = world
-    repo = make_repo(tmp / "killed", ray_profile, env)
-    env = {**env, "RAY_AUTH_TOKEN": cluster.env["RAY_AUTH_TOKEN"],
-           "DIVSCENE_CHECKPOINT_SECONDS": "0"}
-    dvc(["repro", "-q", "grid"], repo, env)
+def test_dvc_repro_on_a_cluster_that_shares_no_disk_writes_the_local_bytes(world, on_ray
+                                                                           ) -> None:
+    local, (repo, _) = world[2], on_ray
+    assert_same_trees(tree(local), tree(repo))
+    assert list((repo / "artifacts/assets/models").glob("*.glb"))  # a real library shipped
+    assert (repo / "artifacts/eval/oracle/episodes.parquet").is_file()
+
+
+@pytest.mark.slow
+def test_a_worker_node_killed_during_episodes_changes_no_byte(world, on_ray) -> None:
+    """Two worker nodes; one is killed (its whole process group, at once) once the episodes
+    stage has finished a house: its tasks run again on the other, and every byte is the
+    same."""
+    local, cluster, (repo, env) = world[2], world[4], on_ray
+    env = {**env, "DIVSCENE_CHECKPOINT_SECONDS": "0"}
     spare = cluster.add_worker()  # where the killed node's tasks go
     victim = cluster.workers[0]
     checkpoints = repo / ".cache/checkpoints/episodes"
-    stage = subprocess.Popen([str(BIN / "dvc"), "repro", "-q", "episodes"], cwd=repo, env=env,
-                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    stage = subprocess.Popen([str(BIN / "dvc"), "repro", "-q", "--force", "--single-item",
+                              "episodes"], cwd=repo, env=env, stdout=subprocess.PIPE,
+                             stderr=subprocess.PIPE, text=True)
     killed_mid_stage = threading.Event()
 
     def kill_once_a_house_is_done() -> None:
@@ -168,18 +180,16 @@ def test_a_worker_node_killed_during_episodes_changes_no_byte(world) -> None:
                 cluster.kill(victim)
                 killed_mid_stage.set()
                 return
-            time.sleep(0.2)
+            time.sleep(0.1)
 
     killer = threading.Thread(target=kill_once_a_house_is_done)
     killer.start()
-    out, err = stage.communicate(timeout=600)
+    _, err = stage.communicate(timeout=600)
     killer.join()
     assert stage.returncode == 0, err[-3000:]
     assert killed_mid_stage.is_set(), "the stage ended before a house was done"
-    assert spare.poll() is None
-    built = {k: v for k, v in tree(repo).items() if k.startswith("artifacts/episodes/")}
-    assert_same_trees({k: v for k, v in tree(local).items()
-                       if k.startswith("artifacts/episodes/")}, built)
+    assert victim.poll() is not None and spare.poll() is None
+    assert_same_trees(tree(local), tree(repo))
 
 
 def test_an_unreachable_head_is_one_line(tmp_path: Path) -> None:
