@@ -85,14 +85,14 @@ def ensure_ray(execution: ExecutionParams) -> Any:
     except (ConnectionError, RuntimeError, ValueError) as exc:
         what = (f"execution.ray_address: cannot join the Ray cluster at {execution.ray_address}"
                 if execution.ray_address else "execution.backend: cannot start a local Ray")
-        raise RayBackendError(f"{what}: {exc}") from None
+        raise RayBackendError(f"{what}: {' '.join(str(exc).split())}") from None
     return ray
 
 
 def check_reachable(address: str) -> None:
     """One line, at once, when nothing listens at the head's address (Ray itself retries for
-    minutes and logs from C++ meanwhile). `auto` and an address without a port are left to
-    Ray."""
+    minutes and logs from C++ meanwhile). `auto` is left to Ray; an address without a port
+    means Ray's default one."""
     if address == "auto":
         return
     parts = urlsplit(address if "://" in address else f"//{address}")

@@ -102,7 +102,7 @@ class Cluster:
         for process in [*self.workers, self.head]:
             if process is not None and process.poll() is None:
                 _signal_group(process, signal.SIGTERM)
-        deadline = time.monotonic() + 30
+        deadline = time.monotonic() + 15
         for process in [*self.workers, self.head]:
             if process is None:
                 continue
