@@ -92,6 +92,7 @@ def run(houses: int, library: Path | None = None) -> dict:
         cluster.stop()
         shutil.rmtree(work, ignore_errors=True)
     return {"houses": houses, "workers": WORKERS, "library": library is not None,
+            "load_average_1min_after": round(os.getloadavg()[0], 2),
             "isolation": cluster.isolation, "same_bytes": same, "stages": rows}
 
 
