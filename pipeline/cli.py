@@ -3,11 +3,15 @@
 from __future__ import annotations
 
 import importlib
+import os
+import sys
+import traceback
 from collections.abc import Iterator
 from contextlib import contextmanager
 from importlib.metadata import PackageNotFoundError, version
 from pathlib import Path
 
+import click
 import typer
 
 from pipeline.config import ParamsError
@@ -39,26 +43,45 @@ def _print_version(value: bool) -> None:
         raise typer.Exit()
 
 
+_DEBUG = {"on": False}
+
+
 @app.callback()
 def main(
     show_version: bool = typer.Option(False, "--version", callback=_print_version,
                                       is_eager=True, help="Print the version and exit."),
+    debug: bool = typer.Option(False, "--debug", help="Print the traceback of a failure "
+                               "(or set DIVSCENE_DEBUG=1)."),
 ) -> None:
     """Build, inspect and fetch DivScene-style navigation datasets."""
+    _DEBUG["on"] = debug
+
+
+_USER_ERRORS = (ParamsError, RecordFileError, FileNotFoundError, NotADirectoryError,
+                IsADirectoryError, PermissionError, FileExistsError)
 
 
 @contextmanager
 def one_line_errors(command: str) -> Iterator[None]:
-    """What the user can fix (a missing file or record, a bad param or path) as one line on
-    stderr and exit status 2, not a traceback."""
+    """Every failure as one line on stderr, not a traceback (that with --debug): what the user
+    can fix (a missing file or record, a bad param or path) exits 2, Ctrl-C 130, the rest 1."""
+    from stages.common import EXIT_INPUT, debug_enabled, describe_failure, one_line
+
     try:
         yield
-    except (ParamsError, RecordFileError, FileNotFoundError, NotADirectoryError,
-            IsADirectoryError, PermissionError, FileExistsError) as exc:
-        message = f"{exc.filename}: {exc.strerror}" if isinstance(exc, OSError) \
-            and exc.filename and exc.strerror else str(exc)
-        typer.echo(f"{command}: {' '.join(message.split())}", err=True)
-        raise typer.Exit(2) from None
+    except (click.exceptions.Exit, click.exceptions.ClickException, click.exceptions.Abort):
+        raise
+    except (Exception, KeyboardInterrupt) as exc:  # noqa: BLE001 - every failure is one line
+        if debug_enabled(_DEBUG["on"]):
+            traceback.print_exception(exc, file=sys.stderr)
+        if isinstance(exc, _USER_ERRORS):
+            message = f"{exc.filename}: {exc.strerror}" if isinstance(exc, OSError) \
+                and exc.filename and exc.strerror else str(exc)
+            code = EXIT_INPUT
+        else:
+            message, code = describe_failure(exc)
+        typer.echo(f"{command}: {one_line(message)}", err=True)
+        raise typer.Exit(code) from None
 
 
 @app.command()
@@ -71,7 +94,9 @@ def run(
     if stage not in STAGES:
         raise typer.BadParameter(f"unknown stage {stage!r}; choose one of {', '.join(STAGES)}")
     module = importlib.import_module(f"stages.{stage}")
-    raise typer.Exit(module.main(["--params", str(params), "--artifacts", str(artifacts)]))
+    debug = ["--debug"] if _DEBUG["on"] else []
+    raise typer.Exit(module.main(["--params", str(params), "--artifacts", str(artifacts),
+                                  *debug]))
 
 
 def _report(paths: list[Path]) -> None:
@@ -120,15 +145,11 @@ def show_frames(
     params: Path = typer.Option(Path("params.yaml"), "--params"),
 ) -> None:
     """A contact sheet of episodes' Done frames, each target outlined and named (frames.png)."""
-    from pipeline.config import ParamsError, load_params
-    from pipeline.parquet import RecordFileError
+    from pipeline.config import load_params
     from pipeline.pictures.frames import show_frames as _show
 
-    try:
+    with one_line_errors("show frames"):
         _report(_show(Artifacts(artifacts), out, load_params(params).sim, n, split))
-    except (ParamsError, RecordFileError) as exc:
-        typer.echo(f"show frames: {exc}", err=True)
-        raise typer.Exit(2) from None
 
 
 @app.command("eval")
@@ -148,13 +169,15 @@ def eval_agent(
     from pipeline.config import load_params
     from pipeline.evaluate.harness import EvalError, evaluate_command, summary_lines
     from pipeline.llm.base import LLMServiceError
+    from stages.common import one_line
 
-    try:
-        metrics = evaluate_command(load_params(params), Artifacts(artifacts), agent, split,
-                                   episodes, out, model, base_url)
-    except (ParamsError, EvalError, RecordFileError, LLMServiceError) as exc:
-        typer.echo(f"eval: {exc}", err=True)
-        raise typer.Exit(2) from None
+    with one_line_errors("eval"):
+        try:
+            metrics = evaluate_command(load_params(params), Artifacts(artifacts), agent, split,
+                                       episodes, out, model, base_url)
+        except (EvalError, LLMServiceError) as exc:
+            typer.echo(f"eval: {one_line(str(exc))}", err=True)
+            raise typer.Exit(2) from None
     for line in summary_lines(metrics):
         typer.echo(line)
 
@@ -207,15 +230,23 @@ def download(
     workers: int = typer.Option(4, "--workers", "-w", min=1, help="Parallel transfers."),
 ) -> None:
     """Fetch a published dataset by its manifest: parallel, resumable, every file verified."""
-    from pipeline.download import DownloadError
+    from pipeline.download import DownloadError, DownloadInterrupted, transfers_running
     from pipeline.download import download as _download
+    from stages.common import EXIT_INTERRUPTED, one_line
 
     with one_line_errors("download"):
         try:
             report = _download(source, dest, configs=config or None, splits=split or None,
                                workers=workers)
+        except DownloadInterrupted as exc:
+            typer.echo(f"download: {one_line(str(exc))}", err=True)
+            if transfers_running():  # a transfer blocked on a stalled server: do not wait
+                sys.stdout.flush()
+                sys.stderr.flush()
+                os._exit(EXIT_INTERRUPTED)
+            raise typer.Exit(EXIT_INTERRUPTED) from None
         except DownloadError as exc:
-            typer.echo(f"download: {exc}", err=True)
+            typer.echo(f"download: {one_line(str(exc))}", err=True)
             raise typer.Exit(1) from None
     typer.echo(f"{dest}: {report.files} files verified ({report.fetched} fetched, "
                f"{report.bytes:,} bytes; {report.skipped} already there)")

@@ -3,9 +3,11 @@ run before any work, with one line that names the key."""
 
 from __future__ import annotations
 
+import math
+import re
 from pathlib import Path
 from typing import Literal, get_args
-from urllib.parse import urlsplit
+from urllib.parse import unquote, urlsplit
 
 import yaml
 from pydantic import (
@@ -28,7 +30,8 @@ class ParamsError(ValueError):
 
 
 class Section(BaseModel):
-    model_config = ConfigDict(extra="forbid")
+    # allow_inf_nan: every float param is finite (`.nan`, `.inf` are refused, in lists too)
+    model_config = ConfigDict(extra="forbid", allow_inf_nan=False)
 
     @field_validator("*", mode="before")
     @classmethod
@@ -275,8 +278,14 @@ class PublishParams(Section):
     license: str = Field("mit", pattern=r"^[a-z0-9][a-z0-9.\-]*$")  # a Hub licence identifier
 
 
-def _eval_llm() -> LLMParams:
-    return LLMParams(backend="openai", model="gpt-4o", temperature=0.0, max_tokens=512)
+class EvalLLMParams(LLMParams):
+    """The openai eval agent's server: its own defaults, so a partial `eval.llm` section (only
+    base_url, say) keeps them instead of falling back to the offline sampler at 1.4."""
+
+    backend: Literal["offline", "openai"] = "openai"
+    model: str = "gpt-4o"
+    temperature: float = Field(0.0, ge=0.0, le=2.0)
+    max_tokens: int = Field(512, ge=16, le=8192)
 
 
 class EvalParams(Section):
@@ -286,7 +295,7 @@ class EvalParams(Section):
         default_factory=lambda: ["oracle", "random"])
     require_done: bool = False  # success also needs the agent to have said Done
     unparsable_limit: int = Field(3, ge=1, le=10_000)  # in a row, then the episode ends
-    llm: LLMParams = Field(default_factory=_eval_llm)  # the openai agent's server
+    llm: EvalLLMParams = Field(default_factory=EvalLLMParams)  # the openai agent's server
 
 
 class Params(Section):
@@ -357,14 +366,51 @@ def _not_above(low_key: str, low: float, high_key: str, high: float) -> str | No
     return None
 
 
+# What a secret looks like inside a URL's path, query or fragment: an OpenAI-style key, a
+# bearer token, or a parameter named like one (api_key=, key=, token=, secret=, password=...).
+_SECRET_IN_URL = re.compile(
+    r"(sk-[A-Za-z0-9_\-]{8,}|(?:^|[?&;#/])(?:api[_-]?key|apikey|key|token|access[_-]?token"
+    r"|auth|authorization|secret|password|passwd|pwd|sig|signature|bearer)=)",
+    re.IGNORECASE)
+
+
+def url_secret_error(key: str, url: str) -> str | None:
+    """Why a URL-like param must not be written anywhere as it is (dvc.lock, the card, a DVC
+    cache object): user info, or a key-like part in its path, query or fragment. None if clean."""
+    parts = urlsplit(url)
+    authority = url.split("://", 1)[-1].split("/", 1)[0]  # `user:key@host:port`, any scheme
+    if parts.username is not None or parts.password is not None or "@" in authority:
+        return f"{key}: must not hold credentials (user:key@); the key comes from the " \
+               "environment"
+    rest = unquote(f"{parts.path}?{parts.query}#{parts.fragment}")
+    if _SECRET_IN_URL.search(rest):
+        return f"{key}: must not hold a key or token in its path, query or fragment; the key " \
+               "comes from the environment"
+    return None
+
+
 def _url_error(key: str, url: str) -> str | None:
     parts = urlsplit(url)
     if parts.scheme not in ("http", "https") or not parts.hostname:
         return f"{key}: must be an http(s) URL with a host"
-    if parts.username is not None or parts.password is not None:
-        # it would reach dvc.lock and the dataset card; the key comes from the environment
-        return f"{key}: must not hold credentials (user:key@); set api_key_env instead"
-    return None
+    return url_secret_error(key, url)
+
+
+# The grid holds a few arrays of every cell of a house's bounding box (~100 bytes a cell with
+# the points shapely builds): 4 million cells is ~400 MB, the most a worker may take.
+MAX_GRID_CELLS = 4_000_000
+
+
+def _grid_cells_error(p: Params) -> str | None:
+    span = p.layout.max_rooms * p.layout.max_side_m  # the widest a house can be, either axis
+    per_side = math.ceil(span / p.grid.cell_size_m) + 1
+    if per_side * per_side <= MAX_GRID_CELLS:
+        return None
+    smallest = span / (math.isqrt(MAX_GRID_CELLS) - 1)
+    return (f"grid.cell_size_m: {p.grid.cell_size_m:g} m cells give up to {per_side * per_side:,} "
+            f"cells a house (layout.max_rooms x layout.max_side_m = {span:g} m a side), more "
+            f"than the {MAX_GRID_CELLS:,} a grid may hold in memory; use at least "
+            f"{math.ceil(smallest * 1000) / 1000:g}")
 
 
 def scene_type_count(path: Path = REPO_ROOT / "prompts" / "describe" / "scene_types.yaml") -> int:
@@ -391,6 +437,11 @@ def cross_field_errors(p: Params) -> list[str]:
         _url_error("describe.llm.base_url", p.describe.llm.base_url),
         _url_error("eval.llm.base_url", p.eval.llm.base_url),
         _url_error("layout.llm.base_url", p.layout.llm.base_url),
+        url_secret_error("execution.ray_address", p.execution.ray_address)
+        if p.execution.ray_address else None,
+        _grid_cells_error(p),
+        *(url_secret_error(f"assets.sources[{i}].path", src.path)
+          for i, src in enumerate(p.assets.sources) if src.path and "://" in src.path),
         "layout.llm.backend: the planner needs a chat model (openai), not the offline sampler"
         if p.layout.planner == "llm" and p.layout.llm.backend != "openai" else None,
     ]
@@ -415,12 +466,102 @@ def parse_params(data: object, source: str = "params.yaml") -> Params:
     return params
 
 
-def load_params(path: Path | str = DEFAULT_PARAMS) -> Params:
+MAX_PARAMS_BYTES = 1 << 20  # a params file is a few KB; 1 MiB is far beyond any real one
+MAX_PARAMS_NODES = 100_000  # YAML nodes after aliases are expanded (params.yaml: ~500)
+
+
+class _BoundedLoader(yaml.SafeLoader):
+    """yaml.SafeLoader that refuses a document whose aliases expand beyond MAX_PARAMS_NODES
+    (a "billion laughs" bomb: 1 KB of anchors that expands to gigabytes) or whose mappings
+    repeat a key (YAML says keys are unique; PyYAML keeps the last silently). Both are checked
+    on the composed node graph, where an alias is a shared node, before anything expands."""
+
+    def get_single_data(self) -> object:
+        node = self.get_single_node()
+        if node is None:
+            return None
+        _check_nodes(node)
+        return self.construct_document(node)
+
+
+def _check_nodes(root: yaml.Node) -> None:
+    """Expanded size (memoised per shared node) and unique keys; raises yaml.YAMLError, which
+    the caller turns into one line naming the file."""
+    sizes: dict[int, int] = {}
+    active: set[int] = set()
+
+    def size(node: yaml.Node, path: str) -> int:
+        if id(node) in sizes:
+            return sizes[id(node)]
+        if id(node) in active:
+            raise yaml.YAMLError(f"{path or 'top level'}: an alias refers to itself")
+        active.add(id(node))
+        total = 1
+        if isinstance(node, yaml.MappingNode):
+            _unique_keys(node, path)
+            for key, value in node.value:
+                total += size(key, path) + size(value, _child(path, key))
+        elif isinstance(node, yaml.SequenceNode):
+            for i, item in enumerate(node.value):
+                total += size(item, f"{path}[{i}]")
+        active.discard(id(node))
+        if total > MAX_PARAMS_NODES:
+            raise yaml.YAMLError(
+                f"{path or 'top level'}: expands to more than {MAX_PARAMS_NODES:,} values "
+                "through aliases (a YAML bomb?); refused")
+        sizes[id(node)] = total
+        return total
+
+    size(root, "")
+
+
+def _child(path: str, key: yaml.Node) -> str:
+    name = key.value if isinstance(key, yaml.ScalarNode) else "?"
+    return f"{path}.{name}" if path else str(name)
+
+
+def _unique_keys(node: yaml.MappingNode, path: str) -> None:
+    seen: dict[tuple[str, str], int] = {}
+    for key, _ in node.value:
+        if not isinstance(key, yaml.ScalarNode) or key.value == "<<":
+            continue
+        ident = (key.tag, key.value)
+        line = key.start_mark.line + 1
+        if ident in seen:
+            raise yaml.YAMLError(f"{_child(path, key)}: duplicate key (lines {seen[ident]} and "
+                                 f"{line}); each key may appear once")
+        seen[ident] = line
+
+
+def read_params_data(path: Path | str) -> object:
+    """The YAML data of a params file, bounded: at most MAX_PARAMS_BYTES, UTF-8, no duplicate
+    keys, aliases expanding to at most MAX_PARAMS_NODES values. ParamsError, one line, else."""
     path = Path(path)
     if not path.exists():
         raise ParamsError(f"{path}: no such params file")
+    if path.is_dir():
+        raise ParamsError(f"{path}: is a directory, not a params file")
     try:
-        data = yaml.safe_load(path.read_text())
+        with open(path, "rb") as f:
+            raw = f.read(MAX_PARAMS_BYTES + 1)
+    except OSError as exc:
+        raise ParamsError(f"{path}: cannot read: {exc.strerror or exc}") from None
+    if len(raw) > MAX_PARAMS_BYTES:
+        raise ParamsError(f"{path}: larger than {MAX_PARAMS_BYTES:,} bytes; not a params file")
+    try:
+        text = raw.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        raise ParamsError(f"{path}: not UTF-8 text (byte 0x{raw[exc.start]:02x} at offset "
+                          f"{exc.start})") from None
+    try:
+        return yaml.load(text, Loader=_BoundedLoader)  # noqa: S506 - a SafeLoader subclass
+    except RecursionError:
+        raise ParamsError(f"{path}: nested too deeply to be params") from None
     except yaml.YAMLError as exc:
-        raise ParamsError(f"{path}: not valid YAML: {exc}") from None
-    return parse_params(data, str(path))
+        detail = " ".join(str(exc).split())
+        raise ParamsError(f"{path}: not valid params YAML: {detail}") from None
+
+
+def load_params(path: Path | str = DEFAULT_PARAMS) -> Params:
+    path = Path(path)
+    return parse_params(read_params_data(path), str(path))

@@ -25,6 +25,7 @@ import hashlib
 import os
 import threading
 import time
+import unicodedata
 from collections.abc import Iterator
 from concurrent.futures import Future, ThreadPoolExecutor, wait
 from contextlib import contextmanager
@@ -61,6 +62,8 @@ DEFAULT_WORKERS = 4
 RETRIES = 3  # failed transfers per file, each resuming where the last stopped
 BACKOFF_S = 0.2
 SPLIT_ALIASES = {"valid": "validation", "val": "validation"}
+MAX_MANIFEST_BYTES = 64 << 20  # the full-scale manifest is ~2 MB; an endless one stops here
+STOP_WAIT_S = 3.0  # after Ctrl-C, how long running transfers get to reach their next chunk
 CARD_NAME = "README.md"
 _HTML_STARTS = (b"<!doctype html", b"<html", b"<head", b"<body")
 _HTML_SUFFIXES = (".html", ".htm", ".md", ".txt")
@@ -76,6 +79,14 @@ class _NotTheFile(DownloadError):
 
 class _TransferFailed(Exception):
     """A transfer broke off (connection dropped, short body); worth resuming."""
+
+
+class _Stopped(Exception):
+    """The run was interrupted: the transfer stops at the chunk it is on, its partial kept."""
+
+
+class DownloadInterrupted(DownloadError):
+    """Ctrl-C: the transfers stopped, the partial files stay for the next run to resume."""
 
 
 @dataclass
@@ -109,15 +120,23 @@ class HttpSource:
     def url(self, path: str) -> str:
         return self.base + quote(path)
 
-    def read(self, path: str) -> bytes:
+    def read(self, path: str, limit: int) -> bytes:
+        """The whole body, at most `limit` bytes (more is an error, read no further)."""
         url = self.url(path)
+        chunks, size = [], 0
         try:
-            response = self.client.get(url)
+            with self.client.stream("GET", url) as response:
+                if response.status_code != 200:
+                    raise DownloadError(f"{url}: HTTP {response.status_code}")
+                for chunk in response.iter_bytes():
+                    size += len(chunk)
+                    if size > limit:
+                        raise DownloadError(f"{url}: larger than {limit:,} bytes; not a "
+                                            "manifest this tool reads")
+                    chunks.append(chunk)
         except httpx.HTTPError as exc:
             raise DownloadError(f"{url}: {exc}") from None
-        if response.status_code != 200:
-            raise DownloadError(f"{url}: HTTP {response.status_code}")
-        return response.content
+        return b"".join(chunks)
 
     @contextmanager
     def stream(self, path: str, offset: int) -> Iterator[tuple[int, Iterator[bytes]]]:
@@ -170,14 +189,18 @@ class FsspecSource:
     def _full(self, path: str) -> str:
         return f"{self.root}/{path}"
 
-    def read(self, path: str) -> bytes:
+    def read(self, path: str, limit: int) -> bytes:
         try:
             with self.fs.open(self._full(path), "rb") as f:
-                return f.read()
+                data = f.read(limit + 1)
         except FileNotFoundError:
             raise DownloadError(f"{self.display}/{path}: not found") from None
         except OSError as exc:
             raise DownloadError(f"{self.display}/{path}: {exc}") from None
+        if len(data) > limit:
+            raise DownloadError(f"{self.display}/{path}: larger than {limit:,} bytes; not a "
+                                "manifest this tool reads")
+        return data
 
     @contextmanager
     def stream(self, path: str, offset: int) -> Iterator[tuple[int, Iterator[bytes]]]:
@@ -292,12 +315,15 @@ class _Fetcher:
         self.task = task
         self.retries = retries
         self.lock = threading.Lock()
+        self.stop = threading.Event()  # set on Ctrl-C: every transfer stops at its next chunk
         self.fetched = self.skipped = self.bytes = 0
 
     def _advance(self, n: int) -> None:
         self.progress.advance(self.task, n)
 
     def fetch(self, entry: ManifestFile) -> None:
+        if self.stop.is_set():
+            raise _Stopped(entry.path)
         final = self.dest / entry.path
         if _matches(final, entry):
             self._advance(entry.size)
@@ -376,8 +402,10 @@ class _Fetcher:
                 self._advance(-state.size)
                 state.reset()
             for chunk in chunks:
+                if self.stop.is_set():
+                    raise _Stopped(entry.path)
                 if state.size == 0 and _looks_like_html(chunk, entry):
-                    start = " ".join(chunk[:60].decode("utf-8", "replace").split())
+                    start = _printable(chunk[:60].decode("utf-8", "replace"))
                     raise _NotTheFile(f"{entry.path}: the source sent an HTML page, not this "
                                       f"file ({start}...); not kept")
                 out.write(chunk)
@@ -408,16 +436,31 @@ def _remove_empty_dirs(root: Path) -> None:
         root.rmdir()
 
 
-def _run_all(fetcher: _Fetcher, files: list[ManifestFile], workers: int) -> None:
-    with ThreadPoolExecutor(max_workers=workers, thread_name_prefix="download") as pool:
-        futures: list[Future] = [pool.submit(fetcher.fetch, f) for f in files]
-        errors = []
+def _printable(text: str) -> str:
+    """One line without control characters (a server's terminal escapes are not printed)."""
+    return " ".join("".join(c for c in text if unicodedata.category(c) != "Cc").split())
+
+
+def _run_all(fetcher: _Fetcher, files: list[ManifestFile], dest: Path, workers: int) -> None:
+    pool = ThreadPoolExecutor(max_workers=workers, thread_name_prefix="download")
+    futures: list[Future] = [pool.submit(fetcher.fetch, f) for f in files]
+    errors = []
+    try:
         for future in futures:
             wait([future])
             if not future.cancelled() and future.exception() is not None:
                 errors.append(future.exception())
                 for other in futures:  # stop starting new files; running ones finish
                     other.cancel()
+    except KeyboardInterrupt:
+        _stop(fetcher, pool, futures)
+        raise DownloadInterrupted(
+            f"interrupted (Ctrl-C): {fetcher.fetched + fetcher.skipped} of {len(files)} files "
+            f"complete; partial files kept in {dest / PARTIAL_DIR}; rerun the same command to "
+            "resume") from None
+    finally:
+        pool.shutdown(wait=False, cancel_futures=True)
+    pool.shutdown(wait=True)
     if errors:
         more = f" (and {len(errors) - 1} more failed)" if len(errors) > 1 else ""
         raise DownloadError(f"{errors[0]}{more}") from None
@@ -435,7 +478,7 @@ def download(source: str, dest: Path | str, configs: list[str] | None = None,
         raise DownloadError(f"{dest}: exists and is not a directory")
     src = open_source(str(source), timeout_s)
     try:
-        raw = src.read(MANIFEST_NAME)
+        raw = src.read(MANIFEST_NAME, MAX_MANIFEST_BYTES)
         try:
             manifest = parse_manifest(raw, f"{str(source).rstrip('/')}/{MANIFEST_NAME}")
         except ManifestError as exc:
@@ -447,7 +490,7 @@ def download(source: str, dest: Path | str, configs: list[str] | None = None,
             with _progress(show_progress) as progress:
                 task = progress.add_task("download", total=sum(f.size for f in files))
                 fetcher = _Fetcher(src, dest, progress, task, retries)
-                _run_all(fetcher, files, workers)
+                _run_all(fetcher, files, dest, workers)
             _refuse_symlinks(dest, dest / MANIFEST_NAME)
             if len(files) == len(manifest.files):
                 write_bytes(dest / MANIFEST_NAME, raw, fsync=True)
@@ -460,12 +503,30 @@ def download(source: str, dest: Path | str, configs: list[str] | None = None,
                           bytes=fetcher.bytes)
 
 
+def _stop(fetcher: _Fetcher, pool: ThreadPoolExecutor, futures: list[Future]) -> None:
+    """Ctrl-C: nothing new starts, running transfers stop at their next chunk (their partial
+    files flushed and kept), given at most STOP_WAIT_S to get there."""
+    fetcher.stop.set()
+    pool.shutdown(wait=False, cancel_futures=True)
+    wait(futures, timeout=STOP_WAIT_S)
+
+
+def transfers_running() -> bool:
+    """Whether a transfer thread is still blocked (a stalled server after Ctrl-C)."""
+    return any(t.name.startswith("download") and t.is_alive() for t in threading.enumerate())
+
+
 def _card_for(card: str, files: list[ManifestFile]) -> str:
     """The card with its front matter's `configs` (and `dataset_info`) cut to what was fetched."""
     if not card.startswith("---\n") or "\n---\n" not in card[4:]:
         return card
     head, body = card[4:].split("\n---\n", 1)
-    meta = yaml.safe_load(head) or {}
+    try:
+        meta = yaml.safe_load(head) or {}
+    except yaml.YAMLError as exc:
+        raise DownloadError(f"{CARD_NAME}: its front matter is not YAML "
+                            f"({_printable(str(exc))[:200]})") from None
+    _check_card(meta)
     fetched = {(f.config, f.split) for f in files if f.config}
     kept = []
     for entry in meta.get("configs", []):
@@ -483,6 +544,24 @@ def _card_for(card: str, files: list[ManifestFile]) -> str:
                                   if (info["config_name"], s.get("name")) in fetched]
     header = yaml.safe_dump(meta, sort_keys=False, allow_unicode=True, width=1000)
     return f"---\n{header}---\n{body}"
+
+
+def _check_card(meta: object) -> None:
+    """The front matter's shape the cut relies on, else one line naming what is wrong."""
+    if not isinstance(meta, dict):
+        raise DownloadError(f"{CARD_NAME}: its front matter is not a mapping")
+    configs = meta.get("configs", [])
+    if not isinstance(configs, list):
+        raise DownloadError(f"{CARD_NAME}: front matter `configs` must be a list, got "
+                            f"{type(configs).__name__}")
+    for i, entry in enumerate(configs):
+        if not isinstance(entry, dict) or not isinstance(entry.get("data_files", []), list) \
+                or not all(isinstance(d, dict) for d in entry.get("data_files", [])):
+            raise DownloadError(f"{CARD_NAME}: front matter configs[{i}] must be a mapping "
+                                "with a list `data_files` of mappings")
+    info = meta.get("dataset_info")
+    if isinstance(info, list) and not all(isinstance(d, dict) for d in info):
+        raise DownloadError(f"{CARD_NAME}: front matter dataset_info must be a list of mappings")
 
 
 def _write_partial_manifest(dest: Path, manifest: Manifest, files: list[ManifestFile]) -> None:

@@ -30,6 +30,7 @@ import shapely
 from scipy import ndimage
 from shapely.geometry import Polygon
 
+from pipeline.config import MAX_GRID_CELLS
 from pipeline.geometry import object_footprint, room_polygon
 from schemas.grid import GridRecord
 from schemas.house import House, HouseObject, Room, Wall
@@ -279,6 +280,10 @@ def free_space(
     min_x, min_z, max_x, max_z = shapely.union_all(rooms).bounds
     first_i, n_i = _axis(min_x, max_x, cell_size)
     first_j, n_j = _axis(min_z, max_z, cell_size)
+    if n_i * n_j > MAX_GRID_CELLS:  # before any array: a damaged house would exhaust memory
+        raise GridError(f"house {house.house_id}: its rooms span {max_x - min_x:.6g} x "
+                        f"{max_z - min_z:.6g} m, {n_i * n_j:,} cells of {cell_size:g} m, more "
+                        f"than the {MAX_GRID_CELLS:,} a grid may hold")
     ii, jj = np.meshgrid(np.arange(n_i), np.arange(n_j), indexing="ij")
     xs, zs = (first_i + ii) * cell_size, (first_j + jj) * cell_size
     room_index = _room_index(rooms, xs, zs)

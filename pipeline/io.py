@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import json
 import os
+import re
 import shutil
 from collections.abc import Iterator
 from contextlib import contextmanager
@@ -67,11 +68,45 @@ def _default(value: object) -> object:
 
 
 def fresh_temp_dir(final: Path) -> Path:
-    """An empty temporary directory for building `final`."""
+    """An empty temporary directory for building `final`; the temporaries of `final` that
+    killed runs left (`.<name>.<pid>.tmp` and `.<name>.old.<pid>.tmp`, pid no longer running)
+    are removed first, so a killed publish or a full disk holds no space past the next run."""
     tmp = temp_path(final)
+    remove_dead_temps(final)
     shutil.rmtree(tmp, ignore_errors=True)
     tmp.mkdir(parents=True)
     return tmp
+
+
+def remove_dead_temps(final: Path) -> list[Path]:
+    """Remove the temporaries beside `final` whose writer's pid is not running; the removed."""
+    removed: list[Path] = []
+    if not final.parent.is_dir():
+        return removed
+    pattern = re.compile(rf"^\.{re.escape(final.name)}\.(?:old\.)?(\d+)\.tmp$")
+    for path in final.parent.iterdir():
+        match = pattern.match(path.name)
+        if match is None or pid_alive(int(match.group(1))):
+            continue
+        if path.is_dir() and not path.is_symlink():
+            shutil.rmtree(path, ignore_errors=True)
+        else:
+            path.unlink(missing_ok=True)
+        removed.append(path)
+    return removed
+
+
+def pid_alive(pid: int) -> bool:
+    """Whether a process of this id runs (ours counts; one we may not signal counts too)."""
+    if pid == os.getpid():
+        return True
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except PermissionError:
+        return True
+    return True
 
 
 def replace_dir(tmp: Path, final: Path) -> None:

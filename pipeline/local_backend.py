@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import multiprocessing
 import os
+import signal
 from collections import deque
 from collections.abc import Callable, Iterable, Iterator
 from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
@@ -48,7 +49,8 @@ def map_ordered_local(fn: Callable[[T], U], items: Iterable[T], execution: Execu
 def _pool_map(fn: Callable[[T], U], items: Iterator[T], workers: int) -> Iterator[U]:
     context = multiprocessing.get_context("forkserver")
     in_flight: deque[Future[U]] = deque()  # input order
-    pool = ProcessPoolExecutor(max_workers=workers, mp_context=context)
+    pool = ProcessPoolExecutor(max_workers=workers, mp_context=context,
+                               initializer=_leave_ctrl_c_to_the_parent)
     exhausted = False
     try:
         while True:
@@ -78,3 +80,9 @@ def _hand_out(pool: ProcessPoolExecutor, fn: Callable[[T], U], items: Iterator[T
 
 
 _DONE = object()
+
+
+def _leave_ctrl_c_to_the_parent() -> None:
+    """A worker ignores SIGINT: Ctrl-C reaches the whole process group, and the parent alone
+    stops the run (one line, the pool shut down); workers would print a traceback each."""
+    signal.signal(signal.SIGINT, signal.SIG_IGN)

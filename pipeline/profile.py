@@ -13,7 +13,7 @@ from typing import Any
 
 import yaml
 
-from pipeline.config import Params, ParamsError, parse_params
+from pipeline.config import Params, ParamsError, parse_params, read_params_data
 
 
 def deep_merge(base: dict[str, Any], overlay: dict[str, Any]) -> dict[str, Any]:
@@ -28,12 +28,7 @@ def deep_merge(base: dict[str, Any], overlay: dict[str, Any]) -> dict[str, Any]:
 
 
 def _read(path: Path) -> dict[str, Any]:
-    if not path.exists():
-        raise ParamsError(f"{path}: no such params file")
-    try:
-        data = yaml.safe_load(path.read_text()) or {}
-    except yaml.YAMLError as exc:
-        raise ParamsError(f"{path}: not valid YAML: {exc}") from None
+    data = read_params_data(path) or {}
     if not isinstance(data, dict):
         raise ParamsError(f"{path}: expected a mapping of sections")
     return data

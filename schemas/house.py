@@ -8,27 +8,56 @@ from __future__ import annotations
 
 from typing import Literal
 
-from pydantic import model_serializer
+from pydantic import ConfigDict, ValidationError, model_serializer, model_validator
 
 from schemas.base import Part, Record
 from schemas.description import Attribute
 from schemas.vocab import Split
 
 RGB = tuple[float, float, float]
+MAX_COORDINATE_M = 10_000.0  # no house reaches 10 km from its origin; a coordinate past it is
+# a damaged file (x1e7), whose grid would not fit in memory
 
 
-class Point(Part):
+class HouseJsonError(ValueError):
+    """A house_json that is not a valid house (cut short, NaN or far-off geometry)."""
+
+
+class Geometry(Part):
+    """A part of a house's geometry: every number finite (NaN and inf refused)."""
+
+    model_config = ConfigDict(extra="forbid", allow_inf_nan=False)
+
+
+def _within(values: dict[str, float]) -> None:
+    far = {k: v for k, v in values.items() if abs(v) > MAX_COORDINATE_M}
+    if far:
+        raise ValueError(f"coordinates {far} lie more than {MAX_COORDINATE_M:g} m from the "
+                         "house's origin")
+
+
+class Point(Geometry):
     x: float
     z: float
 
+    @model_validator(mode="after")
+    def _near(self) -> Point:
+        _within({"x": self.x, "z": self.z})
+        return self
 
-class Vec3(Part):
+
+class Vec3(Geometry):
     x: float
     y: float
     z: float
 
+    @model_validator(mode="after")
+    def _near(self) -> Vec3:
+        _within({"x": self.x, "y": self.y, "z": self.z})
+        return self
 
-class Box2(Part):
+
+class Box2(Geometry):
     """An axis-aligned floor rectangle."""
 
     min_x: float
@@ -37,7 +66,7 @@ class Box2(Part):
     max_z: float
 
 
-class Room(Part):
+class Room(Geometry):
     id: str
     room_type: str
     floor_polygon: list[Point]  # counter-clockwise seen from above; rectangles and L-shapes
@@ -47,7 +76,7 @@ class Room(Part):
     wall_rgb: RGB
 
 
-class WallOpening(Part):
+class WallOpening(Geometry):
     id: str  # the door or window id
     kind: Literal["door", "window"]
     offset_m: float  # from the wall's start to the opening's near edge, along the wall
@@ -56,7 +85,7 @@ class WallOpening(Part):
     top_m: float
 
 
-class Wall(Part):
+class Wall(Geometry):
     """One wall per room edge (a shared edge has two, one per room, as in AI2-THOR)."""
 
     id: str
@@ -72,7 +101,7 @@ class Wall(Part):
     openings: list[WallOpening]
 
 
-class Door(Part):
+class Door(Geometry):
     id: str
     kind: Literal["single", "double"]
     room0: str
@@ -90,7 +119,7 @@ class Door(Part):
     asset_library: str | None = None
 
 
-class Window(Part):
+class Window(Geometry):
     id: str
     room_id: str
     wall_id: str
@@ -103,7 +132,7 @@ class Window(Part):
     asset_library: str | None = None
 
 
-class HouseObject(Part):
+class HouseObject(Geometry):
     id: str
     object_type: str  # the catalogue's base type, e.g. "bread rack"
     name: str  # the open-vocabulary display name, e.g. "rustic oak bread rack"
@@ -136,7 +165,7 @@ class RealisedAttribute(Part):
     matched: bool  # False: no rule took the value and the house ignores it
 
 
-class Lighting(Part):
+class Lighting(Geometry):
     """The house's light, read by the renderer. The sun is a directional light from
     `sun_direction` (a unit vector pointing from the house towards the sun, y up); the ambient
     term lights every face evenly. Colours follow the colour temperature."""
@@ -232,4 +261,13 @@ class HouseRow(Record):
         )
 
     def house(self) -> House:
-        return House.model_validate_json(self.house_json)
+        """The house its JSON holds; a damaged one is one line naming the house and the
+        first thing wrong (HouseJsonError)."""
+        try:
+            return House.model_validate_json(self.house_json)
+        except ValidationError as exc:
+            err = exc.errors()[0]
+            where = ".".join(str(p) for p in err["loc"]) or "the JSON"
+            more = f" (and {exc.error_count() - 1} more)" if exc.error_count() > 1 else ""
+            raise HouseJsonError(f"houses.parquet: house {self.house_id}: house_json is not a "
+                                 f"valid house: {where}: {err['msg']}{more}") from None

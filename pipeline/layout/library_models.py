@@ -21,6 +21,7 @@ import trimesh
 
 from pipeline.assets.library import AssetLibraryError, load_index, load_model
 from pipeline.config import REPO_ROOT
+from pipeline.parquet import RecordFileError
 from schemas.asset import AssetRecord
 
 DEFAULT_ASSETS_DIR = REPO_ROOT / "artifacts" / "assets"
@@ -83,8 +84,10 @@ def read_index(root: Path) -> list[AssetRecord]:
     """The asset index (schemas/asset.py); a file that is not one is one line naming it."""
     try:
         return load_index(root)
+    except RecordFileError:
+        raise  # names the file already
     except (AssetLibraryError, ValueError) as exc:
-        raise ValueError(f"{root / INDEX_FILE}: {exc}") from None
+        raise RecordFileError(f"{root / INDEX_FILE}: {exc}") from None
 
 
 def _loader(root: Path) -> Callable[[str], trimesh.Trimesh]:

@@ -2,7 +2,9 @@
 
 Failure policy, per request (each attempt is one HTTP request):
 - 429, 5xx, connection errors, timeouts, dropped connections and malformed responses are retried
-  up to `max_retries` times with exponential backoff (or the server's `Retry-After`). A malformed
+  up to `max_retries` times with exponential backoff (or the server's `Retry-After`), each wait
+  at most `timeout_s`; a `Retry-After` longer than `timeout_s` ends the request's retries at
+  once (99999 s would otherwise stall a batch for hours). A malformed
   body (bad JSON, no `choices[0].message.content`) is retried too: on a 200 it is usually a proxy
   or a truncated transfer, and the retries are bounded.
 - Other 4xx are not retried.
@@ -35,7 +37,7 @@ import os
 import threading
 import time
 import unicodedata
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, replace
 from datetime import UTC, datetime
@@ -49,6 +51,7 @@ import numpy as np
 
 from pipeline.llm.base import GenerationRequest, GenerationResult, LLMServiceError
 from pipeline.llm.cache import ResponseCache, cache_key, strip_credentials
+from pipeline.llm.redact import redact
 
 log = logging.getLogger(__name__)
 
@@ -180,6 +183,11 @@ class OpenAIChatBackend:
                 return out
             if not out.retryable or retries >= p.max_retries:
                 break
+            if out.retry_after is not None and out.retry_after > self._max_wait():
+                out = replace(out, detail=f"{out.detail} (the server asks to retry after "
+                              f"{out.retry_after:g} s, more than timeout_s={p.timeout_s:g}; "
+                              "not retried)")
+                break
             delay = self._delay(req.seed, retries, out.retry_after)
             log.info(
                 "request %s: %s; retry %d/%d in %.2fs",
@@ -204,16 +212,16 @@ class OpenAIChatBackend:
         except _Overrun as over:
             return over.failure
         except (httpx.ConnectError, httpx.ConnectTimeout) as exc:
-            return _Failure("connect", _one_line(exc))
+            return _Failure("connect", _one_line(exc, self._redact))
         except httpx.TimeoutException:
             return _Failure("timeout", f"no response within timeout_s={self._params.timeout_s}")
         except httpx.TransportError as exc:
-            return _Failure("transport", _one_line(exc))
+            return _Failure("transport", _one_line(exc, self._redact))
         if not resp.is_success:
             return _Failure(
                 "http", self._http_detail(resp, data), resp.status_code, _retry_after(resp.headers)
             )
-        content = _content(data)
+        content = _content(data, self._redact)
         if isinstance(content, _Failure):
             return content
         return self._bounded_content(self._redact(normalise_text(content)))
@@ -241,7 +249,7 @@ class OpenAIChatBackend:
         return content
 
     def _http_detail(self, resp: httpx.Response, data: bytes) -> str:
-        detail = self._redact(_error_text(data, resp.reason_phrase))
+        detail = _error_text(data, resp.reason_phrase, self._redact)
         if resp.status_code in (401, 403):
             state = "set" if self._secret else "not set"
             detail += f" (check the API key in ${self._key_env}, which is {state})"
@@ -252,15 +260,20 @@ class OpenAIChatBackend:
     def _message(self, f: _Failure, retries: int) -> str:
         return self._redact(_describe(f, retries, self._public_url))
 
+    def _max_wait(self) -> float:
+        """The longest single wait: timeout_s (and MAX_WAIT_S), so a request's retries wait
+        at most max_retries x timeout_s in all, whatever the server's Retry-After says."""
+        return min(float(self._params.timeout_s), MAX_WAIT_S)
+
     def _delay(self, seed: int, retries: int, retry_after: float | None) -> float:
         if retry_after is not None:
-            return min(retry_after, MAX_WAIT_S)
+            return min(retry_after, self._max_wait())
         # Jitter from the request's own seed: requests spread out, and reruns wait the same.
         jitter = np.random.default_rng([seed % 2**64, retries]).uniform(0.5, 1.0)
-        return min(self._params.backoff_s * 2**retries * jitter, MAX_WAIT_S)
+        return min(self._params.backoff_s * 2**retries * jitter, self._max_wait())
 
     def _redact(self, text: str) -> str:
-        return text.replace(self._secret, "***") if self._secret else text
+        return redact(text, self._secret)
 
     def _raise_if_unusable(self, outcomes: list[str | _Failure | None], n_cached: int) -> None:
         failures = [o for o in outcomes if isinstance(o, _Failure)]
@@ -312,15 +325,16 @@ def _text(body: bytes) -> str:
     return body.decode("utf-8", errors="replace")
 
 
-def _content(body: bytes) -> str | _Failure:
+def _content(body: bytes, clean: Callable[[str], str]) -> str | _Failure:
     try:
         data = json.loads(body)
     except ValueError as exc:
-        return _Failure("malformed", f"not JSON ({_one_line(exc)}): {_snippet(_text(body))}")
+        return _Failure("malformed", f"not JSON ({_one_line(exc)}): {_snippet(_text(body), clean)}")
     try:
         content = data["choices"][0]["message"]["content"]
     except (KeyError, IndexError, TypeError):
-        return _Failure("malformed", f"no choices[0].message.content in {_snippet(_text(body))}")
+        return _Failure("malformed",
+                        f"no choices[0].message.content in {_snippet(_text(body), clean)}")
     if not isinstance(content, str):
         return _Failure(
             "malformed", f"choices[0].message.content is {type(content).__name__}, not a string"
@@ -328,15 +342,16 @@ def _content(body: bytes) -> str | _Failure:
     return content
 
 
-def _error_text(body: bytes, reason: str) -> str:
-    """The server's own error message when it sent the OpenAI error shape, else the body."""
+def _error_text(body: bytes, reason: str, clean: Callable[[str], str]) -> str:
+    """The server's own error message when it sent the OpenAI error shape, else the body;
+    redacted by `clean` before it is cut to a snippet, so no cut can split a key."""
     try:
         message = json.loads(body)["error"]["message"]
         if isinstance(message, str):
-            return _snippet(normalise_text(message))
+            return _snippet(message, clean)
     except (ValueError, KeyError, TypeError):
         pass
-    return _snippet(normalise_text(_text(body))) or reason
+    return _snippet(_text(body), clean) or _snippet(reason, clean)
 
 
 def _retry_after(headers: httpx.Headers) -> float | None:
@@ -357,10 +372,12 @@ def _retry_after(headers: httpx.Headers) -> float | None:
     return max(0.0, (when - datetime.now(UTC)).total_seconds())
 
 
-def _snippet(text: str) -> str:
-    flat = " ".join(text.split())
+def _snippet(text: str, clean: Callable[[str], str] = lambda t: t) -> str:
+    """One line of at most SNIPPET_CHARS: control characters (terminal escapes) removed and
+    `clean` (the key's redaction) applied to the whole text first, then cut."""
+    flat = " ".join(clean(normalise_text(text)).split())
     return flat if len(flat) <= SNIPPET_CHARS else flat[:SNIPPET_CHARS] + "..."
 
 
-def _one_line(exc: BaseException) -> str:
-    return _snippet(str(exc)) or type(exc).__name__
+def _one_line(exc: BaseException, clean: Callable[[str], str] = lambda t: t) -> str:
+    return _snippet(str(exc), clean) or type(exc).__name__
