@@ -69,7 +69,8 @@ def one_line_errors(command: str) -> Iterator[None]:
 
     try:
         yield
-    except (click.exceptions.Exit, click.exceptions.ClickException, click.exceptions.Abort):
+    except (typer.Exit, typer.Abort, click.exceptions.Exit, click.exceptions.ClickException,
+            click.exceptions.Abort):
         raise
     except (Exception, KeyboardInterrupt) as exc:  # noqa: BLE001 - every failure is one line
         if debug_enabled(_DEBUG["on"]):
@@ -172,6 +173,8 @@ def eval_agent(
     from stages.common import one_line
 
     with one_line_errors("eval"):
+        if out is not None and out.exists() and not out.is_dir():
+            raise NotADirectoryError(20, "--out exists and is not a directory", str(out))
         try:
             metrics = evaluate_command(load_params(params), Artifacts(artifacts), agent, split,
                                        episodes, out, model, base_url)

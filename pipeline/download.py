@@ -46,6 +46,7 @@ from rich.progress import (
 )
 
 from pipeline.io import write_bytes, write_json
+from pipeline.llm.redact import strip_escapes
 from pipeline.publish.manifest import (
     LOCK_NAME,
     MANIFEST_NAME,
@@ -438,6 +439,7 @@ def _remove_empty_dirs(root: Path) -> None:
 
 def _printable(text: str) -> str:
     """One line without control characters (a server's terminal escapes are not printed)."""
+    text = strip_escapes(text)
     return " ".join("".join(c for c in text if unicodedata.category(c) != "Cc").split())
 
 

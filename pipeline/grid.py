@@ -125,8 +125,11 @@ class ReachableGrid:
 
     @classmethod
     def from_record(cls, record: GridRecord) -> ReachableGrid:
-        where = f"grid of {record.house_id}"
+        where = f"grids.parquet: grid of {record.house_id}"
         n = len(record.cells_i)
+        if n == 0 or record.shape_i * record.shape_j == 0:  # the grid stage writes none such
+            raise GridError(f"{where}: no reachable cell (shape {record.shape_i} x "
+                            f"{record.shape_j}); the grid file is damaged, rerun the grid stage")
         if len(record.cells_j) != n or len(record.room_of_cell) != n or record.n_reachable != n:
             raise GridError(f"{where}: cells_i, cells_j, room_of_cell and n_reachable disagree")
         shape = (record.shape_i, record.shape_j)

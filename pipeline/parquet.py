@@ -139,13 +139,29 @@ def iter_records(path: Path | str, model: type[R], batch_size: int | None = None
     pf = check_schema(path, model)
     batch_size = batch_size or model.ROWS_PER_READ
     index = 0
-    for batch in pf.iter_batches(batch_size=batch_size, use_threads=False):
+    for batch in _batches(path, pf, batch_size):
         for row in batch.to_pylist():
             try:
                 yield model.model_validate(row)
             except Exception as exc:
                 raise RecordFileError(f"{path}: row {index}: {exc}") from None
             index += 1
+
+
+def _batches(path: Path | str, pf: pq.ParquetFile, batch_size: int) -> Iterator[pa.RecordBatch]:
+    """The file's batches; damaged bytes past the footer (a cut or overwritten row group) are
+    one RecordFileError naming the file and the first row not read."""
+    batches = pf.iter_batches(batch_size=batch_size, use_threads=False)
+    done = 0
+    while True:
+        try:
+            batch = next(batches)
+        except StopIteration:
+            return
+        except (pa.ArrowException, OSError) as exc:
+            raise RecordFileError(f"{path}: unreadable from row {done} on ({exc})") from None
+        done += batch.num_rows
+        yield batch
 
 
 def read_records(path: Path | str, model: type[R]) -> list[R]:
@@ -171,7 +187,13 @@ def read_one(path: Path | str, model: type[R], key: str, value: str, what: str |
 
 
 def count_rows(path: Path | str) -> int:
-    return pq.ParquetFile(path).metadata.num_rows
+    path = Path(path)
+    if not path.exists():
+        raise RecordFileError(f"{path}: missing (run the stage that writes it first)")
+    try:
+        return pq.ParquetFile(path).metadata.num_rows
+    except (pa.ArrowException, OSError) as exc:
+        raise RecordFileError(f"{path}: not a readable Parquet file ({exc})") from None
 
 
 class ShardedRecordWriter(_Atomic):

@@ -12,6 +12,7 @@ from __future__ import annotations
 import argparse
 import errno
 import os
+import signal
 import sys
 import traceback
 import unicodedata
@@ -19,6 +20,7 @@ from collections.abc import Callable
 from pathlib import Path
 
 from pipeline.config import DEFAULT_PARAMS, Params, ParamsError, load_params
+from pipeline.llm.redact import strip_escapes
 from pipeline.parquet import RecordFileError
 from pipeline.paths import Artifacts
 from schemas.house import HouseJsonError
@@ -40,7 +42,7 @@ def one_line(text: str) -> str:
     """`text` with control characters removed and whitespace collapsed: one printable line
     (several rules broken at once stay several lines, each cleaned)."""
     lines = []
-    for line in str(text).splitlines() or [""]:
+    for line in strip_escapes(str(text)).splitlines() or [""]:
         clean = "".join(c for c in line if unicodedata.category(c) != "Cc" or c == "\t")
         lines.append(" ".join(clean.split()))
     return "\n".join(line for line in lines if line) or "(no message)"
@@ -64,7 +66,8 @@ def _origin(exc: BaseException) -> str:
     """Where in the project's code the error was raised: `file.py:line in function`."""
     frames = traceback.extract_tb(exc.__traceback__)
     root = str(Path(__file__).resolve().parent.parent)
-    ours = [f for f in frames if f.filename.startswith(root)] or frames
+    ours = [f for f in frames if f.filename.startswith(root)
+            and "site-packages" not in f.filename] or frames
     if not ours:
         return "unknown place"
     f = ours[-1]
@@ -74,8 +77,7 @@ def _origin(exc: BaseException) -> str:
 def describe_failure(exc: BaseException) -> tuple[str, int]:
     """The one line (without the stage's name) and the exit code for an error."""
     if isinstance(exc, KeyboardInterrupt):
-        return ("interrupted (Ctrl-C); the previous outputs are kept and finished items are "
-                "checkpointed for the rerun"), EXIT_INTERRUPTED
+        return "interrupted (Ctrl-C); the previous outputs are kept", EXIT_INTERRUPTED
     if isinstance(exc, ParamsError | StageError | RecordFileError | HouseJsonError):
         return str(exc), EXIT_INPUT
     if isinstance(exc, MemoryError):
@@ -109,6 +111,7 @@ def run_stage(name: str, fn: StageFn, argv: list[str] | None = None) -> int:
     parser.add_argument("--debug", action="store_true",
                         help=f"print the traceback of a failure (or set {DEBUG_ENV}=1)")
     args = parser.parse_args(argv)
+    signal.signal(signal.SIGINT, signal.default_int_handler)  # stages/__init__.py's, replaced
     try:
         params = load_params(args.params)
         fn(params, Artifacts(args.artifacts))

@@ -51,7 +51,7 @@ import numpy as np
 
 from pipeline.llm.base import GenerationRequest, GenerationResult, LLMServiceError
 from pipeline.llm.cache import ResponseCache, cache_key, strip_credentials
-from pipeline.llm.redact import redact
+from pipeline.llm.redact import redact, strip_escapes
 
 log = logging.getLogger(__name__)
 
@@ -69,8 +69,9 @@ def response_bytes(max_tokens: int) -> int:
 
 
 def normalise_text(text: str) -> str:
-    """NFC, and every control character but newline and tab removed (NUL included)."""
-    text = unicodedata.normalize("NFC", text)
+    """NFC, terminal escape sequences and every control character but newline and tab removed
+    (NUL included)."""
+    text = strip_escapes(unicodedata.normalize("NFC", text))
     return "".join(c for c in text if c in "\n\t" or unicodedata.category(c) != "Cc")
 
 

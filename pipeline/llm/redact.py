@@ -4,6 +4,8 @@ A server (or a proxy before it) may echo the key as it is, in another case, perc
 JSON-escaped, base64-encoded (a Basic header, a log line), or only a part of it (cut by its own
 truncation, split across a line break). Every such form becomes `***`. Redaction runs on the
 whole text before any truncation, so a cut can never leave a piece that no longer matches.
+Terminal escape sequences a server sends are removed as a whole (`strip_escapes`) before any
+text is printed or stored.
 """
 
 from __future__ import annotations
@@ -17,12 +19,26 @@ MASK = "***"
 WINDOW = 12  # a run of this many characters of the key (or the whole of a shorter key) is it
 
 
+# A terminal escape sequence as a whole (CSI `ESC [ ... m`, OSC `ESC ] ... BEL`, two-byte ESC X,
+# and their 8-bit C1 forms), so no `[31m` is left behind once the ESC is gone.
+_ANSI = re.compile(r"(?:\x1b\[|\x9b)[0-?]*[ -/]*[@-~]|(?:\x1b\]|\x9d)[^\x07\x1b\x9c]*"
+                   r"(?:\x07|\x1b\\|\x9c)?|\x1b[ -/]*[0-~]")
+
+
+
+
+def strip_escapes(text: str) -> str:
+    """`text` without terminal escape sequences (a server's colours, titles, screen clears)."""
+    return _ANSI.sub("", text)
+
+
 def _encodings(secret: str) -> set[str]:
     raw = secret.encode("utf-8")
     forms = {
         quote(secret, safe=""), quote_plus(secret), json.dumps(secret)[1:-1],
         json.dumps(secret, ensure_ascii=True)[1:-1].replace("/", "\\/"),
-        base64.b64encode(raw).decode().rstrip("="), base64.urlsafe_b64encode(raw).decode().rstrip("="),
+        base64.b64encode(raw).decode().rstrip("="),
+        base64.urlsafe_b64encode(raw).decode().rstrip("="),
         raw.hex(),
     }
     forms.discard(secret)
