@@ -13,16 +13,43 @@ from collections.abc import Iterator
 from pathlib import Path
 
 import pyarrow as pa
+import pyarrow.compute as pc
 
 from pipeline.parquet import check_schema, shard_paths
 from schemas.episode import Step
 
 READ_BATCH_ROWS = 64  # steps rows decoded at a time (each holds one frame)
+# what a frame's bytes start with: PNG (episodes.image_format: png) or JPEG (jpeg)
+IMAGE_SIGNATURES = (b"\x89PNG\r\n\x1a\n", b"\xff\xd8\xff")
 
 
 class FrameError(ValueError):
     """A sample refers to a frame the steps do not hold where it should be; the message names
     the sample and the frame."""
+
+
+def is_image(data: bytes) -> bool:
+    return data.startswith(IMAGE_SIGNATURES)
+
+
+def first_non_image(data: pa.Array) -> int | None:
+    """The index of the first non-null bytes in `data` that are neither a PNG nor a JPEG."""
+    ok = pc.or_kleene(*(pc.starts_with(data, pattern=sig) for sig in IMAGE_SIGNATURES))
+    bad = pc.and_(pc.invert(ok.fill_null(True)), pc.is_valid(data))
+    if not pc.any(bad).as_py():
+        return None
+    return bad.to_pylist().index(True)
+
+
+def check_step_images(table: pa.Table, where: str) -> None:
+    """Every frame of these steps rows is a PNG or a JPEG, else FrameError naming the step."""
+    images = table.column("image").combine_chunks()
+    bad = first_non_image(images.field("bytes"))
+    if bad is not None:
+        head = images.field("bytes")[bad].as_py()[:8]
+        raise FrameError(f"{where}: episode {table.column('episode_id')[bad].as_py()} step "
+                         f"{table.column('step')[bad].as_py()}: the frame's bytes are not a "
+                         f"PNG or a JPEG (they start {head!r}); rerun episodes")
 
 
 class StepFrames:
@@ -82,6 +109,9 @@ class StepFrames:
             state = "has no bytes" if path in self._frames else "is missing"
             raise FrameError(f"sample {sample_id}: frame {path} {state} in {self.directory} "
                              f"(episode {episode_id})")
+        if not is_image(data):
+            raise FrameError(f"sample {sample_id}: frame {path} in {self.directory} (episode "
+                             f"{episode_id}) is not a PNG or a JPEG (it starts {data[:8]!r})")
         return data
 
     def embed(self, table: pa.Table, column: str = "images") -> pa.Table:

@@ -77,10 +77,19 @@ def _matcher(params: LayoutParams, assets_dir: str | None) -> Matcher | None:
 
 
 def _read_descriptions(path: Path) -> list[Description]:
+    """The accepted descriptions; a description_id twice (two houses from one id: their seeds,
+    ids and splits would collide) stops the stage naming both rows."""
     try:
-        return list(iter_records(path, Description))
+        descriptions = list(iter_records(path, Description))
     except RecordFileError as exc:
         raise StageError(str(exc)) from None
+    first: dict[str, int] = {}
+    for row, description in enumerate(descriptions):
+        seen = first.setdefault(description.description_id, row)
+        if seen != row:
+            raise StageError(f"{path}: row {row}: description_id "
+                             f"{description.description_id!r} repeats row {seen}'s")
+    return descriptions
 
 
 def run(params: Params, artifacts: Artifacts) -> dict:

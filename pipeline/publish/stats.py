@@ -12,6 +12,7 @@ from dataclasses import dataclass, field
 
 import pyarrow as pa
 
+from pipeline.frames import check_step_images
 from schemas.vocab import HF_SPLIT_NAMES, action_table
 
 MAX_EXAMPLE_FRAMES = 64
@@ -131,6 +132,7 @@ class RunStats:
         e.scene_targets.update(zip(scenes, targets, strict=True))
 
     def _steps(self, table: pa.Table) -> None:
+        check_step_images(table, "episodes/steps")  # no bytes published as an image unless one
         s = self.steps
         splits, episodes, steps = _columns(table, "split", "episode_id", "step")
         s.per_split.update(_split_names(splits))
