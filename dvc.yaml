@@ -9,6 +9,9 @@ stages:
     deps:
       - stages/check.py
       - stages/common.py
+      - pipeline/llm/redact.py
+      - schemas/base.py
+      - stages/__init__.py
       - pipeline/config.py
       - pipeline/paths.py
       - pipeline/io.py
@@ -24,6 +27,7 @@ stages:
     deps:
       - stages/describe.py
       - stages/common.py
+      - stages/__init__.py
       - pipeline/config.py
       - pipeline/seeding.py
       - pipeline/parquet.py
@@ -54,6 +58,8 @@ stages:
     deps:
       - stages/assets.py
       - stages/common.py
+      - pipeline/llm/redact.py
+      - stages/__init__.py
       - pipeline/config.py
       - pipeline/parquet.py
       - pipeline/io.py
@@ -89,6 +95,8 @@ stages:
     deps:
       - stages/layout.py
       - stages/common.py
+      - pipeline/llm/redact.py
+      - stages/__init__.py
       - pipeline/config.py
       - pipeline/memo.py
       - pipeline/seeding.py
@@ -159,6 +167,8 @@ stages:
     deps:
       - stages/grid.py
       - stages/common.py
+      - pipeline/llm/redact.py
+      - stages/__init__.py
       - pipeline/config.py
       - pipeline/memo.py
       - pipeline/seeding.py
@@ -220,6 +230,8 @@ stages:
     deps:
       - stages/episodes.py
       - stages/common.py
+      - pipeline/llm/redact.py
+      - stages/__init__.py
       - pipeline/config.py
       - pipeline/memo.py
       - pipeline/seeding.py
@@ -281,6 +293,8 @@ stages:
     deps:
       - stages/instruct.py
       - stages/common.py
+      - pipeline/llm/redact.py
+      - stages/__init__.py
       - pipeline/config.py
       - pipeline/seeding.py
       - pipeline/parquet.py
@@ -320,6 +334,8 @@ stages:
     deps:
       - stages/postprocess.py
       - stages/common.py
+      - pipeline/llm/redact.py
+      - stages/__init__.py
       - pipeline/config.py
       - pipeline/seeding.py
       - pipeline/parquet.py
@@ -352,6 +368,8 @@ stages:
     deps:
       - stages/eval.py
       - stages/common.py
+      - pipeline/llm/redact.py
+      - stages/__init__.py
       - pipeline/config.py
       - pipeline/memo.py
       - pipeline/seeding.py
@@ -432,6 +450,8 @@ stages:
     deps:
       - stages/publish.py
       - stages/common.py
+      - pipeline/llm/redact.py
+      - stages/__init__.py
       - pipeline/config.py
       - pipeline/memo.py
       - pipeline/seeding.py

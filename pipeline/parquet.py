@@ -12,7 +12,13 @@ import pyarrow as pa
 import pyarrow.parquet as pq
 
 from pipeline.io import fresh_temp_dir, replace_dir, temp_path
-from schemas.base import SCHEMA_NAME_KEY, SCHEMA_VERSION_KEY, Record, arrow_schema
+from schemas.base import (
+    SCHEMA_NAME_KEY,
+    SCHEMA_VERSION_KEY,
+    InputError,
+    Record,
+    arrow_schema,
+)
 
 R = TypeVar("R", bound=Record)
 
@@ -20,7 +26,7 @@ R = TypeVar("R", bound=Record)
 IMAGE_ROWS_PER_GROUP = 100
 
 
-class RecordFileError(ValueError):
+class RecordFileError(InputError):
     """A Parquet file does not hold the records it should."""
 
 

@@ -19,6 +19,12 @@ SCHEMA_NAME_KEY = b"divscene.schema"
 SCHEMA_VERSION_KEY = b"divscene.schema_version"
 
 
+class InputError(ValueError):
+    """A file or record between stages is not what it should be (damaged, another schema, a
+    value no writer writes); the message names the file, the row or the id. A stage stops on
+    it with that one line and exit 2 (stages/common.py)."""
+
+
 class Record(BaseModel):
     """A row of a Parquet table. Subclasses set SCHEMA_NAME and SCHEMA_VERSION."""
 

@@ -10,7 +10,7 @@ from typing import Literal
 
 from pydantic import ConfigDict, ValidationError, model_serializer, model_validator
 
-from schemas.base import Part, Record
+from schemas.base import InputError, Part, Record
 from schemas.description import Attribute
 from schemas.vocab import Split
 
@@ -19,7 +19,7 @@ MAX_COORDINATE_M = 10_000.0  # no house reaches 10 km from its origin; a coordin
 # a damaged file (x1e7), whose grid would not fit in memory
 
 
-class HouseJsonError(ValueError):
+class HouseJsonError(InputError):
     """A house_json that is not a valid house (cut short, NaN or far-off geometry)."""
 
 

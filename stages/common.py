@@ -21,9 +21,8 @@ from pathlib import Path
 
 from pipeline.config import DEFAULT_PARAMS, Params, ParamsError, load_params
 from pipeline.llm.redact import strip_escapes
-from pipeline.parquet import RecordFileError
 from pipeline.paths import Artifacts
-from schemas.house import HouseJsonError
+from schemas.base import InputError
 
 StageFn = Callable[[Params, Artifacts], dict]
 DEBUG_ENV = "DIVSCENE_DEBUG"
@@ -78,7 +77,7 @@ def describe_failure(exc: BaseException) -> tuple[str, int]:
     """The one line (without the stage's name) and the exit code for an error."""
     if isinstance(exc, KeyboardInterrupt):
         return "interrupted (Ctrl-C); the previous outputs are kept", EXIT_INTERRUPTED
-    if isinstance(exc, ParamsError | StageError | RecordFileError | HouseJsonError):
+    if isinstance(exc, ParamsError | StageError | InputError):
         return str(exc), EXIT_INPUT
     if isinstance(exc, MemoryError):
         return "out of memory; lower the sizes in params (or execution.workers)", EXIT_FAILED
