@@ -109,6 +109,12 @@ class StepFrames:
             state = "has no bytes" if path in self._frames else "is missing"
             raise FrameError(f"sample {sample_id}: frame {path} {state} in {self.directory} "
                              f"(episode {episode_id})")
+        return data
+
+    def _image(self, sample_id: str, episode_id: str, path: str | None) -> bytes:
+        """`frame`, refused unless its bytes are a PNG or a JPEG: nothing else is published
+        as an image."""
+        data = self.frame(sample_id, episode_id, path)
         if not is_image(data):
             raise FrameError(f"sample {sample_id}: frame {path} in {self.directory} (episode "
                              f"{episode_id}) is not a PNG or a JPEG (it starts {data[:8]!r})")
@@ -141,7 +147,7 @@ class StepFrames:
             data = []
             for k in range(len(chunk)):
                 for path in names[offsets[k] - base: offsets[k + 1] - base]:
-                    data.append(self.frame(sample_ids[row], episode_ids[row], path))
+                    data.append(self._image(sample_ids[row], episode_ids[row], path))
                 row += 1
             resolved = pa.array(data, type=carried.type)
             struct = pa.StructArray.from_arrays(

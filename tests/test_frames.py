@@ -21,6 +21,8 @@ ROUTES = [((0.0, 0.0, 90), ["MoveAhead"] * 5 + ["Done"], 90),
           ((1.0, 1.0, 0), ["RotateRight", "MoveAhead", "MoveAhead", "RotateLeft", "Done"], 0),
           ((0.0, 0.0, 90), ["MoveAhead", "MoveAhead", "Done"], 90)]
 
+PNG = b"\x89PNG\r\n\x1a\n"
+
 
 def run(root: Path) -> tuple[list[Step], list[Sample]]:
     """Three episodes' steps (in shards of 4 rows, so episodes straddle shards) and samples."""
@@ -31,7 +33,8 @@ def run(root: Path) -> tuple[list[Step], list[Sample]]:
         episode = episode.model_copy(update={"episode_id": eid})
         episode_steps = [s.model_copy(update={
             "episode_id": eid,
-            "image": Image(bytes=f"{eid}-frame{s.step}".encode(), path=f"{eid}/{s.step:03d}.png")})
+            "image": Image(bytes=PNG + f"{eid}-frame{s.step}".encode(),  # publish wants a PNG
+                           path=f"{eid}/{s.step:03d}.png")})
             for s in episode_steps]
         steps += episode_steps
         samples += builder().samples(episode, episode_steps, "office", OPEN)

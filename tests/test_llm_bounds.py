@@ -66,7 +66,8 @@ def test_control_characters_and_nul_are_removed(tmp_path: Path) -> None:
     with running_server() as server:
         server.push(ok("Step 1: (1) red\x00\x07\x1b[31m\r\nStep 2: a cafe\u0301\x7f"))
         res = one(backend(server.base_url, tmp_path))
-    assert res.text == "Step 1: (1) red[31m\nStep 2: a caf\u00e9"
+    # the escape sequence goes as a whole, not only its ESC (no "[31m" left behind)
+    assert res.text == "Step 1: (1) red\nStep 2: a caf\u00e9"
 
 
 def test_an_echoed_key_is_redacted_before_the_cache(tmp_path: Path,

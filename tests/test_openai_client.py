@@ -107,8 +107,9 @@ def test_429_then_success(server, tmp_path):
 def test_retry_after_is_honoured_and_backoff_is_exponential_and_repeatable(server, tmp_path):
     def waits() -> list[float]:
         server.push(status(503), status(429, retry_after="7"), status(500))
-        backend = make(
-            server.base_url, tmp_path / str(len(server.requests)), backoff_s=0.5, max_retries=3
+        backend = make(  # timeout_s 10: a Retry-After of up to 10 s is waited for
+            server.base_url, tmp_path / str(len(server.requests)), backoff_s=0.5, max_retries=3,
+            timeout_s=10,
         )
         seen: list[float] = []
         backend._sleep = seen.append  # observe the waits without waiting
