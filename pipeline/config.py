@@ -541,6 +541,8 @@ def read_params_data(path: Path | str) -> object:
         raise ParamsError(f"{path}: no such params file")
     if path.is_dir():
         raise ParamsError(f"{path}: is a directory, not a params file")
+    if not path.is_file():  # a FIFO or a device would block or never end
+        raise ParamsError(f"{path}: not a regular file, not a params file")
     try:
         with open(path, "rb") as f:
             raw = f.read(MAX_PARAMS_BYTES + 1)

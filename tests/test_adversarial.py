@@ -314,6 +314,10 @@ BAD_PARAMS_FILES: list[tuple[str, Callable[[Path], Path], tuple[str, ...]]] = [
     ("a Latin-1 byte", lambda d: _bytes(d, b"seed: 1 # caf\xe9\n"), ("not UTF-8", "0xe9")),
     ("a directory", lambda d: (d / "dir.yaml").mkdir() or d / "dir.yaml", ("is a directory",)),
     ("an endless file", lambda d: _bytes(d, b"# " + b"x" * (2 << 20) + b"\n"), ("larger than",)),
+    ("nested 100,000 deep", lambda d: _text(d, "a: " + "[" * 100_000 + "]" * 100_000 + "\n"),
+     ("nested too deeply",)),
+    ("a FIFO (would block)", lambda d: os.mkfifo(d / "p.yaml") or d / "p.yaml",
+     ("not a regular file",)),
     ("NaN attribute weights", lambda d: _over(d, {"describe": {"attributes_weights":
                                                                [float("nan"), 0.5, 0.1]}}),
      ("describe.attributes_weights.0", "finite")),
@@ -427,8 +431,9 @@ def _no_key_anywhere(done: subprocess.CompletedProcess, root: Path) -> None:
 
 
 def test_a_key_at_the_snippet_cut_never_reaches_stderr_or_a_file(tmp_path) -> None:  # noqa: ANN001
-    # the server's error message puts the key across the 200th character, where the snippet is cut
-    message = "x" * 190 + " " + KEY + " tail"
+    # the server's error message puts the key across the 200th character, where the snippet is
+    # cut: truncated first, its first 19 characters would survive any redaction of the whole key
+    message = "x" * 180 + " " + KEY + " tail"
     with running_server(lambda body: status(500, message=message)) as server:
         params = _describe_params(tmp_path, server.base_url)
         done = stage("describe", params, tmp_path / "artifacts", timeout=120,
