@@ -2,6 +2,10 @@
 
 from __future__ import annotations
 
+# isort: off
+from pipeline import interrupt  # first: a Ctrl-C while importing the rest is one line
+# isort: on
+
 import importlib
 import os
 import sys
@@ -67,6 +71,9 @@ def one_line_errors(command: str) -> Iterator[None]:
     can fix (a missing file or record, a bad param or path) exits 2, Ctrl-C 130, the rest 1."""
     from stages.common import EXIT_INPUT, debug_enabled, describe_failure, one_line
 
+    # the command's imports are done (some libraries swallow an exception raised inside their
+    # own imports, a KeyboardInterrupt too): from here Ctrl-C is KeyboardInterrupt, one line
+    interrupt.started()
     try:
         yield
     except (typer.Exit, typer.Abort, click.exceptions.Exit, click.exceptions.ClickException,
@@ -94,7 +101,7 @@ def run(
     """Run one stage outside DVC (DVC runs them with `dvc repro`)."""
     if stage not in STAGES:
         raise typer.BadParameter(f"unknown stage {stage!r}; choose one of {', '.join(STAGES)}")
-    module = importlib.import_module(f"stages.{stage}")
+    module = importlib.import_module(f"stages.{stage}")  # run_stage then takes Ctrl-C over
     debug = ["--debug"] if _DEBUG["on"] else []
     raise typer.Exit(module.main(["--params", str(params), "--artifacts", str(artifacts),
                                   *debug]))
@@ -235,6 +242,7 @@ def download(
     """Fetch a published dataset by its manifest: parallel, resumable, every file verified."""
     from pipeline.download import DownloadError, DownloadInterrupted, transfers_running
     from pipeline.download import download as _download
+    from pipeline.publish.manifest import PARTIAL_DIR
     from stages.common import EXIT_INTERRUPTED, one_line
 
     with one_line_errors("download"):
@@ -242,15 +250,19 @@ def download(
             report = _download(source, dest, configs=config or None, splits=split or None,
                                workers=workers)
         except DownloadInterrupted as exc:
-            typer.echo(f"download: {one_line(str(exc))}", err=True)
+            print(f"download: {one_line(str(exc))}", file=sys.stderr, flush=True)
             if transfers_running():  # a transfer blocked on a stalled server: do not wait
                 sys.stdout.flush()
-                sys.stderr.flush()
                 os._exit(EXIT_INTERRUPTED)
             raise typer.Exit(EXIT_INTERRUPTED) from None
         except DownloadError as exc:
             typer.echo(f"download: {one_line(str(exc))}", err=True)
             raise typer.Exit(1) from None
+        except KeyboardInterrupt:  # before or after the transfers: nothing half-written
+            print(f"download: interrupted (Ctrl-C); partial files, if any, are in "
+                  f"{dest / PARTIAL_DIR}; rerun the same command to resume", file=sys.stderr,
+                  flush=True)
+            raise typer.Exit(EXIT_INTERRUPTED) from None
     typer.echo(f"{dest}: {report.files} files verified ({report.fetched} fetched, "
                f"{report.bytes:,} bytes; {report.skipped} already there)")
 

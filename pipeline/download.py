@@ -23,6 +23,7 @@ from __future__ import annotations
 import fcntl
 import hashlib
 import os
+import signal
 import threading
 import time
 import unicodedata
@@ -65,6 +66,7 @@ BACKOFF_S = 0.2
 SPLIT_ALIASES = {"valid": "validation", "val": "validation"}
 MAX_MANIFEST_BYTES = 64 << 20  # the full-scale manifest is ~2 MB; an endless one stops here
 STOP_WAIT_S = 3.0  # after Ctrl-C, how long running transfers get to reach their next chunk
+POLL_S = 0.25  # the main thread wakes this often while transfers run, to see a Ctrl-C
 CARD_NAME = "README.md"
 _HTML_STARTS = (b"<!doctype html", b"<html", b"<head", b"<body")
 _HTML_SUFFIXES = (".html", ".htm", ".md", ".txt")
@@ -444,12 +446,15 @@ def _printable(text: str) -> str:
 
 
 def _run_all(fetcher: _Fetcher, files: list[ManifestFile], dest: Path, workers: int) -> None:
-    pool = ThreadPoolExecutor(max_workers=workers, thread_name_prefix="download")
-    futures: list[Future] = [pool.submit(fetcher.fetch, f) for f in files]
+    pool = ThreadPoolExecutor(max_workers=workers, thread_name_prefix="download",
+                              initializer=_leave_ctrl_c_to_the_main_thread)
+    futures: list[Future] = []
     errors = []
     try:
+        futures.extend(pool.submit(fetcher.fetch, f) for f in files)
         for future in futures:
-            wait([future])
+            while not wait([future], timeout=POLL_S).done:  # the main thread stays awake
+                pass
             if not future.cancelled() and future.exception() is not None:
                 errors.append(future.exception())
                 for other in futures:  # stop starting new files; running ones finish
@@ -503,6 +508,12 @@ def download(source: str, dest: Path | str, configs: list[str] | None = None,
         src.close()
     return DownloadReport(files=len(files), fetched=fetcher.fetched, skipped=fetcher.skipped,
                           bytes=fetcher.bytes)
+
+
+def _leave_ctrl_c_to_the_main_thread() -> None:
+    """A transfer thread blocks SIGINT, so the kernel delivers Ctrl-C to the main thread (a
+    signal a worker took would wait, unseen, until the file it waits on finished)."""
+    signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
 
 
 def _stop(fetcher: _Fetcher, pool: ThreadPoolExecutor, futures: list[Future]) -> None:
