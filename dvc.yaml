@@ -9,6 +9,7 @@ stages:
     deps:
       - stages/check.py
       - stages/common.py
+      - pipeline/interrupt.py
       - pipeline/llm/redact.py
       - schemas/base.py
       - stages/__init__.py
@@ -27,6 +28,7 @@ stages:
     deps:
       - stages/describe.py
       - stages/common.py
+      - pipeline/interrupt.py
       - stages/__init__.py
       - pipeline/config.py
       - pipeline/seeding.py
@@ -58,6 +60,7 @@ stages:
     deps:
       - stages/assets.py
       - stages/common.py
+      - pipeline/interrupt.py
       - pipeline/llm/redact.py
       - stages/__init__.py
       - pipeline/config.py
@@ -95,6 +98,7 @@ stages:
     deps:
       - stages/layout.py
       - stages/common.py
+      - pipeline/interrupt.py
       - pipeline/llm/redact.py
       - stages/__init__.py
       - pipeline/config.py
@@ -167,6 +171,7 @@ stages:
     deps:
       - stages/grid.py
       - stages/common.py
+      - pipeline/interrupt.py
       - pipeline/llm/redact.py
       - stages/__init__.py
       - pipeline/config.py
@@ -230,6 +235,7 @@ stages:
     deps:
       - stages/episodes.py
       - stages/common.py
+      - pipeline/interrupt.py
       - pipeline/llm/redact.py
       - stages/__init__.py
       - pipeline/config.py
@@ -293,6 +299,7 @@ stages:
     deps:
       - stages/instruct.py
       - stages/common.py
+      - pipeline/interrupt.py
       - pipeline/llm/redact.py
       - stages/__init__.py
       - pipeline/config.py
@@ -334,6 +341,7 @@ stages:
     deps:
       - stages/postprocess.py
       - stages/common.py
+      - pipeline/interrupt.py
       - pipeline/llm/redact.py
       - stages/__init__.py
       - pipeline/config.py
@@ -368,6 +376,7 @@ stages:
     deps:
       - stages/eval.py
       - stages/common.py
+      - pipeline/interrupt.py
       - pipeline/llm/redact.py
       - stages/__init__.py
       - pipeline/config.py
@@ -450,6 +459,7 @@ stages:
     deps:
       - stages/publish.py
       - stages/common.py
+      - pipeline/interrupt.py
       - pipeline/llm/redact.py
       - stages/__init__.py
       - pipeline/config.py

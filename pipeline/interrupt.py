@@ -1,7 +1,9 @@
-"""Ctrl-C while `divscene` is still importing its libraries: one line and exit 130, not a
-traceback from deep inside an import. Imported first by pipeline/cli.py (importing it installs
-the handler); a command puts Python's own handler back once its imports are done (the
-CLI's `one_line_errors`, a stage's `run_stage`), and then turns Ctrl-C into its own one line."""
+"""Ctrl-C while `divscene` or a stage is still importing its libraries: one line and exit 130,
+not a traceback from deep inside an import (or a KeyboardInterrupt a library's import guard
+swallows). Imported first by pipeline/cli.py, and by stages/__init__.py under `python -m
+stages.<name>`; importing it installs the handler. A command puts Python's own handler back
+once its imports are done (the CLI's `one_line_errors`, a stage's `run_stage`) and then turns
+Ctrl-C into its own one line."""
 
 from __future__ import annotations
 
@@ -11,8 +13,15 @@ import sys
 import threading
 
 
+def _program() -> str:
+    """`grid` for `python -m stages.grid`, else `divscene`."""
+    argv = getattr(sys, "orig_argv", [])
+    module = argv[argv.index("-m") + 1] if "-m" in argv[:-1] else ""
+    return module.removeprefix("stages.") if module.startswith("stages.") else "divscene"
+
+
 def _interrupted_while_starting(signum: int, frame: object) -> None:
-    sys.stderr.write("divscene: interrupted (Ctrl-C) while starting; nothing was done\n")
+    sys.stderr.write(f"{_program()}: interrupted (Ctrl-C) while starting; nothing was done\n")
     sys.stderr.flush()
     os._exit(130)
 

@@ -12,13 +12,13 @@ from __future__ import annotations
 import argparse
 import errno
 import os
-import signal
 import sys
 import traceback
 import unicodedata
 from collections.abc import Callable
 from pathlib import Path
 
+from pipeline import interrupt
 from pipeline.config import DEFAULT_PARAMS, Params, ParamsError, load_params
 from pipeline.llm.redact import strip_escapes
 from pipeline.paths import Artifacts
@@ -110,7 +110,7 @@ def run_stage(name: str, fn: StageFn, argv: list[str] | None = None) -> int:
     parser.add_argument("--debug", action="store_true",
                         help=f"print the traceback of a failure (or set {DEBUG_ENV}=1)")
     args = parser.parse_args(argv)
-    signal.signal(signal.SIGINT, signal.default_int_handler)  # stages/__init__.py's, replaced
+    interrupt.started()  # the stage's imports are done: Ctrl-C is KeyboardInterrupt again
     try:
         params = load_params(args.params)
         fn(params, Artifacts(args.artifacts))
