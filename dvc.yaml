@@ -9,6 +9,10 @@ stages:
     deps:
       - stages/check.py
       - stages/common.py
+      - pipeline/interrupt.py
+      - pipeline/llm/redact.py
+      - schemas/base.py
+      - stages/__init__.py
       - pipeline/config.py
       - pipeline/paths.py
       - pipeline/io.py
@@ -24,6 +28,8 @@ stages:
     deps:
       - stages/describe.py
       - stages/common.py
+      - pipeline/interrupt.py
+      - stages/__init__.py
       - pipeline/config.py
       - pipeline/seeding.py
       - pipeline/parquet.py
@@ -54,6 +60,9 @@ stages:
     deps:
       - stages/assets.py
       - stages/common.py
+      - pipeline/interrupt.py
+      - pipeline/llm/redact.py
+      - stages/__init__.py
       - pipeline/config.py
       - pipeline/parquet.py
       - pipeline/io.py
@@ -91,6 +100,9 @@ stages:
       - stages/layout.py
       - pipeline/layout_task.py
       - stages/common.py
+      - pipeline/interrupt.py
+      - pipeline/llm/redact.py
+      - stages/__init__.py
       - pipeline/config.py
       - pipeline/memo.py
       - pipeline/seeding.py
@@ -162,6 +174,9 @@ stages:
       - stages/grid.py
       - pipeline/grid_task.py
       - stages/common.py
+      - pipeline/interrupt.py
+      - pipeline/llm/redact.py
+      - stages/__init__.py
       - pipeline/config.py
       - pipeline/memo.py
       - pipeline/seeding.py
@@ -223,6 +238,9 @@ stages:
     deps:
       - stages/episodes.py
       - stages/common.py
+      - pipeline/interrupt.py
+      - pipeline/llm/redact.py
+      - stages/__init__.py
       - pipeline/config.py
       - pipeline/memo.py
       - pipeline/seeding.py
@@ -284,6 +302,9 @@ stages:
     deps:
       - stages/instruct.py
       - stages/common.py
+      - pipeline/interrupt.py
+      - pipeline/llm/redact.py
+      - stages/__init__.py
       - pipeline/config.py
       - pipeline/seeding.py
       - pipeline/parquet.py
@@ -323,6 +344,9 @@ stages:
     deps:
       - stages/postprocess.py
       - stages/common.py
+      - pipeline/interrupt.py
+      - pipeline/llm/redact.py
+      - stages/__init__.py
       - pipeline/config.py
       - pipeline/seeding.py
       - pipeline/parquet.py
@@ -355,6 +379,9 @@ stages:
     deps:
       - stages/eval.py
       - stages/common.py
+      - pipeline/interrupt.py
+      - pipeline/llm/redact.py
+      - stages/__init__.py
       - pipeline/config.py
       - pipeline/memo.py
       - pipeline/seeding.py
@@ -435,6 +462,9 @@ stages:
     deps:
       - stages/publish.py
       - stages/common.py
+      - pipeline/interrupt.py
+      - pipeline/llm/redact.py
+      - stages/__init__.py
       - pipeline/config.py
       - pipeline/memo.py
       - pipeline/seeding.py

@@ -13,16 +13,43 @@ from collections.abc import Iterator
 from pathlib import Path
 
 import pyarrow as pa
+import pyarrow.compute as pc
 
 from pipeline.parquet import check_schema, shard_paths
 from schemas.episode import Step
 
 READ_BATCH_ROWS = 64  # steps rows decoded at a time (each holds one frame)
+# what a frame's bytes start with: PNG (episodes.image_format: png) or JPEG (jpeg)
+IMAGE_SIGNATURES = (b"\x89PNG\r\n\x1a\n", b"\xff\xd8\xff")
 
 
 class FrameError(ValueError):
     """A sample refers to a frame the steps do not hold where it should be; the message names
     the sample and the frame."""
+
+
+def is_image(data: bytes) -> bool:
+    return data.startswith(IMAGE_SIGNATURES)
+
+
+def first_non_image(data: pa.Array) -> int | None:
+    """The index of the first non-null bytes in `data` that are neither a PNG nor a JPEG."""
+    ok = pc.or_kleene(*(pc.starts_with(data, pattern=sig) for sig in IMAGE_SIGNATURES))
+    bad = pc.and_(pc.invert(ok.fill_null(True)), pc.is_valid(data))
+    if not pc.any(bad).as_py():
+        return None
+    return bad.to_pylist().index(True)
+
+
+def check_step_images(table: pa.Table, where: str) -> None:
+    """Every frame of these steps rows is a PNG or a JPEG, else FrameError naming the step."""
+    images = table.column("image").combine_chunks()
+    bad = first_non_image(images.field("bytes"))
+    if bad is not None:
+        head = images.field("bytes")[bad].as_py()[:8]
+        raise FrameError(f"{where}: episode {table.column('episode_id')[bad].as_py()} step "
+                         f"{table.column('step')[bad].as_py()}: the frame's bytes are not a "
+                         f"PNG or a JPEG (they start {head!r}); rerun episodes")
 
 
 class StepFrames:
@@ -84,6 +111,15 @@ class StepFrames:
                              f"(episode {episode_id})")
         return data
 
+    def _image(self, sample_id: str, episode_id: str, path: str | None) -> bytes:
+        """`frame`, refused unless its bytes are a PNG or a JPEG: nothing else is published
+        as an image."""
+        data = self.frame(sample_id, episode_id, path)
+        if not is_image(data):
+            raise FrameError(f"sample {sample_id}: frame {path} in {self.directory} (episode "
+                             f"{episode_id}) is not a PNG or a JPEG (it starts {data[:8]!r})")
+        return data
+
     def embed(self, table: pa.Table, column: str = "images") -> pa.Table:
         """`table` (sample rows, in episode order) with the bytes of every image reference in
         `column` (a list of Image structs) filled in from the steps."""
@@ -111,7 +147,7 @@ class StepFrames:
             data = []
             for k in range(len(chunk)):
                 for path in names[offsets[k] - base: offsets[k + 1] - base]:
-                    data.append(self.frame(sample_ids[row], episode_ids[row], path))
+                    data.append(self._image(sample_ids[row], episode_ids[row], path))
                 row += 1
             resolved = pa.array(data, type=carried.type)
             struct = pa.StructArray.from_arrays(
