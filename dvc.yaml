@@ -309,7 +309,7 @@ stages:
     outs:
       - artifacts/instruct/samples.parquet:
           persist: true
-      - artifacts/instruct/llava.json:
+      - artifacts/instruct/llava:  # train.json, validation.json, test.json (LLaVA format)
           persist: true
     metrics:
       - artifacts/instruct/metrics.json:

@@ -16,6 +16,8 @@ import json
 import sys
 from pathlib import Path
 
+from schemas.vocab import EVAL_SPLITS, SPLITS
+
 ACTIONS = ("MoveAhead", "RotateLeft", "RotateRight", "Done")
 README = Path(__file__).resolve().parents[1] / "README.md"
 START, END = "<!-- paper-table:start -->", "<!-- paper-table:end -->"
@@ -39,7 +41,7 @@ PAPER = {
     "random_sr": "9.26 / 6.79",
 }
 ROWS = [
-    ("houses", "houses train / valid / test"),
+    ("houses", "houses train / validation / test"),
     ("episodes", "episodes"),
     ("target_types", "distinct target types"),
     ("frames", "frames (steps)"),
@@ -52,7 +54,7 @@ ROWS = [
     ("moveahead_kept", "MoveAheads kept in train"),
     ("done_pixels", "target pixels in the Done frame (median; min)"),
     ("done_cut_pct", "Done frames with the target cut by the frame's edge (%)"),
-    ("random_sr", "random agent SR, valid / test (%; episodes)"),
+    ("random_sr", "random agent SR, validation / test (%; episodes)"),
 ]
 
 
@@ -87,7 +89,7 @@ def collect(artifacts: Path) -> dict:
         "done_pixels": episodes["done_target_pixels"],
         "done_cut_pct": round(100 * episodes["done_target_cut_at_edge"] / n, 2),
         "random_sr": {s: (random["splits"][s]["sr"], random["splits"][s]["episodes"])
-                      for s in ("valid", "test") if s in random["splits"]},
+                      for s in EVAL_SPLITS if s in random["splits"]},
     }
 
 
@@ -97,7 +99,7 @@ def _cells(f: dict) -> dict[str, str]:
     rate = round(1 / keep) if keep else 0
     split = f["houses_per_split"]
     return {
-        "houses": " / ".join(f"{split.get(s, 0):,}" for s in ("train", "valid", "test")),
+        "houses": " / ".join(f"{split.get(s, 0):,}" for s in SPLITS),
         "episodes": f"{f['episodes']:,}",
         "target_types": f"{f['target_types']:,}",
         "frames": f"{f['frames']:,}",
@@ -111,8 +113,8 @@ def _cells(f: dict) -> dict[str, str]:
         "moveahead_kept": f"k % {rate} == 1 (keep {keep:g})",
         "done_pixels": f"{f['done_pixels']['median']:,.0f}; {f['done_pixels']['min']:,.0f}",
         "done_cut_pct": f"{f['done_cut_pct']:g}",
-        "random_sr": " / ".join(f"{sr[s][0]:g}" for s in ("valid", "test") if s in sr)
-                     + " (" + " / ".join(str(sr[s][1]) for s in ("valid", "test") if s in sr)
+        "random_sr": " / ".join(f"{sr[s][0]:g}" for s in EVAL_SPLITS if s in sr)
+                     + " (" + " / ".join(str(sr[s][1]) for s in EVAL_SPLITS if s in sr)
                      + ")",
     }
 

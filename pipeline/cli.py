@@ -13,6 +13,7 @@ import typer
 from pipeline.config import ParamsError
 from pipeline.parquet import RecordFileError
 from pipeline.paths import Artifacts
+from schemas.vocab import EVAL_SPLITS, SPLITS, SplitNameError, check_split
 
 app = typer.Typer(help="Build, inspect and fetch DivScene-style navigation datasets.",
                   no_args_is_help=True, pretty_exceptions_show_locals=False)
@@ -74,6 +75,18 @@ def run(
     raise typer.Exit(module.main(["--params", str(params), "--artifacts", str(artifacts)]))
 
 
+def _splits(command: str, names: list[str]) -> list[str]:
+    """The --split values, each one of SPLITS; any other name stops with one line."""
+    try:
+        return [check_split(name) for name in names]
+    except SplitNameError as exc:
+        typer.echo(f"{command}: --split: {exc}", err=True)
+        raise typer.Exit(2) from None
+
+
+SplitHelp = f"One of {', '.join(SPLITS)}."
+
+
 def _report(paths: list[Path]) -> None:
     for path in paths:
         typer.echo(str(path))
@@ -116,7 +129,7 @@ def show_frames(
     artifacts: Path = ArtifactsOpt,
     out: Path = OutOpt,
     n: int = typer.Option(24, "--episodes", "-n", min=1, help="How many Done frames."),
-    split: str | None = typer.Option(None, "--split", help="Only this split."),
+    split: str | None = typer.Option(None, "--split", help=f"Only this split. {SplitHelp}"),
     params: Path = typer.Option(Path("params.yaml"), "--params"),
 ) -> None:
     """A contact sheet of episodes' Done frames, each target outlined and named (frames.png)."""
@@ -124,6 +137,8 @@ def show_frames(
     from pipeline.parquet import RecordFileError
     from pipeline.pictures.frames import show_frames as _show
 
+    if split is not None:
+        split = _splits("show frames", [split])[0]
     try:
         _report(_show(Artifacts(artifacts), out, load_params(params).sim, n, split))
     except (ParamsError, RecordFileError) as exc:
@@ -134,7 +149,8 @@ def show_frames(
 @app.command("eval")
 def eval_agent(
     agent: str = typer.Option(..., "--agent", help="oracle | random | forward | openai"),
-    split: list[str] = typer.Option(["valid", "test"], "--split", help="Repeat for several."),
+    split: list[str] = typer.Option(list(EVAL_SPLITS), "--split",
+                                    help=f"Repeat for several. {SplitHelp}"),
     episodes: int | None = typer.Option(None, "--episodes", min=1,
                                         help="Only the first N episodes of each split."),
     params: Path = typer.Option(Path("params.yaml"), "--params"),
@@ -149,6 +165,7 @@ def eval_agent(
     from pipeline.evaluate.harness import EvalError, evaluate_command, summary_lines
     from pipeline.llm.base import LLMServiceError
 
+    split = _splits("eval", split)
     try:
         metrics = evaluate_command(load_params(params), Artifacts(artifacts), agent, split,
                                    episodes, out, model, base_url)
@@ -176,25 +193,31 @@ app.add_typer(export_app, name="export")
 
 @export_app.command("llava")
 def export_llava(
-    dest: Path = typer.Argument(..., help="Where to write llava.json and the frames."),
+    dest: Path = typer.Argument(..., help="Where to write <split>.json and the frames."),
     artifacts: Path = ArtifactsOpt,
     postprocessed: bool = typer.Option(True, "--postprocessed/--full",
                                        help="The downsampled samples (default) or all."),
+    split: list[str] = typer.Option(list(SPLITS), "--split",
+                                    help=f"Only this split (repeat). {SplitHelp}"),
 ) -> None:
-    """llava.json (the DivScene release's conversation format) and the frames it points at,
-    at the relative paths its `image` entries name."""
+    """One JSON per split, train.json, validation.json and test.json (the DivScene release's
+    LLaVA conversation format, each record naming its split), and the frames they point at, at
+    the relative paths their `image` entries name."""
     from pipeline.instruct.export import ExportError
     from pipeline.instruct.export import export_llava as _export
 
+    splits = tuple(dict.fromkeys(_splits("export llava", split)))
     root = Artifacts(artifacts)
     samples = (root.postprocess if postprocessed else root.instruct) / "samples.parquet"
     with one_line_errors("export llava"):
         try:
-            report = _export(samples, root.episodes / "steps", dest)
+            report = _export(samples, root.episodes / "steps", dest, splits)
         except ExportError as exc:
             typer.echo(f"export llava: {exc}", err=True)
             raise typer.Exit(2) from None
-    typer.echo(f"{dest / 'llava.json'}: {report.samples} samples, {report.frames} frames")
+    for name, path in report.paths.items():
+        typer.echo(f"{path}: {report.per_split[name]} samples")
+    typer.echo(f"{dest}: {report.samples} samples, {report.frames} frames")
 
 
 @app.command()
@@ -203,13 +226,15 @@ def download(
                                  "http(s):// URL or any fsspec URL."),
     dest: Path = typer.Argument(..., help="Where to write the dataset."),
     config: list[str] = typer.Option([], "--config", "-c", help="Only this config (repeat)."),
-    split: list[str] = typer.Option([], "--split", "-s", help="Only this split (repeat)."),
+    split: list[str] = typer.Option([], "--split", "-s",
+                                    help=f"Only this split (repeat). {SplitHelp}"),
     workers: int = typer.Option(4, "--workers", "-w", min=1, help="Parallel transfers."),
 ) -> None:
     """Fetch a published dataset by its manifest: parallel, resumable, every file verified."""
     from pipeline.download import DownloadError
     from pipeline.download import download as _download
 
+    split = _splits("download", split)
     with one_line_errors("download"):
         try:
             report = _download(source, dest, configs=config or None, splits=split or None,

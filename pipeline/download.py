@@ -60,7 +60,6 @@ CHUNK = 1 << 16
 DEFAULT_WORKERS = 4
 RETRIES = 3  # failed transfers per file, each resuming where the last stopped
 BACKOFF_S = 0.2
-SPLIT_ALIASES = {"valid": "validation", "val": "validation"}
 CARD_NAME = "README.md"
 _HTML_STARTS = (b"<!doctype html", b"<html", b"<head", b"<body")
 _HTML_SUFFIXES = (".html", ".htm", ".md", ".txt")
@@ -220,7 +219,7 @@ def select(files: list[ManifestFile], configs: list[str] | None, splits: list[st
     """The files a --config/--split selection keeps; files outside any config are always kept."""
     known_configs = sorted({f.config for f in files if f.config})
     known_splits = sorted({f.split for f in files if f.split})
-    wanted_splits = [SPLIT_ALIASES.get(s, s) for s in splits] if splits else None
+    wanted_splits = list(splits) if splits else None  # one spelling (schemas/vocab.py)
     for name, wanted, known in [("--config", configs, known_configs),
                                 ("--split", wanted_splits, known_splits)]:
         for value in wanted or []:

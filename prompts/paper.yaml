@@ -38,7 +38,7 @@ action_share_pct:
   before: {MoveAhead: 77.94, RotateLeft: 6.89, RotateRight: 6.87, Done: 8.30}
   after: {MoveAhead: 49.32, RotateLeft: 15.72, RotateRight: 15.72, Done: 19.24}
 
-# Table 2, the Random row: SR, SPL, SEL in percent.
+# Table 2, the Random row: SR, SPL, SEL in percent (the paper's "valid" is our validation).
 random_agent:
-  valid: {sr: 9.26, spl: 8.19, sel: 9.26}
+  validation: {sr: 9.26, spl: 8.19, sel: 9.26}
   test: {sr: 6.79, spl: 5.77, sel: 6.79}

@@ -16,12 +16,27 @@ Action = Literal["MoveAhead", "RotateLeft", "RotateRight", "Done"]
 # A step's action; "" only for the state an agent is still deciding on (eval), never written.
 StepAction = Literal["MoveAhead", "RotateLeft", "RotateRight", "Done", ""]
 
-TRAIN, VALID, TEST = "train", "valid", "test"
-SPLITS: tuple[str, ...] = (TRAIN, VALID, TEST)
-EVAL_SPLITS: tuple[str, ...] = (VALID, TEST)
-Split = Literal["train", "valid", "test"]
-# Hugging Face names the validation split "validation"; the records keep "valid".
-HF_SPLIT_NAMES = {TRAIN: "train", VALID: "validation", TEST: "test"}
+# The one spelling of the splits, wherever a user types or reads one: the records' `split`
+# column, the CLI's --split, file names (publish's shards, the LLaVA files) and the card. It is
+# Hugging Face's (`datasets` and the Hub call the split "validation"); no alias is taken
+# silently: `check_split` refuses any other name with one line that names the three.
+TRAIN, VALIDATION, TEST = "train", "validation", "test"
+SPLITS: tuple[str, ...] = (TRAIN, VALIDATION, TEST)
+EVAL_SPLITS: tuple[str, ...] = (VALIDATION, TEST)
+Split = Literal["train", "validation", "test"]
+
+
+class SplitNameError(ValueError):
+    """A split name that is not one of SPLITS."""
+
+
+def check_split(name: str) -> str:
+    """`name` if it is a split; else SplitNameError naming the splits (and the one meant, for
+    the short spellings people type)."""
+    if name in SPLITS:
+        return name
+    hint = f" (did you mean {VALIDATION!r}?)" if name.lower() in {"valid", "val", "dev"} else ""
+    raise SplitNameError(f"unknown split {name!r}{hint}; the splits are {', '.join(SPLITS)}")
 
 
 def action_table(counts: dict[str, int], paper_share_pct: dict[str, float] | None = None

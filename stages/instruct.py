@@ -7,7 +7,7 @@ from collections import Counter
 from pipeline.config import Params
 from pipeline.grid import ReachableGrid
 from pipeline.instruct.build import InstructError, SampleBuilder
-from pipeline.instruct.stream import JsonListWriter, episodes_with_steps, llava_record
+from pipeline.instruct.stream import SplitJsonWriter, episodes_with_steps, llava_record
 from pipeline.parquet import (
     RecordFileError,
     RecordWriter,
@@ -22,6 +22,8 @@ from schemas.grid import GridRecord
 from schemas.sample import Sample
 from schemas.vocab import action_table
 from stages.common import StageError, run_stage
+
+LLAVA_DIR = "llava"  # <split>.json, as the DivScene release ships them
 
 
 def read_grids(path) -> dict[str, ReachableGrid]:
@@ -47,7 +49,7 @@ def run(params: Params, artifacts: Artifacts) -> dict:
     try:
         # the samples hold no frames (references only): row groups of the default size
         with RecordWriter(out_dir / "samples.parquet", Sample) as writer, \
-                JsonListWriter(out_dir / "llava.json") as llava:
+                SplitJsonWriter(out_dir / LLAVA_DIR) as llava:
             for episode, steps in track(pairs, "instruct: episodes",
                                         total=count_rows(episodes_path)):
                 n_episodes += 1
@@ -57,7 +59,7 @@ def run(params: Params, artifacts: Artifacts) -> dict:
                                      f"episode {episode.episode_id}")
                 for sample in builder.samples(episode, steps, episode.scene_type, grid):
                     writer.write(sample)
-                    llava.write(llava_record(sample))
+                    llava.write(sample.split, llava_record(sample))
                     actions[sample.action] += 1
                     scenarios[sample.scenario] += 1
                     splits[sample.split] += 1

@@ -159,7 +159,7 @@ def test_directory_and_fsspec_url_sources(dataset: Path, tmp_path: Path) -> None
 def test_config_and_split_selection_from_the_cli(dataset: Path, tmp_path: Path) -> None:
     dest = tmp_path / "dest"
     result = CliRunner().invoke(app, ["download", str(dataset), str(dest), "--config", "steps",
-                                      "--split", "valid", "--workers", "2"])
+                                      "--split", "validation", "--workers", "2"])
     assert result.exit_code == 0, result.output
     data = sorted(p.relative_to(dest).as_posix() for p in dest.rglob("*.parquet"))
     assert data and all(p.startswith("data/steps/validation-") for p in data)

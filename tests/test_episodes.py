@@ -66,7 +66,7 @@ PARAMS = {
 SPECS = [  # scene type, split, attributes
     ("bedroom", "train", [("Number of Rooms", "single room"), ("Room Size", "cozy")]),
     ("gym", "train", [("Number of Rooms", "two connected rooms"), ("Room Size", "small")]),
-    ("kitchen", "valid", [("Number of Rooms", "single room"), ("Room Size", "small")]),
+    ("kitchen", "validation", [("Number of Rooms", "single room"), ("Room Size", "small")]),
     ("bakery", "test", [("Number of Rooms", "single room"), ("Room Size", "small")]),
 ]
 

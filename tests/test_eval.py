@@ -79,20 +79,21 @@ def _row(split: str, category: str, success: bool, spl_: float, sel_: float) -> 
 
 def test_summary_per_split_and_category_in_percent():
     rows = [
-        _row("valid", "home", True, 1.0, 0.5),
-        _row("valid", "home", False, 0.0, 0.0),
-        _row("valid", "store", True, 0.5, 1.0),
-        _row("valid", "store", False, 0.0, 0.0),
+        _row("validation", "home", True, 1.0, 0.5),
+        _row("validation", "home", False, 0.0, 0.0),
+        _row("validation", "store", True, 0.5, 1.0),
+        _row("validation", "store", False, 0.0, 0.0),
         _row("test", "home", False, 0.0, 0.0),
     ]
     m = summarise("random", rows, 200)
-    assert m["splits"]["valid"]["sr"] == 50.0
-    assert m["splits"]["valid"]["spl"] == 37.5
-    assert m["splits"]["valid"]["sel"] == 37.5
-    assert m["splits"]["valid"]["by_category"]["home"]["sel"] == 25.0
-    assert m["splits"]["valid"]["by_category"]["store"]["spl"] == 25.0
+    assert m["splits"]["validation"]["sr"] == 50.0
+    assert m["splits"]["validation"]["spl"] == 37.5
+    assert m["splits"]["validation"]["sel"] == 37.5
+    assert m["splits"]["validation"]["by_category"]["home"]["sel"] == 25.0
+    assert m["splits"]["validation"]["by_category"]["store"]["spl"] == 25.0
     assert m["splits"]["test"]["sr"] == 0.0
-    assert (m["splits"]["test"]["start_visible"], m["splits"]["valid"]["start_visible"]) == (1, 0)
+    splits = m["splits"]
+    assert (splits["test"]["start_visible"], splits["validation"]["start_visible"]) == (1, 0)
     assert m["all"]["episodes"] == 5 and m["all"]["sr"] == 40.0
     assert m["paper_random"] == random_agent()
     assert "paper Random: SR 9.26" in summary_lines(m)[1]  # valid comes after test
@@ -133,7 +134,7 @@ def _episode(episode_id: str = "h-ep0") -> Episode:
     pose = Pose(x=1.0, z=1.0, rotation=0)
     return Episode(
         episode_id=episode_id, house_id="h", scene_type="kitchen", category="home",
-        split="valid", target_object_id="t", target_type="cup", target_base_type="cup",
+        split="validation", target_object_id="t", target_type="cup", target_base_type="cup",
         target_position={"x": 1.0, "y": 0.5, "z": 2.0}, start=pose, goal=pose,
         actions=[DONE], path=[{"i": 0, "j": 0}], shortest_path_length_m=0.0, n_actions=1,
     )
@@ -180,12 +181,12 @@ def dataset(tmp_path_factory) -> tuple[Artifacts, dict[str, tuple[House, Reachab
     """Two hand-built houses through the real `grid` and `episodes` stages."""
     artifacts = Artifacts(tmp_path_factory.mktemp("artifacts"))
     params = make_params(BASE, grid={"n_pictures": 0}, episodes={"n_pictures": 0})
-    houses = [_house("house-v", "valid", "home"), _house("house-t", "test", "store")]
+    houses = [_house("house-v", "validation", "home"), _house("house-t", "test", "store")]
     write_records(artifacts.houses / "houses.parquet", HouseRow,
                   [HouseRow.from_house(h) for h in houses])
     grid_stage.run(params, artifacts)
     made = episodes_stage.run(params, artifacts)
-    assert made["episodes_per_split"] == {"test": 2, "valid": 2}, made
+    assert made["episodes_per_split"] == {"test": 2, "validation": 2}, made
     grids = {g.house_id: ReachableGrid.from_record(g)
              for g in read_records(artifacts.grid / "grids.parquet", GridRecord)}
     return artifacts, {h.house_id: (h, grids[h.house_id]) for h in houses}
@@ -202,7 +203,7 @@ def stage_metrics(dataset) -> dict:
 def test_oracle_scores_100_on_every_split_and_category(dataset, stage_metrics):
     artifacts, _ = dataset
     oracle = stage_metrics["oracle"]
-    assert set(oracle["splits"]) == {"valid", "test"}
+    assert set(oracle["splits"]) == {"validation", "test"}
     for split in oracle["splits"].values():
         assert split["episodes"] == 2
         assert (split["sr"], split["spl"], split["sel"]) == (100.0, 100.0, 100.0)
@@ -225,10 +226,11 @@ def test_random_agent_runs_are_reproducible(dataset, stage_metrics, tmp_path):
     assert random["paper_random"]["test"]["sr"] == 6.79
     assert (artifacts.eval / "random" / "metrics.json").exists()
     first = read_records(artifacts.eval / "random" / "episodes.parquet", EvalEpisode)
-    evaluate(make_params(BASE), artifacts, ["random"], ["valid", "test"], out_root=tmp_path / "a")
+    evaluate(make_params(BASE), artifacts, ["random"], ["validation", "test"],
+             out_root=tmp_path / "a")
     again = read_records(tmp_path / "a" / "random" / "episodes.parquet", EvalEpisode)
     assert again == first
-    evaluate(make_params(BASE, seed=7), artifacts, ["random"], ["valid", "test"],
+    evaluate(make_params(BASE, seed=7), artifacts, ["random"], ["validation", "test"],
              out_root=tmp_path / "b")
     other = read_records(tmp_path / "b" / "random" / "episodes.parquet", EvalEpisode)
     assert [r.actions for r in other] != [r.actions for r in first]
@@ -241,8 +243,8 @@ def test_random_agent_runs_are_reproducible(dataset, stage_metrics, tmp_path):
 def test_forward_agent_walks_until_the_step_limit(dataset, tmp_path):
     artifacts, _ = dataset
     params = make_params(BASE, eval={"max_steps": 30})
-    metrics = evaluate(params, artifacts, ["forward"], ["valid"], limit=1, out_root=tmp_path)
-    assert metrics["forward"]["splits"]["valid"]["episodes"] == 1
+    metrics = evaluate(params, artifacts, ["forward"], ["validation"], limit=1, out_root=tmp_path)
+    assert metrics["forward"]["splits"]["validation"]["episodes"] == 1
     (row,) = read_records(tmp_path / "forward" / "episodes.parquet", EvalEpisode)
     assert row.end_reason == "max_steps" and len(row.actions) == 30
     assert DONE not in row.actions
@@ -298,7 +300,7 @@ def test_unparsable_answers_are_counted_and_not_fatal(dataset):
 def test_bad_inputs_are_named(dataset, tmp_path):
     artifacts, _ = dataset
     with pytest.raises(EvalError, match="unknown agent 'walker'"):
-        evaluate(make_params(BASE), artifacts, ["walker"], ["valid"], out_root=tmp_path)
+        evaluate(make_params(BASE), artifacts, ["walker"], ["validation"], out_root=tmp_path)
     with pytest.raises(EvalError, match="no episodes in split"):
         evaluate(make_params(BASE), artifacts, ["oracle"], ["train"], out_root=tmp_path)
     with pytest.raises(ParamsError, match="eval.agents"):
@@ -311,7 +313,7 @@ def test_bad_inputs_are_named(dataset, tmp_path):
     write_records(broken.grid / "grids.parquet", GridRecord,
                   read_records(artifacts.grid / "grids.parquet", GridRecord)[:1])
     with pytest.raises(EvalError, match=r"grids.parquet: no house 'house-t'"):
-        evaluate(make_params(BASE), broken, ["oracle"], ["valid", "test"], out_root=tmp_path)
+        evaluate(make_params(BASE), broken, ["oracle"], ["validation", "test"], out_root=tmp_path)
     assert eval_stage.main(["--artifacts", str(broken)]) == 2
 
 
@@ -322,7 +324,7 @@ def test_the_instruction_never_shows_the_current_action(dataset):
     builder = SampleBuilder("cot", 8, 4, load_params().sim.step_m)
 
     def steps(current_action: str) -> list[Step]:
-        return [Step(episode_id=episode.episode_id, house_id=episode.house_id, split="valid",
+        return [Step(episode_id=episode.episode_id, house_id=episode.house_id, split="validation",
                      step=k, x=1.0, z=float(k), rotation=0, action=a, action_success=True,
                      target_visible=False, image=Image(bytes=b"frame%d" % k))
                 for k, a in enumerate([MOVE, MOVE, current_action])]
@@ -386,12 +388,12 @@ def test_openai_agent_runs_an_episode_against_a_local_server(dataset, tmp_path, 
                         temperature=0.0, max_tokens=64, api_key_env="DIVSCENE_TEST_EVAL_KEY",
                         max_retries=0, backoff_s=0.0, cache_dir=str(tmp_path / "cache"))
         params = make_params(BASE, eval={"llm": llm.model_dump()})
-        metrics = evaluate(params, artifacts, ["openai"], ["valid"], limit=1,
+        metrics = evaluate(params, artifacts, ["openai"], ["validation"], limit=1,
                            out_root=tmp_path / "out", cache_dir=tmp_path / "cache")
         requests = [r.body for r in server.requests]
     (row,) = read_records(tmp_path / "out" / "openai" / "episodes.parquet", EvalEpisode)
     assert row.success and row.end_reason == "done" and row.spl == 1.0
-    assert row.n_unparsable == 1 and metrics["openai"]["splits"]["valid"]["n_unparsable"] == 1
+    assert row.n_unparsable == 1 and metrics["openai"]["splits"]["validation"]["n_unparsable"] == 1
     assert len(requests) == len(row.actions) == row.gt_actions + 2  # + the no-op and Done
     for n, body in enumerate(requests):
         assert body["model"] == "fake-vlm"

@@ -116,12 +116,12 @@ def test_a_pool_workers_error_reaches_the_stage_as_one_line(tmp_path, capsys):
     grids = []
     for house in houses:
         reachable, stats = compute_grid(house, 0.25, 0.2, 1.8, 0.05)
-        grids.append(reachable.to_record(house.house_id, "valid", stats))
+        grids.append(reachable.to_record(house.house_id, "validation", stats))
     write_records(root / "grid" / "grids.parquet", GridRecord, grids)
     params = tmp_path / "params.yaml"
     params.write_text(yaml.safe_dump({"execution": {"workers": 2}}))
     assert episodes.main(["--params", str(params), "--artifacts", str(root)]) == 2
     err = capsys.readouterr().err.strip().splitlines()
-    assert err == ["episodes: house house-0: split 'train' in houses.parquet but 'valid' in "
+    assert err == ["episodes: house house-0: split 'train' in houses.parquet but 'validation' in "
                    "grids.parquet"]
     assert not (root / "episodes" / "episodes.parquet").exists()

@@ -380,10 +380,10 @@ def test_full_scale_splits_match_the_paper() -> None:
     houses = _fake_houses(4614, 81)
     split = assign_splits(houses, SplitParams(test_scene_types=81, valid_houses=27), 0)
     counts = Counter(split.values())
-    assert counts == {"train": 4506, "valid": 27, "test": 81}
+    assert counts == {"train": 4506, "validation": 27, "test": 81}
     types = dict(houses)
     test_types = [types[h] for h, s in split.items() if s == "test"]
-    valid_types = [types[h] for h, s in split.items() if s == "valid"]
+    valid_types = [types[h] for h, s in split.items() if s == "validation"]
     assert len(set(test_types)) == 81 and len(set(valid_types)) == 27
 
 
@@ -393,12 +393,12 @@ def test_splits_are_deterministic_and_order_free() -> None:
     a = assign_splits(houses, params, 7)
     assert a == assign_splits(list(reversed(houses)), params, 7)
     assert a != assign_splits(houses, params, 8)
-    assert Counter(a.values()) == {"train": 276, "valid": 8, "test": 16}
+    assert Counter(a.values()) == {"train": 276, "validation": 8, "test": 16}
 
 
 def test_small_runs_keep_a_training_set() -> None:
     split = assign_splits(_fake_houses(10, 10), SplitParams(test_scene_types=16, valid_houses=8), 0)
-    assert Counter(split.values()) == {"train": 6, "test": 2, "valid": 2}
+    assert Counter(split.values()) == {"train": 6, "test": 2, "validation": 2}
     with pytest.raises(ValueError, match="duplicate"):
         assign_splits([("h", "a"), ("h", "b")], SplitParams(), 0)
 

@@ -109,11 +109,11 @@ def test_houses_table(runs: tuple[Path, Path, dict]) -> None:
         assert row.n_rooms == len(house.rooms) and row.n_objects == len(house.objects)
         assert house.rooms[0].room_type == house.scene_type
     splits = [r.split for r in rows]
-    assert splits.count("test") == 2 and splits.count("valid") == 2
+    assert splits.count("test") == 2 and splits.count("validation") == 2
     assert all(r.stage == "layout" and r.reason for r in rejected)
     overall = metrics["overall"]
     assert overall["houses"] == len(rows)
-    assert sum(metrics["splits"][s]["houses"] for s in ("train", "valid", "test")) == len(rows)
+    assert sum(metrics["splits"][s]["houses"] for s in ("train", "validation", "test")) == len(rows)
     assert overall["rooms_per_house"] == pytest.approx(sum(r.n_rooms for r in rows) / len(rows))
     assert "paper" not in metrics  # the reference values are constants, not metrics
     assert set(metrics["vs_paper"]) == {

@@ -11,7 +11,7 @@ from bench.paper_table import END, START, collect, table, write_readme
 def _metrics(root: Path) -> None:
     share = {"MoveAhead": 75.0, "RotateLeft": 8.0, "RotateRight": 8.0, "Done": 9.0}
     episodes = {
-        "houses_per_split": {"train": 3, "valid": 1}, "episodes": 10,
+        "houses_per_split": {"train": 3, "validation": 1}, "episodes": 10,
         "distinct_target_types": 9, "steps": 115,
         "actions_per_episode": {"mean": 11.5}, "turns_per_episode": {"mean": 1.6},
         "episodes_opening_with_a_turn": 0,
@@ -22,7 +22,7 @@ def _metrics(root: Path) -> None:
     post = {"moveahead_keep": 0.25, "actions_after": {},
             "actions_after_per_split": {"train": {"MoveAhead": {"share_pct": 49.0},
                                                   "Done": {"share_pct": 20.0}}}}
-    random = {"splits": {"valid": {"sr": 12.5, "episodes": 8}, "test": {"sr": 6.25,
+    random = {"splits": {"validation": {"sr": 12.5, "episodes": 8}, "test": {"sr": 6.25,
                                                                          "episodes": 16}}}
     for path, data in (("episodes", episodes), ("postprocess", post),
                        ("eval/random", random)):
@@ -38,7 +38,7 @@ def test_collect_and_table(tmp_path: Path) -> None:
     assert "| turns per episode (mean) | about 1.7 | 1.60 | 1.60 |" in text
     assert "49.00 / 0.00 / 0.00 / 20.00" in text
     assert "k % 4 == 1 (keep 0.25)" in text
-    assert "| houses train / valid / test | 4,506 / 27 / 81 | 3 / 1 / 0 | 3 / 1 / 0 |" in text
+    assert "| houses train / validation / test | 4,506 / 27 / 81 | 3 / 1 / 0 | 3 / 1 / 0 |" in text
     assert "12.5 / 6.25 (8 / 16)" in text
     readme = tmp_path / "README.md"
     readme.write_text(f"before\n{START}\nold\n{END}\nafter\n")

@@ -51,13 +51,13 @@ def test_downsampling_only_touches_train_moveahead() -> None:
     kept_steps = [s.step for s in out if s.action == "MoveAhead"]
     assert kept_steps == [0, 4, 8]
     assert actions.count("RotateRight") == 1 and actions.count("Done") == 1
-    valid = _samples("valid")
+    valid = _samples("validation")
     assert len(list(Postprocessor(0.25).process(valid))) == len(valid)
 
 
 def test_conflicts_are_same_input_different_output() -> None:
-    a = _samples("valid", "0")
-    b = _samples("valid", "1")
+    a = _samples("validation", "0")
+    b = _samples("validation", "1")
     # Same input as a[0], but a different response: a conflict.
     changed = b[0].model_copy(deep=True)
     changed.messages[1].content[0].text = "RotateLeft"
@@ -105,9 +105,14 @@ def test_instruct_and_postprocess_stages(tmp_path: Path) -> None:
     assert images.field("bytes").null_count == len(images)
     assert all(im.path == f"ep/{s.step - k:03d}.png" for s in samples
                for k, im in enumerate(reversed(s.images)))
-    llava = json.loads((tmp_path / "instruct" / "llava.json").read_text())
+    files = {s: json.loads((tmp_path / "instruct" / "llava" / f"{s}.json").read_text())
+             for s in ("train", "validation", "test")}
+    assert {s: len(v) for s, v in files.items()} == {
+        s: sum(x.split == s for x in samples) for s in files}
+    assert all(r["split"] == s for s, records in files.items() for r in records)
+    llava = [r for records in files.values() for r in records]
     assert len(llava) == 13
-    first = llava[3]
+    first = next(r for r in llava if r["id"] == samples[3].sample_id)
     assert first["id"] == samples[3].sample_id
     assert first["conversations"][0]["from"] == "human"
     assert first["conversations"][0]["value"].count("<image>") == len(first["image"]) == 4

@@ -35,7 +35,7 @@ from tests.test_instruct import OPEN, builder, make_episode
 HOUSES = [  # id, scene type, category, split
     ("house-000001", "office", "working place", "train"),
     ("house-000002", "bakery", "store", "train"),
-    ("house-000003", "bedroom", "home", "valid"),
+    ("house-000003", "bedroom", "home", "validation"),
     ("house-000004", "arcade", "leisure", "test"),
 ]
 ROUTES = [
@@ -167,7 +167,7 @@ def test_layout_names_and_row_counts(published: Artifacts) -> None:
         "sft_full": read_records(published.instruct / "samples.parquet", Sample),
     }
     for config, records in sources.items():
-        for split, published_split in [("train", "train"), ("valid", "validation"),
+        for split, published_split in [("train", "train"), ("validation", "validation"),
                                        ("test", "test")]:
             files = [f for f in shard_files(published, config) if
                      f.name.startswith(published_split + "-")]
@@ -439,7 +439,7 @@ def test_datasets_loads_parquet_with_images(published: Artifacts, hf_offline: Pa
         with PILImage.open(io.BytesIO(expected.image.bytes)) as original:
             assert image.size == original.size
             assert image.tobytes() == original.convert(image.mode).tobytes()
-        assert row["split"] == "valid" and row["action"] == expected.action
+        assert row["split"] == "validation" and row["action"] == expected.action
 
 
 def test_datasets_loads_the_repository_by_its_card(published: Artifacts, hf_offline: Path
@@ -499,5 +499,5 @@ def test_duckdb_sql_reads_the_same_rows(published: Artifacts) -> None:
     assert got == expected
     steps_glob = str(published.publish / "data/steps/*.parquet")
     ((n_valid,),) = duckdb.sql(f"SELECT count(*) FROM read_parquet('{steps_glob}') "
-                               "WHERE split = 'valid'").fetchall()
+                               "WHERE split = 'validation'").fetchall()
     assert n_valid == 5

@@ -190,8 +190,12 @@ def test_export_llava_writes_every_frame_llava_json_names(tmp_path: Path) -> Non
     with ShardedRecordWriter(steps_dir, Step, rows_per_shard=2) as writer:
         writer.write_all(steps)
     report = export_llava(tmp_path / "samples.parquet", steps_dir, tmp_path / "out")
-    records = json.loads((tmp_path / "out" / "llava.json").read_text())
+    files = {s: json.loads((tmp_path / "out" / f"{s}.json").read_text())
+             for s in ("train", "validation", "test")}
+    assert files["train"] and not files["validation"] and not files["test"]  # a train episode
+    records = files["train"]
     assert report.samples == len(records) == len(samples)
+    assert report.per_split == {"train": len(samples), "validation": 0, "test": 0}
     frames = {s.image.path: s.image.bytes for s in steps}
     named = {p for r in records for p in r["image"]}
     assert named and report.frames == len(named)

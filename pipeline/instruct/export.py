@@ -1,6 +1,7 @@
-"""`divscene export llava DEST`: the LLaVA conversation file together with the frames its
-`image` entries point at, as the DivScene release ships them (paths relative to DEST). The
-samples refer to their frames; the bytes come from the episodes' steps."""
+"""`divscene export llava DEST`: the LLaVA conversation files, one per split as the DivScene
+release ships them (`train.json`, `validation.json`, `test.json`), together with the frames their
+`image` entries point at (paths relative to DEST). The samples refer to their frames; the bytes
+come from the episodes' steps."""
 
 from __future__ import annotations
 
@@ -8,13 +9,13 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from pipeline.frames import FrameError, StepFrames
-from pipeline.instruct.stream import JsonListWriter, llava_record
+from pipeline.instruct.stream import SplitJsonWriter, llava_record
 from pipeline.io import write_bytes
-from pipeline.parquet import iter_records
+from pipeline.parquet import count_rows, iter_records
+from pipeline.progress import track
 from pipeline.publish.manifest import ManifestError, safe_relative_path
 from schemas.sample import Sample
-
-LLAVA_NAME = "llava.json"
+from schemas.vocab import SPLITS
 
 
 class ExportError(ValueError):
@@ -25,6 +26,8 @@ class ExportError(ValueError):
 class ExportReport:
     samples: int
     frames: int
+    per_split: dict[str, int]  # samples in each split's file, in SPLITS order
+    paths: dict[str, Path]  # each split's file
 
 
 def _write_frame(dest: Path, rel: str, data: bytes) -> None:
@@ -37,17 +40,22 @@ def _write_frame(dest: Path, rel: str, data: bytes) -> None:
     write_bytes(target, data)
 
 
-def export_llava(samples: Path, steps: Path, dest: Path) -> ExportReport:
-    """DEST/llava.json and every frame it names, written once each: the samples' references
-    resolved against the episodes' steps (`steps`, the shards' directory), both read in order."""
+def export_llava(samples: Path, steps: Path, dest: Path, splits: tuple[str, ...] = SPLITS
+                 ) -> ExportReport:
+    """DEST/<split>.json for each of `splits` (the samples of the others are skipped) and every
+    frame they name, written once each: the samples' references resolved against the episodes'
+    steps (`steps`, the shards' directory), both read in order."""
     if dest.exists() and not dest.is_dir():
         raise ExportError(f"{dest}: exists and is not a directory")
     frames = StepFrames(steps)
     dest.mkdir(parents=True, exist_ok=True)
     written: dict[str, str] = {}  # path -> the episode whose frame was written there
     n = 0
-    with JsonListWriter(dest / LLAVA_NAME) as out:
-        for sample in iter_records(samples, Sample):
+    with SplitJsonWriter(dest, splits) as out:
+        for sample in track(iter_records(samples, Sample), "export llava: samples",
+                            total=count_rows(samples)):
+            if sample.split not in out.paths:
+                continue
             for image in sample.images:
                 try:
                     data = frames.frame(sample.sample_id, sample.episode_id, image.path)
@@ -64,6 +72,7 @@ def export_llava(samples: Path, steps: Path, dest: Path) -> ExportReport:
                 except ManifestError as exc:
                     raise ExportError(f"sample {sample.sample_id}: {exc}") from None
                 written[image.path] = sample.episode_id
-            out.write(llava_record(sample))
+            out.write(sample.split, llava_record(sample))
             n += 1
-    return ExportReport(samples=n, frames=len(written))
+    return ExportReport(samples=n, frames=len(written), per_split=dict(out.counts),
+                        paths=dict(out.paths))

@@ -12,6 +12,7 @@ from pipeline.instruct.build import InstructError
 from pipeline.io import temp_path
 from schemas.episode import Episode, Step
 from schemas.sample import Sample
+from schemas.vocab import SPLITS
 
 
 def episodes_with_steps(episodes: Iterable[Episode], steps: Iterable[Step]
@@ -32,11 +33,14 @@ def episodes_with_steps(episodes: Iterable[Episode], steps: Iterable[Step]
 
 
 def llava_record(sample: Sample, image_token: str = "<image>") -> dict:
-    """The DivScene release's LLaVA conversation layout for one sample."""
+    """The DivScene release's LLaVA conversation layout for one sample, and its `split` (the
+    release's loaders read `id`, `image` and `conversations` and ignore other keys), so a file
+    that holds several splits still says which is which."""
     user, assistant = sample.messages[0], sample.messages[1]
     value = "".join(p.text if p.type == "text" else image_token for p in user.content)
     return {
         "id": sample.sample_id,
+        "split": sample.split,
         "image": [image.path for image in sample.images],
         "conversations": [
             {"from": "human", "value": value},
@@ -71,3 +75,35 @@ class JsonListWriter:
         self._file.write("\n]\n")
         self._file.close()
         os.replace(self.tmp, self.path)
+
+
+def llava_split_path(directory: Path, split: str) -> Path:
+    """The LLaVA file of one split, as the DivScene release names them: train.json, ..."""
+    return directory / f"{split}.json"
+
+
+class SplitJsonWriter:
+    """One streamed JSON list per split (`llava_split_path`), every split's file written even
+    when empty, each appearing under its name only when all are complete."""
+
+    def __init__(self, directory: Path, splits: Iterable[str] = SPLITS) -> None:
+        directory.mkdir(parents=True, exist_ok=True)
+        self.paths = {split: llava_split_path(directory, split) for split in splits}
+        self.counts = dict.fromkeys(self.paths, 0)
+        self._writers: dict[str, JsonListWriter] = {}
+
+    def __enter__(self) -> SplitJsonWriter:
+        for split, path in self.paths.items():
+            self._writers[split] = JsonListWriter(path)
+        return self
+
+    def write(self, split: str, item: dict) -> None:
+        writer = self._writers.get(split)
+        if writer is None:
+            raise ValueError(f"split {split!r} is not one of {', '.join(self._writers)}")
+        writer.write(item)
+        self.counts[split] += 1
+
+    def __exit__(self, exc_type, exc, tb) -> None:
+        for writer in self._writers.values():
+            writer.__exit__(exc_type, exc, tb)

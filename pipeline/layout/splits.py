@@ -1,5 +1,6 @@
-"""Train / valid / test splits, as the paper drew them: one house of each of `test_scene_types`
-scene types is test, `valid_houses` houses of distinct scene types are valid, the rest train.
+"""Train / validation / test splits, as the paper drew them: one house of each of
+`test_scene_types` scene types is test, `valid_houses` houses of distinct scene types are
+validation, the rest train (the names: schemas/vocab.py).
 Decided from the built houses only (a rejected house is never in a split), seeded, and
 independent of the order the houses are given in."""
 
@@ -11,6 +12,7 @@ import numpy as np
 
 from pipeline.config import SplitParams
 from pipeline.seeding import item_rng
+from schemas.vocab import TEST, TRAIN, VALIDATION
 
 # Each evaluation split takes at most this share of the houses, so a small run keeps a training
 # set (at full scale, 81 + 27 of 4,614 houses, the cap does not bite).
@@ -34,7 +36,7 @@ def split_requests(n_houses: int, params: SplitParams) -> dict[str, int]:
 def assign_splits(
     houses: list[tuple[str, str]], params: SplitParams, run_seed: int
 ) -> dict[str, str]:
-    """house id -> "train" | "valid" | "test", for (house_id, scene_type) pairs."""
+    """house id -> TRAIN | VALIDATION | TEST, for (house_id, scene_type) pairs."""
     by_type: dict[str, list[str]] = defaultdict(list)
     for house_id, scene_type in sorted(houses):
         by_type[scene_type].append(house_id)
@@ -42,14 +44,14 @@ def assign_splits(
         raise ValueError("assign_splits: duplicate house ids")
     cap = eval_cap(len(houses))
     rng = item_rng(run_seed, "layout", "splits")
-    split = {house_id: "train" for house_id, _ in houses}
+    split = {house_id: TRAIN for house_id, _ in houses}
     test = _one_per_type(by_type, min(params.test_scene_types, cap), rng)
     for house_id in test:
-        split[house_id] = "test"
-    left = {t: [h for h in ids if split[h] == "train"] for t, ids in by_type.items()}
+        split[house_id] = TEST
+    left = {t: [h for h in ids if split[h] == TRAIN] for t, ids in by_type.items()}
     left = {t: ids for t, ids in left.items() if ids}
     for house_id in _one_per_type(left, min(params.valid_houses, cap), rng):
-        split[house_id] = "valid"
+        split[house_id] = VALIDATION
     return split
 
 

@@ -33,12 +33,10 @@ from schemas.base import Record, arrow_schema
 from schemas.episode import Episode, Step
 from schemas.house import HouseRow
 from schemas.sample import Sample
-from schemas.vocab import HF_SPLIT_NAMES, SPLITS
+from schemas.vocab import SPLITS
 
-# Record splits and the names the published files and the card use: `datasets` and the Hub call
-# the validation split "validation"; the records' own `split` column keeps "valid".
-SPLIT_NAMES = HF_SPLIT_NAMES  # value in the records -> Hugging Face split name
-SPLIT_ORDER = [HF_SPLIT_NAMES[s] for s in SPLITS]
+# The records' splits are the published files' names and the card's (schemas/vocab.py), in order.
+SPLIT_ORDER = list(SPLITS)
 READ_BATCH_ROWS = 128
 ESTIMATE_SLACK = 1.1  # headroom on the compression ratio seen so far
 CHUNK_META_BYTES = 128  # a column chunk's footer entry, besides its path and statistics
@@ -253,12 +251,12 @@ def _file_batches(files: list[tuple[Path, pq.ParquetFile]]
 
 
 def _check_splits(path: Path, start: int, splits: pa.ChunkedArray) -> None:
-    known = pc.is_in(splits, value_set=pa.array(list(SPLIT_NAMES)))
+    known = pc.is_in(splits, value_set=pa.array(SPLIT_ORDER))
     bad = pc.invert(pc.fill_null(known, False))
     if pc.any(bad).as_py():
         index = pc.index(bad, True).as_py()
         raise ShardError(f"{path}: row {start + index}: split "
-                         f"{splits[index].as_py()!r} is not one of {', '.join(SPLIT_NAMES)}")
+                         f"{splits[index].as_py()!r} is not one of {', '.join(SPLIT_ORDER)}")
 
 
 Observer = Callable[[str, pa.Table], None]
@@ -283,8 +281,8 @@ def write_config(spec: ConfigSpec, sources: list[Path], root: Path, params: Publ
             table = frames.embed(table)
         if observe is not None:
             observe(spec.name, table)
-        for value, split in SPLIT_NAMES.items():
-            part = table.filter(pc.equal(table.column("split"), value))
+        for split in SPLIT_ORDER:
+            part = table.filter(pc.equal(table.column("split"), split))
             if part.num_rows:
                 if split not in writers:
                     writers[split] = SplitWriter(directory, split, schema, group_rows,

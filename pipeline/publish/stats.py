@@ -12,7 +12,7 @@ from dataclasses import dataclass, field
 
 import pyarrow as pa
 
-from schemas.vocab import HF_SPLIT_NAMES, action_table
+from schemas.vocab import TRAIN, action_table
 
 MAX_EXAMPLE_FRAMES = 64
 
@@ -67,10 +67,6 @@ def _columns(table: pa.Table, *names: str) -> list[list]:
     return [table.column(n).to_pylist() for n in names]
 
 
-def _split_names(values: list[str]) -> list[str]:
-    return [HF_SPLIT_NAMES[v] for v in values]
-
-
 @dataclass
 class RunStats:
     path_bin_m: float  # the episodes' path-length histogram bin: sim.step_m
@@ -105,7 +101,7 @@ class RunStats:
         splits, rooms, area, objects, types, categories, scenes, house_json = _columns(
             table, "split", "n_rooms", "floor_area_m2", "n_objects", "n_object_types",
             "category", "scene_type", "house_json")
-        h.per_split.update(_split_names(splits))
+        h.per_split.update(splits)
         h.rooms += sum(rooms)
         h.floor_area_m2 += sum(area)
         h.objects += sum(objects)
@@ -122,7 +118,7 @@ class RunStats:
         e = self.episodes
         splits, n_actions, length, targets, scenes = _columns(
             table, "split", "n_actions", "shortest_path_length_m", "target_type", "scene_type")
-        for split, n, metres in zip(_split_names(splits), n_actions, length, strict=True):
+        for split, n, metres in zip(splits, n_actions, length, strict=True):
             e.per_split[split] += 1
             e.actions_per_split[split] += n
             e.length_m_per_split[split] += metres
@@ -133,9 +129,9 @@ class RunStats:
     def _steps(self, table: pa.Table) -> None:
         s = self.steps
         splits, episodes, steps = _columns(table, "split", "episode_id", "step")
-        s.per_split.update(_split_names(splits))
+        s.per_split.update(splits)
         if s.example_episode is None:
-            s.example_episode = episodes[splits.index("train")] if "train" in splits \
+            s.example_episode = episodes[splits.index(TRAIN)] if TRAIN in splits \
                 else episodes[0]
         if len(s.example_frames) >= MAX_EXAMPLE_FRAMES:
             return
@@ -150,7 +146,7 @@ class RunStats:
     @staticmethod
     def _samples(s: SampleStats, table: pa.Table) -> None:
         splits, actions = _columns(table, "split", "action")
-        for split, action in zip(_split_names(splits), actions, strict=True):
+        for split, action in zip(splits, actions, strict=True):
             s.per_split[split] += 1
             s.actions[action] += 1
             s.actions_per_split[split][action] += 1

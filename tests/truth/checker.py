@@ -806,7 +806,8 @@ def check_target(e: EpisodeRow, obj: HouseObject | None, params: Params) -> list
 
 
 def check_llava(entries: list[dict[str, Any]], samples: list[dict[str, Any]]) -> list[Claim]:
-    """llava.json says what samples.parquet says: the same turns, the same frames in order."""
+    """The LLaVA files say what samples.parquet says: the same turns, the same frames in order,
+    each entry naming its sample's split and, read from a file (`file`), in `<split>.json`."""
     by_id = {s["sample_id"]: s for s in samples}
     claims = []
     for entry in entries:
@@ -822,7 +823,12 @@ def check_llava(entries: list[dict[str, Any]], samples: list[dict[str, Any]]) ->
         image = [image] if isinstance(image, str) else image
         claims.append(Claim("llava", turns == want and image == paths, sid,
                             "turns or frames differ from the sample"))
-    claims += [Claim("llava", False, sid, "missing from llava.json") for sid in by_id]
+        claims.append(Claim("llava_split", entry.get("split") == s["split"], sid,
+                            f"says split {entry.get('split')!r}, the sample is {s['split']!r}"))
+        if "file" in entry:
+            claims.append(Claim("llava_split", entry["file"] == f"{s['split']}.json", sid,
+                                f"a {s['split']} sample in {entry['file']}"))
+    claims += [Claim("llava", False, sid, "missing from the LLaVA files") for sid in by_id]
     return claims
 
 
@@ -896,9 +902,11 @@ def check(artifacts: Path, params_path: Path | None = None) -> Report:
     report.notes += notes
     instruct = check_samples(read_samples(artifacts / "instruct" / "samples.parquet"), world,
                              params, report, "instruct")
-    llava_path = artifacts / "instruct" / "llava.json"
-    if llava_path.exists():
-        report.add("instruct", check_llava(json.loads(llava_path.read_text()), instruct))
+    llava_dir = artifacts / "instruct" / "llava"
+    if llava_dir.is_dir():
+        entries = [{**entry, "file": path.name} for path in sorted(llava_dir.glob("*.json"))
+                   for entry in json.loads(path.read_text())]
+        report.add("instruct", check_llava(entries, instruct))
     post_path = artifacts / "postprocess" / "samples.parquet"
     if post_path.exists():
         post = check_samples(read_samples(post_path), world, params, report, "postprocess")

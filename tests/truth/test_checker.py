@@ -368,8 +368,10 @@ def write_artifacts(root: Path, samples: list[dict[str, Any]], pixels: int | Non
     pq.write_table(steps_table(pixels=pixels), artifacts / "episodes" / "steps" /
                    "part-00000.parquet")
     pq.write_table(pa.Table.from_pylist(samples), artifacts / "instruct" / "samples.parquet")
-    (artifacts / "instruct" / "llava.json").write_text(
-        json.dumps([llava_entry(s) for s in samples]))
+    (artifacts / "instruct" / "llava").mkdir(exist_ok=True)
+    for split in ("train", "validation", "test"):
+        (artifacts / "instruct" / "llava" / f"{split}.json").write_text(
+            json.dumps([llava_entry(s) for s in samples if s["split"] == split]))
     kept = [s for s in samples if s["step"] not in (2, 4, 5)]
     pq.write_table(pa.Table.from_pylist(kept), artifacts / "postprocess" / "samples.parquet")
     params: dict[str, Any] = {"sim": {"step_m": 0.25}, "postprocess": {"moveahead_keep": 0.25}}
@@ -389,6 +391,7 @@ def test_check_reads_a_build_and_counts(tmp_path: Path, capsys: pytest.CaptureFi
     assert report.false_total == 2
     assert report.count("instruct", "obstacle_ahead").claims == 1
     assert report.count("instruct", "llava").claims == len(ACTIONS)
+    assert report.count("instruct", "llava_split").claims == 2 * len(ACTIONS)
     assert report.count("episodes", "target_in_house").claims == 1
     assert main([str(artifacts), "--json", str(tmp_path / "r.json")]) == 1
     out = capsys.readouterr().out
@@ -412,7 +415,7 @@ def test_done_target_pixels_when_the_param_exists(tmp_path: Path) -> None:
 def llava_entry(s: dict[str, Any]) -> dict[str, Any]:
     value = "".join(p["text"] if p["type"] == "text" else "<image>"
                     for p in s["messages"][0]["content"])
-    return {"id": s["sample_id"], "image": [im["path"] for im in s["images"]],
+    return {"id": s["sample_id"], "split": s["split"], "image": [im["path"] for im in s["images"]],
             "conversations": [{"from": "human", "value": value},
                               {"from": "gpt", "value": s["messages"][1]["content"][0]["text"]}]}
 
@@ -427,6 +430,11 @@ def test_llava_says_what_the_samples_say() -> None:
     del entries[0]
     claims = check_llava(entries, light)
     assert sorted(c.item[-4:] for c in claims if not c.ok) == ["s000", "s001", "s002"]
+    # a sample in another split's file, or naming another split, is a false claim
+    wrong = [{**llava_entry(samples[0]), "file": "test.json"},
+             {**llava_entry(samples[1]), "split": "test", "file": "train.json"}]
+    claims = check_llava(wrong, light[:2])
+    assert [c.kind for c in claims if not c.ok] == ["llava_split", "llava_split"]
 
 
 def test_the_checker_parses_every_response_template() -> None:

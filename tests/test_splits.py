@@ -1,0 +1,59 @@
+"""One spelling of the splits everywhere a user types or reads one (schemas/vocab.py): the rows,
+the CLI's --split, the published file names, the LLaVA files and the card say `validation`;
+any other name is refused with one line naming the three, never taken silently."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pyarrow.parquet as pq
+import pytest
+
+from pipeline.config import SplitParams
+from pipeline.layout.splits import assign_splits
+from schemas.vocab import SPLITS, SplitNameError, check_split
+from tests.test_robust import _cli, _one_line
+
+
+def test_the_one_spelling_is_hugging_faces() -> None:
+    assert SPLITS == ("train", "validation", "test")
+    assert [check_split(s) for s in SPLITS] == list(SPLITS)
+    for wrong in ("valid", "val", "Validation", "dev", "eval"):
+        with pytest.raises(SplitNameError, match="the splits are train, validation, test"):
+            check_split(wrong)
+    with pytest.raises(SplitNameError, match="did you mean 'validation'"):
+        check_split("valid")
+
+
+def test_layout_writes_the_same_spelling() -> None:
+    houses = [(f"house-{k:06d}", f"type{k % 9}") for k in range(40)]
+    split = assign_splits(houses, SplitParams(test_scene_types=3, valid_houses=2), 0)
+    assert set(split.values()) == set(SPLITS)
+
+
+@pytest.mark.parametrize("args", [
+    ["eval", "--agent", "random", "--split", "valid"],
+    ["show", "frames", "--split", "valid"],
+    ["download", "nowhere", "dest", "--split", "valid"],
+    ["export", "llava", "dest", "--split", "valid"],
+])
+def test_every_split_option_refuses_another_spelling(args: list[str], tmp_path: Path) -> None:
+    done = _cli([*args, "--artifacts", str(tmp_path)] if args[0] != "download" else args,
+                tmp_path)
+    _one_line(done, "--split: unknown split 'valid' (did you mean 'validation'?)",
+              "the splits are train, validation, test")
+    assert done.returncode == 2
+
+
+def test_the_tiny_builds_rows_and_files_say_validation(tiny_run) -> None:
+    artifacts = tiny_run.artifacts
+    for path in (artifacts.houses / "houses.parquet", artifacts.episodes / "episodes.parquet",
+                 artifacts.instruct / "samples.parquet",
+                 artifacts.postprocess / "samples.parquet"):
+        values = set(pq.read_table(path, columns=["split"]).column("split").to_pylist())
+        assert values == set(SPLITS), (path, values)
+    for split in SPLITS:
+        records = json.loads((artifacts.instruct / "llava" / f"{split}.json").read_text())
+        assert records and {r["split"] for r in records} == {split}
+    assert tiny_run.metrics["instruct"]["samples_per_split"].keys() == set(SPLITS)
