@@ -45,8 +45,7 @@ stages:
           persist: true
       - artifacts/descriptions/rejected.parquet:
           persist: true
-    metrics:
-      - artifacts/descriptions/metrics.json:
+      - artifacts/descriptions/metrics.json:  # every number of the stage (not a DVC metric)
           persist: true
 
   assets:
@@ -80,8 +79,7 @@ stages:
           persist: true
       - artifacts/assets/sources.json:
           persist: true
-    metrics:
-      - artifacts/assets/metrics.json:
+      - artifacts/assets/metrics.json:  # every number of the stage (not a DVC metric)
           persist: true
 
   layout:
@@ -91,6 +89,7 @@ stages:
       - stages/common.py
       - pipeline/config.py
       - pipeline/memo.py
+      - pipeline/headline.py
       - pipeline/seeding.py
       - pipeline/parquet.py
       - pipeline/io.py
@@ -150,8 +149,10 @@ stages:
           persist: true
       - artifacts/houses/pictures:
           persist: true
-    metrics:
-      - artifacts/houses/metrics.json:
+      - artifacts/houses/metrics.json:  # every number of the stage (not a DVC metric)
+          persist: true
+    metrics:  # the few numbers `dvc exp show` and `dvc metrics diff` show (pipeline/headline.py)
+      - artifacts/houses/headline.json:
           persist: true
 
   grid:
@@ -211,8 +212,7 @@ stages:
           persist: true
       - artifacts/grid/pictures:
           persist: true
-    metrics:
-      - artifacts/grid/metrics.json:
+      - artifacts/grid/metrics.json:  # every number of the stage (not a DVC metric)
           persist: true
 
   episodes:
@@ -222,6 +222,7 @@ stages:
       - stages/common.py
       - pipeline/config.py
       - pipeline/memo.py
+      - pipeline/headline.py
       - pipeline/seeding.py
       - pipeline/parquet.py
       - pipeline/io.py
@@ -272,8 +273,10 @@ stages:
           persist: true
       - artifacts/episodes/pictures:
           persist: true
-    metrics:
-      - artifacts/episodes/metrics.json:
+      - artifacts/episodes/metrics.json:  # every number of the stage (not a DVC metric)
+          persist: true
+    metrics:  # the few numbers `dvc exp show` and `dvc metrics diff` show (pipeline/headline.py)
+      - artifacts/episodes/headline.json:
           persist: true
 
   instruct:
@@ -311,8 +314,7 @@ stages:
           persist: true
       - artifacts/instruct/llava:  # train.json, validation.json, test.json (LLaVA format)
           persist: true
-    metrics:
-      - artifacts/instruct/metrics.json:
+      - artifacts/instruct/metrics.json:  # every number of the stage (not a DVC metric)
           persist: true
 
   postprocess:
@@ -326,6 +328,7 @@ stages:
       - pipeline/io.py
       - schemas/base.py
       - pipeline/postprocess.py
+      - pipeline/headline.py
       - prompts/paper.yaml
       - pipeline/paper.py
       - pipeline/paths.py
@@ -343,8 +346,10 @@ stages:
           persist: true
       - artifacts/postprocess/rejected.parquet:
           persist: true
-    metrics:
-      - artifacts/postprocess/metrics.json:
+      - artifacts/postprocess/metrics.json:  # every number of the stage (not a DVC metric)
+          persist: true
+    metrics:  # the few numbers `dvc exp show` and `dvc metrics diff` show (pipeline/headline.py)
+      - artifacts/postprocess/headline.json:
           persist: true
 
   eval:
@@ -354,6 +359,7 @@ stages:
       - stages/common.py
       - pipeline/config.py
       - pipeline/memo.py
+      - pipeline/headline.py
       - pipeline/seeding.py
       - pipeline/parquet.py
       - pipeline/io.py
@@ -421,11 +427,24 @@ stages:
           persist: true
       - artifacts/eval/random/episodes.parquet:
           persist: true
-    metrics:
-      - artifacts/eval/oracle/metrics.json:
+      - artifacts/eval/oracle/metrics.json:  # SR, SPL, SEL per split and category
           persist: true
       - artifacts/eval/random/metrics.json:
           persist: true
+    metrics:  # sr_random on test (pipeline/headline.py)
+      - artifacts/eval/headline.json:
+          persist: true
+    # Beside the paper's Random row. The PNG renders in `dvc plots show` with no network; the
+    # JSON is drawn by vega, whose scripts `dvc plots show` loads from a CDN.
+    plots:
+      - artifacts/eval/plots/sr.png:
+          persist: true
+      - artifacts/eval/plots/sr.json:
+          persist: true
+          x: pct
+          y: label
+          template: bar_horizontal
+          title: SR, SPL and SEL per split (%), beside the paper's Random row
 
   publish:
     cmd: python -m stages.publish
@@ -507,10 +526,9 @@ stages:
     outs:
       - artifacts/publish:
           persist: true
-    # Outside artifacts/publish: that directory is one output, and a metric or plot file cannot
-    # sit inside another output.
-    metrics:
-      - artifacts/publish_metrics.json:
+      # Outside artifacts/publish: that directory is one output, and a metric or plot file
+      # cannot sit inside another output.
+      - artifacts/publish_metrics.json:  # every number of the stage (not a DVC metric)
           persist: true
     plots:
       - artifacts/publish_plots/actions.json:
@@ -537,3 +555,12 @@ stages:
           y: path_length_m
           template: bar_horizontal
           title: Shortest-path length (m)
+
+# The card's pictures of the same data (artifacts/publish/images/, inside publish's output), for
+# `dvc plots show` with no network: an image plot is an <img>, the vega plots above need their
+# scripts from a CDN.
+plots:
+  - artifacts/publish/images/plot-actions.png
+  - artifacts/publish/images/plot-scene-types.png
+  - artifacts/publish/images/plot-target-types.png
+  - artifacts/publish/images/plot-path-length.png

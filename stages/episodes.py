@@ -23,6 +23,7 @@ from pipeline.episodes import (
     house_episodes_from_rows,
 )
 from pipeline.grid import ReachableGrid
+from pipeline.headline import write_stage_headline
 from pipeline.io import atomic_dir
 from pipeline.parquet import (
     IMAGE_ROWS_PER_GROUP,
@@ -133,6 +134,7 @@ def run(params: Params, artifacts: Artifacts) -> dict:
         raise StageError(str(exc)) from None
     metrics = accumulator.metrics()
     metrics = write_metrics(out / "metrics.json", metrics)
+    write_stage_headline("episodes", out, metrics)
     checkpoint.finish()
     return metrics
 

@@ -14,6 +14,7 @@ from pathlib import Path
 
 from pipeline.checkpoint import Checkpoint
 from pipeline.config import LayoutParams, Params
+from pipeline.headline import write_stage_headline
 from pipeline.io import atomic_dir
 from pipeline.layout.body import Body
 from pipeline.layout.catalogue import CatalogueError, load_catalogue
@@ -138,6 +139,7 @@ def run(params: Params, artifacts: Artifacts) -> dict:
     metrics["spare_descriptions_used"] = n_spares_used
     metrics["spare_descriptions_left"] = len(spares)
     metrics = write_metrics(out / "metrics.json", metrics)
+    write_stage_headline("layout", out, metrics)
     checkpoint.finish()
     return metrics
 

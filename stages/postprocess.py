@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from pipeline.config import Params
+from pipeline.headline import write_stage_headline
 from pipeline.paper import action_share_pct
 from pipeline.parquet import RecordWriter, count_rows, iter_records
 from pipeline.paths import Artifacts
@@ -38,6 +39,7 @@ def run(params: Params, artifacts: Artifacts) -> dict:
                             "after": action_share_pct("after")},
     }
     metrics = write_metrics(out_dir / "metrics.json", metrics)
+    write_stage_headline("postprocess", out_dir, metrics)
     return metrics
 
 

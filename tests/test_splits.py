@@ -57,3 +57,25 @@ def test_the_tiny_builds_rows_and_files_say_validation(tiny_run) -> None:
         records = json.loads((artifacts.instruct / "llava" / f"{split}.json").read_text())
         assert records and {r["split"] for r in records} == {split}
     assert tiny_run.metrics["instruct"]["samples_per_split"].keys() == set(SPLITS)
+
+
+def test_export_llava_keeps_the_splits_apart(tiny_run, tmp_path: Path) -> None:
+    """`divscene export llava` as a user runs it: one file per split, no house in two, every
+    record naming its split and every frame it names written."""
+    root = tiny_run.artifacts.root
+    done = _cli(["export", "llava", str(tmp_path / "all"), "--artifacts", str(root)], tmp_path)
+    assert done.returncode == 0, done.stderr
+    houses = {}
+    for split in SPLITS:
+        records = json.loads((tmp_path / "all" / f"{split}.json").read_text())
+        assert records and all(r["split"] == split for r in records)
+        assert all((tmp_path / "all" / p).is_file() for r in records for p in r["image"])
+        houses[split] = {r["id"].rsplit("-ep", 1)[0] for r in records}
+        assert f"{split}.json: {len(records)} samples" in done.stdout
+    assert not houses["train"] & (houses["validation"] | houses["test"])
+    assert not houses["validation"] & houses["test"]
+    assert not (tmp_path / "all" / "llava.json").exists()
+    done = _cli(["export", "llava", str(tmp_path / "test"), "--artifacts", str(root),
+                 "--split", "test"], tmp_path)
+    assert done.returncode == 0, done.stderr
+    assert sorted(p.name for p in (tmp_path / "test").glob("*.json")) == ["test.json"]
