@@ -149,7 +149,9 @@ publish:
   shard_size_mb: 256
   image_rows_per_group: 100
   rows_per_group: 10000
-  license: mit      # the dataset card's licence (a Hub licence identifier)
+  license: mit      # of what the pipeline generates and of its code (LICENSE); the card adds
+                    # the licences of the library models and textures the frames show
+  project_url: null # this project's home page, linked from the card (null: named, no link)
 
 eval:
   max_steps: 200            # decisions per episode, Done included (the paper: 200)

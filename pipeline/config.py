@@ -272,7 +272,11 @@ class PublishParams(Section):
     shard_size_mb: float = Field(256.0, gt=0.0, le=100_000)
     image_rows_per_group: int = Field(100, ge=1, le=100_000)
     rows_per_group: int = Field(10_000, ge=1, le=10_000_000)
-    license: str = Field("mit", pattern=r"^[a-z0-9][a-z0-9.\-]*$")  # a Hub licence identifier
+    # the licence of what the pipeline generates and of its code (a Hub licence identifier);
+    # the card lists it with the licences of the library models and textures the frames show
+    license: str = Field("mit", pattern=r"^[a-z0-9][a-z0-9.\-]*$")
+    # this project's home page, linked from the card; None: the card names it without a link
+    project_url: str | None = Field(None, pattern=r"^https?://[^\s@]+$")
 
 
 def _eval_llm() -> LLMParams:

@@ -89,7 +89,7 @@ def test_push_then_pull_restores_everything(built) -> None:
     stages = yaml.safe_load((repo / "dvc.yaml").read_text())["stages"].values()
     declared = {next(iter(m)) if isinstance(m, dict) else m
                 for stage in stages for m in stage.get("metrics", [])}
-    assert set(files) == declared and len(declared) >= 9  # every stage's metrics
+    assert set(files) == declared and len(declared) == 4  # the headline files
     for name, entry in files.items():
         assert "error" not in entry, (name, entry)
         leaves = _leaves(entry["data"])

@@ -267,7 +267,7 @@ def test_card_front_matter_and_body(published: Artifacts) -> None:
     split_rows = {s["name"]: s["num_examples"] for s in infos["episodes"]["splits"]}
     assert split_rows == {"train": 4, "validation": 1, "test": 1} == {
         "train": sum(e.split == "train" for e in episodes), "validation": 1, "test": 1}
-    assert header["license"] == "mit"
+    assert header["license"] == ["mit"]  # procedural houses: the project's own only
     body = text.split("---\n", 2)[2]
     for paper_number in ["2.35", "30.15", "111.42", "32.17", "77.94", "6.89", "49.32", "19.24"]:
         assert paper_number in body
@@ -294,7 +294,7 @@ def test_plot_data_for_dvc(published: Artifacts) -> None:
     share = 100 * sum(s.action == "MoveAhead" for s in full) / len(full)
     ours = [r for r in actions if r["series"] == "before (this run)" and r["action"] == "MoveAhead"]
     assert ours[0]["share_pct"] == round(share, 2)
-    paper = [r for r in actions if r["series"] == "after (paper)" and r["action"] == "Done"]
+    paper = [r for r in actions if r["series"] == "after, train (paper)" and r["action"] == "Done"]
     assert paper[0]["share_pct"] == 19.24
     scenes = json.loads((plots / "scene_types.json").read_text())
     assert {r["category"] for r in scenes} == {"working place", "store", "home", "leisure"}
@@ -501,3 +501,22 @@ def test_duckdb_sql_reads_the_same_rows(published: Artifacts) -> None:
     ((n_valid,),) = duckdb.sql(f"SELECT count(*) FROM read_parquet('{steps_glob}') "
                                "WHERE split = 'validation'").fetchall()
     assert n_valid == 5
+
+
+def test_the_cards_after_column_is_train_only_like_the_papers(published: Artifacts) -> None:
+    """The paper's after-post-processing shares (MoveAhead 49.32%) count the train split only;
+    the card's and the plot's after-column count the same split."""
+    kept = read_records(published.postprocess / "samples.parquet", Sample)
+    train = [s for s in kept if s.split == "train"]
+    share = round(100 * sum(s.action == "MoveAhead" for s in train) / len(train), 2)
+    every = round(100 * sum(s.action == "MoveAhead" for s in kept) / len(kept), 2)
+    assert share != every  # the evaluation splits keep every MoveAhead
+    card = (published.publish / "README.md").read_text()
+    row = next(line for line in card.splitlines() if line.startswith("| MoveAhead |"))
+    cells = [c.strip() for c in row.strip("|").split("|")]
+    assert cells[4:] == [f"{len([s for s in train if s.action == 'MoveAhead']):,}",
+                         f"{share:.2f}", "49.32"], row
+    plot = json.loads((published.root / "publish_plots" / "actions.json").read_text())
+    ours = [r for r in plot if r["series"] == "after, train (this run)"
+            and r["action"] == "MoveAhead"]
+    assert ours[0]["share_pct"] == share

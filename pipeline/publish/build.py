@@ -18,16 +18,17 @@ from typing import Any
 
 from PIL import Image
 
-from pipeline.assets.library import card_credits, source_checksums
+from pipeline.assets.library import source_checksums
 from pipeline.config import Params
 from pipeline.frames import StepFrames
 from pipeline.io import fresh_temp_dir, replace_dir, write_json
 from pipeline.local_backend import resolve_workers
-from pipeline.parquet import iter_records, shard_paths
+from pipeline.parquet import shard_paths
 from pipeline.paths import Artifacts
 from pipeline.pictures.house import draw_top_down
 from pipeline.progress import track
 from pipeline.publish.card import card_data, pictures_section, render_card
+from pipeline.publish.licences import licence_ids, licence_section, model_uses, used_textures
 from pipeline.publish.manifest import (
     MANIFEST_NAME,
     Manifest,
@@ -40,7 +41,7 @@ from pipeline.publish.manifest import (
 from pipeline.publish.plots import write_plots
 from pipeline.publish.shards import CONFIGS, ConfigResult, ConfigSpec, write_config
 from pipeline.publish.stats import RunStats, action_rows
-from schemas.house import House, HouseRow
+from schemas.house import House
 
 METRICS_NAME = "publish_metrics.json"
 # a file to write each config's CPU seconds to (make bench's projection runs the configs side by
@@ -157,16 +158,20 @@ def _metrics(results: list[ConfigResult], manifest: Manifest, stats: RunStats) -
     }
 
 
-def _model_credits(params: Params, artifacts: Artifacts) -> str:
-    """Credits for the library models the published houses draw (and the textures)."""
-    used: set[str] = set()
-    for row in iter_records(artifacts.houses / "houses.parquet", HouseRow):
-        house = row.house()
-        for item in (*house.objects, *house.doors, *house.windows):
-            if item.asset_id:
-                used.add(item.asset_id)
+def _licences(params: Params, artifacts: Artifacts) -> tuple[list[str], str]:
+    """The card's `license` list and licence text: the project's own licence and that of every
+    library model (credited one by one) and texture the published houses and frames show."""
+    uses = model_uses(artifacts.houses / "houses.parquet", artifacts.assets)
     textured = params.sim.renderer == "raster" and params.sim.shading == "textured"
-    return card_credits(artifacts.assets, used, textured and bool(params.sim.textures_dir))
+    textures = used_textures(artifacts.assets, textured and bool(params.sim.textures_dir))
+    own = params.publish.license
+    return licence_ids(own, uses, textures), licence_section(own, _project(params), uses,
+                                                             textures)
+
+
+def _project(params: Params) -> str:
+    url = params.publish.project_url
+    return f"[divscene]({url})" if url else "divscene"
 
 
 def _config(spec: ConfigSpec, params: Params, artifacts: Artifacts, root: Path,
@@ -243,12 +248,13 @@ def _build(params: Params, artifacts: Artifacts, root: Path, plots_dir: Path,
                                    for shards in r.shards.values() for s in shards)
                   for r in results}
     digest = params_hash(params)
+    licence_list, licence_text = _licences(params, artifacts)
     card = render_card(
         results=results, stats=stats, file_sizes=file_sizes, hashed=hashed_params(params),
-        params_digest=digest, version=version, license_id=params.publish.license,
+        params_digest=digest, version=version, license_id=licence_list,
         image_rows=params.publish.image_rows_per_group, rows=params.publish.rows_per_group,
         plots=plots, pictures=pictures, artifacts_root=artifacts.root,
-        model_credits=_model_credits(params, artifacts),
+        licence_text=licence_text, project=_project(params),
     )
     (root / "README.md").write_text(card)
     (root / ".gitattributes").write_text(GITATTRIBUTES)

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+from collections import Counter
 from collections.abc import Iterator
 from pathlib import Path
 from string import Template
@@ -14,6 +15,7 @@ from pipeline.paper import card_numbers
 from pipeline.publish.features import yaml_features
 from pipeline.publish.shards import DEFAULT_CONFIG, SPLIT_ORDER, ConfigResult
 from pipeline.publish.stats import RunStats, action_rows
+from schemas.vocab import TRAIN
 
 TEMPLATES = Path(__file__).parent / "templates"
 NA = "n/a"
@@ -49,8 +51,8 @@ def _size_category(n: int) -> str:
     return "10M<n<100M" if n < 100_000_000 else "n>1T"
 
 
-def front_matter(results: list[ConfigResult], file_sizes: dict[str, int], license_id: str,
-                 data: dict[str, Any]) -> dict[str, Any]:
+def front_matter(results: list[ConfigResult], file_sizes: dict[str, int],
+                 license_id: str | list[str], data: dict[str, Any]) -> dict[str, Any]:
     """The YAML header: configs with their data files, and dataset_info per config."""
     configs, infos = [], []
     for r in results:
@@ -167,8 +169,11 @@ def _episodes_table(stats: RunStats) -> str:
 
 
 def _actions_table(stats: RunStats, paper: dict[str, Any]) -> str:
+    """Before post-processing over every split; after it, the train split only, as the paper's
+    after-column is (only train is downsampled; validation and test keep every MoveAhead)."""
     before = {a: (n, p) for a, n, p in action_rows(stats.samples["sft_full"].actions)}
-    after = {a: (n, p) for a, n, p in action_rows(stats.samples["sft"].actions)}
+    after = {a: (n, p) for a, n, p in
+             action_rows(stats.samples["sft"].actions_per_split.get(TRAIN, Counter()))}
     lines = []
     for action in dict.fromkeys([*before, *after]):
         nb, pb = before.get(action, (0, 0.0))
@@ -220,9 +225,10 @@ def pictures_section(frames: list[tuple[int, str]], episode_id: str | None,
 
 
 def render_card(*, results: list[ConfigResult], stats: RunStats, file_sizes: dict[str, int],
-                hashed: dict[str, Any], params_digest: str, version: str, license_id: str,
-                image_rows: int, rows: int, plots: dict[str, str], pictures: str,
-                artifacts_root: Path, model_credits: str = "") -> str:
+                hashed: dict[str, Any], params_digest: str, version: str,
+                license_id: str | list[str], image_rows: int, rows: int, plots: dict[str, str],
+                pictures: str, artifacts_root: Path, licence_text: str = "",
+                project: str = "divscene") -> str:
     data = card_data()
     paper = data["paper"]
     header = yaml.safe_dump(front_matter(results, file_sizes, license_id, data), sort_keys=False,
@@ -256,8 +262,8 @@ def render_card(*, results: list[ConfigResult], stats: RunStats, file_sizes: dic
         plot_path_length=plots["path_length"],
         stage_metrics=stage_metrics_section(artifacts_root, data["stage_metrics"]),
         pictures=pictures,
-        license=license_id,
-        model_credits=model_credits,
+        licence_section=licence_text,
+        project=project,
         citation=(TEMPLATES / "citation.bib").read_text(),
     )
     return f"---\n{header}---\n\n{body}"

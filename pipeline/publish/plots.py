@@ -18,6 +18,7 @@ from pipeline.publish.stats import (
     top_scene_types,
     top_targets,
 )
+from schemas.vocab import TRAIN
 
 PALETTE = ["#4C72B0", "#DD8452", "#55A868", "#C44E52", "#8172B3", "#937860", "#DA8BC3",
            "#8C8C8C", "#CCB974", "#64B5CD"]
@@ -136,13 +137,14 @@ def write_plots(stats: RunStats, images_dir: Path, data_dir: Path,
     files["target_types"] = "plot-target-types.png"
 
     before = {a: p for a, _, p in action_rows(stats.samples["sft_full"].actions)}
-    after = {a: p for a, _, p in action_rows(stats.samples["sft"].actions)}
+    # after post-processing: the train split, as the paper's (only train is downsampled)
+    after = {a: p for a, _, p in action_rows(stats.samples["sft"].actions_per_split[TRAIN])}
     actions = list(dict.fromkeys([*before, *after]))
     series = {
         "before (this run)": [before.get(a, 0.0) for a in actions],
         "before (paper)": [paper_actions["before"].get(a, 0.0) for a in actions],
-        "after (this run)": [after.get(a, 0.0) for a in actions],
-        "after (paper)": [paper_actions["after"].get(a, 0.0) for a in actions],
+        "after, train (this run)": [after.get(a, 0.0) for a in actions],
+        "after, train (paper)": [paper_actions["after"].get(a, 0.0) for a in actions],
     }
     vertical_bars(actions, series, "Action distribution before and after post-processing",
                   "% of samples", images_dir / "plot-actions.png")
