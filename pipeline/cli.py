@@ -20,8 +20,10 @@ app = typer.Typer(help="Build, inspect and fetch DivScene-style navigation datas
 show_app = typer.Typer(help="Write pictures of houses, grids and episodes.", no_args_is_help=True)
 app.add_typer(show_app, name="show")
 
+# Every DVC stage, in dvc.yaml's order (tests/test_cli_docs.py holds them equal).
 STAGES = [
-    "describe", "layout", "grid", "episodes", "instruct", "postprocess", "publish", "eval",
+    "check", "describe", "assets", "layout", "grid", "episodes", "instruct", "postprocess",
+    "eval", "publish",
 ]
 ArtifactsOpt = typer.Option(Path("artifacts"), "--artifacts", help="The artifacts root.")
 OutOpt = typer.Option(Path("pictures"), "--out", "-o", help="Where to write the pictures.")

@@ -59,6 +59,18 @@ def episode_map(house: House, grid: ReachableGrid, episode: Episode) -> np.ndarr
     return np.asarray(picture.convert("RGB"))
 
 
+def actions_text(n_actions: int) -> str:
+    """How every picture counts actions: the final Done included, as `Episode.n_actions` and
+    `EvalEpisode.actions` do (SEL's counts leave it out; the pictures say what was done)."""
+    return f"{n_actions} actions (Done counted)"
+
+
+def episode_title(episode: Episode) -> str:
+    return (f"{episode.episode_id}  |  find: {episode.target_type}  |  "
+            f"{actions_text(episode.n_actions)}, {episode.shortest_path_length_m:g} m  |  "
+            "start blue, goal magenta, target red")
+
+
 def frames_strip(steps: Sequence[Step], columns: int = THUMB_COLUMNS) -> np.ndarray:
     """The episode's frames as thumbnails in rows, each captioned with its step and action."""
     rows = max(1, -(-len(steps) // columns))
@@ -91,9 +103,7 @@ def episode_picture(house: House, grid: ReachableGrid, episode: Episode,
                                  title_h + max(left.height, right.height)), (255, 255, 255))
     sheet.paste(left, (0, title_h))
     sheet.paste(right, (left.width + 20, title_h))
-    title = (f"{episode.episode_id}  |  find: {episode.target_type}  |  {episode.n_actions} "
-             f"actions, {episode.shortest_path_length_m:g} m  |  start blue, goal magenta, "
-             f"target red")
+    title = episode_title(episode)
     ImageDraw.Draw(sheet).text((10, 6), title, fill=(0, 0, 0),
                                font=ImageFont.load_default(size=16))
     return np.asarray(sheet)

@@ -10,6 +10,7 @@ import numpy as np
 from PIL import Image, ImageDraw, ImageFont
 
 from pipeline.grid import ReachableGrid
+from pipeline.pictures.episode import actions_text
 from pipeline.pictures.grid import grid_picture
 from pipeline.pictures.projection import plan_canvas
 from pipeline.sim.coords import heading_xz
@@ -73,6 +74,17 @@ def path_panel(base: Image.Image, to_px: Callable, cell_px: float,
     return panel
 
 
+def eval_captions(episode: Episode, result: EvalEpisode) -> tuple[str, str]:
+    """The two panels' captions, counting actions as `show episode` does (Done counted)."""
+    verdict = "success" if result.success else "failure"
+    return (f"{episode.episode_id}: find the {episode.target_type}\nshortest path: "
+            f"{actions_text(episode.n_actions)}, {episode.shortest_path_length_m:.2f} m",
+            f"{result.agent}: {verdict} ({result.end_reason}), SPL {result.spl:.2f}, SEL "
+            f"{result.sel:.2f}\n{actions_text(len(result.actions))}, "
+            f"{result.agent_path_m:.2f} m, {result.n_failed_moves} blocked, "
+            f"{result.n_unparsable} unparsable, {result.final_distance_m:.2f} m from the target")
+
+
 def eval_picture(house: House, grid: ReachableGrid, episode: Episode, result: EvalEpisode
                  ) -> np.ndarray:
     """Two panels on the grid picture: the shortest path (left) and the agent's (right)."""
@@ -83,19 +95,11 @@ def eval_picture(house: House, grid: ReachableGrid, episode: Episode, result: Ev
     shortest = [grid.position_of(c.i, c.j) for c in episode.path]
     agent = [(p.x, p.z) for p in result.trajectory]
     target = (episode.target_position.x, episode.target_position.z)
-    gt = path_panel(
-        base, to_px, cell_px, shortest, episode.start, episode.goal, target, SHORTEST_RGB,
-        f"{episode.episode_id}: find the {episode.target_type}\nshortest path: "
-        f"{result.gt_actions} actions, {episode.shortest_path_length_m:.2f} m",
-    )
-    verdict = "success" if result.success else "failure"
-    mine = path_panel(
-        base, to_px, cell_px, agent, result.trajectory[0], result.final_pose, target, AGENT_RGB,
-        f"{result.agent}: {verdict} ({result.end_reason}), SPL {result.spl:.2f}, SEL "
-        f"{result.sel:.2f}\n{result.agent_actions} actions, {result.agent_path_m:.2f} m, "
-        f"{result.n_failed_moves} blocked, {result.n_unparsable} unparsable, "
-        f"{result.final_distance_m:.2f} m from the target",
-    )
+    shortest_caption, agent_caption = eval_captions(episode, result)
+    gt = path_panel(base, to_px, cell_px, shortest, episode.start, episode.goal, target,
+                    SHORTEST_RGB, shortest_caption)
+    mine = path_panel(base, to_px, cell_px, agent, result.trajectory[0], result.final_pose,
+                      target, AGENT_RGB, agent_caption)
     out = Image.new("RGB", (gt.width + GAP_PX + mine.width, gt.height), (255, 255, 255))
     out.paste(gt, (0, 0))
     out.paste(mine, (gt.width + GAP_PX, 0))

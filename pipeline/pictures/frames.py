@@ -13,15 +13,16 @@ from pathlib import Path
 
 import cv2
 import numpy as np
-import pyarrow.parquet as pq
 from PIL import Image, ImageDraw, ImageFont
 
 from pipeline.config import SimParams
 from pipeline.parquet import RecordFileError, check_schema, iter_records, shard_paths
 from pipeline.paths import Artifacts
 from pipeline.pictures.show import load_house
+from pipeline.progress import track
 from pipeline.sim import Camera, World
 from schemas.episode import Episode, Step
+from schemas.vocab import DONE
 
 OUTLINE_RGB = (255, 0, 255)
 CAPTION_PX = 34
@@ -38,13 +39,21 @@ def pick_episodes(episodes: list[Episode], n: int, split: str | None) -> list[Ep
 
 
 def done_steps(artifacts: Artifacts, episode_ids: set[str]) -> dict[str, Step]:
-    """The Done step of each episode, read shard by shard."""
+    """The Done step of each episode, streamed: a shard's ids and actions first (no frames),
+    then only the row groups that hold a wanted Done step, one at a time, so memory holds one
+    row group of frames and the steps kept, whatever the size of the shards."""
     out = {}
     for shard in shard_paths(artifacts.episodes / "steps"):
-        check_schema(shard, Step)
-        table = pq.read_table(shard, filters=[("action", "=", "Done")])
-        for row in table.to_pylist():
-            if row["episode_id"] in episode_ids:
+        pf = check_schema(shard, Step)
+        for group in range(pf.metadata.num_row_groups):
+            keys = pf.read_row_group(group, columns=["episode_id", "action"]).to_pydict()
+            rows = [k for k, (episode, action) in enumerate(zip(keys["episode_id"],
+                                                                keys["action"], strict=True))
+                    if action == DONE and episode in episode_ids]
+            if not rows:
+                continue
+            table = pf.read_row_group(group).take(rows)
+            for row in table.to_pylist():
                 out[row["episode_id"]] = Step.model_validate(row)
     missing = sorted(episode_ids - set(out))
     if missing:
@@ -79,7 +88,7 @@ def outlined_frames(episodes: list[Episode], steps: dict[str, Step], artifacts: 
     for episode in episodes:
         by_house[episode.house_id].append(episode)
     drawn = {}
-    for house_id, group in sorted(by_house.items()):
+    for house_id, group in track(sorted(by_house.items()), "show frames: houses"):
         house = load_house(house_id, artifacts)
         with World(house, sim, assets=artifacts.run_assets(sim)) as world:
             camera = Camera(world)

@@ -42,26 +42,33 @@ class _Labels:
     boxes: list[tuple[float, float, float, float]] = field(default_factory=list)
     legend: list[str] = field(default_factory=list)
     numbers: dict[str, int] = field(default_factory=dict)
+    texts: list[str] = field(default_factory=list)  # the text of each box, in order
 
     def free(self, box: tuple[float, float, float, float]) -> bool:
         x0, y0, x1, y1 = box
         return all(x1 <= a or x0 >= c or y1 <= b or y0 >= d for a, b, c, d in self.boxes)
 
 
-def draw_top_down(house: House) -> np.ndarray:
-    """An RGB image (H x W x 3, uint8) of the house seen from above."""
+def draw_top_down(house: House, placed: _Labels | None = None) -> np.ndarray:
+    """An RGB image (H x W x 3, uint8) of the house seen from above. Labels are drawn last,
+    over the walls, each in a box no other label overlaps and inside the picture; room names
+    are placed first, then objects' names, larger objects first, else a legend number.
+    `placed` (optional) receives every label's box and text."""
     canvas = plan_canvas(house)
     title = title_lines(house)
     title_font = _font(16)
     width = canvas.width
 
-    labels = _Labels()
+    labels = placed if placed is not None else _Labels()
     layer = Image.new("RGB", (width, canvas.map_bottom + MARGIN_PX), BACKGROUND)
     draw = ImageDraw.Draw(layer)
     _draw_rooms(draw, house, canvas)
-    _draw_objects(draw, house, canvas, labels)
+    objects = _draw_objects(draw, house, canvas)
     _draw_walls(draw, house, canvas)
-    _draw_room_names(draw, house, canvas)
+    _draw_room_names(draw, house, canvas, labels)
+    font = _font(12)
+    for obj in objects:
+        _label(draw, obj, canvas, labels, font)
     legend_h = _legend_height(labels.legend, width)
     image = Image.new("RGB", (width, layer.height + legend_h), BACKGROUND)
     image.paste(layer, (0, 0))
@@ -78,14 +85,29 @@ def _draw_rooms(draw: ImageDraw.ImageDraw, house: House, canvas: PlanCanvas) -> 
         draw.polygon(pts, fill=_rgb255(room.floor_rgb, lighten=0.55), outline=(150, 150, 150))
 
 
-def _draw_room_names(draw: ImageDraw.ImageDraw, house: House, canvas: PlanCanvas) -> None:
+def _draw_room_names(draw: ImageDraw.ImageDraw, house: House, canvas: PlanCanvas,
+                     labels: _Labels) -> None:
     font = _font(20)
     for room in house.rooms:
         poly = room_polygon(room)
         centre = poly.representative_point()
         x, y = canvas.px(centre.x, centre.y)  # shapely y is our z
         text = f"{room.room_type} ({room.id})"
-        _outlined_text(draw, (x, y), text, font, (20, 20, 120), 3)
+        xy, box = _inside(draw, (x, y), text, font, 3, canvas)
+        labels.boxes.append(box)
+        labels.texts.append(text)
+        _outlined_text(draw, xy, text, font, (20, 20, 120), 3)
+
+
+def _inside(draw: ImageDraw.ImageDraw, xy: tuple[float, float], text: str, font,
+            outline: int, canvas: PlanCanvas) -> tuple[tuple[float, float],
+                                                       tuple[float, float, float, float]]:
+    """The centre nearest `xy` that keeps the outlined text inside the map area, and its box."""
+    x0, y0, x1, y1 = draw.textbbox(xy, text, font=font, anchor="mm", stroke_width=outline)
+    dx = max(0.0, MARGIN_PX / 2 - x0) - max(0.0, x1 - (canvas.width - MARGIN_PX / 2))
+    dy = max(0.0, canvas.top - MARGIN_PX / 3 - y0) - max(0.0, y1 - (canvas.map_bottom
+                                                                    + MARGIN_PX / 2))
+    return (xy[0] + dx, xy[1] + dy), (x0 + dx, y0 + dy, x1 + dx, y1 + dy)
 
 
 def _draw_walls(draw: ImageDraw.ImageDraw, house: House, canvas: PlanCanvas) -> None:
@@ -148,10 +170,9 @@ def _object_order(obj: HouseObject) -> int:
     return {"floor": 0, "wall": 1}.get(obj.support, 2)
 
 
-def _draw_objects(
-    draw: ImageDraw.ImageDraw, house: House, canvas: PlanCanvas, labels: _Labels
-) -> None:
-    font = _font(12)
+def _draw_objects(draw: ImageDraw.ImageDraw, house: House, canvas: PlanCanvas
+                  ) -> list[HouseObject]:
+    """Every object's footprint and front; returns them in labelling order (larger first)."""
     objects = sorted(house.objects, key=lambda o: (_object_order(o), o.id))
     for obj in objects:
         pts = [canvas.px(x, z) for x, z in object_footprint(obj).exterior.coords[:-1]]
@@ -159,9 +180,7 @@ def _draw_objects(
         draw.polygon(pts, fill=_rgb255(obj.rgb, lighten=0.15), outline=outline)
         _front_tick(draw, obj, canvas)
     # bigger objects get their labels first
-    by_size = sorted(objects, key=lambda o: (_object_order(o), -o.size.x * o.size.z, o.id))
-    for obj in by_size:
-        _label(draw, obj, canvas, labels, font)
+    return sorted(objects, key=lambda o: (_object_order(o), -o.size.x * o.size.z, o.id))
 
 
 def _front_tick(draw: ImageDraw.ImageDraw, obj: HouseObject, canvas: PlanCanvas) -> None:
@@ -184,14 +203,15 @@ def _label(
     object with neither is left unlabelled (its shape is still drawn)."""
     x, y = canvas.px(obj.position.x, obj.position.z)
     number = labels.numbers.get(obj.name, len(labels.numbers) + 1)
-    for text in (obj.name, str(number)):
-        half = draw.textlength(text, font=font) / 2 + 3
-        cx = min(max(x, half), canvas.width - half)  # keep labels inside the picture
-        box = draw.textbbox((cx, y), text, font=font, anchor="mm")
+    half_h = obj.size.z * canvas.scale / 2  # try the middle, then the top and bottom edges
+    spots = [(x, y), (x, y - half_h), (x, y + half_h)]
+    for text, (sx, sy) in ((t, spot) for t in (obj.name, str(number)) for spot in spots):
+        xy, box = _inside(draw, (sx, sy), text, font, 2, canvas)  # inside the picture
         if not labels.free(box):
             continue
         labels.boxes.append(box)
-        _outlined_text(draw, (cx, y), text, font, (0, 0, 0), 2)
+        labels.texts.append(text)
+        _outlined_text(draw, xy, text, font, (0, 0, 0), 2)
         if text != obj.name and obj.name not in labels.numbers:
             labels.numbers[obj.name] = number
             labels.legend.append(f"{number}: {obj.name}")
@@ -199,14 +219,40 @@ def _label(
 
 
 LEGEND_LINE_PX = 16
-LEGEND_COL_PX = 280
+LEGEND_MIN_COL_PX = 280
+
+
+def _legend_columns(legend: list[str], width: int) -> tuple[int, int, int]:
+    """(columns, rows, column width): columns as wide as the longest line, so none is cut;
+    a line wider than the picture wraps (`_legend_lines`)."""
+    font = _font(12)
+    room = width - 2 * MARGIN_PX
+    col_px = min(room, max([LEGEND_MIN_COL_PX, *(int(font.getlength(t)) + 16 for t in legend)]))
+    cols = max(1, room // col_px)
+    lines = _legend_lines(legend, col_px - 16)
+    return cols, -(-len(lines) // cols), col_px
+
+
+def _legend_lines(legend: list[str], px: int) -> list[str]:
+    font = _font(12)
+    out = []
+    for line in legend:
+        words, current = line.split(), ""
+        for word in words:
+            trial = f"{current} {word}".strip()
+            if current and font.getlength(trial) > px:
+                out.append(current)
+                current = "   " + word
+            else:
+                current = trial
+        out.append(current)
+    return out
 
 
 def _legend_height(legend: list[str], width: int) -> int:
     if not legend:
         return 0
-    cols = max(1, (width - 2 * MARGIN_PX) // LEGEND_COL_PX)
-    rows = -(-len(legend) // cols)
+    _, rows, _ = _legend_columns(legend, width)
     return 30 + rows * LEGEND_LINE_PX + MARGIN_PX
 
 
@@ -214,19 +260,12 @@ def _draw_legend(draw: ImageDraw.ImageDraw, legend: list[str], top: int, width: 
     if not legend:
         return
     font = _font(12)
-    cols = max(1, (width - 2 * MARGIN_PX) // LEGEND_COL_PX)
-    rows = -(-len(legend) // cols)
+    cols, rows, col_px = _legend_columns(legend, width)
     draw.text((MARGIN_PX, top), "objects labelled by number:", fill=(0, 0, 0), font=_font(14))
-    for i, line in enumerate(legend):
+    for i, line in enumerate(_legend_lines(legend, col_px - 16)):
         col, row = divmod(i, rows)
-        xy = (MARGIN_PX + col * LEGEND_COL_PX, top + 24 + row * LEGEND_LINE_PX)
-        draw.text(xy, _fit(line, font, LEGEND_COL_PX - 10), fill=(0, 0, 0), font=font)
-
-
-def _fit(text: str, font: ImageFont.FreeTypeFont, px: int) -> str:
-    while len(text) > 4 and font.getlength(text) > px:
-        text = text[:-2]
-    return text
+        xy = (MARGIN_PX + col * col_px, top + 24 + row * LEGEND_LINE_PX)
+        draw.text(xy, line, fill=(0, 0, 0), font=font)
 
 
 # --- files -----------------------------------------------------------------------------------
