@@ -25,7 +25,7 @@ import shutil
 import sys
 import time
 from collections import deque
-from collections.abc import Callable, Iterable, Iterator
+from collections.abc import Callable, Iterable, Iterator, Sized
 from dataclasses import dataclass
 from importlib import metadata
 from pathlib import Path
@@ -142,6 +142,8 @@ class Checkpoint:
                 if todo:
                     yield todo.popleft()
 
+        if total is None and isinstance(items, Sized):
+            total = len(items)
         if total is not None:
             total = max(0, total - self.finished)
         computed = map_ordered(fn, to_compute(), execution, description, total)

@@ -33,7 +33,9 @@ class _Rate(TextColumn):
 
 
 def track(items: Iterable[T], description: str, total: int | None = None) -> Iterator[T]:
-    """Yield items while showing a bar with counts, rate and time left (stderr)."""
+    """Yield items while showing a bar with counts, rate and time left (stderr). An item counts
+    once it is handed out, so a consumer that takes exactly its n items and closes the
+    generator (Checkpoint.map does) leaves the bar at n/n, not n-1."""
     if total is None and hasattr(items, "__len__"):
         total = len(items)  # type: ignore[arg-type]
     disable = os.environ.get("DIVSCENE_NO_PROGRESS") == "1"
@@ -52,8 +54,8 @@ def track(items: Iterable[T], description: str, total: int | None = None) -> Ite
     with progress:
         task = progress.add_task(description, total=total)
         for item in items:
-            yield item
             progress.advance(task)
+            yield item
 
 
 def numeric_metrics(data: dict) -> dict:

@@ -318,6 +318,16 @@ def _check_results(
             )
 
 
+def _accepted(run: _Run) -> Iterator[int]:
+    """Runs the candidates' steps; yields once per description accepted (the bar's known total
+    is the descriptions wanted; how many candidates that takes is not known ahead)."""
+    seen = 0
+    for _ in run.steps():
+        while seen < len(run.accepted):
+            seen += 1
+            yield seen
+
+
 def generate_descriptions(
     params: Params, backend: LLMBackend, vocab: Vocabulary | None = None
 ) -> DescribeResult:
@@ -325,6 +335,6 @@ def generate_descriptions(
     vocab = vocab or load_vocabulary()
     check_exemplars(vocab, params.describe.n_exemplars)
     run = _Run(params, backend, vocab)
-    for _ in track(run.steps(), "describe: candidates judged", total=None):
+    for _ in track(_accepted(run), "describe: descriptions accepted", total=run.wanted):
         pass
     return DescribeResult(run.accepted, run.rejected, run.metrics())
