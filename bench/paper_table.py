@@ -21,6 +21,9 @@ from schemas.vocab import EVAL_SPLITS, SPLITS
 ACTIONS = ("MoveAhead", "RotateLeft", "RotateRight", "Done")
 README = Path(__file__).resolve().parents[1] / "README.md"
 START, END = "<!-- paper-table:start -->", "<!-- paper-table:end -->"
+# The agents' table, from the same eval metrics, so its numbers are the paper table's.
+AGENTS_START, AGENTS_END = "<!-- agents-table:start -->", "<!-- agents-table:end -->"
+AGENTS = ("oracle", "random")
 # The paper (section 3 and its appendix table of action shares) and the DivScene release's code
 # (sample_data/generate_trajectories.py: starts 5-12 grid steps, at most 20 actions, the agent
 # facing its first step; its released trajectories turn about 1.7 times an episode).
@@ -132,13 +135,38 @@ def table(default: dict, sample: dict | None) -> str:
     return "\n".join(lines)
 
 
-def write_readme(text: str, readme: Path = README) -> None:
+def agents_table(artifacts: Path) -> str:
+    """SR / SPL / SEL (%) of each agent the eval stage ran, per split, the paper's Random row
+    beside ours (prompts/paper.yaml)."""
+    from pipeline.paper import random_agent
+
+    paper = random_agent()
+    lines = ["| agent | " + " | ".join(f"{s} (paper) | {s} (ours, default)" for s in EVAL_SPLITS)
+             + " |", "|---" * (1 + 2 * len(EVAL_SPLITS)) + "|"]
+    for agent in AGENTS:
+        path = artifacts / "eval" / agent / "metrics.json"
+        if not path.exists():
+            continue
+        splits = _read(path)["splits"]
+        cells = []
+        for split in EVAL_SPLITS:
+            mine = splits.get(split)
+            theirs = paper.get(split) if agent == "random" else None
+            cells.append(" / ".join(f"{theirs[k]:g}" for k in ("sr", "spl", "sel"))
+                         if theirs else "")
+            cells.append(" / ".join(f"{mine[k]:g}" for k in ("sr", "spl", "sel"))
+                         + f" ({mine['episodes']} episodes)" if mine else "")
+        lines.append(f"| {agent} | " + " | ".join(cells) + " |")
+    return "\n".join(lines)
+
+
+def write_readme(text: str, readme: Path = README, start: str = START, end: str = END) -> None:
     content = readme.read_text()
-    if START not in content or END not in content:
-        sys.exit(f"paper_table: {readme}: no {START} ... {END} markers")
-    head, rest = content.split(START, 1)
-    _, tail = rest.split(END, 1)
-    readme.write_text(f"{head}{START}\n{text}\n{END}{tail}")
+    if start not in content or end not in content:
+        sys.exit(f"paper_table: {readme}: no {start} ... {end} markers")
+    head, rest = content.split(start, 1)
+    _, tail = rest.split(end, 1)
+    readme.write_text(f"{head}{start}\n{text}\n{end}{tail}")
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -157,10 +185,12 @@ def main(argv: list[str] | None = None) -> int:
         return 0
     sample = json.loads(args.sample.read_text()) if args.sample else None
     text = table(collect(args.artifacts), sample)
+    agents = agents_table(args.artifacts)
     if args.readme:
         write_readme(text)
+        write_readme(agents, start=AGENTS_START, end=AGENTS_END)
     else:
-        print(text)
+        print(f"{text}\n\n{agents}")
     return 0
 
 

@@ -64,7 +64,9 @@ def headline(stage: str, metrics: Mapping[str, Any]) -> dict[str, float]:
     """The stage's headline numbers from its metrics (HEADLINES)."""
     out: dict[str, float] = {}
     for h in HEADLINES[stage]:
-        value = _get(metrics, h.path, stage) * h.scale
+        value = _get(metrics, h.path, stage)
+        if h.scale != 1.0:
+            value = value * h.scale
         out[h.name] = round(value, h.digits) if h.digits is not None else value
     return out
 

@@ -122,8 +122,9 @@ def test_metrics_diff_is_a_few_short_lines(repo) -> None:
     shown = json.loads(dvc(["metrics", "show", "--json"], work, env))
     files = next(iter(shown.values()))["data"]
     assert all(Path(p).name == HEADLINE_NAME for p in files)
-    values = [v for f in files.values() for v in f["data"].values()]
-    assert len(values) == len(NAMES) and all(isinstance(v, int | float) for v in values)
+    values = {k: v for f in files.values() for k, v in f["data"].items()}
+    assert set(values) == set(NAMES) and all(isinstance(v, int | float) for v in values.values())
+    assert all(isinstance(values[k], int) for k in ("houses", "episodes", "targets", "sft"))
     assert EVAL_SPLIT == "test"
 
 

@@ -3,9 +3,19 @@
 from __future__ import annotations
 
 import json
+import re
 from pathlib import Path
 
-from bench.paper_table import END, START, collect, table, write_readme
+from bench.paper_table import (
+    AGENTS_END,
+    AGENTS_START,
+    END,
+    START,
+    agents_table,
+    collect,
+    table,
+    write_readme,
+)
 
 
 def _metrics(root: Path) -> None:
@@ -22,8 +32,8 @@ def _metrics(root: Path) -> None:
     post = {"moveahead_keep": 0.25, "actions_after": {},
             "actions_after_per_split": {"train": {"MoveAhead": {"share_pct": 49.0},
                                                   "Done": {"share_pct": 20.0}}}}
-    random = {"splits": {"validation": {"sr": 12.5, "episodes": 8}, "test": {"sr": 6.25,
-                                                                         "episodes": 16}}}
+    random = {"splits": {"validation": {"sr": 12.5, "spl": 12.0, "sel": 11.5, "episodes": 8},
+                         "test": {"sr": 6.25, "spl": 6.0, "sel": 5.5, "episodes": 16}}}
     for path, data in (("episodes", episodes), ("postprocess", post),
                        ("eval/random", random)):
         (root / path).mkdir(parents=True)
@@ -44,3 +54,27 @@ def test_collect_and_table(tmp_path: Path) -> None:
     readme.write_text(f"before\n{START}\nold\n{END}\nafter\n")
     write_readme(text, readme)
     assert readme.read_text() == f"before\n{START}\n{text}\n{END}\nafter\n"
+
+
+def test_the_agents_table_says_what_the_paper_table_says(tmp_path: Path) -> None:
+    """The random agent's SR appears in both README tables; both come from one metrics file."""
+    _metrics(tmp_path)
+    agents = agents_table(tmp_path)
+    assert "| random | 9.26 / 8.19 / 9.26 | 12.5 / " in agents
+    assert "| 6.79 / 5.77 / 6.79 | 6.25 / " in agents
+    papers = table(collect(tmp_path), None)
+    assert "12.5 / 6.25 (8 / 16)" in papers
+
+
+def test_the_readme_tables_agree_on_the_random_agent() -> None:
+    from pipeline.config import REPO_ROOT
+
+    readme = (REPO_ROOT / "README.md").read_text()
+    paper_rows = readme.split(START)[1].split(END)[0]
+    sr = re.search(r"random agent SR, validation / test \(%; episodes\) \| [^|]+ \| "
+                   r"([\d.]+) / ([\d.]+) \(", paper_rows)
+    agents = readme.split(AGENTS_START)[1].split(AGENTS_END)[0]
+    row = next(line for line in agents.splitlines() if line.startswith("| random |"))
+    cells = [c.strip() for c in row.strip("|").split("|")]
+    assert sr and cells[2].split(" / ")[0] == sr[1] and cells[4].split(" / ")[0] == sr[2], (
+        sr and sr.groups(), cells)

@@ -13,6 +13,7 @@ from pathlib import Path
 
 import cv2
 import numpy as np
+import pyarrow as pa
 from PIL import Image, ImageDraw, ImageFont
 
 from pipeline.config import SimParams
@@ -55,6 +56,8 @@ def done_steps(artifacts: Artifacts, episode_ids: set[str]) -> dict[str, Step]:
             table = pf.read_row_group(group).take(rows)
             for row in table.to_pylist():
                 out[row["episode_id"]] = Step.model_validate(row)
+            del table
+            pa.default_memory_pool().release_unused()  # the group's decoding buffers
     missing = sorted(episode_ids - set(out))
     if missing:
         raise RecordFileError(f"{artifacts.episodes / 'steps'}: no Done step for {missing[:3]}")
