@@ -84,7 +84,7 @@ def test_every_licence_shown_is_listed_and_every_cc_by_model_credited(tmp_path: 
         rows["Oak chair"]
     assert "decimated" not in rows["Bed 140x190"] and "recoloured" not in rows["Bed 140x190"]
     text = licence_section("mit", "divscene", uses, [])
-    for needle in ("`mit`", "`cc-by-3.0`", "`cc0-1.0`", "`gpl`", "GNU GPL or CC-BY 3.0",
+    for needle in ("`mit`", "`cc-by-3.0`", "`cc0-1.0`", "`gpl`", "GNU GPL / CC-BY 3.0",
                    "BlendSwap-CC-0**: 1 models", "Credits: 3 models"):
         assert needle in text, needle
     assert "Unused table" not in text

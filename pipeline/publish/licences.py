@@ -82,7 +82,7 @@ def changes(use: ModelUse) -> str:
     """What was done to a model before it reached the frames, as CC-BY asks to indicate."""
     r = use.record
     done = ["converted to glTF, materials baked into one texture atlas",
-            "scaled to each object's box"]
+            "scaled to each object's (or opening's) box"]
     if r.triangles < r.source_triangles:
         done.append(f"decimated from {r.source_triangles:,} to {r.triangles:,} triangles")
     if r.glass_triangles:
@@ -140,13 +140,14 @@ def licence_section(own: str, project: str, uses: list[ModelUse],
     if textures:
         t = textures[0]
         creators = ", ".join(sorted({x.creator for x in textures if x.creator})) or "-"
-        parts.append(f"- **Floor, wall and ground textures**: {len(textures)} from {t.library} "
-                     f"by {creators}, recoloured to each room's stated colour and tiled; "
-                     f"the library says: \"{_cell(t.licence_text)}\".")
+        parts.append(f"- **Floor, wall and ground textures**: from {t.library}'s catalogue of "
+                     f"{len(textures)}, by {creators}, recoloured to each room's stated colour "
+                     f"and tiled; the library says: \"{_cell(t.licence_text)}\".")
     if any(GPL_MARK in r.licence_text for r in [*(u.record for u in uses), *textures]):
         parts.append("- Sweet Home 3D's default catalogue and textures come with the "
-                     "`sweethome3d` package, which offers them under the GNU GPL or CC-BY 3.0; "
-                     "they are credited here as CC-BY 3.0 asks, and `gpl` is listed for them.")
+                     "`sweethome3d` package (a GNU GPL program), whose catalogue gives their "
+                     "licence as \"GNU GPL / CC-BY 3.0\": they are credited here as CC-BY 3.0 "
+                     "asks, and `gpl` is listed for them too.")
     table = attribution_table(uses)
     if table:
         n = table.count("\n") - 2
