@@ -65,6 +65,8 @@ def run(params: Params, artifacts: Artifacts) -> dict:
                     splits[sample.split] += 1
     except InstructError as exc:
         raise StageError(str(exc)) from None
+    # the one-file export of earlier builds held every split: gone, so nobody trains on it
+    (out_dir / "llava.json").unlink(missing_ok=True)
     metrics = {
         "episodes": n_episodes,
         "samples": sum(actions.values()),

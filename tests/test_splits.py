@@ -79,3 +79,20 @@ def test_export_llava_keeps_the_splits_apart(tiny_run, tmp_path: Path) -> None:
                  "--split", "test"], tmp_path)
     assert done.returncode == 0, done.stderr
     assert sorted(p.name for p in (tmp_path / "test").glob("*.json")) == ["test.json"]
+
+
+def test_instruct_removes_the_one_file_llava_export_of_earlier_builds(tiny_run, tmp_path) -> None:
+    import shutil
+
+    import stages.instruct
+    from pipeline.paths import Artifacts
+
+    root = tmp_path / "artifacts"
+    for sub in ("episodes", "grid"):
+        shutil.copytree(tiny_run.artifacts.root / sub, root / sub)
+    (root / "instruct").mkdir()
+    (root / "instruct" / "llava.json").write_text("[]")  # every split in one file, as before
+    stages.instruct.run(tiny_run.params, Artifacts(root))
+    assert not (root / "instruct" / "llava.json").exists()
+    assert sorted(p.name for p in (root / "instruct" / "llava").iterdir()) == [
+        "test.json", "train.json", "validation.json"]
