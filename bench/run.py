@@ -377,7 +377,7 @@ def _notes(result: dict) -> list[str]:
     load = result["load_average"]
     notes = [
         f"Full scale (params-full.yaml): {counts['houses']:,} houses "
-        f"({counts['train_houses']:,} train, {counts['eval_houses']} valid/test), "
+        f"({counts['train_houses']:,} train, {counts['eval_houses']} validation/test), "
         f"{counts['episodes']:,} episodes, about {counts['frames']:,} frames "
         f"({counts['frames_per_episode']} per episode in the sample; the paper: about "
         f"{counts['paper_frames']:,}); projected {_fmt_s(result['projection']['total_s'])} on "

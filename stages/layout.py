@@ -1,5 +1,5 @@
 """Stage `layout`: one house per accepted description (floor plan, doors, windows, walls,
-furniture), split into train / valid / test.
+furniture), split into train / validation / test.
 
 Writes artifacts/houses/houses.parquet (HouseRow), rejected.parquet (Rejection: unplaceable
 objects and rejected houses), pictures/ (PNG + GLB of the first `layout.n_pictures` houses) and
