@@ -16,9 +16,14 @@ import json
 import sys
 from pathlib import Path
 
+from schemas.vocab import EVAL_SPLITS, SPLITS
+
 ACTIONS = ("MoveAhead", "RotateLeft", "RotateRight", "Done")
 README = Path(__file__).resolve().parents[1] / "README.md"
 START, END = "<!-- paper-table:start -->", "<!-- paper-table:end -->"
+# The agents' table, from the same eval metrics, so its numbers are the paper table's.
+AGENTS_START, AGENTS_END = "<!-- agents-table:start -->", "<!-- agents-table:end -->"
+AGENTS = ("oracle", "random")
 # The paper (section 3 and its appendix table of action shares) and the DivScene release's code
 # (sample_data/generate_trajectories.py: starts 5-12 grid steps, at most 20 actions, the agent
 # facing its first step; its released trajectories turn about 1.7 times an episode).
@@ -39,7 +44,7 @@ PAPER = {
     "random_sr": "9.26 / 6.79",
 }
 ROWS = [
-    ("houses", "houses train / valid / test"),
+    ("houses", "houses train / validation / test"),
     ("episodes", "episodes"),
     ("target_types", "distinct target types"),
     ("frames", "frames (steps)"),
@@ -52,7 +57,7 @@ ROWS = [
     ("moveahead_kept", "MoveAheads kept in train"),
     ("done_pixels", "target pixels in the Done frame (median; min)"),
     ("done_cut_pct", "Done frames with the target cut by the frame's edge (%)"),
-    ("random_sr", "random agent SR, valid / test (%; episodes)"),
+    ("random_sr", "random agent SR, validation / test (%; episodes)"),
 ]
 
 
@@ -87,7 +92,7 @@ def collect(artifacts: Path) -> dict:
         "done_pixels": episodes["done_target_pixels"],
         "done_cut_pct": round(100 * episodes["done_target_cut_at_edge"] / n, 2),
         "random_sr": {s: (random["splits"][s]["sr"], random["splits"][s]["episodes"])
-                      for s in ("valid", "test") if s in random["splits"]},
+                      for s in EVAL_SPLITS if s in random["splits"]},
     }
 
 
@@ -97,7 +102,7 @@ def _cells(f: dict) -> dict[str, str]:
     rate = round(1 / keep) if keep else 0
     split = f["houses_per_split"]
     return {
-        "houses": " / ".join(f"{split.get(s, 0):,}" for s in ("train", "valid", "test")),
+        "houses": " / ".join(f"{split.get(s, 0):,}" for s in SPLITS),
         "episodes": f"{f['episodes']:,}",
         "target_types": f"{f['target_types']:,}",
         "frames": f"{f['frames']:,}",
@@ -111,8 +116,8 @@ def _cells(f: dict) -> dict[str, str]:
         "moveahead_kept": f"k % {rate} == 1 (keep {keep:g})",
         "done_pixels": f"{f['done_pixels']['median']:,.0f}; {f['done_pixels']['min']:,.0f}",
         "done_cut_pct": f"{f['done_cut_pct']:g}",
-        "random_sr": " / ".join(f"{sr[s][0]:g}" for s in ("valid", "test") if s in sr)
-                     + " (" + " / ".join(str(sr[s][1]) for s in ("valid", "test") if s in sr)
+        "random_sr": " / ".join(f"{sr[s][0]:g}" for s in EVAL_SPLITS if s in sr)
+                     + " (" + " / ".join(str(sr[s][1]) for s in EVAL_SPLITS if s in sr)
                      + ")",
     }
 
@@ -130,13 +135,38 @@ def table(default: dict, sample: dict | None) -> str:
     return "\n".join(lines)
 
 
-def write_readme(text: str, readme: Path = README) -> None:
+def agents_table(artifacts: Path) -> str:
+    """SR / SPL / SEL (%) of each agent the eval stage ran, per split, the paper's Random row
+    beside ours (prompts/paper.yaml)."""
+    from pipeline.paper import random_agent
+
+    paper = random_agent()
+    lines = ["| agent | " + " | ".join(f"{s} (paper) | {s} (ours, default)" for s in EVAL_SPLITS)
+             + " |", "|---" * (1 + 2 * len(EVAL_SPLITS)) + "|"]
+    for agent in AGENTS:
+        path = artifacts / "eval" / agent / "metrics.json"
+        if not path.exists():
+            continue
+        splits = _read(path)["splits"]
+        cells = []
+        for split in EVAL_SPLITS:
+            mine = splits.get(split)
+            theirs = paper.get(split) if agent == "random" else None
+            cells.append(" / ".join(f"{theirs[k]:g}" for k in ("sr", "spl", "sel"))
+                         if theirs else "")
+            cells.append(" / ".join(f"{mine[k]:g}" for k in ("sr", "spl", "sel"))
+                         + f" ({mine['episodes']} episodes)" if mine else "")
+        lines.append(f"| {agent} | " + " | ".join(cells) + " |")
+    return "\n".join(lines)
+
+
+def write_readme(text: str, readme: Path = README, start: str = START, end: str = END) -> None:
     content = readme.read_text()
-    if START not in content or END not in content:
-        sys.exit(f"paper_table: {readme}: no {START} ... {END} markers")
-    head, rest = content.split(START, 1)
-    _, tail = rest.split(END, 1)
-    readme.write_text(f"{head}{START}\n{text}\n{END}{tail}")
+    if start not in content or end not in content:
+        sys.exit(f"paper_table: {readme}: no {start} ... {end} markers")
+    head, rest = content.split(start, 1)
+    _, tail = rest.split(end, 1)
+    readme.write_text(f"{head}{start}\n{text}\n{end}{tail}")
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -155,10 +185,12 @@ def main(argv: list[str] | None = None) -> int:
         return 0
     sample = json.loads(args.sample.read_text()) if args.sample else None
     text = table(collect(args.artifacts), sample)
+    agents = agents_table(args.artifacts)
     if args.readme:
         write_readme(text)
+        write_readme(agents, start=AGENTS_START, end=AGENTS_END)
     else:
-        print(text)
+        print(f"{text}\n\n{agents}")
     return 0
 
 

@@ -21,14 +21,17 @@ import typer
 from pipeline.config import ParamsError
 from pipeline.parquet import RecordFileError
 from pipeline.paths import Artifacts
+from schemas.vocab import EVAL_SPLITS, SPLITS, SplitNameError, check_split
 
 app = typer.Typer(help="Build, inspect and fetch DivScene-style navigation datasets.",
                   no_args_is_help=True, pretty_exceptions_show_locals=False)
 show_app = typer.Typer(help="Write pictures of houses, grids and episodes.", no_args_is_help=True)
 app.add_typer(show_app, name="show")
 
+# Every DVC stage, in dvc.yaml's order (tests/test_cli_docs.py holds them equal).
 STAGES = [
-    "describe", "layout", "grid", "episodes", "instruct", "postprocess", "publish", "eval",
+    "check", "describe", "assets", "layout", "grid", "episodes", "instruct", "postprocess",
+    "eval", "publish",
 ]
 ArtifactsOpt = typer.Option(Path("artifacts"), "--artifacts", help="The artifacts root.")
 OutOpt = typer.Option(Path("pictures"), "--out", "-o", help="Where to write the pictures.")
@@ -107,6 +110,18 @@ def run(
                                   *debug]))
 
 
+def _splits(command: str, names: list[str]) -> list[str]:
+    """The --split values, each one of SPLITS; any other name stops with one line."""
+    try:
+        return [check_split(name) for name in names]
+    except SplitNameError as exc:
+        typer.echo(f"{command}: --split: {exc}", err=True)
+        raise typer.Exit(2) from None
+
+
+SplitHelp = f"One of {', '.join(SPLITS)}."
+
+
 def _report(paths: list[Path]) -> None:
     for path in paths:
         typer.echo(str(path))
@@ -149,13 +164,15 @@ def show_frames(
     artifacts: Path = ArtifactsOpt,
     out: Path = OutOpt,
     n: int = typer.Option(24, "--episodes", "-n", min=1, help="How many Done frames."),
-    split: str | None = typer.Option(None, "--split", help="Only this split."),
+    split: str | None = typer.Option(None, "--split", help=f"Only this split. {SplitHelp}"),
     params: Path = typer.Option(Path("params.yaml"), "--params"),
 ) -> None:
     """A contact sheet of episodes' Done frames, each target outlined and named (frames.png)."""
     from pipeline.config import load_params
     from pipeline.pictures.frames import show_frames as _show
 
+    if split is not None:
+        split = _splits("show frames", [split])[0]
     with one_line_errors("show frames"):
         _report(_show(Artifacts(artifacts), out, load_params(params).sim, n, split))
 
@@ -163,7 +180,8 @@ def show_frames(
 @app.command("eval")
 def eval_agent(
     agent: str = typer.Option(..., "--agent", help="oracle | random | forward | openai"),
-    split: list[str] = typer.Option(["valid", "test"], "--split", help="Repeat for several."),
+    split: list[str] = typer.Option(list(EVAL_SPLITS), "--split",
+                                    help=f"Repeat for several. {SplitHelp}"),
     episodes: int | None = typer.Option(None, "--episodes", min=1,
                                         help="Only the first N episodes of each split."),
     params: Path = typer.Option(Path("params.yaml"), "--params"),
@@ -179,6 +197,7 @@ def eval_agent(
     from pipeline.llm.base import LLMServiceError
     from stages.common import one_line
 
+    split = _splits("eval", split)
     with one_line_errors("eval"):
         if out is not None and out.exists() and not out.is_dir():
             raise NotADirectoryError(20, "--out exists and is not a directory", str(out))
@@ -209,25 +228,31 @@ app.add_typer(export_app, name="export")
 
 @export_app.command("llava")
 def export_llava(
-    dest: Path = typer.Argument(..., help="Where to write llava.json and the frames."),
+    dest: Path = typer.Argument(..., help="Where to write <split>.json and the frames."),
     artifacts: Path = ArtifactsOpt,
     postprocessed: bool = typer.Option(True, "--postprocessed/--full",
                                        help="The downsampled samples (default) or all."),
+    split: list[str] = typer.Option(list(SPLITS), "--split",
+                                    help=f"Only this split (repeat). {SplitHelp}"),
 ) -> None:
-    """llava.json (the DivScene release's conversation format) and the frames it points at,
-    at the relative paths its `image` entries name."""
+    """One JSON per split, train.json, validation.json and test.json (the DivScene release's
+    LLaVA conversation format, each record naming its split), and the frames they point at, at
+    the relative paths their `image` entries name."""
     from pipeline.instruct.export import ExportError
     from pipeline.instruct.export import export_llava as _export
 
+    splits = tuple(dict.fromkeys(_splits("export llava", split)))
     root = Artifacts(artifacts)
     samples = (root.postprocess if postprocessed else root.instruct) / "samples.parquet"
     with one_line_errors("export llava"):
         try:
-            report = _export(samples, root.episodes / "steps", dest)
+            report = _export(samples, root.episodes / "steps", dest, splits)
         except ExportError as exc:
             typer.echo(f"export llava: {exc}", err=True)
             raise typer.Exit(2) from None
-    typer.echo(f"{dest / 'llava.json'}: {report.samples} samples, {report.frames} frames")
+    for name, path in report.paths.items():
+        typer.echo(f"{path}: {report.per_split[name]} samples")
+    typer.echo(f"{dest}: {report.samples} samples, {report.frames} frames")
 
 
 @app.command()
@@ -236,7 +261,8 @@ def download(
                                  "http(s):// URL or any fsspec URL."),
     dest: Path = typer.Argument(..., help="Where to write the dataset."),
     config: list[str] = typer.Option([], "--config", "-c", help="Only this config (repeat)."),
-    split: list[str] = typer.Option([], "--split", "-s", help="Only this split (repeat)."),
+    split: list[str] = typer.Option([], "--split", "-s",
+                                    help=f"Only this split (repeat). {SplitHelp}"),
     workers: int = typer.Option(4, "--workers", "-w", min=1, help="Parallel transfers."),
 ) -> None:
     """Fetch a published dataset by its manifest: parallel, resumable, every file verified."""
@@ -245,6 +271,7 @@ def download(
     from pipeline.publish.manifest import PARTIAL_DIR
     from stages.common import EXIT_INTERRUPTED, one_line
 
+    split = _splits("download", split)
     with one_line_errors("download"):
         try:
             report = _download(source, dest, configs=config or None, splits=split or None,

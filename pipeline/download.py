@@ -63,7 +63,6 @@ CHUNK = 1 << 16
 DEFAULT_WORKERS = 4
 RETRIES = 3  # failed transfers per file, each resuming where the last stopped
 BACKOFF_S = 0.2
-SPLIT_ALIASES = {"valid": "validation", "val": "validation"}
 MAX_MANIFEST_BYTES = 64 << 20  # the full-scale manifest is ~2 MB; an endless one stops here
 STOP_WAIT_S = 3.0  # after Ctrl-C, how long running transfers get to reach their next chunk
 POLL_S = 0.25  # the main thread wakes this often while transfers run, to see a Ctrl-C
@@ -246,7 +245,7 @@ def select(files: list[ManifestFile], configs: list[str] | None, splits: list[st
     """The files a --config/--split selection keeps; files outside any config are always kept."""
     known_configs = sorted({f.config for f in files if f.config})
     known_splits = sorted({f.split for f in files if f.split})
-    wanted_splits = [SPLIT_ALIASES.get(s, s) for s in splits] if splits else None
+    wanted_splits = list(splits) if splits else None  # one spelling (schemas/vocab.py)
     for name, wanted, known in [("--config", configs, known_configs),
                                 ("--split", wanted_splits, known_splits)]:
         for value in wanted or []:
