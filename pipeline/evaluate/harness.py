@@ -30,31 +30,24 @@ from pipeline.config import Params
 from pipeline.evaluate.agents import (
     AGENTS,
     Agent,
-    Decision,
     EvalError,
-    Observation,
-    Policy,
     make_agent,
 )
-from pipeline.evaluate.metrics import sel, spl, summarise
+from pipeline.evaluate.metrics import summarise
+from pipeline.evaluate.run import NavEpisode
 from pipeline.execution import map_ordered
 from pipeline.grid import ReachableGrid
 from pipeline.instruct.build import SampleBuilder
 from pipeline.parquet import RecordFileError, check_schema, iter_records, write_records
 from pipeline.paths import Artifacts, RunAssets
-from pipeline.planning import DONE, MOVE
 from pipeline.progress import write_metrics
 from pipeline.sim import Agent as SimAgent
 from pipeline.sim import Camera, World
 from pipeline.sim.world import SceneMeshLike
-from schemas.base import Image
-from schemas.episode import Episode, Pose, Step
+from schemas.episode import Episode
 from schemas.eval import EvalEpisode
 from schemas.grid import GridRecord
 from schemas.house import House, HouseRow
-
-UNPARSABLE = "Unparsable"
-ANSWER_CHARS = 300
 
 
 @dataclass(frozen=True)
@@ -73,118 +66,6 @@ def encode_png(rgb: np.ndarray) -> bytes:
     return buf.tobytes()
 
 
-class EpisodeRun:
-    """One agent's attempt at one episode."""
-
-    def __init__(self, episode: Episode, sim_agent: SimAgent, policy: Policy,
-                 params: Params) -> None:
-        self.episode = episode
-        self.sim = sim_agent
-        self.policy = policy
-        self.params = params
-        self.history: list[Step] = []  # the states the agent acted from, with its actions
-        self.actions: list[str] = []
-        self.trajectory: list[Pose] = [sim_agent.pose]
-        self.start_visible = sim_agent.is_visible(episode.target_object_id)
-        self.unparsable_answers: list[str] = []
-        self.unparsable_in_a_row = 0
-        self.last_action: str | None = None
-        self.last_success = True
-        self.n_failed_moves = 0
-        self.n_moves = 0
-        self.end_reason: str | None = None
-        self._current: Step | None = None
-
-    @property
-    def finished(self) -> bool:
-        return self.end_reason is not None
-
-    def observe(self, builder: SampleBuilder | None) -> Observation:
-        pose = self.sim.pose
-        obs = Observation(step=len(self.actions), pose=pose, last_action=self.last_action,
-                          last_success=self.last_success)
-        if builder is None:
-            return obs
-        frame = self.sim.observe(with_segmentation=True)
-        self._current = Step(
-            episode_id=self.episode.episode_id, house_id=self.episode.house_id,
-            split=self.episode.split, step=len(self.history), x=pose.x, z=pose.z,
-            rotation=pose.rotation,
-            action="",  # not decided yet; SampleBuilder.user_turn prints no current action
-            action_success=True, target_visible=self.sim.is_visible(
-                self.episode.target_object_id),
-            image=Image(bytes=encode_png(frame.rgb)),
-        )
-        steps = [*self.history, self._current]
-        parts, images = builder.user_turn(self.episode, steps, len(steps) - 1)
-        return Observation(step=obs.step, pose=pose, last_action=self.last_action,
-                           last_success=self.last_success, parts=parts, images=images)
-
-    def apply(self, decision: Decision) -> None:
-        action = decision.action
-        if action is None:
-            self._no_op(decision.answer)
-        else:
-            self._take(action)
-        self.trajectory.append(self.sim.pose)
-        if self.end_reason is None and len(self.actions) >= self.params.eval.max_steps:
-            self.end_reason = "max_steps"
-
-    def _no_op(self, answer: str | None) -> None:
-        self.actions.append(UNPARSABLE)
-        self.unparsable_answers.append((answer or "")[:ANSWER_CHARS])
-        self.unparsable_in_a_row += 1
-        self.last_action, self.last_success = None, False
-        if self.unparsable_in_a_row >= self.params.eval.unparsable_limit:
-            self.end_reason = "unparsable"
-
-    def _take(self, action: str) -> None:
-        result = self.sim.step(action)
-        self.actions.append(action)
-        self.unparsable_in_a_row = 0
-        self.last_action, self.last_success = action, result.success
-        if action == MOVE:
-            self.n_moves += int(result.success)
-            self.n_failed_moves += int(not result.success)
-        if self._current is not None:
-            self.history.append(self._current.model_copy(
-                update={"action": action, "action_success": result.success}))
-            self._forget_old_frames()
-            self._current = None
-        if action == DONE:
-            self.end_reason = "done"
-
-    def _forget_old_frames(self) -> None:
-        """Only the last `history_images` states are shown with frames: drop older bytes."""
-        old = len(self.history) - self.params.instruct.history_images - 1
-        if old >= 0 and self.history[old].image.bytes is not None:
-            self.history[old] = self.history[old].model_copy(update={"image": Image()})
-
-    def result(self, agent: str, camera: Camera, category: str) -> EvalEpisode:
-        ep = self.episode
-        pose = self.sim.pose
-        visible = camera.is_visible(ep.target_object_id, pose)
-        success = visible and (self.end_reason == "done" or not self.params.eval.require_done)
-        agent_actions = sum(a != DONE for a in self.actions)
-        gt_actions = sum(a != DONE for a in ep.actions)
-        agent_path_m = self.n_moves * self.params.sim.step_m
-        return EvalEpisode(
-            agent=agent, episode_id=ep.episode_id, house_id=ep.house_id, split=ep.split,
-            scene_type=ep.scene_type, category=category, target_object_id=ep.target_object_id,
-            target_type=ep.target_type, success=success,
-            spl=spl(success, ep.shortest_path_length_m, agent_path_m),
-            sel=sel(success, gt_actions, agent_actions),
-            agent_actions=agent_actions, gt_actions=gt_actions, agent_path_m=agent_path_m,
-            shortest_path_length_m=ep.shortest_path_length_m,
-            n_failed_moves=self.n_failed_moves, n_unparsable=len(self.unparsable_answers),
-            final_pose=pose,
-            final_distance_m=round(camera.distance(ep.target_object_id, pose.x, pose.z), 6),
-            target_visible=visible, start_visible=self.start_visible,
-            end_reason=self.end_reason or "max_steps", actions=self.actions,
-            trajectory=self.trajectory, unparsable_answers=self.unparsable_answers,
-        )
-
-
 def run_agent(agent: Agent, world: World, camera: Camera, grid: ReachableGrid,
               episodes: Sequence[Episode], params: Params) -> list[EvalEpisode]:
     """One agent on every episode of one house's world, all episodes in lockstep."""
@@ -197,20 +78,20 @@ def run_agent(agent: Agent, world: World, camera: Camera, grid: ReachableGrid,
         if ep.target_object_id not in world.objects:
             raise EvalError(f"episode {ep.episode_id}: target {ep.target_object_id!r} is not "
                             f"an object of house {world.house.house_id}")
-        runs.append(EpisodeRun(ep, SimAgent(world, grid, ep.start, camera), agent.start(ep),
-                               params))
+        runs.append((NavEpisode(ep, SimAgent(world, grid, ep.start, camera), params,
+                                encode_png), agent.start(ep)))
     while True:
-        active = [run for run in runs if not run.finished]
+        active = [(run, policy) for run, policy in runs if not run.finished]
         if not active:
             break
-        batch = [(run.policy, run.observe(builder)) for run in active]
+        batch = [(policy, run.observe(builder)) for run, policy in active]
         decisions = agent.decide(batch)
         if len(decisions) != len(batch):
             raise RuntimeError(f"agent {agent.name}: {len(decisions)} decisions for "
                                f"{len(batch)} observations")
-        for run, decision in zip(active, decisions, strict=True):
-            run.apply(decision)
-    return [run.result(agent.name, camera, world.house.category) for run in runs]
+        for (run, _), decision in zip(active, decisions, strict=True):
+            run.apply(decision.action, decision.answer)
+    return [run.result(agent.name, camera, world.house.category) for run, _ in runs]
 
 
 def run_house(house: House, grid: ReachableGrid, episodes: Sequence[Episode],
