@@ -197,6 +197,72 @@ def export_llava(
     typer.echo(f"{dest / 'llava.json'}: {report.samples} samples, {report.frames} frames")
 
 
+@show_app.command("site")
+def show_site(
+    dest: Path = typer.Argument(..., help="Where to write the site (replaced as a whole)."),
+    artifacts: Path = ArtifactsOpt,
+    params: Path = typer.Option(Path("params.yaml"), "--params"),
+) -> None:
+    """A static HTML site of the built dataset that opens from disk (no server, no network):
+    an index of houses and episodes, a page per episode with its plan, every frame with the
+    target outlined, and its instruction samples."""
+    from pipeline.config import load_params
+    from pipeline.pictures.site import write_site
+
+    with one_line_errors("show site"):
+        report = write_site(Artifacts(artifacts), dest, load_params(params).sim)
+    typer.echo(f"{dest / 'index.html'}: {report.houses} houses, {report.episodes} episodes, "
+               f"{report.frames} frames ({report.outlined} outlined, "
+               f"{report.rerender_mismatch} re-rendered differently), {report.samples} "
+               f"samples, {report.bytes / 2**20:.1f} MiB")
+
+
+@export_app.command("thor")
+def export_thor(
+    dest: Path = typer.Argument(..., help="Where to write <house_id>.json (replaced)."),
+    artifacts: Path = ArtifactsOpt,
+    params: Path = typer.Option(Path("params.yaml"), "--params"),
+) -> None:
+    """Every house as an AI2-THOR / ProcTHOR house JSON (schema 1.0.0), each validated against
+    schemas/thor/procthor-house-1.0.0.schema.json."""
+    from pipeline.config import load_params
+    from pipeline.export.thor import ThorExportError
+    from pipeline.export.thor import export_thor as _export
+
+    with one_line_errors("export thor"):
+        sim = load_params(params).sim
+        try:
+            report = _export(Artifacts(artifacts), dest, sim.horizon_deg, sim.eye_height_m)
+        except ThorExportError as exc:
+            typer.echo(f"export thor: {exc}", err=True)
+            raise typer.Exit(2) from None
+    typer.echo(f"{dest}: {report.houses} houses validated, {report.objects} objects "
+               f"({report.library_objects} library models, the rest procedural shapes)")
+
+
+@export_app.command("habitat")
+def export_habitat(
+    dest: Path = typer.Argument(..., help="Where to write objectnav/ and scenes/ (replaced)."),
+    artifacts: Path = ArtifactsOpt,
+    params: Path = typer.Option(Path("params.yaml"), "--params"),
+    axes: str = typer.Option("house", "--axes",
+                             help="house: the GLB in the house JSON's axes (a mirror image for "
+                             "glTF readers); gltf: z negated, no mirror."),
+) -> None:
+    """The episodes as habitat-lab ObjectNav-v1 datasets (objectnav/<split>/<split>.json.gz)
+    and the houses as GLB scenes (scenes/<house_id>.glb)."""
+    from pipeline.config import load_params
+    from pipeline.export.habitat import export_habitat as _export
+
+    if axes not in ("house", "gltf"):
+        typer.echo(f"export habitat: --axes: must be house or gltf, got {axes!r}", err=True)
+        raise typer.Exit(2)
+    with one_line_errors("export habitat"):
+        report = _export(Artifacts(artifacts), dest, load_params(params).sim.step_m, axes)
+    splits = ", ".join(f"{k} {v}" for k, v in report.splits.items())
+    typer.echo(f"{dest}: {report.episodes} episodes ({splits}), {report.scenes} scenes")
+
+
 @app.command()
 def download(
     source: str = typer.Argument(..., help="A published dataset root: a directory, an "

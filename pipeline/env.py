@@ -56,7 +56,8 @@ class NavEnv:
 
     def __init__(self, artifacts: Path | str | Artifacts = "artifacts",
                  params: Params | Path | str = "params.yaml") -> None:
-        self.artifacts = artifacts if isinstance(artifacts, Artifacts) else Artifacts(artifacts)
+        self.artifacts = artifacts if isinstance(artifacts, Artifacts) \
+            else Artifacts(Path(artifacts))
         self.params = params if isinstance(params, Params) else load_params(Path(params))
         self._episodes_path = self.artifacts.episodes / "episodes.parquet"
         if not self._episodes_path.exists():

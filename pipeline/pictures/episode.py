@@ -36,9 +36,11 @@ def _arrow(draw, to_px, x: float, z: float, rotation: int, length: float, rgb, w
     draw.ellipse([x1 - width, y1 - width, x1 + width, y1 + width], fill=rgb)
 
 
-def episode_map(house: House, grid: ReachableGrid, episode: Episode) -> np.ndarray:
-    """The grid picture with the target's footprint, the path, the start and the goal poses."""
-    picture = Image.fromarray(grid_picture(house, grid))
+def episode_map(house: House, grid: ReachableGrid, episode: Episode,
+                base: np.ndarray | None = None) -> np.ndarray:
+    """The grid picture (`base`, when the house's is already drawn) with the target's
+    footprint, the path, the start and the goal poses."""
+    picture = Image.fromarray(grid_picture(house, grid) if base is None else base)
     canvas = plan_canvas(house)
     to_px = canvas.px
     draw = ImageDraw.Draw(picture)
