@@ -3,7 +3,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: venv repro test test-fast lint bench clean repro-full
+.PHONY: venv browser repro test test-fast lint bench clean repro-full
 
 venv: $(STAMP)
 
@@ -18,11 +18,19 @@ repro: venv
 
 # Everything (CI). test-fast leaves out the tests marked slow (end-to-end stage runs, DVC, Ray):
 # the inner loop, under a minute on 2 cores (pytest-xdist: one process a core).
-test: venv
+test: venv browser
 	PATH="$(abspath $(BIN)):$$PATH" $(BIN)/python -m pytest -q
 
 test-fast: venv
 	PATH="$(abspath $(BIN)):$$PATH" $(BIN)/python -m pytest -q -m "not slow" -n auto
+
+# Headless Chromium and its WebDriver for tests/test_site.py, from Debian (installed once; as
+# root, as CI runs). Without them that test skips and says why.
+browser:
+	@command -v chromium >/dev/null && command -v chromedriver >/dev/null || \
+	  (apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq \
+	    chromium chromium-driver) || \
+	  echo "make browser: could not install chromium and chromium-driver; the browser test will skip"
 
 lint: venv
 	$(BIN)/ruff check .

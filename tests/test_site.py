@@ -108,6 +108,7 @@ def _loaded_images(driver, css: str) -> list[int]:
         "i.naturalWidth : -1)", css)
 
 
+@pytest.mark.slow
 def test_a_browser_clicks_from_the_index_to_an_episode(site, browser, tmp_path):
     from selenium.webdriver.common.by import By
     from selenium.webdriver.support.ui import Select, WebDriverWait

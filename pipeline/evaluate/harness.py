@@ -13,6 +13,9 @@ agent stays where it is, the step counts towards the limit and the agent's actio
 the next observation shows the same state again (the history lists only actions taken).
 Success: the target is visible in the final frame and within the visibility distance
 (`Camera.is_visible`), and, with `eval.require_done`, the agent said Done.
+
+Each attempt is a `NavEpisode` (pipeline/evaluate/run.py), the state the step API
+(pipeline/env.py `NavEnv`) steps too: one set of rules for both.
 """
 
 from __future__ import annotations

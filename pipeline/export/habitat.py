@@ -73,7 +73,10 @@ def rotation(heading_deg: int, axes: Axes) -> list[float]:
     (-sin phi, 0, -cos phi), ours along (sin h, 0, cos h) in the house frame, so
     phi = h + 180 in the house's axes and phi = -h with z negated."""
     phi = math.radians(heading_deg + 180 if axes == "house" else -heading_deg)
-    return [0.0, round(math.sin(phi / 2), DIGITS), 0.0, round(math.cos(phi / 2), DIGITS)]
+    y, w = math.sin(phi / 2), math.cos(phi / 2)
+    if w < 0 or (w == 0 and y < 0):  # q and -q are one rotation: the one with w >= 0
+        y, w = -y, -w
+    return [0.0, round(y, DIGITS) + 0.0, 0.0, round(w, DIGITS) + 0.0]
 
 
 def habitat_action(action: str, axes: Axes) -> int:
