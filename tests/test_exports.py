@@ -194,6 +194,11 @@ def test_the_scene_glb_is_in_the_house_json_s_axes(habitat, tiny_run):
         assert (hi[2] > 0.5) if axes == "house" else (lo[2] < -0.5)
 
 
+def _lines(stderr: str) -> list[str]:
+    return [line for line in stderr.splitlines()
+            if line.strip() and not line.startswith("pybullet build time")]
+
+
 @pytest.mark.slow
 def test_the_commands_as_a_user_runs_them(tiny_run, tmp_path):
     """`divscene export thor|habitat` and `divscene show site` in a fresh process."""
@@ -213,10 +218,14 @@ def test_the_commands_as_a_user_runs_them(tiny_run, tmp_path):
         assert expect in done.stdout
     done = subprocess.run([*base, "export", "habitat", str(tmp_path / "x"), "--axes", "yz",
                            *common], capture_output=True, text=True, cwd=ROOT)
-    assert done.returncode == 2 and done.stderr.strip().count("\n") == 0
+    assert done.returncode == 2 and len(_lines(done.stderr)) == 1
     assert "--axes" in done.stderr
-    missing = subprocess.run([*base, "export", "thor", str(tmp_path / "y"), "--artifacts",
-                              str(tmp_path / "none"), "--params", str(params)],
-                             capture_output=True, text=True, cwd=ROOT)
-    assert missing.returncode == 2 and "houses.parquet" in missing.stderr
-    assert missing.stderr.strip().count("\n") == 0
+    for command, needle in ((["export", "thor"], "houses.parquet"),
+                            (["export", "habitat"], "episodes.parquet"),
+                            (["show", "site"], "episodes.parquet")):
+        missing = subprocess.run([*base, *command, str(tmp_path / "y"), "--artifacts",
+                                  str(tmp_path / "none"), "--params", str(params)],
+                                 capture_output=True, text=True, cwd=ROOT)
+        assert missing.returncode == 2 and needle in missing.stderr, missing.stderr
+        assert len(_lines(missing.stderr)) == 1 and "Traceback" not in missing.stderr
+        assert not (tmp_path / "y").exists()
