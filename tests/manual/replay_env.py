@@ -2,7 +2,9 @@
 count the frames equal, byte for byte, to the stored ones (run by hand from the repository
 root, on the build in artifacts/: `.venv/bin/python tests/manual/replay_env.py`)."""
 from pathlib import Path
+
 import pyarrow.parquet as pq
+
 from pipeline.env import NavEnv
 from pipeline.parquet import shard_paths
 
