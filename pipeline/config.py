@@ -560,8 +560,8 @@ def read_params_data(path: Path | str) -> object:
     except RecursionError:
         raise ParamsError(f"{path}: nested too deeply to be params") from None
     except yaml.YAMLError as exc:
-        detail = " ".join(str(exc).split())
-        raise ParamsError(f"{path}: not valid params YAML: {detail}") from None
+        detail = " ".join(str(exc).replace('in "<unicode string>", ', "").split())
+        raise ParamsError(f"{path}: not valid YAML: {detail}") from None
 
 
 def load_params(path: Path | str = DEFAULT_PARAMS) -> Params:
