@@ -14,6 +14,7 @@ from collections import deque
 from collections.abc import Callable, Iterable, Iterator
 from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
 from itertools import chain, islice
+from multiprocessing import forkserver
 from typing import TypeVar
 
 from pipeline.config import ExecutionParams
@@ -48,6 +49,7 @@ def map_ordered_local(fn: Callable[[T], U], items: Iterable[T], execution: Execu
 
 def _pool_map(fn: Callable[[T], U], items: Iterator[T], workers: int) -> Iterator[U]:
     context = multiprocessing.get_context("forkserver")
+    _start_forkserver_deaf_to_ctrl_c()
     in_flight: deque[Future[U]] = deque()  # input order
     pool = ProcessPoolExecutor(max_workers=workers, mp_context=context,
                                initializer=_leave_ctrl_c_to_the_parent)
@@ -80,6 +82,17 @@ def _hand_out(pool: ProcessPoolExecutor, fn: Callable[[T], U], items: Iterator[T
 
 
 _DONE = object()
+
+
+def _start_forkserver_deaf_to_ctrl_c() -> None:
+    """Start the fork server (and so every worker, forked from it) with SIGINT blocked: a
+    Ctrl-C while a new interpreter imports its site module would end it with a fatal error
+    and a traceback. A Ctrl-C meanwhile waits, pending, for the parent to unblock it."""
+    previous = signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
+    try:
+        forkserver.ensure_running()
+    finally:
+        signal.pthread_sigmask(signal.SIG_SETMASK, previous)
 
 
 def _leave_ctrl_c_to_the_parent() -> None:

@@ -240,11 +240,15 @@ def test_ctrl_c_in_a_stage_is_one_line_and_exit_130(build, tmp_path) -> None:  #
     two = write_params(tmp_path / "p2.yaml", {"execution": {"workers": 2}},
                        yaml.safe_load(params.read_text()))
     before = (artifacts / "episodes" / "episodes.parquet").read_bytes()
-    for delay in (0.3, 15.0):  # while importing, then in the middle of the work
+    for importing in (True, False):  # while importing, then in the middle of the work
         proc = subprocess.Popen([sys.executable, "-m", "stages.episodes", "--params", str(two),
                                  "--artifacts", str(artifacts)], cwd=REPO_ROOT, env=_env(),
                                 stderr=subprocess.PIPE, text=True, start_new_session=True)
-        time.sleep(delay)
+        steps_tmp = artifacts / "episodes" / f".steps.{proc.pid}.tmp"  # its steps writer's
+        deadline = time.monotonic() + 120
+        while time.monotonic() < deadline and proc.poll() is None \
+                and not (_importing_the_stage(proc.pid) if importing else steps_tmp.exists()):
+            time.sleep(0.02)
         if proc.poll() is not None:
             pytest.skip("the tiny episodes stage finished before the interrupt")
         os.killpg(proc.pid, signal.SIGINT)  # as a terminal does: the whole process group
@@ -254,6 +258,16 @@ def test_ctrl_c_in_a_stage_is_one_line_and_exit_130(build, tmp_path) -> None:  #
         done = subprocess.CompletedProcess(proc.args, proc.returncode, "", err)
         one_line(done, "episodes: ", "interrupted (Ctrl-C)", code=130)
     assert (artifacts / "episodes" / "episodes.parquet").read_bytes() == before
+
+
+def _importing_the_stage(pid: int) -> bool:
+    """Python has started (site imported: a Ctrl-C before that is the interpreter's own fatal
+    error, before any project code) and loads the stage's libraries (pydantic's core, which
+    pipeline/config.py imports first)."""
+    try:
+        return "pydantic_core" in Path(f"/proc/{pid}/maps").read_text()
+    except OSError:
+        return False
 
 
 @contextmanager
