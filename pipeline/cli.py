@@ -332,7 +332,12 @@ def download(
     workers: int = typer.Option(4, "--workers", "-w", min=1, help="Parallel transfers."),
 ) -> None:
     """Fetch a published dataset by its manifest: parallel, resumable, every file verified."""
-    from pipeline.download import DownloadError, DownloadInterrupted, transfers_running
+    from pipeline.download import (
+        DownloadError,
+        DownloadInterrupted,
+        mask_url_credentials,
+        transfers_running,
+    )
     from pipeline.download import download as _download
     from pipeline.publish.manifest import PARTIAL_DIR
     from stages.common import EXIT_INTERRUPTED, one_line
@@ -343,13 +348,14 @@ def download(
             report = _download(source, dest, configs=config or None, splits=split or None,
                                workers=workers)
         except DownloadInterrupted as exc:
-            print(f"download: {one_line(str(exc))}", file=sys.stderr, flush=True)
+            print(f"download: {one_line(mask_url_credentials(str(exc)))}", file=sys.stderr,
+                  flush=True)
             if transfers_running():  # a transfer blocked on a stalled server: do not wait
                 sys.stdout.flush()
                 os._exit(EXIT_INTERRUPTED)
             raise typer.Exit(EXIT_INTERRUPTED) from None
         except DownloadError as exc:
-            typer.echo(f"download: {one_line(str(exc))}", err=True)
+            typer.echo(f"download: {one_line(mask_url_credentials(str(exc)))}", err=True)
             raise typer.Exit(1) from None
         except KeyboardInterrupt:  # before or after the transfers: nothing half-written
             print(f"download: interrupted (Ctrl-C); partial files, if any, are in "

@@ -23,6 +23,7 @@ from __future__ import annotations
 import fcntl
 import hashlib
 import os
+import re
 import signal
 import threading
 import time
@@ -69,6 +70,22 @@ POLL_S = 0.25  # the main thread wakes this often while transfers run, to see a 
 CARD_NAME = "README.md"
 _HTML_STARTS = (b"<!doctype html", b"<html", b"<head", b"<body")
 _HTML_SUFFIXES = (".html", ".htm", ".md", ".txt")
+
+# Credentials a user may type into a source URL: user info, an OpenAI-style key or a parameter
+# named like a key. The server may need them, so they are used as typed, but masked in messages.
+_URL_USERINFO = re.compile(r"(?<=://)[^/\s@]+@")
+_URL_KEY_PARAM = re.compile(
+    r"((?:api[_-]?key|apikey|key|token|access[_-]?token|auth|authorization|secret|password"
+    r"|passwd|pwd|sig|signature|bearer)=)[^&#;/\s]+", re.IGNORECASE)
+_OPENAI_KEY = re.compile(r"sk-[A-Za-z0-9_\-]{8,}")
+
+
+def mask_url_credentials(text: str) -> str:
+    """`text` with what looks like credentials inside a URL replaced by ***: `user:key@`, a
+    key-named parameter's value and an OpenAI-style key."""
+    text = _URL_USERINFO.sub("***@", text)
+    text = _URL_KEY_PARAM.sub(lambda m: m.group(1) + "***", text)
+    return _OPENAI_KEY.sub("***", text)
 
 
 class DownloadError(RuntimeError):

@@ -656,3 +656,17 @@ def test_stale_steps_temporaries_are_removed_by_the_next_writer(tmp_path) -> Non
         writer.write(Rejection(stage="s", item_id="i", reason="r", detail="d"))
     assert not stale.exists() and other.exists()
     assert (steps / "part-00000.parquet").is_file()
+
+
+@pytest.mark.parametrize("source", [
+    "http://admin:sk-abcdefgh12345678@127.0.0.1:9/ds",
+    "http://127.0.0.1:9/ds?api_key=sk-abcdefgh12345678",
+    "http://127.0.0.1:9/ds?token=abcdefgh12345678",
+])
+def test_a_download_source_typed_with_a_key_is_masked_in_its_error_line(tmp_path: Path,
+                                                                         source: str) -> None:
+    """Nothing refuses a key typed into a download URL before it is used (the server may want
+    it), but the one line that echoes the URL must not print it."""
+    done = cli("download", source, str(tmp_path / "dest"), timeout=60)
+    line = one_line(done, "download:", "***")
+    assert "abcdefgh12345678" not in done.stderr + done.stdout, line
