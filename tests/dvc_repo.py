@@ -5,9 +5,15 @@ commands that fail with their output, clones, and the check that a clone is up t
 from __future__ import annotations
 
 import os
+import shutil
 import subprocess
 import sys
 from pathlib import Path
+
+import yaml
+
+from pipeline.config import REPO_ROOT
+from pipeline.profile import deep_merge
 
 BIN = Path(sys.executable).parent
 
@@ -46,3 +52,18 @@ def clone(repo: Path, name: str, env: dict[str, str], outputs: str) -> Path:
 def assert_up_to_date(repo: Path, env: dict[str, str]) -> None:
     status = dvc(["status"], repo, env)
     assert "up to date" in status, status
+
+
+def make_repo(path: Path, overlay: dict, env: dict[str, str]) -> Path:
+    """The tree as it is now, with params.yaml overlaid, as a git repository of its own."""
+    tracked = run(["git", "ls-files", "-z"], REPO_ROOT, env).split("\0")
+    for rel in filter(None, tracked):
+        src = REPO_ROOT / rel
+        if src.is_file():
+            (path / rel).parent.mkdir(parents=True, exist_ok=True)
+            shutil.copy2(src, path / rel)
+    params = deep_merge(yaml.safe_load((path / "params.yaml").read_text()), overlay)
+    (path / "params.yaml").write_text(yaml.safe_dump(params, sort_keys=False))
+    (path / "dvc.lock").unlink(missing_ok=True)
+    run(["git", "init", "-q", "-b", "main"], path, env)
+    return path

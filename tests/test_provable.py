@@ -8,7 +8,6 @@ The pipeline runs on a tiny params overlay (a handful of houses, small frames) t
 from __future__ import annotations
 
 import json
-import shutil
 import subprocess
 from pathlib import Path
 
@@ -17,7 +16,7 @@ import yaml
 
 from pipeline.config import REPO_ROOT
 from pipeline.profile import deep_merge
-from tests.dvc_repo import BIN, assert_up_to_date, clone, dvc, isolated_env, run
+from tests.dvc_repo import BIN, assert_up_to_date, clone, dvc, isolated_env, make_repo, run
 
 pytestmark = pytest.mark.slow
 
@@ -46,16 +45,7 @@ def built(tmp_path_factory: pytest.TempPathFactory) -> tuple[Path, Path, dict[st
     tmp = tmp_path_factory.mktemp("provable")
     env = isolated_env(tmp)
     repo, remote = tmp / "origin", tmp / "remote"
-    tracked = run(["git", "ls-files", "-z"], REPO_ROOT, env).split("\0")
-    for rel in filter(None, tracked):
-        src = REPO_ROOT / rel
-        if src.is_file():
-            (repo / rel).parent.mkdir(parents=True, exist_ok=True)
-            shutil.copy2(src, repo / rel)
-    params = deep_merge(yaml.safe_load((repo / "params.yaml").read_text()), TINY)
-    (repo / "params.yaml").write_text(yaml.safe_dump(params, sort_keys=False))
-    (repo / "dvc.lock").unlink(missing_ok=True)
-    run(["git", "init", "-q", "-b", "main"], repo, env)
+    make_repo(repo, TINY, env)
     dvc(["repro", "-q"], repo, env)
     dvc(["remote", "add", "-d", "store", str(remote)], repo, env)
     dvc(["push", "-q"], repo, env)

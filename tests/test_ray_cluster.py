@@ -8,7 +8,6 @@ nothing but time; an unreachable head is one line."""
 from __future__ import annotations
 
 import io
-import shutil
 import subprocess
 import sys
 import threading
@@ -24,7 +23,7 @@ from pipeline.parquet import write_records
 from pipeline.profile import deep_merge
 from schemas.asset import TextureRecord
 from schemas.house import HouseRow
-from tests.dvc_repo import BIN, dvc, isolated_env, run
+from tests.dvc_repo import BIN, dvc, isolated_env, make_repo
 from tests.houses import real_houses
 from tests.ray_cluster import Cluster, free_port
 from tests.test_assets import make_sh3f
@@ -65,21 +64,6 @@ def make_textures(folder: Path) -> Path:
             image_path=f"textures/{tid}.png"))
     write_records(folder / "textures.parquet", TextureRecord, records)
     return folder
-
-
-def make_repo(path: Path, overlay: dict, env: dict[str, str]) -> Path:
-    """The tree as it is now, with params.yaml overlaid, as a git repository of its own."""
-    tracked = run(["git", "ls-files", "-z"], REPO_ROOT, env).split("\0")
-    for rel in filter(None, tracked):
-        src = REPO_ROOT / rel
-        if src.is_file():
-            (path / rel).parent.mkdir(parents=True, exist_ok=True)
-            shutil.copy2(src, path / rel)
-    params = deep_merge(yaml.safe_load((path / "params.yaml").read_text()), overlay)
-    (path / "params.yaml").write_text(yaml.safe_dump(params, sort_keys=False))
-    (path / "dvc.lock").unlink(missing_ok=True)
-    run(["git", "init", "-q", "-b", "main"], path, env)
-    return path
 
 
 def tree(repo: Path) -> dict[str, bytes]:
