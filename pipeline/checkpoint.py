@@ -35,7 +35,7 @@ import yaml
 
 from pipeline.config import REPO_ROOT, ExecutionParams, Params
 from pipeline.execution import map_ordered
-from pipeline.io import atomic_file
+from pipeline.io import atomic_file, pid_alive
 from pipeline.paths import Artifacts
 
 T = TypeVar("T")
@@ -395,21 +395,9 @@ def _remove_stale_temps(directory: Path) -> None:
     running; a live writer's are left alone."""
     for path in directory.iterdir():
         match = _TEMP_NAME.match(path.name)
-        if match is None or _alive(int(match.group(1))):
+        if match is None or pid_alive(int(match.group(1))):
             continue
         if path.is_dir():
             shutil.rmtree(path, ignore_errors=True)
         else:
             path.unlink(missing_ok=True)
-
-
-def _alive(pid: int) -> bool:
-    if pid == os.getpid():
-        return True
-    try:
-        os.kill(pid, 0)
-    except ProcessLookupError:
-        return False
-    except PermissionError:
-        return True
-    return True
