@@ -22,6 +22,7 @@ Per house (one `World`, built once; randomness from `item_rng(seed, "episodes", 
 
 from __future__ import annotations
 
+import weakref
 from collections import Counter
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
@@ -167,13 +168,17 @@ class HouseSim:
         self.camera = camera
         self.sim = world.sim
         self.frames_rendered = 0
+        self._distances: dict[tuple[str, float, float], float] = {}
 
     def pose_of(self, i: int, j: int, heading: int) -> Pose:
         x, z = self.grid.position_of(i, j)
         return Pose(x=x, z=z, rotation=heading)
 
     def in_range(self, object_id: str, pose: Pose) -> bool:
-        distance = self.camera.distance(object_id, pose.x, pose.z)
+        key = (object_id, pose.x, pose.z)  # the turns at a cell ask again
+        distance = self._distances.get(key)
+        if distance is None:
+            distance = self._distances[key] = self.camera.distance(object_id, pose.x, pose.z)
         return distance <= self.sim.visibility_distance_m
 
     def target_view(self, object_id: str, pose: Pose) -> tuple[Frame, int, int]:
@@ -231,6 +236,22 @@ def edges_touched(mask: np.ndarray, rect: Rect, height: int, width: int) -> int:
         (c1 == width, mask[:, -1])))
 
 
+_CELL_POINTS: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
+
+
+def _cell_points(grid: ReachableGrid) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """The grid's reachable cells, their centres' x and z and those as shapely points: made
+    once per grid (every target of a house asks for them), the same values each time."""
+    got = _CELL_POINTS.get(grid)
+    if got is None:
+        cells = grid.cells()
+        xs = grid.origin_x + cells[:, 0] * grid.cell_size
+        zs = grid.origin_z + cells[:, 1] * grid.cell_size
+        got = (cells, xs, zs, shapely.points(xs, zs))
+        _CELL_POINTS[grid] = got
+    return got
+
+
 def goal_candidate_cells(
     grid: ReachableGrid, target: HouseObject, max_distance: float, n: int
 ) -> list[tuple[int, int]]:
@@ -240,12 +261,10 @@ def goal_candidate_cells(
     often on the wall's other side. Then nearest first; ties go to the cell nearer the target's
     centre (it faces the target more squarely), then by (i, j). Distances are rounded to 0.1 mm
     so float noise does not decide ties."""
-    cells = grid.cells()
+    cells, xs, zs, points = _cell_points(grid)
     if len(cells) == 0:
         return []
-    xs = grid.origin_x + cells[:, 0] * grid.cell_size
-    zs = grid.origin_z + cells[:, 1] * grid.cell_size
-    distance = np.round(shapely.distance(shapely.points(xs, zs), object_footprint(target)), 4)
+    distance = np.round(shapely.distance(points, object_footprint(target)), 4)
     to_centre = np.round(np.hypot(xs - target.position.x, zs - target.position.z), 4)
     other_room = grid.room_of[cells[:, 0], cells[:, 1]] != target.room_id
     keep = np.flatnonzero(distance <= max_distance)

@@ -22,8 +22,11 @@ SIGNATURE = b"\x89PNG\r\n\x1a\n"
 LEVEL = 1  # libdeflate's compression level (1-12)
 
 
-def _chunk(tag: bytes, data: bytes) -> bytes:
-    return struct.pack(">I", len(data)) + tag + data + struct.pack(">I", zlib.crc32(tag + data))
+def _chunk(tag: bytes, data: bytes) -> list[bytes]:
+    """A chunk's parts (length, tag, data, CRC of tag and data), joined once by the caller:
+    no copy of the frame's data on the way but the join."""
+    return [struct.pack(">I", len(data)), tag, data,
+            struct.pack(">I", zlib.crc32(data, zlib.crc32(tag)))]
 
 
 def encode_png(rgb: np.ndarray, level: int = LEVEL) -> bytes:
@@ -35,5 +38,7 @@ def encode_png(rgb: np.ndarray, level: int = LEVEL) -> bytes:
     raw[:, 0] = 0  # filter type None on every row
     raw[:, 1:] = rgb.reshape(h, 3 * w)
     header = struct.pack(">IIBBBBB", w, h, 8, 2, 0, 0, 0)  # 8 bits, truecolour, no interlace
-    return (SIGNATURE + _chunk(b"IHDR", header)
-            + _chunk(b"IDAT", deflate.zlib_compress(raw.tobytes(), level)) + _chunk(b"IEND", b""))
+    # libdeflate reads the array's buffer itself (no bytes copy of it)
+    return b"".join([SIGNATURE, *_chunk(b"IHDR", header),
+                     *_chunk(b"IDAT", deflate.zlib_compress(raw, level)),
+                     *_chunk(b"IEND", b"")])

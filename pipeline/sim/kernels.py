@@ -423,21 +423,56 @@ def clip_and_project(corners: np.ndarray, source: np.ndarray, mvp: np.ndarray, w
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
+def coverage_extent(zbuf: np.ndarray, background: int, index_mask: np.int64, width: int
+                    ) -> tuple[int, int, int, int, int]:
+    """(covered pixels, first row, end row, first column, end column) of a z-buffer of
+    (rows of `width`) keys whose triangle index (key & index_mask) is not `background`, in
+    one pass; (0, 0, 0, 0, 0) when none is covered."""
+    count = 0
+    r0, r1, c0, c1 = zbuf.shape[0], -1, width, -1
+    for p in range(zbuf.shape[0]):
+        if (zbuf[p] & index_mask) != background:
+            count += 1
+            row = p // width
+            col = p - row * width
+            r0 = row if row < r0 else r0
+            r1 = row if row > r1 else r1
+            c0 = col if col < c0 else c0
+            c1 = col if col > c1 else c1
+    if count == 0:
+        return 0, 0, 0, 0, 0
+    return count, r0, r1 + 1, c0, c1 + 1
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
 def count_colours(rgb: np.ndarray, seen: np.ndarray) -> tuple[int, int]:
-    """(distinct colours, pure-white pixels) of (p, 3) uint8 pixels; `seen` (2**24,) bool all
-    False, and left so."""
+    """(distinct colours, pure-white pixels) of (p, 3) uint8 pixels; `seen` (2**18,) uint64,
+    one bit per 24-bit colour (2 MB, where a bool per colour took 16 MB and missed the cache
+    on most pixels), all zero, and left so."""
     distinct = 0
     white = 0
     for p in range(rgb.shape[0]):
         key = (np.int64(rgb[p, 0]) << 16) | (np.int64(rgb[p, 1]) << 8) | np.int64(rgb[p, 2])
         if key == 0xFFFFFF:
             white += 1
-        if not seen[key]:
-            seen[key] = True
+        word = key >> 6
+        bit = np.uint64(1) << np.uint64(key & 63)
+        if not seen[word] & bit:
+            seen[word] |= bit
             distinct += 1
     for p in range(rgb.shape[0]):
-        seen[(np.int64(rgb[p, 0]) << 16) | (np.int64(rgb[p, 1]) << 8) | np.int64(rgb[p, 2])] = False
+        seen[((np.int64(rgb[p, 0]) << 16) | (np.int64(rgb[p, 1]) << 8)
+              | np.int64(rgb[p, 2])) >> 6] = 0
     return distinct, white
+
+
+def count_colours_reference(rgb: np.ndarray) -> tuple[int, int]:
+    """`count_colours` with numpy (np.unique over the pixels), the reference its tests use."""
+    if not len(rgb):
+        return 0, 0
+    keys = ((rgb[:, 0].astype(np.int64) << 16) | (rgb[:, 1].astype(np.int64) << 8)
+            | rgb[:, 2].astype(np.int64))
+    return len(np.unique(keys)), int(np.count_nonzero(keys == 0xFFFFFF))
 
 
 @njit(cache=True, nogil=True, error_model="numpy", inline="always")

@@ -28,6 +28,7 @@ from __future__ import annotations
 
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
+from functools import cached_property
 
 import numpy as np
 
@@ -35,6 +36,7 @@ from pipeline.memo import BoundedMemo
 from pipeline.sim.coords import to_pybullet_faces
 from pipeline.sim.kernels import (
     clip_and_project,
+    coverage_extent,
     depth_planes,
     draw_triangles,
     face_coefficients,
@@ -515,11 +517,11 @@ class FrameCamera:
                              f"(pybullet's computeProjectionMatrixFOV), got {proj.tolist()}")
         return cls(view=_matrix(view), projection=proj)
 
-    @property
+    @cached_property  # read several times a frame; the same product each time
     def mvp(self) -> np.ndarray:
         return dot(self.projection, self.view)
 
-    @property
+    @cached_property
     def eye(self) -> np.ndarray:
         rotation, shift = self.view[:3, :3], self.view[:3, 3]
         return -dot(rotation.T, shift)
@@ -700,6 +702,20 @@ class Rasterizer:
                           body: int) -> tuple[int, Rect | None]:
         """The silhouette's pixel count and bounding rectangle (None when it is empty): the
         body's pixels in the frame lie inside it, so `body_mask` there tells them all."""
+        camera = FrameCamera.from_pybullet(view, projection)
+        chunks = self._body_chunks.get(body)
+        if chunks is None:
+            return 0, None
+        self._fill_and_draw(camera, chunks)  # the silhouette's z-buffer, read in one pass
+        count, r0, r1, c0, c1 = coverage_extent(self._zbuffer, self.scene.n,
+                                                np.int64(INDEX_MASK), self.width)
+        if not count:
+            return 0, None
+        return int(count), (int(r0), int(r1), int(c0), int(c1))
+
+    def silhouette_extent_reference(self, view: Sequence[float], projection: Sequence[float],
+                                    body: int) -> tuple[int, Rect | None]:
+        """`silhouette_extent` from the silhouette's mask in numpy."""
         silhouette = self.silhouette(view, projection, body)
         rows = np.flatnonzero(silhouette.any(axis=1))
         if not len(rows):
@@ -755,19 +771,24 @@ class Rasterizer:
         """The winning triangle per output pixel (scene.n where nothing is drawn); of the
         body chunks `only`, when given; of the pixels `rect` alone ((rows, columns)), when
         given."""
+        view = self._fill_and_draw(camera, only, rect)
+        return view & INDEX_MASK
+
+    def _fill_and_draw(self, camera: FrameCamera, only: list[int] | None = None,
+                       rect: Rect | None = None) -> np.ndarray:
+        """`_resolve`'s z-buffer (its `rect` part, when given), keys and not yet indices."""
         s = self.scene
         idx = self._visible_triangles(camera, only, rect)
         zbuf = self._zbuffer
         if rect is None:
             zbuf.fill(s.n)  # depth 0 behind everything, the background's index
+            view = zbuf
         else:
             view = zbuf.reshape(self.height, self.width)[rect[0]:rect[1], rect[2]:rect[3]]
             view.fill(s.n)
         if len(idx):
             self._draw(idx.astype(np.int64), camera, zbuf, rect)
-        if rect is None:
-            return zbuf & INDEX_MASK
-        return view & INDEX_MASK
+        return view
 
     def _draw(self, idx: np.ndarray, camera: FrameCamera, zbuf: np.ndarray,
               rect: Rect | None = None) -> None:

@@ -265,5 +265,5 @@ def colour_stats(rgb: np.ndarray) -> tuple[int, float]:
 
 @functools.cache
 def _seen_colours() -> np.ndarray:
-    """One flag per 24-bit colour (16 MB, once per process), all False between calls."""
-    return np.zeros(1 << 24, dtype=bool)
+    """One bit per 24-bit colour (2 MB, once per process), all zero between calls."""
+    return np.zeros(1 << 18, dtype=np.uint64)
