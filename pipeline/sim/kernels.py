@@ -347,6 +347,31 @@ def facing_triangles(chunk_start: np.ndarray, chunk_size: np.ndarray, chunks: np
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
+def visible_facing(chunk_start: np.ndarray, chunk_size: np.ndarray, chunks: np.ndarray,
+                   centre: np.ndarray, radius: np.ndarray, planes: np.ndarray,
+                   normals: np.ndarray, offsets: np.ndarray, eye: np.ndarray,
+                   out: np.ndarray) -> int:
+    """`facing_triangles` of those of the chunks `chunks` whose bounding sphere reaches into
+    every one of the (6, 4) unit `planes` (centre . plane normal + offset >= -radius, summed in
+    index order as raster.dot sums), in one pass; returns how many triangles."""
+    kept = np.empty(chunks.shape[0], dtype=np.int64)
+    m = 0
+    for i in range(chunks.shape[0]):
+        k = chunks[i]
+        inside = True
+        for j in range(planes.shape[0]):
+            d = (centre[k, 0] * planes[j, 0] + centre[k, 1] * planes[j, 1]
+                 + centre[k, 2] * planes[j, 2]) + planes[j, 3]
+            if not d >= -radius[k]:
+                inside = False
+                break
+        if inside:
+            kept[m] = k
+            m += 1
+    return facing_triangles(chunk_start, chunk_size, kept[:m], normals, offsets, eye, out)
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
 def clip_and_project(corners: np.ndarray, source: np.ndarray, mvp: np.ndarray, width: int,
                      height: int, min_area: float, sx: np.ndarray, sy: np.ndarray,
                      index: np.ndarray) -> tuple[int, bool]:
@@ -423,6 +448,25 @@ def clip_and_project(corners: np.ndarray, source: np.ndarray, mvp: np.ndarray, w
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
+def split_keys(zbuf: np.ndarray, index_bits: int, body: np.ndarray, winner: np.ndarray,
+               depth: np.ndarray, mask: np.ndarray) -> None:
+    """A resolved z-buffer's keys, in one pass: winner = key & index mask, depth = key >>
+    index_bits (when `depth` has the pixels' length, else left), mask = body[winner] (the
+    same)."""
+    index_mask = (np.int64(1) << index_bits) - 1
+    with_depth = depth.shape[0] == zbuf.shape[0]
+    with_mask = mask.shape[0] == zbuf.shape[0]
+    for p in range(zbuf.shape[0]):
+        key = zbuf[p]
+        f = key & index_mask
+        winner[p] = f
+        if with_depth:
+            depth[p] = key >> index_bits
+        if with_mask:
+            mask[p] = body[f]
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
 def coverage_extent(zbuf: np.ndarray, background: int, index_mask: np.int64, width: int
                     ) -> tuple[int, int, int, int, int]:
     """(covered pixels, first row, end row, first column, end column) of a z-buffer of
@@ -447,22 +491,28 @@ def coverage_extent(zbuf: np.ndarray, background: int, index_mask: np.int64, wid
 @njit(cache=True, nogil=True, error_model="numpy")
 def count_colours(rgb: np.ndarray, seen: np.ndarray) -> tuple[int, int]:
     """(distinct colours, pure-white pixels) of (p, 3) uint8 pixels; `seen` (2**18,) uint64,
-    one bit per 24-bit colour (2 MB, where a bool per colour took 16 MB and missed the cache
-    on most pixels), all zero, and left so."""
+    one bit per 24-bit colour (2 MB, where a bool per colour took 16 MB), all zero, and left
+    so. Runs of one colour along a row (nearest texels repeat) are looked up once, and only
+    the words of the colours found are cleared after."""
     distinct = 0
     white = 0
+    found = np.empty(rgb.shape[0], dtype=np.int64)
+    previous = -1
     for p in range(rgb.shape[0]):
         key = (np.int64(rgb[p, 0]) << 16) | (np.int64(rgb[p, 1]) << 8) | np.int64(rgb[p, 2])
         if key == 0xFFFFFF:
             white += 1
+        if key == previous:
+            continue
+        previous = key
         word = key >> 6
         bit = np.uint64(1) << np.uint64(key & 63)
         if not seen[word] & bit:
             seen[word] |= bit
+            found[distinct] = word
             distinct += 1
-    for p in range(rgb.shape[0]):
-        seen[((np.int64(rgb[p, 0]) << 16) | (np.int64(rgb[p, 1]) << 8)
-              | np.int64(rgb[p, 2])) >> 6] = 0
+    for k in range(distinct):
+        seen[found[k]] = 0
     return distinct, white
 
 

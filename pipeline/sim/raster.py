@@ -44,6 +44,8 @@ from pipeline.sim.kernels import (
     mark_textured_faces,
     shade_faces,
     shade_outside,
+    split_keys,
+    visible_facing,
 )
 from pipeline.sim.scene_kernels import (
     first_of_plane,
@@ -568,6 +570,7 @@ class Rasterizer:
         if self.scene.surfaces is not None:
             self._coef = np.zeros((self.scene.n + 1, COEFFICIENTS), dtype=np.float32)
         self._e_len_of: tuple[float, float] | None = None
+        self._all_chunks = np.arange(len(self.scene.chunk_start), dtype=np.int64)
         self._body_chunks: dict[int, list[int]] = {}
         for k, first in enumerate(self.scene.chunk_start):
             self._body_chunks.setdefault(int(self.scene.body[first]), []).append(k)
@@ -585,13 +588,19 @@ class Rasterizer:
         the textured shading only when the rgb is asked for (visibility needs only the mask).
         The same bytes whenever it is called."""
         camera = FrameCamera.from_pybullet(view, projection)
-        winner = self._resolve(camera)
+        zbuf = self._fill_and_draw(camera)
         shape = (self.height, self.width)
-        mask = self.scene.body[winner].reshape(shape) if with_segmentation else None
-        if self.scene.surfaces is None:
+        pixels = len(zbuf)
+        textured = self.scene.surfaces is not None
+        winner = np.empty(pixels, dtype=np.int64)
+        # the depth is kept for the shading, as the z-buffer is reused by the next frame
+        depth = np.empty(pixels if textured else 0, dtype=np.int64)
+        mask = np.empty(pixels if with_segmentation else 0, dtype=np.int32)
+        split_keys(zbuf, INDEX_BITS, self.scene.body, winner, depth, mask)
+        mask = mask.reshape(shape) if with_segmentation else None
+        if not textured:
             rgb = np.take(self.scene.rgb, winner, axis=0).reshape(*shape, 3)
             return (lambda: rgb), mask
-        depth = self._zbuffer >> INDEX_BITS  # the z-buffer is reused by the next frame
         return (lambda: self._shade(winner, depth, camera).reshape(*shape, 3)), mask
 
     # -- per frame -----------------------------------------------------------------------
@@ -739,6 +748,16 @@ class Rasterizer:
         (of the body chunks `only`, when given; the frustum of the pixels `rect` and a
         margin, when given)."""
         s = self.scene
+        planes = self._frustum_planes(camera, rect)
+        chunks = self._all_chunks if only is None else np.asarray(only, np.int64)
+        n = visible_facing(s.chunk_start, s.chunk_size, chunks, s.chunk_centre, s.chunk_radius,
+                           planes, s.normals, s.offsets,
+                           np.ascontiguousarray(camera.eye, dtype=np.float64), self._facing)
+        return self._facing[:n]
+
+    def _frustum_planes(self, camera: FrameCamera, rect: Rect | None) -> np.ndarray:
+        """(6, 4) unit planes of the frame's frustum (of the pixels `rect` and a margin,
+        when given): a point p is inside where planes[:, :3] . p + planes[:, 3] >= 0."""
         mvp = camera.mvp
         if rect is None:
             planes = np.stack([mvp[3] + mvp[0], mvp[3] - mvp[0], mvp[3] + mvp[1],
@@ -753,12 +772,20 @@ class Rasterizer:
                                mvp[1] - ndc[2] * mvp[3], ndc[3] * mvp[3] - mvp[1],
                                mvp[3] + mvp[2], mvp[3] - mvp[2]])
         planes /= np.linalg.norm(planes[:, :3], axis=1, keepdims=True)
+        return planes
+
+    def _visible_triangles_reference(self, camera: FrameCamera, only: list[int] | None = None,
+                                     rect: Rect | None = None) -> np.ndarray:
+        """`_visible_triangles` with the chunks' frustum test in numpy."""
+        s = self.scene
+        planes = self._frustum_planes(camera, rect)
         chunks = np.arange(len(s.chunk_start)) if only is None else np.asarray(only, np.int64)
         dist = dot(s.chunk_centre[chunks], planes[:, :3].T) + planes[:, 3]
         chunks = chunks[np.all(dist >= -s.chunk_radius[chunks][:, None], axis=1)]
+        out = np.empty(s.n, dtype=np.int64)
         n = facing_triangles(s.chunk_start, s.chunk_size, chunks, s.normals, s.offsets,
-                             np.ascontiguousarray(camera.eye, dtype=np.float64), self._facing)
-        return self._facing[:n]
+                             np.ascontiguousarray(camera.eye, dtype=np.float64), out)
+        return out[:n]
 
     def _screen_bounds(self, rect: Rect) -> tuple[tuple[int, int], tuple[int, int]]:
         """((first, last) screen column, (first, last) screen row) of the output pixels
