@@ -58,3 +58,25 @@ def test_bad_input_is_one_clear_error():
 
 
 PINNED = "21c895ba340ddeae"
+
+
+def test_the_same_bytes_as_the_plain_concatenation():
+    """encode_png joins its chunks once and hands libdeflate the array itself: the bytes of
+    the plain formula (each chunk concatenated, the CRC of tag + data, the rows copied to
+    bytes first)."""
+    import struct
+    import zlib
+
+    import deflate
+
+    def chunk(tag: bytes, data: bytes) -> bytes:
+        return struct.pack(">I", len(data)) + tag + data + struct.pack(">I", zlib.crc32(tag + data))
+
+    for shape in [(300, 300), (1, 1), (7, 13)]:
+        rgb = frame(3 + sum(shape), *shape)
+        h, w = shape
+        raw = np.concatenate([np.zeros((h, 1), np.uint8), rgb.reshape(h, 3 * w)], axis=1)
+        header = struct.pack(">IIBBBBB", w, h, 8, 2, 0, 0, 0)
+        plain = (b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", header)
+                 + chunk(b"IDAT", deflate.zlib_compress(raw.tobytes(), 1)) + chunk(b"IEND", b""))
+        assert encode_png(rgb) == plain

@@ -291,3 +291,39 @@ def test_depth_plane_kernel_equals_its_numpy_reference():
         with np.errstate(over="ignore"):
             assert np.array_equal(step, _fixed(plane[:, 0]) << INDEX_BITS)
         assert np.array_equal(b, plane[:, 1]) and np.array_equal(c, plane[:, 2])
+
+
+def test_compiled_culling_extents_and_key_split_equal_their_numpy_references(houses):
+    """The per-frame passes compiled for speed give what their numpy formulations give: the
+    chunks' frustum and facing test (whole frame, scissored, one body's chunks), the
+    silhouette's count and rectangle, and the winners and mask split from the z-buffer."""
+    rng = np.random.default_rng(11)
+    h, w = SIM.height, SIM.width
+    checked = 0
+    for house in houses[:2]:
+        with World(house, RASTER) as world:
+            camera = Camera(world)
+            raster = camera._raster
+            for _, pose in poses_in(house, rng)[:6]:
+                fc = FrameCamera.from_pybullet(camera.view_matrix(pose), camera.projection)
+                y, x = int(rng.integers(1, h)), int(rng.integers(1, w))
+                for rect in (None, (0, y, 0, x), (y - 1, y, x, x + 1)):
+                    assert np.array_equal(raster._visible_triangles(fc, rect=rect),
+                                          raster._visible_triangles_reference(fc, rect=rect))
+                for body in list(world.object_to_body.values())[:12]:
+                    chunks = raster._body_chunks[body]
+                    assert np.array_equal(raster._visible_triangles(fc, chunks),
+                                          raster._visible_triangles_reference(fc, chunks))
+                    view = camera.view_matrix(pose)
+                    assert (raster.silhouette_extent(view, camera.projection, body)
+                            == raster.silhouette_extent_reference(view, camera.projection,
+                                                                  body))
+                    checked += 1
+                shade, mask = raster.render_lazy(camera.view_matrix(pose), camera.projection,
+                                                 with_segmentation=True)
+                winner = raster._resolve(fc)
+                assert mask.dtype == np.int32
+                assert np.array_equal(mask.reshape(-1), raster.scene.body[winner])
+                assert np.array_equal(shade(), raster.render(camera.view_matrix(pose),
+                                                             camera.projection)[0])
+    assert checked > 20

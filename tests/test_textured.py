@@ -236,3 +236,22 @@ def test_face_coefficients_kernel_equals_its_numpy_reference(house, catalogue_di
             raster._face_coefficients(frame_camera, faces)
             expected = raster._face_coefficients_reference(frame_camera, faces)
             assert np.array_equal(raster._coef[:-1], expected), pose
+
+
+def test_colour_counts_equal_numpy_unique():
+    """The compiled count (a bitset, runs of one colour looked up once, only the set words
+    cleared) gives np.unique's count and the white pixels, and leaves its table all zero."""
+    from pipeline.sim.kernels import count_colours, count_colours_reference
+    from pipeline.sim.shading import _seen_colours
+
+    rng = np.random.default_rng(4)
+    for n in (0, 1, 2, 7, 1000, 90000):
+        for top in (2, 40, 256):
+            pixels = rng.integers(0, top, (n, 3), dtype=np.uint8)
+            pixels[: n // 5] = 255  # white, in a run
+            for rgb in (pixels, np.repeat(pixels, 3, axis=0)):  # runs along a row
+                assert count_colours(rgb, _seen_colours()) == count_colours_reference(rgb)
+                assert not _seen_colours().any()
+    rgb = rng.integers(0, 256, (300, 300, 3), dtype=np.uint8)
+    distinct, white = count_colours_reference(rgb.reshape(-1, 3))
+    assert colour_stats(rgb) == (distinct, white / 90000)
