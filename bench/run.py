@@ -15,6 +15,8 @@ ratios, in one run.
    and episodes prepare each library model once per process, which a small sample pays per
    house; the later stages' per-item cost hides in the noise of their fixed cost at 8 houses).
 4. The episodes stage on the other renderer (if `sim.renderer` offers `raster`), same sample.
+4b. The episodes stage's CPU per frame, this code beside the code of
+   `bench_episodes.BASELINE_REF` on the sample's houses, one worker (bench/bench_episodes.py).
 5. The ROUGE-L filter against the plain rouge-score loop (bench/bench_rouge.py), the planner
    against a plain BFS on the same graph (bench/bench_planner.py), and TinyRenderer against
    the rasteriser on a few sample houses (bench/bench_renderers.py, if present).
@@ -43,7 +45,7 @@ import numpy as np
 from rich.console import Console
 from rich.table import Table
 
-from bench import bench_planner, bench_ray, bench_rouge
+from bench import bench_episodes, bench_planner, bench_ray, bench_rouge
 from bench.bench_pipeline import (
     LARGE_STAGES,
     SAMPLE_STAGES,
@@ -135,6 +137,10 @@ def run_all(houses: int, small_houses: int, console: Console, large_houses: int 
         console.print("episodes on the other renderer ...")
         result["renderer_episodes"] = renderer_episodes(full, fast, small, result["projection"],
                                                         work / "render")
+        console.print("episodes CPU per frame, beside the code of "
+                      f"{bench_episodes.BASELINE_REF} ...")
+        result["episodes_cpu"] = bench_episodes.run(
+            houses, small_houses, bench_episodes.BASELINE_REF, fast.root, work / "episodes-cpu")
         sample_houses = [r.house() for r in
                          read_records(fast.root / "houses" / "houses.parquet", HouseRow)]
         console.print(f"local backend and a 2-node Ray cluster on {RAY_HOUSES} houses ...")
@@ -336,6 +342,15 @@ def ratio_rows(result: dict) -> list[list[str]]:
                      f"{e['raster_speedup']:.2f}x faster ({e['raster_speedup_cpu']:.2f}x in CPU "
                      f"time); full scale with {e['other']}: "
                      f"{_fmt_s(e['other_projected_total_s'])}"])
+    c = result.get("episodes_cpu")
+    if c:
+        same = "identical" if c["outputs_identical"] else "DIFFERENT"
+        rows.append([f"episodes CPU per frame, this code vs {c['baseline']} (1 worker)",
+                     f"{c['new']['marginal_ms']:.2f} vs {c['old']['marginal_ms']:.2f} ms a frame "
+                     f"marginal, {c['new']['all_in_ms']:.2f} vs {c['old']['all_in_ms']:.2f} ms "
+                     "all-in",
+                     f"{c['ratio_marginal']:.2f}x less CPU a frame (target <= "
+                     f"{c['target_ms']:g} ms), outputs {same}"])
     g = result.get("renderers")
     if g and "speedup_with_mask" in g:
         rows.append(["rasteriser vs TinyRenderer, frames with mask",

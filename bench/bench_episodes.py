@@ -1,0 +1,165 @@
+"""The episodes stage's CPU per frame, this tree beside an older commit's code, on the same
+houses.
+
+Each side runs the stage as DVC runs it (`python -m stages.episodes`, its own process, one
+worker, no pictures) on the first `--houses` houses of a built artifacts root (default: this
+repository's `artifacts/`, the default build) and on the first `--small-houses` of them. Per
+frame: the CPU time of the stage's processes (user + system) over the step frames it stored,
+"all-in" (the process's start, each house's world and rasteriser, the goal search, the replay,
+PNG encoding, colour counts, Parquet writing), and the marginal cost, the slope between the two
+sample sizes (what a frame costs at full scale, where the process's start is negligible). CPU
+time, not wall time: other work on the machine slows the wall clock, and the sides run in
+turn (old, new, old, new) so that load hits both alike. The two sides' outputs are compared
+byte for byte.
+
+The older code is `git archive <ref>` extracted once under `.cache/bench/` (so its numba
+cache is compiled once); each tree is warmed on one house before it is measured.
+
+    .venv/bin/python -m bench.bench_episodes [--houses 24] [--small-houses 8] [--baseline REF]
+
+Writes bench/results/episodes.json. `make bench` (bench/run.py) runs it.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+from bench.bench_pipeline import link_assets, subset_houses
+from bench.common import machine_info, run_measured, stage_command, tree_digests, write_params
+from pipeline.config import REPO_ROOT, Params, load_params
+from pipeline.parquet import count_rows, shard_paths
+from pipeline.paths import Artifacts
+
+RESULTS = Path(__file__).parent / "results" / "episodes.json"
+# the code before issue 25's episodes work (main at 4c1d28c): 11 ms a frame in README's bench
+BASELINE_REF = "4c1d28c"
+TARGET_MS = 7.0  # issue 25: at most 7 ms of CPU a frame
+
+
+def baseline_tree(ref: str) -> Path:
+    """The commit's files, extracted once under .cache/bench/<sha>/."""
+    sha = subprocess.run(["git", "rev-parse", "--verify", f"{ref}^{{commit}}"], cwd=REPO_ROOT,
+                         check=True, capture_output=True, text=True).stdout.strip()
+    tree = REPO_ROOT / ".cache" / "bench" / sha
+    if not (tree / "stages").is_dir():
+        tmp = tree.with_name(f".{sha}.{os.getpid()}.tmp")
+        tmp.mkdir(parents=True)
+        archive = subprocess.run(["git", "archive", sha], cwd=REPO_ROOT, check=True,
+                                 capture_output=True).stdout
+        subprocess.run(["tar", "-x", "-C", str(tmp)], input=archive, check=True)
+        tmp.rename(tree)
+    return tree
+
+
+def stage_params(tree: Path) -> Params:
+    """The tree's params.yaml on one worker, no pictures (a fixed cost, not a per-frame one)."""
+    params = load_params(tree / "params.yaml")
+    return params.model_copy(update={
+        "execution": params.execution.model_copy(update={"workers": 1}),
+        "episodes": params.episodes.model_copy(update={"n_pictures": 0}),
+    })
+
+
+def sample_root(source: Path, work: Path, n: int) -> Path:
+    """An artifacts root with the source's first n houses and their grids, and its assets."""
+    root = work / f"houses-{n}" / "artifacts"
+    if not (root / "grid" / "grids.parquet").exists():
+        subset_houses(source, root, n)
+        link_assets(source, root)
+    return root
+
+
+def run_once(tree: Path, params: Params, inputs: Path, out: Path) -> dict:
+    """The stage of `tree` on the inputs' houses, outputs under `out` (fresh)."""
+    if out.exists():
+        subprocess.run(["rm", "-rf", str(out)], check=True)
+    out.mkdir(parents=True)
+    for name in ("houses", "grid", "assets"):
+        (out / name).symlink_to((inputs / name).resolve(), target_is_directory=True)
+    params_path = write_params(out.parent / f"params-{out.name}.yaml", params)
+    measurement = run_measured(stage_command("episodes", params_path, out), cwd=tree)
+    episodes = Artifacts(out).episodes
+    frames = sum(count_rows(p) for p in shard_paths(episodes / "steps"))
+    return {"cpu_s": round(measurement.cpu_s, 3), "wall_s": round(measurement.wall_s, 2),
+            "frames": frames, "episodes": count_rows(episodes / "episodes.parquet"),
+            "digests": tree_digests(episodes)}
+
+
+def per_frame(small: dict, big: dict) -> dict:
+    """ms of CPU a frame: all-in at the larger sample, and the slope between the two."""
+    slope = (big["cpu_s"] - small["cpu_s"]) / max(big["frames"] - small["frames"], 1)
+    return {"all_in_ms": round(1000 * big["cpu_s"] / big["frames"], 2),
+            "marginal_ms": round(1000 * slope, 2),
+            "cpu_s": {"small": small["cpu_s"], "big": big["cpu_s"]},
+            "frames": {"small": small["frames"], "big": big["frames"]}}
+
+
+def run(houses: int, small_houses: int, baseline: str, source: Path, work: Path) -> dict:
+    trees = {"old": baseline_tree(baseline), "new": REPO_ROOT}
+    params = {side: stage_params(tree) for side, tree in trees.items()}
+    load_start = os.getloadavg()
+    warm = sample_root(source, work, 1)
+    for side, tree in trees.items():  # numba's cache, the OS's file cache
+        run_once(tree, params[side], warm, work / f"warm-{side}")
+    sizes = {"small": sample_root(source, work, small_houses),
+             "big": sample_root(source, work, houses)}
+    runs: dict[str, dict[str, dict]] = {"old": {}, "new": {}}
+    for size, inputs in sizes.items():
+        for side in ("old", "new"):
+            runs[side][size] = run_once(trees[side], params[side], inputs,
+                                        work / f"{side}-{size}")
+    result = {side: per_frame(runs[side]["small"], runs[side]["big"]) for side in runs}
+    identical = all(runs["old"][s]["digests"] == runs["new"][s]["digests"] for s in sizes)
+    return {
+        "machine": machine_info(), "baseline": baseline, "houses": houses,
+        "small_houses": small_houses, "workers": 1, "source": str(source),
+        **result,
+        "ratio_marginal": round(result["old"]["marginal_ms"] / result["new"]["marginal_ms"], 2),
+        "ratio_all_in": round(result["old"]["all_in_ms"] / result["new"]["all_in_ms"], 2),
+        "outputs_identical": identical, "target_ms": TARGET_MS,
+        "load_average": {"start": [round(v, 2) for v in load_start],
+                         "end": [round(v, 2) for v in os.getloadavg()]},
+    }
+
+
+def summary(result: dict) -> str:
+    old, new = result["old"], result["new"]
+    return (f"episodes CPU per frame ({result['houses']} houses, 1 worker): "
+            f"{new['marginal_ms']} ms marginal, {new['all_in_ms']} ms all-in "
+            f"(at {result['baseline']}: {old['marginal_ms']} / {old['all_in_ms']} ms; "
+            f"{result['ratio_marginal']}x / {result['ratio_all_in']}x); target "
+            f"<= {result['target_ms']} ms; outputs identical: {result['outputs_identical']}")
+
+
+def main() -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--houses", type=int, default=24)
+    parser.add_argument("--small-houses", type=int, default=8)
+    parser.add_argument("--baseline", default=BASELINE_REF)
+    parser.add_argument("--from", dest="source", type=Path, default=Artifacts().root,
+                        help="a built artifacts root (houses, grids, assets)")
+    args = parser.parse_args()
+    if not 1 <= args.small_houses < args.houses:
+        parser.error("need 1 <= --small-houses < --houses")
+    if not (args.source / "grid" / "grids.parquet").exists():
+        parser.error(f"{args.source}: no grid/grids.parquet; build it first (make repro)")
+    os.environ.setdefault("DIVSCENE_NO_PROGRESS", "1")
+    import tempfile
+
+    with tempfile.TemporaryDirectory(prefix="divscene-bench-episodes-") as tmp:
+        result = run(args.houses, args.small_houses, args.baseline, args.source.resolve(),
+                     Path(tmp))
+    RESULTS.parent.mkdir(parents=True, exist_ok=True)
+    RESULTS.write_text(json.dumps(result, indent=2, sort_keys=True) + "\n")
+    print(summary(result))
+    print(f"wrote {RESULTS}")
+    return 0 if result["outputs_identical"] else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
