@@ -26,6 +26,7 @@ loops are compiled (`pipeline/sim/kernels.py`, numba); the per-triangle work sta
 
 from __future__ import annotations
 
+import functools
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from functools import cached_property
@@ -88,6 +89,7 @@ DEPTH_SCALE = float(1 << 32)
 # 1/w <= 20 on a face (near plane 0.05 m), but its plane extrapolated to column 0 of the row
 # can be far larger for a face seen nearly edge-on: bound only what would overflow int64
 MAX_FIXED = float(1 << 61)
+INT64_MIN = -(1 << 63)  # no fragment is dropped as beyond far
 UNTEXTURED_DENSITY = 1e6  # texels per metre given to faces without a texture
 COEFFICIENTS = 10  # per face and frame, for the textured shading
 # A scissor's frustum reaches this many pixels past its rectangle: the chunk test is exact
@@ -503,6 +505,19 @@ def _matrix(values: Sequence[float]) -> np.ndarray:
     return np.asarray(values, dtype=np.float64).reshape(4, 4).T
 
 
+@functools.lru_cache(maxsize=64)
+def _projection(projection: tuple[float, ...]) -> np.ndarray:
+    """pybullet's projection as a 4x4 matrix, checked (once per projection: a camera's
+    frames share one); read-only, as it is shared."""
+    proj = _matrix(projection)
+    symmetric = proj[[0, 0, 1, 1], [1, 2, 0, 2]]
+    if np.any(symmetric != 0) or not np.array_equal(proj[3], [0.0, 0.0, -1.0, 0.0]):
+        raise ValueError("the raster renderer takes a symmetric perspective projection "
+                         f"(pybullet's computeProjectionMatrixFOV), got {proj.tolist()}")
+    proj.flags.writeable = False
+    return proj
+
+
 @dataclass(frozen=True)
 class FrameCamera:
     """One frame's camera: pybullet's matrices as 4x4 arrays, and what follows from them."""
@@ -512,12 +527,7 @@ class FrameCamera:
 
     @classmethod
     def from_pybullet(cls, view: Sequence[float], projection: Sequence[float]) -> FrameCamera:
-        proj = _matrix(projection)
-        symmetric = proj[[0, 0, 1, 1], [1, 2, 0, 2]]
-        if np.any(symmetric != 0) or not np.array_equal(proj[3], [0.0, 0.0, -1.0, 0.0]):
-            raise ValueError("the raster renderer takes a symmetric perspective projection "
-                             f"(pybullet's computeProjectionMatrixFOV), got {proj.tolist()}")
-        return cls(view=_matrix(view), projection=proj)
+        return cls(view=_matrix(view), projection=_projection(tuple(projection)))
 
     @cached_property  # read several times a frame; the same product each time
     def mvp(self) -> np.ndarray:
@@ -839,7 +849,7 @@ class Rasterizer:
                      np.ascontiguousarray(camera.view[:3, 3]), float(camera.projection[0, 0]),
                      float(camera.projection[1, 1]), w, h, DEPTH_SCALE, MAX_FIXED, INDEX_BITS,
                      step, plane_b, plane_c)
-        far_key = np.iinfo(np.int64).min
+        far_key = INT64_MIN
         if beyond_far:  # TinyRenderer drops fragments beyond far
             far_key = int(_fixed(np.array([1.0 / camera.far]))[0]) << INDEX_BITS
         draw_triangles(sx, sy, step, plane_b, plane_c, idx, w, h, y_lo, y_hi, x_lo, x_hi,
