@@ -42,3 +42,33 @@ def test_configs_side_by_side_add_the_rest_and_the_longest_lane() -> None:
     one = stage_run(1000, big.measurement.cpu_s, parts(1000), workers=1)  # one after another
     serial = rest + steps + sft_full + sft + 2 * small_config
     assert side_by_side_seconds(one, small, n) == pytest.approx(serial, rel=1e-3)
+
+
+def test_episodes_cpu_per_frame_all_in_and_marginal() -> None:
+    """bench_episodes: all-in is the larger sample's CPU over its frames, marginal the slope
+    between the two samples (the fixed start-up cost drops out)."""
+    from bench.bench_episodes import per_frame
+
+    got = per_frame({"cpu_s": 5.0, "frames": 200}, {"cpu_s": 11.0, "frames": 800})
+    assert (got["all_in_ms"], got["marginal_ms"]) == (13.75, 10.0)
+
+
+def test_episodes_baseline_tree_is_the_commits_files(tmp_path, monkeypatch) -> None:
+    """The older code is the commit's own files (git archive), extracted once."""
+    import subprocess
+
+    import bench.bench_episodes as be
+
+    repo = tmp_path / "repo"
+    repo.mkdir()
+    git = ["git", "-c", "user.name=t", "-c", "user.email=t@t", "-C", str(repo)]
+    subprocess.run(["git", "init", "-q", str(repo)], check=True)
+    (repo / "stages").mkdir()
+    (repo / "stages" / "x.py").write_text("old\n")
+    subprocess.run([*git, "add", "."], check=True)
+    subprocess.run([*git, "commit", "-qm", "old"], check=True)
+    (repo / "stages" / "x.py").write_text("new\n")
+    monkeypatch.setattr(be, "REPO_ROOT", repo)
+    tree = be.baseline_tree("HEAD")
+    assert (tree / "stages" / "x.py").read_text() == "old\n"
+    assert be.baseline_tree("HEAD") == tree and tree.parent == repo / ".cache" / "bench"
