@@ -260,7 +260,7 @@ def open_source(source: str, timeout_s: float = 60.0) -> Source:
 def select(files: list[ManifestFile], configs: list[str] | None, splits: list[str] | None
            ) -> list[ManifestFile]:
     """The files a --config/--split selection keeps; files outside any config are always kept."""
-    known_configs = sorted({f.config for f in files if f.config})
+    known_configs = sorted({c for f in files for c in f.configs})
     known_splits = sorted({f.split for f in files if f.split})
     wanted_splits = list(splits) if splits else None  # one spelling (schemas/vocab.py)
     for name, wanted, known in [("--config", configs, known_configs),
@@ -269,8 +269,19 @@ def select(files: list[ManifestFile], configs: list[str] | None, splits: list[st
             if value not in known:
                 raise DownloadError(f"{name} {value!r}: not in the manifest "
                                     f"(it has: {', '.join(known) or 'none'})")
-    return [f for f in files if f.config is None or (
-        (not configs or f.config in configs) and (not wanted_splits or f.split in wanted_splits))]
+    kept = [f for f in files if f.config is None or (
+        (not configs or set(f.configs) & set(configs))
+        and (not wanted_splits or f.split in wanted_splits))]
+    return [_for_configs(f, configs) for f in kept]
+
+
+def _for_configs(entry: ManifestFile, configs: list[str] | None) -> ManifestFile:
+    """A file shared by several configs, named for the selected ones only (the partial card
+    and manifest then list only those)."""
+    if not configs or not entry.shared_with:
+        return entry
+    names = [c for c in entry.configs if c in configs]
+    return entry.model_copy(update={"config": names[0], "shared_with": names[1:] or None})
 
 
 def _check_inside(dest: Path, files: list[ManifestFile]) -> None:
@@ -556,7 +567,7 @@ def _card_for(card: str, files: list[ManifestFile]) -> str:
         raise DownloadError(f"{CARD_NAME}: its front matter is not YAML "
                             f"({_printable(str(exc))[:200]})") from None
     _check_card(meta)
-    fetched = {(f.config, f.split) for f in files if f.config}
+    fetched = {(c, f.split) for f in files for c in f.configs}
     kept = []
     for entry in meta.get("configs", []):
         data_files = [d for d in entry.get("data_files", [])

@@ -145,7 +145,11 @@ def published(tmp_path_factory: pytest.TempPathFactory) -> Artifacts:
 
 
 def shard_files(artifacts: Artifacts, config: str) -> list[Path]:
-    return sorted((artifacts.publish / "data" / config).glob("*.parquet"))
+    """The config's shards as the manifest lists them (a split shared with another config's
+    files included)."""
+    manifest = json.loads((artifacts.publish / "manifest.json").read_text())
+    return sorted(artifacts.publish / f["path"] for f in manifest["files"]
+                  if config in [f.get("config"), *f.get("shared_with", [])])
 
 
 def test_layout_names_and_row_counts(published: Artifacts) -> None:
@@ -178,7 +182,7 @@ def test_layout_names_and_row_counts(published: Artifacts) -> None:
 def test_shards_and_row_groups_respect_the_params(published: Artifacts) -> None:
     limit = SMALL.shard_size_mb * 1024 * 1024
     multi = 0
-    for config, group in [("steps", 4), ("sft_full", 4), ("episodes", 3), ("houses", 3)]:
+    for config, group in [("steps", 4), ("episodes", 3), ("houses", 3)]:
         files = shard_files(published, config)
         for split in ("train", "validation", "test"):
             split_files = [f for f in files if f.name.startswith(split + "-")]
@@ -195,6 +199,56 @@ def test_shards_and_row_groups_respect_the_params(published: Artifacts) -> None:
         assert pq.ParquetFile(files[0]).metadata.row_group(0).column(0).compression == "ZSTD"
     assert multi > 0  # the limit packs several groups into a shard where they fit
     assert len(shard_files(published, "steps")) > 3
+
+
+def test_sample_groups_hold_whole_episodes_and_each_frame_once(published: Artifacts) -> None:
+    """A sample repeats up to three earlier frames of its episode: the groups of sft and
+    sft_full end only where an episode ends, and their frame bytes are stored once per group
+    (a dictionary page), not once per row."""
+    for config in ("sft", "sft_full"):
+        for path in shard_files(published, config):
+            parquet_file = pq.ParquetFile(path)
+            seen: set[str] = set()
+            for g in range(parquet_file.num_row_groups):
+                group = parquet_file.read_row_group(g, columns=["episode_id", "images"])
+                episodes = set(group.column("episode_id").to_pylist())
+                assert not episodes & seen, (path, g)  # no episode spans two groups
+                seen |= episodes
+                frames = [im["bytes"] for row in group.column("images").to_pylist()
+                          for im in row]
+                distinct = sum(len(b) for b in set(frames))
+                meta = parquet_file.metadata.row_group(g)
+                chunk = next(meta.column(c) for c in range(meta.num_columns)
+                             if meta.column(c).path_in_schema == "images.list.element.bytes")
+                assert "RLE_DICTIONARY" in chunk.encodings, (path, g, chunk.encodings)
+                assert len(frames) > len(set(frames)), (path, g)  # the rows do repeat frames
+                # each distinct frame once, plus the indices and page headers
+                assert chunk.total_compressed_size <= distinct + 64 * len(frames) + 512, \
+                    (path, g, chunk.total_compressed_size, distinct, len(frames))
+
+
+def test_identical_splits_are_published_once(published: Artifacts, hf_offline: Path) -> None:
+    """sft and sft_full differ in train only (post-processing): their validation and test are
+    one set of files, named by both configs' data_files and the manifest."""
+    import datasets
+
+    root = published.publish
+    assert not list((root / "data/sft_full").glob("validation-*")), "published twice"
+    assert not list((root / "data/sft_full").glob("test-*")), "published twice"
+    manifest = json.loads((root / "manifest.json").read_text())
+    shared = {f["path"]: f for f in manifest["files"] if f.get("shared_with")}
+    assert {(f["config"], f["split"], tuple(f["shared_with"])) for f in shared.values()} == {
+        ("sft", "validation", ("sft_full",)), ("sft", "test", ("sft_full",))}
+    meta = yaml.safe_load((root / "README.md").read_text().split("---\n")[1])
+    files = {c["config_name"]: {d["split"]: d["path"] for d in c["data_files"]}
+             for c in meta["configs"]}
+    assert files["sft_full"] == {"train": "data/sft_full/train-*.parquet",
+                                 "validation": "data/sft/validation-*.parquet",
+                                 "test": "data/sft/test-*.parquet"}
+    full = datasets.load_dataset(str(root), "sft_full", cache_dir=str(hf_offline))
+    samples = read_records(published.instruct / "samples.parquet", Sample)
+    for split in ("train", "validation", "test"):
+        assert full[split]["sample_id"] == [s.sample_id for s in samples if s.split == split]
 
 
 def test_manifest_lists_every_file(published: Artifacts) -> None:
@@ -474,7 +528,8 @@ def test_pyarrow_dataset_reads_the_same_rows(published: Artifacts) -> None:
 def test_polars_reads_the_same_rows(published: Artifacts) -> None:
     import polars as pl
 
-    frame = pl.read_parquet(str(published.publish / "data/sft_full/*.parquet"))
+    # sft_full's validation and test are sft's files: its files are the manifest's
+    frame = pl.read_parquet([str(p) for p in shard_files(published, "sft_full")])
     source = read_records(published.instruct / "samples.parquet", Sample)
     assert sorted(frame["sample_id"].to_list()) == sorted(s.sample_id for s in source)
     by_id = {s.sample_id: s for s in source}

@@ -126,10 +126,13 @@ def _pictures(stats: RunStats, artifacts: Artifacts, images: Path) -> str:
 
 
 def _parquet_info(results: list[ConfigResult]) -> dict[str, dict[str, Any]]:
-    info = {}
+    info: dict[str, dict[str, Any]] = {}
     for r in results:
         for split, shards in r.shards.items():
             for s in shards:
+                if s.path in info:  # a split published once for several configs
+                    info[s.path].setdefault("shared_with", []).append(r.spec.name)
+                    continue
                 info[s.path] = {"rows": s.rows, "config": r.spec.name, "split": split,
                                 "schema_name": r.spec.model.SCHEMA_NAME,
                                 "schema_version": r.spec.model.SCHEMA_VERSION}
@@ -223,7 +226,29 @@ def _write_configs(params: Params, artifacts: Artifacts, root: Path,
                 done[name], seen, cpu[name] = futures[name].result()
                 stats.take(seen, name)
     _write_timings(cpu)
-    return [done[c.name] for c in CONFIGS]
+    results = [done[c.name] for c in CONFIGS]
+    share_identical_splits(results, root)
+    return results
+
+
+def share_identical_splits(results: list[ConfigResult], root: Path) -> None:
+    """A split whose shards are byte for byte those of the same split of an earlier config
+    (sft_full's validation and test are sft's: post-processing changes train only) is published
+    once: its own copies are deleted and it points at the earlier config's files, which the
+    card's `data_files` and the manifest then name for both configs."""
+    for k, result in enumerate(results):
+        for split, shards in result.shards.items():
+            digests = [s.sha256 for s in shards]
+            owner = next((r for r in results[:k]
+                          if [s.sha256 for s in r.shards.get(split, [])] == digests), None)
+            if owner is None:
+                continue
+            for shard in shards:
+                (root / shard.path).unlink()
+            result.shards[split] = owner.shards[split]
+        directory = root / "data" / result.spec.name
+        if directory.is_dir() and not any(directory.iterdir()):
+            directory.rmdir()
 
 
 def _write_timings(cpu: dict[str, float]) -> None:

@@ -5,7 +5,7 @@ from __future__ import annotations
 import json
 from collections import Counter
 from collections.abc import Iterator
-from pathlib import Path
+from pathlib import Path, PurePosixPath
 from string import Template
 from typing import Any
 
@@ -51,6 +51,13 @@ def _size_category(n: int) -> str:
     return "10M<n<100M" if n < 100_000_000 else "n>1T"
 
 
+def data_files(result: ConfigResult, split: str) -> str:
+    """The glob of a config's split: `data/<config>/<split>-*.parquet`, or the folder of the
+    config it shares its files with (`share_identical_splits`)."""
+    folder = PurePosixPath(result.shards[split][0].path).parent
+    return f"{folder}/{split}-*.parquet"
+
+
 def front_matter(results: list[ConfigResult], file_sizes: dict[str, int],
                  license_id: str | list[str], data: dict[str, Any]) -> dict[str, Any]:
     """The YAML header: configs with their data files, and dataset_info per config."""
@@ -60,8 +67,7 @@ def front_matter(results: list[ConfigResult], file_sizes: dict[str, int],
         entry: dict[str, Any] = {"config_name": name}
         if name == DEFAULT_CONFIG:
             entry["default"] = True
-        entry["data_files"] = [{"split": s, "path": f"data/{name}/{s}-*.parquet"}
-                               for s in r.splits]
+        entry["data_files"] = [{"split": s, "path": data_files(r, s)} for s in r.splits]
         configs.append(entry)
         splits = [{"name": s, "num_bytes": r.num_bytes(s), "num_examples": r.rows(s)}
                   for s in r.splits]
@@ -193,6 +199,19 @@ def _configs_table(results: list[ConfigResult], data: dict[str, Any]) -> str:
     return "\n".join(lines)
 
 
+def _shared_note(results: list[ConfigResult]) -> str:
+    """One sentence per split published once for two configs (`share_identical_splits`)."""
+    notes = []
+    for r in results:
+        for split in r.splits:
+            owner = PurePosixPath(r.shards[split][0].path).parent.name
+            if owner != r.spec.name:
+                notes.append(f"`{r.spec.name}`'s `{split}` is byte for byte `{owner}`'s, so it "
+                             f"is stored once: the header's `data_files` name "
+                             f"`{data_files(r, split)}` for both configs.")
+    return "".join(f" {n}" for n in notes)
+
+
 def _param(value: Any) -> str:
     """A param as written in params.yaml: floats without padding, missing as n/a."""
     if isinstance(value, float):
@@ -244,6 +263,7 @@ def render_card(*, results: list[ConfigResult], stats: RunStats, file_sizes: dic
         split_header=" | ".join(SPLIT_ORDER),
         split_rule="|".join(["---"] * len(SPLIT_ORDER)),
         configs_table=_configs_table(results, data),
+        shared_note=_shared_note(results),
         image_rows=image_rows,
         rows=fmt(rows),
         params_hash=params_digest,

@@ -37,8 +37,16 @@ class ManifestFile(BaseModel):
     rows: int | None = None
     config: str | None = None
     split: str | None = None
+    # the other configs that read this file as the same split (published once for all of them)
+    shared_with: list[str] | None = None
     schema_name: str | None = None
     schema_version: int | None = None
+
+
+    @property
+    def configs(self) -> list[str]:
+        """Every config that reads this file: its own, then those it is shared with."""
+        return ([self.config] if self.config else []) + list(self.shared_with or [])
 
 
 class SourceChecksum(BaseModel):

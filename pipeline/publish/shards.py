@@ -10,6 +10,12 @@ row group that is larger on its own.
 The samples of `sft` and `sft_full` refer to their frames (`schemas/sample.py`): each batch gets
 the bytes from the steps shards, read alongside in the same episode order (`pipeline/frames.py`),
 so the published rows embed every frame and memory holds one episode's frames besides the batch.
+
+A sample embeds its step's frame and up to three earlier ones, so the rows of one episode repeat
+the same frames: those configs' row groups hold whole episodes and their frame bytes are
+dictionary-encoded, so each distinct frame is stored once per row group (its dictionary page) and
+each row holds small indices into it. Readers decode the rows as before: the same bytes in every
+row (`datasets`, streaming, pyarrow, polars, DuckDB all read dictionary pages).
 """
 
 from __future__ import annotations
@@ -41,6 +47,9 @@ READ_BATCH_ROWS = 128
 ESTIMATE_SLACK = 1.1  # headroom on the compression ratio seen so far
 CHUNK_META_BYTES = 128  # a column chunk's footer entry, besides its path and statistics
 MAX_STATISTICS_BYTES = 4096  # Parquet writers drop min/max values longer than this
+# The largest dictionary page of a column chunk: far above a row group's distinct frames (a
+# page's size is an int32 in Parquet), so a deduplicated group never falls back to plain pages.
+DICTIONARY_PAGE_LIMIT = 1 << 30
 
 
 class ShardError(ValueError):
@@ -52,7 +61,8 @@ class ConfigSpec:
     name: str
     model: type[Record]
     frames: bool  # rows carry images: small row groups
-    # the source rows' images are references to the steps' frames: publish embeds their bytes
+    # the source rows' images are references to the steps' frames: publish embeds their bytes,
+    # in row groups of whole episodes, each distinct frame stored once per group
     references: bool = False
 
 
@@ -108,8 +118,8 @@ def _stat_columns(schema: pa.Schema) -> list[str]:
 
 
 def _layout(schema: pa.Schema) -> tuple[list[str], list[str], int]:
-    """Parquet leaf column paths, the non-binary ones (dictionary-encoded), and the footer size
-    of a file with no row groups."""
+    """Parquet leaf column paths, the non-binary ones (dictionary-encoded unless frames are
+    deduplicated too), and the footer size of a file with no row groups."""
     buf = io.BytesIO()
     pq.write_table(schema.empty_table(), buf, **_WRITE_OPTIONS)
     parquet_file = pq.ParquetFile(io.BytesIO(buf.getvalue()))
@@ -137,14 +147,19 @@ class SplitWriter:
     """Writes one split of one config as shards with fixed-size row groups."""
 
     def __init__(self, directory: Path, split: str, schema: pa.Schema, group_rows: int,
-                 shard_bytes: int) -> None:
+                 shard_bytes: int, episodes: bool = False) -> None:
+        """`episodes`: row groups end only where an episode ends (but the last), and every
+        column (the frames' bytes too) is dictionary-encoded, so a frame the rows of one
+        episode repeat is stored once."""
         self.directory = directory
+        self.episodes = episodes
         self.split = split
         self.schema = schema
         self.group_rows = group_rows
         self.shard_bytes = shard_bytes
         self.max_group_bytes = max(shard_bytes // 4, 1)
-        paths, self.text_paths, self.footer_base = _layout(schema)
+        paths, text_paths, self.footer_base = _layout(schema)
+        self.dictionary_paths = paths if episodes else text_paths
         self.chunk_meta = sum(CHUNK_META_BYTES + len(p) for p in paths)
         self.stat_columns = _stat_columns(schema)
         self.pending: list[pa.Table] = []
@@ -165,10 +180,28 @@ class SplitWriter:
         self.pending_rows += table.num_rows
         self.pending_bytes += table.nbytes
         while self.pending_rows >= self.group_rows:
-            self._emit(self.group_rows)
+            cut = self._cut(self.group_rows)
+            if cut is None:
+                break
+            self._emit(cut)
         # Very wide rows (houses) close a group early, so one group stays well inside a shard.
         if self.pending_bytes >= self.max_group_bytes:
-            self._emit(self.pending_rows)
+            cut = self._cut(self.pending_rows)
+            if cut is not None:
+                self._emit(cut)
+
+    def _cut(self, n_rows: int) -> int | None:
+        """Where the next group ends: after `n_rows` rows, or with `episodes` at the last
+        episode boundary within them (the first after them when one episode is longer), None
+        while the pending rows hold no boundary yet."""
+        if not self.episodes:
+            return n_rows
+        ids = pa.chunked_array([t.column("episode_id") for t in self.pending]).to_pylist()
+        starts = [k for k in range(1, len(ids)) if ids[k] != ids[k - 1]]  # an episode begins
+        within = [k for k in starts if k <= n_rows]
+        if within:
+            return within[-1]
+        return starts[0] if starts else None
 
     def _emit(self, n_rows: int) -> None:
         table = pa.concat_tables(self.pending)
@@ -205,12 +238,16 @@ class SplitWriter:
         tmp = self.directory / f".{self.split}-{len(self.done):05d}.tmp"
         self._sink = pa.OSFile(str(tmp), "wb")
         self._writer = pq.ParquetWriter(
-            self._sink, self.schema, use_dictionary=self.text_paths,
-            write_statistics=self.stat_columns, **_WRITE_OPTIONS,
+            self._sink, self.schema, use_dictionary=self.dictionary_paths,
+            write_statistics=self.stat_columns, **self._page_options(), **_WRITE_OPTIONS,
         )
         self._shard = ShardInfo(path="", rows=0, num_bytes=0)
         self.done.append((tmp, self._shard))
         self._footer = 0
+
+    def _page_options(self) -> dict[str, int]:
+        # only where frames are deduplicated: the other configs keep Parquet's default limit
+        return {"dictionary_pagesize_limit": DICTIONARY_PAGE_LIMIT} if self.episodes else {}
 
     def _close_shard(self) -> None:
         if self._writer is not None and self._sink is not None:
@@ -286,7 +323,7 @@ def write_config(spec: ConfigSpec, sources: list[Path], root: Path, params: Publ
             if part.num_rows:
                 if split not in writers:
                     writers[split] = SplitWriter(directory, split, schema, group_rows,
-                                                 shard_bytes)
+                                                 shard_bytes, episodes=spec.references)
                 writers[split].append(part)
     result = ConfigResult(spec=spec, schema=schema)
     for split in SPLIT_ORDER:
