@@ -20,8 +20,7 @@ stages:
     params:
       - params.yaml:
     outs:
-      - artifacts/check/params.ok:
-          persist: true
+      - artifacts/check/params.ok
 
   describe:
     cmd: python -m stages.describe
@@ -47,12 +46,9 @@ stages:
       - seed
       - describe
     outs:
-      - artifacts/descriptions/accepted.parquet:
-          persist: true
-      - artifacts/descriptions/rejected.parquet:
-          persist: true
-      - artifacts/descriptions/metrics.json:  # every number of the stage (not a DVC metric)
-          persist: true
+      - artifacts/descriptions/accepted.parquet
+      - artifacts/descriptions/rejected.parquet
+      - artifacts/descriptions/metrics.json  # every number of the stage (not a DVC metric)
 
   assets:
     cmd: python -m stages.assets
@@ -79,18 +75,12 @@ stages:
     params:
       - assets
     outs:
-      - artifacts/assets/index.parquet:
-          persist: true
-      - artifacts/assets/models:
-          persist: true
-      - artifacts/assets/textures:  # <texture_id>.png and textures.parquet
-          persist: true
-      - artifacts/assets/rejected.parquet:
-          persist: true
-      - artifacts/assets/sources.json:
-          persist: true
-      - artifacts/assets/metrics.json:  # every number of the stage (not a DVC metric)
-          persist: true
+      - artifacts/assets/index.parquet
+      - artifacts/assets/models
+      - artifacts/assets/textures  # <texture_id>.png and textures.parquet
+      - artifacts/assets/rejected.parquet
+      - artifacts/assets/sources.json
+      - artifacts/assets/metrics.json  # every number of the stage (not a DVC metric)
 
   layout:
     cmd: python -m stages.layout
@@ -157,17 +147,12 @@ stages:
       - sim.agent_radius_m
       - sim.agent_height_m
     outs:
-      - artifacts/houses/houses.parquet:
-          persist: true
-      - artifacts/houses/rejected.parquet:
-          persist: true
-      - artifacts/houses/pictures:
-          persist: true
-      - artifacts/houses/metrics.json:  # every number of the stage (not a DVC metric)
-          persist: true
+      - artifacts/houses/houses.parquet
+      - artifacts/houses/rejected.parquet
+      - artifacts/houses/pictures
+      - artifacts/houses/metrics.json  # every number of the stage (not a DVC metric)
     metrics:  # the few numbers `dvc exp show` and `dvc metrics diff` show (pipeline/headline.py)
-      - artifacts/houses/headline.json:
-          persist: true
+      - artifacts/houses/headline.json
 
   grid:
     cmd: python -m stages.grid
@@ -224,14 +209,10 @@ stages:
       - sim.agent_radius_m
       - sim.agent_height_m
     outs:
-      - artifacts/grid/grids.parquet:
-          persist: true
-      - artifacts/grid/rejected.parquet:
-          persist: true
-      - artifacts/grid/pictures:
-          persist: true
-      - artifacts/grid/metrics.json:  # every number of the stage (not a DVC metric)
-          persist: true
+      - artifacts/grid/grids.parquet
+      - artifacts/grid/rejected.parquet
+      - artifacts/grid/pictures
+      - artifacts/grid/metrics.json  # every number of the stage (not a DVC metric)
 
   episodes:
     cmd: python -m stages.episodes
@@ -286,19 +267,13 @@ stages:
       - episodes
       - sim
     outs:
-      - artifacts/episodes/episodes.parquet:
-          persist: true
-      - artifacts/episodes/steps:
-          persist: true
-      - artifacts/episodes/rejected.parquet:
-          persist: true
-      - artifacts/episodes/pictures:
-          persist: true
-      - artifacts/episodes/metrics.json:  # every number of the stage (not a DVC metric)
-          persist: true
+      - artifacts/episodes/episodes.parquet
+      - artifacts/episodes/steps
+      - artifacts/episodes/rejected.parquet
+      - artifacts/episodes/pictures
+      - artifacts/episodes/metrics.json  # every number of the stage (not a DVC metric)
     metrics:  # the few numbers `dvc exp show` and `dvc metrics diff` show (pipeline/headline.py)
-      - artifacts/episodes/headline.json:
-          persist: true
+      - artifacts/episodes/headline.json
 
   instruct:
     cmd: python -m stages.instruct
@@ -334,12 +309,9 @@ stages:
       - sim.step_m
     # The samples hold no frames: their images refer to artifacts/episodes/steps by path.
     outs:
-      - artifacts/instruct/samples.parquet:
-          persist: true
-      - artifacts/instruct/llava:  # train.json, validation.json, test.json (LLaVA format)
-          persist: true
-      - artifacts/instruct/metrics.json:  # every number of the stage (not a DVC metric)
-          persist: true
+      - artifacts/instruct/samples.parquet
+      - artifacts/instruct/llava  # train.json, validation.json, test.json (LLaVA format)
+      - artifacts/instruct/metrics.json  # every number of the stage (not a DVC metric)
 
   postprocess:
     cmd: python -m stages.postprocess
@@ -369,15 +341,11 @@ stages:
       - postprocess
     # The samples pass their frame references through (no frames here either).
     outs:
-      - artifacts/postprocess/samples.parquet:
-          persist: true
-      - artifacts/postprocess/rejected.parquet:
-          persist: true
-      - artifacts/postprocess/metrics.json:  # every number of the stage (not a DVC metric)
-          persist: true
+      - artifacts/postprocess/samples.parquet
+      - artifacts/postprocess/rejected.parquet
+      - artifacts/postprocess/metrics.json  # every number of the stage (not a DVC metric)
     metrics:  # the few numbers `dvc exp show` and `dvc metrics diff` show (pipeline/headline.py)
-      - artifacts/postprocess/headline.json:
-          persist: true
+      - artifacts/postprocess/headline.json
 
   eval:
     cmd: python -m stages.eval
@@ -453,24 +421,17 @@ stages:
       - instruct.history_images
       - instruct.variant
     outs:
-      - artifacts/eval/oracle/episodes.parquet:
-          persist: true
-      - artifacts/eval/random/episodes.parquet:
-          persist: true
-      - artifacts/eval/oracle/metrics.json:  # SR, SPL, SEL per split and category
-          persist: true
-      - artifacts/eval/random/metrics.json:
-          persist: true
+      - artifacts/eval/oracle/episodes.parquet
+      - artifacts/eval/random/episodes.parquet
+      - artifacts/eval/oracle/metrics.json  # SR, SPL, SEL per split and category
+      - artifacts/eval/random/metrics.json
     metrics:  # sr_random on test (pipeline/headline.py)
-      - artifacts/eval/headline.json:
-          persist: true
+      - artifacts/eval/headline.json
     # Beside the paper's Random row. The PNG renders in `dvc plots show` with no network; the
     # JSON is drawn by vega, whose scripts `dvc plots show` loads from a CDN.
     plots:
-      - artifacts/eval/plots/sr.png:
-          persist: true
+      - artifacts/eval/plots/sr.png
       - artifacts/eval/plots/sr.json:
-          persist: true
           x: pct
           y: label
           template: bar_horizontal
@@ -557,33 +518,27 @@ stages:
       - postprocess
       - publish
     outs:
-      - artifacts/publish:
-          persist: true
+      - artifacts/publish
       # Outside artifacts/publish: that directory is one output, and a metric or plot file
       # cannot sit inside another output.
-      - artifacts/publish_metrics.json:  # every number of the stage (not a DVC metric)
-          persist: true
+      - artifacts/publish_metrics.json  # every number of the stage (not a DVC metric)
     plots:
       - artifacts/publish_plots/actions.json:
-          persist: true
           x: share_pct
           y: label
           template: bar_horizontal
           title: Action distribution before and after post-processing (%)
       - artifacts/publish_plots/scene_types.json:
-          persist: true
           x: houses
           y: scene_type
           template: bar_horizontal_sorted
           title: Top scene types under each category
       - artifacts/publish_plots/target_types.json:
-          persist: true
           x: episodes
           y: target_type
           template: bar_horizontal_sorted
           title: Most common target types
       - artifacts/publish_plots/path_length.json:
-          persist: true
           x: episodes
           y: path_length_m
           template: bar_horizontal

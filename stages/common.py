@@ -5,21 +5,33 @@ file or row, and a non-zero exit: 2 for bad params or bad input files, 1 for the
 disk, a read-only folder, a failure of the code), 130 for Ctrl-C. A traceback is printed only
 with `--debug` or `DIVSCENE_DEBUG=1` in the environment. Control characters (terminal escapes a
 server may have sent) never reach the terminal.
+
+A failed run leaves the last good outputs. `dvc repro` deletes a stage's outputs before its
+command runs (none persists, so DVC's run-cache works), so when the stage fails (Ctrl-C
+included) every output it declares in dvc.lock that is missing or was replaced during the run is
+put back from the DVC cache, as `dvc checkout` would: the files dvc.lock still describes. A stage
+run by hand on another `--artifacts` root is not restored (dvc.lock describes the default root).
 """
 
 from __future__ import annotations
 
 import argparse
+import configparser
 import errno
+import json
 import os
+import shutil
 import sys
 import traceback
 import unicodedata
 from collections.abc import Callable
 from pathlib import Path
 
+import yaml
+
 from pipeline import interrupt
-from pipeline.config import DEFAULT_PARAMS, Params, ParamsError, load_params
+from pipeline.config import DEFAULT_PARAMS, REPO_ROOT, Params, ParamsError, load_params
+from pipeline.io import replace_dir, temp_path
 from pipeline.llm.redact import strip_escapes
 from pipeline.paths import Artifacts
 from schemas.base import InputError
@@ -102,6 +114,109 @@ def report_failure(name: str, exc: BaseException, debug: bool = False) -> int:
     return code
 
 
+Snapshot = dict[str, tuple[int, int] | None]  # an output's path -> (inode, mtime) or missing
+
+
+def locked_outs(name: str, repo: Path = REPO_ROOT) -> list[dict]:
+    """The stage's outputs as dvc.lock records them (path, md5, ...); none without a lock."""
+    try:
+        lock = yaml.safe_load((repo / "dvc.lock").read_text()) or {}
+        return list(lock["stages"][name].get("outs", []))
+    except (OSError, KeyError, TypeError, yaml.YAMLError):
+        return []
+
+
+def _state(path: Path) -> tuple[int, int] | None:
+    try:
+        st = path.lstat()
+    except OSError:
+        return None
+    return st.st_ino, st.st_mtime_ns
+
+
+def snapshot(outs: list[dict], repo: Path = REPO_ROOT) -> Snapshot:
+    return {o["path"]: _state(repo / o["path"]) for o in outs}
+
+
+def _cache_settings(repo: Path) -> tuple[Path, list[str]]:
+    """DVC's cache directory and link types, from .dvc/config and .dvc/config.local."""
+    config = configparser.ConfigParser()
+    config.read([repo / ".dvc" / "config", repo / ".dvc" / "config.local"])
+    section = config["cache"] if config.has_section("cache") else {}
+    directory = repo / ".dvc" / section.get("dir", "cache").strip("'\"")
+    types = [t.strip() for t in section.get("type", "copy").strip("'\"").split(",")]
+    return directory, types
+
+
+def _object(cache: Path, out: dict, md5: str) -> Path:
+    """A cache object: DVC 3's `files/md5/ab/cdef...`, or 2.x's `ab/cdef...`."""
+    base = cache / "files" / "md5" if out.get("hash") == "md5" else cache
+    return base / md5[:2] / md5[2:]
+
+
+def _place(src: Path, dst: Path, types: list[str]) -> None:
+    """`src` (a cache object) at `dst`, linked as DVC's cache.type links, else copied."""
+    dst.parent.mkdir(parents=True, exist_ok=True)
+    for kind in types:
+        try:
+            if kind == "hardlink":
+                os.link(src, dst)
+            elif kind == "symlink":
+                os.symlink(src, dst)
+            else:
+                continue
+            return
+        except OSError:
+            continue
+    shutil.copyfile(src, dst)
+
+
+def _restore_out(out: dict, repo: Path, cache: Path, types: list[str]) -> None:
+    target = repo / out["path"]
+    tmp = temp_path(target)
+    if tmp.is_dir():
+        shutil.rmtree(tmp)
+    tmp.unlink(missing_ok=True)
+    if out["md5"].endswith(".dir"):
+        entries = json.loads(_object(cache, out, out["md5"]).read_text())
+        tmp.mkdir(parents=True)
+        for entry in entries:
+            _place(_object(cache, out, entry["md5"]), tmp / entry["relpath"], types)
+        replace_dir(tmp, target)
+    else:
+        _place(_object(cache, out, out["md5"]), tmp, types)
+        if target.is_dir():
+            shutil.rmtree(target)
+        os.replace(tmp, target)
+
+
+def restore_outputs(name: str, before: Snapshot, repo: Path = REPO_ROOT) -> list[str]:
+    """Every output of dvc.lock that is missing or changed since `before`, put back from the
+    DVC cache; the lines saying which could not be (their objects are not in the cache)."""
+    cache, types = _cache_settings(repo)
+    problems = []
+    for out in locked_outs(name, repo):
+        path = out.get("path")
+        if path not in before or not out.get("md5"):
+            continue
+        now = _state(repo / path)
+        if now is not None and now == before[path]:
+            continue
+        try:
+            _restore_out(out, repo, cache, types)
+        except (OSError, ValueError) as exc:
+            problems.append(f"{path}: not restored from the DVC cache ({exc}); run "
+                            f"`dvc checkout {path}` (or `dvc pull`)")
+    return problems
+
+
+def _guarded_outputs(name: str, artifacts: Path) -> Snapshot:
+    """The outputs to restore on failure: dvc.lock's, when the stage writes the default root."""
+    if artifacts.resolve() != Artifacts().root.resolve():
+        return {}
+    return snapshot(locked_outs(name))
+
+
 def run_stage(name: str, fn: StageFn, argv: list[str] | None = None) -> int:
     """Parse --params/--artifacts, load and validate params, run the stage, report errors."""
     parser = argparse.ArgumentParser(prog=f"stages.{name}")
@@ -111,9 +226,13 @@ def run_stage(name: str, fn: StageFn, argv: list[str] | None = None) -> int:
                         help=f"print the traceback of a failure (or set {DEBUG_ENV}=1)")
     args = parser.parse_args(argv)
     interrupt.started()  # the stage's imports are done: Ctrl-C is KeyboardInterrupt again
+    before = _guarded_outputs(name, args.artifacts)
     try:
         params = load_params(args.params)
         fn(params, Artifacts(args.artifacts))
     except (Exception, KeyboardInterrupt) as exc:  # noqa: BLE001 - every failure is one line
-        return report_failure(name, exc, args.debug)
+        code = report_failure(name, exc, args.debug)
+        for problem in restore_outputs(name, before) if before else []:
+            print(f"{name}: {one_line(problem)}", file=sys.stderr)
+        return code
     return 0
