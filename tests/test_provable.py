@@ -48,7 +48,7 @@ def built(tmp_path_factory: pytest.TempPathFactory) -> tuple[Path, Path, dict[st
     make_repo(repo, TINY, env)
     dvc(["repro", "-q"], repo, env)
     dvc(["remote", "add", "-d", "store", str(remote)], repo, env)
-    dvc(["push", "-q"], repo, env)
+    dvc(["push", "-q", "--run-cache"], repo, env)
     run(["git", "add", "-A"], repo, env)
     run(["git", "commit", "-q", "-m", "tiny build"], repo, env)
     return repo, remote, env
@@ -149,3 +149,38 @@ def test_a_stage_that_crashes_keeps_its_previous_outputs(built) -> None:
     assert "Running stage 'describe'" not in again, again
     assert_up_to_date(work, env)
     assert _tree(work) == before
+
+
+def test_going_back_to_built_params_restores_from_the_run_cache(built) -> None:
+    """No output persists, so DVC keeps a run-cache: params already built (here the pulled
+    build's, its run-cache pulled with it) come back by checkout, with no stage command run."""
+    repo, _, env = built
+    work = clone(repo, "run-cache", env, "artifacts")
+    dvc(["pull", "-q", "--run-cache"], work, env)
+    before = _tree(work)
+    _edit(work, {"postprocess": {"moveahead_keep": 0.5}})
+    changed = dvc(["repro"], work, env)
+    assert "Running stage 'postprocess'" in changed, changed
+    assert _tree(work) != before
+    run(["git", "checkout", "params.yaml"], work, env)
+    back = dvc(["repro"], work, env)
+    assert "Running stage" not in back, back  # no stage command ran
+    for stage in ("check", "postprocess", "publish"):
+        assert f"Stage '{stage}' is cached - skipping run, checking out outputs" in back, back
+    assert_up_to_date(work, env)
+    assert _tree(work) == before
+    assert yaml.safe_load((work / "dvc.lock").read_text()) == yaml.safe_load(
+        (repo / "dvc.lock").read_text())
+
+
+def test_outputs_are_links_to_the_one_cached_copy(built) -> None:
+    """cache.type hardlink: an output and its cache object are one file, read-only."""
+    repo, _, env = built
+    work = clone(repo, "links", env, "artifacts")
+    dvc(["pull", "-q"], work, env)
+    files = [p for p in (work / "artifacts").rglob("*") if p.is_file()]
+    assert files
+    for path in files:
+        st = path.stat()
+        assert st.st_nlink >= 2, path  # the workspace file is the cache object
+        assert not st.st_mode & 0o222, path  # read-only: DVC's protection of linked files
