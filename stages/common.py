@@ -156,6 +156,8 @@ def _object(cache: Path, out: dict, md5: str) -> Path:
 
 def _place(src: Path, dst: Path, types: list[str]) -> None:
     """`src` (a cache object) at `dst`, linked as DVC's cache.type links, else copied."""
+    if not src.is_file():
+        raise FileNotFoundError(f"no cache object {src}")
     dst.parent.mkdir(parents=True, exist_ok=True)
     for kind in types:
         try:
