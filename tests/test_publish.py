@@ -575,3 +575,47 @@ def test_the_cards_after_column_is_train_only_like_the_papers(published: Artifac
     ours = [r for r in plot if r["series"] == "after, train (this run)"
             and r["action"] == "MoveAhead"]
     assert ours[0]["share_pct"] == share
+
+
+def _undecoded_rows(root: Path, config: str, split: str, streaming: bool) -> list[dict]:
+    import datasets
+
+    d = datasets.load_dataset(str(root), config, split=split, streaming=streaming)
+    for name, feature in d.features.items():
+        if isinstance(feature, datasets.Image):
+            d = d.cast_column(name, datasets.Image(decode=False))
+        elif isinstance(feature, datasets.List) and isinstance(feature.feature, datasets.Image):
+            d = d.cast_column(name, datasets.List(datasets.Image(decode=False)))
+    return list(d)
+
+
+def test_every_config_and_split_loads_the_rows_of_the_plain_layout(
+        published: Artifacts, tmp_path: Path, hf_offline: Path,
+        monkeypatch: pytest.MonkeyPatch) -> None:
+    """Row for row, with every image's bytes, `datasets` (and its streaming) reads what it read
+    from the layout before deduplication: fixed row groups, frames stored plainly in every row,
+    no split shared between configs."""
+    import shutil
+
+    from pipeline.publish import build, shards
+
+    class PlainWriter(shards.SplitWriter):
+        def __init__(self, *args: object, episodes: bool = False, **kwargs: object) -> None:
+            super().__init__(*args, episodes=False, **kwargs)
+
+    plain = Artifacts(tmp_path / "plain")
+    shutil.copytree(published.root, plain.root, ignore=shutil.ignore_patterns("publish*"))
+    monkeypatch.setattr(shards, "SplitWriter", PlainWriter)
+    monkeypatch.setattr(build, "share_identical_splits", lambda results, root: None)
+    params = small_params().model_copy(update={"execution": Params().execution.model_copy(
+        update={"workers": 1})})  # in this process, so the plain writer is used
+    publish_dataset(params, plain, version=VERSION)
+    assert list((plain.publish / "data/sft_full").glob("validation-*"))  # the old layout
+    meta = yaml.safe_load((published.publish / "README.md").read_text().split("---\n")[1])
+    for config in [c["config_name"] for c in meta["configs"]]:
+        for split in ("train", "validation", "test"):
+            for streaming in (False, True):
+                before = _undecoded_rows(plain.publish, config, split, streaming)
+                after = _undecoded_rows(published.publish, config, split, streaming)
+                assert before, (config, split)
+                assert after == before, (config, split, streaming)
