@@ -127,8 +127,9 @@ def test_bad_params_stop_repro_before_any_output_goes(built, overlay, message) -
 
 
 def test_a_stage_that_crashes_keeps_its_previous_outputs(built) -> None:
-    """DVC removes a stage's outputs before its command runs unless they persist: a describe
-    whose LLM server is down fails after that point and must leave the last good files."""
+    """DVC removes a stage's outputs before its command runs (none persists): a describe whose
+    LLM server is down fails after that point and must put the last good files back (from the
+    DVC cache, stages/common.py)."""
     repo, _, env = built
     work = clone(repo, "crash", env, "artifacts")
     dvc(["pull", "-q"], work, env)
