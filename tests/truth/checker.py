@@ -870,9 +870,15 @@ def read_samples(path: Path, batch_size: int = 512) -> Iterator[dict[str, Any]]:
 
 
 def read_published(artifacts: Path, config: str) -> Iterator[dict[str, Any]] | None:
-    """The rows of a published config (artifacts/publish/data/<config>/), None when not
+    """The rows of a published config (artifacts/publish/data/<config>/, and the files of
+    another config it shares a split with, as manifest.json lists them), None when not
     published; a few rows at a time, each carrying its frames."""
-    shards = sorted((artifacts / "publish" / "data" / config).glob("*.parquet"))
+    root = artifacts / "publish"
+    shards = sorted((root / "data" / config).glob("*.parquet"))
+    if (root / "manifest.json").is_file():
+        files = json.loads((root / "manifest.json").read_text())["files"]
+        shards = sorted(root / f["path"] for f in files if f["path"].endswith(".parquet")
+                        and config in [f.get("config"), *f.get("shared_with", [])])
     if not shards:
         return None
     return (row for shard in shards for row in read_samples(shard, batch_size=32))
