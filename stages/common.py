@@ -204,6 +204,8 @@ def restore_outputs(name: str, before: Snapshot, repo: Path = REPO_ROOT) -> list
         now = _state(repo / path)
         if now is not None and now == before[path]:
             continue
+        if before[path] is None and not _object(cache, out, out["md5"]).is_file():
+            continue  # not there before the run nor in the cache (never built or pulled here)
         try:
             _restore_out(out, repo, cache, types)
         except (OSError, ValueError) as exc:

@@ -88,3 +88,17 @@ def test_an_object_missing_from_the_cache_is_named(repo: Path) -> None:
     assert len(problems) == 1 and problems[0].startswith("out/one.txt: not restored from the "
                                                          "DVC cache"), problems
     assert "dvc checkout out/one.txt" in problems[0]
+
+
+def test_outputs_never_built_here_are_left_alone_quietly(repo: Path) -> None:
+    """A clone that never built nor pulled: nothing was there before, nothing to put back."""
+    outs = locked_outs("make", repo)
+    for out in outs:
+        obj = out["md5"]
+        (repo / ".dvc/cache/files/md5" / obj[:2] / obj[2:]).unlink()
+    (repo / "out/one.txt").unlink()
+    for p in sorted((repo / "out/dir").rglob("*"), reverse=True):
+        p.rmdir() if p.is_dir() else p.unlink()
+    (repo / "out/dir").rmdir()
+    assert restore_outputs("make", snapshot(outs, repo), repo) == []
+    assert not (repo / "out/one.txt").exists()
