@@ -78,6 +78,10 @@ layout:
                             # quantity), unless the catalogue itself allows more
     library_share: 0.4    # a room raises counts of types without a model only while this share
                           # of its objects stays drawn with one (the preference on)
+    variety: 0.75         # good matches: a model scoring the threshold and this share of the best
+                          # one's score draws the type too (1: the best alone, one look per type)
+    models_per_name: 2    # how many of its type's good matches one display name wears, each name
+                          # its own subset; an object wears one of its name's by its seed
   split:
     test_scene_types: 16
     valid_houses: 8

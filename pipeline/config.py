@@ -115,6 +115,12 @@ class MatchParams(Section):
     # and a room raises the counts of the types without one only while the share of its
     # objects a model draws stays at least this
     library_share: float = Field(0.4, ge=0.0, le=1.0)
+    # the good matches of a type: every model scoring at least the threshold and this share of
+    # the best one's score (1: the best alone); objects wear one of them (matching.py)
+    variety: float = Field(0.75, gt=0.0, le=1.0)
+    # of a type's good matches, how many one display name wears (each name its own subset,
+    # spread over the good models); an object wears one of its name's by its seed
+    models_per_name: int = Field(2, ge=1, le=32)
 
 
 class LayoutLLMParams(LLMParams):

@@ -51,4 +51,5 @@ def matcher(params: LayoutParams, assets_dir: str | None) -> Matcher | None:
     if assets_dir is None:
         return None
     m = params.match
-    return load_matcher(assets_dir, m.enabled, m.threshold, m.max_stretch, m.openings)
+    return load_matcher(assets_dir, m.enabled, m.threshold, m.max_stretch, m.openings,
+                        m.variety, m.models_per_name)

@@ -21,7 +21,8 @@ from pipeline.layout.effects import (
     window_seat_type,
 )
 from pipeline.layout.knobs import LayoutKnobs
-from pipeline.layout.matching import Matcher, fit_size
+from pipeline.layout.library_models import UnitSurface
+from pipeline.layout.matching import Match, Matcher, fit_size
 from pipeline.layout.meshes import asset_key
 from pipeline.layout.naming import Namer
 from pipeline.layout.place import (
@@ -41,6 +42,7 @@ from pipeline.layout.select import (
     borrowed,
     select_objects,
 )
+from pipeline.seeding import item_seed
 from schemas.catalogue import CatalogueObject
 from schemas.house import House, HouseObject, Room
 from schemas.rejection import Rejection
@@ -54,13 +56,14 @@ FRONT_RESERVE_GAP_M = 0.5  # reserved in front of a target: its dependant's dept
 
 def furnish(house: House, knobs: LayoutKnobs, catalogue: Catalogue, rng: np.random.Generator,
             params: LayoutParams, body: Body, matcher: Matcher | None = None,
-            planned: dict[str, list[Pick]] | None = None,
+            planned: dict[str, list[Pick]] | None = None, look_seed: int = 0,
             ) -> tuple[list[HouseObject], list[Rejection]]:
     """The house's objects, and a Rejection for each selected object that could not be
     placed, spaced for the agent `body`. Uses the knobs' style, materials, colours and named
     objects; `matcher`: the library models objects are drawn with (None: procedural shapes
     only); `planned`: room id -> the language-model planner's objects, in place of the
-    catalogue's for those rooms."""
+    catalogue's for those rooms; `look_seed`: the house's seed for which of its good models
+    each object wears."""
     if house.objects:
         raise ValueError(f"house {house.house_id}: furnish expects a house without objects")
     scene = catalogue.scene(house.scene_type)
@@ -87,7 +90,7 @@ def furnish(house: House, knobs: LayoutKnobs, catalogue: Catalogue, rng: np.rand
     rejections: list[Rejection] = []
     for room in house.rooms:
         placed, rejected = furnish_room(house, room, picks[room.id], namer, rng, params, body,
-                                         matcher)
+                                         matcher, look_seed)
         objects += placed
         rejections += rejected
     return objects, rejections
@@ -118,12 +121,12 @@ def _storage_objects(house: House, scene: Any,
 
 def furnish_room(house: House, room: Room, picks: list[Pick], namer: Namer,
                  rng: np.random.Generator, params: LayoutParams, body: Body,
-                 matcher: Matcher | None = None,
+                 matcher: Matcher | None = None, look_seed: int = 0,
                  ) -> tuple[list[HouseObject], list[Rejection]]:
     """One room's objects and rejections."""
     space = room_space(house, room, params.wall_height_m, body)
     state = new_state(space, params.max_floor_coverage)
-    items = make_items(room, picks, namer, rng, matcher)
+    items = make_items(room, picks, namer, rng, matcher, look_seed)
     rejections = []
     for item, placer in placement_order(items, body.step_over_m):
         result = placer(state, item, rng)
@@ -149,29 +152,43 @@ def _min_size(entry: CatalogueObject) -> tuple[float, float, float]:
 
 
 def make_items(room: Room, picks: list[Pick], namer: Namer, rng: np.random.Generator,
-               matcher: Matcher | None = None) -> list[Item]:
-    """One Item per object: copies of a type in a room share their size and look (a set).
-    A matched type takes its model's proportions: its drawn size shrunk on the sides the
-    model's shape needs, within the matcher's stretch bound."""
+               matcher: Matcher | None = None, look_seed: int = 0) -> list[Item]:
+    """One Item per object: copies of a type in a room share their name and drawn size. A
+    matched type's objects wear one of its name's good models (`Matcher.choose`, by the
+    object's seed from `look_seed` and its id): each small object (on surfaces) its own,
+    the copies of a piece of furniture one for the set (a table's chairs match). An object
+    with a model takes its proportions: the drawn size shrunk on the sides the model's shape
+    needs, within the matcher's stretch bound."""
     items = []
     for pick in picks:
         variant = namer.variant(pick.entry, rng)
-        size, min_size = _draw_size(pick.entry, rng), _min_size(pick.entry)
-        match = matcher.match(pick.entry) if matcher is not None else None
-        surfaces = None
-        if match is not None and matcher is not None and matcher.library is not None:
-            size = fit_size(match.dims_m, size, matcher.max_stretch)
-            min_size = fit_size(match.dims_m, min_size, matcher.max_stretch)
-            if pick.entry.holds:
-                surfaces = matcher.library.surfaces(match.asset_id, match.axes)
+        drawn, min_drawn = _draw_size(pick.entry, rng), _min_size(pick.entry)
+        ids = [f"{room.id}/{asset_key(pick.entry.type)}-{k}" for k in range(pick.count)]
         seat = pick.entry.type == window_seat_type()
-        for k in range(pick.count):
+        one_set = pick.entry.placement != "on_surface"
+        for item_id in ids:
+            seed = item_seed(look_seed, ids[0] if one_set else item_id)
+            match = matcher.choose(pick.entry, variant.name, seed) \
+                if matcher is not None else None
+            size, min_size, surfaces = _fitted(pick.entry, match, matcher, drawn, min_drawn)
             items.append(Item(
-                id=f"{room.id}/{asset_key(pick.entry.type)}-{k}", entry=pick.entry, size=size,
-                min_size=min_size, name=variant.name, material=variant.material,
-                rgb=variant.rgb, named=pick.named, match=match, model_surfaces=surfaces,
-                under_window=seat))
+                id=item_id, entry=pick.entry, size=size, min_size=min_size,
+                name=variant.name, material=variant.material, rgb=variant.rgb,
+                named=pick.named, match=match, model_surfaces=surfaces, under_window=seat))
     return items
+
+
+def _fitted(entry: CatalogueObject, match: Match | None, matcher: Matcher | None,
+            size: tuple[float, float, float], min_size: tuple[float, float, float],
+            ) -> tuple[tuple[float, float, float], tuple[float, float, float],
+                       tuple[UnitSurface, ...] | None]:
+    """The drawn and smallest sizes fitted to the model's proportions, and where small
+    objects stand on it (a holder's)."""
+    if match is None or matcher is None or matcher.library is None:
+        return size, min_size, None
+    surfaces = matcher.library.surfaces(match.asset_id, match.axes) if entry.holds else None
+    return (fit_size(match.dims_m, size, matcher.max_stretch),
+            fit_size(match.dims_m, min_size, matcher.max_stretch), surfaces)
 
 
 def _reserve_fronts(items: list[Item]) -> None:

@@ -32,7 +32,7 @@ from pipeline.layout.openings import place_openings
 from pipeline.layout.planner.plan import Planner
 from pipeline.layout.realised import realised_attributes
 from pipeline.layout.walls import make_rooms, make_walls
-from pipeline.seeding import item_rng
+from pipeline.seeding import item_rng, item_seed
 from schemas.description import Description
 from schemas.house import Door, House, Room
 from schemas.rejection import Rejection
@@ -172,7 +172,7 @@ def build_house(
                 house = outcome.house.model_copy(update={"planner": source})
                 planned = outcome.picks
             objects, unplaced = furnish(house, knobs, catalogue, rng, params, body, matcher,
-                                        planned)
+                                        planned, item_seed(run_seed, STAGE, "look", house_id))
             rejected = rejected + unplaced
             house = house.model_copy(update={"objects": objects})
             if matcher is not None and matcher.openings:

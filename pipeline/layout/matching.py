@@ -23,6 +23,7 @@ else: same inputs, same table.
 from __future__ import annotations
 
 import functools
+import hashlib
 import math
 import re
 from collections.abc import Iterable, Sequence
@@ -57,6 +58,7 @@ NATIVE_SCALE_SLACK = math.log(1.5)  # scaling a model this far from its real siz
 DISTORTION_COST = 0.5  # per unit of log distortion within the stretch bound
 EXCESS_COST = 3.0  # per unit of log distortion beyond the stretch bound
 SCALE_COST = 1.0  # per unit of log scale beyond the slack
+MAX_GOOD = 32  # good matches kept per type
 # catalogue placement kind -> model placement -> factor (missing: 0, never)
 PLACEMENT_FACTORS: dict[str, dict[str, float]] = {
     "floor": {"floor": 1.0, "surface": 0.8, "wall": 0.6},
@@ -76,6 +78,8 @@ class Match:
     placement: float  # the placement factor
     dims_m: tuple[float, float, float]  # the model's width, height, depth, turned by `axes`
     axes: str = AXES  # the model turned before scaling (library_models.turned)
+    # the query's words (not the modifiers) the model's name or tags have
+    hits: frozenset[str] = frozenset()
 
 
 # ----- words -----------------------------------------------------------------------------
@@ -380,8 +384,12 @@ def rank(entry: CatalogueObject, models: Sequence[AssetRecord], index: TextIndex
         # the pose that fits best; the library's own on a tie
         sf, axes = max(((size_factor(entry.size_cm, turned_dims(own, a), max_stretch), -k, a)
                         for k, a in enumerate(poses)))[::2]
+        doc = index.docs[i]
+        hits = frozenset(t for t in weights if t not in index.vocab.modifiers
+                         and (t in doc.name or t in doc.tags))
         out.append(Match(m.asset_id, m.library, m.name, round(text * sf * pf, 6),
-                         round(text, 6), round(sf, 6), pf, turned_dims(own, axes), axes))
+                         round(text, 6), round(sf, 6), pf, turned_dims(own, axes), axes,
+                         hits))
     out.sort(key=lambda x: (-x.score, x.asset_id))
     return out
 
@@ -400,20 +408,60 @@ def text_index(models: Sequence[AssetRecord], context_words: Iterable[str],
     return usable, TextIndex(usable, vocab)
 
 
+def good_matches(ranked: Sequence[Match], threshold: float,
+                 variety: float = 1.0) -> tuple[Match, ...]:
+    """The good matches of a ranked list: every model scoring at least `threshold` and at
+    least `variety` times the best one's score (1: the best alone, one look per type) that
+    has every word of the query the best one has (modifiers aside: where a "Baby bottle"
+    matches, a plain "Bottle" does not draw the baby bottle), best first, at most MAX_GOOD."""
+    if not ranked or ranked[0].score < threshold:
+        return ()
+    if variety >= 1.0:
+        return (ranked[0],)
+    floor = max(threshold, ranked[0].score * variety)
+    words = ranked[0].hits
+    return tuple(m for m in ranked if m.score >= floor - 1e-12 and words <= m.hits)[:MAX_GOOD]
+
+
+def candidate_table(entries: Iterable[CatalogueObject], models: Sequence[AssetRecord],
+                    context_words: Iterable[str], threshold: float, max_stretch: float,
+                    variety: float = 1.0, vocab: Vocabulary | None = None,
+                    ) -> dict[str, tuple[Match, ...]]:
+    """Catalogue type -> its good matches (`good_matches`), best first; () for none.
+    `context_words`: words that say where a thing is (room and scene type names)."""
+    usable, index = text_index(models, context_words, vocab)
+    table: dict[str, tuple[Match, ...]] = {}
+    for entry in sorted(entries, key=lambda e: e.type):
+        if entry.type in table:
+            continue
+        table[entry.type] = good_matches(rank(entry, usable, index, max_stretch), threshold,
+                                         variety)
+    return table
+
+
 def match_table(entries: Iterable[CatalogueObject], models: Sequence[AssetRecord],
                 context_words: Iterable[str], threshold: float, max_stretch: float,
                 vocab: Vocabulary | None = None) -> dict[str, Match | None]:
     """Catalogue type -> its best model when that scores at least `threshold`, else None.
     `context_words`: words that say where a thing is (room and scene type names)."""
-    usable, index = text_index(models, context_words, vocab)
-    table: dict[str, Match | None] = {}
-    for entry in sorted(entries, key=lambda e: e.type):
-        if entry.type in table:
-            continue
-        ranked = rank(entry, usable, index, max_stretch)
-        best = ranked[0] if ranked else None
-        table[entry.type] = best if best is not None and best.score >= threshold else None
-    return table
+    good = candidate_table(entries, models, context_words, threshold, max_stretch, 1.0, vocab)
+    return {t: (ms[0] if ms else None) for t, ms in good.items()}
+
+
+def name_looks(name: str, good: Sequence[Match], per_name: int) -> tuple[Match, ...]:
+    """A display name's own share of a type's good matches: the `per_name` models whose hash
+    with the name ranks highest (rendezvous hashing). Each name gets its own subset, spread
+    evenly over the good models whatever other names there are (no run-wide table, so any
+    house, on any worker, draws it alike), and more good models mean fewer names sharing one."""
+    if len(good) <= per_name:
+        return tuple(good)
+    ranked = sorted(good, key=lambda m: (-_name_hash(name, m.asset_id), m.asset_id))
+    return tuple(ranked[:per_name])
+
+
+def _name_hash(name: str, asset_id: str) -> int:
+    digest = hashlib.blake2b(f"{name}\0{asset_id}".encode(), digest_size=8).digest()
+    return int.from_bytes(digest, "big")
 
 
 # ----- what layout uses --------------------------------------------------------------------
@@ -431,21 +479,46 @@ class Matcher:
     # when first seen, by the same score and threshold
     threshold: float = float("inf")  # none (the library is off)
     context: tuple[str, ...] = ()
-    _open: dict[str, Match | None] = field(default_factory=dict, repr=False)
+    # catalogue type -> its good matches, best first (layout.match.variety); a type missing
+    # here has only its best (`table`)
+    good: dict[str, tuple[Match, ...]] = field(default_factory=dict)
+    variety: float = 1.0
+    models_per_name: int = 1  # of the good matches, how many one display name draws
+    _open: dict[str, tuple[Match, ...]] = field(default_factory=dict, repr=False)
     _index: tuple[list[AssetRecord], TextIndex] | None = field(default=None, repr=False)
+    _looks: dict[tuple[str, str], tuple[Match, ...]] = field(default_factory=dict, repr=False)
 
     def match(self, entry: CatalogueObject) -> Match | None:
+        """The type's best match, or None (what the selection and the statistics ask)."""
+        good = self.candidates(entry)
+        return good[0] if good else None
+
+    def candidates(self, entry: CatalogueObject) -> tuple[Match, ...]:
+        """The type's good matches, best first (none: ())."""
+        if entry.type in self.good:
+            return self.good[entry.type]
         if entry.type in self.table or self.library is None or not self.library.models:
-            return self.table.get(entry.type)
+            best = self.table.get(entry.type)
+            return (best,) if best is not None else ()
         key = entry.model_dump_json()
         if key not in self._open:
             if self._index is None:
                 self._index = text_index(self.library.models, self.context)
             ranked = rank(entry, self._index[0], self._index[1], self.max_stretch)
-            best = ranked[0] if ranked else None
-            self._open[key] = best if best is not None and best.score >= self.threshold \
-                else None
+            self._open[key] = good_matches(ranked, self.threshold, self.variety)
         return self._open[key]
+
+    def looks(self, entry: CatalogueObject, name: str) -> tuple[Match, ...]:
+        """The good matches an object of this type and display name may wear (`name_looks`)."""
+        key = (entry.model_dump_json() if entry.type not in self.good else entry.type, name)
+        if key not in self._looks:
+            self._looks[key] = name_looks(name, self.candidates(entry), self.models_per_name)
+        return self._looks[key]
+
+    def choose(self, entry: CatalogueObject, name: str, seed: int) -> Match | None:
+        """The model one object wears: one of its name's looks, by the object's seed."""
+        looks = self.looks(entry, name)
+        return looks[seed % len(looks)] if looks else None
 
 
 def context_words(catalogue: Catalogue) -> list[str]:
@@ -467,20 +540,23 @@ def build_matcher(library: ModelLibrary | None, catalogue: Catalogue,
     if library is None or not params.enabled:
         return Matcher({e.type: None for e in entries}, library, params.max_stretch)
     context = context_words(catalogue)
-    table = match_table(entries, library.models, context, params.threshold, params.max_stretch)
+    good = candidate_table(entries, library.models, context, params.threshold,
+                           params.max_stretch, params.variety)
+    table = {t: (ms[0] if ms else None) for t, ms in good.items()}
     return Matcher(table, library, params.max_stretch, params.openings, params.threshold,
-                   tuple(context))
+                   tuple(context), good, params.variety, params.models_per_name)
 
 
 @functools.lru_cache(maxsize=4)
 def load_matcher(assets_dir: str, enabled: bool, threshold: float,
-                 max_stretch: float, openings: bool = False) -> Matcher:
+                 max_stretch: float, openings: bool = False, variety: float = 1.0,
+                 models_per_name: int = 1) -> Matcher:
     """The matcher of a run, computed once per process (it depends only on the catalogue, the
     index and these params)."""
     from pipeline.layout.catalogue import load_catalogue
 
     params = MatchParams(enabled=enabled, threshold=threshold, max_stretch=max_stretch,
-                         openings=openings)
+                         openings=openings, variety=variety, models_per_name=models_per_name)
     return build_matcher(open_library(Path(assets_dir)), load_catalogue(), params)
 
 
