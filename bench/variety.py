@@ -15,7 +15,7 @@ pyarrow and json, and counts:
   drawing their target objects (`names_per_look`), and the mean over those looks of the
   distinct target names each draws (`mean_names_per_look`: 1.0 when every look draws one name).
 
-    python -m bench.variety [ARTIFACTS] [--json out.json]
+    python -m bench.variety [ARTIFACTS] [--json out.json] [--houses-only]
 """
 
 from __future__ import annotations
@@ -97,11 +97,11 @@ def target_measures(houses: dict[str, dict], episodes: Path) -> dict:
     }
 
 
-def measure(root: Path) -> dict:
+def measure(root: Path, targets: bool = True) -> dict:
     houses = _houses(root / "houses" / "houses.parquet")
     out = house_measures(houses)
     episodes = root / "episodes" / "episodes.parquet"
-    if episodes.is_file():
+    if targets and episodes.is_file():
         out["targets"] = target_measures(houses, episodes)
     return out
 
@@ -110,11 +110,13 @@ def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("artifacts", nargs="?", default="artifacts", type=Path)
     parser.add_argument("--json", type=Path, help="also write the measures here")
+    parser.add_argument("--houses-only", action="store_true",
+                        help="leave the episodes out (they may be older than the houses)")
     args = parser.parse_args(argv)
     if not (args.artifacts / "houses" / "houses.parquet").is_file():
         print(f"{args.artifacts / 'houses' / 'houses.parquet'}: missing", file=sys.stderr)
         return 2
-    result = measure(args.artifacts)
+    result = measure(args.artifacts, not args.houses_only)
     text = json.dumps(result, indent=2)
     print(text)
     if args.json:

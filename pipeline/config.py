@@ -108,10 +108,13 @@ class MatchParams(Section):
     prefer_library: float = Field(0.2, ge=0.0, le=1.0)
     # with the preference on, a small type (on surfaces) a model draws takes up to this many
     # times its catalogue maximum copies, within the room's budgets
-    library_copies: float = Field(4.0, ge=1.0, le=10.0)
+    library_copies: float = Field(6.0, ge=1.0, le=10.0)
     # but never more than this many copies of one type in a room (the catalogue's largest
     # quantity): no office of 96 mugs
     library_max_copies: int = Field(30, ge=1)
+    # and a holder (a shelf, a table) a model draws up to this many times its catalogue
+    # maximum: room for more of the small objects
+    holder_copies: float = Field(3.0, ge=1.0, le=10.0)
     # and a room raises the counts of the types without one only while the share of its
     # objects a model draws stays at least this
     library_share: float = Field(0.4, ge=0.0, le=1.0)
@@ -142,7 +145,7 @@ class LayoutParams(Section):
     max_rooms: int = Field(5, ge=1, le=12)
     mean_room_m2: float = Field(30.0, ge=9.0, le=200.0)  # a medium room; the size knob scales it
     l_shape_fraction: float = Field(0.25, ge=0.0, le=1.0)  # of rooms large enough for an L
-    objects_per_m2: float = Field(1.6, gt=0.0, le=10.0)
+    objects_per_m2: float = Field(2.2, gt=0.0, le=10.0)
     max_floor_coverage: float = Field(0.4, gt=0.0, le=0.8)
     door_clearance_m: float = Field(1.0, ge=0.0, le=3.0)
     max_house_attempts: int = Field(3, ge=1, le=50)

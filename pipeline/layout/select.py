@@ -53,15 +53,19 @@ class LibraryPreference:
     copies: float = 1.0
     share: float = 0.0
     max_copies: int = 30
+    holder_copies: float = 1.0  # the same for a holder a model draws (a shelf, a table)
 
     def max_count(self, entry: CatalogueObject) -> int:
         """The most copies of `entry` a room takes: more of a small model-drawn type, but
         never more than `max_copies` (or its own catalogue maximum, if that is more)."""
         hi = max(1, entry.quantity[1])
-        more = self.has_model(entry) and _is_small(entry)
-        if not more:
+        if not self.has_model(entry):
             return hi
-        return max(hi, min(math.floor(hi * self.copies), self.max_copies))
+        if _is_small(entry):
+            return max(hi, min(math.floor(hi * self.copies), self.max_copies))
+        if entry.holds:  # more holders a model draws: more room for the small ones
+            return max(hi, min(math.floor(hi * self.holder_copies), self.max_copies))
+        return hi
 
 
 @dataclass

@@ -12,6 +12,8 @@ from schemas.house import House
 from schemas.rejection import Rejection
 from schemas.vocab import SPLITS
 
+PROCEDURAL = "procedural:"  # the look of an object without a model: its procedural shape
+TOP_MODELS = 10
 COMPARED = ("rooms_per_house", "room_size_m2", "objects_per_house", "object_types_per_house")
 
 
@@ -77,12 +79,18 @@ class LayoutStats:
     overall: SplitStats = field(default_factory=SplitStats)
     rejected_houses: Counter[str] = field(default_factory=Counter)
     object_types_placed: Counter[tuple[str, bool]] = field(default_factory=Counter)
+    looks: Counter[str] = field(default_factory=Counter)  # asset id or procedural:<shape>
+    names_of_look: dict[str, set[str]] = field(default_factory=dict)
 
     def add_house(self, house: House) -> None:
         self.splits[house.split].add(house)
         self.overall.add(house)
         self.object_types_placed.update((o.object_type, o.asset_id is not None)
                                         for o in house.objects)
+        for o in house.objects:
+            look = o.asset_id or f"{PROCEDURAL}{o.shape}"
+            self.looks[look] += 1
+            self.names_of_look.setdefault(look, set()).add(o.name)
 
     def add_rejection(self, rejection: Rejection, split: str | None) -> None:
         """An unplaceable object (split: its house's) or a rejected house (split None)."""
@@ -92,12 +100,33 @@ class LayoutStats:
         else:
             self.splits[split].rejects[rejection.reason] += 1
 
+    def variety(self) -> dict[str, float | int]:
+        """How many looks the placed objects wear: the models drawing them, the largest
+        single model's and the 10 most used models' shares of all placed objects, the
+        procedural shapes' share, and the display names each look draws (mean)."""
+        total = sum(self.looks.values())
+        models = Counter({k: n for k, n in self.looks.items() if not k.startswith(PROCEDURAL)})
+        top = [n for _, n in models.most_common(TOP_MODELS)]
+        share = (lambda n: round(n / total, 4)) if total else (lambda n: 0.0)
+        looks = max(len(self.names_of_look), 1)
+        with_model = [len(v) for k, v in self.names_of_look.items() if k in models]
+        return {
+            "models_drawing": len(models),
+            "max_model_share": share(top[0] if top else 0),
+            "top10_model_share": share(sum(top)),
+            "procedural_share": share(total - sum(models.values())),
+            "names_per_look": round(sum(len(v) for v in self.names_of_look.values()) / looks,
+                                    4),
+            "names_per_model": round(sum(with_model) / max(len(with_model), 1), 4),
+        }
+
     def metrics(self) -> dict[str, object]:
         overall = self.overall.summary()
         table = dataset_comparison()
         paper = table["DivScene"]
         return {
             "overall": overall,
+            "variety": self.variety(),
             "splits": {name: s.summary() for name, s in self.splits.items()},
             "rejected_houses": sum(self.rejected_houses.values()),
             "rejected_houses_by_reason": dict(sorted(self.rejected_houses.items())),
