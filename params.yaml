@@ -72,11 +72,11 @@ layout:
                      # hole), windows their window models (glass left out: the outside shows)
     prefer_library: 0.2  # share of the types without a model a room leaves out (holders stay);
                           # the draw prefers types with one, as Holodeck draws from its assets (0: off)
-    library_copies: 6.0   # a small type a model draws takes up to this many times its catalogue
+    library_copies: 8.0   # a small type a model draws takes up to this many times its catalogue
                           # maximum (the preference on; the room's budgets still hold)
     library_max_copies: 30  # but at most this many of one type in a room (the catalogue's largest
                             # quantity), unless the catalogue itself allows more
-    holder_copies: 3.0    # a holder a model draws (a shelf, a table) takes up to this many times its
+    holder_copies: 5.0    # a holder a model draws (a shelf, a table) takes up to this many times its
                           # catalogue maximum (the preference on; the room's budgets still hold)
     library_share: 0.4    # a room raises counts of types without a model only while this share
                           # of its objects stays drawn with one (the preference on)

@@ -108,13 +108,13 @@ class MatchParams(Section):
     prefer_library: float = Field(0.2, ge=0.0, le=1.0)
     # with the preference on, a small type (on surfaces) a model draws takes up to this many
     # times its catalogue maximum copies, within the room's budgets
-    library_copies: float = Field(6.0, ge=1.0, le=10.0)
+    library_copies: float = Field(8.0, ge=1.0, le=10.0)
     # but never more than this many copies of one type in a room (the catalogue's largest
     # quantity): no office of 96 mugs
     library_max_copies: int = Field(30, ge=1)
     # and a holder (a shelf, a table) a model draws up to this many times its catalogue
     # maximum: room for more of the small objects
-    holder_copies: float = Field(3.0, ge=1.0, le=10.0)
+    holder_copies: float = Field(5.0, ge=1.0, le=10.0)
     # and a room raises the counts of the types without one only while the share of its
     # objects a model draws stays at least this
     library_share: float = Field(0.4, ge=0.0, le=1.0)
