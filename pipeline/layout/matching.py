@@ -16,6 +16,11 @@ ranges need beyond that and with scaling far from the model's real size.
 Placement: door and window models only go into openings; a floor, wall or surface object prefers
 models of its own placement.
 
+Variety: a type has good matches (`good_matches`: near the best one's score, with every word of
+the type the best one has), each display name its own few of them (`name_looks`: rendezvous
+hashing of the name and the model), and each object wears one of its name's by its seed
+(`Matcher.choose`), so many objects of one type do not all wear one model.
+
 The table is computed once per run from the catalogue and the index, and depends on nothing
 else: same inputs, same table.
 """

@@ -43,7 +43,8 @@ class LibraryPreference:
     type, unless it holds small objects, is left out of the room's pool with probability
     `leave_out`, and the drawn types come `weight` times as likely early in the draw order.
     The preference acts on counts most: counts grow on the drawn types first, a small one (on
-    surfaces) up to `copies` times its catalogue maximum; the other types start at their
+    surfaces) up to `copies` times its catalogue maximum, a holder up to `holder_copies` times
+    (room for more small ones); the other types start at their
     catalogue minimum and grow to the middle of their range at most, and a room short of its
     target takes more types before it takes more copies of those."""
 
