@@ -5,6 +5,7 @@ episodes, and the stage's outputs are byte-identical on a rerun and with two wor
 from __future__ import annotations
 
 import json
+from collections import Counter
 from pathlib import Path
 
 import cv2
@@ -584,9 +585,12 @@ def test_nothing_that_fails_replay_reaches_the_dataset(houses, monkeypatch):
     result = house_episodes(house, grid, params)
     assert result.episodes == [] and result.steps == []
     reasons = [r.reason for r in result.rejections]
-    tried = len({r.item_id.rsplit("/", 1)[0] for r in result.rejections
-                 if r.reason == "replay_move_failed"})
-    assert reasons.count("replay_move_failed") == 2 * tried  # two attempts per target
+    # two attempts per target; an attempt may fail a check before its replay (not_monotone,
+    # unexplained_turn), so not every attempt is a replay failure
+    attempts = Counter(r.item_id.rsplit("/", 1)[0] for r in result.rejections
+                       if "/try" in r.item_id)
+    assert attempts and set(attempts.values()) == {2}
+    assert 0 < reasons.count("replay_move_failed") <= 2 * len(attempts)
     assert reasons.count("no_target") == result.wanted
 
 

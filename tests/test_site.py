@@ -4,6 +4,7 @@ the index filters, a click leads to an episode whose frames, plan and samples ar
 
 from __future__ import annotations
 
+import html
 import io
 import json
 import re
@@ -50,7 +51,7 @@ def test_every_house_episode_and_frame_is_written(site, tiny_run):
     for ep in episodes:
         page = (dest / "episodes" / f"{ep.episode_id}.html").read_text()
         assert page.count("<div class=frame>") == ep.n_actions
-        assert ep.target_type in page
+        assert html.escape(ep.target_type) in page  # "baker's" is "baker&#x27;s"
         assert (dest / "episodes" / ep.episode_id / "map.png").is_file()
     for house in index["houses"]:
         assert (dest / "houses" / f"{house['house_id']}.png").is_file()
