@@ -3,7 +3,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: venv browser repro test test-fast lint bench clean repro-full
+.PHONY: venv browser infinigen repro test test-fast lint bench clean repro-full
 
 venv: $(STAMP)
 
@@ -13,12 +13,12 @@ $(STAMP): pyproject.toml
 	$(BIN)/pip install --quiet -e '.[test]'
 	touch $(STAMP)
 
-repro: venv
+repro: venv infinigen
 	PATH="$(abspath $(BIN)):$$PATH" $(BIN)/dvc repro
 
 # Everything (CI). test-fast leaves out the tests marked slow (end-to-end stage runs, DVC, Ray):
 # the inner loop, under a minute on 2 cores (pytest-xdist: one process a core).
-test: venv browser
+test: venv browser infinigen
 	PATH="$(abspath $(BIN)):$$PATH" $(BIN)/python -m pytest -q
 
 test-fast: venv
@@ -31,6 +31,13 @@ browser:
 	  (apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq \
 	    chromium chromium-driver) || \
 	  echo "make browser: could not install chromium and chromium-driver; the browser test will skip"
+
+# Infinigen's venv (requirements-infinigen.txt: bpy 4.2, numpy<2, ...; about 2.3 GB), built once
+# per machine in $$DIVSCENE_INFINIGEN_VENV or ~/.cache/divscene/infinigen-<sha of the
+# requirements>, shared by every clone. Where it cannot be built: one line, and the assets
+# stage builds from the other libraries (pipeline/assets/factories.py).
+infinigen: venv
+	@$(BIN)/python -m pipeline.assets.factories build || true
 
 lint: venv
 	$(BIN)/ruff check .

@@ -152,17 +152,23 @@ class LayoutParams(Section):
 class AssetSource(Section):
     """One place models come from (pipeline/assets/sources.py)."""
 
-    kind: Literal["debian", "sh3f", "objathor"]
+    kind: Literal["debian", "sh3f", "objathor", "infinigen"]
     package: str | None = None  # debian: the package name
     version: str | None = None  # debian: the exact version apt-get downloads
     sha256: str | None = Field(None, pattern=r"^[0-9a-f]{64}$")  # debian: of the .deb
     path: str | None = None  # sh3f: a folder of .sh3f files; objathor: a version's folder
     max_assets: int = Field(0, ge=0)  # objathor: the first N uids in sorted order; 0: all
+    # infinigen (pipeline/assets/factories.py): factories of prompts/assets/infinigen.yaml
+    # (empty: all of them), seeds 1..seeds of each, a time limit per model, the bake's size
+    factories: list[str] = Field(default_factory=list)
+    seeds: int = Field(0, ge=0)
+    timeout_s: float = Field(60.0, gt=0.0)
+    bake_px: int = Field(256, ge=8, le=4096)
 
     @model_validator(mode="after")
     def _fields_of_kind(self) -> AssetSource:
         needed = {"debian": ("package", "version", "sha256"), "sh3f": ("path",),
-                  "objathor": ("path",)}[self.kind]
+                  "objathor": ("path",), "infinigen": ()}[self.kind]
         missing = [name for name in needed if getattr(self, name) is None]
         if missing:
             raise ValueError(f"a {self.kind} source needs {', '.join(missing)}")

@@ -22,10 +22,10 @@ Placement = Literal["floor", "wall", "surface", "opening", "ceiling"]
 
 class AssetRecord(Record):
     SCHEMA_NAME = "asset"
-    SCHEMA_VERSION = 1
+    SCHEMA_VERSION = 2
 
     asset_id: str  # "<library slug>.<model slug>", also the GLB's file name
-    library: str  # e.g. "Scopia", "BlendSwap-CC-0", "SweetHome3D-default", "objathor"
+    library: str  # e.g. "Scopia", "BlendSwap-CC-0", "SweetHome3D-default", "objathor", "Infinigen"
     source_id: str  # the id inside its library (Sweet Home 3D `id#N`, objathor uid)
     name: str
     category: str
@@ -46,6 +46,9 @@ class AssetRecord(Record):
     model_path: str  # relative to the assets directory: models/<asset_id>.glb
     concave_faces: int = 0  # source faces triangulated on their plane (pipeline/assets/polygons)
     glass_triangles: int = 0  # left out of a door or window (pipeline/assets/glass.py)
+    # Infinigen's: the procedural factory and the seed the model was generated from
+    factory: str | None = None
+    seed: int | None = None
 
 
 class TextureRecord(Record):

@@ -3,7 +3,9 @@
 Fetches `assets.sources` once into `assets.cache_dir` (Debian packages, sha256 pinned), converts
 every model (pipeline/assets/convert.py) and writes models/<asset_id>.glb, index.parquet
 (AssetRecord), textures/ (<texture_id>.png and textures.parquet: TextureRecord), rejected.parquet
-(Rejection: unreadable, not_free_licence, degenerate, duplicate), sources.json (each source's
+(Rejection: unreadable, not_free_licence, degenerate, duplicate; Infinigen's timeout,
+generator_failed, too_slow, source_unavailable), infinigen_sheet.png (a contact sheet of up to
+60 Infinigen models, drawn from the front), sources.json (each source's
 checksum, for the publish manifest) and metrics.json. With `assets.library: procedural` it
 writes them empty (and no textures.parquet): layout then draws today's procedural shapes and
 the renderer flat floors and walls.
@@ -23,6 +25,13 @@ from pipeline.assets.build import (
     write_texture,
 )
 from pipeline.assets.convert import TriangleBudget
+from pipeline.assets.factories import (
+    InfinigenError,
+    InfinigenPlan,
+    convert_infinigen,
+    infinigen_jobs,
+    infinigen_sheet,
+)
 from pipeline.assets.objathor import convert_objathor, plan_objathor
 from pipeline.assets.sources import LibraryFile, SourceError, library_files
 from pipeline.config import Params
@@ -46,21 +55,25 @@ def run(params: Params, artifacts: Artifacts) -> dict:
         if settings.library == "sources":
             files = library_files(settings.sources, Path(settings.cache_dir).expanduser())
         objathor = plan_objathor(files, limits)
-    except SourceError as exc:
+        infinigen = (infinigen_jobs(settings, params.execution) if settings.library == "sources"
+                     else InfinigenPlan())
+    except (SourceError, InfinigenError) as exc:
         raise StageError(str(exc)) from None
     plan = plan_sweethome3d(files)
     records: list[AssetRecord] = []
-    rejected: list[Rejection] = list(plan.rejected) + list(objathor.rejected)
+    rejected: list[Rejection] = (list(plan.rejected) + list(objathor.rejected)
+                                 + list(infinigen.rejected))
     textures: list[TextureRecord] = []
     with atomic_dir(out / "models") as models_tmp, atomic_dir(out / "textures") as tex_tmp:
-        for fn, jobs in ((convert_job, plan.jobs), (convert_objathor, objathor.jobs)):
+        for fn, jobs in ((convert_job, plan.jobs), (convert_objathor, objathor.jobs),
+                         (convert_infinigen, infinigen.jobs)):
             # the worker returns each model's bytes; only this process writes models/
             work = partial(converted, fn, budget=TriangleBudget(settings.max_triangles,
                                                                 settings.min_triangles,
                                                                 settings.full_budget_side_m),
                            texture_px=settings.texture_px)
-            sources = sorted({str(j.archive if hasattr(j, "archive") else j.folder)
-                              for j in jobs})
+            sources = sorted({str(getattr(j, "archive", None) or getattr(j, "folder", None)
+                                  or j.raw_dir) for j in jobs})
             for result, glb in map_ordered(work, jobs, params.execution, "assets",
                                            files=sources):
                 if glb is not None:
@@ -71,9 +84,10 @@ def run(params: Params, artifacts: Artifacts) -> dict:
             write_records(tex_tmp / "textures.parquet", TextureRecord, textures)
     write_records(out / "index.parquet", AssetRecord, records)
     write_records(out / "rejected.parquet", Rejection, rejected)
-    write_json(out / "sources.json", _sources(files))
+    write_json(out / "sources.json", _sources(files) + infinigen.sources)
+    infinigen_sheet(records, out)
     metrics = {"procedural": settings.library == "procedural",
-               **summary(records, rejected, textures)}
+               **summary(records, rejected, textures), "infinigen": infinigen.metrics}
     return write_metrics(out / "metrics.json", metrics)
 
 

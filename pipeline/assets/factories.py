@@ -1,0 +1,538 @@
+"""Infinigen's procedural indoor factories as a model source (`assets.sources`, kind infinigen).
+
+Infinigen (PyPI `infinigen`, BSD-3-Clause, Princeton) pins numpy<2, trimesh<3.23 and bpy 4.2, so
+it lives in a venv of its own (requirements-infinigen.txt, built once per machine by `make
+infinigen`, in `infinigen_venv()`), and pipeline/assets/infinigen_generate.py runs in it as a
+subprocess: given (factory, seed) it writes one raw GLB (colours baked to one texture). Raw
+outputs are cached under <assets.cache_dir>/infinigen/<key>/, the key a hash of everything
+that changes them (the generator script, the requirements, factory, seed, bake size), so a
+fresh clone pays generation once and a params change generates only new pairs. Each raw model
+is then converted like the Sweet Home 3D ones (convert.py) to the size range and front of its
+factory in prompts/assets/infinigen.yaml.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import os
+import selectors
+import shutil
+import subprocess
+import sys
+import threading
+import time
+from collections.abc import Callable, Iterable
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Literal
+
+import numpy as np
+import trimesh
+import yaml
+from pydantic import BaseModel, ConfigDict, Field, ValidationError
+
+from pipeline.assets.convert import ConversionError, TargetBox, TriangleBudget, convert, glb_bytes
+from pipeline.config import AssetSource, AssetsParams, ExecutionParams
+from pipeline.local_backend import resolve_workers
+from pipeline.paths import PROMPTS_DIR, REPO_ROOT
+from schemas.asset import AssetRecord
+from schemas.rejection import Rejection
+
+LIBRARY = "Infinigen"
+LICENCE = "bsd-3-clause"
+LICENCE_TEXT = ("BSD 3-Clause License, Copyright (c) 2023-2024 Princeton University "
+                "(Infinigen, procedurally generated)")
+CREATOR = "Princeton Vision & Learning Lab (Infinigen)"
+TABLE_FILE = PROMPTS_DIR / "assets" / "infinigen.yaml"
+REQUIREMENTS = REPO_ROOT / "requirements-infinigen.txt"
+GENERATOR = Path(__file__).with_name("infinigen_generate.py")
+VENV_ENV = "DIVSCENE_INFINIGEN_VENV"
+READY_TIMEOUT_S = 600.0  # importing bpy and infinigen and reading the gin configs
+SHEET = "infinigen_sheet.png"
+MAX_RAW_FACES = 20000  # what the generator decimates a factory's mesh to before baking
+
+
+class FactoryEntry(BaseModel):
+    """One factory of prompts/assets/infinigen.yaml."""
+
+    model_config = ConfigDict(extra="forbid")
+
+    name: str
+    category: str
+    tags: list[str] = Field(default_factory=list)
+    placement: Literal["floor", "wall", "surface", "ceiling"]
+    # [min, max] metres per side (width along x, the front's side; depth along z, front to back)
+    width_m: tuple[float, float]
+    depth_m: tuple[float, float]
+    height_m: tuple[float, float]
+    yaw_deg: Literal[0, 90, 180, 270] = 0  # about +y, turning the factory's front to +z
+    note: str = ""
+
+
+class FactoryTable(BaseModel):
+    model_config = ConfigDict(extra="forbid")
+
+    factories: dict[str, FactoryEntry]
+    slow: dict[str, str] = Field(default_factory=dict)  # factory -> why it is left out
+
+
+class InfinigenError(RuntimeError):
+    """The source cannot be used; the message says why in one line."""
+
+
+def load_table(path: Path = TABLE_FILE) -> FactoryTable:
+    try:
+        data = yaml.safe_load(path.read_text(encoding="utf-8"))
+        return FactoryTable.model_validate(data)
+    except (OSError, yaml.YAMLError) as exc:
+        raise InfinigenError(f"{path}: not readable YAML: {exc}") from None
+    except ValidationError as exc:
+        first = exc.errors()[0]
+        where = ".".join(str(p) for p in first["loc"])
+        raise InfinigenError(f"{path}: {where}: {first['msg']}") from None
+
+
+def requirements_sha(path: Path = REQUIREMENTS) -> str:
+    return hashlib.sha256(path.read_bytes()).hexdigest()
+
+
+def infinigen_venv() -> Path:
+    """$DIVSCENE_INFINIGEN_VENV, else ~/.cache/divscene/infinigen-<sha of the requirements>:
+    one per machine and requirements, shared by every clone (like pip's cache)."""
+    if os.environ.get(VENV_ENV):
+        return Path(os.environ[VENV_ENV]).expanduser()
+    return Path.home() / ".cache" / "divscene" / f"infinigen-{requirements_sha()[:16]}"
+
+
+def venv_problem(venv: Path) -> str | None:
+    """None when the venv is built (its stamp names these requirements), else why not."""
+    stamp = venv / ".installed"
+    if not (venv / "bin" / "python").exists() or not stamp.exists():
+        return (f"no Infinigen venv at {venv} (`make infinigen` builds it; needs Python 3.11 and "
+                f"PyPI)")
+    if stamp.read_text().strip() != requirements_sha():
+        return f"the Infinigen venv at {venv} was built from other requirements (`make infinigen`)"
+    return None
+
+
+@dataclass(frozen=True)
+class InfinigenJob:
+    """One (factory, seed) to generate and convert (picklable)."""
+
+    asset_id: str
+    factory: str
+    seed: int
+    entry: FactoryEntry
+    raw_dir: Path  # <cache>/infinigen/<key>/: model.glb and meta.json when generated
+
+
+@dataclass
+class InfinigenPlan:
+    jobs: list[InfinigenJob] = field(default_factory=list)  # generated: to convert
+    rejected: list[Rejection] = field(default_factory=list)
+    metrics: dict = field(default_factory=dict)
+    sources: list[dict] = field(default_factory=list)  # sources.json rows
+
+
+def _reject(item_id: str, reason: str, detail: str) -> Rejection:
+    return Rejection(stage="assets", item_id=item_id, reason=reason, detail=detail)
+
+
+def asset_id(factory: str, seed: int) -> str:
+    base = factory.removesuffix("Factory")
+    snake = "".join(f"_{c.lower()}" if c.isupper() else c for c in base).strip("_")
+    return f"infinigen.{snake}_{seed:04d}"
+
+
+def raw_key(factory: str, seed: int, bake_px: int) -> str:
+    digest = hashlib.sha256()
+    for part in (GENERATOR.read_bytes(), REQUIREMENTS.read_bytes(),
+                 f"{factory}|{seed}|{bake_px}|{MAX_RAW_FACES}".encode()):
+        digest.update(hashlib.sha256(part).digest())
+    return digest.hexdigest()[:24]
+
+
+def plan_infinigen(factories: list[str], seeds: int, bake_px: int, cache: Path,
+                   table: FactoryTable) -> InfinigenPlan:
+    """Every (factory, seed) asked for, seeds 1..seeds, factories in the order given (all of
+    the table's when empty); the slow factories and unknown names come back as rejections."""
+    plan = InfinigenPlan()
+    for name in factories or list(table.factories):
+        if name in table.slow:
+            plan.rejected.append(_reject(f"infinigen.{name}", "too_slow", table.slow[name]))
+            continue
+        entry = table.factories.get(name)
+        if entry is None:
+            raise InfinigenError(f"assets.sources: infinigen factory {name!r} is not in "
+                                 f"{TABLE_FILE.relative_to(REPO_ROOT)}")
+        for seed in range(1, seeds + 1):
+            key = raw_key(name, seed, bake_px)
+            plan.jobs.append(InfinigenJob(asset_id(name, seed), name, seed, entry,
+                                          cache / "infinigen" / key))
+    return plan
+
+
+# ----- generation (the Infinigen venv's processes) ------------------------------------------
+
+
+@dataclass
+class GenerationReport:
+    generated: int = 0
+    cached: int = 0
+    seconds: list[float] = field(default_factory=list)
+    failed: dict[str, tuple[str, str]] = field(default_factory=dict)  # asset id -> reason, why
+
+
+class _Worker:
+    """One warm generator process: jobs on its stdin, one answer a line on its fd 3."""
+
+    def __init__(self, venv: Path, bake_px: int, log: Path) -> None:
+        read_fd, write_fd = os.pipe()
+        self.log = log.open("ab")
+        self.proc = subprocess.Popen(
+            [str(venv / "bin" / "python"), "-I", str(GENERATOR), "--bake-px", str(bake_px),
+             "--max-faces", str(MAX_RAW_FACES)],
+            stdin=subprocess.PIPE, stdout=self.log, stderr=subprocess.STDOUT,
+            pass_fds=(write_fd,), env=_child_env(write_fd), text=True, cwd=REPO_ROOT)
+        os.close(write_fd)
+        self.answers = os.fdopen(read_fd, "r")
+        self.selector = selectors.DefaultSelector()
+        self.selector.register(self.answers, selectors.EVENT_READ)
+
+    def answer(self, timeout: float) -> dict | None:
+        """The next answer line, or None when the process died or took longer than timeout."""
+        deadline = time.monotonic() + timeout
+        while (left := deadline - time.monotonic()) > 0:
+            if not self.selector.select(min(left, 1.0)):
+                if self.proc.poll() is not None:
+                    return None
+                continue
+            line = self.answers.readline()
+            return json.loads(line) if line.strip() else None
+        return None
+
+    def send(self, job: InfinigenJob) -> None:
+        self.proc.stdin.write(json.dumps({"factory": job.factory, "seed": job.seed,
+                                          "out": str(job.raw_dir) + ".tmp"}) + "\n")
+        self.proc.stdin.flush()
+
+    def close(self, kill: bool = False) -> None:
+        try:
+            if not kill and self.proc.poll() is None:
+                self.proc.stdin.close()
+                self.proc.wait(timeout=30)
+        except (OSError, subprocess.TimeoutExpired):
+            pass
+        if self.proc.poll() is None:
+            self.proc.kill()
+            self.proc.wait()
+        self.selector.close()
+        self.answers.close()
+        self.log.close()
+
+
+def _child_env(fd: int) -> dict[str, str]:
+    env = {k: v for k, v in os.environ.items() if not k.startswith(("PYTHON", "VIRTUAL_ENV"))}
+    env["DIVSCENE_ANSWER_FD"] = str(fd)
+    env.setdefault("OMP_NUM_THREADS", "1")
+    return env
+
+
+def generate(jobs: list[InfinigenJob], venv: Path, workers: int, timeout_s: float,
+             bake_px: int, log: Path, progress: Callable[[str], None] | None = None
+             ) -> GenerationReport:
+    """Generate every job whose raw model is not cached, in `workers` warm processes; a model
+    taking longer than timeout_s (its process is killed and a new one started) or failing is
+    reported, not raised."""
+    report = GenerationReport()
+    todo = [j for j in jobs if not (j.raw_dir / "model.glb").is_file()]
+    report.cached = len(jobs) - len(todo)
+    if not todo:
+        return report
+    log.parent.mkdir(parents=True, exist_ok=True)
+    queue = list(reversed(todo))
+    lock = threading.Lock()
+
+    def take() -> InfinigenJob | None:
+        with lock:
+            return queue.pop() if queue else None
+
+    def run() -> None:
+        worker: _Worker | None = None
+        while (job := take()) is not None:
+            if worker is None:
+                worker = _start(venv, bake_px, log, report, lock)
+                if worker is None:
+                    with lock:
+                        report.failed[job.asset_id] = ("generator_failed",
+                                                       f"the generator did not start (see {log})")
+                    continue
+            worker = _one(worker, job, timeout_s, report, lock)
+            if progress:
+                progress(job.asset_id)
+        if worker is not None:
+            worker.close()
+
+    threads = [threading.Thread(target=run, daemon=True) for _ in range(max(1, workers))]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    return report
+
+
+def _start(venv: Path, bake_px: int, log: Path, report: GenerationReport,
+           lock: threading.Lock) -> _Worker | None:
+    worker = _Worker(venv, bake_px, log)
+    ready = worker.answer(READY_TIMEOUT_S)
+    if not ready or not ready.get("ready"):
+        worker.close(kill=True)
+        return None
+    return worker
+
+
+def _one(worker: _Worker, job: InfinigenJob, timeout_s: float, report: GenerationReport,
+         lock: threading.Lock) -> _Worker | None:
+    """Send one job, wait for it; the worker to go on with (None: it was killed)."""
+    tmp = Path(str(job.raw_dir) + ".tmp")
+    _remove_tree(tmp)
+    worker.send(job)
+    answer = worker.answer(timeout_s)
+    if answer is None:
+        dead = worker.proc.poll() is not None
+        worker.close(kill=True)
+        _remove_tree(tmp)
+        with lock:
+            report.failed[job.asset_id] = (
+                "generator_failed" if dead else "timeout",
+                f"{job.factory} seed {job.seed}: " + (
+                    "the generator process died" if dead else f"over {timeout_s:g} s"))
+        return None
+    if answer.get("ok") and (tmp / "model.glb").is_file():
+        _remove_tree(job.raw_dir)
+        os.replace(tmp, job.raw_dir)
+        with lock:
+            report.generated += 1
+            report.seconds.append(float(answer.get("seconds", 0.0)))
+    else:
+        _remove_tree(tmp)
+        with lock:
+            report.failed[job.asset_id] = ("generator_failed", f"{job.factory} seed {job.seed}: "
+                                           f"{answer.get('error', 'no model written')}")
+    return worker
+
+
+def _remove_tree(path: Path) -> None:
+    if path.is_dir():
+        for child in path.iterdir():
+            child.unlink()
+        path.rmdir()
+
+
+# ----- the stage's view ---------------------------------------------------------------------
+
+
+def infinigen_jobs(settings: AssetsParams, execution: ExecutionParams) -> InfinigenPlan:
+    """The models of the `kind: infinigen` sources whose raw GLB is cached, generating the
+    missing ones first; what cannot be had is rejected with its reason. Without the venv the
+    cached models still convert and one line says what was left out."""
+    plan = InfinigenPlan()
+    sources = [s for s in settings.sources if s.kind == "infinigen"]
+    if not sources:
+        return plan
+    table = load_table()
+    cache = Path(settings.cache_dir).expanduser()
+    for source in sources:
+        part = plan_infinigen(source.factories, source.seeds, source.bake_px, cache, table)
+        plan.rejected.extend(part.rejected)
+        report = _generated(part.jobs, source, execution, cache, plan)
+        missing = {j.asset_id for j in part.jobs if not (j.raw_dir / "model.glb").is_file()}
+        for job in part.jobs:
+            if job.asset_id in report.failed:
+                reason, why = report.failed[job.asset_id]
+                plan.rejected.append(_reject(job.asset_id, reason, why))
+            elif job.asset_id not in missing:
+                plan.jobs.append(job)
+        plan.metrics = _metrics(part.jobs, report, plan.metrics)
+    plan.sources = [{"source": f"PyPI infinigen ({REQUIREMENTS.name})", "kind": "infinigen",
+                     "sha256": requirements_sha(), "files": [REQUIREMENTS.name]}]
+    return plan
+
+
+def _generated(jobs: list[InfinigenJob], source: AssetSource, execution: ExecutionParams,
+               cache: Path, plan: InfinigenPlan) -> GenerationReport:
+    todo = [j for j in jobs if not (j.raw_dir / "model.glb").is_file()]
+    if not todo:
+        return GenerationReport(cached=len(jobs))
+    venv = infinigen_venv()
+    problem = venv_problem(venv)
+    if problem is not None:
+        print(f"assets: {len(todo)} of {len(jobs)} Infinigen models left out: {problem}",
+              file=sys.stderr, flush=True)
+        report = GenerationReport(cached=len(jobs) - len(todo))
+        report.failed = {j.asset_id: ("source_unavailable", problem) for j in todo}
+        return report
+    workers = min(resolve_workers(execution.workers), len(todo))
+    print(f"assets: generating {len(todo)} Infinigen models ({len(jobs) - len(todo)} cached) "
+          f"in {workers} processes", file=sys.stderr, flush=True)
+    done = [0]
+
+    def progress(_: str) -> None:
+        done[0] += 1
+        if done[0] % 20 == 0 or done[0] == len(todo):
+            print(f"assets: Infinigen {done[0]}/{len(todo)}", file=sys.stderr, flush=True)
+
+    return generate(todo, venv, workers, source.timeout_s, source.bake_px,
+                    cache / "infinigen" / "generate.log", progress)
+
+
+def _metrics(jobs: list[InfinigenJob], report: GenerationReport, before: dict) -> dict:
+    """What this run generated (seconds are timings: not deterministic, so they stay out of
+    metrics.json and go to the log line only)."""
+    reasons = dict(before.get("left_out_by_reason", {}))
+    for reason, _ in report.failed.values():
+        reasons[reason] = reasons.get(reason, 0) + 1
+    if report.seconds:
+        secs = sorted(report.seconds)
+        print(f"assets: Infinigen generated {report.generated} models, median "
+              f"{secs[len(secs) // 2]:.2f} s, total {sum(secs):.0f} s of model time",
+              file=sys.stderr, flush=True)
+    return {"requested": before.get("requested", 0) + len(jobs),
+            "left_out_by_reason": dict(sorted(reasons.items()))}
+
+
+def infinigen_sheet(records: list[AssetRecord], assets_dir: Path, n: int = 60) -> Path:
+    """assets_dir/infinigen_sheet.png: up to n Infinigen models, the factories taken in turn."""
+    from pipeline.assets.library import load_model
+    from pipeline.assets.sheet import write_sheet
+
+    by_factory: dict[str, list[AssetRecord]] = {}
+    for record in records:
+        if record.library == LIBRARY:
+            by_factory.setdefault(record.factory or "", []).append(record)
+    chosen: list[AssetRecord] = []
+    depth = 0
+    while len(chosen) < n and any(len(v) > depth for v in by_factory.values()):
+        chosen.extend(v[depth] for v in by_factory.values() if len(v) > depth)
+        depth += 1
+    chosen = sorted(chosen[:n], key=lambda r: r.asset_id)
+    models = [(r.asset_id.removeprefix("infinigen."), load_model(assets_dir, r.asset_id))
+              for r in chosen]
+    return write_sheet(models, assets_dir / SHEET)
+
+
+# ----- conversion (the project's venv, the stage's workers) ---------------------------------
+
+
+def yaw_matrix(deg: int) -> list[list[float]]:
+    c, s = {0: (1, 0), 90: (0, 1), 180: (-1, 0), 270: (0, -1)}[deg]
+    return [[float(c), 0.0, float(s)], [0.0, 1.0, 0.0], [float(-s), 0.0, float(c)]]
+
+
+def fitted_box(extents: Iterable[float], entry: FactoryEntry, yaw_deg: int) -> TargetBox:
+    """The factory's own size (turned by yaw), each side clamped into the table's range."""
+    x, y, z = (float(v) for v in extents)
+    if yaw_deg in (90, 270):
+        x, z = z, x
+    width = float(np.clip(x, *entry.width_m))
+    height = float(np.clip(y, *entry.height_m))
+    depth = float(np.clip(z, *entry.depth_m))
+    return TargetBox(width, height, depth, yaw_matrix(yaw_deg) if yaw_deg else None)
+
+
+def load_raw(path: Path) -> trimesh.Trimesh:
+    try:
+        mesh = trimesh.load(path, file_type="glb", force="mesh", process=False)
+    except Exception as exc:  # trimesh raises many kinds on a bad file
+        raise ConversionError("unreadable", f"{path}: {type(exc).__name__}: {exc}") from None
+    if not isinstance(mesh, trimesh.Trimesh) or not len(mesh.faces):
+        raise ConversionError("degenerate", f"{path}: no triangles")
+    return mesh
+
+
+def convert_infinigen(job: InfinigenJob, budget: TriangleBudget, texture_px: int,
+                      models_dir: Path) -> AssetRecord | Rejection:
+    """One generated model to a GLB in the library's conventions, with its index row."""
+    raw = job.raw_dir / "model.glb"
+    try:
+        mesh = load_raw(raw)
+        source_triangles = len(mesh.faces)
+        box = fitted_box(mesh.extents, job.entry, job.entry.yaw_deg)
+        out, n_textures = convert([mesh], box, budget.of(box), texture_px)
+    except ConversionError as exc:
+        return _reject(job.asset_id, exc.reason, f"{job.factory} seed {job.seed}: {exc}")
+    (models_dir / f"{job.asset_id}.glb").write_bytes(glb_bytes(out))
+    width, height, depth = (round(float(v), 4) for v in out.extents)
+    entry = job.entry
+    return AssetRecord(
+        asset_id=job.asset_id, library=LIBRARY, source_id=f"{job.factory}:{job.seed}",
+        name=entry.name, category=entry.category, tags=list(entry.tags),
+        width_m=width, depth_m=depth, height_m=height, elevation_m=0.0, door_or_window=False,
+        placement=entry.placement, licence=LICENCE, licence_text=LICENCE_TEXT, creator=CREATOR,
+        source_sha256=_sha256(raw), source_triangles=source_triangles,
+        triangles=len(out.faces), textures=n_textures, model_path=f"models/{job.asset_id}.glb",
+        factory=job.factory, seed=job.seed)
+
+
+def _sha256(path: Path) -> str:
+    return hashlib.sha256(path.read_bytes()).hexdigest()
+
+
+def build_venv(venv: Path) -> str:
+    """Create the venv from requirements-infinigen.txt unless it is there already; the line to
+    print. Raises InfinigenError (one line) when it cannot be built."""
+    if venv_problem(venv) is None:
+        return f"Infinigen venv: {venv} (built)"
+    python = _python311()
+    start = time.monotonic()
+    shutil.rmtree(venv, ignore_errors=True)  # a half-built one has no stamp
+    venv.parent.mkdir(parents=True, exist_ok=True)
+    steps = [[python, "-m", "venv", str(venv)],
+             [str(venv / "bin" / "python"), "-m", "pip", "install", "--quiet",
+              "--disable-pip-version-check", "--no-deps", "--only-binary=:all:",
+              "-r", str(REQUIREMENTS)]]
+    for cmd in steps:
+        result = subprocess.run(cmd, capture_output=True, text=True, check=False)
+        if result.returncode != 0:
+            last = (result.stderr.strip().splitlines() or ["no output"])[-1]
+            raise InfinigenError(f"{' '.join(cmd[:4])} ... failed: {last}")
+    check = subprocess.run([str(venv / "bin" / "python"), "-c", "import bpy, infinigen"],
+                           capture_output=True, text=True, check=False)
+    if check.returncode != 0:
+        last = (check.stderr.strip().splitlines() or ["no output"])[-1]
+        raise InfinigenError(f"the new Infinigen venv cannot import bpy and infinigen: {last}")
+    (venv / ".installed").write_text(requirements_sha() + "\n")
+    return f"Infinigen venv: built {venv} in {time.monotonic() - start:.0f} s"
+
+
+def _python311() -> str:
+    if sys.version_info[:2] == (3, 11):
+        return sys.executable
+    found = shutil.which("python3.11")
+    if found is None:
+        raise InfinigenError("Infinigen needs Python 3.11 (python3.11 is not on PATH)")
+    return found
+
+
+def main(argv: list[str] | None = None) -> int:
+    """`python -m pipeline.assets.factories venv|build`: the venv's path, or build it (the
+    Makefile's `infinigen` target); a venv that cannot be built is one line and exit 1."""
+    args = sys.argv[1:] if argv is None else argv
+    if args == ["venv"]:
+        print(infinigen_venv())
+        return 0
+    if args == ["build"]:
+        try:
+            print(build_venv(infinigen_venv()), flush=True)
+        except InfinigenError as exc:
+            print(f"make infinigen: {exc}; the assets stage will build from the other "
+                  f"libraries", file=sys.stderr)
+            return 1
+        return 0
+    print("usage: python -m pipeline.assets.factories venv|build", file=sys.stderr)
+    return 2
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -1,0 +1,300 @@
+"""Infinigen factory models, one GLB each: run INSIDE the Infinigen venv (stdlib + bpy + infinigen
+only; it must not import the project's modules, whose venv it does not see).
+
+    <infinigen venv>/bin/python -I pipeline/assets/infinigen_generate.py --bake-px 256 \
+        --max-faces N
+
+reads jobs from stdin, one JSON object a line: {"factory": "ChairFactory", "seed": 3,
+"out": "<folder>"}, and answers each on the file descriptor $DIVSCENE_ANSWER_FD (default 3;
+infinigen and Blender print freely on stdout and stderr) with one JSON line: {"out": ...,
+"ok": true, "faces": n, "seconds": s} or {"out": ..., "ok": false, "error": "..."}. The
+folder gets model.glb (Blender's glTF export: +y up, Blender's -y is glTF's +z) and meta.json.
+The gin configs are applied once per process; each model is made in an empty scene under
+FixedSeed(seed), so what a process made before does not change it. The process ends with os._exit(0): bpy can crash at interpreter exit.
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+import json
+import os
+import sys
+import time
+import traceback
+from pathlib import Path
+
+BAKE_UV = "divscene_bake"
+COLOUR_INPUTS = ("Base Color", "Color")
+
+
+def _quiet_imports():
+    import bpy  # noqa: F401 - first, so its own output comes before ours
+    import infinigen  # noqa: F401
+    from infinigen.core import init
+
+    return init
+
+
+def configure(init) -> None:
+    import bpy
+    import infinigen
+
+    root = Path(infinigen.__file__).resolve().parent.parent / "infinigen_examples"
+    init.apply_gin_configs([root / "configs_indoor", root / "configs_nature"], skip_unknown=True)
+    scene = bpy.context.scene
+    scene.render.engine = "CYCLES"
+    scene.cycles.device = "CPU"
+    scene.cycles.samples = 1
+    scene.render.bake.margin = 2
+
+
+def factory_class(name: str):
+    import infinigen
+
+    objects = Path(infinigen.__file__).resolve().parent / "assets" / "objects"
+    for sub in sorted(p.name for p in objects.iterdir() if p.is_dir()):
+        module = importlib.import_module(f"infinigen.assets.objects.{sub}")
+        if hasattr(module, name):
+            return getattr(module, name)
+    raise LookupError(f"no factory {name} in infinigen.assets.objects")
+
+
+def spawn(name: str, seed: int):
+    from infinigen.core.util import blender as butil
+    from infinigen.core.util.math import FixedSeed
+
+    butil.clear_scene()
+    cls = factory_class(name)
+    with FixedSeed(seed):
+        fac = cls(seed)
+        obj = fac.spawn_asset(seed)
+        fac.finalize_assets(obj)
+    return obj
+
+
+def one_mesh(root):
+    """Every mesh under root, instances realised and modifiers applied, joined into one
+    object with its transforms applied."""
+    import bpy
+    from infinigen.tools.export import realizeInstances
+
+    objs = [o for o in [root, *root.children_recursive] if o.type in ("MESH", "CURVE")]
+    if not objs:
+        raise ValueError("no mesh")
+    bpy.ops.object.select_all(action="DESELECT")
+    for o in objs:
+        if o.type == "MESH":
+            realizeInstances(o)
+        o.hide_set(False)
+        o.hide_viewport = False
+        o.select_set(True)
+    bpy.context.view_layer.objects.active = objs[0]
+    bpy.ops.object.convert(target="MESH")
+    meshes = [o for o in bpy.context.selected_objects if o.type == "MESH" and len(o.data.polygons)]
+    if not meshes:
+        raise ValueError("no faces")
+    bpy.ops.object.select_all(action="DESELECT")
+    for o in meshes:
+        o.select_set(True)
+    bpy.context.view_layer.objects.active = meshes[0]
+    for o in meshes:  # parents would move the joined mesh again
+        o.matrix_world = o.matrix_world.copy()
+    bpy.ops.object.parent_clear(type="CLEAR_KEEP_TRANSFORM")
+    if len(meshes) > 1:
+        bpy.ops.object.join()
+    obj = bpy.context.view_layer.objects.active
+    bpy.ops.object.transform_apply(location=True, rotation=True, scale=True)
+    for other in [o for o in bpy.data.objects if o != obj]:
+        bpy.data.objects.remove(other, do_unlink=True)
+    return obj
+
+
+def decimate(obj, max_faces: int) -> None:
+    import bpy
+
+    bpy.ops.object.mode_set(mode="OBJECT")
+    bpy.context.view_layer.objects.active = obj
+    mesh = obj.data
+    mesh.calc_loop_triangles()
+    tris = len(mesh.loop_triangles)
+    if tris <= max_faces:
+        return
+    mod = obj.modifiers.new("divscene_decimate", "DECIMATE")
+    mod.ratio = max_faces / tris
+    mod.use_collapse_triangulate = True
+    bpy.ops.object.modifier_apply(modifier=mod.name)
+
+
+def unwrap(obj) -> None:
+    import bpy
+
+    mesh = obj.data
+    while mesh.uv_layers:
+        mesh.uv_layers.remove(mesh.uv_layers[0])
+    mesh.uv_layers.new(name=BAKE_UV)
+    bpy.context.view_layer.objects.active = obj
+    bpy.ops.object.mode_set(mode="EDIT")
+    bpy.ops.mesh.select_all(action="SELECT")
+    bpy.ops.uv.smart_project(angle_limit=1.15, island_margin=0.003)
+    bpy.ops.object.mode_set(mode="OBJECT")
+
+
+def _emission_for(tree, node) -> None:
+    """The node's shader output replaced by an Emission of its colour input (its link or its
+    value): the EMIT bake then records the base colour, unlit, through any Mix Shader."""
+    colour = next((node.inputs[n] for n in COLOUR_INPUTS if n in node.inputs), None)
+    links = [link for link in tree.links if link.from_node == node
+             and link.from_socket.type == "SHADER"]
+    if colour is None or not links:
+        return
+    emit = tree.nodes.new("ShaderNodeEmission")
+    if colour.is_linked:
+        tree.links.new(colour.links[0].from_socket, emit.inputs["Color"])
+    else:
+        emit.inputs["Color"].default_value = colour.default_value
+    for link in links:
+        tree.links.new(emit.outputs["Emission"], link.to_socket)
+
+
+def _route_colours(tree, seen: set[int]) -> None:
+    if tree is None or tree.as_pointer() in seen:  # trees share names: tell them by pointer
+        return
+    seen.add(tree.as_pointer())
+    for node in list(tree.nodes):
+        if node.type == "GROUP":
+            _route_colours(node.node_tree, seen)
+        elif node.type.startswith("BSDF") or node.type in ("SUBSURFACE_SCATTERING",
+                                                             "PRINCIPLED_VOLUME"):
+            _emission_for(tree, node)
+
+
+def bake(obj, px: int):
+    import bpy
+
+    image = bpy.data.images.new("divscene_bake", px, px, alpha=False)
+    image.generated_color = (0.8, 0.8, 0.8, 1.0)
+    seen: set[int] = set()
+    for slot in obj.material_slots:
+        mat = slot.material
+        if mat is None:
+            continue
+        mat.use_nodes = True
+        _route_colours(mat.node_tree, seen)
+        target = mat.node_tree.nodes.new("ShaderNodeTexImage")
+        target.image = image
+        for n in mat.node_tree.nodes:
+            n.select = False
+        target.select = True
+        mat.node_tree.nodes.active = target
+    if not any(s.material for s in obj.material_slots):
+        mat = bpy.data.materials.new("divscene_grey")
+        mat.use_nodes = True
+        obj.data.materials.append(mat)
+        return _plain_material(obj, image)
+    bpy.ops.object.select_all(action="DESELECT")
+    obj.select_set(True)
+    bpy.context.view_layer.objects.active = obj
+    bpy.ops.object.bake(type="EMIT", margin=2, use_clear=True)
+    return _plain_material(obj, image)
+
+
+def _plain_material(obj, image):
+    """One material: the baked image as base colour, nothing else."""
+    import bpy
+
+    mat = bpy.data.materials.new("divscene_baked")
+    mat.use_nodes = True
+    nodes = mat.node_tree.nodes
+    bsdf = nodes.get("Principled BSDF")
+    tex = nodes.new("ShaderNodeTexImage")
+    tex.image = image
+    mat.node_tree.links.new(tex.outputs["Color"], bsdf.inputs["Base Color"])
+    bsdf.inputs["Roughness"].default_value = 1.0
+    obj.data.materials.clear()
+    obj.data.materials.append(mat)
+    for poly in obj.data.polygons:
+        poly.material_index = 0
+    return image
+
+
+def export(obj, out: Path) -> None:
+    import bpy
+
+    bpy.ops.object.select_all(action="DESELECT")
+    obj.select_set(True)
+    bpy.ops.export_scene.gltf(filepath=str(out), export_format="GLB", use_selection=True,
+                              export_yup=True, export_apply=True, export_normals=False,
+                              export_texcoords=True, export_materials="EXPORT",
+                              export_image_format="AUTO",
+                              export_animations=False, export_skins=False,
+                              export_morph=False, export_extras=False, export_cameras=False,
+                              export_lights=False)
+
+
+def purge() -> None:
+    import bpy
+
+    for obj in list(bpy.data.objects):
+        bpy.data.objects.remove(obj, do_unlink=True)
+    for image in list(bpy.data.images):
+        if image.name.startswith("divscene_"):
+            bpy.data.images.remove(image)
+    bpy.data.orphans_purge(do_recursive=True)
+
+
+def make(job: dict, bake_px: int, max_faces: int) -> dict:
+    start = time.monotonic()
+    out = Path(job["out"])
+    out.mkdir(parents=True, exist_ok=True)
+    root = spawn(job["factory"], int(job["seed"]))
+    obj = one_mesh(root)
+    obj.data.calc_loop_triangles()
+    source_faces = len(obj.data.loop_triangles)
+    decimate(obj, max_faces)
+    unwrap(obj)
+    bake(obj, bake_px)
+    obj.data.calc_loop_triangles()
+    tmp = out / "model.tmp.glb"
+    export(obj, tmp)
+    meta = {"factory": job["factory"], "seed": int(job["seed"]),
+            "source_faces": source_faces, "faces": len(obj.data.loop_triangles),
+            "materials_baked": 1}
+    (out / "meta.json").write_text(json.dumps(meta, sort_keys=True))
+    os.replace(tmp, out / "model.glb")
+    purge()
+    return {**meta, "out": str(out), "ok": True, "seconds": round(time.monotonic() - start, 2)}
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser()
+    parser.add_argument("--bake-px", type=int, default=256)
+    parser.add_argument("--max-faces", type=int, default=20000)
+    args = parser.parse_args()
+    answers = os.fdopen(int(os.environ.get("DIVSCENE_ANSWER_FD", "3")), "w", buffering=1)
+    init = _quiet_imports()
+    configure(init)
+    answers.write(json.dumps({"ready": True}) + "\n")
+    for line in sys.stdin:
+        if not line.strip():
+            continue
+        job = json.loads(line)
+        try:
+            answer = make(job, args.bake_px, args.max_faces)
+        except Exception as exc:  # noqa: BLE001 - any factory failure is one rejection
+            traceback.print_exc()
+            answer = {"out": job.get("out"), "ok": False,
+                      "error": f"{type(exc).__name__}: {str(exc).splitlines()[0][:200]}"}
+            try:
+                purge()
+            except Exception:  # noqa: BLE001
+                pass
+        answers.write(json.dumps(answer, sort_keys=True) + "\n")
+    answers.flush()
+    sys.stdout.flush()
+    sys.stderr.flush()
+    os._exit(0)
+
+
+if __name__ == "__main__":
+    main()
