@@ -10,7 +10,8 @@ infinigen and Blender print freely on stdout and stderr) with one JSON line: {"o
 "ok": true, "faces": n, "seconds": s} or {"out": ..., "ok": false, "error": "..."}. The
 folder gets model.glb (Blender's glTF export: +y up, Blender's -y is glTF's +z) and meta.json.
 The gin configs are applied once per process; each model is made in an empty scene under
-FixedSeed(seed), so what a process made before does not change it. The process ends with os._exit(0): bpy can crash at interpreter exit.
+FixedSeed(seed), so what a process made before does not change it. The process ends with
+os._exit(0): bpy can crash at interpreter exit.
 """
 
 from __future__ import annotations
@@ -244,26 +245,39 @@ def purge() -> None:
 
 
 def make(job: dict, bake_px: int, max_faces: int) -> dict:
-    start = time.monotonic()
     out = Path(job["out"])
     out.mkdir(parents=True, exist_ok=True)
+    steps: dict[str, float] = {}
+    clock = [time.monotonic()]
+
+    def step(name: str) -> None:
+        now = time.monotonic()
+        steps[name] = round(now - clock[0], 2)
+        clock[0] = now
+
     root = spawn(job["factory"], int(job["seed"]))
+    step("spawn")
     obj = one_mesh(root)
     obj.data.calc_loop_triangles()
     source_faces = len(obj.data.loop_triangles)
+    step("join")
     decimate(obj, max_faces)
+    step("decimate")
     unwrap(obj)
+    step("unwrap")
     bake(obj, bake_px)
+    step("bake")
     obj.data.calc_loop_triangles()
     tmp = out / "model.tmp.glb"
     export(obj, tmp)
     meta = {"factory": job["factory"], "seed": int(job["seed"]),
-            "source_faces": source_faces, "faces": len(obj.data.loop_triangles),
-            "materials_baked": 1}
+            "source_faces": source_faces, "faces": len(obj.data.loop_triangles)}
     (out / "meta.json").write_text(json.dumps(meta, sort_keys=True))
     os.replace(tmp, out / "model.glb")
     purge()
-    return {**meta, "out": str(out), "ok": True, "seconds": round(time.monotonic() - start, 2)}
+    step("export")
+    return {**meta, "out": str(out), "ok": True, "seconds": round(sum(steps.values()), 2),
+            "steps": steps}
 
 
 def main() -> None:
