@@ -41,6 +41,21 @@ assets:             # free 3D model libraries (pipeline/assets/, README "3D mode
       package: sweethome3d
       version: 7.0.2+dfsg-3
       sha256: 54bce4394ae763da1ffccff8f025565ce7161dc6934371e07480034ef155c411
+    - kind: infinigen  # Infinigen's procedural factories (prompts/assets/infinigen.yaml), in
+      # their own venv (`make infinigen`); models cached in cache_dir/infinigen/
+      factories: [BottleFactory, BowlFactory, CanFactory, CupFactory, FoodBagFactory,
+                  FoodBoxFactory, JarFactory, PanFactory, PlateFactory, PotFactory,
+                  WineglassFactory, ChairFactory, BarChairFactory, SofaFactory, ArmChairFactory,
+                  PillowFactory, TableDiningFactory, CoffeeTableFactory, SideTableFactory,
+                  SimpleBookcaseFactory, LargeShelfFactory, SingleCabinetFactory,
+                  KitchenCabinetFactory, SimpleDeskFactory, DeskLampFactory, FloorLampFactory,
+                  BeverageFridgeFactory, DishwasherFactory, MicrowaveFactory, OvenFactory,
+                  TVFactory, ToiletFactory, BathroomSinkFactory, BathtubFactory, VaseFactory,
+                  BookStackFactory, WallArtFactory, MirrorFactory, SnakePlantFactory,
+                  SpiderPlantFactory]
+      seeds: 4          # seeds 1..4 of each factory
+      timeout_s: 60     # a model taking longer is left out (rejected: timeout)
+      bake_px: 256      # the baked colour texture's side
     # - {kind: sh3f, path: /folder/of/sh3f/files}
     # - {kind: objathor, path: ~/.objathor-assets/2023_09_23, max_assets: 0}
   cache_dir: .cache/assets

@@ -181,7 +181,21 @@ def _default_asset_sources() -> list[AssetSource]:
                     sha256="3ccb90c63f9525e887a767b9cd5c8b6933b8b6b2973a615a5359ee68a2118668"),
         AssetSource(kind="debian", package="sweethome3d", version="7.0.2+dfsg-3",
                     sha256="54bce4394ae763da1ffccff8f025565ce7161dc6934371e07480034ef155c411"),
+        AssetSource(kind="infinigen", factories=list(DEFAULT_FACTORIES), seeds=4),
     ]
+
+
+DEFAULT_FACTORIES = (
+    "BottleFactory", "BowlFactory", "CanFactory", "CupFactory", "FoodBagFactory",
+    "FoodBoxFactory", "JarFactory", "PanFactory", "PlateFactory", "PotFactory",
+    "WineglassFactory", "ChairFactory", "BarChairFactory", "SofaFactory", "ArmChairFactory",
+    "PillowFactory", "TableDiningFactory", "CoffeeTableFactory", "SideTableFactory",
+    "SimpleBookcaseFactory", "LargeShelfFactory", "SingleCabinetFactory",
+    "KitchenCabinetFactory", "SimpleDeskFactory", "DeskLampFactory", "FloorLampFactory",
+    "BeverageFridgeFactory", "DishwasherFactory", "MicrowaveFactory", "OvenFactory",
+    "TVFactory", "ToiletFactory", "BathroomSinkFactory", "BathtubFactory", "VaseFactory",
+    "BookStackFactory", "WallArtFactory", "MirrorFactory", "SnakePlantFactory",
+    "SpiderPlantFactory")
 
 
 class AssetsParams(Section):

@@ -8,13 +8,14 @@ from __future__ import annotations
 
 import json
 import os
-import shutil
 import subprocess
+import sys
 from pathlib import Path
 
 import numpy as np
 import pytest
 import trimesh
+import yaml
 from PIL import Image
 from trimesh.visual import TextureVisuals
 from trimesh.visual.material import PBRMaterial
@@ -22,9 +23,8 @@ from trimesh.visual.material import PBRMaterial
 from pipeline.assets import factories as fac
 from pipeline.assets.convert import TriangleBudget
 from pipeline.config import REPO_ROOT, load_params
-from pipeline.paths import Artifacts
+from pipeline.parquet import read_records
 from schemas.asset import AssetRecord
-from schemas.rejection import Rejection
 from tests.conftest import make_params
 
 VENV = fac.infinigen_venv()
@@ -156,10 +156,11 @@ def _generate(jobs: list[tuple[str, int, Path]]) -> list[dict]:
     read_fd, write_fd = os.pipe()
     lines = "".join(json.dumps({"factory": f, "seed": s, "out": str(o)}) + "\n"
                     for f, s, o in jobs)
-    proc = subprocess.Popen([str(VENV / "bin" / "python"), "-I", str(fac.GENERATOR)],
+    proc = subprocess.Popen([str(VENV / "bin" / "python"), "-P", "-s", str(fac.GENERATOR)],
                             stdin=subprocess.PIPE, stdout=subprocess.DEVNULL,
                             stderr=subprocess.DEVNULL, pass_fds=(write_fd,),
-                            env={**os.environ, "DIVSCENE_ANSWER_FD": str(write_fd)}, text=True)
+                            env={**os.environ, "DIVSCENE_ANSWER_FD": str(write_fd),
+                                 "PYTHONHASHSEED": "0"}, text=True)
     os.close(write_fd)
     proc.communicate(lines, timeout=900)
     with os.fdopen(read_fd) as fh:
@@ -169,16 +170,20 @@ def _generate(jobs: list[tuple[str, int, Path]]) -> list[dict]:
 
 @pytest.mark.slow
 @NEEDS_VENV
-def test_same_seed_same_bytes_in_separate_processes_whatever_came_before(tmp_path: Path) -> None:
+def test_same_seed_same_model_in_separate_processes_whatever_came_before(tmp_path: Path) -> None:
+    """Blender's output is not byte-identical from one process to the next (measured: a
+    chair's vertices are, its faces' order and so its UVs are not; a bottle's vertices move),
+    which is why raw models are cached and converted from the cache. The model is the same:
+    the same triangles and box, whatever the process made before; another seed differs."""
     alone = _generate([("TableDiningFactory", 2, tmp_path / "a")])
     after = _generate([("CupFactory", 5, tmp_path / "cup"),
                        ("TableDiningFactory", 2, tmp_path / "b")])
-    assert all(a["ok"] for a in alone + after), alone + after
-    raw_a = (tmp_path / "a" / "model.glb").read_bytes()
-    raw_b = (tmp_path / "b" / "model.glb").read_bytes()
-    assert raw_a == raw_b
     other = _generate([("TableDiningFactory", 3, tmp_path / "c")])
-    assert other[0]["ok"] and (tmp_path / "c" / "model.glb").read_bytes() != raw_a
+    assert all(a["ok"] for a in alone + after + other), alone + after + other
+    a, b, c = (trimesh.load(tmp_path / x / "model.glb", force="mesh") for x in "abc")
+    assert alone[0]["source_faces"] == after[1]["source_faces"]
+    assert np.allclose(a.bounds, b.bounds, atol=1e-3)
+    assert not np.allclose(a.bounds, c.bounds, atol=1e-3)
 
 
 @pytest.mark.slow
@@ -196,20 +201,41 @@ def test_a_model_over_the_time_limit_is_a_rejection_and_the_next_still_made(
     assert fac.generate([quick, slow], VENV, 2, 120, 64, tmp_path / "log").cached == 2
 
 
+def _run_stage(params: dict, artifacts: Path) -> subprocess.CompletedProcess:
+    path = artifacts.with_suffix(".yaml")
+    path.write_text(yaml.safe_dump(params, sort_keys=False))
+    return subprocess.run([sys.executable, "-m", "stages.assets", "--params", str(path),
+                           "--artifacts", str(artifacts)], cwd=REPO_ROOT, capture_output=True,
+                          text=True, check=False)
+
+
 @pytest.mark.slow
 @NEEDS_VENV
-def test_the_stage_draws_factory_models(tmp_path: Path) -> None:
-    from stages.assets import run
-
-    params = make_params({"assets": {"cache_dir": str(tmp_path / "cache"), "sources": [
-        {"kind": "infinigen", "factories": ["CupFactory", "BookStackFactory"], "seeds": 1}]},
-        "execution": {"workers": 1}})
-    metrics = run(params, Artifacts(tmp_path / "artifacts"))
-    assert metrics["models_per_library"] == {"Infinigen": 2}
-    out = tmp_path / "artifacts" / "assets"
-    assert (out / "infinigen_sheet.png").is_file()
-    first = sorted(p.read_bytes() for p in (out / "models").glob("*.glb"))
-    shutil.rmtree(tmp_path / "artifacts")
-    run(params, Artifacts(tmp_path / "artifacts"))  # from the cache: the same bytes
-    assert sorted(p.read_bytes() for p in (out / "models").glob("*.glb")) == first
-    assert isinstance(Rejection, type)
+def test_the_stage_draws_factory_models_the_same_bytes_on_1_and_2_workers(
+        tmp_path: Path) -> None:
+    """As `dvc repro` runs it: generated once into the cache, then converted to the same
+    bytes by a second run on another worker count (Blender itself is not byte-deterministic
+    from one process to the next, so the raw models are cached, not regenerated)."""
+    params = yaml.safe_load((REPO_ROOT / "params.yaml").read_text())
+    params["assets"].update(cache_dir=str(tmp_path / "cache"), sources=[
+        {"kind": "infinigen", "factories": ["CupFactory", "ToiletFactory"], "seeds": 1}])
+    params["execution"]["workers"] = 1
+    first = _run_stage(params, tmp_path / "one")
+    assert first.returncode == 0, first.stderr
+    assert "generating 2 Infinigen models (0 cached)" in first.stderr
+    index = read_records(tmp_path / "one" / "assets" / "index.parquet", AssetRecord)
+    assert [(r.factory, r.seed, r.library) for r in index] == [
+        ("CupFactory", 1, "Infinigen"), ("ToiletFactory", 1, "Infinigen")]
+    assert (tmp_path / "one" / "assets" / "infinigen_sheet.png").is_file()
+    params["execution"]["workers"] = 2
+    second = _run_stage(params, tmp_path / "two")
+    assert second.returncode == 0, second.stderr
+    assert "generating" not in second.stderr  # all cached
+    for name in ("index.parquet", "infinigen_sheet.png", "metrics.json"):
+        assert ((tmp_path / "one" / "assets" / name).read_bytes()
+                == (tmp_path / "two" / "assets" / name).read_bytes()), name
+    models = sorted(p.name for p in (tmp_path / "one" / "assets" / "models").iterdir())
+    assert models == ["infinigen.cup_0001.glb", "infinigen.toilet_0001.glb"]
+    for name in models:
+        assert ((tmp_path / "one" / "assets" / "models" / name).read_bytes()
+                == (tmp_path / "two" / "assets" / "models" / name).read_bytes()), name

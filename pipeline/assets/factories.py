@@ -50,7 +50,8 @@ GENERATOR = Path(__file__).with_name("infinigen_generate.py")
 VENV_ENV = "DIVSCENE_INFINIGEN_VENV"
 READY_TIMEOUT_S = 600.0  # importing bpy and infinigen and reading the gin configs
 SHEET = "infinigen_sheet.png"
-MAX_RAW_FACES = 20000  # what the generator decimates a factory's mesh to before baking
+# The generator decimates each mesh to the triangle budget its conversion will allow (a welded
+# mesh decimates well; the exported one is split into UV islands, and decimating that shatters it)
 
 
 class FactoryEntry(BaseModel):
@@ -125,6 +126,7 @@ class InfinigenJob:
     seed: int
     entry: FactoryEntry
     raw_dir: Path  # <cache>/infinigen/<key>/: model.glb and meta.json when generated
+    fit: dict  # fit_of: for the generator's decimation
 
 
 @dataclass
@@ -145,16 +147,23 @@ def asset_id(factory: str, seed: int) -> str:
     return f"infinigen.{snake}_{seed:04d}"
 
 
-def raw_key(factory: str, seed: int, bake_px: int) -> str:
+def fit_of(entry: FactoryEntry, budget: TriangleBudget) -> dict:
+    """What the generator needs to decimate to the conversion's budget (see its `budget`)."""
+    return {"width": list(entry.width_m), "height": list(entry.height_m),
+            "depth": list(entry.depth_m), "yaw": entry.yaw_deg, "max": budget.max_triangles,
+            "min": budget.min_triangles, "full_side_m": budget.full_side_m}
+
+
+def raw_key(factory: str, seed: int, bake_px: int, fit: dict) -> str:
     digest = hashlib.sha256()
     for part in (GENERATOR.read_bytes(), REQUIREMENTS.read_bytes(),
-                 f"{factory}|{seed}|{bake_px}|{MAX_RAW_FACES}".encode()):
+                 f"{factory}|{seed}|{bake_px}|{json.dumps(fit, sort_keys=True)}".encode()):
         digest.update(hashlib.sha256(part).digest())
     return digest.hexdigest()[:24]
 
 
 def plan_infinigen(factories: list[str], seeds: int, bake_px: int, cache: Path,
-                   table: FactoryTable) -> InfinigenPlan:
+                   table: FactoryTable, budget: TriangleBudget) -> InfinigenPlan:
     """Every (factory, seed) asked for, seeds 1..seeds, factories in the order given (all of
     the table's when empty); the slow factories and unknown names come back as rejections."""
     plan = InfinigenPlan()
@@ -166,10 +175,11 @@ def plan_infinigen(factories: list[str], seeds: int, bake_px: int, cache: Path,
         if entry is None:
             raise InfinigenError(f"assets.sources: infinigen factory {name!r} is not in "
                                  f"{TABLE_FILE.relative_to(REPO_ROOT)}")
+        fit = fit_of(entry, budget)
         for seed in range(1, seeds + 1):
-            key = raw_key(name, seed, bake_px)
+            key = raw_key(name, seed, bake_px, fit)
             plan.jobs.append(InfinigenJob(asset_id(name, seed), name, seed, entry,
-                                          cache / "infinigen" / key))
+                                          cache / "infinigen" / key, fit))
     return plan
 
 
@@ -191,8 +201,8 @@ class _Worker:
         read_fd, write_fd = os.pipe()
         self.log = log.open("ab")
         self.proc = subprocess.Popen(
-            [str(venv / "bin" / "python"), "-I", str(GENERATOR), "--bake-px", str(bake_px),
-             "--max-faces", str(MAX_RAW_FACES)],
+            [str(venv / "bin" / "python"), "-P", "-s", str(GENERATOR), "--bake-px", str(bake_px),
+             ],
             stdin=subprocess.PIPE, stdout=self.log, stderr=subprocess.STDOUT,
             pass_fds=(write_fd,), env=_child_env(write_fd), text=True, cwd=REPO_ROOT)
         os.close(write_fd)
@@ -214,7 +224,8 @@ class _Worker:
 
     def send(self, job: InfinigenJob) -> None:
         self.proc.stdin.write(json.dumps({"factory": job.factory, "seed": job.seed,
-                                          "out": str(job.raw_dir) + ".tmp"}) + "\n")
+                                          "out": str(job.raw_dir) + ".tmp",
+                                          "fit": job.fit}) + "\n")
         self.proc.stdin.flush()
 
     def close(self, kill: bool = False) -> None:
@@ -235,6 +246,7 @@ class _Worker:
 def _child_env(fd: int) -> dict[str, str]:
     env = {k: v for k, v in os.environ.items() if not k.startswith(("PYTHON", "VIRTUAL_ENV"))}
     env["DIVSCENE_ANSWER_FD"] = str(fd)
+    env["PYTHONHASHSEED"] = "0"  # infinigen iterates sets of strings
     env.setdefault("OMP_NUM_THREADS", "1")
     return env
 
@@ -344,7 +356,10 @@ def infinigen_jobs(settings: AssetsParams, execution: ExecutionParams) -> Infini
     table = load_table()
     cache = Path(settings.cache_dir).expanduser()
     for source in sources:
-        part = plan_infinigen(source.factories, source.seeds, source.bake_px, cache, table)
+        budget = TriangleBudget(settings.max_triangles, settings.min_triangles,
+                                settings.full_budget_side_m)
+        part = plan_infinigen(source.factories, source.seeds, source.bake_px, cache, table,
+                              budget)
         plan.rejected.extend(part.rejected)
         report = _generated(part.jobs, source, execution, cache, plan)
         missing = {j.asset_id for j in part.jobs if not (j.raw_dir / "model.glb").is_file()}
@@ -393,6 +408,7 @@ def _metrics(jobs: list[InfinigenJob], report: GenerationReport, before: dict) -
     reasons = dict(before.get("left_out_by_reason", {}))
     for reason, _ in report.failed.values():
         reasons[reason] = reasons.get(reason, 0) + 1
+    reasons = dict(sorted(reasons.items()))
     if report.seconds:
         secs = sorted(report.seconds)
         print(f"assets: Infinigen generated {report.generated} models, median "

@@ -1,11 +1,13 @@
 """Infinigen factory models, one GLB each: run INSIDE the Infinigen venv (stdlib + bpy + infinigen
 only; it must not import the project's modules, whose venv it does not see).
 
-    <infinigen venv>/bin/python -I pipeline/assets/infinigen_generate.py --bake-px 256 \
+    <infinigen venv>/bin/python -P -s pipeline/assets/infinigen_generate.py --bake-px 256 \
         --max-faces N
 
 reads jobs from stdin, one JSON object a line: {"factory": "ChairFactory", "seed": 3,
-"out": "<folder>"}, and answers each on the file descriptor $DIVSCENE_ANSWER_FD (default 3;
+"out": "<folder>", "fit": {...}} (fit: the factory's size ranges, yaw and the triangle budget's
+max, min and full_side_m, to decimate to the budget the conversion will apply; without it,
+to --max-faces), and answers each on the file descriptor $DIVSCENE_ANSWER_FD (default 3;
 infinigen and Blender print freely on stdout and stderr) with one JSON line: {"out": ...,
 "ok": true, "faces": n, "seconds": s} or {"out": ..., "ok": false, "error": "..."}. The
 folder gets model.glb (Blender's glTF export: +y up, Blender's -y is glTF's +z) and meta.json.
@@ -111,20 +113,40 @@ def one_mesh(root):
     return obj
 
 
+def budget(obj, fit: dict) -> int:
+    """The triangles the project's conversion will allow this model (its TriangleBudget of the
+    box it fits the model to: the model's size, turned by yaw, clamped into the factory's
+    ranges), so the mesh is decimated here, welded, before its UVs split it into islands."""
+    import numpy as np
+
+    co = np.empty(len(obj.data.vertices) * 3)
+    obj.data.vertices.foreach_get("co", co)
+    co = co.reshape(-1, 3)
+    x, depth, up = (co.max(axis=0) - co.min(axis=0)).tolist()  # Blender: z up, -y front
+    if fit["yaw"] in (90, 270):
+        x, depth = depth, x
+    sides = [min(max(v, lo), hi) for v, (lo, hi) in
+             ((x, fit["width"]), (up, fit["height"]), (depth, fit["depth"]))]
+    share = min(1.0, max(sides) / fit["full_side_m"])
+    return max(fit["min"], min(fit["max"], round(fit["max"] * share)))
+
+
 def decimate(obj, max_faces: int) -> None:
+    """Triangulated, then collapsed to about max_faces triangles (again while 5% above)."""
     import bpy
 
     bpy.ops.object.mode_set(mode="OBJECT")
     bpy.context.view_layer.objects.active = obj
-    mesh = obj.data
-    mesh.calc_loop_triangles()
-    tris = len(mesh.loop_triangles)
-    if tris <= max_faces:
-        return
-    mod = obj.modifiers.new("divscene_decimate", "DECIMATE")
-    mod.ratio = max_faces / tris
-    mod.use_collapse_triangulate = True
-    bpy.ops.object.modifier_apply(modifier=mod.name)
+    tri = obj.modifiers.new("divscene_triangulate", "TRIANGULATE")
+    bpy.ops.object.modifier_apply(modifier=tri.name)
+    for _ in range(3):
+        tris = len(obj.data.polygons)
+        if tris <= max_faces * 1.05:
+            return
+        mod = obj.modifiers.new("divscene_decimate", "DECIMATE")
+        mod.ratio = max_faces / tris
+        mod.use_collapse_triangulate = True
+        bpy.ops.object.modifier_apply(modifier=mod.name)
 
 
 def unwrap(obj) -> None:
@@ -261,7 +283,7 @@ def make(job: dict, bake_px: int, max_faces: int) -> dict:
     obj.data.calc_loop_triangles()
     source_faces = len(obj.data.loop_triangles)
     step("join")
-    decimate(obj, max_faces)
+    decimate(obj, int(budget(obj, job["fit"]) * 0.95) if "fit" in job else max_faces)
     step("decimate")
     unwrap(obj)
     step("unwrap")

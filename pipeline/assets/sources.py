@@ -117,6 +117,8 @@ def library_files(sources: list[AssetSource], cache: Path) -> list[LibraryFile]:
             files.extend(_sweethome3d_files(root, source.sha256, deb.name))
         elif source.kind == "sh3f":
             files.extend(_sh3f_folder(Path(source.path).expanduser()))
+        elif source.kind == "infinigen":  # generated, not fetched: pipeline/assets/factories.py
+            continue
         else:
             path = Path(source.path).expanduser()
             if not (path / "annotations.json.gz").is_file():

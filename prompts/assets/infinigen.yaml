@@ -5,7 +5,9 @@
 # own size is kept inside the range: appliances built about 1 m deep and 3.4 m cabinet runs are
 # brought to the catalogue's sizes), and yaw_deg: the turn about +y that brings the factory's
 # front to +z after Blender's glTF export (Blender's -y becomes +z), established by looking at
-# artifacts/assets/infinigen_sheet.png, which draws every model from its front.
+# artifacts/assets/infinigen_sheet.png, which draws every model from its front. Infinigen builds
+# its furniture and appliances facing +x (a chair's seat, an oven's door, a toilet's bowl):
+# yaw_deg 270 turns +x to +z; the long cabinets and cubby shelves face +z already.
 # `slow`: factories left out, with why (the stage counts them as rejections).
 factories:
   BottleFactory:
@@ -104,6 +106,7 @@ factories:
     width_m: [0.4, 0.6]
     depth_m: [0.45, 0.65]
     height_m: [0.78, 1.05]
+    yaw_deg: 270
   BarChairFactory:
     name: bar stool
     category: Kitchen
@@ -112,6 +115,7 @@ factories:
     width_m: [0.35, 0.55]
     depth_m: [0.35, 0.55]
     height_m: [0.65, 1.1]
+    yaw_deg: 270
   OfficeChairFactory:
     name: office chair
     category: Office
@@ -120,6 +124,7 @@ factories:
     width_m: [0.5, 0.7]
     depth_m: [0.5, 0.7]
     height_m: [0.85, 1.2]
+    yaw_deg: 270
   SofaFactory:
     name: sofa
     category: Living room
@@ -128,6 +133,7 @@ factories:
     width_m: [1.4, 2.6]
     depth_m: [0.8, 1.05]
     height_m: [0.7, 0.95]
+    yaw_deg: 270
   ArmChairFactory:
     name: armchair
     category: Living room
@@ -136,14 +142,15 @@ factories:
     width_m: [0.7, 1.0]
     depth_m: [0.7, 1.0]
     height_m: [0.7, 1.05]
+    yaw_deg: 270
   PillowFactory:
     name: pillow
     category: Bedroom
     tags: [pillow, throw pillow, cushion, decorative pillow]
     placement: surface
     width_m: [0.35, 0.6]
-    depth_m: [0.1, 0.2]
-    height_m: [0.3, 0.5]
+    depth_m: [0.35, 0.6]
+    height_m: [0.08, 0.2]  # lying flat, as the factory makes it
   TableDiningFactory:
     name: dining table
     category: Living room
@@ -184,6 +191,7 @@ factories:
     width_m: [0.6, 1.2]
     depth_m: [0.25, 0.4]
     height_m: [0.9, 2.1]
+    yaw_deg: 270
   LargeShelfFactory:
     name: shelving unit
     category: Living room
@@ -192,6 +200,7 @@ factories:
     width_m: [0.8, 1.6]
     depth_m: [0.3, 0.5]
     height_m: [1.2, 2.1]
+    yaw_deg: 270
   CellShelfFactory:
     name: cube shelf
     category: Living room
@@ -224,6 +233,7 @@ factories:
     width_m: [0.5, 1.2]
     depth_m: [0.35, 0.6]
     height_m: [0.6, 1.9]
+    yaw_deg: 270
   SimpleDeskFactory:
     name: desk
     category: Office
@@ -232,6 +242,7 @@ factories:
     width_m: [1.0, 1.6]
     depth_m: [0.55, 0.8]
     height_m: [0.72, 0.78]
+    yaw_deg: 270
   SidetableDeskFactory:
     name: small desk
     category: Office
@@ -240,6 +251,7 @@ factories:
     width_m: [0.7, 1.2]
     depth_m: [0.4, 0.6]
     height_m: [0.7, 0.8]
+    yaw_deg: 270
   DeskLampFactory:
     name: table lamp
     category: Lights
@@ -272,6 +284,7 @@ factories:
     width_m: [0.5, 0.8]
     depth_m: [0.55, 0.75]
     height_m: [0.8, 1.85]
+    yaw_deg: 270
   DishwasherFactory:
     name: dishwasher
     category: Kitchen
@@ -280,6 +293,7 @@ factories:
     width_m: [0.45, 0.6]
     depth_m: [0.55, 0.65]
     height_m: [0.8, 0.9]
+    yaw_deg: 270
   MicrowaveFactory:
     name: microwave
     category: Kitchen
@@ -288,6 +302,7 @@ factories:
     width_m: [0.45, 0.6]
     depth_m: [0.32, 0.45]
     height_m: [0.26, 0.35]
+    yaw_deg: 270
   OvenFactory:
     name: oven
     category: Kitchen
@@ -296,6 +311,7 @@ factories:
     width_m: [0.55, 0.9]
     depth_m: [0.55, 0.7]
     height_m: [0.85, 0.95]
+    yaw_deg: 270
   TVFactory:
     name: tv
     category: Living room
@@ -304,6 +320,7 @@ factories:
     width_m: [0.8, 1.6]
     depth_m: [0.05, 0.3]
     height_m: [0.5, 1.0]
+    yaw_deg: 270
   MonitorFactory:
     name: computer monitor
     category: Office
@@ -312,6 +329,7 @@ factories:
     width_m: [0.45, 0.75]
     depth_m: [0.12, 0.25]
     height_m: [0.35, 0.55]
+    yaw_deg: 270
   BathroomSinkFactory:
     name: bathroom sink
     category: Bathroom
@@ -320,6 +338,7 @@ factories:
     width_m: [0.5, 1.0]
     depth_m: [0.4, 0.6]
     height_m: [0.8, 0.95]
+    yaw_deg: 270
   StandingSinkFactory:
     name: pedestal sink
     category: Bathroom
@@ -328,6 +347,7 @@ factories:
     width_m: [0.45, 0.7]
     depth_m: [0.4, 0.55]
     height_m: [0.8, 0.95]
+    yaw_deg: 270
   ToiletFactory:
     name: toilet
     category: Bathroom
@@ -336,6 +356,7 @@ factories:
     width_m: [0.36, 0.5]
     depth_m: [0.6, 0.78]
     height_m: [0.7, 0.85]
+    yaw_deg: 270
   BathtubFactory:
     name: bathtub
     category: Bathroom
@@ -344,6 +365,7 @@ factories:
     width_m: [1.4, 1.8]
     depth_m: [0.7, 0.85]
     height_m: [0.5, 0.65]
+    yaw_deg: 270
   VaseFactory:
     name: vase
     category: Miscellaneous
@@ -376,6 +398,7 @@ factories:
     width_m: [0.4, 1.2]
     depth_m: [0.02, 0.06]
     height_m: [0.3, 1.0]
+    yaw_deg: 270
   MirrorFactory:
     name: wall mirror
     category: Bathroom
@@ -384,6 +407,7 @@ factories:
     width_m: [0.4, 1.0]
     depth_m: [0.02, 0.06]
     height_m: [0.5, 1.1]
+    yaw_deg: 270
   WallShelfFactory:
     name: wall shelf
     category: Living room
@@ -400,6 +424,7 @@ factories:
     width_m: [0.5, 1.2]
     depth_m: [0.3, 0.5]
     height_m: [0.35, 0.6]
+    yaw_deg: 270
   SnakePlantFactory:
     name: snake plant
     category: Miscellaneous
