@@ -73,6 +73,8 @@ stages:
       - pipeline/ray_files.py
       - schemas/base.py
       - pipeline/assets
+      - prompts/assets/infinigen.yaml
+      - requirements-infinigen.txt
       - schemas/asset.py
       - schemas/rejection.py
       - artifacts/check/params.ok
@@ -88,6 +90,8 @@ stages:
       - artifacts/assets/rejected.parquet:
           persist: true
       - artifacts/assets/sources.json:
+          persist: true
+      - artifacts/assets/infinigen_sheet.png:  # up to 60 Infinigen models, from the front
           persist: true
       - artifacts/assets/metrics.json:  # every number of the stage (not a DVC metric)
           persist: true

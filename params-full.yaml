@@ -28,5 +28,5 @@ assets:  # more Infinigen variants: every factory of prompts/assets/infinigen.ya
     - kind: infinigen
       factories: []  # all
       seeds: 30
-      timeout_s: 60
+      timeout_s: 180
       bake_px: 256

@@ -48,13 +48,13 @@ assets:             # free 3D model libraries (pipeline/assets/, README "3D mode
                   WineglassFactory, ChairFactory, BarChairFactory, SofaFactory, ArmChairFactory,
                   PillowFactory, TableDiningFactory, CoffeeTableFactory, SideTableFactory,
                   SimpleBookcaseFactory, LargeShelfFactory, SingleCabinetFactory,
-                  KitchenCabinetFactory, SimpleDeskFactory, DeskLampFactory, FloorLampFactory,
+                  SimpleDeskFactory, DeskLampFactory, FloorLampFactory,
                   BeverageFridgeFactory, DishwasherFactory, MicrowaveFactory, OvenFactory,
                   TVFactory, ToiletFactory, BathroomSinkFactory, BathtubFactory, VaseFactory,
                   BookStackFactory, WallArtFactory, MirrorFactory, SnakePlantFactory,
                   SpiderPlantFactory]
       seeds: 4          # seeds 1..4 of each factory
-      timeout_s: 60     # a model taking longer is left out (rejected: timeout)
+      timeout_s: 180    # a model taking longer is left out (rejected: timeout)
       bake_px: 256      # the baked colour texture's side
     # - {kind: sh3f, path: /folder/of/sh3f/files}
     # - {kind: objathor, path: ~/.objathor-assets/2023_09_23, max_assets: 0}

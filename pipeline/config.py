@@ -162,7 +162,7 @@ class AssetSource(Section):
     # (empty: all of them), seeds 1..seeds of each, a time limit per model, the bake's size
     factories: list[str] = Field(default_factory=list)
     seeds: int = Field(0, ge=0)
-    timeout_s: float = Field(60.0, gt=0.0)
+    timeout_s: float = Field(180.0, gt=0.0)
     bake_px: int = Field(256, ge=8, le=4096)
 
     @model_validator(mode="after")
@@ -191,7 +191,7 @@ DEFAULT_FACTORIES = (
     "WineglassFactory", "ChairFactory", "BarChairFactory", "SofaFactory", "ArmChairFactory",
     "PillowFactory", "TableDiningFactory", "CoffeeTableFactory", "SideTableFactory",
     "SimpleBookcaseFactory", "LargeShelfFactory", "SingleCabinetFactory",
-    "KitchenCabinetFactory", "SimpleDeskFactory", "DeskLampFactory", "FloorLampFactory",
+    "SimpleDeskFactory", "DeskLampFactory", "FloorLampFactory",
     "BeverageFridgeFactory", "DishwasherFactory", "MicrowaveFactory", "OvenFactory",
     "TVFactory", "ToiletFactory", "BathroomSinkFactory", "BathtubFactory", "VaseFactory",
     "BookStackFactory", "WallArtFactory", "MirrorFactory", "SnakePlantFactory",

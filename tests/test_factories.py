@@ -28,6 +28,7 @@ from schemas.asset import AssetRecord
 from tests.conftest import make_params
 
 VENV = fac.infinigen_venv()
+BUDGET = TriangleBudget(2000, 200, 1.5)
 NEEDS_VENV = pytest.mark.skipif(fac.venv_problem(VENV) is not None,
                                 reason=f"{fac.venv_problem(VENV)}")
 
@@ -59,15 +60,18 @@ def test_a_bad_table_is_one_line_naming_the_key(tmp_path: Path) -> None:
 def test_the_plan_names_ids_keys_and_counts_what_it_leaves_out(tmp_path: Path) -> None:
     table = fac.load_table()
     slow = next(iter(table.slow))
-    plan = fac.plan_infinigen(["ChairFactory", slow], 3, 256, tmp_path, table)
+    plan = fac.plan_infinigen(["ChairFactory", slow], 3, 256, tmp_path, table, BUDGET)
     assert [j.asset_id for j in plan.jobs] == [f"infinigen.chair_{s:04d}" for s in (1, 2, 3)]
     assert [(r.item_id, r.reason) for r in plan.rejected] == [(f"infinigen.{slow}", "too_slow")]
     keys = {j.raw_dir.name for j in plan.jobs}
     assert len(keys) == 3  # seed is in the key
-    assert fac.raw_key("ChairFactory", 1, 256) != fac.raw_key("ChairFactory", 1, 128)
-    assert fac.raw_key("ChairFactory", 1, 256) == plan.jobs[0].raw_dir.name
+    fit = plan.jobs[0].fit
+    assert fac.raw_key("ChairFactory", 1, 256, fit) != fac.raw_key("ChairFactory", 1, 128, fit)
+    assert fac.raw_key("ChairFactory", 1, 256, fit) == plan.jobs[0].raw_dir.name
+    smaller = fac.fit_of(table.factories["ChairFactory"], TriangleBudget(1000, 200, 1.5))
+    assert fac.raw_key("ChairFactory", 1, 256, smaller) != plan.jobs[0].raw_dir.name
     with pytest.raises(fac.InfinigenError, match="'NoSuchFactory' is not in"):
-        fac.plan_infinigen(["NoSuchFactory"], 1, 256, tmp_path, table)
+        fac.plan_infinigen(["NoSuchFactory"], 1, 256, tmp_path, table, BUDGET)
 
 
 def test_a_model_is_fitted_to_its_factorys_range_and_turned_to_its_front() -> None:
@@ -93,9 +97,9 @@ def _raw_glb(path: Path) -> None:
 
 def test_a_raw_model_converts_to_a_record_with_factory_and_seed(tmp_path: Path) -> None:
     table = fac.load_table()
-    (job,) = fac.plan_infinigen(["ChairFactory"], 1, 256, tmp_path / "cache", table).jobs
+    (job,) = fac.plan_infinigen(["ChairFactory"], 1, 256, tmp_path / "cache", table, BUDGET).jobs
     _raw_glb(job.raw_dir / "model.glb")
-    record = fac.convert_infinigen(job, TriangleBudget(2000, 200, 1.5), 64, tmp_path)
+    record = fac.convert_infinigen(job, BUDGET, 64, tmp_path)
     assert isinstance(record, AssetRecord)
     assert (record.library, record.licence, record.factory, record.seed) == (
         "Infinigen", "bsd-3-clause", "ChairFactory", 1)
@@ -105,8 +109,11 @@ def test_a_raw_model_converts_to_a_record_with_factory_and_seed(tmp_path: Path) 
         assert lo - 1e-3 <= getattr(record, side) <= hi + 1e-3, side
     model = trimesh.load(tmp_path / f"{job.asset_id}.glb", force="mesh")
     assert abs(model.bounds[0][1]) < 1e-6  # origin at the bottom
-    again = fac.convert_infinigen(job, TriangleBudget(2000, 200, 1.5), 64, tmp_path / "b")
-    assert isinstance(again, AssetRecord)
+    (tmp_path / "b").mkdir()
+    again = fac.convert_infinigen(job, BUDGET, 64, tmp_path / "b")
+    assert again == record
+    assert ((tmp_path / "b" / f"{job.asset_id}.glb").read_bytes()
+            == (tmp_path / f"{job.asset_id}.glb").read_bytes())
 
 
 def test_a_missing_venv_is_one_line_and_its_models_are_counted(
@@ -115,7 +122,7 @@ def test_a_missing_venv_is_one_line_and_its_models_are_counted(
     params = make_params({"assets": {"cache_dir": str(tmp_path / "cache"), "sources": [
         {"kind": "infinigen", "factories": ["ChairFactory", "CupFactory"], "seeds": 2}]}})
     cached = fac.plan_infinigen(["CupFactory"], 1, 256, tmp_path / "cache",
-                                fac.load_table()).jobs[0]
+                                fac.load_table(), BUDGET).jobs[0]
     _raw_glb(cached.raw_dir / "model.glb")  # one model generated earlier: still used
     plan = fac.infinigen_jobs(params.assets, params.execution)
     err = capsys.readouterr().err.strip().splitlines()
@@ -191,7 +198,7 @@ def test_same_seed_same_model_in_separate_processes_whatever_came_before(tmp_pat
 def test_a_model_over_the_time_limit_is_a_rejection_and_the_next_still_made(
         tmp_path: Path) -> None:
     table = fac.load_table()
-    plan = fac.plan_infinigen(["SofaFactory", "CupFactory"], 1, 64, tmp_path, table)
+    plan = fac.plan_infinigen(["SofaFactory", "CupFactory"], 1, 64, tmp_path, table, BUDGET)
     slow, quick = plan.jobs
     report = fac.generate([slow], VENV, 1, 0.5, 64, tmp_path / "log")
     assert report.failed == {slow.asset_id: ("timeout", "SofaFactory seed 1: over 0.5 s")}

@@ -217,12 +217,12 @@ factories:
     width_m: [1.0, 1.8]
     depth_m: [0.35, 0.5]
     height_m: [0.4, 0.65]
-  KitchenCabinetFactory:
-    name: kitchen cabinet
+  KitchenCabinetFactory:  # runs of cabinets up to 3.4 m; squeezed into 2.4 m at most
+    name: kitchen cabinet run
     category: Kitchen
-    tags: [kitchen cabinet, base cabinet, cupboard, cabinet]
+    tags: [kitchen cabinet, base cabinet, cupboard, cabinet, kitchen counter]
     placement: floor
-    width_m: [0.6, 1.2]
+    width_m: [1.2, 2.4]
     depth_m: [0.55, 0.65]
     height_m: [0.8, 0.95]
   SingleCabinetFactory:
