@@ -473,7 +473,7 @@ def convert_infinigen(job: InfinigenJob, budget: TriangleBudget, texture_px: int
     raw = job.raw_dir / "model.glb"
     try:
         mesh = load_raw(raw)
-        source_triangles = len(mesh.faces)
+        source_triangles = _source_faces(job.raw_dir, len(mesh.faces))
         box = fitted_box(mesh.extents, job.entry, job.entry.yaw_deg)
         out, n_textures = convert([mesh], box, budget.of(box), texture_px)
     except ConversionError as exc:
@@ -489,6 +489,14 @@ def convert_infinigen(job: InfinigenJob, budget: TriangleBudget, texture_px: int
         source_sha256=_sha256(raw), source_triangles=source_triangles,
         triangles=len(out.faces), textures=n_textures, model_path=f"models/{job.asset_id}.glb",
         factory=job.factory, seed=job.seed)
+
+
+def _source_faces(raw_dir: Path, default: int) -> int:
+    """The factory's own triangles before the generator decimated them (meta.json)."""
+    try:
+        return int(json.loads((raw_dir / "meta.json").read_text())["source_faces"])
+    except (OSError, ValueError, KeyError, TypeError):
+        return default
 
 
 def _sha256(path: Path) -> str:

@@ -22,11 +22,12 @@ from schemas.asset import AssetRecord, TextureRecord
 from schemas.house import HouseRow
 
 # The index's licence ids -> the Hub's (which has no "-us" variants of CC-BY 3.0).
-HUB_IDS = {"cc0-1.0": "cc0-1.0", "cc-by-3.0": "cc-by-3.0", "cc-by-3.0-us": "cc-by-3.0"}
+HUB_IDS = {"cc0-1.0": "cc0-1.0", "cc-by-3.0": "cc-by-3.0", "cc-by-3.0-us": "cc-by-3.0",
+           "bsd-3-clause": "bsd-3-clause"}
 GPL_MARK = "GNU GPL"  # Sweet Home 3D's default catalogue and textures: "GNU GPL / CC-BY 3.0"
 NO_ATTRIBUTION = {"cc0-1.0"}
 NAMES = {"cc0-1.0": "CC0 1.0 (public domain)", "cc-by-3.0": "CC-BY 3.0",
-         "cc-by-3.0-us": "CC-BY 3.0 United States"}
+         "cc-by-3.0-us": "CC-BY 3.0 United States", "bsd-3-clause": "BSD 3-Clause"}
 
 
 @dataclass
