@@ -246,3 +246,18 @@ def test_the_stage_draws_factory_models_the_same_bytes_on_1_and_2_workers(
     for name in models:
         assert ((tmp_path / "one" / "assets" / "models" / name).read_bytes()
                 == (tmp_path / "two" / "assets" / "models" / name).read_bytes()), name
+
+
+def test_a_flat_or_undecimated_raw_model_is_rejected_with_its_reason(tmp_path: Path) -> None:
+    table = fac.load_table()
+    flat, dense = fac.plan_infinigen(["ChairFactory"], 2, 256, tmp_path, table, BUDGET).jobs
+    flat.raw_dir.mkdir(parents=True)
+    square = trimesh.Trimesh([[0, 0, 0], [1, 0, 0], [1, 0, 1], [0, 0, 1]], [[0, 2, 1], [0, 3, 2]])
+    flat.raw_dir.joinpath("model.glb").write_bytes(square.export(file_type="glb"))
+    dense.raw_dir.mkdir(parents=True)
+    sphere = trimesh.creation.icosphere(subdivisions=6)  # 81,920 triangles
+    dense.raw_dir.joinpath("model.glb").write_bytes(sphere.export(file_type="glb"))
+    got = [fac.convert_infinigen(j, BUDGET, 64, tmp_path) for j in (flat, dense)]
+    assert [(r.item_id, r.reason) for r in got] == [(flat.asset_id, "degenerate"),
+                                                     (dense.asset_id, "over_budget")]
+    assert "81920 triangles" in got[1].detail

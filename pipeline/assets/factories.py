@@ -50,6 +50,10 @@ GENERATOR = Path(__file__).with_name("infinigen_generate.py")
 VENV_ENV = "DIVSCENE_INFINIGEN_VENV"
 READY_TIMEOUT_S = 600.0  # importing bpy and infinigen and reading the gin configs
 SHEET = "infinigen_sheet.png"
+FLAT_SIDE = 1e-3  # a model with a side this share of its largest is flat: a failed spawn
+# A raw model still above this multiple of its budget could not be decimated in Blender (parts
+# that are soups of faces); decimating the exported, UV-split mesh shatters it, so it is left out
+OVER_BUDGET = 4
 # The generator decimates each mesh to the triangle budget its conversion will allow (a welded
 # mesh decimates well; the exported one is split into UV islands, and decimating that shatters it)
 
@@ -474,8 +478,15 @@ def convert_infinigen(job: InfinigenJob, budget: TriangleBudget, texture_px: int
     try:
         mesh = load_raw(raw)
         source_triangles = _source_faces(job.raw_dir, len(mesh.faces))
-        box = fitted_box(mesh.extents, job.entry, job.entry.yaw_deg)
-        out, n_textures = convert([mesh], box, budget.of(box), texture_px)
+        extents = mesh.extents
+        if extents.min() < FLAT_SIDE * extents.max():
+            raise ConversionError("degenerate", f"flat: size {np.round(extents, 4).tolist()}")
+        box = fitted_box(extents, job.entry, job.entry.yaw_deg)
+        allowed = budget.of(box)
+        if len(mesh.faces) > OVER_BUDGET * allowed:
+            raise ConversionError("over_budget", f"{len(mesh.faces)} triangles after Blender's "
+                                  f"decimation, over {OVER_BUDGET} x its budget of {allowed}")
+        out, n_textures = convert([mesh], box, allowed, texture_px)
     except ConversionError as exc:
         return _reject(job.asset_id, exc.reason, f"{job.factory} seed {job.seed}: {exc}")
     (models_dir / f"{job.asset_id}.glb").write_bytes(glb_bytes(out))
