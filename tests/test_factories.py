@@ -261,3 +261,14 @@ def test_a_flat_or_undecimated_raw_model_is_rejected_with_its_reason(tmp_path: P
     assert [(r.item_id, r.reason) for r in got] == [(flat.asset_id, "degenerate"),
                                                      (dense.asset_id, "over_budget")]
     assert "81920 triangles" in got[1].detail
+
+
+def test_a_venv_that_cannot_be_built_is_one_line(tmp_path: Path, monkeypatch: pytest.MonkeyPatch,
+                                                 capsys: pytest.CaptureFixture) -> None:
+    monkeypatch.setenv(fac.VENV_ENV, str(tmp_path / "venv"))
+    monkeypatch.setattr(fac.shutil, "which", lambda name: None)
+    monkeypatch.setattr(fac.sys, "version_info", (3, 12, 0))
+    assert fac.main(["build"]) == 1
+    err = capsys.readouterr().err.strip().splitlines()
+    assert err == ["make infinigen: Infinigen needs Python 3.11 (python3.11 is not on PATH); "
+                   "the assets stage will build from the other libraries"]
