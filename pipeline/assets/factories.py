@@ -199,14 +199,14 @@ class GenerationReport:
 
 
 class _Worker:
-    """One warm generator process: jobs on its stdin, one answer a line on its fd 3."""
+    """One warm generator process: jobs on its stdin, one answer a line on a pipe of its own
+    (DIVSCENE_ANSWER_FD); its stdout and stderr go to the log."""
 
     def __init__(self, venv: Path, bake_px: int, log: Path) -> None:
         read_fd, write_fd = os.pipe()
         self.log = log.open("ab")
         self.proc = subprocess.Popen(
-            [str(venv / "bin" / "python"), "-P", "-s", str(GENERATOR), "--bake-px", str(bake_px),
-             ],
+            [str(venv / "bin" / "python"), "-P", "-s", str(GENERATOR), "--bake-px", str(bake_px)],
             stdin=subprocess.PIPE, stdout=self.log, stderr=subprocess.STDOUT,
             pass_fds=(write_fd,), env=_child_env(write_fd), text=True, cwd=REPO_ROOT)
         os.close(write_fd)
@@ -278,7 +278,7 @@ def generate(jobs: list[InfinigenJob], venv: Path, workers: int, timeout_s: floa
         worker: _Worker | None = None
         while (job := take()) is not None:
             if worker is None:
-                worker = _start(venv, bake_px, log, report, lock)
+                worker = _start(venv, bake_px, log)
                 if worker is None:
                     with lock:
                         report.failed[job.asset_id] = ("generator_failed",
@@ -298,8 +298,8 @@ def generate(jobs: list[InfinigenJob], venv: Path, workers: int, timeout_s: floa
     return report
 
 
-def _start(venv: Path, bake_px: int, log: Path, report: GenerationReport,
-           lock: threading.Lock) -> _Worker | None:
+def _start(venv: Path, bake_px: int, log: Path) -> _Worker | None:
+    """A warm worker, or None when it did not say it was ready in READY_TIMEOUT_S."""
     worker = _Worker(venv, bake_px, log)
     ready = worker.answer(READY_TIMEOUT_S)
     if not ready or not ready.get("ready"):
