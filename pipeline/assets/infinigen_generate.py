@@ -132,16 +132,11 @@ def budget(obj, fit: dict) -> int:
 
 
 def decimate(obj, max_faces: int) -> None:
-    """Welded (vertices within 0.1 mm merged: many factories' parts are soups of faces, which
-    the collapse cannot reduce), triangulated, then collapsed to about max_faces triangles
-    (again while 5% above)."""
+    """Triangulated, then collapsed to about max_faces triangles (again while 5% above)."""
     import bpy
 
-    bpy.context.view_layer.objects.active = obj
-    bpy.ops.object.mode_set(mode="EDIT")
-    bpy.ops.mesh.select_all(action="SELECT")
-    bpy.ops.mesh.remove_doubles(threshold=1e-4)
     bpy.ops.object.mode_set(mode="OBJECT")
+    bpy.context.view_layer.objects.active = obj
     tri = obj.modifiers.new("divscene_triangulate", "TRIANGULATE")
     bpy.ops.object.modifier_apply(modifier=tri.name)
     for _ in range(3):
