@@ -69,6 +69,8 @@ stages:
       - pipeline/ray_files.py
       - schemas/base.py
       - pipeline/assets
+      - prompts/assets/infinigen.yaml
+      - requirements-infinigen.txt
       - schemas/asset.py
       - schemas/rejection.py
       - artifacts/check/params.ok
@@ -80,6 +82,7 @@ stages:
       - artifacts/assets/textures  # <texture_id>.png and textures.parquet
       - artifacts/assets/rejected.parquet
       - artifacts/assets/sources.json
+      - artifacts/assets/infinigen_sheet.png  # up to 60 Infinigen models, from the front
       - artifacts/assets/metrics.json  # every number of the stage (not a DVC metric)
 
   layout:
