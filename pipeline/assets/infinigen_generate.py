@@ -29,6 +29,14 @@ from pathlib import Path
 
 BAKE_UV = "divscene_bake"
 COLOUR_INPUTS = ("Base Color", "Color")
+# Infinigen's meshes come with their faces (and some faces' first corner) in another order from
+# one spawn to the next, and some vertices a few float ulps (1e-8 m) apart: `canonical` snaps
+# every vertex to this grid (metres) and orders faces and vertices by their snapped positions
+SNAP_M = 1e-4
+COPIED_DOMAINS = ("POINT", "FACE", "CORNER")
+ATTRIBUTE_VALUE = {"FLOAT": "value", "INT": "value", "BOOLEAN": "value", "INT8": "value",
+                   "FLOAT_VECTOR": "vector", "FLOAT2": "vector", "INT32_2D": "value",
+                   "FLOAT_COLOR": "color", "BYTE_COLOR": "color", "QUATERNION": "value"}
 
 
 def _quiet_imports():
@@ -111,6 +119,109 @@ def one_mesh(root):
     for other in [o for o in bpy.data.objects if o != obj]:
         bpy.data.objects.remove(other, do_unlink=True)
     return obj
+
+
+def _corner_order(rank, loop_vert, loop_start, loop_total):
+    """Per face its corners from the one of lowest vertex rank (winding kept), faces sorted by
+    those ranks and then their material: the source corner of each new corner, face by face,
+    and the faces' new order."""
+    import numpy as np
+
+    faces = len(loop_start)
+    face_of = np.repeat(np.arange(faces), loop_total)
+    corner_rank = rank[loop_vert]
+    lowest = np.minimum.reduceat(corner_rank, loop_start) if faces else corner_rank[:0]
+    at_lowest = np.flatnonzero(corner_rank == lowest[face_of])
+    _, at = np.unique(face_of[at_lowest], return_index=True)
+    offset = at_lowest[at] - loop_start  # each face's first corner of its lowest rank
+    local = np.arange(len(loop_vert)) - np.repeat(loop_start, loop_total)
+    rotated = np.repeat(loop_start, loop_total) + (local + np.repeat(offset, loop_total)) % \
+        np.repeat(loop_total, loop_total)
+    width = int(loop_total.max()) if faces else 0
+    table = np.full((faces, width), -1, dtype=np.int64)
+    table[face_of, local] = rank[loop_vert[rotated]]
+    return rotated, table
+
+
+def canonical(obj, material_index) -> None:
+    """obj's mesh rebuilt in an order that depends on its geometry only: every vertex snapped
+    to SNAP_M, each face starting at its lowest vertex (by snapped position, winding kept),
+    faces sorted by their vertices' positions and material, vertices numbered in the order the
+    faces first use them (loose ones dropped); point, face and corner attributes (the
+    shaders' UVs and named attributes, material indices) follow. Decimation, UVs and the bake
+    then see the same mesh in every process."""
+    import bpy
+    import numpy as np
+
+    mesh = obj.data
+    n_v, n_l, n_f = len(mesh.vertices), len(mesh.loops), len(mesh.polygons)
+    co = np.empty(n_v * 3, dtype=np.float32)
+    mesh.vertices.foreach_get("co", co)
+    keys = np.round(co.reshape(-1, 3).astype(np.float64) / SNAP_M).astype(np.int64)
+    _, rank = np.unique(keys, axis=0, return_inverse=True)
+    rank = rank.reshape(-1)
+    loop_vert = _get(mesh.loops, "vertex_index", n_l, np.int64)
+    loop_start = _get(mesh.polygons, "loop_start", n_f, np.int64)
+    loop_total = _get(mesh.polygons, "loop_total", n_f, np.int64)
+    rotated, table = _corner_order(rank, loop_vert, loop_start, loop_total)
+    columns = [material_index] + [table[:, i] for i in range(table.shape[1])]
+    face_order = np.lexsort(columns[::-1]) if n_f else np.arange(0)
+    totals = loop_total[face_order]
+    within = np.arange(n_l) - np.repeat(np.cumsum(totals) - totals, totals)
+    corner_src = rotated[np.repeat(loop_start[face_order], totals) + within]
+    old_vert = loop_vert[corner_src]
+    used, first = np.unique(old_vert, return_index=True)
+    vert_src = used[np.argsort(first, kind="stable")]
+    new_index = np.empty(n_v, dtype=np.int64)
+    new_index[vert_src] = np.arange(len(vert_src))
+    new = bpy.data.meshes.new(mesh.name + ".canonical")
+    new.vertices.add(len(vert_src))
+    new.vertices.foreach_set("co", (keys[vert_src] * SNAP_M).astype(np.float32).reshape(-1))
+    new.loops.add(n_l)
+    new.loops.foreach_set("vertex_index", new_index[old_vert].astype(np.int32))
+    new.polygons.add(n_f)
+    new.polygons.foreach_set("loop_start", (np.cumsum(totals) - totals).astype(np.int32))
+    for mat in mesh.materials:
+        new.materials.append(mat)
+    source = {"POINT": vert_src, "FACE": face_order, "CORNER": corner_src}
+    _copy_attributes(mesh, new, source)
+    new.update(calc_edges=True)
+    obj.data = new
+    bpy.data.meshes.remove(mesh)
+
+
+def _get(collection, prop: str, count: int, dtype):
+    import numpy as np
+
+    out = np.empty(count, dtype=np.int32 if dtype is np.int64 else dtype)
+    collection.foreach_get(prop, out)
+    return out.astype(dtype)
+
+
+def _copy_attributes(mesh, new, source: dict) -> None:
+    import numpy as np
+
+    for attr in list(mesh.attributes):
+        value = ATTRIBUTE_VALUE.get(attr.data_type)
+        if (attr.domain not in COPIED_DOMAINS or value is None or attr.name == "position"
+                or attr.name.startswith(".")):
+            continue
+        width = len(getattr(attr.data[0], value)) if len(attr.data) and attr.data_type not in (
+            "FLOAT", "INT", "BOOLEAN", "INT8") else 1
+        dtype = {"INT": np.int32, "INT8": np.int32, "BOOLEAN": bool,
+                 "INT32_2D": np.int32}.get(attr.data_type, np.float32)
+        data = np.empty(len(attr.data) * width, dtype=dtype)
+        attr.data.foreach_get(value, data)
+        data = data.reshape(len(attr.data), width)[source[attr.domain]].reshape(-1)
+        target = new.attributes.get(attr.name) or new.attributes.new(
+            attr.name, attr.data_type, attr.domain)
+        target.data.foreach_set(value, data)
+
+
+def material_indices(obj):
+    import numpy as np
+
+    return _get(obj.data.polygons, "material_index", len(obj.data.polygons), np.int64)
 
 
 def budget(obj, fit: dict) -> int:
@@ -280,6 +391,7 @@ def make(job: dict, bake_px: int, max_faces: int) -> dict:
     root = spawn(job["factory"], int(job["seed"]))
     step("spawn")
     obj = one_mesh(root)
+    canonical(obj, material_indices(obj))
     obj.data.calc_loop_triangles()
     source_faces = len(obj.data.loop_triangles)
     step("join")
