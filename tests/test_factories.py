@@ -158,11 +158,13 @@ def test_the_generator_imports_nothing_of_the_project() -> None:
 # ----- real generation (the Infinigen venv) -------------------------------------------------
 
 
-def _generate(jobs: list[tuple[str, int, Path]]) -> list[dict]:
-    """The generator run as the stage runs it, in a fresh process."""
+def _generate(jobs: list[tuple]) -> list[dict]:
+    """The generator run as the stage runs it, in a fresh process; jobs (factory, seed, out)
+    or (factory, seed, out, fit)."""
     read_fd, write_fd = os.pipe()
-    lines = "".join(json.dumps({"factory": f, "seed": s, "out": str(o)}) + "\n"
-                    for f, s, o in jobs)
+    lines = "".join(json.dumps({"factory": j[0], "seed": j[1], "out": str(j[2]),
+                                **({"fit": j[3]} if len(j) > 3 else {})}) + "\n"
+                    for j in jobs)
     proc = subprocess.Popen([str(VENV / "bin" / "python"), "-P", "-s", str(fac.GENERATOR)],
                             stdin=subprocess.PIPE, stdout=subprocess.DEVNULL,
                             stderr=subprocess.DEVNULL, pass_fds=(write_fd,),
@@ -175,22 +177,40 @@ def _generate(jobs: list[tuple[str, int, Path]]) -> list[dict]:
     return answers[1:]  # after {"ready": true}
 
 
+def _job_lines(jobs: list[fac.InfinigenJob], out: Path) -> list[tuple[str, int, Path, dict]]:
+    return [(j.factory, j.seed, out / j.asset_id, j.fit) for j in jobs]
+
+
 @pytest.mark.slow
 @NEEDS_VENV
-def test_same_seed_same_model_in_separate_processes_whatever_came_before(tmp_path: Path) -> None:
-    """Blender's output is not byte-identical from one process to the next (measured: a
-    chair's vertices are, its faces' order and so its UVs are not; a bottle's vertices move),
-    which is why raw models are cached and converted from the cache. The model is the same:
-    the same triangles and box, whatever the process made before; another seed differs."""
-    alone = _generate([("TableDiningFactory", 2, tmp_path / "a")])
-    after = _generate([("CupFactory", 5, tmp_path / "cup"),
-                       ("TableDiningFactory", 2, tmp_path / "b")])
-    other = _generate([("TableDiningFactory", 3, tmp_path / "c")])
-    assert all(a["ok"] for a in alone + after + other), alone + after + other
-    a, b, c = (trimesh.load(tmp_path / x / "model.glb", force="mesh") for x in "abc")
-    assert alone[0]["source_faces"] == after[1]["source_faces"]
-    assert np.allclose(a.bounds, b.bounds, atol=1e-3)
-    assert not np.allclose(a.bounds, c.bounds, atol=1e-3)
+def test_same_seed_same_bytes_in_separate_processes_whatever_came_before(tmp_path: Path) -> None:
+    """Blender gives a model's faces (and some vertices' last float bits) in another order
+    from one spawn to the next; the generator's canonical mesh makes the raw GLB and so the
+    converted one byte-identical in separate processes, whatever the process made before;
+    another seed differs."""
+    table = fac.load_table()
+    jobs = fac.plan_infinigen(["ChairFactory", "BottleFactory"], 1, 256, tmp_path / "cache",
+                              table, BUDGET).jobs
+    (cup,) = fac.plan_infinigen(["CupFactory"], 1, 256, tmp_path / "cache", table, BUDGET).jobs
+    (other,) = [j for j in fac.plan_infinigen(["ChairFactory"], 2, 256, tmp_path / "cache",
+                                              table, BUDGET).jobs if j.seed == 2]
+    alone = _generate(_job_lines(jobs, tmp_path / "a"))
+    after = _generate(_job_lines([cup, *reversed(jobs), other], tmp_path / "b"))
+    assert all(a["ok"] for a in alone + after), alone + after
+    for job in jobs:
+        raw_a = (tmp_path / "a" / job.asset_id / "model.glb").read_bytes()
+        raw_b = (tmp_path / "b" / job.asset_id / "model.glb").read_bytes()
+        assert raw_a == raw_b, job.asset_id
+        converted = []
+        for run in "ab":
+            (tmp_path / f"conv_{run}").mkdir(exist_ok=True)
+            at = fac.InfinigenJob(job.asset_id, job.factory, job.seed, job.entry,
+                                  tmp_path / run / job.asset_id, job.fit)
+            fac.convert_infinigen(at, BUDGET, 256, tmp_path / f"conv_{run}")
+            converted.append((tmp_path / f"conv_{run}" / f"{job.asset_id}.glb").read_bytes())
+        assert converted[0] == converted[1], job.asset_id
+    chair_2 = (tmp_path / "b" / other.asset_id / "model.glb").read_bytes()
+    assert chair_2 != (tmp_path / "a" / jobs[0].asset_id / "model.glb").read_bytes()
 
 
 @pytest.mark.slow
@@ -220,29 +240,32 @@ def _run_stage(params: dict, artifacts: Path) -> subprocess.CompletedProcess:
 @NEEDS_VENV
 def test_the_stage_draws_factory_models_the_same_bytes_on_1_and_2_workers(
         tmp_path: Path) -> None:
-    """As `dvc repro` runs it: generated once into the cache, then converted to the same
-    bytes by a second run on another worker count (Blender itself is not byte-deterministic
-    from one process to the next, so the raw models are cached, not regenerated)."""
+    """As `dvc repro` runs it, twice from an empty cache (as a fresh clone or another machine
+    would): on 1 and on 2 workers the models are generated again and come out the same bytes;
+    a third run finds them cached."""
     params = yaml.safe_load((REPO_ROOT / "params.yaml").read_text())
     params["assets"].update(cache_dir=str(tmp_path / "cache"), sources=[
-        {"kind": "infinigen", "factories": ["CupFactory", "ToiletFactory"], "seeds": 1}])
+        {"kind": "infinigen", "factories": ["BottleFactory", "ChairFactory"], "seeds": 1}])
     params["execution"]["workers"] = 1
     first = _run_stage(params, tmp_path / "one")
     assert first.returncode == 0, first.stderr
     assert "generating 2 Infinigen models (0 cached)" in first.stderr
     index = read_records(tmp_path / "one" / "assets" / "index.parquet", AssetRecord)
     assert [(r.factory, r.seed, r.library) for r in index] == [
-        ("CupFactory", 1, "Infinigen"), ("ToiletFactory", 1, "Infinigen")]
+        ("BottleFactory", 1, "Infinigen"), ("ChairFactory", 1, "Infinigen")]
     assert (tmp_path / "one" / "assets" / "infinigen_sheet.png").is_file()
     params["execution"]["workers"] = 2
+    params["assets"]["cache_dir"] = str(tmp_path / "other_cache")
     second = _run_stage(params, tmp_path / "two")
     assert second.returncode == 0, second.stderr
-    assert "generating" not in second.stderr  # all cached
+    assert "generating 2 Infinigen models (0 cached)" in second.stderr
+    third = _run_stage(params, tmp_path / "three")
+    assert third.returncode == 0 and "generating" not in third.stderr  # all cached
     for name in ("index.parquet", "infinigen_sheet.png", "metrics.json"):
         assert ((tmp_path / "one" / "assets" / name).read_bytes()
                 == (tmp_path / "two" / "assets" / name).read_bytes()), name
     models = sorted(p.name for p in (tmp_path / "one" / "assets" / "models").iterdir())
-    assert models == ["infinigen.cup_0001.glb", "infinigen.toilet_0001.glb"]
+    assert models == ["infinigen.bottle_0001.glb", "infinigen.chair_0001.glb"]
     for name in models:
         assert ((tmp_path / "one" / "assets" / "models" / name).read_bytes()
                 == (tmp_path / "two" / "assets" / "models" / name).read_bytes()), name

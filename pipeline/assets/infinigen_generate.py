@@ -31,8 +31,10 @@ BAKE_UV = "divscene_bake"
 COLOUR_INPUTS = ("Base Color", "Color")
 # Infinigen's meshes come with their faces (and some faces' first corner) in another order from
 # one spawn to the next, and some vertices a few float ulps (1e-8 m) apart: `canonical` snaps
-# every vertex to this grid (metres) and orders faces and vertices by their snapped positions
-SNAP_M = 1e-4
+# every vertex to this grid (metres) and orders faces and vertices by their snapped positions.
+# A binary grid (2^-13 m, 0.12 mm; exact in float32): a decimal one puts its cell boundaries on
+# the round sizes factories use (measured: a cup's vertex at 40.25 mm fell either side of 1e-4)
+SNAP_M = 2.0 ** -13
 COPIED_DOMAINS = ("POINT", "FACE", "CORNER")
 ATTRIBUTE_VALUE = {"FLOAT": "value", "INT": "value", "BOOLEAN": "value", "INT8": "value",
                    "FLOAT_VECTOR": "vector", "FLOAT2": "vector", "INT32_2D": "value",
