@@ -74,6 +74,17 @@ def test_the_plan_names_ids_keys_and_counts_what_it_leaves_out(tmp_path: Path) -
         fac.plan_infinigen(["NoSuchFactory"], 1, 256, tmp_path, table, BUDGET)
 
 
+def test_a_factory_measured_nondeterministic_is_left_out_with_its_reason(tmp_path: Path) -> None:
+    table = fac.load_table()
+    assert "MicrowaveFactory" in table.nondeterministic
+    plan = fac.plan_infinigen(["MicrowaveFactory", "CupFactory"], 2, 256, tmp_path, table,
+                              BUDGET)
+    assert [j.asset_id for j in plan.jobs] == ["infinigen.cup_0001", "infinigen.cup_0002"]
+    assert [(r.item_id, r.reason) for r in plan.rejected] == [
+        ("infinigen.MicrowaveFactory", "nondeterministic")]
+    assert "Mesh Boolean" in plan.rejected[0].detail
+
+
 def test_a_model_is_fitted_to_its_factorys_range_and_turned_to_its_front() -> None:
     entry = fac.FactoryEntry(name="oven", category="Kitchen", placement="floor",
                              width_m=(0.55, 0.9), depth_m=(0.55, 0.65), height_m=(0.8, 0.95),

@@ -80,6 +80,9 @@ class FactoryTable(BaseModel):
 
     factories: dict[str, FactoryEntry]
     slow: dict[str, str] = Field(default_factory=dict)  # factory -> why it is left out
+    # factory -> why its models differ from one process to the next (left out: same params,
+    # same bytes on any machine)
+    nondeterministic: dict[str, str] = Field(default_factory=dict)
 
 
 class InfinigenError(RuntimeError):
@@ -169,11 +172,16 @@ def raw_key(factory: str, seed: int, bake_px: int, fit: dict) -> str:
 def plan_infinigen(factories: list[str], seeds: int, bake_px: int, cache: Path,
                    table: FactoryTable, budget: TriangleBudget) -> InfinigenPlan:
     """Every (factory, seed) asked for, seeds 1..seeds, factories in the order given (all of
-    the table's when empty); the slow factories and unknown names come back as rejections."""
+    the table's when empty); the slow and the nondeterministic factories come back as
+    rejections, unknown names as an error."""
     plan = InfinigenPlan()
     for name in factories or list(table.factories):
         if name in table.slow:
             plan.rejected.append(_reject(f"infinigen.{name}", "too_slow", table.slow[name]))
+            continue
+        if name in table.nondeterministic:
+            plan.rejected.append(_reject(f"infinigen.{name}", "nondeterministic",
+                                         table.nondeterministic[name]))
             continue
         entry = table.factories.get(name)
         if entry is None:

@@ -9,6 +9,12 @@
 # its furniture and appliances facing +x (a chair's seat, an oven's door, a toilet's bowl):
 # yaw_deg 270 turns +x to +z; the long cabinets and cubby shelves face +z already.
 # `slow`: factories left out, with why (the stage counts them as rejections).
+# `nondeterministic`: factories left out because their models differ from one process (and one
+# spawn) to the next, which the generator's canonical mesh cannot undo (rejected the same way).
+# Measured: Blender 4.2's Mesh Boolean node (both solvers) gives another topology on each
+# evaluation of the same inputs, even within one process on one CPU; muting it makes the same
+# tree give the same mesh. Factories whose geometry nodes use it (microwave, toaster, basket,
+# hook, window) are listed here once measured.
 factories:
   BottleFactory:
     name: bottle
@@ -461,3 +467,5 @@ slow:
   BedFactory: "cloth simulation: about 200 s a model on 2 cores"
   PlantContainerFactory: "a seed that picks a cactus takes 200-300 s and 5.5-8.6 GB"
   FruitContainerFactory: "its fruits run to millions of triangles: over 4 minutes a model"
+nondeterministic:
+  MicrowaveFactory: "its geometry nodes' Mesh Boolean gives another topology on each evaluation (measured: 8,235 and 8,307 vertices for seed 1 in two processes), and its bevel picks edges by index"
