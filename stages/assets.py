@@ -4,8 +4,8 @@ Fetches `assets.sources` once into `assets.cache_dir` (Debian packages, sha256 p
 every model (pipeline/assets/convert.py) and writes models/<asset_id>.glb, index.parquet
 (AssetRecord), textures/ (<texture_id>.png and textures.parquet: TextureRecord), rejected.parquet
 (Rejection: unreadable, not_free_licence, degenerate, duplicate; Infinigen's timeout, over_budget,
-generator_failed, too_slow, nondeterministic, source_unavailable), infinigen_sheet.png (a contact sheet of up to
-60 Infinigen models, drawn from the front), sources.json (each source's
+generator_failed, too_slow, nondeterministic, source_unavailable), infinigen_sheet.png (a
+contact sheet of up to 60 Infinigen models, drawn from the front), sources.json (each source's
 checksum, for the publish manifest) and metrics.json. With `assets.library: procedural` it
 writes them empty (and no textures.parquet): layout then draws today's procedural shapes and
 the renderer flat floors and walls.
