@@ -12,7 +12,10 @@ infinigen and Blender print freely on stdout and stderr) with one JSON line: {"o
 "ok": true, "faces": n, "seconds": s} or {"out": ..., "ok": false, "error": "..."}. The
 folder gets model.glb (Blender's glTF export: +y up, Blender's -y is glTF's +z) and meta.json.
 The gin configs are applied once per process; each model is made in an empty scene under
-FixedSeed(seed), so what a process made before does not change it. The process ends with
+FixedSeed(seed), so what a process made before does not change it, and its joined mesh is
+made canonical (`canonical`: Blender hands the same model's faces over in another order, and
+some vertices a few float ulps apart, from one spawn to the next) before it is decimated,
+unwrapped and baked, so the GLB is the same bytes in every process. The process ends with
 os._exit(0): bpy can crash at interpreter exit.
 """
 
