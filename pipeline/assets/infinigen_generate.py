@@ -35,9 +35,10 @@ COLOUR_INPUTS = ("Base Color", "Color")
 # Infinigen's meshes come with their faces (and some faces' first corner) in another order from
 # one spawn to the next, and some vertices a few float ulps (1e-8 m) apart: `canonical` snaps
 # every vertex to this grid (metres) and orders faces and vertices by their snapped positions.
-# A binary grid (2^-13 m, 0.12 mm; exact in float32): a decimal one puts its cell boundaries on
-# the round sizes factories use (measured: a cup's vertex at 40.25 mm fell either side of 1e-4)
-SNAP_M = 2.0 ** -13
+# Binary grids (2^-13 m = 0.12 mm, then finer for crowded vertices; exact in float32): a decimal
+# one puts its cell boundaries on the round sizes factories use (measured: a cup's vertex at
+# 40.25 mm fell either side of 1e-4)
+SNAP_LEVELS = tuple(2.0 ** -e for e in (13, 15, 17, 19, 21))
 COPIED_DOMAINS = ("POINT", "FACE", "CORNER")
 ATTRIBUTE_VALUE = {"FLOAT": "value", "INT": "value", "BOOLEAN": "value", "INT8": "value",
                    "FLOAT_VECTOR": "vector", "FLOAT2": "vector", "INT32_2D": "value",
@@ -148,9 +149,9 @@ def _corner_order(rank, loop_vert, loop_start, loop_total):
     return rotated, table
 
 
-def canonical(obj, material_index) -> None:
+def canonical(obj, material_index, snap: bool = True) -> None:
     """obj's mesh rebuilt in an order that depends on its geometry only: every vertex snapped
-    to SNAP_M, each face starting at its lowest vertex (by snapped position, winding kept),
+    to a grid (`snapped`), each face starting at its lowest vertex (by snapped position, winding kept),
     faces sorted by their vertices' positions and material, vertices numbered in the order the
     faces first use them (loose ones dropped); point, face and corner attributes (the
     shaders' UVs and named attributes, material indices) follow. Decimation, UVs and the bake
@@ -162,8 +163,8 @@ def canonical(obj, material_index) -> None:
     n_v, n_l, n_f = len(mesh.vertices), len(mesh.loops), len(mesh.polygons)
     co = np.empty(n_v * 3, dtype=np.float32)
     mesh.vertices.foreach_get("co", co)
-    keys = np.round(co.reshape(-1, 3).astype(np.float64) / SNAP_M).astype(np.int64)
-    _, rank = np.unique(keys, axis=0, return_inverse=True)
+    position = snapped(co.reshape(-1, 3)) if snap else co.reshape(-1, 3)
+    _, rank = np.unique(position, axis=0, return_inverse=True)
     rank = rank.reshape(-1)
     loop_vert = _get(mesh.loops, "vertex_index", n_l, np.int64)
     loop_start = _get(mesh.polygons, "loop_start", n_f, np.int64)
@@ -181,7 +182,7 @@ def canonical(obj, material_index) -> None:
     new_index[vert_src] = np.arange(len(vert_src))
     new = bpy.data.meshes.new(mesh.name + ".canonical")
     new.vertices.add(len(vert_src))
-    new.vertices.foreach_set("co", (keys[vert_src] * SNAP_M).astype(np.float32).reshape(-1))
+    new.vertices.foreach_set("co", position[vert_src].astype(np.float32).reshape(-1))
     new.loops.add(n_l)
     new.loops.foreach_set("vertex_index", new_index[old_vert].astype(np.int32))
     new.polygons.add(n_f)
@@ -193,6 +194,23 @@ def canonical(obj, material_index) -> None:
     new.update(calc_edges=True)
     obj.data = new
     bpy.data.meshes.remove(mesh)
+
+
+def snapped(co):
+    """Each vertex on the coarsest grid of SNAP_LEVELS where no other vertex shares its cell
+    (distinct vertices snapped together would stall decimation), else where it was: the float
+    noise sits mostly on such crowded, near-coincident vertices, so finer grids catch it."""
+    import numpy as np
+
+    out = co.astype(np.float64)
+    todo = np.ones(len(co), dtype=bool)
+    for step in SNAP_LEVELS:
+        keys = np.round(co.astype(np.float64) / step).astype(np.int64)
+        _, cell, count = np.unique(keys, axis=0, return_inverse=True, return_counts=True)
+        alone = todo & (count[cell.reshape(-1)] == 1)
+        out[alone] = keys[alone] * step
+        todo &= ~alone
+    return out.astype(np.float32)
 
 
 def _get(collection, prop: str, count: int, dtype):
