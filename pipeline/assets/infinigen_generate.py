@@ -149,10 +149,10 @@ def _corner_order(rank, loop_vert, loop_start, loop_total):
     return rotated, table
 
 
-def canonical(obj, material_index, snap: bool = True) -> None:
+def canonical(obj, material_index) -> None:
     """obj's mesh rebuilt in an order that depends on its geometry only: every vertex snapped
-    to a grid (`snapped`), each face starting at its lowest vertex (by snapped position, winding kept),
-    faces sorted by their vertices' positions and material, vertices numbered in the order the
+    to a grid (`snapped`), each face starting at its lowest vertex (by snapped position,
+    winding kept), faces sorted by their vertices' positions and material, vertices numbered in the order the
     faces first use them (loose ones dropped); point, face and corner attributes (the
     shaders' UVs and named attributes, material indices) follow. Decimation, UVs and the bake
     then see the same mesh in every process."""
@@ -163,7 +163,7 @@ def canonical(obj, material_index, snap: bool = True) -> None:
     n_v, n_l, n_f = len(mesh.vertices), len(mesh.loops), len(mesh.polygons)
     co = np.empty(n_v * 3, dtype=np.float32)
     mesh.vertices.foreach_get("co", co)
-    position = snapped(co.reshape(-1, 3)) if snap else co.reshape(-1, 3)
+    position = snapped(co.reshape(-1, 3))
     _, rank = np.unique(position, axis=0, return_inverse=True)
     rank = rank.reshape(-1)
     loop_vert = _get(mesh.loops, "vertex_index", n_l, np.int64)
