@@ -152,9 +152,9 @@ def _corner_order(rank, loop_vert, loop_start, loop_total):
 def canonical(obj, material_index) -> None:
     """obj's mesh rebuilt in an order that depends on its geometry only: every vertex snapped
     to a grid (`snapped`), each face starting at its lowest vertex (by snapped position,
-    winding kept), faces sorted by their vertices' positions and material, vertices numbered in the order the
-    faces first use them (loose ones dropped); point, face and corner attributes (the
-    shaders' UVs and named attributes, material indices) follow. Decimation, UVs and the bake
+    winding kept), faces sorted by their vertices' positions and material, vertices numbered
+    in the order the faces first use them (loose ones dropped); point, face and corner
+    attributes (the shaders' UVs and named attributes, material indices) follow. Decimation, UVs and the bake
     then see the same mesh in every process."""
     import bpy
     import numpy as np
