@@ -154,8 +154,8 @@ def canonical(obj, material_index) -> None:
     to a grid (`snapped`), each face starting at its lowest vertex (by snapped position,
     winding kept), faces sorted by their vertices' positions and material, vertices numbered
     in the order the faces first use them (loose ones dropped); point, face and corner
-    attributes (the shaders' UVs and named attributes, material indices) follow. Decimation, UVs and the bake
-    then see the same mesh in every process."""
+    attributes (the shaders' UVs and named attributes, material indices) follow. Decimation,
+    UVs and the bake then see the same mesh in every process."""
     import bpy
     import numpy as np
 
