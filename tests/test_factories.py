@@ -74,6 +74,40 @@ def test_the_plan_names_ids_keys_and_counts_what_it_leaves_out(tmp_path: Path) -
         fac.plan_infinigen(["NoSuchFactory"], 1, 256, tmp_path, table, BUDGET)
 
 
+def _generator_module():
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location("infinigen_generate", fac.GENERATOR)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def test_snapping_absorbs_float_noise_and_keeps_crowded_vertices_apart() -> None:
+    gen = _generator_module()
+    rng = np.random.default_rng(0)
+    co = rng.uniform(-0.5, 0.5, (2000, 3)).astype(np.float32)
+    co[1] = co[0] + np.float32(3e-5)  # two distinct vertices 30 um apart
+    noisy = co + rng.choice([-1, 0, 1], co.shape) * np.spacing(co)  # one ulp either way
+    a, b = gen.snapped(co), gen.snapped(noisy)
+    assert np.array_equal(a, b)
+    assert not np.array_equal(a[0], a[1])  # not snapped onto one point
+    assert np.abs(a - co).max() <= 2.0 ** -14 + 1e-9
+
+
+def test_faces_start_at_their_lowest_vertex_whatever_corner_they_came_from() -> None:
+    gen = _generator_module()
+    rank = np.array([3, 0, 2, 1])
+    quad = [(0, 1, 2, 3), (2, 3, 0, 1)]  # the same face from another first corner
+    tables = []
+    for corners in quad:
+        loop_vert = np.array(corners)
+        rotated, table = gen._corner_order(rank, loop_vert, np.array([0]), np.array([4]))
+        tables.append(table.tolist())
+        assert loop_vert[rotated].tolist() == [1, 2, 3, 0]
+    assert tables[0] == tables[1] == [[0, 2, 1, 3]]
+
+
 def test_a_factory_measured_nondeterministic_is_left_out_with_its_reason(tmp_path: Path) -> None:
     table = fac.load_table()
     assert "MicrowaveFactory" in table.nondeterministic

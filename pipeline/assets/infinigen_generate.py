@@ -128,9 +128,9 @@ def one_mesh(root):
 
 
 def _corner_order(rank, loop_vert, loop_start, loop_total):
-    """Per face its corners from the one of lowest vertex rank (winding kept), faces sorted by
-    those ranks and then their material: the source corner of each new corner, face by face,
-    and the faces' new order."""
+    """Per face its corners from the one of lowest vertex rank (winding kept): the source
+    corner of each rotated corner, and a table of each face's rotated corner ranks (padded
+    with -1) to sort the faces by."""
     import numpy as np
 
     faces = len(loop_start)
