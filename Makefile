@@ -13,7 +13,7 @@ $(STAMP): pyproject.toml
 	$(BIN)/pip install --quiet -e '.[test]'
 	touch $(STAMP)
 
-repro: venv
+repro: venv infinigen
 	PATH="$(abspath $(BIN)):$$PATH" $(BIN)/dvc repro
 
 # Everything (CI). test-fast leaves out the tests marked slow (end-to-end stage runs, DVC, Ray):

@@ -14,3 +14,19 @@ layout:
   split:
     test_scene_types: 81  # one test house for each scene type
     valid_houses: 27
+
+assets:  # more Infinigen variants: every factory of prompts/assets/infinigen.yaml, 30 seeds each
+  sources:
+    - kind: debian
+      package: sweethome3d-furniture
+      version: 1.8-1
+      sha256: 3ccb90c63f9525e887a767b9cd5c8b6933b8b6b2973a615a5359ee68a2118668
+    - kind: debian
+      package: sweethome3d
+      version: 7.0.2+dfsg-3
+      sha256: 54bce4394ae763da1ffccff8f025565ce7161dc6934371e07480034ef155c411
+    - kind: infinigen
+      factories: []  # all (the table's slow and nondeterministic ones left out by its rules)
+      seeds: 30
+      timeout_s: 180
+      bake_px: 256

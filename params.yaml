@@ -49,13 +49,11 @@ assets:             # free 3D model libraries (pipeline/assets/, README "3D mode
                   PillowFactory, TableDiningFactory, CoffeeTableFactory, SideTableFactory,
                   SimpleBookcaseFactory, LargeShelfFactory, SingleCabinetFactory,
                   SimpleDeskFactory, DeskLampFactory, FloorLampFactory,
-                  BeverageFridgeFactory, DishwasherFactory, MicrowaveFactory, OvenFactory,
+                  BeverageFridgeFactory, DishwasherFactory, OvenFactory,
                   TVFactory, ToiletFactory, BathroomSinkFactory, BathtubFactory, VaseFactory,
                   BookStackFactory, WallArtFactory, MirrorFactory, SnakePlantFactory,
                   SpiderPlantFactory]
-      seeds: 0          # seeds 1..N of each factory; 0, the default, leaves them out: Blender's
-                        # models are not byte-identical from one process to the next, so a build
-                        # with them reproduces only from the same model cache (README); 4 to try
+      seeds: 4          # seeds 1..4 of each factory (0: none)
       timeout_s: 180    # a model taking longer is left out (rejected: timeout)
       bake_px: 256      # the baked colour texture's side
     # - {kind: sh3f, path: /folder/of/sh3f/files}

@@ -190,7 +190,7 @@ def _default_asset_sources() -> list[AssetSource]:
                     sha256="3ccb90c63f9525e887a767b9cd5c8b6933b8b6b2973a615a5359ee68a2118668"),
         AssetSource(kind="debian", package="sweethome3d", version="7.0.2+dfsg-3",
                     sha256="54bce4394ae763da1ffccff8f025565ce7161dc6934371e07480034ef155c411"),
-        AssetSource(kind="infinigen", factories=list(DEFAULT_FACTORIES), seeds=0),
+        AssetSource(kind="infinigen", factories=list(DEFAULT_FACTORIES), seeds=4),
     ]
 
 
@@ -201,7 +201,7 @@ DEFAULT_FACTORIES = (
     "PillowFactory", "TableDiningFactory", "CoffeeTableFactory", "SideTableFactory",
     "SimpleBookcaseFactory", "LargeShelfFactory", "SingleCabinetFactory",
     "SimpleDeskFactory", "DeskLampFactory", "FloorLampFactory",
-    "BeverageFridgeFactory", "DishwasherFactory", "MicrowaveFactory", "OvenFactory",
+    "BeverageFridgeFactory", "DishwasherFactory", "OvenFactory",
     "TVFactory", "ToiletFactory", "BathroomSinkFactory", "BathtubFactory", "VaseFactory",
     "BookStackFactory", "WallArtFactory", "MirrorFactory", "SnakePlantFactory",
     "SpiderPlantFactory")
