@@ -112,7 +112,7 @@ def compare(old: Path, new: Path) -> dict[str, str]:
     for config in sorted(a):
         assert sorted(a[config]) == sorted(b[config]), config
         for split in sorted(a[config]):
-            rows = [_rows(root, config, split) for root in (old, new)]
+            rows = [undecoded_rows(root, config, split) for root in (old, new)]
             n = 0
             for n, (x, y) in enumerate(zip(*rows, strict=True), start=1):
                 assert x == y, (config, split, n)
@@ -120,10 +120,11 @@ def compare(old: Path, new: Path) -> dict[str, str]:
     return result
 
 
-def _rows(root: Path, config: str, split: str):
+def undecoded_rows(root: Path, config: str, split: str, streaming: bool = True):
+    """A published split's rows through `datasets`, images as their stored bytes."""
     import datasets
 
-    d = datasets.load_dataset(str(root), config, split=split, streaming=True)
+    d = datasets.load_dataset(str(root), config, split=split, streaming=streaming)
     for name, feature in d.features.items():
         if isinstance(feature, datasets.Image):
             d = d.cast_column(name, datasets.Image(decode=False))

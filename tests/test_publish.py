@@ -14,6 +14,7 @@ import pytest
 import yaml
 from PIL import Image as PILImage
 
+from bench.publish_frames import undecoded_rows
 from pipeline.config import Params, PublishParams
 from pipeline.io import write_json
 from pipeline.parquet import ShardedRecordWriter, read_records, write_records
@@ -577,18 +578,6 @@ def test_the_cards_after_column_is_train_only_like_the_papers(published: Artifac
     assert ours[0]["share_pct"] == share
 
 
-def _undecoded_rows(root: Path, config: str, split: str, streaming: bool) -> list[dict]:
-    import datasets
-
-    d = datasets.load_dataset(str(root), config, split=split, streaming=streaming)
-    for name, feature in d.features.items():
-        if isinstance(feature, datasets.Image):
-            d = d.cast_column(name, datasets.Image(decode=False))
-        elif isinstance(feature, datasets.List) and isinstance(feature.feature, datasets.Image):
-            d = d.cast_column(name, datasets.List(datasets.Image(decode=False)))
-    return list(d)
-
-
 def test_every_config_and_split_loads_the_rows_of_the_plain_layout(
         published: Artifacts, tmp_path: Path, hf_offline: Path,
         monkeypatch: pytest.MonkeyPatch) -> None:
@@ -615,7 +604,7 @@ def test_every_config_and_split_loads_the_rows_of_the_plain_layout(
     for config in [c["config_name"] for c in meta["configs"]]:
         for split in ("train", "validation", "test"):
             for streaming in (False, True):
-                before = _undecoded_rows(plain.publish, config, split, streaming)
-                after = _undecoded_rows(published.publish, config, split, streaming)
+                before = list(undecoded_rows(plain.publish, config, split, streaming))
+                after = list(undecoded_rows(published.publish, config, split, streaming))
                 assert before, (config, split)
                 assert after == before, (config, split, streaming)
