@@ -69,6 +69,7 @@ stages:
       - pipeline/ray_files.py
       - schemas/base.py
       - pipeline/assets
+      - pipeline/scene/assets.py  # the library the stage writes, read back (factories)
       - prompts/assets/infinigen.yaml
       - requirements-infinigen.txt
       - schemas/asset.py
@@ -102,35 +103,24 @@ stages:
       - pipeline/io.py
       - schemas/base.py
       - pipeline/layout
-      - pipeline/pictures
+      - pipeline/pictures/house.py  # the houses' pictures: the top-down plan and the GLB
+      - pipeline/pictures/house_files.py
+      - pipeline/pictures/projection.py
+      - pipeline/scene  # what the GLB is built from
       - prompts/objects
       - prompts/layout
       - schemas/house.py
       - schemas/catalogue.py
       - pipeline/grid.py
-      - pipeline/assets/library.py
       - schemas/asset.py
       - pipeline/checkpoint.py
       - pipeline/geometry.py
       - prompts/paper.yaml
       - pipeline/paper.py
       - pipeline/paths.py
-      - pipeline/planning.py
       - pipeline/progress.py
-      - pipeline/sim/__init__.py
-      - pipeline/sim/agent.py
-      - pipeline/sim/bullet.py
-      - pipeline/sim/camera.py
-      - pipeline/sim/coords.py
-      - pipeline/sim/kernels.py
-      - pipeline/sim/raster.py
-      - pipeline/sim/shading.py
       - prompts/render/textures.yaml
-      - pipeline/sim/textures.py
-      - pipeline/sim/world.py
-      - pipeline/sim/scene_kernels.py
       - schemas/description.py
-      - schemas/episode.py
       - schemas/grid.py
       - schemas/rejection.py
       - schemas/vocab.py
@@ -167,42 +157,20 @@ stages:
       - pipeline/llm/redact.py
       - stages/__init__.py
       - pipeline/config.py
-      - pipeline/memo.py
       - pipeline/seeding.py
       - pipeline/parquet.py
       - pipeline/io.py
       - schemas/base.py
       - pipeline/grid.py
-      - pipeline/pictures  # the grid pictures, over the house's top-down plan
-      - pipeline/layout
+      - pipeline/pictures/grid.py  # the grid pictures, over the house's top-down plan
+      - pipeline/pictures/house.py
+      - pipeline/pictures/projection.py
       - schemas/grid.py
-      - pipeline/assets/library.py
       - pipeline/checkpoint.py
       - pipeline/geometry.py
-      - prompts/layout/effects.yaml
-      - prompts/layout/knobs.yaml
-      - prompts/layout/finishes.yaml
-      - prompts/layout/shapes.yaml
-      - prompts/objects
       - pipeline/paths.py
-      - pipeline/planning.py
       - pipeline/progress.py
-      - pipeline/sim/__init__.py
-      - pipeline/sim/agent.py
-      - pipeline/sim/bullet.py
-      - pipeline/sim/camera.py
-      - pipeline/sim/coords.py
-      - pipeline/sim/kernels.py
-      - pipeline/sim/raster.py
-      - pipeline/sim/shading.py
-      - prompts/render/textures.yaml
-      - pipeline/sim/textures.py
-      - pipeline/sim/world.py
-      - pipeline/sim/scene_kernels.py
-      - schemas/asset.py
-      - schemas/catalogue.py
       - schemas/description.py
-      - schemas/episode.py
       - schemas/house.py
       - schemas/rejection.py
       - schemas/vocab.py
@@ -237,18 +205,16 @@ stages:
       - pipeline/planning.py
       - pipeline/sim
       - pipeline/grid.py
-      - pipeline/layout  # the scene meshes the frames are rendered from
-      - pipeline/pictures
+      - pipeline/scene  # the scene meshes the frames are rendered from
+      - pipeline/pictures/episode.py
+      - pipeline/pictures/grid.py
+      - pipeline/pictures/house.py
+      - pipeline/pictures/projection.py
       - prompts/render  # floor, wall and outside finishes of the textured frames
       - schemas/episode.py
-      - pipeline/assets/library.py
       - schemas/asset.py
       - pipeline/checkpoint.py
       - pipeline/geometry.py
-      - prompts/layout/effects.yaml
-      - prompts/layout/knobs.yaml
-      - prompts/layout/finishes.yaml
-      - prompts/layout/shapes.yaml
       - prompts/objects
       - prompts/paper.yaml
       - pipeline/paper.py
@@ -303,7 +269,6 @@ stages:
       - schemas/description.py
       - schemas/episode.py
       - schemas/vocab.py
-      - pipeline/planning.py
       - artifacts/episodes/episodes.parquet
       - artifacts/episodes/steps
       - artifacts/grid/grids.parquet
@@ -373,26 +338,10 @@ stages:
       - prompts/instruct
       - prompts/render
       - schemas/eval.py
-      - pipeline/assets/library.py
       - schemas/asset.py
       - pipeline/geometry.py
-      - prompts/layout/effects.yaml
-      - pipeline/layout/effects.py
-      - pipeline/layout/floorplan.py
-      - prompts/layout/knobs.yaml
-      - pipeline/layout/knobs.py
-      - pipeline/layout/library_models.py
-      - pipeline/layout/meshes.py
-      - pipeline/layout/openings.py
-      - pipeline/layout/scene.py
-      - pipeline/layout/surfaces.py
-      - prompts/layout/finishes.yaml
-      - prompts/layout/shapes.yaml
+      - pipeline/scene  # the scene meshes the frames are rendered from
       - prompts/objects
-      - pipeline/layout/catalogue.py
-      - pipeline/layout/naming.py
-      - pipeline/layout/shapes.py
-      - pipeline/layout/walls.py
       - pipeline/llm/base.py
       - pipeline/llm/cache.py
       - pipeline/llm/openai_client.py
@@ -449,45 +398,30 @@ stages:
       - pipeline/llm/redact.py
       - stages/__init__.py
       - pipeline/config.py
-      - pipeline/memo.py
       - pipeline/seeding.py
       - pipeline/parquet.py
       - pipeline/io.py
       - schemas/base.py
       - pipeline/publish
       - pipeline/frames.py
-      - pipeline/pictures  # a top-down plan when layout wrote no picture
-      - pipeline/layout
-      - pipeline/assets/library.py
+      - pipeline/pictures/house.py  # a top-down plan when layout wrote no picture
+      - pipeline/pictures/projection.py
+      - pipeline/scene/assets.py
+      - pipeline/scene/catalogue.py
+      - pipeline/scene/library.py
+      - pipeline/scene/meshes.py
+      - pipeline/memo.py
+      - pipeline/manifest.py
       - schemas/asset.py
       - pipeline/geometry.py
-      - pipeline/grid.py
-      - prompts/layout/effects.yaml
-      - prompts/layout/knobs.yaml
-      - prompts/layout/finishes.yaml
-      - prompts/layout/shapes.yaml
       - prompts/objects
       - prompts/paper.yaml
       - pipeline/paper.py
       - pipeline/paths.py
-      - pipeline/planning.py
       - pipeline/progress.py
-      - pipeline/sim/__init__.py
-      - pipeline/sim/agent.py
-      - pipeline/sim/bullet.py
-      - pipeline/sim/camera.py
-      - pipeline/sim/coords.py
-      - pipeline/sim/kernels.py
-      - pipeline/sim/raster.py
-      - pipeline/sim/shading.py
-      - prompts/render/textures.yaml
-      - pipeline/sim/textures.py
-      - pipeline/sim/world.py
-      - pipeline/sim/scene_kernels.py
       - schemas/catalogue.py
       - schemas/description.py
       - schemas/episode.py
-      - schemas/grid.py
       - schemas/house.py
       - schemas/sample.py
       - schemas/vocab.py

@@ -36,11 +36,11 @@ import pybullet as p
 
 from pipeline.config import GridParams, SimParams, load_params
 from pipeline.grid import compute_grid
-from pipeline.layout.scene import house_meshes
 from pipeline.parquet import read_records
 from pipeline.paths import Artifacts
-from pipeline.sim import Camera, World
-from pipeline.sim.world import shape_parts
+from pipeline.scene.house import house_meshes
+from pipeline.sim.camera import Camera
+from pipeline.sim.world import World, shape_parts
 from schemas.episode import Pose
 from schemas.house import House, HouseRow
 from stages import describe, layout

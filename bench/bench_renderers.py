@@ -44,14 +44,15 @@ import numpy as np
 from bench.bench_render import make_houses, poses_for
 from pipeline.config import SimParams
 from pipeline.episodes import encode_frame
-from pipeline.layout.scene import SceneMesh, house_meshes
 from pipeline.parquet import read_records
 from pipeline.paths import Artifacts
-from pipeline.sim import Camera, World
+from pipeline.scene.house import SceneMesh, house_meshes
+from pipeline.scene.textures import catalogue_or_none
+from pipeline.sim.camera import Camera
 from pipeline.sim.coords import to_pybullet, to_pybullet_faces
 from pipeline.sim.raster import never_facing
 from pipeline.sim.shading import colour_stats
-from pipeline.sim.textures import catalogue_or_none
+from pipeline.sim.world import World
 from schemas.episode import Pose
 from schemas.house import House, HouseRow
 

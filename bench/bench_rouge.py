@@ -19,7 +19,7 @@ from pathlib import Path
 
 import numpy as np
 
-from pipeline.text import RougeLFilter, greedy_filter_reference
+from pipeline.text.rouge import RougeLFilter, greedy_filter_reference
 
 SCENE_TYPES = (
     "bakery", "grocery store", "clothing store", "deli", "laundromat", "jewellery shop",

@@ -339,7 +339,7 @@ def download(
         transfers_running,
     )
     from pipeline.download import download as _download
-    from pipeline.publish.manifest import PARTIAL_DIR
+    from pipeline.manifest import PARTIAL_DIR
     from stages.common import EXIT_INTERRUPTED, one_line
 
     split = _splits("download", split)

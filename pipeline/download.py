@@ -47,9 +47,9 @@ from rich.progress import (
     TransferSpeedColumn,
 )
 
-from pipeline.io import write_bytes, write_json
+from pipeline.io import sha256_file, write_bytes, write_json
 from pipeline.llm.redact import strip_escapes
-from pipeline.publish.manifest import (
+from pipeline.manifest import (
     LOCK_NAME,
     MANIFEST_NAME,
     PARTIAL_DIR,
@@ -57,7 +57,6 @@ from pipeline.publish.manifest import (
     ManifestError,
     ManifestFile,
     parse_manifest,
-    sha256_file,
 )
 
 CHUNK = 1 << 16

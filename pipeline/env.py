@@ -39,8 +39,9 @@ from pipeline.paths import Artifacts
 from pipeline.pictures.show import load_grid, load_house
 from pipeline.planning import ACTIONS
 from pipeline.seeding import item_rng
-from pipeline.sim import Agent as SimAgent
-from pipeline.sim import Camera, World
+from pipeline.sim.agent import Agent as SimAgent
+from pipeline.sim.camera import Camera
+from pipeline.sim.world import World
 from schemas.episode import Episode
 from schemas.eval import EvalEpisode
 

@@ -47,9 +47,11 @@ from pipeline.planning import (
 )
 from pipeline.png import encode_png
 from pipeline.seeding import item_rng
-from pipeline.sim import Agent, Camera, Frame, World, WorldError
+from pipeline.sim.agent import Agent
+from pipeline.sim.camera import Camera, Frame
 from pipeline.sim.raster import Rect
 from pipeline.sim.shading import colour_stats
+from pipeline.sim.world import World, WorldError
 from schemas.base import Image
 from schemas.episode import Cell, Episode, Pose, Step
 from schemas.grid import GridRecord

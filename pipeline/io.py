@@ -7,6 +7,7 @@ file or directory, or none, never a half-written one.
 
 from __future__ import annotations
 
+import hashlib
 import json
 import os
 import re
@@ -129,3 +130,12 @@ def atomic_dir(final: Path) -> Iterator[Path]:
         shutil.rmtree(tmp, ignore_errors=True)
         raise
     replace_dir(tmp, final)
+
+
+def sha256_file(path: Path | str, chunk: int = 1 << 20) -> str:
+    """The hex sha256 of a file's bytes, read in chunks (the one file hash of the pipeline)."""
+    digest = hashlib.sha256()
+    with open(path, "rb") as f:
+        while block := f.read(chunk):
+            digest.update(block)
+    return digest.hexdigest()

@@ -7,11 +7,11 @@ from __future__ import annotations
 
 from pipeline.config import LayoutParams
 from pipeline.layout.body import Body
-from pipeline.layout.catalogue import load_catalogue
 from pipeline.layout.house import build_house
 from pipeline.layout.matching import Matcher, load_matcher
 from pipeline.layout.planner.plan import Planner
 from pipeline.llm.openai_client import OpenAIChatBackend
+from pipeline.scene.catalogue import load_catalogue
 from schemas.description import Description
 from schemas.house import HouseRow
 from schemas.rejection import Rejection

@@ -22,12 +22,11 @@ from typing import NamedTuple
 
 import numpy as np
 
-from schemas.vocab import ACTIONS, DONE, MOVE_AHEAD, ROTATE_LEFT, ROTATE_RIGHT
+from schemas.vocab import ACTIONS, DONE, HEADING_STEP, MOVE_AHEAD, ROTATE_LEFT, ROTATE_RIGHT
 
 MOVE, LEFT, RIGHT = MOVE_AHEAD, ROTATE_LEFT, ROTATE_RIGHT  # the planner's short names
 
-HEADINGS = (0, 90, 180, 270)
-HEADING_STEP: dict[int, tuple[int, int]] = {0: (0, 1), 90: (1, 0), 180: (0, -1), 270: (-1, 0)}
+HEADINGS = tuple(HEADING_STEP)  # 0, 90, 180, 270
 STEP_HEADING: dict[tuple[int, int], int] = {step: h for h, step in HEADING_STEP.items()}
 
 

@@ -152,7 +152,7 @@ class HouseObject(Geometry):
     match_score: float | None = None  # text x size x placement score of the match, in [0, 1]
     # the model turned before scaling: which of its axes become the object's x, y, z ("zyx":
     # a stapler turned a quarter about the vertical; "xzy": a lying book stood up); None: as
-    # its library has it (pipeline/layout/library_models.py `turned`)
+    # its library has it (pipeline/scene/library.py `turned`)
     asset_axes: str | None = None
 
 

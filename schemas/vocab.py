@@ -12,6 +12,9 @@ DONE = "Done"
 # The order of the paper's action tables.
 ACTIONS: tuple[str, ...] = (MOVE_AHEAD, ROTATE_LEFT, ROTATE_RIGHT, DONE)
 ROTATIONS = frozenset({ROTATE_LEFT, ROTATE_RIGHT})
+# A MoveAhead's grid step (di, dj) at each heading (degrees clockwise from north, +z): the one
+# convention the simulator's agent and the episode planner share.
+HEADING_STEP: dict[int, tuple[int, int]] = {0: (0, 1), 90: (1, 0), 180: (0, -1), 270: (-1, 0)}
 Action = Literal["MoveAhead", "RotateLeft", "RotateRight", "Done"]
 # A step's action; "" only for the state an agent is still deciding on (eval), never written.
 StepAction = Literal["MoveAhead", "RotateLeft", "RotateRight", "Done", ""]

@@ -9,10 +9,10 @@ from __future__ import annotations
 from pathlib import Path
 
 from pipeline.config import REPO_ROOT, Params
+from pipeline.describe.backend import make_backend
 from pipeline.describe.generate import DescribeError, generate_descriptions
 from pipeline.describe.vocab import VocabularyError
 from pipeline.llm.base import LLMServiceError
-from pipeline.llm.factory import make_backend
 from pipeline.parquet import write_records
 from pipeline.paths import Artifacts
 from pipeline.progress import write_metrics

@@ -17,9 +17,7 @@ from pipeline.config import LayoutParams, Params
 from pipeline.headline import write_stage_headline
 from pipeline.io import atomic_dir
 from pipeline.layout.body import Body
-from pipeline.layout.catalogue import CatalogueError, load_catalogue
 from pipeline.layout.house import house_id_for
-from pipeline.layout.library_models import INDEX_FILE as LIBRARY_INDEX
 from pipeline.layout.planner.metrics import PlannerShares
 from pipeline.layout.planner.plan import PlannerStopped
 from pipeline.layout.splits import assign_splits, split_requests
@@ -27,8 +25,10 @@ from pipeline.layout.stats import LayoutStats, library_metrics
 from pipeline.layout_task import build_one, matcher
 from pipeline.parquet import RecordFileError, RecordWriter, iter_records, write_records
 from pipeline.paths import Artifacts
-from pipeline.pictures.house import write_pictures
+from pipeline.pictures.house_files import write_pictures
 from pipeline.progress import track, write_metrics
+from pipeline.scene.catalogue import CatalogueError, load_catalogue
+from pipeline.scene.library import INDEX_FILE as LIBRARY_INDEX
 from schemas.description import Description
 from schemas.house import HouseRow
 from schemas.rejection import Rejection

@@ -4,8 +4,8 @@ from __future__ import annotations
 
 from pipeline.config import LayoutParams, load_params
 from pipeline.layout.body import Body
-from pipeline.layout.catalogue import load_catalogue
 from pipeline.layout.house import build_house
+from pipeline.scene.catalogue import load_catalogue
 from schemas.description import Description
 from schemas.house import House
 

@@ -171,8 +171,8 @@ def test_materials_named_without_an_mtl_take_java3ds_defaults(tmp_path: Path) ->
 def test_a_converted_model_is_drawn_at_its_texture_colours(tmp_path: Path) -> None:
     """The colours live in the atlas: the material's factor, which the textured renderer
     multiplies every texel by, is white (trimesh's default grey drew models at 40%)."""
-    from pipeline.assets.library import load_model
-    from pipeline.layout.library_models import tinted
+    from pipeline.scene.assets import load_model
+    from pipeline.scene.library import tinted
     from pipeline.sim.raster import mesh_texture
 
     archive = _zip(tmp_path, {"d/frame.obj": "mtllib frame.mtl\n" + FRAME_OBJ,

@@ -27,11 +27,12 @@ from pipeline.assets.convert import (
     glb_bytes,
     load_obj_from_zip,
 )
-from pipeline.assets.library import credits, credits_markdown, load_index, load_model
-from pipeline.assets.sources import SourceError, fetch_deb, sha256_file
+from pipeline.assets.sources import SourceError, fetch_deb
 from pipeline.config import AssetSource
+from pipeline.io import sha256_file
 from pipeline.parquet import read_records
 from pipeline.paths import Artifacts
+from pipeline.scene.assets import credits, credits_markdown, load_index, load_model
 from schemas.rejection import Rejection
 from stages.assets import run
 from stages.common import StageError
@@ -246,7 +247,7 @@ def test_procedural_library_writes_empty_outputs(tmp_path: Path) -> None:
     metrics = run(params, artifacts)
     assert metrics["models"] == 0
     assert load_index(artifacts.root / "assets") == []
-    from pipeline.sim.textures import catalogue_or_none
+    from pipeline.scene.textures import catalogue_or_none
 
     assert catalogue_or_none(str(artifacts.root / "assets" / "textures")) is None  # flat
 
@@ -426,8 +427,8 @@ def test_objathor_pickles_that_name_code_are_refused(tmp_path: Path) -> None:
 
 
 def test_card_credits_and_manifest_sources(library: Path, tmp_path: Path) -> None:
-    from pipeline.assets.library import card_credits, source_checksums
     from pipeline.publish.manifest import build_manifest
+    from pipeline.scene.assets import card_credits, source_checksums
 
     artifacts = Artifacts(tmp_path / "artifacts")
     run(_params(library), artifacts)

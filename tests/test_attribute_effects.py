@@ -13,7 +13,6 @@ from shapely.geometry import Point as ShapelyPoint
 from pipeline.config import load_params
 from pipeline.describe.vocab import load_vocabulary
 from pipeline.layout.body import Body
-from pipeline.layout.catalogue import load_catalogue
 from pipeline.layout.effects import (
     _all_entries,
     kelvin_rgb,
@@ -25,6 +24,7 @@ from pipeline.layout.effects import (
 from pipeline.layout.house import build_house
 from pipeline.layout.knobs import map_attributes
 from pipeline.layout.walls import load_finishes
+from pipeline.scene.catalogue import load_catalogue
 from schemas.description import Attribute, Description
 from schemas.house import House
 

@@ -1,4 +1,4 @@
-"""The object catalogue (prompts/objects/*.yaml) and its loader, pipeline/layout/catalogue.py."""
+"""The object catalogue (prompts/objects/*.yaml) and its loader, pipeline/scene/catalogue.py."""
 
 from __future__ import annotations
 
@@ -10,7 +10,7 @@ from typing import Any
 import pytest
 import yaml
 
-from pipeline.layout.catalogue import (
+from pipeline.scene.catalogue import (
     DEFAULT_PROMPTS_DIR,
     Catalogue,
     CatalogueError,

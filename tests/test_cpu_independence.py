@@ -120,7 +120,8 @@ def frames_main(catalogue: str) -> None:
     from numpy.lib.introspect import opt_func_info
 
     from pipeline.config import SimParams
-    from pipeline.sim import Camera, World
+    from pipeline.sim.camera import Camera
+    from pipeline.sim.world import World
     from tests.test_grid import furnished_objects, two_room_house
     from tests.test_textured import POSES
 

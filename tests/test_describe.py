@@ -13,6 +13,7 @@ import pytest
 
 from pipeline.config import Params
 from pipeline.describe.generate import DescribeError, check_exemplars, generate_descriptions
+from pipeline.describe.offline import OfflineSampler
 from pipeline.describe.parse import (
     REASONS,
     AnswerError,
@@ -28,7 +29,6 @@ from pipeline.describe.prompt import (
 )
 from pipeline.describe.vocab import DESCRIBE_PROMPTS, VocabularyError, load_vocabulary
 from pipeline.llm.base import GenerationRequest, GenerationResult, LLMServiceError
-from pipeline.llm.offline import OfflineSampler
 from pipeline.parquet import read_records
 from pipeline.paths import Artifacts
 from schemas.description import Description, RejectedDescription

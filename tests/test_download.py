@@ -19,7 +19,7 @@ from typer.testing import CliRunner
 
 from pipeline.cli import app
 from pipeline.download import DownloadError, download, verify_tree
-from pipeline.publish import publish_dataset
+from pipeline.publish.build import publish_dataset
 from tests.test_publish import VERSION, make_run, small_params, tree_digest
 
 

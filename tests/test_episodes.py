@@ -32,7 +32,6 @@ from pipeline.episodes import (
 )
 from pipeline.grid import ReachableGrid, compute_grid
 from pipeline.layout.body import Body
-from pipeline.layout.catalogue import load_catalogue
 from pipeline.layout.house import build_house
 from pipeline.parquet import iter_sharded_records, read_records, write_records
 from pipeline.paths import Artifacts
@@ -47,8 +46,11 @@ from pipeline.planning import (
     simulate_actions,
 )
 from pipeline.planning import Pose as GridPose
+from pipeline.scene.catalogue import load_catalogue
 from pipeline.seeding import item_rng
-from pipeline.sim import Agent, Camera, World
+from pipeline.sim.agent import Agent
+from pipeline.sim.camera import Camera
+from pipeline.sim.world import World
 from schemas.description import Attribute, Description
 from schemas.episode import Episode, Pose, Step
 from schemas.grid import GridRecord

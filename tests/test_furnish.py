@@ -19,10 +19,10 @@ from pipeline.config import LayoutParams, load_params
 from pipeline.layout.body import Body
 from pipeline.layout.effects import Effects
 from pipeline.layout.furnish import furnish, furnish_room, make_items
-from pipeline.layout.meshes import object_mesh, support_surfaces
 from pipeline.layout.naming import Namer
 from pipeline.layout.place import relation_holds
 from pipeline.layout.select import select_objects
+from pipeline.scene.meshes import object_mesh, support_surfaces
 from schemas.catalogue import SceneCatalogue
 from schemas.description import Attribute
 from schemas.house import (
@@ -630,7 +630,7 @@ REAL_SCENES = ["bakery", "bedroom", "office", "library"]
 
 @pytest.fixture(scope="module")
 def real_catalogue():
-    from pipeline.layout.catalogue import load_catalogue
+    from pipeline.scene.catalogue import load_catalogue
 
     return load_catalogue()
 

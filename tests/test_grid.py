@@ -335,7 +335,7 @@ def test_wall_footprints_match_the_wall_meshes():
     import shapely
 
     from pipeline.grid import wall_footprints
-    from pipeline.layout.walls import wall_mesh
+    from pipeline.scene.walls import wall_mesh
 
     for wall in two_room_house().walls:
         ours = shapely.union_all(wall_footprints(wall, HEIGHT, 0.05))
@@ -346,7 +346,7 @@ def test_wall_footprints_match_the_wall_meshes():
 def test_object_footprints_match_the_object_meshes():
     import shapely
 
-    from pipeline.layout.meshes import object_mesh
+    from pipeline.scene.meshes import object_mesh
 
     for obj in furnished_objects():
         bounds = object_mesh(obj).bounds

@@ -14,7 +14,6 @@ from shapely.geometry import Polygon
 from pipeline.config import LayoutParams, SplitParams, load_params
 from pipeline.geometry import object_footprint as footprint
 from pipeline.layout.body import Body
-from pipeline.layout.catalogue import Catalogue, CategoryEntry, Modifiers, SceneTypeIndex
 from pipeline.layout.floorplan import GRID_M, room_count_distribution
 from pipeline.layout.house import (
     HouseInvalid,
@@ -24,11 +23,12 @@ from pipeline.layout.house import (
     connected_rooms,
 )
 from pipeline.layout.knobs import LayoutKnobs, map_attributes, match_object, singular
-from pipeline.layout.scene import house_glb, house_meshes
 from pipeline.layout.splits import assign_splits, split_requests
-from pipeline.layout.walls import FLOOR_THICKNESS_M, wall_length, wall_mesh
 from pipeline.paths import PROMPTS_DIR
 from pipeline.pictures.house import draw_top_down
+from pipeline.scene.catalogue import Catalogue, CategoryEntry, Modifiers, SceneTypeIndex
+from pipeline.scene.house import house_glb, house_meshes
+from pipeline.scene.walls import FLOOR_THICKNESS_M, wall_length, wall_mesh
 from pipeline.seeding import item_rng
 from schemas.catalogue import CatalogueFile
 from schemas.description import Attribute, Description

@@ -7,10 +7,10 @@ from pathlib import Path
 
 import pytest
 
-from pipeline.layout.catalogue import load_catalogue
 from pipeline.parquet import RecordFileError, read_records, write_records
 from pipeline.paths import Artifacts
 from pipeline.pictures.show import show_house
+from pipeline.scene.catalogue import load_catalogue
 from schemas.description import Attribute, Description
 from schemas.house import HouseRow
 from schemas.rejection import Rejection

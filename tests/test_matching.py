@@ -1,5 +1,5 @@
 """Matching catalogue objects to library models (pipeline/layout/matching.py) and drawing them
-(pipeline/layout/library_models.py, meshes.py): text, size and placement ranking, bounded
+(pipeline/scene/library.py, meshes.py): text, size and placement ranking, bounded
 stretch, determinism, the house JSON fields, textured meshes that fill the object's box, and
 the flat places small objects stand on."""
 
@@ -17,7 +17,15 @@ import trimesh
 from PIL import Image
 
 from pipeline.config import MatchParams
-from pipeline.layout.library_models import (
+from pipeline.layout.matching import (
+    Matcher,
+    fit_size,
+    load_vocabulary,
+    match_table,
+    stretch_of,
+)
+from pipeline.parquet import write_records
+from pipeline.scene.library import (
     ModelLibrary,
     axes_matrix,
     fitted_mesh,
@@ -26,15 +34,7 @@ from pipeline.layout.library_models import (
     turned_dims,
     unit_surfaces,
 )
-from pipeline.layout.matching import (
-    Matcher,
-    fit_size,
-    load_vocabulary,
-    match_table,
-    stretch_of,
-)
-from pipeline.layout.meshes import local_mesh, object_mesh, support_surfaces
-from pipeline.parquet import write_records
+from pipeline.scene.meshes import local_mesh, object_mesh, support_surfaces
 from schemas.asset import AssetRecord
 from schemas.catalogue import CatalogueObject
 from schemas.house import HouseObject, Vec3
@@ -266,7 +266,7 @@ def library(tmp_path) -> ModelLibrary:
 
 @pytest.fixture(scope="module")
 def real_catalogue():
-    from pipeline.layout.catalogue import load_catalogue
+    from pipeline.scene.catalogue import load_catalogue
 
     return load_catalogue()
 
@@ -409,9 +409,9 @@ def frame_model_mesh(w=0.92, h=2.08, d=0.1, post=0.06) -> trimesh.Trimesh:
 
 
 def test_opening_models_fill_the_holes_of_a_real_house(tmp_path):
-    from pipeline.layout.library_models import FRAME_PROUD_M
     from pipeline.layout.matching import with_opening_models
-    from pipeline.layout.scene import house_meshes
+    from pipeline.scene.house import house_meshes
+    from pipeline.scene.library import FRAME_PROUD_M
     from tests.houses import real_houses
 
     models = [model("t.frame", "Door frame", (0.92, 2.08, 0.1), door=True),
@@ -508,8 +508,8 @@ REAL_ASSETS = Path(__file__).resolve().parent.parent / "artifacts" / "assets"
 @pytest.mark.skipif(not (REAL_ASSETS / "index.parquet").is_file(),
                     reason="no asset library built (dvc repro -s assets)")
 def test_real_libraries_match_what_a_person_would():
-    from pipeline.layout.catalogue import load_catalogue
     from pipeline.layout.matching import build_matcher
+    from pipeline.scene.catalogue import load_catalogue
 
     table = build_matcher(open_library(REAL_ASSETS), load_catalogue(), MatchParams()).table
     expected = {"reading armchair": "armchair", "double bed": "bed", "wardrobe": "wardrobe",
@@ -542,7 +542,7 @@ def test_the_glb_of_a_house_is_the_same_bytes_wherever_its_library_lies(library,
     """The renderers key a model's look by its library's path; the GLB must not carry it."""
     import shutil
 
-    from pipeline.layout.scene import house_glb
+    from pipeline.scene.house import house_glb
     from tests.houses import real_houses
 
     house = real_houses(1, "glb-path")[0]

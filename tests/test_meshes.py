@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 import trimesh
 
-from pipeline.layout.meshes import (
+from pipeline.scene.meshes import (
     BUILDERS,
     local_surfaces,
     object_mesh,

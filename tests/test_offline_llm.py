@@ -9,12 +9,12 @@ import numpy as np
 import pytest
 
 from pipeline.config import LLMParams
+from pipeline.describe.backend import make_backend
+from pipeline.describe.offline import OfflineSampler, fix_article, indefinite_article, join_features
 from pipeline.describe.parse import AnswerError, parse_answer
 from pipeline.describe.prompt import build_messages, format_input, parse_input
 from pipeline.describe.vocab import load_vocabulary
 from pipeline.llm.base import GenerationRequest
-from pipeline.llm.factory import make_backend
-from pipeline.llm.offline import OfflineSampler, fix_article, indefinite_article, join_features
 
 VOCAB = load_vocabulary()
 

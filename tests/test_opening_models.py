@@ -12,14 +12,14 @@ from shapely.geometry import LineString
 
 from pipeline.grid import TOUCH_TOLERANCE_M, compute_grid
 from pipeline.layout.body import Body
-from pipeline.layout.library_models import (
+from pipeline.layout.matching import with_opening_models
+from pipeline.scene.house import house_meshes
+from pipeline.scene.library import (
     WINDOW_INSET_M,
     Passage,
     frame_passage,
     open_library,
 )
-from pipeline.layout.matching import with_opening_models
-from pipeline.layout.scene import house_meshes
 from tests.houses import real_houses
 from tests.test_matching import _textured_box, frame_model_mesh, model, write_library
 

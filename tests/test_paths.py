@@ -12,8 +12,8 @@ import pytest
 
 from pipeline.config import REPO_ROOT, ParamsError, SimParams
 from pipeline.paths import Artifacts, RunAssets
-from pipeline.sim import Camera, World
-from pipeline.sim.camera import textured_look
+from pipeline.sim.camera import Camera, textured_look
+from pipeline.sim.world import World
 from schemas.episode import Pose
 from tests.conftest import make_params
 from tests.test_grid import furnished_objects, two_room_house

@@ -10,15 +10,15 @@ import numpy as np
 import pyarrow.parquet as pq
 import pytest
 
+from pipeline.describe.backend import make_backend
 from pipeline.layout.body import Body
-from pipeline.layout.catalogue import load_catalogue
 from pipeline.layout.floorplan import FloorPlan, PlanRoom, rectangle, segments
 from pipeline.layout.house import build_house
 from pipeline.layout.openings import place_openings
 from pipeline.layout.planner.plan import Planner, PlannerStopped
-from pipeline.llm.factory import make_backend
 from pipeline.parquet import iter_records
 from pipeline.paths import Artifacts
+from pipeline.scene.catalogue import load_catalogue
 from schemas.description import Description
 from schemas.house import HouseRow
 from schemas.rejection import Rejection

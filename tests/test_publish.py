@@ -16,13 +16,12 @@ from PIL import Image as PILImage
 
 from bench.publish_frames import undecoded_rows
 from pipeline.config import Params, PublishParams
-from pipeline.io import write_json
+from pipeline.io import sha256_file, write_json
 from pipeline.parquet import ShardedRecordWriter, read_records, write_records
 from pipeline.paths import Artifacts
 from pipeline.postprocess import Postprocessor
-from pipeline.publish import publish_dataset
-from pipeline.publish.build import LONGEST_FIRST, TIMINGS_ENV
-from pipeline.publish.manifest import params_hash, sha256_file
+from pipeline.publish.build import LONGEST_FIRST, TIMINGS_ENV, publish_dataset
+from pipeline.publish.manifest import params_hash
 from pipeline.publish.shards import ShardError
 from schemas.base import Image
 from schemas.description import Attribute

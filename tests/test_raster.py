@@ -12,10 +12,10 @@ import pytest
 
 from pipeline.config import GridParams, SimParams, parse_params
 from pipeline.grid import compute_grid
-from pipeline.layout.scene import house_meshes
-from pipeline.sim import Camera, World, WorldError
-from pipeline.sim.camera import LIGHT, LIGHT_DIRECTION, Frame
+from pipeline.scene.house import house_meshes
+from pipeline.sim.camera import LIGHT, LIGHT_DIRECTION, Camera, Frame
 from pipeline.sim.raster import FrameCamera, Lighting, Rasterizer, never_facing
+from pipeline.sim.world import World, WorldError
 from schemas.episode import Pose
 from schemas.house import House
 from tests.houses import real_houses as build_real_houses
@@ -248,7 +248,7 @@ def test_a_world_built_from_other_meshes_is_refused(houses):
     house = houses[0].model_copy(update={"objects": []})
     meshes = [m for m in house_meshes(house) if m.id != house.walls[0].id]
     with World(house, SIM, meshes=meshes) as world, pytest.raises(WorldError, match="built from"):
-        Rasterizer(world, LIGHTING)
+        Rasterizer(world, LIGHTING, house_meshes(house))  # not the ones it was built from
 
 
 def test_never_facing_cuts_undersides_below_and_tops_above_the_eye():

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 from rouge_score import rouge_scorer
 
-from pipeline.text import (
+from pipeline.text.rouge import (
     RougeLFilter,
     Verdict,
     greedy_filter,

@@ -10,14 +10,15 @@ import trimesh
 from PIL import Image
 
 from pipeline.config import SimParams
-from pipeline.layout.meshes import LOOK_KEY
-from pipeline.layout.scene import SceneMesh, house_meshes, object_pose
 from pipeline.memo import BoundedMemo
-from pipeline.sim import Camera, World
+from pipeline.scene.house import SceneMesh, house_meshes, object_pose
+from pipeline.scene.meshes import LOOK_KEY
+from pipeline.scene.textures import load_catalogue
 from pipeline.sim import raster as raster_module
+from pipeline.sim.camera import Camera
 from pipeline.sim.raster import _collect, _collect_reference, snap_planes, snap_planes_reference
 from pipeline.sim.shading import uv_maps, uv_maps_reference
-from pipeline.sim.textures import load_catalogue
+from pipeline.sim.world import World
 from tests.test_grid import furnished_objects, two_room_house
 from tests.test_textured import catalogue_dir  # noqa: F401 (a fixture)
 
@@ -130,7 +131,7 @@ def _model(seed: int) -> trimesh.Trimesh:
 
 def looked_meshes(house, catalogue: str) -> list[SceneMesh]:
     """The house's textured floors and walls; its objects drawn with two library-like models
-    (a look key each, as pipeline/layout/meshes.py gives them) at their poses and sizes, and
+    (a look key each, as pipeline/scene/meshes.py gives them) at their poses and sizes, and
     every third object with its procedural mesh."""
     models = [_model(1), _model(2)]
     procedural = {obj.id for obj in house.objects[::3]}
@@ -196,7 +197,7 @@ def test_texel_face_colours_are_trimeshs():
 def test_tinted_pixels_by_table_are_the_float_images():
     """library_models.tinted_pixels (a table per channel) against the whole image in float64,
     with gains and offsets that clip at both ends and land on halves."""
-    from pipeline.layout.library_models import tinted_pixels, tinted_pixels_reference
+    from pipeline.scene.library import tinted_pixels, tinted_pixels_reference
 
     rng = np.random.default_rng(9)
     rgba = rng.integers(0, 256, (37, 61, 4), dtype=np.uint8)

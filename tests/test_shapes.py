@@ -6,8 +6,8 @@ import numpy as np
 import pytest
 import yaml
 
-from pipeline.layout.meshes import BUILDERS
 from pipeline.layout.shapes import SHAPES_FILE, load_shape_rules
+from pipeline.scene.meshes import BUILDERS
 
 
 def test_every_mesh_kind_has_rules_and_a_builder():

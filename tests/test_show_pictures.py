@@ -17,12 +17,12 @@ import yaml
 
 from pipeline.cli import STAGES
 from pipeline.config import REPO_ROOT
-from pipeline.layout.scene import house_glb
 from pipeline.parquet import iter_records, read_one
 from pipeline.pictures.episode import episode_title
 from pipeline.pictures.evaluation import eval_captions
 from pipeline.pictures.frames import done_steps
 from pipeline.pictures.house import _Labels, _legend_columns, _legend_lines, draw_top_down
+from pipeline.scene.house import house_glb
 from schemas.episode import Episode
 from schemas.house import HouseRow
 from tests.houses import real_houses

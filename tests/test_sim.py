@@ -13,7 +13,9 @@ import pytest
 from pipeline.config import SimParams
 from pipeline.grid import ReachableGrid, compute_grid, free_space
 from pipeline.planning import DONE, LEFT, MOVE, RIGHT
-from pipeline.sim import Agent, Camera, World
+from pipeline.sim.agent import Agent
+from pipeline.sim.camera import Camera
+from pipeline.sim.world import World
 from schemas.episode import Pose
 from schemas.house import House
 from tests.houses import real_houses as build_real_houses
@@ -30,7 +32,7 @@ SIM = SimParams()
 STEP_OVER = 0.05
 
 def make_world(house: House, sim: SimParams = SIM) -> World:
-    # meshes from pipeline/layout/scene.py's house_meshes; the pybullet scene too, which the
+    # meshes from pipeline/scene/house.py's house_meshes; the pybullet scene too, which the
     # grid is checked against below (the raster renderer itself needs none)
     return World(house, sim, physics=True)
 
@@ -199,8 +201,8 @@ def test_closed_world_refuses_to_render(house):
 
 
 def test_missing_or_unknown_meshes_are_named(house):
-    from pipeline.layout.scene import house_meshes
-    from pipeline.sim import WorldError
+    from pipeline.scene.house import house_meshes
+    from pipeline.sim.world import WorldError
 
     meshes = house_meshes(house)
     with pytest.raises(WorldError, match="no mesh for objects"):

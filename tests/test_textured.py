@@ -15,11 +15,12 @@ from PIL import Image
 
 from pipeline.config import SimParams
 from pipeline.layout.walls import load_finishes as load_layout_finishes
-from pipeline.sim import Camera, World
+from pipeline.scene.textures import INDEX_FILE, load_finishes, mip_levels
+from pipeline.sim.camera import Camera
 from pipeline.sim.kernels import sample_texel
 from pipeline.sim.raster import FrameCamera
 from pipeline.sim.shading import Atlas, colour_stats, outside_colours, pyramid_of
-from pipeline.sim.textures import INDEX_FILE, load_finishes, mip_levels
+from pipeline.sim.world import World
 from schemas.episode import Pose
 from tests.test_grid import furnished_objects, two_room_house
 

@@ -7,7 +7,7 @@ import pytest
 import trimesh
 from PIL import Image
 
-from pipeline.layout.library_models import tinted
+from pipeline.scene.library import tinted
 
 OAK = (0.62, 0.45, 0.28)
 
@@ -46,8 +46,7 @@ def test_detail_survives_the_tint() -> None:
 def test_only_a_stated_colour_tints_the_model() -> None:
     """The model takes the colour its name states; a plain "basketball" keeps its own orange
     (the catalogue's silent render material, white melamine, drew a white basketball)."""
-    from pipeline.layout.catalogue import load_catalogue
-    from pipeline.layout.naming import name_states_colour
+    from pipeline.scene.catalogue import load_catalogue, name_states_colour
 
     colors = load_catalogue().modifiers.colors
     assert not name_states_colour("basketball", "melamine", colors)

@@ -66,7 +66,7 @@ def _matcher(models_per_name: int) -> Matcher:
 
 
 def test_copies_of_a_small_type_vary_and_a_set_of_furniture_matches():
-    from pipeline.layout.catalogue import load_catalogue
+    from pipeline.scene.catalogue import load_catalogue
 
     namer = Namer(load_catalogue().modifiers, None, [], [])
     picks = [Pick(entry=BOTTLE, count=12), Pick(entry=entry("armchair"), count=4)]

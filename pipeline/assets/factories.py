@@ -34,6 +34,7 @@ from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
 from pipeline.assets.convert import ConversionError, TargetBox, TriangleBudget, convert, glb_bytes
 from pipeline.config import AssetSource, AssetsParams, ExecutionParams
+from pipeline.io import sha256_file
 from pipeline.local_backend import resolve_workers
 from pipeline.paths import PROMPTS_DIR, REPO_ROOT
 from schemas.asset import AssetRecord
@@ -432,8 +433,8 @@ def _metrics(jobs: list[InfinigenJob], report: GenerationReport, before: dict) -
 
 def infinigen_sheet(records: list[AssetRecord], assets_dir: Path, n: int = 60) -> Path:
     """assets_dir/infinigen_sheet.png: up to n Infinigen models, the factories taken in turn."""
-    from pipeline.assets.library import load_model
     from pipeline.assets.sheet import write_sheet
+    from pipeline.scene.assets import load_model
 
     by_factory: dict[str, list[AssetRecord]] = {}
     for record in records:
@@ -505,7 +506,7 @@ def convert_infinigen(job: InfinigenJob, budget: TriangleBudget, texture_px: int
         name=entry.name, category=entry.category, tags=list(entry.tags),
         width_m=width, depth_m=depth, height_m=height, elevation_m=0.0, door_or_window=False,
         placement=entry.placement, licence=LICENCE, licence_text=LICENCE_TEXT, creator=CREATOR,
-        source_sha256=_sha256(raw), source_triangles=source_triangles,
+        source_sha256=sha256_file(raw), source_triangles=source_triangles,
         triangles=len(out.faces), textures=n_textures, model_path=f"models/{job.asset_id}.glb",
         factory=job.factory, seed=job.seed)
 
@@ -516,10 +517,6 @@ def _source_faces(raw_dir: Path, default: int) -> int:
         return int(json.loads((raw_dir / "meta.json").read_text())["source_faces"])
     except (OSError, ValueError, KeyError, TypeError):
         return default
-
-
-def _sha256(path: Path) -> str:
-    return hashlib.sha256(path.read_bytes()).hexdigest()
 
 
 def build_venv(venv: Path) -> str:

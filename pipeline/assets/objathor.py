@@ -37,7 +37,8 @@ from pipeline.assets.convert import (
     convert,
     glb_bytes,
 )
-from pipeline.assets.sources import LibraryFile, SourceError, sha256_file
+from pipeline.assets.sources import LibraryFile, SourceError
+from pipeline.io import sha256_file
 from schemas.asset import AssetRecord, Placement
 from schemas.rejection import Rejection
 

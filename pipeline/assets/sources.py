@@ -7,7 +7,6 @@ lists, which `apt-get update` refreshes when run as root) and unpacked with `dpk
 
 from __future__ import annotations
 
-import hashlib
 import os
 import shutil
 import subprocess
@@ -15,6 +14,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from pipeline.config import AssetSource
+from pipeline.io import sha256_file
 
 HOW_TO_FETCH = (
     "download the Sweet Home 3D furniture libraries (.sh3f files) from sweethome3d.com and set "
@@ -34,14 +34,6 @@ class LibraryFile:
     path: Path
     source_sha256: str  # of the .deb it was unpacked from, or of the file itself
     origin: str  # what a user would recognise: the package or the file
-
-
-def sha256_file(path: Path, chunk: int = 1 << 20) -> str:
-    digest = hashlib.sha256()
-    with path.open("rb") as fh:
-        while block := fh.read(chunk):
-            digest.update(block)
-    return digest.hexdigest()
 
 
 def deb_name(package: str, version: str) -> str:

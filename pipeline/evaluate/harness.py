@@ -44,9 +44,9 @@ from pipeline.instruct.build import SampleBuilder
 from pipeline.parquet import RecordFileError, check_schema, iter_records, write_records
 from pipeline.paths import Artifacts, RunAssets
 from pipeline.progress import write_metrics
-from pipeline.sim import Agent as SimAgent
-from pipeline.sim import Camera, World
-from pipeline.sim.world import SceneMeshLike
+from pipeline.sim.agent import Agent as SimAgent
+from pipeline.sim.camera import Camera
+from pipeline.sim.world import SceneMeshLike, World
 from schemas.episode import Episode
 from schemas.eval import EvalEpisode
 from schemas.grid import GridRecord

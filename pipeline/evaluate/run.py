@@ -21,8 +21,8 @@ from pipeline.evaluate.agents import Observation
 from pipeline.evaluate.metrics import sel, spl
 from pipeline.instruct.build import SampleBuilder
 from pipeline.planning import DONE, MOVE
-from pipeline.sim import Agent as SimAgent
-from pipeline.sim import Camera
+from pipeline.sim.agent import Agent as SimAgent
+from pipeline.sim.camera import Camera
 from schemas.base import Image
 from schemas.episode import Episode, Pose, Step
 from schemas.eval import EvalEpisode

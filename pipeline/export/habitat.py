@@ -38,11 +38,11 @@ from typing import Literal
 import trimesh
 
 from pipeline.io import atomic_dir
-from pipeline.layout.meshes import LOOK_KEY
-from pipeline.layout.scene import GLTF_FROM_HOUSE, house_meshes
 from pipeline.parquet import RecordFileError, iter_records
 from pipeline.paths import Artifacts
 from pipeline.planning import DONE, LEFT, MOVE, RIGHT
+from pipeline.scene.house import GLTF_FROM_HOUSE, house_meshes
+from pipeline.scene.meshes import LOOK_KEY
 from pipeline.sim.coords import heading_xz
 from schemas.episode import Episode, Pose
 from schemas.house import House, HouseRow

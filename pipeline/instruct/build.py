@@ -22,11 +22,10 @@ from dataclasses import dataclass
 
 from pipeline.grid import ReachableGrid
 from pipeline.instruct.templates import Templates, load_templates
-from pipeline.planning import HEADING_STEP
 from schemas.base import Image
 from schemas.episode import Episode, Step
 from schemas.sample import ContentPart, Message, Sample
-from schemas.vocab import DONE, MOVE_AHEAD, ROTATE_RIGHT, ROTATIONS
+from schemas.vocab import DONE, HEADING_STEP, MOVE_AHEAD, ROTATE_RIGHT, ROTATIONS
 
 EPS = 1e-6
 

@@ -11,9 +11,9 @@ from pathlib import Path
 from pipeline.frames import FrameError, StepFrames
 from pipeline.instruct.stream import SplitJsonWriter, llava_record
 from pipeline.io import write_bytes
+from pipeline.manifest import ManifestError, safe_relative_path
 from pipeline.parquet import count_rows, iter_records
 from pipeline.progress import track
-from pipeline.publish.manifest import ManifestError, safe_relative_path
 from schemas.sample import Sample
 from schemas.vocab import SPLITS
 

@@ -13,7 +13,6 @@ import numpy as np
 
 from pipeline.config import LayoutParams
 from pipeline.layout.body import Body
-from pipeline.layout.catalogue import Catalogue
 from pipeline.layout.effects import (
     find_entry,
     load_storage_room,
@@ -21,9 +20,7 @@ from pipeline.layout.effects import (
     window_seat_type,
 )
 from pipeline.layout.knobs import LayoutKnobs
-from pipeline.layout.library_models import UnitSurface
 from pipeline.layout.matching import Match, Matcher, fit_size
-from pipeline.layout.meshes import asset_key
 from pipeline.layout.naming import Namer
 from pipeline.layout.place import (
     Failure,
@@ -42,6 +39,9 @@ from pipeline.layout.select import (
     borrowed,
     select_objects,
 )
+from pipeline.scene.catalogue import Catalogue
+from pipeline.scene.library import UnitSurface
+from pipeline.scene.meshes import asset_key
 from pipeline.seeding import item_seed
 from schemas.catalogue import CatalogueObject
 from schemas.house import House, HouseObject, Room

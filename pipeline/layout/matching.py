@@ -39,14 +39,14 @@ from typing import TYPE_CHECKING
 import yaml
 
 from pipeline.config import MatchParams
-from pipeline.layout.library_models import AXES, ModelLibrary, open_library, turned_dims
 from pipeline.paths import PROMPTS_DIR
+from pipeline.scene.library import AXES, ModelLibrary, open_library, turned_dims
 from schemas.asset import AssetRecord
 from schemas.catalogue import CatalogueObject, SizeRangeCm
 
 if TYPE_CHECKING:
     from pipeline.layout.body import Body
-    from pipeline.layout.catalogue import Catalogue
+    from pipeline.scene.catalogue import Catalogue
     from schemas.house import House
 
 VOCAB_FILE = PROMPTS_DIR / "layout" / "asset_match.yaml"
@@ -558,7 +558,7 @@ def load_matcher(assets_dir: str, enabled: bool, threshold: float,
                  models_per_name: int = 1) -> Matcher:
     """The matcher of a run, computed once per process (it depends only on the catalogue, the
     index and these params)."""
-    from pipeline.layout.catalogue import load_catalogue
+    from pipeline.scene.catalogue import load_catalogue
 
     params = MatchParams(enabled=enabled, threshold=threshold, max_stretch=max_stretch,
                          openings=openings, variety=variety, models_per_name=models_per_name)

@@ -6,13 +6,13 @@ follows the named colour if there is one, else the material.
 
 from __future__ import annotations
 
-from collections.abc import Iterable
 from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
 
 from pipeline.layout.shapes import load_shape_rules
+from pipeline.scene.catalogue import mentions
 from schemas.catalogue import CatalogueObject
 
 RGB = tuple[float, float, float]
@@ -74,9 +74,9 @@ class Namer:
             style = _choice(self.accents, rng)
         if style and rng.random() < P_STYLE_WORD and style not in entry.type:
             words.append(style)
-        if color and not _mentions(entry.type, color):
+        if color and not mentions(entry.type, color):
             words.append(color)
-        if named_material and not _mentions(entry.type, material):
+        if named_material and not mentions(entry.type, material):
             words.append(material)
         words.append(entry.type)
         rgb = self.modifiers.colors[color] if color else self._material_rgb(material)
@@ -124,17 +124,6 @@ class Namer:
         if preferred and (not own or rng.random() < P_KNOB):
             return _choice(preferred, rng)
         return _choice(own, rng) if own else None
-
-
-def name_states_colour(name: str, material: str, colors: Iterable[str]) -> bool:
-    """Whether an object's name says its colour or its material (the Namer writes the word), so
-    its library model is drawn in it; a plain "basketball" keeps its model's own orange."""
-    return (bool(material) and _mentions(name, material)) or \
-        any(_mentions(name, color) for color in colors)
-
-
-def _mentions(base: str, word: str) -> bool:
-    return any(part in base.split() for part in word.split())
 
 
 def _choice(items: list[str], rng: np.random.Generator) -> str:

@@ -29,10 +29,10 @@ from shapely.geometry.polygon import orient
 
 from pipeline.geometry import room_polygon
 from pipeline.layout.body import Body
-from pipeline.layout.library_models import AXES, UnitSurface
 from pipeline.layout.matching import Match
-from pipeline.layout.meshes import Surface, support_surfaces
 from pipeline.layout.shapes import load_shape_rules
+from pipeline.scene.library import AXES, UnitSurface
+from pipeline.scene.meshes import Surface, support_surfaces
 from schemas.catalogue import CatalogueObject
 from schemas.house import RGB, House, HouseObject, Room, Vec3
 

@@ -20,8 +20,8 @@ import numpy as np
 
 from pipeline.config import LayoutParams
 from pipeline.geometry import room_polygon
-from pipeline.layout.meshes import local_surfaces
 from pipeline.layout.place import is_flat
+from pipeline.scene.meshes import local_surfaces
 from schemas.catalogue import CatalogueObject, SceneCatalogue
 from schemas.house import House, Room
 

@@ -21,7 +21,8 @@ from pipeline.parquet import RecordFileError, check_schema, iter_records, shard_
 from pipeline.paths import Artifacts
 from pipeline.pictures.show import load_house
 from pipeline.progress import track
-from pipeline.sim import Camera, World
+from pipeline.sim.camera import Camera
+from pipeline.sim.world import World
 from schemas.episode import Episode, Step
 from schemas.vocab import DONE
 

@@ -1,16 +1,15 @@
-"""The house picture: a top-down plan (rooms, walls, doors, windows, labelled objects) and the
-house's GLB. The map is drawn on pipeline/pictures/projection.py's canvas."""
+"""The house picture: a top-down plan (rooms, walls, doors, windows, labelled objects), drawn on
+pipeline/pictures/projection.py's canvas. The files the layout stage writes of a house (this
+plan and its GLB) are pipeline/pictures/house_files.py."""
 
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from pathlib import Path
 
 import numpy as np
 from PIL import Image, ImageDraw, ImageFont
 
 from pipeline.geometry import object_footprint, room_polygon
-from pipeline.layout.scene import house_glb
 from pipeline.pictures.projection import (
     MARGIN_PX,
     TITLE_LINE_PX,
@@ -266,19 +265,6 @@ def _draw_legend(draw: ImageDraw.ImageDraw, legend: list[str], top: int, width: 
         col, row = divmod(i, rows)
         xy = (MARGIN_PX + col * col_px, top + 24 + row * LEGEND_LINE_PX)
         draw.text(xy, line, fill=(0, 0, 0), font=font)
-
-
-# --- files -----------------------------------------------------------------------------------
-
-
-def write_pictures(house: House, out_dir: Path, assets_dir: str | None = None) -> list[Path]:
-    """<house_id>.png (top-down) and <house_id>.glb (the whole house) in out_dir."""
-    out_dir.mkdir(parents=True, exist_ok=True)
-    png = out_dir / f"{house.house_id}.png"
-    Image.fromarray(draw_top_down(house)).save(png, optimize=False)
-    glb = out_dir / f"{house.house_id}.glb"
-    glb.write_bytes(house_glb(house, assets_dir))
-    return [png, glb]
 
 
 def _outlined_text(draw, xy: tuple[float, float], text: str, font, fill: tuple[int, int, int],

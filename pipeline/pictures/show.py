@@ -20,7 +20,7 @@ from pipeline.paths import Artifacts
 from pipeline.pictures.episode import write_episode_picture
 from pipeline.pictures.evaluation import write_eval_picture
 from pipeline.pictures.grid import write_grid_picture
-from pipeline.pictures.house import write_pictures
+from pipeline.pictures.house_files import write_pictures
 from schemas.episode import Episode, Step
 from schemas.eval import EvalEpisode
 from schemas.grid import GridRecord

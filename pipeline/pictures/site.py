@@ -44,7 +44,8 @@ from pipeline.pictures.frames import OUTLINE_RGB, outline
 from pipeline.pictures.grid import grid_picture
 from pipeline.pictures.house import draw_top_down
 from pipeline.pictures.show import load_grid
-from pipeline.sim import Camera, World
+from pipeline.sim.camera import Camera
+from pipeline.sim.world import World
 from schemas.episode import Episode, Step
 from schemas.house import House, HouseRow
 from schemas.sample import Sample

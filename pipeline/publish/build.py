@@ -18,29 +18,22 @@ from typing import Any
 
 from PIL import Image
 
-from pipeline.assets.library import source_checksums
 from pipeline.config import Params
 from pipeline.frames import StepFrames
-from pipeline.io import fresh_temp_dir, replace_dir, write_json
+from pipeline.io import fresh_temp_dir, replace_dir, sha256_file, write_json
 from pipeline.local_backend import resolve_workers
+from pipeline.manifest import MANIFEST_NAME, Manifest
 from pipeline.parquet import shard_paths
 from pipeline.paths import Artifacts
 from pipeline.pictures.house import draw_top_down
 from pipeline.progress import track
 from pipeline.publish.card import card_data, pictures_section, render_card
 from pipeline.publish.licences import licence_ids, licence_section, model_uses, used_textures
-from pipeline.publish.manifest import (
-    MANIFEST_NAME,
-    Manifest,
-    build_manifest,
-    code_version,
-    hashed_params,
-    params_hash,
-    sha256_file,
-)
+from pipeline.publish.manifest import build_manifest, code_version, hashed_params, params_hash
 from pipeline.publish.plots import write_plots
 from pipeline.publish.shards import CONFIGS, ConfigResult, ConfigSpec, write_config
 from pipeline.publish.stats import RunStats, action_rows
+from pipeline.scene.assets import source_checksums
 from schemas.house import House
 
 METRICS_NAME = "publish_metrics.json"

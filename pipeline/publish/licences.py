@@ -15,9 +15,9 @@ from collections.abc import Iterable
 from dataclasses import dataclass
 from pathlib import Path
 
-from pipeline.assets.library import INDEX, TEXTURES, load_index, load_textures
-from pipeline.layout.meshes import _states_colour
 from pipeline.parquet import iter_records
+from pipeline.scene.assets import INDEX, TEXTURES, load_index, load_textures
+from pipeline.scene.meshes import _states_colour
 from schemas.asset import AssetRecord, TextureRecord
 from schemas.house import HouseRow
 

@@ -9,12 +9,24 @@ above), RotateLeft subtracts 90.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Protocol
 
-from pipeline.grid import ReachableGrid
-from pipeline.planning import ACTIONS, DONE, HEADING_STEP, LEFT, MOVE, RIGHT
 from pipeline.sim.camera import Camera, Frame, PoseLike
 from pipeline.sim.world import World
 from schemas.episode import Pose
+from schemas.vocab import ACTIONS, DONE, HEADING_STEP, MOVE_AHEAD, ROTATE_LEFT, ROTATE_RIGHT
+
+
+class CellGrid(Protocol):
+    """The cells an agent may stand on (pipeline/grid.py's ReachableGrid is one)."""
+
+    cell_size: float
+
+    def cell_of(self, x: float, z: float) -> tuple[int, int]: ...
+
+    def position_of(self, i: int, j: int) -> tuple[float, float]: ...
+
+    def is_reachable(self, i: int, j: int) -> bool: ...
 
 
 @dataclass(frozen=True)
@@ -28,7 +40,7 @@ class Agent:
     def __init__(
         self,
         world: World,
-        grid: ReachableGrid,
+        grid: CellGrid,
         start_pose: PoseLike,
         camera: Camera | None = None,
     ) -> None:
@@ -71,11 +83,11 @@ class Agent:
         if self.done:
             raise RuntimeError(f"{action}: the episode is over (Done was taken)")
         success = True
-        if action == MOVE:
+        if action == MOVE_AHEAD:
             success = self._move_ahead()
-        elif action == RIGHT:
+        elif action == ROTATE_RIGHT:
             self.rotation = (self.rotation + 90) % 360
-        elif action == LEFT:
+        elif action == ROTATE_LEFT:
             self.rotation = (self.rotation - 90) % 360
         elif action == DONE:
             self.done = True

@@ -23,11 +23,11 @@ from shapely.geometry import Polygon
 
 from pipeline.config import SimParams
 from pipeline.geometry import object_footprint
+from pipeline.scene.textures import catalogue_or_none, load_finishes
 from pipeline.sim.bullet import p
 from pipeline.sim.coords import heading_xz, to_pybullet
 from pipeline.sim.raster import Rect, TexturedLook
 from pipeline.sim.shading import SunLight
-from pipeline.sim.textures import catalogue_or_none, load_finishes
 from pipeline.sim.world import World
 from schemas.house import House
 

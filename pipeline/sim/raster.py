@@ -34,6 +34,7 @@ from functools import cached_property
 import numpy as np
 
 from pipeline.memo import BoundedMemo
+from pipeline.scene.textures import Outside, TextureCatalogue, finish_image, tile_size
 from pipeline.sim.coords import to_pybullet_faces
 from pipeline.sim.kernels import (
     clip_and_project,
@@ -66,7 +67,6 @@ from pipeline.sim.shading import (
     pyramid_of,
     uv_maps,
 )
-from pipeline.sim.textures import Outside, TextureCatalogue, finish_image, tile_size
 from pipeline.sim.world import (
     KIND_ORDER,
     LOOK_KEY,
@@ -288,7 +288,7 @@ _LOOK_PYRAMIDS: BoundedMemo[tuple, Pyramid] = BoundedMemo(MAX_LOOK_PYRAMIDS)  # 
 
 def _image_pyramid(image: object, look: tuple | None) -> Pyramid:
     """The image's mip pyramid; built once per process for a library model's look
-    (pipeline/layout/meshes.py LOOK_KEY: the same look, the same texture)."""
+    (pipeline/scene/meshes.py LOOK_KEY: the same look, the same texture)."""
     def build() -> Pyramid:
         return pyramid_of(np.asarray(image.convert("RGB") if hasattr(image, "convert")
                                      else image))
@@ -462,9 +462,7 @@ def scene_triangles(world: World, lighting: Lighting,
     """The triangles of the world's bodies, shaded, with never-facing ones dropped; with
     `textured`, also what the textured shading needs (`SceneTriangles.surfaces`)."""
     if meshes is None:
-        from pipeline.layout.scene import house_meshes
-
-        meshes = house_meshes(world.house)
+        meshes = world.meshes
     got = _collect(world, meshes, textured is not None)
     tri, normal, offset = got.corners, got.normals, got.offsets
     # the eye can stand anywhere over the house's floor plan
@@ -560,7 +558,7 @@ class FrameCamera:
 
 class Rasterizer:
     """Renders a World's frames from view and projection matrices; build once per world.
-    `meshes`: those the world was built from, when they are not `house_meshes(house)`."""
+    `meshes`: those to draw (default: the ones the world was built from, `world.meshes`)."""
 
     def __init__(self, world: World, lighting: Lighting,
                  meshes: Sequence[SceneMeshLike] | None = None,

@@ -23,9 +23,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from pipeline.scene.textures import Outside, mip_levels
 from pipeline.sim.kernels import count_colours
 from pipeline.sim.scene_kernels import uv_maps_into
-from pipeline.sim.textures import Outside, mip_levels
 from pipeline.sim.world import cross
 
 # Slant beyond which the mip level stops growing: grazing floors blur a little, not to grey.

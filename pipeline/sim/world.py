@@ -30,9 +30,11 @@ import numpy as np
 import trimesh
 
 from pipeline.config import SimParams
-from pipeline.layout.meshes import LOOK_KEY
 from pipeline.memo import BoundedMemo
 from pipeline.paths import Artifacts, RunAssets
+from pipeline.scene.house import house_meshes
+from pipeline.scene.meshes import LOOK_KEY
+from pipeline.scene.textures import catalogue_or_none
 from pipeline.sim.bullet import p
 from pipeline.sim.coords import to_pybullet, to_pybullet_faces, yaw_quaternion
 from pipeline.sim.scene_kernels import colour_groups, texel_face_colours
@@ -177,7 +179,7 @@ _GROUPS: BoundedMemo[tuple, tuple[np.ndarray, np.ndarray]] = BoundedMemo(MAX_GRO
 def _per_look(memo: BoundedMemo, mesh: trimesh.Trimesh, build: Callable[[], T],
               arrays: Callable[[T], Sequence[np.ndarray]]) -> T:
     """`build()`, once per process for meshes whose metadata carries a look key
-    (pipeline/layout/meshes.py LOOK_KEY), its `arrays` then read-only as they are shared."""
+    (pipeline/scene/meshes.py LOOK_KEY), its `arrays` then read-only as they are shared."""
     look = mesh.metadata.get(LOOK_KEY)
     if look is None:
         return build()
@@ -272,9 +274,6 @@ def default_meshes(house: House, sim: SimParams, assets: RunAssets) -> list:
     """house_meshes of the house, with floor and wall textures when the raster renderer
     draws them (sim.shading: textured and a catalogue in the run's sim.textures_dir); library
     models come from the run's asset library."""
-    from pipeline.layout.scene import house_meshes
-    from pipeline.sim.textures import catalogue_or_none
-
     textured = sim.renderer == "raster" and sim.shading == "textured"
     textures = catalogue_or_none(assets.textures) if textured else None
     return house_meshes(house, assets.library, textures=textures)

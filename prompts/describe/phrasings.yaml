@@ -1,4 +1,4 @@
-# Step 2 phrasings for the offline sampler (pipeline/llm/offline.py), in the style of the
+# Step 2 phrasings for the offline sampler (pipeline/describe/offline.py), in the style of the
 # paper's examples ("a toy store with a magical kingdom theme", "an operating room used by
 # surgeons and nurses featuring light-colored tiles on the walls").
 #

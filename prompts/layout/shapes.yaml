@@ -1,5 +1,5 @@
 # The rules of each mesh kind a catalogue entry's `shape` names (schemas/catalogue.py Shape;
-# the mesh builders are pipeline/layout/meshes.py BUILDERS, one per kind listed here). Read once by
+# the mesh builders are pipeline/scene/meshes.py BUILDERS, one per kind listed here). Read once by
 # pipeline/layout/shapes.py.
 #   families: material families plausible for the kind, in preference order (naming.py: a render
 #             material for entries that list none; a knob material of the same family is accepted)

@@ -1,5 +1,5 @@
 # Modifier pools that turn the catalogue's base object types into open-vocabulary names
-# ("rustic oak bread rack", "navy blue velvet armchair"); validated by pipeline/layout/catalogue.py.
+# ("rustic oak bread rack", "navy blue velvet armchair"); validated by pipeline/scene/catalogue.py.
 # materials: name -> {rgb: [r, g, b] in 0-1 (the render colour), family: what kind of stuff it is}
 # colors: name -> [r, g, b] in 0-1
 # styles: name -> {materials: [...], colors: [...]}: what that style prefers (names from the pools)

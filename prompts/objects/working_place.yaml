@@ -1,5 +1,5 @@
 # Object catalogue for one category of the paper's scene types (validated by schemas/catalogue.py,
-# cross-checked by pipeline/layout/catalogue.py).
+# cross-checked by pipeline/scene/catalogue.py).
 # Per scene type: `rooms` (the first is the main room, named after the scene type; the others are
 # for multi-room houses) and `objects`. Per object: `type` (lower-case base name), `size_cm` in the
 # object's own frame (width along its front, height, depth front-to-back; [min, max] cm),

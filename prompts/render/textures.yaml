@@ -1,4 +1,4 @@
-# Floor and wall textures (read by pipeline/sim/textures.py), from the texture catalogue the
+# Floor and wall textures (read by pipeline/scene/textures.py), from the texture catalogue the
 # `assets` stage extracts (Sweet Home 3D's DefaultTexturesCatalog: artifacts/assets/textures/,
 # textures.parquet beside <texture_id>.png; ids are Sweet Home 3D's, e.g. woodenFloor).
 #

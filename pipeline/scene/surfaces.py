@@ -12,7 +12,7 @@ import numpy as np
 import trimesh
 from PIL import Image
 
-from pipeline.sim.textures import Finish, TextureCatalogue, finish_image, load_finishes, tile_size
+from pipeline.scene.textures import Finish, TextureCatalogue, finish_image, load_finishes, tile_size
 from schemas.house import Room, Wall
 
 

@@ -13,7 +13,7 @@ def make_backend(llm: LLMParams, cache_dir: Path | None = None) -> LLMBackend:
     chat endpoint, its successful answers cached under `cache_dir` (default `llm.cache_dir`).
     Bad settings raise ValueError naming the key."""
     if llm.backend == "offline":
-        from pipeline.llm.offline import OfflineSampler
+        from pipeline.describe.offline import OfflineSampler
 
         return OfflineSampler(llm)
     if llm.backend == "openai":

@@ -9,6 +9,7 @@ uses. Every failure is a CatalogueError naming the file, scene type, object and 
 from __future__ import annotations
 
 import functools
+from collections.abc import Iterable
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Literal, TypeVar
@@ -371,3 +372,14 @@ def _check_held(holder: CatalogueObject, small: CatalogueObject | None, name: st
 
 def _rooms_meet(a: CatalogueObject, b: CatalogueObject) -> bool:
     return not a.rooms or not b.rooms or bool(set(a.rooms) & set(b.rooms))
+
+
+def name_states_colour(name: str, material: str, colors: Iterable[str]) -> bool:
+    """Whether an object's name says its colour or its material (the Namer writes the word), so
+    its library model is drawn in it; a plain "basketball" keeps its model's own orange."""
+    return (bool(material) and mentions(name, material)) or \
+        any(mentions(name, color) for color in colors)
+
+
+def mentions(base: str, word: str) -> bool:
+    return any(part in base.split() for part in word.split())

@@ -19,12 +19,10 @@ from pathlib import Path
 import numpy as np
 import trimesh
 
-from pipeline.assets.library import AssetLibraryError, load_index, load_model
-from pipeline.config import REPO_ROOT
 from pipeline.parquet import RecordFileError
+from pipeline.scene.assets import AssetLibraryError, load_index, load_model
 from schemas.asset import AssetRecord
 
-DEFAULT_ASSETS_DIR = REPO_ROOT / "artifacts" / "assets"
 INDEX_FILE = "index.parquet"
 SURFACE_GRID = 24  # vertical rays per side when finding where things stand on a model
 UP_NORMAL_Y = 0.8  # a face this close to horizontal holds things
@@ -278,8 +276,17 @@ def door_frame_mesh(mesh: trimesh.Trimesh, passage: Passage, width: float, heigh
     return _placed(out, bottom_centre, along)
 
 
+def library_root(owner: str, asset_id: str, assets_dir: str | Path | None) -> Path:
+    """The asset library `owner` (an object or a house) is drawn from: `assets_dir`; none
+    given is one line naming the model (domain code reads no artifacts root of its own)."""
+    if assets_dir is None:
+        raise FileNotFoundError(f"{owner}: drawn with library model {asset_id}, but no asset "
+                                "library was given (the run's artifacts/assets)")
+    return Path(assets_dir)
+
+
 @functools.lru_cache(maxsize=4)
-def open_library(root: Path = DEFAULT_ASSETS_DIR) -> ModelLibrary | None:
+def open_library(root: Path) -> ModelLibrary | None:
     """The library under `root`, or None when it has no index (no assets stage run)."""
     root = Path(root)
     if not (root / INDEX_FILE).is_file():

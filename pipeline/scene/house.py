@@ -6,22 +6,21 @@ from __future__ import annotations
 import io
 import math
 from dataclasses import dataclass
-from pathlib import Path
 from typing import Literal
 
 import numpy as np
 import trimesh
 
-from pipeline.layout.library_models import (
-    DEFAULT_ASSETS_DIR,
+from pipeline.scene.library import (
     door_frame_mesh,
+    library_root,
     open_library,
     opening_mesh,
 )
-from pipeline.layout.meshes import LOOK_KEY, object_mesh
-from pipeline.layout.surfaces import textured_floor, textured_wall
-from pipeline.layout.walls import floor_mesh, wall_mesh
-from pipeline.sim.textures import TextureCatalogue
+from pipeline.scene.meshes import LOOK_KEY, object_mesh
+from pipeline.scene.surfaces import textured_floor, textured_wall
+from pipeline.scene.textures import TextureCatalogue
+from pipeline.scene.walls import floor_mesh, wall_mesh
 from schemas.house import Door, House, HouseObject
 
 
@@ -43,9 +42,10 @@ def object_pose(obj: HouseObject) -> np.ndarray:
 def house_meshes(house: House, assets_dir: str | None = None,
                  textures: TextureCatalogue | None = None) -> list[SceneMesh]:
     """Floors, walls (with their door and window holes) and objects, in that order.
-    `assets_dir`: the asset library objects with an `asset_id` are drawn from (default
-    artifacts/assets). With a texture catalogue (sim.textures_dir) floors and walls carry
-    their finishes' textures (pipeline/layout/surfaces.py), else their flat colours."""
+    `assets_dir`: the asset library objects with an `asset_id` are drawn from (none given: a
+    house that has such objects is refused with one line). With a texture catalogue
+    (sim.textures_dir) floors and walls carry their finishes' textures
+    (pipeline/scene/surfaces.py), else their flat colours."""
     floors = [(room, floor_mesh(room)) for room in house.rooms]
     walls = [(wall, wall_mesh(wall)) for wall in house.walls]
     if textures is not None:
@@ -65,7 +65,7 @@ def opening_meshes(house: House, assets_dir: str | None = None) -> list[SceneMes
     wanted = [o for o in (*house.doors, *house.windows) if o.asset_id]
     if not wanted:
         return []
-    root = Path(assets_dir) if assets_dir is not None else DEFAULT_ASSETS_DIR
+    root = library_root(f"house {house.house_id}", wanted[0].asset_id, assets_dir)
     library = open_library(root)
     if library is None:
         raise FileNotFoundError(f"house {house.house_id}: openings drawn with library models, "

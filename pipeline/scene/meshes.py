@@ -21,19 +21,18 @@ import numpy as np
 import trimesh
 
 from pipeline.geometry import affine
-from pipeline.layout.catalogue import load_catalogue
-from pipeline.layout.library_models import (
+from pipeline.memo import BoundedMemo
+from pipeline.scene.catalogue import load_catalogue, name_states_colour
+from pipeline.scene.library import (
     AXES,
-    DEFAULT_ASSETS_DIR,
     ModelLibrary,
     UnitSurface,
     fitted_mesh,
+    library_root,
     open_library,
     tinted,
     turned,
 )
-from pipeline.layout.naming import name_states_colour
-from pipeline.memo import BoundedMemo
 from schemas.house import HouseObject
 
 SECTIONS = 16  # sides of round parts (a multiple of 4: the bounds are the radius)
@@ -555,7 +554,7 @@ LOOK_KEY = "divscene_look"
 
 def object_mesh(obj: HouseObject, assets_dir: str | Path | None = None) -> trimesh.Trimesh:
     """The object's mesh in the world frame, filling its bounding box: its library model
-    (`asset_id`, from the asset library at `assets_dir`, default artifacts/assets) scaled to
+    (`asset_id`, from the asset library at `assets_dir`, which it then needs) scaled to
     the box and tinted to the object's colour where its name states one, else the procedural
     mesh of its shape."""
     size = (obj.size.x, obj.size.y, obj.size.z)
@@ -565,7 +564,7 @@ def object_mesh(obj: HouseObject, assets_dir: str | Path | None = None) -> trime
         if _states_colour(obj.name, obj.material):
             mesh = tinted(mesh, obj.rgb)  # "oak trunk": the name says it, the model shows it
         else:  # its faces' colours are the model's whatever its size and pose
-            root = Path(assets_dir) if assets_dir is not None else DEFAULT_ASSETS_DIR
+            root = library_root(f"object {obj.id}", obj.asset_id, assets_dir)
             mesh.metadata[LOOK_KEY] = (str(root), obj.asset_id, obj.asset_axes)
     else:
         mesh = local_mesh(obj.shape, size, obj.rgb, wall=obj.support == "wall")
@@ -583,7 +582,7 @@ def _turned_model(obj: HouseObject, assets_dir: str | Path | None) -> trimesh.Tr
     model = _library(obj, assets_dir).load(obj.asset_id)
     if obj.asset_axes is None or obj.asset_axes == AXES:
         return model
-    root = Path(assets_dir) if assets_dir is not None else DEFAULT_ASSETS_DIR
+    root = library_root(f"object {obj.id}", obj.asset_id, assets_dir)
     return _TURNED.get((str(root), obj.asset_id, obj.asset_axes),
                        lambda: turned(model, obj.asset_axes))
 
@@ -593,7 +592,7 @@ def _states_colour(name: str, material: str) -> bool:
 
 
 def _library(obj: HouseObject, assets_dir: str | Path | None) -> ModelLibrary:
-    root = Path(assets_dir) if assets_dir is not None else DEFAULT_ASSETS_DIR
+    root = library_root(f"object {obj.id}", obj.asset_id, assets_dir)
     library = open_library(root)
     if library is None:
         raise FileNotFoundError(f"object {obj.id}: drawn with library model {obj.asset_id}, "
