@@ -31,10 +31,19 @@ LAYERS: list[tuple[str, tuple[str, ...]]] = [
         "pipeline.describe", "pipeline.assets", "pipeline.layout", "pipeline.layout_task",
         "pipeline.grid_task", "pipeline.episodes", "pipeline.instruct", "pipeline.postprocess",
         "pipeline.publish", "pipeline.evaluate", "pipeline.export", "pipeline.pictures",
-        "pipeline.env",
     )),
-    ("entry points", ("stages", "pipeline.cli", "pipeline.download")),
+    # the DVC stages, the `divscene` commands and NavEnv, the step API over a built dataset
+    ("entry points", ("stages", "pipeline.cli", "pipeline.download", "pipeline.env")),
 ]
+STAGE_DOMAIN = "stage domain"
+# One stage's domain code imports another's only here, each for a reason; anything shared
+# more widely belongs in an earlier layer (as the manifest's format, once publish's, now is).
+STAGE_DOMAIN_EDGES = {
+    ("pipeline.evaluate", "pipeline.instruct"): "the agents are prompted as the samples are",
+    ("pipeline.layout_task", "pipeline.layout"): "the layout stage's per-house task",
+    ("pipeline.pictures", "pipeline.episodes"): "an episode picture's errors are the stage's",
+    ("pipeline.publish", "pipeline.pictures"): "a top-down plan when layout wrote no picture",
+}
 GRID_CLOSURE_MAX = 30  # modules, the stage's own and the worker backends' included
 
 
@@ -73,6 +82,25 @@ def edges(path: Path) -> set[str]:
                 continue
             out.add(_module_name(target))
     return out
+
+
+def package_of(module: str) -> str:
+    """pipeline.<package> (or the top-level module); schemas and stages as one each."""
+    parts = module.split(".")
+    return ".".join(parts[:2]) if parts[0] == "pipeline" and len(parts) > 1 else parts[0]
+
+
+def stage_domain_problems(graph: dict[str, set[str]]) -> list[str]:
+    own = [name for name, _ in LAYERS].index(STAGE_DOMAIN)
+    problems = []
+    for module in sorted(graph):
+        for target in sorted(graph[module]):
+            pair = (package_of(module), package_of(target))
+            if layer_of(module) == own == layer_of(target) and pair[0] != pair[1] \
+                    and pair not in STAGE_DOMAIN_EDGES:
+                problems.append(f"{module} imports {target}: another stage's domain code "
+                                "(move what both need to an earlier layer)")
+    return problems
 
 
 def layer_problems(graph: dict[str, set[str]]) -> list[str]:
@@ -134,13 +162,10 @@ def cycles(graph: dict[str, set[str]]) -> list[list[str]]:
 
 def package_graph(graph: dict[str, set[str]]) -> dict[str, set[str]]:
     """pipeline.<package> (or the top-level module) -> the ones it imports from."""
-    def package(module: str) -> str:
-        parts = module.split(".")
-        return ".".join(parts[:2]) if parts[0] == "pipeline" and len(parts) > 1 else parts[0]
     out: dict[str, set[str]] = {}
     for module, targets in graph.items():
-        out.setdefault(package(module), set()).update(
-            package(t) for t in targets if package(t) != package(module))
+        out.setdefault(package_of(module), set()).update(
+            package_of(t) for t in targets if package_of(t) != package_of(module))
     return out
 
 
@@ -151,6 +176,11 @@ def graph() -> dict[str, set[str]]:
 
 def test_every_import_points_to_its_own_or_an_earlier_layer(graph):
     problems = layer_problems(graph)
+    assert not problems, "\n" + "\n".join(problems)
+
+
+def test_stage_domains_import_each_other_only_where_listed(graph):
+    problems = stage_domain_problems(graph)
     assert not problems, "\n" + "\n".join(problems)
 
 
@@ -165,6 +195,8 @@ def test_the_checks_catch_what_they_are_for():
         "pipeline.sim.agent (simulator) imports pipeline.planning (navigation, a later layer)"]
     assert layer_problems({"pipeline.nowhere": set()})[0].startswith("pipeline.nowhere: in no")
     assert cycles({"a": {"b"}, "b": {"c"}, "c": {"a"}, "d": {"a"}}) == [["a", "b", "c"]]
+    # the LLaVA export reaching into the publish stage for the manifest's safe paths
+    assert stage_domain_problems({"pipeline.instruct.export": {"pipeline.publish.manifest"}})
     assert layer_of("pipeline.layout.planner.plan") == layer_of("pipeline.layout")
     assert layer_of("pipeline.llm.redact") < layer_of("pipeline.llm.base")
 
