@@ -82,7 +82,7 @@ class Match:
     size: float  # the size factor
     placement: float  # the placement factor
     dims_m: tuple[float, float, float]  # the model's width, height, depth, turned by `axes`
-    axes: str = AXES  # the model turned before scaling (library_models.turned)
+    axes: str = AXES  # the model turned before scaling (pipeline/scene/library.py turned)
     # the query's words (not the modifiers) the model's name or tags have
     hits: frozenset[str] = frozenset()
 
@@ -627,7 +627,7 @@ def with_opening_models(house: House, library: ModelLibrary | None, max_stretch:
                         body: Body | None = None) -> House:
     """The house with a door frame in every door and a window model in every window whose
     proportions allow one (the others stay bare holes). A frame's proportions are those of its
-    clear passage, which is fitted to the door's hole (library_models.door_frame_mesh). A
+    clear passage, which is fitted to the door's hole (pipeline/scene/library.py door_frame_mesh). A
     window the agent can walk through (`body`: its sill at most step_over, its top at least the
     agent's height; the grid cuts it out as it does a door) keeps no model."""
     frames = _door_frames(library)
