@@ -195,7 +195,7 @@ def test_texel_face_colours_are_trimeshs():
 
 
 def test_tinted_pixels_by_table_are_the_float_images():
-    """library_models.tinted_pixels (a table per channel) against the whole image in float64,
+    """scene.library.tinted_pixels (a table per channel) against the whole image in float64,
     with gains and offsets that clip at both ends and land on halves."""
     from pipeline.scene.library import tinted_pixels, tinted_pixels_reference
 

@@ -1,4 +1,4 @@
-"""A library model takes the colour its object's name states (layout/library_models.tinted)."""
+"""A library model takes the colour its object's name states (pipeline/scene/library.py tinted)."""
 
 from __future__ import annotations
 
