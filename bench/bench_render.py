@@ -88,7 +88,7 @@ def measure_house(house: House, sim: SimParams, n_frames: int) -> dict:
     grid, _ = compute_grid(house, 0.25, sim.agent_radius_m, sim.agent_height_m,
                            GridParams().step_over_m)
     t1 = time.perf_counter()
-    meshes = house_meshes(house)
+    meshes = house_meshes(house, str(Artifacts().assets))  # the repository's library
     t2 = time.perf_counter()
     world = World(house, sim, meshes=meshes)
     t3 = time.perf_counter()
@@ -127,7 +127,7 @@ def summarise(rows: list[dict]) -> dict:
 
 def build_methods(house: House) -> dict:
     """Seconds to create every visual shape and body: OBJ files (the library) vs arrays."""
-    meshes = house_meshes(house)
+    meshes = house_meshes(house, str(Artifacts().assets))  # the repository's library
     parts = [part for m in meshes for part in shape_parts(m.mesh)]
     out = {}
     client = p.connect(p.DIRECT)
@@ -160,7 +160,7 @@ def build_methods(house: House) -> dict:
 
 def frame_breakdown(house: House, sim: SimParams, n_frames: int) -> dict:
     """Milliseconds of CPU per frame for parts of the scene and at half the resolution."""
-    meshes = house_meshes(house)
+    meshes = house_meshes(house, str(Artifacts().assets))  # the repository's library
     poses = poses_for(house, sim, n_frames)
     bare = house.model_copy(update={"objects": []})
     structure = [m for m in meshes if m.kind != "object"]

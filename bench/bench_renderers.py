@@ -112,7 +112,7 @@ def timed_world(house: House, sim: SimParams, meshes: list[SceneMesh]) -> tuple[
 
 
 def measure_house(house: House, sim: SimParams, n_frames: int) -> dict:
-    meshes = house_meshes(house)
+    meshes = house_meshes(house, str(Artifacts().assets))  # the repository's library
     poses = poses_for(house, sim, n_frames)
     raster_sim = sim.model_copy(update={"renderer": "raster", "shading": "flat"})
     textured_sim = sim.model_copy(update={"renderer": "raster", "shading": "textured"})
@@ -121,7 +121,8 @@ def measure_house(house: House, sim: SimParams, n_frames: int) -> dict:
                  "objects": len(house.objects), "textures": catalogue is not None}
     tiny_world, row["world_s"] = timed_world(house, sim, meshes)
     raster_world, row["raster_world_s"] = timed_world(house, raster_sim, meshes)
-    textured_world, _ = timed_world(house, textured_sim, house_meshes(house, textures=catalogue))
+    textured_meshes = house_meshes(house, str(Artifacts().assets), textures=catalogue)
+    textured_world, _ = timed_world(house, textured_sim, textured_meshes)
     cut = cut_never_facing(meshes, sim.eye_height_m)
     cut_world, _ = timed_world(house, sim, cut)
     with tiny_world, raster_world, cut_world, textured_world:
