@@ -165,3 +165,24 @@ def test_bad_shape_or_size_is_a_clear_error():
         object_mesh(make_obj("box", size=(0.0, 1.0, 1.0)))
 
 
+
+
+def test_a_library_model_without_a_library_is_one_line_not_the_repository_s():
+    """The scene code reads no artifacts root of its own: an object drawn with a library model
+    needs the caller's asset library (main fell back to the repository's artifacts/assets)."""
+    obj = make_obj("box").model_copy(update={"asset_id": "lib.chair"})
+    with pytest.raises(FileNotFoundError, match=r"^object o: drawn with library model lib\.chair,"
+                                                r" but no asset library was given"):
+        object_mesh(obj)
+
+
+def test_the_scene_package_names_no_artifacts_root():
+    import ast
+    from pathlib import Path
+
+    scene = Path(__file__).resolve().parents[1] / "pipeline" / "scene"
+    named = {(path.name, alias.name) for path in sorted(scene.glob("*.py"))
+             for node in ast.walk(ast.parse(path.read_text()))
+             if isinstance(node, ast.ImportFrom) for alias in node.names
+             if alias.name in {"REPO_ROOT", "Artifacts", "RunAssets"}}
+    assert named == set()
