@@ -5,6 +5,8 @@ only what its work needs (its import closure is its DVC deps: a smaller one reru
 
 from __future__ import annotations
 
+import subprocess
+import sys
 from pathlib import Path
 
 import pytest
@@ -227,3 +229,17 @@ def test_download_imports_no_simulator_or_publish_stage():
     closure = import_closure(ROOT / "pipeline" / "download.py")
     assert not [p for p in closure if p.startswith(("pipeline/sim/", "pipeline/publish/",
                                                     "pipeline/scene/"))], sorted(closure)
+
+
+@pytest.mark.slow  # a fresh interpreter each
+@pytest.mark.parametrize("entry", ["stages.grid", "stages.layout", "stages.publish",
+                                   "pipeline.download", "pipeline.cli"])
+def test_entry_points_that_draw_no_frames_load_no_simulator(entry):
+    """In a fresh process, as `dvc repro` and `divscene` run them: importing the entry point
+    loads neither pybullet nor numba (main's `divscene download` loaded both)."""
+    code = (f"import sys, {entry}; print(' '.join(sorted(n for n in sys.modules "
+            "if n.startswith(('pybullet', 'numba', 'pipeline.sim.')))))")
+    done = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True, text=True,
+                          timeout=120)
+    assert done.returncode == 0, done.stderr[-2000:]
+    assert done.stdout.strip() == ""
