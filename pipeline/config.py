@@ -20,6 +20,8 @@ from pydantic import (
     model_validator,
 )
 
+from pipeline.registry import AGENT_NAMES, LLM_BACKEND_NAMES, RENDERER_NAMES, renderer
+
 REPO_ROOT = Path(__file__).resolve().parent.parent
 ARTIFACTS_PREFIX = "artifacts/"  # a params path starting so lies under the run's artifacts root
 DEFAULT_PARAMS = REPO_ROOT / "params.yaml"
@@ -57,7 +59,7 @@ class ExecutionParams(Section):
 
 
 class LLMParams(Section):
-    backend: Literal["offline", "openai"] = "offline"
+    backend: Literal[LLM_BACKEND_NAMES] = "offline"
     base_url: str = "http://127.0.0.1:8000/v1"
     model: str = "offline-sampler"
     temperature: float = Field(1.4, ge=0.0, le=2.0)
@@ -130,7 +132,7 @@ class LayoutLLMParams(LLMParams):
     """The layout planner's server (layout.planner: llm): a chat model, not the offline
     sampler; its own defaults, so an overlay that sets only base_url keeps them."""
 
-    backend: Literal["offline", "openai"] = "openai"
+    backend: Literal[LLM_BACKEND_NAMES] = "openai"
     model: str = "qwen2.5-7b-instruct"
     temperature: float = Field(0.0, ge=0.0, le=2.0)
     max_tokens: int = Field(1024, ge=16, le=8192)
@@ -238,7 +240,7 @@ class SimParams(Section):
     step_m: float = Field(0.25, gt=0.0, le=2.0)
     visibility_distance_m: float = Field(1.5, gt=0.0, le=20.0)
     min_visible_pixels: int = Field(10, ge=1)
-    renderer: Literal["tiny", "egl", "raster"] = "raster"  # bench/bench_renderers.py
+    renderer: Literal[RENDERER_NAMES] = "raster"  # bench/bench_renderers.py
     # raster only: textured (textures, sun and ambient light, sky and ground) or flat
     # (TinyRenderer's flat colours on white, as tiny and egl draw)
     shading: Literal["textured", "flat"] = "textured"
@@ -248,6 +250,12 @@ class SimParams(Section):
     sun_direction: tuple[float, float, float] = (0.36, 0.8, 0.48)
     light_ambient: float = Field(0.55, ge=0.0, le=2.0)
     light_sun: float = Field(0.5, ge=0.0, le=2.0)
+
+    @property
+    def draws_textures(self) -> bool:
+        """Whether frames show the floor and wall textures: a renderer that can draw them, and
+        `shading: textured`."""
+        return renderer(self.renderer).textures and self.shading == "textured"
 
     @field_validator("textures_dir")
     @classmethod
@@ -315,7 +323,7 @@ class EvalLLMParams(LLMParams):
     """The openai eval agent's server: its own defaults, so a partial `eval.llm` section (only
     base_url, say) keeps them instead of falling back to the offline sampler at 1.4."""
 
-    backend: Literal["offline", "openai"] = "openai"
+    backend: Literal[LLM_BACKEND_NAMES] = "openai"
     model: str = "gpt-4o"
     temperature: float = Field(0.0, ge=0.0, le=2.0)
     max_tokens: int = Field(512, ge=16, le=8192)
@@ -324,7 +332,7 @@ class EvalLLMParams(LLMParams):
 class EvalParams(Section):
     max_steps: int = Field(200, ge=1, le=10_000)  # decisions per episode, Done included
     # the agents the `eval` stage runs (the CLI runs any of them)
-    agents: list[Literal["oracle", "random", "forward", "openai"]] = Field(
+    agents: list[Literal[AGENT_NAMES]] = Field(
         default_factory=lambda: ["oracle", "random"])
     require_done: bool = False  # success also needs the agent to have said Done
     unparsable_limit: int = Field(3, ge=1, le=10_000)  # in a row, then the episode ends

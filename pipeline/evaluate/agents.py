@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import base64
 import re
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Protocol
@@ -22,12 +22,14 @@ import numpy as np
 from pipeline.config import LLMParams, Params
 from pipeline.llm.base import GenerationRequest
 from pipeline.planning import DONE, LEFT, MOVE, RIGHT
+from pipeline.registry import AGENT_NAMES, Registry
 from pipeline.seeding import item_rng, item_seed
 from schemas.base import Image
 from schemas.episode import Episode, Pose
 from schemas.sample import ContentPart
 
-AGENTS = ("oracle", "random", "forward", "openai")
+AgentMaker = Callable[[Params, Path | None], "Agent"]
+AGENTS: Registry[AgentMaker] = Registry("agent", AGENT_NAMES)  # makers, registered below
 
 
 class EvalError(ValueError):
@@ -251,14 +253,15 @@ class OpenAIAgent:
         return decisions
 
 
+AGENTS.register("oracle")(lambda params, cache_dir: OracleAgent())
+AGENTS.register("random")(lambda params, cache_dir: RandomAgent(params.seed))
+AGENTS.register("forward")(lambda params, cache_dir: ForwardAgent(params.seed))
+AGENTS.register("openai")(
+    lambda params, cache_dir: OpenAIAgent(params.eval.llm, params.seed, cache_dir))
+
+
 def make_agent(name: str, params: Params, cache_dir: Path | None = None) -> Agent:
     """The agent called `name`, configured from params (`seed`, `eval.llm`)."""
-    if name == "oracle":
-        return OracleAgent()
-    if name == "random":
-        return RandomAgent(params.seed)
-    if name == "forward":
-        return ForwardAgent(params.seed)
-    if name == "openai":
-        return OpenAIAgent(params.eval.llm, params.seed, cache_dir)
-    raise EvalError(f"unknown agent {name!r}; choose one of {', '.join(AGENTS)}")
+    if name not in AGENTS:
+        raise EvalError(f"unknown agent {name!r}; choose one of {', '.join(AGENTS.names)}")
+    return AGENTS.get(name)(params, cache_dir)

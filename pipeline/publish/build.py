@@ -61,8 +61,8 @@ class PublishError(RuntimeError):
 def sources(spec: ConfigSpec, artifacts: Artifacts) -> list[Path]:
     """The record files each config is published from."""
     return {
-        "houses": lambda: [artifacts.houses / "houses.parquet"],
-        "episodes": lambda: [artifacts.episodes / "episodes.parquet"],
+        "houses": lambda: [artifacts.houses_file],
+        "episodes": lambda: [artifacts.episodes_file],
         "steps": lambda: shard_paths(artifacts.episodes / "steps"),
         "sft": lambda: [artifacts.postprocess / "samples.parquet"],
         "sft_full": lambda: [artifacts.instruct / "samples.parquet"],
@@ -164,9 +164,9 @@ def _metrics(results: list[ConfigResult], manifest: Manifest, stats: RunStats) -
 def _licences(params: Params, artifacts: Artifacts) -> tuple[list[str], str]:
     """The card's `license` list and licence text: the project's own licence and that of every
     library model (credited one by one) and texture the published houses and frames show."""
-    uses = model_uses(artifacts.houses / "houses.parquet", artifacts.assets)
-    textured = params.sim.renderer == "raster" and params.sim.shading == "textured"
-    textures = used_textures(artifacts.assets, textured and bool(params.sim.textures_dir))
+    uses = model_uses(artifacts.houses_file, artifacts.assets)
+    textures = used_textures(artifacts.assets,
+                             params.sim.draws_textures and bool(params.sim.textures_dir))
     own = params.publish.license
     return licence_ids(own, uses, textures), licence_section(own, _project(params), uses,
                                                              textures)

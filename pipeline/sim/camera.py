@@ -23,6 +23,7 @@ from shapely.geometry import Polygon
 
 from pipeline.config import SimParams
 from pipeline.geometry import object_footprint
+from pipeline.registry import renderer
 from pipeline.sim.bullet import p
 from pipeline.sim.coords import heading_xz, to_pybullet
 from pipeline.sim.raster import Rect, TexturedLook
@@ -108,16 +109,17 @@ class Camera:
         self._footprints: dict[str, Polygon] = {}  # built when first asked for (few are)
         self._last: Frame | None = None
         self._raster = None
-        if sim.renderer != "raster" and not world.physics:
+        drawer = renderer(sim.renderer)
+        if drawer.pybullet and not world.physics:
             raise ValueError(f"Camera: sim.renderer {sim.renderer} draws with pybullet, but the "
                              "world was built without its pybullet scene (physics=False)")
-        if sim.renderer == "raster":  # pipeline/sim/raster.py: TinyRenderer's frames, faster
+        if not drawer.pybullet:  # pipeline/sim/raster.py: TinyRenderer's frames, faster
             from pipeline.sim.raster import Lighting, Rasterizer
 
             self._raster = Rasterizer(world, Lighting(
                 LIGHT_DIRECTION, LIGHT["lightAmbientCoeff"], LIGHT["lightDiffuseCoeff"],
                 LIGHT["lightSpecularCoeff"]), meshes=world.meshes,
-                textured=textured_look(world) if sim.shading == "textured" else None)
+                textured=textured_look(world) if sim.draws_textures else None)
 
     def view_matrix(self, pose: PoseLike) -> tuple[float, ...]:
         sim = self.world.sim

@@ -33,6 +33,7 @@ from pipeline.config import SimParams
 from pipeline.layout.meshes import LOOK_KEY
 from pipeline.memo import BoundedMemo
 from pipeline.paths import Artifacts, RunAssets
+from pipeline.registry import renderer
 from pipeline.sim.bullet import p
 from pipeline.sim.coords import to_pybullet, to_pybullet_faces, yaw_quaternion
 from pipeline.sim.scene_kernels import colour_groups, texel_face_colours
@@ -251,7 +252,7 @@ def shape_parts(mesh: trimesh.Trimesh) -> list[ShapePart]:
 
 def pick_renderer(requested: str, client: int) -> int:
     """ER_BULLET_HARDWARE_OPENGL when the EGL plugin loads, else TinyRenderer (logged once)."""
-    if requested != "egl":
+    if not renderer(requested).hardware:
         return p.ER_TINY_RENDERER
     loader = pkgutil.get_loader("eglRenderer")
     if loader is not None:
@@ -275,8 +276,7 @@ def default_meshes(house: House, sim: SimParams, assets: RunAssets) -> list:
     from pipeline.layout.scene import house_meshes
     from pipeline.sim.textures import catalogue_or_none
 
-    textured = sim.renderer == "raster" and sim.shading == "textured"
-    textures = catalogue_or_none(assets.textures) if textured else None
+    textures = catalogue_or_none(assets.textures) if sim.draws_textures else None
     return house_meshes(house, assets.library, textures=textures)
 
 
@@ -307,13 +307,13 @@ class World:
         self.body_to_object: dict[int, str] = {}
         self.object_to_body: dict[str, int] = {}
         self.structure_bodies: dict[int, str] = {}  # floors and walls: body id -> room/wall id
-        self.physics = sim.renderer != "raster" if physics is None else physics
+        self.physics = renderer(sim.renderer).pybullet if physics is None else physics
         self.client = p.connect(p.DIRECT) if self.physics else -1
         self._closed = False
         self._n_bodies = 0
         self._n_files = 0
         # pybullet only needs visual shapes when it renders the frames itself
-        self._visuals = sim.renderer != "raster"
+        self._visuals = renderer(sim.renderer).pybullet
         try:
             self.renderer = -1
             if self.physics:
