@@ -27,6 +27,7 @@ EFFECTS_FILE = PROMPTS_DIR / "layout" / "effects.yaml"
 PLAN_FEATURES = frozenset({"open_plan", "l_shape", "storage_room", "wide_doors", "window_seat"})
 WindowCount = Literal["none", "one", "few", "normal", "many"]
 WINDOW_COUNTS = ("none", "one", "few", "normal", "many")
+TALL_RATIO = 1.4  # a "tall" window (proportion: tall) is at least this much higher than wide
 RULE_KEYS = frozenset({"match", "objects", "fixtures", "plan", "windows", "lighting", "style",
                        "materials", "colors", "floor", "wall"})
 WINDOW_KEYS = frozenset({"count", "width", "sill", "top", "proportion"})

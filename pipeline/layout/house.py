@@ -38,7 +38,9 @@ from schemas.house import Door, House, Room
 from schemas.rejection import Rejection
 
 STAGE = "layout"
-APPROACH_GAP_M = 0.05  # the door's approach point: this far past the agent's clearance
+# the door's approach point, where the agent stands to go through: this far past the agent's
+# clearance from the wall (place.py's APPROACH_GAP_M keeps more free in front of a door)
+DOOR_STANDING_GAP_M = 0.05
 
 
 def verify_grid(house: House, body: Body) -> None:
@@ -282,7 +284,7 @@ def free_floor(room: Room, obstacles, params: LayoutParams, body: Body):
 def approach_point(door: Door, room: Room, params: LayoutParams, body: Body) -> ShapelyPoint:
     """A point just inside `room` in front of the door, where the agent stands to go through."""
     polygon = room_polygon(room)
-    depth = params.wall_thickness_m / 2 + body.agent_radius_m + APPROACH_GAP_M
+    depth = params.wall_thickness_m / 2 + body.agent_radius_m + DOOR_STANDING_GAP_M
     x, z = door.position.x, door.position.z
     for dx, dz in ((0, 1), (0, -1), (1, 0), (-1, 0)):
         p = ShapelyPoint(x + dx * depth, z + dz * depth)

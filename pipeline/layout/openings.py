@@ -10,7 +10,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from pipeline.config import LayoutParams
-from pipeline.layout.effects import WindowPlan
+from pipeline.layout.effects import TALL_RATIO, WindowPlan
 from pipeline.layout.floorplan import FloorPlan, PlanError, Segment
 from schemas.house import Box2, Door, Vec3, WallOpening, Window
 
@@ -23,7 +23,6 @@ EXTRA_DOOR_P = 0.2  # for each pair of adjacent rooms the spanning tree left wit
 WINDOW_EVERY_M = 2.5  # up to one window try per this much exterior wall
 MANY_WINDOWS_EVERY_M = 1.6  # "many windows": one try per this much exterior wall, always
 MIN_WINDOW_M = 0.4  # narrowest window, and the least height between sill and top
-TALL_RATIO = 1.4  # a "tall" window is at least this much higher than wide
 TOP_GAP_M = 0.2  # openings end at least this far below the top of the wall
 
 

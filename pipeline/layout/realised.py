@@ -10,12 +10,16 @@ import math
 from collections.abc import Callable
 
 from pipeline.config import LayoutParams
-from pipeline.layout.effects import DEFAULT_LIGHTING, load_storage_room, window_seat_type
+from pipeline.layout.effects import (
+    DEFAULT_LIGHTING,
+    TALL_RATIO,
+    load_storage_room,
+    window_seat_type,
+)
 from pipeline.layout.knobs import LayoutKnobs
 from schemas.house import House, RealisedAttribute
 
 EPS = 1e-6
-TALL_RATIO = 1.4
 
 
 def realised_attributes(house: House, knobs: LayoutKnobs,
