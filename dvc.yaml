@@ -14,6 +14,7 @@ stages:
       - schemas/base.py
       - stages/__init__.py
       - pipeline/config.py
+      - pipeline/registry.py
       - pipeline/paths.py
       - pipeline/io.py
       - prompts/describe/scene_types.yaml
@@ -30,6 +31,7 @@ stages:
       - pipeline/interrupt.py
       - stages/__init__.py
       - pipeline/config.py
+      - pipeline/registry.py
       - pipeline/seeding.py
       - pipeline/parquet.py
       - pipeline/io.py
@@ -59,6 +61,7 @@ stages:
       - pipeline/llm/redact.py
       - stages/__init__.py
       - pipeline/config.py
+      - pipeline/registry.py
       - pipeline/parquet.py
       - pipeline/io.py
       - pipeline/execution.py
@@ -95,6 +98,8 @@ stages:
       - pipeline/llm/redact.py
       - stages/__init__.py
       - pipeline/config.py
+      - pipeline/layout_run.py
+      - pipeline/registry.py
       - pipeline/memo.py
       - pipeline/headline.py
       - pipeline/seeding.py
@@ -167,6 +172,8 @@ stages:
       - pipeline/llm/redact.py
       - stages/__init__.py
       - pipeline/config.py
+      - pipeline/grid_run.py
+      - pipeline/registry.py
       - pipeline/memo.py
       - pipeline/seeding.py
       - pipeline/parquet.py
@@ -226,6 +233,8 @@ stages:
       - pipeline/llm/redact.py
       - stages/__init__.py
       - pipeline/config.py
+      - pipeline/episodes_run.py
+      - pipeline/registry.py
       - pipeline/memo.py
       - pipeline/headline.py
       - pipeline/seeding.py
@@ -287,6 +296,7 @@ stages:
       - pipeline/llm/redact.py
       - stages/__init__.py
       - pipeline/config.py
+      - pipeline/registry.py
       - pipeline/seeding.py
       - pipeline/parquet.py
       - pipeline/io.py
@@ -325,6 +335,7 @@ stages:
       - pipeline/llm/redact.py
       - stages/__init__.py
       - pipeline/config.py
+      - pipeline/registry.py
       - pipeline/seeding.py
       - pipeline/parquet.py
       - pipeline/io.py
@@ -359,6 +370,7 @@ stages:
       - pipeline/llm/redact.py
       - stages/__init__.py
       - pipeline/config.py
+      - pipeline/registry.py
       - pipeline/memo.py
       - pipeline/headline.py
       - pipeline/seeding.py
@@ -449,6 +461,7 @@ stages:
       - pipeline/llm/redact.py
       - stages/__init__.py
       - pipeline/config.py
+      - pipeline/registry.py
       - pipeline/memo.py
       - pipeline/seeding.py
       - pipeline/parquet.py

@@ -20,7 +20,7 @@ import typer
 
 from pipeline.config import ParamsError
 from pipeline.parquet import RecordFileError
-from pipeline.paths import Artifacts
+from pipeline.paths import Artifacts, pipeline_stages
 from schemas.vocab import EVAL_SPLITS, SPLITS, SplitNameError, check_split
 
 app = typer.Typer(help="Build, inspect and fetch DivScene-style navigation datasets.",
@@ -28,11 +28,7 @@ app = typer.Typer(help="Build, inspect and fetch DivScene-style navigation datas
 show_app = typer.Typer(help="Write pictures of houses, grids and episodes.", no_args_is_help=True)
 app.add_typer(show_app, name="show")
 
-# Every DVC stage, in dvc.yaml's order (tests/test_cli_docs.py holds them equal).
-STAGES = [
-    "check", "describe", "assets", "layout", "grid", "episodes", "instruct", "postprocess",
-    "eval", "publish",
-]
+STAGES = list(pipeline_stages())  # every DVC stage, in dvc.yaml's order
 ArtifactsOpt = typer.Option(Path("artifacts"), "--artifacts", help="The artifacts root.")
 OutOpt = typer.Option(Path("pictures"), "--out", "-o", help="Where to write the pictures.")
 
@@ -202,8 +198,9 @@ def eval_agent(
         if out is not None and out.exists() and not out.is_dir():
             raise NotADirectoryError(20, "--out exists and is not a directory", str(out))
         try:
-            metrics = evaluate_command(load_params(params), Artifacts(artifacts), agent, split,
-                                       episodes, out, model, base_url)
+            run_params, root = load_params(params), Artifacts(artifacts)
+            metrics = evaluate_command(run_params, root.episode_inputs(run_params.sim), agent,
+                                       split, episodes, out or root.eval, model, base_url)
         except (EvalError, LLMServiceError) as exc:
             typer.echo(f"eval: {one_line(str(exc))}", err=True)
             raise typer.Exit(2) from None

@@ -59,7 +59,7 @@ class NavEnv:
         self.artifacts = artifacts if isinstance(artifacts, Artifacts) \
             else Artifacts(Path(artifacts))
         self.params = params if isinstance(params, Params) else load_params(Path(params))
-        self._episodes_path = self.artifacts.episodes / "episodes.parquet"
+        self._episodes_path = self.artifacts.episodes_file
         if not self._episodes_path.exists():
             raise RecordFileError(f"{self._episodes_path}: missing (run the episodes stage)")
         instruct = self.params.instruct

@@ -7,9 +7,24 @@ from __future__ import annotations
 from dataclasses import dataclass
 from pathlib import Path
 
+import yaml
+
 from pipeline.config import ARTIFACTS_PREFIX, REPO_ROOT, SimParams
 
 PROMPTS_DIR = REPO_ROOT / "prompts"
+DVC_YAML = REPO_ROOT / "dvc.yaml"
+
+# The names every stage's directory uses for its metrics and the items it dropped, and the
+# one place the stages' record files are named (the properties of Artifacts below).
+METRICS_FILE = "metrics.json"
+REJECTED_FILE = "rejected.parquet"
+EPISODES_FILE = "episodes.parquet"  # the episodes stage's, and each eval agent's
+
+
+def pipeline_stages(dvc_yaml: Path = DVC_YAML) -> tuple[str, ...]:
+    """The DVC stages, in dvc.yaml's order: the one list of them (the CLI's `divscene repro`,
+    the tests' tiny pipeline)."""
+    return tuple(yaml.safe_load(dvc_yaml.read_text(encoding="utf-8"))["stages"])
 
 
 @dataclass(frozen=True)
@@ -19,6 +34,17 @@ class RunAssets:
 
     library: str  # the asset library: index.parquet and models/ (the assets stage's outputs)
     textures: str | None  # the texture catalogue (sim.textures_dir); None: untextured
+
+
+@dataclass(frozen=True)
+class EpisodeInputs:
+    """The files a reader of episodes needs (eval, the step API): the episodes, their houses
+    and grids, and the run's assets; domain code gets these, never the artifacts root."""
+
+    episodes: Path
+    houses: Path
+    grids: Path
+    assets: RunAssets
 
 
 @dataclass(frozen=True)
@@ -41,6 +67,10 @@ class Artifacts:
         textures = self.resolve(sim.textures_dir) if sim.textures_dir else None
         return RunAssets(str(self.assets), None if textures is None else str(textures))
 
+    def episode_inputs(self, sim: SimParams) -> EpisodeInputs:
+        return EpisodeInputs(self.episodes_file, self.houses_file, self.grids_file,
+                             self.run_assets(sim))
+
     @property
     def assets(self) -> Path:
         return self.root / "assets"
@@ -48,6 +78,26 @@ class Artifacts:
     @property
     def descriptions(self) -> Path:
         return self.root / "descriptions"
+
+    @property
+    def accepted_file(self) -> Path:
+        """The describe stage's accepted descriptions (Description)."""
+        return self.descriptions / "accepted.parquet"
+
+    @property
+    def houses_file(self) -> Path:
+        """The layout stage's houses (HouseRow)."""
+        return self.houses / "houses.parquet"
+
+    @property
+    def grids_file(self) -> Path:
+        """The grid stage's grids (GridRecord)."""
+        return self.grid / "grids.parquet"
+
+    @property
+    def episodes_file(self) -> Path:
+        """The episodes stage's episodes (Episode)."""
+        return self.episodes / EPISODES_FILE
 
     @property
     def houses(self) -> Path:
@@ -68,6 +118,10 @@ class Artifacts:
     @property
     def postprocess(self) -> Path:
         return self.root / "postprocess"
+
+    def eval_episodes_file(self, agent: str) -> Path:
+        """An eval agent's episodes (EvalEpisode)."""
+        return self.eval / agent / EPISODES_FILE
 
     @property
     def publish(self) -> Path:

@@ -38,7 +38,7 @@ from pipeline.config import Params
 from pipeline.execution import map_ordered
 from pipeline.io import atomic_dir, write_json
 from pipeline.parquet import write_records
-from pipeline.paths import Artifacts
+from pipeline.paths import METRICS_FILE, REJECTED_FILE, Artifacts
 from pipeline.progress import write_metrics
 from schemas.asset import AssetRecord, TextureRecord
 from schemas.rejection import Rejection
@@ -83,12 +83,12 @@ def run(params: Params, artifacts: Artifacts) -> dict:
         if textures:  # none (procedural): no catalogue, so the renderer draws flat colours
             write_records(tex_tmp / "textures.parquet", TextureRecord, textures)
     write_records(out / "index.parquet", AssetRecord, records)
-    write_records(out / "rejected.parquet", Rejection, rejected)
+    write_records(out / REJECTED_FILE, Rejection, rejected)
     write_json(out / "sources.json", _sources(files) + infinigen.sources)
     infinigen_sheet(records, out)
     metrics = {"procedural": settings.library == "procedural",
                **summary(records, rejected, textures), "infinigen": infinigen.metrics}
-    return write_metrics(out / "metrics.json", metrics)
+    return write_metrics(out / METRICS_FILE, metrics)
 
 
 def _write_textures(plan: Plan, out_dir: Path, texture_px: int,

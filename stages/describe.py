@@ -14,7 +14,7 @@ from pipeline.describe.vocab import VocabularyError
 from pipeline.llm.base import LLMServiceError
 from pipeline.llm.factory import make_backend
 from pipeline.parquet import write_records
-from pipeline.paths import Artifacts
+from pipeline.paths import METRICS_FILE, REJECTED_FILE, Artifacts
 from pipeline.progress import write_metrics
 from schemas.description import Description, RejectedDescription
 from stages.common import StageError, run_stage
@@ -38,9 +38,9 @@ def run(params: Params, artifacts: Artifacts) -> dict:
     except LLMServiceError as exc:
         raise StageError(f"the {backend.name} backend is unusable: {exc}") from None
     out = artifacts.descriptions
-    write_records(out / "accepted.parquet", Description, result.accepted)
-    write_records(out / "rejected.parquet", RejectedDescription, result.rejected)
-    return write_metrics(out / "metrics.json", result.metrics)
+    write_records(artifacts.accepted_file, Description, result.accepted)
+    write_records(out / REJECTED_FILE, RejectedDescription, result.rejected)
+    return write_metrics(out / METRICS_FILE, result.metrics)
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -9,7 +9,6 @@ first `episodes.n_pictures` episodes) and metrics.json. See pipeline/episodes.py
 
 from __future__ import annotations
 
-from collections.abc import Iterator
 from functools import partial
 from pathlib import Path
 
@@ -18,10 +17,10 @@ from pipeline.config import Params
 from pipeline.episodes import (
     STAGE,
     EpisodeError,
-    HouseEpisodes,
     MetricsAccumulator,
     house_episodes_from_rows,
 )
+from pipeline.episodes_run import PictureChoice, grids_by_house, house_grid_pairs
 from pipeline.grid import ReachableGrid
 from pipeline.headline import write_stage_headline
 from pipeline.io import atomic_dir
@@ -34,7 +33,7 @@ from pipeline.parquet import (
     read_one,
     write_records,
 )
-from pipeline.paths import Artifacts
+from pipeline.paths import METRICS_FILE, REJECTED_FILE, Artifacts
 from pipeline.pictures.episode import write_episode_picture
 from pipeline.progress import write_metrics
 from schemas.episode import Episode, Step
@@ -47,53 +46,17 @@ STEPS_PER_SHARD = 2000
 
 
 def read_grids(path: Path) -> dict[str, GridRecord]:
-    grids: dict[str, GridRecord] = {}
-    for record in iter_records(path, GridRecord):
-        if record.house_id in grids:
-            raise StageError(f"{path}: two grids for house {record.house_id}")
-        grids[record.house_id] = record
-    return grids
+    return grids_by_house(iter_records(path, GridRecord), path)
 
 
-def _pairs(houses: Path, grids: dict[str, GridRecord], skipped: list[Rejection]
-           ) -> Iterator[tuple[HouseRow, GridRecord]]:
-    """(house, grid) pairs in house order, streamed; houses without a grid go to `skipped`."""
-    seen: set[str] = set()
-    for row in iter_records(houses, HouseRow):
-        seen.add(row.house_id)
-        if row.house_id in grids:
-            yield row, grids[row.house_id]
-        else:
-            skipped.append(Rejection(
-                stage=STAGE, item_id=row.house_id, house_id=row.house_id, reason="no_grid",
-                detail="the grid stage gave this house no grid (see grid/rejected.parquet)"))
-    unknown = sorted(set(grids) - seen)
-    if unknown:
-        raise StageError(f"grids.parquet: grids for houses not in houses.parquet: {unknown[:5]}")
-
-
-class _Pictures:
-    """Keeps what the first n episodes' pictures need while the results stream past; their
-    houses are read again when the pictures are drawn, so the stream keeps none."""
-
-    def __init__(self, n: int) -> None:
-        self.n = n
-        self.items: list[tuple[Episode, list[Step]]] = []
-
-    def add(self, result: HouseEpisodes) -> None:
-        for episode in result.episodes:
-            if len(self.items) >= self.n:
-                return
-            steps = [s for s in result.steps if s.episode_id == episode.episode_id]
-            self.items.append((episode, steps))
-
-    def write(self, out_dir: Path, houses: Path, grids: dict[str, GridRecord]) -> None:
-        with atomic_dir(out_dir) as tmp:  # a killed run leaves the old pictures, not a mix
-            for episode, steps in self.items:
-                house = read_one(houses, HouseRow, "house_id", episode.house_id, "house")
-                write_episode_picture(house.house(),
-                                      ReachableGrid.from_record(grids[episode.house_id]),
-                                      episode, steps, tmp)
+def _write_pictures(chosen: PictureChoice, out_dir: Path, houses: Path,
+                    grids: dict[str, GridRecord]) -> None:
+    with atomic_dir(out_dir) as tmp:  # a killed run leaves the old pictures, not a mix
+        for episode, steps in chosen.items:
+            house = read_one(houses, HouseRow, "house_id", episode.house_id, "house")
+            write_episode_picture(house.house(),
+                                  ReachableGrid.from_record(grids[episode.house_id]),
+                                  episode, steps, tmp)
 
 
 def _house_id(item: tuple[HouseRow, GridRecord]) -> str:
@@ -101,9 +64,9 @@ def _house_id(item: tuple[HouseRow, GridRecord]) -> str:
 
 
 def run(params: Params, artifacts: Artifacts) -> dict:
-    houses_path = artifacts.houses / "houses.parquet"
+    houses_path = artifacts.houses_file
     try:
-        grids = read_grids(artifacts.grid / "grids.parquet")
+        grids = read_grids(artifacts.grids_file)
     except RecordFileError as exc:
         raise StageError(str(exc)) from None
     out = artifacts.stage_dir("episodes")
@@ -113,13 +76,14 @@ def run(params: Params, artifacts: Artifacts) -> dict:
     accumulator = MetricsAccumulator()
     skipped: list[Rejection] = []
     rejections: list[Rejection] = []
-    pictures = _Pictures(params.episodes.n_pictures)
+    pictures = PictureChoice(params.episodes.n_pictures)
     try:
-        with RecordWriter(out / "episodes.parquet", Episode, rows_per_group=1000) as episodes, \
+        with RecordWriter(artifacts.episodes_file, Episode, rows_per_group=1000) as episodes, \
                 ShardedRecordWriter(out / "steps", Step, rows_per_shard=STEPS_PER_SHARD,
                                     rows_per_group=IMAGE_ROWS_PER_GROUP) as steps:
             total = len(grids)
-            for result in checkpoint.map(fn, _pairs(houses_path, grids, skipped), _house_id,
+            pairs = house_grid_pairs(iter_records(houses_path, HouseRow), grids, skipped)
+            for result in checkpoint.map(fn, pairs, _house_id,
                                          params.execution, "episodes: houses", total,
                                          files=[assets.library, assets.textures]):
                 episodes.write_all(result.episodes)
@@ -129,12 +93,12 @@ def run(params: Params, artifacts: Artifacts) -> dict:
                 pictures.add(result)
         accumulator.houses_skipped = len(skipped)
         accumulator.add_rejections(skipped)
-        write_records(out / "rejected.parquet", Rejection, skipped + rejections)
-        pictures.write(out / "pictures", houses_path, grids)
+        write_records(out / REJECTED_FILE, Rejection, skipped + rejections)
+        _write_pictures(pictures, out / "pictures", houses_path, grids)
     except (RecordFileError, EpisodeError) as exc:
         raise StageError(str(exc)) from None
     metrics = accumulator.metrics()
-    metrics = write_metrics(out / "metrics.json", metrics)
+    metrics = write_metrics(out / METRICS_FILE, metrics)
     write_stage_headline("episodes", out, metrics)
     checkpoint.finish()
     return metrics

@@ -23,8 +23,9 @@ from stages.common import StageError, run_stage
 
 
 def run(params: Params, artifacts: Artifacts) -> dict:
+    inputs = artifacts.episode_inputs(params.sim)
     try:
-        metrics = evaluate(params, artifacts, params.eval.agents, EVAL_SPLITS)
+        metrics = evaluate(params, inputs, params.eval.agents, EVAL_SPLITS, artifacts.eval)
     except (EvalError, RecordFileError, GridError, LLMServiceError) as exc:
         raise StageError(str(exc)) from None
     write_eval_plots(artifacts.eval / "plots", metrics)

@@ -15,7 +15,7 @@ from pipeline.parquet import (
     iter_records,
     iter_sharded_records,
 )
-from pipeline.paths import Artifacts
+from pipeline.paths import METRICS_FILE, Artifacts
 from pipeline.progress import track, write_metrics
 from schemas.episode import Episode, Step
 from schemas.grid import GridRecord
@@ -35,8 +35,8 @@ def read_grids(path) -> dict[str, ReachableGrid]:
 
 
 def run(params: Params, artifacts: Artifacts) -> dict:
-    episodes_path = artifacts.episodes / "episodes.parquet"
-    grids = read_grids(artifacts.grid / "grids.parquet")
+    episodes_path = artifacts.episodes_file
+    grids = read_grids(artifacts.grids_file)
     out_dir = artifacts.stage_dir("instruct")
     builder = SampleBuilder(params.instruct.variant, params.instruct.history_steps,
                             params.instruct.history_images, step_m=params.sim.step_m)
@@ -77,7 +77,7 @@ def run(params: Params, artifacts: Artifacts) -> dict:
         "history_steps": params.instruct.history_steps,
         "history_images": params.instruct.history_images,
     }
-    metrics = write_metrics(out_dir / "metrics.json", metrics)
+    metrics = write_metrics(out_dir / METRICS_FILE, metrics)
     return metrics
 
 

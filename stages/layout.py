@@ -22,11 +22,12 @@ from pipeline.layout.house import house_id_for
 from pipeline.layout.library_models import INDEX_FILE as LIBRARY_INDEX
 from pipeline.layout.planner.metrics import PlannerShares
 from pipeline.layout.planner.plan import PlannerStopped
-from pipeline.layout.splits import assign_splits, split_requests
-from pipeline.layout.stats import LayoutStats, library_metrics
+from pipeline.layout.splits import assign_splits
+from pipeline.layout.stats import LayoutStats
+from pipeline.layout_run import check_unique_ids, layout_metrics, with_splits
 from pipeline.layout_task import build_one, matcher
 from pipeline.parquet import RecordFileError, RecordWriter, iter_records, write_records
-from pipeline.paths import Artifacts
+from pipeline.paths import METRICS_FILE, REJECTED_FILE, Artifacts
 from pipeline.pictures.house import write_pictures
 from pipeline.progress import track, write_metrics
 from schemas.description import Description
@@ -38,23 +39,17 @@ ROWS_PER_GROUP = 64  # house_json is large
 
 
 def _read_descriptions(path: Path) -> list[Description]:
-    """The accepted descriptions; a description_id twice (two houses from one id: their seeds,
-    ids and splits would collide) stops the stage naming both rows."""
+    """The accepted descriptions, their ids checked (pipeline/layout_run.py)."""
     try:
         descriptions = list(iter_records(path, Description))
     except RecordFileError as exc:
         raise StageError(str(exc)) from None
-    first: dict[str, int] = {}
-    for row, description in enumerate(descriptions):
-        seen = first.setdefault(description.description_id, row)
-        if seen != row:
-            raise StageError(f"{path}: row {row}: description_id "
-                             f"{description.description_id!r} repeats row {seen}'s")
+    check_unique_ids(descriptions, path)
     return descriptions
 
 
 def run(params: Params, artifacts: Artifacts) -> dict:
-    descriptions = _read_descriptions(artifacts.descriptions / "accepted.parquet")
+    descriptions = _read_descriptions(artifacts.accepted_file)
     _require_library_index(artifacts.assets)
     try:
         load_catalogue()
@@ -91,26 +86,22 @@ def run(params: Params, artifacts: Artifacts) -> dict:
             n_spares_used += len(pending)
     splits = assign_splits(keys, params.layout.split, params.seed)
     shares = PlannerShares()
-    stats = _write_split(unsplit, out / "houses.parquet", splits, shares)
+    stats = LayoutStats()
+    _write_split(unsplit, artifacts.houses_file, splits, stats, shares)
     unsplit.unlink()
     for rejection in rejections:
         stats.add_rejection(rejection, splits.get(rejection.house_id or ""))
-    write_records(out / "rejected.parquet", Rejection, rejections)
-    _write_pictures(out / "houses.parquet", out / "pictures", params.layout, assets_dir)
-    metrics = stats.metrics()
-    metrics["library"] = library_metrics(library, stats.object_types_placed)
-    if params.layout.planner == "llm":
-        metrics["planner"] = shares.metrics()
-    metrics["descriptions"] = len(descriptions)
-    metrics["houses_wanted"] = wanted
-    metrics["split_requests"] = requests = split_requests(len(keys), params.layout.split)
+    write_records(out / REJECTED_FILE, Rejection, rejections)
+    _write_pictures(artifacts.houses_file, out / "pictures", params.layout, assets_dir)
+    metrics = layout_metrics(stats, library, shares, params.layout, {
+        "descriptions": len(descriptions), "houses_wanted": wanted, "houses": len(keys),
+        "spare_descriptions_used": n_spares_used, "spare_descriptions_left": len(spares)})
+    requests = metrics["split_requests"]
     if requests["capped"]:
         print(f"layout: {len(keys)} houses: each evaluation split capped at "
               f"{requests['eval_cap']} houses (a quarter), fewer than layout.split asks",
               file=sys.stderr)
-    metrics["spare_descriptions_used"] = n_spares_used
-    metrics["spare_descriptions_left"] = len(spares)
-    metrics = write_metrics(out / "metrics.json", metrics)
+    metrics = write_metrics(out / METRICS_FILE, metrics)
     write_stage_headline("layout", out, metrics)
     checkpoint.finish()
     return metrics
@@ -128,17 +119,13 @@ def _house_id(item: tuple[str, Description]) -> str:
     return item[0]
 
 
-def _write_split(src: Path, dst: Path, splits: dict[str, str],
-                 shares: PlannerShares) -> LayoutStats:
-    """Copy the houses with their splits filled in, accumulating statistics on the way."""
-    stats = LayoutStats()
+def _write_split(src: Path, dst: Path, splits: dict[str, str], stats: LayoutStats,
+                 shares: PlannerShares) -> None:
+    """Copy the houses with their splits filled in (pipeline/layout_run.py with_splits)."""
     with RecordWriter(dst, HouseRow, rows_per_group=ROWS_PER_GROUP) as writer:
-        for row in track(iter_records(src, HouseRow), "splits", total=len(splits)):
-            house = row.house().model_copy(update={"split": splits[row.house_id]})
-            writer.write(HouseRow.from_house(house))
-            stats.add_house(house)
-            shares.add_house(house)
-    return stats
+        rows = track(iter_records(src, HouseRow), "splits", total=len(splits))
+        for row in with_splits(rows, splits, stats, shares):
+            writer.write(row)
 
 
 def _write_pictures(houses: Path, out_dir: Path, params: LayoutParams, assets_dir: str) -> None:

@@ -6,7 +6,7 @@ from pipeline.config import Params
 from pipeline.headline import write_stage_headline
 from pipeline.paper import action_share_pct
 from pipeline.parquet import RecordWriter, count_rows, iter_records
-from pipeline.paths import Artifacts
+from pipeline.paths import METRICS_FILE, REJECTED_FILE, Artifacts
 from pipeline.postprocess import Postprocessor
 from pipeline.progress import track, write_metrics
 from schemas.rejection import Rejection
@@ -22,7 +22,7 @@ def run(params: Params, artifacts: Artifacts) -> dict:
     samples = track(iter_records(source, Sample), "postprocess: samples",
                     total=count_rows(source))
     with RecordWriter(out_dir / "samples.parquet", Sample) as kept, \
-            RecordWriter(out_dir / "rejected.parquet", Rejection) as rejected:
+            RecordWriter(out_dir / REJECTED_FILE, Rejection) as rejected:
         for item in processor.process(samples):
             (rejected if isinstance(item, Rejection) else kept).write(item)
     metrics = {
@@ -38,7 +38,7 @@ def run(params: Params, artifacts: Artifacts) -> dict:
         "paper_share_pct": {"before": action_share_pct("before"),
                             "after": action_share_pct("after")},
     }
-    metrics = write_metrics(out_dir / "metrics.json", metrics)
+    metrics = write_metrics(out_dir / METRICS_FILE, metrics)
     write_stage_headline("postprocess", out_dir, metrics)
     return metrics
 

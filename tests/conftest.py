@@ -17,7 +17,7 @@ from typing import Any
 import pytest
 
 from pipeline.config import Params, parse_params
-from pipeline.paths import Artifacts
+from pipeline.paths import Artifacts, pipeline_stages
 from pipeline.profile import deep_merge
 
 os.environ.setdefault("DIVSCENE_NO_PROGRESS", "1")
@@ -38,7 +38,10 @@ TINY = {
     "episodes": {"per_train_house": 2, "per_eval_house": 1, "n_pictures": 1},
     "execution": {"workers": 1},
 }
-TINY_STAGES = ("describe", "assets", "layout", "grid", "episodes", "instruct", "postprocess")
+# dvc.yaml's stages from describe to postprocess (check needs no run; eval and publish are
+# tested on their own)
+_STAGES = pipeline_stages()
+TINY_STAGES = _STAGES[_STAGES.index("describe"):_STAGES.index("postprocess") + 1]
 
 
 def procedural_assets(artifacts: Artifacts) -> None:

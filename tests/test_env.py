@@ -50,7 +50,7 @@ def test_an_attempt_scores_as_eval_scores_it(tiny_run):
     env: the same EvalEpisode rows."""
     params, artifacts = tiny_run.params, tiny_run.artifacts
     episodes = select_episodes(artifacts.episodes / "episodes.parquet", ["train"], 3)
-    task = house_tasks(artifacts.houses, artifacts.grid, episodes[:1])[0]
+    task = house_tasks(artifacts.houses_file, artifacts.grids_file, episodes[:1])[0]
     agents = [make_agent(name, params, None) for name in ("oracle", "random")]
     rows = run_house(task.house.house(), ReachableGrid.from_record(task.grid), task.episodes,
                      agents, params, assets=artifacts.run_assets(params.sim))

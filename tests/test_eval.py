@@ -24,7 +24,7 @@ from pipeline.grid import ReachableGrid
 from pipeline.instruct.build import SampleBuilder
 from pipeline.paper import random_agent
 from pipeline.parquet import read_records, write_records
-from pipeline.paths import Artifacts
+from pipeline.paths import Artifacts, EpisodeInputs
 from pipeline.pictures.show import show_eval
 from pipeline.planning import ACTIONS, DONE, MOVE, RIGHT, plan_shortest_path
 from pipeline.planning import Pose as GridPose
@@ -41,6 +41,11 @@ from tests.fake_openai_server import running_server
 from tests.test_grid import furnished_objects, two_room_house
 
 BASE = {"execution": {"workers": 1}, "episodes": {"per_eval_house": 2}}
+
+
+def _inputs(artifacts: Artifacts) -> EpisodeInputs:
+    """What evaluate reads of a built run (the default sim params: its assets)."""
+    return artifacts.episode_inputs(make_params(BASE).sim)
 
 
 # ---------------------------------------------------------------------------------------------
@@ -226,11 +231,11 @@ def test_random_agent_runs_are_reproducible(dataset, stage_metrics, tmp_path):
     assert random["paper_random"]["test"]["sr"] == 6.79
     assert (artifacts.eval / "random" / "metrics.json").exists()
     first = read_records(artifacts.eval / "random" / "episodes.parquet", EvalEpisode)
-    evaluate(make_params(BASE), artifacts, ["random"], ["validation", "test"],
+    evaluate(make_params(BASE), _inputs(artifacts), ["random"], ["validation", "test"],
              out_root=tmp_path / "a")
     again = read_records(tmp_path / "a" / "random" / "episodes.parquet", EvalEpisode)
     assert again == first
-    evaluate(make_params(BASE, seed=7), artifacts, ["random"], ["validation", "test"],
+    evaluate(make_params(BASE, seed=7), _inputs(artifacts), ["random"], ["validation", "test"],
              out_root=tmp_path / "b")
     other = read_records(tmp_path / "b" / "random" / "episodes.parquet", EvalEpisode)
     assert [r.actions for r in other] != [r.actions for r in first]
@@ -243,7 +248,8 @@ def test_random_agent_runs_are_reproducible(dataset, stage_metrics, tmp_path):
 def test_forward_agent_walks_until_the_step_limit(dataset, tmp_path):
     artifacts, _ = dataset
     params = make_params(BASE, eval={"max_steps": 30})
-    metrics = evaluate(params, artifacts, ["forward"], ["validation"], limit=1, out_root=tmp_path)
+    metrics = evaluate(params, _inputs(artifacts), ["forward"], ["validation"], limit=1,
+                       out_root=tmp_path)
     assert metrics["forward"]["splits"]["validation"]["episodes"] == 1
     (row,) = read_records(tmp_path / "forward" / "episodes.parquet", EvalEpisode)
     assert row.end_reason == "max_steps" and len(row.actions) == 30
@@ -300,9 +306,10 @@ def test_unparsable_answers_are_counted_and_not_fatal(dataset):
 def test_bad_inputs_are_named(dataset, tmp_path):
     artifacts, _ = dataset
     with pytest.raises(EvalError, match="unknown agent 'walker'"):
-        evaluate(make_params(BASE), artifacts, ["walker"], ["validation"], out_root=tmp_path)
+        evaluate(make_params(BASE), _inputs(artifacts), ["walker"], ["validation"],
+                 out_root=tmp_path)
     with pytest.raises(EvalError, match="no episodes in split"):
-        evaluate(make_params(BASE), artifacts, ["oracle"], ["train"], out_root=tmp_path)
+        evaluate(make_params(BASE), _inputs(artifacts), ["oracle"], ["train"], out_root=tmp_path)
     with pytest.raises(ParamsError, match="eval.agents"):
         make_params({"eval": {"agents": ["oracle", "walker"]}})
     broken = Artifacts(tmp_path / "broken")
@@ -313,7 +320,8 @@ def test_bad_inputs_are_named(dataset, tmp_path):
     write_records(broken.grid / "grids.parquet", GridRecord,
                   read_records(artifacts.grid / "grids.parquet", GridRecord)[:1])
     with pytest.raises(EvalError, match=r"grids.parquet: no house 'house-t'"):
-        evaluate(make_params(BASE), broken, ["oracle"], ["validation", "test"], out_root=tmp_path)
+        evaluate(make_params(BASE), _inputs(broken), ["oracle"], ["validation", "test"],
+                 out_root=tmp_path)
     assert eval_stage.main(["--artifacts", str(broken)]) == 2
 
 
@@ -388,7 +396,7 @@ def test_openai_agent_runs_an_episode_against_a_local_server(dataset, tmp_path, 
                         temperature=0.0, max_tokens=64, api_key_env="DIVSCENE_TEST_EVAL_KEY",
                         max_retries=0, backoff_s=0.0, cache_dir=str(tmp_path / "cache"))
         params = make_params(BASE, eval={"llm": llm.model_dump()})
-        metrics = evaluate(params, artifacts, ["openai"], ["validation"], limit=1,
+        metrics = evaluate(params, _inputs(artifacts), ["openai"], ["validation"], limit=1,
                            out_root=tmp_path / "out", cache_dir=tmp_path / "cache")
         requests = [r.body for r in server.requests]
     (row,) = read_records(tmp_path / "out" / "openai" / "episodes.parquet", EvalEpisode)

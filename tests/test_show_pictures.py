@@ -61,7 +61,8 @@ def test_show_episode_and_show_eval_count_actions_alike(tiny_run, tmp_path: Path
     from pipeline.evaluate.harness import evaluate
     from schemas.eval import EvalEpisode
 
-    evaluate(tiny_run.params, tiny_run.artifacts, ["oracle"], ["test"], out_root=tmp_path)
+    inputs = tiny_run.artifacts.episode_inputs(tiny_run.params.sim)
+    evaluate(tiny_run.params, inputs, ["oracle"], ["test"], out_root=tmp_path)
     result = next(iter_records(tmp_path / "oracle" / "episodes.parquet", EvalEpisode))
     episode = read_one(tiny_run.artifacts.episodes / "episodes.parquet", Episode, "episode_id",
                        result.episode_id, "episode")

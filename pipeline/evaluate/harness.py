@@ -42,7 +42,7 @@ from pipeline.execution import map_ordered
 from pipeline.grid import ReachableGrid
 from pipeline.instruct.build import SampleBuilder
 from pipeline.parquet import RecordFileError, check_schema, iter_records, write_records
-from pipeline.paths import Artifacts, RunAssets
+from pipeline.paths import EPISODES_FILE, METRICS_FILE, EpisodeInputs, RunAssets
 from pipeline.progress import write_metrics
 from pipeline.sim import Agent as SimAgent
 from pipeline.sim import Camera, World
@@ -145,14 +145,12 @@ def _rows_by_house(path: Path, model: type[HouseRow] | type[GridRecord], house_i
     return rows
 
 
-def house_tasks(artifacts_houses: Path, artifacts_grid: Path,
+def house_tasks(houses_path: Path, grids_path: Path,
                 episodes: Sequence[Episode]) -> list[HouseTask]:
     """Episodes grouped by house, houses in the order their first episode comes."""
     by_house: dict[str, list[Episode]] = {}
     for ep in episodes:
         by_house.setdefault(ep.house_id, []).append(ep)
-    houses_path = artifacts_houses / "houses.parquet"
-    grids_path = artifacts_grid / "grids.parquet"
     houses = _rows_by_house(houses_path, HouseRow, set(by_house))
     grids = _rows_by_house(grids_path, GridRecord, set(by_house))
     tasks = []
@@ -168,21 +166,32 @@ def house_tasks(artifacts_houses: Path, artifacts_grid: Path,
 # The whole run
 
 
-def evaluate(params: Params, artifacts: Artifacts, agents: Sequence[str], splits: Sequence[str],
-             limit: int | None = None, out_root: Path | None = None,
+def evaluate(params: Params, inputs: EpisodeInputs, agents: Sequence[str],
+             splits: Sequence[str], out_root: Path, limit: int | None = None,
              cache_dir: Path | None = None) -> dict[str, dict]:
     """Run `agents` on the first `limit` episodes (all if None) of each split; write
-    `<out_root>/<agent>/episodes.parquet` and `metrics.json` (out_root: artifacts.eval).
-    Returns the metrics of each agent."""
+    `<out_root>/<agent>/episodes.parquet` and `metrics.json`. Returns the metrics of each
+    agent."""
     unknown = [name for name in agents if name not in AGENTS]
     if unknown:
-        raise EvalError(f"unknown agent {unknown[0]!r}; choose one of {', '.join(AGENTS)}")
-    episodes = select_episodes(artifacts.episodes / "episodes.parquet", splits, limit)
+        raise EvalError(f"unknown agent {unknown[0]!r}; choose one of "
+                        f"{', '.join(AGENTS.names)}")
+    episodes = select_episodes(inputs.episodes, splits, limit)
     if not episodes:
-        raise EvalError(f"{artifacts.episodes / 'episodes.parquet'}: no episodes in split(s) "
-                        f"{', '.join(splits)}")
-    tasks = house_tasks(artifacts.houses, artifacts.grid, episodes)
-    assets = artifacts.run_assets(params.sim)
+        raise EvalError(f"{inputs.episodes}: no episodes in split(s) {', '.join(splits)}")
+    tasks = house_tasks(inputs.houses, inputs.grids, episodes)
+    results = run_agents(tasks, agents, params, inputs.assets, cache_dir)
+    order = {ep.episode_id: k for k, ep in enumerate(episodes)}
+    metrics = {}
+    for name, rows in results.items():
+        rows.sort(key=lambda r: order[r.episode_id])
+        metrics[name] = write_results(Path(out_root) / name, name, rows, params.eval.max_steps)
+    return metrics
+
+
+def run_agents(tasks: Sequence[HouseTask], agents: Sequence[str], params: Params,
+               assets: RunAssets, cache_dir: Path | None = None) -> dict[str, list[EvalEpisode]]:
+    """Every agent on every task's episodes, in the pool or on Ray: agent -> its rows."""
     fn = partial(run_task, agent_names=list(agents), params=params, cache_dir=cache_dir,
                  assets=assets)
     results: dict[str, list[EvalEpisode]] = {name: [] for name in agents}
@@ -190,33 +199,27 @@ def evaluate(params: Params, artifacts: Artifacts, agents: Sequence[str], splits
                                  files=[assets.library, assets.textures]):
         for name, rows in per_agent.items():
             results[name].extend(rows)
-    order = {ep.episode_id: k for k, ep in enumerate(episodes)}
-    out_root = Path(out_root) if out_root is not None else artifacts.eval
-    metrics = {}
-    for name, rows in results.items():
-        rows.sort(key=lambda r: order[r.episode_id])
-        metrics[name] = write_results(out_root / name, name, rows, params.eval.max_steps)
-    return metrics
+    return results
 
 
 def write_results(out_dir: Path, agent: str, rows: Iterable[EvalEpisode], max_steps: int) -> dict:
     rows = list(rows)
     out_dir.mkdir(parents=True, exist_ok=True)
-    write_records(out_dir / "episodes.parquet", EvalEpisode, rows)
+    write_records(out_dir / EPISODES_FILE, EvalEpisode, rows)
     metrics = summarise(agent, rows, max_steps)
-    write_metrics(out_dir / "metrics.json", metrics)  # the paper's row stays in memory
+    write_metrics(out_dir / METRICS_FILE, metrics)  # the paper's row stays in memory
     return metrics
 
 
-def evaluate_command(params: Params, artifacts: Artifacts, agent: str, splits: Sequence[str],
-                     limit: int | None, out_root: Path | None = None, model: str | None = None,
+def evaluate_command(params: Params, inputs: EpisodeInputs, agent: str, splits: Sequence[str],
+                     limit: int | None, out_root: Path, model: str | None = None,
                      base_url: str | None = None) -> dict:
     """`divscene eval`: one agent, with the command line's overrides of `eval.llm`."""
     overrides = {k: v for k, v in (("model", model), ("base_url", base_url)) if v is not None}
     if overrides:
         llm = params.eval.llm.model_copy(update=overrides)
         params = params.model_copy(update={"eval": params.eval.model_copy(update={"llm": llm})})
-    return evaluate(params, artifacts, [agent], splits, limit, out_root)[agent]
+    return evaluate(params, inputs, [agent], splits, out_root, limit)[agent]
 
 
 def summary_lines(metrics: dict) -> list[str]:

@@ -180,7 +180,7 @@ def write_json_gz(path: Path, data: dict) -> None:
 
 def export_habitat(artifacts: Artifacts, dest: Path, step_m: float,
                    axes: Axes = "house") -> HabitatReport:
-    path = artifacts.episodes / "episodes.parquet"
+    path = artifacts.episodes_file
     if not path.exists():
         raise RecordFileError(f"{path}: missing (run the episodes stage first)")
     by_split: dict[str, list[Episode]] = defaultdict(list)
@@ -188,7 +188,7 @@ def export_habitat(artifacts: Artifacts, dest: Path, step_m: float,
         by_split[ep.split].append(ep)
     wanted = {e.house_id for eps in by_split.values() for e in eps}
     houses = {row.house_id: row.house()
-              for row in iter_records(artifacts.houses / "houses.parquet", HouseRow)
+              for row in iter_records(artifacts.houses_file, HouseRow)
               if row.house_id in wanted}
     missing = sorted(wanted - set(houses))
     if missing:

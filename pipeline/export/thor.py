@@ -208,13 +208,13 @@ def validate(data: dict, schema: dict, where: str) -> None:
 
 def export_thor(artifacts: Artifacts, dest: Path, horizon_deg: float,
                 eye_height_m: float) -> ThorReport:
-    path = artifacts.houses / "houses.parquet"
+    path = artifacts.houses_file
     if not path.exists():
         raise RecordFileError(f"{path}: missing (run the layout stage first)")
     from schemas.house import HouseRow
 
     firsts: dict[str, Episode] = {}
-    episodes = artifacts.episodes / "episodes.parquet"
+    episodes = artifacts.episodes_file
     if episodes.exists():
         for ep in iter_records(episodes, Episode):
             firsts.setdefault(ep.house_id, ep)

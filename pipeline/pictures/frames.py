@@ -127,7 +127,7 @@ def contact_sheet(tiles: list[tuple[Episode, np.ndarray, bool]], columns: int) -
 def show_frames(artifacts: Artifacts, out_dir: Path, sim: SimParams, n: int = 24,
                 split: str | None = None, columns: int = 6) -> list[Path]:
     """`divscene show frames`: frames.png, n Done frames with their targets outlined."""
-    path = artifacts.episodes / "episodes.parquet"
+    path = artifacts.episodes_file
     if not path.exists():
         raise RecordFileError(f"{path}: missing (run the episodes stage first)")
     episodes = pick_episodes(list(iter_records(path, Episode)), n, split)

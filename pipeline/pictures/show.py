@@ -16,7 +16,7 @@ from pipeline.parquet import (
     read_one,
     shard_paths,
 )
-from pipeline.paths import Artifacts
+from pipeline.paths import REJECTED_FILE, Artifacts
 from pipeline.pictures.episode import write_episode_picture
 from pipeline.pictures.evaluation import write_eval_picture
 from pipeline.pictures.grid import write_grid_picture
@@ -29,17 +29,17 @@ from schemas.rejection import Rejection
 
 
 def load_house(house_id: str, artifacts: Artifacts) -> House:
-    path = artifacts.houses / "houses.parquet"
+    path = artifacts.houses_file
     return read_one(path, HouseRow, "house_id", house_id, "house").house()
 
 
 def load_grid(house_id: str, artifacts: Artifacts) -> GridRecord:
     """The house's grid; a house the grid stage rejected is named with its reasons."""
-    path = artifacts.grid / "grids.parquet"
+    path = artifacts.grids_file
     record = find_one(path, GridRecord, "house_id", house_id)
     if record is not None:
         return record
-    rejected = artifacts.grid / "rejected.parquet"
+    rejected = artifacts.grid / REJECTED_FILE
     reasons = []
     if rejected.exists():
         reasons = [r.reason for r in iter_records(rejected, Rejection) if r.house_id == house_id]
@@ -49,7 +49,7 @@ def load_grid(house_id: str, artifacts: Artifacts) -> GridRecord:
 
 def load_episode(episode_id: str, artifacts: Artifacts) -> tuple[Episode, list[Step]]:
     """One episode and its steps (the steps are read shard by shard, filtered on episode_id)."""
-    episode = read_one(artifacts.episodes / "episodes.parquet", Episode, "episode_id",
+    episode = read_one(artifacts.episodes_file, Episode, "episode_id",
                        episode_id, "episode")
     steps = []
     for shard in shard_paths(artifacts.episodes / "steps"):
@@ -64,7 +64,7 @@ def load_episode(episode_id: str, artifacts: Artifacts) -> tuple[Episode, list[S
 
 
 def load_result(agent: str, episode_id: str, artifacts: Artifacts) -> EvalEpisode:
-    path = artifacts.eval / agent / "episodes.parquet"
+    path = artifacts.eval_episodes_file(agent)
     if not path.exists():
         raise RecordFileError(f"{path}: missing (run `divscene eval --agent {agent}` first)")
     return read_one(path, EvalEpisode, "episode_id", episode_id, "episode")
@@ -97,7 +97,7 @@ def show_eval(agent: str, episode_id: str, artifacts: Artifacts, out_dir: Path |
               ) -> list[Path]:
     """<episode_id>_<agent>.png: the agent's path beside the shortest path."""
     result = load_result(agent, episode_id, artifacts)
-    episode = read_one(artifacts.episodes / "episodes.parquet", Episode, "episode_id",
+    episode = read_one(artifacts.episodes_file, Episode, "episode_id",
                        episode_id, "episode")
     house = load_house(episode.house_id, artifacts)
     grid = ReachableGrid.from_record(load_grid(episode.house_id, artifacts))

@@ -265,7 +265,7 @@ def index_page(index: dict) -> str:
 
 
 def _houses(artifacts: Artifacts) -> dict[str, House]:
-    return {row.house_id: row.house() for row in iter_records(artifacts.houses / "houses.parquet",
+    return {row.house_id: row.house() for row in iter_records(artifacts.houses_file,
                                                                HouseRow)}
 
 
@@ -308,7 +308,7 @@ def _write_episode(out: Path, world: World, camera: Camera, house: House, grid: 
 def write_site(artifacts: Artifacts, dest: Path, sim: SimParams) -> SiteReport:
     """The whole site in DEST, written into a temporary folder and renamed (a failed run leaves
     the last good site)."""
-    episodes_path = artifacts.episodes / "episodes.parquet"
+    episodes_path = artifacts.episodes_file
     if not episodes_path.exists():
         raise RecordFileError(f"{episodes_path}: missing (run the episodes stage first)")
     episodes = list(iter_records(episodes_path, Episode))

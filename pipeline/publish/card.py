@@ -12,6 +12,7 @@ from typing import Any
 import yaml
 
 from pipeline.paper import card_numbers
+from pipeline.paths import METRICS_FILE
 from pipeline.publish.features import yaml_features
 from pipeline.publish.shards import DEFAULT_CONFIG, SPLIT_ORDER, ConfigResult
 from pipeline.publish.stats import RunStats, action_rows
@@ -126,7 +127,7 @@ def stage_metrics_section(artifacts_root: Path, stages: list[list[str]]) -> str:
     out (the tables above show them)."""
     parts = []
     for directory, title in stages:
-        data = read_metrics(artifacts_root / directory / "metrics.json")
+        data = read_metrics(artifacts_root / directory / METRICS_FILE)
         if data is None:
             parts.append(f"- {title}: {NA} (no readable `{directory}/metrics.json`)")
             continue
