@@ -1,12 +1,19 @@
 """params.yaml as a typed model: a wrong type, an unknown key or a value out of range stops the
-run before any work, with one line that names the key."""
+run before any work, with one line that names the key.
+
+params.yaml is the one source of defaults: every field's default below is `_d("<its key>")`,
+its value in the repository's params.yaml (tests/test_params_defaults.py holds that no field
+spells a value of its own), so a key a partial params file leaves out takes params.yaml's
+value. The three LLM sections share one model, LLMParams, each with its own section's
+defaults."""
 
 from __future__ import annotations
 
+import copy
 import math
 import re
 from pathlib import Path
-from typing import Literal, get_args
+from typing import Any, Literal, get_args
 from urllib.parse import unquote, urlsplit
 
 import yaml
@@ -19,6 +26,7 @@ from pydantic import (
     field_validator,
     model_validator,
 )
+from pydantic_core import PydanticUndefined
 
 from pipeline.registry import AGENT_NAMES, LLM_BACKEND_NAMES, RENDERER_NAMES, renderer
 
@@ -31,9 +39,45 @@ class ParamsError(ValueError):
     """params.yaml is missing, unreadable or invalid; the message names the key."""
 
 
+def _read_defaults(path: Path) -> dict:
+    """params.yaml as the repository holds it: the one source of every default below. A file
+    that cannot be read gives none (each key is then required, and loading that file names
+    what is wrong with it, one line per key)."""
+    try:
+        data = yaml.safe_load(path.read_text(encoding="utf-8"))
+    except (OSError, UnicodeDecodeError, yaml.YAMLError):
+        return {}
+    return data if isinstance(data, dict) else {}
+
+
+_DEFAULTS = _read_defaults(DEFAULT_PARAMS)
+
+
+def _d(key: str) -> Any:
+    """The default of dotted `key`: params.yaml's value (validated like any value: Section's
+    validate_default), or PydanticUndefined, a required key, where params.yaml has none."""
+    node: Any = _DEFAULTS
+    for part in key.split("."):
+        if not isinstance(node, dict) or part not in node:
+            return PydanticUndefined
+        node = node[part]
+    return copy.deepcopy(node)
+
+
+def _over_defaults(key: str, value: object) -> object:
+    """A partial section (`layout.llm: {base_url: ...}`, say) over its own defaults, not over
+    another section's that shares its model (the LLM sections share LLMParams)."""
+    defaults = _d(key)
+    if isinstance(value, dict) and isinstance(defaults, dict):
+        return {**defaults, **value}
+    return value
+
+
 class Section(BaseModel):
     # allow_inf_nan: every float param is finite (`.nan`, `.inf` are refused, in lists too)
-    model_config = ConfigDict(extra="forbid", allow_inf_nan=False)
+    # validate_default: the defaults read from params.yaml are checked and converted (a tuple,
+    # a float, a nested model) like any value
+    model_config = ConfigDict(extra="forbid", allow_inf_nan=False, validate_default=True)
 
     @field_validator("*", mode="before")
     @classmethod
@@ -53,36 +97,38 @@ class Section(BaseModel):
 
 
 class ExecutionParams(Section):
-    workers: int = Field(0, ge=0, le=256)  # 0: all cores
-    backend: Literal["local", "ray"] = "local"
-    ray_address: str | None = None
+    workers: int = Field(_d("execution.workers"), ge=0, le=256)  # 0: all cores
+    backend: Literal["local", "ray"] = _d("execution.backend")
+    ray_address: str | None = _d("execution.ray_address")
 
 
 class LLMParams(Section):
-    backend: Literal[LLM_BACKEND_NAMES] = "offline"
-    base_url: str = "http://127.0.0.1:8000/v1"
-    model: str = "offline-sampler"
-    temperature: float = Field(1.4, ge=0.0, le=2.0)
-    max_tokens: int = Field(256, ge=16, le=8192)
-    api_key_env: str = "OPENAI_API_KEY"
-    concurrency: int = Field(4, ge=1, le=256)
-    timeout_s: float = Field(60.0, gt=0, le=3600)
-    max_retries: int = Field(5, ge=0, le=50)
-    backoff_s: float = Field(1.0, ge=0.0, le=600)
+    backend: Literal[LLM_BACKEND_NAMES] = _d("describe.llm.backend")
+    base_url: str = _d("describe.llm.base_url")
+    model: str = _d("describe.llm.model")
+    temperature: float = Field(_d("describe.llm.temperature"), ge=0.0, le=2.0)
+    max_tokens: int = Field(_d("describe.llm.max_tokens"), ge=16, le=8192)
+    api_key_env: str = _d("describe.llm.api_key_env")
+    concurrency: int = Field(_d("describe.llm.concurrency"), ge=1, le=256)
+    timeout_s: float = Field(_d("describe.llm.timeout_s"), gt=0, le=3600)
+    max_retries: int = Field(_d("describe.llm.max_retries"), ge=0, le=50)
+    backoff_s: float = Field(_d("describe.llm.backoff_s"), ge=0.0, le=600)
     # answers in a row that give nothing usable (errors, garbage): the run stops with one line
-    max_consecutive_failures: int = Field(20, ge=1, le=100_000)
-    cache_dir: str = ".cache/llm"
+    max_consecutive_failures: int = Field(_d("describe.llm.max_consecutive_failures"), ge=1,
+                                          le=100_000)
+    cache_dir: str = _d("describe.llm.cache_dir")
 
 
 class DescribeParams(Section):
-    n_houses: int = Field(100, ge=1, le=1_000_000)
+    n_houses: int = Field(_d("describe.n_houses"), ge=1, le=1_000_000)
     # spare descriptions for houses the layout stage cannot make valid (a share of n_houses)
-    spare_fraction: float = Field(0.01, ge=0.0, le=1.0)
-    rouge_threshold: float = Field(0.8, ge=0.0, le=1.0)
-    attributes_weights: list[float] = Field(default_factory=lambda: [0.4, 0.5, 0.1])
-    n_exemplars: int = Field(5, ge=0, le=20)
-    max_candidates: int = Field(0, ge=0)  # 0: 20 x n_houses; the run fails if it is exhausted
-    batch_size: int = Field(64, ge=1, le=10_000)
+    spare_fraction: float = Field(_d("describe.spare_fraction"), ge=0.0, le=1.0)
+    rouge_threshold: float = Field(_d("describe.rouge_threshold"), ge=0.0, le=1.0)
+    attributes_weights: list[float] = _d("describe.attributes_weights")
+    n_exemplars: int = Field(_d("describe.n_exemplars"), ge=0, le=20)
+    # 0: 20 x n_houses; the run fails if it is exhausted
+    max_candidates: int = Field(_d("describe.max_candidates"), ge=0)
+    batch_size: int = Field(_d("describe.batch_size"), ge=1, le=10_000)
     llm: LLMParams = Field(default_factory=LLMParams)
 
     @field_validator("attributes_weights")
@@ -94,70 +140,73 @@ class DescribeParams(Section):
 
 
 class SplitParams(Section):
-    test_scene_types: int = Field(16, ge=0, le=81)  # one test house for each of this many types
-    valid_houses: int = Field(8, ge=0, le=81)  # houses of distinct scene types
+    # one test house for each of this many types
+    test_scene_types: int = Field(_d("layout.split.test_scene_types"), ge=0, le=81)
+    # houses of distinct scene types
+    valid_houses: int = Field(_d("layout.split.valid_houses"), ge=0, le=81)
 
 
 class MatchParams(Section):
     """Library models in place of procedural shapes (pipeline/layout/matching.py)."""
 
-    enabled: bool = True  # false: every object keeps its procedural mesh
-    threshold: float = Field(0.5, ge=0.0, le=1.0)  # a model scoring less is not used
-    max_stretch: float = Field(1.5, ge=1.0, le=4.0)  # proportions change at most this much
-    openings: bool = True  # doors and windows get the libraries' door frames and windows
+    enabled: bool = _d("layout.match.enabled")  # false: every object keeps its procedural mesh
+    # a model scoring less is not used
+    threshold: float = Field(_d("layout.match.threshold"), ge=0.0, le=1.0)
+    # proportions change at most this much
+    max_stretch: float = Field(_d("layout.match.max_stretch"), ge=1.0, le=4.0)
+    # doors and windows get the libraries' door frames and windows
+    openings: bool = _d("layout.match.openings")
     # the share of the types without a library model a room leaves out (holders stay); the
     # rest of the draw prefers the types with one (0: no preference)
-    prefer_library: float = Field(0.2, ge=0.0, le=1.0)
+    prefer_library: float = Field(_d("layout.match.prefer_library"), ge=0.0, le=1.0)
     # with the preference on, a small type (on surfaces) a model draws takes up to this many
     # times its catalogue maximum copies, within the room's budgets
-    library_copies: float = Field(8.0, ge=1.0, le=10.0)
+    library_copies: float = Field(_d("layout.match.library_copies"), ge=1.0, le=10.0)
     # but never more than this many copies of one type in a room (the catalogue's largest
     # quantity): no office of 96 mugs
-    library_max_copies: int = Field(30, ge=1)
+    library_max_copies: int = Field(_d("layout.match.library_max_copies"), ge=1)
     # and a holder (a shelf, a table) a model draws up to this many times its catalogue
     # maximum: room for more of the small objects
-    holder_copies: float = Field(5.0, ge=1.0, le=10.0)
+    holder_copies: float = Field(_d("layout.match.holder_copies"), ge=1.0, le=10.0)
     # and a room raises the counts of the types without one only while the share of its
     # objects a model draws stays at least this
-    library_share: float = Field(0.4, ge=0.0, le=1.0)
+    library_share: float = Field(_d("layout.match.library_share"), ge=0.0, le=1.0)
     # the good matches of a type: every model scoring at least the threshold and this share of
     # the best one's score (1: the best alone); objects wear one of them (matching.py)
-    variety: float = Field(0.75, gt=0.0, le=1.0)
+    variety: float = Field(_d("layout.match.variety"), gt=0.0, le=1.0)
     # of a type's good matches, how many one display name wears (each name its own subset,
     # spread over the good models); an object wears one of its name's by its seed
-    models_per_name: int = Field(2, ge=1, le=32)
-
-
-class LayoutLLMParams(LLMParams):
-    """The layout planner's server (layout.planner: llm): a chat model, not the offline
-    sampler; its own defaults, so an overlay that sets only base_url keeps them."""
-
-    backend: Literal[LLM_BACKEND_NAMES] = "openai"
-    model: str = "qwen2.5-7b-instruct"
-    temperature: float = Field(0.0, ge=0.0, le=2.0)
-    max_tokens: int = Field(1024, ge=16, le=8192)
+    models_per_name: int = Field(_d("layout.match.models_per_name"), ge=1, le=32)
 
 
 class LayoutParams(Section):
-    wall_height_m: float = Field(2.7, ge=2.0, le=4.5)
-    wall_thickness_m: float = Field(0.1, gt=0.0, le=0.5)
-    min_side_m: float = Field(3.0, ge=2.0, le=8.0)
-    max_side_m: float = Field(8.0, ge=3.0, le=20.0)
-    mean_rooms: float = Field(2.35, ge=1.0, le=8.0)
-    max_rooms: int = Field(5, ge=1, le=12)
-    mean_room_m2: float = Field(30.0, ge=9.0, le=200.0)  # a medium room; the size knob scales it
-    l_shape_fraction: float = Field(0.25, ge=0.0, le=1.0)  # of rooms large enough for an L
-    objects_per_m2: float = Field(2.2, gt=0.0, le=10.0)
-    max_floor_coverage: float = Field(0.4, gt=0.0, le=0.8)
-    door_clearance_m: float = Field(1.0, ge=0.0, le=3.0)
-    max_house_attempts: int = Field(3, ge=1, le=50)
-    n_pictures: int = Field(6, ge=0, le=10_000)
+    wall_height_m: float = Field(_d("layout.wall_height_m"), ge=2.0, le=4.5)
+    wall_thickness_m: float = Field(_d("layout.wall_thickness_m"), gt=0.0, le=0.5)
+    min_side_m: float = Field(_d("layout.min_side_m"), ge=2.0, le=8.0)
+    max_side_m: float = Field(_d("layout.max_side_m"), ge=3.0, le=20.0)
+    mean_rooms: float = Field(_d("layout.mean_rooms"), ge=1.0, le=8.0)
+    max_rooms: int = Field(_d("layout.max_rooms"), ge=1, le=12)
+    # a medium room; the size knob scales it
+    mean_room_m2: float = Field(_d("layout.mean_room_m2"), ge=9.0, le=200.0)
+    # of rooms large enough for an L
+    l_shape_fraction: float = Field(_d("layout.l_shape_fraction"), ge=0.0, le=1.0)
+    objects_per_m2: float = Field(_d("layout.objects_per_m2"), gt=0.0, le=10.0)
+    max_floor_coverage: float = Field(_d("layout.max_floor_coverage"), gt=0.0, le=0.8)
+    door_clearance_m: float = Field(_d("layout.door_clearance_m"), ge=0.0, le=3.0)
+    max_house_attempts: int = Field(_d("layout.max_house_attempts"), ge=1, le=50)
+    n_pictures: int = Field(_d("layout.n_pictures"), ge=0, le=10_000)
     match: MatchParams = Field(default_factory=MatchParams)
     split: SplitParams = Field(default_factory=SplitParams)
     # catalogue: the keyword catalogue plans every house; llm: a language model plans the rooms,
     # materials, objects and constraints (pipeline/layout/planner/), the catalogue fills the rest
-    planner: Literal["catalogue", "llm"] = "catalogue"
-    llm: LayoutLLMParams = Field(default_factory=LayoutLLMParams)
+    planner: Literal["catalogue", "llm"] = _d("layout.planner")
+    # the planner's server: a chat model, not the offline sampler (layout.llm's defaults)
+    llm: LLMParams = _d("layout.llm")
+
+    @field_validator("llm", mode="before")
+    @classmethod
+    def _llm_over_its_defaults(cls, v: object) -> object:
+        return _over_defaults("layout.llm", v)
 
 
 class AssetSource(Section):
@@ -186,40 +235,21 @@ class AssetSource(Section):
         return self
 
 
-def _default_asset_sources() -> list[AssetSource]:
-    return [
-        AssetSource(kind="debian", package="sweethome3d-furniture", version="1.8-1",
-                    sha256="3ccb90c63f9525e887a767b9cd5c8b6933b8b6b2973a615a5359ee68a2118668"),
-        AssetSource(kind="debian", package="sweethome3d", version="7.0.2+dfsg-3",
-                    sha256="54bce4394ae763da1ffccff8f025565ce7161dc6934371e07480034ef155c411"),
-        AssetSource(kind="infinigen", factories=list(DEFAULT_FACTORIES), seeds=4),
-    ]
-
-
-DEFAULT_FACTORIES = (
-    "BottleFactory", "BowlFactory", "CanFactory", "CupFactory", "FoodBagFactory",
-    "FoodBoxFactory", "JarFactory", "PanFactory", "PlateFactory", "PotFactory",
-    "WineglassFactory", "ChairFactory", "BarChairFactory", "SofaFactory", "ArmChairFactory",
-    "PillowFactory", "TableDiningFactory", "CoffeeTableFactory", "SideTableFactory",
-    "SimpleBookcaseFactory", "LargeShelfFactory", "SingleCabinetFactory",
-    "SimpleDeskFactory", "DeskLampFactory", "FloorLampFactory",
-    "BeverageFridgeFactory", "DishwasherFactory", "OvenFactory",
-    "TVFactory", "ToiletFactory", "BathroomSinkFactory", "BathtubFactory", "VaseFactory",
-    "BookStackFactory", "WallArtFactory", "MirrorFactory", "SnakePlantFactory",
-    "SpiderPlantFactory")
-
-
 class AssetsParams(Section):
     # sources: models from assets.sources; procedural: no library, today's procedural shapes
-    library: Literal["sources", "procedural"] = "sources"
-    sources: list[AssetSource] = Field(default_factory=_default_asset_sources)
-    cache_dir: str = ".cache/assets"  # fetched packages, kept across runs
-    max_triangles: int = Field(2000, ge=12, le=1_000_000)  # per model, after decimation
+    library: Literal["sources", "procedural"] = _d("assets.library")
+    sources: list[AssetSource] = _d("assets.sources")
+    cache_dir: str = _d("assets.cache_dir")  # fetched packages, kept across runs
+    # per model, after decimation
+    max_triangles: int = Field(_d("assets.max_triangles"), ge=12, le=1_000_000)
     # smaller models get proportionally fewer: max_triangles from this largest side up
-    full_budget_side_m: float = Field(1.5, gt=0.0, le=100.0)
-    min_triangles: int = Field(200, ge=12, le=1_000_000)  # the fewest a model is given
-    texture_px: int = Field(256, ge=1, le=8192)  # longest side of a model's texture atlas
-    catalogue_texture_px: int = Field(512, ge=1, le=8192)  # floor / wall textures
+    full_budget_side_m: float = Field(_d("assets.full_budget_side_m"), gt=0.0, le=100.0)
+    # the fewest a model is given
+    min_triangles: int = Field(_d("assets.min_triangles"), ge=12, le=1_000_000)
+    # longest side of a model's texture atlas
+    texture_px: int = Field(_d("assets.texture_px"), ge=1, le=8192)
+    # floor / wall textures
+    catalogue_texture_px: int = Field(_d("assets.catalogue_texture_px"), ge=1, le=8192)
 
     @model_validator(mode="after")
     def _budget_order(self) -> AssetsParams:
@@ -230,26 +260,26 @@ class AssetsParams(Section):
 
 
 class SimParams(Section):
-    width: int = Field(300, ge=16, le=4096)
-    height: int = Field(300, ge=16, le=4096)
-    fov_deg: float = Field(90.0, gt=10.0, lt=170.0)
-    eye_height_m: float = Field(1.5, gt=0.2, le=3.0)
-    horizon_deg: float = Field(30.0, ge=-60.0, le=60.0)  # tilted down
-    agent_radius_m: float = Field(0.2, gt=0.0, le=1.0)
-    agent_height_m: float = Field(1.8, gt=0.2, le=3.0)
-    step_m: float = Field(0.25, gt=0.0, le=2.0)
-    visibility_distance_m: float = Field(1.5, gt=0.0, le=20.0)
-    min_visible_pixels: int = Field(10, ge=1)
-    renderer: Literal[RENDERER_NAMES] = "raster"  # bench/bench_renderers.py
+    width: int = Field(_d("sim.width"), ge=16, le=4096)
+    height: int = Field(_d("sim.height"), ge=16, le=4096)
+    fov_deg: float = Field(_d("sim.fov_deg"), gt=10.0, lt=170.0)
+    eye_height_m: float = Field(_d("sim.eye_height_m"), gt=0.2, le=3.0)
+    horizon_deg: float = Field(_d("sim.horizon_deg"), ge=-60.0, le=60.0)  # tilted down
+    agent_radius_m: float = Field(_d("sim.agent_radius_m"), gt=0.0, le=1.0)
+    agent_height_m: float = Field(_d("sim.agent_height_m"), gt=0.2, le=3.0)
+    step_m: float = Field(_d("sim.step_m"), gt=0.0, le=2.0)
+    visibility_distance_m: float = Field(_d("sim.visibility_distance_m"), gt=0.0, le=20.0)
+    min_visible_pixels: int = Field(_d("sim.min_visible_pixels"), ge=1)
+    renderer: Literal[RENDERER_NAMES] = _d("sim.renderer")  # bench/bench_renderers.py
     # raster only: textured (textures, sun and ambient light, sky and ground) or flat
     # (TinyRenderer's flat colours on white, as tiny and egl draw)
-    shading: Literal["textured", "flat"] = "textured"
+    shading: Literal["textured", "flat"] = _d("sim.shading")
     # the assets stage's catalogue; `artifacts/...` is under the run's artifacts root
-    textures_dir: str | None = "artifacts/assets/textures"
+    textures_dir: str | None = _d("sim.textures_dir")
     # the light when a house has no lighting record: towards the sun (house frame, y up)
-    sun_direction: tuple[float, float, float] = (0.36, 0.8, 0.48)
-    light_ambient: float = Field(0.55, ge=0.0, le=2.0)
-    light_sun: float = Field(0.5, ge=0.0, le=2.0)
+    sun_direction: tuple[float, float, float] = _d("sim.sun_direction")
+    light_ambient: float = Field(_d("sim.light_ambient"), ge=0.0, le=2.0)
+    light_sun: float = Field(_d("sim.light_sun"), ge=0.0, le=2.0)
 
     @property
     def draws_textures(self) -> bool:
@@ -274,73 +304,72 @@ class SimParams(Section):
 
 
 class GridParams(Section):
-    cell_size_m: float = Field(0.25, gt=0.0, le=2.0)
-    min_room_cells: int = Field(5, ge=0)
-    step_over_m: float = Field(0.05, ge=0.0, le=0.5)  # objects no taller are walked over (rugs)
-    n_pictures: int = Field(6, ge=0, le=10_000)
+    cell_size_m: float = Field(_d("grid.cell_size_m"), gt=0.0, le=2.0)
+    min_room_cells: int = Field(_d("grid.min_room_cells"), ge=0)
+    # objects no taller are walked over (rugs)
+    step_over_m: float = Field(_d("grid.step_over_m"), ge=0.0, le=0.5)
+    n_pictures: int = Field(_d("grid.n_pictures"), ge=0, le=10_000)
 
 
 class EpisodesParams(Section):
-    per_train_house: int = Field(5, ge=0, le=1000)
-    per_eval_house: int = Field(4, ge=0, le=1000)
-    target_min_height_m: float = Field(0.3, ge=0.0)
-    target_max_height_m: float = Field(2.0, gt=0.0)
-    min_steps: int = Field(5, ge=1)
-    max_steps: int = Field(12, ge=1)
-    max_retries: int = Field(5, ge=0, le=100)
-    goal_candidates: int = Field(10, ge=1, le=200)
-    min_target_pixels: int = Field(100, ge=1)  # the least target area a Done frame shows
-    max_actions: int = Field(20, ge=2, le=10_000)  # with Done (the DivScene release: 20)
+    per_train_house: int = Field(_d("episodes.per_train_house"), ge=0, le=1000)
+    per_eval_house: int = Field(_d("episodes.per_eval_house"), ge=0, le=1000)
+    target_min_height_m: float = Field(_d("episodes.target_min_height_m"), ge=0.0)
+    target_max_height_m: float = Field(_d("episodes.target_max_height_m"), gt=0.0)
+    min_steps: int = Field(_d("episodes.min_steps"), ge=1)
+    max_steps: int = Field(_d("episodes.max_steps"), ge=1)
+    max_retries: int = Field(_d("episodes.max_retries"), ge=0, le=100)
+    goal_candidates: int = Field(_d("episodes.goal_candidates"), ge=1, le=200)
+    # the least target area a Done frame shows
+    min_target_pixels: int = Field(_d("episodes.min_target_pixels"), ge=1)
+    # with Done (the DivScene release: 20)
+    max_actions: int = Field(_d("episodes.max_actions"), ge=2, le=10_000)
     # among the types the paper's rules allow, objects drawn with a library model first
-    prefer_library_targets: bool = True
-    image_format: Literal["png", "jpeg"] = "png"
-    jpeg_quality: int = Field(90, ge=1, le=100)
-    n_pictures: int = Field(6, ge=0, le=10_000)
+    prefer_library_targets: bool = _d("episodes.prefer_library_targets")
+    image_format: Literal["png", "jpeg"] = _d("episodes.image_format")
+    jpeg_quality: int = Field(_d("episodes.jpeg_quality"), ge=1, le=100)
+    n_pictures: int = Field(_d("episodes.n_pictures"), ge=0, le=10_000)
 
 
 class InstructParams(Section):
-    history_steps: int = Field(8, ge=1, le=64)
-    history_images: int = Field(4, ge=0, le=64)
-    variant: Literal["cot", "no_cot", "gold_diff", "diff_equation"] = "cot"
+    history_steps: int = Field(_d("instruct.history_steps"), ge=1, le=64)
+    history_images: int = Field(_d("instruct.history_images"), ge=0, le=64)
+    variant: Literal["cot", "no_cot", "gold_diff", "diff_equation"] = _d("instruct.variant")
 
 
 class PostprocessParams(Section):
-    moveahead_keep: float = Field(0.25, ge=0.0, le=1.0)
+    moveahead_keep: float = Field(_d("postprocess.moveahead_keep"), ge=0.0, le=1.0)
 
 
 class PublishParams(Section):
-    shard_size_mb: float = Field(256.0, gt=0.0, le=100_000)
-    image_rows_per_group: int = Field(100, ge=1, le=100_000)
-    rows_per_group: int = Field(10_000, ge=1, le=10_000_000)
+    shard_size_mb: float = Field(_d("publish.shard_size_mb"), gt=0.0, le=100_000)
+    image_rows_per_group: int = Field(_d("publish.image_rows_per_group"), ge=1, le=100_000)
+    rows_per_group: int = Field(_d("publish.rows_per_group"), ge=1, le=10_000_000)
     # the licence of what the pipeline generates and of its code (a Hub licence identifier);
     # the card lists it with the licences of the library models and textures the frames show
-    license: str = Field("mit", pattern=r"^[a-z0-9][a-z0-9.\-]*$")
+    license: str = Field(_d("publish.license"), pattern=r"^[a-z0-9][a-z0-9.\-]*$")
     # this project's home page, linked from the card; None: the card names it without a link
-    project_url: str | None = Field(None, pattern=r"^https?://[^\s@]+$")
-
-
-class EvalLLMParams(LLMParams):
-    """The openai eval agent's server: its own defaults, so a partial `eval.llm` section (only
-    base_url, say) keeps them instead of falling back to the offline sampler at 1.4."""
-
-    backend: Literal[LLM_BACKEND_NAMES] = "openai"
-    model: str = "gpt-4o"
-    temperature: float = Field(0.0, ge=0.0, le=2.0)
-    max_tokens: int = Field(512, ge=16, le=8192)
+    project_url: str | None = Field(_d("publish.project_url"), pattern=r"^https?://[^\s@]+$")
 
 
 class EvalParams(Section):
-    max_steps: int = Field(200, ge=1, le=10_000)  # decisions per episode, Done included
+    # decisions per episode, Done included
+    max_steps: int = Field(_d("eval.max_steps"), ge=1, le=10_000)
     # the agents the `eval` stage runs (the CLI runs any of them)
-    agents: list[Literal[AGENT_NAMES]] = Field(
-        default_factory=lambda: ["oracle", "random"])
-    require_done: bool = False  # success also needs the agent to have said Done
-    unparsable_limit: int = Field(3, ge=1, le=10_000)  # in a row, then the episode ends
-    llm: EvalLLMParams = Field(default_factory=EvalLLMParams)  # the openai agent's server
+    agents: list[Literal[AGENT_NAMES]] = _d("eval.agents")
+    require_done: bool = _d("eval.require_done")  # success also needs the agent to have said Done
+    # in a row, then the episode ends
+    unparsable_limit: int = Field(_d("eval.unparsable_limit"), ge=1, le=10_000)
+    llm: LLMParams = _d("eval.llm")  # the openai agent's server (eval.llm's defaults)
+
+    @field_validator("llm", mode="before")
+    @classmethod
+    def _llm_over_its_defaults(cls, v: object) -> object:
+        return _over_defaults("eval.llm", v)
 
 
 class Params(Section):
-    seed: int = Field(0, ge=0, le=2**63 - 1)
+    seed: int = Field(_d("seed"), ge=0, le=2**63 - 1)
     execution: ExecutionParams = Field(default_factory=ExecutionParams)
     describe: DescribeParams = Field(default_factory=DescribeParams)
     assets: AssetsParams = Field(default_factory=AssetsParams)
