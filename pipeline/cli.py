@@ -240,7 +240,7 @@ def export_llava(
 
     splits = tuple(dict.fromkeys(_splits("export llava", split)))
     root = Artifacts(artifacts)
-    samples = (root.postprocess if postprocessed else root.instruct) / "samples.parquet"
+    samples = root.postprocess_samples_file if postprocessed else root.instruct_samples_file
     with one_line_errors("export llava"):
         try:
             report = _export(samples, root.episodes / "steps", dest, splits)

@@ -19,6 +19,7 @@ DVC_YAML = REPO_ROOT / "dvc.yaml"
 METRICS_FILE = "metrics.json"
 REJECTED_FILE = "rejected.parquet"
 EPISODES_FILE = "episodes.parquet"  # the episodes stage's, and each eval agent's
+SAMPLES_FILE = "samples.parquet"  # the instruct stage's, and postprocess's
 
 
 def pipeline_stages(dvc_yaml: Path = DVC_YAML) -> tuple[str, ...]:
@@ -122,6 +123,16 @@ class Artifacts:
     def eval_episodes_file(self, agent: str) -> Path:
         """An eval agent's episodes (EvalEpisode)."""
         return self.eval / agent / EPISODES_FILE
+
+    @property
+    def instruct_samples_file(self) -> Path:
+        """The instruct stage's samples (Sample), every one."""
+        return self.instruct / SAMPLES_FILE
+
+    @property
+    def postprocess_samples_file(self) -> Path:
+        """The samples postprocess kept (Sample)."""
+        return self.postprocess / SAMPLES_FILE
 
     @property
     def publish(self) -> Path:

@@ -32,6 +32,7 @@ from pipeline.assets.factories import (
     infinigen_jobs,
     infinigen_sheet,
 )
+from pipeline.assets.library import INDEX, SOURCES
 from pipeline.assets.objathor import convert_objathor, plan_objathor
 from pipeline.assets.sources import LibraryFile, SourceError, library_files
 from pipeline.config import Params
@@ -82,9 +83,9 @@ def run(params: Params, artifacts: Artifacts) -> dict:
         textures = _write_textures(plan, tex_tmp, settings.catalogue_texture_px, rejected)
         if textures:  # none (procedural): no catalogue, so the renderer draws flat colours
             write_records(tex_tmp / "textures.parquet", TextureRecord, textures)
-    write_records(out / "index.parquet", AssetRecord, records)
+    write_records(out / INDEX, AssetRecord, records)
     write_records(out / REJECTED_FILE, Rejection, rejected)
-    write_json(out / "sources.json", _sources(files) + infinigen.sources)
+    write_json(out / SOURCES, _sources(files) + infinigen.sources)
     infinigen_sheet(records, out)
     metrics = {"procedural": settings.library == "procedural",
                **summary(records, rejected, textures), "infinigen": infinigen.metrics}

@@ -48,7 +48,7 @@ def run(params: Params, artifacts: Artifacts) -> dict:
                                 iter_sharded_records(artifacts.episodes / "steps", Step))
     try:
         # the samples hold no frames (references only): row groups of the default size
-        with RecordWriter(out_dir / "samples.parquet", Sample) as writer, \
+        with RecordWriter(artifacts.instruct_samples_file, Sample) as writer, \
                 SplitJsonWriter(out_dir / LLAVA_DIR) as llava:
             for episode, steps in track(pairs, "instruct: episodes",
                                         total=count_rows(episodes_path)):

@@ -16,12 +16,12 @@ from stages.common import run_stage
 
 
 def run(params: Params, artifacts: Artifacts) -> dict:
-    source = artifacts.instruct / "samples.parquet"
+    source = artifacts.instruct_samples_file
     out_dir = artifacts.stage_dir("postprocess")
     processor = Postprocessor(params.postprocess.moveahead_keep)
     samples = track(iter_records(source, Sample), "postprocess: samples",
                     total=count_rows(source))
-    with RecordWriter(out_dir / "samples.parquet", Sample) as kept, \
+    with RecordWriter(artifacts.postprocess_samples_file, Sample) as kept, \
             RecordWriter(out_dir / REJECTED_FILE, Rejection) as rejected:
         for item in processor.process(samples):
             (rejected if isinstance(item, Rejection) else kept).write(item)

@@ -192,7 +192,7 @@ def export_habitat(artifacts: Artifacts, dest: Path, step_m: float,
               if row.house_id in wanted}
     missing = sorted(wanted - set(houses))
     if missing:
-        raise RecordFileError(f"{artifacts.houses / 'houses.parquet'}: no house {missing[0]!r} "
+        raise RecordFileError(f"{artifacts.houses_file}: no house {missing[0]!r} "
                               "for its episodes")
     report = HabitatReport()
     with atomic_dir(Path(dest)) as out:

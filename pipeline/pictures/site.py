@@ -129,7 +129,7 @@ def steps_by_house(artifacts: Artifacts) -> Iterator[tuple[str, dict[str, list[S
 
 def samples_by_episode(artifacts: Artifacts) -> dict[str, list[Sample]]:
     """The instruction samples (without their frame references' bytes), per episode."""
-    path = artifacts.instruct / "samples.parquet"
+    path = artifacts.instruct_samples_file
     out: dict[str, list[Sample]] = defaultdict(list)
     if path.exists():
         for sample in iter_records(path, Sample):
@@ -139,7 +139,7 @@ def samples_by_episode(artifacts: Artifacts) -> dict[str, list[Sample]]:
 
 def kept_samples(artifacts: Artifacts) -> set[str] | None:
     """The sample ids post-processing kept (None when it has not run)."""
-    path = artifacts.postprocess / "samples.parquet"
+    path = artifacts.postprocess_samples_file
     if not path.exists():
         return None
     return set(pq.read_table(path, columns=["sample_id"]).column("sample_id").to_pylist())

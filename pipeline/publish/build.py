@@ -64,8 +64,8 @@ def sources(spec: ConfigSpec, artifacts: Artifacts) -> list[Path]:
         "houses": lambda: [artifacts.houses_file],
         "episodes": lambda: [artifacts.episodes_file],
         "steps": lambda: shard_paths(artifacts.episodes / "steps"),
-        "sft": lambda: [artifacts.postprocess / "samples.parquet"],
-        "sft_full": lambda: [artifacts.instruct / "samples.parquet"],
+        "sft": lambda: [artifacts.postprocess_samples_file],
+        "sft_full": lambda: [artifacts.instruct_samples_file],
     }[spec.name]()
 
 
