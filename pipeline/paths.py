@@ -49,6 +49,22 @@ class EpisodeInputs:
 
 
 @dataclass(frozen=True)
+class PublishSources:
+    """What the publish stage reads of a run (pipeline/publish/build.py gets these paths,
+    never the artifacts root)."""
+
+    houses: Path
+    episodes: Path
+    steps: Path  # the episodes stage's steps/ shards
+    sft: Path  # postprocess's samples
+    sft_full: Path  # instruct's samples
+    house_pictures: Path
+    episode_pictures: Path
+    assets: Path  # the asset library (index, sources.json, textures)
+    stages_root: Path  # <stages_root>/<stage>/metrics.json: the card's per-stage tables
+
+
+@dataclass(frozen=True)
 class Artifacts:
     root: Path = REPO_ROOT / "artifacts"
 
@@ -71,6 +87,12 @@ class Artifacts:
     def episode_inputs(self, sim: SimParams) -> EpisodeInputs:
         return EpisodeInputs(self.episodes_file, self.houses_file, self.grids_file,
                              self.run_assets(sim))
+
+    def publish_sources(self) -> PublishSources:
+        return PublishSources(
+            self.houses_file, self.episodes_file, self.episodes / "steps",
+            self.postprocess_samples_file, self.instruct_samples_file, self.houses / "pictures",
+            self.episodes / "pictures", self.assets, self.root)
 
     @property
     def assets(self) -> Path:

@@ -19,8 +19,7 @@ from typer.testing import CliRunner
 
 from pipeline.cli import app
 from pipeline.download import DownloadError, download, verify_tree
-from pipeline.publish import publish_dataset
-from tests.test_publish import VERSION, make_run, small_params, tree_digest
+from tests.test_publish import make_run, publish_run, small_params, tree_digest
 
 
 @dataclass
@@ -121,7 +120,7 @@ def serve_directory(root: Path, faults: Faults | None = None) -> Iterator[str]:
 @pytest.fixture(scope="module")
 def dataset(tmp_path_factory: pytest.TempPathFactory) -> Path:
     artifacts = make_run(tmp_path_factory.mktemp("run"))
-    publish_dataset(small_params(), artifacts, version=VERSION)
+    publish_run(small_params(), artifacts)
     return artifacts.publish
 
 

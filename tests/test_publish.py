@@ -20,7 +20,7 @@ from pipeline.io import write_json
 from pipeline.parquet import ShardedRecordWriter, read_records, write_records
 from pipeline.paths import Artifacts
 from pipeline.postprocess import Postprocessor
-from pipeline.publish import publish_dataset
+from pipeline.publish import PLOTS_DIR, publish_dataset
 from pipeline.publish.build import LONGEST_FIRST, TIMINGS_ENV
 from pipeline.publish.manifest import params_hash, sha256_file
 from pipeline.publish.shards import ShardError
@@ -46,6 +46,12 @@ ROUTES = [
 TARGETS = ["rustic oak bread rack", "blue ceramic vase", "label marker"]
 SMALL = PublishParams(shard_size_mb=0.012, image_rows_per_group=4, rows_per_group=3)
 VERSION = "test-version"
+
+
+def publish_run(params: Params, artifacts: Artifacts) -> dict:
+    """The publish stage's call on a built run, with the test's code version."""
+    return publish_dataset(params, artifacts.publish_sources(), artifacts.publish,
+                           artifacts.root / PLOTS_DIR, version=VERSION)
 
 
 def png(seed: int, size: int = 24) -> bytes:
@@ -141,7 +147,7 @@ def tree_digest(root: Path) -> dict[str, str]:
 @pytest.fixture(scope="module")
 def published(tmp_path_factory: pytest.TempPathFactory) -> Artifacts:
     artifacts = make_run(tmp_path_factory.mktemp("run"))
-    publish_dataset(small_params(), artifacts, version=VERSION)
+    publish_run(small_params(), artifacts)
     return artifacts
 
 
@@ -292,13 +298,13 @@ def test_identical_params_give_identical_bytes(tmp_path: Path, published: Artifa
         update={"workers": 3})})
     timings = tmp_path / "timings.json"  # what make bench reads: times beside, not in, the run
     monkeypatch.setenv(TIMINGS_ENV, str(timings))
-    publish_dataset(params, artifacts, version=VERSION)
+    publish_run(params, artifacts)
     first = tree_digest(artifacts.publish)
     assert first == tree_digest(published.publish)
     written = json.loads(timings.read_text())
     assert written["order"] == list(LONGEST_FIRST)  # the order the pool is handed them
     assert all(written["config_cpu_s"][name] > 0 for name in LONGEST_FIRST)
-    publish_dataset(params, artifacts, version=VERSION)  # republish over the previous one
+    publish_run(params, artifacts)  # republish over the previous one
     assert tree_digest(artifacts.publish) == first
     assert tree_digest(artifacts.root / "publish_plots") == tree_digest(
         published.root / "publish_plots")
@@ -367,7 +373,7 @@ def test_drawn_top_down_picture_when_layout_wrote_none(tmp_path: Path) -> None:
     artifacts = make_run(tmp_path)
     for path in (artifacts.houses / "pictures").iterdir():
         path.unlink()
-    publish_dataset(small_params(), artifacts, version=VERSION)
+    publish_run(small_params(), artifacts)
     with PILImage.open(artifacts.publish / "images" / "house-top-down.png") as image:
         assert image.width > 50
 
@@ -375,7 +381,7 @@ def test_drawn_top_down_picture_when_layout_wrote_none(tmp_path: Path) -> None:
 def test_bad_split_names_file_and_row(tmp_path: Path) -> None:
     artifacts = make_run(tmp_path, bad_split=True)
     with pytest.raises(ShardError, match=r"episodes\.parquet: row 1: split 'dev'"):
-        publish_dataset(small_params(), artifacts, version=VERSION)
+        publish_run(small_params(), artifacts)
     assert not artifacts.publish.exists()
     assert not list(tmp_path.glob(".publish*"))
 
@@ -598,7 +604,7 @@ def test_every_config_and_split_loads_the_rows_of_the_plain_layout(
     monkeypatch.setattr(build, "share_identical_splits", lambda results, root: None)
     params = small_params().model_copy(update={"execution": Params().execution.model_copy(
         update={"workers": 1})})  # in this process, so the plain writer is used
-    publish_dataset(params, plain, version=VERSION)
+    publish_run(params, plain)
     assert list((plain.publish / "data/sft_full").glob("validation-*"))  # the old layout
     meta = yaml.safe_load((published.publish / "README.md").read_text().split("---\n")[1])
     for config in [c["config_name"] for c in meta["configs"]]:

@@ -16,7 +16,8 @@ STAGES_DIR = REPO_ROOT / "stages"
 DOMAIN = ["pipeline/grid_run.py", "pipeline/grid_task.py", "pipeline/layout_run.py",
           "pipeline/layout_task.py", "pipeline/episodes_run.py", "pipeline/episodes.py",
           "pipeline/evaluate/harness.py", "pipeline/evaluate/agents.py",
-          "pipeline/evaluate/metrics.py", "pipeline/describe/generate.py"]
+          "pipeline/evaluate/metrics.py", "pipeline/describe/generate.py",
+          "pipeline/publish/build.py", "pipeline/publish/card.py"]
 FILE_NAMES = ("houses.parquet", "grids.parquet", "episodes.parquet", "accepted.parquet",
               "samples.parquet", "metrics.json", "rejected.parquet")
 

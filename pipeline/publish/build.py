@@ -24,7 +24,7 @@ from pipeline.frames import StepFrames
 from pipeline.io import fresh_temp_dir, replace_dir, write_json
 from pipeline.local_backend import resolve_workers
 from pipeline.parquet import shard_paths
-from pipeline.paths import Artifacts
+from pipeline.paths import PublishSources
 from pipeline.pictures.house import draw_top_down
 from pipeline.progress import track
 from pipeline.publish.card import card_data, pictures_section, render_card
@@ -58,14 +58,14 @@ class PublishError(RuntimeError):
     """The run cannot be published; the message names the config or file."""
 
 
-def sources(spec: ConfigSpec, artifacts: Artifacts) -> list[Path]:
+def sources(spec: ConfigSpec, run: PublishSources) -> list[Path]:
     """The record files each config is published from."""
     return {
-        "houses": lambda: [artifacts.houses_file],
-        "episodes": lambda: [artifacts.episodes_file],
-        "steps": lambda: shard_paths(artifacts.episodes / "steps"),
-        "sft": lambda: [artifacts.postprocess_samples_file],
-        "sft_full": lambda: [artifacts.instruct_samples_file],
+        "houses": lambda: [run.houses],
+        "episodes": lambda: [run.episodes],
+        "steps": lambda: shard_paths(run.steps),
+        "sft": lambda: [run.sft],
+        "sft_full": lambda: [run.sft_full],
     }[spec.name]()
 
 
@@ -97,12 +97,12 @@ def _first_png(directory: Path) -> Path | None:
     return found[0] if found else None
 
 
-def _house_picture(stats: RunStats, artifacts: Artifacts, images: Path
+def _house_picture(stats: RunStats, run: PublishSources, images: Path
                    ) -> tuple[str, str] | None:
     """(house id, file): the layout stage's first top-down picture, or one drawn from the
     first house when the stage wrote none."""
     name = "house-top-down.png"
-    picture = _first_png(artifacts.houses / "pictures")
+    picture = _first_png(run.house_pictures)
     if picture is not None:
         shutil.copyfile(picture, images / name)
         return picture.stem, name
@@ -113,15 +113,15 @@ def _house_picture(stats: RunStats, artifacts: Artifacts, images: Path
     return house.house_id, name
 
 
-def _pictures(stats: RunStats, artifacts: Artifacts, images: Path) -> str:
+def _pictures(stats: RunStats, run: PublishSources, images: Path) -> str:
     images.mkdir(parents=True, exist_ok=True)
     frames = _example_frames(stats, images)
-    episode = _first_png(artifacts.episodes / "pictures")
+    episode = _first_png(run.episode_pictures)
     shown = None
     if episode is not None:
         shown = (episode.stem, "episode.png")
         shutil.copyfile(episode, images / "episode.png")
-    house = _house_picture(stats, artifacts, images)
+    house = _house_picture(stats, run, images)
     return pictures_section(frames, stats.steps.example_episode, shown, house)
 
 
@@ -161,11 +161,11 @@ def _metrics(results: list[ConfigResult], manifest: Manifest, stats: RunStats) -
     }
 
 
-def _licences(params: Params, artifacts: Artifacts) -> tuple[list[str], str]:
+def _licences(params: Params, run: PublishSources) -> tuple[list[str], str]:
     """The card's `license` list and licence text: the project's own licence and that of every
     library model (credited one by one) and texture the published houses and frames show."""
-    uses = model_uses(artifacts.houses_file, artifacts.assets)
-    textures = used_textures(artifacts.assets,
+    uses = model_uses(run.houses, run.assets)
+    textures = used_textures(run.assets,
                              params.sim.draws_textures and bool(params.sim.textures_dir))
     own = params.publish.license
     return licence_ids(own, uses, textures), licence_section(own, _project(params), uses,
@@ -177,13 +177,13 @@ def _project(params: Params) -> str:
     return f"[divscene]({url})" if url else "divscene"
 
 
-def _config(spec: ConfigSpec, params: Params, artifacts: Artifacts, root: Path,
+def _config(spec: ConfigSpec, params: Params, run: PublishSources, root: Path,
             stats: RunStats) -> tuple[ConfigResult, RunStats, float]:
     """One config's shards under root, observed into `stats`; (its result, the stats, the CPU
     seconds its process spent on it)."""
     start = time.process_time()
-    paths = sources(spec, artifacts)
-    frames = StepFrames(artifacts.episodes / "steps") if spec.references else None
+    paths = sources(spec, run)
+    frames = StepFrames(run.steps) if spec.references else None
     result = write_config(spec, paths, root, params.publish, stats.observe, frames)
     if not result.splits:
         names = ", ".join(str(p) for p in paths) or "no files"
@@ -205,7 +205,7 @@ def _config_quietly(*args: Any) -> tuple[ConfigResult, RunStats, float]:
 LONGEST_FIRST = ("steps", "sft_full", "sft", "episodes", "houses")
 
 
-def _write_configs(params: Params, artifacts: Artifacts, root: Path,
+def _write_configs(params: Params, run: PublishSources, root: Path,
                    stats: RunStats) -> list[ConfigResult]:
     """Every config's shards, each config in its own process when there are several workers
     (each writes its own files, so the bytes do not depend on the workers); the stats each
@@ -216,11 +216,11 @@ def _write_configs(params: Params, artifacts: Artifacts, root: Path,
     cpu: dict[str, float] = {}
     if workers == 1:
         for c in specs:
-            done[c.name], _, cpu[c.name] = _config(c, params, artifacts, root, stats)
+            done[c.name], _, cpu[c.name] = _config(c, params, run, root, stats)
     else:
         context = multiprocessing.get_context("forkserver")
         with ProcessPoolExecutor(max_workers=workers, mp_context=context) as pool:
-            futures = {c.name: pool.submit(_config_quietly, c, params, artifacts, root, stats)
+            futures = {c.name: pool.submit(_config_quietly, c, params, run, root, stats)
                        for c in specs}
             for name in track([c.name for c in specs], "publish: configs"):
                 done[name], seen, cpu[name] = futures[name].result()
@@ -258,51 +258,51 @@ def _write_timings(cpu: dict[str, float]) -> None:
         Path(path).write_text(json.dumps({"order": list(cpu), "config_cpu_s": cpu}))
 
 
-def _build(params: Params, artifacts: Artifacts, root: Path, plots_dir: Path,
+def _build(params: Params, run: PublishSources, root: Path, plots_dir: Path,
            version: str) -> dict[str, Any]:
     stats = RunStats(path_bin_m=params.sim.step_m)
-    pictured = _first_png(artifacts.episodes / "pictures")
+    pictured = _first_png(run.episode_pictures)
     if pictured is not None:  # show the frames of the episode that has a picture
         stats.steps.example_episode = pictured.stem
-    results = _write_configs(params, artifacts, root, stats)
+    results = _write_configs(params, run, root, stats)
     data = card_data()
     images = root / "images"
-    pictures = _pictures(stats, artifacts, images)
+    pictures = _pictures(stats, run, images)
     plots = write_plots(stats, images, plots_dir, data["paper"]["actions"])
     file_sizes = {r.spec.name: sum((root / s.path).stat().st_size
                                    for shards in r.shards.values() for s in shards)
                   for r in results}
     digest = params_hash(params)
-    licence_list, licence_text = _licences(params, artifacts)
+    licence_list, licence_text = _licences(params, run)
     card = render_card(
         results=results, stats=stats, file_sizes=file_sizes, hashed=hashed_params(params),
         params_digest=digest, version=version, license_id=licence_list,
         image_rows=params.publish.image_rows_per_group, rows=params.publish.rows_per_group,
-        plots=plots, pictures=pictures, artifacts_root=artifacts.root,
+        plots=plots, pictures=pictures, artifacts_root=run.stages_root,
         licence_text=licence_text, project=_project(params),
     )
     (root / "README.md").write_text(card)
     (root / ".gitattributes").write_text(GITATTRIBUTES)
     manifest = build_manifest(root, digest, version, _parquet_info(results),
-                              source_checksums(artifacts.root / "assets"),
+                              source_checksums(run.assets),
                               {s.path: s.sha256 for r in results
                                for shards in r.shards.values() for s in shards})
     write_json(root / MANIFEST_NAME, manifest.model_dump(mode="json", exclude_none=True))
     return _metrics(results, manifest, stats)
 
 
-def publish_dataset(params: Params, artifacts: Artifacts, version: str | None = None
-                    ) -> dict[str, Any]:
-    """Publish the run's records under artifacts/publish; returns the stage metrics.
+def publish_dataset(params: Params, run: PublishSources, root: Path, plots_dir: Path,
+                    version: str | None = None) -> dict[str, Any]:
+    """Publish the run's records under `root` (artifacts/publish) and the plots' data under
+    `plots_dir` (artifacts/publish_plots); returns the stage metrics.
 
     `version` is the code version recorded in the manifest and card (default: `code_version()`,
     a digest of the code the stage declares).
     """
     version = version if version is not None else code_version()
-    root, plots_dir = artifacts.publish, artifacts.root / PLOTS_DIR
     staging, plots_staging = fresh_temp_dir(root), fresh_temp_dir(plots_dir)
     try:
-        metrics = _build(params, artifacts, staging, plots_staging, version)
+        metrics = _build(params, run, staging, plots_staging, version)
     except BaseException:
         shutil.rmtree(staging, ignore_errors=True)
         shutil.rmtree(plots_staging, ignore_errors=True)
