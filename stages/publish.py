@@ -7,7 +7,7 @@ from pipeline.frames import FrameError
 from pipeline.parquet import RecordFileError
 from pipeline.paths import Artifacts
 from pipeline.progress import write_metrics
-from pipeline.publish import METRICS_NAME, PLOTS_DIR, PublishError, publish_dataset
+from pipeline.publish.build import METRICS_NAME, PLOTS_DIR, PublishError, publish_dataset
 from pipeline.publish.shards import ShardError
 from stages.common import StageError, run_stage
 

@@ -20,8 +20,7 @@ from pipeline.io import write_json
 from pipeline.parquet import ShardedRecordWriter, read_records, write_records
 from pipeline.paths import Artifacts
 from pipeline.postprocess import Postprocessor
-from pipeline.publish import PLOTS_DIR, publish_dataset
-from pipeline.publish.build import LONGEST_FIRST, TIMINGS_ENV
+from pipeline.publish.build import LONGEST_FIRST, PLOTS_DIR, TIMINGS_ENV, publish_dataset
 from pipeline.publish.manifest import params_hash, sha256_file
 from pipeline.publish.shards import ShardError
 from schemas.base import Image
