@@ -28,7 +28,13 @@ from pydantic import (
 )
 from pydantic_core import PydanticUndefined
 
-from pipeline.registry import AGENT_NAMES, LLM_BACKEND_NAMES, RENDERER_NAMES, renderer
+from pipeline.registry import (
+    AGENT_NAMES,
+    EXECUTION_BACKEND_NAMES,
+    LLM_BACKEND_NAMES,
+    RENDERER_NAMES,
+    renderer,
+)
 
 REPO_ROOT = Path(__file__).resolve().parent.parent
 ARTIFACTS_PREFIX = "artifacts/"  # a params path starting so lies under the run's artifacts root
@@ -98,7 +104,7 @@ class Section(BaseModel):
 
 class ExecutionParams(Section):
     workers: int = Field(_d("execution.workers"), ge=0, le=256)  # 0: all cores
-    backend: Literal["local", "ray"] = _d("execution.backend")
+    backend: Literal[EXECUTION_BACKEND_NAMES] = _d("execution.backend")
     ray_address: str | None = _d("execution.ray_address")
 
 

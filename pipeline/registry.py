@@ -1,11 +1,11 @@
-"""The names of the pluggable parts (eval agents, language-model backends, renderers) and the
-registries their implementations join.
+"""The names of the pluggable parts (eval agents, language-model backends, renderers,
+execution backends) and the registries their implementations join.
 
 The names live here, below everything, so that pipeline/config.py derives its `Literal`s from
 them without importing an implementation; the implementations register under those names in
-their own modules (pipeline/evaluate/agents.py, pipeline/llm/factory.py), and a registration
-under a name not listed here is refused at import. tests/test_registry.py holds every name
-registered.
+their own modules (pipeline/evaluate/agents.py, pipeline/llm/factory.py; pipeline/execution.py
+keys its BACKENDS by them), and a registration under a name not listed here is refused at
+import. tests/test_registry.py holds every name registered.
 """
 
 from __future__ import annotations
@@ -18,6 +18,7 @@ T = TypeVar("T")
 
 AGENT_NAMES = ("oracle", "random", "forward", "openai")  # `eval.agents`, `divscene eval`
 LLM_BACKEND_NAMES = ("offline", "openai")  # `describe.llm.backend`, `layout.llm`, `eval.llm`
+EXECUTION_BACKEND_NAMES = ("local", "ray")  # `execution.backend` (pipeline/execution.py)
 
 
 @dataclass(frozen=True)

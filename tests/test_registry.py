@@ -9,11 +9,20 @@ from typing import get_args
 
 import pytest
 
-from pipeline.config import REPO_ROOT, EvalParams, LLMParams, ParamsError, SimParams
+from pipeline.config import (
+    REPO_ROOT,
+    EvalParams,
+    ExecutionParams,
+    LLMParams,
+    ParamsError,
+    SimParams,
+)
 from pipeline.evaluate.agents import AGENTS, EvalError, make_agent
+from pipeline.execution import BACKENDS as EXECUTION_BACKENDS
 from pipeline.llm.factory import BACKENDS, make_backend
 from pipeline.registry import (
     AGENT_NAMES,
+    EXECUTION_BACKEND_NAMES,
     LLM_BACKEND_NAMES,
     RENDERER_NAMES,
     RENDERERS,
@@ -34,6 +43,8 @@ def test_params_take_their_choices_from_the_registry():
     assert _literal_names(EvalParams.model_fields["agents"].annotation) == AGENT_NAMES
     assert _literal_names(LLMParams.model_fields["backend"].annotation) == LLM_BACKEND_NAMES
     assert _literal_names(SimParams.model_fields["renderer"].annotation) == RENDERER_NAMES
+    backend = ExecutionParams.model_fields["backend"].annotation
+    assert _literal_names(backend) == EXECUTION_BACKEND_NAMES == tuple(EXECUTION_BACKENDS)
     with pytest.raises(ParamsError, match="sim.renderer"):
         make_params({"sim": {"renderer": "vulkan"}})
 
