@@ -14,6 +14,7 @@ stages:
       - schemas/base.py
       - stages/__init__.py
       - pipeline/config.py
+      - pipeline/registry.py
       - pipeline/paths.py
       - pipeline/io.py
       - prompts/describe/scene_types.yaml
@@ -30,6 +31,7 @@ stages:
       - pipeline/interrupt.py
       - stages/__init__.py
       - pipeline/config.py
+      - pipeline/registry.py
       - pipeline/seeding.py
       - pipeline/parquet.py
       - pipeline/io.py
@@ -59,6 +61,7 @@ stages:
       - pipeline/llm/redact.py
       - stages/__init__.py
       - pipeline/config.py
+      - pipeline/registry.py
       - pipeline/parquet.py
       - pipeline/io.py
       - pipeline/execution.py
@@ -96,6 +99,8 @@ stages:
       - pipeline/llm/redact.py
       - stages/__init__.py
       - pipeline/config.py
+      - pipeline/layout_run.py
+      - pipeline/registry.py
       - pipeline/memo.py
       - pipeline/headline.py
       - pipeline/seeding.py
@@ -157,6 +162,9 @@ stages:
       - pipeline/llm/redact.py
       - stages/__init__.py
       - pipeline/config.py
+      - pipeline/grid_run.py
+      - pipeline/registry.py
+      - pipeline/memo.py
       - pipeline/seeding.py
       - pipeline/parquet.py
       - pipeline/io.py
@@ -194,6 +202,8 @@ stages:
       - pipeline/llm/redact.py
       - stages/__init__.py
       - pipeline/config.py
+      - pipeline/episodes_run.py
+      - pipeline/registry.py
       - pipeline/memo.py
       - pipeline/headline.py
       - pipeline/seeding.py
@@ -253,6 +263,7 @@ stages:
       - pipeline/llm/redact.py
       - stages/__init__.py
       - pipeline/config.py
+      - pipeline/registry.py
       - pipeline/seeding.py
       - pipeline/parquet.py
       - pipeline/io.py
@@ -290,6 +301,7 @@ stages:
       - pipeline/llm/redact.py
       - stages/__init__.py
       - pipeline/config.py
+      - pipeline/registry.py
       - pipeline/seeding.py
       - pipeline/parquet.py
       - pipeline/io.py
@@ -324,6 +336,7 @@ stages:
       - pipeline/llm/redact.py
       - stages/__init__.py
       - pipeline/config.py
+      - pipeline/registry.py
       - pipeline/memo.py
       - pipeline/headline.py
       - pipeline/seeding.py
@@ -398,6 +411,8 @@ stages:
       - pipeline/llm/redact.py
       - stages/__init__.py
       - pipeline/config.py
+      - pipeline/registry.py
+      - pipeline/memo.py
       - pipeline/seeding.py
       - pipeline/parquet.py
       - pipeline/io.py
@@ -410,7 +425,6 @@ stages:
       - pipeline/scene/catalogue.py
       - pipeline/scene/library.py
       - pipeline/scene/meshes.py
-      - pipeline/memo.py
       - pipeline/manifest.py
       - schemas/asset.py
       - pipeline/geometry.py

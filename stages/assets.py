@@ -38,8 +38,9 @@ from pipeline.config import Params
 from pipeline.execution import map_ordered
 from pipeline.io import atomic_dir, write_json
 from pipeline.parquet import write_records
-from pipeline.paths import Artifacts
+from pipeline.paths import METRICS_FILE, REJECTED_FILE, Artifacts
 from pipeline.progress import write_metrics
+from pipeline.scene.assets import INDEX, SOURCES
 from schemas.asset import AssetRecord, TextureRecord
 from schemas.rejection import Rejection
 from stages.common import StageError, run_stage
@@ -82,13 +83,13 @@ def run(params: Params, artifacts: Artifacts) -> dict:
         textures = _write_textures(plan, tex_tmp, settings.catalogue_texture_px, rejected)
         if textures:  # none (procedural): no catalogue, so the renderer draws flat colours
             write_records(tex_tmp / "textures.parquet", TextureRecord, textures)
-    write_records(out / "index.parquet", AssetRecord, records)
-    write_records(out / "rejected.parquet", Rejection, rejected)
-    write_json(out / "sources.json", _sources(files) + infinigen.sources)
+    write_records(out / INDEX, AssetRecord, records)
+    write_records(out / REJECTED_FILE, Rejection, rejected)
+    write_json(out / SOURCES, _sources(files) + infinigen.sources)
     infinigen_sheet(records, out)
     metrics = {"procedural": settings.library == "procedural",
                **summary(records, rejected, textures), "infinigen": infinigen.metrics}
-    return write_metrics(out / "metrics.json", metrics)
+    return write_metrics(out / METRICS_FILE, metrics)
 
 
 def _write_textures(plan: Plan, out_dir: Path, texture_px: int,

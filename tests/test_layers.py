@@ -22,7 +22,7 @@ LAYERS: list[tuple[str, tuple[str, ...]]] = [
         "pipeline.execution", "pipeline.local_backend", "pipeline.ray_backend",
         "pipeline.ray_files", "pipeline.checkpoint", "pipeline.png", "pipeline.manifest",
         "pipeline.profile", "pipeline.headline", "pipeline.paper", "pipeline.frames",
-        "pipeline.llm.redact",
+        "pipeline.llm.redact", "pipeline.registry",
     )),
     # shared domain, in three steps: what a house is built from, language models and text;
     # the simulator over it; the reachable grid and the planner over the simulator's moves
@@ -31,7 +31,8 @@ LAYERS: list[tuple[str, tuple[str, ...]]] = [
     ("navigation", ("pipeline.grid", "pipeline.planning")),
     ("stage domain", (  # one stage's work each (pictures: what the stages and `show` draw)
         "pipeline.describe", "pipeline.assets", "pipeline.layout", "pipeline.layout_task",
-        "pipeline.grid_task", "pipeline.episodes", "pipeline.instruct", "pipeline.postprocess",
+        "pipeline.grid_task", "pipeline.grid_run", "pipeline.layout_run", "pipeline.episodes_run",
+        "pipeline.episodes", "pipeline.instruct", "pipeline.postprocess",
         "pipeline.publish", "pipeline.evaluate", "pipeline.export", "pipeline.pictures",
     )),
     # the DVC stages, the `divscene` commands and NavEnv, the step API over a built dataset
@@ -43,6 +44,9 @@ STAGE_DOMAIN = "stage domain"
 STAGE_DOMAIN_EDGES = {
     ("pipeline.evaluate", "pipeline.instruct"): "the agents are prompted as the samples are",
     ("pipeline.layout_task", "pipeline.layout"): "the layout stage's per-house task",
+    ("pipeline.layout_run", "pipeline.layout"): "the layout stage's aggregation",
+    ("pipeline.grid_run", "pipeline.grid_task"): "the grid stage's aggregation",
+    ("pipeline.episodes_run", "pipeline.episodes"): "the episodes stage's aggregation",
     ("pipeline.pictures", "pipeline.episodes"): "an episode picture's errors are the stage's",
     ("pipeline.publish", "pipeline.pictures"): "a top-down plan when layout wrote no picture",
 }

@@ -130,7 +130,7 @@ def steps_by_house(artifacts: Artifacts) -> Iterator[tuple[str, dict[str, list[S
 
 def samples_by_episode(artifacts: Artifacts) -> dict[str, list[Sample]]:
     """The instruction samples (without their frame references' bytes), per episode."""
-    path = artifacts.instruct / "samples.parquet"
+    path = artifacts.instruct_samples_file
     out: dict[str, list[Sample]] = defaultdict(list)
     if path.exists():
         for sample in iter_records(path, Sample):
@@ -140,7 +140,7 @@ def samples_by_episode(artifacts: Artifacts) -> dict[str, list[Sample]]:
 
 def kept_samples(artifacts: Artifacts) -> set[str] | None:
     """The sample ids post-processing kept (None when it has not run)."""
-    path = artifacts.postprocess / "samples.parquet"
+    path = artifacts.postprocess_samples_file
     if not path.exists():
         return None
     return set(pq.read_table(path, columns=["sample_id"]).column("sample_id").to_pylist())
@@ -266,7 +266,7 @@ def index_page(index: dict) -> str:
 
 
 def _houses(artifacts: Artifacts) -> dict[str, House]:
-    return {row.house_id: row.house() for row in iter_records(artifacts.houses / "houses.parquet",
+    return {row.house_id: row.house() for row in iter_records(artifacts.houses_file,
                                                                HouseRow)}
 
 
@@ -309,7 +309,7 @@ def _write_episode(out: Path, world: World, camera: Camera, house: House, grid: 
 def write_site(artifacts: Artifacts, dest: Path, sim: SimParams) -> SiteReport:
     """The whole site in DEST, written into a temporary folder and renamed (a failed run leaves
     the last good site)."""
-    episodes_path = artifacts.episodes / "episodes.parquet"
+    episodes_path = artifacts.episodes_file
     if not episodes_path.exists():
         raise RecordFileError(f"{episodes_path}: missing (run the episodes stage first)")
     episodes = list(iter_records(episodes_path, Episode))

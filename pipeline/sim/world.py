@@ -32,6 +32,7 @@ import trimesh
 from pipeline.config import SimParams
 from pipeline.memo import BoundedMemo
 from pipeline.paths import Artifacts, RunAssets
+from pipeline.registry import renderer
 from pipeline.scene.house import house_meshes
 from pipeline.scene.meshes import LOOK_KEY
 from pipeline.scene.textures import catalogue_or_none
@@ -253,7 +254,7 @@ def shape_parts(mesh: trimesh.Trimesh) -> list[ShapePart]:
 
 def pick_renderer(requested: str, client: int) -> int:
     """ER_BULLET_HARDWARE_OPENGL when the EGL plugin loads, else TinyRenderer (logged once)."""
-    if requested != "egl":
+    if not renderer(requested).hardware:
         return p.ER_TINY_RENDERER
     loader = pkgutil.get_loader("eglRenderer")
     if loader is not None:
@@ -274,8 +275,7 @@ def default_meshes(house: House, sim: SimParams, assets: RunAssets) -> list:
     """house_meshes of the house, with floor and wall textures when the raster renderer
     draws them (sim.shading: textured and a catalogue in the run's sim.textures_dir); library
     models come from the run's asset library."""
-    textured = sim.renderer == "raster" and sim.shading == "textured"
-    textures = catalogue_or_none(assets.textures) if textured else None
+    textures = catalogue_or_none(assets.textures) if sim.draws_textures else None
     return house_meshes(house, assets.library, textures=textures)
 
 
@@ -306,13 +306,13 @@ class World:
         self.body_to_object: dict[int, str] = {}
         self.object_to_body: dict[str, int] = {}
         self.structure_bodies: dict[int, str] = {}  # floors and walls: body id -> room/wall id
-        self.physics = sim.renderer != "raster" if physics is None else physics
+        self.physics = renderer(sim.renderer).pybullet if physics is None else physics
         self.client = p.connect(p.DIRECT) if self.physics else -1
         self._closed = False
         self._n_bodies = 0
         self._n_files = 0
         # pybullet only needs visual shapes when it renders the frames itself
-        self._visuals = sim.renderer != "raster"
+        self._visuals = renderer(sim.renderer).pybullet
         try:
             self.renderer = -1
             if self.physics:
