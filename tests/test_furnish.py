@@ -21,7 +21,7 @@ from pipeline.layout.effects import Effects
 from pipeline.layout.furnish import furnish, furnish_room, make_items
 from pipeline.layout.meshes import object_mesh, support_surfaces
 from pipeline.layout.naming import Namer
-from pipeline.layout.place import relation_holds
+from pipeline.layout.place.relations import relation_holds
 from pipeline.layout.select import select_objects
 from schemas.catalogue import SceneCatalogue
 from schemas.description import Attribute
@@ -535,7 +535,7 @@ def test_relations_are_honoured():
 
 
 def _holds(kind: str, o: HouseObject, t: HouseObject) -> bool:
-    from pipeline.layout.place import Placed
+    from pipeline.layout.place.state import Placed
 
     fp = np.array([footprint(o).bounds])
     placed = Placed(obj=t, entry=BY_TYPE[t.object_type], box=np.array(footprint(t).bounds),

@@ -25,17 +25,12 @@ from pipeline.layout.library_models import UnitSurface
 from pipeline.layout.matching import Match, Matcher, fit_size
 from pipeline.layout.meshes import asset_key
 from pipeline.layout.naming import Namer
-from pipeline.layout.place import (
-    Failure,
-    Item,
-    RoomState,
-    is_flat,
-    new_state,
-    place_floor,
-    place_small,
-    place_wall,
-    room_space,
-)
+from pipeline.layout.place.base import Failure, Item
+from pipeline.layout.place.floor import place_floor
+from pipeline.layout.place.small import place_small
+from pipeline.layout.place.space import is_flat, room_space
+from pipeline.layout.place.state import RoomState, new_state
+from pipeline.layout.place.wall import place_wall
 from pipeline.layout.select import (
     LibraryPreference,
     Pick,

@@ -21,7 +21,7 @@ import numpy as np
 from pipeline.config import LayoutParams
 from pipeline.geometry import room_polygon
 from pipeline.layout.meshes import local_surfaces
-from pipeline.layout.place import is_flat
+from pipeline.layout.place.space import is_flat
 from schemas.catalogue import CatalogueObject, SceneCatalogue
 from schemas.house import House, Room
 
