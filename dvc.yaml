@@ -123,7 +123,7 @@ stages:
       - pipeline/sim/camera.py
       - pipeline/sim/coords.py
       - pipeline/sim/kernels.py
-      - pipeline/sim/raster.py
+      - pipeline/sim/raster
       - pipeline/sim/shading.py
       - prompts/render/textures.yaml
       - pipeline/sim/textures.py
@@ -193,7 +193,7 @@ stages:
       - pipeline/sim/camera.py
       - pipeline/sim/coords.py
       - pipeline/sim/kernels.py
-      - pipeline/sim/raster.py
+      - pipeline/sim/raster
       - pipeline/sim/shading.py
       - prompts/render/textures.yaml
       - pipeline/sim/textures.py
@@ -478,7 +478,7 @@ stages:
       - pipeline/sim/camera.py
       - pipeline/sim/coords.py
       - pipeline/sim/kernels.py
-      - pipeline/sim/raster.py
+      - pipeline/sim/raster
       - pipeline/sim/shading.py
       - prompts/render/textures.yaml
       - pipeline/sim/textures.py

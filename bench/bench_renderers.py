@@ -49,7 +49,7 @@ from pipeline.parquet import read_records
 from pipeline.paths import Artifacts
 from pipeline.sim import Camera, World
 from pipeline.sim.coords import to_pybullet, to_pybullet_faces
-from pipeline.sim.raster import never_facing
+from pipeline.sim.raster.scene import never_facing
 from pipeline.sim.shading import colour_stats
 from pipeline.sim.textures import catalogue_or_none
 from schemas.episode import Pose

@@ -48,7 +48,7 @@ from pipeline.planning import (
 from pipeline.png import encode_png
 from pipeline.seeding import item_rng
 from pipeline.sim import Agent, Camera, Frame, World, WorldError
-from pipeline.sim.raster import Rect
+from pipeline.sim.raster.render import Rect
 from pipeline.sim.shading import colour_stats
 from schemas.base import Image
 from schemas.episode import Cell, Episode, Pose, Step

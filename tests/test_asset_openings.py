@@ -173,7 +173,7 @@ def test_a_converted_model_is_drawn_at_its_texture_colours(tmp_path: Path) -> No
     multiplies every texel by, is white (trimesh's default grey drew models at 40%)."""
     from pipeline.assets.library import load_model
     from pipeline.layout.library_models import tinted
-    from pipeline.sim.raster import mesh_texture
+    from pipeline.sim.raster.scene import mesh_texture
 
     archive = _zip(tmp_path, {"d/frame.obj": "mtllib frame.mtl\n" + FRAME_OBJ,
                               "d/frame.mtl": FRAME_MTL})

@@ -13,9 +13,15 @@ import pytest
 from pipeline.config import GridParams, SimParams, parse_params
 from pipeline.grid import compute_grid
 from pipeline.layout.scene import house_meshes
+from pipeline.reference.raster import (
+    silhouette_extent_reference,
+    visible_triangles_reference,
+)
 from pipeline.sim import Camera, World, WorldError
 from pipeline.sim.camera import LIGHT, LIGHT_DIRECTION, Frame
-from pipeline.sim.raster import FrameCamera, Lighting, Rasterizer, never_facing
+from pipeline.sim.raster.frame import FrameCamera
+from pipeline.sim.raster.render import Rasterizer
+from pipeline.sim.raster.scene import Lighting, never_facing
 from schemas.episode import Pose
 from schemas.house import House
 from tests.houses import real_houses as build_real_houses
@@ -269,7 +275,7 @@ def test_depth_plane_kernel_equals_its_numpy_reference():
     import pybullet as p
 
     from pipeline.sim.kernels import depth_planes
-    from pipeline.sim.raster import DEPTH_SCALE, INDEX_BITS, MAX_FIXED, FrameCamera, _fixed
+    from pipeline.sim.raster.render import DEPTH_SCALE, INDEX_BITS, MAX_FIXED, _fixed
 
     rng = np.random.default_rng(5)
     normals = rng.normal(size=(500, 3))
@@ -309,15 +315,15 @@ def test_compiled_culling_extents_and_key_split_equal_their_numpy_references(hou
                 y, x = int(rng.integers(1, h)), int(rng.integers(1, w))
                 for rect in (None, (0, y, 0, x), (y - 1, y, x, x + 1)):
                     assert np.array_equal(raster._visible_triangles(fc, rect=rect),
-                                          raster._visible_triangles_reference(fc, rect=rect))
+                                          visible_triangles_reference(raster, fc, rect=rect))
                 for body in list(world.object_to_body.values())[:12]:
                     chunks = raster._body_chunks[body]
                     assert np.array_equal(raster._visible_triangles(fc, chunks),
-                                          raster._visible_triangles_reference(fc, chunks))
+                                          visible_triangles_reference(raster, fc, chunks))
                     view = camera.view_matrix(pose)
                     assert (raster.silhouette_extent(view, camera.projection, body)
-                            == raster.silhouette_extent_reference(view, camera.projection,
-                                                                  body))
+                            == silhouette_extent_reference(raster, view, camera.projection,
+                                                           body))
                     checked += 1
                 shade, mask = raster.render_lazy(camera.view_matrix(pose), camera.projection,
                                                  with_segmentation=True)

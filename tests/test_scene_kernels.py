@@ -13,10 +13,16 @@ from pipeline.config import SimParams
 from pipeline.layout.meshes import LOOK_KEY
 from pipeline.layout.scene import SceneMesh, house_meshes, object_pose
 from pipeline.memo import BoundedMemo
+from pipeline.reference.raster import (
+    collect_reference,
+    snap_planes_reference,
+    surface_faces_reference,
+)
+from pipeline.reference.shading import uv_maps_reference
 from pipeline.sim import Camera, World
-from pipeline.sim import raster as raster_module
-from pipeline.sim.raster import _collect, _collect_reference, snap_planes, snap_planes_reference
-from pipeline.sim.shading import uv_maps, uv_maps_reference
+from pipeline.sim.raster import scene as raster_module
+from pipeline.sim.raster.scene import _collect, snap_planes
+from pipeline.sim.shading import uv_maps
 from pipeline.sim.textures import load_catalogue
 from tests.test_grid import furnished_objects, two_room_house
 from tests.test_textured import catalogue_dir  # noqa: F401 (a fixture)
@@ -94,8 +100,8 @@ def test_a_textured_scene_is_the_same_with_the_numpy_references(house, catalogue
                                                                  monkeypatch):
     """The whole scene (library-like models with look keys, textured walls and floors)
     built with every compiled setup step and with every numpy reference, caches emptied."""
+    from pipeline.reference.raster import shade_reference
     from pipeline.sim import world as world_module
-    from pipeline.sim.raster import shade_reference
     from pipeline.sim.world import colour_groups_reference, face_colours_reference
 
     sim = SimParams(shading="textured", textures_dir=catalogue_dir)
@@ -104,8 +110,8 @@ def test_a_textured_scene_is_the_same_with_the_numpy_references(house, catalogue
         compiled = Camera(world)._raster.scene
         for name, reference in (("snap_planes", snap_planes_reference),
                                 ("uv_maps", uv_maps_reference), ("shade", shade_reference),
-                                ("_collect", _collect_reference),
-                                ("_surface_faces", raster_module._surface_faces_reference)):
+                                ("_collect", collect_reference),
+                                ("_surface_faces", surface_faces_reference)):
             monkeypatch.setattr(raster_module, name, reference)
         monkeypatch.setattr(world_module, "face_colours", face_colours_reference)
         monkeypatch.setattr(world_module, "colour_groups",
@@ -159,7 +165,7 @@ def test_collected_faces_are_the_numpy_references(house, catalogue_dir,  # noqa:
     with World(house, sim, meshes=meshes) as world:
         for _ in range(2):
             got = _collect(world, meshes, textured)
-            expected = _collect_reference(world, meshes, textured)
+            expected = collect_reference(world, meshes, textured)
             for name in ("corners", "normals", "offsets", "nonzero", "rgba", "bodies", "uv",
                          "texture", "multiplier"):
                 a, b = getattr(got, name), getattr(expected, name)
@@ -235,7 +241,8 @@ def test_flat_shading_kernel_equals_its_numpy_reference():
     """raster.shade (scene_kernels.flat_colours) against shade_reference: random and
     axis-aligned normals (signed zeros, faces away from the light, zero normals), colours at
     0 and 1, lightings that saturate."""
-    from pipeline.sim.raster import Lighting, shade, shade_reference
+    from pipeline.reference.raster import shade_reference
+    from pipeline.sim.raster.scene import Lighting, shade
 
     rng = np.random.default_rng(17)
     n = 20000
@@ -267,8 +274,8 @@ def test_surface_faces_kernel_equals_its_numpy_reference(house, catalogue_dir): 
                 SunLight((0.0, -1.0, 0.2), (1.0, 1.0, 1.0), (0.0, 2.0, 0.0))):
         compiled = raster_module._surface_faces(got, keep, got.corners[keep],
                                                 got.normals[keep], sizes, sun)
-        expected = raster_module._surface_faces_reference(got, keep, got.corners[keep],
-                                                          got.normals[keep], sizes, sun)
+        expected = surface_faces_reference(got, keep, got.corners[keep], got.normals[keep],
+                                           sizes, sun)
         for a, b in zip(compiled, expected, strict=True):
             assert _same(a, b)
     texture = compiled[1]

@@ -17,7 +17,7 @@ from pipeline.config import SimParams
 from pipeline.layout.walls import load_finishes as load_layout_finishes
 from pipeline.sim import Camera, World
 from pipeline.sim.kernels import sample_texel
-from pipeline.sim.raster import FrameCamera
+from pipeline.sim.raster.frame import FrameCamera
 from pipeline.sim.shading import Atlas, colour_stats, outside_colours, pyramid_of
 from pipeline.sim.textures import INDEX_FILE, load_finishes, mip_levels
 from schemas.episode import Pose
@@ -223,7 +223,7 @@ def test_the_compiled_outside_is_the_numpy_outside(house, catalogue_dir):
 
 
 def test_face_coefficients_kernel_equals_its_numpy_reference(house, catalogue_dir):
-    from pipeline.sim.raster import FrameCamera
+    from pipeline.reference.raster import face_coefficients_reference
 
     textured, _ = sims(catalogue_dir)
     with World(house, textured) as world:
@@ -234,14 +234,15 @@ def test_face_coefficients_kernel_equals_its_numpy_reference(house, catalogue_di
             frame_camera = FrameCamera.from_pybullet(camera.view_matrix(pose), camera.projection)
             raster._coef[:] = np.nan
             raster._face_coefficients(frame_camera, faces)
-            expected = raster._face_coefficients_reference(frame_camera, faces)
+            expected = face_coefficients_reference(raster, frame_camera, faces)
             assert np.array_equal(raster._coef[:-1], expected), pose
 
 
 def test_colour_counts_equal_numpy_unique():
     """The compiled count (a bitset, runs of one colour looked up once, only the set words
     cleared) gives np.unique's count and the white pixels, and leaves its table all zero."""
-    from pipeline.sim.kernels import count_colours, count_colours_reference
+    from pipeline.reference.kernels import count_colours_reference
+    from pipeline.sim.kernels import count_colours
     from pipeline.sim.shading import _seen_colours
 
     rng = np.random.default_rng(4)

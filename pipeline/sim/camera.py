@@ -25,7 +25,8 @@ from pipeline.config import SimParams
 from pipeline.geometry import object_footprint
 from pipeline.sim.bullet import p
 from pipeline.sim.coords import heading_xz, to_pybullet
-from pipeline.sim.raster import Rect, TexturedLook
+from pipeline.sim.raster.render import Rect
+from pipeline.sim.raster.scene import TexturedLook
 from pipeline.sim.shading import SunLight
 from pipeline.sim.textures import catalogue_or_none, load_finishes
 from pipeline.sim.world import World
@@ -111,8 +112,9 @@ class Camera:
         if sim.renderer != "raster" and not world.physics:
             raise ValueError(f"Camera: sim.renderer {sim.renderer} draws with pybullet, but the "
                              "world was built without its pybullet scene (physics=False)")
-        if sim.renderer == "raster":  # pipeline/sim/raster.py: TinyRenderer's frames, faster
-            from pipeline.sim.raster import Lighting, Rasterizer
+        if sim.renderer == "raster":  # pipeline/sim/raster/: TinyRenderer's frames, faster
+            from pipeline.sim.raster.render import Rasterizer
+            from pipeline.sim.raster.scene import Lighting
 
             self._raster = Rasterizer(world, Lighting(
                 LIGHT_DIRECTION, LIGHT["lightAmbientCoeff"], LIGHT["lightDiffuseCoeff"],

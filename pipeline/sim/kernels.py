@@ -516,15 +516,6 @@ def count_colours(rgb: np.ndarray, seen: np.ndarray) -> tuple[int, int]:
     return distinct, white
 
 
-def count_colours_reference(rgb: np.ndarray) -> tuple[int, int]:
-    """`count_colours` with numpy (np.unique over the pixels), the reference its tests use."""
-    if not len(rgb):
-        return 0, 0
-    keys = ((rgb[:, 0].astype(np.int64) << 16) | (rgb[:, 1].astype(np.int64) << 8)
-            | rgb[:, 2].astype(np.int64))
-    return len(np.unique(keys)), int(np.count_nonzero(keys == 0xFFFFFF))
-
-
 @njit(cache=True, nogil=True, error_model="numpy", inline="always")
 def _sample_texel64(texels: np.ndarray, depth: int, offsets: np.ndarray, widths: np.ndarray,
                     heights: np.ndarray, widths_f: np.ndarray, heights_f: np.ndarray,

@@ -16,8 +16,8 @@ from numba import njit
 def first_of_plane(normals: np.ndarray, offsets: np.ndarray, scale: float) -> np.ndarray:
     """(n,) int64: for each face, the first face whose plane (normal and offset rounded as
     np.round(x, decimals) does: rint(x * scale) / scale) equals its own (==, so -0.0 is 0.0;
-    a plane with a nan is its own). `raster.snap_planes_reference` by a hash table instead of
-    a sort."""
+    a plane with a nan is its own). `reference.raster.snap_planes_reference` by a hash table
+    instead of a sort."""
     n = normals.shape[0]
     keys = np.empty((n, 4), dtype=np.float64)
     for i in range(n):
@@ -185,7 +185,7 @@ def _maximum(a: float, b: float) -> float:
 @njit(cache=True, nogil=True, error_model="numpy")
 def flat_colours(rgba: np.ndarray, normals: np.ndarray, light: np.ndarray, ambient: float,
                  diffuse: float, specular: float, out: np.ndarray) -> None:
-    """`raster.shade_reference` face by face into out (n, 3) uint8 (`light`: unit, towards
+    """`reference.raster.shade_reference` face by face into out (n, 3) uint8 (`light`: unit, towards
     the light; the specular exponent 2)."""
     l0, l1, l2 = light[0], light[1], light[2]
     for f in range(rgba.shape[0]):
@@ -209,7 +209,7 @@ def surface_faces(index: np.ndarray, texture: np.ndarray, valid: np.ndarray, map
                   normals: np.ndarray, sun_dir: np.ndarray, ambient: np.ndarray,
                   sun: np.ndarray, untextured_density: float, lit: np.ndarray,
                   texture_out: np.ndarray, uv: np.ndarray, density: np.ndarray) -> None:
-    """`raster._surface_faces_reference` face by face: for the n faces `index` (rows of
+    """`reference.raster.surface_faces_reference` face by face: for the n faces `index` (rows of
     `texture`, the image keys, -1 none, of `multiplier` and of `rgba`; their uv `maps` valid
     or not), into the (n + 1)-row outputs (the last row the
     background's): the light times the multiplier (or the mesh colour of a face drawn

@@ -26,7 +26,6 @@ import numpy as np
 from pipeline.sim.kernels import count_colours
 from pipeline.sim.scene_kernels import uv_maps_into
 from pipeline.sim.textures import Outside, mip_levels
-from pipeline.sim.world import cross
 
 # Slant beyond which the mip level stops growing: grazing floors blur a little, not to grey.
 MIN_COS = 0.35
@@ -181,27 +180,6 @@ def uv_maps(corners: np.ndarray, uv: np.ndarray) -> tuple[np.ndarray, np.ndarray
     valid = np.empty(n, dtype=np.bool_)
     uv_maps_into(np.ascontiguousarray(corners, dtype=np.float64),
                  np.ascontiguousarray(uv, dtype=np.float64), maps, valid)
-    return maps, valid
-
-
-def uv_maps_reference(corners: np.ndarray, uv: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """`uv_maps` in numpy."""
-    a = corners[:, 1] - corners[:, 0]
-    b = corners[:, 2] - corners[:, 0]
-    c = cross(a, b)
-    bc, ca = cross(b, c), cross(c, a)
-    det = a[:, 0] * bc[:, 0] + a[:, 1] * bc[:, 1] + a[:, 2] * bc[:, 2]
-    valid = np.abs(det) > 1e-18
-    det = np.where(valid, det, 1.0)
-    d1 = uv[:, 1] - uv[:, 0]
-    d2 = uv[:, 2] - uv[:, 0]
-    linear = d1[:, :, None] * bc[:, None, :] + d2[:, :, None] * ca[:, None, :]
-    linear = linear / det[:, None, None]
-    p0 = corners[:, 0]
-    shift = uv[:, 0] - (linear[:, :, 0] * p0[:, None, 0] + linear[:, :, 1] * p0[:, None, 1]
-                        + linear[:, :, 2] * p0[:, None, 2])
-    maps = np.concatenate([linear, shift[:, :, None]], axis=2)
-    maps[~valid] = 0.0
     return maps, valid
 
 

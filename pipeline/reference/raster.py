@@ -1,0 +1,165 @@
+"""The numpy references of the raster renderer's compiled steps (pipeline/sim/raster/,
+pipeline/sim/scene_kernels.py): used by the tests and benchmarks that check the compiled
+steps give the same bits, never by a stage."""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+import numpy as np
+
+from pipeline.sim.coords import to_pybullet_faces
+from pipeline.sim.kernels import facing_triangles
+from pipeline.sim.raster.frame import FrameCamera, dot
+from pipeline.sim.raster.render import COEFFICIENTS, Rasterizer, Rect
+from pipeline.sim.raster.scene import (
+    SPECULAR_EXPONENT,
+    UNTEXTURED_DENSITY,
+    Lighting,
+    _Collected,
+    _ordered_bodies,
+    _textures,
+)
+from pipeline.sim.shading import SunLight, uv_maps
+from pipeline.sim.world import SceneMeshLike, World, shape_faces
+
+
+def shade_reference(rgba: np.ndarray, normals: np.ndarray, lighting: Lighting) -> np.ndarray:
+    """`scene.shade` in numpy."""
+    light = np.asarray(lighting.direction, dtype=np.float64)
+    light = light / np.linalg.norm(light)
+    cos = dot(normals, light)
+    reflected = normals * (2.0 * cos)[:, None] - light
+    length = np.linalg.norm(reflected, axis=1)
+    up = np.divide(reflected[:, 2], length, out=np.zeros_like(length), where=length > 0)
+    specular = np.maximum(up, 0.0) ** SPECULAR_EXPONENT
+    diffuse = np.maximum(cos, 0.0)
+    base = np.floor(np.asarray(rgba, dtype=np.float64)[:, :3] * 255.0)  # uchar *= float
+    lit = lighting.diffuse * diffuse + lighting.specular * specular
+    colour = lighting.ambient * base + lit[:, None] * base
+    return np.minimum(np.floor(colour.astype(np.float32)), 255).astype(np.uint8)
+
+
+def snap_planes_reference(normals: np.ndarray, offsets: np.ndarray,
+                          decimals: int = 6) -> tuple[np.ndarray, np.ndarray]:
+    """`scene.snap_planes` in numpy."""
+    planes = np.round(np.c_[normals, offsets], decimals)
+    # each face takes the first face of its group of equal rows (np.unique(axis=0)'s
+    # return_index, by a stable lexsort: a third of its time)
+    order = np.lexsort(planes.T[::-1])
+    sorted_planes = planes[order]
+    new = np.r_[True, (sorted_planes[1:] != sorted_planes[:-1]).any(axis=1)]
+    chosen = np.empty(len(planes), dtype=np.int64)
+    chosen[order] = np.repeat(order[new], np.diff(np.r_[np.flatnonzero(new), len(planes)]))
+    return normals[chosen], offsets[chosen]
+
+
+def collect_reference(world: World, meshes: Sequence[SceneMeshLike],
+                       textured: bool) -> _Collected:
+    """`scene._collect` from `shape_faces`, mesh by mesh in numpy."""
+    corners, normals, rgba, bodies, uvs, texture, multiplier = [], [], [], [], [], [], []
+    body_meshes = _ordered_bodies(world, meshes)
+    images: dict = {}
+    textures = _textures(body_meshes, images) if textured else [None] * len(body_meshes)
+    for (body, mesh), tex in zip(body_meshes, textures, strict=True):
+        faces = shape_faces(mesh.mesh)
+        n = len(faces.source)
+        corners.append(faces.corners)
+        normals.append(faces.normals)
+        rgba.append(faces.rgba)
+        bodies.append(np.full(n, body, dtype=np.int32))
+        if tex is None:
+            uvs.append(np.zeros((n, 3, 2)))
+            texture.append(np.full(n, -1, dtype=np.int64))
+            multiplier.append(faces.rgba[:, :3])
+        else:
+            key, vertex_uv, rgb = tex
+            uvs.append(vertex_uv[to_pybullet_faces(mesh.mesh.faces)][faces.source])
+            texture.append(np.full(n, key, dtype=np.int64))
+            multiplier.append(np.tile(rgb, (n, 1)))
+    tri, normal = np.concatenate(corners), np.concatenate(normals)
+    first = tri[:, 0]
+    offset = normal[:, 0] * first[:, 0] + normal[:, 1] * first[:, 1] + normal[:, 2] * first[:, 2]
+    got = _Collected(corners=tri, normals=normal, offsets=offset,
+                     nonzero=np.linalg.norm(normal, axis=1) > 0, rgba=np.concatenate(rgba),
+                     bodies=np.concatenate(bodies), images=images)
+    if textured:
+        got.uv, got.texture = np.concatenate(uvs), np.concatenate(texture)
+        got.multiplier = np.concatenate(multiplier)
+    return got
+
+
+def surface_faces_reference(got: _Collected, keep: np.ndarray, tri: np.ndarray,
+                             normal: np.ndarray, sizes: np.ndarray, sun: SunLight
+                             ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    texture = got.texture[keep] + 1
+    maps, valid = uv_maps(tri, got.uv[keep])
+    rgb = got.multiplier[keep]
+    rgba = got.rgba[keep]
+    untextured = (texture == 0) | ~valid
+    # a face whose texture cannot be mapped keeps its mesh colour
+    rgb[untextured] = rgba[untextured, :3]
+    texture[untextured] = 0
+    maps[untextured] = 0.0
+    scale = sizes[texture]
+    du = np.sqrt((maps[:, 0, :3] ** 2).sum(axis=1)) * scale[:, 0]
+    dv = np.sqrt((maps[:, 1, :3] ** 2).sum(axis=1)) * scale[:, 1]
+    zero = np.zeros((1, 3))
+    return (np.vstack([rgb * sun.of_normals(normal), zero]).astype(np.float32),
+            np.r_[texture, 0].astype(np.int32), np.concatenate([maps, np.zeros((1, 2, 4))]),
+            # untextured: a footprint far above one texel, so the sampler takes its nearest
+            # path
+            np.r_[np.where(untextured, UNTEXTURED_DENSITY, np.maximum(du, dv)),
+                  UNTEXTURED_DENSITY])
+
+
+def face_coefficients_reference(raster: Rasterizer, camera: FrameCamera,
+                                idx: np.ndarray) -> np.ndarray:
+    """The rows of `_coef` for the faces `idx`: (A_u, A_v, the u and v rays' ndc
+    coefficients (3 each), the plane's distance from the eye, footprint scale)."""
+    s, surf = raster.scene, raster.scene.surfaces
+    m = surf.uv[idx]  # (k, 2, 4)
+    r = camera.view[:3, :3]
+    eye = camera.eye
+    fx, fy = camera.projection[0, 0], camera.projection[1, 1]
+    out = np.empty((len(idx), COEFFICIENTS))
+    for row in range(2):
+        mk = m[:, row]
+        out[:, row] = mk[:, 0] * eye[0] + mk[:, 1] * eye[1] + mk[:, 2] * eye[2] + mk[:, 3]
+        # M e' = (M R^T) e, e = (x / fx, y / fy, -1)
+        q = [mk[:, 0] * r[j, 0] + mk[:, 1] * r[j, 1] + mk[:, 2] * r[j, 2] for j in range(3)]
+        out[:, 2 + 3 * row] = q[0] / fx
+        out[:, 3 + 3 * row] = q[1] / fy
+        out[:, 4 + 3 * row] = -q[2]
+    n = s.normals[idx]
+    out[:, 8] = n[:, 0] * eye[0] + n[:, 1] * eye[1] + n[:, 2] * eye[2] - s.offsets[idx]
+    out[:, 9] = surf.density[idx] * raster._pixel_angle(camera)
+    return out.astype(np.float32)
+
+
+def silhouette_extent_reference(raster: Rasterizer, view: Sequence[float],
+                                projection: Sequence[float],
+                                body: int) -> tuple[int, Rect | None]:
+    """`Rasterizer.silhouette_extent` from the silhouette's mask in numpy."""
+    silhouette = raster.silhouette(view, projection, body)
+    rows = np.flatnonzero(silhouette.any(axis=1))
+    if not len(rows):
+        return 0, None
+    cols = np.flatnonzero(silhouette.any(axis=0))
+    rect = (int(rows[0]), int(rows[-1]) + 1, int(cols[0]), int(cols[-1]) + 1)
+    return int(np.count_nonzero(silhouette)), rect
+
+
+def visible_triangles_reference(raster: Rasterizer, camera: FrameCamera,
+                                only: list[int] | None = None,
+                                rect: Rect | None = None) -> np.ndarray:
+    """`Rasterizer._visible_triangles` with the chunks' frustum test in numpy."""
+    s = raster.scene
+    planes = raster._frustum_planes(camera, rect)
+    chunks = np.arange(len(s.chunk_start)) if only is None else np.asarray(only, np.int64)
+    dist = dot(s.chunk_centre[chunks], planes[:, :3].T) + planes[:, 3]
+    chunks = chunks[np.all(dist >= -s.chunk_radius[chunks][:, None], axis=1)]
+    out = np.empty(s.n, dtype=np.int64)
+    n = facing_triangles(s.chunk_start, s.chunk_size, chunks, s.normals, s.offsets,
+                         np.ascontiguousarray(camera.eye, dtype=np.float64), out)
+    return out[:n]

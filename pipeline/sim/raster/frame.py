@@ -1,0 +1,85 @@
+"""One frame's camera from pybullet's matrices, and `dot`, a matrix product with the same bits
+on every machine."""
+
+from __future__ import annotations
+
+import functools
+from collections.abc import Sequence
+from dataclasses import dataclass
+from functools import cached_property
+
+import numpy as np
+
+
+def dot(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """a @ b, (n, k) by (k, m) or (k,), as element-wise products summed in index order: the
+    same bits on every machine (BLAS picks per CPU how to sum, with or without fused
+    multiply-adds)."""
+    a, b = np.asarray(a, dtype=np.float64), np.asarray(b, dtype=np.float64)
+    if b.ndim == 1:
+        out = a[..., 0] * b[0]
+        for k in range(1, len(b)):
+            out = out + a[..., k] * b[k]
+        return out
+    out = a[..., 0, None] * b[0]
+    for k in range(1, len(b)):
+        out = out + a[..., k, None] * b[k]
+    return out
+
+
+def _matrix(values: Sequence[float]) -> np.ndarray:
+    """pybullet's column-major 16-tuple as a 4x4 matrix acting on column vectors."""
+    return np.asarray(values, dtype=np.float64).reshape(4, 4).T
+
+
+@functools.lru_cache(maxsize=64)
+def _projection(projection: tuple[float, ...]) -> np.ndarray:
+    """pybullet's projection as a 4x4 matrix, checked (once per projection: a camera's
+    frames share one); read-only, as it is shared."""
+    proj = _matrix(projection)
+    symmetric = proj[[0, 0, 1, 1], [1, 2, 0, 2]]
+    if np.any(symmetric != 0) or not np.array_equal(proj[3], [0.0, 0.0, -1.0, 0.0]):
+        raise ValueError("the raster renderer takes a symmetric perspective projection "
+                         f"(pybullet's computeProjectionMatrixFOV), got {proj.tolist()}")
+    proj.flags.writeable = False
+    return proj
+
+
+@dataclass(frozen=True)
+class FrameCamera:
+    """One frame's camera: pybullet's matrices as 4x4 arrays, and what follows from them."""
+
+    view: np.ndarray
+    projection: np.ndarray
+
+    @classmethod
+    def from_pybullet(cls, view: Sequence[float], projection: Sequence[float]) -> FrameCamera:
+        return cls(view=_matrix(view), projection=_projection(tuple(projection)))
+
+    @cached_property  # read several times a frame; the same product each time
+    def mvp(self) -> np.ndarray:
+        return dot(self.projection, self.view)
+
+    @cached_property
+    def eye(self) -> np.ndarray:
+        rotation, shift = self.view[:3, :3], self.view[:3, 3]
+        return -dot(rotation.T, shift)
+
+    @property
+    def far(self) -> float:
+        """As TinyRenderer reads it off the matrix."""
+        return float(self.projection[2, 3] / (self.projection[2, 2] + 1.0))
+
+    def inverse_depth_planes(self, normals: np.ndarray, offsets: np.ndarray, width: int,
+                             height: int) -> np.ndarray:
+        """(m, 3) coefficients (a, b, c) of 1/w = a x + b y + c over the screen for faces on
+        the planes n.q = offset. From the plane alone, so coplanar faces get the same."""
+        rotation, shift = self.view[:3, :3], self.view[:3, 3]
+        n_eye = dot(normals, rotation.T)
+        d_eye = offsets + dot(n_eye, shift)  # < 0 for a plane that faces the eye
+        fx, fy = self.projection[0, 0], self.projection[1, 1]
+        # the ray through ndc (u, v) is w (u / fx, v / fy, -1); u = 2 x / width - 1
+        a = 2.0 * n_eye[:, 0] / (fx * width * d_eye)
+        b = 2.0 * n_eye[:, 1] / (fy * height * d_eye)
+        c = -(n_eye[:, 0] / fx + n_eye[:, 1] / fy + n_eye[:, 2]) / d_eye
+        return np.stack([a, b, c], axis=1)

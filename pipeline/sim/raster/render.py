@@ -1,0 +1,302 @@
+"""The raster renderer (`sim.renderer: raster`): a frame's z-buffer, mask and shading from a
+house's triangles (`pipeline.sim.raster.scene`), per frame."""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+
+import numpy as np
+
+from pipeline.sim.kernels import (
+    clip_and_project,
+    coverage_extent,
+    depth_planes,
+    draw_triangles,
+    face_coefficients,
+    mark_textured_faces,
+    shade_faces,
+    shade_outside,
+    split_keys,
+    visible_facing,
+)
+from pipeline.sim.raster.frame import FrameCamera
+from pipeline.sim.raster.scene import Lighting, TexturedLook, scene_triangles
+from pipeline.sim.shading import FLOOR_SKY_LIGHT, MIN_COS, SKY_LIGHT_HEIGHT_M, SKY_SPAN
+from pipeline.sim.world import SceneMeshLike, World, WorldError
+
+# TinyRenderer drops triangles whose doubled screen area is below this (degenerate).
+MIN_DOUBLE_AREA = 1e-2
+# z-buffer keys: 1/w in fixed point (DEPTH_SCALE per unit) above INDEX_BITS of triangle index
+INDEX_BITS = 24
+INDEX_MASK = (1 << INDEX_BITS) - 1
+DEPTH_SCALE = float(1 << 32)
+# 1/w <= 20 on a face (near plane 0.05 m), but its plane extrapolated to column 0 of the row
+# can be far larger for a face seen nearly edge-on: bound only what would overflow int64
+MAX_FIXED = float(1 << 61)
+INT64_MIN = -(1 << 63)  # no fragment is dropped as beyond far
+COEFFICIENTS = 10  # per face and frame, for the textured shading
+# A scissor's frustum reaches this many pixels past its rectangle: the chunk test is exact
+# in real arithmetic, the margin covers rounding at the rectangle's edges.
+SCISSOR_MARGIN_PX = 1.0
+
+# (first row, end row, first column, end column) of output pixels, ends excluded
+Rect = tuple[int, int, int, int]
+
+
+class Rasterizer:
+    """Renders a World's frames from view and projection matrices; build once per world.
+    `meshes`: those the world was built from, when they are not `house_meshes(house)`."""
+
+    def __init__(self, world: World, lighting: Lighting,
+                 meshes: Sequence[SceneMeshLike] | None = None,
+                 textured: TexturedLook | None = None) -> None:
+        self.width, self.height = world.sim.width, world.sim.height
+        self.scene = scene_triangles(world, lighting, meshes, textured)
+        if self.scene.n >= 1 << INDEX_BITS:
+            raise WorldError(f"house {world.house.house_id}: {self.scene.n} triangles, the "
+                             f"raster renderer takes fewer than {1 << INDEX_BITS}")
+        self._zbuffer = np.empty(self.width * self.height, dtype=np.int64)
+        self._facing = np.empty(self.scene.n, dtype=np.int64)  # a frame's facing triangles
+        # every output pixel's sample point in ndc (row 0 is the top: screen row H - 1)
+        cols, rows = np.meshgrid(np.arange(self.width), np.arange(self.height))
+        self._ndc_x = (2.0 * cols / self.width - 1.0).reshape(-1).astype(np.float32)
+        self._ndc_y = (2.0 * (self.height - 1 - rows) / self.height - 1.0).reshape(-1).astype(
+            np.float32)
+        if self.scene.surfaces is not None:
+            self._coef = np.zeros((self.scene.n + 1, COEFFICIENTS), dtype=np.float32)
+        self._e_len_of: tuple[float, float] | None = None
+        self._all_chunks = np.arange(len(self.scene.chunk_start), dtype=np.int64)
+        self._body_chunks: dict[int, list[int]] = {}
+        for k, first in enumerate(self.scene.chunk_start):
+            self._body_chunks.setdefault(int(self.scene.body[first]), []).append(k)
+
+    def render(self, view: Sequence[float], projection: Sequence[float],
+               with_segmentation: bool = False) -> tuple[np.ndarray, np.ndarray | None]:
+        """(rgb (H, W, 3) uint8, body-id mask (H, W) int32 or None)."""
+        shade, mask = self.render_lazy(view, projection, with_segmentation)
+        return shade(), mask
+
+    def render_lazy(self, view: Sequence[float], projection: Sequence[float],
+                    with_segmentation: bool = False
+                    ) -> tuple[Callable[[], np.ndarray], np.ndarray | None]:
+        """(a function that shades the frame's rgb, the mask): the z-buffer is resolved now,
+        the textured shading only when the rgb is asked for (visibility needs only the mask).
+        The same bytes whenever it is called."""
+        camera = FrameCamera.from_pybullet(view, projection)
+        zbuf = self._fill_and_draw(camera)
+        shape = (self.height, self.width)
+        pixels = len(zbuf)
+        textured = self.scene.surfaces is not None
+        winner = np.empty(pixels, dtype=np.int64)
+        # the depth is kept for the shading, as the z-buffer is reused by the next frame
+        depth = np.empty(pixels if textured else 0, dtype=np.int64)
+        mask = np.empty(pixels if with_segmentation else 0, dtype=np.int32)
+        split_keys(zbuf, INDEX_BITS, self.scene.body, winner, depth, mask)
+        mask = mask.reshape(shape) if with_segmentation else None
+        if not textured:
+            rgb = np.take(self.scene.rgb, winner, axis=0).reshape(*shape, 3)
+            return (lambda: rgb), mask
+        return (lambda: self._shade(winner, depth, camera).reshape(*shape, 3)), mask
+
+    # -- per frame -----------------------------------------------------------------------
+
+    def _shade(self, winner: np.ndarray, depth: np.ndarray, camera: FrameCamera) -> np.ndarray:
+        """(H W, 3) uint8 colours: textures and light per pixel, the outside where no face is.
+
+        A pixel's point is eye + w e', e' its ray (eye-space z = -1) turned to the world, w
+        its depth, which the z-buffer holds as 1/w; a face's texture coordinates are affine
+        on its plane, so uv = (M eye + m) + w (M e'), and M e' is affine in the pixel's ndc:
+        per frame, each visible textured face gets those coefficients (`_face_coefficients`),
+        per pixel it is a few multiply-adds."""
+        s, surf = self.scene, self.scene.surfaces
+        self._ray_lengths(camera)
+        shown = np.zeros(s.n + 1, dtype=bool)
+        mark_textured_faces(winner, surf.texture, shown)
+        self._face_coefficients(camera, np.flatnonzero(shown))
+        r, fx, fy = camera.view[:3, :3], camera.projection[0, 0], camera.projection[1, 1]
+        atlas = surf.atlas
+        out = np.zeros((len(winner), 3), dtype=np.uint8)  # black: no outside, no face
+        shade_faces(winner, depth, s.n, surf.texture, self._coef, surf.lit, self._ndc_x,
+                    self._ndc_y, self._e_len, np.float32(r[0, 2] / fx),
+                    np.float32(r[1, 2] / fy), np.float32(r[2, 2]), np.float32(camera.eye[2]),
+                    np.float32(DEPTH_SCALE), np.float32(MIN_COS), np.float32(FLOOR_SKY_LIGHT),
+                    np.float32((1.0 - FLOOR_SKY_LIGHT) / SKY_LIGHT_HEIGHT_M),
+                    np.float32(SKY_LIGHT_HEIGHT_M), atlas.texels.view(np.uint8).reshape(-1, 4),
+                    atlas.depth, atlas.offsets, atlas.widths, atlas.heights, atlas.widths_f,
+                    atlas.heights_f, atlas.last_level, out)
+        look = surf.outside
+        if look is not None:  # shading.outside_colours, pixel by pixel
+            shade_outside(winner, s.n, self._ndc_x, self._ndc_y, self._e_len,
+                          r.astype(np.float32), np.float32(fx), np.float32(fy), camera.eye,
+                          look.horizon, look.zenith, look.ground_rgb, look.ground_light,
+                          float(look.haze_m), look.ground_texture, float(look.ground_tile[0]),
+                          float(look.ground_tile[1]), float(look.ground_density),
+                          float(self._pixel_angle(camera)), np.float32(SKY_SPAN),
+                          np.float32(MIN_COS), atlas.texels.view(np.uint8).reshape(-1, 4),
+                          atlas.depth, atlas.offsets, atlas.widths, atlas.heights,
+                          atlas.widths_f, atlas.heights_f, atlas.last_level, out)
+        return out
+
+    def _ray_lengths(self, camera: FrameCamera) -> None:
+        """|e| per pixel, e = (x / fx, y / fy, -1) (the same for every frame of a camera)."""
+        key = (float(camera.projection[0, 0]), float(camera.projection[1, 1]))
+        if self._e_len_of != key:
+            ex = self._ndc_x / np.float32(key[0])
+            ey = self._ndc_y / np.float32(key[1])
+            self._e_len = np.sqrt(ex * ex + ey * ey + np.float32(1.0))
+            self._e_len_of = key
+
+    def _pixel_angle(self, camera: FrameCamera) -> float:
+        return 2.0 / (camera.projection[0, 0] * self.width)
+
+    def rays(self, pixels: np.ndarray, camera: FrameCamera) -> np.ndarray:
+        """(p, 3) float32 world directions of the pixels' rays (eye-space z = -1), as
+        `kernels.shade_outside` computes them (the numpy reference its tests use)."""
+        r = camera.view[:3, :3]
+        ex = self._ndc_x[pixels] / np.float32(camera.projection[0, 0])
+        ey = self._ndc_y[pixels] / np.float32(camera.projection[1, 1])
+        return np.stack([np.float32(r[0, j]) * ex + np.float32(r[1, j]) * ey
+                         - np.float32(r[2, j]) for j in range(3)], axis=1)
+
+    def _face_coefficients(self, camera: FrameCamera, idx: np.ndarray) -> None:
+        """Rows of `_coef` for the faces `idx` (those shown in this frame), by
+        `kernels.face_coefficients`; its numpy twin is
+        `face_coefficients_reference` (pipeline/reference/raster.py)."""
+        s, surf = self.scene, self.scene.surfaces
+        face_coefficients(idx, surf.uv, s.normals, s.offsets, surf.density,
+                          np.ascontiguousarray(camera.eye, dtype=np.float64),
+                          np.ascontiguousarray(camera.view[:3, :3]),
+                          float(camera.projection[0, 0]), float(camera.projection[1, 1]),
+                          float(self._pixel_angle(camera)), self._coef)
+
+    def silhouette(self, view: Sequence[float], projection: Sequence[float],
+                   body: int) -> np.ndarray:
+        """(H, W) bool: the pixels the body would cover were nothing in front of it, drawn
+        from its own triangles by the same rules (so a superset of its pixels in the
+        frame's mask: a bound for the goal search, at a fraction of a frame's cost)."""
+        camera = FrameCamera.from_pybullet(view, projection)
+        chunks = self._body_chunks.get(body)
+        if chunks is None:
+            return np.zeros((self.height, self.width), dtype=bool)
+        winner = self._resolve(camera, chunks)
+        return (winner != self.scene.n).reshape(self.height, self.width)
+
+    def silhouette_extent(self, view: Sequence[float], projection: Sequence[float],
+                          body: int) -> tuple[int, Rect | None]:
+        """The silhouette's pixel count and bounding rectangle (None when it is empty): the
+        body's pixels in the frame lie inside it, so `body_mask` there tells them all."""
+        camera = FrameCamera.from_pybullet(view, projection)
+        chunks = self._body_chunks.get(body)
+        if chunks is None:
+            return 0, None
+        self._fill_and_draw(camera, chunks)  # the silhouette's z-buffer, read in one pass
+        count, r0, r1, c0, c1 = coverage_extent(self._zbuffer, self.scene.n,
+                                                np.int64(INDEX_MASK), self.width)
+        if not count:
+            return 0, None
+        return int(count), (int(r0), int(r1), int(c0), int(c1))
+
+    def body_mask(self, view: Sequence[float], projection: Sequence[float], body: int,
+                  rect: Rect) -> np.ndarray:
+        """(rows, columns) bool of `rect`: where the frame's mask holds the body, drawn only
+        inside the rectangle (a scissor). A pixel's winner depends only on the fragments at
+        that pixel, so this is the whole frame's mask cut to the rectangle."""
+        camera = FrameCamera.from_pybullet(view, projection)
+        winner = self._resolve(camera, rect=rect)
+        return self.scene.body[winner] == body
+
+    def _visible_triangles(self, camera: FrameCamera, only: list[int] | None = None,
+                           rect: Rect | None = None) -> np.ndarray:
+        """Indices of the front-facing triangles of the bodies that reach into the frustum
+        (of the body chunks `only`, when given; the frustum of the pixels `rect` and a
+        margin, when given)."""
+        s = self.scene
+        planes = self._frustum_planes(camera, rect)
+        chunks = self._all_chunks if only is None else np.asarray(only, np.int64)
+        n = visible_facing(s.chunk_start, s.chunk_size, chunks, s.chunk_centre, s.chunk_radius,
+                           planes, s.normals, s.offsets,
+                           np.ascontiguousarray(camera.eye, dtype=np.float64), self._facing)
+        return self._facing[:n]
+
+    def _frustum_planes(self, camera: FrameCamera, rect: Rect | None) -> np.ndarray:
+        """(6, 4) unit planes of the frame's frustum (of the pixels `rect` and a margin,
+        when given): a point p is inside where planes[:, :3] . p + planes[:, 3] >= 0."""
+        mvp = camera.mvp
+        if rect is None:
+            planes = np.stack([mvp[3] + mvp[0], mvp[3] - mvp[0], mvp[3] + mvp[1],
+                               mvp[3] - mvp[1], mvp[3] + mvp[2], mvp[3] - mvp[2]])
+        else:  # ndc bounds of the rectangle's samples (x = W/2 (ndc + 1), row = H - 1 - y)
+            (x_lo, x_hi), (y_lo, y_hi) = self._screen_bounds(rect)
+            ndc = [2.0 * v / size - 1.0 for v, size in (
+                (x_lo - SCISSOR_MARGIN_PX, self.width), (x_hi + SCISSOR_MARGIN_PX, self.width),
+                (y_lo - SCISSOR_MARGIN_PX, self.height),
+                (y_hi + SCISSOR_MARGIN_PX, self.height))]
+            planes = np.stack([mvp[0] - ndc[0] * mvp[3], ndc[1] * mvp[3] - mvp[0],
+                               mvp[1] - ndc[2] * mvp[3], ndc[3] * mvp[3] - mvp[1],
+                               mvp[3] + mvp[2], mvp[3] - mvp[2]])
+        planes /= np.linalg.norm(planes[:, :3], axis=1, keepdims=True)
+        return planes
+
+    def _screen_bounds(self, rect: Rect) -> tuple[tuple[int, int], tuple[int, int]]:
+        """((first, last) screen column, (first, last) screen row) of the output pixels
+        `rect`, both ends included."""
+        r0, r1, c0, c1 = rect
+        return (c0, c1 - 1), (self.height - r1, self.height - 1 - r0)
+
+    def _resolve(self, camera: FrameCamera, only: list[int] | None = None,
+                 rect: Rect | None = None) -> np.ndarray:
+        """The winning triangle per output pixel (scene.n where nothing is drawn); of the
+        body chunks `only`, when given; of the pixels `rect` alone ((rows, columns)), when
+        given."""
+        view = self._fill_and_draw(camera, only, rect)
+        return view & INDEX_MASK
+
+    def _fill_and_draw(self, camera: FrameCamera, only: list[int] | None = None,
+                       rect: Rect | None = None) -> np.ndarray:
+        """`_resolve`'s z-buffer (its `rect` part, when given), keys and not yet indices."""
+        s = self.scene
+        idx = self._visible_triangles(camera, only, rect)
+        zbuf = self._zbuffer
+        if rect is None:
+            zbuf.fill(s.n)  # depth 0 behind everything, the background's index
+            view = zbuf
+        else:
+            view = zbuf.reshape(self.height, self.width)[rect[0]:rect[1], rect[2]:rect[3]]
+            view.fill(s.n)
+        if len(idx):
+            self._draw(idx.astype(np.int64), camera, zbuf, rect)
+        return view
+
+    def _draw(self, idx: np.ndarray, camera: FrameCamera, zbuf: np.ndarray,
+              rect: Rect | None = None) -> None:
+        """Transform, cut, project and scan the triangles: every fragment's key (fixed-point
+        1/w above, triangle index below) where it beats the z-buffer's (inside `rect` alone,
+        when given)."""
+        w, h = self.width, self.height
+        (x_lo, x_hi), (y_lo, y_hi) = ((0, w - 1), (0, h - 1)) if rect is None else (
+            self._screen_bounds(rect))
+        sx = np.empty((2 * len(idx), 3))
+        sy = np.empty((2 * len(idx), 3))
+        kept = np.empty(2 * len(idx), dtype=np.int64)
+        n, beyond_far = clip_and_project(self.scene.corners, idx, camera.mvp, w, h,
+                                         MIN_DOUBLE_AREA, sx, sy, kept)
+        if not n:
+            return
+        sx, sy, idx = sx[:n], sy[:n], kept[:n]
+        s = self.scene
+        step, plane_b, plane_c = np.empty(n, dtype=np.int64), np.empty(n), np.empty(n)
+        depth_planes(idx, s.normals, s.offsets, np.ascontiguousarray(camera.view[:3, :3]),
+                     np.ascontiguousarray(camera.view[:3, 3]), float(camera.projection[0, 0]),
+                     float(camera.projection[1, 1]), w, h, DEPTH_SCALE, MAX_FIXED, INDEX_BITS,
+                     step, plane_b, plane_c)
+        far_key = INT64_MIN
+        if beyond_far:  # TinyRenderer drops fragments beyond far
+            far_key = int(_fixed(np.array([1.0 / camera.far]))[0]) << INDEX_BITS
+        draw_triangles(sx, sy, step, plane_b, plane_c, idx, w, h, y_lo, y_hi, x_lo, x_hi,
+                       np.int64(far_key), DEPTH_SCALE, MAX_FIXED, INDEX_BITS, zbuf)
+
+
+def _fixed(values: np.ndarray) -> np.ndarray:
+    """1/w values (or their steps per column) as fixed-point integers."""
+    scaled = np.clip(np.asarray(values) * DEPTH_SCALE, -MAX_FIXED, MAX_FIXED)
+    return np.rint(scaled).astype(np.int64)
