@@ -21,11 +21,11 @@ from pipeline.planning import (
     HEADINGS,
     Pose,
     _dijkstra,
-    bfs_reference,
     derive_actions,
     paper_algorithm1,
     plan_shortest_path,
 )
+from pipeline.reference.planning import bfs_reference
 
 SIZE = 40
 N_GRIDS = 12

@@ -19,7 +19,8 @@ from pathlib import Path
 
 import numpy as np
 
-from pipeline.text import RougeLFilter, greedy_filter_reference
+from pipeline.reference.rouge import greedy_filter_reference
+from pipeline.text import RougeLFilter
 
 SCENE_TYPES = (
     "bakery", "grocery store", "clothing store", "deli", "laundromat", "jewellery shop",

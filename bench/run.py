@@ -71,7 +71,8 @@ from bench.common import machine_info, machine_line
 from pipeline.config import Params, SimParams, load_params
 from pipeline.parquet import read_records
 from pipeline.paths import Artifacts
-from pipeline.planning import bfs_reference, plan_shortest_path
+from pipeline.planning import plan_shortest_path
+from pipeline.reference.planning import bfs_reference
 from schemas.house import House, HouseRow
 
 RESULTS_DIR = Path(__file__).parent / "results"

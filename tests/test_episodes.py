@@ -37,16 +37,9 @@ from pipeline.layout.house import build_house
 from pipeline.parquet import iter_sharded_records, read_records, write_records
 from pipeline.paths import Artifacts
 from pipeline.pictures.show import show_episode
-from pipeline.planning import (
-    DONE,
-    LEFT,
-    MOVE,
-    RIGHT,
-    bfs_reference,
-    derive_actions,
-    simulate_actions,
-)
+from pipeline.planning import DONE, LEFT, MOVE, RIGHT, derive_actions, simulate_actions
 from pipeline.planning import Pose as GridPose
+from pipeline.reference.planning import bfs_reference
 from pipeline.seeding import item_rng
 from pipeline.sim import Agent, Camera, World
 from schemas.description import Attribute, Description

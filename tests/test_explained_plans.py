@@ -13,9 +13,9 @@ from pipeline.planning import (
     RIGHT,
     ExplainedPlanFailure,
     Pose,
-    bfs_reference,
     plan_explained_path,
 )
+from pipeline.reference.planning import bfs_reference
 from tests.test_planning import grid_from_rows
 
 STEP = {0: (0, 1), 90: (1, 0), 180: (0, -1), 270: (-1, 0)}

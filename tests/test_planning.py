@@ -15,7 +15,6 @@ from pipeline.planning import (
     MOVE,
     RIGHT,
     Pose,
-    bfs_reference,
     cells_within_steps,
     derive_actions,
     heading_towards,
@@ -23,6 +22,7 @@ from pipeline.planning import (
     plan_shortest_path,
     simulate_actions,
 )
+from pipeline.reference.planning import bfs_reference
 
 
 def grid_from_rows(rows: list[str]) -> np.ndarray:

@@ -6,15 +6,8 @@ import numpy as np
 import pytest
 from rouge_score import rouge_scorer
 
-from pipeline.text import (
-    RougeLFilter,
-    Verdict,
-    greedy_filter,
-    greedy_filter_reference,
-    lcs_length,
-    rouge_f,
-    tokenize,
-)
+from pipeline.reference.rouge import greedy_filter_reference
+from pipeline.text import RougeLFilter, Verdict, greedy_filter, lcs_length, rouge_f, tokenize
 
 # Small vocabulary so that near-duplicates (and exact ties) are common.
 SCENES = ("bakery", "bedroom", "office", "garage", "library", "Kitchen")

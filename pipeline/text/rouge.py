@@ -19,7 +19,7 @@ from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 
 import numpy as np
-from rouge_score import rouge_scorer, tokenizers
+from rouge_score import tokenizers
 
 # Pruning compares real-valued bounds 2*overlap/(m+n) with rouge-score's float results; the
 # margin keeps every pair whose float could sit a rounding error above its real value.
@@ -235,26 +235,6 @@ def greedy_filter(
         rouge_filter.consider(_checked_text(text, "texts", row)).accepted
         for row, text in enumerate(texts)
     ]
-
-
-def greedy_filter_reference(
-    texts: Iterable[str], threshold: float, preaccepted: Iterable[str] = ()
-) -> list[bool]:
-    """The plain O(n^2) loop over rouge-score itself; the ground truth for tests and benchmarks."""
-    threshold = _check_threshold(threshold)
-    scorer = rouge_scorer.RougeScorer(["rougeL"], use_stemmer=False)
-    accepted = [_checked_text(text, "preaccepted", row) for row, text in enumerate(preaccepted)]
-    kept = []
-    for row, text in enumerate(texts):
-        _checked_text(text, "texts", row)
-        clash = any(
-            scorer.score(target=other, prediction=text)["rougeL"].fmeasure > threshold
-            for other in accepted
-        )
-        kept.append(not clash)
-        if not clash:
-            accepted.append(text)
-    return kept
 
 
 def _checked_text(text: object, field: str, row: int) -> str:
