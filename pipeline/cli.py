@@ -332,13 +332,9 @@ def download(
     workers: int = typer.Option(4, "--workers", "-w", min=1, help="Parallel transfers."),
 ) -> None:
     """Fetch a published dataset by its manifest: parallel, resumable, every file verified."""
-    from pipeline.download import (
-        DownloadError,
-        DownloadInterrupted,
-        mask_url_credentials,
-        transfers_running,
-    )
-    from pipeline.download import download as _download
+    from pipeline.download.errors import DownloadError, DownloadInterrupted, mask_url_credentials
+    from pipeline.download.run import download as _download
+    from pipeline.download.run import transfers_running
     from pipeline.publish.manifest import PARTIAL_DIR
     from stages.common import EXIT_INTERRUPTED, one_line
 

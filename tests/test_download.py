@@ -18,7 +18,8 @@ import pytest
 from typer.testing import CliRunner
 
 from pipeline.cli import app
-from pipeline.download import DownloadError, download, verify_tree
+from pipeline.download.errors import DownloadError
+from pipeline.download.run import download, verify_tree
 from pipeline.publish import publish_dataset
 from tests.test_publish import VERSION, make_run, small_params, tree_digest
 

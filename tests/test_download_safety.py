@@ -10,8 +10,10 @@ from pathlib import Path
 import pytest
 import yaml
 
-from pipeline import download as dl
-from pipeline.download import DownloadError, dest_lock, verify_tree
+from pipeline.download import fetch as dl
+from pipeline.download.dest import dest_lock
+from pipeline.download.errors import DownloadError
+from pipeline.download.run import verify_tree
 from tests.test_download import dataset, fetch, largest_shard  # noqa: F401 - the fixture
 
 HTML = b"<!DOCTYPE html>\n<html><head><title>Sign in</title></head><body>log in</body></html>\n"
@@ -69,7 +71,7 @@ def test_bytes_are_verified_from_the_file_before_the_rename(
     """Something changes the partial file after the transfer saw good bytes (another writer,
     a bad disk): the file under its final name must never hold those bytes."""
     shard = largest_shard(dataset)
-    transfer = dl._Fetcher._transfer
+    transfer = dl.Fetcher._transfer
 
     def then_corrupt(self, entry, partial):  # type: ignore[no-untyped-def]
         got = transfer(self, entry, partial)
@@ -79,7 +81,7 @@ def test_bytes_are_verified_from_the_file_before_the_rename(
             partial.write_bytes(bytes(data))
         return got
 
-    monkeypatch.setattr(dl._Fetcher, "_transfer", then_corrupt)
+    monkeypatch.setattr(dl.Fetcher, "_transfer", then_corrupt)
     dest = tmp_path / "dest"
     with pytest.raises(DownloadError, match=f"{shard}: does not match the manifest"):
         fetch(str(dataset), dest, workers=1)
