@@ -50,7 +50,7 @@ from pipeline.scene.house import SceneMesh, house_meshes
 from pipeline.scene.textures import catalogue_or_none
 from pipeline.sim.camera import Camera
 from pipeline.sim.coords import to_pybullet, to_pybullet_faces
-from pipeline.sim.raster import never_facing
+from pipeline.sim.raster.scene import never_facing
 from pipeline.sim.shading import colour_stats
 from pipeline.sim.world import World
 from schemas.episode import Pose

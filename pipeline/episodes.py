@@ -49,7 +49,7 @@ from pipeline.png import encode_png
 from pipeline.seeding import item_rng
 from pipeline.sim.agent import Agent
 from pipeline.sim.camera import Camera, Frame
-from pipeline.sim.raster import Rect
+from pipeline.sim.raster.render import Rect
 from pipeline.sim.shading import colour_stats
 from pipeline.sim.world import World, WorldError
 from schemas.base import Image

@@ -35,6 +35,8 @@ LAYERS: list[tuple[str, tuple[str, ...]]] = [
         "pipeline.episodes", "pipeline.instruct", "pipeline.postprocess",
         "pipeline.publish", "pipeline.evaluate", "pipeline.export", "pipeline.pictures",
     )),
+    # the numpy references compiled and optimised code is checked against: tests and bench only
+    ("reference", ("pipeline.reference",)),
     # the DVC stages, the `divscene` commands and NavEnv, the step API over a built dataset
     ("entry points", ("stages", "pipeline.cli", "pipeline.download", "pipeline.env")),
 ]
@@ -230,14 +232,14 @@ def test_the_grid_stage_imports_only_what_it_needs():
 
 
 def test_download_imports_no_simulator_or_publish_stage():
-    closure = import_closure(ROOT / "pipeline" / "download.py")
+    closure = import_closure(ROOT / "pipeline" / "download" / "run.py")
     assert not [p for p in closure if p.startswith(("pipeline/sim/", "pipeline/publish/",
                                                     "pipeline/scene/"))], sorted(closure)
 
 
 @pytest.mark.slow  # a fresh interpreter each
 @pytest.mark.parametrize("entry", ["stages.grid", "stages.layout", "stages.publish",
-                                   "pipeline.download", "pipeline.cli"])
+                                   "pipeline.download.run", "pipeline.cli"])
 def test_entry_points_that_draw_no_frames_load_no_simulator(entry):
     """In a fresh process, as `dvc repro` and `divscene` run them: importing the entry point
     loads neither pybullet nor numba (main's `divscene download` loaded both)."""

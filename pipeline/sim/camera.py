@@ -27,7 +27,8 @@ from pipeline.registry import renderer
 from pipeline.scene.textures import catalogue_or_none, load_finishes
 from pipeline.sim.bullet import p
 from pipeline.sim.coords import heading_xz, to_pybullet
-from pipeline.sim.raster import Rect, TexturedLook
+from pipeline.sim.raster.render import Rect
+from pipeline.sim.raster.scene import TexturedLook
 from pipeline.sim.shading import SunLight
 from pipeline.sim.world import World
 from schemas.house import House
@@ -113,8 +114,9 @@ class Camera:
         if drawer.pybullet and not world.physics:
             raise ValueError(f"Camera: sim.renderer {sim.renderer} draws with pybullet, but the "
                              "world was built without its pybullet scene (physics=False)")
-        if not drawer.pybullet:  # pipeline/sim/raster.py: TinyRenderer's frames, faster
-            from pipeline.sim.raster import Lighting, Rasterizer
+        if not drawer.pybullet:  # pipeline/sim/raster/: TinyRenderer's frames, faster
+            from pipeline.sim.raster.render import Rasterizer
+            from pipeline.sim.raster.scene import Lighting
 
             self._raster = Rasterizer(world, Lighting(
                 LIGHT_DIRECTION, LIGHT["lightAmbientCoeff"], LIGHT["lightDiffuseCoeff"],
