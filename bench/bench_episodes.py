@@ -36,7 +36,7 @@ from pipeline.parquet import count_rows, shard_paths
 from pipeline.paths import Artifacts
 
 RESULTS = Path(__file__).parent / "results" / "episodes.json"
-# the code before issue 25's episodes work (main at 4c1d28c): 11 ms a frame in README's bench
+# the code before issue 25's episodes work (main at 4c1d28c): 11 ms a frame in docs/benchmarks.md
 BASELINE_REF = "4c1d28c"
 TARGET_MS = 7.0  # issue 25: at most 7 ms of CPU a frame
 

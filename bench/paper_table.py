@@ -1,12 +1,12 @@
 """The episodes and instruction-data figures beside the paper's, from the stages' metrics.
 
     python -m bench.paper_table collect ARTIFACTS OUT.json   # one build's figures, kept in git
-    python -m bench.paper_table table [--sample OUT.json] [--artifacts artifacts] [--readme]
+    python -m bench.paper_table table [--sample OUT.json] [--artifacts artifacts] [--write]
 
 `collect` reads a build's metrics.json files (episodes, postprocess, eval/random) into one small
-JSON, so a build that is not kept (the 240-house sample) still feeds the README. `table` prints
+JSON, so a build that is not kept (the 240-house sample) still feeds docs/results.md. `table` prints
 the markdown table for the default build (`--artifacts`) and, with `--sample`, a collected one
-beside it; `--readme` writes it into README.md between the `paper-table` markers instead.
+beside it; `--write` writes it into docs/results.md between the `paper-table` markers instead.
 """
 
 from __future__ import annotations
@@ -19,7 +19,7 @@ from pathlib import Path
 from schemas.vocab import EVAL_SPLITS, SPLITS
 
 ACTIONS = ("MoveAhead", "RotateLeft", "RotateRight", "Done")
-README = Path(__file__).resolve().parents[1] / "README.md"
+RESULTS_DOC = Path(__file__).resolve().parents[1] / "docs" / "results.md"
 START, END = "<!-- paper-table:start -->", "<!-- paper-table:end -->"
 # The agents' table, from the same eval metrics, so its numbers are the paper table's.
 AGENTS_START, AGENTS_END = "<!-- agents-table:start -->", "<!-- agents-table:end -->"
@@ -160,13 +160,13 @@ def agents_table(artifacts: Path) -> str:
     return "\n".join(lines)
 
 
-def write_readme(text: str, readme: Path = README, start: str = START, end: str = END) -> None:
-    content = readme.read_text()
+def write_doc(text: str, doc: Path = RESULTS_DOC, start: str = START, end: str = END) -> None:
+    content = doc.read_text()
     if start not in content or end not in content:
-        sys.exit(f"paper_table: {readme}: no {start} ... {end} markers")
+        sys.exit(f"paper_table: {doc}: no {start} ... {end} markers")
     head, rest = content.split(start, 1)
     _, tail = rest.split(end, 1)
-    readme.write_text(f"{head}{start}\n{text}\n{end}{tail}")
+    doc.write_text(f"{head}{start}\n{text}\n{end}{tail}")
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -178,7 +178,7 @@ def main(argv: list[str] | None = None) -> int:
     t = sub.add_parser("table")
     t.add_argument("--artifacts", type=Path, default=Path("artifacts"))
     t.add_argument("--sample", type=Path)
-    t.add_argument("--readme", action="store_true")
+    t.add_argument("--write", action="store_true")
     args = parser.parse_args(argv)
     if args.command == "collect":
         args.out.write_text(json.dumps(collect(args.artifacts), indent=1, sort_keys=True) + "\n")
@@ -186,9 +186,9 @@ def main(argv: list[str] | None = None) -> int:
     sample = json.loads(args.sample.read_text()) if args.sample else None
     text = table(collect(args.artifacts), sample)
     agents = agents_table(args.artifacts)
-    if args.readme:
-        write_readme(text)
-        write_readme(agents, start=AGENTS_START, end=AGENTS_END)
+    if args.write:
+        write_doc(text)
+        write_doc(agents, start=AGENTS_START, end=AGENTS_END)
     else:
         print(f"{text}\n\n{agents}")
     return 0

@@ -27,7 +27,8 @@ ratios, in one run.
     .venv/bin/python -m bench.run [--houses 24] [--small-houses 8] [--large-houses 72]
 
 Prints rich tables and writes bench/results/bench.json and bench/results/bench.md (the table
-README carries). Timings on a shared machine are noisy: ratios are measured in the same run.
+docs/benchmarks.md carries). Timings on a shared machine are noisy: ratios are measured in the
+same run.
 """
 
 from __future__ import annotations

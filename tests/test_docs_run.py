@@ -85,7 +85,9 @@ def test_every_example_runs_on_the_tiny_build(doc: Path, sandbox) -> None:
         assert done.returncode == 0, (f"{doc.name}:{line} ({lang}) failed:\n{code}\n"
                                       f"{done.stdout[-2000:]}\n{done.stderr[-3000:]}")
         ran += 1
-    assert ran >= {"README.md": 3, "publishing.md": 2}.get(doc.name, 0), ran
+    # the examples each doc runs (README.md's build the default dataset and are skipped)
+    least = {"outputs.md": 2, "params.md": 1, "using.md": 3, "publishing.md": 2}
+    assert ran >= least.get(doc.name, 0), ran
 
 
 def test_the_commands_the_docs_name_exist(sandbox) -> None:
@@ -99,12 +101,12 @@ def test_the_commands_the_docs_name_exist(sandbox) -> None:
 
 
 def test_the_docs_show_eval_example_names_an_evaluation_episode(sandbox) -> None:
-    """README's `show eval` needs an episode the eval stage ran: validation or test, in the
-    default build as in the tiny one."""
+    """docs/outputs.md's `show eval` needs an episode the eval stage ran: validation or test, in
+    the default build as in the tiny one."""
     import pyarrow.parquet as pq
 
-    readme = (REPO_ROOT / "README.md").read_text()
-    shown = re.findall(r"divscene show eval \w+ (house-\d+-ep\d+)", readme)
+    outputs = (REPO_ROOT / "docs" / "outputs.md").read_text()
+    shown = re.findall(r"divscene show eval \w+ (house-\d+-ep\d+)", outputs)
     assert shown
     work, _ = sandbox
     rows = pq.read_table(work / "artifacts/episodes/episodes.parquet",

@@ -1,4 +1,4 @@
-"""bench/paper_table.py: a build's metrics into the README's table beside the paper."""
+"""bench/paper_table.py: a build's metrics into docs/results.md's table beside the paper."""
 
 from __future__ import annotations
 
@@ -14,7 +14,7 @@ from bench.paper_table import (
     agents_table,
     collect,
     table,
-    write_readme,
+    write_doc,
 )
 
 
@@ -50,14 +50,15 @@ def test_collect_and_table(tmp_path: Path) -> None:
     assert "k % 4 == 1 (keep 0.25)" in text
     assert "| houses train / validation / test | 4,506 / 27 / 81 | 3 / 1 / 0 | 3 / 1 / 0 |" in text
     assert "12.5 / 6.25 (8 / 16)" in text
-    readme = tmp_path / "README.md"
-    readme.write_text(f"before\n{START}\nold\n{END}\nafter\n")
-    write_readme(text, readme)
-    assert readme.read_text() == f"before\n{START}\n{text}\n{END}\nafter\n"
+    doc = tmp_path / "results.md"
+    doc.write_text(f"before\n{START}\nold\n{END}\nafter\n")
+    write_doc(text, doc)
+    assert doc.read_text() == f"before\n{START}\n{text}\n{END}\nafter\n"
 
 
 def test_the_agents_table_says_what_the_paper_table_says(tmp_path: Path) -> None:
-    """The random agent's SR appears in both README tables; both come from one metrics file."""
+    """The random agent's SR appears in both tables of docs/results.md; both come from one metrics
+    file."""
     _metrics(tmp_path)
     agents = agents_table(tmp_path)
     assert "| random | 9.26 / 8.19 / 9.26 | 12.5 / " in agents
@@ -66,14 +67,14 @@ def test_the_agents_table_says_what_the_paper_table_says(tmp_path: Path) -> None
     assert "12.5 / 6.25 (8 / 16)" in papers
 
 
-def test_the_readme_tables_agree_on_the_random_agent() -> None:
+def test_the_results_tables_agree_on_the_random_agent() -> None:
     from pipeline.config import REPO_ROOT
 
-    readme = (REPO_ROOT / "README.md").read_text()
-    paper_rows = readme.split(START)[1].split(END)[0]
+    results = (REPO_ROOT / "docs" / "results.md").read_text()
+    paper_rows = results.split(START)[1].split(END)[0]
     sr = re.search(r"random agent SR, validation / test \(%; episodes\) \| [^|]+ \| "
                    r"([\d.]+) / ([\d.]+) \(", paper_rows)
-    agents = readme.split(AGENTS_START)[1].split(AGENTS_END)[0]
+    agents = results.split(AGENTS_START)[1].split(AGENTS_END)[0]
     row = next(line for line in agents.splitlines() if line.startswith("| random |"))
     cells = [c.strip() for c in row.strip("|").split("|")]
     assert sr and cells[2].split(" / ")[0] == sr[1] and cells[4].split(" / ")[0] == sr[2], (

@@ -1,7 +1,7 @@
 """What `divscene show` draws, held to what it claims: house labels neither overlap nor leave the
 picture, `show episode` and `show eval` count actions alike, the house GLB is the house JSON with
-z negated (as README says), `show frames` reads only the row groups holding the Done steps it
-draws, and `divscene run` knows every DVC stage."""
+z negated (as docs/outputs.md says), `show frames` reads only the row groups holding the Done steps
+it draws, and `divscene run` knows every DVC stage."""
 
 from __future__ import annotations
 
@@ -81,7 +81,7 @@ def test_the_glb_is_the_house_json_with_z_negated(tiny_run) -> None:
         bounds = scene.geometry[geometry].bounds
         centre = bounds.mean(axis=0)
         assert np.allclose(centre[[0, 2]], [obj.position.x, -obj.position.z], atol=0.05), obj.id
-    readme = (REPO_ROOT / "README.md").read_text()
+    readme = (REPO_ROOT / "docs" / "outputs.md").read_text()
     assert "**z is\nnegated**" in readme or "**z is negated**" in readme
 
 
