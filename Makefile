@@ -3,7 +3,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: venv browser infinigen repro test test-fast lint bench clean repro-full
+.PHONY: venv browser infinigen repro test test-fast test-stage lint bench clean repro-full
 
 venv: $(STAMP)
 
@@ -16,15 +16,27 @@ $(STAMP): pyproject.toml
 repro: venv infinigen
 	PATH="$(abspath $(BIN)):$$PATH" $(BIN)/dvc repro
 
-# Everything (CI). test-fast leaves out the tests marked slow (end-to-end stage runs, DVC, Ray):
-# the inner loop, under a minute on 2 cores (pytest-xdist: one process a core).
+# Everything (CI), on TEST_WORKERS processes (pytest-xdist). --dist loadgroup: the tests of one
+# file run on one worker (tests/conftest.py groups them, so a module's fixtures are built once),
+# and the files marked with one xdist_group (the Ray ones) share a worker, one after another.
+# test-fast leaves out the tests marked slow (end-to-end stage runs, DVC, Ray): the inner loop,
+# under a minute on 2 cores (one process a core).
+TEST_WORKERS ?= 2
 test: venv browser infinigen
-	PATH="$(abspath $(BIN)):$$PATH" $(BIN)/python -m pytest -q
+	PATH="$(abspath $(BIN)):$$PATH" $(BIN)/python -m pytest -q -n $(TEST_WORKERS) \
+	  --dist loadgroup --durations=15
 
 test-fast: venv
 	PATH="$(abspath $(BIN)):$$PATH" $(BIN)/python -m pytest -q -m "not slow" -n auto
 
-# Headless Chromium and its WebDriver for tests/test_site.py, from Debian (installed once; as
+# One stage's tests, or one shared layer's: make test-stage S=layout (S: a folder of tests/, see
+# docs/development.md).
+test-stage: venv
+	@test -n "$(S)" && test -d "tests/$(S)" || { echo "make test-stage: S must name a folder of \
+	tests/: $$(cd tests && ls -d */ | tr -d / | grep -v __pycache__ | tr '\n' ' ')"; exit 2; }
+	PATH="$(abspath $(BIN)):$$PATH" $(BIN)/python -m pytest -q tests/$(S)
+
+# Headless Chromium and its WebDriver for tests/pictures/test_site.py, from Debian (installed once; as
 # root, as CI runs). Without them that test skips and says why.
 browser:
 	@command -v chromium >/dev/null && command -v chromedriver >/dev/null || \

@@ -1,9 +1,9 @@
 """The same sample on the local backend and on a 2-node Ray cluster, side by side.
 
-The cluster is started as a user starts one (tests/ray_cluster.py: `ray start --head` holding
-no CPUs, two worker nodes of one CPU each that see none of the driver's files, joined through
-`execution.ray_address`); the local backend runs a pool of as many workers (2). Each of layout,
-grid and episodes runs in its own process (`python -m stages.<name>`, as dvc runs it), local
+The cluster is started as a user starts one (tests/support/ray_cluster.py: `ray start --head`
+holding no CPUs, two worker nodes of one CPU each that see none of the driver's files, joined
+through `execution.ray_address`); the local backend runs a pool of as many workers (2). Each of
+layout, grid and episodes runs in its own process (`python -m stages.<name>`, as dvc runs it), local
 then Ray, on the sample's houses; the Ray run's extra wall time over the local one, divided by
 the houses, is the overhead per house (joining, shipping the code and the asset library once,
 and each task's round trip). The outputs are compared byte for byte.
@@ -26,8 +26,8 @@ from pathlib import Path
 from bench.common import run_measured, stage_command, tree_digests, write_params
 from pipeline.config import REPO_ROOT, Params
 from pipeline.paths import Artifacts
-from tests.conftest import make_params
-from tests.ray_cluster import Cluster
+from tests.support.ray_cluster import Cluster
+from tests.support.tiny import make_params
 
 STAGES = ("layout", "grid", "episodes")
 WORKERS = 2

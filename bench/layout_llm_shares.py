@@ -1,7 +1,7 @@
 """The layout planner's fallback shares on the canned-answer run: the tests' OpenAI-compatible
-server (tests/planner_server.py: good, malformed, partial, absurd, unknown-rooms and timeout
+server (tests/support/planner_server.py: good, malformed, partial, absurd, unknown-rooms and timeout
 answers, one scenario per house by the description's hash) plans the houses of the tiny params
-(tests/conftest.py TINY) with `n` descriptions; prints layout's `planner` metrics and the
+(tests/support/tiny.py TINY) with `n` descriptions; prints layout's `planner` metrics and the
 rejected answer items by reason.
 
     .venv/bin/python -m bench.layout_llm_shares [n_houses]
@@ -19,9 +19,9 @@ from pipeline.parquet import iter_records
 from pipeline.paths import Artifacts
 from schemas.rejection import Rejection
 from stages import describe, layout
-from tests.conftest import TINY, make_params
-from tests.fake_openai_server import running_server
-from tests.planner_server import make_responder
+from tests.support.fake_openai_server import running_server
+from tests.support.planner_server import make_responder
+from tests.support.tiny import TINY, make_params
 
 
 def main(n_houses: int = 12) -> dict:

@@ -1,67 +1,33 @@
-"""Shared test factories and one tiny pipeline that test files reuse instead of each building
-their own upstream.
+"""The session's fixtures; the factories and the tiny pipeline they build live in
+tests/support/tiny.py (`make_params`, `TINY`, `procedural_assets`, `build_tiny_run`).
 
-- `make_params(base, **sections)`: params.yaml's defaults with nested overrides merged in.
 - `tiny_run` (session): describe -> layout -> grid -> episodes -> instruct -> postprocess on a
-  few houses with small frames, built once per test session into a temporary artifacts root.
-  Tests read it; a test that writes must copy what it changes into its own tmp_path.
+  few houses with small frames, built once per test session (once per xdist worker) into a
+  temporary artifacts root. Tests read it; a test that writes must copy what it changes into
+  its own tmp_path.
 """
 
 from __future__ import annotations
 
 import os
-from dataclasses import dataclass
-from pathlib import Path
-from typing import Any
 
 import pytest
 
-from pipeline.config import Params, parse_params
-from pipeline.paths import Artifacts
-from pipeline.profile import deep_merge
+from tests.support.tiny import TinyRun, build_tiny_run
 
 os.environ.setdefault("DIVSCENE_NO_PROGRESS", "1")
 
 
-def make_params(base: dict[str, Any] | None = None, **sections: Any) -> Params:
-    """Validated params: the defaults, then `base`, then each keyword section merged in."""
-    return parse_params(deep_merge(base or {}, sections))
-
-
-# The tiny pipeline: a few houses (every split), small frames, one worker.
-TINY = {
-    "describe": {"n_houses": 6, "spare_fraction": 0.0},
-    "assets": {"library": "procedural"},
-    "layout": {"n_pictures": 1, "split": {"test_scene_types": 1, "valid_houses": 1}},
-    "grid": {"n_pictures": 1},
-    "sim": {"width": 128, "height": 128},
-    "episodes": {"per_train_house": 2, "per_eval_house": 1, "n_pictures": 1},
-    "execution": {"workers": 1},
-}
-TINY_STAGES = ("describe", "assets", "layout", "grid", "episodes", "instruct", "postprocess")
-
-
-def procedural_assets(artifacts: Artifacts) -> None:
-    """The assets stage's outputs with no library (an empty index), which layout requires."""
-    import stages.assets
-
-    stages.assets.run(make_params({"assets": {"library": "procedural"}}), artifacts)
-
-
-@dataclass(frozen=True)
-class TinyRun:
-    params: Params
-    artifacts: Artifacts
-    metrics: dict[str, dict]  # stage -> the metrics its run returned
+def pytest_collection_modifyitems(items: list[pytest.Item]) -> None:
+    """Under `--dist loadgroup` (`make test`), the tests of a file run on one worker, so its
+    module fixtures (a built run, a DVC repository, a browser) are built once: each test with
+    no `xdist_group` of its own gets its file's. Files that share something across files (a
+    Ray instance) name one group, and so run on one worker, one after another."""
+    for item in items:
+        if item.get_closest_marker("xdist_group") is None:
+            item.add_marker(pytest.mark.xdist_group(item.nodeid.split("::", 1)[0]))
 
 
 @pytest.fixture(scope="session")
 def tiny_run(tmp_path_factory: pytest.TempPathFactory) -> TinyRun:
-    import importlib
-
-    params = make_params(TINY)
-    artifacts = Artifacts(Path(tmp_path_factory.mktemp("tiny")) / "artifacts")
-    metrics = {}
-    for stage in TINY_STAGES:
-        metrics[stage] = importlib.import_module(f"stages.{stage}").run(params, artifacts)
-    return TinyRun(params, artifacts, metrics)
+    return build_tiny_run(tmp_path_factory)

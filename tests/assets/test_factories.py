@@ -1,0 +1,342 @@
+"""Infinigen's factories as a model source (pipeline/assets/factories.py): the table, the plan,
+the cache key, fitting a model to its factory's sizes and front, the venv check and its one
+line; and, where the Infinigen venv is built, real generation: same seed, same bytes, in
+separate processes and whatever else a process made before, a time limit that kills and
+replaces a worker."""
+
+from __future__ import annotations
+
+import json
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+import trimesh
+import yaml
+from PIL import Image
+from trimesh.visual import TextureVisuals
+from trimesh.visual.material import PBRMaterial
+
+from pipeline.assets import factories as fac
+from pipeline.assets.convert import TriangleBudget
+from pipeline.config import REPO_ROOT, load_params
+from pipeline.parquet import read_records
+from schemas.asset import AssetRecord
+from tests.support.tiny import make_params
+
+VENV = fac.infinigen_venv()
+BUDGET = TriangleBudget(2000, 200, 1.5)
+NEEDS_VENV = pytest.mark.skipif(fac.venv_problem(VENV) is not None,
+                                reason=f"{fac.venv_problem(VENV)}")
+
+
+def test_the_table_is_valid_and_every_default_factory_is_in_it() -> None:
+    table = fac.load_table()
+    assert len(table.factories) >= 30
+    for name, entry in table.factories.items():
+        assert name.endswith("Factory")
+        for lo, hi in (entry.width_m, entry.depth_m, entry.height_m):
+            assert 0 < lo <= hi, name
+    settings = load_params(REPO_ROOT / "params.yaml").assets
+    (source,) = [s for s in settings.sources if s.kind == "infinigen"]
+    assert source.seeds >= 0
+    for name in source.factories:
+        assert name in table.factories and name not in table.slow, name
+
+
+def test_a_bad_table_is_one_line_naming_the_key(tmp_path: Path) -> None:
+    bad = tmp_path / "t.yaml"
+    bad.write_text("factories:\n  ChairFactory:\n    name: chair\n    category: c\n"
+                   "    placement: sky\n    width_m: [0.4, 0.6]\n    depth_m: [0.4, 0.6]\n"
+                   "    height_m: [0.8, 1.0]\n")
+    with pytest.raises(fac.InfinigenError) as err:
+        fac.load_table(bad)
+    assert "\n" not in str(err.value) and "ChairFactory.placement" in str(err.value)
+
+
+def test_the_plan_names_ids_keys_and_counts_what_it_leaves_out(tmp_path: Path) -> None:
+    table = fac.load_table()
+    slow = next(iter(table.slow))
+    plan = fac.plan_infinigen(["ChairFactory", slow], 3, 256, tmp_path, table, BUDGET)
+    assert [j.asset_id for j in plan.jobs] == [f"infinigen.chair_{s:04d}" for s in (1, 2, 3)]
+    assert [(r.item_id, r.reason) for r in plan.rejected] == [(f"infinigen.{slow}", "too_slow")]
+    keys = {j.raw_dir.name for j in plan.jobs}
+    assert len(keys) == 3  # seed is in the key
+    fit = plan.jobs[0].fit
+    assert fac.raw_key("ChairFactory", 1, 256, fit) != fac.raw_key("ChairFactory", 1, 128, fit)
+    assert fac.raw_key("ChairFactory", 1, 256, fit) == plan.jobs[0].raw_dir.name
+    smaller = fac.fit_of(table.factories["ChairFactory"], TriangleBudget(1000, 200, 1.5))
+    assert fac.raw_key("ChairFactory", 1, 256, smaller) != plan.jobs[0].raw_dir.name
+    with pytest.raises(fac.InfinigenError, match="'NoSuchFactory' is not in"):
+        fac.plan_infinigen(["NoSuchFactory"], 1, 256, tmp_path, table, BUDGET)
+
+
+def _generator_module():
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location("infinigen_generate", fac.GENERATOR)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def test_snapping_absorbs_float_noise_and_keeps_crowded_vertices_apart() -> None:
+    gen = _generator_module()
+    rng = np.random.default_rng(0)
+    co = rng.uniform(-0.5, 0.5, (2000, 3)).astype(np.float32)
+    co[1] = co[0] + np.float32(3e-5)  # two distinct vertices 30 um apart
+    noisy = co + rng.choice([-1, 0, 1], co.shape) * np.spacing(co)  # one ulp either way
+    a, b = gen.snapped(co), gen.snapped(noisy)
+    assert np.array_equal(a, b)
+    assert not np.array_equal(a[0], a[1])  # not snapped onto one point
+    assert np.abs(a - co).max() <= 2.0 ** -14 + 1e-9
+
+
+def test_faces_start_at_their_lowest_vertex_whatever_corner_they_came_from() -> None:
+    gen = _generator_module()
+    rank = np.array([3, 0, 2, 1])
+    quad = [(0, 1, 2, 3), (2, 3, 0, 1)]  # the same face from another first corner
+    tables = []
+    for corners in quad:
+        loop_vert = np.array(corners)
+        rotated, table = gen._corner_order(rank, loop_vert, np.array([0]), np.array([4]))
+        tables.append(table.tolist())
+        assert loop_vert[rotated].tolist() == [1, 2, 3, 0]
+    assert tables[0] == tables[1] == [[0, 2, 1, 3]]
+
+
+def test_a_factory_measured_nondeterministic_is_left_out_with_its_reason(tmp_path: Path) -> None:
+    table = fac.load_table()
+    assert "MicrowaveFactory" in table.nondeterministic
+    plan = fac.plan_infinigen(["MicrowaveFactory", "CupFactory"], 2, 256, tmp_path, table,
+                              BUDGET)
+    assert [j.asset_id for j in plan.jobs] == ["infinigen.cup_0001", "infinigen.cup_0002"]
+    assert [(r.item_id, r.reason) for r in plan.rejected] == [
+        ("infinigen.MicrowaveFactory", "nondeterministic")]
+    assert "Mesh Boolean" in plan.rejected[0].detail
+
+
+def test_a_model_is_fitted_to_its_factorys_range_and_turned_to_its_front() -> None:
+    entry = fac.FactoryEntry(name="oven", category="Kitchen", placement="floor",
+                             width_m=(0.55, 0.9), depth_m=(0.55, 0.65), height_m=(0.8, 0.95),
+                             yaw_deg=90)
+    box = fac.fitted_box([1.2, 0.9, 0.6], entry, 90)  # x 1.2 deep once turned, z 0.6 wide
+    assert (box.width_m, box.height_m, box.depth_m) == (0.6, 0.9, 0.65)
+    # +x goes to +z: the factory's front (+x) faces +z
+    turned = np.asarray(box.rotation) @ np.array([1.0, 0.0, 0.0])
+    assert np.allclose(turned, [0.0, 0.0, -1.0]) or np.allclose(turned, [0.0, 0.0, 1.0])
+
+
+def _raw_glb(path: Path) -> None:
+    """A raw model as the generator writes it: a 1 x 2 x 3 box with a baked texture."""
+    mesh = trimesh.creation.box(extents=(1.0, 2.0, 3.0))
+    image = Image.new("RGB", (8, 8), (200, 30, 30))
+    uv = np.tile([[0.5, 0.5]], (len(mesh.vertices), 1))
+    mesh.visual = TextureVisuals(uv=uv, material=PBRMaterial(baseColorTexture=image))
+    path.parent.mkdir(parents=True)
+    path.write_bytes(mesh.export(file_type="glb"))
+
+
+def test_a_raw_model_converts_to_a_record_with_factory_and_seed(tmp_path: Path) -> None:
+    table = fac.load_table()
+    (job,) = fac.plan_infinigen(["ChairFactory"], 1, 256, tmp_path / "cache", table, BUDGET).jobs
+    _raw_glb(job.raw_dir / "model.glb")
+    record = fac.convert_infinigen(job, BUDGET, 64, tmp_path)
+    assert isinstance(record, AssetRecord)
+    assert (record.library, record.licence, record.factory, record.seed) == (
+        "Infinigen", "bsd-3-clause", "ChairFactory", 1)
+    entry = table.factories["ChairFactory"]
+    for side, (lo, hi) in (("width_m", entry.width_m), ("height_m", entry.height_m),
+                           ("depth_m", entry.depth_m)):
+        assert lo - 1e-3 <= getattr(record, side) <= hi + 1e-3, side
+    model = trimesh.load(tmp_path / f"{job.asset_id}.glb", force="mesh")
+    assert abs(model.bounds[0][1]) < 1e-6  # origin at the bottom
+    (tmp_path / "b").mkdir()
+    again = fac.convert_infinigen(job, BUDGET, 64, tmp_path / "b")
+    assert again == record
+    assert ((tmp_path / "b" / f"{job.asset_id}.glb").read_bytes()
+            == (tmp_path / f"{job.asset_id}.glb").read_bytes())
+
+
+def test_a_missing_venv_is_one_line_and_its_models_are_counted(
+        tmp_path: Path, monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture) -> None:
+    monkeypatch.setenv(fac.VENV_ENV, str(tmp_path / "no-venv"))
+    params = make_params({"assets": {"cache_dir": str(tmp_path / "cache"), "sources": [
+        {"kind": "infinigen", "factories": ["ChairFactory", "CupFactory"], "seeds": 2}]}})
+    cached = fac.plan_infinigen(["CupFactory"], 1, 256, tmp_path / "cache",
+                                fac.load_table(), BUDGET).jobs[0]
+    _raw_glb(cached.raw_dir / "model.glb")  # one model generated earlier: still used
+    plan = fac.infinigen_jobs(params.assets, params.execution)
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "3 of 4 Infinigen models left out" in err[0]
+    assert "make infinigen" in err[0]
+    assert [j.asset_id for j in plan.jobs] == [cached.asset_id]
+    assert sorted(r.item_id for r in plan.rejected if r.reason == "source_unavailable") == [
+        "infinigen.chair_0001", "infinigen.chair_0002", "infinigen.cup_0002"]
+    assert plan.metrics["left_out_by_reason"] == {"source_unavailable": 3}
+
+
+def test_the_venv_is_named_by_the_requirements(monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.delenv(fac.VENV_ENV, raising=False)
+    path = fac.infinigen_venv()
+    assert path.name == f"infinigen-{fac.requirements_sha()[:16]}"
+    text = fac.REQUIREMENTS.read_text()
+    assert "infinigen==1.15.5" in text and "bpy==4.2.0" in text
+    pins = [line for line in text.splitlines() if line and not line.startswith("#")]
+    assert all("==" in p for p in pins)  # exact pins only
+
+
+def test_the_generator_imports_nothing_of_the_project() -> None:
+    import ast
+
+    tree = ast.parse(fac.GENERATOR.read_text())
+    names = {a.name.split(".")[0] for n in ast.walk(tree) if isinstance(n, ast.Import)
+             for a in n.names}
+    names |= {n.module.split(".")[0] for n in ast.walk(tree)
+              if isinstance(n, ast.ImportFrom) and n.module}
+    assert not names & {"pipeline", "stages", "schemas", "yaml", "pydantic", "trimesh"}
+
+
+# ----- real generation (the Infinigen venv) -------------------------------------------------
+
+
+def _generate(jobs: list[tuple]) -> list[dict]:
+    """The generator run as the stage runs it, in a fresh process; jobs (factory, seed, out)
+    or (factory, seed, out, fit)."""
+    read_fd, write_fd = os.pipe()
+    lines = "".join(json.dumps({"factory": j[0], "seed": j[1], "out": str(j[2]),
+                                **({"fit": j[3]} if len(j) > 3 else {})}) + "\n"
+                    for j in jobs)
+    proc = subprocess.Popen([str(VENV / "bin" / "python"), "-P", "-s", str(fac.GENERATOR)],
+                            stdin=subprocess.PIPE, stdout=subprocess.DEVNULL,
+                            stderr=subprocess.DEVNULL, pass_fds=(write_fd,),
+                            env={**os.environ, "DIVSCENE_ANSWER_FD": str(write_fd),
+                                 "PYTHONHASHSEED": "0"}, text=True)
+    os.close(write_fd)
+    proc.communicate(lines, timeout=900)
+    with os.fdopen(read_fd) as fh:
+        answers = [json.loads(line) for line in fh if line.strip()]
+    return answers[1:]  # after {"ready": true}
+
+
+def _job_lines(jobs: list[fac.InfinigenJob], out: Path) -> list[tuple[str, int, Path, dict]]:
+    return [(j.factory, j.seed, out / j.asset_id, j.fit) for j in jobs]
+
+
+@pytest.mark.slow
+@NEEDS_VENV
+def test_same_seed_same_bytes_in_separate_processes_whatever_came_before(tmp_path: Path) -> None:
+    """Blender gives a model's faces (and some vertices' last float bits) in another order
+    from one spawn to the next; the generator's canonical mesh makes the raw GLB and so the
+    converted one byte-identical in separate processes, whatever the process made before;
+    another seed differs."""
+    table = fac.load_table()
+    jobs = fac.plan_infinigen(["ChairFactory", "BottleFactory"], 1, 256, tmp_path / "cache",
+                              table, BUDGET).jobs
+    (cup,) = fac.plan_infinigen(["CupFactory"], 1, 256, tmp_path / "cache", table, BUDGET).jobs
+    (other,) = [j for j in fac.plan_infinigen(["ChairFactory"], 2, 256, tmp_path / "cache",
+                                              table, BUDGET).jobs if j.seed == 2]
+    alone = _generate(_job_lines(jobs, tmp_path / "a"))
+    after = _generate(_job_lines([cup, *reversed(jobs), other], tmp_path / "b"))
+    assert all(a["ok"] for a in alone + after), alone + after
+    for job in jobs:
+        raw_a = (tmp_path / "a" / job.asset_id / "model.glb").read_bytes()
+        raw_b = (tmp_path / "b" / job.asset_id / "model.glb").read_bytes()
+        assert raw_a == raw_b, job.asset_id
+        converted = []
+        for run in "ab":
+            (tmp_path / f"conv_{run}").mkdir(exist_ok=True)
+            at = fac.InfinigenJob(job.asset_id, job.factory, job.seed, job.entry,
+                                  tmp_path / run / job.asset_id, job.fit)
+            fac.convert_infinigen(at, BUDGET, 256, tmp_path / f"conv_{run}")
+            converted.append((tmp_path / f"conv_{run}" / f"{job.asset_id}.glb").read_bytes())
+        assert converted[0] == converted[1], job.asset_id
+    chair_2 = (tmp_path / "b" / other.asset_id / "model.glb").read_bytes()
+    assert chair_2 != (tmp_path / "a" / jobs[0].asset_id / "model.glb").read_bytes()
+
+
+@pytest.mark.slow
+@NEEDS_VENV
+def test_a_model_over_the_time_limit_is_a_rejection_and_the_next_still_made(
+        tmp_path: Path) -> None:
+    table = fac.load_table()
+    plan = fac.plan_infinigen(["SofaFactory", "CupFactory"], 1, 64, tmp_path, table, BUDGET)
+    slow, quick = plan.jobs
+    report = fac.generate([slow], VENV, 1, 0.5, 64, tmp_path / "log")
+    assert report.failed == {slow.asset_id: ("timeout", "SofaFactory seed 1: over 0.5 s")}
+    assert not slow.raw_dir.exists() and not Path(str(slow.raw_dir) + ".tmp").exists()
+    report = fac.generate([quick, slow], VENV, 1, 120, 64, tmp_path / "log")
+    assert report.generated == 2 and not report.failed
+    assert fac.generate([quick, slow], VENV, 2, 120, 64, tmp_path / "log").cached == 2
+
+
+def _run_stage(params: dict, artifacts: Path) -> subprocess.CompletedProcess:
+    path = artifacts.with_suffix(".yaml")
+    path.write_text(yaml.safe_dump(params, sort_keys=False))
+    return subprocess.run([sys.executable, "-m", "stages.assets", "--params", str(path),
+                           "--artifacts", str(artifacts)], cwd=REPO_ROOT, capture_output=True,
+                          text=True, check=False)
+
+
+@pytest.mark.slow
+@NEEDS_VENV
+def test_the_stage_draws_factory_models_the_same_bytes_on_1_and_2_workers(
+        tmp_path: Path) -> None:
+    """As `dvc repro` runs it, twice from an empty cache (as a fresh clone or another machine
+    would): on 1 and on 2 workers the models are generated again and come out the same bytes;
+    a third run finds them cached."""
+    params = yaml.safe_load((REPO_ROOT / "params.yaml").read_text())
+    params["assets"].update(cache_dir=str(tmp_path / "cache"), sources=[
+        {"kind": "infinigen", "factories": ["BottleFactory", "ChairFactory"], "seeds": 1}])
+    params["execution"]["workers"] = 1
+    first = _run_stage(params, tmp_path / "one")
+    assert first.returncode == 0, first.stderr
+    assert "generating 2 Infinigen models (0 cached)" in first.stderr
+    index = read_records(tmp_path / "one" / "assets" / "index.parquet", AssetRecord)
+    assert [(r.factory, r.seed, r.library) for r in index] == [
+        ("BottleFactory", 1, "Infinigen"), ("ChairFactory", 1, "Infinigen")]
+    assert (tmp_path / "one" / "assets" / "infinigen_sheet.png").is_file()
+    params["execution"]["workers"] = 2
+    params["assets"]["cache_dir"] = str(tmp_path / "other_cache")
+    second = _run_stage(params, tmp_path / "two")
+    assert second.returncode == 0, second.stderr
+    assert "generating 2 Infinigen models (0 cached)" in second.stderr
+    third = _run_stage(params, tmp_path / "three")
+    assert third.returncode == 0 and "generating" not in third.stderr  # all cached
+    for name in ("index.parquet", "infinigen_sheet.png", "metrics.json"):
+        assert ((tmp_path / "one" / "assets" / name).read_bytes()
+                == (tmp_path / "two" / "assets" / name).read_bytes()), name
+    models = sorted(p.name for p in (tmp_path / "one" / "assets" / "models").iterdir())
+    assert models == ["infinigen.bottle_0001.glb", "infinigen.chair_0001.glb"]
+    for name in models:
+        assert ((tmp_path / "one" / "assets" / "models" / name).read_bytes()
+                == (tmp_path / "two" / "assets" / "models" / name).read_bytes()), name
+
+
+def test_a_flat_or_undecimated_raw_model_is_rejected_with_its_reason(tmp_path: Path) -> None:
+    table = fac.load_table()
+    flat, dense = fac.plan_infinigen(["ChairFactory"], 2, 256, tmp_path, table, BUDGET).jobs
+    flat.raw_dir.mkdir(parents=True)
+    square = trimesh.Trimesh([[0, 0, 0], [1, 0, 0], [1, 0, 1], [0, 0, 1]], [[0, 2, 1], [0, 3, 2]])
+    flat.raw_dir.joinpath("model.glb").write_bytes(square.export(file_type="glb"))
+    dense.raw_dir.mkdir(parents=True)
+    sphere = trimesh.creation.icosphere(subdivisions=6)  # 81,920 triangles
+    dense.raw_dir.joinpath("model.glb").write_bytes(sphere.export(file_type="glb"))
+    got = [fac.convert_infinigen(j, BUDGET, 64, tmp_path) for j in (flat, dense)]
+    assert [(r.item_id, r.reason) for r in got] == [(flat.asset_id, "degenerate"),
+                                                     (dense.asset_id, "over_budget")]
+    assert "81920 triangles" in got[1].detail
+
+
+def test_a_venv_that_cannot_be_built_is_one_line(tmp_path: Path, monkeypatch: pytest.MonkeyPatch,
+                                                 capsys: pytest.CaptureFixture) -> None:
+    monkeypatch.setenv(fac.VENV_ENV, str(tmp_path / "venv"))
+    monkeypatch.setattr(fac.shutil, "which", lambda name: None)
+    monkeypatch.setattr(fac.sys, "version_info", (3, 12, 0))
+    assert fac.main(["build"]) == 1
+    err = capsys.readouterr().err.strip().splitlines()
+    assert err == ["make infinigen: Infinigen needs Python 3.11 (python3.11 is not on PATH); "
+                   "the assets stage will build from the other libraries"]

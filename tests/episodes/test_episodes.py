@@ -1,0 +1,610 @@
+"""The episodes stage on small houses built by the real layout code: every episode replays in the
+simulator, actions follow the path, targets and splits follow the params, steps agree with their
+episodes, and the stage's outputs are byte-identical on a rerun and with two workers."""
+
+from __future__ import annotations
+
+import json
+from collections import Counter
+from pathlib import Path
+
+import cv2
+import numpy as np
+import pytest
+
+from pipeline.config import Params
+from pipeline.episodes import (
+    Goal,
+    HouseEpisodes,
+    HouseSim,
+    ReplayFailure,
+    check_moves,
+    encode_frame,
+    find_goal,
+    goal_candidate_cells,
+    house_episodes,
+    next_target,
+    object_overlaps_heights,
+    record_steps,
+    stored_colour_stats,
+    target_candidates,
+    target_order,
+)
+from pipeline.grid import ReachableGrid, compute_grid
+from pipeline.layout.body import Body
+from pipeline.layout.catalogue import load_catalogue
+from pipeline.layout.house import build_house
+from pipeline.parquet import iter_sharded_records, read_records, write_records
+from pipeline.paths import Artifacts
+from pipeline.pictures.show import show_episode
+from pipeline.planning import (
+    DONE,
+    LEFT,
+    MOVE,
+    RIGHT,
+    bfs_reference,
+    derive_actions,
+    simulate_actions,
+)
+from pipeline.planning import Pose as GridPose
+from pipeline.seeding import item_rng
+from pipeline.sim import Agent, Camera, World
+from schemas.description import Attribute, Description
+from schemas.episode import Episode, Pose, Step
+from schemas.grid import GridRecord
+from schemas.house import House, HouseRow
+from schemas.rejection import Rejection
+from stages.episodes import run
+from tests.support.tiny import make_params
+
+# Small frames keep the renders cheap; visibility still needs min_visible_pixels of the target.
+PARAMS = {
+    "seed": 5,
+    "sim": {"width": 128, "height": 128},
+    "episodes": {"per_train_house": 3, "per_eval_house": 2, "n_pictures": 1},
+    "execution": {"workers": 1},
+}
+SPECS = [  # scene type, split, attributes
+    ("bedroom", "train", [("Number of Rooms", "single room"), ("Room Size", "cozy")]),
+    ("gym", "train", [("Number of Rooms", "two connected rooms"), ("Room Size", "small")]),
+    ("kitchen", "validation", [("Number of Rooms", "single room"), ("Room Size", "small")]),
+    ("bakery", "test", [("Number of Rooms", "single room"), ("Room Size", "small")]),
+]
+
+
+def build_houses(params: Params) -> list[House]:
+    catalogue = load_catalogue()
+    houses = []
+    for k, (scene_type, split, attrs) in enumerate(SPECS):
+        description = Description(
+            description_id=f"desc-{k:06d}", scene_type=scene_type,
+            category=catalogue.category_of(scene_type),
+            attributes=[Attribute(name=n, value=v) for n, v in attrs],
+            text=f"a small {scene_type}", backend="test", model="test", raw_output="",
+        )
+        house, _ = build_house(description, split, params.layout, params.seed, catalogue,
+                               house_id=f"house-{k:06d}", body=Body.from_params(params))
+        assert house is not None, f"the layout code built no {scene_type}"
+        houses.append(house)
+    return houses
+
+
+def grid_for(house: House, params: Params) -> ReachableGrid:
+    return compute_grid(house, params.grid.cell_size_m, params.sim.agent_radius_m,
+                        params.sim.agent_height_m, params.grid.step_over_m)[0]
+
+
+@pytest.fixture(scope="module")
+def params() -> Params:
+    return make_params(PARAMS)
+
+
+@pytest.fixture(scope="module")
+def houses(params) -> list[tuple[House, ReachableGrid]]:
+    return [(h, grid_for(h, params)) for h in build_houses(params)]
+
+
+@pytest.fixture(scope="module")
+def results(houses, params) -> list[HouseEpisodes]:
+    return [house_episodes(house, grid, params) for house, grid in houses]
+
+
+def all_episodes(results):
+    for result in results:
+        steps = {}
+        for step in result.steps:
+            steps.setdefault(step.episode_id, []).append(step)
+        for episode in result.episodes:
+            yield result, episode, steps.get(episode.episode_id, [])
+
+
+def canonical(actions: list[str]) -> list[str]:
+    """180-degree turns as RotateRight twice: consecutive turns only come from one 180."""
+    out = list(actions)
+    for n in range(len(out) - 1):
+        if out[n] == LEFT and out[n + 1] == LEFT:
+            out[n] = out[n + 1] = RIGHT
+    return out
+
+
+# ---------------------------------------------------------------------------------------------
+# Per-house episodes
+
+
+def test_houses_give_episodes(results):
+    assert sum(len(r.episodes) for r in results) >= 6
+    assert all(r.frames_rendered >= len(r.steps) - len(r.episodes) for r in results)
+
+
+def test_every_episode_replays_in_the_simulator(houses, results, params):
+    """A fresh world and agent: every MoveAhead succeeds, the agent ends on the goal, and the
+    target is visible and within range there."""
+    for (house, grid), result in zip(houses, results, strict=True):
+        with World(house, params.sim) as world:
+            camera = Camera(world)
+            for episode in result.episodes:
+                agent = Agent(world, grid, episode.start, camera)
+                for action in episode.actions:
+                    assert agent.step(action).success, f"{episode.episode_id}: {action} failed"
+                assert agent.pose == episode.goal
+                goal = episode.goal
+                assert camera.distance(episode.target_object_id, goal.x, goal.z) <= 1.5
+                assert camera.is_visible(episode.target_object_id, goal), episode.episode_id
+
+
+def test_actions_follow_the_path_and_are_shortest(houses, results):
+    for (_, grid), result in zip(houses, results, strict=True):
+        for episode in result.episodes:
+            cells = [(c.i, c.j) for c in episode.path]
+            derived = derive_actions(cells, episode.start.rotation, episode.goal.rotation)
+            assert canonical(episode.actions) == derived, episode.episode_id
+            start_cell = grid.cell_of(episode.start.x, episode.start.z)
+            start = GridPose(*start_cell, episode.start.rotation)
+            goal_cell = grid.cell_of(episode.goal.x, episode.goal.z)
+            best = bfs_reference(grid.reachable, start, goal_cell, episode.goal.rotation)
+            assert episode.n_actions == len(episode.actions) == best + 1
+            assert episode.actions[-1] == DONE and DONE not in episode.actions[:-1]
+            replay = simulate_actions(grid.reachable, start, episode.actions)
+            assert replay.failed == []
+            assert replay.poses[-1] == GridPose(*goal_cell, episode.goal.rotation)
+            moves = episode.actions.count(MOVE)
+            assert episode.shortest_path_length_m == pytest.approx(moves * grid.cell_size)
+            assert len(cells) == moves + 1
+
+
+def test_every_action_is_explained_and_episodes_open_with_a_move(houses, results, params):
+    from tests.instruct.test_explained_plans import _falsehoods
+
+    for (_, grid), result in zip(houses, results, strict=True):
+        for episode in result.episodes:
+            start = GridPose(*grid.cell_of(episode.start.x, episode.start.z),
+                             episode.start.rotation)
+            goal = grid.cell_of(episode.goal.x, episode.goal.z)
+            replay = simulate_actions(grid.reachable, start, episode.actions)
+            poses = [start, *replay.poses[:-1]]
+            assert _falsehoods(grid.reachable, poses, episode.actions, goal) == []
+            assert episode.actions[0] == MOVE
+            assert len(episode.actions) <= params.episodes.max_actions
+
+
+def test_done_frames_are_the_best_view(houses, results, params):
+    """The Done pose is the candidate showing the most target pixels among those cutting the
+    target at the fewest frame edges (uncut first, never all four), at least
+    episodes.min_target_pixels."""
+    from pipeline.planning import heading_towards
+
+    house, grid = houses[0]
+    with World(house, params.sim) as world:
+        house_sim = HouseSim(world, grid, Camera(world))
+        assert results[0].episodes
+        for k, episode in enumerate(results[0].episodes):
+            target = next(o for o in house.objects if o.id == episode.target_object_id)
+            views = []
+            for i, j in goal_candidate_cells(grid, target, 1.5, params.episodes.goal_candidates):
+                heading = heading_towards(grid.position_of(i, j), (target.position.x,
+                                                                   target.position.z))
+                _, pixels, edges = house_sim.target_view(target.id,
+                                                         house_sim.pose_of(i, j, heading))
+                views.append(((i, j), pixels, edges))
+            chosen = next(v for v in views if v[0] == grid.cell_of(episode.goal.x, episode.goal.z))
+            assert chosen[1] >= params.episodes.min_target_pixels
+            assert chosen[1] == results[0].done_target_pixels[k]
+            eligible = [v for v in views if v[1] >= params.episodes.min_target_pixels
+                        and v[2] < 4]
+            fewest = min(v[2] for v in eligible)
+            assert chosen[2] == fewest
+            assert chosen[1] == max(v[1] for v in eligible if v[2] == fewest)
+
+
+def test_the_goal_search_skips_only_candidates_that_cannot_win(houses, params, monkeypatch):
+    """Every target's silhouette covers its pixels in the frame, and the search that renders
+    only the candidates whose silhouette can win chooses what rendering them all chooses."""
+    house, grid = houses[0]
+    ep = params.episodes
+    with World(house, params.sim) as world:
+        house_sim = HouseSim(world, grid, Camera(world))
+        targets = target_candidates(house, ep)[:12]
+        for target in targets:
+            for i, j in goal_candidate_cells(grid, target, 1.5, ep.goal_candidates)[:3]:
+                pose = house_sim.pose_of(i, j, 90)
+                silhouette = house_sim.camera.silhouette(target.id, pose)
+                frame = house_sim.camera.render(pose, with_segmentation=True)
+                mask = frame.segmentation == world.object_to_body[target.id]
+                assert not (mask & ~silhouette).any()
+        pruned = [find_goal(house_sim, t, ep.goal_candidates, ep.min_target_pixels)
+                  for t in targets]
+        rendered_pruned = house_sim.frames_rendered
+        monkeypatch.setattr(HouseSim, "target_extent", lambda self, object_id, pose: None)
+        full = [find_goal(house_sim, t, ep.goal_candidates, ep.min_target_pixels)
+                for t in targets]
+    assert house_sim.frames_rendered - rendered_pruned > rendered_pruned > 0  # fewer renders
+    for (a, most_a), (b, most_b) in zip(pruned, full, strict=True):
+        assert (a is None) == (b is None)
+        if a is None:
+            assert most_a == most_b
+        else:
+            assert (a.cell, a.heading, a.target_pixels, a.cut_edges) == (
+                b.cell, b.heading, b.target_pixels, b.cut_edges)
+            assert np.array_equal(a.rgb, b.rgb)
+
+
+def test_the_scissored_goal_search_chooses_what_whole_frames_choose(houses, params,
+                                                                   monkeypatch):
+    """Counting each candidate's target pixels and cut edges in its frame drawn only inside
+    the target's silhouette rectangle chooses the goal (pose, pixels, edges, the Done frame's
+    rgb) and the most pixels seen that whole frames give, with as many frames rendered."""
+    house, grid = houses[0]
+    ep = params.episodes
+    scissored_views = []
+    count = HouseSim.target_count
+
+    def counting(self, object_id, pose, rect):
+        scissored_views.append((rect[1] - rect[0]) * (rect[3] - rect[2]))
+        return count(self, object_id, pose, rect)
+
+    with World(house, params.sim) as world:
+        house_sim = HouseSim(world, grid, Camera(world))
+        targets = target_candidates(house, ep)[:12]
+        monkeypatch.setattr(HouseSim, "target_count", counting)
+        scissored = [find_goal(house_sim, t, ep.goal_candidates, ep.min_target_pixels)
+                     for t in targets]
+        rendered_scissored = house_sim.frames_rendered
+        monkeypatch.setattr(HouseSim, "target_count",
+                            lambda self, object_id, pose, rect: self.target_view(object_id,
+                                                                                 pose)[1:])
+        whole = [find_goal(house_sim, t, ep.goal_candidates, ep.min_target_pixels)
+                 for t in targets]
+    assert house_sim.frames_rendered == 2 * rendered_scissored
+    frame = params.sim.width * params.sim.height
+    assert len(scissored_views) > 10 and min(scissored_views) < frame  # the scissor was used
+    assert any(goal is not None for goal, _ in scissored)
+    for (a, most_a), (b, most_b) in zip(scissored, whole, strict=True):
+        assert most_a == most_b
+        assert (a is None) == (b is None)
+        if a is not None:
+            assert (a.cell, a.heading, a.target_pixels, a.cut_edges) == (
+                b.cell, b.heading, b.target_pixels, b.cut_edges)
+            assert np.array_equal(a.rgb, b.rgb)
+
+
+def test_starts_lie_in_the_step_window(houses, results, params):
+    from pipeline.planning import grid_distances
+
+    for (_, grid), result in zip(houses, results, strict=True):
+        for episode in result.episodes:
+            goal = grid.cell_of(episode.goal.x, episode.goal.z)
+            dist = grid_distances(grid.reachable, goal, params.episodes.max_steps)
+            d = dist[grid.cell_of(episode.start.x, episode.start.z)]
+            assert params.episodes.min_steps <= d <= params.episodes.max_steps
+
+
+def test_targets_are_distinct_types_in_the_height_band(houses, results, params):
+    ep = params.episodes
+    for (house, _), result in zip(houses, results, strict=True):
+        objects = {o.id: o for o in house.objects}
+        types = [e.target_type for e in result.episodes]
+        n_types = len({o.name for o in target_candidates(house, ep)})
+        assert len(set(types)) == min(len(types), n_types), house.house_id
+        for episode in result.episodes:
+            target = objects[episode.target_object_id]
+            assert episode.target_type == target.name
+            assert episode.target_base_type == target.object_type
+            bottom = target.position.y - target.size.y / 2
+            top = target.position.y + target.size.y / 2
+            assert bottom <= ep.target_max_height_m and top >= ep.target_min_height_m
+            assert episode.target_position.x == target.position.x
+
+
+def test_splits_get_their_counts_or_say_why(houses, results, params):
+    for (house, _), result in zip(houses, results, strict=True):
+        wanted = 3 if house.split == "train" else 2
+        assert result.wanted == wanted
+        short = [r for r in result.rejections if r.reason == "no_target"]
+        assert len(result.episodes) + len(short) == wanted
+        assert [e.episode_id for e in result.episodes] == [
+            f"{house.house_id}-ep{k}" for k in range(len(result.episodes))]
+        assert all(e.split == house.split for e in result.episodes)
+    assert sum(len(r.episodes) == r.wanted for r in results) >= 3
+
+
+def test_steps_agree_with_their_episodes(results, params):
+    for _, episode, steps in all_episodes(results):
+        assert [s.step for s in steps] == list(range(episode.n_actions))
+        assert [s.action for s in steps] == episode.actions
+        first, last = steps[0], steps[-1]
+        assert Pose(x=first.x, z=first.z, rotation=first.rotation) == episode.start
+        assert Pose(x=last.x, z=last.z, rotation=last.rotation) == episode.goal
+        assert last.target_visible and all(s.action_success for s in steps)
+        assert last.target_pixels >= params.episodes.min_target_pixels
+        assert all(s.target_pixels is not None for s in steps if s.target_visible)
+        for step in steps:
+            assert step.image.path == f"{episode.episode_id}/{step.step:03d}.png"
+            frame = cv2.imdecode(np.frombuffer(step.image.bytes, np.uint8), cv2.IMREAD_COLOR)
+            assert frame.shape == (params.sim.height, params.sim.width, 3)
+    # the steps of a house are in episode then step order
+    for result in results:
+        order = [(s.episode_id, s.step) for s in result.steps]
+        assert order == sorted(order, key=lambda k: (int(k[0].rsplit("ep", 1)[1]), k[1]))
+
+
+def test_step_visibility_matches_a_fresh_render(houses, results, params):
+    house, grid = houses[0]
+    result = results[0]
+    with World(house, params.sim) as world:
+        camera = Camera(world)
+        for _, episode, steps in all_episodes([result]):
+            for step in steps[::3]:
+                pose = Pose(x=step.x, z=step.z, rotation=step.rotation)
+                assert camera.is_visible(episode.target_object_id, pose) == step.target_visible
+                frame = camera.render(pose)
+                stored = cv2.imdecode(np.frombuffer(step.image.bytes, np.uint8), cv2.IMREAD_COLOR)
+                assert np.array_equal(cv2.cvtColor(stored, cv2.COLOR_BGR2RGB), frame.rgb)
+
+
+def test_same_house_same_bytes(houses, results, params):
+    house, grid = houses[0]
+    again = house_episodes(house, grid, params)
+    assert again.episodes == results[0].episodes
+    assert [s.image.bytes for s in again.steps] == [s.image.bytes for s in results[0].steps]
+
+
+# ---------------------------------------------------------------------------------------------
+# The parts
+
+
+def test_target_order_tries_unused_types_first(houses):
+    house, _ = houses[0]
+    candidates = target_candidates(house, make_params(PARAMS).episodes)
+    order = target_order(candidates, item_rng(0, "t"))
+    assert order == target_order(candidates, item_rng(0, "t"))
+    assert sorted(name for name, _ in order) == sorted({o.name for o in candidates})
+    first_name, first_objects = order[0]
+    used = {first_name}
+    tried = {first_objects[0].id}
+    chosen = next_target(order, used, tried)
+    assert chosen is not None and chosen.name != first_name
+    # every unused type exhausted: a used type's remaining objects come last
+    tried = {o.id for name, objs in order if name != first_name for o in objs} | tried
+    rest = next_target(order, used, tried)
+    assert (rest is None) == (len(first_objects) == 1)
+    if rest is not None:
+        assert rest.name == first_name
+
+
+def test_height_overlap():
+    from tests.grid.test_grid import box_object
+
+    low = box_object("rug-0", "r", 0, 0, (1, 0.01, 1))
+    shelf = box_object("shelf-0", "r", 0, 0, (1, 1.8, 0.4))
+    high = box_object("lamp-0", "r", 0, 0, (0.3, 0.3, 0.3), bottom=2.1)
+    assert not object_overlaps_heights(low, 0.3, 2.0)
+    assert object_overlaps_heights(shelf, 0.3, 2.0)
+    assert not object_overlaps_heights(high, 0.3, 2.0)
+
+
+def test_goal_candidates_prefer_the_targets_room():
+    """A picture on the shared wall: the nearest cells are behind the wall, in the other room."""
+    from tests.grid.test_grid import box_object, two_room_house
+
+    # on the shared wall x = 4 facing west into room A, 2 cm off the wall
+    picture = box_object("picture-0", "room-a", 3.93, 3.2, (0.8, 0.5, 0.04), yaw=270,
+                         bottom=1.0, support="wall")
+    house = two_room_house([picture])
+    grid = compute_grid(house, 0.25, 0.2, 1.8, 0.05)[0]
+    cells = goal_candidate_cells(grid, picture, 1.5, 10)
+    assert len(cells) == 10
+    assert all(grid.room_of[c] == "room-a" for c in cells)
+    assert all(grid.position_of(*c)[0] <= 4.0 for c in cells)  # x = 4: the door's cells
+    # without the room rule the nearest cells would be behind the wall, in room B
+    behind = [c for c in map(tuple, grid.cells()) if grid.room_of[c] == "room-b"]
+    nearest_behind = min(abs(grid.position_of(*c)[0] - 3.93) + abs(grid.position_of(*c)[1] - 3.2)
+                         for c in behind)
+    farthest_chosen = max(abs(grid.position_of(*c)[0] - 3.93) + abs(grid.position_of(*c)[1] - 3.2)
+                          for c in cells)
+    assert nearest_behind < farthest_chosen
+
+
+def test_replay_failures_are_named(houses, params):
+    house, grid = houses[0]
+    with World(house, params.sim) as world:
+        house_sim = HouseSim(world, grid, Camera(world))
+        # walk off the grid: some MoveAhead of a long straight run must fail
+        i, j = map(int, grid.cells()[0])
+        start = house_sim.pose_of(i, j, 180)
+        goal = Goal((i, j), 180, np.zeros((1, 1, 3), np.uint8))
+        with pytest.raises(ReplayFailure) as failure:
+            check_moves(house_sim, start, [MOVE] * 60 + [DONE], goal)
+        assert failure.value.reason == "replay_move_failed"
+        # Done off the goal facing away from a target far off: not visible
+        target = max(house.objects, key=lambda o: house_sim.camera.distance(o.id, start.x,
+                                                                             start.z))
+        assert not house_sim.in_range(target.id, start)
+        far = Goal((-1, -1), 0, goal.rgb)
+        with pytest.raises(ReplayFailure) as failure:
+            record_steps(house_sim, house, "x-ep0", target, start, [DONE], far, params.episodes)
+        assert failure.value.reason == "replay_not_visible"
+
+
+def test_encode_frame_png_and_jpeg():
+    rgb = np.zeros((20, 30, 3), np.uint8)
+    rgb[..., 0] = 200  # red
+    png = encode_frame(rgb, "png", 90)
+    assert png == encode_frame(rgb.copy(), "png", 90)
+    back = cv2.imdecode(np.frombuffer(png, np.uint8), cv2.IMREAD_COLOR)
+    assert np.array_equal(back[..., ::-1], rgb)
+    rgb[3, 4] = 255
+    png = encode_frame(rgb, "png", 90)
+    assert stored_colour_stats(rgb, png, "png") == stored_colour_stats(rgb, png, "jpeg") == (
+        2, 1 / 600)
+    jpeg = encode_frame(rgb, "jpeg", 80)
+    assert jpeg[:2] == b"\xff\xd8" and jpeg == encode_frame(rgb, "jpeg", 80)
+    with pytest.raises(ValueError, match="image_format"):
+        encode_frame(rgb, "gif", 80)
+
+
+# ---------------------------------------------------------------------------------------------
+# The stage
+
+
+def write_inputs(root: Path, houses, params: Params) -> None:
+    """houses.parquet with every house; grids.parquet without the last one's grid."""
+    artifacts = Artifacts(root)
+    write_records(artifacts.houses / "houses.parquet", HouseRow,
+                  [HouseRow.from_house(h) for h, _ in houses])
+    records = []
+    for house, _ in houses[:-1]:
+        grid, stats = compute_grid(house, params.grid.cell_size_m, params.sim.agent_radius_m,
+                                   params.sim.agent_height_m, params.grid.step_over_m)
+        records.append(grid.to_record(house.house_id, house.split, stats))
+    write_records(artifacts.grid / "grids.parquet", GridRecord, records)
+
+
+def outputs(root: Path) -> dict[str, bytes]:
+    out = root / "episodes"
+    return {str(p.relative_to(out)): p.read_bytes() for p in sorted(out.rglob("*")) if p.is_file()}
+
+
+@pytest.fixture(scope="module")
+def stage_runs(tmp_path_factory, houses):
+    small = houses[:1] + houses[2:3] + houses[3:]  # bedroom (train), kitchen (valid), bakery
+    roots = [tmp_path_factory.mktemp(name) for name in ("one", "two")]
+    metrics = []
+    for root, workers in zip(roots, (1, 2), strict=True):
+        params = make_params(PARAMS, execution={"workers": workers})
+        write_inputs(root, small, params)
+        metrics.append(run(params, Artifacts(root)))
+    return roots, metrics
+
+
+@pytest.mark.slow
+def test_stage_outputs_identical_for_workers_and_reruns(stage_runs):
+    (one, two), (m1, m2) = stage_runs
+    assert m1 == m2
+    first = outputs(one)
+    assert first == outputs(two)
+    assert any(name.startswith("steps/part-") for name in first)
+    run(make_params(PARAMS), Artifacts(one))
+    assert outputs(one) == first
+
+
+@pytest.mark.slow
+def test_stage_tables_and_metrics(stage_runs):
+    (root, _), (metrics, _) = stage_runs
+    out = root / "episodes"
+    episodes = read_records(out / "episodes.parquet", Episode)
+    steps = list(iter_sharded_records(out / "steps", Step))
+    rejected = read_records(out / "rejected.parquet", Rejection)
+    assert [s.episode_id for s in steps if s.step == 0] == [e.episode_id for e in episodes]
+    assert len(steps) == sum(e.n_actions for e in episodes) == metrics["steps"]
+    assert metrics["episodes"] == len(episodes)
+    assert metrics["frame_colours"]["frames"] == len(steps)
+    assert metrics["frame_colours"]["distinct_colours_median"] > 50
+    assert metrics["episodes_per_split"]["train"] == sum(e.split == "train" for e in episodes)
+    assert metrics["houses_skipped_no_grid"] == 1
+    assert [r.item_id for r in rejected if r.reason == "no_grid"] == ["house-000003"]
+    reasons = {r.reason for r in rejected}
+    assert metrics["rejects_by_reason"] == {
+        reason: sum(r.reason == reason for r in rejected) for reason in reasons}
+    shares = metrics["action_distribution"]
+    assert sum(a["count"] for a in shares.values()) == len(steps)
+    assert "paper_share_pct" not in shares["MoveAhead"]  # a constant, not a metric
+    assert metrics["actions_per_episode"]["mean"] == pytest.approx(
+        np.mean([e.n_actions for e in episodes]), abs=1e-4)
+    assert metrics["distinct_target_types"] == len({e.target_type for e in episodes})
+    assert metrics["frames_rendered"] >= len(steps) - len(episodes)
+    assert json.loads((out / "metrics.json").read_text()) == metrics
+    assert sorted(p.name for p in (out / "pictures").iterdir()) == [f"{episodes[0].episode_id}.png"]
+
+
+@pytest.mark.slow
+def test_show_episode(stage_runs, tmp_path):
+    (root, _), _ = stage_runs
+    episode = read_records(root / "episodes" / "episodes.parquet", Episode)[-1]
+    paths = show_episode(episode.episode_id, Artifacts(root), tmp_path)
+    assert [p.name for p in paths] == [f"{episode.episode_id}.png"]
+    picture = cv2.imread(str(paths[0]))
+    assert picture.shape[0] > 300 and picture.shape[1] > 800
+    with pytest.raises(Exception, match="no episode"):
+        show_episode("house-999999-ep0", Artifacts(root), tmp_path)
+
+
+def test_a_failed_replay_is_resampled_and_kept(houses, params, monkeypatch):
+    import pipeline.episodes as episodes
+
+    house, grid = houses[0]
+    real = episodes.check_moves
+    calls = []
+
+    def fails_first(*args, **kwargs):
+        calls.append(args[1])
+        if len(calls) == 1:
+            raise ReplayFailure("replay_move_failed", "blocked on purpose")
+        return real(*args, **kwargs)
+
+    monkeypatch.setattr(episodes, "check_moves", fails_first)
+    result = house_episodes(house, grid, params)
+    failed = [r for r in result.rejections if r.reason == "replay_move_failed"]
+    assert len(failed) == 1 and failed[0].related_id == f"{house.house_id}-ep0"
+    assert failed[0].item_id.endswith("/try0")
+    assert len(result.episodes) == result.wanted
+    # the episode starts where a retry started (a retry's replay may fail in turn, e.g. when its
+    # start already sees the target, so not necessarily the first retry)
+    assert result.episodes[0].start in calls[1:]
+
+
+def test_nothing_that_fails_replay_reaches_the_dataset(houses, monkeypatch):
+    import pipeline.episodes as episodes
+
+    params = make_params(PARAMS, episodes={"max_retries": 1})
+    house, grid = houses[0]
+
+    def always_fails(*args, **kwargs):
+        raise ReplayFailure("replay_move_failed", "blocked on purpose")
+
+    monkeypatch.setattr(episodes, "check_moves", always_fails)
+    result = house_episodes(house, grid, params)
+    assert result.episodes == [] and result.steps == []
+    reasons = [r.reason for r in result.rejections]
+    # two attempts per target; an attempt may fail a check before its replay (not_monotone,
+    # unexplained_turn), so not every attempt is a replay failure
+    attempts = Counter(r.item_id.rsplit("/", 1)[0] for r in result.rejections
+                       if "/try" in r.item_id)
+    assert attempts and set(attempts.values()) == {2}
+    assert 0 < reasons.count("replay_move_failed") <= 2 * len(attempts)
+    assert reasons.count("no_target") == result.wanted
+
+
+@pytest.mark.slow
+def test_show_frames_outlines_each_done_frames_target(stage_runs, tmp_path):
+    from pipeline.pictures.frames import OUTLINE_RGB, show_frames
+
+    (root, _), _ = stage_runs
+    episodes = read_records(root / "episodes" / "episodes.parquet", Episode)
+    [path] = show_frames(Artifacts(root), tmp_path, make_params(PARAMS).sim, n=4, columns=2)
+    sheet = cv2.imread(str(path))[..., ::-1]
+    size = make_params(PARAMS).sim.height
+    assert sheet.shape[1] == 2 * (size + 6)
+    tiles = [sheet[r * (size + 40):r * (size + 40) + size, c * (size + 6):c * (size + 6) + size]
+             for r in range(2) for c in range(2)][:min(4, len(episodes))]
+    for tile in tiles:  # every Done frame shows its target, so every tile has an outline
+        assert (tile == OUTLINE_RGB).all(axis=2).sum() > 20
