@@ -270,7 +270,8 @@ def stage_fingerprint(stage: str, entry: dict, params: Params, artifacts: Artifa
     for name in _params(stage, entry):
         declared[name] = _lookup(values, name, stage)
     deps = {}
-    for dep in _deps(stage, entry):  # the stage's whole import closure (tests/test_dvc_deps.py)
+    # the stage's whole import closure (tests/end_to_end/test_dvc_deps.py)
+    for dep in _deps(stage, entry):
         path = _artifact_path(dep, artifacts)
         deps[dep] = _tree_digest(path, data=dep.startswith("artifacts/"))
     return {

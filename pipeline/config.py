@@ -2,7 +2,7 @@
 run before any work, with one line that names the key.
 
 params.yaml is the one source of defaults: every field's default below is `_d("<its key>")`,
-its value in the repository's params.yaml (tests/test_params_defaults.py holds that no field
+its value in the repository's params.yaml (tests/runtime/test_params_defaults.py holds that no field
 spells a value of its own), so a key a partial params file leaves out takes params.yaml's
 value. The three LLM sections share one model, LLMParams, each with its own section's
 defaults."""

@@ -5,7 +5,7 @@ The names live here, below everything, so that pipeline/config.py derives its `L
 them without importing an implementation; the implementations register under those names in
 their own modules (pipeline/evaluate/agents.py, pipeline/describe/backend.py; pipeline/execution.py
 keys its BACKENDS by them), and a registration under a name not listed here is refused at
-import. tests/test_registry.py holds every name registered.
+import. tests/runtime/test_registry.py holds every name registered.
 """
 
 from __future__ import annotations

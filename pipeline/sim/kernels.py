@@ -5,7 +5,7 @@ Each kernel does, pixel by pixel, exactly the element-wise IEEE arithmetic that 
 formulation it replaces did on whole arrays, in the same order and the same precision (float32
 where that was float32), with no fastmath (no reassociation, no fused multiply-add) and
 numpy's error model (a division by zero gives inf or nan, as in numpy, not an exception): the
-frames are the same bytes as the numpy code's, on every machine. `tests/test_textured.py`
+frames are the same bytes as the numpy code's, on every machine. `tests/sim/test_textured.py`
 checks the texture sampler against `Atlas.sample`, the numpy reference.
 
 The helpers a kernel calls per pixel or per triangle are inlined into it (`inline="always"`,

@@ -2,7 +2,7 @@
 
 As in `pipeline/sim/kernels.py`: each kernel does, triangle by triangle, exactly the
 element-wise IEEE arithmetic of the numpy function it replaces (kept as its reference and
-tested equal in tests/test_raster.py), in the same order, with no fastmath (no reassociation,
+tested equal in tests/sim/test_raster.py), in the same order, with no fastmath (no reassociation,
 no fused multiply-add) and numpy's error model.
 """
 
