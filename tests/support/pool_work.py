@@ -15,14 +15,15 @@ def fail_on_three(x: int) -> int:
 
 
 def first_waits_for(item: tuple[int, str, int]) -> int:
-    """Item 0 waits (up to 30 s) until item `until` has run, leaving a file in `folder`: it
-    finishes only if the pool hands out later items while the first one is still running."""
+    """Item 0 waits (up to 120 s: a loaded machine starts pool workers slowly) until item
+    `until` has run, leaving a file in `folder`: it finishes only if the pool hands out later
+    items while the first one is still running."""
     import time
     from pathlib import Path
 
     i, folder, until = item
     if i == 0:
-        deadline = time.monotonic() + 30
+        deadline = time.monotonic() + 120
         while not (Path(folder) / str(until)).exists():
             if time.monotonic() > deadline:
                 raise TimeoutError(f"item {until} never ran while item 0 was running")
