@@ -130,12 +130,12 @@ episodes:
   max_steps: 12
   max_retries: 5
   goal_candidates: 10
-  min_target_pixels: 100  # the least target area (pixels) a Done frame shows
+  min_target_pixels: 450  # the least target area (pixels) a Done frame shows: 0.5% of 300x300
+  min_target_share: 0.6   # the least share of the target's whole silhouette a Done frame shows
   max_actions: 20         # per episode, Done included (the DivScene release: 20)
   image_format: png
   jpeg_quality: 90
   n_pictures: 6
-  prefer_library_targets: true  # library-drawn objects first among the allowed types
 
 instruct:
   history_steps: 8

@@ -249,10 +249,10 @@ class EpisodesParams(Section):
     max_steps: int = Field(12, ge=1)
     max_retries: int = Field(5, ge=0, le=100)
     goal_candidates: int = Field(10, ge=1, le=200)
-    min_target_pixels: int = Field(100, ge=1)  # the least target area a Done frame shows
+    min_target_pixels: int = Field(450, ge=1)  # the least target area a Done frame shows
+    # the least share of the target's whole silhouette (alone, unoccluded, uncut) it shows
+    min_target_share: float = Field(0.6, ge=0.0, le=1.0)
     max_actions: int = Field(20, ge=2, le=10_000)  # with Done (the DivScene release: 20)
-    # among the types the paper's rules allow, objects drawn with a library model first
-    prefer_library_targets: bool = True
     image_format: Literal["png", "jpeg"] = "png"
     jpeg_quality: int = Field(90, ge=1, le=100)
     n_pictures: int = Field(6, ge=0, le=10_000)

@@ -2,14 +2,18 @@
 plan replayed in the simulator with one egocentric frame per step.
 
 Per house (one `World`, built once; randomness from `item_rng(seed, "episodes", house_id)`):
-- targets are objects whose vertical extent overlaps [target_min_height_m, target_max_height_m],
-  grouped by display name (the open-vocabulary type the agent is asked for); the types are tried
-  in a seeded order, unused types first, a used type only when no unused one is left;
+- targets are drawn as the DivScene release draws them, uniformly among the eligible objects
+  (the box's vertical extent overlaps [target_min_height_m, target_max_height_m]; walls are not
+  objects), types already used in the house tried last; eligible objects are also the only
+  object of their type in the house (no other shares their name, base type or library model:
+  `schemas/episode.py` `TARGET_RULE`), so the instruction names one thing;
 - the goal is, of the `goal_candidates` reachable cells nearest the target's footprint (within
-  the visibility distance), the pose (facing the target's bearing quantised to 90 degrees) whose
-  frame shows the most target pixels, preferring frames where the target does not touch the
-  frame's edge when any candidate has one; it must show at least `min_target_pixels`;
-- the start is a reachable cell `min_steps`..`max_steps` grid steps from the goal; the plan is
+  the visibility distance), the pose (facing the target's bearing quantised to 90 degrees)
+  whose frame shows the target wholly inside it, then the largest share of its whole
+  silhouette, then the most pixels; it must show at least `min_target_pixels` and
+  `min_target_share` of its silhouette, else the target is rejected;
+- the start is a reachable cell of the target's room `min_steps`..`max_steps` grid steps from
+  the goal; the plan is
   `plan_explained_path` (as the DivScene release: every step toward the goal, the agent facing
   its first step, a turn only where the cell ahead is unreachable or the difference on the
   current axis is zero, at most one turn at the goal, and as short as the exact shortest plan
@@ -22,6 +26,7 @@ Per house (one `World`, built once; randomness from `item_rng(seed, "episodes", 
 
 from __future__ import annotations
 
+import math
 from collections import Counter
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
@@ -75,6 +80,10 @@ class HouseEpisodes:
     frames_rendered: int = 0
     done_target_pixels: list[int] = field(default_factory=list)  # per episode, in order
     done_target_cut: list[bool] = field(default_factory=list)  # touches the frame's edge
+    done_target_share: list[float] = field(default_factory=list)  # of its silhouette shown
+    # the target pool: objects in the height band, and those of them only of their type
+    pool_in_band: int = 0
+    pool_unambiguous: int = 0
     # per step frame: (distinct colours, pure-white share), for the metrics
     frame_colours: list[tuple[int, float]] = field(default_factory=list)
     library_targets: int = 0  # episodes whose target is drawn with a library model
@@ -87,6 +96,7 @@ class Goal:
     rgb: np.ndarray  # the frame the target was seen in: the Done step's frame, not re-rendered
     target_pixels: int = 0
     cut_edges: int = 0  # how many of the frame's four edges the target touches
+    target_share: float = 0.0  # of the target's whole silhouette, the share the frame shows
 
     @property
     def cut_at_edge(self) -> bool:
@@ -111,46 +121,48 @@ def object_overlaps_heights(obj: HouseObject, low: float, high: float) -> bool:
     return bottom <= high and top >= low
 
 
+def kind_keys(obj: HouseObject) -> tuple[tuple[str, str], ...]:
+    """What a viewer or an instruction tells an object by: its display name (what the agent is
+    asked for), its catalogue base type and the library model it is drawn with (if any)."""
+    keys = (("name", obj.name), ("type", obj.object_type))
+    return keys + ((("model", obj.asset_id),) if obj.asset_id is not None else ())
+
+
+def unambiguous_ids(house: House) -> set[str]:
+    """The ids of the house's objects that share no name, base type or library model with any
+    other object of the house: each is the only one of its type there
+    (schemas/episode.py `TARGET_RULE`)."""
+    counts = Counter(key for o in house.objects for key in kind_keys(o))
+    return {o.id for o in house.objects if all(counts[k] == 1 for k in kind_keys(o))}
+
+
 def target_candidates(house: House, params: EpisodesParams) -> list[HouseObject]:
-    """The house's objects that can be targets (walls and floors are not objects), by id."""
+    """The house's objects that can be targets, by id: the release's rule (not a wall, and
+    walls and floors are not objects; the box's vertical extent overlaps
+    [target_min_height_m, target_max_height_m]) and the only object of its type in the house."""
     low, high = params.target_min_height_m, params.target_max_height_m
-    return sorted(
-        (o for o in house.objects if object_overlaps_heights(o, low, high)), key=lambda o: o.id
-    )
+    unique = unambiguous_ids(house)
+    return sorted((o for o in house.objects
+                   if o.id in unique and object_overlaps_heights(o, low, high)),
+                  key=lambda o: o.id)
 
 
-def target_order(
-    candidates: Sequence[HouseObject], rng: np.random.Generator
-) -> list[tuple[str, list[HouseObject]]]:
-    """The candidate types (display names) in a seeded order, each with its objects shuffled."""
-    by_type: dict[str, list[HouseObject]] = {}
-    for obj in sorted(candidates, key=lambda o: o.id):
-        by_type.setdefault(obj.name, []).append(obj)
-    names = sorted(by_type)
-    order = []
-    for k in rng.permutation(len(names)):
-        objects = by_type[names[k]]
-        order.append((names[k], [objects[n] for n in rng.permutation(len(objects))]))
-    return order
+def target_order(candidates: Sequence[HouseObject],
+                 rng: np.random.Generator) -> list[HouseObject]:
+    """The candidates in a seeded uniform order (the release draws a target uniformly among the
+    eligible objects, whatever its kind or size)."""
+    ordered = sorted(candidates, key=lambda o: o.id)
+    return [ordered[k] for k in rng.permutation(len(ordered))]
 
 
-def next_target(
-    order: Sequence[tuple[str, list[HouseObject]]], used_types: set[str], tried: set[str],
-    prefer_library: bool = False,
-) -> HouseObject | None:
-    """The first untried object of an unused type; failing that, of a used type; else None.
-    `prefer_library`: within each of the two, objects drawn with a library model first (the
-    paper's rules stand; only the order among the types they allow changes)."""
+def next_target(order: Sequence[HouseObject], used_types: set[str],
+                tried: set[str]) -> HouseObject | None:
+    """The first untried object of a type not used in the house yet; failing that, of a used
+    type (the release tries used types last); else None."""
     for allow_used in (False, True):
-        for library_pass in ((True, False) if prefer_library else (None,)):
-            for name, objects in order:
-                if (name in used_types) != allow_used:
-                    continue
-                for obj in objects:
-                    if library_pass is not None and (obj.asset_id is not None) != library_pass:
-                        continue
-                    if obj.id not in tried:
-                        return obj
+        for obj in order:
+            if (obj.name in used_types) == allow_used and obj.id not in tried:
+                return obj
     return None
 
 
@@ -254,67 +266,150 @@ def goal_candidate_cells(
     return [(int(cells[k, 0]), int(cells[k, 1])) for k in keep[order][:n]]
 
 
-def find_goal(house_sim: HouseSim, target: HouseObject, n_candidates: int,
-              min_pixels: int) -> tuple[Goal | None, int]:
-    """The candidate pose (facing the target's quantised bearing) whose frame shows the most
-    target pixels, at least `min_pixels` (and the simulator's visibility threshold), among the
-    frames that cut the target at the fewest of their four edges: an uncut view wins whenever a
-    candidate has one, and a target touching one edge wins over one spanning the frame. A frame
-    the target touches at all four edges is no view of it (the camera faces its side) and never
-    chosen. Ties go to the nearer candidate. Also returns the most target pixels any candidate
-    showed (when no goal is found; with a goal, at most that).
+@dataclass(frozen=True)
+class GoalView:
+    """What the goal search learns of one candidate pose: the target's pixels in its frame,
+    their share of the target's whole silhouette (drawn alone, unoccluded, uncut by the
+    frame's edges), whether that silhouette lies wholly inside the frame, and how many of the
+    frame's edges the target's pixels touch."""
 
-    A candidate is rendered only when it can win: candidates go from the largest bound on the
-    target's pixels (its silhouette alone, drawn without the rest of the scene) down, and
-    once an uncut view is chosen, the rest (bounds below its pixels, or equal and farther)
-    cannot beat it; nor can a bound under the threshold. The choice is the one rendering
-    every candidate in order gives. A candidate's frame is drawn only inside its
-    silhouette's rectangle, which holds all the target's pixels (the counts and edges are
-    the whole frame's); the chosen one is rendered whole once, for its rgb."""
+    pixels: int
+    share: float
+    inside: bool
+    edges: int = 0
+
+
+@dataclass(frozen=True)
+class GoalSearch:
+    """The Done view's rules: at least `min_pixels` target pixels and `min_share` of its
+    silhouette."""
+
+    min_pixels: int
+    min_share: float
+
+    def key(self, view: GoalView, order: int) -> tuple[int, int, int, int]:
+        """The least wins: wholly inside the frame, then the share of the silhouette shown
+        (in steps of `SHARE_STEP`), then the most pixels, then the nearer candidate."""
+        return (0 if view.inside else 1, -share_step(view.share), -view.pixels, order)
+
+    def accepts(self, view: GoalView) -> bool:
+        return view.pixels >= self.min_pixels and view.share >= self.min_share
+
+
+SHARE_STEP = 0.05  # shares of the silhouette within one step count as equal; pixels decide
+
+
+def share_step(share: float) -> int:
+    return int(math.floor(share / SHARE_STEP + 1e-9))
+
+
+@dataclass
+class GoalCandidate:
+    order: int
+    cell: tuple[int, int]
+    heading: int
+    pose: Pose
+    bound: GoalView | None  # an upper bound of its view (its silhouette), None: not known
+    rect: Rect | None  # holds all the target's pixels in the frame (None: render whole)
+    whole: int  # the target's whole silhouette in pixels (0: unknown)
+
+
+def candidate_bound(house_sim: HouseSim, target: HouseObject, pose: Pose
+                    ) -> tuple[GoalView | None, Rect | None, int]:
+    """The best view the pose can give (its silhouette in the frame, its share of the whole
+    silhouette, inside or cut), the rectangle holding the target's pixels, and the whole
+    silhouette's pixels; (None, None, 0) without a silhouette pass (TinyRenderer)."""
+    extent = house_sim.target_extent(target.id, pose)
+    if extent is None:
+        return None, None, 0
+    in_frame, rect = extent
+    if rect is None or in_frame == 0:
+        return GoalView(0, 0.0, False), None, 0
+    height, width = house_sim.camera.height, house_sim.camera.width
+    inside = rect[0] > 0 and rect[1] < height and rect[2] > 0 and rect[3] < width
+    if inside:
+        return GoalView(in_frame, 1.0, True), rect, in_frame
+    whole, beyond = house_sim.camera.whole_silhouette(target.id, pose)
+    if beyond:  # larger than even the widened frame: never seen whole from here
+        return GoalView(in_frame, 0.0, False), rect, 0
+    whole = max(whole, in_frame)
+    return GoalView(in_frame, in_frame / whole, False), rect, whole
+
+
+def find_goal(house_sim: HouseSim, target: HouseObject, n_candidates: int,
+              rules: GoalSearch) -> tuple[Goal | None, GoalView | None]:
+    """The Done view: of the candidate poses (the `n_candidates` reachable cells nearest the
+    target, each facing its quantised bearing), the one `rules.key` ranks first among those
+    `rules` accepts: the target wholly inside the frame first, then the largest share of its
+    silhouette shown (its pixels in the frame over its silhouette drawn alone, unoccluded and
+    in a frame widened at the same focal length so the frame's edges cut nothing: so both
+    occlusion and the frame's edges lower it), then the most pixels, then the nearer cell.
+    Also returns the best view any candidate gave (by share, then pixels), for a rejection's
+    detail.
+
+    A candidate is rendered only when it can win: the silhouette bounds its view (pixels,
+    share; insideness is exact), candidates go in the order of their bounds, and once the
+    best view ranks before the next bound, none of the rest can beat it. A candidate's frame
+    is drawn only inside its silhouette's rectangle (the counts and edges are the whole
+    frame's); the chosen one is rendered whole once, for its rgb."""
     grid = house_sim.grid
     target_xz = (target.position.x, target.position.z)
-    max_distance = house_sim.sim.visibility_distance_m
-    threshold = max(min_pixels, house_sim.sim.min_visible_pixels)
-    candidates = []  # (bound or None, order, cell, heading, pose, rect or None)
-    for order, (i, j) in enumerate(goal_candidate_cells(grid, target, max_distance,
-                                                        n_candidates)):
+    rules = GoalSearch(max(rules.min_pixels, house_sim.sim.min_visible_pixels), rules.min_share)
+    candidates = []
+    for order, (i, j) in enumerate(goal_candidate_cells(
+            grid, target, house_sim.sim.visibility_distance_m, n_candidates)):
         heading = heading_towards(grid.position_of(i, j), target_xz)
         pose = house_sim.pose_of(i, j, heading)
-        extent = house_sim.target_extent(target.id, pose)
-        bound, rect = (None, None) if extent is None else extent
-        candidates.append((bound, order, (i, j), heading, pose, rect))
-    if all(c[0] is not None for c in candidates):
-        candidates.sort(key=lambda c: (-c[0], c[1]))
-
-    def view(pose: Pose, rect: Rect | None) -> tuple[Frame | None, int, int]:
-        if rect is None:  # no silhouette pass (a bound of 0 is never rendered)
-            return house_sim.target_view(target.id, pose)
-        return None, *house_sim.target_count(target.id, pose, rect)
-
-    best: tuple[tuple[int, int, int], tuple[int, int], int, Pose, Frame | None] | None = None
-    most = 0
-    unrendered: list[tuple[int, Pose, Rect | None]] = []  # candidates that cannot win
-    for bound, order, cell, heading, pose, rect in candidates:
-        # best[0] is (edges, -pixels, order): the least wins
-        if bound is not None and (bound < threshold or (
-                best is not None and best[0][0] == 0 and (-bound, order) > best[0][1:])):
-            unrendered.append((bound, pose, rect))
-            continue
-        frame, pixels, edges = view(pose, rect)
-        most = max(most, pixels)
-        if pixels < threshold or edges == 4:
-            continue
-        if best is None or (edges, -pixels, order) < best[0]:
-            best = ((edges, -pixels, order), cell, heading, pose, frame)
-    if best is None:
-        for bound, pose, rect in unrendered:  # the most pixels shown, for the rejection's detail
-            if bound > most:
-                most = max(most, view(pose, rect)[1])
-        return None, most
-    (edges, pixels, _), cell, heading, pose, frame = best
+        bound, rect, whole = candidate_bound(house_sim, target, pose)
+        candidates.append(GoalCandidate(order, (i, j), heading, pose, bound, rect, whole))
+    if all(c.bound is not None for c in candidates):
+        candidates.sort(key=lambda c: rules.key(c.bound, c.order))
+    best: tuple[tuple[int, int, int, int], GoalCandidate, GoalView, Frame | None] | None = None
+    views: list[GoalView] = []
+    unrendered: list[GoalCandidate] = []
+    for c in candidates:
+        if c.bound is not None:
+            if best is not None and best[0] <= rules.key(c.bound, c.order):
+                break  # sorted by bound: no candidate left can beat the best
+            if not rules.accepts(c.bound):
+                unrendered.append(c)
+                continue
+        frame, view = candidate_view(house_sim, target, c)
+        views.append(view)
+        if rules.accepts(view) and (best is None or rules.key(view, c.order) < best[0]):
+            best = (rules.key(view, c.order), c, view, frame)
+    if best is None:  # for the rejection's detail: the best view of any candidate
+        views += [candidate_view(house_sim, target, c)[1] for c in unrendered
+                  if c.bound.pixels >= rules.min_pixels]
+        return None, best_seen(views, rules.min_pixels)
+    _, c, view, frame = best
     if frame is None:  # the same frame, whole; a view already counted in frames_rendered
-        frame = house_sim.camera.render(pose)
-    return Goal(cell, heading, frame.rgb, -pixels, edges), most  # only the chosen is shaded
+        frame = house_sim.camera.render(c.pose)
+    return Goal(c.cell, c.heading, frame.rgb, view.pixels, view.edges, view.share), view
+
+
+def best_seen(views: Sequence[GoalView], min_pixels: int) -> GoalView | None:
+    """Of the views that show `min_pixels`, the largest share (then pixels); failing any,
+    the most pixels."""
+    if not views:
+        return None
+    large = [v for v in views if v.pixels >= min_pixels]
+    if large:
+        return max(large, key=lambda v: (v.share, v.pixels))
+    return max(views, key=lambda v: (v.pixels, v.share))
+
+
+def candidate_view(house_sim: HouseSim, target: HouseObject, c: GoalCandidate
+                   ) -> tuple[Frame | None, GoalView]:
+    """The candidate's frame (None when drawn only inside its rectangle) and view."""
+    if c.rect is None and c.bound is not None:  # an empty silhouette: nothing to draw
+        return None, GoalView(0, 0.0, False)
+    if c.rect is None:  # no silhouette pass: the whole frame, the share from the frame alone
+        frame, pixels, edges = house_sim.target_view(target.id, c.pose)
+        return frame, GoalView(pixels, 1.0 if edges == 0 else 0.0, edges == 0, edges)
+    pixels, edges = house_sim.target_count(target.id, c.pose, c.rect)
+    share = min(1.0, pixels / c.whole) if c.whole else 0.0
+    return None, GoalView(pixels, share, c.bound.inside, edges)
 
 
 def sample_start_cell(starts: np.ndarray, rng: np.random.Generator) -> tuple[int, int]:
@@ -429,23 +524,17 @@ def episode_for_target(
     """An episode toward this target and its steps with their frames' colour stats, or None
     with the rejections that explain why; and the goal chosen, if any."""
     target_ref = f"{house.house_id}/{target.id}"
-    goal, most = find_goal(house_sim, target, params.goal_candidates, params.min_target_pixels)
+    goal, seen = find_goal(house_sim, target, params.goal_candidates,
+                           GoalSearch(params.min_target_pixels, params.min_target_share))
     if goal is None:
-        n_cells = len(goal_candidate_cells(house_sim.grid, target,
-                                           house_sim.sim.visibility_distance_m,
-                                           params.goal_candidates))
-        detail = (f"{target.name!r}: none of the {n_cells} nearest reachable cells within "
-                  f"{house_sim.sim.visibility_distance_m} m shows it on "
-                  f"{params.min_target_pixels} pixels without it spanning the frame (the most "
-                  f"any showed: {most})")
-        rejection = _rejection(target_ref, house, "no_visible_goal", detail, episode_id)
-        return None, [], [], [rejection], None
-    reachable = house_sim.grid.reachable
-    starts = cells_within_steps(reachable, goal.cell, params.min_steps, params.max_steps)
+        reason, detail = no_goal_detail(house_sim, target, params, seen)
+        return None, [], [], [_rejection(target_ref, house, reason, detail, episode_id)], None
+    starts = start_cells(house_sim.grid, goal.cell, target.room_id, params)
     if len(starts) == 0:
-        detail = (f"no reachable cell {params.min_steps}-{params.max_steps} steps from the goal "
-                  f"{goal.cell}")
+        detail = (f"no reachable cell of the target's room {target.room_id} "
+                  f"{params.min_steps}-{params.max_steps} steps from the goal {goal.cell}")
         return None, [], [], [_rejection(target_ref, house, "no_start", detail, episode_id)], goal
+    reachable = house_sim.grid.reachable
     goal_pose = house_sim.pose_of(*goal.cell, goal.heading)
     rejections = []
     for attempt in range(params.max_retries + 1):
@@ -477,6 +566,34 @@ def episode_for_target(
     return None, [], [], rejections, goal
 
 
+def start_cells(grid: ReachableGrid, goal_cell: tuple[int, int], room_id: str,
+                params: EpisodesParams) -> np.ndarray:
+    """The reachable cells of the target's room `min_steps`..`max_steps` grid steps from the
+    goal (the release samples every start in the target's room), sorted by (i, j)."""
+    cells = cells_within_steps(grid.reachable, goal_cell, params.min_steps, params.max_steps)
+    if len(cells) == 0:
+        return cells
+    return cells[grid.room_of[cells[:, 0], cells[:, 1]] == room_id]
+
+
+def no_goal_detail(house_sim: HouseSim, target: HouseObject, params: EpisodesParams,
+                   seen: GoalView | None) -> tuple[str, str]:
+    """The reason and detail of a target no candidate pose shows well enough: too few pixels
+    (`no_visible_goal`), or never enough of its silhouette (`target_partly_visible`)."""
+    n_cells = len(goal_candidate_cells(house_sim.grid, target,
+                                       house_sim.sim.visibility_distance_m,
+                                       params.goal_candidates))
+    where = (f"{target.name!r}: none of the {n_cells} nearest reachable cells within "
+             f"{house_sim.sim.visibility_distance_m} m")
+    if seen is None or seen.pixels < params.min_target_pixels:
+        most = 0 if seen is None else seen.pixels
+        return "no_visible_goal", (f"{where} shows {params.min_target_pixels} of its pixels "
+                                   f"(the most any showed: {most})")
+    return "target_partly_visible", (
+        f"{where} shows {params.min_target_share:.0%} of its silhouette on "
+        f"{params.min_target_pixels} pixels (the best: {seen.share:.0%} on {seen.pixels})")
+
+
 def episodes_wanted(split: str, params: EpisodesParams) -> int:
     return params.per_train_house if split == "train" else params.per_eval_house
 
@@ -500,11 +617,16 @@ def house_episodes(house: House, grid: ReachableGrid, params: Params,
     world = world if world is not None else World(house, params.sim, assets=assets)
     try:
         house_sim = HouseSim(world, grid, Camera(world))
-        order = target_order(target_candidates(house, ep), rng)
+        candidates = target_candidates(house, ep)
+        result.pool_unambiguous = len(candidates)
+        result.pool_in_band = sum(object_overlaps_heights(o, ep.target_min_height_m,
+                                                          ep.target_max_height_m)
+                                  for o in house.objects)
+        order = target_order(candidates, rng)
         used_types: set[str] = set()
         tried: set[str] = set()
         while len(result.episodes) < result.wanted:
-            target = next_target(order, used_types, tried, ep.prefer_library_targets)
+            target = next_target(order, used_types, tried)
             if target is None:
                 break
             tried.add(target.id)
@@ -518,6 +640,7 @@ def house_episodes(house: House, grid: ReachableGrid, params: Params,
                 result.frame_colours += colours
                 result.done_target_pixels.append(goal.target_pixels)
                 result.done_target_cut.append(goal.cut_at_edge)
+                result.done_target_share.append(goal.target_share)
                 result.library_targets += target.asset_id is not None
                 used_types.add(target.name)
         result.frames_rendered = house_sim.frames_rendered
@@ -585,6 +708,9 @@ class MetricsAccumulator:
         self.opening_turns = 0
         self.done_pixels: list[int] = []
         self.done_cut = 0
+        self.done_share: list[float] = []
+        self.pool_in_band = 0
+        self.pool_unambiguous = 0
         self.actions: Counter[str] = Counter()
         self.reasons: Counter[str] = Counter()
         self.frames = 0
@@ -613,6 +739,9 @@ class MetricsAccumulator:
         self.library_targets += result.library_targets
         self.done_pixels += result.done_target_pixels
         self.done_cut += sum(result.done_target_cut)
+        self.done_share += result.done_target_share
+        self.pool_in_band += result.pool_in_band
+        self.pool_unambiguous += result.pool_unambiguous
         self.steps += len(result.steps)
         self.visible_steps += sum(s.target_visible for s in result.steps)
         self.frame_colours += [n for n, _ in result.frame_colours]
@@ -643,6 +772,10 @@ class MetricsAccumulator:
             "start_distance_steps": distribution(self.start_steps),
             "done_target_pixels": distribution(self.done_pixels),
             "done_target_cut_at_edge": self.done_cut,
+            "done_target_silhouette_share": distribution(self.done_share),
+            # objects in the height band, and those only of their type (the targets' pool)
+            "target_pool": {"in_height_band": self.pool_in_band,
+                            "only_of_their_type": self.pool_unambiguous},
             "action_distribution": action_table(self.actions, action_share_pct("before")),
             "shortest_path_length_m": _stats(self.lengths),
             "steps": self.steps,

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from typing import Literal
+
 from schemas.base import Image, Part, Record
 from schemas.house import Vec3
 from schemas.vocab import Split, StepAction
@@ -18,9 +20,16 @@ class Cell(Part):
     j: int
 
 
+# Which rule makes the instruction name one object (`Episode.target_rule`): the target is the
+# only object of its house with its display name, its catalogue base type and its library
+# model, so success judged on its id (the data's Done frame, `divscene eval`) is success on
+# whatever a viewer would call by that name.
+TARGET_RULE = "only_of_its_type"
+
+
 class Episode(Record):
     SCHEMA_NAME = "episode"
-    SCHEMA_VERSION = 1
+    SCHEMA_VERSION = 2
 
     episode_id: str  # "<house_id>-ep<k>"
     house_id: str
@@ -31,6 +40,7 @@ class Episode(Record):
     target_type: str  # the open-vocabulary name the agent is asked to find
     target_base_type: str  # the catalogue's base type
     target_position: Vec3
+    target_rule: Literal["only_of_its_type"] = TARGET_RULE  # see TARGET_RULE
     start: Pose
     goal: Pose
     actions: list[str]

@@ -14,9 +14,12 @@ import pytest
 from pipeline.config import Params
 from pipeline.episodes import (
     Goal,
+    GoalSearch,
+    GoalView,
     HouseEpisodes,
     HouseSim,
     ReplayFailure,
+    candidate_bound,
     check_moves,
     encode_frame,
     find_goal,
@@ -28,6 +31,7 @@ from pipeline.episodes import (
     stored_colour_stats,
     target_candidates,
     target_order,
+    unambiguous_ids,
 )
 from pipeline.grid import ReachableGrid, compute_grid
 from pipeline.layout.body import Body
@@ -60,7 +64,9 @@ from tests.conftest import make_params
 PARAMS = {
     "seed": 5,
     "sim": {"width": 128, "height": 128},
-    "episodes": {"per_train_house": 3, "per_eval_house": 2, "n_pictures": 1},
+    # 0.5% of the frame, as 450 pixels of 300 x 300
+    "episodes": {"per_train_house": 3, "per_eval_house": 2, "n_pictures": 1,
+                 "min_target_pixels": 82},
     "execution": {"workers": 1},
 }
 SPECS = [  # scene type, split, attributes
@@ -186,40 +192,85 @@ def test_every_action_is_explained_and_episodes_open_with_a_move(houses, results
             assert len(episode.actions) <= params.episodes.max_actions
 
 
-def test_done_frames_are_the_best_view(houses, results, params):
-    """The Done pose is the candidate showing the most target pixels among those cutting the
-    target at the fewest frame edges (uncut first, never all four), at least
-    episodes.min_target_pixels."""
+def rules_of(params: Params) -> GoalSearch:
+    return GoalSearch(params.episodes.min_target_pixels, params.episodes.min_target_share)
+
+
+def whole_frame_views(house_sim: HouseSim, target, params: Params) -> list:
+    """Every goal candidate's (cell, view) from its whole frame: the target's pixels in the
+    segmentation, and its whole silhouette from a frame 3x wider at the same focal length."""
     from pipeline.planning import heading_towards
 
+    grid, camera = house_sim.grid, house_sim.camera
+    views = []
+    for i, j in goal_candidate_cells(grid, target, 1.5, params.episodes.goal_candidates):
+        heading = heading_towards(grid.position_of(i, j), (target.position.x, target.position.z))
+        pose = house_sim.pose_of(i, j, heading)
+        _, pixels, edges = house_sim.target_view(target.id, pose)
+        silhouette = camera.silhouette(target.id, pose)
+        whole, beyond = camera.whole_silhouette(target.id, pose)
+        inside = not (silhouette[0].any() or silhouette[-1].any() or silhouette[:, 0].any()
+                      or silhouette[:, -1].any())
+        share = 0.0 if beyond or not whole else min(1.0, pixels / whole)
+        views.append(((i, j), GoalView(pixels, share, inside and pixels > 0, edges)))
+    return views
+
+
+def test_done_frames_are_the_best_view(houses, results, params):
+    """The Done pose is, among the candidates showing episodes.min_target_pixels and
+    min_target_share of the target's whole silhouette, one with the target wholly inside the
+    frame when any has it, then the largest share (in 5% steps), then the most pixels."""
+    rules = rules_of(params)
     house, grid = houses[0]
     with World(house, params.sim) as world:
         house_sim = HouseSim(world, grid, Camera(world))
         assert results[0].episodes
         for k, episode in enumerate(results[0].episodes):
             target = next(o for o in house.objects if o.id == episode.target_object_id)
-            views = []
-            for i, j in goal_candidate_cells(grid, target, 1.5, params.episodes.goal_candidates):
-                heading = heading_towards(grid.position_of(i, j), (target.position.x,
-                                                                   target.position.z))
-                _, pixels, edges = house_sim.target_view(target.id,
-                                                         house_sim.pose_of(i, j, heading))
-                views.append(((i, j), pixels, edges))
-            chosen = next(v for v in views if v[0] == grid.cell_of(episode.goal.x, episode.goal.z))
-            assert chosen[1] >= params.episodes.min_target_pixels
-            assert chosen[1] == results[0].done_target_pixels[k]
-            eligible = [v for v in views if v[1] >= params.episodes.min_target_pixels
-                        and v[2] < 4]
-            fewest = min(v[2] for v in eligible)
-            assert chosen[2] == fewest
-            assert chosen[1] == max(v[1] for v in eligible if v[2] == fewest)
+            views = whole_frame_views(house_sim, target, params)
+            chosen = next(v for c, v in views if c == grid.cell_of(episode.goal.x,
+                                                                    episode.goal.z))
+            assert rules.accepts(chosen)
+            assert chosen.pixels == results[0].done_target_pixels[k]
+            assert abs(chosen.share - results[0].done_target_share[k]) < 1e-9
+            eligible = [v for _, v in views if rules.accepts(v)]
+            assert rules.key(chosen, 0)[:3] == min(rules.key(v, 0)[:3] for v in eligible)
 
 
-def test_the_goal_search_skips_only_candidates_that_cannot_win(houses, params, monkeypatch):
-    """Every target's silhouette covers its pixels in the frame, and the search that renders
-    only the candidates whose silhouette can win chooses what rendering them all chooses."""
+def test_the_whole_silhouette_holds_the_frames_silhouette(houses, params):
+    """The widened frame's silhouette (3x the frame at the same focal length) counts at least
+    the frame's silhouette, exactly it when the frame cuts nothing, and more when it does."""
     house, grid = houses[0]
     ep = params.episodes
+    cut = 0
+    with World(house, params.sim) as world:
+        house_sim = HouseSim(world, grid, Camera(world))
+        for target in target_candidates(house, ep)[:12]:
+            for i, j in goal_candidate_cells(grid, target, 1.5, ep.goal_candidates)[:3]:
+                for heading in (0, 90, 180, 270):
+                    pose = house_sim.pose_of(i, j, heading)
+                    silhouette = house_sim.camera.silhouette(target.id, pose)
+                    whole, _ = house_sim.camera.whole_silhouette(target.id, pose)
+                    n = int(silhouette.sum())
+                    touches = (silhouette[0].any() or silhouette[-1].any()
+                               or silhouette[:, 0].any() or silhouette[:, -1].any())
+                    if n and not touches:
+                        assert abs(whole - n) <= max(2, n // 100)
+                    else:
+                        assert whole >= n
+                        cut += whole > n
+    assert cut > 0
+
+
+def test_the_goal_search_skips_only_candidates_that_cannot_win(houses, params):
+    """Every target's silhouette covers its pixels in the frame, and the search that renders
+    only the candidates whose bound can win chooses what evaluating them all chooses."""
+    from pipeline.episodes import GoalCandidate, candidate_view
+    from pipeline.planning import heading_towards
+
+    house, grid = houses[0]
+    ep = params.episodes
+    rules = rules_of(params)
     with World(house, params.sim) as world:
         house_sim = HouseSim(world, grid, Camera(world))
         targets = target_candidates(house, ep)[:12]
@@ -230,21 +281,32 @@ def test_the_goal_search_skips_only_candidates_that_cannot_win(houses, params, m
                 frame = house_sim.camera.render(pose, with_segmentation=True)
                 mask = frame.segmentation == world.object_to_body[target.id]
                 assert not (mask & ~silhouette).any()
-        pruned = [find_goal(house_sim, t, ep.goal_candidates, ep.min_target_pixels)
-                  for t in targets]
-        rendered_pruned = house_sim.frames_rendered
-        monkeypatch.setattr(HouseSim, "target_extent", lambda self, object_id, pose: None)
-        full = [find_goal(house_sim, t, ep.goal_candidates, ep.min_target_pixels)
-                for t in targets]
-    assert house_sim.frames_rendered - rendered_pruned > rendered_pruned > 0  # fewer renders
-    for (a, most_a), (b, most_b) in zip(pruned, full, strict=True):
-        assert (a is None) == (b is None)
-        if a is None:
-            assert most_a == most_b
-        else:
-            assert (a.cell, a.heading, a.target_pixels, a.cut_edges) == (
-                b.cell, b.heading, b.target_pixels, b.cut_edges)
-            assert np.array_equal(a.rgb, b.rgb)
+        found = 0
+        for target in targets:
+            before = house_sim.frames_rendered
+            goal, _ = find_goal(house_sim, target, ep.goal_candidates, rules)
+            pruned_frames = house_sim.frames_rendered - before
+            before = house_sim.frames_rendered
+            every = []
+            for order, (i, j) in enumerate(goal_candidate_cells(grid, target, 1.5,
+                                                                ep.goal_candidates)):
+                heading = heading_towards(grid.position_of(i, j), (target.position.x,
+                                                                   target.position.z))
+                pose = house_sim.pose_of(i, j, heading)
+                bound, rect, whole = candidate_bound(house_sim, target, pose)
+                c = GoalCandidate(order, (i, j), heading, pose, bound, rect, whole)
+                view = candidate_view(house_sim, target, c)[1]
+                assert view.pixels <= bound.pixels and view.share <= bound.share + 1e-9
+                if rules.accepts(view):
+                    every.append((rules.key(view, order), (i, j), view))
+            assert pruned_frames <= house_sim.frames_rendered - before
+            assert (goal is None) == (not every)
+            if goal is not None:
+                found += 1
+                _, cell, view = min(every)
+                assert (goal.cell, goal.target_pixels, goal.cut_edges) == (
+                    cell, view.pixels, view.edges)
+    assert found > 0
 
 
 def test_the_scissored_goal_search_chooses_what_whole_frames_choose(houses, params,
@@ -265,13 +327,13 @@ def test_the_scissored_goal_search_chooses_what_whole_frames_choose(houses, para
         house_sim = HouseSim(world, grid, Camera(world))
         targets = target_candidates(house, ep)[:12]
         monkeypatch.setattr(HouseSim, "target_count", counting)
-        scissored = [find_goal(house_sim, t, ep.goal_candidates, ep.min_target_pixels)
+        scissored = [find_goal(house_sim, t, ep.goal_candidates, rules_of(params))
                      for t in targets]
         rendered_scissored = house_sim.frames_rendered
         monkeypatch.setattr(HouseSim, "target_count",
                             lambda self, object_id, pose, rect: self.target_view(object_id,
                                                                                  pose)[1:])
-        whole = [find_goal(house_sim, t, ep.goal_candidates, ep.min_target_pixels)
+        whole = [find_goal(house_sim, t, ep.goal_candidates, rules_of(params))
                  for t in targets]
     assert house_sim.frames_rendered == 2 * rendered_scissored
     frame = params.sim.width * params.sim.height
@@ -371,23 +433,63 @@ def test_same_house_same_bytes(houses, results, params):
 # The parts
 
 
-def test_target_order_tries_unused_types_first(houses):
+def test_target_order_is_uniform_over_objects_and_tries_unused_types_first(houses):
     house, _ = houses[0]
     candidates = target_candidates(house, make_params(PARAMS).episodes)
     order = target_order(candidates, item_rng(0, "t"))
     assert order == target_order(candidates, item_rng(0, "t"))
-    assert sorted(name for name, _ in order) == sorted({o.name for o in candidates})
-    first_name, first_objects = order[0]
-    used = {first_name}
-    tried = {first_objects[0].id}
-    chosen = next_target(order, used, tried)
-    assert chosen is not None and chosen.name != first_name
-    # every unused type exhausted: a used type's remaining objects come last
-    tried = {o.id for name, objs in order if name != first_name for o in objs} | tried
-    rest = next_target(order, used, tried)
-    assert (rest is None) == (len(first_objects) == 1)
-    if rest is not None:
-        assert rest.name == first_name
+    assert sorted(o.id for o in order) == sorted(o.id for o in candidates)
+    assert next_target(order, set(), set()) == order[0]
+    used = {order[0].name}
+    chosen = next_target(order, used, {order[0].id})
+    assert chosen is not None and chosen.name not in used
+    # a type already used is tried only when no unused one is left
+    twin = order[1].model_copy(update={"id": "twin", "name": order[0].name})
+    assert next_target([twin, *order[1:]], used, {order[0].id}).id == order[1].id
+    assert next_target([twin], used, set()).id == "twin"
+    assert next_target([twin], used, {"twin"}) is None
+
+
+def test_a_uniform_draw_follows_the_pool_not_the_kinds():
+    """Over many seeds, each object is drawn first about equally often, whatever its kind."""
+    from tests.test_grid import box_object
+
+    objects = [box_object(f"o-{k}", "r", k, 0, (0.3 + k, 0.5, 0.3)) for k in range(4)]
+    objects = [o.model_copy(update={"name": f"thing {k}", "object_type": f"thing {k}"})
+               for k, o in enumerate(objects)]
+    firsts = [target_order(objects, item_rng(seed, "uniform"))[0].id for seed in range(800)]
+    counts = [firsts.count(o.id) for o in objects]
+    assert min(counts) > 150 and max(counts) < 250, counts
+
+
+def test_only_objects_alone_of_their_type_are_targets(houses, results, params):
+    """From the house records alone: no other object of the house shares a target's name,
+    base type or library model, and every episode says which rule applies."""
+    for (house, _), result in zip(houses, results, strict=True):
+        for episode in result.episodes:
+            target = next(o for o in house.objects if o.id == episode.target_object_id)
+            others = [o for o in house.objects if o.id != target.id]
+            assert all(o.name != target.name for o in others)
+            assert all(o.object_type != target.object_type for o in others)
+            assert target.asset_id is None or all(o.asset_id != target.asset_id
+                                                   for o in others)
+            assert episode.target_rule == "only_of_its_type"
+    house, _ = houses[0]
+    a, b = house.objects[0], house.objects[1]
+    twin = b.model_copy(update={"name": a.name})
+    unique = unambiguous_ids(house.model_copy(update={"objects": [a, twin, *house.objects[2:]]}))
+    assert a.id not in unique and twin.id not in unique
+
+
+def test_starts_lie_in_the_targets_room(houses, results):
+    n = 0
+    for (house, grid), result in zip(houses, results, strict=True):
+        rooms = {o.id: o.room_id for o in house.objects}
+        for episode in result.episodes:
+            i, j = grid.cell_of(episode.start.x, episode.start.z)
+            assert grid.room_of[i, j] == rooms[episode.target_object_id]
+            n += 1
+    assert n > 0
 
 
 def test_height_overlap():

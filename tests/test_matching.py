@@ -484,23 +484,6 @@ def test_face_colours_of_a_textured_mesh_without_uv():
     assert face_colours(mesh).shape == (len(mesh.faces), 4)
 
 
-def test_library_targets_first_within_the_papers_tiers():
-    from pipeline.episodes import next_target
-
-    def o(name, k, asset):
-        return obj(asset).model_copy(update={"id": f"{name}-{k}", "name": name})
-
-    order = [("lamp", [o("lamp", 0, None)]), ("sofa", [o("sofa", 0, "t.sofa")]),
-             ("chair", [o("chair", 0, "t.chair")])]
-    assert next_target(order, set(), set()).id == "lamp-0"  # the seeded order alone
-    assert next_target(order, set(), set(), prefer_library=True).id == "sofa-0"
-    # a used type still comes last, library model or not
-    assert next_target(order, {"sofa"}, set(), prefer_library=True).id == "chair-0"
-    assert next_target(order, {"sofa", "chair"}, set(), prefer_library=True).id == "lamp-0"
-    assert next_target(order, {"sofa", "chair", "lamp"}, {"lamp-0"},
-                       prefer_library=True).id == "sofa-0"
-
-
 REAL_ASSETS = Path(__file__).resolve().parent.parent / "artifacts" / "assets"
 
 

@@ -34,6 +34,7 @@ from pipeline.assets.convert import (
 )
 from pipeline.assets.convert import read_obj as _read_obj
 from pipeline.assets.sources import LibraryFile
+from pipeline.assets.views import MAX_BACK_SHARE, check_views
 from schemas.asset import AssetRecord, TextureRecord
 from schemas.rejection import Rejection
 
@@ -171,15 +172,23 @@ def convert_job(job: ModelJob, budget: TriangleBudget, texture_px: int,
     door_or_window = is_true(entry, "doorOrWindow")
     # the converted model's own size: the catalogue's, give or take what decimation moved
     width, height, depth = (round(float(v), 4) for v in mesh.extents)
+    placement = placement_of(width, depth, height, elevation, door_or_window,
+                             entry.get("category", ""))
+    if not door_or_window:  # doors and windows are drawn as structure, never a target
+        views = check_views(mesh.vertices, mesh.faces, placement)
+        if not views.ok:
+            return reject(job.asset_id, "seen_from_behind", (
+                f"{job.archive.name} {entry['id']}: from the {views.view} view "
+                f"{views.back_share:.0%} of its silhouette is faces seen from behind, which "
+                f"the renderer does not draw (inward faces, no top or an open side; at most "
+                f"{MAX_BACK_SHARE:.0%})"))
     path = f"models/{job.asset_id}.glb"
     (models_dir / f"{job.asset_id}.glb").write_bytes(glb_bytes(mesh))
     return AssetRecord(
         asset_id=job.asset_id, library=job.library, source_id=entry["id"],
         name=entry.get("name", ""), category=entry.get("category", ""), tags=tags_of(entry),
         width_m=width, depth_m=depth, height_m=height, elevation_m=elevation,
-        door_or_window=door_or_window,
-        placement=placement_of(width, depth, height, elevation, door_or_window,
-                               entry.get("category", "")),
+        door_or_window=door_or_window, placement=placement,
         licence=job.licence, licence_text=job.licence_text, creator=entry.get("creator", ""),
         source_sha256=job.source_sha256, source_triangles=sum(len(m.faces) for m in meshes),
         triangles=len(mesh.faces), textures=n_textures, model_path=path,

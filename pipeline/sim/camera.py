@@ -181,6 +181,15 @@ class Camera:
         return self._raster.silhouette_extent(self.view_matrix(pose), self.projection,
                                               self.world.object_to_body[object_id])
 
+    def whole_silhouette(self, object_id: str, pose: PoseLike) -> tuple[int, bool] | None:
+        """The pixels of the object's silhouette from this pose were the frame's edges not
+        cutting it (the frame widened at the same focal length), and whether it reaches even
+        the widened frame's edge (the count is then a lower bound); None with TinyRenderer."""
+        if self._raster is None:
+            return None
+        return self._raster.whole_silhouette_count(self.view_matrix(pose), self.projection,
+                                                   self.world.object_to_body[object_id])
+
     def object_mask(self, object_id: str, pose: PoseLike, rect: Rect) -> np.ndarray | None:
         """The object's pixels in the pose's frame mask inside `rect` (rows, columns), drawn
         only there: where its silhouette's rectangle bounds it, the whole of its mask at a

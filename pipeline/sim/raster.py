@@ -26,6 +26,7 @@ loops are compiled (`pipeline/sim/kernels.py`, numba); the per-triangle work sta
 
 from __future__ import annotations
 
+import copy
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 
@@ -89,6 +90,9 @@ COEFFICIENTS = 10  # per face and frame, for the textured shading
 # A scissor's frustum reaches this many pixels past its rectangle: the chunk test is exact
 # in real arithmetic, the margin covers rounding at the rectangle's edges.
 SCISSOR_MARGIN_PX = 1.0
+# `whole_silhouette_count` draws a silhouette cut by the frame's edges in a frame this many
+# times as wide and high (at 90 degrees of view: 143 degrees across)
+WHOLE_SILHOUETTE_SCALE = 3
 
 # (first row, end row, first column, end column) of output pixels, ends excluded
 Rect = tuple[int, int, int, int]
@@ -567,6 +571,7 @@ class Rasterizer:
             self._coef = np.zeros((self.scene.n + 1, COEFFICIENTS), dtype=np.float32)
         self._e_len_of: tuple[float, float] | None = None
         self._body_chunks: dict[int, list[int]] = {}
+        self._wide: dict[int, Rasterizer] = {}  # `whole_silhouette_count`'s wider frames
         for k, first in enumerate(self.scene.chunk_start):
             self._body_chunks.setdefault(int(self.scene.body[first]), []).append(k)
 
@@ -707,6 +712,37 @@ class Rasterizer:
         cols = np.flatnonzero(silhouette.any(axis=0))
         rect = (int(rows[0]), int(rows[-1]) + 1, int(cols[0]), int(cols[-1]) + 1)
         return int(np.count_nonzero(silhouette)), rect
+
+    def whole_silhouette_count(self, view: Sequence[float], projection: Sequence[float],
+                               body: int, scale: int = WHOLE_SILHOUETTE_SCALE
+                               ) -> tuple[int, bool]:
+        """The body's silhouette pixels were the frame `scale` times as wide and high at the
+        same focal length (the frame's pixels are its middle block, sample for sample), and
+        whether it reaches that wider frame's edge (then the count is only a lower bound): the
+        size of the silhouette the frame would show were it not cut by the frame's edges."""
+        chunks = self._body_chunks.get(body)
+        if chunks is None:
+            return 0, False
+        wide = self._widened(scale)
+        proj = list(projection)
+        proj[0], proj[5] = proj[0] / scale, proj[5] / scale  # same pixels, `scale` x the frame
+        camera = FrameCamera.from_pybullet(view, proj)
+        covered = (wide._resolve(camera, chunks) != self.scene.n).reshape(wide.height, wide.width)
+        touches = bool(covered[0].any() or covered[-1].any() or covered[:, 0].any()
+                       or covered[:, -1].any())
+        return int(np.count_nonzero(covered)), touches
+
+    def _widened(self, scale: int) -> Rasterizer:
+        """A rasteriser of this one's triangles drawing `scale` x wider and higher frames
+        (silhouettes only: it shares the scene, not the shading's buffers)."""
+        wide = self._wide.get(scale)
+        if wide is None:
+            wide = copy.copy(self)
+            wide.width, wide.height = self.width * scale, self.height * scale
+            wide._zbuffer = np.empty(wide.width * wide.height, dtype=np.int64)
+            wide._wide = {}
+            self._wide[scale] = wide
+        return wide
 
     def body_mask(self, view: Sequence[float], projection: Sequence[float], body: int,
                   rect: Rect) -> np.ndarray:
