@@ -36,6 +36,7 @@ PAPER = {
     "moveahead_kept": "1st, 5th, 9th, ...",
     "done_pixels": "",
     "done_cut_pct": "",
+    "done_share": "",
     "random_sr": "9.26 / 6.79",
 }
 ROWS = [
@@ -52,6 +53,7 @@ ROWS = [
     ("moveahead_kept", "MoveAheads kept in train"),
     ("done_pixels", "target pixels in the Done frame (median; min)"),
     ("done_cut_pct", "Done frames with the target cut by the frame's edge (%)"),
+    ("done_share", "share of the target's silhouette the Done frame shows (median; min)"),
     ("random_sr", "random agent SR, valid / test (%; episodes)"),
 ]
 
@@ -86,6 +88,7 @@ def collect(artifacts: Path) -> dict:
         "moveahead_keep": post["moveahead_keep"],
         "done_pixels": episodes["done_target_pixels"],
         "done_cut_pct": round(100 * episodes["done_target_cut_at_edge"] / n, 2),
+        "done_share": episodes.get("done_target_silhouette_share"),
         "random_sr": {s: (random["splits"][s]["sr"], random["splits"][s]["episodes"])
                       for s in ("valid", "test") if s in random["splits"]},
     }
@@ -111,6 +114,9 @@ def _cells(f: dict) -> dict[str, str]:
         "moveahead_kept": f"k % {rate} == 1 (keep {keep:g})",
         "done_pixels": f"{f['done_pixels']['median']:,.0f}; {f['done_pixels']['min']:,.0f}",
         "done_cut_pct": f"{f['done_cut_pct']:g}",
+        # builds before the share was measured have none
+        "done_share": (f"{f['done_share']['median']:.2f}; {f['done_share']['min']:.2f}"
+                       if f.get("done_share") else ""),
         "random_sr": " / ".join(f"{sr[s][0]:g}" for s in ("valid", "test") if s in sr)
                      + " (" + " / ".join(str(sr[s][1]) for s in ("valid", "test") if s in sr)
                      + ")",

@@ -26,6 +26,7 @@ Per house (one `World`, built once; randomness from `item_rng(seed, "episodes", 
 
 from __future__ import annotations
 
+import heapq
 import math
 from collections import Counter
 from collections.abc import Iterable, Sequence
@@ -311,29 +312,37 @@ class GoalCandidate:
     pose: Pose
     bound: GoalView | None  # an upper bound of its view (its silhouette), None: not known
     rect: Rect | None  # holds all the target's pixels in the frame (None: render whole)
-    whole: int  # the target's whole silhouette in pixels (0: unknown)
+    whole: int  # the target's whole silhouette in pixels (0: unknown or not yet drawn)
+    refined: bool = True  # False: cut by the frame, its share bound still 1 (not yet drawn)
 
 
 def candidate_bound(house_sim: HouseSim, target: HouseObject, pose: Pose
-                    ) -> tuple[GoalView | None, Rect | None, int]:
-    """The best view the pose can give (its silhouette in the frame, its share of the whole
-    silhouette, inside or cut), the rectangle holding the target's pixels, and the whole
-    silhouette's pixels; (None, None, 0) without a silhouette pass (TinyRenderer)."""
+                    ) -> tuple[GoalView | None, Rect | None, int, bool]:
+    """The best view the pose can give from its silhouette in the frame (pixels, inside or
+    cut; a share of 1, or for a silhouette inside the frame its exact bound), the rectangle
+    holding the target's pixels, the whole silhouette's pixels when known and whether the
+    bound is final (a cut silhouette's share is refined by `refine_bound` when needed);
+    (None, None, 0, True) without a silhouette pass (TinyRenderer)."""
     extent = house_sim.target_extent(target.id, pose)
     if extent is None:
-        return None, None, 0
+        return None, None, 0, True
     in_frame, rect = extent
     if rect is None or in_frame == 0:
-        return GoalView(0, 0.0, False), None, 0
+        return GoalView(0, 0.0, False), None, 0, True
     height, width = house_sim.camera.height, house_sim.camera.width
     inside = rect[0] > 0 and rect[1] < height and rect[2] > 0 and rect[3] < width
-    if inside:
-        return GoalView(in_frame, 1.0, True), rect, in_frame
-    whole, beyond = house_sim.camera.whole_silhouette(target.id, pose)
-    if beyond:  # larger than even the widened frame: never seen whole from here
-        return GoalView(in_frame, 0.0, False), rect, 0
-    whole = max(whole, in_frame)
-    return GoalView(in_frame, in_frame / whole, False), rect, whole
+    return GoalView(in_frame, 1.0, inside), rect, in_frame if inside else 0, inside
+
+
+def refine_bound(house_sim: HouseSim, target: HouseObject, c: GoalCandidate) -> None:
+    """A cut candidate's share bound from the whole silhouette (the frame widened at the same
+    focal length): its pixels in the frame over the whole's; 0 when the silhouette reaches
+    past even the widened frame (never seen whole from there)."""
+    whole, beyond = house_sim.camera.whole_silhouette(target.id, c.pose)
+    pixels = c.bound.pixels
+    c.whole = 0 if beyond else max(whole, pixels)
+    c.bound = GoalView(pixels, pixels / c.whole if c.whole else 0.0, False)
+    c.refined = True
 
 
 def find_goal(house_sim: HouseSim, target: HouseObject, n_candidates: int,
@@ -347,11 +356,12 @@ def find_goal(house_sim: HouseSim, target: HouseObject, n_candidates: int,
     Also returns the best view any candidate gave (by share, then pixels), for a rejection's
     detail.
 
-    A candidate is rendered only when it can win: the silhouette bounds its view (pixels,
-    share; insideness is exact), candidates go in the order of their bounds, and once the
-    best view ranks before the next bound, none of the rest can beat it. A candidate's frame
-    is drawn only inside its silhouette's rectangle (the counts and edges are the whole
-    frame's); the chosen one is rendered whole once, for its rgb."""
+    A candidate is rendered only when it can win: its silhouette bounds its view (pixels,
+    share; insideness is exact), candidates are taken best bound first, and once the best
+    view ranks before the next bound, none of the rest can beat it. A cut silhouette's share
+    bound starts at 1 and is drawn (`refine_bound`) only when that candidate comes up. A
+    candidate's frame is drawn only inside its silhouette's rectangle (the counts and edges
+    are the whole frame's); the chosen one is rendered whole once, for its rgb."""
     grid = house_sim.grid
     target_xz = (target.position.x, target.position.z)
     rules = GoalSearch(max(rules.min_pixels, house_sim.sim.min_visible_pixels), rules.min_share)
@@ -360,27 +370,38 @@ def find_goal(house_sim: HouseSim, target: HouseObject, n_candidates: int,
             grid, target, house_sim.sim.visibility_distance_m, n_candidates)):
         heading = heading_towards(grid.position_of(i, j), target_xz)
         pose = house_sim.pose_of(i, j, heading)
-        bound, rect, whole = candidate_bound(house_sim, target, pose)
-        candidates.append(GoalCandidate(order, (i, j), heading, pose, bound, rect, whole))
-    if all(c.bound is not None for c in candidates):
-        candidates.sort(key=lambda c: rules.key(c.bound, c.order))
+        bound, rect, whole, refined = candidate_bound(house_sim, target, pose)
+        candidates.append(GoalCandidate(order, (i, j), heading, pose, bound, rect, whole,
+                                        refined))
+    bounded = all(c.bound is not None for c in candidates)
+    queue = [(rules.key(c.bound, c.order) if bounded else (c.order,), c.order, c)
+             for c in candidates]
+    heapq.heapify(queue)
     best: tuple[tuple[int, int, int, int], GoalCandidate, GoalView, Frame | None] | None = None
     views: list[GoalView] = []
     unrendered: list[GoalCandidate] = []
-    for c in candidates:
-        if c.bound is not None:
-            if best is not None and best[0] <= rules.key(c.bound, c.order):
-                break  # sorted by bound: no candidate left can beat the best
+    while queue:
+        bound_key, _, c = heapq.heappop(queue)
+        if bounded:
+            if best is not None and best[0] <= bound_key:
+                break  # taken best bound first: no candidate left can beat the best
             if not rules.accepts(c.bound):
                 unrendered.append(c)
+                continue
+            if not c.refined:
+                refine_bound(house_sim, target, c)
+                heapq.heappush(queue, (rules.key(c.bound, c.order), c.order, c))
                 continue
         frame, view = candidate_view(house_sim, target, c)
         views.append(view)
         if rules.accepts(view) and (best is None or rules.key(view, c.order) < best[0]):
             best = (rules.key(view, c.order), c, view, frame)
     if best is None:  # for the rejection's detail: the best view of any candidate
-        views += [candidate_view(house_sim, target, c)[1] for c in unrendered
-                  if c.bound.pixels >= rules.min_pixels]
+        for c in unrendered:
+            if c.bound.pixels >= rules.min_pixels:
+                if not c.refined:
+                    refine_bound(house_sim, target, c)
+                views.append(candidate_view(house_sim, target, c)[1])
         return None, best_seen(views, rules.min_pixels)
     _, c, view, frame = best
     if frame is None:  # the same frame, whole; a view already counted in frames_rendered

@@ -265,7 +265,7 @@ def test_the_whole_silhouette_holds_the_frames_silhouette(houses, params):
 def test_the_goal_search_skips_only_candidates_that_cannot_win(houses, params):
     """Every target's silhouette covers its pixels in the frame, and the search that renders
     only the candidates whose bound can win chooses what evaluating them all chooses."""
-    from pipeline.episodes import GoalCandidate, candidate_view
+    from pipeline.episodes import GoalCandidate, candidate_view, refine_bound
     from pipeline.planning import heading_towards
 
     house, grid = houses[0]
@@ -293,8 +293,11 @@ def test_the_goal_search_skips_only_candidates_that_cannot_win(houses, params):
                 heading = heading_towards(grid.position_of(i, j), (target.position.x,
                                                                    target.position.z))
                 pose = house_sim.pose_of(i, j, heading)
-                bound, rect, whole = candidate_bound(house_sim, target, pose)
-                c = GoalCandidate(order, (i, j), heading, pose, bound, rect, whole)
+                c = GoalCandidate(order, (i, j), heading, pose,
+                                  *candidate_bound(house_sim, target, pose))
+                if not c.refined:
+                    refine_bound(house_sim, target, c)
+                bound = c.bound
                 view = candidate_view(house_sim, target, c)[1]
                 assert view.pixels <= bound.pixels and view.share <= bound.share + 1e-9
                 if rules.accepts(view):

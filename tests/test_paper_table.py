@@ -18,6 +18,7 @@ def _metrics(root: Path) -> None:
         "start_distance_steps": {"mean": 8.5, "min": 5, "max": 12},
         "action_distribution": {a: {"share_pct": v} for a, v in share.items()},
         "done_target_pixels": {"median": 6191.0, "min": 120.0}, "done_target_cut_at_edge": 3,
+        "done_target_silhouette_share": {"median": 0.97, "min": 0.61},
     }
     post = {"moveahead_keep": 0.25, "actions_after": {},
             "actions_after_per_split": {"train": {"MoveAhead": {"share_pct": 49.0},
@@ -40,6 +41,10 @@ def test_collect_and_table(tmp_path: Path) -> None:
     assert "k % 4 == 1 (keep 0.25)" in text
     assert "| houses train / valid / test | 4,506 / 27 / 81 | 3 / 1 / 0 | 3 / 1 / 0 |" in text
     assert "12.5 / 6.25 (8 / 16)" in text
+    assert "Done frame shows (median; min) |  | 0.97; 0.61 | 0.97; 0.61 |" in text
+    del figures["done_share"]  # a build from before the share was measured
+    assert "Done frame shows (median; min) |  | 0.97; 0.61 |  |" in table(collect(tmp_path),
+                                                                        figures)
     readme = tmp_path / "README.md"
     readme.write_text(f"before\n{START}\nold\n{END}\nafter\n")
     write_readme(text, readme)

@@ -26,3 +26,28 @@ def test_a_real_build_has_no_false_claim(tiny_run, tmp_path: Path) -> None:
     assert report.count("episodes", "done_target_pixels").claims == episodes > 0  # each Done
     assert report.count("instruct", "zero_difference").claims > 0
     assert report.claims_total > 2000
+
+
+@pytest.mark.slow
+def test_a_real_build_has_unambiguous_targets_seen_whole(tiny_run, tmp_path: Path) -> None:
+    """tests/truth/targets.py (no code shared with the episodes writer or the raster renderer,
+    its frames drawn again with TinyRenderer): every target alone of its type in its house,
+    every start in the target's room, every Done frame showing the target on at least
+    episodes.min_target_pixels and most of its silhouette."""
+    import json
+
+    from tests.truth import targets
+
+    params_path = tmp_path / "params.yaml"
+    params_path.write_text(yaml.safe_dump(tiny_run.params.model_dump(mode="json"),
+                                          sort_keys=False))
+    out = tmp_path / "targets.json"
+    assert targets.main([str(tiny_run.artifacts.root), "--params", str(params_path),
+                         "--out", str(out)]) == 0
+    report = json.loads(out.read_text())
+    assert report["episodes"] > 0
+    assert report["ambiguous_targets"] == report["episodes_without_rule"] == 0
+    assert report["starts_outside_target_room"] == 0
+    assert report["done_pixels_min"] >= tiny_run.params.episodes.min_target_pixels
+    # TinyRenderer's pixels differ from the raster's by a few at edges: a little slack
+    assert report["tiny_share_min"] >= tiny_run.params.episodes.min_target_share - 0.05

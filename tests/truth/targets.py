@@ -1,0 +1,241 @@
+"""An independent count of what issue 23 asks of targets, starts and Done frames, from a
+build's records (no code shared with `pipeline/episodes.py` or the raster renderer):
+
+    python -m tests.truth.targets ARTIFACTS [--params params.yaml] [--houses N] [--no-render]
+                                            [--out FILE.json]
+
+- target kinds (floor / on top of something / wall, from each object's `support`) and the
+  share under 0.3 m (largest side), against the pool: every object of the houses whose box
+  overlaps 0.3-2.0 m in height, and the part of it alone of its type in its house;
+- ambiguous targets: another object of the house with the target's name, base type or
+  library model; and whether each episode records the rule;
+- starts in the target's room, from the grid records;
+- Done frames: the target's pixels (the steps' counts), its box (8 corners, projected by this
+  module's own pinhole camera) reaching past the frame's edge, and, rendered again with
+  pybullet's TinyRenderer (not the raster renderer that chose them): the target's pixels in
+  the Done frame's segmentation, whether they touch the frame's edge, and their share of the
+  target's silhouette drawn alone (every other body moved away) in a frame 3x as wide at the
+  same focal length.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import sys
+from collections import Counter
+from pathlib import Path
+
+import numpy as np
+import pyarrow.parquet as pq
+
+LOW_M, HIGH_M = 0.3, 2.0
+SMALL_M = 0.3
+# the camera (the release's AI2-THOR defaults); `--params` reads a build's sim section instead
+CAMERA = {"eye_height_m": 1.5, "horizon_deg": 30.0, "fov_deg": 90.0, "width": 300}
+
+
+def kind(obj: dict) -> str:
+    return obj["support"] if obj["support"] in ("floor", "wall") else "on top"
+
+
+def in_band(obj: dict) -> bool:
+    y, h = obj["position"]["y"], obj["size"]["y"]
+    return y - h / 2 <= HIGH_M and y + h / 2 >= LOW_M
+
+
+def alone_of_type(obj: dict, objects: list[dict]) -> bool:
+    others = [o for o in objects if o["id"] != obj["id"]]
+    return not any(o["name"] == obj["name"] or o["object_type"] == obj["object_type"]
+                   or (obj.get("asset_id") and o.get("asset_id") == obj["asset_id"])
+                   for o in others)
+
+
+def small(obj: dict) -> bool:
+    return max(obj["size"]["x"], obj["size"]["y"], obj["size"]["z"]) < SMALL_M
+
+
+def shares(objects: list[dict]) -> dict:
+    n = len(objects)
+    kinds = Counter(kind(o) for o in objects)
+    out = {k: round(100 * kinds[k] / n, 2) if n else 0.0 for k in ("floor", "on top", "wall")}
+    out["under_0.3m"] = round(100 * sum(small(o) for o in objects) / n, 2) if n else 0.0
+    out["n"] = n
+    return out
+
+
+def box_corners(obj: dict) -> np.ndarray:
+    """(8, 3) world corners (x east, y up, z north) of the object's yawed box."""
+    c, s = obj["position"], obj["size"]
+    yaw = math.radians(obj["yaw_deg"])
+    # yaw 0 faces +z, 90 faces +x: the object's x axis turns to (cos, -sin) in (x, z)
+    ax = np.array([math.cos(yaw), 0.0, -math.sin(yaw)])
+    az = np.array([math.sin(yaw), 0.0, math.cos(yaw)])
+    out = []
+    for dx in (-0.5, 0.5):
+        for dy in (-0.5, 0.5):
+            for dz in (-0.5, 0.5):
+                out.append(np.array([c["x"], c["y"], c["z"]]) + dx * s["x"] * ax
+                           + np.array([0.0, dy * s["y"], 0.0]) + dz * s["z"] * az)
+    return np.array(out)
+
+
+def camera_axes(heading: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """forward, right, up (world x, y, z) of the agent's camera: heading 0 north (+z), 90
+    east (+x), tilted down by the horizon."""
+    h, t = math.radians(heading), math.radians(CAMERA["horizon_deg"])
+    flat = np.array([math.sin(h), 0.0, math.cos(h)])
+    forward = flat * math.cos(t) + np.array([0.0, -math.sin(t), 0.0])
+    up = flat * math.sin(t) + np.array([0.0, math.cos(t), 0.0])
+    right = np.cross(forward, up)
+    return forward, right, up
+
+
+def box_past_edge(obj: dict, x: float, z: float, heading: int) -> bool:
+    """Whether the projected box reaches past the frame's edge (or behind the eye)."""
+    forward, right, up = camera_axes(heading)
+    rel = box_corners(obj) - np.array([x, CAMERA["eye_height_m"], z])
+    depth = rel @ forward
+    if (depth <= 0.05).any():
+        return True
+    f = 1.0 / math.tan(math.radians(CAMERA["fov_deg"] / 2))
+    u, v = f * (rel @ right) / depth, f * (rel @ up) / depth
+    return bool((np.abs(u) > 1).any() or (np.abs(v) > 1).any())
+
+
+def render_counts(world, body: int, x: float, z: float, heading: int) -> tuple[int, bool, int]:
+    """TinyRenderer: the body's pixels in the frame and whether they touch its edge; then its
+    pixels alone in a 3x wider frame at the same focal length (every other body moved away)."""
+    from pipeline.sim.bullet import p
+
+    forward, _, up = camera_axes(heading)
+    eye = (x, z, CAMERA["eye_height_m"])  # pybullet frame: east, north, up
+    fov, size = CAMERA["fov_deg"], CAMERA["width"]
+    fwd = (forward[0], forward[2], forward[1])
+    upv = (up[0], up[2], up[1])
+    view = p.computeViewMatrix(eye, tuple(e + f for e, f in zip(eye, fwd, strict=True)), upv)
+    near, far = 0.05, 30.0
+    proj = p.computeProjectionMatrixFOV(fov, 1.0, near, far)
+    _, _, _, _, seg = p.getCameraImage(size, size, view, proj, renderer=p.ER_TINY_RENDERER,
+                                       physicsClientId=world.client)
+    mask = np.asarray(seg).reshape(size, size) == body
+    touches = bool(mask[0].any() or mask[-1].any() or mask[:, 0].any() or mask[:, -1].any())
+    wide_fov = 2 * math.degrees(math.atan(3 * math.tan(math.radians(fov / 2))))
+    wide = p.computeProjectionMatrixFOV(wide_fov, 1.0, near, far)
+    moved = []
+    for other in [*world.body_to_object, *world.structure_bodies]:
+        if other != body:
+            pos, orn = p.getBasePositionAndOrientation(other, physicsClientId=world.client)
+            moved.append((other, pos, orn))
+            p.resetBasePositionAndOrientation(other, (pos[0], pos[1], pos[2] - 500.0), orn,
+                                              physicsClientId=world.client)
+    _, _, _, _, seg = p.getCameraImage(3 * size, 3 * size, view, wide,
+                                       renderer=p.ER_TINY_RENDERER,
+                                       physicsClientId=world.client)
+    for other, pos, orn in moved:
+        p.resetBasePositionAndOrientation(other, pos, orn, physicsClientId=world.client)
+    whole = int((np.asarray(seg).reshape(3 * size, 3 * size) == body).sum())
+    return int(mask.sum()), touches, whole
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser()
+    ap.add_argument("artifacts", type=Path)
+    ap.add_argument("--params", type=Path, help="a build's params.yaml (its sim camera)")
+    ap.add_argument("--houses", type=int, default=0, help="render only the first N houses")
+    ap.add_argument("--no-render", action="store_true")
+    ap.add_argument("--out", type=Path)
+    args = ap.parse_args(argv)
+    root = args.artifacts
+    sim = {}
+    if args.params:
+        import yaml
+
+        sim = (yaml.safe_load(args.params.read_text()) or {}).get("sim") or {}
+        CAMERA.update({k: sim[k] for k in CAMERA if k in sim})
+    houses = {r["house_id"]: json.loads(r["house_json"]) for r in pq.read_table(
+        root / "houses/houses.parquet", columns=["house_id", "house_json"]).to_pylist()}
+    grids = {r["house_id"]: r for r in pq.read_table(root / "grid/grids.parquet").to_pylist()}
+    episodes = pq.read_table(root / "episodes/episodes.parquet").to_pylist()
+    steps = pq.read_table(root / "episodes/steps", columns=[
+        "episode_id", "action", "target_pixels", "x", "z", "rotation"]).to_pylist()
+    done = {s["episode_id"]: s for s in steps if s["action"] == "Done"}
+
+    pool, pool_alone, targets = [], [], []
+    for house in houses.values():
+        band = [o for o in house["objects"] if in_band(o)]
+        pool += band
+        pool_alone += [o for o in band if alone_of_type(o, house["objects"])]
+    ambiguous, no_rule, out_of_room, box_cut = 0, 0, 0, 0
+    for e in episodes:
+        house = houses[e["house_id"]]
+        target = next(o for o in house["objects"] if o["id"] == e["target_object_id"])
+        targets.append(target)
+        ambiguous += not alone_of_type(target, house["objects"])
+        no_rule += e.get("target_rule") != "only_of_its_type"
+        g = grids[e["house_id"]]
+        i = round((e["start"]["x"] - g["origin_x"]) / g["cell_size"])
+        j = round((e["start"]["z"] - g["origin_z"]) / g["cell_size"])
+        rooms = {(a, b): r for a, b, r in zip(g["cells_i"], g["cells_j"], g["room_of_cell"],
+                                               strict=True)}
+        out_of_room += rooms.get((i, j)) != target["room_id"]
+        box_cut += box_past_edge(target, e["goal"]["x"], e["goal"]["z"], e["goal"]["rotation"])
+    pixels = [done[e["episode_id"]]["target_pixels"] for e in episodes]
+    n = len(episodes)
+    report = {
+        "episodes": n,
+        "targets": shares(targets), "pool_in_band": shares(pool),
+        "pool_alone_of_type": shares(pool_alone),
+        "ambiguous_targets": ambiguous, "episodes_without_rule": no_rule,
+        "starts_outside_target_room": out_of_room,
+        "done_pixels_min": min(pixels), "done_pixels_median": float(np.median(pixels)),
+        "done_box_past_edge_pct": round(100 * box_cut / n, 2),
+    }
+    if not args.no_render:
+        report.update(render_report(root, houses, episodes, args.houses, sim))
+    text = json.dumps(report, indent=1)
+    print(text)
+    if args.out:
+        args.out.write_text(text + "\n")
+    return 0
+
+
+def render_report(root: Path, houses: dict, episodes: list[dict], limit: int,
+                  sim_keys: dict) -> dict:
+    from pipeline.config import SimParams
+    from pipeline.paths import Artifacts
+    from pipeline.sim.world import World
+    from schemas.house import House
+
+    sim = SimParams(**{**sim_keys, "renderer": "tiny"})
+    assets = Artifacts(root).run_assets(sim)
+    by_house: dict[str, list[dict]] = {}
+    for e in episodes:
+        by_house.setdefault(e["house_id"], []).append(e)
+    rows = []
+    for k, (house_id, eps) in enumerate(by_house.items()):
+        if limit and k >= limit:
+            break
+        house = House.model_validate(houses[house_id])
+        with World(house, sim, assets=assets) as world:
+            for e in eps:
+                body = world.object_to_body[e["target_object_id"]]
+                g = e["goal"]
+                px, touches, whole = render_counts(world, body, g["x"], g["z"], g["rotation"])
+                rows.append((e["episode_id"], px, touches, whole))
+    share = [px / w if w else 0.0 for _, px, _, w in rows]
+    return {
+        "rendered_episodes": len(rows),
+        "tiny_done_pixels_min": min(px for _, px, _, _ in rows),
+        "tiny_touching_edge_pct": round(100 * sum(t for _, _, t, _ in rows) / len(rows), 2),
+        "tiny_share_min": round(min(share), 4),
+        "tiny_share_under_60pct": sum(s < 0.6 for s in share),
+        "tiny_share_under_55pct": sum(s < 0.55 for s in share),
+        "tiny_share_median": round(float(np.median(share)), 4),
+        "tiny_worst": sorted(((round(s, 3), r[0]) for s, r in zip(share, rows, strict=True)))[:8],
+    }
+
+
+if __name__ == "__main__":
+    sys.exit(main())
