@@ -132,6 +132,7 @@ episodes:
   goal_candidates: 10
   min_target_pixels: 450  # the least target area (pixels) a Done frame shows: 0.5% of 300x300
   min_target_share: 0.6   # the least share of the target's whole silhouette a Done frame shows
+  whole_target_in_frame: false  # a Done frame must show the target wholly inside it
   max_actions: 20         # per episode, Done included (the DivScene release: 20)
   image_format: png
   jpeg_quality: 90

@@ -127,7 +127,8 @@ def table(default: dict, sample: dict | None) -> str:
     columns = [("paper", PAPER), (f"ours, default ({default['houses']} houses)",
                                   _cells(default))]
     if sample is not None:
-        columns.append((f"ours, full-scale-shaped sample ({sample['houses']} houses)",
+        label = sample.get("label", f"{sample['houses']} houses")  # a kept build: says when
+        columns.append((f"ours, full-scale-shaped sample ({label})",
                         _cells(sample)))
     lines = ["| | " + " | ".join(name for name, _ in columns) + " |",
              "|---" * (len(columns) + 1) + "|"]

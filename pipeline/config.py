@@ -252,6 +252,7 @@ class EpisodesParams(Section):
     min_target_pixels: int = Field(450, ge=1)  # the least target area a Done frame shows
     # the least share of the target's whole silhouette (alone, unoccluded, uncut) it shows
     min_target_share: float = Field(0.6, ge=0.0, le=1.0)
+    whole_target_in_frame: bool = False  # a Done frame must show the target wholly inside it
     max_actions: int = Field(20, ge=2, le=10_000)  # with Done (the DivScene release: 20)
     image_format: Literal["png", "jpeg"] = "png"
     jpeg_quality: int = Field(90, ge=1, le=100)

@@ -287,6 +287,7 @@ class GoalSearch:
 
     min_pixels: int
     min_share: float
+    whole_in_frame: bool = False  # only views with the target wholly inside the frame
 
     def key(self, view: GoalView, order: int) -> tuple[int, int, int, int]:
         """The least wins: wholly inside the frame, then the share of the silhouette shown
@@ -294,7 +295,8 @@ class GoalSearch:
         return (0 if view.inside else 1, -share_step(view.share), -view.pixels, order)
 
     def accepts(self, view: GoalView) -> bool:
-        return view.pixels >= self.min_pixels and view.share >= self.min_share
+        return (view.pixels >= self.min_pixels and view.share >= self.min_share
+                and (view.inside or not self.whole_in_frame))
 
 
 SHARE_STEP = 0.05  # shares of the silhouette within one step count as equal; pixels decide
@@ -364,7 +366,8 @@ def find_goal(house_sim: HouseSim, target: HouseObject, n_candidates: int,
     are the whole frame's); the chosen one is rendered whole once, for its rgb."""
     grid = house_sim.grid
     target_xz = (target.position.x, target.position.z)
-    rules = GoalSearch(max(rules.min_pixels, house_sim.sim.min_visible_pixels), rules.min_share)
+    rules = GoalSearch(max(rules.min_pixels, house_sim.sim.min_visible_pixels), rules.min_share,
+                       rules.whole_in_frame)
     candidates = []
     for order, (i, j) in enumerate(goal_candidate_cells(
             grid, target, house_sim.sim.visibility_distance_m, n_candidates)):
@@ -416,7 +419,7 @@ def best_seen(views: Sequence[GoalView], min_pixels: int) -> GoalView | None:
         return None
     large = [v for v in views if v.pixels >= min_pixels]
     if large:
-        return max(large, key=lambda v: (v.share, v.pixels))
+        return max(large, key=lambda v: (v.inside, v.share, v.pixels))
     return max(views, key=lambda v: (v.pixels, v.share))
 
 
@@ -546,7 +549,8 @@ def episode_for_target(
     with the rejections that explain why; and the goal chosen, if any."""
     target_ref = f"{house.house_id}/{target.id}"
     goal, seen = find_goal(house_sim, target, params.goal_candidates,
-                           GoalSearch(params.min_target_pixels, params.min_target_share))
+                           GoalSearch(params.min_target_pixels, params.min_target_share,
+                                      params.whole_target_in_frame))
     if goal is None:
         reason, detail = no_goal_detail(house_sim, target, params, seen)
         return None, [], [], [_rejection(target_ref, house, reason, detail, episode_id)], None
@@ -610,6 +614,11 @@ def no_goal_detail(house_sim: HouseSim, target: HouseObject, params: EpisodesPar
         most = 0 if seen is None else seen.pixels
         return "no_visible_goal", (f"{where} shows {params.min_target_pixels} of its pixels "
                                    f"(the most any showed: {most})")
+    if seen.share >= params.min_target_share and not seen.inside:
+        return "target_cut_by_frame", (
+            f"{where} shows it wholly inside the frame on {params.min_target_pixels} pixels "
+            f"and {params.min_target_share:.0%} of its silhouette (the best: "
+            f"{seen.share:.0%} on {seen.pixels}, cut by the frame's edge)")
     return "target_partly_visible", (
         f"{where} shows {params.min_target_share:.0%} of its silhouette on "
         f"{params.min_target_pixels} pixels (the best: {seen.share:.0%} on {seen.pixels})")

@@ -709,3 +709,17 @@ def test_show_frames_outlines_each_done_frames_target(stage_runs, tmp_path):
              for r in range(2) for c in range(2)][:min(4, len(episodes))]
     for tile in tiles:  # every Done frame shows its target, so every tile has an outline
         assert (tile == OUTLINE_RGB).all(axis=2).sum() > 20
+
+
+def test_the_done_view_rules_rank_inside_then_share_then_pixels():
+    rules = GoalSearch(450, 0.6)
+    inside_small = GoalView(500, 0.7, True)
+    cut_whole = GoalView(9000, 0.95, False)
+    assert rules.key(inside_small, 5) < rules.key(cut_whole, 0)  # wholly inside first
+    assert rules.key(GoalView(500, 0.96, True), 3) < rules.key(GoalView(9000, 0.9, True), 0)
+    # shares within one 5% step tie, and the pixels decide
+    assert rules.key(GoalView(9000, 0.91, True), 3) < rules.key(GoalView(500, 0.94, True), 0)
+    assert not rules.accepts(GoalView(449, 1.0, True))
+    assert not rules.accepts(GoalView(5000, 0.59, True))
+    assert rules.accepts(cut_whole)
+    assert not GoalSearch(450, 0.6, whole_in_frame=True).accepts(cut_whole)
