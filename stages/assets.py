@@ -3,7 +3,8 @@
 Fetches `assets.sources` once into `assets.cache_dir` (Debian packages, sha256 pinned), converts
 every model (pipeline/assets/convert.py) and writes models/<asset_id>.glb, index.parquet
 (AssetRecord), textures/ (<texture_id>.png and textures.parquet: TextureRecord), rejected.parquet
-(Rejection: unreadable, not_free_licence, degenerate, duplicate), sources.json (each source's
+(Rejection: unreadable, not_free_licence, degenerate, duplicate, seen_from_behind: models the
+renderer would draw hollow, pipeline/assets/views.py), sources.json (each source's
 checksum, for the publish manifest) and metrics.json. With `assets.library: procedural` it
 writes them empty (and no textures.parquet): layout then draws today's procedural shapes and
 the renderer flat floors and walls.
