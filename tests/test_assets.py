@@ -334,12 +334,17 @@ def test_real_sweethome3d_libraries(tmp_path: Path) -> None:
 
     named = textures_named(finishes)
     assert named and named <= {record.texture_id for record, _, _ in plan.textures}
-    first = {}
+    converted = {}  # the first model of each library the view check keeps
     for job in plan.jobs:
-        first.setdefault(job.library, job)
-    for job in first.values():
+        if job.library in converted:
+            continue
         record = convert_job(job, TriangleBudget(500, 12, 1.0), 64, tmp_path)
+        if isinstance(record, Rejection) and record.reason == "seen_from_behind":
+            continue  # drawn hollow by the renderer (tests/test_asset_views.py)
         assert not isinstance(record, Rejection), record
+        converted[job.library] = (job, record)
+    assert set(converted) == set(per_library)
+    for job, record in converted.values():
         mesh = trimesh.load(tmp_path / f"{record.asset_id}.glb", force="mesh")
         np.testing.assert_allclose(mesh.extents, [record.width_m, record.height_m,
                                                   record.depth_m], atol=1e-4)
