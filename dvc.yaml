@@ -9,6 +9,10 @@ stages:
     deps:
       - stages/check.py
       - stages/common.py
+      - pipeline/interrupt.py
+      - pipeline/llm/redact.py
+      - schemas/base.py
+      - stages/__init__.py
       - pipeline/config.py
       - pipeline/paths.py
       - pipeline/io.py
@@ -24,6 +28,8 @@ stages:
     deps:
       - stages/describe.py
       - stages/common.py
+      - pipeline/interrupt.py
+      - stages/__init__.py
       - pipeline/config.py
       - pipeline/seeding.py
       - pipeline/parquet.py
@@ -45,8 +51,7 @@ stages:
           persist: true
       - artifacts/descriptions/rejected.parquet:
           persist: true
-    metrics:
-      - artifacts/descriptions/metrics.json:
+      - artifacts/descriptions/metrics.json:  # every number of the stage (not a DVC metric)
           persist: true
 
   assets:
@@ -54,6 +59,9 @@ stages:
     deps:
       - stages/assets.py
       - stages/common.py
+      - pipeline/interrupt.py
+      - pipeline/llm/redact.py
+      - stages/__init__.py
       - pipeline/config.py
       - pipeline/parquet.py
       - pipeline/io.py
@@ -62,6 +70,7 @@ stages:
       - pipeline/paths.py
       - pipeline/local_backend.py
       - pipeline/ray_backend.py
+      - pipeline/ray_files.py
       - schemas/base.py
       - pipeline/assets
       - schemas/asset.py
@@ -80,17 +89,21 @@ stages:
           persist: true
       - artifacts/assets/sources.json:
           persist: true
-    metrics:
-      - artifacts/assets/metrics.json:
+      - artifacts/assets/metrics.json:  # every number of the stage (not a DVC metric)
           persist: true
 
   layout:
     cmd: python -m stages.layout
     deps:
       - stages/layout.py
+      - pipeline/layout_task.py
       - stages/common.py
+      - pipeline/interrupt.py
+      - pipeline/llm/redact.py
+      - stages/__init__.py
       - pipeline/config.py
       - pipeline/memo.py
+      - pipeline/headline.py
       - pipeline/seeding.py
       - pipeline/parquet.py
       - pipeline/io.py
@@ -150,15 +163,21 @@ stages:
           persist: true
       - artifacts/houses/pictures:
           persist: true
-    metrics:
-      - artifacts/houses/metrics.json:
+      - artifacts/houses/metrics.json:  # every number of the stage (not a DVC metric)
+          persist: true
+    metrics:  # the few numbers `dvc exp show` and `dvc metrics diff` show (pipeline/headline.py)
+      - artifacts/houses/headline.json:
           persist: true
 
   grid:
     cmd: python -m stages.grid
     deps:
       - stages/grid.py
+      - pipeline/grid_task.py
       - stages/common.py
+      - pipeline/interrupt.py
+      - pipeline/llm/redact.py
+      - stages/__init__.py
       - pipeline/config.py
       - pipeline/memo.py
       - pipeline/seeding.py
@@ -211,8 +230,7 @@ stages:
           persist: true
       - artifacts/grid/pictures:
           persist: true
-    metrics:
-      - artifacts/grid/metrics.json:
+      - artifacts/grid/metrics.json:  # every number of the stage (not a DVC metric)
           persist: true
 
   episodes:
@@ -220,8 +238,12 @@ stages:
     deps:
       - stages/episodes.py
       - stages/common.py
+      - pipeline/interrupt.py
+      - pipeline/llm/redact.py
+      - stages/__init__.py
       - pipeline/config.py
       - pipeline/memo.py
+      - pipeline/headline.py
       - pipeline/seeding.py
       - pipeline/parquet.py
       - pipeline/io.py
@@ -272,8 +294,10 @@ stages:
           persist: true
       - artifacts/episodes/pictures:
           persist: true
-    metrics:
-      - artifacts/episodes/metrics.json:
+      - artifacts/episodes/metrics.json:  # every number of the stage (not a DVC metric)
+          persist: true
+    metrics:  # the few numbers `dvc exp show` and `dvc metrics diff` show (pipeline/headline.py)
+      - artifacts/episodes/headline.json:
           persist: true
 
   instruct:
@@ -281,6 +305,9 @@ stages:
     deps:
       - stages/instruct.py
       - stages/common.py
+      - pipeline/interrupt.py
+      - pipeline/llm/redact.py
+      - stages/__init__.py
       - pipeline/config.py
       - pipeline/seeding.py
       - pipeline/parquet.py
@@ -309,10 +336,9 @@ stages:
     outs:
       - artifacts/instruct/samples.parquet:
           persist: true
-      - artifacts/instruct/llava.json:
+      - artifacts/instruct/llava:  # train.json, validation.json, test.json (LLaVA format)
           persist: true
-    metrics:
-      - artifacts/instruct/metrics.json:
+      - artifacts/instruct/metrics.json:  # every number of the stage (not a DVC metric)
           persist: true
 
   postprocess:
@@ -320,12 +346,16 @@ stages:
     deps:
       - stages/postprocess.py
       - stages/common.py
+      - pipeline/interrupt.py
+      - pipeline/llm/redact.py
+      - stages/__init__.py
       - pipeline/config.py
       - pipeline/seeding.py
       - pipeline/parquet.py
       - pipeline/io.py
       - schemas/base.py
       - pipeline/postprocess.py
+      - pipeline/headline.py
       - prompts/paper.yaml
       - pipeline/paper.py
       - pipeline/paths.py
@@ -343,8 +373,10 @@ stages:
           persist: true
       - artifacts/postprocess/rejected.parquet:
           persist: true
-    metrics:
-      - artifacts/postprocess/metrics.json:
+      - artifacts/postprocess/metrics.json:  # every number of the stage (not a DVC metric)
+          persist: true
+    metrics:  # the few numbers `dvc exp show` and `dvc metrics diff` show (pipeline/headline.py)
+      - artifacts/postprocess/headline.json:
           persist: true
 
   eval:
@@ -352,8 +384,12 @@ stages:
     deps:
       - stages/eval.py
       - stages/common.py
+      - pipeline/interrupt.py
+      - pipeline/llm/redact.py
+      - stages/__init__.py
       - pipeline/config.py
       - pipeline/memo.py
+      - pipeline/headline.py
       - pipeline/seeding.py
       - pipeline/parquet.py
       - pipeline/io.py
@@ -421,17 +457,33 @@ stages:
           persist: true
       - artifacts/eval/random/episodes.parquet:
           persist: true
-    metrics:
-      - artifacts/eval/oracle/metrics.json:
+      - artifacts/eval/oracle/metrics.json:  # SR, SPL, SEL per split and category
           persist: true
       - artifacts/eval/random/metrics.json:
           persist: true
+    metrics:  # sr_random on test (pipeline/headline.py)
+      - artifacts/eval/headline.json:
+          persist: true
+    # Beside the paper's Random row. The PNG renders in `dvc plots show` with no network; the
+    # JSON is drawn by vega, whose scripts `dvc plots show` loads from a CDN.
+    plots:
+      - artifacts/eval/plots/sr.png:
+          persist: true
+      - artifacts/eval/plots/sr.json:
+          persist: true
+          x: pct
+          y: label
+          template: bar_horizontal
+          title: SR, SPL and SEL per split (%), beside the paper's Random row
 
   publish:
     cmd: python -m stages.publish
     deps:
       - stages/publish.py
       - stages/common.py
+      - pipeline/interrupt.py
+      - pipeline/llm/redact.py
+      - stages/__init__.py
       - pipeline/config.py
       - pipeline/memo.py
       - pipeline/seeding.py
@@ -507,10 +559,9 @@ stages:
     outs:
       - artifacts/publish:
           persist: true
-    # Outside artifacts/publish: that directory is one output, and a metric or plot file cannot
-    # sit inside another output.
-    metrics:
-      - artifacts/publish_metrics.json:
+      # Outside artifacts/publish: that directory is one output, and a metric or plot file
+      # cannot sit inside another output.
+      - artifacts/publish_metrics.json:  # every number of the stage (not a DVC metric)
           persist: true
     plots:
       - artifacts/publish_plots/actions.json:
@@ -537,3 +588,12 @@ stages:
           y: path_length_m
           template: bar_horizontal
           title: Shortest-path length (m)
+
+# The card's pictures of the same data (artifacts/publish/images/, inside publish's output), for
+# `dvc plots show` with no network: an image plot is an <img>, the vega plots above need their
+# scripts from a CDN.
+plots:
+  - artifacts/publish/images/plot-actions.png
+  - artifacts/publish/images/plot-scene-types.png
+  - artifacts/publish/images/plot-target-types.png
+  - artifacts/publish/images/plot-path-length.png

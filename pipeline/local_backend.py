@@ -9,10 +9,12 @@ from __future__ import annotations
 
 import multiprocessing
 import os
+import signal
 from collections import deque
-from collections.abc import Callable, Iterable, Iterator
+from collections.abc import Callable, Iterable, Iterator, Sequence
 from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
 from itertools import chain, islice
+from multiprocessing import forkserver
 from typing import TypeVar
 
 from pipeline.config import ExecutionParams
@@ -33,8 +35,9 @@ def look_ahead(workers: int) -> int:
     return workers * IN_FLIGHT_PER_WORKER
 
 
-def map_ordered_local(fn: Callable[[T], U], items: Iterable[T], execution: ExecutionParams
-                      ) -> Iterator[U]:
+def map_ordered_local(fn: Callable[[T], U], items: Iterable[T], execution: ExecutionParams,
+                      files: Sequence[object] = ()) -> Iterator[U]:
+    """`files` is ignored: every worker reads this machine's disk."""
     workers = resolve_workers(execution.workers)
     items = iter(items)
     if workers == 1:
@@ -47,8 +50,10 @@ def map_ordered_local(fn: Callable[[T], U], items: Iterable[T], execution: Execu
 
 def _pool_map(fn: Callable[[T], U], items: Iterator[T], workers: int) -> Iterator[U]:
     context = multiprocessing.get_context("forkserver")
+    _start_forkserver_deaf_to_ctrl_c()
     in_flight: deque[Future[U]] = deque()  # input order
-    pool = ProcessPoolExecutor(max_workers=workers, mp_context=context)
+    pool = ProcessPoolExecutor(max_workers=workers, mp_context=context,
+                               initializer=_leave_ctrl_c_to_the_parent)
     exhausted = False
     try:
         while True:
@@ -78,3 +83,20 @@ def _hand_out(pool: ProcessPoolExecutor, fn: Callable[[T], U], items: Iterator[T
 
 
 _DONE = object()
+
+
+def _start_forkserver_deaf_to_ctrl_c() -> None:
+    """Start the fork server (and so every worker, forked from it) with SIGINT blocked: a
+    Ctrl-C while a new interpreter imports its site module would end it with a fatal error
+    and a traceback. A Ctrl-C meanwhile waits, pending, for the parent to unblock it."""
+    previous = signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
+    try:
+        forkserver.ensure_running()
+    finally:
+        signal.pthread_sigmask(signal.SIG_SETMASK, previous)
+
+
+def _leave_ctrl_c_to_the_parent() -> None:
+    """A worker ignores SIGINT: Ctrl-C reaches the whole process group, and the parent alone
+    stops the run (one line, the pool shut down); workers would print a traceback each."""
+    signal.signal(signal.SIGINT, signal.SIG_IGN)

@@ -23,6 +23,7 @@ from pipeline.episodes import (
     house_episodes_from_rows,
 )
 from pipeline.grid import ReachableGrid
+from pipeline.headline import write_stage_headline
 from pipeline.io import atomic_dir
 from pipeline.parquet import (
     IMAGE_ROWS_PER_GROUP,
@@ -106,8 +107,8 @@ def run(params: Params, artifacts: Artifacts) -> dict:
     except RecordFileError as exc:
         raise StageError(str(exc)) from None
     out = artifacts.stage_dir("episodes")
-    fn = partial(house_episodes_from_rows, params=params,
-                 assets=artifacts.run_assets(params.sim))
+    assets = artifacts.run_assets(params.sim)
+    fn = partial(house_episodes_from_rows, params=params, assets=assets)
     checkpoint = Checkpoint.for_stage(STAGE, params, artifacts)
     accumulator = MetricsAccumulator()
     skipped: list[Rejection] = []
@@ -119,7 +120,8 @@ def run(params: Params, artifacts: Artifacts) -> dict:
                                     rows_per_group=IMAGE_ROWS_PER_GROUP) as steps:
             total = len(grids)
             for result in checkpoint.map(fn, _pairs(houses_path, grids, skipped), _house_id,
-                                         params.execution, "episodes: houses", total):
+                                         params.execution, "episodes: houses", total,
+                                         files=[assets.library, assets.textures]):
                 episodes.write_all(result.episodes)
                 steps.write_all(result.steps)
                 rejections += result.rejections
@@ -133,6 +135,7 @@ def run(params: Params, artifacts: Artifacts) -> dict:
         raise StageError(str(exc)) from None
     metrics = accumulator.metrics()
     metrics = write_metrics(out / "metrics.json", metrics)
+    write_stage_headline("episodes", out, metrics)
     checkpoint.finish()
     return metrics
 

@@ -36,9 +36,11 @@ def _arrow(draw, to_px, x: float, z: float, rotation: int, length: float, rgb, w
     draw.ellipse([x1 - width, y1 - width, x1 + width, y1 + width], fill=rgb)
 
 
-def episode_map(house: House, grid: ReachableGrid, episode: Episode) -> np.ndarray:
-    """The grid picture with the target's footprint, the path, the start and the goal poses."""
-    picture = Image.fromarray(grid_picture(house, grid))
+def episode_map(house: House, grid: ReachableGrid, episode: Episode,
+                base: np.ndarray | None = None) -> np.ndarray:
+    """The grid picture (`base`, when the house's is already drawn) with the target's
+    footprint, the path, the start and the goal poses."""
+    picture = Image.fromarray(grid_picture(house, grid) if base is None else base)
     canvas = plan_canvas(house)
     to_px = canvas.px
     draw = ImageDraw.Draw(picture)
@@ -57,6 +59,18 @@ def episode_map(house: House, grid: ReachableGrid, episode: Episode) -> np.ndarr
         draw.ellipse([cx - r, cy - r, cx + r, cy + r], fill=rgb)
         _arrow(draw, to_px, pose.x, pose.z, pose.rotation, grid.cell_size * 1.6, rgb, width)
     return np.asarray(picture.convert("RGB"))
+
+
+def actions_text(n_actions: int) -> str:
+    """How every picture counts actions: the final Done included, as `Episode.n_actions` and
+    `EvalEpisode.actions` do (SEL's counts leave it out; the pictures say what was done)."""
+    return f"{n_actions} actions (Done counted)"
+
+
+def episode_title(episode: Episode) -> str:
+    return (f"{episode.episode_id}  |  find: {episode.target_type}  |  "
+            f"{actions_text(episode.n_actions)}, {episode.shortest_path_length_m:g} m  |  "
+            "start blue, goal magenta, target red")
 
 
 def frames_strip(steps: Sequence[Step], columns: int = THUMB_COLUMNS) -> np.ndarray:
@@ -91,9 +105,7 @@ def episode_picture(house: House, grid: ReachableGrid, episode: Episode,
                                  title_h + max(left.height, right.height)), (255, 255, 255))
     sheet.paste(left, (0, title_h))
     sheet.paste(right, (left.width + 20, title_h))
-    title = (f"{episode.episode_id}  |  find: {episode.target_type}  |  {episode.n_actions} "
-             f"actions, {episode.shortest_path_length_m:g} m  |  start blue, goal magenta, "
-             f"target red")
+    title = episode_title(episode)
     ImageDraw.Draw(sheet).text((10, 6), title, fill=(0, 0, 0),
                                font=ImageFont.load_default(size=16))
     return np.asarray(sheet)
