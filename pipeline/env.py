@@ -106,8 +106,10 @@ class NavEnv:
             episode_id = self.episode_ids[int(rng.integers(len(self.episode_ids)))]
         episode = read_one(self._episodes_path, Episode, "episode_id", episode_id, "episode")
         self._open_house(episode.house_id)
-        if episode.target_object_id not in self._world.objects:
-            raise RecordFileError(f"episode {episode_id}: target {episode.target_object_id!r} "
+        missing = [i for i in [episode.target_object_id, *episode.target_object_ids]
+                   if i not in self._world.objects]
+        if missing:
+            raise RecordFileError(f"episode {episode_id}: target {missing[0]!r} "
                                   f"is not an object of house {episode.house_id}")
         self.episode = episode
         agent = SimAgent(self._world, self._grid, episode.start, self._camera)
@@ -189,6 +191,6 @@ class NavEnv:
         return {
             "episode_id": run.episode.episode_id, "target": run.episode.target_type,
             "action_success": run.last_success, "end_reason": run.end_reason,
-            "target_visible": self._camera.is_visible(target, pose),
+            "target_visible": run.class_visible(self._camera),  # any of the target's class
             "distance_m": round(self._camera.distance(target, pose.x, pose.z), 6),
         }

@@ -4,9 +4,9 @@ plan replayed in the simulator with one egocentric frame per step.
 Per house (one `World`, built once; randomness from `item_rng(seed, "episodes", house_id)`):
 - targets are drawn as the DivScene release draws them, uniformly among the eligible objects
   (the box's vertical extent overlaps [target_min_height_m, target_max_height_m]; walls are not
-  objects), types already used in the house tried last; eligible objects are also the only
-  object of their type in the house (no other shares their name, base type or library model:
-  `schemas/episode.py` `TARGET_RULE`), so the instruction names one thing;
+  objects), types already used in the house tried last; each episode records the target's
+  class, the objects a viewer cannot tell apart from it (its name or library model, connected:
+  `alike_classes`, `schemas/episode.py` `TARGET_RULE`), any of which counts as found;
 - the goal is, of the `goal_candidates` reachable cells nearest the target's footprint (within
   the visibility distance), the pose (facing the target's bearing quantised to 90 degrees)
   whose frame shows the target wholly inside it, then the largest share of its whole
@@ -82,9 +82,9 @@ class HouseEpisodes:
     done_target_pixels: list[int] = field(default_factory=list)  # per episode, in order
     done_target_cut: list[bool] = field(default_factory=list)  # touches the frame's edge
     done_target_share: list[float] = field(default_factory=list)  # of its silhouette shown
-    # the target pool: objects in the height band, and those of them only of their type
+    # the target pool: objects in the height band, and the classes they fall in
     pool_in_band: int = 0
-    pool_unambiguous: int = 0
+    pool_classes: int = 0
     # per step frame: (distinct colours, pure-white share), for the metrics
     frame_colours: list[tuple[int, float]] = field(default_factory=list)
     library_targets: int = 0  # episodes whose target is drawn with a library model
@@ -122,29 +122,38 @@ def object_overlaps_heights(obj: HouseObject, low: float, high: float) -> bool:
     return bottom <= high and top >= low
 
 
-def kind_keys(obj: HouseObject) -> tuple[tuple[str, str], ...]:
-    """What a viewer or an instruction tells an object by: its display name (what the agent is
-    asked for), its catalogue base type and the library model it is drawn with (if any)."""
-    keys = (("name", obj.name), ("type", obj.object_type))
-    return keys + ((("model", obj.asset_id),) if obj.asset_id is not None else ())
+def alike_classes(house: House) -> dict[str, tuple[str, ...]]:
+    """Each object's class, by id: the sorted ids of the house's objects a viewer cannot tell
+    apart from it, those sharing its display name or its library model, connected (the union
+    of both relations; schemas/episode.py `TARGET_RULE`)."""
+    parent = {o.id: o.id for o in house.objects}
 
+    def root(i: str) -> str:
+        while parent[i] != i:
+            parent[i] = parent[parent[i]]
+            i = parent[i]
+        return i
 
-def unambiguous_ids(house: House) -> set[str]:
-    """The ids of the house's objects that share no name, base type or library model with any
-    other object of the house: each is the only one of its type there
-    (schemas/episode.py `TARGET_RULE`)."""
-    counts = Counter(key for o in house.objects for key in kind_keys(o))
-    return {o.id for o in house.objects if all(counts[k] == 1 for k in kind_keys(o))}
+    first: dict[tuple[str, str], str] = {}
+    for o in sorted(house.objects, key=lambda o: o.id):
+        keys = [("name", o.name)] + ([("model", o.asset_id)] if o.asset_id is not None else [])
+        for key in keys:
+            if key in first:
+                parent[root(o.id)] = root(first[key])
+            else:
+                first[key] = o.id
+    members: dict[str, list[str]] = {}
+    for i in sorted(parent):
+        members.setdefault(root(i), []).append(i)
+    return {i: tuple(members[root(i)]) for i in parent}
 
 
 def target_candidates(house: House, params: EpisodesParams) -> list[HouseObject]:
     """The house's objects that can be targets, by id: the release's rule (not a wall, and
     walls and floors are not objects; the box's vertical extent overlaps
-    [target_min_height_m, target_max_height_m]) and the only object of its type in the house."""
+    [target_min_height_m, target_max_height_m])."""
     low, high = params.target_min_height_m, params.target_max_height_m
-    unique = unambiguous_ids(house)
-    return sorted((o for o in house.objects
-                   if o.id in unique and object_overlaps_heights(o, low, high)),
+    return sorted((o for o in house.objects if object_overlaps_heights(o, low, high)),
                   key=lambda o: o.id)
 
 
@@ -476,7 +485,7 @@ def check_moves(house_sim: HouseSim, start: Pose, actions: Sequence[str], goal: 
 
 def record_steps(
     house_sim: HouseSim, house: House, episode_id: str, target: HouseObject, start: Pose,
-    actions: Sequence[str], goal: Goal, params: EpisodesParams,
+    actions: Sequence[str], goal: Goal, params: EpisodesParams, alike: Sequence[str] = (),
 ) -> tuple[list[Step], list[tuple[int, float]]]:
     """Replay with frames: one Step per action, with the frame the agent saw before acting;
     and each stored frame's (distinct colours, pure-white share).
@@ -493,11 +502,15 @@ def record_steps(
             rgb, visible, pixels = goal.rgb, True, goal.target_pixels
         else:
             rgb, visible, pixels = house_sim.observe(target.id, pose)
-        if n == 0 and visible and action != DONE:
-            # An agent that said Done at once would succeed: not a navigation episode.
-            raise ReplayFailure("start_sees_target", f"target {target.id} is already visible "
-                                f"and within range at the start ({pose.x}, {pose.z}) facing "
-                                f"{pose.rotation}")
+        if n == 0 and action != DONE:
+            # An agent that said Done at once would succeed (on any object of the target's
+            # class): not a navigation episode.
+            seen = [target.id] if visible else [
+                i for i in alike if i != target.id and house_sim.camera.is_visible(i, pose)]
+            if seen:
+                raise ReplayFailure("start_sees_target", f"{seen[0]} of target {target.id}'s "
+                                    f"class is already visible and within range at the start "
+                                    f"({pose.x}, {pose.z}) facing {pose.rotation}")
         if action == DONE and not visible:
             raise ReplayFailure("replay_not_visible", f"target {target.id} is not visible or not "
                                 f"within range at Done from ({pose.x}, {pose.z}) facing "
@@ -528,10 +541,11 @@ def _rejection(item_id: str, house: House, reason: str, detail: str,
 
 
 def make_episode(house: House, episode_id: str, target: HouseObject, start: Pose, goal: Pose,
-                 plan: Plan) -> Episode:
+                 plan: Plan, alike: Sequence[str]) -> Episode:
     return Episode(
         episode_id=episode_id, house_id=house.house_id, scene_type=house.scene_type,
         category=house.category, split=house.split, target_object_id=target.id,
+        target_object_ids=sorted(alike),
         target_type=target.name, target_base_type=target.object_type,
         target_position=Vec3(x=target.position.x, y=target.position.y, z=target.position.z),
         start=start, goal=goal, actions=list(plan.actions),
@@ -542,7 +556,7 @@ def make_episode(house: House, episode_id: str, target: HouseObject, start: Pose
 
 def episode_for_target(
     house_sim: HouseSim, house: House, episode_id: str, target: HouseObject,
-    params: EpisodesParams, rng: np.random.Generator,
+    params: EpisodesParams, rng: np.random.Generator, alike: Sequence[str],
 ) -> tuple[Episode | None, list[Step], list[tuple[int, float]], list[Rejection],
            Goal | None]:
     """An episode toward this target and its steps with their frames' colour stats, or None
@@ -580,13 +594,13 @@ def episode_for_target(
         start = house_sim.pose_of(*plan.poses[0])
         try:
             check_moves(house_sim, start, plan.actions, goal)
-            steps, colours = record_steps(house_sim, house, episode_id, target, start, plan.actions,
-                                 goal, params)
+            steps, colours = record_steps(house_sim, house, episode_id, target, start,
+                                          plan.actions, goal, params, alike)
         except ReplayFailure as failure:
             rejections.append(_rejection(attempt_id, house, failure.reason, failure.detail,
                                          episode_id))
             continue
-        episode = make_episode(house, episode_id, target, start, goal_pose, plan)
+        episode = make_episode(house, episode_id, target, start, goal_pose, plan, alike)
         return episode, steps, colours, rejections, goal
     return None, [], [], rejections, goal
 
@@ -648,10 +662,9 @@ def house_episodes(house: House, grid: ReachableGrid, params: Params,
     try:
         house_sim = HouseSim(world, grid, Camera(world))
         candidates = target_candidates(house, ep)
-        result.pool_unambiguous = len(candidates)
-        result.pool_in_band = sum(object_overlaps_heights(o, ep.target_min_height_m,
-                                                          ep.target_max_height_m)
-                                  for o in house.objects)
+        classes = alike_classes(house)
+        result.pool_in_band = len(candidates)
+        result.pool_classes = len({classes[o.id] for o in candidates})
         order = target_order(candidates, rng)
         used_types: set[str] = set()
         tried: set[str] = set()
@@ -662,7 +675,7 @@ def house_episodes(house: House, grid: ReachableGrid, params: Params,
             tried.add(target.id)
             episode_id = f"{house.house_id}-ep{len(result.episodes)}"
             episode, steps, colours, rejections, goal = episode_for_target(
-                house_sim, house, episode_id, target, ep, rng)
+                house_sim, house, episode_id, target, ep, rng, classes[target.id])
             result.rejections += rejections
             if episode is not None and goal is not None:
                 result.episodes.append(episode)
@@ -740,7 +753,7 @@ class MetricsAccumulator:
         self.done_cut = 0
         self.done_share: list[float] = []
         self.pool_in_band = 0
-        self.pool_unambiguous = 0
+        self.pool_classes = 0
         self.actions: Counter[str] = Counter()
         self.reasons: Counter[str] = Counter()
         self.frames = 0
@@ -771,7 +784,7 @@ class MetricsAccumulator:
         self.done_cut += sum(result.done_target_cut)
         self.done_share += result.done_target_share
         self.pool_in_band += result.pool_in_band
-        self.pool_unambiguous += result.pool_unambiguous
+        self.pool_classes += result.pool_classes
         self.steps += len(result.steps)
         self.visible_steps += sum(s.target_visible for s in result.steps)
         self.frame_colours += [n for n, _ in result.frame_colours]
@@ -803,9 +816,9 @@ class MetricsAccumulator:
             "done_target_pixels": distribution(self.done_pixels),
             "done_target_cut_at_edge": self.done_cut,
             "done_target_silhouette_share": distribution(self.done_share),
-            # objects in the height band, and those only of their type (the targets' pool)
+            # objects in the height band (the targets' pool) and the classes they fall in
             "target_pool": {"in_height_band": self.pool_in_band,
-                            "only_of_their_type": self.pool_unambiguous},
+                            "classes_in_height_band": self.pool_classes},
             "action_distribution": action_table(self.actions, action_share_pct("before")),
             "shortest_path_length_m": _stats(self.lengths),
             "steps": self.steps,

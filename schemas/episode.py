@@ -20,16 +20,19 @@ class Cell(Part):
     j: int
 
 
-# Which rule makes the instruction name one object (`Episode.target_rule`): the target is the
-# only object of its house with its display name, its catalogue base type and its library
-# model, so success judged on its id (the data's Done frame, `divscene eval`) is success on
-# whatever a viewer would call by that name.
-TARGET_RULE = "only_of_its_type"
+# Which rule makes the instruction name what a viewer can tell apart (`Episode.target_rule`):
+# the target's class is every object of its house a viewer cannot tell apart from it, those
+# sharing its display name or its library model, connected (the union of both relations, so
+# "water bottle" and "plastic bottle" drawn by one model are one class); success (`divscene
+# eval`, NavEnv) is any object of the class visible at the end. `Episode.target_object_ids`
+# holds the class's ids, sorted (the target among them; `target_object_id` is the one the
+# Done frame was chosen for).
+TARGET_RULE = "alike"
 
 
 class Episode(Record):
     SCHEMA_NAME = "episode"
-    SCHEMA_VERSION = 2
+    SCHEMA_VERSION = 3
 
     episode_id: str  # "<house_id>-ep<k>"
     house_id: str
@@ -40,7 +43,8 @@ class Episode(Record):
     target_type: str  # the open-vocabulary name the agent is asked to find
     target_base_type: str  # the catalogue's base type
     target_position: Vec3
-    target_rule: Literal["only_of_its_type"] = TARGET_RULE  # see TARGET_RULE
+    target_rule: Literal["alike"] = TARGET_RULE  # see TARGET_RULE
+    target_object_ids: list[str]  # the target's class, sorted ids (see TARGET_RULE)
     start: Pose
     goal: Pose
     actions: list[str]

@@ -23,7 +23,7 @@ class EvalEpisode(Record):
     category: str
     target_object_id: str
     target_type: str
-    success: bool  # the target visible in the final frame and within the visibility distance
+    success: bool  # an object of the target's class visible at the end, within the distance
     spl: float  # success * shortest / max(shortest, agent path), both in metres
     sel: float  # success * gt actions / max(gt actions, agent actions)
     agent_actions: int  # decisions taken, Done excluded (failed moves and no-ops included)
@@ -34,8 +34,8 @@ class EvalEpisode(Record):
     n_unparsable: int  # answers with no action in them (each one a no-op step)
     final_pose: Pose
     final_distance_m: float  # floor distance from the final position to the target's footprint
-    target_visible: bool
-    start_visible: bool  # the target was already visible from the start pose (a trivial start)
+    target_visible: bool  # an object of the target's class (Episode.target_object_ids)
+    start_visible: bool  # one was already visible from the start pose (a trivial start)
     end_reason: EndReason
     actions: list[str]  # every decision in order; "Unparsable" for a no-op
     trajectory: list[Pose]  # the start pose, then the pose after each decision

@@ -19,6 +19,7 @@ from pipeline.episodes import (
     HouseEpisodes,
     HouseSim,
     ReplayFailure,
+    alike_classes,
     candidate_bound,
     check_moves,
     encode_frame,
@@ -31,7 +32,6 @@ from pipeline.episodes import (
     stored_colour_stats,
     target_candidates,
     target_order,
-    unambiguous_ids,
 )
 from pipeline.grid import ReachableGrid, compute_grid
 from pipeline.layout.body import Body
@@ -465,23 +465,42 @@ def test_a_uniform_draw_follows_the_pool_not_the_kinds():
     assert min(counts) > 150 and max(counts) < 250, counts
 
 
-def test_only_objects_alone_of_their_type_are_targets(houses, results, params):
-    """From the house records alone: no other object of the house shares a target's name,
-    base type or library model, and every episode says which rule applies."""
+def test_each_episode_records_the_targets_class(houses, results, params):
+    """From the house records alone: an episode's class holds the target and every object
+    sharing its name or library model, and no object outside the class shares a name or a
+    model with one inside it; every episode says which rule applies."""
+    n_siblings = 0
     for (house, _), result in zip(houses, results, strict=True):
+        by_id = {o.id: o for o in house.objects}
         for episode in result.episodes:
-            target = next(o for o in house.objects if o.id == episode.target_object_id)
-            others = [o for o in house.objects if o.id != target.id]
-            assert all(o.name != target.name for o in others)
-            assert all(o.object_type != target.object_type for o in others)
-            assert target.asset_id is None or all(o.asset_id != target.asset_id
-                                                   for o in others)
-            assert episode.target_rule == "only_of_its_type"
-    house, _ = houses[0]
-    a, b = house.objects[0], house.objects[1]
-    twin = b.model_copy(update={"name": a.name})
-    unique = unambiguous_ids(house.model_copy(update={"objects": [a, twin, *house.objects[2:]]}))
-    assert a.id not in unique and twin.id not in unique
+            members = [by_id[i] for i in episode.target_object_ids]
+            assert episode.target_object_id in episode.target_object_ids
+            assert episode.target_object_ids == sorted(episode.target_object_ids)
+            names = {o.name for o in members}
+            models = {o.asset_id for o in members} - {None}
+            outside = [o for o in house.objects if o.id not in episode.target_object_ids]
+            assert all(o.name not in names and o.asset_id not in models for o in outside)
+            assert episode.target_rule == "alike"
+            n_siblings += len(members) > 1
+    assert n_siblings > 0  # the check above ran on classes of more than one object
+
+
+def test_alike_classes_join_names_and_models():
+    """"water bottle" and "plastic bottle" drawn by one model are one class, and so is a third
+    object named "plastic bottle" drawn by another model; an unrelated object is alone."""
+    from tests.test_grid import box_object, two_room_house
+
+    def obj(i: str, name: str, model: str | None):
+        return box_object(i, "r", 0, 0, (0.3, 0.5, 0.3)).model_copy(
+            update={"name": name, "object_type": name, "asset_id": model})
+
+    objects = [obj("a", "water bottle", "m1"), obj("b", "plastic bottle", "m1"),
+               obj("c", "plastic bottle", "m2"), obj("d", "lamp", "m3"), obj("e", "vase", None),
+               obj("f", "vase", None)]
+    classes = alike_classes(two_room_house(objects))
+    assert classes["a"] == classes["b"] == classes["c"] == ("a", "b", "c")
+    assert classes["d"] == ("d",)
+    assert classes["e"] == classes["f"] == ("e", "f")
 
 
 def test_starts_lie_in_the_targets_room(houses, results):

@@ -16,6 +16,7 @@ from pipeline.evaluate.agents import (
     Observation,
     RandomAgent,
     chat_messages,
+    make_agent,
     parse_action,
 )
 from pipeline.evaluate.harness import evaluate, run_house, summary_lines
@@ -134,7 +135,8 @@ def _episode(episode_id: str = "h-ep0") -> Episode:
     pose = Pose(x=1.0, z=1.0, rotation=0)
     return Episode(
         episode_id=episode_id, house_id="h", scene_type="kitchen", category="home",
-        split="validation", target_object_id="t", target_type="cup", target_base_type="cup",
+        split="validation", target_object_id="t", target_object_ids=["t"], target_type="cup",
+        target_base_type="cup",
         target_position={"x": 1.0, "y": 0.5, "z": 2.0}, start=pose, goal=pose,
         actions=[DONE], path=[{"i": 0, "j": 0}], shortest_path_length_m=0.0, n_actions=1,
     )
@@ -197,6 +199,31 @@ def stage_metrics(dataset) -> dict:
     """The DVC stage on the dataset: oracle and random on valid and test."""
     artifacts, _ = dataset
     return eval_stage.run(make_params(BASE), artifacts)
+
+
+def test_ending_in_view_of_the_targets_class_succeeds(dataset):
+    """Success is any object of the target's class (Episode.target_object_ids) in view at the
+    end: the oracle ends where the episode's target is seen; named a sibling of an object out
+    of view, it succeeds; named an object of another class out of view, it fails."""
+    from pipeline.sim import Camera, World
+
+    artifacts, houses = dataset
+    params = make_params(BASE)
+    episode = read_records(artifacts.episodes / "episodes.parquet", Episode)[0]
+    house, grid = houses[episode.house_id]
+    with World(house, params.sim) as world:
+        unseen = [o.id for o in house.objects
+                  if not Camera(world).is_visible(o.id, episode.goal)]
+    assert unseen
+    far = unseen[0]
+    sibling = episode.model_copy(update={
+        "target_object_id": far, "target_object_ids": sorted([far, episode.target_object_id])})
+    other = episode.model_copy(update={"target_object_id": far, "target_object_ids": [far]})
+    oracle = make_agent("oracle", params, None)
+    rows = run_house(house, grid, [episode, sibling, other], [oracle], params)["oracle"]
+    assert [r.end_reason for r in rows] == ["done"] * 3
+    assert [r.success for r in rows] == [True, True, False]
+    assert [r.target_visible for r in rows] == [True, True, False]
 
 
 @pytest.mark.slow

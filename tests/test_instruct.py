@@ -82,7 +82,7 @@ def make_episode(start: tuple[float, float, int], actions: list[str], goal_rotat
     episode = Episode(
         episode_id="house-000001-ep0", house_id="house-000001", scene_type="office",
         category="working place", split="train", target_object_id="obj-3",
-        target_type=target, target_base_type=target,
+        target_object_ids=["obj-3"], target_type=target, target_base_type=target,
         target_position=Vec3(x=x + 0.4, y=1.0, z=z + 0.3),
         start=Pose(x=start[0], z=start[1], rotation=start[2]),
         goal=Pose(x=x, z=z, rotation=r), actions=actions, path=[Cell(i=0, j=0)],

@@ -31,7 +31,8 @@ def test_a_real_build_has_no_false_claim(tiny_run, tmp_path: Path) -> None:
 @pytest.mark.slow
 def test_a_real_build_has_unambiguous_targets_seen_whole(tiny_run, tmp_path: Path) -> None:
     """tests/truth/targets.py (no code shared with the episodes writer or the raster renderer,
-    its frames drawn again with TinyRenderer): every target alone of its type in its house,
+    its frames drawn again with TinyRenderer): every episode recording its target's class as the
+    checker finds it from the house JSON (rule "alike"),
     every start in the target's room, every Done frame showing the target on at least
     episodes.min_target_pixels and most of its silhouette."""
     import json

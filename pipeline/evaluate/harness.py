@@ -78,8 +78,10 @@ def run_agent(agent: Agent, world: World, camera: Camera, grid: ReachableGrid,
                                 params.instruct.history_images, step_m=params.sim.step_m)
     runs = []
     for ep in episodes:
-        if ep.target_object_id not in world.objects:
-            raise EvalError(f"episode {ep.episode_id}: target {ep.target_object_id!r} is not "
+        missing = [i for i in [ep.target_object_id, *ep.target_object_ids]
+                   if i not in world.objects]
+        if missing:
+            raise EvalError(f"episode {ep.episode_id}: target {missing[0]!r} is not "
                             f"an object of house {world.house.house_id}")
         runs.append((NavEpisode(ep, SimAgent(world, grid, ep.start, camera), params,
                                 encode_png), agent.start(ep)))

@@ -5,9 +5,10 @@ step API (pipeline/env.py `NavEnv`, one episode at a time) step, so they are one
 The rules: MoveAhead, RotateLeft, RotateRight and Done as pipeline/sim/agent.py moves the agent
 on the reachable grid (a blocked MoveAhead fails and leaves it in place); an answer with no
 action (None) is a no-op that still counts as a step; the attempt ends on Done, after
-`eval.max_steps` steps, or after `eval.unparsable_limit` no-ops in a row. Success: the target
-is visible in the final frame and within the visibility distance (`Camera.is_visible`), and,
-with `eval.require_done`, the agent said Done.
+`eval.max_steps` steps, or after `eval.unparsable_limit` no-ops in a row. Success: an object of
+the target's class (`Episode.target_object_ids`, the objects a viewer cannot tell apart from the
+target: schemas/episode.py `TARGET_RULE`) is visible in the final frame and within the
+visibility distance (`Camera.is_visible`), and, with `eval.require_done`, the agent said Done.
 """
 
 from __future__ import annotations
@@ -44,7 +45,7 @@ class NavEpisode:
         self.history: list[Step] = []  # the states the agent acted from, with its actions
         self.actions: list[str] = []
         self.trajectory: list[Pose] = [sim_agent.pose]
-        self.start_visible = sim_agent.is_visible(episode.target_object_id)
+        self.start_visible = any(sim_agent.is_visible(i) for i in self.target_ids)
         self.unparsable_answers: list[str] = []
         self.unparsable_in_a_row = 0
         self.last_action: str | None = None
@@ -54,6 +55,15 @@ class NavEpisode:
         self.end_reason: str | None = None
         self.rgb: np.ndarray | None = None  # the last frame observe rendered
         self._current: Step | None = None
+
+    @property
+    def target_ids(self) -> list[str]:
+        """The target's class: any of these visible at the end is success."""
+        return self.episode.target_object_ids or [self.episode.target_object_id]
+
+    def class_visible(self, camera: Camera) -> bool:
+        """Whether an object of the target's class is visible from the agent's pose."""
+        return any(camera.is_visible(i, self.sim.pose) for i in self.target_ids)
 
     @property
     def finished(self) -> bool:
@@ -132,7 +142,7 @@ class NavEpisode:
 
     def success(self, camera: Camera) -> bool:
         """Whether the attempt succeeds if it ends now (the eval's rule)."""
-        return self._succeeds(camera.is_visible(self.episode.target_object_id, self.sim.pose))
+        return self._succeeds(self.class_visible(camera))
 
     def _succeeds(self, visible: bool) -> bool:
         return visible and (self.end_reason == "done" or not self.params.eval.require_done)
@@ -140,7 +150,7 @@ class NavEpisode:
     def result(self, agent: str, camera: Camera, category: str) -> EvalEpisode:
         ep = self.episode
         pose = self.sim.pose
-        visible = camera.is_visible(ep.target_object_id, pose)
+        visible = self.class_visible(camera)
         success = self._succeeds(visible)
         agent_actions = sum(a != DONE for a in self.actions)
         gt_actions = sum(a != DONE for a in ep.actions)

@@ -6,9 +6,13 @@ build's records (no code shared with `pipeline/episodes.py` or the raster render
 
 - target kinds (floor / on top of something / wall, from each object's `support`) and the
   share under 0.3 m (largest side), against the pool: every object of the houses whose box
-  overlaps 0.3-2.0 m in height, and the part of it alone of its type in its house;
-- ambiguous targets: another object of the house with the target's name, base type or
-  library model; and whether each episode records the rule;
+  overlaps 0.3-2.0 m in height; and the share of targets drawn with a library model;
+- ambiguous targets under the rule "alike" (success counts every object a viewer cannot tell
+  apart from the target): an episode whose recorded class (`target_object_ids`) is not the
+  set this module finds itself from the house JSON (the objects reached from the target by
+  steps between objects of one display name or one library model), or misses the target, or
+  leaves out an object carrying the target's name or model; and whether each episode
+  records the rule;
 - starts in the target's room, from the grid records;
 - Done frames: the target's pixels (the steps' counts), its box (8 corners, projected by this
   module's own pinhole camera) reaching past the frame's edge, and, rendered again with
@@ -45,11 +49,28 @@ def in_band(obj: dict) -> bool:
     return y - h / 2 <= HIGH_M and y + h / 2 >= LOW_M
 
 
-def alone_of_type(obj: dict, objects: list[dict]) -> bool:
-    others = [o for o in objects if o["id"] != obj["id"]]
-    return not any(o["name"] == obj["name"] or o["object_type"] == obj["object_type"]
-                   or (obj.get("asset_id") and o.get("asset_id") == obj["asset_id"])
-                   for o in others)
+def alike(a: dict, b: dict) -> bool:
+    """A viewer cannot tell a from b: one display name, or one library model."""
+    return a["name"] == b["name"] or (a.get("asset_id") is not None
+                                      and a.get("asset_id") == b.get("asset_id"))
+
+
+def same_class(target: dict, objects: list[dict]) -> set[str]:
+    """The ids reached from the target by steps between alike objects (breadth first)."""
+    found, frontier = {target["id"]}, [target]
+    while frontier:
+        nxt = [o for o in objects if o["id"] not in found
+               and any(alike(o, f) for f in frontier)]
+        found.update(o["id"] for o in nxt)
+        frontier = nxt
+    return found
+
+
+def ambiguous(e: dict, target: dict, objects: list[dict]) -> bool:
+    recorded = set(e.get("target_object_ids") or [])
+    outside = [o for o in objects if o["id"] not in recorded]
+    return (recorded != same_class(target, objects) or target["id"] not in recorded
+            or any(alike(o, target) for o in outside))
 
 
 def small(obj: dict) -> bool:
@@ -162,18 +183,17 @@ def main(argv: list[str] | None = None) -> int:
         "episode_id", "action", "target_pixels", "x", "z", "rotation"]).to_pylist()
     done = {s["episode_id"]: s for s in steps if s["action"] == "Done"}
 
-    pool, pool_alone, targets = [], [], []
+    pool, targets, class_sizes = [], [], []
     for house in houses.values():
-        band = [o for o in house["objects"] if in_band(o)]
-        pool += band
-        pool_alone += [o for o in band if alone_of_type(o, house["objects"])]
-    ambiguous, no_rule, out_of_room, box_cut = 0, 0, 0, 0
+        pool += [o for o in house["objects"] if in_band(o)]
+    n_ambiguous, no_rule, out_of_room, box_cut = 0, 0, 0, 0
     for e in episodes:
         house = houses[e["house_id"]]
         target = next(o for o in house["objects"] if o["id"] == e["target_object_id"])
         targets.append(target)
-        ambiguous += not alone_of_type(target, house["objects"])
-        no_rule += e.get("target_rule") != "only_of_its_type"
+        n_ambiguous += ambiguous(e, target, house["objects"])
+        no_rule += e.get("target_rule") != "alike"
+        class_sizes.append(len(same_class(target, house["objects"])))
         g = grids[e["house_id"]]
         i = round((e["start"]["x"] - g["origin_x"]) / g["cell_size"])
         j = round((e["start"]["z"] - g["origin_z"]) / g["cell_size"])
@@ -186,8 +206,11 @@ def main(argv: list[str] | None = None) -> int:
     report = {
         "episodes": n,
         "targets": shares(targets), "pool_in_band": shares(pool),
-        "pool_alone_of_type": shares(pool_alone),
-        "ambiguous_targets": ambiguous, "episodes_without_rule": no_rule,
+        "library_drawn_targets_pct": round(
+            100 * sum(t.get("asset_id") is not None for t in targets) / n, 2) if n else 0.0,
+        "ambiguous_targets": n_ambiguous, "episodes_without_rule": no_rule,
+        "targets_with_siblings": sum(c > 1 for c in class_sizes),
+        "class_size_max": max(class_sizes, default=0),
         "starts_outside_target_room": out_of_room,
         "done_pixels_min": min(pixels), "done_pixels_median": float(np.median(pixels)),
         "done_box_past_edge_pct": round(100 * box_cut / n, 2),
