@@ -191,6 +191,7 @@ class NavEnv:
         return {
             "episode_id": run.episode.episode_id, "target": run.episode.target_type,
             "action_success": run.last_success, "end_reason": run.end_reason,
-            "target_visible": run.class_visible(self._camera),  # any of the target's class
+            "target_visible": self._camera.is_visible(target, pose),  # as Step.target_visible
+            "class_visible": run.class_visible(self._camera),  # any of target_object_ids
             "distance_m": round(self._camera.distance(target, pose.x, pose.z), 6),
         }
