@@ -108,13 +108,22 @@ class MatchParams(Section):
     prefer_library: float = Field(0.2, ge=0.0, le=1.0)
     # with the preference on, a small type (on surfaces) a model draws takes up to this many
     # times its catalogue maximum copies, within the room's budgets
-    library_copies: float = Field(4.0, ge=1.0, le=10.0)
+    library_copies: float = Field(8.0, ge=1.0, le=10.0)
     # but never more than this many copies of one type in a room (the catalogue's largest
     # quantity): no office of 96 mugs
     library_max_copies: int = Field(30, ge=1)
+    # and a holder (a shelf, a table) a model draws up to this many times its catalogue
+    # maximum: room for more of the small objects
+    holder_copies: float = Field(5.0, ge=1.0, le=10.0)
     # and a room raises the counts of the types without one only while the share of its
     # objects a model draws stays at least this
     library_share: float = Field(0.4, ge=0.0, le=1.0)
+    # the good matches of a type: every model scoring at least the threshold and this share of
+    # the best one's score (1: the best alone); objects wear one of them (matching.py)
+    variety: float = Field(0.75, gt=0.0, le=1.0)
+    # of a type's good matches, how many one display name wears (each name its own subset,
+    # spread over the good models); an object wears one of its name's by its seed
+    models_per_name: int = Field(2, ge=1, le=32)
 
 
 class LayoutLLMParams(LLMParams):
@@ -136,7 +145,7 @@ class LayoutParams(Section):
     max_rooms: int = Field(5, ge=1, le=12)
     mean_room_m2: float = Field(30.0, ge=9.0, le=200.0)  # a medium room; the size knob scales it
     l_shape_fraction: float = Field(0.25, ge=0.0, le=1.0)  # of rooms large enough for an L
-    objects_per_m2: float = Field(1.6, gt=0.0, le=10.0)
+    objects_per_m2: float = Field(2.2, gt=0.0, le=10.0)
     max_floor_coverage: float = Field(0.4, gt=0.0, le=0.8)
     door_clearance_m: float = Field(1.0, ge=0.0, le=3.0)
     max_house_attempts: int = Field(3, ge=1, le=50)
@@ -152,17 +161,23 @@ class LayoutParams(Section):
 class AssetSource(Section):
     """One place models come from (pipeline/assets/sources.py)."""
 
-    kind: Literal["debian", "sh3f", "objathor"]
+    kind: Literal["debian", "sh3f", "objathor", "infinigen"]
     package: str | None = None  # debian: the package name
     version: str | None = None  # debian: the exact version apt-get downloads
     sha256: str | None = Field(None, pattern=r"^[0-9a-f]{64}$")  # debian: of the .deb
     path: str | None = None  # sh3f: a folder of .sh3f files; objathor: a version's folder
     max_assets: int = Field(0, ge=0)  # objathor: the first N uids in sorted order; 0: all
+    # infinigen (pipeline/assets/factories.py): factories of prompts/assets/infinigen.yaml
+    # (empty: all of them), seeds 1..seeds of each, a time limit per model, the bake's size
+    factories: list[str] = Field(default_factory=list)
+    seeds: int = Field(0, ge=0)
+    timeout_s: float = Field(180.0, gt=0.0)
+    bake_px: int = Field(256, ge=8, le=4096)
 
     @model_validator(mode="after")
     def _fields_of_kind(self) -> AssetSource:
         needed = {"debian": ("package", "version", "sha256"), "sh3f": ("path",),
-                  "objathor": ("path",)}[self.kind]
+                  "objathor": ("path",), "infinigen": ()}[self.kind]
         missing = [name for name in needed if getattr(self, name) is None]
         if missing:
             raise ValueError(f"a {self.kind} source needs {', '.join(missing)}")
@@ -175,7 +190,21 @@ def _default_asset_sources() -> list[AssetSource]:
                     sha256="3ccb90c63f9525e887a767b9cd5c8b6933b8b6b2973a615a5359ee68a2118668"),
         AssetSource(kind="debian", package="sweethome3d", version="7.0.2+dfsg-3",
                     sha256="54bce4394ae763da1ffccff8f025565ce7161dc6934371e07480034ef155c411"),
+        AssetSource(kind="infinigen", factories=list(DEFAULT_FACTORIES), seeds=4),
     ]
+
+
+DEFAULT_FACTORIES = (
+    "BottleFactory", "BowlFactory", "CanFactory", "CupFactory", "FoodBagFactory",
+    "FoodBoxFactory", "JarFactory", "PanFactory", "PlateFactory", "PotFactory",
+    "WineglassFactory", "ChairFactory", "BarChairFactory", "SofaFactory", "ArmChairFactory",
+    "PillowFactory", "TableDiningFactory", "CoffeeTableFactory", "SideTableFactory",
+    "SimpleBookcaseFactory", "LargeShelfFactory", "SingleCabinetFactory",
+    "SimpleDeskFactory", "DeskLampFactory", "FloorLampFactory",
+    "BeverageFridgeFactory", "DishwasherFactory", "OvenFactory",
+    "TVFactory", "ToiletFactory", "BathroomSinkFactory", "BathtubFactory", "VaseFactory",
+    "BookStackFactory", "WallArtFactory", "MirrorFactory", "SnakePlantFactory",
+    "SpiderPlantFactory")
 
 
 class AssetsParams(Section):

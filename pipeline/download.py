@@ -23,6 +23,7 @@ from __future__ import annotations
 import fcntl
 import hashlib
 import os
+import re
 import signal
 import threading
 import time
@@ -69,6 +70,22 @@ POLL_S = 0.25  # the main thread wakes this often while transfers run, to see a 
 CARD_NAME = "README.md"
 _HTML_STARTS = (b"<!doctype html", b"<html", b"<head", b"<body")
 _HTML_SUFFIXES = (".html", ".htm", ".md", ".txt")
+
+# Credentials a user may type into a source URL: user info, an OpenAI-style key or a parameter
+# named like a key. The server may need them, so they are used as typed, but masked in messages.
+_URL_USERINFO = re.compile(r"(?<=://)[^/\s@]+@")
+_URL_KEY_PARAM = re.compile(
+    r"((?:api[_-]?key|apikey|key|token|access[_-]?token|auth|authorization|secret|password"
+    r"|passwd|pwd|sig|signature|bearer)=)[^&#;/\s]+", re.IGNORECASE)
+_OPENAI_KEY = re.compile(r"sk-[A-Za-z0-9_\-]{8,}")
+
+
+def mask_url_credentials(text: str) -> str:
+    """`text` with what looks like credentials inside a URL replaced by ***: `user:key@`, a
+    key-named parameter's value and an OpenAI-style key."""
+    text = _URL_USERINFO.sub("***@", text)
+    text = _URL_KEY_PARAM.sub(lambda m: m.group(1) + "***", text)
+    return _OPENAI_KEY.sub("***", text)
 
 
 class DownloadError(RuntimeError):
@@ -243,7 +260,7 @@ def open_source(source: str, timeout_s: float = 60.0) -> Source:
 def select(files: list[ManifestFile], configs: list[str] | None, splits: list[str] | None
            ) -> list[ManifestFile]:
     """The files a --config/--split selection keeps; files outside any config are always kept."""
-    known_configs = sorted({f.config for f in files if f.config})
+    known_configs = sorted({c for f in files for c in f.configs})
     known_splits = sorted({f.split for f in files if f.split})
     wanted_splits = list(splits) if splits else None  # one spelling (schemas/vocab.py)
     for name, wanted, known in [("--config", configs, known_configs),
@@ -252,8 +269,19 @@ def select(files: list[ManifestFile], configs: list[str] | None, splits: list[st
             if value not in known:
                 raise DownloadError(f"{name} {value!r}: not in the manifest "
                                     f"(it has: {', '.join(known) or 'none'})")
-    return [f for f in files if f.config is None or (
-        (not configs or f.config in configs) and (not wanted_splits or f.split in wanted_splits))]
+    kept = [f for f in files if f.config is None or (
+        (not configs or set(f.configs) & set(configs))
+        and (not wanted_splits or f.split in wanted_splits))]
+    return [_for_configs(f, configs) for f in kept]
+
+
+def _for_configs(entry: ManifestFile, configs: list[str] | None) -> ManifestFile:
+    """A file shared by several configs, named for the selected ones only (the partial card
+    and manifest then list only those)."""
+    if not configs or not entry.shared_with:
+        return entry
+    names = [c for c in entry.configs if c in configs]
+    return entry.model_copy(update={"config": names[0], "shared_with": names[1:] or None})
 
 
 def _check_inside(dest: Path, files: list[ManifestFile]) -> None:
@@ -539,7 +567,7 @@ def _card_for(card: str, files: list[ManifestFile]) -> str:
         raise DownloadError(f"{CARD_NAME}: its front matter is not YAML "
                             f"({_printable(str(exc))[:200]})") from None
     _check_card(meta)
-    fetched = {(f.config, f.split) for f in files if f.config}
+    fetched = {(c, f.split) for f in files for c in f.configs}
     kept = []
     for entry in meta.get("configs", []):
         data_files = [d for d in entry.get("data_files", [])

@@ -37,7 +37,7 @@ from pipeline.assets.convert import (
 )
 from pipeline.assets.convert import read_obj as _read_obj
 from pipeline.assets.sources import LibraryFile
-from pipeline.assets.views import MAX_BACK_SHARE, check_views
+from pipeline.assets.views import check_views, hollow_detail
 from schemas.asset import AssetRecord, TextureRecord
 from schemas.rejection import Rejection
 
@@ -180,11 +180,8 @@ def convert_job(job: ModelJob, budget: TriangleBudget, texture_px: int,
     if not door_or_window:  # doors and windows are drawn as structure, never a target
         views = check_views(mesh.vertices, mesh.faces, placement)
         if not views.ok:
-            return reject(job.asset_id, "seen_from_behind", (
-                f"{job.archive.name} {entry['id']}: from the {views.view} view "
-                f"{views.back_share:.0%} of its silhouette is faces seen from behind, which "
-                f"the renderer does not draw (inward faces, no top or an open side; at most "
-                f"{MAX_BACK_SHARE:.0%})"))
+            return reject(job.asset_id, "seen_from_behind",
+                          hollow_detail(views, f"{job.archive.name} {entry['id']}"))
     path = f"models/{job.asset_id}.glb"
     (models_dir / f"{job.asset_id}.glb").write_bytes(glb_bytes(mesh))
     return AssetRecord(

@@ -141,3 +141,10 @@ def check_views(vertices: np.ndarray, faces: np.ndarray, placement: str = "floor
         return ViewCheck("none", 0.0, 0.0)
     worst, name = max(shares, key=lambda s: s[0])
     return ViewCheck(name, round(worst, 4), round(sum(s for s, _ in shares) / len(shares), 4))
+
+
+def hollow_detail(views: ViewCheck, what: str) -> str:
+    """The `seen_from_behind` rejection's detail for a model `what` names."""
+    return (f"{what}: from the {views.view} view {views.back_share:.0%} of its silhouette is "
+            f"faces seen from behind, which the renderer does not draw (inward faces, no top or "
+            f"an open side; at most {MAX_BACK_SHARE:.0%})")

@@ -43,7 +43,8 @@ class LibraryPreference:
     type, unless it holds small objects, is left out of the room's pool with probability
     `leave_out`, and the drawn types come `weight` times as likely early in the draw order.
     The preference acts on counts most: counts grow on the drawn types first, a small one (on
-    surfaces) up to `copies` times its catalogue maximum; the other types start at their
+    surfaces) up to `copies` times its catalogue maximum, a holder up to `holder_copies` times
+    (room for more small ones); the other types start at their
     catalogue minimum and grow to the middle of their range at most, and a room short of its
     target takes more types before it takes more copies of those."""
 
@@ -53,15 +54,19 @@ class LibraryPreference:
     copies: float = 1.0
     share: float = 0.0
     max_copies: int = 30
+    holder_copies: float = 1.0  # the same for a holder a model draws (a shelf, a table)
 
     def max_count(self, entry: CatalogueObject) -> int:
         """The most copies of `entry` a room takes: more of a small model-drawn type, but
         never more than `max_copies` (or its own catalogue maximum, if that is more)."""
         hi = max(1, entry.quantity[1])
-        more = self.has_model(entry) and _is_small(entry)
-        if not more:
+        if not self.has_model(entry):
             return hi
-        return max(hi, min(math.floor(hi * self.copies), self.max_copies))
+        if _is_small(entry):
+            return max(hi, min(math.floor(hi * self.copies), self.max_copies))
+        if entry.holds:  # more holders a model draws: more room for the small ones
+            return max(hi, min(math.floor(hi * self.holder_copies), self.max_copies))
+        return hi
 
 
 @dataclass

@@ -108,6 +108,7 @@ class Camera:
         self._footprints: dict[str, Polygon] = {}  # built when first asked for (few are)
         self._last: Frame | None = None
         self._raster = None
+        self._whole = None  # pipeline/sim/silhouette.py's wider frames, built when first asked
         if sim.renderer != "raster" and not world.physics:
             raise ValueError(f"Camera: sim.renderer {sim.renderer} draws with pybullet, but the "
                              "world was built without its pybullet scene (physics=False)")
@@ -187,8 +188,12 @@ class Camera:
         the widened frame's edge (the count is then a lower bound); None with TinyRenderer."""
         if self._raster is None:
             return None
-        return self._raster.whole_silhouette_count(self.view_matrix(pose), self.projection,
-                                                   self.world.object_to_body[object_id])
+        if self._whole is None:
+            from pipeline.sim.silhouette import WholeSilhouettes
+
+            self._whole = WholeSilhouettes(self._raster)
+        return self._whole.count(self.view_matrix(pose), self.projection,
+                                 self.world.object_to_body[object_id])
 
     def object_mask(self, object_id: str, pose: PoseLike, rect: Rect) -> np.ndarray | None:
         """The object's pixels in the pose's frame mask inside `rect` (rows, columns), drawn

@@ -26,9 +26,10 @@ loops are compiled (`pipeline/sim/kernels.py`, numba); the per-triangle work sta
 
 from __future__ import annotations
 
-import copy
+import functools
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
+from functools import cached_property
 
 import numpy as np
 
@@ -36,6 +37,7 @@ from pipeline.memo import BoundedMemo
 from pipeline.sim.coords import to_pybullet_faces
 from pipeline.sim.kernels import (
     clip_and_project,
+    coverage_extent,
     depth_planes,
     draw_triangles,
     face_coefficients,
@@ -43,6 +45,8 @@ from pipeline.sim.kernels import (
     mark_textured_faces,
     shade_faces,
     shade_outside,
+    split_keys,
+    visible_facing,
 )
 from pipeline.sim.scene_kernels import (
     first_of_plane,
@@ -85,14 +89,12 @@ DEPTH_SCALE = float(1 << 32)
 # 1/w <= 20 on a face (near plane 0.05 m), but its plane extrapolated to column 0 of the row
 # can be far larger for a face seen nearly edge-on: bound only what would overflow int64
 MAX_FIXED = float(1 << 61)
+INT64_MIN = -(1 << 63)  # no fragment is dropped as beyond far
 UNTEXTURED_DENSITY = 1e6  # texels per metre given to faces without a texture
 COEFFICIENTS = 10  # per face and frame, for the textured shading
 # A scissor's frustum reaches this many pixels past its rectangle: the chunk test is exact
 # in real arithmetic, the margin covers rounding at the rectangle's edges.
 SCISSOR_MARGIN_PX = 1.0
-# `whole_silhouette_count` draws a silhouette cut by the frame's edges in a frame this many
-# times as wide and high (at 90 degrees of view: 143 degrees across)
-WHOLE_SILHOUETTE_SCALE = 3
 
 # (first row, end row, first column, end column) of output pixels, ends excluded
 Rect = tuple[int, int, int, int]
@@ -503,6 +505,19 @@ def _matrix(values: Sequence[float]) -> np.ndarray:
     return np.asarray(values, dtype=np.float64).reshape(4, 4).T
 
 
+@functools.lru_cache(maxsize=64)
+def _projection(projection: tuple[float, ...]) -> np.ndarray:
+    """pybullet's projection as a 4x4 matrix, checked (once per projection: a camera's
+    frames share one); read-only, as it is shared."""
+    proj = _matrix(projection)
+    symmetric = proj[[0, 0, 1, 1], [1, 2, 0, 2]]
+    if np.any(symmetric != 0) or not np.array_equal(proj[3], [0.0, 0.0, -1.0, 0.0]):
+        raise ValueError("the raster renderer takes a symmetric perspective projection "
+                         f"(pybullet's computeProjectionMatrixFOV), got {proj.tolist()}")
+    proj.flags.writeable = False
+    return proj
+
+
 @dataclass(frozen=True)
 class FrameCamera:
     """One frame's camera: pybullet's matrices as 4x4 arrays, and what follows from them."""
@@ -512,18 +527,13 @@ class FrameCamera:
 
     @classmethod
     def from_pybullet(cls, view: Sequence[float], projection: Sequence[float]) -> FrameCamera:
-        proj = _matrix(projection)
-        symmetric = proj[[0, 0, 1, 1], [1, 2, 0, 2]]
-        if np.any(symmetric != 0) or not np.array_equal(proj[3], [0.0, 0.0, -1.0, 0.0]):
-            raise ValueError("the raster renderer takes a symmetric perspective projection "
-                             f"(pybullet's computeProjectionMatrixFOV), got {proj.tolist()}")
-        return cls(view=_matrix(view), projection=proj)
+        return cls(view=_matrix(view), projection=_projection(tuple(projection)))
 
-    @property
+    @cached_property  # read several times a frame; the same product each time
     def mvp(self) -> np.ndarray:
         return dot(self.projection, self.view)
 
-    @property
+    @cached_property
     def eye(self) -> np.ndarray:
         rotation, shift = self.view[:3, :3], self.view[:3, 3]
         return -dot(rotation.T, shift)
@@ -570,8 +580,8 @@ class Rasterizer:
         if self.scene.surfaces is not None:
             self._coef = np.zeros((self.scene.n + 1, COEFFICIENTS), dtype=np.float32)
         self._e_len_of: tuple[float, float] | None = None
+        self._all_chunks = np.arange(len(self.scene.chunk_start), dtype=np.int64)
         self._body_chunks: dict[int, list[int]] = {}
-        self._wide: dict[int, Rasterizer] = {}  # `whole_silhouette_count`'s wider frames
         for k, first in enumerate(self.scene.chunk_start):
             self._body_chunks.setdefault(int(self.scene.body[first]), []).append(k)
 
@@ -588,13 +598,19 @@ class Rasterizer:
         the textured shading only when the rgb is asked for (visibility needs only the mask).
         The same bytes whenever it is called."""
         camera = FrameCamera.from_pybullet(view, projection)
-        winner = self._resolve(camera)
+        zbuf = self._fill_and_draw(camera)
         shape = (self.height, self.width)
-        mask = self.scene.body[winner].reshape(shape) if with_segmentation else None
-        if self.scene.surfaces is None:
+        pixels = len(zbuf)
+        textured = self.scene.surfaces is not None
+        winner = np.empty(pixels, dtype=np.int64)
+        # the depth is kept for the shading, as the z-buffer is reused by the next frame
+        depth = np.empty(pixels if textured else 0, dtype=np.int64)
+        mask = np.empty(pixels if with_segmentation else 0, dtype=np.int32)
+        split_keys(zbuf, INDEX_BITS, self.scene.body, winner, depth, mask)
+        mask = mask.reshape(shape) if with_segmentation else None
+        if not textured:
             rgb = np.take(self.scene.rgb, winner, axis=0).reshape(*shape, 3)
             return (lambda: rgb), mask
-        depth = self._zbuffer >> INDEX_BITS  # the z-buffer is reused by the next frame
         return (lambda: self._shade(winner, depth, camera).reshape(*shape, 3)), mask
 
     # -- per frame -----------------------------------------------------------------------
@@ -705,6 +721,20 @@ class Rasterizer:
                           body: int) -> tuple[int, Rect | None]:
         """The silhouette's pixel count and bounding rectangle (None when it is empty): the
         body's pixels in the frame lie inside it, so `body_mask` there tells them all."""
+        camera = FrameCamera.from_pybullet(view, projection)
+        chunks = self._body_chunks.get(body)
+        if chunks is None:
+            return 0, None
+        self._fill_and_draw(camera, chunks)  # the silhouette's z-buffer, read in one pass
+        count, r0, r1, c0, c1 = coverage_extent(self._zbuffer, self.scene.n,
+                                                np.int64(INDEX_MASK), self.width)
+        if not count:
+            return 0, None
+        return int(count), (int(r0), int(r1), int(c0), int(c1))
+
+    def silhouette_extent_reference(self, view: Sequence[float], projection: Sequence[float],
+                                    body: int) -> tuple[int, Rect | None]:
+        """`silhouette_extent` from the silhouette's mask in numpy."""
         silhouette = self.silhouette(view, projection, body)
         rows = np.flatnonzero(silhouette.any(axis=1))
         if not len(rows):
@@ -712,37 +742,6 @@ class Rasterizer:
         cols = np.flatnonzero(silhouette.any(axis=0))
         rect = (int(rows[0]), int(rows[-1]) + 1, int(cols[0]), int(cols[-1]) + 1)
         return int(np.count_nonzero(silhouette)), rect
-
-    def whole_silhouette_count(self, view: Sequence[float], projection: Sequence[float],
-                               body: int, scale: int = WHOLE_SILHOUETTE_SCALE
-                               ) -> tuple[int, bool]:
-        """The body's silhouette pixels were the frame `scale` times as wide and high at the
-        same focal length (the frame's pixels are its middle block, sample for sample), and
-        whether it reaches that wider frame's edge (then the count is only a lower bound): the
-        size of the silhouette the frame would show were it not cut by the frame's edges."""
-        chunks = self._body_chunks.get(body)
-        if chunks is None:
-            return 0, False
-        wide = self._widened(scale)
-        proj = list(projection)
-        proj[0], proj[5] = proj[0] / scale, proj[5] / scale  # same pixels, `scale` x the frame
-        camera = FrameCamera.from_pybullet(view, proj)
-        covered = (wide._resolve(camera, chunks) != self.scene.n).reshape(wide.height, wide.width)
-        touches = bool(covered[0].any() or covered[-1].any() or covered[:, 0].any()
-                       or covered[:, -1].any())
-        return int(np.count_nonzero(covered)), touches
-
-    def _widened(self, scale: int) -> Rasterizer:
-        """A rasteriser of this one's triangles drawing `scale` x wider and higher frames
-        (silhouettes only: it shares the scene, not the shading's buffers)."""
-        wide = self._wide.get(scale)
-        if wide is None:
-            wide = copy.copy(self)
-            wide.width, wide.height = self.width * scale, self.height * scale
-            wide._zbuffer = np.empty(wide.width * wide.height, dtype=np.int64)
-            wide._wide = {}
-            self._wide[scale] = wide
-        return wide
 
     def body_mask(self, view: Sequence[float], projection: Sequence[float], body: int,
                   rect: Rect) -> np.ndarray:
@@ -759,6 +758,16 @@ class Rasterizer:
         (of the body chunks `only`, when given; the frustum of the pixels `rect` and a
         margin, when given)."""
         s = self.scene
+        planes = self._frustum_planes(camera, rect)
+        chunks = self._all_chunks if only is None else np.asarray(only, np.int64)
+        n = visible_facing(s.chunk_start, s.chunk_size, chunks, s.chunk_centre, s.chunk_radius,
+                           planes, s.normals, s.offsets,
+                           np.ascontiguousarray(camera.eye, dtype=np.float64), self._facing)
+        return self._facing[:n]
+
+    def _frustum_planes(self, camera: FrameCamera, rect: Rect | None) -> np.ndarray:
+        """(6, 4) unit planes of the frame's frustum (of the pixels `rect` and a margin,
+        when given): a point p is inside where planes[:, :3] . p + planes[:, 3] >= 0."""
         mvp = camera.mvp
         if rect is None:
             planes = np.stack([mvp[3] + mvp[0], mvp[3] - mvp[0], mvp[3] + mvp[1],
@@ -773,12 +782,20 @@ class Rasterizer:
                                mvp[1] - ndc[2] * mvp[3], ndc[3] * mvp[3] - mvp[1],
                                mvp[3] + mvp[2], mvp[3] - mvp[2]])
         planes /= np.linalg.norm(planes[:, :3], axis=1, keepdims=True)
+        return planes
+
+    def _visible_triangles_reference(self, camera: FrameCamera, only: list[int] | None = None,
+                                     rect: Rect | None = None) -> np.ndarray:
+        """`_visible_triangles` with the chunks' frustum test in numpy."""
+        s = self.scene
+        planes = self._frustum_planes(camera, rect)
         chunks = np.arange(len(s.chunk_start)) if only is None else np.asarray(only, np.int64)
         dist = dot(s.chunk_centre[chunks], planes[:, :3].T) + planes[:, 3]
         chunks = chunks[np.all(dist >= -s.chunk_radius[chunks][:, None], axis=1)]
+        out = np.empty(s.n, dtype=np.int64)
         n = facing_triangles(s.chunk_start, s.chunk_size, chunks, s.normals, s.offsets,
-                             np.ascontiguousarray(camera.eye, dtype=np.float64), self._facing)
-        return self._facing[:n]
+                             np.ascontiguousarray(camera.eye, dtype=np.float64), out)
+        return out[:n]
 
     def _screen_bounds(self, rect: Rect) -> tuple[tuple[int, int], tuple[int, int]]:
         """((first, last) screen column, (first, last) screen row) of the output pixels
@@ -791,19 +808,24 @@ class Rasterizer:
         """The winning triangle per output pixel (scene.n where nothing is drawn); of the
         body chunks `only`, when given; of the pixels `rect` alone ((rows, columns)), when
         given."""
+        view = self._fill_and_draw(camera, only, rect)
+        return view & INDEX_MASK
+
+    def _fill_and_draw(self, camera: FrameCamera, only: list[int] | None = None,
+                       rect: Rect | None = None) -> np.ndarray:
+        """`_resolve`'s z-buffer (its `rect` part, when given), keys and not yet indices."""
         s = self.scene
         idx = self._visible_triangles(camera, only, rect)
         zbuf = self._zbuffer
         if rect is None:
             zbuf.fill(s.n)  # depth 0 behind everything, the background's index
+            view = zbuf
         else:
             view = zbuf.reshape(self.height, self.width)[rect[0]:rect[1], rect[2]:rect[3]]
             view.fill(s.n)
         if len(idx):
             self._draw(idx.astype(np.int64), camera, zbuf, rect)
-        if rect is None:
-            return zbuf & INDEX_MASK
-        return view & INDEX_MASK
+        return view
 
     def _draw(self, idx: np.ndarray, camera: FrameCamera, zbuf: np.ndarray,
               rect: Rect | None = None) -> None:
@@ -827,7 +849,7 @@ class Rasterizer:
                      np.ascontiguousarray(camera.view[:3, 3]), float(camera.projection[0, 0]),
                      float(camera.projection[1, 1]), w, h, DEPTH_SCALE, MAX_FIXED, INDEX_BITS,
                      step, plane_b, plane_c)
-        far_key = np.iinfo(np.int64).min
+        far_key = INT64_MIN
         if beyond_far:  # TinyRenderer drops fragments beyond far
             far_key = int(_fixed(np.array([1.0 / camera.far]))[0]) << INDEX_BITS
         draw_triangles(sx, sy, step, plane_b, plane_c, idx, w, h, y_lo, y_hi, x_lo, x_hi,
