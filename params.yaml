@@ -150,10 +150,11 @@ episodes:
   min_steps: 5
   max_steps: 12
   max_retries: 5
-  goal_candidates: 10
+  goal_candidates: 20  # the reachable cells nearest the target a Done view is sought from
   min_target_pixels: 450  # the least target area (pixels) a Done frame shows: 0.5% of 300x300
   min_target_share: 0.6   # the least share of the target's whole silhouette a Done frame shows
   whole_target_in_frame: false  # a Done frame must show the target wholly inside it
+  targets_with_model_only: true  # with a library: targets only among objects drawn with a model
   max_actions: 20         # per episode, Done included (the DivScene release: 20)
   image_format: png
   jpeg_quality: 90

@@ -280,11 +280,13 @@ class EpisodesParams(Section):
     min_steps: int = Field(5, ge=1)
     max_steps: int = Field(12, ge=1)
     max_retries: int = Field(5, ge=0, le=100)
-    goal_candidates: int = Field(10, ge=1, le=200)
+    goal_candidates: int = Field(20, ge=1, le=200)
     min_target_pixels: int = Field(450, ge=1)  # the least target area a Done frame shows
     # the least share of the target's whole silhouette (alone, unoccluded, uncut) it shows
     min_target_share: float = Field(0.6, ge=0.0, le=1.0)
     whole_target_in_frame: bool = False  # a Done frame must show the target wholly inside it
+    # with a library: targets only among objects drawn with a model (not procedural stand-ins)
+    targets_with_model_only: bool = True
     max_actions: int = Field(20, ge=2, le=10_000)  # with Done (the DivScene release: 20)
     image_format: Literal["png", "jpeg"] = "png"
     jpeg_quality: int = Field(90, ge=1, le=100)

@@ -4,11 +4,15 @@ plan replayed in the simulator with one egocentric frame per step.
 Per house (one `World`, built once; randomness from `item_rng(seed, "episodes", house_id)`):
 - targets are drawn as the DivScene release draws them, uniformly among the eligible objects
   (the box's vertical extent overlaps [target_min_height_m, target_max_height_m]; walls are not
-  objects), types already used in the house tried last; each episode records the target's
+  objects; with a library, drawn with a model: `targets_with_model_only`), types already used
+  in the house tried last, and a target the Done view rejects is drawn again among the objects
+  of its kind and size (`TargetDraw`), so the episodes keep the pool's shares; each episode
+  records the target's
   class, the objects a viewer cannot tell apart from it (its name or library model, connected:
   `alike_classes`, `schemas/episode.py` `TARGET_RULE`), any of which counts as found;
 - the goal is, of the `goal_candidates` reachable cells nearest the target's footprint (within
-  the visibility distance), the pose (facing the target's bearing quantised to 90 degrees)
+  the visibility distance), the pose (facing the target's bearing quantised to 90 degrees, or
+  the other heading within 90 degrees of it: `candidate_headings`)
   whose frame shows the target wholly inside it, then the largest share of its whole
   silhouette, then the most pixels; it must show at least `min_target_pixels` and
   `min_target_share` of its silhouette, else the target is rejected;
@@ -149,13 +153,30 @@ def alike_classes(house: House) -> dict[str, tuple[str, ...]]:
     return {i: tuple(members[root(i)]) for i in parent}
 
 
-def target_candidates(house: House, params: EpisodesParams) -> list[HouseObject]:
+def target_candidates(house: House, params: EpisodesParams,
+                      models_only: bool = False) -> list[HouseObject]:
     """The house's objects that can be targets, by id: the release's rule (not a wall, and
     walls and floors are not objects; the box's vertical extent overlaps
-    [target_min_height_m, target_max_height_m])."""
+    [target_min_height_m, target_max_height_m]); with `models_only`, of those only the ones
+    drawn with a library model (every object of the release is a model; a procedural
+    stand-in box is not a target a viewer can name), unless none is (a house built without
+    a library)."""
     low, high = params.target_min_height_m, params.target_max_height_m
-    return sorted((o for o in house.objects if object_overlaps_heights(o, low, high)),
+    band = sorted((o for o in house.objects if object_overlaps_heights(o, low, high)),
                   key=lambda o: o.id)
+    modelled = [o for o in band if o.asset_id is not None]
+    return modelled if models_only and modelled else band
+
+
+SMALL_TARGET_M = 0.3  # a target whose box's largest side is under this is small (its stratum)
+Stratum = tuple[str, bool]  # (floor / on top / wall, small)
+
+
+def target_stratum(obj: HouseObject) -> Stratum:
+    """The object's kind (what it stands on: the floor, a wall, or on top of another object)
+    and whether it is small: the draw keeps the pool's shares of these."""
+    kind = obj.support if obj.support in ("floor", "wall") else "on top"
+    return kind, max(obj.size.x, obj.size.y, obj.size.z) < SMALL_TARGET_M
 
 
 def target_order(candidates: Sequence[HouseObject],
@@ -166,15 +187,68 @@ def target_order(candidates: Sequence[HouseObject],
     return [ordered[k] for k in rng.permutation(len(ordered))]
 
 
-def next_target(order: Sequence[HouseObject], used_types: set[str],
-                tried: set[str]) -> HouseObject | None:
+def next_target(order: Sequence[HouseObject], used_types: set[str], tried: set[str],
+                stratum: Stratum | None = None) -> HouseObject | None:
     """The first untried object of a type not used in the house yet; failing that, of a used
-    type (the release tries used types last); else None."""
+    type (the release tries used types last); else None. Of `stratum` alone, when given."""
     for allow_used in (False, True):
         for obj in order:
-            if (obj.name in used_types) == allow_used and obj.id not in tried:
+            if ((obj.name in used_types) == allow_used and obj.id not in tried
+                    and (stratum is None or target_stratum(obj) == stratum)):
                 return obj
     return None
+
+
+def stratum_counts(candidates: Iterable[HouseObject]) -> dict[Stratum, int]:
+    """How many of the candidates each stratum holds."""
+    return dict(Counter(target_stratum(o) for o in candidates))
+
+
+class TargetDraw:
+    """A house's targets, drawn so that the episodes keep the pool's shares of kind and size
+    (`target_stratum`) whatever the Done view rejects and whatever types repeat: a stratum is
+    drawn with probability proportional to `weights` (the pool's counts: the build's, or
+    without them the house's own, which is the release's uniform draw) among the strata with
+    untried objects, then its objects are tried in a seeded uniform order, types not yet used
+    in the house first, until one gives an episode; a stratum none of whose objects does is
+    counted (`exhausted`) and the draw is made again among the strata left."""
+
+    def __init__(self, candidates: Sequence[HouseObject], rng: np.random.Generator,
+                 weights: dict[Stratum, int] | None = None) -> None:
+        self.order = target_order(candidates, rng)
+        self.rng = rng
+        self.weights = weights if weights is not None else stratum_counts(candidates)
+        self.used_types: set[str] = set()
+        self.tried: set[str] = set()
+        self.stratum: Stratum | None = None  # kept until one of its objects gives an episode
+        self.exhausted: list[Stratum] = []
+
+    def next(self) -> HouseObject | None:
+        """The next target to try; None when every object was tried."""
+        while True:
+            if self.stratum is None:
+                self.stratum = self._draw_stratum()
+                if self.stratum is None:
+                    return None
+            target = next_target(self.order, self.used_types, self.tried, self.stratum)
+            if target is not None:
+                self.tried.add(target.id)
+                return target
+            self.exhausted.append(self.stratum)
+            self.stratum = None
+
+    def _draw_stratum(self) -> Stratum | None:
+        left = sorted({target_stratum(o) for o in self.order if o.id not in self.tried})
+        if not left:
+            return None
+        w = np.array([float(self.weights.get(s, 0)) for s in left])
+        if w.sum() <= 0:  # strata the weights do not know: the house's own counts
+            w = np.array([float(sum(target_stratum(o) == s for o in self.order)) for s in left])
+        return left[int(self.rng.choice(len(left), p=w / w.sum()))]
+
+    def gave_episode(self, target: HouseObject) -> None:
+        self.used_types.add(target.name)
+        self.stratum = None
 
 
 # ---------------------------------------------------------------------------------------------
@@ -397,9 +471,10 @@ def find_goal(house_sim: HouseSim, target: HouseObject, n_candidates: int,
     rules = GoalSearch(max(rules.min_pixels, house_sim.sim.min_visible_pixels), rules.min_share,
                        rules.whole_in_frame)
     candidates = []
-    for order, (i, j) in enumerate(goal_candidate_cells(
-            grid, target, house_sim.sim.visibility_distance_m, n_candidates)):
-        heading = heading_towards(grid.position_of(i, j), target_xz)
+    poses = [((i, j), heading) for i, j in goal_candidate_cells(
+        grid, target, house_sim.sim.visibility_distance_m, n_candidates)
+        for heading in candidate_headings(grid.position_of(i, j), target_xz)]
+    for order, ((i, j), heading) in enumerate(poses):
         pose = house_sim.pose_of(i, j, heading)
         bound, rect, whole, refined = candidate_bound(house_sim, target, pose)
         candidates.append(GoalCandidate(order, (i, j), heading, pose, bound, rect, whole,
@@ -438,6 +513,19 @@ def find_goal(house_sim: HouseSim, target: HouseObject, n_candidates: int,
     if frame is None:  # the same frame, whole; a view already counted in frames_rendered
         frame = house_sim.camera.render(c.pose)
     return Goal(c.cell, c.heading, frame.rgb, view.pixels, view.edges, view.share), view
+
+
+def candidate_headings(from_xz: Sequence[float], to_xz: Sequence[float]) -> list[int]:
+    """The headings a goal cell may face the target with: the bearing quantised to 90
+    degrees, then the other heading within 90 degrees of the bearing (off the axes; a target
+    off-centre is sometimes seen whole only so), nearest first."""
+    first = heading_towards(from_xz, to_xz)
+    dx, dz = float(to_xz[0]) - float(from_xz[0]), float(to_xz[1]) - float(from_xz[1])
+    if dx == 0.0 or dz == 0.0:
+        return [first]
+    if first in (0, 180):
+        return [first, 90 if dx > 0 else 270]
+    return [first, 0 if dz > 0 else 180]
 
 
 def best_seen(views: Sequence[GoalView], min_pixels: int) -> GoalView | None:
@@ -670,9 +758,10 @@ def stored_colour_stats(rgb: np.ndarray, image: bytes, image_format: str) -> tup
 
 
 def house_episodes(house: House, grid: ReachableGrid, params: Params,
-                   world: World | None = None, assets: RunAssets | None = None
-                   ) -> HouseEpisodes:
-    """All episodes of one house (the world is built here unless one is passed in)."""
+                   world: World | None = None, assets: RunAssets | None = None,
+                   stratum_weights: dict[Stratum, int] | None = None) -> HouseEpisodes:
+    """All episodes of one house (the world is built here unless one is passed in); targets
+    drawn by `TargetDraw` with `stratum_weights` (None: the house's own pool)."""
     ep = params.episodes
     rng = item_rng(params.seed, STAGE, house.house_id)
     result = HouseEpisodes(house.house_id, house.split, episodes_wanted(house.split, ep))
@@ -680,18 +769,16 @@ def house_episodes(house: House, grid: ReachableGrid, params: Params,
     world = world if world is not None else World(house, params.sim, assets=assets)
     try:
         house_sim = HouseSim(world, grid, Camera(world))
-        candidates = target_candidates(house, ep)
+        models_only = targets_models_only(params)
+        candidates = target_candidates(house, ep, models_only)
         classes = alike_classes(house)
         result.pool_in_band = len(candidates)
         result.pool_classes = len({classes[o.id] for o in candidates})
-        order = target_order(candidates, rng)
-        used_types: set[str] = set()
-        tried: set[str] = set()
+        draw = TargetDraw(candidates, rng, stratum_weights)
         while len(result.episodes) < result.wanted:
-            target = next_target(order, used_types, tried)
+            target = draw.next()
             if target is None:
                 break
-            tried.add(target.id)
             episode_id = f"{house.house_id}-ep{len(result.episodes)}"
             episode, steps, colours, rejections, goal = episode_for_target(
                 house_sim, house, episode_id, target, ep, rng, classes[target.id])
@@ -704,21 +791,51 @@ def house_episodes(house: House, grid: ReachableGrid, params: Params,
                 result.done_target_cut.append(goal.cut_at_edge)
                 result.done_target_share.append(goal.target_share)
                 result.library_targets += target.asset_id is not None
-                used_types.add(target.name)
+                draw.gave_episode(target)
         result.frames_rendered = house_sim.frames_rendered
     finally:
         if own_world:
             world.close()
+    result.rejections += [stratum_rejection(house, k, s, draw)
+                          for k, s in enumerate(draw.exhausted)]
     for k in range(len(result.episodes), result.wanted):
         result.rejections.append(_rejection(
             f"{house.house_id}-ep{k}", house, "no_target",
-            f"all {len(tried)} candidate targets were tried; {len(result.episodes)} of "
+            f"all {len(draw.tried)} candidate targets were tried; {len(result.episodes)} of "
             f"{result.wanted} episodes made"))
     return result
 
 
+def targets_models_only(params: Params) -> bool:
+    """Whether targets are drawn only among objects drawn with a library model
+    (`episodes.targets_with_model_only`; a house without any draws among all)."""
+    return params.episodes.targets_with_model_only
+
+
+def stratum_rejection(house: House, k: int, stratum: Stratum, draw: TargetDraw) -> Rejection:
+    """The count of a stratum none of whose objects gave an episode (the draw was redone),
+    the house's k-th."""
+    kind, small = stratum
+    size = f"under {SMALL_TARGET_M} m" if small else f"{SMALL_TARGET_M} m or more"
+    n = sum(target_stratum(o) == stratum for o in draw.order)
+    return _rejection(f"{house.house_id}/stratum{k}", house, "stratum_exhausted",
+                      f"none of the {n} targets {kind} {size} left gave an episode; "
+                      f"a stratum drawn again")
+
+
+def build_stratum_weights(houses: Iterable[House], params: Params) -> dict[Stratum, int]:
+    """The build's target pool per stratum (every house's candidates), for `TargetDraw`."""
+    counts: Counter[Stratum] = Counter()
+    models_only = targets_models_only(params)
+    for house in houses:
+        counts.update(stratum_counts(target_candidates(house, params.episodes, models_only)))
+    return dict(counts)
+
+
 def house_episodes_from_rows(item: tuple[HouseRow, GridRecord], params: Params,
-                             assets: RunAssets | None = None) -> HouseEpisodes:
+                             assets: RunAssets | None = None,
+                             stratum_weights: dict[Stratum, int] | None = None
+                             ) -> HouseEpisodes:
     """`house_episodes` of one (houses.parquet row, grids.parquet row) pair: the pool's unit."""
     row, record = item
     if row.house_id != record.house_id:
@@ -728,7 +845,8 @@ def house_episodes_from_rows(item: tuple[HouseRow, GridRecord], params: Params,
                            f"{record.split!r} in grids.parquet")
     house = row.house()
     try:
-        return house_episodes(house, ReachableGrid.from_record(record), params, assets=assets)
+        return house_episodes(house, ReachableGrid.from_record(record), params, assets=assets,
+                              stratum_weights=stratum_weights)
     except WorldError as exc:
         result = HouseEpisodes(house.house_id, house.split, episodes_wanted(house.split,
                                                                             params.episodes))

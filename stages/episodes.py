@@ -20,6 +20,7 @@ from pipeline.episodes import (
     EpisodeError,
     HouseEpisodes,
     MetricsAccumulator,
+    build_stratum_weights,
     house_episodes_from_rows,
 )
 from pipeline.grid import ReachableGrid
@@ -108,7 +109,11 @@ def run(params: Params, artifacts: Artifacts) -> dict:
         raise StageError(str(exc)) from None
     out = artifacts.stage_dir("episodes")
     assets = artifacts.run_assets(params.sim)
-    fn = partial(house_episodes_from_rows, params=params, assets=assets)
+    # the build's target pool per kind and size: each house draws its targets' strata so
+    weights = build_stratum_weights((row.house() for row in iter_records(houses_path, HouseRow)
+                                     if row.house_id in grids), params)
+    fn = partial(house_episodes_from_rows, params=params, assets=assets,
+                 stratum_weights=weights)
     checkpoint = Checkpoint.for_stage(STAGE, params, artifacts)
     accumulator = MetricsAccumulator()
     skipped: list[Rejection] = []
@@ -134,6 +139,8 @@ def run(params: Params, artifacts: Artifacts) -> dict:
     except (RecordFileError, EpisodeError) as exc:
         raise StageError(str(exc)) from None
     metrics = accumulator.metrics()
+    metrics["target_pool"]["strata"] = {f"{kind}/{'small' if small else 'large'}": n
+                                        for (kind, small), n in sorted(weights.items())}
     metrics = write_metrics(out / "metrics.json", metrics)
     write_stage_headline("episodes", out, metrics)
     checkpoint.finish()

@@ -20,8 +20,10 @@ from pipeline.episodes import (
     HouseEpisodes,
     HouseSim,
     ReplayFailure,
+    TargetDraw,
     alike_classes,
     candidate_bound,
+    candidate_headings,
     check_moves,
     encode_frame,
     find_goal,
@@ -33,6 +35,8 @@ from pipeline.episodes import (
     stored_colour_stats,
     target_candidates,
     target_order,
+    target_stratum,
+    targets_models_only,
 )
 from pipeline.grid import ReachableGrid, compute_grid
 from pipeline.layout.body import Body
@@ -56,7 +60,7 @@ from pipeline.sim import Agent, Camera, World
 from schemas.description import Attribute, Description
 from schemas.episode import Episode, Pose, Step
 from schemas.grid import GridRecord
-from schemas.house import House, HouseRow
+from schemas.house import House, HouseObject, HouseRow
 from schemas.rejection import Rejection
 from stages.episodes import run
 from tests.conftest import make_params
@@ -746,3 +750,85 @@ def test_the_done_view_rules_rank_inside_then_share_then_pixels():
     assert not rules.accepts(GoalView(5000, 0.59, True))
     assert rules.accepts(cut_whole)
     assert not GoalSearch(450, 0.6, whole_in_frame=True).accepts(cut_whole)
+
+
+def _stratified_pool() -> list[HouseObject]:
+    """12 objects: 6 big on the floor, 3 small on top of one, 3 on a wall (distinct names)."""
+    from tests.test_grid import box_object
+
+    objects = [box_object(f"floor-{k}", "r", k, 0, (0.6, 0.8, 0.6)) for k in range(6)]
+    objects += [box_object(f"cup-{k}", "r", k, 1, (0.1, 0.1, 0.1), bottom=0.8,
+                           support="floor-0") for k in range(3)]
+    objects += [box_object(f"sign-{k}", "r", k, 2, (0.5, 0.4, 0.05), bottom=1.2,
+                           support="wall") for k in range(3)]
+    return objects
+
+
+def test_target_strata_are_kind_and_size():
+    objects = {o.id: o for o in _stratified_pool()}
+    assert target_stratum(objects["floor-0"]) == ("floor", False)
+    assert target_stratum(objects["cup-1"]) == ("on top", True)
+    assert target_stratum(objects["sign-2"]) == ("wall", False)
+
+
+def test_the_draw_keeps_the_pools_strata_whatever_the_done_view_rejects():
+    """Small things on top fail twice as often as not here (only cup-0 gives an episode, as a
+    Done view rejecting small objects would), yet over many seeds the first episode's target
+    is of each stratum as often as the pool holds it (6 / 3 / 3 of 12); the unstratified draw
+    (the next object in the order, whatever its stratum) gives small things a quarter less."""
+    pool = _stratified_pool()
+    gives = {o.id for o in pool} - {"cup-1", "cup-2"}
+    stratified, plain = Counter(), Counter()
+    for seed in range(600):
+        draw = TargetDraw(pool, item_rng(seed, "strata"))
+        target = draw.next()
+        while target.id not in gives:
+            assert target_stratum(target) == ("on top", True)  # drawn again in its stratum
+            target = draw.next()
+        stratified[target_stratum(target)[0]] += 1
+        draw.gave_episode(target)
+        order = target_order(pool, item_rng(seed, "strata"))
+        plain[target_stratum(next(o for o in order if o.id in gives))[0]] += 1
+    assert abs(stratified["on top"] / 600 - 0.25) < 0.05, stratified
+    assert abs(stratified["floor"] / 600 - 0.5) < 0.05, stratified
+    assert plain["on top"] / 600 < 0.2, plain  # 1 of 10 giving objects: about 0.1
+
+
+def test_an_exhausted_stratum_is_counted_and_drawn_again():
+    pool = _stratified_pool()
+    draw = TargetDraw(pool, item_rng(0, "strata"))
+    seen = []
+    target = draw.next()
+    while target is not None and target_stratum(target) != ("floor", False):
+        seen.append(target.id)  # every object of the first strata fails
+        target = draw.next()
+    assert target is not None
+    assert len(draw.exhausted) == len({target_stratum(o) for o in pool
+                                       if o.id in seen})
+    # each exhausted stratum was tried whole before the draw moved on
+    for stratum in draw.exhausted:
+        assert {o.id for o in pool if target_stratum(o) == stratum} <= set(seen)
+
+
+def test_targets_with_model_only_leave_procedural_stand_ins_out(houses):
+    house, _ = houses[0]
+    ep = make_params(PARAMS).episodes
+    objects = list(house.objects)
+    modelled = {o.id for o in objects[::2]}
+    house = house.model_copy(update={"objects": [
+        o.model_copy(update={"asset_id": "lib.model"}) if o.id in modelled else o
+        for o in objects]})
+    every = target_candidates(house, ep)
+    only = target_candidates(house, ep, models_only=True)
+    assert only and {o.id for o in only} == {o.id for o in every if o.id in modelled}
+    bare = house.model_copy(update={"objects": objects})  # no model: all are candidates
+    assert [o.id for o in target_candidates(bare, ep, models_only=True)] == [o.id for o in every]
+    assert targets_models_only(make_params(PARAMS)) and not targets_models_only(make_params(
+        {**PARAMS, "episodes": {**PARAMS["episodes"], "targets_with_model_only": False}}))
+
+
+def test_goal_cells_may_face_the_target_two_ways():
+    assert candidate_headings((0, 0), (0.0, 2.0)) == [0]  # on an axis: one heading
+    assert candidate_headings((0, 0), (0.5, 2.0)) == [0, 90]
+    assert candidate_headings((0, 0), (-2.0, -0.5)) == [270, 180]
+    assert candidate_headings((0, 0), (1.0, 1.0)) == [0, 90]  # the diagonal: z first

@@ -6,7 +6,9 @@ build's records (no code shared with `pipeline/episodes.py` or the raster render
 
 - target kinds (floor / on top of something / wall, from each object's `support`) and the
   share under 0.3 m (largest side), against the pool: every object of the houses whose box
-  overlaps 0.3-2.0 m in height; and the share of targets drawn with a library model;
+  overlaps 0.3-2.0 m in height, and of those the ones drawn with a library model (the pool
+  under `episodes.targets_with_model_only`); and the share of targets drawn with a library
+  model;
 - ambiguous targets under the rule "alike" (success counts every object a viewer cannot tell
   apart from the target): an episode whose recorded class (`target_object_ids`) is not the
   set this module finds itself from the house JSON (the objects reached from the target by
@@ -186,6 +188,7 @@ def main(argv: list[str] | None = None) -> int:
     pool, targets, class_sizes = [], [], []
     for house in houses.values():
         pool += [o for o in house["objects"] if in_band(o)]
+    modelled = [o for o in pool if o.get("asset_id") is not None]
     n_ambiguous, no_rule, out_of_room, box_cut = 0, 0, 0, 0
     for e in episodes:
         house = houses[e["house_id"]]
@@ -206,6 +209,7 @@ def main(argv: list[str] | None = None) -> int:
     report = {
         "episodes": n,
         "targets": shares(targets), "pool_in_band": shares(pool),
+        "pool_in_band_with_model": shares(modelled),
         "library_drawn_targets_pct": round(
             100 * sum(t.get("asset_id") is not None for t in targets) / n, 2) if n else 0.0,
         "ambiguous_targets": n_ambiguous, "episodes_without_rule": no_rule,
