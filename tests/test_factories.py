@@ -25,6 +25,7 @@ from pipeline.assets.convert import TriangleBudget
 from pipeline.config import REPO_ROOT, load_params
 from pipeline.parquet import read_records
 from schemas.asset import AssetRecord
+from schemas.rejection import Rejection
 from tests.conftest import make_params
 
 VENV = fac.infinigen_venv()
@@ -130,9 +131,12 @@ def test_a_model_is_fitted_to_its_factorys_range_and_turned_to_its_front() -> No
     assert np.allclose(turned, [0.0, 0.0, -1.0]) or np.allclose(turned, [0.0, 0.0, 1.0])
 
 
-def _raw_glb(path: Path) -> None:
-    """A raw model as the generator writes it: a 1 x 2 x 3 box with a baked texture."""
+def _raw_glb(path: Path, inside_out: bool = False) -> None:
+    """A raw model as the generator writes it: a 1 x 2 x 3 box with a baked texture (its faces
+    pointing inwards with `inside_out`)."""
     mesh = trimesh.creation.box(extents=(1.0, 2.0, 3.0))
+    if inside_out:
+        mesh.invert()
     image = Image.new("RGB", (8, 8), (200, 30, 30))
     uv = np.tile([[0.5, 0.5]], (len(mesh.vertices), 1))
     mesh.visual = TextureVisuals(uv=uv, material=PBRMaterial(baseColorTexture=image))
@@ -159,6 +163,17 @@ def test_a_raw_model_converts_to_a_record_with_factory_and_seed(tmp_path: Path) 
     assert again == record
     assert ((tmp_path / "b" / f"{job.asset_id}.glb").read_bytes()
             == (tmp_path / f"{job.asset_id}.glb").read_bytes())
+
+
+def test_an_infinigen_model_drawn_hollow_is_rejected(tmp_path: Path) -> None:
+    """The assets stage's view check (pipeline/assets/views.py) sees Infinigen's models too."""
+    table = fac.load_table()
+    (job,) = fac.plan_infinigen(["ChairFactory"], 1, 256, tmp_path / "cache", table, BUDGET).jobs
+    _raw_glb(job.raw_dir / "model.glb", inside_out=True)
+    rejected = fac.convert_infinigen(job, BUDGET, 64, tmp_path)
+    assert isinstance(rejected, Rejection) and rejected.reason == "seen_from_behind"
+    assert "ChairFactory seed 1" in rejected.detail and "seen from behind" in rejected.detail
+    assert not (tmp_path / f"{job.asset_id}.glb").exists()
 
 
 def test_a_missing_venv_is_one_line_and_its_models_are_counted(
