@@ -214,7 +214,7 @@ class TargetDraw:
     counted (`exhausted`) and the draw is made again among the strata left."""
 
     def __init__(self, candidates: Sequence[HouseObject], rng: np.random.Generator,
-                 weights: dict[Stratum, int] | None = None) -> None:
+                 weights: dict[Stratum, float] | None = None) -> None:
         self.order = target_order(candidates, rng)
         self.rng = rng
         self.weights = weights if weights is not None else stratum_counts(candidates)
@@ -759,7 +759,7 @@ def stored_colour_stats(rgb: np.ndarray, image: bytes, image_format: str) -> tup
 
 def house_episodes(house: House, grid: ReachableGrid, params: Params,
                    world: World | None = None, assets: RunAssets | None = None,
-                   stratum_weights: dict[Stratum, int] | None = None) -> HouseEpisodes:
+                   stratum_weights: dict[Stratum, float] | None = None) -> HouseEpisodes:
     """All episodes of one house (the world is built here unless one is passed in); targets
     drawn by `TargetDraw` with `stratum_weights` (None: the house's own pool)."""
     ep = params.episodes
@@ -823,18 +823,48 @@ def stratum_rejection(house: House, k: int, stratum: Stratum, draw: TargetDraw) 
                       f"a stratum drawn again")
 
 
-def build_stratum_weights(houses: Iterable[House], params: Params) -> dict[Stratum, int]:
-    """The build's target pool per stratum (every house's candidates), for `TargetDraw`."""
+def build_stratum_weights(houses: Iterable[House], params: Params
+                          ) -> tuple[dict[Stratum, int], dict[Stratum, float]]:
+    """The build's target pool per stratum (every house's candidates), and the draw's weights
+    for `TargetDraw`: fitted so that, a house drawing only among the strata it has, the
+    expected episodes per stratum over the build are the pool's shares (`fit_stratum_weights`)."""
     counts: Counter[Stratum] = Counter()
+    houses_strata: list[tuple[int, frozenset[Stratum]]] = []
     models_only = targets_models_only(params)
     for house in houses:
-        counts.update(stratum_counts(target_candidates(house, params.episodes, models_only)))
-    return dict(counts)
+        own = stratum_counts(target_candidates(house, params.episodes, models_only))
+        counts.update(own)
+        houses_strata.append((episodes_wanted(house.split, params.episodes), frozenset(own)))
+    return dict(counts), fit_stratum_weights(dict(counts), houses_strata)
+
+
+def fit_stratum_weights(counts: dict[Stratum, int],
+                        houses_strata: Sequence[tuple[int, frozenset[Stratum]]],
+                        rounds: int = 200) -> dict[Stratum, float]:
+    """Weights w such that sum over houses of wanted * w[s] / (sum of w over the house's strata)
+    is the pool's share of s times all episodes wanted (iterative proportional fitting; rounded
+    to 1e-9 so that float noise cannot move a draw)."""
+    strata = sorted(counts)
+    total = sum(counts.values())
+    wanted = sum(n for n, _ in houses_strata)
+    if not strata or not wanted:
+        return {s: float(n) for s, n in counts.items()}
+    w = {s: counts[s] / total for s in strata}
+    for _ in range(rounds):
+        got = dict.fromkeys(strata, 0.0)
+        for n, own in houses_strata:
+            norm = sum(w[s] for s in own)
+            for s in own:
+                got[s] += n * w[s] / norm if norm else 0.0
+        w = {s: w[s] * (counts[s] / total * wanted) / got[s] if got[s] else w[s] for s in strata}
+        norm = sum(w.values())
+        w = {s: v / norm for s, v in w.items()}
+    return {s: round(v, 9) for s, v in w.items()}
 
 
 def house_episodes_from_rows(item: tuple[HouseRow, GridRecord], params: Params,
                              assets: RunAssets | None = None,
-                             stratum_weights: dict[Stratum, int] | None = None
+                             stratum_weights: dict[Stratum, float] | None = None
                              ) -> HouseEpisodes:
     """`house_episodes` of one (houses.parquet row, grids.parquet row) pair: the pool's unit."""
     row, record = item

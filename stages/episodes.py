@@ -109,9 +109,11 @@ def run(params: Params, artifacts: Artifacts) -> dict:
         raise StageError(str(exc)) from None
     out = artifacts.stage_dir("episodes")
     assets = artifacts.run_assets(params.sim)
-    # the build's target pool per kind and size: each house draws its targets' strata so
-    weights = build_stratum_weights((row.house() for row in iter_records(houses_path, HouseRow)
-                                     if row.house_id in grids), params)
+    # the build's target pool per kind and size, and the weights each house draws its
+    # targets' strata with (pipeline/episodes.py TargetDraw)
+    houses = (row.house() for row in iter_records(houses_path, HouseRow)
+              if row.house_id in grids)
+    pool, weights = build_stratum_weights(houses, params)
     fn = partial(house_episodes_from_rows, params=params, assets=assets,
                  stratum_weights=weights)
     checkpoint = Checkpoint.for_stage(STAGE, params, artifacts)
@@ -139,8 +141,10 @@ def run(params: Params, artifacts: Artifacts) -> dict:
     except (RecordFileError, EpisodeError) as exc:
         raise StageError(str(exc)) from None
     metrics = accumulator.metrics()
-    metrics["target_pool"]["strata"] = {f"{kind}/{'small' if small else 'large'}": n
-                                        for (kind, small), n in sorted(weights.items())}
+    names = {s: f"{s[0]}/{'small' if s[1] else 'large'}" for s in pool}
+    metrics["target_pool"]["strata"] = {names[s]: n for s, n in sorted(pool.items())}
+    metrics["target_pool"]["strata_draw_weights"] = {
+        names[s]: round(v, 4) for s, v in sorted(weights.items())}
     metrics = write_metrics(out / "metrics.json", metrics)
     write_stage_headline("episodes", out, metrics)
     checkpoint.finish()

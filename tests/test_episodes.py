@@ -27,6 +27,7 @@ from pipeline.episodes import (
     check_moves,
     encode_frame,
     find_goal,
+    fit_stratum_weights,
     goal_candidate_cells,
     house_episodes,
     next_target,
@@ -204,12 +205,12 @@ def rules_of(params: Params) -> GoalSearch:
 def whole_frame_views(house_sim: HouseSim, target, params: Params) -> list:
     """Every goal candidate's (cell, view) from its whole frame: the target's pixels in the
     segmentation, and its whole silhouette from a frame 3x wider at the same focal length."""
-    from pipeline.planning import heading_towards
-
     grid, camera = house_sim.grid, house_sim.camera
     views = []
-    for i, j in goal_candidate_cells(grid, target, 1.5, params.episodes.goal_candidates):
-        heading = heading_towards(grid.position_of(i, j), (target.position.x, target.position.z))
+    cells = goal_candidate_cells(grid, target, 1.5, params.episodes.goal_candidates)
+    poses = [(a, b, h) for a, b in cells for h in candidate_headings(
+        grid.position_of(a, b), (target.position.x, target.position.z))]
+    for i, j, heading in poses:
         pose = house_sim.pose_of(i, j, heading)
         _, pixels, edges = house_sim.target_view(target.id, pose)
         silhouette = camera.silhouette(target.id, pose)
@@ -217,7 +218,7 @@ def whole_frame_views(house_sim: HouseSim, target, params: Params) -> list:
         inside = not (silhouette[0].any() or silhouette[-1].any() or silhouette[:, 0].any()
                       or silhouette[:, -1].any())
         share = 0.0 if beyond or not whole else min(1.0, pixels / whole)
-        views.append(((i, j), GoalView(pixels, share, inside and pixels > 0, edges)))
+        views.append(((i, j, heading), GoalView(pixels, share, inside and pixels > 0, edges)))
     return views
 
 
@@ -233,8 +234,9 @@ def test_done_frames_are_the_best_view(houses, results, params):
         for k, episode in enumerate(results[0].episodes):
             target = next(o for o in house.objects if o.id == episode.target_object_id)
             views = whole_frame_views(house_sim, target, params)
-            chosen = next(v for c, v in views if c == grid.cell_of(episode.goal.x,
-                                                                    episode.goal.z))
+            chosen = next(v for c, v in views if c == (*grid.cell_of(episode.goal.x,
+                                                                      episode.goal.z),
+                                                      episode.goal.rotation))
             assert rules.accepts(chosen)
             assert chosen.pixels == results[0].done_target_pixels[k]
             assert abs(chosen.share - results[0].done_target_share[k]) < 1e-9
@@ -271,7 +273,6 @@ def test_the_goal_search_skips_only_candidates_that_cannot_win(houses, params):
     """Every target's silhouette covers its pixels in the frame, and the search that renders
     only the candidates whose bound can win chooses what evaluating them all chooses."""
     from pipeline.episodes import GoalCandidate, candidate_view, refine_bound
-    from pipeline.planning import heading_towards
 
     house, grid = houses[0]
     ep = params.episodes
@@ -293,10 +294,11 @@ def test_the_goal_search_skips_only_candidates_that_cannot_win(houses, params):
             pruned_frames = house_sim.frames_rendered - before
             before = house_sim.frames_rendered
             every = []
-            for order, (i, j) in enumerate(goal_candidate_cells(grid, target, 1.5,
-                                                                ep.goal_candidates)):
-                heading = heading_towards(grid.position_of(i, j), (target.position.x,
-                                                                   target.position.z))
+            poses = [((a, b), h) for a, b in goal_candidate_cells(grid, target, 1.5,
+                                                                   ep.goal_candidates)
+                     for h in candidate_headings(grid.position_of(a, b),
+                                                 (target.position.x, target.position.z))]
+            for order, ((i, j), heading) in enumerate(poses):
                 pose = house_sim.pose_of(i, j, heading)
                 c = GoalCandidate(order, (i, j), heading, pose,
                                   *candidate_bound(house_sim, target, pose))
@@ -306,14 +308,14 @@ def test_the_goal_search_skips_only_candidates_that_cannot_win(houses, params):
                 view = candidate_view(house_sim, target, c)[1]
                 assert view.pixels <= bound.pixels and view.share <= bound.share + 1e-9
                 if rules.accepts(view):
-                    every.append((rules.key(view, order), (i, j), view))
+                    every.append((rules.key(view, order), (i, j), heading, view))
             assert pruned_frames <= house_sim.frames_rendered - before
             assert (goal is None) == (not every)
             if goal is not None:
                 found += 1
-                _, cell, view = min(every)
-                assert (goal.cell, goal.target_pixels, goal.cut_edges) == (
-                    cell, view.pixels, view.edges)
+                _, cell, heading, view = min(every)
+                assert (goal.cell, goal.heading, goal.target_pixels, goal.cut_edges) == (
+                    cell, heading, view.pixels, view.edges)
     assert found > 0
 
 
@@ -832,3 +834,15 @@ def test_goal_cells_may_face_the_target_two_ways():
     assert candidate_headings((0, 0), (0.5, 2.0)) == [0, 90]
     assert candidate_headings((0, 0), (-2.0, -0.5)) == [270, 180]
     assert candidate_headings((0, 0), (1.0, 1.0)) == [0, 90]  # the diagonal: z first
+
+
+def test_the_draw_weights_give_the_pools_shares_over_houses():
+    """Houses that lack a stratum draw the others more; the fitted weights make up for it, so
+    the expected episodes per stratum over the houses are the pool's shares."""
+    a, b = ("floor", False), ("on top", True)
+    counts = {a: 60, b: 40}
+    houses = [(4, frozenset({a})), (4, frozenset({a, b}))]  # one house has only floor things
+    w = fit_stratum_weights(counts, houses)
+    expected_b = 4 * w[b] / (w[a] + w[b])
+    assert abs(expected_b / 8 - 0.4) < 1e-6, w  # the pool's share, not 0.2 (its own share)
+    assert fit_stratum_weights(counts, houses) == w
