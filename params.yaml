@@ -150,7 +150,7 @@ episodes:
   min_steps: 5
   max_steps: 12
   max_retries: 5
-  goal_candidates: 20  # the reachable cells nearest the target a Done view is sought from
+  goal_candidates: 30  # the reachable cells nearest the target a Done view is sought from
   min_target_pixels: 450  # the least target area (pixels) a Done frame shows: 0.5% of 300x300
   min_target_share: 0.6   # the least share of the target's whole silhouette a Done frame shows
   whole_target_in_frame: false  # a Done frame must show the target wholly inside it

@@ -280,7 +280,7 @@ class EpisodesParams(Section):
     min_steps: int = Field(5, ge=1)
     max_steps: int = Field(12, ge=1)
     max_retries: int = Field(5, ge=0, le=100)
-    goal_candidates: int = Field(20, ge=1, le=200)
+    goal_candidates: int = Field(30, ge=1, le=200)
     min_target_pixels: int = Field(450, ge=1)  # the least target area a Done frame shows
     # the least share of the target's whole silhouette (alone, unoccluded, uncut) it shows
     min_target_share: float = Field(0.6, ge=0.0, le=1.0)
