@@ -44,14 +44,15 @@ import numpy as np
 from bench.bench_render import make_houses, poses_for
 from pipeline.config import SimParams
 from pipeline.episodes import encode_frame
-from pipeline.layout.scene import SceneMesh, house_meshes
 from pipeline.parquet import read_records
 from pipeline.paths import Artifacts
-from pipeline.sim import Camera, World
+from pipeline.scene.house import SceneMesh, house_meshes
+from pipeline.scene.textures import catalogue_or_none
+from pipeline.sim.camera import Camera
 from pipeline.sim.coords import to_pybullet, to_pybullet_faces
-from pipeline.sim.raster import never_facing
+from pipeline.sim.raster.scene import never_facing
 from pipeline.sim.shading import colour_stats
-from pipeline.sim.textures import catalogue_or_none
+from pipeline.sim.world import World
 from schemas.episode import Pose
 from schemas.house import House, HouseRow
 
@@ -111,7 +112,7 @@ def timed_world(house: House, sim: SimParams, meshes: list[SceneMesh]) -> tuple[
 
 
 def measure_house(house: House, sim: SimParams, n_frames: int) -> dict:
-    meshes = house_meshes(house)
+    meshes = house_meshes(house, str(Artifacts().assets))  # the repository's library
     poses = poses_for(house, sim, n_frames)
     raster_sim = sim.model_copy(update={"renderer": "raster", "shading": "flat"})
     textured_sim = sim.model_copy(update={"renderer": "raster", "shading": "textured"})
@@ -120,7 +121,8 @@ def measure_house(house: House, sim: SimParams, n_frames: int) -> dict:
                  "objects": len(house.objects), "textures": catalogue is not None}
     tiny_world, row["world_s"] = timed_world(house, sim, meshes)
     raster_world, row["raster_world_s"] = timed_world(house, raster_sim, meshes)
-    textured_world, _ = timed_world(house, textured_sim, house_meshes(house, textures=catalogue))
+    textured_meshes = house_meshes(house, str(Artifacts().assets), textures=catalogue)
+    textured_world, _ = timed_world(house, textured_sim, textured_meshes)
     cut = cut_never_facing(meshes, sim.eye_height_m)
     cut_world, _ = timed_world(house, sim, cut)
     with tiny_world, raster_world, cut_world, textured_world:

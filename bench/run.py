@@ -27,7 +27,8 @@ ratios, in one run.
     .venv/bin/python -m bench.run [--houses 24] [--small-houses 8] [--large-houses 72]
 
 Prints rich tables and writes bench/results/bench.json and bench/results/bench.md (the table
-README carries). Timings on a shared machine are noisy: ratios are measured in the same run.
+docs/benchmarks.md carries). Timings on a shared machine are noisy: ratios are measured in the
+same run.
 """
 
 from __future__ import annotations
@@ -71,7 +72,8 @@ from bench.common import machine_info, machine_line
 from pipeline.config import Params, SimParams, load_params
 from pipeline.parquet import read_records
 from pipeline.paths import Artifacts
-from pipeline.planning import bfs_reference, plan_shortest_path
+from pipeline.planning import plan_shortest_path
+from pipeline.reference.planning import bfs_reference
 from schemas.house import House, HouseRow
 
 RESULTS_DIR = Path(__file__).parent / "results"

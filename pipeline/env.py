@@ -39,8 +39,9 @@ from pipeline.paths import Artifacts
 from pipeline.pictures.show import load_grid, load_house
 from pipeline.planning import ACTIONS
 from pipeline.seeding import item_rng
-from pipeline.sim import Agent as SimAgent
-from pipeline.sim import Camera, World
+from pipeline.sim.agent import Agent as SimAgent
+from pipeline.sim.camera import Camera
+from pipeline.sim.world import World
 from schemas.episode import Episode
 from schemas.eval import EvalEpisode
 
@@ -59,7 +60,7 @@ class NavEnv:
         self.artifacts = artifacts if isinstance(artifacts, Artifacts) \
             else Artifacts(Path(artifacts))
         self.params = params if isinstance(params, Params) else load_params(Path(params))
-        self._episodes_path = self.artifacts.episodes / "episodes.parquet"
+        self._episodes_path = self.artifacts.episodes_file
         if not self._episodes_path.exists():
             raise RecordFileError(f"{self._episodes_path}: missing (run the episodes stage)")
         instruct = self.params.instruct

@@ -7,9 +7,25 @@ from __future__ import annotations
 from dataclasses import dataclass
 from pathlib import Path
 
+import yaml
+
 from pipeline.config import ARTIFACTS_PREFIX, REPO_ROOT, SimParams
 
 PROMPTS_DIR = REPO_ROOT / "prompts"
+DVC_YAML = REPO_ROOT / "dvc.yaml"
+
+# The names every stage's directory uses for its metrics and the items it dropped, and the
+# one place the stages' record files are named (the properties of Artifacts below).
+METRICS_FILE = "metrics.json"
+REJECTED_FILE = "rejected.parquet"
+EPISODES_FILE = "episodes.parquet"  # the episodes stage's, and each eval agent's
+SAMPLES_FILE = "samples.parquet"  # the instruct stage's, and postprocess's
+
+
+def pipeline_stages(dvc_yaml: Path = DVC_YAML) -> tuple[str, ...]:
+    """The DVC stages, in dvc.yaml's order: the one list of them (the CLI's `divscene repro`,
+    the tests' tiny pipeline)."""
+    return tuple(yaml.safe_load(dvc_yaml.read_text(encoding="utf-8"))["stages"])
 
 
 @dataclass(frozen=True)
@@ -19,6 +35,33 @@ class RunAssets:
 
     library: str  # the asset library: index.parquet and models/ (the assets stage's outputs)
     textures: str | None  # the texture catalogue (sim.textures_dir); None: untextured
+
+
+@dataclass(frozen=True)
+class EpisodeInputs:
+    """The files a reader of episodes needs (eval, the step API): the episodes, their houses
+    and grids, and the run's assets; domain code gets these, never the artifacts root."""
+
+    episodes: Path
+    houses: Path
+    grids: Path
+    assets: RunAssets
+
+
+@dataclass(frozen=True)
+class PublishSources:
+    """What the publish stage reads of a run (pipeline/publish/build.py gets these paths,
+    never the artifacts root)."""
+
+    houses: Path
+    episodes: Path
+    steps: Path  # the episodes stage's steps/ shards
+    sft: Path  # postprocess's samples
+    sft_full: Path  # instruct's samples
+    house_pictures: Path
+    episode_pictures: Path
+    assets: Path  # the asset library (index, sources.json, textures)
+    stages_root: Path  # <stages_root>/<stage>/metrics.json: the card's per-stage tables
 
 
 @dataclass(frozen=True)
@@ -41,6 +84,16 @@ class Artifacts:
         textures = self.resolve(sim.textures_dir) if sim.textures_dir else None
         return RunAssets(str(self.assets), None if textures is None else str(textures))
 
+    def episode_inputs(self, sim: SimParams) -> EpisodeInputs:
+        return EpisodeInputs(self.episodes_file, self.houses_file, self.grids_file,
+                             self.run_assets(sim))
+
+    def publish_sources(self) -> PublishSources:
+        return PublishSources(
+            self.houses_file, self.episodes_file, self.episodes / "steps",
+            self.postprocess_samples_file, self.instruct_samples_file, self.houses / "pictures",
+            self.episodes / "pictures", self.assets, self.root)
+
     @property
     def assets(self) -> Path:
         return self.root / "assets"
@@ -48,6 +101,26 @@ class Artifacts:
     @property
     def descriptions(self) -> Path:
         return self.root / "descriptions"
+
+    @property
+    def accepted_file(self) -> Path:
+        """The describe stage's accepted descriptions (Description)."""
+        return self.descriptions / "accepted.parquet"
+
+    @property
+    def houses_file(self) -> Path:
+        """The layout stage's houses (HouseRow)."""
+        return self.houses / "houses.parquet"
+
+    @property
+    def grids_file(self) -> Path:
+        """The grid stage's grids (GridRecord)."""
+        return self.grid / "grids.parquet"
+
+    @property
+    def episodes_file(self) -> Path:
+        """The episodes stage's episodes (Episode)."""
+        return self.episodes / EPISODES_FILE
 
     @property
     def houses(self) -> Path:
@@ -68,6 +141,20 @@ class Artifacts:
     @property
     def postprocess(self) -> Path:
         return self.root / "postprocess"
+
+    def eval_episodes_file(self, agent: str) -> Path:
+        """An eval agent's episodes (EvalEpisode)."""
+        return self.eval / agent / EPISODES_FILE
+
+    @property
+    def instruct_samples_file(self) -> Path:
+        """The instruct stage's samples (Sample), every one."""
+        return self.instruct / SAMPLES_FILE
+
+    @property
+    def postprocess_samples_file(self) -> Path:
+        """The samples postprocess kept (Sample)."""
+        return self.postprocess / SAMPLES_FILE
 
     @property
     def publish(self) -> Path:

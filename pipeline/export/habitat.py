@@ -38,11 +38,11 @@ from typing import Literal
 import trimesh
 
 from pipeline.io import atomic_dir
-from pipeline.layout.meshes import LOOK_KEY
-from pipeline.layout.scene import GLTF_FROM_HOUSE, house_meshes
 from pipeline.parquet import RecordFileError, iter_records
 from pipeline.paths import Artifacts
 from pipeline.planning import DONE, LEFT, MOVE, RIGHT
+from pipeline.scene.house import GLTF_FROM_HOUSE, house_meshes
+from pipeline.scene.meshes import LOOK_KEY
 from pipeline.sim.coords import heading_xz
 from schemas.episode import Episode, Pose
 from schemas.house import House, HouseRow
@@ -180,7 +180,7 @@ def write_json_gz(path: Path, data: dict) -> None:
 
 def export_habitat(artifacts: Artifacts, dest: Path, step_m: float,
                    axes: Axes = "house") -> HabitatReport:
-    path = artifacts.episodes / "episodes.parquet"
+    path = artifacts.episodes_file
     if not path.exists():
         raise RecordFileError(f"{path}: missing (run the episodes stage first)")
     by_split: dict[str, list[Episode]] = defaultdict(list)
@@ -188,11 +188,11 @@ def export_habitat(artifacts: Artifacts, dest: Path, step_m: float,
         by_split[ep.split].append(ep)
     wanted = {e.house_id for eps in by_split.values() for e in eps}
     houses = {row.house_id: row.house()
-              for row in iter_records(artifacts.houses / "houses.parquet", HouseRow)
+              for row in iter_records(artifacts.houses_file, HouseRow)
               if row.house_id in wanted}
     missing = sorted(wanted - set(houses))
     if missing:
-        raise RecordFileError(f"{artifacts.houses / 'houses.parquet'}: no house {missing[0]!r} "
+        raise RecordFileError(f"{artifacts.houses_file}: no house {missing[0]!r} "
                               "for its episodes")
     report = HabitatReport()
     with atomic_dir(Path(dest)) as out:

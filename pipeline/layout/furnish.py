@@ -13,7 +13,6 @@ import numpy as np
 
 from pipeline.config import LayoutParams
 from pipeline.layout.body import Body
-from pipeline.layout.catalogue import Catalogue
 from pipeline.layout.effects import (
     find_entry,
     load_storage_room,
@@ -21,27 +20,23 @@ from pipeline.layout.effects import (
     window_seat_type,
 )
 from pipeline.layout.knobs import LayoutKnobs
-from pipeline.layout.library_models import UnitSurface
 from pipeline.layout.matching import Match, Matcher, fit_size
-from pipeline.layout.meshes import asset_key
 from pipeline.layout.naming import Namer
-from pipeline.layout.place import (
-    Failure,
-    Item,
-    RoomState,
-    is_flat,
-    new_state,
-    place_floor,
-    place_small,
-    place_wall,
-    room_space,
-)
+from pipeline.layout.place.base import Failure, Item
+from pipeline.layout.place.floor import place_floor
+from pipeline.layout.place.small import place_small
+from pipeline.layout.place.space import is_flat, room_space
+from pipeline.layout.place.state import RoomState, new_state
+from pipeline.layout.place.wall import place_wall
 from pipeline.layout.select import (
     LibraryPreference,
     Pick,
     borrowed,
     select_objects,
 )
+from pipeline.scene.catalogue import Catalogue
+from pipeline.scene.library import UnitSurface
+from pipeline.scene.meshes import asset_key
 from pipeline.seeding import item_seed
 from schemas.catalogue import CatalogueObject
 from schemas.house import House, HouseObject, Room

@@ -23,11 +23,13 @@ from shapely.geometry import Polygon
 
 from pipeline.config import SimParams
 from pipeline.geometry import object_footprint
+from pipeline.registry import renderer
+from pipeline.scene.textures import catalogue_or_none, load_finishes
 from pipeline.sim.bullet import p
 from pipeline.sim.coords import heading_xz, to_pybullet
-from pipeline.sim.raster import Rect, TexturedLook
+from pipeline.sim.raster.render import Rect
+from pipeline.sim.raster.scene import TexturedLook
 from pipeline.sim.shading import SunLight
-from pipeline.sim.textures import catalogue_or_none, load_finishes
 from pipeline.sim.world import World
 from schemas.house import House
 
@@ -109,16 +111,18 @@ class Camera:
         self._last: Frame | None = None
         self._raster = None
         self._whole = None  # pipeline/sim/silhouette.py's wider frames, built when first asked
-        if sim.renderer != "raster" and not world.physics:
+        drawer = renderer(sim.renderer)
+        if drawer.pybullet and not world.physics:
             raise ValueError(f"Camera: sim.renderer {sim.renderer} draws with pybullet, but the "
                              "world was built without its pybullet scene (physics=False)")
-        if sim.renderer == "raster":  # pipeline/sim/raster.py: TinyRenderer's frames, faster
-            from pipeline.sim.raster import Lighting, Rasterizer
+        if not drawer.pybullet:  # pipeline/sim/raster/: TinyRenderer's frames, faster
+            from pipeline.sim.raster.render import Rasterizer
+            from pipeline.sim.raster.scene import Lighting
 
             self._raster = Rasterizer(world, Lighting(
                 LIGHT_DIRECTION, LIGHT["lightAmbientCoeff"], LIGHT["lightDiffuseCoeff"],
                 LIGHT["lightSpecularCoeff"]), meshes=world.meshes,
-                textured=textured_look(world) if sim.shading == "textured" else None)
+                textured=textured_look(world) if sim.draws_textures else None)
 
     def view_matrix(self, pose: PoseLike) -> tuple[float, ...]:
         sim = self.world.sim

@@ -5,7 +5,7 @@ Each kernel does, pixel by pixel, exactly the element-wise IEEE arithmetic that 
 formulation it replaces did on whole arrays, in the same order and the same precision (float32
 where that was float32), with no fastmath (no reassociation, no fused multiply-add) and
 numpy's error model (a division by zero gives inf or nan, as in numpy, not an exception): the
-frames are the same bytes as the numpy code's, on every machine. `tests/test_textured.py`
+frames are the same bytes as the numpy code's, on every machine. `tests/sim/test_textured.py`
 checks the texture sampler against `Atlas.sample`, the numpy reference.
 
 The helpers a kernel calls per pixel or per triangle are inlined into it (`inline="always"`,
@@ -514,15 +514,6 @@ def count_colours(rgb: np.ndarray, seen: np.ndarray) -> tuple[int, int]:
     for k in range(distinct):
         seen[found[k]] = 0
     return distinct, white
-
-
-def count_colours_reference(rgb: np.ndarray) -> tuple[int, int]:
-    """`count_colours` with numpy (np.unique over the pixels), the reference its tests use."""
-    if not len(rgb):
-        return 0, 0
-    keys = ((rgb[:, 0].astype(np.int64) << 16) | (rgb[:, 1].astype(np.int64) << 8)
-            | rgb[:, 2].astype(np.int64))
-    return len(np.unique(keys)), int(np.count_nonzero(keys == 0xFFFFFF))
 
 
 @njit(cache=True, nogil=True, error_model="numpy", inline="always")

@@ -14,7 +14,7 @@ from collections.abc import Sequence
 
 import numpy as np
 
-from pipeline.sim.raster import Rasterizer
+from pipeline.sim.raster.render import Rasterizer
 
 # the wider frame's width and height in frames (at 90 degrees of view: 143 degrees across)
 WHOLE_SILHOUETTE_SCALE = 3

@@ -30,9 +30,12 @@ import numpy as np
 import trimesh
 
 from pipeline.config import SimParams
-from pipeline.layout.meshes import LOOK_KEY
 from pipeline.memo import BoundedMemo
 from pipeline.paths import Artifacts, RunAssets
+from pipeline.registry import renderer
+from pipeline.scene.house import house_meshes
+from pipeline.scene.meshes import LOOK_KEY
+from pipeline.scene.textures import catalogue_or_none
 from pipeline.sim.bullet import p
 from pipeline.sim.coords import to_pybullet, to_pybullet_faces, yaw_quaternion
 from pipeline.sim.scene_kernels import colour_groups, texel_face_colours
@@ -177,7 +180,7 @@ _GROUPS: BoundedMemo[tuple, tuple[np.ndarray, np.ndarray]] = BoundedMemo(MAX_GRO
 def _per_look(memo: BoundedMemo, mesh: trimesh.Trimesh, build: Callable[[], T],
               arrays: Callable[[T], Sequence[np.ndarray]]) -> T:
     """`build()`, once per process for meshes whose metadata carries a look key
-    (pipeline/layout/meshes.py LOOK_KEY), its `arrays` then read-only as they are shared."""
+    (pipeline/scene/meshes.py LOOK_KEY), its `arrays` then read-only as they are shared."""
     look = mesh.metadata.get(LOOK_KEY)
     if look is None:
         return build()
@@ -251,7 +254,7 @@ def shape_parts(mesh: trimesh.Trimesh) -> list[ShapePart]:
 
 def pick_renderer(requested: str, client: int) -> int:
     """ER_BULLET_HARDWARE_OPENGL when the EGL plugin loads, else TinyRenderer (logged once)."""
-    if requested != "egl":
+    if not renderer(requested).hardware:
         return p.ER_TINY_RENDERER
     loader = pkgutil.get_loader("eglRenderer")
     if loader is not None:
@@ -272,11 +275,7 @@ def default_meshes(house: House, sim: SimParams, assets: RunAssets) -> list:
     """house_meshes of the house, with floor and wall textures when the raster renderer
     draws them (sim.shading: textured and a catalogue in the run's sim.textures_dir); library
     models come from the run's asset library."""
-    from pipeline.layout.scene import house_meshes
-    from pipeline.sim.textures import catalogue_or_none
-
-    textured = sim.renderer == "raster" and sim.shading == "textured"
-    textures = catalogue_or_none(assets.textures) if textured else None
+    textures = catalogue_or_none(assets.textures) if sim.draws_textures else None
     return house_meshes(house, assets.library, textures=textures)
 
 
@@ -307,13 +306,13 @@ class World:
         self.body_to_object: dict[int, str] = {}
         self.object_to_body: dict[str, int] = {}
         self.structure_bodies: dict[int, str] = {}  # floors and walls: body id -> room/wall id
-        self.physics = sim.renderer != "raster" if physics is None else physics
+        self.physics = renderer(sim.renderer).pybullet if physics is None else physics
         self.client = p.connect(p.DIRECT) if self.physics else -1
         self._closed = False
         self._n_bodies = 0
         self._n_files = 0
         # pybullet only needs visual shapes when it renders the frames itself
-        self._visuals = sim.renderer != "raster"
+        self._visuals = renderer(sim.renderer).pybullet
         try:
             self.renderer = -1
             if self.physics:
