@@ -210,7 +210,8 @@ def test_ending_in_view_of_the_targets_class_succeeds(dataset):
     """Success is any object of the target's class (Episode.target_object_ids) in view at the
     end: the oracle ends where the episode's target is seen; named a sibling of an object out
     of view, it succeeds; named an object of another class out of view, it fails."""
-    from pipeline.sim import Camera, World
+    from pipeline.sim.camera import Camera
+    from pipeline.sim.world import World
 
     artifacts, houses = dataset
     params = make_params(BASE)
