@@ -328,10 +328,14 @@ class EpisodesParams(Section):
     goal_candidates: int = Field(_d("episodes.goal_candidates"), ge=1, le=200)
     # the least target area a Done frame shows
     min_target_pixels: int = Field(_d("episodes.min_target_pixels"), ge=1)
+    # the least share of the target's whole silhouette (alone, unoccluded, uncut) it shows
+    min_target_share: float = Field(_d("episodes.min_target_share"), ge=0.0, le=1.0)
+    # a Done frame must show the target wholly inside it
+    whole_target_in_frame: bool = _d("episodes.whole_target_in_frame")
+    # with a library: targets only among objects drawn with a model (not procedural stand-ins)
+    targets_with_model_only: bool = _d("episodes.targets_with_model_only")
     # with Done (the DivScene release: 20)
     max_actions: int = Field(_d("episodes.max_actions"), ge=2, le=10_000)
-    # among the types the paper's rules allow, objects drawn with a library model first
-    prefer_library_targets: bool = _d("episodes.prefer_library_targets")
     image_format: Literal["png", "jpeg"] = _d("episodes.image_format")
     jpeg_quality: int = Field(_d("episodes.jpeg_quality"), ge=1, le=100)
     n_pictures: int = Field(_d("episodes.n_pictures"), ge=0, le=10_000)

@@ -2,14 +2,22 @@
 plan replayed in the simulator with one egocentric frame per step.
 
 Per house (one `World`, built once; randomness from `item_rng(seed, "episodes", house_id)`):
-- targets are objects whose vertical extent overlaps [target_min_height_m, target_max_height_m],
-  grouped by display name (the open-vocabulary type the agent is asked for); the types are tried
-  in a seeded order, unused types first, a used type only when no unused one is left;
+- targets are drawn as the DivScene release draws them, uniformly among the eligible objects
+  (the box's vertical extent overlaps [target_min_height_m, target_max_height_m]; walls are not
+  objects; with a library, drawn with a model: `targets_with_model_only`), types already used
+  in the house tried last, and a target the Done view rejects is drawn again among the objects
+  of its kind and size (`TargetDraw`), so the episodes keep the pool's shares; each episode
+  records the target's
+  class, the objects a viewer cannot tell apart from it (its name or library model, connected:
+  `alike_classes`, `schemas/episode.py` `TARGET_RULE`), any of which counts as found;
 - the goal is, of the `goal_candidates` reachable cells nearest the target's footprint (within
-  the visibility distance), the pose (facing the target's bearing quantised to 90 degrees) whose
-  frame shows the most target pixels, preferring frames where the target does not touch the
-  frame's edge when any candidate has one; it must show at least `min_target_pixels`;
-- the start is a reachable cell `min_steps`..`max_steps` grid steps from the goal; the plan is
+  the visibility distance), the pose (facing the target's bearing quantised to 90 degrees, or
+  the other heading within 90 degrees of it: `candidate_headings`)
+  whose frame shows the target wholly inside it, then the largest share of its whole
+  silhouette, then the most pixels; it must show at least `min_target_pixels` and
+  `min_target_share` of its silhouette, else the target is rejected;
+- the start is a reachable cell of the target's room `min_steps`..`max_steps` grid steps from
+  the goal; the plan is
   `plan_explained_path` (as the DivScene release: every step toward the goal, the agent facing
   its first step, a turn only where the cell ahead is unreachable or the difference on the
   current axis is zero, at most one turn at the goal, and as short as the exact shortest plan
@@ -22,6 +30,8 @@ Per house (one `World`, built once; randomness from `item_rng(seed, "episodes", 
 
 from __future__ import annotations
 
+import heapq
+import math
 import weakref
 from collections import Counter
 from collections.abc import Iterable, Sequence
@@ -78,6 +88,10 @@ class HouseEpisodes:
     frames_rendered: int = 0
     done_target_pixels: list[int] = field(default_factory=list)  # per episode, in order
     done_target_cut: list[bool] = field(default_factory=list)  # touches the frame's edge
+    done_target_share: list[float] = field(default_factory=list)  # of its silhouette shown
+    # the target pool: objects in the height band, and the classes they fall in
+    pool_in_band: int = 0
+    pool_classes: int = 0
     # per step frame: (distinct colours, pure-white share), for the metrics
     frame_colours: list[tuple[int, float]] = field(default_factory=list)
     library_targets: int = 0  # episodes whose target is drawn with a library model
@@ -90,6 +104,7 @@ class Goal:
     rgb: np.ndarray  # the frame the target was seen in: the Done step's frame, not re-rendered
     target_pixels: int = 0
     cut_edges: int = 0  # how many of the frame's four edges the target touches
+    target_share: float = 0.0  # of the target's whole silhouette, the share the frame shows
 
     @property
     def cut_at_edge(self) -> bool:
@@ -114,47 +129,128 @@ def object_overlaps_heights(obj: HouseObject, low: float, high: float) -> bool:
     return bottom <= high and top >= low
 
 
-def target_candidates(house: House, params: EpisodesParams) -> list[HouseObject]:
-    """The house's objects that can be targets (walls and floors are not objects), by id."""
+def alike_classes(house: House) -> dict[str, tuple[str, ...]]:
+    """Each object's class, by id: the sorted ids of the house's objects a viewer cannot tell
+    apart from it, those sharing its display name or its library model, connected (the union
+    of both relations; schemas/episode.py `TARGET_RULE`)."""
+    parent = {o.id: o.id for o in house.objects}
+
+    def root(i: str) -> str:
+        while parent[i] != i:
+            parent[i] = parent[parent[i]]
+            i = parent[i]
+        return i
+
+    first: dict[tuple[str, str], str] = {}
+    for o in sorted(house.objects, key=lambda o: o.id):
+        keys = [("name", o.name)] + ([("model", o.asset_id)] if o.asset_id is not None else [])
+        for key in keys:
+            if key in first:
+                parent[root(o.id)] = root(first[key])
+            else:
+                first[key] = o.id
+    members: dict[str, list[str]] = {}
+    for i in sorted(parent):
+        members.setdefault(root(i), []).append(i)
+    return {i: tuple(members[root(i)]) for i in parent}
+
+
+def target_candidates(house: House, params: EpisodesParams,
+                      models_only: bool = False) -> list[HouseObject]:
+    """The house's objects that can be targets, by id: the release's rule (not a wall, and
+    walls and floors are not objects; the box's vertical extent overlaps
+    [target_min_height_m, target_max_height_m]); with `models_only`, of those only the ones
+    drawn with a library model (every object of the release is a model; a procedural
+    stand-in box is not a target a viewer can name), unless none is (a house built without
+    a library)."""
     low, high = params.target_min_height_m, params.target_max_height_m
-    return sorted(
-        (o for o in house.objects if object_overlaps_heights(o, low, high)), key=lambda o: o.id
-    )
+    band = sorted((o for o in house.objects if object_overlaps_heights(o, low, high)),
+                  key=lambda o: o.id)
+    modelled = [o for o in band if o.asset_id is not None]
+    return modelled if models_only and modelled else band
 
 
-def target_order(
-    candidates: Sequence[HouseObject], rng: np.random.Generator
-) -> list[tuple[str, list[HouseObject]]]:
-    """The candidate types (display names) in a seeded order, each with its objects shuffled."""
-    by_type: dict[str, list[HouseObject]] = {}
-    for obj in sorted(candidates, key=lambda o: o.id):
-        by_type.setdefault(obj.name, []).append(obj)
-    names = sorted(by_type)
-    order = []
-    for k in rng.permutation(len(names)):
-        objects = by_type[names[k]]
-        order.append((names[k], [objects[n] for n in rng.permutation(len(objects))]))
-    return order
+SMALL_TARGET_M = 0.3  # a target whose box's largest side is under this is small (its stratum)
+Stratum = tuple[str, bool]  # (floor / on top / wall, small)
 
 
-def next_target(
-    order: Sequence[tuple[str, list[HouseObject]]], used_types: set[str], tried: set[str],
-    prefer_library: bool = False,
-) -> HouseObject | None:
-    """The first untried object of an unused type; failing that, of a used type; else None.
-    `prefer_library`: within each of the two, objects drawn with a library model first (the
-    paper's rules stand; only the order among the types they allow changes)."""
+def target_stratum(obj: HouseObject) -> Stratum:
+    """The object's kind (what it stands on: the floor, a wall, or on top of another object)
+    and whether it is small: the draw keeps the pool's shares of these."""
+    kind = obj.support if obj.support in ("floor", "wall") else "on top"
+    return kind, max(obj.size.x, obj.size.y, obj.size.z) < SMALL_TARGET_M
+
+
+def target_order(candidates: Sequence[HouseObject],
+                 rng: np.random.Generator) -> list[HouseObject]:
+    """The candidates in a seeded uniform order (the release draws a target uniformly among the
+    eligible objects, whatever its kind or size)."""
+    ordered = sorted(candidates, key=lambda o: o.id)
+    return [ordered[k] for k in rng.permutation(len(ordered))]
+
+
+def next_target(order: Sequence[HouseObject], used_types: set[str], tried: set[str],
+                stratum: Stratum | None = None) -> HouseObject | None:
+    """The first untried object of a type not used in the house yet; failing that, of a used
+    type (the release tries used types last); else None. Of `stratum` alone, when given."""
     for allow_used in (False, True):
-        for library_pass in ((True, False) if prefer_library else (None,)):
-            for name, objects in order:
-                if (name in used_types) != allow_used:
-                    continue
-                for obj in objects:
-                    if library_pass is not None and (obj.asset_id is not None) != library_pass:
-                        continue
-                    if obj.id not in tried:
-                        return obj
+        for obj in order:
+            if ((obj.name in used_types) == allow_used and obj.id not in tried
+                    and (stratum is None or target_stratum(obj) == stratum)):
+                return obj
     return None
+
+
+def stratum_counts(candidates: Iterable[HouseObject]) -> dict[Stratum, int]:
+    """How many of the candidates each stratum holds."""
+    return dict(Counter(target_stratum(o) for o in candidates))
+
+
+class TargetDraw:
+    """A house's targets, drawn so that the episodes keep the pool's shares of kind and size
+    (`target_stratum`) whatever the Done view rejects and whatever types repeat: a stratum is
+    drawn with probability proportional to `weights` (the pool's counts: the build's, or
+    without them the house's own, which is the release's uniform draw) among the strata with
+    untried objects, then its objects are tried in a seeded uniform order, types not yet used
+    in the house first, until one gives an episode; a stratum none of whose objects does is
+    counted (`exhausted`) and the draw is made again among the strata left."""
+
+    def __init__(self, candidates: Sequence[HouseObject], rng: np.random.Generator,
+                 weights: dict[Stratum, float] | None = None) -> None:
+        self.order = target_order(candidates, rng)
+        self.rng = rng
+        self.weights = weights if weights is not None else stratum_counts(candidates)
+        self.used_types: set[str] = set()
+        self.tried: set[str] = set()
+        self.stratum: Stratum | None = None  # kept until one of its objects gives an episode
+        self.exhausted: list[Stratum] = []
+
+    def next(self) -> HouseObject | None:
+        """The next target to try; None when every object was tried."""
+        while True:
+            if self.stratum is None:
+                self.stratum = self._draw_stratum()
+                if self.stratum is None:
+                    return None
+            target = next_target(self.order, self.used_types, self.tried, self.stratum)
+            if target is not None:
+                self.tried.add(target.id)
+                return target
+            self.exhausted.append(self.stratum)
+            self.stratum = None
+
+    def _draw_stratum(self) -> Stratum | None:
+        left = sorted({target_stratum(o) for o in self.order if o.id not in self.tried})
+        if not left:
+            return None
+        w = np.array([float(self.weights.get(s, 0)) for s in left])
+        if w.sum() <= 0:  # strata the weights do not know: the house's own counts
+            w = np.array([float(sum(target_stratum(o) == s for o in self.order)) for s in left])
+        return left[int(self.rng.choice(len(left), p=w / w.sum()))]
+
+    def gave_episode(self, target: HouseObject) -> None:
+        self.used_types.add(target.name)
+        self.stratum = None
 
 
 # ---------------------------------------------------------------------------------------------
@@ -275,67 +371,187 @@ def goal_candidate_cells(
     return [(int(cells[k, 0]), int(cells[k, 1])) for k in keep[order][:n]]
 
 
-def find_goal(house_sim: HouseSim, target: HouseObject, n_candidates: int,
-              min_pixels: int) -> tuple[Goal | None, int]:
-    """The candidate pose (facing the target's quantised bearing) whose frame shows the most
-    target pixels, at least `min_pixels` (and the simulator's visibility threshold), among the
-    frames that cut the target at the fewest of their four edges: an uncut view wins whenever a
-    candidate has one, and a target touching one edge wins over one spanning the frame. A frame
-    the target touches at all four edges is no view of it (the camera faces its side) and never
-    chosen. Ties go to the nearer candidate. Also returns the most target pixels any candidate
-    showed (when no goal is found; with a goal, at most that).
+@dataclass(frozen=True)
+class GoalView:
+    """What the goal search learns of one candidate pose: the target's pixels in its frame,
+    their share of the target's whole silhouette (drawn alone, unoccluded, uncut by the
+    frame's edges), whether that silhouette lies wholly inside the frame, and how many of the
+    frame's edges the target's pixels touch."""
 
-    A candidate is rendered only when it can win: candidates go from the largest bound on the
-    target's pixels (its silhouette alone, drawn without the rest of the scene) down, and
-    once an uncut view is chosen, the rest (bounds below its pixels, or equal and farther)
-    cannot beat it; nor can a bound under the threshold. The choice is the one rendering
-    every candidate in order gives. A candidate's frame is drawn only inside its
-    silhouette's rectangle, which holds all the target's pixels (the counts and edges are
-    the whole frame's); the chosen one is rendered whole once, for its rgb."""
+    pixels: int
+    share: float
+    inside: bool
+    edges: int = 0
+
+
+@dataclass(frozen=True)
+class GoalSearch:
+    """The Done view's rules: at least `min_pixels` target pixels and `min_share` of its
+    silhouette."""
+
+    min_pixels: int
+    min_share: float
+    whole_in_frame: bool = False  # only views with the target wholly inside the frame
+
+    def key(self, view: GoalView, order: int) -> tuple[int, int, int, int]:
+        """The least wins: wholly inside the frame, then the share of the silhouette shown
+        (in steps of `SHARE_STEP`), then the most pixels, then the nearer candidate."""
+        return (0 if view.inside else 1, -share_step(view.share), -view.pixels, order)
+
+    def accepts(self, view: GoalView) -> bool:
+        return (view.pixels >= self.min_pixels and view.share >= self.min_share
+                and (view.inside or not self.whole_in_frame))
+
+
+SHARE_STEP = 0.05  # shares of the silhouette within one step count as equal; pixels decide
+
+
+def share_step(share: float) -> int:
+    return int(math.floor(share / SHARE_STEP + 1e-9))
+
+
+@dataclass
+class GoalCandidate:
+    order: int
+    cell: tuple[int, int]
+    heading: int
+    pose: Pose
+    bound: GoalView | None  # an upper bound of its view (its silhouette), None: not known
+    rect: Rect | None  # holds all the target's pixels in the frame (None: render whole)
+    whole: int  # the target's whole silhouette in pixels (0: unknown or not yet drawn)
+    refined: bool = True  # False: cut by the frame, its share bound still 1 (not yet drawn)
+
+
+def candidate_bound(house_sim: HouseSim, target: HouseObject, pose: Pose
+                    ) -> tuple[GoalView | None, Rect | None, int, bool]:
+    """The best view the pose can give from its silhouette in the frame (pixels, inside or
+    cut; a share of 1, or for a silhouette inside the frame its exact bound), the rectangle
+    holding the target's pixels, the whole silhouette's pixels when known and whether the
+    bound is final (a cut silhouette's share is refined by `refine_bound` when needed);
+    (None, None, 0, True) without a silhouette pass (TinyRenderer)."""
+    extent = house_sim.target_extent(target.id, pose)
+    if extent is None:
+        return None, None, 0, True
+    in_frame, rect = extent
+    if rect is None or in_frame == 0:
+        return GoalView(0, 0.0, False), None, 0, True
+    height, width = house_sim.camera.height, house_sim.camera.width
+    inside = rect[0] > 0 and rect[1] < height and rect[2] > 0 and rect[3] < width
+    return GoalView(in_frame, 1.0, inside), rect, in_frame if inside else 0, inside
+
+
+def refine_bound(house_sim: HouseSim, target: HouseObject, c: GoalCandidate) -> None:
+    """A cut candidate's share bound from the whole silhouette (the frame widened at the same
+    focal length): its pixels in the frame over the whole's; 0 when the silhouette reaches
+    past even the widened frame (never seen whole from there)."""
+    whole, beyond = house_sim.camera.whole_silhouette(target.id, c.pose)
+    pixels = c.bound.pixels
+    c.whole = 0 if beyond else max(whole, pixels)
+    c.bound = GoalView(pixels, pixels / c.whole if c.whole else 0.0, False)
+    c.refined = True
+
+
+def find_goal(house_sim: HouseSim, target: HouseObject, n_candidates: int,
+              rules: GoalSearch) -> tuple[Goal | None, GoalView | None]:
+    """The Done view: of the candidate poses (the `n_candidates` reachable cells nearest the
+    target, each facing its quantised bearing), the one `rules.key` ranks first among those
+    `rules` accepts: the target wholly inside the frame first, then the largest share of its
+    silhouette shown (its pixels in the frame over its silhouette drawn alone, unoccluded and
+    in a frame widened at the same focal length so the frame's edges cut nothing: so both
+    occlusion and the frame's edges lower it), then the most pixels, then the nearer cell.
+    Also returns the best view any candidate gave (by share, then pixels), for a rejection's
+    detail.
+
+    A candidate is rendered only when it can win: its silhouette bounds its view (pixels,
+    share; insideness is exact), candidates are taken best bound first, and once the best
+    view ranks before the next bound, none of the rest can beat it. A cut silhouette's share
+    bound starts at 1 and is drawn (`refine_bound`) only when that candidate comes up. A
+    candidate's frame is drawn only inside its silhouette's rectangle (the counts and edges
+    are the whole frame's); the chosen one is rendered whole once, for its rgb."""
     grid = house_sim.grid
     target_xz = (target.position.x, target.position.z)
-    max_distance = house_sim.sim.visibility_distance_m
-    threshold = max(min_pixels, house_sim.sim.min_visible_pixels)
-    candidates = []  # (bound or None, order, cell, heading, pose, rect or None)
-    for order, (i, j) in enumerate(goal_candidate_cells(grid, target, max_distance,
-                                                        n_candidates)):
-        heading = heading_towards(grid.position_of(i, j), target_xz)
+    rules = GoalSearch(max(rules.min_pixels, house_sim.sim.min_visible_pixels), rules.min_share,
+                       rules.whole_in_frame)
+    candidates = []
+    poses = [((i, j), heading) for i, j in goal_candidate_cells(
+        grid, target, house_sim.sim.visibility_distance_m, n_candidates)
+        for heading in candidate_headings(grid.position_of(i, j), target_xz)]
+    for order, ((i, j), heading) in enumerate(poses):
         pose = house_sim.pose_of(i, j, heading)
-        extent = house_sim.target_extent(target.id, pose)
-        bound, rect = (None, None) if extent is None else extent
-        candidates.append((bound, order, (i, j), heading, pose, rect))
-    if all(c[0] is not None for c in candidates):
-        candidates.sort(key=lambda c: (-c[0], c[1]))
-
-    def view(pose: Pose, rect: Rect | None) -> tuple[Frame | None, int, int]:
-        if rect is None:  # no silhouette pass (a bound of 0 is never rendered)
-            return house_sim.target_view(target.id, pose)
-        return None, *house_sim.target_count(target.id, pose, rect)
-
-    best: tuple[tuple[int, int, int], tuple[int, int], int, Pose, Frame | None] | None = None
-    most = 0
-    unrendered: list[tuple[int, Pose, Rect | None]] = []  # candidates that cannot win
-    for bound, order, cell, heading, pose, rect in candidates:
-        # best[0] is (edges, -pixels, order): the least wins
-        if bound is not None and (bound < threshold or (
-                best is not None and best[0][0] == 0 and (-bound, order) > best[0][1:])):
-            unrendered.append((bound, pose, rect))
-            continue
-        frame, pixels, edges = view(pose, rect)
-        most = max(most, pixels)
-        if pixels < threshold or edges == 4:
-            continue
-        if best is None or (edges, -pixels, order) < best[0]:
-            best = ((edges, -pixels, order), cell, heading, pose, frame)
-    if best is None:
-        for bound, pose, rect in unrendered:  # the most pixels shown, for the rejection's detail
-            if bound > most:
-                most = max(most, view(pose, rect)[1])
-        return None, most
-    (edges, pixels, _), cell, heading, pose, frame = best
+        bound, rect, whole, refined = candidate_bound(house_sim, target, pose)
+        candidates.append(GoalCandidate(order, (i, j), heading, pose, bound, rect, whole,
+                                        refined))
+    bounded = all(c.bound is not None for c in candidates)
+    queue = [(rules.key(c.bound, c.order) if bounded else (c.order,), c.order, c)
+             for c in candidates]
+    heapq.heapify(queue)
+    best: tuple[tuple[int, int, int, int], GoalCandidate, GoalView, Frame | None] | None = None
+    views: list[GoalView] = []
+    unrendered: list[GoalCandidate] = []
+    while queue:
+        bound_key, _, c = heapq.heappop(queue)
+        if bounded:
+            if best is not None and best[0] <= bound_key:
+                break  # taken best bound first: no candidate left can beat the best
+            if not rules.accepts(c.bound):
+                unrendered.append(c)
+                continue
+            if not c.refined:
+                refine_bound(house_sim, target, c)
+                heapq.heappush(queue, (rules.key(c.bound, c.order), c.order, c))
+                continue
+        frame, view = candidate_view(house_sim, target, c)
+        views.append(view)
+        if rules.accepts(view) and (best is None or rules.key(view, c.order) < best[0]):
+            best = (rules.key(view, c.order), c, view, frame)
+    if best is None:  # for the rejection's detail: the best view of any candidate
+        for c in unrendered:
+            if c.bound.pixels >= rules.min_pixels:
+                if not c.refined:
+                    refine_bound(house_sim, target, c)
+                views.append(candidate_view(house_sim, target, c)[1])
+        return None, best_seen(views, rules.min_pixels)
+    _, c, view, frame = best
     if frame is None:  # the same frame, whole; a view already counted in frames_rendered
-        frame = house_sim.camera.render(pose)
-    return Goal(cell, heading, frame.rgb, -pixels, edges), most  # only the chosen is shaded
+        frame = house_sim.camera.render(c.pose)
+    return Goal(c.cell, c.heading, frame.rgb, view.pixels, view.edges, view.share), view
+
+
+def candidate_headings(from_xz: Sequence[float], to_xz: Sequence[float]) -> list[int]:
+    """The headings a goal cell may face the target with: the bearing quantised to 90
+    degrees, then the other heading within 90 degrees of the bearing (off the axes; a target
+    off-centre is sometimes seen whole only so), nearest first."""
+    first = heading_towards(from_xz, to_xz)
+    dx, dz = float(to_xz[0]) - float(from_xz[0]), float(to_xz[1]) - float(from_xz[1])
+    if dx == 0.0 or dz == 0.0:
+        return [first]
+    if first in (0, 180):
+        return [first, 90 if dx > 0 else 270]
+    return [first, 0 if dz > 0 else 180]
+
+
+def best_seen(views: Sequence[GoalView], min_pixels: int) -> GoalView | None:
+    """Of the views that show `min_pixels`, the largest share (then pixels); failing any,
+    the most pixels."""
+    if not views:
+        return None
+    large = [v for v in views if v.pixels >= min_pixels]
+    if large:
+        return max(large, key=lambda v: (v.inside, v.share, v.pixels))
+    return max(views, key=lambda v: (v.pixels, v.share))
+
+
+def candidate_view(house_sim: HouseSim, target: HouseObject, c: GoalCandidate
+                   ) -> tuple[Frame | None, GoalView]:
+    """The candidate's frame (None when drawn only inside its rectangle) and view."""
+    if c.rect is None and c.bound is not None:  # an empty silhouette: nothing to draw
+        return None, GoalView(0, 0.0, False)
+    if c.rect is None:  # no silhouette pass: the whole frame, the share from the frame alone
+        frame, pixels, edges = house_sim.target_view(target.id, c.pose)
+        return frame, GoalView(pixels, 1.0 if edges == 0 else 0.0, edges == 0, edges)
+    pixels, edges = house_sim.target_count(target.id, c.pose, c.rect)
+    share = min(1.0, pixels / c.whole) if c.whole else 0.0
+    return None, GoalView(pixels, share, c.bound.inside, edges)
 
 
 def sample_start_cell(starts: np.ndarray, rng: np.random.Generator) -> tuple[int, int]:
@@ -378,7 +594,7 @@ def check_moves(house_sim: HouseSim, start: Pose, actions: Sequence[str], goal: 
 
 def record_steps(
     house_sim: HouseSim, house: House, episode_id: str, target: HouseObject, start: Pose,
-    actions: Sequence[str], goal: Goal, params: EpisodesParams,
+    actions: Sequence[str], goal: Goal, params: EpisodesParams, alike: Sequence[str] = (),
 ) -> tuple[list[Step], list[tuple[int, float]]]:
     """Replay with frames: one Step per action, with the frame the agent saw before acting;
     and each stored frame's (distinct colours, pure-white share).
@@ -395,11 +611,15 @@ def record_steps(
             rgb, visible, pixels = goal.rgb, True, goal.target_pixels
         else:
             rgb, visible, pixels = house_sim.observe(target.id, pose)
-        if n == 0 and visible and action != DONE:
-            # An agent that said Done at once would succeed: not a navigation episode.
-            raise ReplayFailure("start_sees_target", f"target {target.id} is already visible "
-                                f"and within range at the start ({pose.x}, {pose.z}) facing "
-                                f"{pose.rotation}")
+        if n == 0 and action != DONE:
+            # An agent that said Done at once would succeed (on any object of the target's
+            # class): not a navigation episode.
+            seen = [target.id] if visible else [
+                i for i in alike if i != target.id and house_sim.camera.is_visible(i, pose)]
+            if seen:
+                raise ReplayFailure("start_sees_target", f"{seen[0]} of target {target.id}'s "
+                                    f"class is already visible and within range at the start "
+                                    f"({pose.x}, {pose.z}) facing {pose.rotation}")
         if action == DONE and not visible:
             raise ReplayFailure("replay_not_visible", f"target {target.id} is not visible or not "
                                 f"within range at Done from ({pose.x}, {pose.z}) facing "
@@ -430,10 +650,11 @@ def _rejection(item_id: str, house: House, reason: str, detail: str,
 
 
 def make_episode(house: House, episode_id: str, target: HouseObject, start: Pose, goal: Pose,
-                 plan: Plan) -> Episode:
+                 plan: Plan, alike: Sequence[str]) -> Episode:
     return Episode(
         episode_id=episode_id, house_id=house.house_id, scene_type=house.scene_type,
         category=house.category, split=house.split, target_object_id=target.id,
+        target_object_ids=sorted(alike),
         target_type=target.name, target_base_type=target.object_type,
         target_position=Vec3(x=target.position.x, y=target.position.y, z=target.position.z),
         start=start, goal=goal, actions=list(plan.actions),
@@ -444,29 +665,24 @@ def make_episode(house: House, episode_id: str, target: HouseObject, start: Pose
 
 def episode_for_target(
     house_sim: HouseSim, house: House, episode_id: str, target: HouseObject,
-    params: EpisodesParams, rng: np.random.Generator,
+    params: EpisodesParams, rng: np.random.Generator, alike: Sequence[str],
 ) -> tuple[Episode | None, list[Step], list[tuple[int, float]], list[Rejection],
            Goal | None]:
     """An episode toward this target and its steps with their frames' colour stats, or None
     with the rejections that explain why; and the goal chosen, if any."""
     target_ref = f"{house.house_id}/{target.id}"
-    goal, most = find_goal(house_sim, target, params.goal_candidates, params.min_target_pixels)
+    goal, seen = find_goal(house_sim, target, params.goal_candidates,
+                           GoalSearch(params.min_target_pixels, params.min_target_share,
+                                      params.whole_target_in_frame))
     if goal is None:
-        n_cells = len(goal_candidate_cells(house_sim.grid, target,
-                                           house_sim.sim.visibility_distance_m,
-                                           params.goal_candidates))
-        detail = (f"{target.name!r}: none of the {n_cells} nearest reachable cells within "
-                  f"{house_sim.sim.visibility_distance_m} m shows it on "
-                  f"{params.min_target_pixels} pixels without it spanning the frame (the most "
-                  f"any showed: {most})")
-        rejection = _rejection(target_ref, house, "no_visible_goal", detail, episode_id)
-        return None, [], [], [rejection], None
-    reachable = house_sim.grid.reachable
-    starts = cells_within_steps(reachable, goal.cell, params.min_steps, params.max_steps)
+        reason, detail = no_goal_detail(house_sim, target, params, seen)
+        return None, [], [], [_rejection(target_ref, house, reason, detail, episode_id)], None
+    starts = start_cells(house_sim.grid, goal.cell, target.room_id, params)
     if len(starts) == 0:
-        detail = (f"no reachable cell {params.min_steps}-{params.max_steps} steps from the goal "
-                  f"{goal.cell}")
+        detail = (f"no reachable cell of the target's room {target.room_id} "
+                  f"{params.min_steps}-{params.max_steps} steps from the goal {goal.cell}")
         return None, [], [], [_rejection(target_ref, house, "no_start", detail, episode_id)], goal
+    reachable = house_sim.grid.reachable
     goal_pose = house_sim.pose_of(*goal.cell, goal.heading)
     rejections = []
     for attempt in range(params.max_retries + 1):
@@ -487,15 +703,48 @@ def episode_for_target(
         start = house_sim.pose_of(*plan.poses[0])
         try:
             check_moves(house_sim, start, plan.actions, goal)
-            steps, colours = record_steps(house_sim, house, episode_id, target, start, plan.actions,
-                                 goal, params)
+            steps, colours = record_steps(house_sim, house, episode_id, target, start,
+                                          plan.actions, goal, params, alike)
         except ReplayFailure as failure:
             rejections.append(_rejection(attempt_id, house, failure.reason, failure.detail,
                                          episode_id))
             continue
-        episode = make_episode(house, episode_id, target, start, goal_pose, plan)
+        episode = make_episode(house, episode_id, target, start, goal_pose, plan, alike)
         return episode, steps, colours, rejections, goal
     return None, [], [], rejections, goal
+
+
+def start_cells(grid: ReachableGrid, goal_cell: tuple[int, int], room_id: str,
+                params: EpisodesParams) -> np.ndarray:
+    """The reachable cells of the target's room `min_steps`..`max_steps` grid steps from the
+    goal (the release samples every start in the target's room), sorted by (i, j)."""
+    cells = cells_within_steps(grid.reachable, goal_cell, params.min_steps, params.max_steps)
+    if len(cells) == 0:
+        return cells
+    return cells[grid.room_of[cells[:, 0], cells[:, 1]] == room_id]
+
+
+def no_goal_detail(house_sim: HouseSim, target: HouseObject, params: EpisodesParams,
+                   seen: GoalView | None) -> tuple[str, str]:
+    """The reason and detail of a target no candidate pose shows well enough: too few pixels
+    (`no_visible_goal`), or never enough of its silhouette (`target_partly_visible`)."""
+    n_cells = len(goal_candidate_cells(house_sim.grid, target,
+                                       house_sim.sim.visibility_distance_m,
+                                       params.goal_candidates))
+    where = (f"{target.name!r}: none of the {n_cells} nearest reachable cells within "
+             f"{house_sim.sim.visibility_distance_m} m")
+    if seen is None or seen.pixels < params.min_target_pixels:
+        most = 0 if seen is None else seen.pixels
+        return "no_visible_goal", (f"{where} shows {params.min_target_pixels} of its pixels "
+                                   f"(the most any showed: {most})")
+    if seen.share >= params.min_target_share and not seen.inside:
+        return "target_cut_by_frame", (
+            f"{where} shows it wholly inside the frame on {params.min_target_pixels} pixels "
+            f"and {params.min_target_share:.0%} of its silhouette (the best: "
+            f"{seen.share:.0%} on {seen.pixels}, cut by the frame's edge)")
+    return "target_partly_visible", (
+        f"{where} shows {params.min_target_share:.0%} of its silhouette on "
+        f"{params.min_target_pixels} pixels (the best: {seen.share:.0%} on {seen.pixels})")
 
 
 def episodes_wanted(split: str, params: EpisodesParams) -> int:
@@ -511,9 +760,10 @@ def stored_colour_stats(rgb: np.ndarray, image: bytes, image_format: str) -> tup
 
 
 def house_episodes(house: House, grid: ReachableGrid, params: Params,
-                   world: World | None = None, assets: RunAssets | None = None
-                   ) -> HouseEpisodes:
-    """All episodes of one house (the world is built here unless one is passed in)."""
+                   world: World | None = None, assets: RunAssets | None = None,
+                   stratum_weights: dict[Stratum, float] | None = None) -> HouseEpisodes:
+    """All episodes of one house (the world is built here unless one is passed in); targets
+    drawn by `TargetDraw` with `stratum_weights` (None: the house's own pool)."""
     ep = params.episodes
     rng = item_rng(params.seed, STAGE, house.house_id)
     result = HouseEpisodes(house.house_id, house.split, episodes_wanted(house.split, ep))
@@ -521,17 +771,19 @@ def house_episodes(house: House, grid: ReachableGrid, params: Params,
     world = world if world is not None else World(house, params.sim, assets=assets)
     try:
         house_sim = HouseSim(world, grid, Camera(world))
-        order = target_order(target_candidates(house, ep), rng)
-        used_types: set[str] = set()
-        tried: set[str] = set()
+        models_only = targets_models_only(params)
+        candidates = target_candidates(house, ep, models_only)
+        classes = alike_classes(house)
+        result.pool_in_band = len(candidates)
+        result.pool_classes = len({classes[o.id] for o in candidates})
+        draw = TargetDraw(candidates, rng, stratum_weights)
         while len(result.episodes) < result.wanted:
-            target = next_target(order, used_types, tried, ep.prefer_library_targets)
+            target = draw.next()
             if target is None:
                 break
-            tried.add(target.id)
             episode_id = f"{house.house_id}-ep{len(result.episodes)}"
             episode, steps, colours, rejections, goal = episode_for_target(
-                house_sim, house, episode_id, target, ep, rng)
+                house_sim, house, episode_id, target, ep, rng, classes[target.id])
             result.rejections += rejections
             if episode is not None and goal is not None:
                 result.episodes.append(episode)
@@ -539,22 +791,83 @@ def house_episodes(house: House, grid: ReachableGrid, params: Params,
                 result.frame_colours += colours
                 result.done_target_pixels.append(goal.target_pixels)
                 result.done_target_cut.append(goal.cut_at_edge)
+                result.done_target_share.append(goal.target_share)
                 result.library_targets += target.asset_id is not None
-                used_types.add(target.name)
+                draw.gave_episode(target)
         result.frames_rendered = house_sim.frames_rendered
     finally:
         if own_world:
             world.close()
+    result.rejections += [stratum_rejection(house, k, s, draw)
+                          for k, s in enumerate(draw.exhausted)]
     for k in range(len(result.episodes), result.wanted):
         result.rejections.append(_rejection(
             f"{house.house_id}-ep{k}", house, "no_target",
-            f"all {len(tried)} candidate targets were tried; {len(result.episodes)} of "
+            f"all {len(draw.tried)} candidate targets were tried; {len(result.episodes)} of "
             f"{result.wanted} episodes made"))
     return result
 
 
+def targets_models_only(params: Params) -> bool:
+    """Whether targets are drawn only among objects drawn with a library model
+    (`episodes.targets_with_model_only`; a house without any draws among all)."""
+    return params.episodes.targets_with_model_only
+
+
+def stratum_rejection(house: House, k: int, stratum: Stratum, draw: TargetDraw) -> Rejection:
+    """The count of a stratum none of whose objects gave an episode (the draw was redone),
+    the house's k-th."""
+    kind, small = stratum
+    size = f"under {SMALL_TARGET_M} m" if small else f"{SMALL_TARGET_M} m or more"
+    n = sum(target_stratum(o) == stratum for o in draw.order)
+    return _rejection(f"{house.house_id}/stratum{k}", house, "stratum_exhausted",
+                      f"none of the {n} targets {kind} {size} left gave an episode; "
+                      f"a stratum drawn again")
+
+
+def build_stratum_weights(houses: Iterable[House], params: Params
+                          ) -> tuple[dict[Stratum, int], dict[Stratum, float]]:
+    """The build's target pool per stratum (every house's candidates), and the draw's weights
+    for `TargetDraw`: fitted so that, a house drawing only among the strata it has, the
+    expected episodes per stratum over the build are the pool's shares (`fit_stratum_weights`)."""
+    counts: Counter[Stratum] = Counter()
+    houses_strata: list[tuple[int, frozenset[Stratum]]] = []
+    models_only = targets_models_only(params)
+    for house in houses:
+        own = stratum_counts(target_candidates(house, params.episodes, models_only))
+        counts.update(own)
+        houses_strata.append((episodes_wanted(house.split, params.episodes), frozenset(own)))
+    return dict(counts), fit_stratum_weights(dict(counts), houses_strata)
+
+
+def fit_stratum_weights(counts: dict[Stratum, int],
+                        houses_strata: Sequence[tuple[int, frozenset[Stratum]]],
+                        rounds: int = 200) -> dict[Stratum, float]:
+    """Weights w such that sum over houses of wanted * w[s] / (sum of w over the house's strata)
+    is the pool's share of s times all episodes wanted (iterative proportional fitting; rounded
+    to 1e-9 so that float noise cannot move a draw)."""
+    strata = sorted(counts)
+    total = sum(counts.values())
+    wanted = sum(n for n, _ in houses_strata)
+    if not strata or not wanted:
+        return {s: float(n) for s, n in counts.items()}
+    w = {s: counts[s] / total for s in strata}
+    for _ in range(rounds):
+        got = dict.fromkeys(strata, 0.0)
+        for n, own in houses_strata:
+            norm = sum(w[s] for s in own)
+            for s in own:
+                got[s] += n * w[s] / norm if norm else 0.0
+        w = {s: w[s] * (counts[s] / total * wanted) / got[s] if got[s] else w[s] for s in strata}
+        norm = sum(w.values())
+        w = {s: v / norm for s, v in w.items()}
+    return {s: round(v, 9) for s, v in w.items()}
+
+
 def house_episodes_from_rows(item: tuple[HouseRow, GridRecord], params: Params,
-                             assets: RunAssets | None = None) -> HouseEpisodes:
+                             assets: RunAssets | None = None,
+                             stratum_weights: dict[Stratum, float] | None = None
+                             ) -> HouseEpisodes:
     """`house_episodes` of one (houses.parquet row, grids.parquet row) pair: the pool's unit."""
     row, record = item
     if row.house_id != record.house_id:
@@ -564,7 +877,8 @@ def house_episodes_from_rows(item: tuple[HouseRow, GridRecord], params: Params,
                            f"{record.split!r} in grids.parquet")
     house = row.house()
     try:
-        return house_episodes(house, ReachableGrid.from_record(record), params, assets=assets)
+        return house_episodes(house, ReachableGrid.from_record(record), params, assets=assets,
+                              stratum_weights=stratum_weights)
     except WorldError as exc:
         result = HouseEpisodes(house.house_id, house.split, episodes_wanted(house.split,
                                                                             params.episodes))
@@ -606,6 +920,9 @@ class MetricsAccumulator:
         self.opening_turns = 0
         self.done_pixels: list[int] = []
         self.done_cut = 0
+        self.done_share: list[float] = []
+        self.pool_in_band = 0
+        self.pool_classes = 0
         self.actions: Counter[str] = Counter()
         self.reasons: Counter[str] = Counter()
         self.frames = 0
@@ -634,6 +951,9 @@ class MetricsAccumulator:
         self.library_targets += result.library_targets
         self.done_pixels += result.done_target_pixels
         self.done_cut += sum(result.done_target_cut)
+        self.done_share += result.done_target_share
+        self.pool_in_band += result.pool_in_band
+        self.pool_classes += result.pool_classes
         self.steps += len(result.steps)
         self.visible_steps += sum(s.target_visible for s in result.steps)
         self.frame_colours += [n for n, _ in result.frame_colours]
@@ -664,6 +984,10 @@ class MetricsAccumulator:
             "start_distance_steps": distribution(self.start_steps),
             "done_target_pixels": distribution(self.done_pixels),
             "done_target_cut_at_edge": self.done_cut,
+            "done_target_silhouette_share": distribution(self.done_share),
+            # objects in the height band (the targets' pool) and the classes they fall in
+            "target_pool": {"in_height_band": self.pool_in_band,
+                            "classes_in_height_band": self.pool_classes},
             "action_distribution": action_table(self.actions, action_share_pct("before")),
             "shortest_path_length_m": _stats(self.lengths),
             "steps": self.steps,

@@ -57,3 +57,13 @@ class PictureChoice:
                 return
             steps = [s for s in result.steps if s.episode_id == episode.episode_id]
             self.items.append((episode, steps))
+
+
+def with_strata(metrics: dict, pool: dict, weights: dict) -> dict:
+    """The metrics with the build's target pool per stratum (kind, under 0.3 m) and the draw
+    weights each house's targets were drawn with (pipeline/episodes.py TargetDraw)."""
+    names = {s: f"{s[0]}/{'small' if s[1] else 'large'}" for s in pool}
+    metrics["target_pool"]["strata"] = {names[s]: n for s, n in sorted(pool.items())}
+    metrics["target_pool"]["strata_draw_weights"] = {
+        names[s]: round(v, 4) for s, v in sorted(weights.items())}
+    return metrics

@@ -18,9 +18,10 @@ from pipeline.episodes import (
     STAGE,
     EpisodeError,
     MetricsAccumulator,
+    build_stratum_weights,
     house_episodes_from_rows,
 )
-from pipeline.episodes_run import PictureChoice, grids_by_house, house_grid_pairs
+from pipeline.episodes_run import PictureChoice, grids_by_house, house_grid_pairs, with_strata
 from pipeline.grid import ReachableGrid
 from pipeline.headline import write_stage_headline
 from pipeline.io import atomic_dir
@@ -71,7 +72,13 @@ def run(params: Params, artifacts: Artifacts) -> dict:
         raise StageError(str(exc)) from None
     out = artifacts.stage_dir("episodes")
     assets = artifacts.run_assets(params.sim)
-    fn = partial(house_episodes_from_rows, params=params, assets=assets)
+    # the build's target pool per kind and size, and the weights each house draws its
+    # targets' strata with (pipeline/episodes.py TargetDraw)
+    houses = (row.house() for row in iter_records(houses_path, HouseRow)
+              if row.house_id in grids)
+    pool, weights = build_stratum_weights(houses, params)
+    fn = partial(house_episodes_from_rows, params=params, assets=assets,
+                 stratum_weights=weights)
     checkpoint = Checkpoint.for_stage(STAGE, params, artifacts)
     accumulator = MetricsAccumulator()
     skipped: list[Rejection] = []
@@ -98,7 +105,7 @@ def run(params: Params, artifacts: Artifacts) -> dict:
     except (RecordFileError, EpisodeError) as exc:
         raise StageError(str(exc)) from None
     metrics = accumulator.metrics()
-    metrics = write_metrics(out / METRICS_FILE, metrics)
+    metrics = write_metrics(out / METRICS_FILE, with_strata(metrics, pool, weights))
     write_stage_headline("episodes", out, metrics)
     checkpoint.finish()
     return metrics

@@ -33,6 +33,7 @@ import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
 from pipeline.assets.convert import ConversionError, TargetBox, TriangleBudget, convert, glb_bytes
+from pipeline.assets.views import check_views, hollow_detail
 from pipeline.config import AssetSource, AssetsParams, ExecutionParams
 from pipeline.io import sha256_file
 from pipeline.local_backend import resolve_workers
@@ -498,6 +499,10 @@ def convert_infinigen(job: InfinigenJob, budget: TriangleBudget, texture_px: int
         out, n_textures = convert([mesh], box, allowed, texture_px)
     except ConversionError as exc:
         return _reject(job.asset_id, exc.reason, f"{job.factory} seed {job.seed}: {exc}")
+    views = check_views(out.vertices, out.faces, job.entry.placement)
+    if not views.ok:  # pipeline/assets/views.py: as the Sweet Home 3D models
+        return _reject(job.asset_id, "seen_from_behind",
+                       hollow_detail(views, f"{job.factory} seed {job.seed}"))
     (models_dir / f"{job.asset_id}.glb").write_bytes(glb_bytes(out))
     width, height, depth = (round(float(v), 4) for v in out.extents)
     entry = job.entry

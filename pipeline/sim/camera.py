@@ -110,6 +110,7 @@ class Camera:
         self._footprints: dict[str, Polygon] = {}  # built when first asked for (few are)
         self._last: Frame | None = None
         self._raster = None
+        self._whole = None  # pipeline/sim/silhouette.py's wider frames, built when first asked
         drawer = renderer(sim.renderer)
         if drawer.pybullet and not world.physics:
             raise ValueError(f"Camera: sim.renderer {sim.renderer} draws with pybullet, but the "
@@ -184,6 +185,19 @@ class Camera:
             return None
         return self._raster.silhouette_extent(self.view_matrix(pose), self.projection,
                                               self.world.object_to_body[object_id])
+
+    def whole_silhouette(self, object_id: str, pose: PoseLike) -> tuple[int, bool] | None:
+        """The pixels of the object's silhouette from this pose were the frame's edges not
+        cutting it (the frame widened at the same focal length), and whether it reaches even
+        the widened frame's edge (the count is then a lower bound); None with TinyRenderer."""
+        if self._raster is None:
+            return None
+        if self._whole is None:
+            from pipeline.sim.silhouette import WholeSilhouettes
+
+            self._whole = WholeSilhouettes(self._raster)
+        return self._whole.count(self.view_matrix(pose), self.projection,
+                                 self.world.object_to_body[object_id])
 
     def object_mask(self, object_id: str, pose: PoseLike, rect: Rect) -> np.ndarray | None:
         """The object's pixels in the pose's frame mask inside `rect` (rows, columns), drawn

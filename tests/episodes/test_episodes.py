@@ -15,12 +15,19 @@ import pytest
 from pipeline.config import Params
 from pipeline.episodes import (
     Goal,
+    GoalSearch,
+    GoalView,
     HouseEpisodes,
     HouseSim,
     ReplayFailure,
+    TargetDraw,
+    alike_classes,
+    candidate_bound,
+    candidate_headings,
     check_moves,
     encode_frame,
     find_goal,
+    fit_stratum_weights,
     goal_candidate_cells,
     house_episodes,
     next_target,
@@ -29,6 +36,8 @@ from pipeline.episodes import (
     stored_colour_stats,
     target_candidates,
     target_order,
+    target_stratum,
+    targets_models_only,
 )
 from pipeline.grid import ReachableGrid, compute_grid
 from pipeline.layout.body import Body
@@ -47,7 +56,7 @@ from pipeline.sim.world import World
 from schemas.description import Attribute, Description
 from schemas.episode import Episode, Pose, Step
 from schemas.grid import GridRecord
-from schemas.house import House, HouseRow
+from schemas.house import House, HouseObject, HouseRow
 from schemas.rejection import Rejection
 from stages.episodes import run
 from tests.support.tiny import make_params
@@ -56,7 +65,9 @@ from tests.support.tiny import make_params
 PARAMS = {
     "seed": 5,
     "sim": {"width": 128, "height": 128},
-    "episodes": {"per_train_house": 3, "per_eval_house": 2, "n_pictures": 1},
+    # 0.5% of the frame, as 450 pixels of 300 x 300
+    "episodes": {"per_train_house": 3, "per_eval_house": 2, "n_pictures": 1,
+                 "min_target_pixels": 82},
     "execution": {"workers": 1},
 }
 SPECS = [  # scene type, split, attributes
@@ -182,40 +193,85 @@ def test_every_action_is_explained_and_episodes_open_with_a_move(houses, results
             assert len(episode.actions) <= params.episodes.max_actions
 
 
-def test_done_frames_are_the_best_view(houses, results, params):
-    """The Done pose is the candidate showing the most target pixels among those cutting the
-    target at the fewest frame edges (uncut first, never all four), at least
-    episodes.min_target_pixels."""
-    from pipeline.planning import heading_towards
+def rules_of(params: Params) -> GoalSearch:
+    return GoalSearch(params.episodes.min_target_pixels, params.episodes.min_target_share)
 
+
+def whole_frame_views(house_sim: HouseSim, target, params: Params) -> list:
+    """Every goal candidate's (cell, view) from its whole frame: the target's pixels in the
+    segmentation, and its whole silhouette from a frame 3x wider at the same focal length."""
+    grid, camera = house_sim.grid, house_sim.camera
+    views = []
+    cells = goal_candidate_cells(grid, target, 1.5, params.episodes.goal_candidates)
+    poses = [(a, b, h) for a, b in cells for h in candidate_headings(
+        grid.position_of(a, b), (target.position.x, target.position.z))]
+    for i, j, heading in poses:
+        pose = house_sim.pose_of(i, j, heading)
+        _, pixels, edges = house_sim.target_view(target.id, pose)
+        silhouette = camera.silhouette(target.id, pose)
+        whole, beyond = camera.whole_silhouette(target.id, pose)
+        inside = not (silhouette[0].any() or silhouette[-1].any() or silhouette[:, 0].any()
+                      or silhouette[:, -1].any())
+        share = 0.0 if beyond or not whole else min(1.0, pixels / whole)
+        views.append(((i, j, heading), GoalView(pixels, share, inside and pixels > 0, edges)))
+    return views
+
+
+def test_done_frames_are_the_best_view(houses, results, params):
+    """The Done pose is, among the candidates showing episodes.min_target_pixels and
+    min_target_share of the target's whole silhouette, one with the target wholly inside the
+    frame when any has it, then the largest share (in 5% steps), then the most pixels."""
+    rules = rules_of(params)
     house, grid = houses[0]
     with World(house, params.sim) as world:
         house_sim = HouseSim(world, grid, Camera(world))
         assert results[0].episodes
         for k, episode in enumerate(results[0].episodes):
             target = next(o for o in house.objects if o.id == episode.target_object_id)
-            views = []
-            for i, j in goal_candidate_cells(grid, target, 1.5, params.episodes.goal_candidates):
-                heading = heading_towards(grid.position_of(i, j), (target.position.x,
-                                                                   target.position.z))
-                _, pixels, edges = house_sim.target_view(target.id,
-                                                         house_sim.pose_of(i, j, heading))
-                views.append(((i, j), pixels, edges))
-            chosen = next(v for v in views if v[0] == grid.cell_of(episode.goal.x, episode.goal.z))
-            assert chosen[1] >= params.episodes.min_target_pixels
-            assert chosen[1] == results[0].done_target_pixels[k]
-            eligible = [v for v in views if v[1] >= params.episodes.min_target_pixels
-                        and v[2] < 4]
-            fewest = min(v[2] for v in eligible)
-            assert chosen[2] == fewest
-            assert chosen[1] == max(v[1] for v in eligible if v[2] == fewest)
+            views = whole_frame_views(house_sim, target, params)
+            chosen = next(v for c, v in views if c == (*grid.cell_of(episode.goal.x,
+                                                                      episode.goal.z),
+                                                      episode.goal.rotation))
+            assert rules.accepts(chosen)
+            assert chosen.pixels == results[0].done_target_pixels[k]
+            assert abs(chosen.share - results[0].done_target_share[k]) < 1e-9
+            eligible = [v for _, v in views if rules.accepts(v)]
+            assert rules.key(chosen, 0)[:3] == min(rules.key(v, 0)[:3] for v in eligible)
 
 
-def test_the_goal_search_skips_only_candidates_that_cannot_win(houses, params, monkeypatch):
-    """Every target's silhouette covers its pixels in the frame, and the search that renders
-    only the candidates whose silhouette can win chooses what rendering them all chooses."""
+def test_the_whole_silhouette_holds_the_frames_silhouette(houses, params):
+    """The widened frame's silhouette (3x the frame at the same focal length) counts at least
+    the frame's silhouette, exactly it when the frame cuts nothing, and more when it does."""
     house, grid = houses[0]
     ep = params.episodes
+    cut = 0
+    with World(house, params.sim) as world:
+        house_sim = HouseSim(world, grid, Camera(world))
+        for target in target_candidates(house, ep)[:12]:
+            for i, j in goal_candidate_cells(grid, target, 1.5, ep.goal_candidates)[:3]:
+                for heading in (0, 90, 180, 270):
+                    pose = house_sim.pose_of(i, j, heading)
+                    silhouette = house_sim.camera.silhouette(target.id, pose)
+                    whole, _ = house_sim.camera.whole_silhouette(target.id, pose)
+                    n = int(silhouette.sum())
+                    touches = (silhouette[0].any() or silhouette[-1].any()
+                               or silhouette[:, 0].any() or silhouette[:, -1].any())
+                    if n and not touches:
+                        assert abs(whole - n) <= max(2, n // 100)
+                    else:
+                        assert whole >= n
+                        cut += whole > n
+    assert cut > 0
+
+
+def test_the_goal_search_skips_only_candidates_that_cannot_win(houses, params):
+    """Every target's silhouette covers its pixels in the frame, and the search that renders
+    only the candidates whose bound can win chooses what evaluating them all chooses."""
+    from pipeline.episodes import GoalCandidate, candidate_view, refine_bound
+
+    house, grid = houses[0]
+    ep = params.episodes
+    rules = rules_of(params)
     with World(house, params.sim) as world:
         house_sim = HouseSim(world, grid, Camera(world))
         targets = target_candidates(house, ep)[:12]
@@ -226,21 +282,36 @@ def test_the_goal_search_skips_only_candidates_that_cannot_win(houses, params, m
                 frame = house_sim.camera.render(pose, with_segmentation=True)
                 mask = frame.segmentation == world.object_to_body[target.id]
                 assert not (mask & ~silhouette).any()
-        pruned = [find_goal(house_sim, t, ep.goal_candidates, ep.min_target_pixels)
-                  for t in targets]
-        rendered_pruned = house_sim.frames_rendered
-        monkeypatch.setattr(HouseSim, "target_extent", lambda self, object_id, pose: None)
-        full = [find_goal(house_sim, t, ep.goal_candidates, ep.min_target_pixels)
-                for t in targets]
-    assert house_sim.frames_rendered - rendered_pruned > rendered_pruned > 0  # fewer renders
-    for (a, most_a), (b, most_b) in zip(pruned, full, strict=True):
-        assert (a is None) == (b is None)
-        if a is None:
-            assert most_a == most_b
-        else:
-            assert (a.cell, a.heading, a.target_pixels, a.cut_edges) == (
-                b.cell, b.heading, b.target_pixels, b.cut_edges)
-            assert np.array_equal(a.rgb, b.rgb)
+        found = 0
+        for target in targets:
+            before = house_sim.frames_rendered
+            goal, _ = find_goal(house_sim, target, ep.goal_candidates, rules)
+            pruned_frames = house_sim.frames_rendered - before
+            before = house_sim.frames_rendered
+            every = []
+            poses = [((a, b), h) for a, b in goal_candidate_cells(grid, target, 1.5,
+                                                                   ep.goal_candidates)
+                     for h in candidate_headings(grid.position_of(a, b),
+                                                 (target.position.x, target.position.z))]
+            for order, ((i, j), heading) in enumerate(poses):
+                pose = house_sim.pose_of(i, j, heading)
+                c = GoalCandidate(order, (i, j), heading, pose,
+                                  *candidate_bound(house_sim, target, pose))
+                if not c.refined:
+                    refine_bound(house_sim, target, c)
+                bound = c.bound
+                view = candidate_view(house_sim, target, c)[1]
+                assert view.pixels <= bound.pixels and view.share <= bound.share + 1e-9
+                if rules.accepts(view):
+                    every.append((rules.key(view, order), (i, j), heading, view))
+            assert pruned_frames <= house_sim.frames_rendered - before
+            assert (goal is None) == (not every)
+            if goal is not None:
+                found += 1
+                _, cell, heading, view = min(every)
+                assert (goal.cell, goal.heading, goal.target_pixels, goal.cut_edges) == (
+                    cell, heading, view.pixels, view.edges)
+    assert found > 0
 
 
 def test_the_scissored_goal_search_chooses_what_whole_frames_choose(houses, params,
@@ -261,13 +332,13 @@ def test_the_scissored_goal_search_chooses_what_whole_frames_choose(houses, para
         house_sim = HouseSim(world, grid, Camera(world))
         targets = target_candidates(house, ep)[:12]
         monkeypatch.setattr(HouseSim, "target_count", counting)
-        scissored = [find_goal(house_sim, t, ep.goal_candidates, ep.min_target_pixels)
+        scissored = [find_goal(house_sim, t, ep.goal_candidates, rules_of(params))
                      for t in targets]
         rendered_scissored = house_sim.frames_rendered
         monkeypatch.setattr(HouseSim, "target_count",
                             lambda self, object_id, pose, rect: self.target_view(object_id,
                                                                                  pose)[1:])
-        whole = [find_goal(house_sim, t, ep.goal_candidates, ep.min_target_pixels)
+        whole = [find_goal(house_sim, t, ep.goal_candidates, rules_of(params))
                  for t in targets]
     assert house_sim.frames_rendered == 2 * rendered_scissored
     frame = params.sim.width * params.sim.height
@@ -367,23 +438,82 @@ def test_same_house_same_bytes(houses, results, params):
 # The parts
 
 
-def test_target_order_tries_unused_types_first(houses):
+def test_target_order_is_uniform_over_objects_and_tries_unused_types_first(houses):
     house, _ = houses[0]
     candidates = target_candidates(house, make_params(PARAMS).episodes)
     order = target_order(candidates, item_rng(0, "t"))
     assert order == target_order(candidates, item_rng(0, "t"))
-    assert sorted(name for name, _ in order) == sorted({o.name for o in candidates})
-    first_name, first_objects = order[0]
-    used = {first_name}
-    tried = {first_objects[0].id}
-    chosen = next_target(order, used, tried)
-    assert chosen is not None and chosen.name != first_name
-    # every unused type exhausted: a used type's remaining objects come last
-    tried = {o.id for name, objs in order if name != first_name for o in objs} | tried
-    rest = next_target(order, used, tried)
-    assert (rest is None) == (len(first_objects) == 1)
-    if rest is not None:
-        assert rest.name == first_name
+    assert sorted(o.id for o in order) == sorted(o.id for o in candidates)
+    assert next_target(order, set(), set()) == order[0]
+    used = {order[0].name}
+    chosen = next_target(order, used, {order[0].id})
+    assert chosen is not None and chosen.name not in used
+    # a type already used is tried only when no unused one is left
+    twin = order[1].model_copy(update={"id": "twin", "name": order[0].name})
+    assert next_target([twin, *order[1:]], used, {order[0].id}).id == order[1].id
+    assert next_target([twin], used, set()).id == "twin"
+    assert next_target([twin], used, {"twin"}) is None
+
+
+def test_a_uniform_draw_follows_the_pool_not_the_kinds():
+    """Over many seeds, each object is drawn first about equally often, whatever its kind."""
+    from tests.grid.test_grid import box_object
+
+    objects = [box_object(f"o-{k}", "r", k, 0, (0.3 + k, 0.5, 0.3)) for k in range(4)]
+    objects = [o.model_copy(update={"name": f"thing {k}", "object_type": f"thing {k}"})
+               for k, o in enumerate(objects)]
+    firsts = [target_order(objects, item_rng(seed, "uniform"))[0].id for seed in range(800)]
+    counts = [firsts.count(o.id) for o in objects]
+    assert min(counts) > 150 and max(counts) < 250, counts
+
+
+def test_each_episode_records_the_targets_class(houses, results, params):
+    """From the house records alone: an episode's class holds the target and every object
+    sharing its name or library model, and no object outside the class shares a name or a
+    model with one inside it; every episode says which rule applies."""
+    n_siblings = 0
+    for (house, _), result in zip(houses, results, strict=True):
+        by_id = {o.id: o for o in house.objects}
+        for episode in result.episodes:
+            members = [by_id[i] for i in episode.target_object_ids]
+            assert episode.target_object_id in episode.target_object_ids
+            assert episode.target_object_ids == sorted(episode.target_object_ids)
+            names = {o.name for o in members}
+            models = {o.asset_id for o in members} - {None}
+            outside = [o for o in house.objects if o.id not in episode.target_object_ids]
+            assert all(o.name not in names and o.asset_id not in models for o in outside)
+            assert episode.target_rule == "alike"
+            n_siblings += len(members) > 1
+    assert n_siblings > 0  # the check above ran on classes of more than one object
+
+
+def test_alike_classes_join_names_and_models():
+    """"water bottle" and "plastic bottle" drawn by one model are one class, and so is a third
+    object named "plastic bottle" drawn by another model; an unrelated object is alone."""
+    from tests.grid.test_grid import box_object, two_room_house
+
+    def obj(i: str, name: str, model: str | None):
+        return box_object(i, "r", 0, 0, (0.3, 0.5, 0.3)).model_copy(
+            update={"name": name, "object_type": name, "asset_id": model})
+
+    objects = [obj("a", "water bottle", "m1"), obj("b", "plastic bottle", "m1"),
+               obj("c", "plastic bottle", "m2"), obj("d", "lamp", "m3"), obj("e", "vase", None),
+               obj("f", "vase", None)]
+    classes = alike_classes(two_room_house(objects))
+    assert classes["a"] == classes["b"] == classes["c"] == ("a", "b", "c")
+    assert classes["d"] == ("d",)
+    assert classes["e"] == classes["f"] == ("e", "f")
+
+
+def test_starts_lie_in_the_targets_room(houses, results):
+    n = 0
+    for (house, grid), result in zip(houses, results, strict=True):
+        rooms = {o.id: o.room_id for o in house.objects}
+        for episode in result.episodes:
+            i, j = grid.cell_of(episode.start.x, episode.start.z)
+            assert grid.room_of[i, j] == rooms[episode.target_object_id]
+            n += 1
+    assert n > 0
 
 
 def test_height_overlap():
@@ -603,3 +733,111 @@ def test_show_frames_outlines_each_done_frames_target(stage_runs, tmp_path):
              for r in range(2) for c in range(2)][:min(4, len(episodes))]
     for tile in tiles:  # every Done frame shows its target, so every tile has an outline
         assert (tile == OUTLINE_RGB).all(axis=2).sum() > 20
+
+
+def test_the_done_view_rules_rank_inside_then_share_then_pixels():
+    rules = GoalSearch(450, 0.6)
+    inside_small = GoalView(500, 0.7, True)
+    cut_whole = GoalView(9000, 0.95, False)
+    assert rules.key(inside_small, 5) < rules.key(cut_whole, 0)  # wholly inside first
+    assert rules.key(GoalView(500, 0.96, True), 3) < rules.key(GoalView(9000, 0.9, True), 0)
+    # shares within one 5% step tie, and the pixels decide
+    assert rules.key(GoalView(9000, 0.91, True), 3) < rules.key(GoalView(500, 0.94, True), 0)
+    assert not rules.accepts(GoalView(449, 1.0, True))
+    assert not rules.accepts(GoalView(5000, 0.59, True))
+    assert rules.accepts(cut_whole)
+    assert not GoalSearch(450, 0.6, whole_in_frame=True).accepts(cut_whole)
+
+
+def _stratified_pool() -> list[HouseObject]:
+    """12 objects: 6 big on the floor, 3 small on top of one, 3 on a wall (distinct names)."""
+    from tests.grid.test_grid import box_object
+
+    objects = [box_object(f"floor-{k}", "r", k, 0, (0.6, 0.8, 0.6)) for k in range(6)]
+    objects += [box_object(f"cup-{k}", "r", k, 1, (0.1, 0.1, 0.1), bottom=0.8,
+                           support="floor-0") for k in range(3)]
+    objects += [box_object(f"sign-{k}", "r", k, 2, (0.5, 0.4, 0.05), bottom=1.2,
+                           support="wall") for k in range(3)]
+    return objects
+
+
+def test_target_strata_are_kind_and_size():
+    objects = {o.id: o for o in _stratified_pool()}
+    assert target_stratum(objects["floor-0"]) == ("floor", False)
+    assert target_stratum(objects["cup-1"]) == ("on top", True)
+    assert target_stratum(objects["sign-2"]) == ("wall", False)
+
+
+def test_the_draw_keeps_the_pools_strata_whatever_the_done_view_rejects():
+    """Small things on top fail twice as often as not here (only cup-0 gives an episode, as a
+    Done view rejecting small objects would), yet over many seeds the first episode's target
+    is of each stratum as often as the pool holds it (6 / 3 / 3 of 12); the unstratified draw
+    (the next object in the order, whatever its stratum) gives small things a quarter less."""
+    pool = _stratified_pool()
+    gives = {o.id for o in pool} - {"cup-1", "cup-2"}
+    stratified, plain = Counter(), Counter()
+    for seed in range(600):
+        draw = TargetDraw(pool, item_rng(seed, "strata"))
+        target = draw.next()
+        while target.id not in gives:
+            assert target_stratum(target) == ("on top", True)  # drawn again in its stratum
+            target = draw.next()
+        stratified[target_stratum(target)[0]] += 1
+        draw.gave_episode(target)
+        order = target_order(pool, item_rng(seed, "strata"))
+        plain[target_stratum(next(o for o in order if o.id in gives))[0]] += 1
+    assert abs(stratified["on top"] / 600 - 0.25) < 0.05, stratified
+    assert abs(stratified["floor"] / 600 - 0.5) < 0.05, stratified
+    assert plain["on top"] / 600 < 0.2, plain  # 1 of 10 giving objects: about 0.1
+
+
+def test_an_exhausted_stratum_is_counted_and_drawn_again():
+    pool = _stratified_pool()
+    draw = TargetDraw(pool, item_rng(0, "strata"))
+    seen = []
+    target = draw.next()
+    while target is not None and target_stratum(target) != ("floor", False):
+        seen.append(target.id)  # every object of the first strata fails
+        target = draw.next()
+    assert target is not None
+    assert len(draw.exhausted) == len({target_stratum(o) for o in pool
+                                       if o.id in seen})
+    # each exhausted stratum was tried whole before the draw moved on
+    for stratum in draw.exhausted:
+        assert {o.id for o in pool if target_stratum(o) == stratum} <= set(seen)
+
+
+def test_targets_with_model_only_leave_procedural_stand_ins_out(houses):
+    house, _ = houses[0]
+    ep = make_params(PARAMS).episodes
+    objects = list(house.objects)
+    modelled = {o.id for o in objects[::2]}
+    house = house.model_copy(update={"objects": [
+        o.model_copy(update={"asset_id": "lib.model"}) if o.id in modelled else o
+        for o in objects]})
+    every = target_candidates(house, ep)
+    only = target_candidates(house, ep, models_only=True)
+    assert only and {o.id for o in only} == {o.id for o in every if o.id in modelled}
+    bare = house.model_copy(update={"objects": objects})  # no model: all are candidates
+    assert [o.id for o in target_candidates(bare, ep, models_only=True)] == [o.id for o in every]
+    assert targets_models_only(make_params(PARAMS)) and not targets_models_only(make_params(
+        {**PARAMS, "episodes": {**PARAMS["episodes"], "targets_with_model_only": False}}))
+
+
+def test_goal_cells_may_face_the_target_two_ways():
+    assert candidate_headings((0, 0), (0.0, 2.0)) == [0]  # on an axis: one heading
+    assert candidate_headings((0, 0), (0.5, 2.0)) == [0, 90]
+    assert candidate_headings((0, 0), (-2.0, -0.5)) == [270, 180]
+    assert candidate_headings((0, 0), (1.0, 1.0)) == [0, 90]  # the diagonal: z first
+
+
+def test_the_draw_weights_give_the_pools_shares_over_houses():
+    """Houses that lack a stratum draw the others more; the fitted weights make up for it, so
+    the expected episodes per stratum over the houses are the pool's shares."""
+    a, b = ("floor", False), ("on top", True)
+    counts = {a: 60, b: 40}
+    houses = [(4, frozenset({a})), (4, frozenset({a, b}))]  # one house has only floor things
+    w = fit_stratum_weights(counts, houses)
+    expected_b = 4 * w[b] / (w[a] + w[b])
+    assert abs(expected_b / 8 - 0.4) < 1e-6, w  # the pool's share, not 0.2 (its own share)
+    assert fit_stratum_weights(counts, houses) == w
