@@ -210,7 +210,7 @@ stages:
       - pipeline/parquet.py
       - pipeline/io.py
       - schemas/base.py
-      - pipeline/episodes.py
+      - pipeline/episodes
       - pipeline/png.py
       - pipeline/planning.py
       - pipeline/sim

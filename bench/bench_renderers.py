@@ -43,7 +43,7 @@ import numpy as np
 
 from bench.bench_render import make_houses, poses_for
 from pipeline.config import SimParams
-from pipeline.episodes import encode_frame
+from pipeline.episodes.replay import encode_frame
 from pipeline.parquet import read_records
 from pipeline.paths import Artifacts
 from pipeline.scene.house import SceneMesh, house_meshes

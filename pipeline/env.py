@@ -30,7 +30,7 @@ from typing import Any
 import numpy as np
 
 from pipeline.config import Params, load_params
-from pipeline.episodes import encode_frame
+from pipeline.episodes.replay import encode_frame
 from pipeline.evaluate.run import NavEpisode
 from pipeline.grid import ReachableGrid
 from pipeline.instruct.build import SampleBuilder

@@ -1,13 +1,13 @@
 """The episodes stage's aggregation, apart from its reads and writes (stages/episodes.py): the
 grids by house, the (house, grid) pairs the houses get episodes from, and which episodes get
-pictures. pipeline/episodes.py makes one house's episodes."""
+pictures. pipeline/episodes/house.py makes one house's episodes."""
 
 from __future__ import annotations
 
 from collections.abc import Iterable, Iterator
 from pathlib import Path
 
-from pipeline.episodes import STAGE, HouseEpisodes
+from pipeline.episodes.base import STAGE, HouseEpisodes
 from schemas.base import InputError
 from schemas.episode import Episode, Step
 from schemas.grid import GridRecord
@@ -61,7 +61,7 @@ class PictureChoice:
 
 def with_strata(metrics: dict, pool: dict, weights: dict) -> dict:
     """The metrics with the build's target pool per stratum (kind, under 0.3 m) and the draw
-    weights each house's targets were drawn with (pipeline/episodes.py TargetDraw)."""
+    weights each house's targets were drawn with (pipeline/episodes/targets.py TargetDraw)."""
     names = {s: f"{s[0]}/{'small' if s[1] else 'large'}" for s in pool}
     metrics["target_pool"]["strata"] = {names[s]: n for s, n in sorted(pool.items())}
     metrics["target_pool"]["strata_draw_weights"] = {

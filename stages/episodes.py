@@ -4,7 +4,7 @@ Reads artifacts/houses/houses.parquet and artifacts/grid/grids.parquet (a house 
 rejected has no grid row: it is skipped, counted and listed in rejected.parquet as `no_grid`).
 Writes artifacts/episodes/episodes.parquet (Episode), steps/part-*.parquet (Step, episode then
 step order, one frame each), rejected.parquet (Rejection), pictures/ (<episode_id>.png for the
-first `episodes.n_pictures` episodes) and metrics.json. See pipeline/episodes.py.
+first `episodes.n_pictures` episodes) and metrics.json. See pipeline/episodes/.
 """
 
 from __future__ import annotations
@@ -14,13 +14,9 @@ from pathlib import Path
 
 from pipeline.checkpoint import Checkpoint
 from pipeline.config import Params
-from pipeline.episodes import (
-    STAGE,
-    EpisodeError,
-    MetricsAccumulator,
-    build_stratum_weights,
-    house_episodes_from_rows,
-)
+from pipeline.episodes.base import STAGE, EpisodeError
+from pipeline.episodes.house import build_stratum_weights, house_episodes_from_rows
+from pipeline.episodes.metrics import MetricsAccumulator
 from pipeline.episodes_run import PictureChoice, grids_by_house, house_grid_pairs, with_strata
 from pipeline.grid import ReachableGrid
 from pipeline.headline import write_stage_headline
@@ -73,7 +69,7 @@ def run(params: Params, artifacts: Artifacts) -> dict:
     out = artifacts.stage_dir("episodes")
     assets = artifacts.run_assets(params.sim)
     # the build's target pool per kind and size, and the weights each house draws its
-    # targets' strata with (pipeline/episodes.py TargetDraw)
+    # targets' strata with (pipeline/episodes/targets.py TargetDraw)
     houses = (row.house() for row in iter_records(houses_path, HouseRow)
               if row.house_id in grids)
     pool, weights = build_stratum_weights(houses, params)

@@ -10,7 +10,7 @@ import cv2
 import numpy as np
 from PIL import Image, ImageDraw, ImageFont
 
-from pipeline.episodes import EpisodeError
+from pipeline.episodes.base import EpisodeError
 from pipeline.geometry import object_footprint
 from pipeline.grid import ReachableGrid
 from pipeline.pictures.grid import grid_picture

@@ -18,6 +18,7 @@ SPLIT = {
     "pipeline/sim/raster": 350,  # was raster.py, 862 lines
     "pipeline/download": 200,  # was download.py, 633 lines
     "pipeline/layout/planner": 250,  # plan.py was 600 lines, one class of 300
+    "pipeline/episodes": 300,  # was episodes.py, 1,011 lines
 }
 # the 300-line planner run was one; the largest now is the Rasterizer (251 lines: one frame's
 # z-buffer, mask and textured shading, kept as one class)
@@ -42,7 +43,8 @@ def test_the_split_packages_hold_no_big_module():
         too_big += [f"{m.relative_to(ROOT)}: {_lines(m)} lines (at most {limit})"
                     for m in modules if _lines(m) > limit]
     assert not too_big, "\n".join(too_big)
-    for old in ("pipeline/layout/place.py", "pipeline/sim/raster.py", "pipeline/download.py"):
+    for old in ("pipeline/layout/place.py", "pipeline/sim/raster.py", "pipeline/download.py",
+                "pipeline/episodes.py"):
         assert not (ROOT / old).exists(), f"{old} is back beside its package"
 
 

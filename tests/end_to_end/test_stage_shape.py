@@ -14,7 +14,9 @@ from pipeline.paths import Artifacts, pipeline_stages
 STAGES_DIR = REPO_ROOT / "stages"
 # the stages' domain modules: what their entry points call for the work
 DOMAIN = ["pipeline/grid_run.py", "pipeline/grid_task.py", "pipeline/layout_run.py",
-          "pipeline/layout_task.py", "pipeline/episodes_run.py", "pipeline/episodes.py",
+          "pipeline/layout_task.py", "pipeline/episodes_run.py",
+          *(f"pipeline/episodes/{m}.py" for m in ("base", "targets", "house_sim", "goal",
+                                                  "replay", "house", "metrics")),
           "pipeline/evaluate/harness.py", "pipeline/evaluate/agents.py",
           "pipeline/evaluate/metrics.py", "pipeline/describe/generate.py",
           "pipeline/publish/build.py", "pipeline/publish/card.py"]

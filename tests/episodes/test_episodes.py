@@ -13,31 +13,26 @@ import numpy as np
 import pytest
 
 from pipeline.config import Params
-from pipeline.episodes import (
-    Goal,
+from pipeline.episodes.base import Goal, HouseEpisodes, ReplayFailure
+from pipeline.episodes.goal import (
     GoalSearch,
     GoalView,
-    HouseEpisodes,
-    HouseSim,
-    ReplayFailure,
-    TargetDraw,
-    alike_classes,
     candidate_bound,
     candidate_headings,
-    check_moves,
-    encode_frame,
     find_goal,
-    fit_stratum_weights,
     goal_candidate_cells,
-    house_episodes,
+)
+from pipeline.episodes.house import fit_stratum_weights, house_episodes, targets_models_only
+from pipeline.episodes.house_sim import HouseSim
+from pipeline.episodes.replay import check_moves, encode_frame, record_steps, stored_colour_stats
+from pipeline.episodes.targets import (
+    TargetDraw,
+    alike_classes,
     next_target,
     object_overlaps_heights,
-    record_steps,
-    stored_colour_stats,
     target_candidates,
     target_order,
     target_stratum,
-    targets_models_only,
 )
 from pipeline.grid import ReachableGrid, compute_grid
 from pipeline.layout.body import Body
@@ -267,7 +262,7 @@ def test_the_whole_silhouette_holds_the_frames_silhouette(houses, params):
 def test_the_goal_search_skips_only_candidates_that_cannot_win(houses, params):
     """Every target's silhouette covers its pixels in the frame, and the search that renders
     only the candidates whose bound can win chooses what evaluating them all chooses."""
-    from pipeline.episodes import GoalCandidate, candidate_view, refine_bound
+    from pipeline.episodes.goal import GoalCandidate, candidate_view, refine_bound
 
     house, grid = houses[0]
     ep = params.episodes
@@ -674,7 +669,7 @@ def test_show_episode(stage_runs, tmp_path):
 
 
 def test_a_failed_replay_is_resampled_and_kept(houses, params, monkeypatch):
-    import pipeline.episodes as episodes
+    import pipeline.episodes.house as episodes
 
     house, grid = houses[0]
     real = episodes.check_moves
@@ -698,7 +693,7 @@ def test_a_failed_replay_is_resampled_and_kept(houses, params, monkeypatch):
 
 
 def test_nothing_that_fails_replay_reaches_the_dataset(houses, monkeypatch):
-    import pipeline.episodes as episodes
+    import pipeline.episodes.house as episodes
 
     params = make_params(PARAMS, episodes={"max_retries": 1})
     house, grid = houses[0]

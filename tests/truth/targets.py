@@ -1,5 +1,5 @@
 """An independent count of what issue 23 asks of targets, starts and Done frames, from a
-build's records (no code shared with `pipeline/episodes.py` or the raster renderer):
+build's records (no code shared with `pipeline/episodes/` or the raster renderer):
 
     python -m tests.truth.targets ARTIFACTS [--params params.yaml] [--houses N] [--no-render]
                                             [--out FILE.json]

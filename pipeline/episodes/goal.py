@@ -1,0 +1,246 @@
+"""Goal and start: the Done view of a target among the candidate poses, and a start cell."""
+
+from __future__ import annotations
+
+import heapq
+import math
+import weakref
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+import shapely
+
+from pipeline.episodes.base import Goal
+from pipeline.episodes.house_sim import HouseSim
+from pipeline.geometry import object_footprint
+from pipeline.grid import ReachableGrid
+from pipeline.planning import heading_towards
+from pipeline.sim.camera import Frame
+from pipeline.sim.raster.render import Rect
+from schemas.episode import Pose
+from schemas.house import HouseObject
+
+_CELL_POINTS: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
+
+
+def _cell_points(grid: ReachableGrid) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """The grid's reachable cells, their centres' x and z and those as shapely points: made
+    once per grid (every target of a house asks for them), the same values each time."""
+    got = _CELL_POINTS.get(grid)
+    if got is None:
+        cells = grid.cells()
+        xs = grid.origin_x + cells[:, 0] * grid.cell_size
+        zs = grid.origin_z + cells[:, 1] * grid.cell_size
+        got = (cells, xs, zs, shapely.points(xs, zs))
+        _CELL_POINTS[grid] = got
+    return got
+
+
+def goal_candidate_cells(
+    grid: ReachableGrid, target: HouseObject, max_distance: float, n: int
+) -> list[tuple[int, int]]:
+    """Up to n reachable cells nearest the target's footprint, within max_distance.
+
+    Cells in the target's own room come first: the nearest cells to a picture on a wall are
+    often on the wall's other side. Then nearest first; ties go to the cell nearer the target's
+    centre (it faces the target more squarely), then by (i, j). Distances are rounded to 0.1 mm
+    so float noise does not decide ties."""
+    cells, xs, zs, points = _cell_points(grid)
+    if len(cells) == 0:
+        return []
+    distance = np.round(shapely.distance(points, object_footprint(target)), 4)
+    to_centre = np.round(np.hypot(xs - target.position.x, zs - target.position.z), 4)
+    other_room = grid.room_of[cells[:, 0], cells[:, 1]] != target.room_id
+    keep = np.flatnonzero(distance <= max_distance)
+    order = np.lexsort((cells[keep, 1], cells[keep, 0], to_centre[keep], distance[keep],
+                        other_room[keep]))
+    return [(int(cells[k, 0]), int(cells[k, 1])) for k in keep[order][:n]]
+
+
+@dataclass(frozen=True)
+class GoalView:
+    """What the goal search learns of one candidate pose: the target's pixels in its frame,
+    their share of the target's whole silhouette (drawn alone, unoccluded, uncut by the
+    frame's edges), whether that silhouette lies wholly inside the frame, and how many of the
+    frame's edges the target's pixels touch."""
+
+    pixels: int
+    share: float
+    inside: bool
+    edges: int = 0
+
+
+@dataclass(frozen=True)
+class GoalSearch:
+    """The Done view's rules: at least `min_pixels` target pixels and `min_share` of its
+    silhouette."""
+
+    min_pixels: int
+    min_share: float
+    whole_in_frame: bool = False  # only views with the target wholly inside the frame
+
+    def key(self, view: GoalView, order: int) -> tuple[int, int, int, int]:
+        """The least wins: wholly inside the frame, then the share of the silhouette shown
+        (in steps of `SHARE_STEP`), then the most pixels, then the nearer candidate."""
+        return (0 if view.inside else 1, -share_step(view.share), -view.pixels, order)
+
+    def accepts(self, view: GoalView) -> bool:
+        return (view.pixels >= self.min_pixels and view.share >= self.min_share
+                and (view.inside or not self.whole_in_frame))
+
+
+SHARE_STEP = 0.05  # shares of the silhouette within one step count as equal; pixels decide
+
+
+def share_step(share: float) -> int:
+    return int(math.floor(share / SHARE_STEP + 1e-9))
+
+
+@dataclass
+class GoalCandidate:
+    order: int
+    cell: tuple[int, int]
+    heading: int
+    pose: Pose
+    bound: GoalView | None  # an upper bound of its view (its silhouette), None: not known
+    rect: Rect | None  # holds all the target's pixels in the frame (None: render whole)
+    whole: int  # the target's whole silhouette in pixels (0: unknown or not yet drawn)
+    refined: bool = True  # False: cut by the frame, its share bound still 1 (not yet drawn)
+
+
+def candidate_bound(house_sim: HouseSim, target: HouseObject, pose: Pose
+                    ) -> tuple[GoalView | None, Rect | None, int, bool]:
+    """The best view the pose can give from its silhouette in the frame (pixels, inside or
+    cut; a share of 1, or for a silhouette inside the frame its exact bound), the rectangle
+    holding the target's pixels, the whole silhouette's pixels when known and whether the
+    bound is final (a cut silhouette's share is refined by `refine_bound` when needed);
+    (None, None, 0, True) without a silhouette pass (TinyRenderer)."""
+    extent = house_sim.target_extent(target.id, pose)
+    if extent is None:
+        return None, None, 0, True
+    in_frame, rect = extent
+    if rect is None or in_frame == 0:
+        return GoalView(0, 0.0, False), None, 0, True
+    height, width = house_sim.camera.height, house_sim.camera.width
+    inside = rect[0] > 0 and rect[1] < height and rect[2] > 0 and rect[3] < width
+    return GoalView(in_frame, 1.0, inside), rect, in_frame if inside else 0, inside
+
+
+def refine_bound(house_sim: HouseSim, target: HouseObject, c: GoalCandidate) -> None:
+    """A cut candidate's share bound from the whole silhouette (the frame widened at the same
+    focal length): its pixels in the frame over the whole's; 0 when the silhouette reaches
+    past even the widened frame (never seen whole from there)."""
+    whole, beyond = house_sim.camera.whole_silhouette(target.id, c.pose)
+    pixels = c.bound.pixels
+    c.whole = 0 if beyond else max(whole, pixels)
+    c.bound = GoalView(pixels, pixels / c.whole if c.whole else 0.0, False)
+    c.refined = True
+
+
+def find_goal(house_sim: HouseSim, target: HouseObject, n_candidates: int,
+              rules: GoalSearch) -> tuple[Goal | None, GoalView | None]:
+    """The Done view: of the candidate poses (the `n_candidates` reachable cells nearest the
+    target, each facing its quantised bearing), the one `rules.key` ranks first among those
+    `rules` accepts: the target wholly inside the frame first, then the largest share of its
+    silhouette shown (its pixels in the frame over its silhouette drawn alone, unoccluded and
+    in a frame widened at the same focal length so the frame's edges cut nothing: so both
+    occlusion and the frame's edges lower it), then the most pixels, then the nearer cell.
+    Also returns the best view any candidate gave (by share, then pixels), for a rejection's
+    detail.
+
+    A candidate is rendered only when it can win: its silhouette bounds its view (pixels,
+    share; insideness is exact), candidates are taken best bound first, and once the best
+    view ranks before the next bound, none of the rest can beat it. A cut silhouette's share
+    bound starts at 1 and is drawn (`refine_bound`) only when that candidate comes up. A
+    candidate's frame is drawn only inside its silhouette's rectangle (the counts and edges
+    are the whole frame's); the chosen one is rendered whole once, for its rgb."""
+    grid = house_sim.grid
+    target_xz = (target.position.x, target.position.z)
+    rules = GoalSearch(max(rules.min_pixels, house_sim.sim.min_visible_pixels), rules.min_share,
+                       rules.whole_in_frame)
+    candidates = []
+    poses = [((i, j), heading) for i, j in goal_candidate_cells(
+        grid, target, house_sim.sim.visibility_distance_m, n_candidates)
+        for heading in candidate_headings(grid.position_of(i, j), target_xz)]
+    for order, ((i, j), heading) in enumerate(poses):
+        pose = house_sim.pose_of(i, j, heading)
+        bound, rect, whole, refined = candidate_bound(house_sim, target, pose)
+        candidates.append(GoalCandidate(order, (i, j), heading, pose, bound, rect, whole,
+                                        refined))
+    bounded = all(c.bound is not None for c in candidates)
+    queue = [(rules.key(c.bound, c.order) if bounded else (c.order,), c.order, c)
+             for c in candidates]
+    heapq.heapify(queue)
+    best: tuple[tuple[int, int, int, int], GoalCandidate, GoalView, Frame | None] | None = None
+    views: list[GoalView] = []
+    unrendered: list[GoalCandidate] = []
+    while queue:
+        bound_key, _, c = heapq.heappop(queue)
+        if bounded:
+            if best is not None and best[0] <= bound_key:
+                break  # taken best bound first: no candidate left can beat the best
+            if not rules.accepts(c.bound):
+                unrendered.append(c)
+                continue
+            if not c.refined:
+                refine_bound(house_sim, target, c)
+                heapq.heappush(queue, (rules.key(c.bound, c.order), c.order, c))
+                continue
+        frame, view = candidate_view(house_sim, target, c)
+        views.append(view)
+        if rules.accepts(view) and (best is None or rules.key(view, c.order) < best[0]):
+            best = (rules.key(view, c.order), c, view, frame)
+    if best is None:  # for the rejection's detail: the best view of any candidate
+        for c in unrendered:
+            if c.bound.pixels >= rules.min_pixels:
+                if not c.refined:
+                    refine_bound(house_sim, target, c)
+                views.append(candidate_view(house_sim, target, c)[1])
+        return None, best_seen(views, rules.min_pixels)
+    _, c, view, frame = best
+    if frame is None:  # the same frame, whole; a view already counted in frames_rendered
+        frame = house_sim.camera.render(c.pose)
+    return Goal(c.cell, c.heading, frame.rgb, view.pixels, view.edges, view.share), view
+
+
+def candidate_headings(from_xz: Sequence[float], to_xz: Sequence[float]) -> list[int]:
+    """The headings a goal cell may face the target with: the bearing quantised to 90
+    degrees, then the other heading within 90 degrees of the bearing (off the axes; a target
+    off-centre is sometimes seen whole only so), nearest first."""
+    first = heading_towards(from_xz, to_xz)
+    dx, dz = float(to_xz[0]) - float(from_xz[0]), float(to_xz[1]) - float(from_xz[1])
+    if dx == 0.0 or dz == 0.0:
+        return [first]
+    if first in (0, 180):
+        return [first, 90 if dx > 0 else 270]
+    return [first, 0 if dz > 0 else 180]
+
+
+def best_seen(views: Sequence[GoalView], min_pixels: int) -> GoalView | None:
+    """Of the views that show `min_pixels`, the largest share (then pixels); failing any,
+    the most pixels."""
+    if not views:
+        return None
+    large = [v for v in views if v.pixels >= min_pixels]
+    if large:
+        return max(large, key=lambda v: (v.inside, v.share, v.pixels))
+    return max(views, key=lambda v: (v.pixels, v.share))
+
+
+def candidate_view(house_sim: HouseSim, target: HouseObject, c: GoalCandidate
+                   ) -> tuple[Frame | None, GoalView]:
+    """The candidate's frame (None when drawn only inside its rectangle) and view."""
+    if c.rect is None and c.bound is not None:  # an empty silhouette: nothing to draw
+        return None, GoalView(0, 0.0, False)
+    if c.rect is None:  # no silhouette pass: the whole frame, the share from the frame alone
+        frame, pixels, edges = house_sim.target_view(target.id, c.pose)
+        return frame, GoalView(pixels, 1.0 if edges == 0 else 0.0, edges == 0, edges)
+    pixels, edges = house_sim.target_count(target.id, c.pose, c.rect)
+    share = min(1.0, pixels / c.whole) if c.whole else 0.0
+    return None, GoalView(pixels, share, c.bound.inside, edges)
+
+
+def sample_start_cell(starts: np.ndarray, rng: np.random.Generator) -> tuple[int, int]:
+    row = starts[int(rng.integers(len(starts)))]
+    return int(row[0]), int(row[1])

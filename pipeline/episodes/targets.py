@@ -1,0 +1,142 @@
+"""Targets: the pool an episode's target is drawn from, and the draw by stratum."""
+
+from __future__ import annotations
+
+from collections import Counter
+from collections.abc import Iterable, Sequence
+
+import numpy as np
+
+from pipeline.config import EpisodesParams
+from schemas.house import House, HouseObject
+
+
+def object_overlaps_heights(obj: HouseObject, low: float, high: float) -> bool:
+    """Whether the object's vertical extent [bottom, top] overlaps [low, high]."""
+    bottom = obj.position.y - obj.size.y / 2.0
+    top = obj.position.y + obj.size.y / 2.0
+    return bottom <= high and top >= low
+
+
+def alike_classes(house: House) -> dict[str, tuple[str, ...]]:
+    """Each object's class, by id: the sorted ids of the house's objects a viewer cannot tell
+    apart from it, those sharing its display name or its library model, connected (the union
+    of both relations; schemas/episode.py `TARGET_RULE`)."""
+    parent = {o.id: o.id for o in house.objects}
+
+    def root(i: str) -> str:
+        while parent[i] != i:
+            parent[i] = parent[parent[i]]
+            i = parent[i]
+        return i
+
+    first: dict[tuple[str, str], str] = {}
+    for o in sorted(house.objects, key=lambda o: o.id):
+        keys = [("name", o.name)] + ([("model", o.asset_id)] if o.asset_id is not None else [])
+        for key in keys:
+            if key in first:
+                parent[root(o.id)] = root(first[key])
+            else:
+                first[key] = o.id
+    members: dict[str, list[str]] = {}
+    for i in sorted(parent):
+        members.setdefault(root(i), []).append(i)
+    return {i: tuple(members[root(i)]) for i in parent}
+
+
+def target_candidates(house: House, params: EpisodesParams,
+                      models_only: bool = False) -> list[HouseObject]:
+    """The house's objects that can be targets, by id: the release's rule (not a wall, and
+    walls and floors are not objects; the box's vertical extent overlaps
+    [target_min_height_m, target_max_height_m]); with `models_only`, of those only the ones
+    drawn with a library model (every object of the release is a model; a procedural
+    stand-in box is not a target a viewer can name), unless none is (a house built without
+    a library)."""
+    low, high = params.target_min_height_m, params.target_max_height_m
+    band = sorted((o for o in house.objects if object_overlaps_heights(o, low, high)),
+                  key=lambda o: o.id)
+    modelled = [o for o in band if o.asset_id is not None]
+    return modelled if models_only and modelled else band
+
+
+SMALL_TARGET_M = 0.3  # a target whose box's largest side is under this is small (its stratum)
+Stratum = tuple[str, bool]  # (floor / on top / wall, small)
+
+
+def target_stratum(obj: HouseObject) -> Stratum:
+    """The object's kind (what it stands on: the floor, a wall, or on top of another object)
+    and whether it is small: the draw keeps the pool's shares of these."""
+    kind = obj.support if obj.support in ("floor", "wall") else "on top"
+    return kind, max(obj.size.x, obj.size.y, obj.size.z) < SMALL_TARGET_M
+
+
+def target_order(candidates: Sequence[HouseObject],
+                 rng: np.random.Generator) -> list[HouseObject]:
+    """The candidates in a seeded uniform order (the release draws a target uniformly among the
+    eligible objects, whatever its kind or size)."""
+    ordered = sorted(candidates, key=lambda o: o.id)
+    return [ordered[k] for k in rng.permutation(len(ordered))]
+
+
+def next_target(order: Sequence[HouseObject], used_types: set[str], tried: set[str],
+                stratum: Stratum | None = None) -> HouseObject | None:
+    """The first untried object of a type not used in the house yet; failing that, of a used
+    type (the release tries used types last); else None. Of `stratum` alone, when given."""
+    for allow_used in (False, True):
+        for obj in order:
+            if ((obj.name in used_types) == allow_used and obj.id not in tried
+                    and (stratum is None or target_stratum(obj) == stratum)):
+                return obj
+    return None
+
+
+def stratum_counts(candidates: Iterable[HouseObject]) -> dict[Stratum, int]:
+    """How many of the candidates each stratum holds."""
+    return dict(Counter(target_stratum(o) for o in candidates))
+
+
+class TargetDraw:
+    """A house's targets, drawn so that the episodes keep the pool's shares of kind and size
+    (`target_stratum`) whatever the Done view rejects and whatever types repeat: a stratum is
+    drawn with probability proportional to `weights` (the pool's counts: the build's, or
+    without them the house's own, which is the release's uniform draw) among the strata with
+    untried objects, then its objects are tried in a seeded uniform order, types not yet used
+    in the house first, until one gives an episode; a stratum none of whose objects does is
+    counted (`exhausted`) and the draw is made again among the strata left."""
+
+    def __init__(self, candidates: Sequence[HouseObject], rng: np.random.Generator,
+                 weights: dict[Stratum, float] | None = None) -> None:
+        self.order = target_order(candidates, rng)
+        self.rng = rng
+        self.weights = weights if weights is not None else stratum_counts(candidates)
+        self.used_types: set[str] = set()
+        self.tried: set[str] = set()
+        self.stratum: Stratum | None = None  # kept until one of its objects gives an episode
+        self.exhausted: list[Stratum] = []
+
+    def next(self) -> HouseObject | None:
+        """The next target to try; None when every object was tried."""
+        while True:
+            if self.stratum is None:
+                self.stratum = self._draw_stratum()
+                if self.stratum is None:
+                    return None
+            target = next_target(self.order, self.used_types, self.tried, self.stratum)
+            if target is not None:
+                self.tried.add(target.id)
+                return target
+            self.exhausted.append(self.stratum)
+            self.stratum = None
+
+    def _draw_stratum(self) -> Stratum | None:
+        left = sorted({target_stratum(o) for o in self.order if o.id not in self.tried})
+        if not left:
+            return None
+        w = np.array([float(self.weights.get(s, 0)) for s in left])
+        if w.sum() <= 0:  # strata the weights do not know: the house's own counts
+            w = np.array([float(sum(target_stratum(o) == s for o in self.order)) for s in left])
+        return left[int(self.rng.choice(len(left), p=w / w.sum()))]
+
+    def gave_episode(self, target: HouseObject) -> None:
+        self.used_types.add(target.name)
+        self.stratum = None
