@@ -64,7 +64,8 @@ def _touch(repo: Path, env: dict[str, str], rel: str) -> set[str]:
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("kernel", ["pipeline/sim/kernels.py", "pipeline/sim/raster.py",
+@pytest.mark.parametrize("kernel", ["pipeline/sim/kernels.py", "pipeline/sim/raster/render.py",
+                                    "pipeline/sim/raster/scene.py",
                                     "pipeline/sim/shading.py"])
 def test_a_renderer_change_reruns_only_the_stages_that_draw_frames(built, kernel):
     repo, env = built
