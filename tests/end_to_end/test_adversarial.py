@@ -15,12 +15,11 @@ import shutil
 import signal
 import subprocess
 import sys
-import threading
 import time
 from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 from hashlib import sha256
-from http.server import BaseHTTPRequestHandler, ThreadingHTTPServer
+from http.server import BaseHTTPRequestHandler
 from pathlib import Path
 from typing import Any
 
@@ -32,6 +31,7 @@ import yaml
 from pipeline.config import REPO_ROOT, load_params
 from pipeline.llm.redact import redact
 from tests.support.fake_openai_server import raw, running_server, status
+from tests.support.http import serving
 
 pytestmark = pytest.mark.slow
 
@@ -538,15 +538,8 @@ class _Hostile(BaseHTTPRequestHandler):
 def hostile_server(files: dict[str, bytes], endless: bool = False, drip: int = 0
                    ) -> Iterator[str]:
     handler = type("H", (_Hostile,), {"files": files, "endless": endless, "drip": drip})
-    server = ThreadingHTTPServer(("127.0.0.1", 0), handler)
-    server.daemon_threads = True
-    thread = threading.Thread(target=server.serve_forever, args=(0.05,), daemon=True)
-    thread.start()
-    try:
-        yield f"http://127.0.0.1:{server.server_address[1]}"
-    finally:
-        server.shutdown()
-        server.server_close()
+    with serving(handler) as url:
+        yield url
 
 
 def _dataset(n: int, size: int, card: str | None = None, configs: tuple[str, ...] = ("steps",)

@@ -10,7 +10,7 @@ import threading
 from collections.abc import Iterator
 from contextlib import contextmanager
 from dataclasses import dataclass, field
-from http.server import BaseHTTPRequestHandler, ThreadingHTTPServer
+from http.server import BaseHTTPRequestHandler
 from pathlib import Path
 from urllib.parse import unquote, urlsplit
 
@@ -21,6 +21,7 @@ from pipeline.cli import app
 from pipeline.download.errors import DownloadError
 from pipeline.download.run import download, verify_tree
 from tests.publish.test_publish import make_run, publish_run, small_params, tree_digest
+from tests.support.http import serving
 
 
 @dataclass
@@ -106,16 +107,8 @@ def _handler(root: Path, faults: Faults) -> type[BaseHTTPRequestHandler]:
 def serve_directory(root: Path, faults: Faults | None = None) -> Iterator[str]:
     """Serve `root` over HTTP (with Range) on 127.0.0.1 at a free port; yields the base URL."""
     faults = faults if faults is not None else Faults()
-    server = ThreadingHTTPServer(("127.0.0.1", 0), _handler(root, faults))
-    server.daemon_threads = True
-    thread = threading.Thread(target=server.serve_forever, args=(0.05,), daemon=True)
-    thread.start()
-    try:
-        yield f"http://127.0.0.1:{server.server_address[1]}"
-    finally:
-        server.shutdown()
-        server.server_close()
-        thread.join(timeout=5)
+    with serving(_handler(root, faults)) as url:
+        yield url
 
 
 @pytest.fixture(scope="module")
