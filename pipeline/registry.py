@@ -34,7 +34,7 @@ class Renderer:
 RENDERERS: dict[str, Renderer] = {
     "tiny": Renderer("tiny", pybullet=True, textures=False),
     "egl": Renderer("egl", pybullet=True, textures=False, hardware=True),
-    "raster": Renderer("raster", pybullet=False, textures=True),  # pipeline/sim/raster.py
+    "raster": Renderer("raster", pybullet=False, textures=True),  # pipeline/sim/raster/
 }
 RENDERER_NAMES = tuple(RENDERERS)
 

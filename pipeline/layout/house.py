@@ -39,7 +39,7 @@ from schemas.rejection import Rejection
 
 STAGE = "layout"
 # the door's approach point, where the agent stands to go through: this far past the agent's
-# clearance from the wall (place.py's APPROACH_GAP_M keeps more free in front of a door)
+# clearance from the wall (layout/place/base.py APPROACH_GAP_M keeps more free in front of a door)
 DOOR_STANDING_GAP_M = 0.05
 
 

@@ -3,7 +3,7 @@
 # pipeline/layout/shapes.py.
 #   families: material families plausible for the kind, in preference order (naming.py: a render
 #             material for entries that list none; a knob material of the same family is accepted)
-#   front:    kept clear in front (place.py FRONT_CLEAR_M: cabinets, shelves, counters ...)
+#   front:    kept clear in front (layout/place/base.py FRONT_CLEAR_M: cabinets, shelves, counters ...)
 #   faced:    has a front that the `facing` relation and the "faces into the room" score use
 #             (every `front` kind is faced)
 #   hang_m:   centre height of the kind when it hangs on a wall: one value, or [low, high] drawn

@@ -80,7 +80,7 @@ wall_materials: [painted plaster, wallpaper, exposed brick, wood panelling, cera
   concrete, stone, limewash]
 
 # The constraint words of prompts/layout/planner/constraints.txt -> the solver's
-# (pipeline/layout/place.py): where an object stands, and how it relates to another.
+# (pipeline/layout/place/): where an object stands, and how it relates to another.
 where:
   edge: floor_wall
   middle: floor_middle
