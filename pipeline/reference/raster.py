@@ -163,3 +163,32 @@ def visible_triangles_reference(raster: Rasterizer, camera: FrameCamera,
     n = facing_triangles(s.chunk_start, s.chunk_size, chunks, s.normals, s.offsets,
                          np.ascontiguousarray(camera.eye, dtype=np.float64), out)
     return out[:n]
+
+
+def camera_products_reference(camera: FrameCamera) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """`FrameCamera`'s (mvp, eye, frustum planes) in numpy (kernels.camera_products)."""
+    mvp = dot(camera.projection, camera.view)
+    rotation, shift = camera.view[:3, :3], camera.view[:3, 3]
+    planes = np.stack([mvp[3] + mvp[0], mvp[3] - mvp[0], mvp[3] + mvp[1], mvp[3] - mvp[1],
+                       mvp[3] + mvp[2], mvp[3] - mvp[2]])
+    planes /= np.linalg.norm(planes[:, :3], axis=1, keepdims=True)
+    return mvp, -dot(rotation.T, shift), planes
+
+
+def whole_silhouette_reference(raster: Rasterizer, view: Sequence[float],
+                               projection: Sequence[float], body: int,
+                               scale: int) -> tuple[int, bool]:
+    """`WholeSilhouettes.count` from the z-buffered mask of a rasteriser `scale` times as
+    wide and high at the same focal length, in numpy."""
+    import copy
+
+    wide = copy.copy(raster)
+    wide.width, wide.height = raster.width * scale, raster.height * scale
+    wide._zbuffer = np.empty(wide.width * wide.height, dtype=np.int64)
+    wide._cameras = {}
+    proj = list(projection)
+    proj[0], proj[5] = proj[0] / scale, proj[5] / scale
+    covered = wide.silhouette(view, proj, body)
+    touches = bool(covered[0].any() or covered[-1].any() or covered[:, 0].any()
+                   or covered[:, -1].any())
+    return int(np.count_nonzero(covered)), touches

@@ -39,6 +39,7 @@ FAR_M = 30.0
 # reproducible; ambient dominates so an object's pixels keep its colour on every face.
 LIGHT_DIRECTION = (0.3, -0.4, 1.0)
 LIGHT = {"lightAmbientCoeff": 0.6, "lightDiffuseCoeff": 0.35, "lightSpecularCoeff": 0.05}
+MAX_VIEWS = 16384  # view matrices a camera keeps (a house has a few thousand poses)
 
 
 def sun_light(house: House, sim: SimParams) -> SunLight:
@@ -108,6 +109,7 @@ class Camera:
             sim.fov_deg, sim.width / sim.height, NEAR_M, FAR_M
         )
         self._footprints: dict[str, Polygon] = {}  # built when first asked for (few are)
+        self._views: dict[tuple, tuple[float, ...]] = {}
         self._last: Frame | None = None
         self._raster = None
         self._whole = None  # pipeline/sim/silhouette.py's wider frames, built when first asked
@@ -125,6 +127,17 @@ class Camera:
                 textured=textured_look(world) if sim.draws_textures else None)
 
     def view_matrix(self, pose: PoseLike) -> tuple[float, ...]:
+        """pybullet's view matrix of the pose (kept per pose: the goal search and the replay
+        ask for one pose's several times)."""
+        key = (pose.x, pose.z, pose.rotation)
+        view = self._views.get(key)
+        if view is None:
+            if len(self._views) >= MAX_VIEWS:
+                self._views.clear()
+            view = self._views[key] = self._view_matrix(pose)
+        return view
+
+    def _view_matrix(self, pose: PoseLike) -> tuple[float, ...]:
         sim = self.world.sim
         dx, dz = heading_xz(pose.rotation)
         tilt = math.radians(sim.horizon_deg)

@@ -210,6 +210,67 @@ def depth_planes(index: np.ndarray, normals: np.ndarray, offsets: np.ndarray,
         step[i] = _fixed(a, depth_scale, limit) << index_bits
 
 
+@njit(cache=True, nogil=True, error_model="numpy", inline="always")
+def _triangle_edges(sx: np.ndarray, sy: np.ndarray, t: int
+                    ) -> tuple[float, float, float, float, float, float, float, float, float]:
+    """Triangle t's edges as draw_triangles scans them: (long slope, long q, low slope, low q,
+    high slope, high q, lowest y, the split row floor(middle y), highest y); an edge's crossing
+    of row y is slope * y + q."""
+    # the stable sort of the three corners by y (raster._order3's network)
+    o0, o1, o2 = 0, 1, 2
+    if sy[t, o1] < sy[t, o0]:
+        o0, o1 = o1, o0
+    if sy[t, o2] < sy[t, o1]:
+        o1, o2 = o2, o1
+    if sy[t, o1] < sy[t, o0]:
+        o0, o1 = o1, o0
+    lo_x, mid_x, hi_x = sx[t, o0], sx[t, o1], sx[t, o2]
+    lo_y, mid_y, hi_y = sy[t, o0], sy[t, o1], sy[t, o2]
+    long_slope = (hi_x - lo_x) / (hi_y - lo_y)
+    long_q = lo_x - long_slope * lo_y
+    if mid_y > lo_y:
+        low_slope = (mid_x - lo_x) / (mid_y - lo_y)
+        low_q = lo_x - low_slope * lo_y
+    else:
+        low_slope, low_q = 0.0, mid_x
+    if hi_y > mid_y:
+        high_slope = (hi_x - mid_x) / (hi_y - mid_y)
+        high_q = mid_x - high_slope * mid_y
+    else:
+        high_slope, high_q = 0.0, mid_x
+    return (long_slope, long_q, low_slope, low_q, high_slope, high_q, lo_y, np.floor(mid_y),
+            hi_y)
+
+
+@njit(cache=True, nogil=True, error_model="numpy", inline="always")
+def _part_rows(part: int, lo_y: float, split: float, hi_y: float, low_slope: float,
+               low_q: float, high_slope: float, high_q: float, row_lo: int, row_hi: int
+               ) -> tuple[np.int64, np.int64, float, float]:
+    """(first row, last row, short edge's slope, its q) of part 0 (lower) or 1 (upper) of a
+    triangle, its rows clamped to row_lo..row_hi."""
+    if part == 0:
+        first_f, last_f, p2, q2 = np.ceil(lo_y), split, low_slope, low_q
+    else:
+        first_f, last_f, p2, q2 = split + 1.0, np.floor(hi_y), high_slope, high_q
+    first = np.int64(first_f if first_f > row_lo else row_lo)
+    last = np.int64(last_f if last_f < row_hi else row_hi)
+    return first, last, p2, q2
+
+
+@njit(cache=True, nogil=True, error_model="numpy", inline="always")
+def _row_span(y: float, long_slope: float, long_q: float, p2: float, q2: float, col_lo: int,
+              col_hi: int) -> tuple[np.int64, np.int64]:
+    """(first, last) covered column of row y between the long edge and a short one, clamped
+    to col_lo..col_hi (last < first: none)."""
+    b1 = long_slope * y + long_q
+    b2 = p2 * y + q2
+    lo_f = np.ceil(b1 if b1 < b2 else b2)
+    hi_f = np.floor(b1 if b1 > b2 else b2)
+    span_lo = np.int64(lo_f if lo_f > col_lo else col_lo)
+    span_hi = np.int64(hi_f if hi_f < col_hi else col_hi)
+    return span_lo, span_hi
+
+
 @njit(cache=True, nogil=True, error_model="numpy")
 def draw_triangles(sx: np.ndarray, sy: np.ndarray, step: np.ndarray, plane_b: np.ndarray,
                    plane_c: np.ndarray, index: np.ndarray, width: int, height: int,
@@ -230,46 +291,16 @@ def draw_triangles(sx: np.ndarray, sy: np.ndarray, step: np.ndarray, plane_b: np
     vertex. Keys wrap around int64 on the way (exact modulo 2**64; the keys themselves fit),
     and the same pixel of two faces on one plane gets the same depth bits."""
     for t in range(sx.shape[0]):
-        # the stable sort of the three corners by y (raster._order3's network)
-        o0, o1, o2 = 0, 1, 2
-        if sy[t, o1] < sy[t, o0]:
-            o0, o1 = o1, o0
-        if sy[t, o2] < sy[t, o1]:
-            o1, o2 = o2, o1
-        if sy[t, o1] < sy[t, o0]:
-            o0, o1 = o1, o0
-        lo_x, mid_x, hi_x = sx[t, o0], sx[t, o1], sx[t, o2]
-        lo_y, mid_y, hi_y = sy[t, o0], sy[t, o1], sy[t, o2]
-        long_slope = (hi_x - lo_x) / (hi_y - lo_y)
-        long_q = lo_x - long_slope * lo_y
-        if mid_y > lo_y:
-            low_slope = (mid_x - lo_x) / (mid_y - lo_y)
-            low_q = lo_x - low_slope * lo_y
-        else:
-            low_slope, low_q = 0.0, mid_x
-        if hi_y > mid_y:
-            high_slope = (hi_x - mid_x) / (hi_y - mid_y)
-            high_q = mid_x - high_slope * mid_y
-        else:
-            high_slope, high_q = 0.0, mid_x
-        split = np.floor(mid_y)
+        (long_slope, long_q, low_slope, low_q, high_slope, high_q, lo_y, split,
+         hi_y) = _triangle_edges(sx, sy, t)
         tri_step = step[t]
         b, c, tri = plane_b[t], plane_c[t], np.int64(index[t])
         for part in range(2):
-            if part == 0:
-                first_f, last_f, p2, q2 = np.ceil(lo_y), split, low_slope, low_q
-            else:
-                first_f, last_f, p2, q2 = split + 1.0, np.floor(hi_y), high_slope, high_q
-            first = np.int64(first_f if first_f > row_lo else row_lo)
-            last = np.int64(last_f if last_f < row_hi else row_hi)
+            first, last, p2, q2 = _part_rows(part, lo_y, split, hi_y, low_slope, low_q,
+                                             high_slope, high_q, row_lo, row_hi)
             for row in range(first, last + 1):
                 y = np.float64(row)
-                b1 = long_slope * y + long_q
-                b2 = p2 * y + q2
-                lo_f = np.ceil(b1 if b1 < b2 else b2)
-                hi_f = np.floor(b1 if b1 > b2 else b2)
-                span_lo = np.int64(lo_f if lo_f > col_lo else col_lo)
-                span_hi = np.int64(hi_f if hi_f < col_hi else col_hi)
+                span_lo, span_hi = _row_span(y, long_slope, long_q, p2, q2, col_lo, col_hi)
                 if span_hi < span_lo:
                     continue
                 row_key = (_fixed(b * y + c, depth_scale, limit) << index_bits) | tri
@@ -278,6 +309,57 @@ def draw_triangles(sx: np.ndarray, sy: np.ndarray, step: np.ndarray, plane_b: np
                     key = row_key + tri_step * col
                     if key >= far_key and key > zbuf[base + col]:
                         zbuf[base + col] = key
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def cover_triangles(sx: np.ndarray, sy: np.ndarray, step: np.ndarray, plane_b: np.ndarray,
+                    plane_c: np.ndarray, index: np.ndarray, width: int, height: int,
+                    far_key: np.int64, floor_key: np.int64, depth_scale: float, limit: float,
+                    index_bits: int, covered: np.ndarray) -> tuple[int, int, int, int, int]:
+    """The pixels draw_triangles would win on the whole screen of a z-buffer filled with
+    `floor_key` (a fragment of key >= far_key and > floor_key, the same keys by the same
+    arithmetic and spans; the order of the fragments decides nothing then), with no z-buffer:
+    (pixels, first output row, end row, first column, end column), (0, 0, 0, 0, 0) when
+    none. `covered` (height * width uint8) is all zero and is left so: only the pixels'
+    rectangle is cleared after the count."""
+    count = 0
+    r0, r1, c0, c1 = height, -1, width, -1
+    for t in range(sx.shape[0]):
+        (long_slope, long_q, low_slope, low_q, high_slope, high_q, lo_y, split,
+         hi_y) = _triangle_edges(sx, sy, t)
+        tri_step = step[t]
+        b, c, tri = plane_b[t], plane_c[t], np.int64(index[t])
+        for part in range(2):
+            first, last, p2, q2 = _part_rows(part, lo_y, split, hi_y, low_slope, low_q,
+                                             high_slope, high_q, 0, height - 1)
+            for row in range(first, last + 1):
+                y = np.float64(row)
+                span_lo, span_hi = _row_span(y, long_slope, long_q, p2, q2, 0, width - 1)
+                if span_hi < span_lo:
+                    continue
+                row_key = (_fixed(b * y + c, depth_scale, limit) << index_bits) | tri
+                out_row = height - 1 - row
+                base = out_row * width
+                lo_set, hi_set = np.int64(-1), np.int64(-1)
+                for col in range(span_lo, span_hi + 1):
+                    key = row_key + tri_step * col
+                    if key >= far_key and key > floor_key:
+                        if covered[base + col] == 0:
+                            covered[base + col] = 1
+                            count += 1
+                        if lo_set < 0:
+                            lo_set = col
+                        hi_set = col
+                if lo_set >= 0:
+                    r0 = out_row if out_row < r0 else r0
+                    r1 = out_row if out_row > r1 else r1
+                    c0 = lo_set if lo_set < c0 else c0
+                    c1 = hi_set if hi_set > c1 else c1
+    if count == 0:
+        return 0, 0, 0, 0, 0
+    for row in range(r0, r1 + 1):
+        covered[row * width + c0: row * width + c1 + 1] = 0
+    return count, r0, r1 + 1, c0, c1 + 1
 
 
 @njit(cache=True, nogil=True, error_model="numpy", inline="always")
@@ -448,6 +530,75 @@ def clip_and_project(corners: np.ndarray, source: np.ndarray, mvp: np.ndarray, w
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
+def cover_chunks(chunk_start: np.ndarray, chunk_size: np.ndarray, chunks: np.ndarray,
+                 centre: np.ndarray, radius: np.ndarray, planes: np.ndarray,
+                 normals: np.ndarray, offsets: np.ndarray, eye: np.ndarray,
+                 corners: np.ndarray, mvp: np.ndarray, rotation: np.ndarray,
+                 shift: np.ndarray, fx: float, fy: float, width: int, height: int,
+                 min_area: float, depth_scale: float, limit: float, index_bits: int,
+                 far_key: np.int64, floor_key: np.int64, facing: np.ndarray,
+                 covered: np.ndarray) -> tuple[int, int, int, int, int]:
+    """`cover_triangles` of the chunks' triangles as Rasterizer draws them on the whole
+    screen (visible_facing, clip_and_project, depth_planes; `far_key` applies only when a
+    kept corner lies beyond far, as there), in one call: a silhouette's pixels and
+    rectangle."""
+    m = visible_facing(chunk_start, chunk_size, chunks, centre, radius, planes, normals,
+                       offsets, eye, facing)
+    if m == 0:
+        return 0, 0, 0, 0, 0
+    sx = np.empty((2 * m, 3))
+    sy = np.empty((2 * m, 3))
+    kept = np.empty(2 * m, dtype=np.int64)
+    n, beyond_far = clip_and_project(corners, facing[:m], mvp, width, height, min_area, sx,
+                                     sy, kept)
+    if n == 0:
+        return 0, 0, 0, 0, 0
+    step = np.empty(n, dtype=np.int64)
+    plane_b = np.empty(n)
+    plane_c = np.empty(n)
+    idx = kept[:n]
+    depth_planes(idx, normals, offsets, rotation, shift, fx, fy, width, height, depth_scale,
+                 limit, index_bits, step, plane_b, plane_c)
+    key = far_key if beyond_far else np.int64(-9223372036854775808)
+    return cover_triangles(sx[:n], sy[:n], step, plane_b, plane_c, idx, width, height, key,
+                           floor_key, depth_scale, limit, index_bits, covered)
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def camera_products(view: np.ndarray, projection: np.ndarray, mvp: np.ndarray,
+                    eye: np.ndarray, frustum: np.ndarray) -> None:
+    """A frame's mvp = projection view, its eye = -(rotation^T shift) (raster.frame.dot's
+    products, summed in index order) and its (6, 4) frustum planes (mvp's row 3 plus and
+    minus rows 0, 1, 2, each divided by the length of its first three, the squares summed
+    in index order as numpy's norm sums them): `camera_products_reference`
+    (pipeline/reference/raster.py) is the numpy."""
+    for i in range(4):
+        for j in range(4):
+            acc = projection[i, 0] * view[0, j]
+            for k in range(1, 4):
+                acc = acc + projection[i, k] * view[k, j]
+            mvp[i, j] = acc
+    for i in range(3):
+        acc = view[0, i] * view[0, 3]
+        for k in range(1, 3):
+            acc = acc + view[k, i] * view[k, 3]
+        eye[i] = -acc
+    for axis in range(3):
+        for sign in range(2):
+            row = 2 * axis + sign
+            for j in range(4):
+                if sign == 0:
+                    frustum[row, j] = mvp[3, j] + mvp[axis, j]
+                else:
+                    frustum[row, j] = mvp[3, j] - mvp[axis, j]
+            length = np.sqrt(frustum[row, 0] * frustum[row, 0]
+                             + frustum[row, 1] * frustum[row, 1]
+                             + frustum[row, 2] * frustum[row, 2])
+            for j in range(4):
+                frustum[row, j] = frustum[row, j] / length
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
 def split_keys(zbuf: np.ndarray, index_bits: int, body: np.ndarray, winner: np.ndarray,
                depth: np.ndarray, mask: np.ndarray) -> None:
     """A resolved z-buffer's keys, in one pass: winner = key & index mask, depth = key >>
@@ -464,28 +615,6 @@ def split_keys(zbuf: np.ndarray, index_bits: int, body: np.ndarray, winner: np.n
             depth[p] = key >> index_bits
         if with_mask:
             mask[p] = body[f]
-
-
-@njit(cache=True, nogil=True, error_model="numpy")
-def coverage_extent(zbuf: np.ndarray, background: int, index_mask: np.int64, width: int
-                    ) -> tuple[int, int, int, int, int]:
-    """(covered pixels, first row, end row, first column, end column) of a z-buffer of
-    (rows of `width`) keys whose triangle index (key & index_mask) is not `background`, in
-    one pass; (0, 0, 0, 0, 0) when none is covered."""
-    count = 0
-    r0, r1, c0, c1 = zbuf.shape[0], -1, width, -1
-    for p in range(zbuf.shape[0]):
-        if (zbuf[p] & index_mask) != background:
-            count += 1
-            row = p // width
-            col = p - row * width
-            r0 = row if row < r0 else r0
-            r1 = row if row > r1 else r1
-            c0 = col if col < c0 else c0
-            c1 = col if col > c1 else c1
-    if count == 0:
-        return 0, 0, 0, 0, 0
-    return count, r0, r1 + 1, c0, c1 + 1
 
 
 @njit(cache=True, nogil=True, error_model="numpy")

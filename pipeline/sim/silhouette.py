@@ -33,10 +33,13 @@ class WholeSilhouettes:
         whether it reaches that wider frame's edge (then the count is only a lower bound)."""
         proj = list(projection)
         proj[0], proj[5] = proj[0] / scale, proj[5] / scale  # same pixels, `scale` x the frame
-        covered = self._widened(scale).silhouette(view, proj, body)
-        touches = bool(covered[0].any() or covered[-1].any() or covered[:, 0].any()
-                       or covered[:, -1].any())
-        return int(np.count_nonzero(covered)), touches
+        wide = self._widened(scale)
+        count, rect = wide.silhouette_extent(view, proj, body)
+        if rect is None:
+            return 0, False
+        # a pixel on an edge of the wider frame exactly when the rectangle reaches that edge
+        r0, r1, c0, c1 = rect
+        return count, r0 == 0 or c0 == 0 or r1 == wide.height or c1 == wide.width
 
     def _widened(self, scale: int) -> Rasterizer:
         """A rasteriser of the frame's triangles drawing `scale` x wider and higher frames
@@ -46,5 +49,7 @@ class WholeSilhouettes:
             wide = copy.copy(self._raster)
             wide.width, wide.height = self._raster.width * scale, self._raster.height * scale
             wide._zbuffer = np.empty(wide.width * wide.height, dtype=np.int64)
+            wide._covered = None  # its own pixel flags, of its size
+            wide._cameras = {}
             self._wide[scale] = wide
         return wide

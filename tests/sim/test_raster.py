@@ -284,6 +284,7 @@ def test_depth_plane_kernel_equals_its_numpy_reference():
     sim = SimParams()
     camera = Camera.__new__(Camera)  # only its matrices: no world needed
     camera.world = type("W", (), {"sim": sim})()
+    camera._views = {}
     for pose in (Pose(x=1.3, z=2.2, rotation=0), Pose(x=-4.0, z=0.7, rotation=270)):
         projection = p.computeProjectionMatrixFOV(sim.fov_deg, 1.0, 0.05, 30.0)
         fc = FrameCamera.from_pybullet(camera.view_matrix(pose), projection)

@@ -10,6 +10,8 @@ from functools import cached_property
 
 import numpy as np
 
+from pipeline.sim.kernels import camera_products
+
 
 def dot(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     """a @ b, (n, k) by (k, m) or (k,), as element-wise products summed in index order: the
@@ -56,14 +58,40 @@ class FrameCamera:
     def from_pybullet(cls, view: Sequence[float], projection: Sequence[float]) -> FrameCamera:
         return cls(view=_matrix(view), projection=_projection(tuple(projection)))
 
-    @cached_property  # read several times a frame; the same product each time
+    @cached_property
+    def _products(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """(mvp, eye, frustum) in one compiled pass (kernels.camera_products; the numpy is
+        `camera_products_reference` in pipeline/reference/raster.py), read-only: shared by
+        the frame's passes."""
+        mvp, eye, frustum = np.empty((4, 4)), np.empty(3), np.empty((6, 4))
+        camera_products(np.ascontiguousarray(self.view), np.ascontiguousarray(self.projection),
+                        mvp, eye, frustum)
+        for array in (mvp, eye, frustum):
+            array.flags.writeable = False
+        return mvp, eye, frustum
+
+    @property
     def mvp(self) -> np.ndarray:
-        return dot(self.projection, self.view)
+        return self._products[0]
+
+    @property
+    def eye(self) -> np.ndarray:
+        return self._products[1]
+
+    @property
+    def frustum(self) -> np.ndarray:
+        """(6, 4) unit planes of the frame's frustum: a point p is inside where
+        planes[:, :3] . p + planes[:, 3] >= 0."""
+        return self._products[2]
 
     @cached_property
-    def eye(self) -> np.ndarray:
-        rotation, shift = self.view[:3, :3], self.view[:3, 3]
-        return -dot(rotation.T, shift)
+    def rotation(self) -> np.ndarray:
+        """The view's rotation, contiguous (what the compiled passes take)."""
+        return np.ascontiguousarray(self.view[:3, :3])
+
+    @cached_property
+    def shift(self) -> np.ndarray:
+        return np.ascontiguousarray(self.view[:3, 3])
 
     @property
     def far(self) -> float:

@@ -9,7 +9,7 @@ import numpy as np
 
 from pipeline.sim.kernels import (
     clip_and_project,
-    coverage_extent,
+    cover_chunks,
     depth_planes,
     draw_triangles,
     face_coefficients,
@@ -41,6 +41,9 @@ SCISSOR_MARGIN_PX = 1.0
 
 # (first row, end row, first column, end column) of output pixels, ends excluded
 Rect = tuple[int, int, int, int]
+# a rasteriser keeps the cameras of this many (view, projection) pairs: the goal search asks
+# for several passes from one pose (silhouette, its whole, the count, the frame)
+MAX_CAMERAS = 4096
 
 
 class Rasterizer:
@@ -69,6 +72,20 @@ class Rasterizer:
         self._body_chunks: dict[int, list[int]] = {}
         for k, first in enumerate(self.scene.chunk_start):
             self._body_chunks.setdefault(int(self.scene.body[first]), []).append(k)
+        self._body_chunk_index = {body: np.asarray(chunks, dtype=np.int64)
+                                  for body, chunks in self._body_chunks.items()}
+        self._cameras: dict[tuple, FrameCamera] = {}
+        self._covered: np.ndarray | None = None  # silhouettes' pixel flags, all zero between
+
+    def camera(self, view: Sequence[float], projection: Sequence[float]) -> FrameCamera:
+        """The frame's camera (kept per (view, projection): the same values each time)."""
+        key = (tuple(view), tuple(projection))
+        camera = self._cameras.get(key)
+        if camera is None:
+            if len(self._cameras) >= MAX_CAMERAS:
+                self._cameras.clear()
+            camera = self._cameras[key] = FrameCamera.from_pybullet(view, projection)
+        return camera
 
     def render(self, view: Sequence[float], projection: Sequence[float],
                with_segmentation: bool = False) -> tuple[np.ndarray, np.ndarray | None]:
@@ -82,7 +99,7 @@ class Rasterizer:
         """(a function that shades the frame's rgb, the mask): the z-buffer is resolved now,
         the textured shading only when the rgb is asked for (visibility needs only the mask).
         The same bytes whenever it is called."""
-        camera = FrameCamera.from_pybullet(view, projection)
+        camera = self.camera(view, projection)
         zbuf = self._fill_and_draw(camera)
         shape = (self.height, self.width)
         pixels = len(zbuf)
@@ -174,7 +191,7 @@ class Rasterizer:
         """(H, W) bool: the pixels the body would cover were nothing in front of it, drawn
         from its own triangles by the same rules (so a superset of its pixels in the
         frame's mask: a bound for the goal search, at a fraction of a frame's cost)."""
-        camera = FrameCamera.from_pybullet(view, projection)
+        camera = self.camera(view, projection)
         chunks = self._body_chunks.get(body)
         if chunks is None:
             return np.zeros((self.height, self.width), dtype=bool)
@@ -184,24 +201,41 @@ class Rasterizer:
     def silhouette_extent(self, view: Sequence[float], projection: Sequence[float],
                           body: int) -> tuple[int, Rect | None]:
         """The silhouette's pixel count and bounding rectangle (None when it is empty): the
-        body's pixels in the frame lie inside it, so `body_mask` there tells them all."""
-        camera = FrameCamera.from_pybullet(view, projection)
-        chunks = self._body_chunks.get(body)
+        body's pixels in the frame lie inside it, so `body_mask` there tells them all.
+
+        `silhouette`'s pixels without its z-buffer: a pixel is in the silhouette when one of
+        the body's fragments passes the depth test against the empty buffer, whatever the
+        others do, so one compiled pass (`kernels.cover_chunks`) flags those pixels, counts
+        them and keeps their rectangle, and clears only that rectangle after
+        (`silhouette_extent_reference` in pipeline/reference/raster.py is the mask's count)."""
+        camera = self.camera(view, projection)
+        chunks = self._body_chunk_index.get(body)
         if chunks is None:
             return 0, None
-        self._fill_and_draw(camera, chunks)  # the silhouette's z-buffer, read in one pass
-        count, r0, r1, c0, c1 = coverage_extent(self._zbuffer, self.scene.n,
-                                                np.int64(INDEX_MASK), self.width)
+        if self._covered is None:
+            self._covered = np.zeros(self.width * self.height, dtype=np.uint8)
+        s = self.scene
+        count, r0, r1, c0, c1 = cover_chunks(
+            s.chunk_start, s.chunk_size, chunks, s.chunk_centre, s.chunk_radius, camera.frustum,
+            s.normals, s.offsets, np.ascontiguousarray(camera.eye, dtype=np.float64), s.corners,
+            camera.mvp, camera.rotation, camera.shift, float(camera.projection[0, 0]),
+            float(camera.projection[1, 1]), self.width, self.height, MIN_DOUBLE_AREA,
+            DEPTH_SCALE, MAX_FIXED, INDEX_BITS, np.int64(self._far_key(camera)),
+            np.int64(s.n), self._facing, self._covered)
         if not count:
             return 0, None
         return int(count), (int(r0), int(r1), int(c0), int(c1))
+
+    def _far_key(self, camera: FrameCamera) -> int:
+        """The least key a fragment keeps when a corner lies beyond far (TinyRenderer)."""
+        return int(_fixed(np.array([1.0 / camera.far]))[0]) << INDEX_BITS
 
     def body_mask(self, view: Sequence[float], projection: Sequence[float], body: int,
                   rect: Rect) -> np.ndarray:
         """(rows, columns) bool of `rect`: where the frame's mask holds the body, drawn only
         inside the rectangle (a scissor). A pixel's winner depends only on the fragments at
         that pixel, so this is the whole frame's mask cut to the rectangle."""
-        camera = FrameCamera.from_pybullet(view, projection)
+        camera = self.camera(view, projection)
         winner = self._resolve(camera, rect=rect)
         return self.scene.body[winner] == body
 
@@ -221,19 +255,18 @@ class Rasterizer:
     def _frustum_planes(self, camera: FrameCamera, rect: Rect | None) -> np.ndarray:
         """(6, 4) unit planes of the frame's frustum (of the pixels `rect` and a margin,
         when given): a point p is inside where planes[:, :3] . p + planes[:, 3] >= 0."""
-        mvp = camera.mvp
         if rect is None:
-            planes = np.stack([mvp[3] + mvp[0], mvp[3] - mvp[0], mvp[3] + mvp[1],
-                               mvp[3] - mvp[1], mvp[3] + mvp[2], mvp[3] - mvp[2]])
-        else:  # ndc bounds of the rectangle's samples (x = W/2 (ndc + 1), row = H - 1 - y)
-            (x_lo, x_hi), (y_lo, y_hi) = self._screen_bounds(rect)
-            ndc = [2.0 * v / size - 1.0 for v, size in (
-                (x_lo - SCISSOR_MARGIN_PX, self.width), (x_hi + SCISSOR_MARGIN_PX, self.width),
-                (y_lo - SCISSOR_MARGIN_PX, self.height),
-                (y_hi + SCISSOR_MARGIN_PX, self.height))]
-            planes = np.stack([mvp[0] - ndc[0] * mvp[3], ndc[1] * mvp[3] - mvp[0],
-                               mvp[1] - ndc[2] * mvp[3], ndc[3] * mvp[3] - mvp[1],
-                               mvp[3] + mvp[2], mvp[3] - mvp[2]])
+            return camera.frustum
+        mvp = camera.mvp
+        # ndc bounds of the rectangle's samples (x = W/2 (ndc + 1), row = H - 1 - y)
+        (x_lo, x_hi), (y_lo, y_hi) = self._screen_bounds(rect)
+        ndc = [2.0 * v / size - 1.0 for v, size in (
+            (x_lo - SCISSOR_MARGIN_PX, self.width), (x_hi + SCISSOR_MARGIN_PX, self.width),
+            (y_lo - SCISSOR_MARGIN_PX, self.height),
+            (y_hi + SCISSOR_MARGIN_PX, self.height))]
+        planes = np.stack([mvp[0] - ndc[0] * mvp[3], ndc[1] * mvp[3] - mvp[0],
+                           mvp[1] - ndc[2] * mvp[3], ndc[3] * mvp[3] - mvp[1],
+                           mvp[3] + mvp[2], mvp[3] - mvp[2]])
         planes /= np.linalg.norm(planes[:, :3], axis=1, keepdims=True)
         return planes
 
@@ -285,13 +318,13 @@ class Rasterizer:
         sx, sy, idx = sx[:n], sy[:n], kept[:n]
         s = self.scene
         step, plane_b, plane_c = np.empty(n, dtype=np.int64), np.empty(n), np.empty(n)
-        depth_planes(idx, s.normals, s.offsets, np.ascontiguousarray(camera.view[:3, :3]),
-                     np.ascontiguousarray(camera.view[:3, 3]), float(camera.projection[0, 0]),
+        depth_planes(idx, s.normals, s.offsets, camera.rotation, camera.shift,
+                     float(camera.projection[0, 0]),
                      float(camera.projection[1, 1]), w, h, DEPTH_SCALE, MAX_FIXED, INDEX_BITS,
                      step, plane_b, plane_c)
         far_key = INT64_MIN
         if beyond_far:  # TinyRenderer drops fragments beyond far
-            far_key = int(_fixed(np.array([1.0 / camera.far]))[0]) << INDEX_BITS
+            far_key = self._far_key(camera)
         draw_triangles(sx, sy, step, plane_b, plane_c, idx, w, h, y_lo, y_hi, x_lo, x_hi,
                        np.int64(far_key), DEPTH_SCALE, MAX_FIXED, INDEX_BITS, zbuf)
 
