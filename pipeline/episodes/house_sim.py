@@ -64,18 +64,20 @@ class HouseSim:
         return int(np.count_nonzero(mask)), edges_touched(mask, rect, self.camera.height,
                                                           self.camera.width)
 
-    def observe(self, object_id: str, pose: Pose) -> tuple[np.ndarray, bool, int | None]:
-        """The frame's RGB, whether the target is visible in it and its pixel count. The
-        segmentation is rendered only when the target is in range (else it cannot be visible
-        and the count is None)."""
+    def observe(self, object_id: str, pose: Pose, with_segmentation: bool = False
+                ) -> tuple[Frame, bool, int | None]:
+        """The frame (its rgb shaded when first read: a replay that stops at this step never
+        shades it), whether the target is visible in it and its pixel count. The
+        segmentation is rendered when the target is in range (else it cannot be visible and
+        the count is None) or when asked for (`Camera.is_visible` then reads it)."""
         near = self.in_range(object_id, pose)
-        frame = self.camera.render(pose, with_segmentation=near)
+        frame = self.camera.render(pose, with_segmentation=near or with_segmentation)
         self.frames_rendered += 1
         if not near:
-            return frame.rgb, False, None
+            return frame, False, None
         # Camera.is_visible's rule (in range, at least sim.min_visible_pixels), from one count
         pixels = int(np.count_nonzero(frame.segmentation == self.world.object_to_body[object_id]))
-        return frame.rgb, pixels >= self.sim.min_visible_pixels, pixels
+        return frame, pixels >= self.sim.min_visible_pixels, pixels
 
 
 def edges_touched(mask: np.ndarray, rect: Rect, height: int, width: int) -> int:

@@ -68,9 +68,11 @@ def record_steps(
         pose = agent.pose
         at_goal = agent.cell == goal.cell and agent.rotation == goal.heading
         if action == DONE and at_goal:
-            rgb, visible, pixels = goal.rgb, True, goal.target_pixels
+            frame, visible, pixels = None, True, goal.target_pixels
         else:
-            rgb, visible, pixels = house_sim.observe(target.id, pose)
+            # the start's mask serves the check below (Camera.is_visible reads it)
+            frame, visible, pixels = house_sim.observe(target.id, pose,
+                                                       with_segmentation=n == 0 and bool(alike))
         if n == 0 and action != DONE:
             # An agent that said Done at once would succeed (on any object of the target's
             # class): not a navigation episode.
@@ -87,6 +89,7 @@ def record_steps(
         result = agent.step(action)
         if action == MOVE and not result.success:
             raise ReplayFailure("replay_move_failed", f"MoveAhead at step {n} was blocked")
+        rgb = goal.rgb if frame is None else frame.rgb  # shaded once the step is kept
         image = Image(bytes=encode_frame(rgb, params.image_format, params.jpeg_quality),
                       path=f"{episode_id}/{n:03d}.{extension}")
         colours.append(stored_colour_stats(rgb, image.bytes, params.image_format))
