@@ -311,6 +311,26 @@ def draw_triangles(sx: np.ndarray, sy: np.ndarray, step: np.ndarray, plane_b: np
                         zbuf[base + col] = key
 
 
+WRAP_MARGIN = 2.0 ** 62  # a span's last key within this of zero cannot have wrapped
+
+
+@njit(cache=True, nogil=True, error_model="numpy", inline="always")
+def _whole_span_passes(row_key: np.int64, step: np.int64, span_lo: np.int64,
+                       span_hi: np.int64, far_key: np.int64, floor_key: np.int64) -> bool:
+    """Whether every fragment key row_key + step * col (int64, wrapping) of the columns
+    span_lo..span_hi is >= far_key and > floor_key, known from the two ends: when the span's
+    keys do not wrap (the exact last key, k_lo + step (span_hi - span_lo), is within 2**62 of
+    zero, checked in float64 whose error is far below the margin), the wrapped keys are the
+    exact ones, a linear and so monotone run, and the least is at an end. False also when it
+    cannot be told so (the caller then tests each fragment)."""
+    k_lo = row_key + step * span_lo
+    k_hi = row_key + step * span_hi
+    if not (k_lo >= far_key and k_lo > floor_key and k_hi >= far_key and k_hi > floor_key):
+        return False
+    last = np.float64(k_lo) + np.float64(step) * np.float64(span_hi - span_lo)
+    return -WRAP_MARGIN < last < WRAP_MARGIN
+
+
 @njit(cache=True, nogil=True, error_model="numpy")
 def cover_triangles(sx: np.ndarray, sy: np.ndarray, step: np.ndarray, plane_b: np.ndarray,
                     plane_c: np.ndarray, index: np.ndarray, width: int, height: int,
@@ -341,15 +361,22 @@ def cover_triangles(sx: np.ndarray, sy: np.ndarray, step: np.ndarray, plane_b: n
                 out_row = height - 1 - row
                 base = out_row * width
                 lo_set, hi_set = np.int64(-1), np.int64(-1)
-                for col in range(span_lo, span_hi + 1):
-                    key = row_key + tri_step * col
-                    if key >= far_key and key > floor_key:
-                        if covered[base + col] == 0:
-                            covered[base + col] = 1
-                            count += 1
-                        if lo_set < 0:
-                            lo_set = col
-                        hi_set = col
+                if _whole_span_passes(row_key, tri_step, span_lo, span_hi, far_key,
+                                      floor_key):
+                    for col in range(span_lo, span_hi + 1):
+                        count += 1 - covered[base + col]
+                        covered[base + col] = 1
+                    lo_set, hi_set = span_lo, span_hi
+                else:
+                    for col in range(span_lo, span_hi + 1):
+                        key = row_key + tri_step * col
+                        if key >= far_key and key > floor_key:
+                            if covered[base + col] == 0:
+                                covered[base + col] = 1
+                                count += 1
+                            if lo_set < 0:
+                                lo_set = col
+                            hi_set = col
                 if lo_set >= 0:
                     r0 = out_row if out_row < r0 else r0
                     r1 = out_row if out_row > r1 else r1
