@@ -110,6 +110,7 @@ class Camera:
         )
         self._footprints: dict[str, Polygon] = {}  # built when first asked for (few are)
         self._views: dict[tuple, tuple[float, ...]] = {}
+        self._distances: dict[tuple[str, float, float], float] = {}
         self._last: Frame | None = None
         self._raster = None
         self._whole = None  # pipeline/sim/silhouette.py's wider frames, built when first asked
@@ -231,8 +232,16 @@ class Camera:
         return {mapping[b]: int(counts[b]) for b in np.flatnonzero(counts) if b in mapping}
 
     def distance(self, object_id: str, x: float, z: float) -> float:
-        """Floor-plane distance from (x, z) to the object's footprint (0 inside it)."""
-        return float(shapely.distance(shapely.Point(x, z), self.footprint(object_id)))
+        """Floor-plane distance from (x, z) to the object's footprint (0 inside it); kept per
+        (object, point): the turns at a cell and the visibility checks ask again."""
+        key = (object_id, x, z)
+        distance = self._distances.get(key)
+        if distance is None:
+            if len(self._distances) >= MAX_VIEWS:
+                self._distances.clear()
+            distance = self._distances[key] = float(
+                shapely.distance(shapely.Point(x, z), self.footprint(object_id)))
+        return distance
 
     def footprint(self, object_id: str) -> Polygon:
         """The object's floor footprint (pipeline.geometry.object_footprint)."""

@@ -3,6 +3,7 @@ house's triangles (`pipeline.sim.raster.scene`), per frame."""
 
 from __future__ import annotations
 
+import functools
 from collections.abc import Callable, Sequence
 
 import numpy as np
@@ -217,7 +218,7 @@ class Rasterizer:
         s = self.scene
         count, r0, r1, c0, c1 = cover_chunks(
             s.chunk_start, s.chunk_size, chunks, s.chunk_centre, s.chunk_radius, camera.frustum,
-            s.normals, s.offsets, np.ascontiguousarray(camera.eye, dtype=np.float64), s.corners,
+            s.normals, s.offsets, camera.eye, s.corners,
             camera.mvp, camera.rotation, camera.shift, float(camera.projection[0, 0]),
             float(camera.projection[1, 1]), self.width, self.height, MIN_DOUBLE_AREA,
             DEPTH_SCALE, MAX_FIXED, INDEX_BITS, np.int64(self._far_key(camera)),
@@ -228,7 +229,7 @@ class Rasterizer:
 
     def _far_key(self, camera: FrameCamera) -> int:
         """The least key a fragment keeps when a corner lies beyond far (TinyRenderer)."""
-        return int(_fixed(np.array([1.0 / camera.far]))[0]) << INDEX_BITS
+        return _far_key(camera.far)
 
     def body_mask(self, view: Sequence[float], projection: Sequence[float], body: int,
                   rect: Rect) -> np.ndarray:
@@ -327,6 +328,12 @@ class Rasterizer:
             far_key = self._far_key(camera)
         draw_triangles(sx, sy, step, plane_b, plane_c, idx, w, h, y_lo, y_hi, x_lo, x_hi,
                        np.int64(far_key), DEPTH_SCALE, MAX_FIXED, INDEX_BITS, zbuf)
+
+
+@functools.lru_cache(maxsize=64)
+def _far_key(far: float) -> int:
+    """The key of a fragment at the far plane (per projection: a camera's frames share it)."""
+    return int(_fixed(np.array([1.0 / far]))[0]) << INDEX_BITS
 
 
 def _fixed(values: np.ndarray) -> np.ndarray:
