@@ -334,3 +334,78 @@ def test_compiled_culling_extents_and_key_split_equal_their_numpy_references(hou
                 assert np.array_equal(shade(), raster.render(camera.view_matrix(pose),
                                                              camera.projection)[0])
     assert checked > 20
+
+
+def test_whole_silhouettes_and_camera_products_equal_their_numpy_references(houses):
+    """The goal search's whole silhouettes (kernels.cover_chunks on the wider frame, with no
+    z-buffer) count and touch the edge as the z-buffered mask of the wider frame does, and
+    the compiled camera products (mvp, eye, frustum) are numpy's bits, for the frame's
+    projection and the wider one."""
+    from pipeline.reference.raster import (
+        camera_products_reference,
+        whole_silhouette_reference,
+    )
+    from pipeline.sim.silhouette import WHOLE_SILHOUETTE_SCALE
+
+    rng = np.random.default_rng(17)
+    checked = touching = 0
+    house = houses[0]
+    with World(house, RASTER) as world:
+        camera = Camera(world)
+        raster = camera._raster
+        for _, pose in poses_in(house, rng)[:10]:
+            view = camera.view_matrix(pose)
+            wide = list(camera.projection)
+            wide[0], wide[5] = wide[0] / 3, wide[5] / 3
+            for projection in (camera.projection, wide):
+                fc = FrameCamera.from_pybullet(view, projection)
+                for got, want in zip((fc.mvp, fc.eye, fc.frustum),
+                                     camera_products_reference(fc), strict=True):
+                    assert np.array_equal(got, want)
+            for object_id, body in list(world.object_to_body.items())[:15]:
+                got = camera.whole_silhouette(object_id, pose)
+                assert got == whole_silhouette_reference(raster, view, camera.projection, body,
+                                                         WHOLE_SILHOUETTE_SCALE)
+                checked += got[0] > 0
+                touching += got[1]
+    assert checked > 20 and touching > 0
+
+
+def test_covered_pixels_are_the_z_buffers_on_extreme_planes():
+    """kernels.cover_triangles (a span whose end keys pass flagged whole) flags exactly the
+    pixels draw_triangles wins against a buffer filled with the floor key, and counts and
+    bounds them, on random triangles with ordinary depth planes and with planes seen nearly
+    edge-on (keys that clamp, wrap or fall below the floor or far key), and leaves its
+    buffer all zero."""
+    from pipeline.sim.kernels import cover_triangles, draw_triangles
+    from pipeline.sim.raster.render import DEPTH_SCALE, INDEX_BITS, MAX_FIXED
+
+    rng = np.random.default_rng(23)
+    w, h = 64, 48
+    covered = np.zeros(w * h, dtype=np.uint8)
+    for trial in range(300):
+        m = int(rng.integers(1, 12))
+        sx = rng.uniform(-20, w + 20, (m, 3))
+        sy = rng.uniform(-20, h + 20, (m, 3))
+        scale = 10.0 ** rng.uniform(-4, 12) if trial % 2 else 1e-3
+        b = rng.normal(size=m) * scale
+        c = rng.normal(size=m) * scale + (0.5 if trial % 3 else 0.0)
+        a = rng.normal(size=m) * scale
+        scaled = np.clip(a * DEPTH_SCALE, -MAX_FIXED, MAX_FIXED)
+        with np.errstate(over="ignore"):
+            step = np.rint(scaled).astype(np.int64) << INDEX_BITS
+        index = np.arange(m, dtype=np.int64)
+        floor_key = np.int64(m)
+        far_key = np.int64(-(1 << 63)) if trial % 4 else np.int64(int(rng.integers(0, 1 << 40)))
+        zbuf = np.full(w * h, floor_key, dtype=np.int64)
+        draw_triangles(sx, sy, step, b, c, index, w, h, 0, h - 1, 0, w - 1, far_key,
+                       DEPTH_SCALE, MAX_FIXED, INDEX_BITS, zbuf)
+        want = (zbuf != floor_key).reshape(h, w)
+        count, r0, r1, c0, c1 = cover_triangles(sx, sy, step, b, c, index, w, h, far_key,
+                                                floor_key, DEPTH_SCALE, MAX_FIXED, INDEX_BITS,
+                                                covered)
+        assert count == want.sum()
+        if count:
+            rows, cols = np.flatnonzero(want.any(axis=1)), np.flatnonzero(want.any(axis=0))
+            assert (r0, r1, c0, c1) == (rows[0], rows[-1] + 1, cols[0], cols[-1] + 1)
+        assert not covered.any()
