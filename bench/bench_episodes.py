@@ -9,13 +9,20 @@ frame: the CPU time of the stage's processes (user + system) over the step frame
 PNG encoding, colour counts, Parquet writing), and the marginal cost, the slope between the two
 sample sizes (what a frame costs at full scale, where the process's start is negligible). CPU
 time, not wall time: other work on the machine slows the wall clock, and the sides run in
-turn (old, new, old, new) so that load hits both alike. The two sides' outputs are compared
+turn (old, new, old, new) so that load hits both alike; each run is made `--repeats` times
+and the least CPU kept (load only ever adds to it). The two sides' outputs are compared
 byte for byte.
+
+The figure issue 25 bounds (at most 7 ms of CPU a stored frame) is the marginal one of this
+code: what each further frame costs, as at full scale (263,000 frames), where the process's
+start (imports, numba's cache) is spread to nothing; the all-in figure of a 24-house sample
+carries about 2-3 CPU s of it.
 
 The older code is `git archive <ref>` extracted once under `.cache/bench/` (so its numba
 cache is compiled once); each tree is warmed on one house before it is measured.
 
     .venv/bin/python -m bench.bench_episodes [--houses 24] [--small-houses 8] [--baseline REF]
+        [--repeats 2]
 
 Writes bench/results/episodes.json. `make bench` (bench/run.py) runs it.
 """
@@ -36,8 +43,9 @@ from pipeline.parquet import count_rows, shard_paths
 from pipeline.paths import Artifacts
 
 RESULTS = Path(__file__).parent / "results" / "episodes.json"
-# the code before issue 25's episodes work (main at 4c1d28c): 11 ms a frame in docs/benchmarks.md
-BASELINE_REF = "4c1d28c"
+# the code before the second pass at issue 25's point 4 (main at 4751e6b; the first pass's
+# own baseline, before any of it, was 4c1d28c)
+BASELINE_REF = "4751e6b"
 TARGET_MS = 7.0  # issue 25: at most 7 ms of CPU a frame
 
 
@@ -99,7 +107,8 @@ def per_frame(small: dict, big: dict) -> dict:
             "frames": {"small": small["frames"], "big": big["frames"]}}
 
 
-def run(houses: int, small_houses: int, baseline: str, source: Path, work: Path) -> dict:
+def run(houses: int, small_houses: int, baseline: str, source: Path, work: Path,
+        repeats: int = 2) -> dict:
     trees = {"old": baseline_tree(baseline), "new": REPO_ROOT}
     params = {side: stage_params(tree) for side, tree in trees.items()}
     load_start = os.getloadavg()
@@ -109,10 +118,15 @@ def run(houses: int, small_houses: int, baseline: str, source: Path, work: Path)
     sizes = {"small": sample_root(source, work, small_houses),
              "big": sample_root(source, work, houses)}
     runs: dict[str, dict[str, dict]] = {"old": {}, "new": {}}
-    for size, inputs in sizes.items():
-        for side in ("old", "new"):
-            runs[side][size] = run_once(trees[side], params[side], inputs,
-                                        work / f"{side}-{size}")
+    for _ in range(repeats):
+        for size, inputs in sizes.items():
+            for side in ("old", "new"):
+                got = run_once(trees[side], params[side], inputs, work / f"{side}-{size}")
+                kept = runs[side].get(size)
+                if kept is not None and kept["digests"] != got["digests"]:
+                    raise RuntimeError(f"{side} on {size}: two runs gave different outputs")
+                if kept is None or got["cpu_s"] < kept["cpu_s"]:
+                    runs[side][size] = got
     result = {side: per_frame(runs[side]["small"], runs[side]["big"]) for side in runs}
     identical = all(runs["old"][s]["digests"] == runs["new"][s]["digests"] for s in sizes)
     return {
@@ -121,7 +135,10 @@ def run(houses: int, small_houses: int, baseline: str, source: Path, work: Path)
         **result,
         "ratio_marginal": round(result["old"]["marginal_ms"] / result["new"]["marginal_ms"], 2),
         "ratio_all_in": round(result["old"]["all_in_ms"] / result["new"]["all_in_ms"], 2),
-        "outputs_identical": identical, "target_ms": TARGET_MS,
+        "outputs_identical": identical, "target_ms": TARGET_MS, "repeats": repeats,
+        # what issue 25 bounds: this code's marginal CPU a stored frame
+        "cpu_ms_per_frame": result["new"]["marginal_ms"],
+        "within_target": result["new"]["marginal_ms"] <= TARGET_MS,
         "load_average": {"start": [round(v, 2) for v in load_start],
                          "end": [round(v, 2) for v in os.getloadavg()]},
     }
@@ -129,11 +146,15 @@ def run(houses: int, small_houses: int, baseline: str, source: Path, work: Path)
 
 def summary(result: dict) -> str:
     old, new = result["old"], result["new"]
-    return (f"episodes CPU per frame ({result['houses']} houses, 1 worker): "
-            f"{new['marginal_ms']} ms marginal, {new['all_in_ms']} ms all-in "
-            f"(at {result['baseline']}: {old['marginal_ms']} / {old['all_in_ms']} ms; "
-            f"{result['ratio_marginal']}x / {result['ratio_all_in']}x); target "
-            f"<= {result['target_ms']} ms; outputs identical: {result['outputs_identical']}")
+    met = "met" if result["within_target"] else "NOT met"
+    load = result["load_average"]["start"][0]
+    return (f"episodes CPU per stored frame: {result['cpu_ms_per_frame']} ms (marginal, "
+            f"{result['small_houses']} -> {result['houses']} houses, 1 worker, least of "
+            f"{result['repeats']} runs; the bound <= {result['target_ms']} ms: {met}; load "
+            f"average {load})\n"
+            f"  all-in {new['all_in_ms']} ms; at {result['baseline']}: {old['marginal_ms']} ms "
+            f"marginal, {old['all_in_ms']} ms all-in ({result['ratio_marginal']}x / "
+            f"{result['ratio_all_in']}x); outputs identical: {result['outputs_identical']}")
 
 
 def main() -> int:
@@ -141,6 +162,7 @@ def main() -> int:
     parser.add_argument("--houses", type=int, default=24)
     parser.add_argument("--small-houses", type=int, default=8)
     parser.add_argument("--baseline", default=BASELINE_REF)
+    parser.add_argument("--repeats", type=int, default=2, help="runs of each side and size")
     parser.add_argument("--from", dest="source", type=Path, default=Artifacts().root,
                         help="a built artifacts root (houses, grids, assets)")
     args = parser.parse_args()
@@ -153,7 +175,7 @@ def main() -> int:
 
     with tempfile.TemporaryDirectory(prefix="divscene-bench-episodes-") as tmp:
         result = run(args.houses, args.small_houses, args.baseline, args.source.resolve(),
-                     Path(tmp))
+                     Path(tmp), max(args.repeats, 1))
     RESULTS.parent.mkdir(parents=True, exist_ok=True)
     RESULTS.write_text(json.dumps(result, indent=2, sort_keys=True) + "\n")
     print(summary(result))

@@ -347,12 +347,14 @@ def ratio_rows(result: dict) -> list[list[str]]:
     c = result.get("episodes_cpu")
     if c:
         same = "identical" if c["outputs_identical"] else "DIFFERENT"
-        rows.append([f"episodes CPU per frame, this code vs {c['baseline']} (1 worker)",
+        met = "met" if c["new"]["marginal_ms"] <= c["target_ms"] else "not met"
+        rows.append([f"episodes CPU per stored frame (marginal, the bound's figure), this code "
+                     f"vs {c['baseline']} (1 worker)",
                      f"{c['new']['marginal_ms']:.2f} vs {c['old']['marginal_ms']:.2f} ms a frame "
                      f"marginal, {c['new']['all_in_ms']:.2f} vs {c['old']['all_in_ms']:.2f} ms "
                      "all-in",
-                     f"{c['ratio_marginal']:.2f}x less CPU a frame (target <= "
-                     f"{c['target_ms']:g} ms), outputs {same}"])
+                     f"{c['ratio_marginal']:.2f}x less CPU a frame (bound <= "
+                     f"{c['target_ms']:g} ms: {met}), outputs {same}"])
     g = result.get("renderers")
     if g and "speedup_with_mask" in g:
         rows.append(["rasteriser vs TinyRenderer, frames with mask",

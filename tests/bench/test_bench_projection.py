@@ -72,3 +72,44 @@ def test_episodes_baseline_tree_is_the_commits_files(tmp_path, monkeypatch) -> N
     tree = be.baseline_tree("HEAD")
     assert (tree / "stages" / "x.py").read_text() == "old\n"
     assert be.baseline_tree("HEAD") == tree and tree.parent == repo / ".cache" / "bench"
+
+
+def test_episodes_cpu_figure_is_the_least_of_the_repeats_marginal(tmp_path, monkeypatch) -> None:
+    """bench_episodes reports the figure issue 25 bounds as this code's marginal CPU a frame,
+    from the least CPU of each side's repeated runs (load only adds), says whether it is within
+    the bound, and refuses two runs of one side that gave different outputs."""
+    import bench.bench_episodes as be
+
+    cpu = {("new", 8): [6.0, 5.0], ("new", 24): [12.0, 11.2], ("old", 8): [7.0, 7.5],
+           ("old", 24): [16.0, 15.0]}
+    frames = {8: 200, 24: 1000}
+
+    def fake_run(tree, params, inputs, out):
+        side, size = out.name.split("-")
+        n = {"small": 8, "big": 24}[size] if size in ("small", "big") else 1
+        if n == 1:
+            return {"cpu_s": 1.0, "frames": 10, "digests": {}}
+        return {"cpu_s": cpu[(side, n)].pop(0), "frames": frames[n], "digests": {"a": n}}
+
+    monkeypatch.setattr(be, "run_once", fake_run)
+    monkeypatch.setattr(be, "baseline_tree", lambda ref: tmp_path)
+    monkeypatch.setattr(be, "stage_params", lambda tree: None)
+    monkeypatch.setattr(be, "sample_root", lambda source, work, n: tmp_path / str(n))
+    result = be.run(24, 8, "HEAD", tmp_path, tmp_path, repeats=2)
+    assert result["cpu_ms_per_frame"] == result["new"]["marginal_ms"] == 7.75  # 6.2 s / 800
+    assert result["old"]["marginal_ms"] == 10.0 and not result["within_target"]
+    assert "7.75 ms (marginal" in be.summary(result) and "NOT met" in be.summary(result)
+    cpu.update({("new", 8): [5.0, 5.0], ("new", 24): [10.0, 10.0], ("old", 8): [7.0, 7.0],
+                ("old", 24): [15.0, 15.0]})
+    assert be.run(24, 8, "HEAD", tmp_path, tmp_path, repeats=2)["within_target"]
+
+    def unstable(tree, params, inputs, out):
+        got = fake_run(tree, params, inputs, out)
+        got["digests"] = {"a": got["cpu_s"]}
+        return got
+
+    cpu.update({("new", 8): [5.0, 4.0], ("new", 24): [10.0, 10.0], ("old", 8): [7.0, 7.0],
+                ("old", 24): [15.0, 15.0]})
+    monkeypatch.setattr(be, "run_once", unstable)
+    with pytest.raises(RuntimeError, match="different outputs"):
+        be.run(24, 8, "HEAD", tmp_path, tmp_path, repeats=2)
