@@ -10,7 +10,7 @@ import numpy as np
 
 from pipeline.sim.coords import to_pybullet_faces
 from pipeline.sim.kernels import facing_triangles
-from pipeline.sim.raster.frame import FrameCamera, dot
+from pipeline.sim.raster.frame import CameraCache, FrameCamera, dot
 from pipeline.sim.raster.render import COEFFICIENTS, Rasterizer, Rect
 from pipeline.sim.raster.scene import (
     SPECULAR_EXPONENT,
@@ -185,7 +185,7 @@ def whole_silhouette_reference(raster: Rasterizer, view: Sequence[float],
     wide = copy.copy(raster)
     wide.width, wide.height = raster.width * scale, raster.height * scale
     wide._zbuffer = np.empty(wide.width * wide.height, dtype=np.int64)
-    wide._cameras = {}
+    wide._cameras = CameraCache()
     proj = list(projection)
     proj[0], proj[5] = proj[0] / scale, proj[5] / scale
     covered = wide.silhouette(view, proj, body)

@@ -14,6 +14,7 @@ from collections.abc import Sequence
 
 import numpy as np
 
+from pipeline.sim.raster.frame import CameraCache
 from pipeline.sim.raster.render import Rasterizer
 
 # the wider frame's width and height in frames (at 90 degrees of view: 143 degrees across)
@@ -50,6 +51,6 @@ class WholeSilhouettes:
             wide.width, wide.height = self._raster.width * scale, self._raster.height * scale
             wide._zbuffer = np.empty(wide.width * wide.height, dtype=np.int64)
             wide._covered = None  # its own pixel flags, of its size
-            wide._cameras = {}
+            wide._cameras = CameraCache()
             self._wide[scale] = wide
         return wide

@@ -111,3 +111,23 @@ class FrameCamera:
         b = 2.0 * n_eye[:, 1] / (fy * height * d_eye)
         c = -(n_eye[:, 0] / fx + n_eye[:, 1] / fy + n_eye[:, 2]) / d_eye
         return np.stack([a, b, c], axis=1)
+
+
+MAX_CAMERAS = 4096  # (view, projection) pairs a cache keeps
+
+
+class CameraCache:
+    """Frame cameras kept per (view, projection): the goal search asks for several passes
+    from one pose (silhouette, its whole, the count, the frame); the same values each time."""
+
+    def __init__(self) -> None:
+        self._cameras: dict[tuple, FrameCamera] = {}
+
+    def get(self, view: Sequence[float], projection: Sequence[float]) -> FrameCamera:
+        key = (tuple(view), tuple(projection))
+        camera = self._cameras.get(key)
+        if camera is None:
+            if len(self._cameras) >= MAX_CAMERAS:
+                self._cameras.clear()
+            camera = self._cameras[key] = FrameCamera.from_pybullet(view, projection)
+        return camera

@@ -20,8 +20,8 @@ from pipeline.sim.kernels import (
     split_keys,
     visible_facing,
 )
-from pipeline.sim.raster.frame import FrameCamera
-from pipeline.sim.raster.scene import Lighting, TexturedLook, scene_triangles
+from pipeline.sim.raster.frame import CameraCache, FrameCamera
+from pipeline.sim.raster.scene import Lighting, SceneTriangles, TexturedLook, scene_triangles
 from pipeline.sim.shading import FLOOR_SKY_LIGHT, MIN_COS, SKY_LIGHT_HEIGHT_M, SKY_SPAN
 from pipeline.sim.world import SceneMeshLike, World, WorldError
 
@@ -42,9 +42,6 @@ SCISSOR_MARGIN_PX = 1.0
 
 # (first row, end row, first column, end column) of output pixels, ends excluded
 Rect = tuple[int, int, int, int]
-# a rasteriser keeps the cameras of this many (view, projection) pairs: the goal search asks
-# for several passes from one pose (silhouette, its whole, the count, the frame)
-MAX_CAMERAS = 4096
 
 
 class Rasterizer:
@@ -75,18 +72,11 @@ class Rasterizer:
             self._body_chunks.setdefault(int(self.scene.body[first]), []).append(k)
         self._body_chunk_index = {body: np.asarray(chunks, dtype=np.int64)
                                   for body, chunks in self._body_chunks.items()}
-        self._cameras: dict[tuple, FrameCamera] = {}
+        self._cameras = CameraCache()
         self._covered: np.ndarray | None = None  # silhouettes' pixel flags, all zero between
 
     def camera(self, view: Sequence[float], projection: Sequence[float]) -> FrameCamera:
-        """The frame's camera (kept per (view, projection): the same values each time)."""
-        key = (tuple(view), tuple(projection))
-        camera = self._cameras.get(key)
-        if camera is None:
-            if len(self._cameras) >= MAX_CAMERAS:
-                self._cameras.clear()
-            camera = self._cameras[key] = FrameCamera.from_pybullet(view, projection)
-        return camera
+        return self._cameras.get(view, projection)
 
     def render(self, view: Sequence[float], projection: Sequence[float],
                with_segmentation: bool = False) -> tuple[np.ndarray, np.ndarray | None]:
@@ -202,34 +192,18 @@ class Rasterizer:
     def silhouette_extent(self, view: Sequence[float], projection: Sequence[float],
                           body: int) -> tuple[int, Rect | None]:
         """The silhouette's pixel count and bounding rectangle (None when it is empty): the
-        body's pixels in the frame lie inside it, so `body_mask` there tells them all.
-
-        `silhouette`'s pixels without its z-buffer: a pixel is in the silhouette when one of
-        the body's fragments passes the depth test against the empty buffer, whatever the
-        others do, so one compiled pass (`kernels.cover_chunks`) flags those pixels, counts
-        them and keeps their rectangle, and clears only that rectangle after
-        (`silhouette_extent_reference` in pipeline/reference/raster.py is the mask's count)."""
-        camera = self.camera(view, projection)
+        body's pixels in the frame lie inside it, so `body_mask` there tells them all. With no
+        z-buffer (`kernels.cover_chunks`; `silhouette_extent_reference` counts the mask)."""
         chunks = self._body_chunk_index.get(body)
         if chunks is None:
             return 0, None
         if self._covered is None:
             self._covered = np.zeros(self.width * self.height, dtype=np.uint8)
-        s = self.scene
-        count, r0, r1, c0, c1 = cover_chunks(
-            s.chunk_start, s.chunk_size, chunks, s.chunk_centre, s.chunk_radius, camera.frustum,
-            s.normals, s.offsets, camera.eye, s.corners,
-            camera.mvp, camera.rotation, camera.shift, float(camera.projection[0, 0]),
-            float(camera.projection[1, 1]), self.width, self.height, MIN_DOUBLE_AREA,
-            DEPTH_SCALE, MAX_FIXED, INDEX_BITS, np.int64(self._far_key(camera)),
-            np.int64(s.n), self._facing, self._covered)
+        count, r0, r1, c0, c1 = _cover(self.scene, self.camera(view, projection), chunks,
+                                       self.width, self.height, self._facing, self._covered)
         if not count:
             return 0, None
         return int(count), (int(r0), int(r1), int(c0), int(c1))
-
-    def _far_key(self, camera: FrameCamera) -> int:
-        """The least key a fragment keeps when a corner lies beyond far (TinyRenderer)."""
-        return _far_key(camera.far)
 
     def body_mask(self, view: Sequence[float], projection: Sequence[float], body: int,
                   rect: Rect) -> np.ndarray:
@@ -325,14 +299,26 @@ class Rasterizer:
                      step, plane_b, plane_c)
         far_key = INT64_MIN
         if beyond_far:  # TinyRenderer drops fragments beyond far
-            far_key = self._far_key(camera)
+            far_key = _far_key(camera.far)
         draw_triangles(sx, sy, step, plane_b, plane_c, idx, w, h, y_lo, y_hi, x_lo, x_hi,
                        np.int64(far_key), DEPTH_SCALE, MAX_FIXED, INDEX_BITS, zbuf)
 
 
+def _cover(s: SceneTriangles, camera: FrameCamera, chunks: np.ndarray, width: int, height: int,
+           facing: np.ndarray, covered: np.ndarray) -> tuple[int, int, int, int, int]:
+    """kernels.cover_chunks of the chunks on a (width, height) screen: (pixels, rectangle)."""
+    return cover_chunks(
+        s.chunk_start, s.chunk_size, chunks, s.chunk_centre, s.chunk_radius, camera.frustum,
+        s.normals, s.offsets, camera.eye, s.corners, camera.mvp, camera.rotation, camera.shift,
+        float(camera.projection[0, 0]), float(camera.projection[1, 1]), width, height,
+        MIN_DOUBLE_AREA, DEPTH_SCALE, MAX_FIXED, INDEX_BITS, np.int64(_far_key(camera.far)),
+        np.int64(s.n), facing, covered)
+
+
 @functools.lru_cache(maxsize=64)
 def _far_key(far: float) -> int:
-    """The key of a fragment at the far plane (per projection: a camera's frames share it)."""
+    """The least key a fragment keeps when a corner lies beyond far (TinyRenderer), per
+    projection (a camera's frames share it)."""
     return int(_fixed(np.array([1.0 / far]))[0]) << INDEX_BITS
 
 
