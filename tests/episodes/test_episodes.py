@@ -565,6 +565,34 @@ def test_replay_failures_are_named(houses, params):
         assert failure.value.reason == "replay_not_visible"
 
 
+def test_a_replay_stopped_at_its_start_shades_no_frame(houses, results, params, monkeypatch):
+    """A start that already sees its target stops the replay (start_sees_target) before any
+    step is kept: its frame is drawn for the check (with its mask) but never shaded (fails
+    on 4751e6b, where the replay shaded each frame as it rendered it)."""
+    from pipeline.sim.raster.render import Rasterizer
+
+    episode = next(e for r in results for e in r.episodes)
+    house, grid = next((h, g) for h, g in houses if h.house_id == episode.house_id)
+    shaded = []
+    shade = Rasterizer._shade
+    monkeypatch.setattr(Rasterizer, "_shade",
+                        lambda self, *args: shaded.append(1) or shade(self, *args))
+    with World(house, params.sim) as world:
+        house_sim = HouseSim(world, grid, Camera(world))
+        target = next(o for o in house.objects if o.id == episode.target_object_id)
+        at_goal = episode.goal  # the Done pose: the target is visible from there
+        goal = Goal(grid.cell_of(at_goal.x, at_goal.z), at_goal.rotation,
+                    np.zeros((1, 1, 3), np.uint8))
+        with pytest.raises(ReplayFailure) as failure:
+            record_steps(house_sim, house, "x-ep0", target, at_goal, [LEFT, RIGHT, DONE], goal,
+                         params.episodes)
+        assert failure.value.reason == "start_sees_target"
+        assert house_sim.frames_rendered == 1 and not shaded
+        frame, visible, pixels = house_sim.observe(target.id, at_goal)
+        assert visible and pixels >= params.sim.min_visible_pixels and not shaded
+        assert frame.rgb.shape == (params.sim.height, params.sim.width, 3) and shaded == [1]
+
+
 def test_encode_frame_png_and_jpeg():
     rgb = np.zeros((20, 30, 3), np.uint8)
     rgb[..., 0] = 200  # red
