@@ -39,6 +39,7 @@ FAR_M = 30.0
 # reproducible; ambient dominates so an object's pixels keep its colour on every face.
 LIGHT_DIRECTION = (0.3, -0.4, 1.0)
 LIGHT = {"lightAmbientCoeff": 0.6, "lightDiffuseCoeff": 0.35, "lightSpecularCoeff": 0.05}
+MAX_VIEWS = 16384  # view matrices a camera keeps (a house has a few thousand poses)
 
 
 def sun_light(house: House, sim: SimParams) -> SunLight:
@@ -108,6 +109,8 @@ class Camera:
             sim.fov_deg, sim.width / sim.height, NEAR_M, FAR_M
         )
         self._footprints: dict[str, Polygon] = {}  # built when first asked for (few are)
+        self._views: dict[tuple, tuple[float, ...]] = {}
+        self._distances: dict[tuple[str, float, float], float] = {}
         self._last: Frame | None = None
         self._raster = None
         self._whole = None  # pipeline/sim/silhouette.py's wider frames, built when first asked
@@ -125,6 +128,17 @@ class Camera:
                 textured=textured_look(world) if sim.draws_textures else None)
 
     def view_matrix(self, pose: PoseLike) -> tuple[float, ...]:
+        """pybullet's view matrix of the pose (kept per pose: the goal search and the replay
+        ask for one pose's several times)."""
+        key = (pose.x, pose.z, pose.rotation)
+        view = self._views.get(key)
+        if view is None:
+            if len(self._views) >= MAX_VIEWS:
+                self._views.clear()
+            view = self._views[key] = self._view_matrix(pose)
+        return view
+
+    def _view_matrix(self, pose: PoseLike) -> tuple[float, ...]:
         sim = self.world.sim
         dx, dz = heading_xz(pose.rotation)
         tilt = math.radians(sim.horizon_deg)
@@ -218,8 +232,16 @@ class Camera:
         return {mapping[b]: int(counts[b]) for b in np.flatnonzero(counts) if b in mapping}
 
     def distance(self, object_id: str, x: float, z: float) -> float:
-        """Floor-plane distance from (x, z) to the object's footprint (0 inside it)."""
-        return float(shapely.distance(shapely.Point(x, z), self.footprint(object_id)))
+        """Floor-plane distance from (x, z) to the object's footprint (0 inside it); kept per
+        (object, point): the turns at a cell and the visibility checks ask again."""
+        key = (object_id, x, z)
+        distance = self._distances.get(key)
+        if distance is None:
+            if len(self._distances) >= MAX_VIEWS:
+                self._distances.clear()
+            distance = self._distances[key] = float(
+                shapely.distance(shapely.Point(x, z), self.footprint(object_id)))
+        return distance
 
     def footprint(self, object_id: str) -> Polygon:
         """The object's floor footprint (pipeline.geometry.object_footprint)."""
