@@ -16,6 +16,8 @@ from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
 from typing import Any
 
+import pyarrow.compute as pc
+import pyarrow.parquet as pq
 from PIL import Image
 
 from pipeline.config import Params
@@ -33,6 +35,7 @@ from pipeline.publish.manifest import build_manifest, code_version, hashed_param
 from pipeline.publish.plots import write_plots
 from pipeline.publish.shards import CONFIGS, ConfigResult, ConfigSpec, write_config
 from pipeline.publish.stats import RunStats, action_rows
+from pipeline.publish.views import View, plan_view
 from pipeline.scene.assets import source_checksums
 from schemas.house import House
 
@@ -119,8 +122,10 @@ def _pictures(stats: RunStats, run: PublishSources, images: Path) -> str:
 
 
 def _parquet_info(results: list[ConfigResult]) -> dict[str, dict[str, Any]]:
+    """Rows, config, split and schema of every shard; a file that several configs read is
+    listed for the config that wrote it, `shared_with` the others (views after their base)."""
     info: dict[str, dict[str, Any]] = {}
-    for r in results:
+    for r in sorted(results, key=lambda r: r.is_view):
         for split, shards in r.shards.items():
             for s in shards:
                 if s.path in info:  # a split published once for several configs
@@ -171,13 +176,13 @@ def _project(params: Params) -> str:
 
 
 def _config(spec: ConfigSpec, params: Params, run: PublishSources, root: Path,
-            stats: RunStats) -> tuple[ConfigResult, RunStats, float]:
+            stats: RunStats, view: View | None = None) -> tuple[ConfigResult, RunStats, float]:
     """One config's shards under root, observed into `stats`; (its result, the stats, the CPU
-    seconds its process spent on it)."""
+    seconds its process spent on it). A view's rows are counted, not written."""
     start = time.process_time()
     paths = sources(spec, run)
     frames = StepFrames(run.steps) if spec.references else None
-    result = write_config(spec, paths, root, params.publish, stats.observe, frames)
+    result = write_config(spec, paths, root, params.publish, stats.observe, frames, view)
     if not result.splits:
         names = ", ".join(str(p) for p in paths) or "no files"
         raise PublishError(f"config {spec.name}: no rows to publish ({names})")
@@ -205,15 +210,18 @@ def _write_configs(params: Params, run: PublishSources, root: Path,
     config observed are taken back into `stats`. Results in CONFIGS order."""
     workers = min(resolve_workers(params.execution.workers), len(CONFIGS))
     specs = sorted(CONFIGS, key=lambda c: LONGEST_FIRST.index(c.name))
+    views = plan_views(run)
     done: dict[str, ConfigResult] = {}
     cpu: dict[str, float] = {}
     if workers == 1:
         for c in specs:
-            done[c.name], _, cpu[c.name] = _config(c, params, run, root, stats)
+            done[c.name], _, cpu[c.name] = _config(c, params, run, root, stats,
+                                                   views.get(c.name))
     else:
         context = multiprocessing.get_context("forkserver")
         with ProcessPoolExecutor(max_workers=workers, mp_context=context) as pool:
-            futures = {c.name: pool.submit(_config_quietly, c, params, run, root, stats)
+            futures = {c.name: pool.submit(_config_quietly, c, params, run, root, stats,
+                                           views.get(c.name))
                        for c in specs}
             for name in track([c.name for c in specs], "publish: configs"):
                 done[name], seen, cpu[name] = futures[name].result()
@@ -221,7 +229,45 @@ def _write_configs(params: Params, run: PublishSources, root: Path,
     _write_timings(cpu)
     results = [done[c.name] for c in CONFIGS]
     share_identical_splits(results, root)
+    attach_views(results, root)
     return results
+
+
+def plan_views(run: PublishSources) -> dict[str, View]:
+    """Each view that holds (pipeline/publish/views.py), under the names of both configs it
+    joins: the view, whose rows are counted and not written, and its base, whose rows carry
+    the flag."""
+    views: dict[str, View] = {}
+    names = {c.name: c for c in CONFIGS}
+    for spec in CONFIGS:
+        if spec.view_of is None:
+            continue
+        base = names[spec.view_of]
+        view = plan_view(spec.name, sources(spec, run)[0], base.name, sources(base, run)[0],
+                         spec.model)
+        if view is not None:
+            views[spec.name] = views[base.name] = view
+    return views
+
+
+def attach_views(results: list[ConfigResult], root: Path) -> None:
+    """A view reads its base's files: each split of it gets the base's shards, after checking
+    that the flag the base's files carry selects as many rows as the view counted."""
+    by_name = {r.spec.name: r for r in results}
+    for result in results:
+        if not result.is_view:
+            continue
+        assert result.view is not None
+        base = by_name[result.view.base]
+        for split, own in result.sizes.items():
+            shards = base.shards.get(split, [])
+            flagged = sum(pc.sum(pq.read_table(root / s.path, columns=[result.view.column])
+                                 .column(0)).as_py() or 0 for s in shards)
+            if flagged != own.rows:
+                raise PublishError(f"config {result.spec.name}: {split}: {base.spec.name}'s "
+                                   f"files flag {flagged} rows `{result.view.column}`, the "
+                                   f"config has {own.rows}")
+            result.shards[split] = shards
 
 
 def share_identical_splits(results: list[ConfigResult], root: Path) -> None:

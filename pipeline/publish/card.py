@@ -9,6 +9,7 @@ from pathlib import Path, PurePosixPath
 from string import Template
 from typing import Any
 
+import pyarrow as pa
 import yaml
 
 from pipeline.paper import card_numbers
@@ -16,6 +17,7 @@ from pipeline.paths import METRICS_FILE
 from pipeline.publish.features import yaml_features
 from pipeline.publish.shards import DEFAULT_CONFIG, SPLIT_ORDER, ConfigResult
 from pipeline.publish.stats import RunStats, action_rows
+from pipeline.publish.views import View
 from schemas.vocab import TRAIN
 
 TEMPLATES = Path(__file__).parent / "templates"
@@ -69,12 +71,16 @@ def front_matter(results: list[ConfigResult], file_sizes: dict[str, int],
         if name == DEFAULT_CONFIG:
             entry["default"] = True
         entry["data_files"] = [{"split": s, "path": data_files(r, s)} for s in r.splits]
+        if r.view is not None:  # a view or its base: neither shows the view's flag
+            entry["columns"] = r.columns
+        if r.is_view:
+            entry["filters"] = r.view.filters
         configs.append(entry)
         splits = [{"name": s, "num_bytes": r.num_bytes(s), "num_examples": r.rows(s)}
                   for s in r.splits]
         infos.append({
             "config_name": name,
-            "features": yaml_features(r.schema),
+            "features": yaml_features(pa.schema([r.schema.field(c) for c in r.columns])),
             "splits": splits,
             "download_size": file_sizes.get(name, 0),
             "dataset_size": sum(s["num_bytes"] for s in splits),
@@ -204,6 +210,10 @@ def _shared_note(results: list[ConfigResult]) -> str:
     """One sentence per split published once for two configs (`share_identical_splits`)."""
     notes = []
     for r in results:
+        if r.is_view:
+            assert r.view is not None
+            notes.append(_view_note(r.view))
+            continue
         for split in r.splits:
             owner = PurePosixPath(r.shards[split][0].path).parent.name
             if owner != r.spec.name:
@@ -211,6 +221,28 @@ def _shared_note(results: list[ConfigResult]) -> str:
                              f"is stored once: the header's `data_files` name "
                              f"`{data_files(r, split)}` for both configs.")
     return "".join(f" {n}" for n in notes)
+
+
+def _view_note(view: View) -> str:
+    return (f"`{view.config}`'s rows are `{view.base}`'s rows that post-processing kept, in the "
+            f"same order, so `{view.config}` has no files of its own: `{view.base}`'s files "
+            f"carry one more boolean column, `{view.column}`, and the header's `{view.config}` "
+            f"entry names `{view.base}`'s files with `filters: [[{view.column}, ==, true]]`; "
+            f"both entries list their `columns`, so `datasets` shows neither config the flag. "
+            f"A reader that takes the files without the header (pyarrow, polars, DuckDB) sees "
+            f"`{view.base}`'s rows and the `{view.column}` column: `WHERE {view.column}` gives "
+            f"`{view.config}`'s rows.")
+
+
+def _polars_example(results: list[ConfigResult]) -> str:
+    """The card's polars lines for sft's train split: its own files, or its base's filtered."""
+    view = next((r.view for r in results if r.is_view and r.spec.name == DEFAULT_CONFIG), None)
+    if view is None:
+        return (f'samples = pl.scan_parquet("divscene/data/{DEFAULT_CONFIG}/train-*.parquet")\n'
+                'samples.group_by("action").len().collect()')
+    return (f'samples = pl.scan_parquet("divscene/data/{view.base}/train-*.parquet")\n'
+            f'samples.filter(pl.col("{view.column}")).group_by("action").len().collect()'
+            f'  # {view.config}\'s rows')
 
 
 def _param(value: Any) -> str:
@@ -265,6 +297,7 @@ def render_card(*, results: list[ConfigResult], stats: RunStats, file_sizes: dic
         split_rule="|".join(["---"] * len(SPLIT_ORDER)),
         configs_table=_configs_table(results, data),
         shared_note=_shared_note(results),
+        polars_example=_polars_example(results),
         image_rows=image_rows,
         rows=fmt(rows),
         params_hash=params_digest,

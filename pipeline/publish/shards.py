@@ -35,6 +35,7 @@ from pipeline.frames import StepFrames
 from pipeline.parquet import check_schema
 from pipeline.progress import track
 from pipeline.publish.features import hf_schema
+from pipeline.publish.views import View
 from schemas.base import Record, arrow_schema
 from schemas.episode import Episode, Step
 from schemas.house import HouseRow
@@ -64,13 +65,16 @@ class ConfigSpec:
     # the source rows' images are references to the steps' frames: publish embeds their bytes,
     # in row groups of whole episodes, each distinct frame stored once per group
     references: bool = False
+    # the config whose rows these are a subset of (pipeline/publish/views.py): published as a
+    # filtered view of its files when the records allow it
+    view_of: str | None = None
 
 
 CONFIGS = [
     ConfigSpec("houses", HouseRow, frames=False),
     ConfigSpec("episodes", Episode, frames=False),
     ConfigSpec("steps", Step, frames=True),
-    ConfigSpec("sft", Sample, frames=True, references=True),
+    ConfigSpec("sft", Sample, frames=True, references=True, view_of="sft_full"),
     ConfigSpec("sft_full", Sample, frames=True, references=True),
 ]
 DEFAULT_CONFIG = "sft"
@@ -89,16 +93,35 @@ class ConfigResult:
     spec: ConfigSpec
     schema: pa.Schema
     shards: dict[str, list[ShardInfo]] = field(default_factory=dict)  # split name -> shards
+    # a view (pipeline/publish/views.py) or its base: the filter of the view's rows
+    view: View | None = None
+    # a view's own rows and in-memory bytes per split: its shards are the base's, whose rows
+    # it filters
+    sizes: dict[str, ShardInfo] = field(default_factory=dict)
+
+    @property
+    def is_view(self) -> bool:
+        return self.view is not None and self.view.config == self.spec.name
+
+    @property
+    def columns(self) -> list[str]:
+        """The columns a reader of this config gets: the schema's, without a view's flag."""
+        hidden = {self.view.column} if self.view is not None else set()
+        return [name for name in self.schema.names if name not in hidden]
 
     def rows(self, split: str) -> int:
+        if split in self.sizes:
+            return self.sizes[split].rows
         return sum(s.rows for s in self.shards.get(split, []))
 
     def num_bytes(self, split: str) -> int:
+        if split in self.sizes:
+            return self.sizes[split].num_bytes
         return sum(s.num_bytes for s in self.shards.get(split, []))
 
     @property
     def splits(self) -> list[str]:
-        return [s for s in SPLIT_ORDER if self.shards.get(s)]
+        return [s for s in SPLIT_ORDER if self.shards.get(s) or s in self.sizes]
 
 
 def shard_name(split: str, index: int, count: int) -> str:
@@ -147,11 +170,13 @@ class SplitWriter:
     """Writes one split of one config as shards with fixed-size row groups."""
 
     def __init__(self, directory: Path, split: str, schema: pa.Schema, group_rows: int,
-                 shard_bytes: int, episodes: bool = False) -> None:
+                 shard_bytes: int, episodes: bool = False, dry: bool = False) -> None:
         """`episodes`: row groups end only where an episode ends (but the last), and every
         column (the frames' bytes too) is dictionary-encoded, so a frame the rows of one
-        episode repeat is stored once."""
+        episode repeat is stored once. `dry`: the same groups, counted (rows, in-memory bytes)
+        and not written: a view's rows, which the base's files hold."""
         self.directory = directory
+        self.dry = dry
         self.episodes = episodes
         self.split = split
         self.schema = schema
@@ -171,7 +196,8 @@ class SplitWriter:
         self._writer: pq.ParquetWriter | None = None
         self._shard: ShardInfo | None = None
         self._footer = 0  # estimated footer bytes of the groups in the open shard
-        directory.mkdir(parents=True, exist_ok=True)
+        if not dry:
+            directory.mkdir(parents=True, exist_ok=True)
 
     def append(self, table: pa.Table) -> None:
         if table.num_rows == 0:
@@ -215,6 +241,12 @@ class SplitWriter:
         return self.chunk_meta + _statistics_bytes(group, self.stat_columns)
 
     def _write_group(self, group: pa.Table) -> None:
+        if self.dry:
+            if not self.done:
+                self.done.append((self.directory, ShardInfo(path="", rows=0, num_bytes=0)))
+            self.done[0][1].rows += group.num_rows
+            self.done[0][1].num_bytes += group.nbytes
+            return
         footer = self._group_footer(group)
         if self._writer is not None and self._sink is not None:
             ratio = 1.0 if self.ratio is None else self.ratio * ESTIMATE_SLACK
@@ -259,6 +291,8 @@ class SplitWriter:
         """Flush, close and give every shard its final `-of-<count>` name."""
         if self.pending_rows:
             self._emit(self.pending_rows)
+        if self.dry:
+            return [info for _, info in self.done]
         self._close_shard()
         count = len(self.done)
         shards = []
@@ -299,23 +333,42 @@ def _check_splits(path: Path, start: int, splits: pa.ChunkedArray) -> None:
 Observer = Callable[[str, pa.Table], None]
 
 
+def config_schema(spec: ConfigSpec, view: View | None = None) -> pa.Schema:
+    """The published schema of a config: a view's base carries the view's flag column last."""
+    schema = arrow_schema(spec.model)
+    if view is not None and view.base == spec.name:
+        schema = schema.append(pa.field(view.column, pa.bool_()))
+    return hf_schema(schema)
+
+
 def write_config(spec: ConfigSpec, sources: list[Path], root: Path, params: PublishParams,
-                 observe: Observer | None = None, frames: StepFrames | None = None
-                 ) -> ConfigResult:
+                 observe: Observer | None = None, frames: StepFrames | None = None,
+                 view: View | None = None) -> ConfigResult:
     """Publish one config's records under `root/data/<config>/`, one writer per split; a
-    config whose rows refer to frames gets their bytes from `frames` (the steps)."""
+    config whose rows refer to frames gets their bytes from `frames` (the steps). With a `view`
+    of this config, its rows are counted and not written (the base's files hold them); with a
+    view on it, every row gets the view's flag."""
     if spec.references and frames is None:
         raise ValueError(f"config {spec.name}: its images are references, give the steps' frames")
-    schema = hf_schema(arrow_schema(spec.model))
+    if view is not None and spec.name not in (view.config, view.base):
+        view = None
+    dry = view is not None and view.config == spec.name
+    flagged = view is not None and view.base == spec.name
+    schema = config_schema(spec, view)
+    plain = hf_schema(arrow_schema(spec.model))
     group_rows = params.image_rows_per_group if spec.frames else params.rows_per_group
     shard_bytes = int(params.shard_size_mb * 1024 * 1024)
     directory = root / "data" / spec.name
     writers: dict[str, SplitWriter] = {}
     for path, start, table in _batches(sources, spec.model, f"publish: {spec.name} (batches)"):
         _check_splits(path, start, table.column("split"))
-        table = table.cast(schema)
+        table = table.cast(plain)
         if frames is not None:
             table = frames.embed(table)
+        if flagged:
+            assert view is not None
+            table = table.append_column(schema.field(view.column), view.flags(table))
+            table = table.replace_schema_metadata(schema.metadata)
         if observe is not None:
             observe(spec.name, table)
         for split in SPLIT_ORDER:
@@ -323,10 +376,15 @@ def write_config(spec: ConfigSpec, sources: list[Path], root: Path, params: Publ
             if part.num_rows:
                 if split not in writers:
                     writers[split] = SplitWriter(directory, split, schema, group_rows,
-                                                 shard_bytes, episodes=spec.references)
+                                                 shard_bytes, episodes=spec.references,
+                                                 dry=dry)
                 writers[split].append(part)
-    result = ConfigResult(spec=spec, schema=schema)
+    result = ConfigResult(spec=spec, schema=schema, view=view)
     for split in SPLIT_ORDER:
         if split in writers:
-            result.shards[split] = writers[split].close(root)
+            shards = writers[split].close(root)
+            if dry:
+                result.sizes[split] = shards[0]
+            else:
+                result.shards[split] = shards
     return result

@@ -7,6 +7,7 @@ import json
 import shutil
 from pathlib import Path
 
+import pyarrow.parquet as pq
 import pytest
 import yaml
 
@@ -98,6 +99,14 @@ def test_a_partial_download_has_a_card_of_what_it_fetched(dataset: Path,  # noqa
     assert [c["config_name"] for c in meta["configs"]] == ["sft"]
     assert verify_tree(dest) == []  # the manifest written to DEST lists what is there
     listed = {f["path"] for f in json.loads((dest / "manifest.json").read_text())["files"]}
-    assert all(not p.startswith("data/") or p.startswith("data/sft/") for p in listed)
+    # sft is a filtered view of sft_full's files (pipeline/publish/views.py): those come along
+    assert all(not p.startswith("data/") or p.startswith("data/sft_full/") for p in listed)
+    assert meta["configs"][0]["filters"] == [["in_sft", "==", True]]  # kept by the cut
     loaded = datasets.load_dataset(str(dest), "sft", cache_dir=str(tmp_path / "hf"))
-    assert loaded["train"].num_rows > 0
+    kept = pq.read_table(dataset.parent / "postprocess" / "samples.parquet",
+                         columns=["sample_id", "split"]).to_pylist()
+    assert set(loaded) == {"train", "validation", "test"}
+    for split in loaded:  # sft's rows, not the sft_full rows its files hold
+        assert loaded[split]["sample_id"] == [r["sample_id"] for r in kept
+                                              if r["split"] == split]
+        assert "in_sft" not in loaded[split].features

@@ -9,6 +9,7 @@ import json
 import re
 from pathlib import Path
 
+import pyarrow as pa
 import pyarrow.parquet as pq
 import pytest
 import yaml
@@ -158,6 +159,20 @@ def shard_files(artifacts: Artifacts, config: str) -> list[Path]:
                   if config in [f.get("config"), *f.get("shared_with", [])])
 
 
+def card_configs(root: Path) -> dict[str, dict]:
+    """The card's `configs` entries by name."""
+    meta = yaml.safe_load((root / "README.md").read_text().split("---\n")[1])
+    return {c["config_name"]: c for c in meta["configs"]}
+
+
+def config_rows(artifacts: Artifacts, config: str, path: Path) -> list[dict]:
+    """A shard's rows of `config`, as the card's `filters` and `columns` for it select them
+    (pyarrow takes the card's list form as it is)."""
+    entry = card_configs(artifacts.publish)[config]
+    return pq.read_table(path, filters=entry.get("filters"),
+                         columns=entry.get("columns")).to_pylist()
+
+
 def test_layout_names_and_row_counts(published: Artifacts) -> None:
     root = published.publish
     names = {p.relative_to(root).as_posix() for p in root.rglob("*.parquet")}
@@ -181,7 +196,7 @@ def test_layout_names_and_row_counts(published: Artifacts) -> None:
                                        ("test", "test")]:
             files = [f for f in shard_files(published, config) if
                      f.name.startswith(published_split + "-")]
-            rows = sum(pq.ParquetFile(f).metadata.num_rows for f in files)
+            rows = sum(len(config_rows(published, config, f)) for f in files)
             assert rows == sum(r.split == split for r in records), (config, split)
 
 
@@ -233,28 +248,70 @@ def test_sample_groups_hold_whole_episodes_and_each_frame_once(published: Artifa
                     (path, g, chunk.total_compressed_size, distinct, len(frames))
 
 
-def test_identical_splits_are_published_once(published: Artifacts, hf_offline: Path) -> None:
-    """sft and sft_full differ in train only (post-processing): their validation and test are
-    one set of files, named by both configs' data_files and the manifest."""
+def test_sft_is_a_filtered_view_of_sft_full(published: Artifacts, hf_offline: Path) -> None:
+    """sft's rows are sft_full's that post-processing kept: sft has no files of its own, the
+    card names sft_full's files for it with `filters` on the `in_sft` column those files
+    carry, and `columns` in both entries hide the flag; `datasets` gives each config its rows,
+    in the record files' order, streaming too."""
     import datasets
 
     root = published.publish
-    assert not list((root / "data/sft_full").glob("validation-*")), "published twice"
-    assert not list((root / "data/sft_full").glob("test-*")), "published twice"
+    assert not (root / "data/sft").exists(), "sft's rows stored twice"
     manifest = json.loads((root / "manifest.json").read_text())
-    shared = {f["path"]: f for f in manifest["files"] if f.get("shared_with")}
-    assert {(f["config"], f["split"], tuple(f["shared_with"])) for f in shared.values()} == {
-        ("sft", "validation", ("sft_full",)), ("sft", "test", ("sft_full",))}
+    samples = [f for f in manifest["files"] if f.get("schema_name") == "sample"]
+    assert {(f["config"], tuple(f.get("shared_with", []))) for f in samples} == {
+        ("sft_full", ("sft",))}
+    assert {f["split"] for f in samples} == {"train", "validation", "test"}
+    entries = card_configs(root)
+    assert {d["split"]: d["path"] for d in entries["sft"]["data_files"]} == {
+        s: f"data/sft_full/{s}-*.parquet" for s in ("train", "validation", "test")}
+    assert entries["sft"]["data_files"] == entries["sft_full"]["data_files"]
+    assert entries["sft"]["filters"] == [["in_sft", "==", True]]
+    assert "filters" not in entries["sft_full"]
+    names = list(pq.read_schema(next(iter(shard_files(published, "sft_full")))).names)
+    assert names[-1] == "in_sft"
+    assert entries["sft"]["columns"] == entries["sft_full"]["columns"] == names[:-1]
     meta = yaml.safe_load((root / "README.md").read_text().split("---\n")[1])
-    files = {c["config_name"]: {d["split"]: d["path"] for d in c["data_files"]}
-             for c in meta["configs"]}
-    assert files["sft_full"] == {"train": "data/sft_full/train-*.parquet",
-                                 "validation": "data/sft/validation-*.parquet",
-                                 "test": "data/sft/test-*.parquet"}
-    full = datasets.load_dataset(str(root), "sft_full", cache_dir=str(hf_offline))
-    samples = read_records(published.instruct / "samples.parquet", Sample)
-    for split in ("train", "validation", "test"):
-        assert full[split]["sample_id"] == [s.sample_id for s in samples if s.split == split]
+    for info in meta["dataset_info"]:
+        assert "in_sft" not in [f["name"] for f in info["features"]], info["config_name"]
+    for config, source in (("sft", published.postprocess), ("sft_full", published.instruct)):
+        records = read_records(source / "samples.parquet", Sample)
+        loaded = datasets.load_dataset(str(root), config, cache_dir=str(hf_offline))
+        for split in ("train", "validation", "test"):
+            want = [s.sample_id for s in records if s.split == split]
+            assert "in_sft" not in loaded[split].features
+            assert loaded[split]["sample_id"] == want, (config, split)
+            streamed = datasets.load_dataset(str(root), config, split=split, streaming=True)
+            assert [r["sample_id"] for r in streamed] == want, (config, split)
+            assert "in_sft" not in next(iter(streamed))
+    counts = {i["config_name"]: {s["name"]: s["num_examples"] for s in i["splits"]}
+              for i in meta["dataset_info"]}
+    kept = read_records(published.postprocess / "samples.parquet", Sample)
+    assert counts["sft"] == {s: sum(k.split == s for k in kept)
+                             for s in ("train", "validation", "test")}
+
+
+def test_the_cards_filters_survive_yaml(published: Artifacts) -> None:
+    """YAML holds no tuples: the card's `filters` come back as a list of lists. pyarrow reads
+    a list whose first item starts with a column name as one conjunction (AND of its
+    predicates), a list of such lists as DNF (OR of conjunctions): the card's form and its DNF
+    spelling both mean `in_sft == true`; a flat predicate is refused, not misread."""
+    import pyarrow.dataset as pads
+
+    text = (published.publish / "README.md").read_text()
+    assert "filters:\n  - - in_sft\n    - ==\n    - true\n" in text  # the YAML as written
+    filters = card_configs(published.publish)["sft"]["filters"]
+    assert filters == [["in_sft", "==", True]] and isinstance(filters[0][2], bool)
+    wanted = pads.field("in_sft") == True  # noqa: E712 - an Arrow expression, not a test
+    assert pq.filters_to_expression(filters).equals(wanted)
+    assert pq.filters_to_expression([filters]).equals(wanted)  # the DNF spelling
+    assert pq.filters_to_expression([("in_sft", "==", True)]).equals(wanted)  # tuples
+    with pytest.raises((TypeError, ValueError)):
+        pq.filters_to_expression(filters[0])  # one level too few: not a filter
+    # a quoted "true" (a YAML string) would fail loudly on the boolean column, not select
+    shard = next(iter(shard_files(published, "sft_full")))
+    with pytest.raises(pa.ArrowNotImplementedError):
+        pq.read_table(shard, filters=[["in_sft", "==", "true"]])
 
 
 def test_manifest_lists_every_file(published: Artifacts) -> None:
@@ -396,7 +453,8 @@ def test_samples_hold_references_and_the_published_rows_the_steps_frames(publish
     for config, source in [("sft", published.postprocess), ("sft_full", published.instruct)]:
         samples = {s.sample_id: s for s in read_records(source / "samples.parquet", Sample)}
         assert all(im.bytes is None for s in samples.values() for im in s.images)
-        rows = [r for f in shard_files(published, config) for r in pq.read_table(f).to_pylist()]
+        rows = [r for f in shard_files(published, config)
+                for r in config_rows(published, config, f)]
         assert sorted(r["sample_id"] for r in rows) == sorted(samples)
         for row in rows:
             sample = samples[row["sample_id"]]
@@ -550,9 +608,10 @@ def test_polars_reads_the_same_rows(published: Artifacts) -> None:
 def test_duckdb_sql_reads_the_same_rows(published: Artifacts) -> None:
     import duckdb
 
-    glob = str(published.publish / "data/sft/*.parquet")
+    # sft's rows are sft_full's with in_sft (the card's filters say so; DuckDB reads no card)
+    glob = str(published.publish / "data/sft_full/*.parquet")
     got = dict(duckdb.sql(f"SELECT action, count(*) FROM read_parquet('{glob}') "
-                          "GROUP BY action").fetchall())
+                          "WHERE in_sft GROUP BY action").fetchall())
     kept = read_records(published.postprocess / "samples.parquet", Sample)
     expected: dict[str, int] = {}
     for s in kept:
@@ -588,7 +647,7 @@ def test_every_config_and_split_loads_the_rows_of_the_plain_layout(
         monkeypatch: pytest.MonkeyPatch) -> None:
     """Row for row, with every image's bytes, `datasets` (and its streaming) reads what it read
     from the layout before deduplication: fixed row groups, frames stored plainly in every row,
-    no split shared between configs."""
+    no split shared between configs, sft in files of its own (no view of sft_full's)."""
     import shutil
 
     from pipeline.publish import build, shards
@@ -601,10 +660,12 @@ def test_every_config_and_split_loads_the_rows_of_the_plain_layout(
     shutil.copytree(published.root, plain.root, ignore=shutil.ignore_patterns("publish*"))
     monkeypatch.setattr(shards, "SplitWriter", PlainWriter)
     monkeypatch.setattr(build, "share_identical_splits", lambda results, root: None)
+    monkeypatch.setattr(build, "plan_views", lambda run: {})
     params = small_params().model_copy(update={"execution": Params().execution.model_copy(
         update={"workers": 1})})  # in this process, so the plain writer is used
     publish_run(params, plain)
     assert list((plain.publish / "data/sft_full").glob("validation-*"))  # the old layout
+    assert list((plain.publish / "data/sft").glob("train-*"))
     meta = yaml.safe_load((published.publish / "README.md").read_text().split("---\n")[1])
     for config in [c["config_name"] for c in meta["configs"]]:
         for split in ("train", "validation", "test"):

@@ -57,6 +57,7 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
+import pyarrow.dataset as ds
 import pyarrow.parquet as pq
 import yaml
 from PIL import Image as PILImage
@@ -869,10 +870,31 @@ def read_samples(path: Path, batch_size: int = 512) -> Iterator[dict[str, Any]]:
         yield from batch.to_pylist()
 
 
+def card_filters(root: Path, config: str) -> Any:
+    """The `filters` of the config's entry in the card's front matter (README.md), which
+    `datasets`' Parquet builder applies to the rows of its files; None when there are none."""
+    card = root / "README.md"
+    if not card.is_file() or not card.read_text().startswith("---\n"):
+        return None
+    meta = yaml.safe_load(card.read_text().split("---\n")[1]) or {}
+    entry = next((c for c in meta.get("configs", []) if c.get("config_name") == config), {})
+    return entry.get("filters")
+
+
+def read_filtered(path: Path, filters: Any, batch_size: int) -> Iterator[dict[str, Any]]:
+    """The rows of a Parquet file that `filters` (pyarrow's list form, as the card holds it)
+    keeps, as `datasets` reads them."""
+    expression = pq.filters_to_expression(filters)
+    for batch in ds.dataset(str(path), format="parquet").to_batches(
+            columns=SAMPLE_COLUMNS, filter=expression, batch_size=batch_size):
+        yield from batch.to_pylist()
+
+
 def read_published(artifacts: Path, config: str) -> Iterator[dict[str, Any]] | None:
     """The rows of a published config (artifacts/publish/data/<config>/, and the files of
-    another config it shares a split with, as manifest.json lists them), None when not
-    published; a few rows at a time, each carrying its frames."""
+    another config it shares a split with, as manifest.json lists them, filtered as the card's
+    `filters` for it say), None when not published; a few rows at a time, each carrying its
+    frames."""
     root = artifacts / "publish"
     shards = sorted((root / "data" / config).glob("*.parquet"))
     if (root / "manifest.json").is_file():
@@ -881,6 +903,9 @@ def read_published(artifacts: Path, config: str) -> Iterator[dict[str, Any]] | N
                         and config in [f.get("config"), *f.get("shared_with", [])])
     if not shards:
         return None
+    filters = card_filters(root, config)
+    if filters is not None:
+        return (row for shard in shards for row in read_filtered(shard, filters, 32))
     return (row for shard in shards for row in read_samples(shard, batch_size=32))
 
 
