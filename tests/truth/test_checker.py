@@ -515,6 +515,34 @@ def test_published_rows_embed_the_steps_frames(tmp_path: Path) -> None:
     assert report.false_total == 3
 
 
+def test_published_view_rows_are_filtered_as_the_card_says(tmp_path: Path) -> None:
+    """sft published as a view of sft_full's files (its rows flagged `in_sft`, the card's
+    `filters` naming the flag, the manifest listing the file for both configs): the checker
+    reads sft's rows, not all the file's; without the card's filters it would find sft_full's
+    other rows in sft."""
+    full = [sample(k) for k in range(len(ACTIONS))]
+    artifacts = write_artifacts(tmp_path, [reference(s) for s in full])
+    kept = {s["sample_id"] for s in full if s["step"] not in (2, 4, 5)}
+    flagged = [{**s, "in_sft": s["sample_id"] in kept} for s in full]
+    write_published(artifacts, "sft_full", flagged)
+    root = artifacts / "publish"
+    shard = "data/sft_full/train-00000-of-00001.parquet"
+    (root / "manifest.json").write_text(json.dumps({"files": [
+        {"path": shard, "config": "sft_full", "split": "train", "shared_with": ["sft"]}]}))
+    header = {"configs": [
+        {"config_name": "sft", "data_files": [{"split": "train", "path": shard}],
+         "filters": [["in_sft", "==", True]]},
+        {"config_name": "sft_full", "data_files": [{"split": "train", "path": shard}]}]}
+    (root / "README.md").write_text(f"---\n{yaml.safe_dump(header)}---\n")
+    report = check(artifacts)
+    assert report.false_total == 0
+    assert report.count("publish", "published_rows").claims == len(kept) + len(full)
+    del header["configs"][0]["filters"]
+    (root / "README.md").write_text(f"---\n{yaml.safe_dump(header)}---\n")
+    report = check(artifacts)
+    assert report.count("publish", "published_rows").false == len(full) - len(kept)
+
+
 def test_contact_sheet_reads_referenced_frames(tmp_path: Path) -> None:
     samples = [reference(sample(k)) for k in range(len(ACTIONS))]
     sheet = contact_sheet(write_artifacts(tmp_path, samples), n=2, seed=1)
