@@ -12,9 +12,11 @@ the bytes from the steps shards, read alongside in the same episode order (`pipe
 so the published rows embed every frame and memory holds one episode's frames besides the batch.
 
 A sample embeds its step's frame and up to three earlier ones, so the rows of one episode repeat
-the same frames: those configs' row groups hold whole episodes and their frame bytes are
-dictionary-encoded, so each distinct frame is stored once per row group (its dictionary page) and
-each row holds small indices into it. Readers decode the rows as before: the same bytes in every
+the same frames, and the episodes of one house repeat some frames of each other (the same pose
+seen on two paths): `steps`, `sft` and `sft_full` have row groups of whole houses (whole episodes
+when one house is longer than a group) and their frame bytes dictionary-encoded, so each distinct
+frame is stored once per row group (its dictionary page) and each row holds small indices into
+it. Readers decode the rows as before: the same bytes in every
 row (`datasets`, streaming, pyarrow, polars, DuckDB all read dictionary pages).
 """
 
@@ -62,9 +64,11 @@ class ConfigSpec:
     name: str
     model: type[Record]
     frames: bool  # rows carry images: small row groups
-    # the source rows' images are references to the steps' frames: publish embeds their bytes,
-    # in row groups of whole episodes, each distinct frame stored once per group
+    # the source rows' images are references to the steps' frames: publish embeds their bytes
     references: bool = False
+    # row groups of whole houses, every column dictionary-encoded: each distinct frame of a
+    # group stored once
+    dedupe: bool = False
     # the config whose rows these are a subset of (pipeline/publish/views.py): published as a
     # filtered view of its files when the records allow it
     view_of: str | None = None
@@ -73,9 +77,9 @@ class ConfigSpec:
 CONFIGS = [
     ConfigSpec("houses", HouseRow, frames=False),
     ConfigSpec("episodes", Episode, frames=False),
-    ConfigSpec("steps", Step, frames=True),
-    ConfigSpec("sft", Sample, frames=True, references=True, view_of="sft_full"),
-    ConfigSpec("sft_full", Sample, frames=True, references=True),
+    ConfigSpec("steps", Step, frames=True, dedupe=True),
+    ConfigSpec("sft", Sample, frames=True, references=True, dedupe=True, view_of="sft_full"),
+    ConfigSpec("sft_full", Sample, frames=True, references=True, dedupe=True),
 ]
 DEFAULT_CONFIG = "sft"
 
@@ -170,21 +174,22 @@ class SplitWriter:
     """Writes one split of one config as shards with fixed-size row groups."""
 
     def __init__(self, directory: Path, split: str, schema: pa.Schema, group_rows: int,
-                 shard_bytes: int, episodes: bool = False, dry: bool = False) -> None:
-        """`episodes`: row groups end only where an episode ends (but the last), and every
-        column (the frames' bytes too) is dictionary-encoded, so a frame the rows of one
-        episode repeat is stored once. `dry`: the same groups, counted (rows, in-memory bytes)
-        and not written: a view's rows, which the base's files hold."""
+                 shard_bytes: int, whole_houses: bool = False, dry: bool = False) -> None:
+        """`whole_houses`: row groups end only where a house ends (or, in a house longer than
+        a group, an episode), but the last, and every column (the frames' bytes too) is
+        dictionary-encoded, so a frame the rows of one house repeat is stored once. `dry`: the
+        same groups, counted (rows, in-memory bytes) and not written: a view's rows, which the
+        base's files hold."""
         self.directory = directory
         self.dry = dry
-        self.episodes = episodes
+        self.whole_houses = whole_houses
         self.split = split
         self.schema = schema
         self.group_rows = group_rows
         self.shard_bytes = shard_bytes
         self.max_group_bytes = max(shard_bytes // 4, 1)
         paths, text_paths, self.footer_base = _layout(schema)
-        self.dictionary_paths = paths if episodes else text_paths
+        self.dictionary_paths = paths if whole_houses else text_paths
         self.chunk_meta = sum(CHUNK_META_BYTES + len(p) for p in paths)
         self.stat_columns = _stat_columns(schema)
         self.pending: list[pa.Table] = []
@@ -217,17 +222,26 @@ class SplitWriter:
                 self._emit(cut)
 
     def _cut(self, n_rows: int) -> int | None:
-        """Where the next group ends: after `n_rows` rows, or with `episodes` at the last
-        episode boundary within them (the first after them when one episode is longer), None
-        while the pending rows hold no boundary yet."""
-        if not self.episodes:
+        """Where the next group ends: after `n_rows` rows, or with `whole_houses` at the last
+        house boundary within them, else the last episode boundary within them (a house
+        longer than a group), else the first episode boundary after them (an episode longer
+        than a group); None while the pending rows hold no boundary yet."""
+        if not self.whole_houses:
             return n_rows
-        ids = pa.chunked_array([t.column("episode_id") for t in self.pending]).to_pylist()
-        starts = [k for k in range(1, len(ids)) if ids[k] != ids[k - 1]]  # an episode begins
-        within = [k for k in starts if k <= n_rows]
+        houses = self._starts("house_id")
+        within = [k for k in houses if k <= n_rows]
         if within:
             return within[-1]
-        return starts[0] if starts else None
+        episodes = self._starts("episode_id")
+        within = [k for k in episodes if k <= n_rows]
+        if within:
+            return within[-1]
+        return episodes[0] if episodes else None
+
+    def _starts(self, column: str) -> list[int]:
+        """The pending rows' indices where a new value of `column` begins."""
+        ids = pa.chunked_array([t.column(column) for t in self.pending]).to_pylist()
+        return [k for k in range(1, len(ids)) if ids[k] != ids[k - 1]]
 
     def _emit(self, n_rows: int) -> None:
         table = pa.concat_tables(self.pending)
@@ -279,7 +293,7 @@ class SplitWriter:
 
     def _page_options(self) -> dict[str, int]:
         # only where frames are deduplicated: the other configs keep Parquet's default limit
-        return {"dictionary_pagesize_limit": DICTIONARY_PAGE_LIMIT} if self.episodes else {}
+        return {"dictionary_pagesize_limit": DICTIONARY_PAGE_LIMIT} if self.whole_houses else {}
 
     def _close_shard(self) -> None:
         if self._writer is not None and self._sink is not None:
@@ -376,7 +390,7 @@ def write_config(spec: ConfigSpec, sources: list[Path], root: Path, params: Publ
             if part.num_rows:
                 if split not in writers:
                     writers[split] = SplitWriter(directory, split, schema, group_rows,
-                                                 shard_bytes, episodes=spec.references,
+                                                 shard_bytes, whole_houses=spec.dedupe,
                                                  dry=dry)
                 writers[split].append(part)
     result = ConfigResult(spec=spec, schema=schema, view=view)

@@ -7,6 +7,7 @@ import hashlib
 import io
 import json
 import re
+from collections.abc import Iterator
 from pathlib import Path
 
 import pyarrow as pa
@@ -203,7 +204,7 @@ def test_layout_names_and_row_counts(published: Artifacts) -> None:
 def test_shards_and_row_groups_respect_the_params(published: Artifacts) -> None:
     limit = SMALL.shard_size_mb * 1024 * 1024
     multi = 0
-    for config, group in [("steps", 4), ("episodes", 3), ("houses", 3)]:
+    for config, group in [("episodes", 3), ("houses", 3)]:
         files = shard_files(published, config)
         for split in ("train", "validation", "test"):
             split_files = [f for f in files if f.name.startswith(split + "-")]
@@ -218,34 +219,73 @@ def test_shards_and_row_groups_respect_the_params(published: Artifacts) -> None:
         meta = pq.read_schema(files[0]).metadata
         assert meta[b"divscene.schema"] and b"huggingface" in meta
         assert pq.ParquetFile(files[0]).metadata.row_group(0).column(0).compression == "ZSTD"
+    for path in shard_files(published, "steps"):  # groups of whole houses: the limit holds
+        n_groups = pq.ParquetFile(path).num_row_groups
+        multi += n_groups > 1
+        assert path.stat().st_size <= limit or n_groups == 1, (path, path.stat().st_size)
     assert multi > 0  # the limit packs several groups into a shard where they fit
     assert len(shard_files(published, "steps")) > 3
 
 
-def test_sample_groups_hold_whole_episodes_and_each_frame_once(published: Artifacts) -> None:
-    """A sample repeats up to three earlier frames of its episode: the groups of sft and
-    sft_full end only where an episode ends, and their frame bytes are stored once per group
-    (a dictionary page), not once per row."""
-    for config in ("sft", "sft_full"):
-        for path in shard_files(published, config):
-            parquet_file = pq.ParquetFile(path)
-            seen: set[str] = set()
-            for g in range(parquet_file.num_row_groups):
-                group = parquet_file.read_row_group(g, columns=["episode_id", "images"])
-                episodes = set(group.column("episode_id").to_pylist())
-                assert not episodes & seen, (path, g)  # no episode spans two groups
-                seen |= episodes
-                frames = [im["bytes"] for row in group.column("images").to_pylist()
-                          for im in row]
-                distinct = sum(len(b) for b in set(frames))
-                meta = parquet_file.metadata.row_group(g)
-                chunk = next(meta.column(c) for c in range(meta.num_columns)
-                             if meta.column(c).path_in_schema == "images.list.element.bytes")
-                assert "RLE_DICTIONARY" in chunk.encodings, (path, g, chunk.encodings)
+def group_frames(artifacts: Artifacts, config: str) -> Iterator[tuple[Path, int, pa.Table,
+                                                                     list[bytes], object]]:
+    """(file, group index, its ids, the frames its rows hold, the frames' column chunk) of
+    every row group of a config with frames."""
+    column, leaf = ("image", "image.bytes") if config == "steps" else (
+        "images", "images.list.element.bytes")
+    for path in shard_files(artifacts, config):
+        parquet_file = pq.ParquetFile(path)
+        for g in range(parquet_file.num_row_groups):
+            group = parquet_file.read_row_group(g, columns=["house_id", "episode_id", column])
+            values = group.column(column).to_pylist()
+            frames = [im["bytes"] for im in values] if config == "steps" else [
+                im["bytes"] for row in values for im in row]
+            meta = parquet_file.metadata.row_group(g)
+            chunk = next(meta.column(c) for c in range(meta.num_columns)
+                         if meta.column(c).path_in_schema == leaf)
+            yield path, g, group, frames, chunk
+
+
+def test_frame_groups_hold_whole_episodes_and_each_frame_once(published: Artifacts) -> None:
+    """A sample repeats up to three earlier frames of its episode: the groups of steps, sft
+    and sft_full end only where a house (in a house longer than a group, an episode) ends,
+    and their frame bytes are stored once per group (a dictionary page), not once per row."""
+    for config in ("steps", "sft", "sft_full"):
+        seen: dict[Path, set[str]] = {}
+        for path, g, group, frames, chunk in group_frames(published, config):
+            episodes = set(group.column("episode_id").to_pylist())
+            assert not episodes & seen.setdefault(path, set()), (path, g)  # none spans two
+            seen[path] |= episodes
+            distinct = sum(len(b) for b in set(frames))
+            assert "RLE_DICTIONARY" in chunk.encodings, (path, g, chunk.encodings)
+            if config != "steps":
                 assert len(frames) > len(set(frames)), (path, g)  # the rows do repeat frames
-                # each distinct frame once, plus the indices and page headers
-                assert chunk.total_compressed_size <= distinct + 64 * len(frames) + 512, \
-                    (path, g, chunk.total_compressed_size, distinct, len(frames))
+            # each distinct frame once, plus the indices and page headers
+            assert chunk.total_compressed_size <= distinct + 64 * len(frames) + 512, \
+                (path, g, chunk.total_compressed_size, distinct, len(frames))
+
+
+def test_a_frame_two_episodes_of_a_house_show_is_stored_once(tmp_path: Path) -> None:
+    """Two episodes of one house that pass the same pose hold the same frame: with row groups
+    of whole houses, steps and sft_full store it once."""
+    artifacts = make_run(tmp_path)
+    steps = list(_steps_by_key(artifacts).values())
+    first = {s.step: s.image for s in steps if s.episode_id == "house-000001-ep0"}
+    steps = [s.model_copy(update={"image": Image(bytes=first[s.step].bytes, path=s.image.path)})
+             if s.episode_id == "house-000001-ep1" and s.step in first else s for s in steps]
+    _rewrite_steps(artifacts, steps)
+    publish_run(small_params(image_rows_per_group=20, shard_size_mb=1), artifacts)
+    for config in ("steps", "sft_full"):
+        groups = [(group, frames, chunk) for _, _, group, frames, chunk
+                  in group_frames(artifacts, config)
+                  if "house-000001" in group.column("house_id").to_pylist()]
+        assert len(groups) == 1, config  # the house in one group
+        ((group, frames, chunk),) = groups
+        assert set(group.column("house_id").to_pylist()) == {"house-000001"}
+        assert len(set(group.column("episode_id").to_pylist())) == 2
+        distinct = sum(len(b) for b in set(frames))
+        assert distinct < sum(len(b) for b in set(frames[:len(frames) // 2])) * 1.5
+        assert chunk.total_compressed_size <= distinct + 64 * len(frames) + 512, config
 
 
 def test_sft_is_a_filtered_view_of_sft_full(published: Artifacts, hf_offline: Path) -> None:
@@ -653,8 +693,9 @@ def test_every_config_and_split_loads_the_rows_of_the_plain_layout(
     from pipeline.publish import build, shards
 
     class PlainWriter(shards.SplitWriter):
-        def __init__(self, *args: object, episodes: bool = False, **kwargs: object) -> None:
-            super().__init__(*args, episodes=False, **kwargs)
+        def __init__(self, *args: object, whole_houses: bool = False, **kwargs: object
+                     ) -> None:
+            super().__init__(*args, whole_houses=False, **kwargs)
 
     plain = Artifacts(tmp_path / "plain")
     shutil.copytree(published.root, plain.root, ignore=shutil.ignore_patterns("publish*"))
