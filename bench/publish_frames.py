@@ -9,8 +9,10 @@ give the same rows.
 of the file counted once), the sum of those over the files, and the distinct frame bytes of the
 whole publication (a frame that several configs hold counted once). `memory`: the peak resident
 memory of a fresh process reading one split with `datasets` (load_dataset, and streaming),
-pyarrow, polars and DuckDB. `compare`: every config and split of the two cards, loaded with
-`datasets` streaming (images undecoded, so their bytes are compared), row by row.
+pyarrow, polars and DuckDB (those three read the card's `data_files` without its `filters`: for
+`sft`, a view of `sft_full`'s files, all of `sft_full`'s rows). `compare`: every config and
+split of the two cards, loaded with `datasets` streaming (images undecoded, so their bytes are
+compared), row by row.
 """
 
 from __future__ import annotations
