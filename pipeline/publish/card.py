@@ -207,7 +207,8 @@ def _configs_table(results: list[ConfigResult], data: dict[str, Any]) -> str:
 
 
 def _shared_note(results: list[ConfigResult]) -> str:
-    """One sentence per split published once for two configs (`share_identical_splits`)."""
+    """One sentence per split published once for two configs (`share_identical_splits`), or
+    per view read from its base's files (`pipeline/publish/views.py`)."""
     notes = []
     for r in results:
         if r.is_view:

@@ -18,10 +18,10 @@ from __future__ import annotations
 
 from collections.abc import Iterator
 from dataclasses import dataclass
+from functools import cached_property
 from pathlib import Path
 
 import pyarrow as pa
-import pyarrow.compute as pc
 import pyarrow.parquet as pq
 
 from pipeline.parquet import check_schema
@@ -47,9 +47,19 @@ class View:
         item is a column name as one conjunction (AND), so this is `in_sft == true`."""
         return [[self.column, "==", True]]
 
+    @cached_property
+    def keys(self) -> frozenset[str]:
+        return frozenset(self.ids.to_pylist())
+
     def flags(self, table: pa.Table) -> pa.Array:
         """The column the base's rows carry: true where the view keeps the row."""
-        return pc.is_in(table.column(KEY), value_set=self.ids).combine_chunks()
+        return contains(self.keys, table.column(KEY))
+
+
+def contains(keys: frozenset[str], column: pa.ChunkedArray | pa.Array) -> pa.Array:
+    """Whether each value is one of `keys`: a set lookup a row (pyarrow's `is_in` builds its
+    hash table of all the keys again on every call, 45 ms for 230,000 keys)."""
+    return pa.array([value in keys for value in column.to_pylist()], type=pa.bool_())
 
 
 def view_column(config: str) -> str:
@@ -92,12 +102,13 @@ def plan_view(config: str, view_path: Path, base: str, base_path: Path,
     """The view of `config` on `base`'s rows if `config`'s record file holds exactly `base`'s
     rows of its keys, in order and equal, else None (then `config` gets its own files)."""
     check_schema(view_path, model)
-    keys = pq.read_table(view_path, columns=[KEY]).column(KEY).combine_chunks()
-    if len(pc.unique(keys)) != len(keys):
+    ids = pq.read_table(view_path, columns=[KEY]).column(KEY).combine_chunks()
+    keys = frozenset(ids.to_pylist())
+    if len(keys) != len(ids):
         return None
     cursor = _Cursor(_rows(view_path, model))
     for batch in _rows(base_path, model):
-        kept = batch.filter(pc.is_in(batch.column(KEY), value_set=keys))
+        kept = batch.filter(contains(keys, batch.column(KEY)))
         if not kept.num_rows:
             continue
         theirs = cursor.take(kept.num_rows)
@@ -105,4 +116,4 @@ def plan_view(config: str, view_path: Path, base: str, base_path: Path,
             return None
     if not cursor.exhausted():
         return None
-    return View(config=config, base=base, column=view_column(config), ids=keys)
+    return View(config=config, base=base, column=view_column(config), ids=ids)
