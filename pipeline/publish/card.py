@@ -229,7 +229,9 @@ def _view_note(view: View) -> str:
             f"same order, so `{view.config}` has no files of its own: `{view.base}`'s files "
             f"carry one more boolean column, `{view.column}`, and the header's `{view.config}` "
             f"entry names `{view.base}`'s files with `filters: [[{view.column}, ==, true]]`; "
-            f"both entries list their `columns`, so `datasets` shows neither config the flag. "
+            f"both entries list their `columns`, so `datasets` shows neither config the flag "
+            f"(`filters` needs `datasets` 3.2.0 or later: an older one ignores the key and "
+            f"streams `{view.base}`'s rows as `{view.config}`'s). "
             f"A reader that takes the files without the header (pyarrow, polars, DuckDB) sees "
             f"`{view.base}`'s rows and the `{view.column}` column: `WHERE {view.column}` gives "
             f"`{view.config}`'s rows.")
