@@ -325,6 +325,8 @@ class EpisodesParams(Section):
     min_steps: int = Field(_d("episodes.min_steps"), ge=1)
     max_steps: int = Field(_d("episodes.max_steps"), ge=1)
     max_retries: int = Field(_d("episodes.max_retries"), ge=0, le=100)
+    # a start farther than sim.visibility_distance_m from every object of the target's class
+    start_beyond_class_range: bool = _d("episodes.start_beyond_class_range")
     goal_candidates: int = Field(_d("episodes.goal_candidates"), ge=1, le=200)
     # the least target area a Done frame shows
     min_target_pixels: int = Field(_d("episodes.min_target_pixels"), ge=1)
@@ -332,6 +334,12 @@ class EpisodesParams(Section):
     min_target_share: float = Field(_d("episodes.min_target_share"), ge=0.0, le=1.0)
     # a Done frame must show the target wholly inside it
     whole_target_in_frame: bool = _d("episodes.whole_target_in_frame")
+    # ... and so must a target whose box's largest side is under this (m)
+    whole_in_frame_under_m: float = Field(_d("episodes.whole_in_frame_under_m"), ge=0.0)
+    # the least height and width (pixels) of the target's silhouette in a Done frame
+    min_target_side_px: int = Field(_d("episodes.min_target_side_px"), ge=0)
+    # goal cells see at least this share of the target's widest side (goal.face_share)
+    min_face_share: float = Field(_d("episodes.min_face_share"), ge=0.0, le=1.5)
     # with a library: targets only among objects drawn with a model (not procedural stand-ins)
     targets_with_model_only: bool = _d("episodes.targets_with_model_only")
     # with Done (the DivScene release: 20)

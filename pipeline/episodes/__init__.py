@@ -15,9 +15,13 @@ Per house (one `World`, built once; randomness from `item_rng(seed, "episodes", 
   the other heading within 90 degrees of it: `candidate_headings`)
   whose frame shows the target wholly inside it, then the largest share of its whole
   silhouette, then the most pixels; it must show at least `min_target_pixels` and
-  `min_target_share` of its silhouette, else the target is rejected;
+  `min_target_share` of its silhouette, a silhouette at least `min_target_side_px` high and
+  wide, a target smaller than `whole_in_frame_under_m` wholly inside the frame, from a cell
+  that sees at least `min_face_share` of the target's widest side (`face_share`), else the
+  target is rejected;
 - the start is a reachable cell of the target's room `min_steps`..`max_steps` grid steps from
-  the goal; the plan is
+  the goal and, with `start_beyond_class_range`, farther than the visibility distance from
+  every object of the target's class (`cells_beyond_range`); the plan is
   `plan_explained_path` (as the DivScene release: every step toward the goal, the agent facing
   its first step, a turn only where the cell ahead is unreachable or the difference on the
   current axis is zero, at most one turn at the goal, and as short as the exact shortest plan

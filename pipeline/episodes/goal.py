@@ -62,23 +62,29 @@ def goal_candidate_cells(
 class GoalView:
     """What the goal search learns of one candidate pose: the target's pixels in its frame,
     their share of the target's whole silhouette (drawn alone, unoccluded, uncut by the
-    frame's edges), whether that silhouette lies wholly inside the frame, and how many of the
-    frame's edges the target's pixels touch."""
+    frame's edges), whether that silhouette lies wholly inside the frame, how many of the
+    frame's edges the target's pixels touch, and the shorter side (pixels) of the rectangle
+    its silhouette covers in the frame."""
 
     pixels: int
     share: float
     inside: bool
     edges: int = 0
+    side: int = 0
 
 
 @dataclass(frozen=True)
 class GoalSearch:
     """The Done view's rules: at least `min_pixels` target pixels and `min_share` of its
-    silhouette."""
+    silhouette; with `min_side`, a silhouette at least that many pixels high and wide in the
+    frame; with `min_face`, only poses that see at least that share of the target's widest
+    side (`face_share`: no flat thing seen edge-on)."""
 
     min_pixels: int
     min_share: float
     whole_in_frame: bool = False  # only views with the target wholly inside the frame
+    min_side: int = 0
+    min_face: float = 0.0
 
     def key(self, view: GoalView, order: int) -> tuple[int, int, int, int]:
         """The least wins: wholly inside the frame, then the share of the silhouette shown
@@ -87,7 +93,7 @@ class GoalSearch:
 
     def accepts(self, view: GoalView) -> bool:
         return (view.pixels >= self.min_pixels and view.share >= self.min_share
-                and (view.inside or not self.whole_in_frame))
+                and (view.inside or not self.whole_in_frame) and view.side >= self.min_side)
 
 
 SHARE_STEP = 0.05  # shares of the silhouette within one step count as equal; pixels decide
@@ -124,7 +130,8 @@ def candidate_bound(house_sim: HouseSim, target: HouseObject, pose: Pose
         return GoalView(0, 0.0, False), None, 0, True
     height, width = house_sim.camera.height, house_sim.camera.width
     inside = rect[0] > 0 and rect[1] < height and rect[2] > 0 and rect[3] < width
-    return GoalView(in_frame, 1.0, inside), rect, in_frame if inside else 0, inside
+    side = min(rect[1] - rect[0], rect[3] - rect[2])
+    return GoalView(in_frame, 1.0, inside, 0, side), rect, in_frame if inside else 0, inside
 
 
 def refine_bound(house_sim: HouseSim, target: HouseObject, c: GoalCandidate) -> None:
@@ -134,7 +141,7 @@ def refine_bound(house_sim: HouseSim, target: HouseObject, c: GoalCandidate) -> 
     whole, beyond = house_sim.camera.whole_silhouette(target.id, c.pose)
     pixels = c.bound.pixels
     c.whole = 0 if beyond else max(whole, pixels)
-    c.bound = GoalView(pixels, pixels / c.whole if c.whole else 0.0, False)
+    c.bound = GoalView(pixels, pixels / c.whole if c.whole else 0.0, False, 0, c.bound.side)
     c.refined = True
 
 
@@ -156,13 +163,12 @@ def find_goal(house_sim: HouseSim, target: HouseObject, n_candidates: int,
     candidate's frame is drawn only inside its silhouette's rectangle (the counts and edges
     are the whole frame's); the chosen one is rendered whole once, for its rgb."""
     grid = house_sim.grid
-    target_xz = (target.position.x, target.position.z)
     rules = GoalSearch(max(rules.min_pixels, house_sim.sim.min_visible_pixels), rules.min_share,
-                       rules.whole_in_frame)
+                       rules.whole_in_frame, rules.min_side, rules.min_face)
     candidates = []
-    poses = [((i, j), heading) for i, j in goal_candidate_cells(
+    poses = [(cell, heading) for cell, heading in goal_poses(
         grid, target, house_sim.sim.visibility_distance_m, n_candidates)
-        for heading in candidate_headings(grid.position_of(i, j), target_xz)]
+        if face_share(target, grid.position_of(*cell)) >= rules.min_face]
     for order, ((i, j), heading) in enumerate(poses):
         pose = house_sim.pose_of(i, j, heading)
         bound, rect, whole, refined = candidate_bound(house_sim, target, pose)
@@ -204,6 +210,33 @@ def find_goal(house_sim: HouseSim, target: HouseObject, n_candidates: int,
     return Goal(c.cell, c.heading, frame.rgb, view.pixels, view.edges, view.share), view
 
 
+def goal_poses(grid: ReachableGrid, target: HouseObject, max_distance: float, n: int
+               ) -> list[tuple[tuple[int, int], int]]:
+    """The candidate poses of a Done view: each of the `goal_candidate_cells` with each of its
+    `candidate_headings`."""
+    target_xz = (target.position.x, target.position.z)
+    return [((i, j), heading) for i, j in goal_candidate_cells(grid, target, max_distance, n)
+            for heading in candidate_headings(grid.position_of(i, j), target_xz)]
+
+
+def face_share(target: HouseObject, from_xz: Sequence[float]) -> float:
+    """How much of the target's widest side a viewer at `from_xz` sees, from its box: the
+    box's width across the line of sight (size.x across its front times the sight's cosine to
+    the front, plus size.z times its cosine to the side) over the box's longer horizontal side
+    (what it shows seen square to that side). 1 or more for a view square to the widest side
+    (and for any view of a box about as deep as wide, up to sqrt 2 at 45 degrees); a shelf
+    0.3 m deep and 1.2 m wide seen from its end shows 0.25. Rounded to 1e-4."""
+    dx, dz = target.position.x - float(from_xz[0]), target.position.z - float(from_xz[1])
+    norm = math.hypot(dx, dz)
+    widest = max(target.size.x, target.size.z)
+    if norm == 0.0 or widest <= 0.0:
+        return 1.0
+    yaw = math.radians(target.yaw_deg)
+    along_front = abs(dx * math.sin(yaw) + dz * math.cos(yaw)) / norm
+    along_side = abs(dx * math.cos(yaw) - dz * math.sin(yaw)) / norm
+    return round((target.size.x * along_front + target.size.z * along_side) / widest, 4)
+
+
 def candidate_headings(from_xz: Sequence[float], to_xz: Sequence[float]) -> list[int]:
     """The headings a goal cell may face the target with: the bearing quantised to 90
     degrees, then the other heading within 90 degrees of the bearing (off the axes; a target
@@ -235,10 +268,37 @@ def candidate_view(house_sim: HouseSim, target: HouseObject, c: GoalCandidate
         return None, GoalView(0, 0.0, False)
     if c.rect is None:  # no silhouette pass: the whole frame, the share from the frame alone
         frame, pixels, edges = house_sim.target_view(target.id, c.pose)
-        return frame, GoalView(pixels, 1.0 if edges == 0 else 0.0, edges == 0, edges)
+        return frame, GoalView(pixels, 1.0 if edges == 0 else 0.0, edges == 0, edges,
+                               mask_side(frame, house_sim.world.object_to_body[target.id]))
     pixels, edges = house_sim.target_count(target.id, c.pose, c.rect)
     share = min(1.0, pixels / c.whole) if c.whole else 0.0
-    return None, GoalView(pixels, share, c.bound.inside, edges)
+    return None, GoalView(pixels, share, c.bound.inside, edges, c.bound.side)
+
+
+def mask_side(frame: Frame, body: int) -> int:
+    """The shorter side (pixels) of the rectangle the body's pixels cover in the frame (0:
+    none; the visible pixels, where a silhouette pass gives the unoccluded silhouette's)."""
+    if frame.segmentation is None:
+        return 0
+    rows, cols = np.nonzero(frame.segmentation == body)
+    if len(rows) == 0:
+        return 0
+    return int(min(rows.max() - rows.min() + 1, cols.max() - cols.min() + 1))
+
+
+def cells_beyond_range(grid: ReachableGrid, cells: np.ndarray, footprints: Sequence[object],
+                       max_distance: float) -> np.ndarray:
+    """The rows of `cells` ((n, 2) grid cells) whose centres lie farther than max_distance
+    from every footprint (floor distance to its nearest point, rounded to 0.1 mm as the goal
+    cells' are): cells from which no such object is within the visibility distance, whatever
+    way the agent turns."""
+    if len(cells) == 0 or not footprints:
+        return cells
+    xs = grid.origin_x + cells[:, 0] * grid.cell_size
+    zs = grid.origin_z + cells[:, 1] * grid.cell_size
+    distance = np.round(shapely.distance(shapely.points(xs, zs), shapely.union_all(
+        list(footprints))), 4)
+    return cells[distance > max_distance]
 
 
 def sample_start_cell(starts: np.ndarray, rng: np.random.Generator) -> tuple[int, int]:

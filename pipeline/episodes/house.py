@@ -18,8 +18,10 @@ from pipeline.episodes.base import (
 from pipeline.episodes.goal import (
     GoalSearch,
     GoalView,
+    cells_beyond_range,
+    face_share,
     find_goal,
-    goal_candidate_cells,
+    goal_poses,
     sample_start_cell,
 )
 from pipeline.episodes.house_sim import HouseSim
@@ -78,17 +80,27 @@ def episode_for_target(
     """An episode toward this target and its steps with their frames' colour stats, or None
     with the rejections that explain why; and the goal chosen, if any."""
     target_ref = f"{house.house_id}/{target.id}"
-    goal, seen = find_goal(house_sim, target, params.goal_candidates,
-                           GoalSearch(params.min_target_pixels, params.min_target_share,
-                                      params.whole_target_in_frame))
+    rules = goal_rules(target, params)
+    goal, seen = find_goal(house_sim, target, params.goal_candidates, rules)
     if goal is None:
-        reason, detail = no_goal_detail(house_sim, target, params, seen)
+        reason, detail = no_goal_detail(house_sim, target, params, seen, rules)
         return None, [], [], [_rejection(target_ref, house, reason, detail, episode_id)], None
     starts = start_cells(house_sim.grid, goal.cell, target.room_id, params)
     if len(starts) == 0:
         detail = (f"no reachable cell of the target's room {target.room_id} "
                   f"{params.min_steps}-{params.max_steps} steps from the goal {goal.cell}")
         return None, [], [], [_rejection(target_ref, house, "no_start", detail, episode_id)], goal
+    if params.start_beyond_class_range:
+        n_room = len(starts)
+        starts = cells_beyond_range(house_sim.grid, starts, [
+            house_sim.camera.footprint(i) for i in alike], house_sim.sim.visibility_distance_m)
+        if len(starts) == 0:
+            detail = (f"none of the {n_room} cells of the target's room {target.room_id} "
+                      f"{params.min_steps}-{params.max_steps} steps from the goal {goal.cell} "
+                      f"is farther than {house_sim.sim.visibility_distance_m} m from every one "
+                      f"of the {len(alike)} objects of its class")
+            return None, [], [], [_rejection(target_ref, house, "no_start_beyond_class", detail,
+                                             episode_id)], goal
     reachable = house_sim.grid.reachable
     goal_pose = house_sim.pose_of(*goal.cell, goal.heading)
     rejections = []
@@ -131,19 +143,42 @@ def start_cells(grid: ReachableGrid, goal_cell: tuple[int, int], room_id: str,
     return cells[grid.room_of[cells[:, 0], cells[:, 1]] == room_id]
 
 
+def goal_rules(target: HouseObject, params: EpisodesParams) -> GoalSearch:
+    """The Done view's rules for this target: a target whose box's largest side is under
+    `whole_in_frame_under_m` must be wholly inside the frame (as every target must with
+    `whole_target_in_frame`)."""
+    largest = max(target.size.x, target.size.y, target.size.z)
+    whole = params.whole_target_in_frame or largest < params.whole_in_frame_under_m
+    return GoalSearch(params.min_target_pixels, params.min_target_share, whole,
+                      params.min_target_side_px, params.min_face_share)
+
+
 def no_goal_detail(house_sim: HouseSim, target: HouseObject, params: EpisodesParams,
-                   seen: GoalView | None) -> tuple[str, str]:
-    """The reason and detail of a target no candidate pose shows well enough: too few pixels
-    (`no_visible_goal`), or never enough of its silhouette (`target_partly_visible`)."""
-    n_cells = len(goal_candidate_cells(house_sim.grid, target,
-                                       house_sim.sim.visibility_distance_m,
-                                       params.goal_candidates))
+                   seen: GoalView | None, rules: GoalSearch | None = None) -> tuple[str, str]:
+    """The reason and detail of a target no candidate pose shows well enough: every pose
+    sees it edge-on (`target_edge_on`), too few pixels (`no_visible_goal`), never enough of
+    its silhouette (`target_partly_visible`), only cut by the frame's edge where it must be
+    whole (`target_cut_by_frame`) or only smaller than `min_target_side_px`
+    (`target_too_small`)."""
+    rules = rules if rules is not None else goal_rules(target, params)
+    distance = house_sim.sim.visibility_distance_m
+    poses = goal_poses(house_sim.grid, target, distance, params.goal_candidates)
+    n_cells = len({cell for cell, _ in poses})
     where = (f"{target.name!r}: none of the {n_cells} nearest reachable cells within "
-             f"{house_sim.sim.visibility_distance_m} m")
+             f"{distance} m")
+    faces = [face_share(target, house_sim.grid.position_of(*cell)) for cell, _ in poses]
+    if poses and max(faces) < rules.min_face:
+        return "target_edge_on", (f"{where} sees {rules.min_face:.0%} of its widest side "
+                                  f"(the most: {max(faces):.0%}; a flat thing edge-on)")
     if seen is None or seen.pixels < params.min_target_pixels:
         most = 0 if seen is None else seen.pixels
         return "no_visible_goal", (f"{where} shows {params.min_target_pixels} of its pixels "
                                    f"(the most any showed: {most})")
+    if (seen.share >= params.min_target_share and seen.side < rules.min_side
+            and (seen.inside or not rules.whole_in_frame)):
+        return "target_too_small", (
+            f"{where} shows it at least {rules.min_side} pixels high and wide (the best: "
+            f"{seen.side} on its shorter side, {seen.pixels} pixels)")
     if seen.share >= params.min_target_share and not seen.inside:
         return "target_cut_by_frame", (
             f"{where} shows it wholly inside the frame on {params.min_target_pixels} pixels "

@@ -15,7 +15,9 @@ build's records (no code shared with `pipeline/episodes/` or the raster renderer
   steps between objects of one display name or one library model), or misses the target, or
   leaves out an object carrying the target's name or model; and whether each episode
   records the rule;
-- starts in the target's room, from the grid records;
+- starts in the target's room, from the grid records; and starts out of range of every object
+  of the target's class (`episodes.start_beyond_class_range`): the start's floor distance to
+  each one's box (this module's own point-to-rectangle distance) over `sim.visibility_distance_m`;
 - Done frames: the target's pixels (the steps' counts), its box (8 corners, projected by this
   module's own pinhole camera) reaching past the frame's edge, and, rendered again with
   pybullet's TinyRenderer (not the raster renderer that chose them): the target's pixels in
@@ -40,6 +42,7 @@ LOW_M, HIGH_M = 0.3, 2.0
 SMALL_M = 0.3
 # the camera (the release's AI2-THOR defaults); `--params` reads a build's sim section instead
 CAMERA = {"eye_height_m": 1.5, "horizon_deg": 30.0, "fov_deg": 90.0, "width": 300}
+VISIBILITY_M = {"m": 1.5}  # sim.visibility_distance_m (the release's 1.5 m)
 
 
 def kind(obj: dict) -> str:
@@ -86,6 +89,18 @@ def shares(objects: list[dict]) -> dict:
     out["under_0.3m"] = round(100 * sum(small(o) for o in objects) / n, 2) if n else 0.0
     out["n"] = n
     return out
+
+
+def floor_distance(obj: dict, x: float, z: float) -> float:
+    """Floor-plane distance from (x, z) to the object's yawed box (0 inside it): the point in
+    the box's own axes (x across its front, z front to back), then past each half side."""
+    yaw = math.radians(obj["yaw_deg"])
+    dx, dz = x - obj["position"]["x"], z - obj["position"]["z"]
+    across = dx * math.cos(yaw) - dz * math.sin(yaw)
+    along = dx * math.sin(yaw) + dz * math.cos(yaw)
+    out_x = max(abs(across) - obj["size"]["x"] / 2, 0.0)
+    out_z = max(abs(along) - obj["size"]["z"] / 2, 0.0)
+    return math.hypot(out_x, out_z)
 
 
 def box_corners(obj: dict) -> np.ndarray:
@@ -177,6 +192,7 @@ def main(argv: list[str] | None = None) -> int:
 
         sim = (yaml.safe_load(args.params.read_text()) or {}).get("sim") or {}
         CAMERA.update({k: sim[k] for k in CAMERA if k in sim})
+        VISIBILITY_M["m"] = float(sim.get("visibility_distance_m", VISIBILITY_M["m"]))
     houses = {r["house_id"]: json.loads(r["house_json"]) for r in pq.read_table(
         root / "houses/houses.parquet", columns=["house_id", "house_json"]).to_pylist()}
     grids = {r["house_id"]: r for r in pq.read_table(root / "grid/grids.parquet").to_pylist()}
@@ -190,6 +206,7 @@ def main(argv: list[str] | None = None) -> int:
         pool += [o for o in house["objects"] if in_band(o)]
     modelled = [o for o in pool if o.get("asset_id") is not None]
     n_ambiguous, no_rule, out_of_room, box_cut = 0, 0, 0, 0
+    in_range, nearest = 0, []
     for e in episodes:
         house = houses[e["house_id"]]
         target = next(o for o in house["objects"] if o["id"] == e["target_object_id"])
@@ -203,6 +220,11 @@ def main(argv: list[str] | None = None) -> int:
         rooms = {(a, b): r for a, b, r in zip(g["cells_i"], g["cells_j"], g["room_of_cell"],
                                                strict=True)}
         out_of_room += rooms.get((i, j)) != target["room_id"]
+        by_id = {o["id"]: o for o in house["objects"]}
+        near = min(floor_distance(by_id[k], e["start"]["x"], e["start"]["z"])
+                   for k in same_class(target, house["objects"]))
+        nearest.append(near)
+        in_range += near <= VISIBILITY_M["m"]
         box_cut += box_past_edge(target, e["goal"]["x"], e["goal"]["z"], e["goal"]["rotation"])
     pixels = [done[e["episode_id"]]["target_pixels"] for e in episodes]
     n = len(episodes)
@@ -216,6 +238,8 @@ def main(argv: list[str] | None = None) -> int:
         "targets_with_siblings": sum(c > 1 for c in class_sizes),
         "class_size_max": max(class_sizes, default=0),
         "starts_outside_target_room": out_of_room,
+        "starts_in_range_of_class": in_range,
+        "start_to_class_m_min": round(min(nearest), 4) if nearest else None,
         "done_pixels_min": min(pixels), "done_pixels_median": float(np.median(pixels)),
         "done_box_past_edge_pct": round(100 * box_cut / n, 2),
     }
