@@ -156,9 +156,10 @@ episodes:
   min_target_pixels: 450  # the least target area (pixels) a Done frame shows: 0.5% of 300x300
   min_target_share: 0.6   # the least share of the target's whole silhouette a Done frame shows
   whole_target_in_frame: false  # a Done frame must show the target wholly inside it
-  whole_in_frame_under_m: 0.0   # ... and so must a target whose box's largest side is under this
-  min_target_side_px: 0    # the least height and width (pixels) of the target's silhouette in it
-  min_face_share: 0.0      # goal cells see at least this share of the target's widest side
+  whole_in_frame_under_m: 0.3   # ... and so must a target whose box's largest side is under this
+  whole_in_frame_on_walls: true  # ... and so must a wall object (a sign, a mirror, a sconce)
+  min_target_side_px: 32  # the least height and width (pixels) of the target's silhouette in it
+  min_face_share: 0.8      # goal cells see at least this share of the target's widest side
   targets_with_model_only: true  # with a library: targets only among objects drawn with a model
   max_actions: 20         # per episode, Done included (the DivScene release: 20)
   image_format: png

@@ -336,6 +336,8 @@ class EpisodesParams(Section):
     whole_target_in_frame: bool = _d("episodes.whole_target_in_frame")
     # ... and so must a target whose box's largest side is under this (m)
     whole_in_frame_under_m: float = Field(_d("episodes.whole_in_frame_under_m"), ge=0.0)
+    # ... and so must a wall object
+    whole_in_frame_on_walls: bool = _d("episodes.whole_in_frame_on_walls")
     # the least height and width (pixels) of the target's silhouette in a Done frame
     min_target_side_px: int = Field(_d("episodes.min_target_side_px"), ge=0)
     # goal cells see at least this share of the target's widest side (goal.face_share)

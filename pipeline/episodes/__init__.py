@@ -16,7 +16,8 @@ Per house (one `World`, built once; randomness from `item_rng(seed, "episodes", 
   whose frame shows the target wholly inside it, then the largest share of its whole
   silhouette, then the most pixels; it must show at least `min_target_pixels` and
   `min_target_share` of its silhouette, a silhouette at least `min_target_side_px` high and
-  wide, a target smaller than `whole_in_frame_under_m` wholly inside the frame, from a cell
+  wide, a target smaller than `whole_in_frame_under_m` (and a wall object, with
+  `whole_in_frame_on_walls`) wholly inside the frame, from a cell
   that sees at least `min_face_share` of the target's widest side (`face_share`), else the
   target is rejected;
 - the start is a reachable cell of the target's room `min_steps`..`max_steps` grid steps from

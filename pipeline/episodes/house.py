@@ -145,10 +145,11 @@ def start_cells(grid: ReachableGrid, goal_cell: tuple[int, int], room_id: str,
 
 def goal_rules(target: HouseObject, params: EpisodesParams) -> GoalSearch:
     """The Done view's rules for this target: a target whose box's largest side is under
-    `whole_in_frame_under_m` must be wholly inside the frame (as every target must with
-    `whole_target_in_frame`)."""
+    `whole_in_frame_under_m`, and with `whole_in_frame_on_walls` a wall object, must be
+    wholly inside the frame (as every target must with `whole_target_in_frame`)."""
     largest = max(target.size.x, target.size.y, target.size.z)
-    whole = params.whole_target_in_frame or largest < params.whole_in_frame_under_m
+    whole = (params.whole_target_in_frame or largest < params.whole_in_frame_under_m
+             or (params.whole_in_frame_on_walls and target.support == "wall"))
     return GoalSearch(params.min_target_pixels, params.min_target_share, whole,
                       params.min_target_side_px, params.min_face_share)
 

@@ -19,6 +19,7 @@ from pipeline.episodes.goal import (
     GoalView,
     candidate_bound,
     candidate_headings,
+    face_share,
     find_goal,
     goal_candidate_cells,
 )
@@ -208,22 +209,37 @@ def whole_frame_views(house_sim: HouseSim, target, params: Params) -> list:
         inside = not (silhouette[0].any() or silhouette[-1].any() or silhouette[:, 0].any()
                       or silhouette[:, -1].any())
         share = 0.0 if beyond or not whole else min(1.0, pixels / whole)
-        views.append(((i, j, heading), GoalView(pixels, share, inside and pixels > 0, edges)))
+        rows, cols = np.nonzero(silhouette)
+        side = int(min(np.ptp(rows) + 1, np.ptp(cols) + 1)) if len(rows) else 0
+        views.append(((i, j, heading), GoalView(pixels, share, inside and pixels > 0, edges,
+                                                side)))
     return views
+
+
+def target_rules(params: Params, target) -> GoalSearch:
+    """The Done view's rules for this target, from the params (not `goal_rules`): whole in
+    the frame when small or on a wall, the least silhouette side."""
+    ep = params.episodes
+    whole = (ep.whole_target_in_frame or target.support == "wall" and ep.whole_in_frame_on_walls
+             or max(target.size.x, target.size.y, target.size.z) < ep.whole_in_frame_under_m)
+    return GoalSearch(ep.min_target_pixels, ep.min_target_share, whole, ep.min_target_side_px)
 
 
 def test_done_frames_are_the_best_view(houses, results, params):
     """The Done pose is, among the candidates showing episodes.min_target_pixels and
-    min_target_share of the target's whole silhouette, one with the target wholly inside the
-    frame when any has it, then the largest share (in 5% steps), then the most pixels."""
-    rules = rules_of(params)
+    min_target_share of the target's whole silhouette (and the rules on small, wall and
+    edge-on targets), one with the target wholly inside the frame when any has it, then the
+    largest share (in 5% steps), then the most pixels."""
     house, grid = houses[0]
     with World(house, params.sim) as world:
         house_sim = HouseSim(world, grid, Camera(world))
         assert results[0].episodes
         for k, episode in enumerate(results[0].episodes):
             target = next(o for o in house.objects if o.id == episode.target_object_id)
-            views = whole_frame_views(house_sim, target, params)
+            rules = target_rules(params, target)
+            views = [(c, v) for c, v in whole_frame_views(house_sim, target, params)
+                     if face_share(target, grid.position_of(*c[:2]))
+                     >= params.episodes.min_face_share]
             chosen = next(v for c, v in views if c == (*grid.cell_of(episode.goal.x,
                                                                       episode.goal.z),
                                                       episode.goal.rotation))
