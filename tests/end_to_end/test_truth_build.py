@@ -33,7 +33,8 @@ def test_a_real_build_has_unambiguous_targets_seen_whole(tiny_run, tmp_path: Pat
     """tests/truth/targets.py (no code shared with the episodes writer or the raster renderer,
     its frames drawn again with TinyRenderer): every episode recording its target's class as the
     checker finds it from the house JSON (rule "alike"),
-    every start in the target's room, every Done frame showing the target on at least
+    every start in the target's room and out of range of every object of its class, every Done
+    frame showing the target on at least
     episodes.min_target_pixels and most of its silhouette."""
     import json
 
@@ -49,6 +50,7 @@ def test_a_real_build_has_unambiguous_targets_seen_whole(tiny_run, tmp_path: Pat
     assert report["episodes"] > 0
     assert report["ambiguous_targets"] == report["episodes_without_rule"] == 0
     assert report["starts_outside_target_room"] == 0
+    assert report["starts_in_range_of_class"] == 0  # episodes.start_beyond_class_range
     assert report["done_pixels_min"] >= tiny_run.params.episodes.min_target_pixels
     # TinyRenderer's pixels differ from the raster's by a few at edges: a little slack
     assert report["tiny_share_min"] >= tiny_run.params.episodes.min_target_share - 0.05
