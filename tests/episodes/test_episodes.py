@@ -19,13 +19,13 @@ from pipeline.episodes.goal import (
     GoalView,
     candidate_bound,
     candidate_headings,
-    face_share,
     find_goal,
     goal_candidate_cells,
 )
 from pipeline.episodes.house import fit_stratum_weights, house_episodes, targets_models_only
 from pipeline.episodes.house_sim import HouseSim
 from pipeline.episodes.replay import check_moves, encode_frame, record_steps, stored_colour_stats
+from pipeline.episodes.sight import face_share
 from pipeline.episodes.targets import (
     TargetDraw,
     alike_classes,

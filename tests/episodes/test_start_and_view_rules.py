@@ -10,9 +10,11 @@ import numpy as np
 import pytest
 import shapely
 
-from pipeline.episodes.goal import GoalSearch, GoalView, cells_beyond_range, face_share, find_goal
-from pipeline.episodes.house import goal_rules, house_episodes, no_goal_detail
+from pipeline.episodes.goal import GoalSearch, GoalView, find_goal
+from pipeline.episodes.goal_rules import goal_rules, no_goal_detail
+from pipeline.episodes.house import house_episodes
 from pipeline.episodes.house_sim import HouseSim
+from pipeline.episodes.sight import cells_beyond_range, face_share
 from pipeline.geometry import object_footprint
 from pipeline.grid import compute_grid
 from pipeline.sim.camera import Camera
