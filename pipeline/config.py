@@ -340,7 +340,7 @@ class EpisodesParams(Section):
     whole_in_frame_on_walls: bool = _d("episodes.whole_in_frame_on_walls")
     # the least height and width (pixels) of the target's silhouette in a Done frame
     min_target_side_px: int = Field(_d("episodes.min_target_side_px"), ge=0)
-    # goal cells see at least this share of the target's widest side (goal.face_share)
+    # goal cells see at least this share of the target's widest side (sight.face_share)
     min_face_share: float = Field(_d("episodes.min_face_share"), ge=0.0, le=1.5)
     # with a library: targets only among objects drawn with a model (not procedural stand-ins)
     targets_with_model_only: bool = _d("episodes.targets_with_model_only")
