@@ -16,14 +16,13 @@ from pipeline.episodes.base import (
     ReplayFailure,
 )
 from pipeline.episodes.goal import (
-    GoalSearch,
-    GoalView,
     find_goal,
-    goal_candidate_cells,
     sample_start_cell,
 )
+from pipeline.episodes.goal_rules import goal_rules, no_goal_detail
 from pipeline.episodes.house_sim import HouseSim
 from pipeline.episodes.replay import check_moves, record_steps
+from pipeline.episodes.sight import cells_beyond_range
 from pipeline.episodes.targets import (
     SMALL_TARGET_M,
     Stratum,
@@ -78,17 +77,27 @@ def episode_for_target(
     """An episode toward this target and its steps with their frames' colour stats, or None
     with the rejections that explain why; and the goal chosen, if any."""
     target_ref = f"{house.house_id}/{target.id}"
-    goal, seen = find_goal(house_sim, target, params.goal_candidates,
-                           GoalSearch(params.min_target_pixels, params.min_target_share,
-                                      params.whole_target_in_frame))
+    rules = goal_rules(target, params)
+    goal, seen = find_goal(house_sim, target, params.goal_candidates, rules)
     if goal is None:
-        reason, detail = no_goal_detail(house_sim, target, params, seen)
+        reason, detail = no_goal_detail(house_sim, target, params, seen, rules)
         return None, [], [], [_rejection(target_ref, house, reason, detail, episode_id)], None
     starts = start_cells(house_sim.grid, goal.cell, target.room_id, params)
     if len(starts) == 0:
         detail = (f"no reachable cell of the target's room {target.room_id} "
                   f"{params.min_steps}-{params.max_steps} steps from the goal {goal.cell}")
         return None, [], [], [_rejection(target_ref, house, "no_start", detail, episode_id)], goal
+    if params.start_beyond_class_range:
+        n_room = len(starts)
+        starts = cells_beyond_range(house_sim.grid, starts, [
+            house_sim.camera.footprint(i) for i in alike], house_sim.sim.visibility_distance_m)
+        if len(starts) == 0:
+            detail = (f"none of the {n_room} cells of the target's room {target.room_id} "
+                      f"{params.min_steps}-{params.max_steps} steps from the goal {goal.cell} "
+                      f"is farther than {house_sim.sim.visibility_distance_m} m from every one "
+                      f"of the {len(alike)} objects of its class")
+            return None, [], [], [_rejection(target_ref, house, "no_start_beyond_class", detail,
+                                             episode_id)], goal
     reachable = house_sim.grid.reachable
     goal_pose = house_sim.pose_of(*goal.cell, goal.heading)
     rejections = []
@@ -129,29 +138,6 @@ def start_cells(grid: ReachableGrid, goal_cell: tuple[int, int], room_id: str,
     if len(cells) == 0:
         return cells
     return cells[grid.room_of[cells[:, 0], cells[:, 1]] == room_id]
-
-
-def no_goal_detail(house_sim: HouseSim, target: HouseObject, params: EpisodesParams,
-                   seen: GoalView | None) -> tuple[str, str]:
-    """The reason and detail of a target no candidate pose shows well enough: too few pixels
-    (`no_visible_goal`), or never enough of its silhouette (`target_partly_visible`)."""
-    n_cells = len(goal_candidate_cells(house_sim.grid, target,
-                                       house_sim.sim.visibility_distance_m,
-                                       params.goal_candidates))
-    where = (f"{target.name!r}: none of the {n_cells} nearest reachable cells within "
-             f"{house_sim.sim.visibility_distance_m} m")
-    if seen is None or seen.pixels < params.min_target_pixels:
-        most = 0 if seen is None else seen.pixels
-        return "no_visible_goal", (f"{where} shows {params.min_target_pixels} of its pixels "
-                                   f"(the most any showed: {most})")
-    if seen.share >= params.min_target_share and not seen.inside:
-        return "target_cut_by_frame", (
-            f"{where} shows it wholly inside the frame on {params.min_target_pixels} pixels "
-            f"and {params.min_target_share:.0%} of its silhouette (the best: "
-            f"{seen.share:.0%} on {seen.pixels}, cut by the frame's edge)")
-    return "target_partly_visible", (
-        f"{where} shows {params.min_target_share:.0%} of its silhouette on "
-        f"{params.min_target_pixels} pixels (the best: {seen.share:.0%} on {seen.pixels})")
 
 
 def episodes_wanted(split: str, params: EpisodesParams) -> int:
