@@ -74,6 +74,7 @@ stages:
       - pipeline/assets
       - pipeline/scene/assets.py  # the library the stage writes, read back (factories)
       - prompts/assets/infinigen.yaml
+      - prompts/assets/looked_wrong.yaml
       - requirements-infinigen.txt
       - schemas/asset.py
       - schemas/rejection.py

@@ -46,6 +46,9 @@ class AssetRecord(Record):
     model_path: str  # relative to the assets directory: models/<asset_id>.glb
     concave_faces: int = 0  # source faces triangulated on their plane (pipeline/assets/polygons)
     glass_triangles: int = 0  # left out of a door or window (pipeline/assets/glass.py)
+    # faces the camera would see from behind, given a twin wound the other way (in `triangles`;
+    # pipeline/assets/views.py two_sided_where_seen)
+    two_sided_faces: int = 0
     # Infinigen's: the procedural factory and the seed the model was generated from
     factory: str | None = None
     seed: int | None = None

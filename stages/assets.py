@@ -4,7 +4,8 @@ Fetches `assets.sources` once into `assets.cache_dir` (Debian packages, sha256 p
 every model (pipeline/assets/convert.py) and writes models/<asset_id>.glb, index.parquet
 (AssetRecord), textures/ (<texture_id>.png and textures.parquet: TextureRecord), rejected.parquet
 (Rejection: unreadable, not_free_licence, degenerate, duplicate, seen_from_behind: models the
-renderer would draw hollow, pipeline/assets/views.py; Infinigen's timeout, over_budget,
+renderer would draw hollow, pipeline/assets/views.py; looked_wrong: models on
+prompts/assets/looked_wrong.yaml, left out after looking at them; Infinigen's timeout, over_budget,
 generator_failed, too_slow, nondeterministic, source_unavailable), infinigen_sheet.png (a
 contact sheet of up to 60 Infinigen models, drawn from the front), sources.json (each source's
 checksum, for the publish manifest) and metrics.json. With `assets.library: procedural` it
@@ -21,10 +22,13 @@ from pipeline.assets.build import (
     Plan,
     convert_job,
     converted,
+    left_out,
+    looked_wrong,
     plan_sweethome3d,
     summary,
     write_texture,
 )
+from pipeline.assets.catalogue import CatalogueError
 from pipeline.assets.convert import TriangleBudget
 from pipeline.assets.factories import (
     InfinigenError,
@@ -59,7 +63,8 @@ def run(params: Params, artifacts: Artifacts) -> dict:
         objathor = plan_objathor(files, limits)
         infinigen = (infinigen_jobs(settings, params.execution) if settings.library == "sources"
                      else InfinigenPlan())
-    except (SourceError, InfinigenError) as exc:
+        wrong = looked_wrong()
+    except (SourceError, InfinigenError, CatalogueError) as exc:
         raise StageError(str(exc)) from None
     plan = plan_sweethome3d(files)
     records: list[AssetRecord] = []
@@ -78,7 +83,8 @@ def run(params: Params, artifacts: Artifacts) -> dict:
                                   or j.raw_dir) for j in jobs})
             for result, glb in map_ordered(work, jobs, params.execution, "assets",
                                            files=sources):
-                if glb is not None:
+                result = left_out(result, wrong)
+                if glb is not None and isinstance(result, AssetRecord):
                     (models_tmp / f"{result.asset_id}.glb").write_bytes(glb)
                 (records if isinstance(result, AssetRecord) else rejected).append(result)
         textures = _write_textures(plan, tex_tmp, settings.catalogue_texture_px, rejected)

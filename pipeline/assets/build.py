@@ -14,6 +14,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+import yaml
 from PIL import Image
 
 from pipeline.assets.catalogue import (
@@ -37,7 +38,8 @@ from pipeline.assets.convert import (
 )
 from pipeline.assets.convert import read_obj as _read_obj
 from pipeline.assets.sources import LibraryFile
-from pipeline.assets.views import check_views, hollow_detail
+from pipeline.assets.views import check_views, hollow_detail, with_twins
+from pipeline.paths import PROMPTS_DIR
 from schemas.asset import AssetRecord, TextureRecord
 from schemas.rejection import Rejection
 
@@ -177,7 +179,9 @@ def convert_job(job: ModelJob, budget: TriangleBudget, texture_px: int,
     width, height, depth = (round(float(v), 4) for v in mesh.extents)
     placement = placement_of(width, depth, height, elevation, door_or_window,
                              entry.get("category", ""))
+    twins = 0
     if not door_or_window:  # doors and windows are drawn as structure, never a target
+        mesh, twins = with_twins(mesh, placement)
         views = check_views(mesh.vertices, mesh.faces, placement)
         if not views.ok:
             return reject(job.asset_id, "seen_from_behind",
@@ -192,7 +196,8 @@ def convert_job(job: ModelJob, budget: TriangleBudget, texture_px: int,
         licence=job.licence, licence_text=job.licence_text, creator=entry.get("creator", ""),
         source_sha256=job.source_sha256, source_triangles=sum(len(m.faces) for m in meshes),
         triangles=len(mesh.faces), textures=n_textures, model_path=path,
-        concave_faces=read.concave_faces, glass_triangles=read.glass_triangles)
+        concave_faces=read.concave_faces, glass_triangles=read.glass_triangles,
+        two_sided_faces=twins)
 
 
 def write_texture(record: TextureRecord, archive: Path, member: str, out_dir: Path,
@@ -231,8 +236,34 @@ def summary(records: list[AssetRecord], rejected: list[Rejection],
         "doors_and_windows_with_concave_faces": sum(r.concave_faces > 0 and r.door_or_window
                                                     for r in records),
         "glass_triangles_left_out": sum(r.glass_triangles for r in records),
+        "two_sided_faces": sum(r.two_sided_faces for r in records),
+        "models_with_two_sided_faces": sum(r.two_sided_faces > 0 for r in records),
         "textures": len(textures),
     }
+
+
+LOOKED_WRONG_FILE = PROMPTS_DIR / "assets" / "looked_wrong.yaml"
+
+
+def looked_wrong(path: Path = LOOKED_WRONG_FILE) -> dict[str, str]:
+    """asset_id -> why: models left out after looking at them (prompts/assets/looked_wrong.yaml)."""
+    try:
+        data = yaml.safe_load(path.read_text()) or {}
+    except (OSError, yaml.YAMLError) as exc:
+        raise CatalogueError(f"{path}: unreadable ({exc})") from None
+    models = data.get("models") if isinstance(data, dict) else None
+    if not isinstance(models, dict) or not all(
+            isinstance(k, str) and isinstance(v, str) for k, v in models.items()):
+        raise CatalogueError(f"{path}: `models` must map asset ids to notes")
+    return dict(models)
+
+
+def left_out(result: AssetRecord | Rejection, wrong: dict[str, str]) -> AssetRecord | Rejection:
+    """The record, or a `looked_wrong` rejection when its model is on the list."""
+    if isinstance(result, AssetRecord) and result.asset_id in wrong:
+        return reject(result.asset_id, "looked_wrong", f"{result.source_id}: "
+                      f"{wrong[result.asset_id]} ({LOOKED_WRONG_FILE.name})")
+    return result
 
 
 def converted(convert: Callable[..., AssetRecord | Rejection], job: ModelJob | Any,

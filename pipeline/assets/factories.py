@@ -33,7 +33,7 @@ import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
 from pipeline.assets.convert import ConversionError, TargetBox, TriangleBudget, convert, glb_bytes
-from pipeline.assets.views import check_views, hollow_detail
+from pipeline.assets.views import check_views, hollow_detail, with_twins
 from pipeline.config import AssetSource, AssetsParams, ExecutionParams
 from pipeline.io import sha256_file
 from pipeline.local_backend import resolve_workers
@@ -499,6 +499,7 @@ def convert_infinigen(job: InfinigenJob, budget: TriangleBudget, texture_px: int
         out, n_textures = convert([mesh], box, allowed, texture_px)
     except ConversionError as exc:
         return _reject(job.asset_id, exc.reason, f"{job.factory} seed {job.seed}: {exc}")
+    out, twins = with_twins(out, job.entry.placement)
     views = check_views(out.vertices, out.faces, job.entry.placement)
     if not views.ok:  # pipeline/assets/views.py: as the Sweet Home 3D models
         return _reject(job.asset_id, "seen_from_behind",
@@ -513,7 +514,7 @@ def convert_infinigen(job: InfinigenJob, budget: TriangleBudget, texture_px: int
         placement=entry.placement, licence=LICENCE, licence_text=LICENCE_TEXT, creator=CREATOR,
         source_sha256=sha256_file(raw), source_triangles=source_triangles,
         triangles=len(out.faces), textures=n_textures, model_path=f"models/{job.asset_id}.glb",
-        factory=job.factory, seed=job.seed)
+        factory=job.factory, seed=job.seed, two_sided_faces=twins)
 
 
 def _source_faces(raw_dir: Path, default: int) -> int:

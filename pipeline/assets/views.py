@@ -4,13 +4,22 @@ surface of a model faces away from the eye the frame shows what lies behind it: 
 inside, or the room. A model with faces pointing inwards, no top (`scopia.kids_desk_table`'s top
 faces point down) or a side left open looks hollow from there.
 
-Each model is drawn from the views the agent's camera (1.5 m up, looking 30 degrees down) has
-of it: from the front, the front corners and the sides, level, 30 and 60 degrees above, and from
-straight above, orthographically, `VIEW_PX` pixels across, into a small z-buffer of its own
-(every face, whichever way it faces); in each view the share of the silhouette whose nearest
-face is seen from behind is the model's `back_share` there (a wall model only from the front
-and its front corners). A model whose back share exceeds
-`MAX_BACK_SHARE` in any view is not used (`assets` rejects it, reason `seen_from_behind`).
+Each model is drawn from the views the agent's camera (1.5 m up, looking 30 degrees down with a
+90-degree field of view, so never steeper than `CAMERA_MAX_ELEVATION_DEG`, 75 degrees) has of
+it: from the front, the front corners and the sides, level, 30, 60 and 75 degrees above,
+orthographically, `VIEW_PX` pixels across, into a small z-buffer of its own (every face,
+whichever way it faces); in each view the share of the silhouette whose nearest face is seen
+from behind is the model's `back_share` there (a wall model only from the front and its front
+corners). A model whose back share exceeds `MAX_BACK_SHARE` in any view is not used (`assets`
+rejects it, reason `seen_from_behind`).
+
+Most such faces are a surface wound the wrong way or a sheet modelled single-sided (a leaf, a
+seat's cloth, a lamp's shade, a panel whose winding is reversed): the surface is there and is
+the nearest thing the eye has, only the renderer skips it. `two_sided_where_seen` gives each
+face that is the nearest surface seen from behind in some view the camera has (`REPAIR_VIEWS`,
+finer than `VIEWS`: every 22.5 degrees round the front half, level to 75 degrees up,
+`REPAIR_PX` pixels across) a twin wound the other way, so the renderer draws it as the model
+is; the check then judges the model with its twins.
 
 The z-buffer is this module's own (numba, a few lines) rather than the simulator's rasteriser:
 importing `pipeline.sim` brings pybullet and the world, and would make every simulator change
@@ -23,16 +32,24 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
+import trimesh
 from numba import njit
 
 VIEW_PX = 48  # each view's pixels across its larger side
 # (name, azimuth degrees from the front (+z) towards +x, elevation degrees)
+CAMERA_MAX_ELEVATION_DEG = 75.0  # sim.horizon_deg (30) + half of sim.fov_deg (90): the
+# steepest the default camera looks down at anything; straight above is never seen
 VIEWS: tuple[tuple[str, float, float], ...] = tuple(
     (f"{side} {elevation:g} deg up", azimuth, elevation)
-    for elevation in (0.0, 30.0, 60.0)
+    for elevation in (0.0, 30.0, 60.0, CAMERA_MAX_ELEVATION_DEG)
     for side, azimuth in (("front", 0.0), ("front-right", 45.0), ("front-left", -45.0),
                           ("right", 90.0), ("left", -90.0))
-) + (("above", 0.0, 90.0),)
+)
+REPAIR_PX = 64  # the twins' views, finer than the check's so that small faces are found
+REPAIR_VIEWS: tuple[tuple[float, float], ...] = tuple(
+    (azimuth, float(elevation))
+    for elevation in (0, 15, 30, 45, 60, CAMERA_MAX_ELEVATION_DEG)
+    for azimuth in (-90.0, -67.5, -45.0, -22.5, 0.0, 22.5, 45.0, 67.5, 90.0))
 MAX_BACK_SHARE = 0.25  # of a view's silhouette, seen from behind
 WALL_AZIMUTH_DEG = 45.0  # the views of a wall model: from the front and its corners
 TIE = 1e-3  # depths within this share of the model's size are one surface
@@ -101,11 +118,9 @@ def _nearest_faces(xs: np.ndarray, ys: np.ndarray, zs: np.ndarray, front: np.nda
     return nearest
 
 
-def back_share(corners: np.ndarray, normals: np.ndarray, towards_eye: np.ndarray,
-               size: int = VIEW_PX) -> tuple[float, int]:
-    """Of the model's orthographic silhouette seen from `towards_eye`, the share of pixels whose
-    nearest face is seen from behind (normal . towards_eye <= 0), and the silhouette's pixels.
-    corners (n, 3, 3), normals (n, 3) from the faces' winding."""
+def _nearest(corners: np.ndarray, normals: np.ndarray, towards_eye: np.ndarray,
+             size: int) -> tuple[np.ndarray, np.ndarray]:
+    """Each pixel's nearest face (-1: none) and which faces are seen from their front."""
     right, up = view_basis(towards_eye)
     sx, sy, sz = corners @ right, corners @ up, corners @ towards_eye
     lo_x, lo_y = sx.min(), sy.min()
@@ -115,21 +130,75 @@ def back_share(corners: np.ndarray, normals: np.ndarray, towards_eye: np.ndarray
     nearest = _nearest_faces(np.ascontiguousarray((sx - lo_x) * scale),
                              np.ascontiguousarray((sy - lo_y) * scale),
                              np.ascontiguousarray(sz), front, size, TIE * extent)
+    return nearest, front
+
+
+def back_share(corners: np.ndarray, normals: np.ndarray, towards_eye: np.ndarray,
+               size: int = VIEW_PX) -> tuple[float, int]:
+    """Of the model's orthographic silhouette seen from `towards_eye`, the share of pixels whose
+    nearest face is seen from behind (normal . towards_eye <= 0), and the silhouette's pixels.
+    corners (n, 3, 3), normals (n, 3) from the faces' winding."""
+    nearest, front = _nearest(corners, normals, towards_eye, size)
     hit = nearest[nearest >= 0]
     if not len(hit):
         return 0.0, 0
     return float(np.count_nonzero(~front[hit])) / len(hit), len(hit)
 
 
+def _faces_and_normals(vertices: np.ndarray, faces: np.ndarray
+                       ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The corners and unit normals of the faces with an area, and those faces' indices."""
+    corners = np.asarray(vertices, dtype=np.float64)[np.asarray(faces)]
+    cross = np.cross(corners[:, 1] - corners[:, 0], corners[:, 2] - corners[:, 0])
+    length = np.linalg.norm(cross, axis=1)
+    keep = np.flatnonzero(length > 0)
+    return corners[keep], cross[keep] / length[keep, None], keep
+
+
+def seen_from_behind_faces(vertices: np.ndarray, faces: np.ndarray,
+                           placement: str = "floor") -> np.ndarray:
+    """The indices (sorted) of the faces that are the nearest surface, seen from behind, at some
+    pixel of some view in `REPAIR_VIEWS` (a wall model's within `WALL_AZIMUTH_DEG`)."""
+    corners, normals, keep = _faces_and_normals(vertices, faces)
+    if not len(keep):
+        return np.zeros(0, dtype=np.int64)
+    behind = np.zeros(len(keep), dtype=bool)
+    for azimuth, elevation in REPAIR_VIEWS:
+        if placement == "wall" and abs(azimuth) > WALL_AZIMUTH_DEG:
+            continue
+        nearest, front = _nearest(corners, normals, view_direction(azimuth, elevation),
+                                  REPAIR_PX)
+        hit = nearest[nearest >= 0]
+        behind[hit[~front[hit]]] = True
+    return keep[behind]
+
+
+def two_sided_where_seen(vertices: np.ndarray, faces: np.ndarray,
+                         placement: str = "floor") -> tuple[np.ndarray, int]:
+    """`faces` with a twin, wound the other way, after them for each face the camera would see
+    from behind (`seen_from_behind_faces`), and how many twins: the renderer then draws those
+    faces from both sides, as the model's author saw them."""
+    faces = np.asarray(faces)
+    behind = seen_from_behind_faces(vertices, faces, placement)
+    if not len(behind):
+        return faces, 0
+    return np.vstack([faces, faces[behind][:, ::-1]]), len(behind)
+
+
+def with_twins(mesh: trimesh.Trimesh, placement: str = "floor") -> tuple[trimesh.Trimesh, int]:
+    """The converted model with `two_sided_where_seen`'s twins (same vertices, so the same
+    texture coordinates), and how many; the mesh itself when none is needed."""
+    faces, twins = two_sided_where_seen(mesh.vertices, mesh.faces, placement)
+    if not twins:
+        return mesh, 0
+    return trimesh.Trimesh(mesh.vertices, faces, visual=mesh.visual.copy(), process=False), twins
+
+
 def check_views(vertices: np.ndarray, faces: np.ndarray, placement: str = "floor") -> ViewCheck:
     """The model's worst view (by back share) among `VIEWS` showing at least
     `MIN_SILHOUETTE_PX` pixels, and its mean back share over them. A wall model is judged
     from the front and its corners only (its back is on the wall, its sides seen edge-on)."""
-    corners = np.asarray(vertices, dtype=np.float64)[np.asarray(faces)]
-    cross = np.cross(corners[:, 1] - corners[:, 0], corners[:, 2] - corners[:, 0])
-    length = np.linalg.norm(cross, axis=1)
-    keep = length > 0
-    corners, normals = corners[keep], cross[keep] / length[keep, None]
+    corners, normals, _ = _faces_and_normals(vertices, faces)
     shares = []
     for name, azimuth, elevation in VIEWS:
         if placement == "wall" and abs(azimuth) > WALL_AZIMUTH_DEG:

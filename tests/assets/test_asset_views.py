@@ -1,5 +1,7 @@
 """Models that cannot be seen right (faces pointing inwards, no top, a side left open) are found
-by their views (pipeline/assets/views.py) and rejected by the assets stage."""
+by their views (pipeline/assets/views.py); the faces the camera would see from behind get a twin
+wound the other way (`two_sided_where_seen`), and what the twins cannot mend is rejected by the
+assets stage."""
 
 from __future__ import annotations
 
@@ -9,7 +11,17 @@ import numpy as np
 import pytest
 import trimesh
 
-from pipeline.assets.views import MAX_BACK_SHARE, back_share, check_views, view_direction
+from pipeline.assets.views import (
+    CAMERA_MAX_ELEVATION_DEG,
+    MAX_BACK_SHARE,
+    VIEWS,
+    back_share,
+    check_views,
+    seen_from_behind_faces,
+    two_sided_where_seen,
+    view_direction,
+    with_twins,
+)
 
 REAL_ASSETS = Path(__file__).resolve().parent.parent / "artifacts" / "assets"
 
@@ -40,7 +52,7 @@ def test_a_table_top_facing_down_is_hollow_from_above():
     faces = mesh.faces.copy()
     faces[top] = faces[top][:, ::-1]
     check = check_views(mesh.vertices, faces)
-    assert not check.ok and check.view == "above"
+    assert not check.ok and check.view.endswith(f"{CAMERA_MAX_ELEVATION_DEG:g} deg up")
     corners = mesh.vertices[faces]
     cross = np.cross(corners[:, 1] - corners[:, 0], corners[:, 2] - corners[:, 0])
     normals = cross / np.linalg.norm(cross, axis=1, keepdims=True)
@@ -68,13 +80,72 @@ def test_a_two_sided_sheet_is_seen_from_its_front():
 
 @pytest.mark.skipif(not (REAL_ASSETS / "rejected.parquet").exists(),
                     reason="needs the default build's assets")
-def test_the_default_build_rejects_the_hollow_desk():
+def test_the_default_build_mends_the_hollow_desk():
+    """scopia.kids_desk_table, rejected before the twins, is in the library with its top's
+    twins, and its model is seen right from every view the check judges."""
     import pyarrow.parquet as pq
 
-    rejected = pq.read_table(REAL_ASSETS / "rejected.parquet").to_pylist()
-    reasons = {r["item_id"]: r["reason"] for r in rejected}
-    if "seen_from_behind" not in reasons.values():
-        pytest.skip("the assets in artifacts/ were built before the view check")
-    assert reasons.get("scopia.kids_desk_table") == "seen_from_behind"
-    index = pq.read_table(REAL_ASSETS / "index.parquet", columns=["asset_id"]).column(0)
-    assert "scopia.kids_desk_table" not in index.to_pylist()
+    index = pq.read_table(REAL_ASSETS / "index.parquet").to_pylist()
+    rows = {r["asset_id"]: r for r in index}
+    if "two_sided_faces" not in index[0]:
+        pytest.skip("the assets in artifacts/ were built before the twins")
+    desk = rows["scopia.kids_desk_table"]
+    assert desk["two_sided_faces"] > 0
+    model = trimesh.load(REAL_ASSETS / desk["model_path"], force="mesh", process=False)
+    assert check_views(model.vertices, model.faces).ok
+    assert len(seen_from_behind_faces(model.vertices, model.faces)) == 0
+
+
+def test_the_camera_never_looks_straight_down():
+    """The default camera (30 degrees down, 90-degree field of view) sees nothing steeper than
+    75 degrees: the views stop there, every side of the front half at each elevation."""
+    assert max(e for _, _, e in VIEWS) == CAMERA_MAX_ELEVATION_DEG == 30.0 + 90.0 / 2
+    assert {a for _, a, _ in VIEWS} == {0.0, 45.0, -45.0, 90.0, -90.0}
+
+
+def test_a_box_turned_inside_out_is_mended_by_twins():
+    """Each face of an inside-out box the camera has a view of (all but its back and its
+    bottom) is the nearest surface seen from behind somewhere: each gets a twin, the check
+    then passes, and the twins share the box's vertices."""
+    mesh = box()
+    inside_out = mesh.faces[:, ::-1]
+    faces, twins = two_sided_where_seen(mesh.vertices, inside_out)
+    unseen = (mesh.face_normals[:, 2] < -0.9) | (mesh.face_normals[:, 1] < -0.9)
+    assert unseen.sum() == 4 and twins == 8 and len(faces) == 20
+    np.testing.assert_array_equal(faces[:12], inside_out)
+    np.testing.assert_array_equal(faces[12:], inside_out[~unseen][:, ::-1])
+    assert check_views(mesh.vertices, faces).back_share == 0.0
+
+
+def test_twins_go_only_where_the_camera_sees_from_behind():
+    """A box with its top turned down: the top's two triangles get twins (and at most a face
+    the z-buffer glimpses through the crack of the top's diagonal on an exact view), never the
+    front or the sides the camera sees from their front; a wall model's reversed back (against
+    the wall, never seen) gets none."""
+    mesh = box()
+    top = np.flatnonzero(mesh.face_normals[:, 1] > 0.9)
+    faces = mesh.faces.copy()
+    faces[top] = faces[top][:, ::-1]
+    seen = set(seen_from_behind_faces(mesh.vertices, faces).tolist())
+    facing_the_camera = np.flatnonzero((mesh.face_normals[:, 2] > 0.9)
+                                       | (np.abs(mesh.face_normals[:, 0]) > 0.9)
+                                       & (mesh.face_normals[:, 0] > 0))
+    assert set(top.tolist()) <= seen and not seen & set(facing_the_camera.tolist())
+    mended, _ = two_sided_where_seen(mesh.vertices, faces)
+    assert check_views(mesh.vertices, mended).back_share == 0.0
+    back = np.flatnonzero(mesh.face_normals[:, 2] < -0.9)
+    faces = mesh.faces.copy()
+    faces[back] = faces[back][:, ::-1]
+    assert len(seen_from_behind_faces(mesh.vertices, faces, placement="wall")) == 0
+    closed = box()
+    same, twins = with_twins(closed)
+    assert twins == 0 and same is closed
+
+
+def test_an_open_side_is_drawn_as_modelled_after_the_twins():
+    """A box without its front: from the front the eye sees the inside of its back, which
+    faces away; with twins the renderer draws that inside (the box is open, as modelled)."""
+    mesh = box()
+    keep = mesh.face_normals[:, 2] < 0.9
+    faces, twins = two_sided_where_seen(mesh.vertices, mesh.faces[keep])
+    assert twins > 0 and check_views(mesh.vertices, faces).ok

@@ -25,7 +25,6 @@ from pipeline.assets.convert import TriangleBudget
 from pipeline.config import REPO_ROOT, load_params
 from pipeline.parquet import read_records
 from schemas.asset import AssetRecord
-from schemas.rejection import Rejection
 from tests.support.tiny import make_params
 
 VENV = fac.infinigen_venv()
@@ -165,15 +164,19 @@ def test_a_raw_model_converts_to_a_record_with_factory_and_seed(tmp_path: Path) 
             == (tmp_path / f"{job.asset_id}.glb").read_bytes())
 
 
-def test_an_infinigen_model_drawn_hollow_is_rejected(tmp_path: Path) -> None:
-    """The assets stage's view check (pipeline/assets/views.py) sees Infinigen's models too."""
+def test_an_infinigen_model_drawn_hollow_is_mended(tmp_path: Path) -> None:
+    """The assets stage's view check (pipeline/assets/views.py) sees Infinigen's models too: an
+    inside-out one gets twins for the faces the camera sees from behind, and is kept."""
     table = fac.load_table()
     (job,) = fac.plan_infinigen(["ChairFactory"], 1, 256, tmp_path / "cache", table, BUDGET).jobs
     _raw_glb(job.raw_dir / "model.glb", inside_out=True)
-    rejected = fac.convert_infinigen(job, BUDGET, 64, tmp_path)
-    assert isinstance(rejected, Rejection) and rejected.reason == "seen_from_behind"
-    assert "ChairFactory seed 1" in rejected.detail and "seen from behind" in rejected.detail
-    assert not (tmp_path / f"{job.asset_id}.glb").exists()
+    record = fac.convert_infinigen(job, BUDGET, 64, tmp_path)
+    assert isinstance(record, AssetRecord) and record.two_sided_faces > 0
+    model = trimesh.load(tmp_path / f"{job.asset_id}.glb", force="mesh", process=False)
+    assert len(model.faces) == record.triangles
+    from pipeline.assets.views import check_views
+
+    assert check_views(model.vertices, model.faces).back_share == 0.0
 
 
 def test_a_missing_venv_is_one_line_and_its_models_are_counted(
