@@ -95,6 +95,8 @@ layout:
                           # catalogue maximum (the preference on; the room's budgets still hold)
     library_share: 0.4    # a room raises counts of types without a model only while this share
                           # of its objects stays drawn with one (the preference on)
+    unmatched_single: true  # a type without a model (not a holder, not named, not around another)
+                          # starts at one copy, not its catalogue minimum (the preference on)
     variety: 0.75         # good matches: a model scoring the threshold and this share of the best
                           # one's score draws the type too (1: the best alone, one look per type)
     models_per_name: 2    # how many of its type's good matches one display name wears, each name

@@ -177,6 +177,9 @@ class MatchParams(Section):
     # and a room raises the counts of the types without one only while the share of its
     # objects a model draws stays at least this
     library_share: float = Field(_d("layout.match.library_share"), ge=0.0, le=1.0)
+    # and a type without one (not a holder, not named, not placed around another) starts at
+    # one copy rather than its catalogue minimum (false: the minimum)
+    unmatched_single: bool = _d("layout.match.unmatched_single")
     # the good matches of a type: every model scoring at least the threshold and this share of
     # the best one's score (1: the best alone); objects wear one of them (matching.py)
     variety: float = Field(_d("layout.match.variety"), gt=0.0, le=1.0)

@@ -218,6 +218,10 @@ class _Doc:
     name_tokens: tuple[str, ...]
     tags: frozenset[str]
     category: frozenset[str]
+    # the words of its one-word tags: a tag that says what kind of thing it is ("Clothes" on
+    # a "Rack"); a tag of several words names what else the model may be ("water bottle",
+    # "wine bottle" on Infinigen's bottle), which does not qualify it
+    kinds: frozenset[str] = frozenset()
 
 
 class TextIndex:
@@ -228,10 +232,12 @@ class TextIndex:
         self.docs = []
         for m in models:
             name = tuple(vocab.tokens(vocab.model_name(m)))
-            tags = frozenset(t for tag in m.tags if tag.strip().lower() not in vocab.tag_noise
-                             for t in vocab.tokens(tag))
+            own = [vocab.tokens(tag) for tag in m.tags
+                   if tag.strip().lower() not in vocab.tag_noise]
+            tags = frozenset(t for words in own for t in words)
+            kinds = frozenset(words[0] for words in own if len(words) == 1)
             self.docs.append(_Doc(frozenset(name), name, tags,
-                                  frozenset(vocab.tokens(m.category))))
+                                  frozenset(vocab.tokens(m.category)), kinds))
         df: dict[str, int] = {}
         self.postings: dict[str, set[int]] = {}
         for i, d in enumerate(self.docs):
@@ -295,7 +301,7 @@ class TextIndex:
     def _conflict(self, weights: dict[str, float], head: str | None, doc: _Doc) -> bool:
         mods = self.vocab.modifiers
         # a tag that says what kind of thing it is ("Clothes" on a "Rack") qualifies it too
-        kinds = [t for t in sorted(doc.tags) if t not in self.vocab.generic_tags]
+        kinds = [t for t in sorted(doc.kinds) if t not in self.vocab.generic_tags]
         doc_extra = [t for t in (*doc.name_tokens, *kinds) if t not in weights and t not in mods]
         query_extra = [t for t in weights if t != head and t not in mods
                        and t not in doc.name and t not in doc.tags]

@@ -55,6 +55,18 @@ class LibraryPreference:
     share: float = 0.0
     max_copies: int = 30
     holder_copies: float = 1.0  # the same for a holder a model draws (a shelf, a table)
+    # a type without a model starts at one copy, not its catalogue minimum (holders and types
+    # placed around another keep theirs)
+    unmatched_single: bool = False
+
+    def start_count(self, entry: CatalogueObject, drawn: int) -> int:
+        """The count a type starts at: the drawn one if a model draws it, else its catalogue
+        minimum, or one (`unmatched_single`)."""
+        if self.has_model(entry):
+            return drawn
+        if self.unmatched_single and not entry.holds and entry.relation is None:
+            return 1
+        return max(1, entry.quantity[0])
 
     def max_count(self, entry: CatalogueObject) -> int:
         """The most copies of `entry` a room takes: more of a small model-drawn type, but
@@ -361,7 +373,7 @@ def _first_count(entry: CatalogueObject, budget: _Budget, rng: np.random.Generat
     count = _draw_count(entry, rng)
     if budget.preference is None:
         return count
-    return count if budget.preferred(entry) else max(1, entry.quantity[0])
+    return budget.preference.start_count(entry, count)
 
 
 def _add_small_types(small: list[CatalogueObject], budget: _Budget, n_types: int,

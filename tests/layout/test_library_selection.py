@@ -122,3 +122,29 @@ def test_the_other_types_grow_only_while_the_share_holds():
         grew += sum(n > max(1, e.quantity[0]) for e, n in _picks_share(seed, 0.0)
                     if not _has_model(e))
     assert grew  # with no share to keep, they do grow
+
+
+def test_types_without_a_model_start_at_one_copy_when_unmatched_single():
+    """`layout.match.unmatched_single`: a type no model draws starts at one copy rather than its
+    catalogue minimum (the type stays in the room); holders keep their minimum."""
+    pref = LibraryPreference(_has_model, 0.0, 100.0, 1.0, 1.0, unmatched_single=True)
+    several = [e for e in SHOP.objects if not _has_model(e) and e.quantity[0] > 1]
+    assert several  # the shop has types without a model whose catalogue minimum is above one
+    for e in several:
+        want = max(1, e.quantity[0]) if e.holds or e.relation is not None else 1
+        assert pref.start_count(e, 7) == want, e.type
+    assert pref.start_count(BY_TYPE["cup"], 7) == 7  # a model draws it: the drawn count
+    off = LibraryPreference(_has_model, 0.0, 100.0, 1.0, 1.0)
+    assert all(off.start_count(e, 7) == e.quantity[0] for e in several)
+    for seed in range(6):
+        picks = select_objects(two_room_house(), SHOP, [], np.random.default_rng(seed),
+                               LayoutParams(), BODY.step_over_m, preference=pref)
+        for p in (p for ps in picks.values() for p in ps):
+            if not _has_model(p.entry) and not p.entry.holds and p.entry.relation is None:
+                assert p.count == 1, (seed, p.entry.type, p.count)
+
+
+def test_the_default_params_start_the_types_without_a_model_at_one():
+    pref = _preference(SimpleNamespace(library=SimpleNamespace(models=[1]),
+                                       match=lambda e: None), LayoutParams())
+    assert pref is not None and pref.unmatched_single

@@ -143,6 +143,10 @@ LABELLED_MODELS = [
     model("r.handbag", "Handbag", (0.26, 0.19, 0.12), "Bedroom", [], "surface"),
     model("r.keyboard", "Keyboard", (0.8, 0.08, 0.25), "Living room", [], "floor"),
     model("r.stool", "Stool", (0.4, 0.45, 0.4), "Kitchen", [], "floor"),
+    # Infinigen's bottle (prompts/assets/infinigen.yaml): tags of several words name what
+    # else it may be, not a kind qualifying it
+    model("r.gen_bottle", "bottle", (0.09, 0.2, 0.09), "Kitchen",
+          ["bottle", "water bottle", "wine bottle", "plastic bottle", "drink bottle"], "surface"),
 ]
 LABELLED = [
     ("stockroom garment rack", ((120, 160), (150, 180), (45, 60)), "floor_wall", "r.clothes_rack",
@@ -181,6 +185,9 @@ LABELLED = [
      "r.coffee_table", False),
     ("coffee table with glass top", ((100, 130), (40, 50), (50, 70)), "floor_middle",
      "r.coffee_table", True),
+    # "water bottle" among a model's tags says what else it may be: no conflict with the
+    # detergent (a one-word tag still qualifies: the clothes rack is no magazine rack, above)
+    ("detergent bottle", ((12, 18), (25, 32), (8, 12)), "on_surface", "r.gen_bottle", True),
 ]
 
 
