@@ -28,3 +28,9 @@ models:
   katorlegaz.wall_spotlight: parts floating apart from the lamp
   blendswap_cc_by.breadbox: spikes sticking out of a loaf
   blendswap_cc_0.silla2: the seat floating above a loose base
+  # seen on artifacts/assets/infinigen_sheet.png after the twins (the two tables passed the
+  # check before it too; the bar chairs were among the 176)
+  infinigen.coffee_table_0004: no top; a frame on panels
+  infinigen.side_table_0004: no top; a frame on panels
+  infinigen.bar_chair_0001: no seat; a ring on a post
+  infinigen.bar_chair_0004: no seat; a ring on legs
