@@ -23,7 +23,7 @@ from pipeline.assets.views import (
     with_twins,
 )
 
-REAL_ASSETS = Path(__file__).resolve().parent.parent / "artifacts" / "assets"
+REAL_ASSETS = Path(__file__).resolve().parents[2] / "artifacts" / "assets"
 
 
 def box(size=(1.0, 0.8, 0.6)) -> trimesh.Trimesh:

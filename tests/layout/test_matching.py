@@ -491,7 +491,7 @@ def test_face_colours_of_a_textured_mesh_without_uv():
     assert face_colours(mesh).shape == (len(mesh.faces), 4)
 
 
-REAL_ASSETS = Path(__file__).resolve().parent.parent / "artifacts" / "assets"
+REAL_ASSETS = Path(__file__).resolve().parents[2] / "artifacts" / "assets"
 
 
 @pytest.mark.slow
