@@ -149,3 +149,30 @@ def test_an_open_side_is_drawn_as_modelled_after_the_twins():
     keep = mesh.face_normals[:, 2] < 0.9
     faces, twins = two_sided_where_seen(mesh.vertices, mesh.faces[keep])
     assert twins > 0 and check_views(mesh.vertices, faces).ok
+
+
+def test_models_on_the_looked_wrong_list_are_rejected_with_the_note(tmp_path):
+    """prompts/assets/looked_wrong.yaml: a listed model comes back as a `looked_wrong`
+    rejection naming what was seen; others pass; a malformed list is one clear error."""
+    from pipeline.assets.build import LOOKED_WRONG_FILE, left_out, looked_wrong
+    from pipeline.assets.catalogue import CatalogueError
+    from schemas.asset import AssetRecord
+    from schemas.rejection import Rejection
+
+    wrong = looked_wrong()
+    assert "infinigen.coffee_table_0001" in wrong and all(wrong.values())
+    row = dict(library="Infinigen", source_id="CoffeeTableFactory:1", name="coffee table",
+               category="Living room", tags=[], width_m=1.0, depth_m=0.6, height_m=0.45,
+               elevation_m=0.0, door_or_window=False, placement="floor", licence="bsd-3-clause",
+               licence_text="BSD", creator="x", source_sha256="0" * 64, source_triangles=10,
+               triangles=10, textures=1, model_path="models/x.glb")
+    out = left_out(AssetRecord(asset_id="infinigen.coffee_table_0001", **row), wrong)
+    assert isinstance(out, Rejection) and out.reason == "looked_wrong"
+    assert wrong["infinigen.coffee_table_0001"] in out.detail
+    assert LOOKED_WRONG_FILE.name in out.detail
+    kept = AssetRecord(asset_id="infinigen.coffee_table_0009", **row)
+    assert left_out(kept, wrong) is kept
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("models: [a, b]\n")
+    with pytest.raises(CatalogueError, match="bad.yaml: `models` must map asset ids to notes"):
+        looked_wrong(bad)
