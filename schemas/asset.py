@@ -22,7 +22,7 @@ Placement = Literal["floor", "wall", "surface", "opening", "ceiling"]
 
 class AssetRecord(Record):
     SCHEMA_NAME = "asset"
-    SCHEMA_VERSION = 2
+    SCHEMA_VERSION = 3  # 3: two_sided_faces; 2: factory and seed
 
     asset_id: str  # "<library slug>.<model slug>", also the GLB's file name
     library: str  # e.g. "Scopia", "BlendSwap-CC-0", "SweetHome3D-default", "objathor", "Infinigen"
