@@ -464,7 +464,15 @@ def test_cli_eval_and_show_eval(dataset, tmp_path):
                               "--artifacts", str(artifacts.root), "--out", str(out)])
     assert bad.exit_code == 2 and "unknown agent 'walker'" in bad.output
     episode_id = read_records(out / "oracle" / "episodes.parquet", EvalEpisode)[0].episode_id
-    shown = runner.invoke(app, ["show", "eval", "random", episode_id, "--artifacts",
-                                str(artifacts.root), "--out", str(tmp_path / "pics")])
+    # `show eval` reads <artifacts>/eval/<agent>: a root whose eval is the results just written
+    # (not whatever another test left in the shared dataset's eval)
+    root = tmp_path / "artifacts"
+    root.mkdir()
+    for child in artifacts.root.iterdir():
+        if child.name != "eval":
+            (root / child.name).symlink_to(child)
+    (root / "eval").symlink_to(out)
+    shown = runner.invoke(app, ["show", "eval", "oracle", episode_id, "--artifacts",
+                                str(root), "--out", str(tmp_path / "pics")])
     assert shown.exit_code == 0, shown.output
-    assert (tmp_path / "pics" / f"{episode_id}_random.png").exists()
+    assert (tmp_path / "pics" / f"{episode_id}_oracle.png").exists()
