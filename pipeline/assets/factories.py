@@ -212,11 +212,12 @@ class _Worker:
     """One warm generator process: jobs on its stdin, one answer a line on a pipe of its own
     (DIVSCENE_ANSWER_FD); its stdout and stderr go to the log."""
 
-    def __init__(self, venv: Path, bake_px: int, log: Path) -> None:
+    def __init__(self, venv: Path, bake_px: int, log: Path, cpu: int | None = None) -> None:
         read_fd, write_fd = os.pipe()
         self.log = log.open("ab")
         self.proc = subprocess.Popen(
-            [str(venv / "bin" / "python"), "-P", "-s", str(GENERATOR), "--bake-px", str(bake_px)],
+            _pinned(cpu, [str(venv / "bin" / "python"), "-P", "-s", str(GENERATOR),
+                          "--bake-px", str(bake_px)]),
             stdin=subprocess.PIPE, stdout=self.log, stderr=subprocess.STDOUT,
             pass_fds=(write_fd,), env=_child_env(write_fd), text=True, cwd=REPO_ROOT)
         os.close(write_fd)
@@ -257,6 +258,27 @@ class _Worker:
         self.log.close()
 
 
+def worker_cpus() -> list[int]:
+    """The CPUs this process may run on, in order (all of them where affinity is unknown)."""
+    try:
+        return sorted(os.sched_getaffinity(0))
+    except (AttributeError, OSError):
+        return list(range(os.cpu_count() or 1))
+
+
+def _pinned(cpu: int | None, argv: list[str]) -> list[str]:
+    """argv run on one CPU: Blender's threaded geometry evaluation gives a model other bytes
+    now and then when its threads race (BottleFactory seed 2: 246 or 247 faces after the
+    decimation in fresh processes under load; pinned, the same bytes every time), so each
+    generator process sets its affinity to one CPU and then becomes the generator (exec: the
+    same pid, pipes and environment; the pin is set before Blender starts any thread)."""
+    if cpu is None or not hasattr(os, "sched_setaffinity"):
+        return argv
+    launcher = (f"import os; os.sched_setaffinity(0, {{{int(cpu)}}}); "
+                f"os.execv({argv[0]!r}, {argv!r})")
+    return [argv[0], "-c", launcher]
+
+
 def _child_env(fd: int) -> dict[str, str]:
     env = {k: v for k, v in os.environ.items() if not k.startswith(("PYTHON", "VIRTUAL_ENV"))}
     env["DIVSCENE_ANSWER_FD"] = str(fd)
@@ -284,11 +306,13 @@ def generate(jobs: list[InfinigenJob], venv: Path, workers: int, timeout_s: floa
         with lock:
             return queue.pop() if queue else None
 
-    def run() -> None:
+    cpus = worker_cpus()
+
+    def run(index: int) -> None:
         worker: _Worker | None = None
         while (job := take()) is not None:
             if worker is None:
-                worker = _start(venv, bake_px, log)
+                worker = _start(venv, bake_px, log, cpus[index % len(cpus)])
                 if worker is None:
                     with lock:
                         report.failed[job.asset_id] = ("generator_failed",
@@ -300,7 +324,8 @@ def generate(jobs: list[InfinigenJob], venv: Path, workers: int, timeout_s: floa
         if worker is not None:
             worker.close()
 
-    threads = [threading.Thread(target=run, daemon=True) for _ in range(max(1, workers))]
+    threads = [threading.Thread(target=run, args=(i,), daemon=True)
+               for i in range(max(1, workers))]
     for t in threads:
         t.start()
     for t in threads:
@@ -308,9 +333,9 @@ def generate(jobs: list[InfinigenJob], venv: Path, workers: int, timeout_s: floa
     return report
 
 
-def _start(venv: Path, bake_px: int, log: Path) -> _Worker | None:
-    """A warm worker, or None when it did not say it was ready in READY_TIMEOUT_S."""
-    worker = _Worker(venv, bake_px, log)
+def _start(venv: Path, bake_px: int, log: Path, cpu: int | None = None) -> _Worker | None:
+    """A warm worker on `cpu`, or None when it did not say it was ready in READY_TIMEOUT_S."""
+    worker = _Worker(venv, bake_px, log, cpu)
     ready = worker.answer(READY_TIMEOUT_S)
     if not ready or not ready.get("ready"):
         worker.close(kill=True)

@@ -108,6 +108,19 @@ def test_faces_start_at_their_lowest_vertex_whatever_corner_they_came_from() -> 
     assert tables[0] == tables[1] == [[0, 2, 1, 3]]
 
 
+@pytest.mark.skipif(not hasattr(os, "sched_setaffinity"), reason="no CPU affinity here")
+def test_a_generator_process_runs_on_one_cpu_with_its_own_flags() -> None:
+    """Blender's threads racing gave a bottle other bytes now and then: each generator
+    process is pinned to one CPU before it starts, and keeps its argv (-P -s), pid and fds."""
+    cpus = fac.worker_cpus()
+    probe = ("import os, sys; print(sorted(os.sched_getaffinity(0)), sys.flags.safe_path, "
+             "sys.flags.no_user_site, sys.argv[1:])")
+    argv = fac._pinned(cpus[-1], [sys.executable, "-P", "-s", "-c", probe, "it's"])
+    out = subprocess.run(argv, capture_output=True, text=True, check=True).stdout.strip()
+    assert out == f"[{cpus[-1]}] True 1 [\"it's\"]"
+    assert fac._pinned(None, ["python", "x"]) == ["python", "x"]
+
+
 def test_a_factory_measured_nondeterministic_is_left_out_with_its_reason(tmp_path: Path) -> None:
     table = fac.load_table()
     assert "MicrowaveFactory" in table.nondeterministic
