@@ -19,17 +19,9 @@ from pipeline.geometry import object_footprint
 from pipeline.grid import compute_grid
 from pipeline.sim.camera import Camera
 from pipeline.sim.world import World
-from tests.episodes.test_episodes import build_houses, grid_for
+from tests.episodes.test_episodes import PARAMS, build_houses, grid_for
 from tests.grid.test_grid import box_object, two_room_house
 from tests.support.tiny import make_params
-
-PARAMS = {
-    "seed": 5,
-    "sim": {"width": 128, "height": 128},
-    "episodes": {"per_train_house": 3, "per_eval_house": 2, "n_pictures": 1,
-                 "min_target_pixels": 82},
-    "execution": {"workers": 1},
-}
 
 
 @pytest.fixture(scope="module")
