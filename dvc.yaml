@@ -212,6 +212,8 @@ stages:
       - pipeline/io.py
       - schemas/base.py
       - pipeline/episodes
+      - pipeline/hf_shards.py  # the steps files, written as publish publishes them
+      - pipeline/hf_features.py
       - pipeline/png.py
       - pipeline/planning.py
       - pipeline/sim
@@ -270,6 +272,8 @@ stages:
       - pipeline/io.py
       - schemas/base.py
       - pipeline/instruct
+      - pipeline/hf_shards.py  # the steps files, one set per split
+      - pipeline/hf_features.py
       - pipeline/grid.py
       - prompts/instruct
       - schemas/sample.py
@@ -419,6 +423,8 @@ stages:
       - pipeline/io.py
       - schemas/base.py
       - pipeline/publish
+      - pipeline/hf_shards.py
+      - pipeline/hf_features.py
       - pipeline/frames.py
       - pipeline/pictures/house.py  # a top-down plan when layout wrote no picture
       - pipeline/pictures/projection.py

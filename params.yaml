@@ -167,6 +167,10 @@ episodes:
   image_format: png
   jpeg_quality: 90
   n_pictures: 6
+  # the steps files, which publish's steps config is (the same bytes, stored once): row groups
+  # of whole houses of up to this many rows, shards of at most this size (MB)
+  steps_rows_per_group: 100
+  steps_shard_size_mb: 256
 
 instruct:
   history_steps: 8
@@ -177,8 +181,8 @@ postprocess:
   moveahead_keep: 0.25
 
 publish:
-  shard_size_mb: 256
-  image_rows_per_group: 100
+  shard_size_mb: 256         # every config but steps (episodes.steps_shard_size_mb)
+  image_rows_per_group: 100  # sft and sft_full (steps: episodes.steps_rows_per_group)
   rows_per_group: 10000
   license: mit      # of what the pipeline generates and of its code (LICENSE); the card adds
                     # the licences of the library models and textures the frames show

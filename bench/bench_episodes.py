@@ -39,7 +39,8 @@ from pathlib import Path
 from bench.bench_pipeline import link_assets, subset_houses
 from bench.common import machine_info, run_measured, stage_command, tree_digests, write_params
 from pipeline.config import REPO_ROOT, Params, load_params
-from pipeline.parquet import count_rows, shard_paths
+from pipeline.hf_shards import shard_paths
+from pipeline.parquet import count_rows
 from pipeline.paths import Artifacts
 
 RESULTS = Path(__file__).parent / "results" / "episodes.json"

@@ -43,8 +43,9 @@ from bench.common import (
     write_params,
 )
 from pipeline.config import REPO_ROOT, Params, load_params
+from pipeline.hf_shards import shard_paths
 from pipeline.local_backend import resolve_workers
-from pipeline.parquet import count_rows, read_records, shard_paths, write_records
+from pipeline.parquet import count_rows, read_records, write_records
 from pipeline.paths import Artifacts
 from pipeline.profile import load_overlaid
 from pipeline.publish.build import TIMINGS_ENV

@@ -352,6 +352,10 @@ class EpisodesParams(Section):
     image_format: Literal["png", "jpeg"] = _d("episodes.image_format")
     jpeg_quality: int = Field(_d("episodes.jpeg_quality"), ge=1, le=100)
     n_pictures: int = Field(_d("episodes.n_pictures"), ge=0, le=10_000)
+    # the steps files (publish's steps config is these files): row groups of whole houses of up
+    # to this many rows, shards of at most this size
+    steps_rows_per_group: int = Field(_d("episodes.steps_rows_per_group"), ge=1, le=100_000)
+    steps_shard_size_mb: float = Field(_d("episodes.steps_shard_size_mb"), gt=0.0, le=100_000)
 
 
 class InstructParams(Section):

@@ -15,7 +15,8 @@ from pathlib import Path
 import pyarrow as pa
 import pyarrow.compute as pc
 
-from pipeline.parquet import check_schema, shard_paths
+from pipeline.hf_shards import split_shards
+from pipeline.parquet import check_schema
 from schemas.episode import Step
 
 READ_BATCH_ROWS = 64  # steps rows decoded at a time (each holds one frame)
@@ -54,14 +55,14 @@ def check_step_images(table: pa.Table, where: str) -> None:
 
 class StepFrames:
     """The frames of `artifacts/episodes/steps`, episode after episode, for samples that come in
-    the same order."""
+    the same order. The steps are one file set per split (pipeline/hf_shards.py), each in the
+    pipeline's order: a sample's frames are looked up in its split's files, each read front to
+    back once (steps of one `part-*` file set hold every split in one stream)."""
 
     def __init__(self, steps_dir: Path | str) -> None:
         self.directory = Path(steps_dir)
-        self._episodes = self._read(shard_paths(self.directory))
-        self._episode: str | None = None
-        self._frames: dict[str, bytes | None] = {}
-        self._passed: set[str] = set()
+        self._streams = {split: _EpisodeStream(self.directory, self._read(paths))
+                         for split, paths in split_shards(self.directory).items()}
 
     def _read(self, paths: list[Path]) -> Iterator[tuple[str, dict[str, bytes | None]]]:
         files = [check_schema(path, Step) for path in paths]  # every shard's schema, up front
@@ -84,37 +85,25 @@ class StepFrames:
         if current is not None:
             yield current, frames
 
-    def frame(self, sample_id: str, episode_id: str, path: str | None) -> bytes:
-        """The bytes of the frame `path` of episode `episode_id`, which sample `sample_id` shows.
-        The samples must ask in the steps' episode order."""
+    def frame(self, sample_id: str, episode_id: str, path: str | None,
+              split: str | None = None) -> bytes:
+        """The bytes of the frame `path` of episode `episode_id` (of `split`), which sample
+        `sample_id` shows. The samples of a split must ask in the steps' episode order."""
         if not path:
             raise FrameError(f"sample {sample_id}: an image has no path (a reference names "
                              "its step's frame)")
-        while self._episode != episode_id:
-            if episode_id in self._passed:
-                raise FrameError(f"sample {sample_id}: frame {path}: {self.directory} passed "
-                                 f"episode {episode_id} already (the samples are not in the "
-                                 "steps' episode order)")
-            if self._episode is not None:
-                self._passed.add(self._episode)
-            following = next(self._episodes, None)
-            if following is None:
-                self._episode, self._frames = None, {}
-                raise FrameError(f"sample {sample_id}: frame {path} is missing from "
-                                 f"{self.directory} (no steps of episode {episode_id} there, "
-                                 "or not after the episodes before it)")
-            self._episode, self._frames = following
-        data = self._frames.get(path)
-        if not data:
-            state = "has no bytes" if path in self._frames else "is missing"
-            raise FrameError(f"sample {sample_id}: frame {path} {state} in {self.directory} "
-                             f"(episode {episode_id})")
-        return data
+        stream = self._streams.get(split) if split in self._streams else \
+            self._streams.get(None)
+        if stream is None:
+            raise FrameError(f"sample {sample_id}: frame {path} is missing from "
+                             f"{self.directory} (no steps of split {split} there)")
+        return stream.frame(sample_id, episode_id, path)
 
-    def _image(self, sample_id: str, episode_id: str, path: str | None) -> bytes:
+    def _image(self, sample_id: str, episode_id: str, path: str | None,
+               split: str | None = None) -> bytes:
         """`frame`, refused unless its bytes are a PNG or a JPEG: nothing else is published
         as an image."""
-        data = self.frame(sample_id, episode_id, path)
+        data = self.frame(sample_id, episode_id, path, split)
         if not is_image(data):
             raise FrameError(f"sample {sample_id}: frame {path} in {self.directory} (episode "
                              f"{episode_id}) is not a PNG or a JPEG (it starts {data[:8]!r})")
@@ -125,6 +114,7 @@ class StepFrames:
         `column` (a list of Image structs) filled in from the steps."""
         sample_ids = table.column("sample_id").to_pylist()
         episode_ids = table.column("episode_id").to_pylist()
+        splits = table.column("split").to_pylist()
         index = table.schema.get_field_index(column)
         images = table.column(index)
         row = 0
@@ -147,7 +137,8 @@ class StepFrames:
             data = []
             for k in range(len(chunk)):
                 for path in names[offsets[k] - base: offsets[k + 1] - base]:
-                    data.append(self._image(sample_ids[row], episode_ids[row], path))
+                    data.append(self._image(sample_ids[row], episode_ids[row], path,
+                                            splits[row]))
                 row += 1
             resolved = pa.array(data, type=carried.type)
             struct = pa.StructArray.from_arrays(
@@ -157,3 +148,37 @@ class StepFrames:
                 pa.array([o - base for o in offsets], type=pa.int32()), struct, type=chunk.type))
         return table.set_column(index, table.schema.field(index),
                                 pa.chunked_array(chunks, type=images.type))
+
+
+class _EpisodeStream:
+    """One file set's episodes, taken in order: the frames of the episode asked for."""
+
+    def __init__(self, directory: Path,
+                 episodes: Iterator[tuple[str, dict[str, bytes | None]]]) -> None:
+        self.directory = directory
+        self._episodes = episodes
+        self._episode: str | None = None
+        self._frames: dict[str, bytes | None] = {}
+        self._passed: set[str] = set()
+
+    def frame(self, sample_id: str, episode_id: str, path: str) -> bytes:
+        while self._episode != episode_id:
+            if episode_id in self._passed:
+                raise FrameError(f"sample {sample_id}: frame {path}: {self.directory} passed "
+                                 f"episode {episode_id} already (the samples are not in the "
+                                 "steps' episode order)")
+            if self._episode is not None:
+                self._passed.add(self._episode)
+            following = next(self._episodes, None)
+            if following is None:
+                self._episode, self._frames = None, {}
+                raise FrameError(f"sample {sample_id}: frame {path} is missing from "
+                                 f"{self.directory} (no steps of episode {episode_id} there, "
+                                 "or not after the episodes before it)")
+            self._episode, self._frames = following
+        data = self._frames.get(path)
+        if not data:
+            state = "has no bytes" if path in self._frames else "is missing"
+            raise FrameError(f"sample {sample_id}: frame {path} {state} in {self.directory} "
+                             f"(episode {episode_id})")
+        return data

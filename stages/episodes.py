@@ -2,9 +2,11 @@
 
 Reads artifacts/houses/houses.parquet and artifacts/grid/grids.parquet (a house the grid stage
 rejected has no grid row: it is skipped, counted and listed in rejected.parquet as `no_grid`).
-Writes artifacts/episodes/episodes.parquet (Episode), steps/part-*.parquet (Step, episode then
-step order, one frame each), rejected.parquet (Rejection), pictures/ (<episode_id>.png for the
-first `episodes.n_pictures` episodes) and metrics.json. See pipeline/episodes/.
+Writes artifacts/episodes/episodes.parquet (Episode), steps/<split>-<i>-of-<n>.parquet (Step,
+one frame each, episode then step order within each split: the files publish publishes as its
+steps config, pipeline/hf_shards.py), rejected.parquet (Rejection), pictures/
+(<episode_id>.png for the first `episodes.n_pictures` episodes) and metrics.json. See
+pipeline/episodes/.
 """
 
 from __future__ import annotations
@@ -20,12 +22,11 @@ from pipeline.episodes.metrics import MetricsAccumulator
 from pipeline.episodes_run import PictureChoice, grids_by_house, house_grid_pairs, with_strata
 from pipeline.grid import ReachableGrid
 from pipeline.headline import write_stage_headline
+from pipeline.hf_shards import StepShardsWriter
 from pipeline.io import atomic_dir
 from pipeline.parquet import (
-    IMAGE_ROWS_PER_GROUP,
     RecordFileError,
     RecordWriter,
-    ShardedRecordWriter,
     iter_records,
     read_one,
     write_records,
@@ -38,8 +39,6 @@ from schemas.grid import GridRecord
 from schemas.house import HouseRow
 from schemas.rejection import Rejection
 from stages.common import StageError, run_stage
-
-STEPS_PER_SHARD = 2000
 
 
 def read_grids(path: Path) -> dict[str, GridRecord]:
@@ -82,8 +81,8 @@ def run(params: Params, artifacts: Artifacts) -> dict:
     pictures = PictureChoice(params.episodes.n_pictures)
     try:
         with RecordWriter(artifacts.episodes_file, Episode, rows_per_group=1000) as episodes, \
-                ShardedRecordWriter(out / "steps", Step, rows_per_shard=STEPS_PER_SHARD,
-                                    rows_per_group=IMAGE_ROWS_PER_GROUP) as steps:
+                StepShardsWriter(out / "steps", Step, params.episodes.steps_rows_per_group,
+                                 params.episodes.steps_shard_size_mb) as steps:
             total = len(grids)
             pairs = house_grid_pairs(iter_records(houses_path, HouseRow), grids, skipped)
             for result in checkpoint.map(fn, pairs, _house_id,

@@ -6,6 +6,7 @@ from collections import Counter
 
 from pipeline.config import Params
 from pipeline.grid import ReachableGrid
+from pipeline.hf_shards import iter_split_records
 from pipeline.instruct.build import InstructError, SampleBuilder
 from pipeline.instruct.stream import SplitJsonWriter, episodes_with_steps, llava_record
 from pipeline.parquet import (
@@ -13,7 +14,6 @@ from pipeline.parquet import (
     RecordWriter,
     count_rows,
     iter_records,
-    iter_sharded_records,
 )
 from pipeline.paths import METRICS_FILE, Artifacts
 from pipeline.progress import track, write_metrics
@@ -45,7 +45,7 @@ def run(params: Params, artifacts: Artifacts) -> dict:
     splits: Counter[str] = Counter()
     n_episodes = 0
     pairs = episodes_with_steps(iter_records(episodes_path, Episode),
-                                iter_sharded_records(artifacts.episodes / "steps", Step))
+                                iter_split_records(artifacts.episodes / "steps", Step))
     try:
         # the samples hold no frames (references only): row groups of the default size
         with RecordWriter(artifacts.instruct_samples_file, Sample) as writer, \

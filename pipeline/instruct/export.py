@@ -58,7 +58,8 @@ def export_llava(samples: Path, steps: Path, dest: Path, splits: tuple[str, ...]
                 continue
             for image in sample.images:
                 try:
-                    data = frames.frame(sample.sample_id, sample.episode_id, image.path)
+                    data = frames.frame(sample.sample_id, sample.episode_id, image.path,
+                                        sample.split)
                 except FrameError as exc:
                     raise ExportError(str(exc)) from None
                 seen = written.get(image.path)

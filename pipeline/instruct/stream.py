@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import json
 import os
-from collections.abc import Iterable, Iterator
+from collections.abc import Iterable, Iterator, Mapping
 from itertools import groupby
 from pathlib import Path
 
@@ -15,11 +15,17 @@ from schemas.sample import Sample
 from schemas.vocab import SPLITS
 
 
-def episodes_with_steps(episodes: Iterable[Episode], steps: Iterable[Step]
+def episodes_with_steps(episodes: Iterable[Episode],
+                        steps: Mapping[str | None, Iterable[Step]]
                         ) -> Iterator[tuple[Episode, list[Step]]]:
-    groups = groupby(steps, key=lambda s: s.episode_id)
+    """Each episode with its steps. `steps`: one stream per split (the steps' file sets,
+    pipeline/hf_shards.py `iter_split_records`), each in the episodes' order; key None: one
+    stream of every split."""
+    groups = {split: groupby(stream, key=lambda s: s.episode_id)
+              for split, stream in steps.items()}
     for episode in episodes:
-        group = next(groups, None)
+        split = episode.split if episode.split in groups else None
+        group = next(groups[split], None) if split in groups else None
         if group is None:
             raise InstructError(f"episode {episode.episode_id}: no steps (steps end early)")
         episode_id, episode_steps = group
@@ -27,9 +33,10 @@ def episodes_with_steps(episodes: Iterable[Episode], steps: Iterable[Step]
             raise InstructError(f"steps are out of order: expected {episode.episode_id}, "
                                 f"found {episode_id}")
         yield episode, list(episode_steps)
-    extra = next(groups, None)
-    if extra is not None:
-        raise InstructError(f"steps of unknown episode {extra[0]}")
+    for stream in groups.values():
+        extra = next(stream, None)
+        if extra is not None:
+            raise InstructError(f"steps of unknown episode {extra[0]}")
 
 
 def llava_record(sample: Sample, image_token: str = "<image>") -> dict:

@@ -17,7 +17,8 @@ import pyarrow as pa
 from PIL import Image, ImageDraw, ImageFont
 
 from pipeline.config import SimParams
-from pipeline.parquet import RecordFileError, check_schema, iter_records, shard_paths
+from pipeline.hf_shards import shard_paths
+from pipeline.parquet import RecordFileError, check_schema, iter_records
 from pipeline.paths import Artifacts
 from pipeline.pictures.show import load_house
 from pipeline.progress import track

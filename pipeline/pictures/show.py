@@ -8,13 +8,13 @@ from pathlib import Path
 import pyarrow.parquet as pq
 
 from pipeline.grid import ReachableGrid
+from pipeline.hf_shards import shard_paths
 from pipeline.parquet import (
     RecordFileError,
     check_schema,
     find_one,
     iter_records,
     read_one,
-    shard_paths,
 )
 from pipeline.paths import REJECTED_FILE, Artifacts
 from pipeline.pictures.episode import write_episode_picture

@@ -36,8 +36,9 @@ from PIL import Image
 
 from pipeline.config import SimParams
 from pipeline.grid import ReachableGrid
+from pipeline.hf_shards import shard_paths
 from pipeline.io import atomic_dir
-from pipeline.parquet import RecordFileError, check_schema, iter_records, shard_paths
+from pipeline.parquet import RecordFileError, check_schema, iter_records
 from pipeline.paths import Artifacts
 from pipeline.pictures.episode import episode_map
 from pipeline.pictures.frames import OUTLINE_RGB, outline

@@ -7,6 +7,7 @@ previous publication (or none), never a mix.
 
 from __future__ import annotations
 
+import copy
 import json
 import multiprocessing
 import os
@@ -22,10 +23,10 @@ from PIL import Image
 
 from pipeline.config import Params
 from pipeline.frames import StepFrames
+from pipeline.hf_shards import shard_paths, split_shards
 from pipeline.io import fresh_temp_dir, replace_dir, sha256_file, write_json
 from pipeline.local_backend import resolve_workers
 from pipeline.manifest import MANIFEST_NAME, Manifest
-from pipeline.parquet import shard_paths
 from pipeline.paths import PublishSources
 from pipeline.pictures.house import draw_top_down
 from pipeline.progress import track
@@ -33,7 +34,15 @@ from pipeline.publish.card import card_data, pictures_section, render_card
 from pipeline.publish.licences import licence_ids, licence_section, model_uses, used_textures
 from pipeline.publish.manifest import build_manifest, code_version, hashed_params, params_hash
 from pipeline.publish.plots import write_plots
-from pipeline.publish.shards import CONFIGS, ConfigResult, ConfigSpec, write_config
+from pipeline.publish.shards import (
+    CONFIGS,
+    STEPS,
+    ConfigResult,
+    ConfigSpec,
+    config_layout,
+    reuse_config,
+    write_config,
+)
 from pipeline.publish.stats import RunStats, action_rows
 from pipeline.publish.views import View, plan_view
 from pipeline.scene.assets import source_checksums
@@ -59,10 +68,23 @@ def sources(spec: ConfigSpec, run: PublishSources) -> list[Path]:
     return {
         "houses": lambda: [run.houses],
         "episodes": lambda: [run.episodes],
-        "steps": lambda: shard_paths(run.steps),
+        "steps": lambda: shard_paths(run.steps),  # split after split
         "sft": lambda: [run.sft],
         "sft_full": lambda: [run.sft_full],
     }[spec.name]()
+
+
+def _image_rows(params: Params) -> str:
+    """The rows of a frames config's row group, as the card states them: `steps` has the
+    episodes stage's (`episodes.steps_rows_per_group`), `sft` and `sft_full` publish's."""
+    steps, samples = params.episodes.steps_rows_per_group, params.publish.image_rows_per_group
+    return str(samples) if steps == samples else f"{steps} (`steps`) and {samples} (`sft`)"
+
+
+def _step_files(run: PublishSources) -> dict[str, list[Path]]:
+    """The steps' files per split; none when they are not one file set per split."""
+    files = split_shards(run.steps)
+    return {} if None in files else {str(k): v for k, v in files.items()}
 
 
 def _image_ext(data: bytes) -> str:
@@ -149,6 +171,8 @@ def _metrics(results: list[ConfigResult], manifest: Manifest, stats: RunStats) -
         "params_hash": manifest.params_hash,
         "code_version": manifest.code_version,
         "files": len(manifest.files) + 1,
+        # configs whose files are the episodes stage's own, linked, not written again
+        "reused": [r.spec.name for r in results if r.reused],
         "bytes": sum(sizes.values()),
         "configs": configs,
         "houses": stats.houses.houses,
@@ -181,8 +205,16 @@ def _config(spec: ConfigSpec, params: Params, run: PublishSources, root: Path,
     seconds its process spent on it). A view's rows are counted, not written."""
     start = time.process_time()
     paths = sources(spec, run)
-    frames = StepFrames(run.steps) if spec.references else None
-    result = write_config(spec, paths, root, params.publish, stats.observe, frames, view)
+    layout = config_layout(spec, params)
+    result = None
+    if spec.name == STEPS:  # the episodes stage's files, when they are the published ones
+        before = copy.deepcopy(stats.steps)
+        result = reuse_config(spec, _step_files(run), root, layout, stats.observe)
+        if result is None:  # other files: written here, their rows observed once
+            stats.steps = before
+    if result is None:
+        frames = StepFrames(run.steps) if spec.references else None
+        result = write_config(spec, paths, root, layout, stats.observe, frames, view)
     if not result.splits:
         names = ", ".join(str(p) for p in paths) or "no files"
         raise PublishError(f"config {spec.name}: no rows to publish ({names})")
@@ -316,7 +348,7 @@ def _build(params: Params, run: PublishSources, root: Path, plots_dir: Path,
     card = render_card(
         results=results, stats=stats, file_sizes=file_sizes, hashed=hashed_params(params),
         params_digest=digest, version=version, license_id=licence_list,
-        image_rows=params.publish.image_rows_per_group, rows=params.publish.rows_per_group,
+        image_rows=_image_rows(params), rows=params.publish.rows_per_group,
         plots=plots, pictures=pictures, artifacts_root=run.stages_root,
         licence_text=licence_text, project=_project(params),
     )

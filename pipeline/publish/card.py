@@ -12,9 +12,9 @@ from typing import Any
 import pyarrow as pa
 import yaml
 
+from pipeline.hf_features import yaml_features
 from pipeline.paper import card_numbers
 from pipeline.paths import METRICS_FILE
-from pipeline.publish.features import yaml_features
 from pipeline.publish.shards import DEFAULT_CONFIG, SPLIT_ORDER, ConfigResult
 from pipeline.publish.stats import RunStats, action_rows
 from pipeline.publish.views import View
@@ -281,7 +281,7 @@ def pictures_section(frames: list[tuple[int, str]], episode_id: str | None,
 
 def render_card(*, results: list[ConfigResult], stats: RunStats, file_sizes: dict[str, int],
                 hashed: dict[str, Any], params_digest: str, version: str,
-                license_id: str | list[str], image_rows: int, rows: int, plots: dict[str, str],
+                license_id: str | list[str], image_rows: str, rows: int, plots: dict[str, str],
                 pictures: str, artifacts_root: Path, licence_text: str = "",
                 project: str = "divscene") -> str:
     data = card_data()

@@ -22,8 +22,8 @@ row (`datasets`, streaming, pyarrow, polars, DuckDB all read dictionary pages).
 
 from __future__ import annotations
 
-import io
 import os
+import shutil
 from collections.abc import Callable, Iterator
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -32,11 +32,12 @@ import pyarrow as pa
 import pyarrow.compute as pc
 import pyarrow.parquet as pq
 
-from pipeline.config import PublishParams
+from pipeline.config import Params
 from pipeline.frames import StepFrames
+from pipeline.hf_features import hf_schema
+from pipeline.hf_shards import ShardInfo, SplitWriter
 from pipeline.parquet import check_schema
 from pipeline.progress import track
-from pipeline.publish.features import hf_schema
 from pipeline.publish.views import View
 from schemas.base import Record, arrow_schema
 from schemas.episode import Episode, Step
@@ -47,12 +48,6 @@ from schemas.vocab import SPLITS
 # The records' splits are the published files' names and the card's (schemas/vocab.py), in order.
 SPLIT_ORDER = list(SPLITS)
 READ_BATCH_ROWS = 128
-ESTIMATE_SLACK = 1.1  # headroom on the compression ratio seen so far
-CHUNK_META_BYTES = 128  # a column chunk's footer entry, besides its path and statistics
-MAX_STATISTICS_BYTES = 4096  # Parquet writers drop min/max values longer than this
-# The largest dictionary page of a column chunk: far above a row group's distinct frames (a
-# page's size is an int32 in Parquet), so a deduplicated group never falls back to plain pages.
-DICTIONARY_PAGE_LIMIT = 1 << 30
 
 
 class ShardError(ValueError):
@@ -82,14 +77,7 @@ CONFIGS = [
     ConfigSpec("sft_full", Sample, frames=True, references=True, dedupe=True),
 ]
 DEFAULT_CONFIG = "sft"
-
-
-@dataclass
-class ShardInfo:
-    path: str  # relative to the dataset root
-    rows: int
-    num_bytes: int  # in-memory Arrow bytes, as the Hub's `num_bytes`
-    sha256: str = ""  # of the file, once written (the manifest's)
+STEPS = "steps"  # the config the episodes stage writes the files of
 
 
 @dataclass
@@ -102,6 +90,8 @@ class ConfigResult:
     # a view's own rows and in-memory bytes per split: its shards are the base's, whose rows
     # it filters
     sizes: dict[str, ShardInfo] = field(default_factory=dict)
+    # the files are another stage's, linked (`reuse_config`), not written here
+    reused: bool = False
 
     @property
     def is_view(self) -> bool:
@@ -126,196 +116,6 @@ class ConfigResult:
     @property
     def splits(self) -> list[str]:
         return [s for s in SPLIT_ORDER if self.shards.get(s) or s in self.sizes]
-
-
-def shard_name(split: str, index: int, count: int) -> str:
-    return f"{split}-{index:05d}-of-{count:05d}.parquet"
-
-
-_WRITE_OPTIONS = {"compression": "zstd"}
-
-
-def _stat_columns(schema: pa.Schema) -> list[str]:
-    """Columns that get min/max statistics: top-level scalars (ids, split, action, numbers).
-
-    Nested text and image bytes get none: no reader filters on them and they would bloat footers.
-    """
-    return [f.name for f in schema
-            if not pa.types.is_nested(f.type) and not pa.types.is_binary(f.type)]
-
-
-def _layout(schema: pa.Schema) -> tuple[list[str], list[str], int]:
-    """Parquet leaf column paths, the non-binary ones (dictionary-encoded unless frames are
-    deduplicated too), and the footer size of a file with no row groups."""
-    buf = io.BytesIO()
-    pq.write_table(schema.empty_table(), buf, **_WRITE_OPTIONS)
-    parquet_file = pq.ParquetFile(io.BytesIO(buf.getvalue()))
-    columns = [parquet_file.schema.column(i) for i in range(len(parquet_file.schema))]
-    paths = [c.path for c in columns]
-    text = [c.path for c in columns
-            if not (c.physical_type == "BYTE_ARRAY" and c.logical_type.type == "NONE")]
-    return paths, text, len(buf.getvalue()) - 4  # minus the leading magic
-
-
-def _statistics_bytes(group: pa.Table, columns: list[str]) -> int:
-    total = 0
-    for name in columns:
-        column = group.column(name)
-        if pa.types.is_string(column.type) or pa.types.is_large_string(column.type):
-            lengths = pc.min_max(pc.binary_length(column))
-            longest = lengths["max"].as_py() or 0
-            total += 2 * longest if longest <= MAX_STATISTICS_BYTES else 0
-        else:
-            total += 2 * column.type.byte_width if column.type.bit_width >= 8 else 2
-    return total
-
-
-class SplitWriter:
-    """Writes one split of one config as shards with fixed-size row groups."""
-
-    def __init__(self, directory: Path, split: str, schema: pa.Schema, group_rows: int,
-                 shard_bytes: int, whole_houses: bool = False, dry: bool = False) -> None:
-        """`whole_houses`: row groups end only where a house ends (or, in a house longer than
-        a group, an episode), but the last, and every column (the frames' bytes too) is
-        dictionary-encoded, so a frame the rows of one house repeat is stored once. `dry`: the
-        same groups, counted (rows, in-memory bytes) and not written: a view's rows, which the
-        base's files hold."""
-        self.directory = directory
-        self.dry = dry
-        self.whole_houses = whole_houses
-        self.split = split
-        self.schema = schema
-        self.group_rows = group_rows
-        self.shard_bytes = shard_bytes
-        self.max_group_bytes = max(shard_bytes // 4, 1)
-        paths, text_paths, self.footer_base = _layout(schema)
-        self.dictionary_paths = paths if whole_houses else text_paths
-        self.chunk_meta = sum(CHUNK_META_BYTES + len(p) for p in paths)
-        self.stat_columns = _stat_columns(schema)
-        self.pending: list[pa.Table] = []
-        self.pending_rows = 0
-        self.pending_bytes = 0
-        self.ratio: float | None = None
-        self.done: list[tuple[Path, ShardInfo]] = []
-        self._sink: pa.NativeFile | None = None
-        self._writer: pq.ParquetWriter | None = None
-        self._shard: ShardInfo | None = None
-        self._footer = 0  # estimated footer bytes of the groups in the open shard
-        if not dry:
-            directory.mkdir(parents=True, exist_ok=True)
-
-    def append(self, table: pa.Table) -> None:
-        if table.num_rows == 0:
-            return
-        self.pending.append(table)
-        self.pending_rows += table.num_rows
-        self.pending_bytes += table.nbytes
-        while self.pending_rows >= self.group_rows:
-            cut = self._cut(self.group_rows)
-            if cut is None:
-                break
-            self._emit(cut)
-        # Very wide rows (houses) close a group early, so one group stays well inside a shard.
-        if self.pending_bytes >= self.max_group_bytes:
-            cut = self._cut(self.pending_rows)
-            if cut is not None:
-                self._emit(cut)
-
-    def _cut(self, n_rows: int) -> int | None:
-        """Where the next group ends: after `n_rows` rows, or with `whole_houses` at the last
-        house boundary within them, else the last episode boundary within them (a house
-        longer than a group), else the first episode boundary after them (an episode longer
-        than a group); None while the pending rows hold no boundary yet."""
-        if not self.whole_houses:
-            return n_rows
-        houses = self._starts("house_id")
-        within = [k for k in houses if k <= n_rows]
-        if within:
-            return within[-1]
-        episodes = self._starts("episode_id")
-        within = [k for k in episodes if k <= n_rows]
-        if within:
-            return within[-1]
-        return episodes[0] if episodes else None
-
-    def _starts(self, column: str) -> list[int]:
-        """The pending rows' indices where a new value of `column` begins."""
-        ids = pa.chunked_array([t.column(column) for t in self.pending]).to_pylist()
-        return [k for k in range(1, len(ids)) if ids[k] != ids[k - 1]]
-
-    def _emit(self, n_rows: int) -> None:
-        table = pa.concat_tables(self.pending)
-        group, rest = table.slice(0, n_rows).combine_chunks(), table.slice(n_rows)
-        self.pending = [rest] if rest.num_rows else []
-        self.pending_rows = rest.num_rows
-        self.pending_bytes = rest.nbytes if rest.num_rows else 0
-        self._write_group(group)
-
-    def _group_footer(self, group: pa.Table) -> int:
-        return self.chunk_meta + _statistics_bytes(group, self.stat_columns)
-
-    def _write_group(self, group: pa.Table) -> None:
-        if self.dry:
-            if not self.done:
-                self.done.append((self.directory, ShardInfo(path="", rows=0, num_bytes=0)))
-            self.done[0][1].rows += group.num_rows
-            self.done[0][1].num_bytes += group.nbytes
-            return
-        footer = self._group_footer(group)
-        if self._writer is not None and self._sink is not None:
-            ratio = 1.0 if self.ratio is None else self.ratio * ESTIMATE_SLACK
-            data = int(group.nbytes * ratio)
-            if self._sink.tell() + data + self.footer_base + self._footer + footer \
-                    > self.shard_bytes:
-                self._close_shard()
-        if self._writer is None:
-            self._open_shard()
-        assert self._sink is not None and self._writer is not None and self._shard is not None
-        before = self._sink.tell()
-        self._writer.write_table(group, row_group_size=group.num_rows)
-        written = self._sink.tell() - before
-        ratio = written / max(group.nbytes, 1)
-        self.ratio = ratio if self.ratio is None else max(self.ratio, ratio)
-        self._footer += footer
-        self._shard.rows += group.num_rows
-        self._shard.num_bytes += group.nbytes
-
-    def _open_shard(self) -> None:
-        tmp = self.directory / f".{self.split}-{len(self.done):05d}.tmp"
-        self._sink = pa.OSFile(str(tmp), "wb")
-        self._writer = pq.ParquetWriter(
-            self._sink, self.schema, use_dictionary=self.dictionary_paths,
-            write_statistics=self.stat_columns, **self._page_options(), **_WRITE_OPTIONS,
-        )
-        self._shard = ShardInfo(path="", rows=0, num_bytes=0)
-        self.done.append((tmp, self._shard))
-        self._footer = 0
-
-    def _page_options(self) -> dict[str, int]:
-        # only where frames are deduplicated: the other configs keep Parquet's default limit
-        return {"dictionary_pagesize_limit": DICTIONARY_PAGE_LIMIT} if self.whole_houses else {}
-
-    def _close_shard(self) -> None:
-        if self._writer is not None and self._sink is not None:
-            self._writer.close()
-            self._sink.close()
-        self._writer = self._sink = self._shard = None
-
-    def close(self, root: Path) -> list[ShardInfo]:
-        """Flush, close and give every shard its final `-of-<count>` name."""
-        if self.pending_rows:
-            self._emit(self.pending_rows)
-        if self.dry:
-            return [info for _, info in self.done]
-        self._close_shard()
-        count = len(self.done)
-        shards = []
-        for index, (tmp, info) in enumerate(self.done):
-            final = tmp.with_name(shard_name(self.split, index, count))
-            os.replace(tmp, final)
-            info.path = final.relative_to(root).as_posix()
-            shards.append(info)
-        return shards
 
 
 def _batches(paths: list[Path], model: type[Record], description: str
@@ -355,7 +155,29 @@ def config_schema(spec: ConfigSpec, view: View | None = None) -> pa.Schema:
     return hf_schema(schema)
 
 
-def write_config(spec: ConfigSpec, sources: list[Path], root: Path, params: PublishParams,
+MIB = 1024 * 1024
+
+
+@dataclass(frozen=True)
+class ShardLayout:
+    """How a config's rows are cut: rows per row group, bytes per shard."""
+    group_rows: int
+    shard_bytes: int
+
+
+def config_layout(spec: ConfigSpec, params: Params) -> ShardLayout:
+    """`steps` is cut as the episodes stage cuts its steps files (`episodes.steps_*`, so that
+    its files are publish's and a publish knob does not rerun episodes); the other configs by
+    `publish`."""
+    if spec.name == STEPS:
+        e = params.episodes
+        return ShardLayout(e.steps_rows_per_group, int(e.steps_shard_size_mb * MIB))
+    p = params.publish
+    return ShardLayout(p.image_rows_per_group if spec.frames else p.rows_per_group,
+                       int(p.shard_size_mb * MIB))
+
+
+def write_config(spec: ConfigSpec, sources: list[Path], root: Path, layout: ShardLayout,
                  observe: Observer | None = None, frames: StepFrames | None = None,
                  view: View | None = None) -> ConfigResult:
     """Publish one config's records under `root/data/<config>/`, one writer per split; a
@@ -367,15 +189,34 @@ def write_config(spec: ConfigSpec, sources: list[Path], root: Path, params: Publ
     if view is not None and spec.name not in (view.config, view.base):
         view = None
     dry = view is not None and view.config == spec.name
-    flagged = view is not None and view.base == spec.name
     schema = config_schema(spec, view)
+    writers = _route(spec, sources, root / "data" / spec.name, layout, schema, observe, frames,
+                     view, dry)
+    result = ConfigResult(spec=spec, schema=schema, view=view)
+    for split in SPLIT_ORDER:
+        if split in writers:
+            shards = writers[split].close(root)
+            if dry:
+                result.sizes[split] = shards[0]
+            else:
+                result.shards[split] = shards
+    return result
+
+
+def _route(spec: ConfigSpec, sources: list[Path], directory: Path, layout: ShardLayout,
+           schema: pa.Schema, observe: Observer | None, frames: StepFrames | None,
+           view: View | None, dry: bool, files_split: dict[Path, str] | None = None
+           ) -> dict[str, SplitWriter]:
+    """The sources' rows, batch by batch, observed and routed to one writer per split (dry:
+    counted, not written). `files_split`: each source file holds only this split's rows."""
+    flagged = view is not None and view.base == spec.name
     plain = hf_schema(arrow_schema(spec.model))
-    group_rows = params.image_rows_per_group if spec.frames else params.rows_per_group
-    shard_bytes = int(params.shard_size_mb * 1024 * 1024)
-    directory = root / "data" / spec.name
     writers: dict[str, SplitWriter] = {}
     for path, start, table in _batches(sources, spec.model, f"publish: {spec.name} (batches)"):
         _check_splits(path, start, table.column("split"))
+        if files_split is not None:
+            _check_file_split(path, start, table.column("split"), files_split[path])
+            table = _without_validity(table)
         table = table.cast(plain)
         if frames is not None:
             table = frames.embed(table)
@@ -389,16 +230,96 @@ def write_config(spec: ConfigSpec, sources: list[Path], root: Path, params: Publ
             part = table.filter(pc.equal(table.column("split"), split))
             if part.num_rows:
                 if split not in writers:
-                    writers[split] = SplitWriter(directory, split, schema, group_rows,
-                                                 shard_bytes, whole_houses=spec.dedupe,
+                    writers[split] = SplitWriter(directory, split, schema, layout.group_rows,
+                                                 layout.shard_bytes, whole_houses=spec.dedupe,
                                                  dry=dry)
                 writers[split].append(part)
-    result = ConfigResult(spec=spec, schema=schema, view=view)
-    for split in SPLIT_ORDER:
-        if split in writers:
-            shards = writers[split].close(root)
-            if dry:
-                result.sizes[split] = shards[0]
-            else:
-                result.shards[split] = shards
+    return writers
+
+
+def _check_file_split(path: Path, start: int, splits: pa.ChunkedArray, split: str) -> None:
+    other = pc.not_equal(splits, split)
+    if pc.any(other).as_py():
+        index = pc.index(other, True).as_py()
+        raise ShardError(f"{path}: row {start + index}: split {splits[index].as_py()!r} in a "
+                         f"file of split {split} (rerun episodes)")
+
+
+def _without_validity(table: pa.Table) -> pa.Table:
+    """The table with no validity bitmap on flat columns without nulls, as the writers' own
+    tables have them (Parquet readers give nullable columns one): the in-memory bytes
+    (`num_bytes`) of a row group do not depend on where its rows were read from."""
+    columns = []
+    for column in table.columns:
+        if pa.types.is_nested(column.type) or column.null_count:
+            columns.append(column)
+            continue
+        chunks = [pa.Array.from_buffers(c.type, len(c), [None, *c.buffers()[1:]], 0, c.offset)
+                  if c.buffers()[0] is not None else c for c in column.chunks]
+        columns.append(pa.chunked_array(chunks, type=column.type))
+    return pa.Table.from_arrays(columns, schema=table.schema)
+
+
+def reuse_config(spec: ConfigSpec, files: dict[str, list[Path]], root: Path,
+                 layout: ShardLayout, observe: Observer | None = None) -> ConfigResult | None:
+    """A config whose files another stage already wrote as publish writes them (the episodes
+    stage's steps, pipeline/hf_shards.py `StepShardsWriter`): their rows are read, observed and
+    counted as `write_config` would write them, the files are checked to be what it writes (the
+    published schema and metadata, every file of one split, zstd, the same row groups) and
+    linked under `root/data/<config>/` (copied where links fail). None when
+    they are not such files: the caller writes the config itself."""
+    schema = config_schema(spec)
+    if not _written_as_published(files, schema):
+        return None
+    files_split = {path: split for split, paths in files.items() for path in paths}
+    sources = [path for paths in files.values() for path in paths]
+    writers = _route(spec, sources, root / "data" / spec.name, layout, schema, observe, None,
+                     None, True, files_split)
+    groups = {split: writers[split].groups if split in writers else [] for split in files}
+    if any([rows for rows, _ in groups[split]] != _row_groups(paths)
+           for split, paths in files.items()):
+        return None
+    result = ConfigResult(spec=spec, schema=schema, reused=True)
+    for split, paths in files.items():
+        result.shards[split] = _link_shards(paths, root / "data" / spec.name, root,
+                                            [size for _, size in groups[split]])
     return result
+
+
+def _row_groups(paths: list[Path]) -> list[int]:
+    return [pq.ParquetFile(p).metadata.row_group(k).num_rows
+            for p in paths for k in range(pq.ParquetFile(p).metadata.num_row_groups)]
+
+
+def _written_as_published(files: dict[str, list[Path]], schema: pa.Schema) -> bool:
+    for split, paths in files.items():
+        if split not in SPLIT_ORDER:
+            return False
+        for path in paths:
+            metadata = pq.ParquetFile(path).metadata
+            if not metadata.schema.to_arrow_schema().equals(schema, check_metadata=True):
+                return False
+            chunks = [metadata.row_group(g).column(c) for g in range(metadata.num_row_groups)
+                      for c in range(metadata.num_columns)]
+            if any(chunk.compression != "ZSTD" for chunk in chunks):
+                return False
+    return bool(files)
+
+
+def _link_shards(paths: list[Path], directory: Path, root: Path, group_bytes: list[int]
+                 ) -> list[ShardInfo]:
+    """Each file linked (or copied) under its own name; its rows and in-memory bytes."""
+    directory.mkdir(parents=True, exist_ok=True)
+    shards, done = [], 0
+    for path in paths:
+        target = directory / path.name
+        try:
+            os.link(path, target)
+        except OSError:  # another file system, or links refused
+            shutil.copyfile(path, target)
+        n_groups = pq.ParquetFile(path).metadata.num_row_groups
+        shards.append(ShardInfo(path=target.relative_to(root).as_posix(),
+                                rows=pq.ParquetFile(path).metadata.num_rows,
+                                num_bytes=sum(group_bytes[done:done + n_groups])))
+        done += n_groups
+    return shards

@@ -150,7 +150,7 @@ def _rooms_times(k: float) -> Callable[[list], list]:
 
 
 def _first_steps_part(a: Path) -> Path:
-    return sorted((a / "episodes" / "steps").glob("part-*.parquet"))[0]
+    return sorted((a / "episodes" / "steps").glob("train-00000-of-*.parquet"))[0]
 
 
 def _not_a_png(a: Path) -> None:
@@ -196,11 +196,11 @@ DAMAGED_INPUTS: list[tuple[str, str, Callable[[Path], None], tuple[str, ...]]] =
      lambda a: edit_column(a / "houses" / "houses.parquet", "house_json",
                            _rooms_times(float("nan"))), ("house-000000", "finite")),
     ("truncated steps part", "instruct",
-     lambda a: truncate(_first_steps_part(a), 5000), ("part-00000.parquet", "not a readable")),
+     lambda a: truncate(_first_steps_part(a), 5000), ("train-00000-of-", "not a readable")),
     ("steps part damaged inside", "instruct",
      lambda a: _first_steps_part(a).write_bytes(
          (lambda d: d[:4] + b"\0" * (len(d) // 2) + d[4 + len(d) // 2:])(
-             _own(_first_steps_part(a)))), ("part-00000.parquet", "unreadable")),
+             _own(_first_steps_part(a)))), ("train-00000-of-", "unreadable")),
     ("wrong-schema episodes", "instruct",
      lambda a: (_own(a / "episodes" / "episodes.parquet"),
                 shutil.copy(a / "grid" / "grids.parquet", a / "episodes" / "episodes.parquet")),

@@ -29,7 +29,7 @@ LAYERS: list[tuple[str, tuple[str, ...]]] = [
         "pipeline.execution", "pipeline.local_backend", "pipeline.ray_backend",
         "pipeline.ray_files", "pipeline.checkpoint", "pipeline.png", "pipeline.manifest",
         "pipeline.profile", "pipeline.headline", "pipeline.paper", "pipeline.frames",
-        "pipeline.llm.redact", "pipeline.registry",
+        "pipeline.llm.redact", "pipeline.registry", "pipeline.hf_features", "pipeline.hf_shards",
     )),
     # shared domain, in three steps: what a house is built from, language models and text;
     # the simulator over it; the reachable grid and the planner over the simulator's moves

@@ -4,7 +4,8 @@ from __future__ import annotations
 
 import pytest
 
-from pipeline.parquet import iter_sharded_records, read_records
+from pipeline.hf_shards import iter_sharded_records
+from pipeline.parquet import read_records
 from schemas.episode import Episode, Step
 from schemas.grid import GridRecord
 from schemas.house import HouseRow

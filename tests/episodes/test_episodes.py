@@ -36,9 +36,10 @@ from pipeline.episodes.targets import (
     target_stratum,
 )
 from pipeline.grid import ReachableGrid, compute_grid
+from pipeline.hf_shards import iter_sharded_records
 from pipeline.layout.body import Body
 from pipeline.layout.house import build_house
-from pipeline.parquet import iter_sharded_records, read_records, write_records
+from pipeline.parquet import read_records, write_records
 from pipeline.paths import Artifacts
 from pipeline.pictures.show import show_episode
 from pipeline.planning import DONE, LEFT, MOVE, RIGHT, derive_actions, simulate_actions
@@ -54,6 +55,7 @@ from schemas.episode import Episode, Pose, Step
 from schemas.grid import GridRecord
 from schemas.house import House, HouseObject, HouseRow
 from schemas.rejection import Rejection
+from schemas.vocab import SPLITS
 from stages.episodes import run
 from tests.support.tiny import make_params
 
@@ -666,7 +668,7 @@ def test_stage_outputs_identical_for_workers_and_reruns(stage_runs):
     assert m1 == m2
     first = outputs(one)
     assert first == outputs(two)
-    assert any(name.startswith("steps/part-") for name in first)
+    assert any(name.startswith("steps/train-00000-of-") for name in first)
     run(make_params(PARAMS), Artifacts(one))
     assert outputs(one) == first
 
@@ -678,7 +680,9 @@ def test_stage_tables_and_metrics(stage_runs):
     episodes = read_records(out / "episodes.parquet", Episode)
     steps = list(iter_sharded_records(out / "steps", Step))
     rejected = read_records(out / "rejected.parquet", Rejection)
-    assert [s.episode_id for s in steps if s.step == 0] == [e.episode_id for e in episodes]
+    for split in SPLITS:  # one file set per split, each in the episodes' order
+        assert [s.episode_id for s in steps if s.step == 0 and s.split == split] == \
+            [e.episode_id for e in episodes if e.split == split]
     assert len(steps) == sum(e.n_actions for e in episodes) == metrics["steps"]
     assert metrics["episodes"] == len(episodes)
     assert metrics["frame_colours"]["frames"] == len(steps)

@@ -6,7 +6,7 @@ from pathlib import Path
 import pyarrow.parquet as pq
 
 from pipeline.env import NavEnv
-from pipeline.parquet import shard_paths
+from pipeline.hf_shards import shard_paths
 
 steps = {}
 for shard in shard_paths(Path("artifacts/episodes/steps")):

@@ -17,6 +17,7 @@ import yaml
 
 from pipeline.cli import STAGES
 from pipeline.config import REPO_ROOT
+from pipeline.hf_shards import shard_paths
 from pipeline.parquet import iter_records, read_one
 from pipeline.pictures.episode import episode_title
 from pipeline.pictures.evaluation import eval_captions
@@ -91,7 +92,7 @@ def test_show_frames_reads_only_the_row_groups_of_its_done_steps(tiny_run, monke
     episodes = list(iter_records(tiny_run.artifacts.episodes / "episodes.parquet", Episode))
     wanted = {episodes[0].episode_id}
     holding = set()
-    for shard in sorted(steps_dir.glob("part-*.parquet")):
+    for shard in shard_paths(steps_dir):
         pf = pq.ParquetFile(shard)
         for group in range(pf.metadata.num_row_groups):
             rows = pf.read_row_group(group, columns=["episode_id", "action"]).to_pylist()
@@ -109,7 +110,7 @@ def test_show_frames_reads_only_the_row_groups_of_its_done_steps(tiny_run, monke
     found = done_steps(tiny_run.artifacts, wanted)
     assert set(found) == wanted and all(s.action == "Done" for s in found.values())
     assert len(full_reads) == len(holding) < sum(
-        pq.ParquetFile(p).metadata.num_row_groups for p in steps_dir.glob("part-*.parquet"))
+        pq.ParquetFile(p).metadata.num_row_groups for p in shard_paths(steps_dir))
 
 
 def test_run_knows_every_dvc_stage(tmp_path: Path) -> None:

@@ -10,8 +10,8 @@ import pyarrow.parquet as pq
 import pytest
 
 from pipeline.frames import FrameError, StepFrames
+from pipeline.hf_features import hf_schema
 from pipeline.parquet import ShardedRecordWriter, write_records
-from pipeline.publish.features import hf_schema
 from schemas.base import Image, arrow_schema
 from schemas.episode import Step
 from schemas.sample import Sample

@@ -54,7 +54,7 @@ def test_small_pipeline_same_bytes_on_ray(local_ray, tiny_run, tmp_path):
         assert sorted(local) == sorted(on_ray), stage_dir
         for name in local:
             assert local[name] == on_ray[name], f"{stage_dir}/{name}"
-    assert any(name.startswith("steps/part-") for name in outputs(root / "episodes"))
+    assert any(name.startswith("steps/train-00000-of-") for name in outputs(root / "episodes"))
     # The checkpoints of the per-house stages are gone once the outputs are in place.
     assert not list((tmp_path / ".cache" / "checkpoints").glob("*/*"))
 
