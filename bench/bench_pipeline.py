@@ -235,7 +235,8 @@ def run_stage(stage: str, params: Params, root: Path) -> StageRun:
     workers = resolve_workers(params.execution.workers) if pooled else 1
     parts = json.loads(timings.read_text())["config_cpu_s"] if timings.exists() else {}
     return StageRun(stage, workers, items, unit, measurement,
-                    tree_bytes(_stage_output(stage, artifacts)), parts)
+                    tree_bytes(_stage_output(stage, artifacts),
+                               artifacts.episodes if stage == "publish" else None), parts)
 
 
 def run_full_scale(full: Params, work: Path, workers: int) -> tuple[Path, list[StageRun]]:

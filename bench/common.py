@@ -167,5 +167,13 @@ def tree_digests(root: Path, exclude: tuple[str, ...] = ()) -> dict[str, str]:
     return out
 
 
-def tree_bytes(root: Path) -> int:
-    return sum(p.stat().st_size for p in root.rglob("*") if p.is_file())
+def tree_bytes(root: Path, linked_from: Path | None = None) -> int:
+    """The bytes of the files under root; with `linked_from`, files that are links to one
+    under that directory (publish's steps, which are the episodes stage's files) are not
+    counted: they take no disk of their own."""
+    others = set()
+    if linked_from is not None and linked_from.is_dir():
+        others = {(p.stat().st_dev, p.stat().st_ino) for p in linked_from.rglob("*")
+                  if p.is_file()}
+    return sum(p.stat().st_size for p in root.rglob("*")
+               if p.is_file() and (p.stat().st_dev, p.stat().st_ino) not in others)

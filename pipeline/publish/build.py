@@ -171,8 +171,9 @@ def _metrics(results: list[ConfigResult], manifest: Manifest, stats: RunStats) -
         "params_hash": manifest.params_hash,
         "code_version": manifest.code_version,
         "files": len(manifest.files) + 1,
-        # configs whose files are the episodes stage's own, linked, not written again
-        "reused": [r.spec.name for r in results if r.reused],
+        # files that are the episodes stage's own (steps), linked, not written again
+        "linked_files": sum(len(shards) for r in results if r.reused
+                            for shards in r.shards.values()),
         "bytes": sum(sizes.values()),
         "configs": configs,
         "houses": stats.houses.houses,

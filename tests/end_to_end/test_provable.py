@@ -7,6 +7,7 @@ The pipeline runs on a tiny params overlay (a handful of houses, small frames) t
 
 from __future__ import annotations
 
+import hashlib
 import json
 import subprocess
 from pathlib import Path
@@ -185,3 +186,19 @@ def test_outputs_are_links_to_the_one_cached_copy(built) -> None:
         st = path.stat()
         assert st.st_nlink >= 2, path  # the workspace file is the cache object
         assert not st.st_mode & 0o222, path  # read-only: DVC's protection of linked files
+
+
+def test_published_steps_are_one_cache_object_with_the_episodes_files(built) -> None:
+    """`dvc repro` ran `python -m stages.publish`: its steps files are the episodes stage's
+    (same names, same bytes), and DVC stores each once: the episodes output, the published
+    file and the cache object are one inode."""
+    repo, _, _ = built
+    steps = repo / "artifacts" / "episodes" / "steps"
+    published = repo / "artifacts" / "publish" / "data" / "steps"
+    names = sorted(p.name for p in steps.glob("*.parquet"))
+    assert names and names == sorted(p.name for p in published.glob("*.parquet"))
+    for name in names:
+        digest = hashlib.md5((steps / name).read_bytes()).hexdigest()
+        cached = repo / ".dvc" / "cache" / "files" / "md5" / digest[:2] / digest[2:]
+        inodes = {p.stat().st_ino for p in (steps / name, published / name, cached)}
+        assert len(inodes) == 1, name

@@ -17,7 +17,7 @@ import yaml
 from PIL import Image as PILImage
 
 from bench.publish_frames import undecoded_rows
-from pipeline.config import Params, PublishParams
+from pipeline.config import EpisodesParams, Params, PublishParams
 from pipeline.io import sha256_file, write_json
 from pipeline.parquet import ShardedRecordWriter, read_records, write_records
 from pipeline.paths import Artifacts
@@ -137,7 +137,11 @@ def make_run(root: Path, bad_split: bool = False) -> Artifacts:
 
 
 def small_params(**publish: object) -> Params:
-    return Params(publish=SMALL.model_copy(update=publish))
+    """SMALL's shards; `steps` (cut by the episodes stage's params) cut alike."""
+    shards = SMALL.model_copy(update=publish)
+    steps = EpisodesParams(steps_rows_per_group=shards.image_rows_per_group,
+                           steps_shard_size_mb=shards.shard_size_mb)
+    return Params(publish=shards, episodes=steps)
 
 
 def tree_digest(root: Path) -> dict[str, str]:
@@ -274,7 +278,8 @@ def test_a_frame_two_episodes_of_a_house_show_is_stored_once(tmp_path: Path) -> 
     steps = [s.model_copy(update={"image": Image(bytes=first[s.step].bytes, path=s.image.path)})
              if s.episode_id == "house-000001-ep1" and s.step in first else s for s in steps]
     _rewrite_steps(artifacts, steps)
-    publish_run(small_params(image_rows_per_group=20, shard_size_mb=1), artifacts)
+    # groups of up to 12 rows: the house's 10 rows, not the next house's with them
+    publish_run(small_params(image_rows_per_group=12, shard_size_mb=1), artifacts)
     for config in ("steps", "sft_full"):
         groups = [(group, frames, chunk) for _, _, group, frames, chunk
                   in group_frames(artifacts, config)
