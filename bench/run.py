@@ -408,7 +408,8 @@ def _notes(result: dict) -> list[str]:
         f"({counts['frames_per_episode']} per episode in the sample; the paper: about "
         f"{counts['paper_frames']:,}); projected {_fmt_s(result['projection']['total_s'])} on "
         f"this machine with no other load, and {result['projection']['total_output_gb']} GB "
-        f"of stage outputs (DVC's cache holds a second copy). A projection marked <= is an "
+        f"of stage outputs (each file once: publish's steps are the episodes stage's files, "
+        f"and DVC's hardlink cache adds no copy). A projection marked <= is an "
         f"upper bound: that stage's per-item cost was below the noise of its fixed cost at "
         f"these sample sizes.",
         f"Load average (1/5/15 min) at the start {load['start']}, at the end {load['end']}: "
