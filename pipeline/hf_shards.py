@@ -13,7 +13,8 @@ into it. Where a group ends depends only on the rows, never on how they were han
 group's rows stay under a quarter of a shard, which closes a group early), so the
 episodes stage (which writes the steps as they come, house by house) and publish (which writes
 its configs batch by batch) cut the same rows into the same groups and shards: the steps files
-episodes writes are the ones publish publishes (`StepShardsWriter`, pipeline/publish/shards.py).
+episodes writes (`StepShardsWriter`) are the ones publish publishes (pipeline/publish/shards.py
+`reuse_config` checks and links them).
 """
 
 from __future__ import annotations

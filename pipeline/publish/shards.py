@@ -216,8 +216,6 @@ def _route(spec: ConfigSpec, sources: list[Path], directory: Path, layout: Shard
         _check_splits(path, start, table.column("split"))
         if files_split is not None:
             _check_file_split(path, start, table.column("split"), files_split[path])
-        if spec.name == STEPS:  # its num_bytes the same whichever files the rows come from
-            table = _without_validity(table)
         table = table.cast(plain)
         if frames is not None:
             table = frames.embed(table)
@@ -244,28 +242,6 @@ def _check_file_split(path: Path, start: int, splits: pa.ChunkedArray, split: st
         index = pc.index(other, True).as_py()
         raise ShardError(f"{path}: row {start + index}: split {splits[index].as_py()!r} in a "
                          f"file of split {split} (rerun episodes)")
-
-
-def _without_validity(table: pa.Table) -> pa.Table:
-    """The table with no validity bitmap on columns (and struct fields) without nulls: a
-    Parquet reader gives some columns one and not others, by their type and nullability, so
-    without this the in-memory bytes (`num_bytes`) of the steps' row groups would depend on
-    which files their rows were read from (the episodes stage's, or another layout's)."""
-    columns = [pa.chunked_array([_plain(c) for c in column.chunks], type=column.type)
-               for column in table.columns]
-    return pa.Table.from_arrays(columns, schema=table.schema)
-
-
-def _plain(array: pa.Array) -> pa.Array:
-    if array.null_count or array.buffers()[0] is None and not pa.types.is_struct(array.type):
-        return array
-    if pa.types.is_struct(array.type):
-        return pa.StructArray.from_arrays([_plain(child) for child in array.flatten()],
-                                          fields=list(array.type))
-    if pa.types.is_nested(array.type):
-        return array
-    return pa.Array.from_buffers(array.type, len(array), [None, *array.buffers()[1:]], 0,
-                                 array.offset)
 
 
 def reuse_config(spec: ConfigSpec, files: dict[str, list[Path]], root: Path,
