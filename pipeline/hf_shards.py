@@ -12,7 +12,9 @@ distinct frame of a group is stored once (its dictionary page) and each row hold
 into it. Where a group ends depends only on the rows, never on how they were handed in (while a
 group's rows stay under a quarter of a shard, which closes a group early), so the
 episodes stage (which writes the steps as they come, house by house) and publish (which writes
-its configs batch by batch) cut the same rows into the same groups and shards: the steps files
+its configs batch by batch) cut the same rows into the same groups (and shards, but where a
+shard's estimate lands within bytes of its limit: the estimate uses the groups' in-memory
+size, which depends on the batches rows came in by a few bytes): the steps files
 episodes writes (`StepShardsWriter`) are the ones publish publishes (pipeline/publish/shards.py
 `reuse_config` checks and links them).
 """
