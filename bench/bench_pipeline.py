@@ -43,8 +43,9 @@ from bench.common import (
     write_params,
 )
 from pipeline.config import REPO_ROOT, Params, load_params
+from pipeline.hf_shards import shard_paths
 from pipeline.local_backend import resolve_workers
-from pipeline.parquet import count_rows, read_records, shard_paths, write_records
+from pipeline.parquet import count_rows, read_records, write_records
 from pipeline.paths import Artifacts
 from pipeline.profile import load_overlaid
 from pipeline.publish.build import TIMINGS_ENV
@@ -234,7 +235,8 @@ def run_stage(stage: str, params: Params, root: Path) -> StageRun:
     workers = resolve_workers(params.execution.workers) if pooled else 1
     parts = json.loads(timings.read_text())["config_cpu_s"] if timings.exists() else {}
     return StageRun(stage, workers, items, unit, measurement,
-                    tree_bytes(_stage_output(stage, artifacts)), parts)
+                    tree_bytes(_stage_output(stage, artifacts),
+                               artifacts.episodes if stage == "publish" else None), parts)
 
 
 def run_full_scale(full: Params, work: Path, workers: int) -> tuple[Path, list[StageRun]]:
