@@ -116,14 +116,16 @@ class GoalCandidate:
     refined: bool = True  # False: cut by the frame, its share bound still 1 (not yet drawn)
 
 
-def candidate_bound(house_sim: HouseSim, target: HouseObject, pose: Pose
+def candidate_bound(house_sim: HouseSim, target: HouseObject, pose: Pose, min_pixels: int = 0
                     ) -> tuple[GoalView | None, Rect | None, int, bool]:
     """The best view the pose can give from its silhouette in the frame (pixels, inside or
     cut; a share of 1, or for a silhouette inside the frame its exact bound), the rectangle
     holding the target's pixels, the whole silhouette's pixels when known and whether the
     bound is final (a cut silhouette's share is refined by `refine_bound` when needed);
-    (None, None, 0, True) without a silhouette pass (TinyRenderer)."""
-    extent = house_sim.target_extent(target.id, pose)
+    (None, None, 0, True) without a silhouette pass (TinyRenderer). A silhouette the
+    target's box shows has fewer than `min_pixels` is not drawn: its view is empty, like
+    the view of any silhouette under `min_pixels`, which the search never draws."""
+    extent = house_sim.target_extent(target.id, pose, min_pixels)
     if extent is None:
         return None, None, 0, True
     in_frame, rect = extent
@@ -172,7 +174,7 @@ def find_goal(house_sim: HouseSim, target: HouseObject, n_candidates: int,
         if face_share(target, grid.position_of(*cell)) >= rules.min_face]
     for order, ((i, j), heading) in enumerate(poses):
         pose = house_sim.pose_of(i, j, heading)
-        bound, rect, whole, refined = candidate_bound(house_sim, target, pose)
+        bound, rect, whole, refined = candidate_bound(house_sim, target, pose, rules.min_pixels)
         candidates.append(GoalCandidate(order, (i, j), heading, pose, bound, rect, whole,
                                         refined))
     bounded = all(c.bound is not None for c in candidates)

@@ -46,14 +46,16 @@ class HouseSim:
         height, width = mask.shape
         return frame, int(mask.sum()), edges_touched(mask, (0, height, 0, width), height, width)
 
-    def target_extent(self, object_id: str, pose: Pose) -> tuple[int, Rect | None] | None:
+    def target_extent(self, object_id: str, pose: Pose, at_least: int = 0
+                      ) -> tuple[int, Rect | None] | None:
         """At least the target's pixel count in the pose's frame and a rectangle holding
         all its pixels, from its silhouette alone ((0, None) out of range, where it cannot
-        be visible, or when the silhouette is empty); None when the renderer has no
-        silhouette pass."""
+        be visible, when the silhouette is empty, or when the target's box shows that it
+        has fewer than `at_least` pixels); None when the renderer has no silhouette
+        pass."""
         if not self.in_range(object_id, pose):
             return 0, None
-        return self.camera.silhouette_extent(object_id, pose)
+        return self.camera.silhouette_extent(object_id, pose, at_least)
 
     def target_count(self, object_id: str, pose: Pose, rect: Rect) -> tuple[int, int]:
         """`target_view`'s pixel count and cut edges, from the frame drawn only inside

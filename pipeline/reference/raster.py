@@ -192,3 +192,84 @@ def whole_silhouette_reference(raster: Rasterizer, view: Sequence[float],
     touches = bool(covered[0].any() or covered[-1].any() or covered[:, 0].any()
                    or covered[:, -1].any())
     return int(np.count_nonzero(covered)), touches
+
+
+def _all3(flags: np.ndarray) -> np.ndarray:
+    return flags[:, 0] & flags[:, 1] & flags[:, 2]
+
+
+def _clip_near_reference(clip: np.ndarray, index: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Triangles (m, 3, 4) in clip space cut at the near plane (z + w >= 0) as TinyRenderer
+    cuts them: the whole ones, then those with one corner in front (one smaller triangle),
+    then the first and then the second halves of those with two (the quad in two)."""
+    d = clip[..., 2] + clip[..., 3]
+    inside = (clip[..., 3] > 0) & (d > 0)
+    n_in = inside.sum(axis=1)
+    out_tris, out_index = [clip[n_in == 3]], [index[n_in == 3]]
+    for n_keep in (1, 2):
+        sel = np.flatnonzero(n_in == n_keep)
+        tris, dist, ins = clip[sel], d[sel], inside[sel]
+        # each triangle turned so that its odd corner (the lone one in front or behind) is first
+        odd = np.argmax(ins if n_keep == 1 else ~ins, axis=1)
+        order = (odd[:, None] + np.arange(3)) % 3
+        tris = np.take_along_axis(tris, order[:, :, None], axis=1)
+        dist = np.take_along_axis(dist, order, axis=1)
+        a, b, c = tris[:, 0], tris[:, 1], tris[:, 2]
+        da, db, dc = dist[:, :1], dist[:, 1:2], dist[:, 2:]
+        ab = (a * db - b * da) / (db - da)  # where the edge a-b crosses the plane
+        ac = (a * dc - c * da) / (dc - da)
+        if n_keep == 1:
+            out_tris.append(np.stack([a, ab, ac], axis=1))
+            out_index.append(index[sel])
+        else:
+            out_tris += [np.stack([ab, b, c], axis=1), np.stack([ab, c, ac], axis=1)]
+            out_index += [index[sel], index[sel]]
+    return np.concatenate(out_tris), np.concatenate(out_index)
+
+
+def clip_and_project_reference(corners: np.ndarray, source: np.ndarray, mvp: np.ndarray,
+                               width: int, height: int, min_area: float
+                               ) -> tuple[np.ndarray, np.ndarray, np.ndarray, bool]:
+    """`kernels.clip_and_project` in numpy (the formulation it was compiled from): (sx, sy,
+    source index of each kept triangle, whether a kept corner lies beyond far)."""
+    c = corners[source]
+    clip = (c[..., 0, None] * mvp[:, 0] + c[..., 1, None] * mvp[:, 1]
+            + c[..., 2, None] * mvp[:, 2] + mvp[:, 3])  # (m, 3, 4), summed in index order
+    x, y, z, w = clip[..., 0], clip[..., 1], clip[..., 2], clip[..., 3]
+    outside = (_all3(x < -w) | _all3(x > w) | _all3(y < -w) | _all3(y > w)
+               | _all3(z < -w) | _all3(z > w))
+    clip, index = _clip_near_reference(clip[~outside], source[~outside])
+    inv_w = 1.0 / clip[..., 3]
+    sx = (clip[..., 0] * inv_w + 1.0) * (width / 2.0)
+    sy = (clip[..., 1] * inv_w + 1.0) * (height / 2.0)
+    area = ((sx[:, 1] - sx[:, 0]) * (sy[:, 2] - sy[:, 0])
+            - (sx[:, 2] - sx[:, 0]) * (sy[:, 1] - sy[:, 0]))
+    lo_y, hi_y = sy.min(axis=1), sy.max(axis=1)
+    lo_x, hi_x = sx.min(axis=1), sx.max(axis=1)
+    keep = ((np.abs(area) > min_area) & (np.ceil(lo_y) <= np.minimum(hi_y, height - 1))
+            & (np.ceil(lo_x) <= np.minimum(hi_x, width - 1)))
+    beyond = bool((clip[keep][..., 2] > clip[keep][..., 3]).any())
+    return sx[keep], sy[keep], index[keep], beyond
+
+
+def box_samples_reference(lo: np.ndarray, hi: np.ndarray, mvp: np.ndarray, width: int,
+                          height: int) -> int:
+    """`kernels.box_samples` in numpy: the samples of the rectangle around the box's corners'
+    projections, widened and clipped to the screen; -1 when a corner is not in front."""
+    from pipeline.sim.kernels import BOX_MARGIN_PX, BOX_NEAR_MARGIN
+
+    corners = np.array([[(hi if k & bit else lo)[axis] for axis, bit in enumerate((1, 2, 4))]
+                        for k in range(8)])
+    clip = (corners[:, 0, None] * mvp[:, 0] + corners[:, 1, None] * mvp[:, 1]
+            + corners[:, 2, None] * mvp[:, 2] + mvp[:, 3])
+    if not ((clip[:, 3] > BOX_NEAR_MARGIN) & (clip[:, 2] + clip[:, 3] > BOX_NEAR_MARGIN)).all():
+        return -1
+    sx = (clip[:, 0] / clip[:, 3] + 1.0) * (width / 2.0)
+    sy = (clip[:, 1] / clip[:, 3] + 1.0) * (height / 2.0)
+    c0 = max(np.floor(sx.min() - BOX_MARGIN_PX), 0.0)
+    c1 = min(np.ceil(sx.max() + BOX_MARGIN_PX), width - 1.0)
+    r0 = max(np.floor(sy.min() - BOX_MARGIN_PX), 0.0)
+    r1 = min(np.ceil(sy.max() + BOX_MARGIN_PX), height - 1.0)
+    if c1 < c0 or r1 < r0:
+        return 0
+    return int(c1 - c0 + 1) * int(r1 - r0 + 1)

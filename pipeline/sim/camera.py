@@ -191,14 +191,15 @@ class Camera:
         return self._raster.silhouette(self.view_matrix(pose), self.projection,
                                        self.world.object_to_body[object_id])
 
-    def silhouette_extent(self, object_id: str, pose: PoseLike
+    def silhouette_extent(self, object_id: str, pose: PoseLike, at_least: int = 0
                           ) -> tuple[int, Rect | None] | None:
         """The silhouette's pixel count and bounding rectangle ((rows, columns) of output
-        pixels, ends excluded; None when empty), None with TinyRenderer."""
+        pixels, ends excluded; None when empty), None with TinyRenderer; (0, None) also when
+        the object's box shows it cannot reach `at_least` pixels (nothing drawn then)."""
         if self._raster is None:
             return None
         return self._raster.silhouette_extent(self.view_matrix(pose), self.projection,
-                                              self.world.object_to_body[object_id])
+                                              self.world.object_to_body[object_id], at_least)
 
     def whole_silhouette(self, object_id: str, pose: PoseLike) -> tuple[int, bool] | None:
         """The pixels of the object's silhouette from this pose were the frame's edges not

@@ -390,15 +390,6 @@ def cover_triangles(sx: np.ndarray, sy: np.ndarray, step: np.ndarray, plane_b: n
 
 
 @njit(cache=True, nogil=True, error_model="numpy", inline="always")
-def _edge_point(clip: np.ndarray, t: int, i: int, j: int, di: float, dj: float,
-                out: np.ndarray) -> None:
-    """Where the edge from corner i to corner j of triangle t crosses the near plane:
-    (c_i d_j - c_j d_i) / (d_j - d_i), per component."""
-    for k in range(4):
-        out[k] = (clip[t, i, k] * dj - clip[t, j, k] * di) / (dj - di)
-
-
-@njit(cache=True, nogil=True, error_model="numpy", inline="always")
 def _emit(a: np.ndarray, b: np.ndarray, c: np.ndarray, source: int, half_w: float,
           half_h: float, width: int, height: int, min_area: float, sx: np.ndarray,
           sy: np.ndarray, index: np.ndarray, n: int) -> tuple[int, bool]:
@@ -422,20 +413,6 @@ def _emit(a: np.ndarray, b: np.ndarray, c: np.ndarray, source: int, half_w: floa
     index[n] = source
     beyond = a[2] > a[3] or b[2] > b[3] or c[2] > c[3]
     return n + 1, beyond
-
-
-@njit(cache=True, nogil=True, error_model="numpy", inline="always")
-def _category(clip: np.ndarray, t: int) -> int:
-    """0: outside the view or behind the near plane; 1, 2, 3: corners in front of it."""
-    for axis in range(3):  # the six frustum planes: all three corners outside one of them
-        w0, w1, w2 = clip[t, 0, 3], clip[t, 1, 3], clip[t, 2, 3]
-        v0, v1, v2 = clip[t, 0, axis], clip[t, 1, axis], clip[t, 2, axis]
-        if (v0 < -w0 and v1 < -w1 and v2 < -w2) or (v0 > w0 and v1 > w1 and v2 > w2):
-            return 0
-    n_in = 0
-    for k in range(3):
-        n_in += clip[t, k, 3] > 0 and clip[t, k, 2] + clip[t, k, 3] > 0
-    return n_in
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
@@ -480,6 +457,32 @@ def visible_facing(chunk_start: np.ndarray, chunk_size: np.ndarray, chunks: np.n
     return facing_triangles(chunk_start, chunk_size, kept[:m], normals, offsets, eye, out)
 
 
+@njit(cache=True, nogil=True, error_model="numpy", inline="always")
+def _to_clip(corners: np.ndarray, s: int, mvp: np.ndarray, tri: np.ndarray) -> None:
+    """tri (3, 4) = the clip coordinates of triangle s's corners (each coordinate's products
+    summed in index order, no fused multiply-add)."""
+    for v in range(3):
+        x, y, z = corners[s, v, 0], corners[s, v, 1], corners[s, v, 2]
+        for j in range(4):
+            tri[v, j] = x * mvp[j, 0] + y * mvp[j, 1] + z * mvp[j, 2] + mvp[j, 3]
+
+
+@njit(cache=True, nogil=True, error_model="numpy", inline="always")
+def _category_of(tri: np.ndarray) -> int:
+    """0: outside the view (all three corners outside one of the six frustum planes) or
+    behind the near plane; 1, 2, 3: corners in front of it (of one triangle's (3, 4) clip
+    coordinates)."""
+    w0, w1, w2 = tri[0, 3], tri[1, 3], tri[2, 3]
+    for axis in range(3):
+        v0, v1, v2 = tri[0, axis], tri[1, axis], tri[2, axis]
+        if (v0 < -w0 and v1 < -w1 and v2 < -w2) or (v0 > w0 and v1 > w1 and v2 > w2):
+            return 0
+    n_in = 0
+    for k in range(3):
+        n_in += tri[k, 3] > 0 and tri[k, 2] + tri[k, 3] > 0
+    return n_in
+
+
 @njit(cache=True, nogil=True, error_model="numpy")
 def clip_and_project(corners: np.ndarray, source: np.ndarray, mvp: np.ndarray, width: int,
                      height: int, min_area: float, sx: np.ndarray, sy: np.ndarray,
@@ -492,43 +495,52 @@ def clip_and_project(corners: np.ndarray, source: np.ndarray, mvp: np.ndarray, w
     that cover a sample are written to sx, sy (2m, 3) and index (2m,). Returns (how many,
     whether any corner of them lies beyond the far plane). The element-wise arithmetic and
     the order of raster's numpy formulation (whole triangles, then the cut ones with one
-    corner in front, then the first and then the second halves of those with two)."""
+    corner in front, then the first and then the second halves of those with two;
+    `clip_and_project_reference` in pipeline/reference/raster.py).
+
+    One pass over the triangles: each is transformed, tested and, whole in front of the
+    near plane (nearly all), kept or dropped at once; the few the near plane cuts are
+    listed and transformed again (the same arithmetic, the same values) for the later
+    stages, so no clip-space copy of all the triangles is written and read back."""
     half_w = width / 2.0
     half_h = height / 2.0
     m = source.shape[0]
-    clip = np.empty((m, 3, 4))
-    for t in range(m):
-        for v in range(3):
-            x, y, z = corners[source[t], v, 0], corners[source[t], v, 1], corners[source[t], v, 2]
-            for j in range(4):
-                clip[t, v, j] = x * mvp[j, 0] + y * mvp[j, 1] + z * mvp[j, 2] + mvp[j, 3]
-    category = np.empty(m, dtype=np.int64)
-    for t in range(m):
-        category[t] = _category(clip, t)
-    n = 0
-    far = False
+    tri = np.empty((3, 4))
     a = np.empty(4)
     b = np.empty(4)
     c = np.empty(4)
     ab = np.empty(4)
     ac = np.empty(4)
-    for stage in range(4):  # whole, one in front, two in front (first half), (second half)
-        wanted = 3 if stage == 0 else (1 if stage == 1 else 2)
-        for t in range(m):
-            if category[t] != wanted:
+    cut = np.empty(m, dtype=np.int64)  # the cut triangles' positions, in order
+    cut_kind = np.empty(m, dtype=np.int64)
+    n_cut = 0
+    n = 0
+    far = False
+    for t in range(m):
+        _to_clip(corners, source[t], mvp, tri)
+        category = _category_of(tri)
+        if category == 3:
+            for k in range(4):
+                a[k], b[k], c[k] = tri[0, k], tri[1, k], tri[2, k]
+            n, beyond = _emit(a, b, c, source[t], half_w, half_h, width, height, min_area,
+                              sx, sy, index, n)
+            far = far or beyond
+        elif category != 0:
+            cut[n_cut] = t
+            cut_kind[n_cut] = category
+            n_cut += 1
+    for stage in range(1, 4):  # one in front, two in front (first half), (second half)
+        wanted = 1 if stage == 1 else 2
+        for q in range(n_cut):
+            if cut_kind[q] != wanted:
                 continue
-            if stage == 0:
-                for k in range(4):
-                    a[k], b[k], c[k] = clip[t, 0, k], clip[t, 1, k], clip[t, 2, k]
-                n, beyond = _emit(a, b, c, source[t], half_w, half_h, width, height,
-                                  min_area, sx, sy, index, n)
-                far = far or beyond
-                continue
-            d0 = clip[t, 0, 2] + clip[t, 0, 3]
-            d1 = clip[t, 1, 2] + clip[t, 1, 3]
-            d2 = clip[t, 2, 2] + clip[t, 2, 3]
-            in0 = clip[t, 0, 3] > 0 and d0 > 0
-            in1 = clip[t, 1, 3] > 0 and d1 > 0
+            t = cut[q]
+            _to_clip(corners, source[t], mvp, tri)
+            d0 = tri[0, 2] + tri[0, 3]
+            d1 = tri[1, 2] + tri[1, 3]
+            d2 = tri[2, 2] + tri[2, 3]
+            in0 = tri[0, 3] > 0 and d0 > 0
+            in1 = tri[1, 3] > 0 and d1 > 0
             # the odd corner (the lone one in front, or the lone one behind) first
             if wanted == 1:
                 i = 0 if in0 else (1 if in1 else 2)
@@ -536,16 +548,17 @@ def clip_and_project(corners: np.ndarray, source: np.ndarray, mvp: np.ndarray, w
                 i = 0 if not in0 else (1 if not in1 else 2)
             j, k3 = (i + 1) % 3, (i + 2) % 3
             dist = (d0, d1, d2)
-            _edge_point(clip, t, i, j, dist[i], dist[j], ab)
-            _edge_point(clip, t, i, k3, dist[i], dist[k3], ac)
+            for k in range(4):  # where the edges i-j and i-k3 cross the near plane
+                ab[k] = (tri[i, k] * dist[j] - tri[j, k] * dist[i]) / (dist[j] - dist[i])
+                ac[k] = (tri[i, k] * dist[k3] - tri[k3, k] * dist[i]) / (dist[k3] - dist[i])
             if stage == 1:  # a in front: one smaller triangle a, ab, ac
                 for k in range(4):
-                    a[k] = clip[t, i, k]
+                    a[k] = tri[i, k]
                 n, beyond = _emit(a, ab, ac, source[t], half_w, half_h, width, height,
                                   min_area, sx, sy, index, n)
             else:  # a behind: the quad ab, b, c, ac as two triangles
                 for k in range(4):
-                    b[k], c[k] = clip[t, j, k], clip[t, k3, k]
+                    b[k], c[k] = tri[j, k], tri[k3, k]
                 if stage == 2:
                     n, beyond = _emit(ab, b, c, source[t], half_w, half_h, width, height,
                                       min_area, sx, sy, index, n)
@@ -589,6 +602,48 @@ def cover_chunks(chunk_start: np.ndarray, chunk_size: np.ndarray, chunks: np.nda
     key = far_key if beyond_far else np.int64(-9223372036854775808)
     return cover_triangles(sx[:n], sy[:n], step, plane_b, plane_c, idx, width, height, key,
                            floor_key, depth_scale, limit, index_bits, covered)
+
+
+BOX_NEAR_MARGIN = 1e-6  # a box corner's w and z + w must exceed this for a bound
+BOX_MARGIN_PX = 2.0  # the bound's rectangle reaches this far past the corners' projections
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def box_samples(lo: np.ndarray, hi: np.ndarray, mvp: np.ndarray, width: int,
+                height: int) -> int:
+    """An upper bound of the samples (output pixels) any triangle inside the box [lo, hi]
+    (world points, pybullet frame) can cover on the (width, height) screen: the samples of
+    the rectangle around its eight corners' projections, widened by BOX_MARGIN_PX and clipped
+    to the screen; -1 (no bound) when a corner is not in front of the near plane (z + w and
+    w above BOX_NEAR_MARGIN). With every corner in front, no triangle of the box is cut at
+    the near plane, and each projects inside the corners' hull (a perspective map keeps a
+    convex set with w > 0 convex), so its samples, those of draw_triangles' spans, lie in
+    the rectangle (the margin covers rounding). The clip coordinates are summed as
+    clip_and_project sums them."""
+    x_lo, x_hi, y_lo, y_hi = np.inf, -np.inf, np.inf, -np.inf
+    for k in range(8):
+        x = lo[0] if k & 1 == 0 else hi[0]
+        y = lo[1] if k & 2 == 0 else hi[1]
+        z = lo[2] if k & 4 == 0 else hi[2]
+        cx = x * mvp[0, 0] + y * mvp[0, 1] + z * mvp[0, 2] + mvp[0, 3]
+        cy = x * mvp[1, 0] + y * mvp[1, 1] + z * mvp[1, 2] + mvp[1, 3]
+        cz = x * mvp[2, 0] + y * mvp[2, 1] + z * mvp[2, 2] + mvp[2, 3]
+        cw = x * mvp[3, 0] + y * mvp[3, 1] + z * mvp[3, 2] + mvp[3, 3]
+        if not (cw > BOX_NEAR_MARGIN and cz + cw > BOX_NEAR_MARGIN):
+            return -1
+        sx = (cx / cw + 1.0) * (width / 2.0)
+        sy = (cy / cw + 1.0) * (height / 2.0)
+        x_lo = min(x_lo, sx)
+        x_hi = max(x_hi, sx)
+        y_lo = min(y_lo, sy)
+        y_hi = max(y_hi, sy)
+    c0 = max(np.floor(x_lo - BOX_MARGIN_PX), 0.0)
+    c1 = min(np.ceil(x_hi + BOX_MARGIN_PX), width - 1.0)
+    r0 = max(np.floor(y_lo - BOX_MARGIN_PX), 0.0)
+    r1 = min(np.ceil(y_hi + BOX_MARGIN_PX), height - 1.0)
+    if c1 < c0 or r1 < r0:
+        return 0
+    return np.int64(c1 - c0 + 1.0) * np.int64(r1 - r0 + 1.0)
 
 
 @njit(cache=True, nogil=True, error_model="numpy")

@@ -409,3 +409,64 @@ def test_covered_pixels_are_the_z_buffers_on_extreme_planes():
             rows, cols = np.flatnonzero(want.any(axis=1)), np.flatnonzero(want.any(axis=0))
             assert (r0, r1, c0, c1) == (rows[0], rows[-1] + 1, cols[0], cols[-1] + 1)
         assert not covered.any()
+
+
+def test_clip_and_project_equals_its_numpy_reference(houses):
+    """kernels.clip_and_project (one pass, the cut triangles listed for later) gives the numpy
+    formulation's screen corners, indices and beyond-far flag bit for bit, on whole frames
+    and on scissored ones, near-plane cuts included (poses 3 and 6 cm from a wall)."""
+    from pipeline.reference.raster import clip_and_project_reference
+    from pipeline.sim.kernels import clip_and_project
+    from pipeline.sim.raster.render import MIN_DOUBLE_AREA
+
+    rng = np.random.default_rng(29)
+    cut = checked = 0
+    for house in houses[:2]:
+        with World(house, RASTER) as world:
+            camera = Camera(world)
+            raster = camera._raster
+            for kind, pose in poses_in(house, rng):
+                fc = FrameCamera.from_pybullet(camera.view_matrix(pose), camera.projection)
+                for rect in (None, (40, 200, 10, 120)):
+                    idx = raster._visible_triangles(fc, rect=rect).astype(np.int64)
+                    sx, sy = np.empty((2 * len(idx), 3)), np.empty((2 * len(idx), 3))
+                    kept = np.empty(2 * len(idx), dtype=np.int64)
+                    n, far = clip_and_project(raster.scene.corners, idx, fc.mvp, SIM.width,
+                                              SIM.height, MIN_DOUBLE_AREA, sx, sy, kept)
+                    want = clip_and_project_reference(raster.scene.corners, idx, fc.mvp,
+                                                      SIM.width, SIM.height, MIN_DOUBLE_AREA)
+                    assert np.array_equal(sx[:n], want[0]) and np.array_equal(sy[:n], want[1])
+                    assert np.array_equal(kept[:n], want[2]) and far == want[3]
+                    cut += kind == "facing-wall" and len(np.unique(kept[:n])) < n
+                    checked += 1
+    assert checked > 40 and cut > 0
+
+
+def test_a_box_bounds_the_silhouette_and_only_skips_small_ones(houses):
+    """kernels.box_samples (a body's box projected) equals its numpy reference and is at
+    least the body's silhouette pixels whenever it gives a bound; `silhouette_extent` with
+    `at_least` gives the exact extent, or (0, None) only for a silhouette under it."""
+    from pipeline.reference.raster import box_samples_reference
+
+    rng = np.random.default_rng(31)
+    bounded = skipped = 0
+    house = houses[0]
+    with World(house, RASTER) as world:
+        camera = Camera(world)
+        raster = camera._raster
+        for _, pose in poses_in(house, rng):
+            view = camera.view_matrix(pose)
+            fc = FrameCamera.from_pybullet(view, camera.projection)
+            for body in world.object_to_body.values():
+                bound = raster.box_bound(view, camera.projection, body)
+                lo, hi = raster._boxes[body]
+                assert bound == box_samples_reference(lo, hi, fc.mvp, SIM.width, SIM.height)
+                extent = raster.silhouette_extent(view, camera.projection, body)
+                if bound >= 0:
+                    assert bound >= extent[0]
+                    bounded += 1
+                for at_least in (10, 450, 5000):
+                    got = raster.silhouette_extent(view, camera.projection, body, at_least)
+                    assert got == extent or (got == (0, None) and extent[0] < at_least)
+                    skipped += got != extent
+    assert bounded > 100 and skipped > 10

@@ -9,6 +9,7 @@ from collections.abc import Callable, Sequence
 import numpy as np
 
 from pipeline.sim.kernels import (
+    box_samples,
     clip_and_project,
     cover_chunks,
     depth_planes,
@@ -74,6 +75,7 @@ class Rasterizer:
                                   for body, chunks in self._body_chunks.items()}
         self._cameras = CameraCache()
         self._covered: np.ndarray | None = None  # silhouettes' pixel flags, all zero between
+        self._boxes: dict[int, tuple[np.ndarray, np.ndarray]] = {}  # body -> its triangles' box
 
     def camera(self, view: Sequence[float], projection: Sequence[float]) -> FrameCamera:
         return self._cameras.get(view, projection)
@@ -190,20 +192,41 @@ class Rasterizer:
         return (winner != self.scene.n).reshape(self.height, self.width)
 
     def silhouette_extent(self, view: Sequence[float], projection: Sequence[float],
-                          body: int) -> tuple[int, Rect | None]:
+                          body: int, at_least: int = 0) -> tuple[int, Rect | None]:
         """The silhouette's pixel count and bounding rectangle (None when it is empty): the
         body's pixels in the frame lie inside it, so `body_mask` there tells them all. With no
-        z-buffer (`kernels.cover_chunks`; `silhouette_extent_reference` counts the mask)."""
+        z-buffer (`kernels.cover_chunks`; `silhouette_extent_reference` counts the mask).
+        With `at_least`, a silhouette that cannot have that many pixels (its box's projection,
+        `box_bound`, bounds it below) is given as (0, None) without drawing it."""
         chunks = self._body_chunk_index.get(body)
         if chunks is None:
             return 0, None
+        camera = self.camera(view, projection)
+        if at_least > 0 and 0 <= self._box_bound(camera, body) < at_least:
+            return 0, None
         if self._covered is None:
             self._covered = np.zeros(self.width * self.height, dtype=np.uint8)
-        count, r0, r1, c0, c1 = _cover(self.scene, self.camera(view, projection), chunks,
-                                       self.width, self.height, self._facing, self._covered)
+        count, r0, r1, c0, c1 = _cover(self.scene, camera, chunks, self.width, self.height,
+                                       self._facing, self._covered)
         if not count:
             return 0, None
         return int(count), (int(r0), int(r1), int(c0), int(c1))
+
+    def box_bound(self, view: Sequence[float], projection: Sequence[float], body: int) -> int:
+        """At least the body's silhouette pixels (`silhouette_extent`'s count), from the
+        box of its triangles alone (`kernels.box_samples`); -1 when the box reaches behind
+        the near plane (no bound)."""
+        return self._box_bound(self.camera(view, projection), body)
+
+    def _box_bound(self, camera: FrameCamera, body: int) -> int:
+        box = self._boxes.get(body)
+        if box is None:
+            s = self.scene
+            points = np.concatenate([
+                s.corners[s.chunk_start[k]:s.chunk_start[k] + s.chunk_size[k]].reshape(-1, 3)
+                for k in self._body_chunk_index[body]])
+            box = self._boxes[body] = (points.min(axis=0), points.max(axis=0))
+        return int(box_samples(box[0], box[1], camera.mvp, self.width, self.height))
 
     def body_mask(self, view: Sequence[float], projection: Sequence[float], body: int,
                   rect: Rect) -> np.ndarray:
