@@ -13,7 +13,6 @@ predictors) every filter makes the file larger (Sub +7%, Up +19%) and slower.
 from __future__ import annotations
 
 import struct
-import zlib
 
 import deflate
 import numpy as np
@@ -24,9 +23,10 @@ LEVEL = 1  # libdeflate's compression level (1-12)
 
 def _chunk(tag: bytes, data: bytes) -> list[bytes]:
     """A chunk's parts (length, tag, data, CRC of tag and data), joined once by the caller:
-    no copy of the frame's data on the way but the join."""
+    no copy of the frame's data on the way but the join. The CRC is libdeflate's (the same
+    CRC-32 as zlib's, `tests/runtime/test_png.py`; a sixth of zlib's time on a frame)."""
     return [struct.pack(">I", len(data)), tag, data,
-            struct.pack(">I", zlib.crc32(data, zlib.crc32(tag)))]
+            struct.pack(">I", deflate.crc32(data, deflate.crc32(tag)))]
 
 
 def encode_png(rgb: np.ndarray, level: int = LEVEL) -> bytes:

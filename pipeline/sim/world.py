@@ -318,10 +318,12 @@ class World:
             if self.physics:
                 p.setPhysicsEngineParameter(enableFileCaching=0, physicsClientId=self.client)
                 self.renderer = pick_renderer(sim.renderer, self.client)
-            with tempfile.TemporaryDirectory(prefix="divscene-world-") as tmp:
-                self._tmp = tmp
-                for scene_mesh in sorted(self.meshes, key=lambda m: KIND_ORDER.get(m.kind, 3)):
-                    self._add(scene_mesh)
+            if self._visuals:  # the OBJ files of pybullet's visual shapes
+                with tempfile.TemporaryDirectory(prefix="divscene-world-") as tmp:
+                    self._tmp = tmp
+                    self._add_all()
+            else:  # no files: a directory made and removed per house cost a few ms
+                self._add_all()
         except BaseException:
             self.close()
             raise
@@ -331,6 +333,10 @@ class World:
             raise WorldError(f"house {house.house_id}: no mesh for objects {missing[:5]}")
 
     # -- building --------------------------------------------------------------------------
+
+    def _add_all(self) -> None:
+        for scene_mesh in sorted(self.meshes, key=lambda m: KIND_ORDER.get(m.kind, 3)):
+            self._add(scene_mesh)
 
     def _add(self, scene_mesh: SceneMeshLike) -> None:
         where = f"house {self.house.house_id}: {scene_mesh.kind} mesh {scene_mesh.id!r}"

@@ -41,6 +41,23 @@ def test_same_frame_same_bytes_and_a_pinned_digest():
     assert hashlib.sha256(encode_png(rgb)).hexdigest()[:16] == PINNED
 
 
+
+def test_every_chunk_crc_is_zlibs():
+    """The chunks' CRCs (libdeflate's crc32) are zlib's CRC-32 of tag and data."""
+    import struct
+    import zlib
+
+    data = encode_png(frame(11))
+    at, tags = 8, []
+    while at < len(data):
+        (length,) = struct.unpack(">I", data[at:at + 4])
+        tag, body = data[at + 4:at + 8], data[at + 8:at + 8 + length]
+        (crc,) = struct.unpack(">I", data[at + 8 + length:at + 12 + length])
+        assert crc == zlib.crc32(tag + body)
+        tags.append(tag)
+        at += 12 + length
+    assert tags == [b"IHDR", b"IDAT", b"IEND"]
+
 def test_as_small_as_zlib_level_one():
     rgb = frame(3)
     ours = len(encode_png(rgb))
