@@ -43,9 +43,9 @@ from pipeline.parquet import count_rows, shard_paths
 from pipeline.paths import Artifacts
 
 RESULTS = Path(__file__).parent / "results" / "episodes.json"
-# the code before the second pass at issue 25's point 4 (main at 4751e6b; the first pass's
-# own baseline, before any of it, was 4c1d28c)
-BASELINE_REF = "4751e6b"
+# the code before the third pass at issue 25's point 4 (main at 83023c2; the second pass's
+# baseline was 4751e6b, the first pass's 4c1d28c)
+BASELINE_REF = "83023c2"
 TARGET_MS = 7.0  # issue 25: at most 7 ms of CPU a frame
 
 
@@ -145,16 +145,26 @@ def run(houses: int, small_houses: int, baseline: str, source: Path, work: Path,
 
 
 def summary(result: dict) -> str:
+    """The figure side by side: each code's CPU per stored frame, marginal and all-in."""
     old, new = result["old"], result["new"]
     met = "met" if result["within_target"] else "NOT met"
-    load = result["load_average"]["start"][0]
-    return (f"episodes CPU per stored frame: {result['cpu_ms_per_frame']} ms (marginal, "
-            f"{result['small_houses']} -> {result['houses']} houses, 1 worker, least of "
-            f"{result['repeats']} runs; the bound <= {result['target_ms']} ms: {met}; load "
-            f"average {load})\n"
-            f"  all-in {new['all_in_ms']} ms; at {result['baseline']}: {old['marginal_ms']} ms "
-            f"marginal, {old['all_in_ms']} ms all-in ({result['ratio_marginal']}x / "
-            f"{result['ratio_all_in']}x); outputs identical: {result['outputs_identical']}")
+    load = result["load_average"]
+    frames = new["frames"]
+    lines = [
+        f"episodes stage, CPU ms per stored frame (python -m stages.episodes, 1 worker, the "
+        f"least of {result['repeats']} runs; {result['small_houses']} and {result['houses']} "
+        f"houses: {frames['small']} and {frames['big']} frames)",
+        f"  {'code':<22}{'marginal':>10}{'all-in':>10}   CPU s, small / big sample",
+    ]
+    for name, side in ((f"{result['baseline']} (before)", old), ("this tree", new)):
+        lines.append(f"  {name:<22}{side['marginal_ms']:>10.2f}{side['all_in_ms']:>10.2f}   "
+                     f"{side['cpu_s']['small']:.2f} / {side['cpu_s']['big']:.2f}")
+    lines.append(f"  {'before / this tree':<22}{result['ratio_marginal']:>9.2f}x"
+                 f"{result['ratio_all_in']:>9.2f}x")
+    lines.append(f"  the bound, this tree's marginal <= {result['target_ms']:g} ms: {met}; "
+                 f"outputs identical: {result['outputs_identical']}; load average "
+                 f"{load['start'][0]} -> {load['end'][0]}")
+    return "\n".join(lines)
 
 
 def main() -> int:
