@@ -250,3 +250,36 @@ def surface_faces(index: np.ndarray, texture: np.ndarray, valid: np.ndarray, map
         for k in range(4):
             uv[n, r, k] = 0.0
     density[n] = untextured_density
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def mip_texels(image: np.ndarray, texels: np.ndarray, widths: np.ndarray,
+               heights: np.ndarray) -> None:
+    """The mip pyramid of an (h, w, 3) uint8 image into `texels` (all levels' texels, rows
+    top first, level after level; widths and heights have one entry per level, their
+    sizes already set by the caller): `pipeline.scene.textures.mip_levels`'s integers, each
+    texel the rounded mean (total + 2) // 4 of a 2x2 block, wrapping at odd sides, in one
+    buffer (no array per level, no concatenation)."""
+    h, w = image.shape[0], image.shape[1]
+    for r in range(h):
+        for c in range(w):
+            for k in range(3):
+                texels[r * w + c, k] = image[r, c, k]
+    base = 0
+    for level in range(1, widths.shape[0]):
+        h, w = heights[level - 1], widths[level - 1]
+        nh, nw = heights[level], widths[level]
+        out = base + h * w
+        for i in range(nh):
+            r0 = 2 * i
+            r1 = (r0 + 1) % h
+            for j in range(nw):
+                c0 = 2 * j
+                c1 = (c0 + 1) % w
+                for k in range(3):
+                    total = (np.int64(texels[base + r0 * w + c0, k])
+                             + np.int64(texels[base + r0 * w + c1, k])
+                             + np.int64(texels[base + r1 * w + c0, k])
+                             + np.int64(texels[base + r1 * w + c1, k]))
+                    texels[out + i * nw + j, k] = np.uint8((total + 2) // 4)
+        base = out

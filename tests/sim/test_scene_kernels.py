@@ -281,3 +281,19 @@ def test_surface_faces_kernel_equals_its_numpy_reference(house, catalogue_dir): 
             assert _same(a, b)
     texture = compiled[1]
     assert (texture > 0).sum() > 100 and (texture[:-1] == 0).sum() > 50
+
+
+def test_compiled_mip_pyramids_are_mip_levels():
+    """shading._pyramid (scene_kernels.mip_texels: every level in one buffer) gives the
+    pyramid of pipeline.scene.textures.mip_levels (numpy), texel for texel, on images of odd,
+    even and one-pixel sides."""
+    from pipeline.sim.shading import _pyramid, pyramid_reference
+
+    rng = np.random.default_rng(13)
+    for shape in ((1, 1), (1, 9), (6, 1), (5, 3), (64, 33), (128, 128), (97, 200)):
+        image = rng.integers(0, 256, (*shape, 3), dtype=np.uint8)
+        got = _pyramid.__wrapped__("test", shape, image.tobytes())
+        want = pyramid_reference(image)
+        for name in ("texels", "offsets", "widths", "heights"):
+            a, b = getattr(got, name), getattr(want, name)
+            assert a.dtype == b.dtype and np.array_equal(a, b), (shape, name)
