@@ -8,9 +8,10 @@ frame: the CPU time of the stage's processes (user + system) over the step frame
 "all-in" (the process's start, each house's world and rasteriser, the goal search, the replay,
 PNG encoding, colour counts, Parquet writing), and the marginal cost, the slope between the two
 sample sizes (what a frame costs at full scale, where the process's start is negligible). CPU
-time, not wall time: other work on the machine slows the wall clock, and the sides run in
-turn (old, new, old, new) so that load hits both alike; each run is made `--repeats` times
-and the least CPU kept (load only ever adds to it). The two sides' outputs are compared
+time, not wall time: other work on the machine slows the wall clock (and, sharing the
+cores' caches, adds to the CPU time too), so the two sides run at the same moment, each in
+its own process, and the load hits both alike; each run is made `--repeats` times and the
+least CPU kept (load only ever adds to it). The two sides' outputs are compared
 byte for byte.
 
 The figure issue 25 bounds (at most 7 ms of CPU a stored frame) is the marginal one of this
@@ -34,6 +35,7 @@ import json
 import os
 import subprocess
 import sys
+from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 from bench.bench_pipeline import link_assets, subset_houses
@@ -120,8 +122,12 @@ def run(houses: int, small_houses: int, baseline: str, source: Path, work: Path,
     runs: dict[str, dict[str, dict]] = {"old": {}, "new": {}}
     for _ in range(repeats):
         for size, inputs in sizes.items():
-            for side in ("old", "new"):
-                got = run_once(trees[side], params[side], inputs, work / f"{side}-{size}")
+            # both sides at once, so that the others' load on the machine hits both alike
+            with ThreadPoolExecutor(max_workers=2) as pool:
+                futures = {side: pool.submit(run_once, trees[side], params[side], inputs,
+                                             work / f"{side}-{size}") for side in ("old", "new")}
+                done = {side: future.result() for side, future in futures.items()}
+            for side, got in done.items():
                 kept = runs[side].get(size)
                 if kept is not None and kept["digests"] != got["digests"]:
                     raise RuntimeError(f"{side} on {size}: two runs gave different outputs")
