@@ -167,9 +167,10 @@ def summary(result: dict) -> str:
                      f"{side['cpu_s']['small']:.2f} / {side['cpu_s']['big']:.2f}")
     lines.append(f"  {'before / this tree':<22}{result['ratio_marginal']:>9.2f}x"
                  f"{result['ratio_all_in']:>9.2f}x")
-    lines.append(f"  the bound, this tree's marginal <= {result['target_ms']:g} ms: {met}; "
-                 f"outputs identical: {result['outputs_identical']}; load average "
-                 f"{load['start'][0]} -> {load['end'][0]}")
+    lines.append(f"  the bound: this tree's {result['cpu_ms_per_frame']} ms (marginal) <= "
+                 f"{result['target_ms']:g} ms: {met}; outputs identical: "
+                 f"{result['outputs_identical']}; load average {load['start'][0]} -> "
+                 f"{load['end'][0]}")
     return "\n".join(lines)
 
 

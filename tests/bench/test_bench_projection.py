@@ -113,3 +113,31 @@ def test_episodes_cpu_figure_is_the_least_of_the_repeats_marginal(tmp_path, monk
     monkeypatch.setattr(be, "run_once", unstable)
     with pytest.raises(RuntimeError, match="different outputs"):
         be.run(24, 8, "HEAD", tmp_path, tmp_path, repeats=2)
+
+
+def test_episodes_cpu_sides_run_at_the_same_moment(tmp_path, monkeypatch) -> None:
+    """bench_episodes runs the older code and this tree's at once on each sample (a barrier
+    both must reach), so the machine's load hits both alike; the summary shows them side by
+    side."""
+    import threading
+
+    import bench.bench_episodes as be
+
+    together = threading.Barrier(2, timeout=20)
+
+    def fake_run(tree, params, inputs, out):
+        side, size = out.name.split("-")
+        if size in ("small", "big"):
+            together.wait()  # broken (an error) unless the other side runs meanwhile
+            return {"cpu_s": {"small": 4.0, "big": 10.0}[size] * (1.5 if side == "old" else 1),
+                    "frames": {"small": 200, "big": 1000}[size], "digests": {"a": size}}
+        return {"cpu_s": 1.0, "frames": 10, "digests": {}}
+
+    monkeypatch.setattr(be, "run_once", fake_run)
+    monkeypatch.setattr(be, "baseline_tree", lambda ref: tmp_path)
+    monkeypatch.setattr(be, "stage_params", lambda tree: None)
+    monkeypatch.setattr(be, "sample_root", lambda source, work, n: tmp_path / str(n))
+    result = be.run(24, 8, "HEAD", tmp_path, tmp_path, repeats=1)
+    assert (result["old"]["marginal_ms"], result["new"]["marginal_ms"]) == (11.25, 7.5)
+    text = be.summary(result)
+    assert "HEAD (before)" in text and "this tree" in text and "1.50x" in text
