@@ -8,9 +8,10 @@ frame: the CPU time of the stage's processes (user + system) over the step frame
 "all-in" (the process's start, each house's world and rasteriser, the goal search, the replay,
 PNG encoding, colour counts, Parquet writing), and the marginal cost, the slope between the two
 sample sizes (what a frame costs at full scale, where the process's start is negligible). CPU
-time, not wall time: other work on the machine slows the wall clock, and the sides run in
-turn (old, new, old, new) so that load hits both alike; each run is made `--repeats` times
-and the least CPU kept (load only ever adds to it). The two sides' outputs are compared
+time, not wall time: other work on the machine slows the wall clock (and, sharing the
+cores' caches, adds to the CPU time too), so the two sides run at the same moment, each in
+its own process, and the load hits both alike; each run is made `--repeats` times and the
+least CPU kept (load only ever adds to it). The two sides' outputs are compared
 byte for byte.
 
 The figure issue 25 bounds (at most 7 ms of CPU a stored frame) is the marginal one of this
@@ -34,6 +35,7 @@ import json
 import os
 import subprocess
 import sys
+from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 from bench.bench_pipeline import link_assets, subset_houses
@@ -44,9 +46,9 @@ from pipeline.parquet import count_rows
 from pipeline.paths import Artifacts
 
 RESULTS = Path(__file__).parent / "results" / "episodes.json"
-# the code before the second pass at issue 25's point 4 (main at 4751e6b; the first pass's
-# own baseline, before any of it, was 4c1d28c)
-BASELINE_REF = "4751e6b"
+# the code before the third pass at issue 25's point 4 (main at 83023c2; the second pass's
+# baseline was 4751e6b, the first pass's 4c1d28c)
+BASELINE_REF = "83023c2"
 TARGET_MS = 7.0  # issue 25: at most 7 ms of CPU a frame
 
 
@@ -121,8 +123,12 @@ def run(houses: int, small_houses: int, baseline: str, source: Path, work: Path,
     runs: dict[str, dict[str, dict]] = {"old": {}, "new": {}}
     for _ in range(repeats):
         for size, inputs in sizes.items():
-            for side in ("old", "new"):
-                got = run_once(trees[side], params[side], inputs, work / f"{side}-{size}")
+            # both sides at once, so that the others' load on the machine hits both alike
+            with ThreadPoolExecutor(max_workers=2) as pool:
+                futures = {side: pool.submit(run_once, trees[side], params[side], inputs,
+                                             work / f"{side}-{size}") for side in ("old", "new")}
+                done = {side: future.result() for side, future in futures.items()}
+            for side, got in done.items():
                 kept = runs[side].get(size)
                 if kept is not None and kept["digests"] != got["digests"]:
                     raise RuntimeError(f"{side} on {size}: two runs gave different outputs")
@@ -146,16 +152,27 @@ def run(houses: int, small_houses: int, baseline: str, source: Path, work: Path,
 
 
 def summary(result: dict) -> str:
+    """The figure side by side: each code's CPU per stored frame, marginal and all-in."""
     old, new = result["old"], result["new"]
     met = "met" if result["within_target"] else "NOT met"
-    load = result["load_average"]["start"][0]
-    return (f"episodes CPU per stored frame: {result['cpu_ms_per_frame']} ms (marginal, "
-            f"{result['small_houses']} -> {result['houses']} houses, 1 worker, least of "
-            f"{result['repeats']} runs; the bound <= {result['target_ms']} ms: {met}; load "
-            f"average {load})\n"
-            f"  all-in {new['all_in_ms']} ms; at {result['baseline']}: {old['marginal_ms']} ms "
-            f"marginal, {old['all_in_ms']} ms all-in ({result['ratio_marginal']}x / "
-            f"{result['ratio_all_in']}x); outputs identical: {result['outputs_identical']}")
+    load = result["load_average"]
+    frames = new["frames"]
+    lines = [
+        f"episodes stage, CPU ms per stored frame (python -m stages.episodes, 1 worker, the "
+        f"least of {result['repeats']} runs; {result['small_houses']} and {result['houses']} "
+        f"houses: {frames['small']} and {frames['big']} frames)",
+        f"  {'code':<22}{'marginal':>10}{'all-in':>10}   CPU s, small / big sample",
+    ]
+    for name, side in ((f"{result['baseline']} (before)", old), ("this tree", new)):
+        lines.append(f"  {name:<22}{side['marginal_ms']:>10.2f}{side['all_in_ms']:>10.2f}   "
+                     f"{side['cpu_s']['small']:.2f} / {side['cpu_s']['big']:.2f}")
+    lines.append(f"  {'before / this tree':<22}{result['ratio_marginal']:>9.2f}x"
+                 f"{result['ratio_all_in']:>9.2f}x")
+    lines.append(f"  the bound: this tree's {result['cpu_ms_per_frame']} ms (marginal) <= "
+                 f"{result['target_ms']:g} ms: {met}; outputs identical: "
+                 f"{result['outputs_identical']}; load average {load['start'][0]} -> "
+                 f"{load['end'][0]}")
+    return "\n".join(lines)
 
 
 def main() -> int:
