@@ -222,6 +222,7 @@ stages:
       - pipeline/pictures/house.py
       - pipeline/pictures/projection.py
       - prompts/render  # floor, wall and outside finishes of the textured frames
+      - prompts/episodes  # the models that do not read as some of their names
       - schemas/episode.py
       - schemas/asset.py
       - pipeline/checkpoint.py

@@ -156,13 +156,17 @@ episodes:
                                   # object of the target's class (none in reach by turning)
   goal_candidates: 30  # the reachable cells nearest the target a Done view is sought from
   min_target_pixels: 450  # the least target area (pixels) a Done frame shows: 0.5% of 300x300
-  min_target_share: 0.6   # the least share of the target's whole silhouette a Done frame shows
+  min_target_share: 0.8   # the least share of the target's whole silhouette a Done frame shows
   whole_target_in_frame: false  # a Done frame must show the target wholly inside it
   whole_in_frame_under_m: 0.3   # ... and so must a target whose box's largest side is under this
   whole_in_frame_on_walls: true  # ... and so must a wall object (a sign, a mirror, a sconce)
   min_target_side_px: 32  # the least height and width (pixels) of the target's silhouette in it
   min_face_share: 0.8      # goal cells see at least this share of the target's widest side
+  min_target_contrast: 0.3  # the least share of the target's outline that stands out (a
+                            # CIELab step of 10 or more) from what lies round it in the frame
   targets_with_model_only: true  # with a library: targets only among objects drawn with a model
+  exclude_unrecognisable_models: true  # ... and none whose model does not read as its name
+                                       # (prompts/episodes/unrecognisable_targets.yaml)
   max_actions: 20         # per episode, Done included (the DivScene release: 20)
   image_format: png
   jpeg_quality: 90

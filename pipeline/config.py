@@ -345,8 +345,14 @@ class EpisodesParams(Section):
     min_target_side_px: int = Field(_d("episodes.min_target_side_px"), ge=0)
     # goal cells see at least this share of the target's widest side (sight.face_share)
     min_face_share: float = Field(_d("episodes.min_face_share"), ge=0.0, le=1.5)
+    # the least share of the target's outline a Done frame shows standing out from what lies
+    # round it (sight.outline_contrast)
+    min_target_contrast: float = Field(_d("episodes.min_target_contrast"), ge=0.0, le=1.0)
     # with a library: targets only among objects drawn with a model (not procedural stand-ins)
     targets_with_model_only: bool = _d("episodes.targets_with_model_only")
+    # no target among objects whose model does not read as their name
+    # (prompts/episodes/unrecognisable_targets.yaml)
+    exclude_unrecognisable_models: bool = _d("episodes.exclude_unrecognisable_models")
     # with Done (the DivScene release: 20)
     max_actions: int = Field(_d("episodes.max_actions"), ge=2, le=10_000)
     image_format: Literal["png", "jpeg"] = _d("episodes.image_format")

@@ -29,6 +29,7 @@ class HouseEpisodes:
     done_target_pixels: list[int] = field(default_factory=list)  # per episode, in order
     done_target_cut: list[bool] = field(default_factory=list)  # touches the frame's edge
     done_target_share: list[float] = field(default_factory=list)  # of its silhouette shown
+    done_target_contrast: list[float] = field(default_factory=list)  # outline_contrast
     # the target pool: objects in the height band, and the classes they fall in
     pool_in_band: int = 0
     pool_classes: int = 0
@@ -45,6 +46,7 @@ class Goal:
     target_pixels: int = 0
     cut_edges: int = 0  # how many of the frame's four edges the target touches
     target_share: float = 0.0  # of the target's whole silhouette, the share the frame shows
+    target_contrast: float = 1.0  # the share of its outline seen as an edge (outline_contrast)
 
     @property
     def cut_at_edge(self) -> bool:

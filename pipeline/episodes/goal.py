@@ -6,14 +6,14 @@ import heapq
 import math
 import weakref
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 import shapely
 
 from pipeline.episodes.base import Goal
 from pipeline.episodes.house_sim import HouseSim
-from pipeline.episodes.sight import face_share, mask_side
+from pipeline.episodes.sight import face_share, mask_side, outline_contrast
 from pipeline.geometry import object_footprint
 from pipeline.grid import ReachableGrid
 from pipeline.planning import heading_towards
@@ -65,13 +65,16 @@ class GoalView:
     their share of the target's whole silhouette (drawn alone, unoccluded, uncut by the
     frame's edges), whether that silhouette lies wholly inside the frame, how many of the
     frame's edges the target's pixels touch, and the shorter side (pixels) of the rectangle
-    its silhouette covers in the frame."""
+    its silhouette covers in the frame; and the share of its outline seen as an edge against
+    what lies round it (`outline_contrast`; 1 until measured, which only a view that would
+    win is)."""
 
     pixels: int
     share: float
     inside: bool
     edges: int = 0
     side: int = 0
+    contrast: float = 1.0
 
 
 @dataclass(frozen=True)
@@ -79,13 +82,16 @@ class GoalSearch:
     """The Done view's rules: at least `min_pixels` target pixels and `min_share` of its
     silhouette; with `min_side`, a silhouette at least that many pixels high and wide in the
     frame; with `min_face`, only poses that see at least that share of the target's widest
-    side (`face_share`: no flat thing seen edge-on)."""
+    side (`face_share`: no flat thing seen edge-on); with `min_contrast`, a frame in which at
+    least that share of the target's outline stands out from what lies round it
+    (`outline_contrast`: no dark slab on a dark shelf)."""
 
     min_pixels: int
     min_share: float
     whole_in_frame: bool = False  # only views with the target wholly inside the frame
     min_side: int = 0
     min_face: float = 0.0
+    min_contrast: float = 0.0
 
     def key(self, view: GoalView, order: int) -> tuple[int, int, int, int]:
         """The least wins: wholly inside the frame, then the share of the silhouette shown
@@ -94,7 +100,8 @@ class GoalSearch:
 
     def accepts(self, view: GoalView) -> bool:
         return (view.pixels >= self.min_pixels and view.share >= self.min_share
-                and (view.inside or not self.whole_in_frame) and view.side >= self.min_side)
+                and (view.inside or not self.whole_in_frame) and view.side >= self.min_side
+                and view.contrast >= self.min_contrast)
 
 
 SHARE_STEP = 0.05  # shares of the silhouette within one step count as equal; pixels decide
@@ -165,7 +172,8 @@ def find_goal(house_sim: HouseSim, target: HouseObject, n_candidates: int,
     are the whole frame's); the chosen one is rendered whole once, for its rgb."""
     grid = house_sim.grid
     rules = GoalSearch(max(rules.min_pixels, house_sim.sim.min_visible_pixels), rules.min_share,
-                       rules.whole_in_frame, rules.min_side, rules.min_face)
+                       rules.whole_in_frame, rules.min_side, rules.min_face,
+                       rules.min_contrast)
     candidates = []
     poses = [(cell, heading) for cell, heading in goal_poses(
         grid, target, house_sim.sim.visibility_distance_m, n_candidates)
@@ -195,6 +203,9 @@ def find_goal(house_sim: HouseSim, target: HouseObject, n_candidates: int,
                 heapq.heappush(queue, (rules.key(c.bound, c.order), c.order, c))
                 continue
         frame, view = candidate_view(house_sim, target, c)
+        if (rules.min_contrast > 0 and rules.accepts(view)
+                and (best is None or rules.key(view, c.order) < best[0])):
+            frame, view = contrast_view(house_sim, target, c, view)
         views.append(view)
         if rules.accepts(view) and (best is None or rules.key(view, c.order) < best[0]):
             best = (rules.key(view, c.order), c, view, frame)
@@ -204,11 +215,16 @@ def find_goal(house_sim: HouseSim, target: HouseObject, n_candidates: int,
                 if not c.refined:
                     refine_bound(house_sim, target, c)
                 views.append(candidate_view(house_sim, target, c)[1])
+        dull = [v for v in views if v.contrast < rules.min_contrast
+                and rules.accepts(replace(v, contrast=1.0))]
+        if dull:  # for the rejection's detail: shown well enough, but not against its ground
+            return None, max(dull, key=lambda v: (v.contrast, v.share, v.pixels))
         return None, best_seen(views, rules.min_pixels)
     _, c, view, frame = best
     if frame is None:  # the same frame, whole; a view already counted in frames_rendered
-        frame = house_sim.camera.render(c.pose)
-    return Goal(c.cell, c.heading, frame.rgb, view.pixels, view.edges, view.share), view
+        frame, view = contrast_view(house_sim, target, c, view, counted=False)
+    return Goal(c.cell, c.heading, frame.rgb, view.pixels, view.edges, view.share,
+                view.contrast), view
 
 
 def goal_poses(grid: ReachableGrid, target: HouseObject, max_distance: float, n: int
@@ -256,6 +272,17 @@ def candidate_view(house_sim: HouseSim, target: HouseObject, c: GoalCandidate
     pixels, edges = house_sim.target_count(target.id, c.pose, c.rect)
     share = min(1.0, pixels / c.whole) if c.whole else 0.0
     return None, GoalView(pixels, share, c.bound.inside, edges, c.bound.side)
+
+
+def contrast_view(house_sim: HouseSim, target: HouseObject, c: GoalCandidate, view: GoalView,
+                  counted: bool = True) -> tuple[Frame, GoalView]:
+    """The candidate's whole frame (with its segmentation; counted as a frame rendered unless
+    its view was) and its view with the target's `outline_contrast` in that frame: measured
+    only for a view that would win, since it needs the shaded frame."""
+    frame = house_sim.camera.render(c.pose, with_segmentation=True)
+    house_sim.frames_rendered += counted
+    mask = frame.segmentation == house_sim.world.object_to_body[target.id]
+    return frame, replace(view, contrast=outline_contrast(frame.rgb, mask))
 
 
 def sample_start_cell(starts: np.ndarray, rng: np.random.Generator) -> tuple[int, int]:

@@ -18,7 +18,8 @@ def goal_rules(target: HouseObject, params: EpisodesParams) -> GoalSearch:
     whole = (params.whole_target_in_frame or largest < params.whole_in_frame_under_m
              or (params.whole_in_frame_on_walls and target.support == "wall"))
     return GoalSearch(params.min_target_pixels, params.min_target_share, whole,
-                      params.min_target_side_px, params.min_face_share)
+                      params.min_target_side_px, params.min_face_share,
+                      params.min_target_contrast)
 
 
 def no_goal_detail(house_sim: HouseSim, target: HouseObject, params: EpisodesParams,
@@ -26,8 +27,9 @@ def no_goal_detail(house_sim: HouseSim, target: HouseObject, params: EpisodesPar
     """The reason and detail of a target no candidate pose shows well enough: every pose
     sees it edge-on (`target_edge_on`), too few pixels (`no_visible_goal`), never enough of
     its silhouette (`target_partly_visible`), only cut by the frame's edge where it must be
-    whole (`target_cut_by_frame`) or only smaller than `min_target_side_px`
-    (`target_too_small`)."""
+    whole (`target_cut_by_frame`), only smaller than `min_target_side_px`
+    (`target_too_small`) or only against a ground its outline does not stand out from
+    (`target_low_contrast`)."""
     rules = rules if rules is not None else goal_rules(target, params)
     distance = house_sim.sim.visibility_distance_m
     poses = goal_poses(house_sim.grid, target, distance, params.goal_candidates)
@@ -38,6 +40,11 @@ def no_goal_detail(house_sim: HouseSim, target: HouseObject, params: EpisodesPar
     if poses and max(faces) < rules.min_face:
         return "target_edge_on", (f"{where} sees {rules.min_face:.0%} of its widest side "
                                   f"(the most: {max(faces):.0%}; a flat thing edge-on)")
+    if seen is not None and seen.contrast < rules.min_contrast:
+        return "target_low_contrast", (
+            f"{where} shows it with {rules.min_contrast:.0%} of its outline standing out from "
+            f"what lies round it (the best: {seen.contrast:.0%}, on {seen.pixels} pixels and "
+            f"{seen.share:.0%} of its silhouette)")
     if seen is None or seen.pixels < params.min_target_pixels:
         most = 0 if seen is None else seen.pixels
         return "no_visible_goal", (f"{where} shows {params.min_target_pixels} of its pixels "

@@ -31,6 +31,7 @@ from pipeline.episodes.targets import (
     stratum_counts,
     target_candidates,
     target_stratum,
+    unrecognisable_in_band,
 )
 from pipeline.grid import ReachableGrid
 from pipeline.paths import RunAssets
@@ -159,6 +160,9 @@ def house_episodes(house: House, grid: ReachableGrid, params: Params,
         models_only = targets_models_only(params)
         candidates = target_candidates(house, ep, models_only)
         classes = alike_classes(house)
+        result.rejections += [_rejection(f"{house.house_id}/{o.id}", house,
+                                         "unrecognisable_model", why)
+                              for o, why in unrecognisable_in_band(house, ep)]
         result.pool_in_band = len(candidates)
         result.pool_classes = len({classes[o.id] for o in candidates})
         draw = TargetDraw(candidates, rng, stratum_weights)
@@ -177,6 +181,7 @@ def house_episodes(house: House, grid: ReachableGrid, params: Params,
                 result.done_target_pixels.append(goal.target_pixels)
                 result.done_target_cut.append(goal.cut_at_edge)
                 result.done_target_share.append(goal.target_share)
+                result.done_target_contrast.append(goal.target_contrast)
                 result.library_targets += target.asset_id is not None
                 draw.gave_episode(target)
         result.frames_rendered = house_sim.frames_rendered

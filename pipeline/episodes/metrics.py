@@ -45,6 +45,7 @@ class MetricsAccumulator:
         self.done_pixels: list[int] = []
         self.done_cut = 0
         self.done_share: list[float] = []
+        self.done_contrast: list[float] = []
         self.pool_in_band = 0
         self.pool_classes = 0
         self.actions: Counter[str] = Counter()
@@ -76,6 +77,7 @@ class MetricsAccumulator:
         self.done_pixels += result.done_target_pixels
         self.done_cut += sum(result.done_target_cut)
         self.done_share += result.done_target_share
+        self.done_contrast += result.done_target_contrast
         self.pool_in_band += result.pool_in_band
         self.pool_classes += result.pool_classes
         self.steps += len(result.steps)
@@ -109,6 +111,8 @@ class MetricsAccumulator:
             "done_target_pixels": distribution(self.done_pixels),
             "done_target_cut_at_edge": self.done_cut,
             "done_target_silhouette_share": distribution(self.done_share),
+            # the share of the target's outline seen as an edge (sight.outline_contrast)
+            "done_target_outline_contrast": distribution(self.done_contrast),
             # objects in the height band (the targets' pool) and the classes they fall in
             "target_pool": {"in_height_band": self.pool_in_band,
                             "classes_in_height_band": self.pool_classes},

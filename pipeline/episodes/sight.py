@@ -57,3 +57,104 @@ def cells_beyond_range(grid: ReachableGrid, cells: np.ndarray, footprints: Seque
     distance = np.round(shapely.distance(shapely.points(xs, zs), shapely.union_all(
         list(footprints))), 4)
     return cells[distance > max_distance]
+
+
+CONTRAST_BAND_PX = 3  # the target's pixels and the ring round it compared, this wide
+CONTRAST_WINDOW_PX = 7  # the neighbourhood (square, pixels) each outline pixel compares
+CONTRAST_STEP_DE = 10.0  # a CIE76 colour difference a viewer sees as an edge at a glance
+
+
+def srgb_to_lab(rgb: np.ndarray) -> np.ndarray:
+    """(h, w, 3) uint8 sRGB to CIELab (D65), float64."""
+    c = rgb.astype(np.float64) / 255.0
+    linear = np.where(c <= 0.04045, c / 12.92, ((c + 0.055) / 1.055) ** 2.4)
+    xyz = linear @ np.array([[0.4124564, 0.2126729, 0.0193339],
+                             [0.3575761, 0.7151522, 0.1191920],
+                             [0.1804375, 0.0721750, 0.9503041]])
+    xyz /= np.array([0.95047, 1.0, 1.08883])
+    f = np.where(xyz > (6 / 29) ** 3, np.cbrt(xyz), xyz / (3 * (6 / 29) ** 2) + 4 / 29)
+    return np.stack([116 * f[..., 1] - 16, 500 * (f[..., 0] - f[..., 1]),
+                     200 * (f[..., 1] - f[..., 2])], axis=-1)
+
+
+def _grow(mask: np.ndarray, steps: int) -> np.ndarray:
+    """The mask dilated by `steps` pixels (a square: 8-neighbours)."""
+    grown = mask.copy()
+    for _ in range(steps):
+        step = grown.copy()
+        step[1:] |= grown[:-1]
+        step[:-1] |= grown[1:]
+        step[:, 1:] |= grown[:, :-1]
+        step[:, :-1] |= grown[:, 1:]
+        step[1:, 1:] |= grown[:-1, :-1]
+        step[1:, :-1] |= grown[:-1, 1:]
+        step[:-1, 1:] |= grown[1:, :-1]
+        step[:-1, :-1] |= grown[1:, 1:]
+        grown = step
+    return grown
+
+
+def _window_sums(values: np.ndarray, size: int) -> np.ndarray:
+    """Sums over the size x size window centred on each pixel (zero outside the frame), by
+    an integral image: exact for the counts, float64 sums for the colours."""
+    half = size // 2
+    padded = np.pad(values, [(half + 1, half)] * 2 + [(0, 0)] * (values.ndim - 2))
+    integral = padded.cumsum(0).cumsum(1)
+    return (integral[size:, size:] - integral[:-size, size:] - integral[size:, :-size]
+            + integral[:-size, :-size])
+
+
+def outline_contrast(rgb: np.ndarray, mask: np.ndarray) -> float:
+    """The share of the target's outline a viewer sees as an edge: for each pixel just
+    outside the target's mask (4-neighbour of it), the CIELab colour of the target's pixels
+    within `CONTRAST_BAND_PX` of its edge and that of the ring as wide round it, each
+    averaged over the `CONTRAST_WINDOW_PX` window there; the share of outline pixels where
+    the two differ by at least `CONTRAST_STEP_DE` (CIE76). 1 for a target with no outline
+    in the frame (it fills it); rounded to 1e-4. A dark slab on a dark shelf gives about 0,
+    a white mug on a white counter a third, a chair on a floor most of its outline."""
+    mask = mask.astype(bool)
+    rows, cols = np.nonzero(mask)
+    if len(rows) == 0:
+        return 0.0
+    margin = CONTRAST_BAND_PX + CONTRAST_WINDOW_PX  # all the outline's windows reach
+    r0, c0 = max(int(rows.min()) - margin, 0), max(int(cols.min()) - margin, 0)
+    r1, c1 = int(rows.max()) + margin + 1, int(cols.max()) + margin + 1
+    return _outline_contrast(rgb[r0:r1, c0:c1], mask[r0:r1, c0:c1])
+
+
+def _outline_contrast(rgb: np.ndarray, mask: np.ndarray) -> float:
+    """`outline_contrast` of a crop holding the mask and the windows round its outline."""
+    inner = mask & ~_erode(mask, CONTRAST_BAND_PX)
+    outer = _grow(mask, CONTRAST_BAND_PX) & ~mask
+    edge = outer & _grow4(mask)
+    if not edge.any():
+        return 1.0
+    lab = srgb_to_lab(rgb)
+    size = CONTRAST_WINDOW_PX
+    n_in, n_out = _window_sums(inner.astype(np.float64), size), _window_sums(
+        outer.astype(np.float64), size)
+    sum_in = _window_sums(lab * inner[..., None], size)
+    sum_out = _window_sums(lab * outer[..., None], size)
+    ok = edge & (n_in > 0) & (n_out > 0)
+    if not ok.any():
+        return 1.0
+    diff = sum_in[ok] / n_in[ok, None] - sum_out[ok] / n_out[ok, None]
+    seen = np.sqrt((diff ** 2).sum(axis=1)) >= CONTRAST_STEP_DE
+    return round(float(np.count_nonzero(seen)) / len(seen), 4)
+
+
+def _erode(mask: np.ndarray, steps: int) -> np.ndarray:
+    """The mask eroded by `steps` pixels (a square), the frame's outside counted as mask
+    (the frame's edge is not the target's outline)."""
+    padded = np.pad(~mask, steps, constant_values=False)
+    return ~_grow(padded, steps)[steps:-steps, steps:-steps]
+
+
+def _grow4(mask: np.ndarray) -> np.ndarray:
+    """The mask grown by one pixel to its 4-neighbours."""
+    grown = mask.copy()
+    grown[1:] |= mask[:-1]
+    grown[:-1] |= mask[1:]
+    grown[:, 1:] |= mask[:, :-1]
+    grown[:, :-1] |= mask[:, 1:]
+    return grown

@@ -2,13 +2,59 @@
 
 from __future__ import annotations
 
+import functools
+import re
 from collections import Counter
-from collections.abc import Iterable, Sequence
+from collections.abc import Iterable, Mapping, Sequence
+from pathlib import Path
 
 import numpy as np
+import yaml
 
 from pipeline.config import EpisodesParams
+from pipeline.paths import PROMPTS_DIR
 from schemas.house import House, HouseObject
+
+UNRECOGNISABLE_FILE = PROMPTS_DIR / "episodes" / "unrecognisable_targets.yaml"
+
+
+class UnrecognisableListError(ValueError):
+    """The list of unrecognisable models is malformed; the message names the file and key."""
+
+
+@functools.cache
+def unrecognisable_models(path: Path = UNRECOGNISABLE_FILE
+                          ) -> Mapping[str, tuple[tuple[str, ...] | None, str]]:
+    """asset_id -> (the name words under which the model is not a target, None: any name;
+    what was seen), from prompts/episodes/unrecognisable_targets.yaml."""
+    data = yaml.safe_load(path.read_text()) or {}
+    out = {}
+    for asset_id, entry in (data.get("models") or {}).items():
+        if not isinstance(entry, dict) or "names" not in entry or "seen" not in entry:
+            raise UnrecognisableListError(f"{path}: models.{asset_id}: needs 'names' (a list "
+                                          f"of words, or all) and 'seen'")
+        names = entry["names"]
+        if names != "all" and not (isinstance(names, list) and names
+                                   and all(isinstance(w, str) and w for w in names)):
+            raise UnrecognisableListError(f"{path}: models.{asset_id}.names: a list of words "
+                                          f"or all, not {names!r}")
+        words = None if names == "all" else tuple(w.lower() for w in names)
+        out[str(asset_id)] = (words, str(entry["seen"]))
+    return out
+
+
+def unrecognisable(obj: HouseObject,
+                   models: Mapping[str, tuple[tuple[str, ...] | None, str]]) -> str | None:
+    """Why the object is not a target a viewer can name (its model does not read as its
+    name: `unrecognisable_models`), or None."""
+    entry = models.get(obj.asset_id or "")
+    if entry is None:
+        return None
+    words, seen = entry
+    said = set(re.findall(r"[a-z0-9]+", obj.name.lower()))
+    if words is None or said & set(words):
+        return f"{obj.name!r} drawn by {obj.asset_id}: {seen}"
+    return None
 
 
 def object_overlaps_heights(obj: HouseObject, low: float, high: float) -> bool:
@@ -51,12 +97,33 @@ def target_candidates(house: House, params: EpisodesParams,
     [target_min_height_m, target_max_height_m]); with `models_only`, of those only the ones
     drawn with a library model (every object of the release is a model; a procedural
     stand-in box is not a target a viewer can name), unless none is (a house built without
-    a library)."""
-    low, high = params.target_min_height_m, params.target_max_height_m
-    band = sorted((o for o in house.objects if object_overlaps_heights(o, low, high)),
-                  key=lambda o: o.id)
+    a library); with `exclude_unrecognisable_models`, none whose model does not read as its
+    name (`unrecognisable`)."""
+    band = height_band(house, params)
     modelled = [o for o in band if o.asset_id is not None]
-    return modelled if models_only and modelled else band
+    pool = modelled if models_only and modelled else band
+    if params.exclude_unrecognisable_models:
+        models = unrecognisable_models()
+        pool = [o for o in pool if unrecognisable(o, models) is None]
+    return pool
+
+
+def height_band(house: House, params: EpisodesParams) -> list[HouseObject]:
+    """The house's objects whose box's vertical extent overlaps [target_min_height_m,
+    target_max_height_m], by id."""
+    low, high = params.target_min_height_m, params.target_max_height_m
+    return sorted((o for o in house.objects if object_overlaps_heights(o, low, high)),
+                  key=lambda o: o.id)
+
+
+def unrecognisable_in_band(house: House, params: EpisodesParams) -> list[tuple[HouseObject, str]]:
+    """The objects of the height band left out as targets because their model does not read
+    as their name, with why (empty unless `exclude_unrecognisable_models`)."""
+    if not params.exclude_unrecognisable_models:
+        return []
+    models = unrecognisable_models()
+    found = [(o, unrecognisable(o, models)) for o in height_band(house, params)]
+    return [(o, why) for o, why in found if why is not None]
 
 
 SMALL_TARGET_M = 0.3  # a target whose box's largest side is under this is small (its stratum)

@@ -25,7 +25,7 @@ from pipeline.episodes.goal import (
 from pipeline.episodes.house import fit_stratum_weights, house_episodes, targets_models_only
 from pipeline.episodes.house_sim import HouseSim
 from pipeline.episodes.replay import check_moves, encode_frame, record_steps, stored_colour_stats
-from pipeline.episodes.sight import face_share
+from pipeline.episodes.sight import face_share, outline_contrast
 from pipeline.episodes.targets import (
     TargetDraw,
     alike_classes,
@@ -203,7 +203,7 @@ def whole_frame_views(house_sim: HouseSim, target, params: Params) -> list:
         grid.position_of(a, b), (target.position.x, target.position.z))]
     for i, j, heading in poses:
         pose = house_sim.pose_of(i, j, heading)
-        _, pixels, edges = house_sim.target_view(target.id, pose)
+        frame, pixels, edges = house_sim.target_view(target.id, pose)
         silhouette = camera.silhouette(target.id, pose)
         whole, beyond = camera.whole_silhouette(target.id, pose)
         inside = not (silhouette[0].any() or silhouette[-1].any() or silhouette[:, 0].any()
@@ -211,8 +211,10 @@ def whole_frame_views(house_sim: HouseSim, target, params: Params) -> list:
         share = 0.0 if beyond or not whole else min(1.0, pixels / whole)
         rows, cols = np.nonzero(silhouette)
         side = int(min(np.ptp(rows) + 1, np.ptp(cols) + 1)) if len(rows) else 0
+        mask = frame.segmentation == house_sim.world.object_to_body[target.id]
+        contrast = outline_contrast(frame.rgb, mask) if pixels else 0.0
         views.append(((i, j, heading), GoalView(pixels, share, inside and pixels > 0, edges,
-                                                side)))
+                                                side, contrast)))
     return views
 
 
@@ -222,14 +224,16 @@ def target_rules(params: Params, target) -> GoalSearch:
     ep = params.episodes
     whole = (ep.whole_target_in_frame or target.support == "wall" and ep.whole_in_frame_on_walls
              or max(target.size.x, target.size.y, target.size.z) < ep.whole_in_frame_under_m)
-    return GoalSearch(ep.min_target_pixels, ep.min_target_share, whole, ep.min_target_side_px)
+    return GoalSearch(ep.min_target_pixels, ep.min_target_share, whole, ep.min_target_side_px,
+                      0.0, ep.min_target_contrast)
 
 
 def test_done_frames_are_the_best_view(houses, results, params):
     """The Done pose is, among the candidates showing episodes.min_target_pixels and
     min_target_share of the target's whole silhouette (and the rules on small, wall and
-    edge-on targets), one with the target wholly inside the frame when any has it, then the
-    largest share (in 5% steps), then the most pixels."""
+    edge-on targets, and the outline standing out from its ground), one with the target
+    wholly inside the frame when any has it, then the largest share (in 5% steps), then the
+    most pixels."""
     house, grid = houses[0]
     with World(house, params.sim) as world:
         house_sim = HouseSim(world, grid, Camera(world))
