@@ -91,8 +91,10 @@ layout:
                           # maximum (the preference on; the room's budgets still hold)
     library_max_copies: 30  # but at most this many of one type in a room (the catalogue's largest
                             # quantity), unless the catalogue itself allows more
-    holder_copies: 5.0    # a holder a model draws (a shelf, a table) takes up to this many times its
+    holder_copies: 8.0    # a holder a model draws (a shelf, a table) takes up to this many times its
                           # catalogue maximum (the preference on; the room's budgets still hold)
+    wall_copies: 3.0      # a wall object a model draws (a picture, a clock) takes up to this many
+                          # times its catalogue maximum (the preference on; the wall budget holds)
     library_share: 0.4    # a room raises counts of types without a model only while this share
                           # of its objects stays drawn with one (the preference on)
     unmatched_single: true  # a type without a model (not a holder, not named, not around another)

@@ -174,6 +174,8 @@ class MatchParams(Section):
     # and a holder (a shelf, a table) a model draws up to this many times its catalogue
     # maximum: room for more of the small objects
     holder_copies: float = Field(_d("layout.match.holder_copies"), ge=1.0, le=10.0)
+    # and a wall object (a picture, a clock, a mirror) a model draws up to this many times
+    wall_copies: float = Field(_d("layout.match.wall_copies"), ge=1.0, le=10.0)
     # and a room raises the counts of the types without one only while the share of its
     # objects a model draws stays at least this
     library_share: float = Field(_d("layout.match.library_share"), ge=0.0, le=1.0)

@@ -101,7 +101,9 @@ def _preference(matcher: Matcher | None, params: LayoutParams) -> LibraryPrefere
     return LibraryPreference(lambda entry: matcher.match(entry) is not None, share,
                              PREFER_WEIGHT, params.match.library_copies,
                              params.match.library_share, params.match.library_max_copies,
-                             params.match.holder_copies, params.match.unmatched_single)
+                             params.match.holder_copies,
+                             unmatched_single=params.match.unmatched_single,
+                             wall_copies=params.match.wall_copies)
 
 
 def _storage_objects(house: House, scene: Any,

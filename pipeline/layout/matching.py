@@ -105,12 +105,15 @@ class Vocabulary:
     # stands), or only about the vertical (a stapler has no front)
     any_pose: frozenset[str] = frozenset()
     any_yaw: frozenset[str] = frozenset()
+    # head noun -> the words of a type that keep it from falling back to its head noun
+    # (`fallback_queries`; "*": never)
+    fallback_unless: dict[str, frozenset[str]] = field(default_factory=dict)
 
     def with_modifiers(self, words: Iterable[str]) -> Vocabulary:
         extra = {self.canonical(w) for w in words}
         return Vocabulary(self.phrases, self.synonyms, self.stopwords, self.tag_noise,
                           self.modifiers | extra, self.generic_tags, self.model_names,
-                          self.any_pose, self.any_yaw)
+                          self.any_pose, self.any_yaw, self.fallback_unless)
 
     def poses(self, head: str | None) -> tuple[str, ...]:
         """The axes a model of this head noun may be drawn with, the library's own first."""
@@ -191,6 +194,10 @@ def load_vocabulary(path: Path = VOCAB_FILE) -> Vocabulary:
         odd = [w for w in data.get(key, []) if not isinstance(w, str)]
         if odd:  # YAML reads a bare on/off/yes/no as a boolean
             raise ValueError(f"{path}: {key}: quote {odd}: not words")
+    fallbacks = data.get("fallback_unless", {}) or {}
+    if not all(isinstance(k, str) and isinstance(v, list) and all(isinstance(w, str) for w in v)
+               for k, v in fallbacks.items()):
+        raise ValueError(f"{path}: fallback_unless: head noun -> a list of words (quoted)")
     names = data.get("model_names", {}) or {}
     if not all(isinstance(k, str) and isinstance(v, str) for k, v in names.items()):
         raise ValueError(f"{path}: model_names: asset id -> name, both strings")
@@ -206,7 +213,9 @@ def load_vocabulary(path: Path = VOCAB_FILE) -> Vocabulary:
                       generic_tags=frozenset(singular(w) for w in data.get("generic_tags", [])),
                       model_names=dict(names),
                       any_pose=frozenset(singular(w) for w in data.get("any_pose", [])),
-                      any_yaw=frozenset(singular(w) for w in data.get("any_yaw", [])))
+                      any_yaw=frozenset(singular(w) for w in data.get("any_yaw", [])),
+                      fallback_unless={singular(k): frozenset(singular(w) for w in v)
+                                      for k, v in fallbacks.items()})
 
 
 # ----- the text index --------------------------------------------------------------------
@@ -246,6 +255,7 @@ class TextIndex:
             for t in d.name | d.tags | d.category:
                 self.postings.setdefault(t, set()).add(i)
         self.name_words = frozenset(t for d in self.docs for t in d.name)
+        self.position = {m.asset_id: i for i, m in enumerate(models)}
         n = max(len(self.docs), 1)
         self._idf = {t: math.log(1 + n / (c + 0.5)) for t, c in df.items()}
         self._idf_unknown = math.log(1 + n / 0.5)
@@ -434,19 +444,83 @@ def good_matches(ranked: Sequence[Match], threshold: float,
     return tuple(m for m in ranked if m.score >= floor - 1e-12 and words <= m.hits)[:MAX_GOOD]
 
 
+def fallback_queries(type_: str, vocab: Vocabulary,
+                     places: Iterable[str] = ()) -> list[tuple[str, bool]]:
+    """What a type without a good match of its own is matched as next, in order, each with
+    whether only plain models may draw it (`plain`):
+    - without the place its name starts with ("storage room fire extinguisher": a fire
+      extinguisher; `places`: the scene and room type names), by the same rules;
+    - its head noun alone ("apple crate": a crate), by plain models only, unless the type
+      has a preposition.
+    Neither when its head is in the vocabulary's `fallback_unless` with "*" or with a word the
+    type has (a "sports trophy cup" is no cup a library draws)."""
+    out: list[tuple[str, bool]] = []
+    low = " ".join(re.findall(r"[a-z0-9'-]+", type_.lower()))
+    for place in sorted({p.lower() for p in places}, key=lambda p: (-len(p), p)):
+        rest = low[len(place):].strip()
+        if low.startswith(place + " ") and vocab.tokens(rest):
+            out.append((rest, False))
+            break
+    head = vocab.head(type_)
+    unless = vocab.fallback_unless.get(head or "", frozenset())
+    if head is None or "*" in unless or unless & set(vocab.tokens(type_)):
+        return []  # the head's models do not draw what these words name, by any route
+    words = re.findall(r"[a-z0-9]+", type_.lower())
+    # a type with a preposition ("mug with pens", "island with stools") says more than its
+    # head: it keeps the place rule only
+    if vocab.tokens(type_) != [head] and not PREPOSITIONS & set(words[1:]):
+        out.append((head, True))
+    return out
+
+
+def plain(match: Match, type_: str, index: TextIndex) -> bool:
+    """The model says nothing the type does not: every word of its name and of its one-word
+    kind tags is one of the type's, a modifier or a generic tag (a "Crate" for an "apple
+    crate", not a "Clothes rack" for a "dvd wall rack")."""
+    vocab = index.vocab
+    words = set(vocab.tokens(type_))
+    doc = index.docs[index.position[match.asset_id]]
+    said = set(doc.name_tokens) | {t for t in doc.kinds if t not in vocab.generic_tags}
+    return all(t in words or t in vocab.modifiers for t in said)
+
+
+def entry_matches(entry: CatalogueObject, usable: Sequence[AssetRecord], index: TextIndex,
+                  threshold: float, max_stretch: float, variety: float = 1.0,
+                  places: Iterable[str] = ()) -> tuple[tuple[Match, ...], str | None]:
+    """A catalogue object's good matches (`good_matches`), and the query that found them when
+    it is not the type itself (`fallback_queries`; None: the type's own)."""
+    good = good_matches(rank(entry, usable, index, max_stretch), threshold, variety)
+    if good:
+        return good, None
+    for query, only_plain in fallback_queries(entry.type, index.vocab, places):
+        ranked = rank(entry.model_copy(update={"type": query}), usable, index, max_stretch)
+        if only_plain:
+            ranked = [m for m in ranked if plain(m, entry.type, index)]
+        good = good_matches(ranked, threshold, variety)
+        if good:
+            return good, query
+    return (), None
+
+
 def candidate_table(entries: Iterable[CatalogueObject], models: Sequence[AssetRecord],
                     context_words: Iterable[str], threshold: float, max_stretch: float,
                     variety: float = 1.0, vocab: Vocabulary | None = None,
+                    places: Iterable[str] = (), fallbacks: dict[str, str] | None = None,
                     ) -> dict[str, tuple[Match, ...]]:
-    """Catalogue type -> its good matches (`good_matches`), best first; () for none.
+    """Catalogue type -> its good matches (`good_matches`), best first; () for none; a type
+    without good matches of its own takes those of its fallbacks (`fallback_queries`), and
+    `fallbacks` (if given) gets type -> the query that found them.
     `context_words`: words that say where a thing is (room and scene type names)."""
     usable, index = text_index(models, context_words, vocab)
+    places = tuple(places)
     table: dict[str, tuple[Match, ...]] = {}
     for entry in sorted(entries, key=lambda e: e.type):
         if entry.type in table:
             continue
-        table[entry.type] = good_matches(rank(entry, usable, index, max_stretch), threshold,
-                                         variety)
+        table[entry.type], query = entry_matches(entry, usable, index, threshold,
+                                                 max_stretch, variety, places)
+        if query is not None and fallbacks is not None:
+            fallbacks[entry.type] = query
     return table
 
 
@@ -495,6 +569,9 @@ class Matcher:
     good: dict[str, tuple[Match, ...]] = field(default_factory=dict)
     variety: float = 1.0
     models_per_name: int = 1  # of the good matches, how many one display name draws
+    places: tuple[str, ...] = ()  # scene and room type names (`fallback_queries`)
+    # catalogue type -> the fallback query its good matches came from (`fallback_queries`)
+    fallbacks: dict[str, str] = field(default_factory=dict)
     _open: dict[str, tuple[Match, ...]] = field(default_factory=dict, repr=False)
     _index: tuple[list[AssetRecord], TextIndex] | None = field(default=None, repr=False)
     _looks: dict[tuple[str, str], tuple[Match, ...]] = field(default_factory=dict, repr=False)
@@ -515,8 +592,9 @@ class Matcher:
         if key not in self._open:
             if self._index is None:
                 self._index = text_index(self.library.models, self.context)
-            ranked = rank(entry, self._index[0], self._index[1], self.max_stretch)
-            self._open[key] = good_matches(ranked, self.threshold, self.variety)
+            self._open[key] = entry_matches(entry, self._index[0], self._index[1],
+                                            self.threshold, self.max_stretch, self.variety,
+                                            self.places)[0]
         return self._open[key]
 
     def looks(self, entry: CatalogueObject, name: str) -> tuple[Match, ...]:
@@ -551,11 +629,22 @@ def build_matcher(library: ModelLibrary | None, catalogue: Catalogue,
     if library is None or not params.enabled:
         return Matcher({e.type: None for e in entries}, library, params.max_stretch)
     context = context_words(catalogue)
+    places = place_names(catalogue)
+    fallbacks: dict[str, str] = {}
     good = candidate_table(entries, library.models, context, params.threshold,
-                           params.max_stretch, params.variety)
+                           params.max_stretch, params.variety, places=places,
+                           fallbacks=fallbacks)
     table = {t: (ms[0] if ms else None) for t, ms in good.items()}
     return Matcher(table, library, params.max_stretch, params.openings, params.threshold,
-                   tuple(context), good, params.variety, params.models_per_name)
+                   tuple(context), good, params.variety, params.models_per_name, places,
+                   fallbacks)
+
+
+def place_names(catalogue: Catalogue) -> tuple[str, ...]:
+    """The catalogue's scene and room type names, sorted."""
+    names = set(catalogue.scene_types())
+    names |= {r for s in catalogue.scene_types() for r in catalogue.scene(s).rooms}
+    return tuple(sorted(names))
 
 
 @functools.lru_cache(maxsize=4)

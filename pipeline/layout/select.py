@@ -55,6 +55,7 @@ class LibraryPreference:
     share: float = 0.0
     max_copies: int = 30
     holder_copies: float = 1.0  # the same for a holder a model draws (a shelf, a table)
+    wall_copies: float = 1.0  # the same for a wall object a model draws (a picture, a clock)
     # a type without a model starts at one copy, not its catalogue minimum (holders and types
     # placed around another keep theirs)
     unmatched_single: bool = False
@@ -75,10 +76,14 @@ class LibraryPreference:
         if not self.has_model(entry):
             return hi
         if _is_small(entry):
-            return max(hi, min(math.floor(hi * self.copies), self.max_copies))
-        if entry.holds:  # more holders a model draws: more room for the small ones
-            return max(hi, min(math.floor(hi * self.holder_copies), self.max_copies))
-        return hi
+            factor = self.copies
+        elif entry.holds:  # more holders a model draws: more room for the small ones
+            factor = self.holder_copies
+        elif entry.placement == "wall":  # more of the pictures, clocks, mirrors a model draws
+            factor = self.wall_copies
+        else:
+            return hi
+        return max(hi, min(math.floor(hi * factor), self.max_copies))
 
 
 @dataclass

@@ -285,3 +285,43 @@ any_pose: [tablet, smartphone, racket, newspaper, ruler, pencil, remote]
 any_yaw: [book, stapler, tray, backpack, box, crate, basket, bin, cushion, pillow, towel, bowl, plate,
   suitcase, briefcase, bag, handbag, puzzle, chessboard, board,
   scissors, knife, fork, spoon, cutlery, bread, butter, soap, sponge, comb, candle]
+# fallback_unless: a type without a good match of its own falls back to the type without the
+#   scene or room type its name starts with, then to its head noun alone, drawn only by models
+#   whose names say nothing the type does not (pipeline/layout/matching.py fallback_queries):
+#   head noun -> the words that keep a type from falling back, "*" for a head whose plain
+#   models never draw its qualified kinds (a book stack is no stack of cartons). Each was
+#   looked at on a contact sheet of the fallback matches (docs/assets.md).
+fallback_unless:
+  stack: ["*"]
+  sign: ["*"]       # the one plain sign is an emergency exit sign
+  screen: ["*"]     # the plain screen is a folding room divider
+  lantern: ["*"]    # the plain lantern is a Japanese stone lantern
+  toy: ["*"]
+  island: ["*"]
+  pot: ["*"]        # cooking pots, not plant or paint pots
+  rack: ["*"]       # the plain rack is a clothes rack
+  holder: ["*"]
+  board: ["*"]
+  stand: ["*"]
+  machine: ["*"]
+  light: ["*"]
+  box: ["*"]        # the plain boxes are large storage chests
+  cabinet: [safe, display, curio, heated, holding, receptacle, server, rack, filing, dispensing,
+    arcade, china, biosafety, warmer, trophy, gun, medicine, defibrillator, glass]
+  bin: [book, record, vinyl, ingredient, storage, display, toy, sport, produce, bulk, candy,
+    video, lost, bargain, sand, part, bead, yarn, fabric, sample, flower, bread]
+  chair: [shampoo, bowl, egg, hanging, massage, dental, barber, salon, swivel, wheel, high,
+    rocking, bean, bag, beach, lift, shower, pedicure, manicure, tattoo, gaming, director]
+  table: [vanity, dressing, hockey, arcade, air, pool, billiard, foosball, craps, roulette,
+    poker, blackjack, massage, operating, exam, examination, changing, light, drafting, sand,
+    water, train, picnic, tennis, ping, pong, console]  # a console table is long and narrow
+  lamp: [magnifier, heat, uv, lava, salt, surgical, exam, operating, curing, tanning, infrared,
+    studio, daylight]  # the plain lamps are table lamps with a shade
+  cup: [trophy, measuring, suction, egg]
+  plate: [surface, granite, hot, weight, license, name, door, kick, switch, number]
+  cooker: [slow, rice, pressure]
+  rug: [bear, skin, runner, alphabet, hide, persian, story]  # the plain rug is round
+  bag: [sleeping, punching, duffel, golf, tote, trash, garbage, sand, bean, ice, iv]
+  picture: [board]
+  television: [mounted]  # the plain tvs stand on feet
+  jar: [candle]

@@ -88,6 +88,18 @@ def test_more_copies_of_a_holder_a_model_draws():
     assert LibraryPreference(lambda e: False, 0.2, 100.0, 6.0, 0.4, 30, 3.0).max_count(shelf) == 2
 
 
+def test_more_copies_of_a_wall_object_a_model_draws():
+    picture = entry("picture", placement="wall", shape="frame").model_copy(
+        update={"quantity": (1, 2)})
+    pref = LibraryPreference(lambda e: True, 0.2, 100.0, 6.0, 0.4, 30, wall_copies=3.0)
+    assert pref.max_count(picture) == 6
+    assert LibraryPreference(lambda e: True, 0.2, 100.0, 6.0, 0.4, 5,
+                             wall_copies=3.0).max_count(picture) == 5  # the cap holds
+    assert LibraryPreference(lambda e: False, 0.2, 100.0, 6.0, 0.4, 30,
+                             wall_copies=3.0).max_count(picture) == 2  # no model: its own
+    assert LibraryPreference(lambda e: True, 0.2, 100.0, 6.0, 0.4, 30).max_count(picture) == 2
+
+
 def _house_json(objects: list[tuple[str | None, str, str, str]]) -> dict:
     return {"objects": [{"id": f"room-0/o-{k}", "asset_id": a, "shape": s, "object_type": t,
                          "name": n} for k, (a, s, t, n) in enumerate(objects)]}
