@@ -155,6 +155,8 @@ def library_metrics(matcher: Matcher | None, placed: Counter[tuple[str, bool]]) 
     return {
         "models": len(matcher.library.models) if matcher and matcher.library else 0,
         "catalogue_types_matched": sum(m is not None for m in table.values()),
+        # of those, matched by a fallback query (matching.py fallback_queries)
+        "catalogue_types_matched_by_fallback": len(matcher.fallbacks) if matcher else 0,
         "catalogue_types": len(table),
         "placed_objects": total,
         "placed_objects_with_model": drawn,
