@@ -16,6 +16,10 @@ ranges need beyond that and with scaling far from the model's real size.
 Placement: door and window models only go into openings; a floor, wall or surface object prefers
 models of its own placement.
 
+Fallbacks: a type without a good match of its own is matched without the place its name starts
+with, then as its head noun alone by plain models only (`fallback_queries`, `plain`; the
+vocabulary's `fallback_unless` keeps the heads whose plain models look wrong).
+
 Variety: a type has good matches (`good_matches`: near the best one's score, with every word of
 the type the best one has), each display name its own few of them (`name_looks`: rendezvous
 hashing of the name and the model), and each object wears one of its name's by its seed

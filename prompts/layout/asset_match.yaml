@@ -277,6 +277,8 @@ model_names:
   blendswap_cc_0.stonelantern: japanese stone lantern
   katorlegaz.pedestal_vase_lamp: vase table lamp  # a lamp, no exhibit pedestal
   scopia.woman_shoes: high heel shoes  # a pair of women's high heels
+  infinigen.cup_0001: mug cup  # these two seeds have a handle (a mug); the others none
+  infinigen.cup_0002: mug cup
 # any_pose: head nouns whose models may be turned any way to the catalogue's box, since the
 #   thing lies or stands alike (a tennis racket; not the book, whose model lies open).
 # any_yaw: head nouns whose models may be turned a quarter about the vertical: they have no
