@@ -11,7 +11,7 @@ import numpy as np
 from pipeline.sim.coords import to_pybullet_faces
 from pipeline.sim.kernels import facing_triangles
 from pipeline.sim.raster.frame import CameraCache, FrameCamera, dot
-from pipeline.sim.raster.render import COEFFICIENTS, Rasterizer, Rect
+from pipeline.sim.raster.render import COEFFICIENTS, Rasterizer, Rect, frustum_planes
 from pipeline.sim.raster.scene import (
     SPECULAR_EXPONENT,
     UNTEXTURED_DENSITY,
@@ -155,7 +155,7 @@ def visible_triangles_reference(raster: Rasterizer, camera: FrameCamera,
                                 rect: Rect | None = None) -> np.ndarray:
     """`Rasterizer._visible_triangles` with the chunks' frustum test in numpy."""
     s = raster.scene
-    planes = raster._frustum_planes(camera, rect)
+    planes = frustum_planes(camera, rect, raster.width, raster.height)
     chunks = np.arange(len(s.chunk_start)) if only is None else np.asarray(only, np.int64)
     dist = dot(s.chunk_centre[chunks], planes[:, :3].T) + planes[:, 3]
     chunks = chunks[np.all(dist >= -s.chunk_radius[chunks][:, None], axis=1)]

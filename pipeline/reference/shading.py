@@ -1,10 +1,12 @@
-"""The numpy reference of pipeline/sim/shading.py's compiled uv maps
-(scene_kernels.uv_maps_into)."""
+"""The numpy references of pipeline/sim/shading.py's compiled uv maps
+(scene_kernels.uv_maps_into) and mip pyramids (scene_kernels.mip_texels)."""
 
 from __future__ import annotations
 
 import numpy as np
 
+from pipeline.scene.textures import mip_levels
+from pipeline.sim.shading import Pyramid
 from pipeline.sim.world import cross
 
 
@@ -27,3 +29,15 @@ def uv_maps_reference(corners: np.ndarray, uv: np.ndarray) -> tuple[np.ndarray, 
     maps = np.concatenate([linear, shift[:, :, None]], axis=2)
     maps[~valid] = 0.0
     return maps, valid
+
+
+def pyramid_reference(image: np.ndarray) -> Pyramid:
+    """The pyramid from `mip_levels` (numpy), level by level: what `_pyramid` gives."""
+    levels = mip_levels(np.ascontiguousarray(image[..., :3], dtype=np.uint8))
+    sizes = np.array([lv.shape[0] * lv.shape[1] for lv in levels], dtype=np.int64)
+    return Pyramid(
+        texels=np.concatenate([lv.reshape(-1, 3) for lv in levels]),
+        offsets=np.cumsum(sizes) - sizes,
+        widths=np.array([lv.shape[1] for lv in levels], dtype=np.int64),
+        heights=np.array([lv.shape[0] for lv in levels], dtype=np.int64),
+    )

@@ -23,7 +23,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from pipeline.scene.textures import Outside, mip_levels
+from pipeline.scene.textures import Outside
 from pipeline.sim.kernels import count_colours
 from pipeline.sim.scene_kernels import mip_texels, uv_maps_into
 
@@ -76,8 +76,8 @@ class Pyramid:
 
 @functools.lru_cache(maxsize=256)  # library models have one atlas each
 def _pyramid(digest: str, shape: tuple[int, int], data: bytes) -> Pyramid:
-    """`pyramid_reference`'s pyramid, its levels computed by one compiled pass
-    (scene_kernels.mip_texels; `mip_levels` is the numpy)."""
+    """The mip pyramid, its levels computed by one compiled pass (scene_kernels.mip_texels;
+    pipeline/reference/shading.py's `pyramid_reference` is the numpy, from `mip_levels`)."""
     image = np.frombuffer(data, dtype=np.uint8).reshape(*shape, 3)
     heights, widths = [shape[0]], [shape[1]]
     while heights[-1] > 1 or widths[-1] > 1:  # halved, rounding up, as mip_levels does
@@ -88,18 +88,6 @@ def _pyramid(digest: str, shape: tuple[int, int], data: bytes) -> Pyramid:
     texels = np.empty((int(sizes.sum()), 3), dtype=np.uint8)
     mip_texels(image, texels, w, h)
     return Pyramid(texels=texels, offsets=np.cumsum(sizes) - sizes, widths=w, heights=h)
-
-
-def pyramid_reference(image: np.ndarray) -> Pyramid:
-    """The pyramid from `mip_levels` (numpy), level by level: what `_pyramid` gives."""
-    levels = mip_levels(np.ascontiguousarray(image[..., :3], dtype=np.uint8))
-    sizes = np.array([lv.shape[0] * lv.shape[1] for lv in levels], dtype=np.int64)
-    return Pyramid(
-        texels=np.concatenate([lv.reshape(-1, 3) for lv in levels]),
-        offsets=np.cumsum(sizes) - sizes,
-        widths=np.array([lv.shape[1] for lv in levels], dtype=np.int64),
-        heights=np.array([lv.shape[0] for lv in levels], dtype=np.int64),
-    )
 
 
 def pyramid_of(image: np.ndarray) -> Pyramid:

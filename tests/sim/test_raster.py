@@ -459,7 +459,7 @@ def test_a_box_bounds_the_silhouette_and_only_skips_small_ones(houses):
             fc = FrameCamera.from_pybullet(view, camera.projection)
             for body in world.object_to_body.values():
                 bound = raster.box_bound(view, camera.projection, body)
-                lo, hi = raster._boxes[body]
+                lo, hi = raster._boxes.box(body)
                 assert bound == box_samples_reference(lo, hi, fc.mvp, SIM.width, SIM.height)
                 extent = raster.silhouette_extent(view, camera.projection, body)
                 if bound >= 0:

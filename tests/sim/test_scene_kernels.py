@@ -287,7 +287,8 @@ def test_compiled_mip_pyramids_are_mip_levels():
     """shading._pyramid (scene_kernels.mip_texels: every level in one buffer) gives the
     pyramid of pipeline.scene.textures.mip_levels (numpy), texel for texel, on images of odd,
     even and one-pixel sides."""
-    from pipeline.sim.shading import _pyramid, pyramid_reference
+    from pipeline.reference.shading import pyramid_reference
+    from pipeline.sim.shading import _pyramid
 
     rng = np.random.default_rng(13)
     for shape in ((1, 1), (1, 9), (6, 1), (5, 3), (64, 33), (128, 128), (97, 200)):

@@ -1,5 +1,5 @@
-"""One frame's camera from pybullet's matrices, and `dot`, a matrix product with the same bits
-on every machine."""
+"""One frame's camera from pybullet's matrices, `dot`, a matrix product with the same bits
+on every machine, and `BodyBoxes`, the boxes that bound a body's silhouette."""
 
 from __future__ import annotations
 
@@ -10,7 +10,7 @@ from functools import cached_property
 
 import numpy as np
 
-from pipeline.sim.kernels import camera_products
+from pipeline.sim.kernels import box_samples, camera_products
 
 
 def dot(a: np.ndarray, b: np.ndarray) -> np.ndarray:
@@ -131,3 +131,28 @@ class CameraCache:
                 self._cameras.clear()
             camera = self._cameras[key] = FrameCamera.from_pybullet(view, projection)
         return camera
+
+
+class BodyBoxes:
+    """Each body's box of its triangles (built on first use), and the least number of pixels its
+    silhouette can have in a frame: the box projected (`kernels.box_samples`), -1 when the box
+    reaches behind the near plane (no bound)."""
+
+    def __init__(self, corners: np.ndarray, chunk_start: np.ndarray, chunk_size: np.ndarray,
+                 body_chunks: dict[int, np.ndarray]) -> None:
+        self._corners, self._start, self._size = corners, chunk_start, chunk_size
+        self._body_chunks = body_chunks
+        self._boxes: dict[int, tuple[np.ndarray, np.ndarray]] = {}
+
+    def box(self, body: int) -> tuple[np.ndarray, np.ndarray]:
+        box = self._boxes.get(body)
+        if box is None:
+            points = np.concatenate([
+                self._corners[self._start[k]:self._start[k] + self._size[k]].reshape(-1, 3)
+                for k in self._body_chunks[body]])
+            box = self._boxes[body] = (points.min(axis=0), points.max(axis=0))
+        return box
+
+    def bound(self, camera: FrameCamera, body: int, width: int, height: int) -> int:
+        lo, hi = self.box(body)
+        return int(box_samples(lo, hi, camera.mvp, width, height))

@@ -9,7 +9,6 @@ from collections.abc import Callable, Sequence
 import numpy as np
 
 from pipeline.sim.kernels import (
-    box_samples,
     clip_and_project,
     cover_chunks,
     depth_planes,
@@ -21,7 +20,7 @@ from pipeline.sim.kernels import (
     split_keys,
     visible_facing,
 )
-from pipeline.sim.raster.frame import CameraCache, FrameCamera
+from pipeline.sim.raster.frame import BodyBoxes, CameraCache, FrameCamera
 from pipeline.sim.raster.scene import Lighting, SceneTriangles, TexturedLook, scene_triangles
 from pipeline.sim.shading import FLOOR_SKY_LIGHT, MIN_COS, SKY_LIGHT_HEIGHT_M, SKY_SPAN
 from pipeline.sim.world import SceneMeshLike, World, WorldError
@@ -43,6 +42,32 @@ SCISSOR_MARGIN_PX = 1.0
 
 # (first row, end row, first column, end column) of output pixels, ends excluded
 Rect = tuple[int, int, int, int]
+
+
+def frustum_planes(camera: FrameCamera, rect: Rect | None, width: int,
+                   height: int) -> np.ndarray:
+    """(6, 4) unit planes of the frame's frustum (of the pixels `rect` and a margin,
+    when given): a point p is inside where planes[:, :3] . p + planes[:, 3] >= 0."""
+    if rect is None:
+        return camera.frustum
+    mvp = camera.mvp
+    # ndc bounds of the rectangle's samples (x = W/2 (ndc + 1), row = H - 1 - y)
+    (x_lo, x_hi), (y_lo, y_hi) = screen_bounds(rect, height)
+    ndc = [2.0 * v / size - 1.0 for v, size in (
+        (x_lo - SCISSOR_MARGIN_PX, width), (x_hi + SCISSOR_MARGIN_PX, width),
+        (y_lo - SCISSOR_MARGIN_PX, height), (y_hi + SCISSOR_MARGIN_PX, height))]
+    planes = np.stack([mvp[0] - ndc[0] * mvp[3], ndc[1] * mvp[3] - mvp[0],
+                       mvp[1] - ndc[2] * mvp[3], ndc[3] * mvp[3] - mvp[1],
+                       mvp[3] + mvp[2], mvp[3] - mvp[2]])
+    planes /= np.linalg.norm(planes[:, :3], axis=1, keepdims=True)
+    return planes
+
+
+def screen_bounds(rect: Rect, height: int) -> tuple[tuple[int, int], tuple[int, int]]:
+    """((first, last) screen column, (first, last) screen row) of the output pixels
+    `rect`, both ends included."""
+    r0, r1, c0, c1 = rect
+    return (c0, c1 - 1), (height - r1, height - 1 - r0)
 
 
 class Rasterizer:
@@ -75,7 +100,8 @@ class Rasterizer:
                                   for body, chunks in self._body_chunks.items()}
         self._cameras = CameraCache()
         self._covered: np.ndarray | None = None  # silhouettes' pixel flags, all zero between
-        self._boxes: dict[int, tuple[np.ndarray, np.ndarray]] = {}  # body -> its triangles' box
+        self._boxes = BodyBoxes(self.scene.corners, self.scene.chunk_start, self.scene.chunk_size,
+                                self._body_chunk_index)
 
     def camera(self, view: Sequence[float], projection: Sequence[float]) -> FrameCamera:
         return self._cameras.get(view, projection)
@@ -197,12 +223,13 @@ class Rasterizer:
         body's pixels in the frame lie inside it, so `body_mask` there tells them all. With no
         z-buffer (`kernels.cover_chunks`; `silhouette_extent_reference` counts the mask).
         With `at_least`, a silhouette that cannot have that many pixels (its box's projection,
-        `box_bound`, bounds it below) is given as (0, None) without drawing it."""
+        `BodyBoxes.bound`, bounds it below) is given as (0, None) without drawing it."""
         chunks = self._body_chunk_index.get(body)
         if chunks is None:
             return 0, None
         camera = self.camera(view, projection)
-        if at_least > 0 and 0 <= self._box_bound(camera, body) < at_least:
+        if at_least > 0 and 0 <= self._boxes.bound(camera, body, self.width,
+                                                    self.height) < at_least:
             return 0, None
         if self._covered is None:
             self._covered = np.zeros(self.width * self.height, dtype=np.uint8)
@@ -216,17 +243,7 @@ class Rasterizer:
         """At least the body's silhouette pixels (`silhouette_extent`'s count), from the
         box of its triangles alone (`kernels.box_samples`); -1 when the box reaches behind
         the near plane (no bound)."""
-        return self._box_bound(self.camera(view, projection), body)
-
-    def _box_bound(self, camera: FrameCamera, body: int) -> int:
-        box = self._boxes.get(body)
-        if box is None:
-            s = self.scene
-            points = np.concatenate([
-                s.corners[s.chunk_start[k]:s.chunk_start[k] + s.chunk_size[k]].reshape(-1, 3)
-                for k in self._body_chunk_index[body]])
-            box = self._boxes[body] = (points.min(axis=0), points.max(axis=0))
-        return int(box_samples(box[0], box[1], camera.mvp, self.width, self.height))
+        return self._boxes.bound(self.camera(view, projection), body, self.width, self.height)
 
     def body_mask(self, view: Sequence[float], projection: Sequence[float], body: int,
                   rect: Rect) -> np.ndarray:
@@ -243,36 +260,12 @@ class Rasterizer:
         (of the body chunks `only`, when given; the frustum of the pixels `rect` and a
         margin, when given)."""
         s = self.scene
-        planes = self._frustum_planes(camera, rect)
+        planes = frustum_planes(camera, rect, self.width, self.height)
         chunks = self._all_chunks if only is None else np.asarray(only, np.int64)
         n = visible_facing(s.chunk_start, s.chunk_size, chunks, s.chunk_centre, s.chunk_radius,
                            planes, s.normals, s.offsets,
                            np.ascontiguousarray(camera.eye, dtype=np.float64), self._facing)
         return self._facing[:n]
-
-    def _frustum_planes(self, camera: FrameCamera, rect: Rect | None) -> np.ndarray:
-        """(6, 4) unit planes of the frame's frustum (of the pixels `rect` and a margin,
-        when given): a point p is inside where planes[:, :3] . p + planes[:, 3] >= 0."""
-        if rect is None:
-            return camera.frustum
-        mvp = camera.mvp
-        # ndc bounds of the rectangle's samples (x = W/2 (ndc + 1), row = H - 1 - y)
-        (x_lo, x_hi), (y_lo, y_hi) = self._screen_bounds(rect)
-        ndc = [2.0 * v / size - 1.0 for v, size in (
-            (x_lo - SCISSOR_MARGIN_PX, self.width), (x_hi + SCISSOR_MARGIN_PX, self.width),
-            (y_lo - SCISSOR_MARGIN_PX, self.height),
-            (y_hi + SCISSOR_MARGIN_PX, self.height))]
-        planes = np.stack([mvp[0] - ndc[0] * mvp[3], ndc[1] * mvp[3] - mvp[0],
-                           mvp[1] - ndc[2] * mvp[3], ndc[3] * mvp[3] - mvp[1],
-                           mvp[3] + mvp[2], mvp[3] - mvp[2]])
-        planes /= np.linalg.norm(planes[:, :3], axis=1, keepdims=True)
-        return planes
-
-    def _screen_bounds(self, rect: Rect) -> tuple[tuple[int, int], tuple[int, int]]:
-        """((first, last) screen column, (first, last) screen row) of the output pixels
-        `rect`, both ends included."""
-        r0, r1, c0, c1 = rect
-        return (c0, c1 - 1), (self.height - r1, self.height - 1 - r0)
 
     def _resolve(self, camera: FrameCamera, only: list[int] | None = None,
                  rect: Rect | None = None) -> np.ndarray:
@@ -305,7 +298,7 @@ class Rasterizer:
         when given)."""
         w, h = self.width, self.height
         (x_lo, x_hi), (y_lo, y_hi) = ((0, w - 1), (0, h - 1)) if rect is None else (
-            self._screen_bounds(rect))
+            screen_bounds(rect, self.height))
         sx = np.empty((2 * len(idx), 3))
         sy = np.empty((2 * len(idx), 3))
         kept = np.empty(2 * len(idx), dtype=np.int64)
