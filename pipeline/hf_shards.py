@@ -36,7 +36,7 @@ import pyarrow.parquet as pq
 
 from pipeline.hf_features import hf_schema
 from pipeline.io import fresh_temp_dir, replace_dir
-from pipeline.parquet import RecordFileError, iter_records
+from pipeline.parquet import AtomicWriter, RecordFileError, iter_records
 from schemas.base import Record, arrow_schema
 from schemas.vocab import SPLITS
 
@@ -316,7 +316,7 @@ def _chain_records(paths: list[Path], model: type[R], batch_size: int) -> Iterat
         yield from iter_records(path, model, batch_size=batch_size)
 
 
-class StepShardsWriter:
+class StepShardsWriter(AtomicWriter):
     """The episodes stage's steps, written as the files publish publishes for its `steps` config
     (`<directory>/<split>-<index:05d>-of-<count:05d>.parquet`): the published schema (nullable
     fields, the Hugging Face features in its metadata), one `SplitWriter` per split with row
@@ -364,12 +364,3 @@ class StepShardsWriter:
         for writer in self.writers.values():
             writer.abort()
         shutil.rmtree(self.tmp_dir, ignore_errors=True)
-
-    def __enter__(self) -> StepShardsWriter:
-        return self
-
-    def __exit__(self, exc_type, exc, tb) -> None:
-        if exc_type is None:
-            self.close()
-        else:
-            self.abort()

@@ -30,7 +30,7 @@ class RecordFileError(InputError):
     """A Parquet file does not hold the records it should."""
 
 
-class _Atomic:
+class AtomicWriter:
     """A writer whose output appears on `close()` and is discarded by `abort()`: as a context
     manager it closes on success and aborts on an exception."""
 
@@ -50,7 +50,7 @@ class _Atomic:
             self.abort()
 
 
-class RecordWriter(_Atomic):
+class RecordWriter(AtomicWriter):
     """Writes records of one model to a Parquet file, row group by row group.
 
     Rows go to a temporary file beside the target; `close()` renames it into place, so a killed
@@ -202,7 +202,7 @@ def count_rows(path: Path | str) -> int:
         raise RecordFileError(f"{path}: not a readable Parquet file ({exc})") from None
 
 
-class ShardedRecordWriter(_Atomic):
+class ShardedRecordWriter(AtomicWriter):
     """Writes records into a directory of shards `part-00000.parquet`, ... .
 
     The shards go to a temporary directory beside the target, which replaces the target as a
