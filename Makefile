@@ -3,15 +3,21 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: venv browser infinigen repro test test-fast test-stage lint bench clean repro-full
+.PHONY: venv constraints browser infinigen repro test test-fast test-stage lint bench clean repro-full
 
 venv: $(STAMP)
 
-$(STAMP): pyproject.toml
+# constraints.txt: the exact versions that built dvc.lock (several libraries write output bytes).
+$(STAMP): pyproject.toml constraints.txt
 	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
 	$(BIN)/pip install --quiet --upgrade pip
-	$(BIN)/pip install --quiet -e '.[test]'
+	$(BIN)/pip install --quiet -c constraints.txt -e '.[test]'
 	touch $(STAMP)
+
+# After a deliberate upgrade (then rebuild, and commit the new dvc.lock with it).
+constraints: venv
+	{ sed -n '/^#/p' constraints.txt; $(BIN)/pip freeze --exclude-editable; } > constraints.txt.tmp
+	mv constraints.txt.tmp constraints.txt
 
 repro: venv infinigen
 	PATH="$(abspath $(BIN)):$$PATH" $(BIN)/dvc repro
