@@ -40,6 +40,9 @@ COLOUR_INPUTS = ("Base Color", "Color")
 # 40.25 mm fell either side of 1e-4)
 SNAP_LEVELS = tuple(2.0 ** -e for e in (13, 15, 17, 19, 21))
 COPIED_DOMAINS = ("POINT", "FACE", "CORNER")
+# The decimated mesh's grid (`quantise`): 2^-13 m (0.12 mm; colours and UVs in 1/8192ths).
+QUANTUM = 2.0 ** -13
+FLOAT_TYPES = ("FLOAT", "FLOAT_VECTOR", "FLOAT2", "FLOAT_COLOR")
 ATTRIBUTE_VALUE = {"FLOAT": "value", "INT": "value", "BOOLEAN": "value", "INT8": "value",
                    "FLOAT_VECTOR": "vector", "FLOAT2": "vector", "INT32_2D": "value",
                    "FLOAT_COLOR": "color", "BYTE_COLOR": "color", "QUATERNION": "value"}
@@ -283,6 +286,38 @@ def decimate(obj, max_faces: int) -> None:
         bpy.ops.object.modifier_apply(modifier=mod.name)
 
 
+def on_grid(values):
+    """float32 values rounded to multiples of QUANTUM (exact in float32 below 256)."""
+    import numpy as np
+
+    return (np.round(np.asarray(values, dtype=np.float64) / QUANTUM) * QUANTUM).astype(np.float32)
+
+
+def quantise(obj) -> None:
+    """The decimated mesh's positions and float attributes put on the QUANTUM grid: the
+    collapse places a vertex by its neighbours, so the float noise of crowded vertices that
+    `snapped` leaves where they were (a wine glass's stem axis: 1 ulp, 5e-11 m) reaches the
+    decimated mesh, its UVs and its bake (54 texels off by 2 in one of two fresh builds).
+    Rounding cannot absorb every noise: a value e off crosses a cell boundary with a chance
+    of about 2e / QUANTUM, 1 in 500,000 for 1 ulp near an axis (1e-3 m), 1 in 1,000 at 0.5 m."""
+    import numpy as np
+
+    mesh = obj.data
+    co = np.empty(len(mesh.vertices) * 3, dtype=np.float32)
+    mesh.vertices.foreach_get("co", co)
+    mesh.vertices.foreach_set("co", on_grid(co))
+    for attr in list(mesh.attributes):
+        if (attr.name == "position" or attr.name.startswith(".") or not len(attr.data)
+                or attr.data_type not in FLOAT_TYPES):
+            continue
+        value = ATTRIBUTE_VALUE[attr.data_type]
+        width = 1 if attr.data_type == "FLOAT" else len(getattr(attr.data[0], value))
+        data = np.empty(len(attr.data) * width, dtype=np.float32)
+        attr.data.foreach_get(value, data)
+        attr.data.foreach_set(value, on_grid(data))
+    mesh.update()
+
+
 def unwrap(obj) -> None:
     import bpy
 
@@ -419,6 +454,7 @@ def make(job: dict, bake_px: int, max_faces: int) -> dict:
     source_faces = len(obj.data.loop_triangles)
     step("join")
     decimate(obj, int(budget(obj, job["fit"]) * 0.95) if "fit" in job else max_faces)
+    quantise(obj)
     step("decimate")
     unwrap(obj)
     step("unwrap")

@@ -95,6 +95,23 @@ def test_snapping_absorbs_float_noise_and_keeps_crowded_vertices_apart() -> None
     assert np.abs(a - co).max() <= 2.0 ** -14 + 1e-9
 
 
+def test_the_decimated_mesh_on_a_grid_absorbs_the_noise_snapping_left() -> None:
+    """A wine glass's stem-axis vertex, crowded so `snapped` leaves it, came out of the
+    collapse 1 ulp apart in two fresh builds (-2.39279078e-04 / -2.39279063e-04): on the
+    QUANTUM grid both are one value, as are values near an axis 1 ulp apart, and no value
+    moves by more than half a cell."""
+    gen = _generator_module()
+    rng = np.random.default_rng(1)
+    values = np.concatenate([rng.uniform(-1e-2, 1e-2, 3000),
+                             [-2.39279078e-04, 2.79927353e-05]]).astype(np.float32)
+    noisy = values + rng.choice([-1, 1], values.shape) * np.spacing(values)
+    a, b = gen.on_grid(values), gen.on_grid(noisy)
+    assert np.array_equal(a, b)
+    assert gen.on_grid(np.float32([-2.39279063e-04]))[0] == a[-2]
+    assert np.abs(a - values).max() <= gen.QUANTUM / 2
+    assert np.array_equal(a / gen.QUANTUM, np.round(a / gen.QUANTUM))
+
+
 def test_faces_start_at_their_lowest_vertex_whatever_corner_they_came_from() -> None:
     gen = _generator_module()
     rank = np.array([3, 0, 2, 1])
