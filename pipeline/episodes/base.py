@@ -6,6 +6,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from pipeline.sim.camera import Frame
 from schemas.episode import Episode, Step
 from schemas.rejection import Rejection
 
@@ -42,11 +43,15 @@ class HouseEpisodes:
 class Goal:
     cell: tuple[int, int]
     heading: int
-    rgb: np.ndarray  # the frame the target was seen in: the Done step's frame, not re-rendered
+    frame: Frame  # the Done step's frame (the one the target was seen in, or drawn when read)
     target_pixels: int = 0
     cut_edges: int = 0  # how many of the frame's four edges the target touches
     target_share: float = 0.0  # of the target's whole silhouette, the share the frame shows
     target_contrast: float = 1.0  # the share of its outline seen as an edge (outline_contrast)
+
+    @property
+    def rgb(self) -> np.ndarray:
+        return self.frame.rgb
 
     @property
     def cut_at_edge(self) -> bool:

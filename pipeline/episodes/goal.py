@@ -13,7 +13,7 @@ import shapely
 
 from pipeline.episodes.base import Goal
 from pipeline.episodes.house_sim import HouseSim
-from pipeline.episodes.sight import face_share, mask_side, outline_contrast
+from pipeline.episodes.sight import face_share, mask_side
 from pipeline.geometry import object_footprint
 from pipeline.grid import ReachableGrid
 from pipeline.planning import heading_towards
@@ -223,9 +223,11 @@ def find_goal(house_sim: HouseSim, target: HouseObject, n_candidates: int,
             return None, max(dull, key=lambda v: (v.contrast, v.share, v.pixels))
         return None, best_seen(views, rules.min_pixels)
     _, c, view, frame = best
-    if frame is None:  # the same frame, whole; a view already counted in frames_rendered
+    if frame is None and rules.min_contrast <= 0:  # the metrics' contrast, of this view alone
         frame, view = contrast_view(house_sim, target, c, view, counted=False)
-    return Goal(c.cell, c.heading, frame.rgb, view.pixels, view.edges, view.share,
+    if frame is None:  # drawn whole only when its Done step is stored
+        frame = house_sim.done_frame(c.pose)
+    return Goal(c.cell, c.heading, frame, view.pixels, view.edges, view.share,
                 view.contrast), view
 
 
@@ -277,14 +279,13 @@ def candidate_view(house_sim: HouseSim, target: HouseObject, c: GoalCandidate
 
 
 def contrast_view(house_sim: HouseSim, target: HouseObject, c: GoalCandidate, view: GoalView,
-                  counted: bool = True) -> tuple[Frame, GoalView]:
-    """The candidate's whole frame (with its segmentation; counted as a frame rendered unless
-    its view was) and its view with the target's `outline_contrast` in that frame: measured
-    only for a view that would win, since it needs the shaded frame."""
-    frame = house_sim.camera.render(c.pose, with_segmentation=True)
+                  counted: bool = True) -> tuple[Frame | None, GoalView]:
+    """The view with the target's `outline_contrast` in the candidate's frame (counted as a
+    frame rendered unless its view was), measured only for a view that would win, since it
+    needs the shaded frame; and that frame when it was drawn whole (`HouseSim.contrast`)."""
     house_sim.frames_rendered += counted
-    mask = frame.segmentation == house_sim.world.object_to_body[target.id]
-    return frame, replace(view, contrast=outline_contrast(frame.rgb, mask))
+    frame, contrast = house_sim.contrast(target.id, c.pose, c.rect)
+    return frame, replace(view, contrast=contrast)
 
 
 def sample_start_cell(starts: np.ndarray, rng: np.random.Generator) -> tuple[int, int]:

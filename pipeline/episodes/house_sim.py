@@ -4,11 +4,18 @@ from __future__ import annotations
 
 import numpy as np
 
+from pipeline.episodes.sight import CONTRAST_BAND_PX, CONTRAST_WINDOW_PX, outline_contrast
 from pipeline.grid import ReachableGrid
-from pipeline.sim.camera import Camera, Frame
+from pipeline.sim.camera import Camera, Frame, pose_key
 from pipeline.sim.raster.render import Rect
 from pipeline.sim.world import World
 from schemas.episode import Pose
+
+# outline_contrast reads the frame this far round the target's pixels (its crop)
+CONTRAST_REACH_PX = CONTRAST_BAND_PX + CONTRAST_WINDOW_PX
+# a contrast whose part of the frame is more than this share of it draws the whole frame, which
+# a Done step then stores (drawing the part and later the whole would cost more)
+WHOLE_FRAME_SHARE = 0.5
 
 
 class HouseSim:
@@ -66,6 +73,27 @@ class HouseSim:
         return int(np.count_nonzero(mask)), edges_touched(mask, rect, self.camera.height,
                                                           self.camera.width)
 
+    def contrast(self, object_id: str, pose: Pose, rect: Rect | None) -> tuple[Frame | None,
+                                                                             float]:
+        """The target's `outline_contrast` in the pose's frame, and that frame when it was
+        drawn whole for it. `rect` holds all the target's pixels (None: unknown): the frame
+        is then drawn and shaded only round it, as far as the contrast's windows reach
+        (the same contrast), unless that is most of the frame, which is then drawn whole
+        and given back for a Done step to store."""
+        body = self.world.object_to_body[object_id]
+        part = None if rect is None else grown(rect, CONTRAST_REACH_PX, self.camera.height,
+                                               self.camera.width)
+        if part is None or area(part) > WHOLE_FRAME_SHARE * self.camera.height * self.camera.width:
+            frame = self.camera.render(pose, with_segmentation=True)
+            return frame, outline_contrast(frame.rgb, frame.segmentation == body)
+        frame = self.camera.render_part(pose, part)
+        return None, outline_contrast(frame.rgb, frame.segmentation == body)
+
+    def done_frame(self, pose: Pose) -> Frame:
+        """The pose's whole frame, drawn and shaded when its rgb is first read: a Done frame
+        whose step is never stored (no start, every attempt rejected) is never drawn."""
+        return Frame(pose=pose_key(pose), shade=lambda: self.camera.render(pose).rgb)
+
     def observe(self, object_id: str, pose: Pose, with_segmentation: bool = False
                 ) -> tuple[Frame, bool, int | None]:
         """The frame (its rgb shaded when first read: a replay that stops at this step never
@@ -80,6 +108,17 @@ class HouseSim:
         # Camera.is_visible's rule (in range, at least sim.min_visible_pixels), from one count
         pixels = int(np.count_nonzero(frame.segmentation == self.world.object_to_body[object_id]))
         return frame, pixels >= self.sim.min_visible_pixels, pixels
+
+
+def grown(rect: Rect, margin: int, height: int, width: int) -> Rect:
+    """The rectangle `margin` pixels wider on every side, cut to the (height, width) frame."""
+    r0, r1, c0, c1 = rect
+    return max(r0 - margin, 0), min(r1 + margin, height), max(c0 - margin, 0), min(
+        c1 + margin, width)
+
+
+def area(rect: Rect) -> int:
+    return (rect[1] - rect[0]) * (rect[3] - rect[2])
 
 
 def edges_touched(mask: np.ndarray, rect: Rect, height: int, width: int) -> int:

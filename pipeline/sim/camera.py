@@ -182,6 +182,17 @@ class Camera:
             self._last = frame
         return frame
 
+    def render_part(self, pose: PoseLike, rect: Rect) -> Frame | None:
+        """The pose's frame with its segmentation (its rgb shaded when first read) cut to the
+        pixels `rect` (rows, columns), drawn and shaded there alone; None with TinyRenderer."""
+        if self._raster is None:
+            return None
+        if self.world.closed:
+            raise RuntimeError("render_part: the world is closed")
+        shade, mask = self._raster.render_lazy(self.view_matrix(pose), self.projection, True,
+                                               rect)
+        return Frame(segmentation=mask, pose=pose_key(pose), shade=shade)
+
     def silhouette(self, object_id: str, pose: PoseLike) -> np.ndarray | None:
         """(H, W) bool, the pixels the object would cover from this pose were nothing in front
         of it (a superset of its pixels in the frame's mask), at a fraction of a frame's

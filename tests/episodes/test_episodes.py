@@ -48,7 +48,7 @@ from pipeline.reference.planning import bfs_reference
 from pipeline.scene.catalogue import load_catalogue
 from pipeline.seeding import item_rng
 from pipeline.sim.agent import Agent
-from pipeline.sim.camera import Camera
+from pipeline.sim.camera import Camera, Frame
 from pipeline.sim.world import World
 from schemas.description import Attribute, Description
 from schemas.episode import Episode, Pose, Step
@@ -357,6 +357,8 @@ def test_the_scissored_goal_search_chooses_what_whole_frames_choose(houses, para
                                                                                  pose)[1:])
         whole = [find_goal(house_sim, t, ep.goal_candidates, rules_of(params))
                  for t in targets]
+        # a Done frame is drawn when first read, in its world
+        rgbs = [(a.rgb, b.rgb) for (a, _), (b, _) in zip(scissored, whole, strict=True) if a and b]
     assert house_sim.frames_rendered == 2 * rendered_scissored
     frame = params.sim.width * params.sim.height
     assert len(scissored_views) > 10 and min(scissored_views) < frame  # the scissor was used
@@ -367,7 +369,7 @@ def test_the_scissored_goal_search_chooses_what_whole_frames_choose(houses, para
         if a is not None:
             assert (a.cell, a.heading, a.target_pixels, a.cut_edges) == (
                 b.cell, b.heading, b.target_pixels, b.cut_edges)
-            assert np.array_equal(a.rgb, b.rgb)
+    assert rgbs and all(np.array_equal(a, b) for a, b in rgbs)
 
 
 def test_starts_lie_in_the_step_window(houses, results, params):
@@ -573,7 +575,7 @@ def test_replay_failures_are_named(houses, params):
         # walk off the grid: some MoveAhead of a long straight run must fail
         i, j = map(int, grid.cells()[0])
         start = house_sim.pose_of(i, j, 180)
-        goal = Goal((i, j), 180, np.zeros((1, 1, 3), np.uint8))
+        goal = Goal((i, j), 180, Frame(np.zeros((1, 1, 3), np.uint8)))
         with pytest.raises(ReplayFailure) as failure:
             check_moves(house_sim, start, [MOVE] * 60 + [DONE], goal)
         assert failure.value.reason == "replay_move_failed"
@@ -581,7 +583,7 @@ def test_replay_failures_are_named(houses, params):
         target = max(house.objects, key=lambda o: house_sim.camera.distance(o.id, start.x,
                                                                              start.z))
         assert not house_sim.in_range(target.id, start)
-        far = Goal((-1, -1), 0, goal.rgb)
+        far = Goal((-1, -1), 0, goal.frame)
         with pytest.raises(ReplayFailure) as failure:
             record_steps(house_sim, house, "x-ep0", target, start, [DONE], far, params.episodes)
         assert failure.value.reason == "replay_not_visible"
@@ -604,7 +606,7 @@ def test_a_replay_stopped_at_its_start_shades_no_frame(houses, results, params, 
         target = next(o for o in house.objects if o.id == episode.target_object_id)
         at_goal = episode.goal  # the Done pose: the target is visible from there
         goal = Goal(grid.cell_of(at_goal.x, at_goal.z), at_goal.rotation,
-                    np.zeros((1, 1, 3), np.uint8))
+                    Frame(np.zeros((1, 1, 3), np.uint8)))
         with pytest.raises(ReplayFailure) as failure:
             record_steps(house_sim, house, "x-ep0", target, at_goal, [LEFT, RIGHT, DONE], goal,
                          params.episodes)

@@ -148,6 +148,28 @@ def test_frames_are_the_same_bytes_from_a_fresh_world(house, catalogue_dir):
     assert frames[0] == frames[1]
 
 
+def test_a_frame_drawn_inside_a_rectangle_is_the_whole_frame_there(house, catalogue_dir):
+    """Drawn and shaded only inside a rectangle (`Camera.render_part`: the scissored
+    z-buffer, then the textured shading and the outside of those pixels alone), a frame's rgb
+    and mask are the whole frame's cut to it: at the frame's corners, of one pixel, whole."""
+    textured, _ = sims(catalogue_dir)
+    rng = np.random.default_rng(5)
+    h, w = textured.height, textured.width
+    outside = 0
+    with World(house, textured) as world:
+        camera = Camera(world)
+        for pose in POSES:
+            whole = camera.render(pose, True)
+            y, x = int(rng.integers(1, h)), int(rng.integers(1, w))
+            for r0, r1, c0, c1 in ((0, y, 0, x), (y, h, x, w), (0, y, x, w), (y - 1, y, x, x + 1),
+                                   (0, h, 0, w)):
+                part = camera.render_part(pose, (r0, r1, c0, c1))
+                assert np.array_equal(part.segmentation, whole.segmentation[r0:r1, c0:c1])
+                assert np.array_equal(part.rgb, whole.rgb[r0:r1, c0:c1]), (pose, (r0, r1, c0))
+                outside += int((part.segmentation < 0).sum())
+    assert outside > 100  # the outside's shading was cut too
+
+
 def test_without_a_catalogue_floors_are_flat_but_lit_and_outside_drawn(house, tmp_path):
     sim = SimParams(shading="textured", textures_dir=str(tmp_path / "none"))
     with World(house, sim) as world:

@@ -1,5 +1,6 @@
 """One frame's camera from pybullet's matrices, `dot`, a matrix product with the same bits
-on every machine, and `BodyBoxes`, the boxes that bound a body's silhouette."""
+on every machine, `BodyBoxes`, the boxes that bound a body's silhouette, and a scissor's
+frustum (`frustum_planes`)."""
 
 from __future__ import annotations
 
@@ -156,3 +157,37 @@ class BodyBoxes:
     def bound(self, camera: FrameCamera, body: int, width: int, height: int) -> int:
         lo, hi = self.box(body)
         return int(box_samples(lo, hi, camera.mvp, width, height))
+
+
+# A scissor's frustum reaches this many pixels past its rectangle: the chunk test is exact
+# in real arithmetic, the margin covers rounding at the rectangle's edges.
+SCISSOR_MARGIN_PX = 1.0
+
+# (first row, end row, first column, end column) of output pixels, ends excluded
+Rect = tuple[int, int, int, int]
+
+
+def frustum_planes(camera: FrameCamera, rect: Rect | None, width: int,
+                   height: int) -> np.ndarray:
+    """(6, 4) unit planes of the frame's frustum (of the pixels `rect` and a margin,
+    when given): a point p is inside where planes[:, :3] . p + planes[:, 3] >= 0."""
+    if rect is None:
+        return camera.frustum
+    mvp = camera.mvp
+    # ndc bounds of the rectangle's samples (x = W/2 (ndc + 1), row = H - 1 - y)
+    (x_lo, x_hi), (y_lo, y_hi) = screen_bounds(rect, height)
+    ndc = [2.0 * v / size - 1.0 for v, size in (
+        (x_lo - SCISSOR_MARGIN_PX, width), (x_hi + SCISSOR_MARGIN_PX, width),
+        (y_lo - SCISSOR_MARGIN_PX, height), (y_hi + SCISSOR_MARGIN_PX, height))]
+    planes = np.stack([mvp[0] - ndc[0] * mvp[3], ndc[1] * mvp[3] - mvp[0],
+                       mvp[1] - ndc[2] * mvp[3], ndc[3] * mvp[3] - mvp[1],
+                       mvp[3] + mvp[2], mvp[3] - mvp[2]])
+    planes /= np.linalg.norm(planes[:, :3], axis=1, keepdims=True)
+    return planes
+
+
+def screen_bounds(rect: Rect, height: int) -> tuple[tuple[int, int], tuple[int, int]]:
+    """((first, last) screen column, (first, last) screen row) of the output pixels
+    `rect`, both ends included."""
+    r0, r1, c0, c1 = rect
+    return (c0, c1 - 1), (height - r1, height - 1 - r0)

@@ -20,7 +20,14 @@ from pipeline.sim.kernels import (
     split_keys,
     visible_facing,
 )
-from pipeline.sim.raster.frame import BodyBoxes, CameraCache, FrameCamera
+from pipeline.sim.raster.frame import (
+    BodyBoxes,
+    CameraCache,
+    FrameCamera,
+    Rect,
+    frustum_planes,
+    screen_bounds,
+)
 from pipeline.sim.raster.scene import Lighting, SceneTriangles, TexturedLook, scene_triangles
 from pipeline.sim.shading import FLOOR_SKY_LIGHT, MIN_COS, SKY_LIGHT_HEIGHT_M, SKY_SPAN
 from pipeline.sim.world import SceneMeshLike, World, WorldError
@@ -36,38 +43,6 @@ DEPTH_SCALE = float(1 << 32)
 MAX_FIXED = float(1 << 61)
 INT64_MIN = -(1 << 63)  # no fragment is dropped as beyond far
 COEFFICIENTS = 10  # per face and frame, for the textured shading
-# A scissor's frustum reaches this many pixels past its rectangle: the chunk test is exact
-# in real arithmetic, the margin covers rounding at the rectangle's edges.
-SCISSOR_MARGIN_PX = 1.0
-
-# (first row, end row, first column, end column) of output pixels, ends excluded
-Rect = tuple[int, int, int, int]
-
-
-def frustum_planes(camera: FrameCamera, rect: Rect | None, width: int,
-                   height: int) -> np.ndarray:
-    """(6, 4) unit planes of the frame's frustum (of the pixels `rect` and a margin,
-    when given): a point p is inside where planes[:, :3] . p + planes[:, 3] >= 0."""
-    if rect is None:
-        return camera.frustum
-    mvp = camera.mvp
-    # ndc bounds of the rectangle's samples (x = W/2 (ndc + 1), row = H - 1 - y)
-    (x_lo, x_hi), (y_lo, y_hi) = screen_bounds(rect, height)
-    ndc = [2.0 * v / size - 1.0 for v, size in (
-        (x_lo - SCISSOR_MARGIN_PX, width), (x_hi + SCISSOR_MARGIN_PX, width),
-        (y_lo - SCISSOR_MARGIN_PX, height), (y_hi + SCISSOR_MARGIN_PX, height))]
-    planes = np.stack([mvp[0] - ndc[0] * mvp[3], ndc[1] * mvp[3] - mvp[0],
-                       mvp[1] - ndc[2] * mvp[3], ndc[3] * mvp[3] - mvp[1],
-                       mvp[3] + mvp[2], mvp[3] - mvp[2]])
-    planes /= np.linalg.norm(planes[:, :3], axis=1, keepdims=True)
-    return planes
-
-
-def screen_bounds(rect: Rect, height: int) -> tuple[tuple[int, int], tuple[int, int]]:
-    """((first, last) screen column, (first, last) screen row) of the output pixels
-    `rect`, both ends included."""
-    r0, r1, c0, c1 = rect
-    return (c0, c1 - 1), (height - r1, height - 1 - r0)
 
 
 class Rasterizer:
@@ -113,14 +88,16 @@ class Rasterizer:
         return shade(), mask
 
     def render_lazy(self, view: Sequence[float], projection: Sequence[float],
-                    with_segmentation: bool = False
+                    with_segmentation: bool = False, rect: Rect | None = None
                     ) -> tuple[Callable[[], np.ndarray], np.ndarray | None]:
         """(a function that shades the frame's rgb, the mask): the z-buffer is resolved now,
         the textured shading only when the rgb is asked for (visibility needs only the mask).
-        The same bytes whenever it is called."""
+        The same bytes whenever it is called. With `rect`, only those pixels, drawn and
+        shaded there alone: the whole frame's rgb and mask cut to the rectangle."""
         camera = self.camera(view, projection)
-        zbuf = self._fill_and_draw(camera)
-        shape = (self.height, self.width)
+        zbuf = self._fill_and_draw(camera, rect=rect).ravel()  # a rectangle's: a copy
+        shape = (self.height, self.width) if rect is None else (rect[1] - rect[0],
+                                                                 rect[3] - rect[2])
         pixels = len(zbuf)
         textured = self.scene.surfaces is not None
         winner = np.empty(pixels, dtype=np.int64)
@@ -132,12 +109,14 @@ class Rasterizer:
         if not textured:
             rgb = np.take(self.scene.rgb, winner, axis=0).reshape(*shape, 3)
             return (lambda: rgb), mask
-        return (lambda: self._shade(winner, depth, camera).reshape(*shape, 3)), mask
+        return (lambda: self._shade(winner, depth, camera, rect).reshape(*shape, 3)), mask
 
     # -- per frame -----------------------------------------------------------------------
 
-    def _shade(self, winner: np.ndarray, depth: np.ndarray, camera: FrameCamera) -> np.ndarray:
-        """(H W, 3) uint8 colours: textures and light per pixel, the outside where no face is.
+    def _shade(self, winner: np.ndarray, depth: np.ndarray, camera: FrameCamera,
+               rect: Rect | None = None) -> np.ndarray:
+        """(H W, 3) uint8 colours (of the pixels `rect`, when given): textures and light per
+        pixel, the outside where no face is.
 
         A pixel's point is eye + w e', e' its ray (eye-space z = -1) turned to the world, w
         its depth, which the z-buffer holds as 1/w; a face's texture coordinates are affine
@@ -146,14 +125,16 @@ class Rasterizer:
         per pixel it is a few multiply-adds."""
         s, surf = self.scene, self.scene.surfaces
         self._ray_lengths(camera)
+        ndc_x, ndc_y, e_len = (_cut(a, rect, self.width) for a in (
+            self._ndc_x, self._ndc_y, self._e_len))
         shown = np.zeros(s.n + 1, dtype=bool)
         mark_textured_faces(winner, surf.texture, shown)
         self._face_coefficients(camera, np.flatnonzero(shown))
         r, fx, fy = camera.view[:3, :3], camera.projection[0, 0], camera.projection[1, 1]
         atlas = surf.atlas
         out = np.zeros((len(winner), 3), dtype=np.uint8)  # black: no outside, no face
-        shade_faces(winner, depth, s.n, surf.texture, self._coef, surf.lit, self._ndc_x,
-                    self._ndc_y, self._e_len, np.float32(r[0, 2] / fx),
+        shade_faces(winner, depth, s.n, surf.texture, self._coef, surf.lit, ndc_x,
+                    ndc_y, e_len, np.float32(r[0, 2] / fx),
                     np.float32(r[1, 2] / fy), np.float32(r[2, 2]), np.float32(camera.eye[2]),
                     np.float32(DEPTH_SCALE), np.float32(MIN_COS), np.float32(FLOOR_SKY_LIGHT),
                     np.float32((1.0 - FLOOR_SKY_LIGHT) / SKY_LIGHT_HEIGHT_M),
@@ -162,7 +143,7 @@ class Rasterizer:
                     atlas.heights_f, atlas.last_level, out)
         look = surf.outside
         if look is not None:  # shading.outside_colours, pixel by pixel
-            shade_outside(winner, s.n, self._ndc_x, self._ndc_y, self._e_len,
+            shade_outside(winner, s.n, ndc_x, ndc_y, e_len,
                           r.astype(np.float32), np.float32(fx), np.float32(fy), camera.eye,
                           look.horizon, look.zenith, look.ground_rgb, look.ground_light,
                           float(look.haze_m), look.ground_texture, float(look.ground_tile[0]),
@@ -329,6 +310,13 @@ def _cover(s: SceneTriangles, camera: FrameCamera, chunks: np.ndarray, width: in
         float(camera.projection[0, 0]), float(camera.projection[1, 1]), width, height,
         MIN_DOUBLE_AREA, DEPTH_SCALE, MAX_FIXED, INDEX_BITS, np.int64(_far_key(camera.far)),
         np.int64(s.n), facing, covered)
+
+
+def _cut(values: np.ndarray, rect: Rect | None, width: int) -> np.ndarray:
+    """A per-pixel array of the frame (flat, row-major) cut to the pixels `rect`, flat."""
+    if rect is None:
+        return values
+    return values.reshape(-1, width)[rect[0]:rect[1], rect[2]:rect[3]].ravel()
 
 
 @functools.lru_cache(maxsize=64)
