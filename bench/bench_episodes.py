@@ -46,9 +46,9 @@ from pipeline.parquet import count_rows
 from pipeline.paths import Artifacts
 
 RESULTS = Path(__file__).parent / "results" / "episodes.json"
-# the code before the third pass at issue 25's point 4 (main at 83023c2; the second pass's
-# baseline was 4751e6b, the first pass's 4c1d28c)
-BASELINE_REF = "83023c2"
+# the code before the fourth pass at issue 25's point 4 (main at f7cf05a; the third pass's
+# baseline was 83023c2, the second's 4751e6b, the first's 4c1d28c)
+BASELINE_REF = "f7cf05a"
 TARGET_MS = 7.0  # issue 25: at most 7 ms of CPU a frame
 
 

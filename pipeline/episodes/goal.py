@@ -4,59 +4,21 @@ from __future__ import annotations
 
 import heapq
 import math
-import weakref
 from collections.abc import Sequence
 from dataclasses import dataclass, replace
 
 import numpy as np
-import shapely
 
 from pipeline.episodes.base import Goal
+from pipeline.episodes.goal_cells import candidate_headings as candidate_headings
+from pipeline.episodes.goal_cells import goal_candidate_cells as goal_candidate_cells
+from pipeline.episodes.goal_cells import goal_poses
 from pipeline.episodes.house_sim import HouseSim
 from pipeline.episodes.sight import face_share, mask_side
-from pipeline.geometry import object_footprint
-from pipeline.grid import ReachableGrid
-from pipeline.planning import heading_towards
 from pipeline.sim.camera import Frame
 from pipeline.sim.raster.render import Rect
 from schemas.episode import Pose
 from schemas.house import HouseObject
-
-_CELL_POINTS: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
-
-
-def _cell_points(grid: ReachableGrid) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-    """The grid's reachable cells, their centres' x and z and those as shapely points: made
-    once per grid (every target of a house asks for them), the same values each time."""
-    got = _CELL_POINTS.get(grid)
-    if got is None:
-        cells = grid.cells()
-        xs = grid.origin_x + cells[:, 0] * grid.cell_size
-        zs = grid.origin_z + cells[:, 1] * grid.cell_size
-        got = (cells, xs, zs, shapely.points(xs, zs))
-        _CELL_POINTS[grid] = got
-    return got
-
-
-def goal_candidate_cells(
-    grid: ReachableGrid, target: HouseObject, max_distance: float, n: int
-) -> list[tuple[int, int]]:
-    """Up to n reachable cells nearest the target's footprint, within max_distance.
-
-    Cells in the target's own room come first: the nearest cells to a picture on a wall are
-    often on the wall's other side. Then nearest first; ties go to the cell nearer the target's
-    centre (it faces the target more squarely), then by (i, j). Distances are rounded to 0.1 mm
-    so float noise does not decide ties."""
-    cells, xs, zs, points = _cell_points(grid)
-    if len(cells) == 0:
-        return []
-    distance = np.round(shapely.distance(points, object_footprint(target)), 4)
-    to_centre = np.round(np.hypot(xs - target.position.x, zs - target.position.z), 4)
-    other_room = grid.room_of[cells[:, 0], cells[:, 1]] != target.room_id
-    keep = np.flatnonzero(distance <= max_distance)
-    order = np.lexsort((cells[keep, 1], cells[keep, 0], to_centre[keep], distance[keep],
-                        other_room[keep]))
-    return [(int(cells[k, 0]), int(cells[k, 1])) for k in keep[order][:n]]
 
 
 @dataclass(frozen=True)
@@ -177,9 +139,10 @@ def find_goal(house_sim: HouseSim, target: HouseObject, n_candidates: int,
                        rules.whole_in_frame, rules.min_side, rules.min_face,
                        rules.min_contrast)
     candidates = []
-    poses = [(cell, heading) for cell, heading in goal_poses(
-        grid, target, house_sim.sim.visibility_distance_m, n_candidates)
-        if face_share(target, grid.position_of(*cell)) >= rules.min_face]
+    every = goal_poses(grid, target, house_sim.sim.visibility_distance_m, n_candidates)
+    faces = {cell: face_share(target, grid.position_of(*cell)) for cell, _ in every}
+    poses = [(cell, heading) for cell, heading in every if faces[cell] >= rules.min_face]
+    house_sim.camera.prefetch_distances(target.id, [grid.position_of(*c) for c, _ in poses])
     for order, ((i, j), heading) in enumerate(poses):
         pose = house_sim.pose_of(i, j, heading)
         bound, rect, whole, refined = candidate_bound(house_sim, target, pose, rules.min_pixels)
@@ -229,28 +192,6 @@ def find_goal(house_sim: HouseSim, target: HouseObject, n_candidates: int,
         frame = house_sim.done_frame(c.pose)
     return Goal(c.cell, c.heading, frame, view.pixels, view.edges, view.share,
                 view.contrast), view
-
-
-def goal_poses(grid: ReachableGrid, target: HouseObject, max_distance: float, n: int
-               ) -> list[tuple[tuple[int, int], int]]:
-    """The candidate poses of a Done view: each of the `goal_candidate_cells` with each of its
-    `candidate_headings`."""
-    target_xz = (target.position.x, target.position.z)
-    return [((i, j), heading) for i, j in goal_candidate_cells(grid, target, max_distance, n)
-            for heading in candidate_headings(grid.position_of(i, j), target_xz)]
-
-
-def candidate_headings(from_xz: Sequence[float], to_xz: Sequence[float]) -> list[int]:
-    """The headings a goal cell may face the target with: the bearing quantised to 90
-    degrees, then the other heading within 90 degrees of the bearing (off the axes; a target
-    off-centre is sometimes seen whole only so), nearest first."""
-    first = heading_towards(from_xz, to_xz)
-    dx, dz = float(to_xz[0]) - float(from_xz[0]), float(to_xz[1]) - float(from_xz[1])
-    if dx == 0.0 or dz == 0.0:
-        return [first]
-    if first in (0, 180):
-        return [first, 90 if dx > 0 else 270]
-    return [first, 0 if dz > 0 else 180]
 
 
 def best_seen(views: Sequence[GoalView], min_pixels: int) -> GoalView | None:

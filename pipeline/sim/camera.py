@@ -14,7 +14,7 @@ An object is visible from a pose when both hold:
 from __future__ import annotations
 
 import math
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from typing import Protocol
 
 import numpy as np
@@ -254,6 +254,21 @@ class Camera:
             distance = self._distances[key] = float(
                 shapely.distance(shapely.Point(x, z), self.footprint(object_id)))
         return distance
+
+    def prefetch_distances(self, object_id: str, points: Sequence[tuple[float, float]]
+                           ) -> None:
+        """`distance` from each (x, z) to the object's footprint, the points not yet asked
+        for in one vectorised call (GEOS's very distance of each point, a fraction of the
+        calls' cost), kept for `distance` to give."""
+        todo = list(dict.fromkeys(xz for xz in points if (object_id, *xz) not in self._distances))
+        if not todo:
+            return
+        if len(self._distances) + len(todo) >= MAX_VIEWS:
+            self._distances.clear()
+        xs, zs = np.asarray(todo, dtype=np.float64).T
+        got = shapely.distance(shapely.points(xs, zs), self.footprint(object_id))
+        for (x, z), distance in zip(todo, got.tolist(), strict=True):
+            self._distances[object_id, x, z] = distance
 
     def footprint(self, object_id: str) -> Polygon:
         """The object's floor footprint (pipeline.geometry.object_footprint)."""

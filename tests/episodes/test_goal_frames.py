@@ -1,6 +1,7 @@
-"""The goal search's frames: a Done view's contrast comes from the frame drawn and shaded only
-round the target (the same contrast as from the whole frame), and the Done frame itself is
-drawn only when its step is stored (issue 25, point 4)."""
+"""The goal search's mechanics (issue 25, point 4): a Done view's contrast comes from the frame
+drawn and shaded only round the target (the same contrast as from the whole frame), the Done
+frame itself is drawn only when its step is stored, a target's distances from its candidate
+cells are fetched at once and its candidate poses kept: the same values each time."""
 
 from __future__ import annotations
 
@@ -104,3 +105,35 @@ def test_the_done_frame_is_drawn_only_when_it_is_read(houses, params, monkeypatc
                 assert np.array_equal(rgb, house_sim.camera.render(pose).rgb)
                 found += 1
     assert found > 0
+
+
+def test_distances_fetched_at_once_are_the_ones_asked_one_by_one(houses, params):
+    """`Camera.prefetch_distances` (one vectorised GEOS call for a target's candidate cells)
+    keeps for each point the very float a fresh camera's `distance` gives it alone."""
+    house, grid = houses[0]
+    points = [grid.position_of(int(i), int(j)) for i, j in grid.cells()]
+    with World(house, params.sim) as world:
+        fetched, fresh = Camera(world), Camera(world)
+        for obj in house.objects[:6]:
+            fetched.prefetch_distances(obj.id, points + points[:3])  # repeats asked once
+            assert all((obj.id, x, z) in fetched._distances for x, z in points)
+            got = [fetched.distance(obj.id, x, z) for x, z in points]
+            assert got == [fresh.distance(obj.id, x, z) for x, z in points]
+
+
+def test_goal_poses_are_kept_per_grid_and_target_and_stay_the_same(houses, params):
+    """The candidate poses are computed once per grid and target (a rejection's detail asks
+    again): the same list each time, a copy the caller may change."""
+    from pipeline.episodes import goal_cells
+
+    house, grid = houses[0]
+    ep = params.episodes
+    for target in target_candidates(house, ep)[:5]:
+        first = goal_cells.goal_poses(grid, target, 1.5, ep.goal_candidates)
+        assert first == goal_cells._goal_poses(grid, target, 1.5, ep.goal_candidates)
+        first.clear()
+        again = goal_cells.goal_poses(grid, target, 1.5, ep.goal_candidates)
+        assert again == goal_cells._goal_poses(grid, target, 1.5, ep.goal_candidates)
+        moved = target.model_copy(update={"room_id": "elsewhere"})
+        assert goal_cells.goal_poses(grid, moved, 1.5, ep.goal_candidates) == \
+            goal_cells._goal_poses(grid, moved, 1.5, ep.goal_candidates)
