@@ -10,8 +10,8 @@ import numpy as np
 
 from pipeline.sim.coords import to_pybullet_faces
 from pipeline.sim.kernels import facing_triangles
-from pipeline.sim.raster.frame import CameraCache, FrameCamera, dot
-from pipeline.sim.raster.render import COEFFICIENTS, Rasterizer, Rect, frustum_planes
+from pipeline.sim.raster.frame import CameraCache, FrameCamera, dot, scissor_ndc
+from pipeline.sim.raster.render import COEFFICIENTS, Rasterizer, Rect
 from pipeline.sim.raster.scene import (
     SPECULAR_EXPONENT,
     UNTEXTURED_DENSITY,
@@ -155,7 +155,7 @@ def visible_triangles_reference(raster: Rasterizer, camera: FrameCamera,
                                 rect: Rect | None = None) -> np.ndarray:
     """`Rasterizer._visible_triangles` with the chunks' frustum test in numpy."""
     s = raster.scene
-    planes = frustum_planes(camera, rect, raster.width, raster.height)
+    planes = frustum_planes_reference(camera, rect, raster.width, raster.height)
     chunks = np.arange(len(s.chunk_start)) if only is None else np.asarray(only, np.int64)
     dist = dot(s.chunk_centre[chunks], planes[:, :3].T) + planes[:, 3]
     chunks = chunks[np.all(dist >= -s.chunk_radius[chunks][:, None], axis=1)]
@@ -163,6 +163,20 @@ def visible_triangles_reference(raster: Rasterizer, camera: FrameCamera,
     n = facing_triangles(s.chunk_start, s.chunk_size, chunks, s.normals, s.offsets,
                          np.ascontiguousarray(camera.eye, dtype=np.float64), out)
     return out[:n]
+
+
+def frustum_planes_reference(camera: FrameCamera, rect: Rect | None, width: int,
+                             height: int) -> np.ndarray:
+    """`raster.frame.frustum_planes` in numpy (kernels.scissor_planes)."""
+    if rect is None:
+        return camera_products_reference(camera)[2]
+    mvp = camera.mvp
+    ndc = scissor_ndc(rect, width, height)
+    planes = np.stack([mvp[0] - ndc[0] * mvp[3], ndc[1] * mvp[3] - mvp[0],
+                       mvp[1] - ndc[2] * mvp[3], ndc[3] * mvp[3] - mvp[1],
+                       mvp[3] + mvp[2], mvp[3] - mvp[2]])
+    planes /= np.linalg.norm(planes[:, :3], axis=1, keepdims=True)
+    return planes
 
 
 def camera_products_reference(camera: FrameCamera) -> tuple[np.ndarray, np.ndarray, np.ndarray]:

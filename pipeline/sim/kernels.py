@@ -681,6 +681,27 @@ def camera_products(view: np.ndarray, projection: np.ndarray, mvp: np.ndarray,
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
+def scissor_planes(mvp: np.ndarray, ndc: np.ndarray, planes: np.ndarray) -> None:
+    """The (6, 4) unit planes of the frustum of the ndc rectangle (x_lo, x_hi, y_lo, y_hi):
+    mvp's rows 0 and 1 against row 3 times each bound, then near and far as
+    `camera_products`, each divided by the length of its first three (the squares summed in
+    index order, as numpy's norm sums them): `frustum_planes_reference`
+    (pipeline/reference/raster.py) is the numpy."""
+    for j in range(4):
+        planes[0, j] = mvp[0, j] - ndc[0] * mvp[3, j]
+        planes[1, j] = ndc[1] * mvp[3, j] - mvp[0, j]
+        planes[2, j] = mvp[1, j] - ndc[2] * mvp[3, j]
+        planes[3, j] = ndc[3] * mvp[3, j] - mvp[1, j]
+        planes[4, j] = mvp[3, j] + mvp[2, j]
+        planes[5, j] = mvp[3, j] - mvp[2, j]
+    for row in range(6):
+        length = np.sqrt(planes[row, 0] * planes[row, 0] + planes[row, 1] * planes[row, 1]
+                         + planes[row, 2] * planes[row, 2])
+        for j in range(4):
+            planes[row, j] = planes[row, j] / length
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
 def split_keys(zbuf: np.ndarray, index_bits: int, body: np.ndarray, winner: np.ndarray,
                depth: np.ndarray, mask: np.ndarray) -> None:
     """A resolved z-buffer's keys, in one pass: winner = key & index mask, depth = key >>

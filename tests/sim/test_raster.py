@@ -13,12 +13,13 @@ import pytest
 from pipeline.config import GridParams, SimParams, parse_params
 from pipeline.grid import compute_grid
 from pipeline.reference.raster import (
+    frustum_planes_reference,
     silhouette_extent_reference,
     visible_triangles_reference,
 )
 from pipeline.scene.house import house_meshes
 from pipeline.sim.camera import LIGHT, LIGHT_DIRECTION, Camera, Frame
-from pipeline.sim.raster.frame import FrameCamera
+from pipeline.sim.raster.frame import FrameCamera, frustum_planes
 from pipeline.sim.raster.render import Rasterizer
 from pipeline.sim.raster.scene import Lighting, never_facing
 from pipeline.sim.world import World, WorldError
@@ -302,7 +303,8 @@ def test_depth_plane_kernel_equals_its_numpy_reference():
 
 def test_compiled_culling_extents_and_key_split_equal_their_numpy_references(houses):
     """The per-frame passes compiled for speed give what their numpy formulations give: the
-    chunks' frustum and facing test (whole frame, scissored, one body's chunks), the
+    scissor's frustum planes, the chunks' frustum and facing test (whole frame, scissored, one
+    body's chunks), the
     silhouette's count and rectangle, and the winners and mask split from the z-buffer."""
     rng = np.random.default_rng(11)
     h, w = SIM.height, SIM.width
@@ -314,9 +316,11 @@ def test_compiled_culling_extents_and_key_split_equal_their_numpy_references(hou
             for _, pose in poses_in(house, rng)[:6]:
                 fc = FrameCamera.from_pybullet(camera.view_matrix(pose), camera.projection)
                 y, x = int(rng.integers(1, h)), int(rng.integers(1, w))
-                for rect in (None, (0, y, 0, x), (y - 1, y, x, x + 1)):
+                for rect in (None, (0, y, 0, x), (y - 1, y, x, x + 1), (y - 1, h, 0, w)):
                     assert np.array_equal(raster._visible_triangles(fc, rect=rect),
                                           visible_triangles_reference(raster, fc, rect=rect))
+                    assert np.array_equal(frustum_planes(fc, rect, w, h),
+                                          frustum_planes_reference(fc, rect, w, h))
                 for body in list(world.object_to_body.values())[:12]:
                     chunks = raster._body_chunks[body]
                     assert np.array_equal(raster._visible_triangles(fc, chunks),

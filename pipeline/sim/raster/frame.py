@@ -11,7 +11,7 @@ from functools import cached_property
 
 import numpy as np
 
-from pipeline.sim.kernels import box_samples, camera_products
+from pipeline.sim.kernels import box_samples, camera_products, scissor_planes
 
 
 def dot(a: np.ndarray, b: np.ndarray) -> np.ndarray:
@@ -170,20 +170,22 @@ Rect = tuple[int, int, int, int]
 def frustum_planes(camera: FrameCamera, rect: Rect | None, width: int,
                    height: int) -> np.ndarray:
     """(6, 4) unit planes of the frame's frustum (of the pixels `rect` and a margin,
-    when given): a point p is inside where planes[:, :3] . p + planes[:, 3] >= 0."""
+    when given; compiled, `kernels.scissor_planes`): a point p is inside where
+    planes[:, :3] . p + planes[:, 3] >= 0."""
     if rect is None:
         return camera.frustum
-    mvp = camera.mvp
-    # ndc bounds of the rectangle's samples (x = W/2 (ndc + 1), row = H - 1 - y)
-    (x_lo, x_hi), (y_lo, y_hi) = screen_bounds(rect, height)
-    ndc = [2.0 * v / size - 1.0 for v, size in (
-        (x_lo - SCISSOR_MARGIN_PX, width), (x_hi + SCISSOR_MARGIN_PX, width),
-        (y_lo - SCISSOR_MARGIN_PX, height), (y_hi + SCISSOR_MARGIN_PX, height))]
-    planes = np.stack([mvp[0] - ndc[0] * mvp[3], ndc[1] * mvp[3] - mvp[0],
-                       mvp[1] - ndc[2] * mvp[3], ndc[3] * mvp[3] - mvp[1],
-                       mvp[3] + mvp[2], mvp[3] - mvp[2]])
-    planes /= np.linalg.norm(planes[:, :3], axis=1, keepdims=True)
+    planes = np.empty((6, 4))
+    scissor_planes(camera.mvp, scissor_ndc(rect, width, height), planes)
     return planes
+
+
+def scissor_ndc(rect: Rect, width: int, height: int) -> np.ndarray:
+    """(x_lo, x_hi, y_lo, y_hi): the ndc bounds of the rectangle's samples and a margin
+    (x = W/2 (ndc + 1), row = H - 1 - y)."""
+    (x_lo, x_hi), (y_lo, y_hi) = screen_bounds(rect, height)
+    return np.array([2.0 * v / size - 1.0 for v, size in (
+        (x_lo - SCISSOR_MARGIN_PX, width), (x_hi + SCISSOR_MARGIN_PX, width),
+        (y_lo - SCISSOR_MARGIN_PX, height), (y_hi + SCISSOR_MARGIN_PX, height))])
 
 
 def screen_bounds(rect: Rect, height: int) -> tuple[tuple[int, int], tuple[int, int]]:
