@@ -164,6 +164,8 @@ episodes:
   whole_in_frame_on_walls: true  # ... and so must a wall object (a sign, a mirror, a sconce)
   min_target_side_px: 32  # the least height and width (pixels) of the target's silhouette in it
   min_face_share: 0.8      # goal cells see at least this share of the target's widest side
+  top_in_frame_above_m: 1.5  # a target whose box's top is above this shows its top (its
+                             # silhouette clear of the frame's top edge: sim.eye_height_m)
   min_target_contrast: 0.3  # the least share of the target's outline that stands out (a
                             # CIELab step of 10 or more) from what lies round it in the frame
   targets_with_model_only: true  # with a library: targets only among objects drawn with a model

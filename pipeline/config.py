@@ -347,6 +347,8 @@ class EpisodesParams(Section):
     min_target_side_px: int = Field(_d("episodes.min_target_side_px"), ge=0)
     # goal cells see at least this share of the target's widest side (sight.face_share)
     min_face_share: float = Field(_d("episodes.min_face_share"), ge=0.0, le=1.5)
+    # a target whose box's top is above this (m) shows its top in a Done frame
+    top_in_frame_above_m: float = Field(_d("episodes.top_in_frame_above_m"), ge=0.0)
     # the least share of the target's outline a Done frame shows standing out from what lies
     # round it (sight.outline_contrast)
     min_target_contrast: float = Field(_d("episodes.min_target_contrast"), ge=0.0, le=1.0)

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import heapq
-import math
 import weakref
 from collections.abc import Sequence
 from dataclasses import dataclass, replace
@@ -13,7 +12,8 @@ import shapely
 
 from pipeline.episodes.base import Goal
 from pipeline.episodes.house_sim import HouseSim
-from pipeline.episodes.sight import face_share, mask_side, outline_contrast
+from pipeline.episodes.sight import mask_side, outline_contrast
+from pipeline.episodes.view_rules import GoalSearch, GoalView, share_step  # noqa: F401 (theirs)
 from pipeline.geometry import object_footprint
 from pipeline.grid import ReachableGrid
 from pipeline.planning import heading_towards
@@ -39,9 +39,11 @@ def _cell_points(grid: ReachableGrid) -> tuple[np.ndarray, np.ndarray, np.ndarra
 
 
 def goal_candidate_cells(
-    grid: ReachableGrid, target: HouseObject, max_distance: float, n: int
+    grid: ReachableGrid, target: HouseObject, max_distance: float, n: int,
+    min_distance: float = 0.0,
 ) -> list[tuple[int, int]]:
-    """Up to n reachable cells nearest the target's footprint, within max_distance.
+    """Up to n reachable cells nearest the target's footprint, within max_distance (and not
+    nearer than min_distance).
 
     Cells in the target's own room come first: the nearest cells to a picture on a wall are
     often on the wall's other side. Then nearest first; ties go to the cell nearer the target's
@@ -53,62 +55,10 @@ def goal_candidate_cells(
     distance = np.round(shapely.distance(points, object_footprint(target)), 4)
     to_centre = np.round(np.hypot(xs - target.position.x, zs - target.position.z), 4)
     other_room = grid.room_of[cells[:, 0], cells[:, 1]] != target.room_id
-    keep = np.flatnonzero(distance <= max_distance)
+    keep = np.flatnonzero((distance <= max_distance) & (distance >= min_distance))
     order = np.lexsort((cells[keep, 1], cells[keep, 0], to_centre[keep], distance[keep],
                         other_room[keep]))
     return [(int(cells[k, 0]), int(cells[k, 1])) for k in keep[order][:n]]
-
-
-@dataclass(frozen=True)
-class GoalView:
-    """What the goal search learns of one candidate pose: the target's pixels in its frame,
-    their share of the target's whole silhouette (drawn alone, unoccluded, uncut by the
-    frame's edges), whether that silhouette lies wholly inside the frame, how many of the
-    frame's edges the target's pixels touch, and the shorter side (pixels) of the rectangle
-    its silhouette covers in the frame; and the share of its outline seen as an edge against
-    what lies round it (`outline_contrast`; 1 until measured, which only a view that would
-    win is)."""
-
-    pixels: int
-    share: float
-    inside: bool
-    edges: int = 0
-    side: int = 0
-    contrast: float = 1.0
-
-
-@dataclass(frozen=True)
-class GoalSearch:
-    """The Done view's rules: at least `min_pixels` target pixels and `min_share` of its
-    silhouette; with `min_side`, a silhouette at least that many pixels high and wide in the
-    frame; with `min_face`, only poses that see at least that share of the target's widest
-    side (`face_share`: no flat thing seen edge-on); with `min_contrast`, a frame in which at
-    least that share of the target's outline stands out from what lies round it
-    (`outline_contrast`: no dark slab on a dark shelf)."""
-
-    min_pixels: int
-    min_share: float
-    whole_in_frame: bool = False  # only views with the target wholly inside the frame
-    min_side: int = 0
-    min_face: float = 0.0
-    min_contrast: float = 0.0
-
-    def key(self, view: GoalView, order: int) -> tuple[int, int, int, int]:
-        """The least wins: wholly inside the frame, then the share of the silhouette shown
-        (in steps of `SHARE_STEP`), then the most pixels, then the nearer candidate."""
-        return (0 if view.inside else 1, -share_step(view.share), -view.pixels, order)
-
-    def accepts(self, view: GoalView) -> bool:
-        return (view.pixels >= self.min_pixels and view.share >= self.min_share
-                and (view.inside or not self.whole_in_frame) and view.side >= self.min_side
-                and view.contrast >= self.min_contrast)
-
-
-SHARE_STEP = 0.05  # shares of the silhouette within one step count as equal; pixels decide
-
-
-def share_step(share: float) -> int:
-    return int(math.floor(share / SHARE_STEP + 1e-9))
 
 
 @dataclass
@@ -141,7 +91,8 @@ def candidate_bound(house_sim: HouseSim, target: HouseObject, pose: Pose, min_pi
     height, width = house_sim.camera.height, house_sim.camera.width
     inside = rect[0] > 0 and rect[1] < height and rect[2] > 0 and rect[3] < width
     side = min(rect[1] - rect[0], rect[3] - rect[2])
-    return GoalView(in_frame, 1.0, inside, 0, side), rect, in_frame if inside else 0, inside
+    view = GoalView(in_frame, 1.0, inside, 0, side, top_cut=rect[0] <= 0)
+    return view, rect, in_frame if inside else 0, inside
 
 
 def refine_bound(house_sim: HouseSim, target: HouseObject, c: GoalCandidate) -> None:
@@ -151,7 +102,8 @@ def refine_bound(house_sim: HouseSim, target: HouseObject, c: GoalCandidate) -> 
     whole, beyond = house_sim.camera.whole_silhouette(target.id, c.pose)
     pixels = c.bound.pixels
     c.whole = 0 if beyond else max(whole, pixels)
-    c.bound = GoalView(pixels, pixels / c.whole if c.whole else 0.0, False, 0, c.bound.side)
+    c.bound = replace(c.bound, share=pixels / c.whole if c.whole else 0.0, inside=False,
+                      edges=0)
     c.refined = True
 
 
@@ -173,13 +125,11 @@ def find_goal(house_sim: HouseSim, target: HouseObject, n_candidates: int,
     candidate's frame is drawn only inside its silhouette's rectangle (the counts and edges
     are the whole frame's); the chosen one is rendered whole once, for its rgb."""
     grid = house_sim.grid
-    rules = GoalSearch(max(rules.min_pixels, house_sim.sim.min_visible_pixels), rules.min_share,
-                       rules.whole_in_frame, rules.min_side, rules.min_face,
-                       rules.min_contrast)
+    rules = replace(rules, min_pixels=max(rules.min_pixels, house_sim.sim.min_visible_pixels))
     candidates = []
     poses = [(cell, heading) for cell, heading in goal_poses(
-        grid, target, house_sim.sim.visibility_distance_m, n_candidates)
-        if face_share(target, grid.position_of(*cell)) >= rules.min_face]
+        grid, target, house_sim.sim.visibility_distance_m, n_candidates, rules.min_distance)
+        if rules.admits(target, grid.position_of(*cell))]
     for order, ((i, j), heading) in enumerate(poses):
         pose = house_sim.pose_of(i, j, heading)
         bound, rect, whole, refined = candidate_bound(house_sim, target, pose, rules.min_pixels)
@@ -229,12 +179,13 @@ def find_goal(house_sim: HouseSim, target: HouseObject, n_candidates: int,
                 view.contrast), view
 
 
-def goal_poses(grid: ReachableGrid, target: HouseObject, max_distance: float, n: int
-               ) -> list[tuple[tuple[int, int], int]]:
+def goal_poses(grid: ReachableGrid, target: HouseObject, max_distance: float, n: int,
+               min_distance: float = 0.0) -> list[tuple[tuple[int, int], int]]:
     """The candidate poses of a Done view: each of the `goal_candidate_cells` with each of its
     `candidate_headings`."""
     target_xz = (target.position.x, target.position.z)
-    return [((i, j), heading) for i, j in goal_candidate_cells(grid, target, max_distance, n)
+    cells = goal_candidate_cells(grid, target, max_distance, n, min_distance)
+    return [((i, j), heading) for i, j in cells
             for heading in candidate_headings(grid.position_of(i, j), target_xz)]
 
 
@@ -269,11 +220,14 @@ def candidate_view(house_sim: HouseSim, target: HouseObject, c: GoalCandidate
         return None, GoalView(0, 0.0, False)
     if c.rect is None:  # no silhouette pass: the whole frame, the share from the frame alone
         frame, pixels, edges = house_sim.target_view(target.id, c.pose)
+        body = house_sim.world.object_to_body[target.id]
+        top_cut = frame.segmentation is not None and bool((frame.segmentation[0] == body).any())
         return frame, GoalView(pixels, 1.0 if edges == 0 else 0.0, edges == 0, edges,
-                               mask_side(frame, house_sim.world.object_to_body[target.id]))
+                               mask_side(frame, body), top_cut=top_cut)
     pixels, edges = house_sim.target_count(target.id, c.pose, c.rect)
     share = min(1.0, pixels / c.whole) if c.whole else 0.0
-    return None, GoalView(pixels, share, c.bound.inside, edges, c.bound.side)
+    return None, GoalView(pixels, share, c.bound.inside, edges, c.bound.side,
+                          top_cut=c.bound.top_cut)
 
 
 def contrast_view(house_sim: HouseSim, target: HouseObject, c: GoalCandidate, view: GoalView,

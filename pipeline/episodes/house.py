@@ -78,7 +78,7 @@ def episode_for_target(
     """An episode toward this target and its steps with their frames' colour stats, or None
     with the rejections that explain why; and the goal chosen, if any."""
     target_ref = f"{house.house_id}/{target.id}"
-    rules = goal_rules(target, params)
+    rules = goal_rules(target, params, house_sim.sim)
     goal, seen = find_goal(house_sim, target, params.goal_candidates, rules)
     if goal is None:
         reason, detail = no_goal_detail(house_sim, target, params, seen, rules)

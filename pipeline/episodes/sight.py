@@ -1,6 +1,7 @@
 """What a viewer sees of a target, from geometry alone: how square to its widest side a cell
-sees it (`face_share`), how large its pixels' rectangle is (`mask_side`), and which cells are out
-of range of a set of objects (`cells_beyond_range`, the start rule)."""
+sees it (`face_share`), which of its sides (`view_side`), how large its pixels' rectangle is
+(`mask_side`), and which cells are out of range of a set of objects (`cells_beyond_range`,
+the start rule)."""
 
 from __future__ import annotations
 
@@ -31,6 +32,38 @@ def face_share(target: HouseObject, from_xz: Sequence[float]) -> float:
     along_front = abs(dx * math.sin(yaw) + dz * math.cos(yaw)) / norm
     along_side = abs(dx * math.cos(yaw) - dz * math.sin(yaw)) / norm
     return round((target.size.x * along_front + target.size.z * along_side) / widest, 4)
+
+
+VIEW_SIDES = ("front", "side", "back")
+
+
+def view_side(target: HouseObject, from_xz: Sequence[float]) -> str:
+    """Which side of the target a viewer at `from_xz` sees: "front" within 45 degrees of its
+    front's normal (yaw_deg), "back" within 45 degrees of its back's, else "side" (the
+    angle's cosine rounded to 1e-4, so a corner view exactly at 45 degrees is the front's or
+    the back's)."""
+    dx, dz = float(from_xz[0]) - target.position.x, float(from_xz[1]) - target.position.z
+    norm = math.hypot(dx, dz)
+    if norm == 0.0:
+        return "front"
+    yaw = math.radians(target.yaw_deg)
+    cosine = round((dx * math.sin(yaw) + dz * math.cos(yaw)) / norm, 4)
+    if cosine >= 0.7071:
+        return "front"
+    return "back" if cosine <= -0.7071 else "side"
+
+
+def top_distance(top_m: float, eye_height_m: float, fov_deg: float, horizon_deg: float
+                 ) -> float:
+    """The least floor distance from the camera at which a point `top_m` high lies below the
+    frame's top edge (the top ray rises fov/2 - horizon above the level), rounded to 0.1 mm;
+    0 for a point at or below the eye, infinite when the top ray does not rise."""
+    if top_m <= eye_height_m:
+        return 0.0
+    rise = math.radians(fov_deg / 2.0 - horizon_deg)
+    if rise <= 0.0:
+        return math.inf
+    return round((top_m - eye_height_m) / math.tan(rise), 4)
 
 
 def mask_side(frame: Frame, body: int) -> int:

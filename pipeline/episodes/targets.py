@@ -6,12 +6,14 @@ import functools
 import re
 from collections import Counter
 from collections.abc import Iterable, Mapping, Sequence
+from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 import yaml
 
 from pipeline.config import EpisodesParams
+from pipeline.episodes.sight import VIEW_SIDES
 from pipeline.paths import PROMPTS_DIR
 from schemas.house import House, HouseObject
 
@@ -22,39 +24,61 @@ class UnrecognisableListError(ValueError):
     """The list of unrecognisable models is malformed; the message names the file and key."""
 
 
+@dataclass(frozen=True)
+class ModelRule:
+    """One listed model: the name words it does not read as (None: any name), what was
+    seen, and the sides it reads from under those names (None: none, it is not a target)."""
+
+    words: tuple[str, ...] | None
+    seen: str
+    sides: tuple[str, ...] | None = None
+
+    def applies(self, name: str) -> bool:
+        return self.words is None or bool(set(re.findall(r"[a-z0-9]+", name.lower()))
+                                          & set(self.words))
+
+
 @functools.cache
-def unrecognisable_models(path: Path = UNRECOGNISABLE_FILE
-                          ) -> Mapping[str, tuple[tuple[str, ...] | None, str]]:
-    """asset_id -> (the name words under which the model is not a target, None: any name;
-    what was seen), from prompts/episodes/unrecognisable_targets.yaml."""
+def unrecognisable_models(path: Path = UNRECOGNISABLE_FILE) -> Mapping[str, ModelRule]:
+    """asset_id -> its `ModelRule`, from prompts/episodes/unrecognisable_targets.yaml."""
     data = yaml.safe_load(path.read_text()) or {}
-    out = {}
-    for asset_id, entry in (data.get("models") or {}).items():
-        if not isinstance(entry, dict) or "names" not in entry or "seen" not in entry:
-            raise UnrecognisableListError(f"{path}: models.{asset_id}: needs 'names' (a list "
-                                          f"of words, or all) and 'seen'")
-        names = entry["names"]
-        if names != "all" and not (isinstance(names, list) and names
-                                   and all(isinstance(w, str) and w for w in names)):
-            raise UnrecognisableListError(f"{path}: models.{asset_id}.names: a list of words "
-                                          f"or all, not {names!r}")
-        words = None if names == "all" else tuple(w.lower() for w in names)
-        out[str(asset_id)] = (words, str(entry["seen"]))
-    return out
+    return {str(asset_id): _model_rule(path, str(asset_id), entry)
+            for asset_id, entry in (data.get("models") or {}).items()}
 
 
-def unrecognisable(obj: HouseObject,
-                   models: Mapping[str, tuple[tuple[str, ...] | None, str]]) -> str | None:
+def _model_rule(path: Path, asset_id: str, entry: object) -> ModelRule:
+    where = f"{path}: models.{asset_id}"
+    if not isinstance(entry, dict) or "names" not in entry or "seen" not in entry:
+        raise UnrecognisableListError(f"{where}: needs 'names' (a list of words, or all) "
+                                      f"and 'seen'")
+    names, sides = entry["names"], entry.get("sides")
+    if names != "all" and not (isinstance(names, list) and names
+                               and all(isinstance(w, str) and w for w in names)):
+        raise UnrecognisableListError(f"{where}.names: a list of words or all, not {names!r}")
+    if sides is not None and not (isinstance(sides, list) and sides
+                                  and set(sides) < set(VIEW_SIDES)):
+        raise UnrecognisableListError(f"{where}.sides: some of {list(VIEW_SIDES)} (not all), "
+                                      f"not {sides!r}")
+    words = None if names == "all" else tuple(w.lower() for w in names)
+    return ModelRule(words, str(entry["seen"]), None if sides is None else tuple(sides))
+
+
+def unrecognisable(obj: HouseObject, models: Mapping[str, ModelRule]) -> str | None:
     """Why the object is not a target a viewer can name (its model does not read as its
-    name: `unrecognisable_models`), or None."""
-    entry = models.get(obj.asset_id or "")
-    if entry is None:
+    name from any side: `unrecognisable_models`), or None."""
+    rule = models.get(obj.asset_id or "")
+    if rule is None or rule.sides is not None or not rule.applies(obj.name):
         return None
-    words, seen = entry
-    said = set(re.findall(r"[a-z0-9]+", obj.name.lower()))
-    if words is None or said & set(words):
-        return f"{obj.name!r} drawn by {obj.asset_id}: {seen}"
-    return None
+    return f"{obj.name!r} drawn by {obj.asset_id}: {rule.seen}"
+
+
+def readable_sides(obj: HouseObject, models: Mapping[str, ModelRule]) -> tuple[str, ...] | None:
+    """The sides (`sight.view_side`) the object's model reads as its name from, when the list
+    names only some; None: any side."""
+    rule = models.get(obj.asset_id or "")
+    if rule is None or rule.sides is None or not rule.applies(obj.name):
+        return None
+    return rule.sides
 
 
 def object_overlaps_heights(obj: HouseObject, low: float, high: float) -> bool:

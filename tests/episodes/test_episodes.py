@@ -216,18 +216,20 @@ def whole_frame_views(house_sim: HouseSim, target, params: Params) -> list:
         mask = frame.segmentation == house_sim.world.object_to_body[target.id]
         contrast = outline_contrast(frame.rgb, mask) if pixels else 0.0
         views.append(((i, j, heading), GoalView(pixels, share, inside and pixels > 0, edges,
-                                                side, contrast)))
+                                                side, contrast, bool(silhouette[0].any()))))
     return views
 
 
 def target_rules(params: Params, target) -> GoalSearch:
     """The Done view's rules for this target, from the params (not `goal_rules`): whole in
-    the frame when small or on a wall, the least silhouette side."""
+    the frame when small or on a wall, the least silhouette side, its top inside the frame
+    when above top_in_frame_above_m."""
     ep = params.episodes
     whole = (ep.whole_target_in_frame or target.support == "wall" and ep.whole_in_frame_on_walls
              or max(target.size.x, target.size.y, target.size.z) < ep.whole_in_frame_under_m)
+    top = target.position.y + target.size.y / 2 > ep.top_in_frame_above_m
     return GoalSearch(ep.min_target_pixels, ep.min_target_share, whole, ep.min_target_side_px,
-                      0.0, ep.min_target_contrast)
+                      0.0, ep.min_target_contrast, top)
 
 
 def test_done_frames_are_the_best_view(houses, results, params):

@@ -1,0 +1,160 @@
+"""Issue 23's look rules from the 48-frame sheets: a tall target shows its top in its Done
+frame (`episodes.top_in_frame_above_m`), and a model that reads as its name from some sides
+only is a target seen from those (`sides` in prompts/episodes/unrecognisable_targets.yaml)."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import replace
+
+import pytest
+
+from pipeline.episodes.goal import GoalSearch, GoalView, find_goal
+from pipeline.episodes.goal_rules import goal_rules, no_goal_detail
+from pipeline.episodes.house_sim import HouseSim
+from pipeline.episodes.sight import top_distance, view_side
+from pipeline.episodes.targets import (
+    UnrecognisableListError,
+    readable_sides,
+    unrecognisable,
+    unrecognisable_models,
+)
+from pipeline.grid import compute_grid
+from pipeline.sim.camera import Camera
+from pipeline.sim.world import World
+from tests.episodes.test_episodes import PARAMS
+from tests.grid.test_grid import box_object, two_room_house
+from tests.support.tiny import make_params
+
+
+@pytest.fixture(scope="module")
+def params():
+    return make_params(PARAMS)
+
+
+def test_view_side_names_the_side_a_cell_sees():
+    case = box_object("bookcase-0", "r", 2.0, 2.0, (1.2, 1.8, 0.3))  # its front faces +z
+    assert view_side(case, (2.0, 3.0)) == "front"
+    assert view_side(case, (3.0, 3.0)) == "front"  # the corner, 45 degrees off
+    assert view_side(case, (3.0, 2.5)) == "side"
+    assert view_side(case, (1.0, 2.0)) == "side"
+    assert view_side(case, (2.0, 1.0)) == "back"
+    turned = case.model_copy(update={"yaw_deg": 90})  # its front faces +x
+    assert view_side(turned, (3.0, 2.0)) == "front"
+    assert view_side(turned, (2.0, 3.0)) == "side"
+
+
+def test_the_list_gives_the_sides_a_model_reads_from(tmp_path):
+    path = tmp_path / "list.yaml"
+    path.write_text("models:\n  a.case:\n    names: [bookcase]\n    sides: [front]\n"
+                    "    seen: its back is plain white\n")
+    models = unrecognisable_models(path)
+    case = box_object("c-0", "r", 0.0, 0.0, (1.2, 1.8, 0.3)).model_copy(
+        update={"asset_id": "a.case", "name": "double sided bookcase"})
+    assert readable_sides(case, models) == ("front",)
+    assert unrecognisable(case, models) is None  # a target still, seen from its front
+    assert readable_sides(case.model_copy(update={"name": "shelf"}), models) is None
+    for k, bad in enumerate(("[front, side, back]", "[top]", "[]")):
+        path = tmp_path / f"bad-{k}.yaml"  # a path is read once (cached)
+        path.write_text(f"models:\n  a.case:\n    names: all\n    sides: {bad}\n    seen: x\n")
+        with pytest.raises(UnrecognisableListError, match=r"models.a.case.sides"):
+            unrecognisable_models(path)
+
+
+def test_the_default_list_holds_side_rules_for_models_of_the_sheet():
+    sides = {a: r.sides for a, r in unrecognisable_models().items() if r.sides is not None}
+    assert sides, "no model of the list reads from some sides only"
+    assert all(set(s) < {"front", "side", "back"} for s in sides.values())
+
+
+def test_the_rules_refuse_a_cut_top_and_an_unreadable_side():
+    case = box_object("bookcase-0", "r", 2.0, 2.0, (1.2, 1.8, 0.3))
+    view = GoalView(5000, 0.9, False, 1, 80, 1.0, top_cut=True)
+    assert GoalSearch(450, 0.8).accepts(view)
+    assert not GoalSearch(450, 0.8, top_in_frame=True).accepts(view)
+    assert GoalSearch(450, 0.8, top_in_frame=True).accepts(replace(view, top_cut=False))
+    front = GoalSearch(450, 0.8, sides=("front",))
+    assert front.admits(case, (2.0, 3.0)) and not front.admits(case, (2.0, 1.0))
+    assert GoalSearch(450, 0.8).admits(case, (2.0, 1.0))
+
+
+def test_a_target_whose_top_is_above_the_eye_must_show_it(params):
+    ep = params.episodes
+    assert 0 < ep.top_in_frame_above_m <= params.sim.eye_height_m
+    fridge = box_object("fridge-0", "r", 0.0, 0.0, (0.7, 1.85, 0.7))
+    cabinet = box_object("cabinet-0", "r", 0.0, 0.0, (0.8, 0.9, 0.5))
+    lamp = box_object("lamp-0", "r", 0.0, 0.0, (0.3, 0.45, 0.3), bottom=1.6, support="case-0")
+    assert goal_rules(fridge, ep).top_in_frame and goal_rules(lamp, ep).top_in_frame
+    assert not goal_rules(cabinet, ep).top_in_frame
+
+
+def _house_sim(objects, params):
+    house = two_room_house(objects)
+    grid = compute_grid(house, 0.25, 0.2, 1.8, 0.05)[0]
+    world = World(house, params.sim)
+    return world, HouseSim(world, grid, Camera(world))
+
+
+def test_top_distance_is_where_the_frames_top_edge_clears_the_top():
+    assert top_distance(1.4, 1.5, 90, 30) == 0.0
+    assert top_distance(1.8, 1.5, 90, 30) == pytest.approx(0.3 / math.tan(math.radians(15)),
+                                                           abs=1e-4)
+    assert top_distance(1.8, 1.5, 60, 30) == math.inf  # the top ray is level
+
+
+def test_the_goal_search_shows_a_tall_targets_top_or_says_why(params):
+    """A cupboard 1.8 m tall against room A's north wall: the nearest cells' frames cut its
+    top, so the search without the rule (and 60% of the silhouette) ends there; with it the
+    Done view is from 1.12 m or farther and shows the top. One 1.95 m tall shows its top only
+    from 1.68 m, beyond the visibility distance: no Done view, and the reason is
+    `target_top_cut`."""
+    ep, sim = params.episodes, params.sim
+    tall = box_object("cupboard-0", "room-a", 2.0, 3.7, (1.0, 1.8, 0.5), yaw=180)
+    world, house_sim = _house_sim([tall], params)
+    body = world.object_to_body[tall.id]
+    with world:
+        loose = replace(goal_rules(tall, ep), top_in_frame=False, min_share=0.6)
+        for rules, cut in ((loose, True), (goal_rules(tall, ep, sim), False)):
+            goal, _ = find_goal(house_sim, tall, ep.goal_candidates, rules)
+            assert goal is not None
+            frame = house_sim.camera.render(house_sim.pose_of(*goal.cell, goal.heading),
+                                            with_segmentation=True)
+            assert (frame.segmentation[0] == body).any() == cut
+        assert goal_rules(tall, ep, sim).min_distance > 1.1
+    taller = box_object("cupboard-0", "room-a", 2.0, 3.7, (1.0, 1.95, 0.5), yaw=180)
+    world, house_sim = _house_sim([taller], params)
+    with world:
+        rules = goal_rules(taller, ep, sim)
+        goal, seen = find_goal(house_sim, taller, ep.goal_candidates, rules)
+        assert goal is None
+        reason, detail = no_goal_detail(house_sim, taller, ep, seen, rules)
+        assert reason == "target_top_cut", detail
+        # without the distance, the same reason from the frames' cut tops
+        near = replace(rules, min_distance=0.0, min_share=0.5)
+        goal, seen = find_goal(house_sim, taller, ep.goal_candidates, near)
+        assert goal is None and seen.top_cut
+        assert no_goal_detail(house_sim, taller, ep.model_copy(update={
+            "min_target_share": 0.5}), seen, near)[0] == "target_top_cut"
+
+
+def test_the_goal_search_sees_a_model_only_from_its_readable_sides(params):
+    """A bookcase in the middle of room A, its front to the north: with the rule `front` the
+    Done view's cell is north of it; with `back` south; a bookcase against the south wall,
+    its back to the wall, seen only from its back: no Done view, `target_side_unreadable`."""
+    case = box_object("bookcase-0", "room-a", 2.0, 2.0, (1.0, 1.2, 0.35))
+    ep = params.episodes
+    world, house_sim = _house_sim([case], params)
+    with world:
+        for side in ("front", "back"):
+            rules = replace(goal_rules(case, ep), sides=(side,))
+            goal, _ = find_goal(house_sim, case, 30, rules)
+            assert goal is not None
+            assert view_side(case, house_sim.grid.position_of(*goal.cell)) == side
+    walled = box_object("bookcase-0", "room-a", 2.0, 0.3, (1.0, 1.2, 0.35))
+    world, house_sim = _house_sim([walled], params)
+    with world:
+        rules = replace(goal_rules(walled, ep), sides=("back",))
+        goal, seen = find_goal(house_sim, walled, 30, rules)
+        assert goal is None
+        reason, detail = no_goal_detail(house_sim, walled, ep, seen, rules)
+        assert reason == "target_side_unreadable", detail
