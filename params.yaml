@@ -168,6 +168,8 @@ episodes:
                              # silhouette clear of the frame's top edge: sim.eye_height_m)
   min_target_contrast: 0.3  # the least share of the target's outline that stands out (a
                             # CIELab step of 10 or more) from what lies round it in the frame
+  dark_target_lightness: 30   # a target this dark in its Done frame (its pixels' mean CIELab
+  dark_target_min_pixels: 700 # L*) shows at least this many pixels (a dark radio: a blot)
   targets_with_model_only: true  # with a library: targets only among objects drawn with a model
   exclude_unrecognisable_models: true  # ... and none whose model does not read as its name
                                        # (prompts/episodes/unrecognisable_targets.yaml)

@@ -352,6 +352,10 @@ class EpisodesParams(Section):
     # the least share of the target's outline a Done frame shows standing out from what lies
     # round it (sight.outline_contrast)
     min_target_contrast: float = Field(_d("episodes.min_target_contrast"), ge=0.0, le=1.0)
+    # a Done frame in which the target's pixels' mean CIELab lightness is under this shows
+    # at least dark_target_min_pixels of them
+    dark_target_lightness: float = Field(_d("episodes.dark_target_lightness"), ge=0.0, le=100.0)
+    dark_target_min_pixels: int = Field(_d("episodes.dark_target_min_pixels"), ge=0)
     # with a library: targets only among objects drawn with a model (not procedural stand-ins)
     targets_with_model_only: bool = _d("episodes.targets_with_model_only")
     # no target among objects whose model does not read as their name

@@ -12,7 +12,7 @@ import shapely
 
 from pipeline.episodes.base import Goal
 from pipeline.episodes.house_sim import HouseSim
-from pipeline.episodes.sight import mask_side, outline_contrast
+from pipeline.episodes.sight import mask_side, mean_lightness, outline_contrast
 from pipeline.episodes.view_rules import GoalSearch, GoalView, share_step  # noqa: F401 (theirs)
 from pipeline.geometry import object_footprint
 from pipeline.grid import ReachableGrid
@@ -155,7 +155,7 @@ def find_goal(house_sim: HouseSim, target: HouseObject, n_candidates: int,
                 heapq.heappush(queue, (rules.key(c.bound, c.order), c.order, c))
                 continue
         frame, view = candidate_view(house_sim, target, c)
-        if (rules.min_contrast > 0 and rules.accepts(view)
+        if (rules.measures_frame() and rules.accepts(view)
                 and (best is None or rules.key(view, c.order) < best[0])):
             frame, view = contrast_view(house_sim, target, c, view)
         views.append(view)
@@ -167,8 +167,8 @@ def find_goal(house_sim: HouseSim, target: HouseObject, n_candidates: int,
                 if not c.refined:
                     refine_bound(house_sim, target, c)
                 views.append(candidate_view(house_sim, target, c)[1])
-        dull = [v for v in views if v.contrast < rules.min_contrast
-                and rules.accepts(replace(v, contrast=1.0))]
+        dull = [v for v in views if not rules.accepts(v)
+                and rules.accepts(replace(v, contrast=1.0, lightness=100.0))]
         if dull:  # for the rejection's detail: shown well enough, but not against its ground
             return None, max(dull, key=lambda v: (v.contrast, v.share, v.pixels))
         return None, best_seen(views, rules.min_pixels)
@@ -238,7 +238,8 @@ def contrast_view(house_sim: HouseSim, target: HouseObject, c: GoalCandidate, vi
     frame = house_sim.camera.render(c.pose, with_segmentation=True)
     house_sim.frames_rendered += counted
     mask = frame.segmentation == house_sim.world.object_to_body[target.id]
-    return frame, replace(view, contrast=outline_contrast(frame.rgb, mask))
+    return frame, replace(view, contrast=outline_contrast(frame.rgb, mask),
+                          lightness=mean_lightness(frame.rgb, mask))
 
 
 def sample_start_cell(starts: np.ndarray, rng: np.random.Generator) -> tuple[int, int]:

@@ -30,7 +30,8 @@ def goal_rules(target: HouseObject, params: EpisodesParams, sim: SimParams | Non
         params.exclude_unrecognisable_models) else None
     return GoalSearch(params.min_target_pixels, params.min_target_share, whole,
                       params.min_target_side_px, params.min_face_share,
-                      params.min_target_contrast, top, sides, near)
+                      params.min_target_contrast, top, sides, near,
+                      params.dark_target_lightness, params.dark_target_min_pixels)
 
 
 def no_goal_detail(house_sim: HouseSim, target: HouseObject, params: EpisodesParams,
@@ -40,9 +41,9 @@ def no_goal_detail(house_sim: HouseSim, target: HouseObject, params: EpisodesPar
     its silhouette (`target_partly_visible`), only cut by the frame's edge where it must be
     whole (`target_cut_by_frame`), only with its top cut where it must show it
     (`target_top_cut`), only from sides its model does not read from
-    (`target_side_unreadable`), only smaller than `min_target_side_px`
-    (`target_too_small`) or only against a ground its outline does not stand out from
-    (`target_low_contrast`)."""
+    (`target_side_unreadable`), only dark and small (`target_dark_and_small`), only
+    smaller than `min_target_side_px` (`target_too_small`) or only against a ground its
+    outline does not stand out from (`target_low_contrast`)."""
     rules = rules if rules is not None else goal_rules(target, params)
     distance = house_sim.sim.visibility_distance_m
     poses = goal_poses(house_sim.grid, target, distance, params.goal_candidates,
@@ -70,6 +71,12 @@ def no_goal_detail(house_sim: HouseSim, target: HouseObject, params: EpisodesPar
             f"{where} shows it with {rules.min_contrast:.0%} of its outline standing out from "
             f"what lies round it (the best: {seen.contrast:.0%}, on {seen.pixels} pixels and "
             f"{seen.share:.0%} of its silhouette)")
+    if (seen is not None and seen.lightness < rules.dark_lightness
+            and seen.pixels < rules.dark_min_pixels):
+        return "target_dark_and_small", (
+            f"{where} shows it on {rules.dark_min_pixels} pixels where it is darker than "
+            f"lightness {rules.dark_lightness:g} (the best: {seen.pixels} pixels of lightness "
+            f"{seen.lightness:g}, {seen.share:.0%} of its silhouette)")
     if seen is None or seen.pixels < params.min_target_pixels:
         most = 0 if seen is None else seen.pixels
         return "no_visible_goal", (f"{where} shows {params.min_target_pixels} of its pixels "

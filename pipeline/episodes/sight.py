@@ -176,6 +176,15 @@ def _outline_contrast(rgb: np.ndarray, mask: np.ndarray) -> float:
     return round(float(np.count_nonzero(seen)) / len(seen), 4)
 
 
+def mean_lightness(rgb: np.ndarray, mask: np.ndarray) -> float:
+    """The mean CIELab lightness (0 black to 100 white) of the mask's pixels, rounded to
+    0.01; 0 for an empty mask."""
+    mask = mask.astype(bool)
+    if not mask.any():
+        return 0.0
+    return round(float(srgb_to_lab(rgb[mask][None])[0, :, 0].mean()), 2)
+
+
 def _erode(mask: np.ndarray, steps: int) -> np.ndarray:
     """The mask eroded by `steps` pixels (a square), the frame's outside counted as mask
     (the frame's edge is not the target's outline)."""

@@ -28,6 +28,7 @@ class GoalView:
     side: int = 0
     contrast: float = 1.0
     top_cut: bool = False
+    lightness: float = 100.0  # its pixels' mean CIELab L* (100 until measured, with contrast)
 
 
 @dataclass(frozen=True)
@@ -41,7 +42,8 @@ class GoalSearch:
     clear of the frame's top edge (a refrigerator's top shown), sought only from cells at
     least `min_distance` from it (`top_distance`: the nearer ones cannot show it); with
     `sides`, only poses seeing the target from those of its sides (`view_side`: a model that
-    reads from its front only)."""
+    reads from its front only); a target darker than `dark_lightness` (`mean_lightness`)
+    shown on at least `dark_min_pixels` (a dark radio on a dark desk is a blot)."""
 
     min_pixels: int
     min_share: float
@@ -52,6 +54,8 @@ class GoalSearch:
     top_in_frame: bool = False
     sides: Sequence[str] | None = None
     min_distance: float = 0.0  # goal cells at least this far (floor distance) from its box
+    dark_lightness: float = 0.0  # a view of the target darker than this (mean L*) ...
+    dark_min_pixels: int = 0  # ... shows at least this many of its pixels
 
     def key(self, view: GoalView, order: int) -> tuple[int, int, int, int]:
         """The least wins: wholly inside the frame, then the share of the silhouette shown
@@ -62,7 +66,13 @@ class GoalSearch:
         return (view.pixels >= self.min_pixels and view.share >= self.min_share
                 and (view.inside or not self.whole_in_frame) and view.side >= self.min_side
                 and view.contrast >= self.min_contrast
-                and not (self.top_in_frame and view.top_cut))
+                and not (self.top_in_frame and view.top_cut)
+                and not (view.lightness < self.dark_lightness
+                         and view.pixels < self.dark_min_pixels))
+
+    def measures_frame(self) -> bool:
+        """Whether a view that would win is judged on its whole frame (contrast, lightness)."""
+        return self.min_contrast > 0 or self.dark_min_pixels > 0
 
     def admits(self, target: HouseObject, from_xz: Sequence[float]) -> bool:
         """Whether a goal cell at `from_xz` may show the target: not edge-on, and from a

@@ -1,18 +1,21 @@
 """Issue 23's look rules from the 48-frame sheets: a tall target shows its top in its Done
-frame (`episodes.top_in_frame_above_m`), and a model that reads as its name from some sides
-only is a target seen from those (`sides` in prompts/episodes/unrecognisable_targets.yaml)."""
+frame (`episodes.top_in_frame_above_m`), a dark target shows more pixels
+(`dark_target_lightness`, `dark_target_min_pixels`), and a model that reads as its name from
+some sides only is a target seen from those (`sides` in
+prompts/episodes/unrecognisable_targets.yaml)."""
 
 from __future__ import annotations
 
 import math
 from dataclasses import replace
 
+import numpy as np
 import pytest
 
 from pipeline.episodes.goal import GoalSearch, GoalView, find_goal
 from pipeline.episodes.goal_rules import goal_rules, no_goal_detail
 from pipeline.episodes.house_sim import HouseSim
-from pipeline.episodes.sight import top_distance, view_side
+from pipeline.episodes.sight import mean_lightness, top_distance, view_side
 from pipeline.episodes.targets import (
     UnrecognisableListError,
     readable_sides,
@@ -158,3 +161,43 @@ def test_the_goal_search_sees_a_model_only_from_its_readable_sides(params):
         assert goal is None
         reason, detail = no_goal_detail(house_sim, walled, ep, seen, rules)
         assert reason == "target_side_unreadable", detail
+
+
+def test_mean_lightness_of_black_white_and_grey():
+    rgb = np.zeros((4, 4, 3), np.uint8)
+    rgb[:, 2:] = 255
+    left = np.zeros((4, 4), bool)
+    left[:, :2] = True
+    assert mean_lightness(rgb, left) == 0.0
+    assert mean_lightness(rgb, ~left) == 100.0
+    assert mean_lightness(rgb, np.ones((4, 4), bool)) == 50.0
+    assert mean_lightness(np.full((2, 2, 3), 119, np.uint8), np.ones((2, 2), bool)) == (
+        pytest.approx(50.0, abs=0.3))  # sRGB 119 is about L* 50
+
+
+def test_a_dark_target_must_show_more_pixels():
+    rules = GoalSearch(450, 0.8, dark_lightness=40, dark_min_pixels=700)
+    assert rules.measures_frame()
+    assert rules.accepts(GoalView(650, 1.0, True, lightness=45.0))  # lit: the floor holds
+    assert not rules.accepts(GoalView(650, 1.0, True, lightness=21.0))  # the dark radio
+    assert rules.accepts(GoalView(700, 1.0, True, lightness=21.0))
+    assert not GoalSearch(450, 0.8).measures_frame()
+
+
+def test_a_target_only_dark_and_small_is_rejected_with_the_reason(params):
+    """A small black box on the floor of room A: seen whole and well, but dark; asked for
+    more pixels than any view has, when dark, it has no Done view (`target_dark_and_small`),
+    and with a lighter threshold below its lightness it has one."""
+    box = box_object("box-0", "room-a", 2.0, 2.0, (0.25, 0.25, 0.25), rgb=(0.02, 0.02, 0.02))
+    ep = params.episodes.model_copy(update={"min_target_contrast": 0.0, "min_target_side_px": 0,
+                                            "dark_target_lightness": 60.0,
+                                            "dark_target_min_pixels": 100_000})
+    world, house_sim = _house_sim([box], params)
+    with world:
+        rules = goal_rules(box, ep, params.sim)
+        goal, seen = find_goal(house_sim, box, ep.goal_candidates, rules)
+        assert goal is None and seen is not None and seen.lightness < 60.0
+        reason, detail = no_goal_detail(house_sim, box, ep, seen, rules)
+        assert reason == "target_dark_and_small", detail
+        lit = replace(rules, dark_lightness=seen.lightness / 2)
+        assert find_goal(house_sim, box, ep.goal_candidates, lit)[0] is not None

@@ -23,7 +23,8 @@ build's records (no code shared with `pipeline/episodes/` or the raster renderer
   pybullet's TinyRenderer (not the raster renderer that chose them): the target's pixels in
   the Done frame's segmentation, whether they touch the frame's edge, and their share of the
   target's silhouette drawn alone (every other body moved away) in a frame 3x as wide at the
-  same focal length.
+  same focal length; and of the targets whose top is above `episodes.top_in_frame_above_m`,
+  how many Done frames cut it at the top edge.
 """
 
 from __future__ import annotations
@@ -43,6 +44,7 @@ SMALL_M = 0.3
 # the camera (the release's AI2-THOR defaults); `--params` reads a build's sim section instead
 CAMERA = {"eye_height_m": 1.5, "horizon_deg": 30.0, "fov_deg": 90.0, "width": 300}
 VISIBILITY_M = {"m": 1.5}  # sim.visibility_distance_m (the release's 1.5 m)
+TOP_ABOVE_M = {"m": 1.5}  # episodes.top_in_frame_above_m: a target whose top is above shows it
 
 
 def kind(obj: dict) -> str:
@@ -142,9 +144,11 @@ def box_past_edge(obj: dict, x: float, z: float, heading: int) -> bool:
     return bool((np.abs(u) > 1).any() or (np.abs(v) > 1).any())
 
 
-def render_counts(world, body: int, x: float, z: float, heading: int) -> tuple[int, bool, int]:
+def render_counts(world, body: int, x: float, z: float, heading: int
+                  ) -> tuple[int, bool, int, bool]:
     """TinyRenderer: the body's pixels in the frame and whether they touch its edge; then its
-    pixels alone in a 3x wider frame at the same focal length (every other body moved away)."""
+    pixels alone in a 3x wider frame at the same focal length (every other body moved away);
+    and whether its pixels touch the frame's top edge."""
     from pipeline.sim.bullet import p
 
     forward, _, up = camera_axes(heading)
@@ -174,7 +178,7 @@ def render_counts(world, body: int, x: float, z: float, heading: int) -> tuple[i
     for other, pos, orn in moved:
         p.resetBasePositionAndOrientation(other, pos, orn, physicsClientId=world.client)
     whole = int((np.asarray(seg).reshape(3 * size, 3 * size) == body).sum())
-    return int(mask.sum()), touches, whole
+    return int(mask.sum()), touches, whole, bool(mask[0].any())
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -193,6 +197,8 @@ def main(argv: list[str] | None = None) -> int:
         sim = (yaml.safe_load(args.params.read_text()) or {}).get("sim") or {}
         CAMERA.update({k: sim[k] for k in CAMERA if k in sim})
         VISIBILITY_M["m"] = float(sim.get("visibility_distance_m", VISIBILITY_M["m"]))
+        episodes_section = (yaml.safe_load(args.params.read_text()) or {}).get("episodes") or {}
+        TOP_ABOVE_M["m"] = float(episodes_section.get("top_in_frame_above_m", math.inf))
     houses = {r["house_id"]: json.loads(r["house_json"]) for r in pq.read_table(
         root / "houses/houses.parquet", columns=["house_id", "house_json"]).to_pylist()}
     grids = {r["house_id"]: r for r in pq.read_table(root / "grid/grids.parquet").to_pylist()}
@@ -264,7 +270,7 @@ def render_report(root: Path, houses: dict, episodes: list[dict], limit: int,
     by_house: dict[str, list[dict]] = {}
     for e in episodes:
         by_house.setdefault(e["house_id"], []).append(e)
-    rows = []
+    rows, tops = [], []
     for k, (house_id, eps) in enumerate(by_house.items()):
         if limit and k >= limit:
             break
@@ -273,8 +279,13 @@ def render_report(root: Path, houses: dict, episodes: list[dict], limit: int,
             for e in eps:
                 body = world.object_to_body[e["target_object_id"]]
                 g = e["goal"]
-                px, touches, whole = render_counts(world, body, g["x"], g["z"], g["rotation"])
+                px, touches, whole, top = render_counts(world, body, g["x"], g["z"],
+                                                        g["rotation"])
+                target = next(o for o in houses[house_id]["objects"]
+                              if o["id"] == e["target_object_id"])
+                tall = target["position"]["y"] + target["size"]["y"] / 2 > TOP_ABOVE_M["m"]
                 rows.append((e["episode_id"], px, touches, whole))
+                tops.append((tall, top))
     share = [px / w if w else 0.0 for _, px, _, w in rows]
     return {
         "rendered_episodes": len(rows),
@@ -284,6 +295,10 @@ def render_report(root: Path, houses: dict, episodes: list[dict], limit: int,
         "tiny_share_under_60pct": sum(s < 0.6 for s in share),
         "tiny_share_under_55pct": sum(s < 0.55 for s in share),
         "tiny_share_median": round(float(np.median(share)), 4),
+        # targets whose box's top is above episodes.top_in_frame_above_m: how many, and how
+        # many of those the Done frame cuts at its top edge
+        "tiny_tall_targets": sum(t for t, _ in tops),
+        "tiny_tall_top_cut": sum(t and c for t, c in tops),
         "tiny_worst": sorted(((round(s, 3), r[0]) for s, r in zip(share, rows, strict=True)))[:8],
     }
 
