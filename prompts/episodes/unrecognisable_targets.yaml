@@ -69,3 +69,199 @@ models:
   katorlegaz.spray_bottle:
     names: all
     seen: a green bottle in loose pieces with a grey head; from 1.5 m no spray bottle
+  infinigen.large_shelf_0001:
+    names: all
+    sides: [front]
+    seen: black shelves from the front; its ends and back plain black panels
+  infinigen.large_shelf_0002:
+    names: all
+    sides: [front]
+    seen: open wooden shelves from the front; its ends and back plain brown panels
+  infinigen.large_shelf_0003:
+    names: all
+    sides: [front]
+    seen: white cubby shelves from the front; its ends and back plain panels
+  infinigen.large_shelf_0004:
+    names: all
+    sides: [front]
+    seen: white shelves from the front; its ends and back plain panels
+  katorlegaz.full_bookcase:
+    names: all
+    sides: [front]
+    seen: a bookcase full of books from the front; its ends and back plain grey
+  sweethome3d_default.filledbookcase:
+    names: all
+    sides: [front]
+    seen: a bookcase with books from the front; its ends and back plain brown
+  blendswap_cc_by.bookcase:
+    names: all
+    sides: [front]
+    seen: open wooden shelves from the front; its ends and back plain brown
+  blendswap_cc_0.bookcase:
+    names: all
+    sides: [front]
+    seen: a tall cabinet's doors from the front; its ends and back plain brown
+  scopia.kids_shelves:
+    names: all
+    sides: [front]
+    seen: dark shelves from the front; its ends and back plain dark panels
+  infinigen.simple_bookcase_0002:
+    names: all
+    sides: [front]
+    seen: low white shelves from the front; its ends and back plain white
+  infinigen.simple_bookcase_0003:
+    names: all
+    sides: [front]
+    seen: dark shelves from the front; its ends and back a speckled dark panel
+  sweethome3d_default.clotheswasher:
+    names: all
+    sides: [front]
+    seen: a washing machine's round door from the front; a grey box from its sides
+  scopia.dryer_machine:
+    names: all
+    sides: [front]
+    seen: a dryer's round door from the front; a white box from its sides
+  scopia.clothes_washing_machine:
+    names: all
+    sides: [front]
+    seen: a washing machine's round door from the front; a white box from its sides
+  blendswap_cc_0.kalender:
+    names: all
+    sides: [front]
+    seen: a calendar's page from the front; a grey card from behind
+  blendswap_cc_by.laptop:
+    names: all
+    sides: [front]
+    seen: a laptop's keyboard and screen from the front; a grey slab from its end and back
+  sweethome3d_default.laptop:
+    names: all
+    sides: [front]
+    seen: a laptop's keyboard and screen from the front; a grey slab from its end and back
+  blendswap_cc_by.dresserwithdrawers:
+    names: all
+    sides: [front]
+    seen: a dresser's drawers from the front; a plain brown box from its sides
+  sweethome3d_default.glassdoorcabinet:
+    names: all
+    sides: [front]
+    seen: a cabinet's glass doors from the front; a plain box from its sides
+  blendswap_cc_by.microwave:
+    names: all
+    sides: [front]
+    seen: a microwave's door from the front; loose white panels from its sides
+  katorlegaz.filing_cabinet:
+    names: all
+    sides: [front]
+    seen: a filing cabinet's drawers from the front; a plain box from its sides
+  sweethome3d_default.chest:
+    names: all
+    sides: [front]
+    seen: a chest of drawers from the front; a plain dark box from its sides
+  blendswap_cc_by.wardrobe:
+    names: all
+    sides: [front]
+    seen: a wardrobe's doors from the front; a plain brown box from its sides
+  infinigen.dishwasher_0004:
+    names: all
+    sides: [front]
+    seen: a dishwasher's door and handle from the front; a black box from its sides
+  scopia.fireplace1:
+    names: all
+    sides: [front]
+    seen: a fireplace's hearth from the front; a plain block from its sides
+  sweethome3d_default.fridge:
+    names: all
+    sides: [front]
+    seen: a refrigerator's door and handle from the front; a white box from its sides
+  katorlegaz.fridge:
+    names: all
+    sides: [front]
+    seen: a refrigerator's doors from the front; a plain box from its sides
+  sweethome3d_default.fridgefreezer:
+    names: all
+    sides: [front]
+    seen: a refrigerator's doors from the front; a grey box from its sides
+  sweethome3d_default.wardrobe:
+    names: all
+    sides: [front]
+    seen: a wardrobe's doors from the front; a plain box from its sides
+  blendswap_cc_0.wardrobewithslidingdoors:
+    names: all
+    sides: [front]
+    seen: sliding wardrobe doors from the front; a black box from its sides
+  blendswap_cc_0.tennisracket:
+    names: all
+    sides: [front, back]
+    seen: a racket's head from its faces; a line from its edge
+  blendswap_cc_0.shelves:
+    names: all
+    sides: [front, back]
+    seen: open cubbies from the front and back; a plain panel from its ends
+  infinigen.food_box_0002:
+    names: all
+    sides: [front, back]
+    seen: a printed cereal box from its faces; a thin slab from its ends
+  infinigen.food_box_0004:
+    names: all
+    sides: [front, back]
+    seen: a printed cereal box from its faces; a thin slab from its ends
+  sweethome3d_default.bookcase:
+    names: all
+    sides: [front, back]
+    seen: open shelves from the front and back; a plain panel from its ends
+  scopia.apple_pc:
+    names: all
+    sides: [front, back]
+    seen: a computer's screen from the front and back; loose pieces from its side
+  katorlegaz.coffee_maker:
+    names: all
+    sides: [front, side]
+    seen: a coffee maker's jug from the front and sides; a grey lump from behind
+  blendswap_cc_by.piano:
+    names: all
+    sides: [front, side]
+    seen: an upright piano's keys from the front and sides; a brown box from behind
+  scopia.bathroom1:
+    names: all
+    sides: [front, side]
+    seen: a washbasin on a cabinet from the front and sides; a box from behind
+  infinigen.oven_0004:
+    names: all
+    sides: [front, side]
+    seen: an oven's door and hob from the front and sides; a dark box from behind
+  katorlegaz.stapler:
+    names: all
+    seen: a black blot from every side at 1.5 m
+  scopia.old_jar:
+    names: all
+    seen: a speckled brown lump, not a jar
+  blendswap_cc_0.speaker2:
+    names: all
+    seen: black fragments, not a speaker
+  blendswap_cc_0.cissors_swap:
+    names: all
+    seen: orange specks from 1.5 m
+  blendswap_cc_0.speaker3:
+    names: all
+    seen: a black box in pieces, its back open
+  scopia.little_lamp2:
+    names: all
+    seen: an orange shade full of holes, not a green banker's lamp
+  infinigen.beverage_fridge_0003:
+    names: all
+    seen: a dark green box from every side, nothing of a fridge
+  blendswap_cc_0.cupboard:
+    names: all
+    seen: a white panel with coloured dots, nothing from behind
+  infinigen.beverage_fridge_0001:
+    names: all
+    seen: a black and green box from every side
+  blendswap_cc_0.caballito:
+    names: all
+    seen: loose sticks on the floor, not a rocking horse
+  scopia.ficus:
+    names: all
+    seen: a pot under a cloud of specks, not a ficus
+  scopia.jar:
+    names: [glass]
+    seen: an opaque speckled blue and white vase, nothing of glass
