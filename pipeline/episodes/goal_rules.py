@@ -15,7 +15,7 @@ def goal_rules(target: HouseObject, params: EpisodesParams, sim: SimParams | Non
                ) -> GoalSearch:
     """The Done view's rules for this target: a target whose box's largest side is under
     `whole_in_frame_under_m`, and with `whole_in_frame_on_walls` a wall object, must be
-    wholly inside the frame (as every target must with `whole_target_in_frame`); one whose
+    wholly inside the frame (as every target must with `whole_target_in_frame`); another whose
     box's top is above `top_in_frame_above_m` must show its top (with `sim`, sought only from
     cells far enough for the frame to: `top_distance`); one whose model reads as its name
     from some sides only (the list's `sides`) is seen from those."""
@@ -23,7 +23,7 @@ def goal_rules(target: HouseObject, params: EpisodesParams, sim: SimParams | Non
     whole = (params.whole_target_in_frame or largest < params.whole_in_frame_under_m
              or (params.whole_in_frame_on_walls and target.support == "wall"))
     top_m = target.position.y + target.size.y / 2.0
-    top = top_m > params.top_in_frame_above_m
+    top = top_m > params.top_in_frame_above_m and not whole  # whole: its top shown anyway
     near = 0.0 if sim is None or not top else top_distance(top_m, sim.eye_height_m, sim.fov_deg,
                                                            sim.horizon_deg)
     sides = readable_sides(target, unrecognisable_models()) if (

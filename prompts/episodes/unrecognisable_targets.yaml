@@ -265,3 +265,27 @@ models:
   scopia.jar:
     names: [glass]
     seen: an opaque speckled blue and white vase, nothing of glass
+  blendswap_cc_0.refrigerator:
+    names: all
+    sides: [front]
+    seen: a refrigerator's doors from the front; a black box from its sides and back
+  blendswap_cc_0.verticalshelves:
+    names: all
+    sides: [front, back]
+    seen: open shelves from the front and back; a plain panel from its ends
+  infinigen.simple_bookcase_0001:
+    names: all
+    sides: [front]
+    seen: dark green shelves from the front; a plain green box from its ends and back
+  scopia.aquarium:
+    names: all
+    seen: a black box on a grey stand from every side, no water or fish
+  sweethome3d_default.aquarium:
+    names: all
+    seen: a black box on a grey stand from every side, no water or fish
+  scopia.dvd:
+    names: all
+    seen: a dark triangle of loose edges, not a DVD player
+  blendswap_cc_0.riggedfan:
+    names: all
+    seen: loose orange and white shards, not a fan

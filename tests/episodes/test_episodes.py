@@ -227,7 +227,7 @@ def target_rules(params: Params, target) -> GoalSearch:
     ep = params.episodes
     whole = (ep.whole_target_in_frame or target.support == "wall" and ep.whole_in_frame_on_walls
              or max(target.size.x, target.size.y, target.size.z) < ep.whole_in_frame_under_m)
-    top = target.position.y + target.size.y / 2 > ep.top_in_frame_above_m
+    top = target.position.y + target.size.y / 2 > ep.top_in_frame_above_m and not whole
     return GoalSearch(ep.min_target_pixels, ep.min_target_share, whole, ep.min_target_side_px,
                       0.0, ep.min_target_contrast, top)
 

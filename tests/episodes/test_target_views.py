@@ -87,8 +87,13 @@ def test_a_target_whose_top_is_above_the_eye_must_show_it(params):
     fridge = box_object("fridge-0", "r", 0.0, 0.0, (0.7, 1.85, 0.7))
     cabinet = box_object("cabinet-0", "r", 0.0, 0.0, (0.8, 0.9, 0.5))
     lamp = box_object("lamp-0", "r", 0.0, 0.0, (0.3, 0.45, 0.3), bottom=1.6, support="case-0")
+    bottle = box_object("bottle-0", "r", 0.0, 0.0, (0.08, 0.25, 0.08), bottom=1.6,
+                        support="case-0")
     assert goal_rules(fridge, ep).top_in_frame and goal_rules(lamp, ep).top_in_frame
     assert not goal_rules(cabinet, ep).top_in_frame
+    # a small thing must be wholly inside the frame, so its top is shown: no cells left out
+    assert goal_rules(bottle, ep).whole_in_frame and not goal_rules(bottle, ep).top_in_frame
+    assert goal_rules(bottle, ep, params.sim).min_distance == 0.0
 
 
 def _house_sim(objects, params):
