@@ -164,8 +164,12 @@ episodes:
   whole_in_frame_on_walls: true  # ... and so must a wall object (a sign, a mirror, a sconce)
   min_target_side_px: 32  # the least height and width (pixels) of the target's silhouette in it
   min_face_share: 0.8      # goal cells see at least this share of the target's widest side
+  top_in_frame_above_m: 1.5  # a target whose box's top is above this shows its top (its
+                             # silhouette clear of the frame's top edge: sim.eye_height_m)
   min_target_contrast: 0.3  # the least share of the target's outline that stands out (a
                             # CIELab step of 10 or more) from what lies round it in the frame
+  dark_target_lightness: 30   # a target this dark in its Done frame (its pixels' mean CIELab
+  dark_target_min_pixels: 700 # L*) shows at least this many pixels (a dark radio: a blot)
   targets_with_model_only: true  # with a library: targets only among objects drawn with a model
   exclude_unrecognisable_models: true  # ... and none whose model does not read as its name
                                        # (prompts/episodes/unrecognisable_targets.yaml)

@@ -347,9 +347,15 @@ class EpisodesParams(Section):
     min_target_side_px: int = Field(_d("episodes.min_target_side_px"), ge=0)
     # goal cells see at least this share of the target's widest side (sight.face_share)
     min_face_share: float = Field(_d("episodes.min_face_share"), ge=0.0, le=1.5)
+    # a target whose box's top is above this (m) shows its top in a Done frame
+    top_in_frame_above_m: float = Field(_d("episodes.top_in_frame_above_m"), ge=0.0)
     # the least share of the target's outline a Done frame shows standing out from what lies
     # round it (sight.outline_contrast)
     min_target_contrast: float = Field(_d("episodes.min_target_contrast"), ge=0.0, le=1.0)
+    # a Done frame in which the target's pixels' mean CIELab lightness is under this shows
+    # at least dark_target_min_pixels of them
+    dark_target_lightness: float = Field(_d("episodes.dark_target_lightness"), ge=0.0, le=100.0)
+    dark_target_min_pixels: int = Field(_d("episodes.dark_target_min_pixels"), ge=0)
     # with a library: targets only among objects drawn with a model (not procedural stand-ins)
     targets_with_model_only: bool = _d("episodes.targets_with_model_only")
     # no target among objects whose model does not read as their name

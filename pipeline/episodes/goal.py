@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import heapq
-import math
 from collections.abc import Sequence
 from dataclasses import dataclass, replace
 
@@ -14,63 +13,12 @@ from pipeline.episodes.goal_cells import candidate_headings as candidate_heading
 from pipeline.episodes.goal_cells import goal_candidate_cells as goal_candidate_cells
 from pipeline.episodes.goal_cells import goal_poses
 from pipeline.episodes.house_sim import HouseSim
-from pipeline.episodes.sight import face_share, mask_side
+from pipeline.episodes.sight import mask_side
+from pipeline.episodes.view_rules import GoalSearch, GoalView, share_step  # noqa: F401 (theirs)
 from pipeline.sim.camera import Frame
 from pipeline.sim.raster.render import Rect
 from schemas.episode import Pose
 from schemas.house import HouseObject
-
-
-@dataclass(frozen=True)
-class GoalView:
-    """What the goal search learns of one candidate pose: the target's pixels in its frame,
-    their share of the target's whole silhouette (drawn alone, unoccluded, uncut by the
-    frame's edges), whether that silhouette lies wholly inside the frame, how many of the
-    frame's edges the target's pixels touch, and the shorter side (pixels) of the rectangle
-    its silhouette covers in the frame; and the share of its outline seen as an edge against
-    what lies round it (`outline_contrast`; 1 until measured, which only a view that would
-    win is)."""
-
-    pixels: int
-    share: float
-    inside: bool
-    edges: int = 0
-    side: int = 0
-    contrast: float = 1.0
-
-
-@dataclass(frozen=True)
-class GoalSearch:
-    """The Done view's rules: at least `min_pixels` target pixels and `min_share` of its
-    silhouette; with `min_side`, a silhouette at least that many pixels high and wide in the
-    frame; with `min_face`, only poses that see at least that share of the target's widest
-    side (`face_share`: no flat thing seen edge-on); with `min_contrast`, a frame in which at
-    least that share of the target's outline stands out from what lies round it
-    (`outline_contrast`: no dark slab on a dark shelf)."""
-
-    min_pixels: int
-    min_share: float
-    whole_in_frame: bool = False  # only views with the target wholly inside the frame
-    min_side: int = 0
-    min_face: float = 0.0
-    min_contrast: float = 0.0
-
-    def key(self, view: GoalView, order: int) -> tuple[int, int, int, int]:
-        """The least wins: wholly inside the frame, then the share of the silhouette shown
-        (in steps of `SHARE_STEP`), then the most pixels, then the nearer candidate."""
-        return (0 if view.inside else 1, -share_step(view.share), -view.pixels, order)
-
-    def accepts(self, view: GoalView) -> bool:
-        return (view.pixels >= self.min_pixels and view.share >= self.min_share
-                and (view.inside or not self.whole_in_frame) and view.side >= self.min_side
-                and view.contrast >= self.min_contrast)
-
-
-SHARE_STEP = 0.05  # shares of the silhouette within one step count as equal; pixels decide
-
-
-def share_step(share: float) -> int:
-    return int(math.floor(share / SHARE_STEP + 1e-9))
 
 
 @dataclass
@@ -103,7 +51,8 @@ def candidate_bound(house_sim: HouseSim, target: HouseObject, pose: Pose, min_pi
     height, width = house_sim.camera.height, house_sim.camera.width
     inside = rect[0] > 0 and rect[1] < height and rect[2] > 0 and rect[3] < width
     side = min(rect[1] - rect[0], rect[3] - rect[2])
-    return GoalView(in_frame, 1.0, inside, 0, side), rect, in_frame if inside else 0, inside
+    view = GoalView(in_frame, 1.0, inside, 0, side, top_cut=rect[0] <= 0)
+    return view, rect, in_frame if inside else 0, inside
 
 
 def refine_bound(house_sim: HouseSim, target: HouseObject, c: GoalCandidate) -> None:
@@ -113,7 +62,8 @@ def refine_bound(house_sim: HouseSim, target: HouseObject, c: GoalCandidate) -> 
     whole, beyond = house_sim.camera.whole_silhouette(target.id, c.pose)
     pixels = c.bound.pixels
     c.whole = 0 if beyond else max(whole, pixels)
-    c.bound = GoalView(pixels, pixels / c.whole if c.whole else 0.0, False, 0, c.bound.side)
+    c.bound = replace(c.bound, share=pixels / c.whole if c.whole else 0.0, inside=False,
+                      edges=0)
     c.refined = True
 
 
@@ -135,13 +85,12 @@ def find_goal(house_sim: HouseSim, target: HouseObject, n_candidates: int,
     candidate's frame is drawn only inside its silhouette's rectangle (the counts and edges
     are the whole frame's); the chosen one is rendered whole once, for its rgb."""
     grid = house_sim.grid
-    rules = GoalSearch(max(rules.min_pixels, house_sim.sim.min_visible_pixels), rules.min_share,
-                       rules.whole_in_frame, rules.min_side, rules.min_face,
-                       rules.min_contrast)
+    rules = replace(rules, min_pixels=max(rules.min_pixels, house_sim.sim.min_visible_pixels))
     candidates = []
-    every = goal_poses(grid, target, house_sim.sim.visibility_distance_m, n_candidates)
-    faces = {cell: face_share(target, grid.position_of(*cell)) for cell, _ in every}
-    poses = [(cell, heading) for cell, heading in every if faces[cell] >= rules.min_face]
+    every = goal_poses(grid, target, house_sim.sim.visibility_distance_m, n_candidates,
+                       rules.min_distance)
+    admitted = {cell: rules.admits(target, grid.position_of(*cell)) for cell, _ in every}
+    poses = [(cell, heading) for cell, heading in every if admitted[cell]]
     house_sim.camera.prefetch_distances(target.id, [grid.position_of(*c) for c, _ in poses])
     for order, ((i, j), heading) in enumerate(poses):
         pose = house_sim.pose_of(i, j, heading)
@@ -168,7 +117,7 @@ def find_goal(house_sim: HouseSim, target: HouseObject, n_candidates: int,
                 heapq.heappush(queue, (rules.key(c.bound, c.order), c.order, c))
                 continue
         frame, view = candidate_view(house_sim, target, c)
-        if (rules.min_contrast > 0 and rules.accepts(view)
+        if (rules.measures_frame() and rules.accepts(view)
                 and (best is None or rules.key(view, c.order) < best[0])):
             frame, view = contrast_view(house_sim, target, c, view)
         views.append(view)
@@ -180,13 +129,13 @@ def find_goal(house_sim: HouseSim, target: HouseObject, n_candidates: int,
                 if not c.refined:
                     refine_bound(house_sim, target, c)
                 views.append(candidate_view(house_sim, target, c)[1])
-        dull = [v for v in views if v.contrast < rules.min_contrast
-                and rules.accepts(replace(v, contrast=1.0))]
+        dull = [v for v in views if not rules.accepts(v)
+                and rules.accepts(replace(v, contrast=1.0, lightness=100.0))]
         if dull:  # for the rejection's detail: shown well enough, but not against its ground
             return None, max(dull, key=lambda v: (v.contrast, v.share, v.pixels))
         return None, best_seen(views, rules.min_pixels)
     _, c, view, frame = best
-    if frame is None and rules.min_contrast <= 0:  # the metrics' contrast, of this view alone
+    if frame is None and not rules.measures_frame():  # the metrics' contrast, of this view alone
         frame, view = contrast_view(house_sim, target, c, view, counted=False)
     if frame is None:  # drawn whole only when its Done step is stored
         frame = house_sim.done_frame(c.pose)
@@ -212,11 +161,14 @@ def candidate_view(house_sim: HouseSim, target: HouseObject, c: GoalCandidate
         return None, GoalView(0, 0.0, False)
     if c.rect is None:  # no silhouette pass: the whole frame, the share from the frame alone
         frame, pixels, edges = house_sim.target_view(target.id, c.pose)
+        body = house_sim.world.object_to_body[target.id]
+        top_cut = frame.segmentation is not None and bool((frame.segmentation[0] == body).any())
         return frame, GoalView(pixels, 1.0 if edges == 0 else 0.0, edges == 0, edges,
-                               mask_side(frame, house_sim.world.object_to_body[target.id]))
+                               mask_side(frame, body), top_cut=top_cut)
     pixels, edges = house_sim.target_count(target.id, c.pose, c.rect)
     share = min(1.0, pixels / c.whole) if c.whole else 0.0
-    return None, GoalView(pixels, share, c.bound.inside, edges, c.bound.side)
+    return None, GoalView(pixels, share, c.bound.inside, edges, c.bound.side,
+                          top_cut=c.bound.top_cut)
 
 
 def contrast_view(house_sim: HouseSim, target: HouseObject, c: GoalCandidate, view: GoalView,
@@ -225,8 +177,8 @@ def contrast_view(house_sim: HouseSim, target: HouseObject, c: GoalCandidate, vi
     frame rendered unless its view was), measured only for a view that would win, since it
     needs the shaded frame; and that frame when it was drawn whole (`HouseSim.contrast`)."""
     house_sim.frames_rendered += counted
-    frame, contrast = house_sim.contrast(target.id, c.pose, c.rect)
-    return frame, replace(view, contrast=contrast)
+    frame, contrast, lightness = house_sim.contrast(target.id, c.pose, c.rect)
+    return frame, replace(view, contrast=contrast, lightness=lightness)
 
 
 def sample_start_cell(starts: np.ndarray, rng: np.random.Generator) -> tuple[int, int]:

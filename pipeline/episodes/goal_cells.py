@@ -32,9 +32,11 @@ def _cell_points(grid: ReachableGrid) -> tuple[np.ndarray, np.ndarray, np.ndarra
 
 
 def goal_candidate_cells(
-    grid: ReachableGrid, target: HouseObject, max_distance: float, n: int
+    grid: ReachableGrid, target: HouseObject, max_distance: float, n: int,
+    min_distance: float = 0.0,
 ) -> list[tuple[int, int]]:
-    """Up to n reachable cells nearest the target's footprint, within max_distance.
+    """Up to n reachable cells nearest the target's footprint, within max_distance (and not
+    nearer than min_distance).
 
     Cells in the target's own room come first: the nearest cells to a picture on a wall are
     often on the wall's other side. Then nearest first; ties go to the cell nearer the target's
@@ -46,7 +48,7 @@ def goal_candidate_cells(
     distance = np.round(shapely.distance(points, object_footprint(target)), 4)
     to_centre = np.round(np.hypot(xs - target.position.x, zs - target.position.z), 4)
     other_room = grid.room_of[cells[:, 0], cells[:, 1]] != target.room_id
-    keep = np.flatnonzero(distance <= max_distance)
+    keep = np.flatnonzero((distance <= max_distance) & (distance >= min_distance))
     order = np.lexsort((cells[keep, 1], cells[keep, 0], to_centre[keep], distance[keep],
                         other_room[keep]))
     return [(int(cells[k, 0]), int(cells[k, 1])) for k in keep[order][:n]]
@@ -56,24 +58,26 @@ _POSES: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
 MAX_POSE_SETS = 256  # targets' pose lists a grid keeps (a house tries a few dozen targets)
 
 
-def goal_poses(grid: ReachableGrid, target: HouseObject, max_distance: float, n: int
-               ) -> list[tuple[tuple[int, int], int]]:
+def goal_poses(grid: ReachableGrid, target: HouseObject, max_distance: float, n: int,
+               min_distance: float = 0.0) -> list[tuple[tuple[int, int], int]]:
     """The candidate poses of a Done view: each of the `goal_candidate_cells` with each of its
     `candidate_headings`."""
     kept = _POSES.setdefault(grid, {})
+    # what the footprint, the room and the distances fix
     key = (target.id, target.room_id, target.position.x, target.position.z, target.size.x,
-           target.size.z, target.yaw_deg, max_distance, n)  # what the footprint and room fix
+           target.size.z, target.yaw_deg, max_distance, n, min_distance)
     if key not in kept:
         if len(kept) >= MAX_POSE_SETS:
             kept.clear()
-        kept[key] = _goal_poses(grid, target, max_distance, n)
+        kept[key] = _goal_poses(grid, target, max_distance, n, min_distance)
     return list(kept[key])
 
 
-def _goal_poses(grid: ReachableGrid, target: HouseObject, max_distance: float, n: int
-                ) -> list[tuple[tuple[int, int], int]]:
+def _goal_poses(grid: ReachableGrid, target: HouseObject, max_distance: float, n: int,
+                min_distance: float = 0.0) -> list[tuple[tuple[int, int], int]]:
     target_xz = (target.position.x, target.position.z)
-    return [((i, j), heading) for i, j in goal_candidate_cells(grid, target, max_distance, n)
+    cells = goal_candidate_cells(grid, target, max_distance, n, min_distance)
+    return [((i, j), heading) for i, j in cells
             for heading in candidate_headings(grid.position_of(i, j), target_xz)]
 
 

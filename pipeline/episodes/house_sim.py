@@ -4,7 +4,12 @@ from __future__ import annotations
 
 import numpy as np
 
-from pipeline.episodes.sight import CONTRAST_BAND_PX, CONTRAST_WINDOW_PX, outline_contrast
+from pipeline.episodes.sight import (
+    CONTRAST_BAND_PX,
+    CONTRAST_WINDOW_PX,
+    mean_lightness,
+    outline_contrast,
+)
 from pipeline.grid import ReachableGrid
 from pipeline.sim.camera import Camera, Frame, pose_key
 from pipeline.sim.raster.render import Rect
@@ -73,21 +78,20 @@ class HouseSim:
         return int(np.count_nonzero(mask)), edges_touched(mask, rect, self.camera.height,
                                                           self.camera.width)
 
-    def contrast(self, object_id: str, pose: Pose, rect: Rect | None) -> tuple[Frame | None,
-                                                                             float]:
-        """The target's `outline_contrast` in the pose's frame, and that frame when it was
-        drawn whole for it. `rect` holds all the target's pixels (None: unknown): the frame
-        is then drawn and shaded only round it, as far as the contrast's windows reach
-        (the same contrast), unless that is most of the frame, which is then drawn whole
-        and given back for a Done step to store."""
+    def contrast(self, object_id: str, pose: Pose, rect: Rect | None
+                 ) -> tuple[Frame | None, float, float]:
+        """The target's `outline_contrast` and `mean_lightness` in the pose's frame, and that
+        frame when it was drawn whole for them. `rect` holds all the target's pixels (None:
+        unknown): the frame is then drawn and shaded only round it, as far as the contrast's
+        windows reach (the same values), unless that is most of the frame, which is then
+        drawn whole and given back for a Done step to store."""
         body = self.world.object_to_body[object_id]
         part = None if rect is None else grown(rect, CONTRAST_REACH_PX, self.camera.height,
                                                self.camera.width)
         if part is None or area(part) > WHOLE_FRAME_SHARE * self.camera.height * self.camera.width:
             frame = self.camera.render(pose, with_segmentation=True)
-            return frame, outline_contrast(frame.rgb, frame.segmentation == body)
-        frame = self.camera.render_part(pose, part)
-        return None, outline_contrast(frame.rgb, frame.segmentation == body)
+            return (frame, *_contrast_and_lightness(frame, body))
+        return (None, *_contrast_and_lightness(self.camera.render_part(pose, part), body))
 
     def done_frame(self, pose: Pose) -> Frame:
         """The pose's whole frame, drawn and shaded when its rgb is first read: a Done frame
@@ -129,3 +133,8 @@ def edges_touched(mask: np.ndarray, rect: Rect, height: int, width: int) -> int:
     return sum(on_edge and bool(side.any()) for on_edge, side in (
         (r0 == 0, mask[0]), (r1 == height, mask[-1]), (c0 == 0, mask[:, 0]),
         (c1 == width, mask[:, -1])))
+
+
+def _contrast_and_lightness(frame: Frame, body: int) -> tuple[float, float]:
+    mask = frame.segmentation == body
+    return outline_contrast(frame.rgb, mask), mean_lightness(frame.rgb, mask)

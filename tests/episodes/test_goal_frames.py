@@ -12,7 +12,7 @@ from pipeline.episodes import house_sim as house_sim_module
 from pipeline.episodes.goal import find_goal
 from pipeline.episodes.goal_rules import goal_rules
 from pipeline.episodes.house_sim import HouseSim
-from pipeline.episodes.sight import outline_contrast
+from pipeline.episodes.sight import mean_lightness, outline_contrast
 from pipeline.episodes.targets import target_candidates
 from pipeline.sim.camera import Camera
 from pipeline.sim.raster.render import Rasterizer
@@ -68,14 +68,17 @@ def test_the_contrast_from_the_targets_part_of_the_frame_is_the_whole_frames(
                         if rect is None or not mask.any():
                             continue
                         expected = outline_contrast(whole.rgb, mask)
+                        lightness = mean_lightness(whole.rgb, mask)
                         monkeypatch.setattr(house_sim_module, "WHOLE_FRAME_SHARE", 1.0)
                         drawn = whole_draws(monkeypatch)
-                        frame, contrast = house_sim.contrast(obj.id, pose, rect)
+                        frame, contrast, light = house_sim.contrast(obj.id, pose, rect)
                         assert frame is None and not any(drawn)
-                        assert contrast == expected, (house.house_id, obj.id, pose)
+                        assert (contrast, light) == (expected, lightness), (house.house_id,
+                                                                            obj.id, pose)
                         monkeypatch.setattr(house_sim_module, "WHOLE_FRAME_SHARE", 0.0)
-                        frame, contrast = house_sim.contrast(obj.id, pose, rect)
-                        assert contrast == expected and np.array_equal(frame.rgb, whole.rgb)
+                        frame, contrast, light = house_sim.contrast(obj.id, pose, rect)
+                        assert (contrast, light) == (expected, lightness)
+                        assert np.array_equal(frame.rgb, whole.rgb)
                         monkeypatch.undo()
                         checked += 1
     assert checked > 30
