@@ -14,6 +14,7 @@
 # modifiers: words that say where or how a thing is, not what it is; they weigh little in the
 #   catalogue's names (room and scene words are added from the catalogue itself).
 phrases:
+  white board: whiteboard
   wall sconce: wall lamp
   desk lamp: table lamp
   bedside lamp: table lamp
@@ -115,6 +116,7 @@ phrases:
   baby crib: crib
   ping pong table: tabletennis
   table tennis table: tabletennis
+  table tennis: tabletennis
   pool table: billiard
   billiard table: billiard
   mobile phone: smartphone
@@ -279,6 +281,15 @@ model_names:
   scopia.woman_shoes: high heel shoes  # a pair of women's high heels
   infinigen.cup_0001: mug cup  # these two seeds have a handle (a mug); the others none
   infinigen.cup_0002: mug cup
+  scopia.flipper: pinball machine  # French for a pinball machine
+  scopia.playstation4: game console  # a games console, named after its brand
+  scopia.ps4_joystick: game controller  # a console's hand controller, not a joystick
+  scopia.japanese_style_screen: folding room divider  # a folding screen, not a display
+  blendswap_cc_0.tetrapak: milk carton  # a carton, not a bottle
+  scopia.perceuse_electrique: power drill  # a hand-held electric drill
+  scopia.meuleuse_electrique: angle grinder  # French: an electric angle grinder
+  scopia.scie_egoine: hand saw  # French: a hand saw
+  blendswap_cc_by.lipstick: lipstick  # its name splits the word
 # any_pose: head nouns whose models may be turned any way to the catalogue's box, since the
 #   thing lies or stands alike (a tennis racket; not the book, whose model lies open).
 # any_yaw: head nouns whose models may be turned a quarter about the vertical: they have no

@@ -16,7 +16,7 @@ scene_types:
         size_cm: {width: [140, 200], height: [90, 130], depth: [200, 220]}
         placement: floor_wall
         shape: bed
-        holds: [decorative pillow set, folded duvet]
+        holds: [decorative pillow set, folded duvet, slippers, bed pillow]
         rooms: [bedroom]
         materials: [oak, walnut, linen]
       - type: bedside nightstand
@@ -24,14 +24,14 @@ scene_types:
         placement: floor_wall
         shape: cabinet
         quantity: [1, 2]
-        holds: [bedside table lamp, alarm clock, bedside book stack, framed photo, water carafe, scented candle jar]
+        holds: [bedside table lamp, alarm clock, bedside book stack, framed photo, water carafe, scented candle jar, watch, smartphone]
         relation: {kind: beside, of: double bed}
         rooms: [bedroom]
       - type: chest of drawers
         size_cm: {width: [80, 120], height: [80, 110], depth: [45, 55]}
         placement: floor_wall
         shape: cabinet
-        holds: [jewelry box, perfume bottle, framed photo, scented candle jar, small succulent planter]
+        holds: [jewelry box, perfume bottle, framed photo, scented candle jar, small succulent planter, small television]
         rooms: [bedroom]
         materials: [oak, pine]
       - type: wardrobe
@@ -182,7 +182,7 @@ scene_types:
         size_cm: {width: [60, 120], height: [80, 90], depth: [45, 55]}
         placement: floor_wall
         shape: cabinet
-        holds: [toothbrush holder, hand soap dispenser]
+        holds: [toothbrush holder, hand soap dispenser, hair brush]
         rooms: [ensuite bathroom]
         materials: [oak, quartz]
       - type: walk-in shower enclosure
@@ -230,7 +230,7 @@ scene_types:
         size_cm: {width: [90, 120], height: [85, 95], depth: [50, 60]}
         placement: floor_middle
         shape: cabinet
-        holds: [watch box]
+        holds: [watch box, hat, folded clothes, sunglasses]
         rooms: [walk-in closet]
       - type: closet pendant mirror
         size_cm: {width: [40, 60], height: [150, 180], depth: [3, 5]}
@@ -242,6 +242,83 @@ scene_types:
         placement: on_surface
         shape: box
         rooms: [walk-in closet]
+      - type: slippers
+        size_cm: {width: [22, 26], height: [5, 7], depth: [26, 30]}
+        placement: "on_surface"
+        shape: box
+        rooms: [bedroom]
+      - type: watch
+        size_cm: {width: [3.5, 4.5], height: [4, 6], depth: [7, 9]}
+        placement: "on_surface"
+        shape: box
+        rooms: [bedroom]
+      - type: smartphone
+        size_cm: {width: [5, 7], height: [0.7, 1.2], depth: [10, 13]}
+        placement: "on_surface"
+        shape: box
+        rooms: [bedroom]
+      - type: bed pillow
+        size_cm: {width: [40, 62], height: [10, 22], depth: [33, 50]}
+        placement: "on_surface"
+        shape: box
+        quantity: [1, 2]
+        rooms: [bedroom]
+      - type: suitcase
+        size_cm: {width: [90, 110], height: [65, 80], depth: [28, 34]}
+        placement: "floor_wall"
+        shape: box
+        rooms: [bedroom]
+      - type: wall radiator
+        size_cm: {width: [45, 65], height: [50, 70], depth: [10, 22]}
+        placement: wall
+        shape: box
+        rooms: [bedroom]
+      - type: low dresser
+        size_cm: {width: [155, 180], height: [60, 72], depth: [45, 55]}
+        placement: "floor_wall"
+        shape: cabinet
+        rooms: [bedroom]
+      - type: towel rack
+        size_cm: {width: [50, 65], height: [38, 50], depth: [7, 18]}
+        placement: wall
+        shape: rack
+        rooms: [ensuite bathroom]
+      - type: toilet paper dispenser
+        size_cm: {width: [14, 22], height: [14, 18], depth: [10, 17]}
+        placement: wall
+        shape: box
+        rooms: [ensuite bathroom]
+      - type: hair brush
+        size_cm: {width: [16, 22], height: [2, 4], depth: [4, 6]}
+        placement: "on_surface"
+        shape: box
+        rooms: [ensuite bathroom]
+      - type: bidet
+        size_cm: {width: [38, 42], height: [48, 54], depth: [50, 58]}
+        placement: "floor_wall"
+        shape: bin
+        rooms: [ensuite bathroom]
+      - type: hat
+        size_cm: {width: [32, 40], height: [13, 17], depth: [38, 46]}
+        placement: "on_surface"
+        shape: bowl
+        rooms: [walk-in closet]
+      - type: folded clothes
+        size_cm: {width: [22, 28], height: [10, 14], depth: [36, 44]}
+        placement: "on_surface"
+        shape: box
+        quantity: [1, 3]
+        rooms: [walk-in closet]
+      - type: sunglasses
+        size_cm: {width: [13, 17], height: [2.5, 4], depth: [14, 18]}
+        placement: "on_surface"
+        shape: box
+        rooms: [walk-in closet]
+      - type: small television
+        size_cm: {width: [70, 95], height: [48, 70], depth: [10, 16]}
+        placement: "on_surface"
+        shape: screen
+        rooms: [bedroom]
   nursery:
     rooms: [nursery, storage room]
     objects:
@@ -275,7 +352,7 @@ scene_types:
         size_cm: {width: [90, 120], height: [80, 95], depth: [45, 50]}
         placement: floor_wall
         shape: cabinet
-        holds: [baby monitor, diaper caddy, stuffed bunny, baby bottle, humidifier, musical snow globe, lullaby music box]
+        holds: [baby monitor, diaper caddy, stuffed bunny, baby bottle, humidifier, musical snow globe, lullaby music box, teddy bear]
         rooms: [nursery]
         materials: [birch]
       - type: toy storage bench
@@ -304,7 +381,7 @@ scene_types:
         size_cm: {width: [60, 80], height: [90, 120], depth: [25, 30]}
         placement: floor_wall
         shape: shelf
-        holds: [stuffed bunny, picture board book]
+        holds: [stuffed bunny, picture board book, wooden toy car]
         rooms: [nursery]
       - type: baby swing
         size_cm: {width: [60, 75], height: [65, 80], depth: [75, 90]}
@@ -430,6 +507,42 @@ scene_types:
         placement: wall
         shape: sign
         rooms: [storage room]
+      - type: teddy bear
+        size_cm: {width: [28, 38], height: [28, 36], depth: [18, 26]}
+        placement: "on_surface"
+        shape: sphere
+        rooms: [nursery]
+      - type: baby bed
+        size_cm: {width: [55, 65], height: [70, 82], depth: [75, 90]}
+        placement: "floor_wall"
+        shape: bed
+        rooms: [nursery]
+      - type: potty
+        size_cm: {width: [27, 33], height: [16, 20], depth: [27, 33]}
+        placement: "floor_corner"
+        shape: bowl
+        rooms: [nursery]
+      - type: wall radiator
+        size_cm: {width: [45, 65], height: [50, 70], depth: [10, 22]}
+        placement: wall
+        shape: box
+        rooms: [nursery]
+      - type: wooden toy car
+        size_cm: {width: [11, 15], height: [11, 15], depth: [22, 30]}
+        placement: "on_surface"
+        shape: box
+        rooms: [nursery]
+      - type: open cardboard box
+        size_cm: {width: [75, 90], height: [40, 48], depth: [56, 68]}
+        placement: "floor_corner"
+        shape: box
+        quantity: [1, 3]
+        rooms: [storage room]
+      - type: suitcase
+        size_cm: {width: [90, 110], height: [65, 80], depth: [28, 34]}
+        placement: "floor_wall"
+        shape: box
+        rooms: [storage room]
   closet:
     rooms: [closet, dressing area]
     objects:
@@ -445,7 +558,7 @@ scene_types:
         size_cm: {width: [90, 150], height: [85, 95], depth: [55, 70]}
         placement: floor_middle
         shape: cabinet
-        holds: [folded sweater pile, leather handbag, watch winder box, sunglasses tray, jewelry drawer insert, lint brush, wooden hanger set, cedar moth block bag]
+        holds: [folded sweater pile, leather handbag, watch winder box, sunglasses tray, jewelry drawer insert, lint brush, wooden hanger set, cedar moth block bag, hat, sunglasses, folded clothes, watch]
         rooms: [closet]
         materials: [white oak, marble]
       - type: shoe wall cubbies
@@ -465,7 +578,7 @@ scene_types:
         placement: wall
         shape: shelf
         quantity: [1, 2]
-        holds: [leather handbag]
+        holds: [leather handbag, cap]
         rooms: [closet]
       - type: closet pull-out hamper
         size_cm: {width: [40, 50], height: [60, 70], depth: [35, 45]}
@@ -569,7 +682,7 @@ scene_types:
         size_cm: {width: [80, 120], height: [42, 48], depth: [35, 45]}
         placement: floor_wall
         shape: bench
-        holds: [makeup vanity mirror]
+        holds: [makeup vanity mirror, slippers]
         rooms: [dressing area]
       - type: valet stand
         size_cm: {width: [45, 55], height: [100, 120], depth: [35, 45]}
@@ -595,6 +708,47 @@ scene_types:
         placement: wall
         shape: mirror
         rooms: [dressing area]
+      - type: hat
+        size_cm: {width: [32, 40], height: [13, 17], depth: [38, 46]}
+        placement: "on_surface"
+        shape: bowl
+        rooms: [closet]
+      - type: cap
+        size_cm: {width: [22, 26], height: [13, 17], depth: [30, 36]}
+        placement: "on_surface"
+        shape: bowl
+        rooms: [closet]
+      - type: sunglasses
+        size_cm: {width: [13, 17], height: [2.5, 4], depth: [14, 18]}
+        placement: "on_surface"
+        shape: box
+        rooms: [closet]
+      - type: folded clothes
+        size_cm: {width: [22, 28], height: [10, 14], depth: [36, 44]}
+        placement: "on_surface"
+        shape: box
+        quantity: [1, 3]
+        rooms: [closet]
+      - type: watch
+        size_cm: {width: [3.5, 4.5], height: [4, 6], depth: [7, 9]}
+        placement: "on_surface"
+        shape: box
+        rooms: [closet]
+      - type: slippers
+        size_cm: {width: [22, 26], height: [5, 7], depth: [26, 30]}
+        placement: "on_surface"
+        shape: box
+        rooms: [dressing area]
+      - type: dressing table
+        size_cm: {width: [80, 92], height: [125, 145], depth: [42, 50]}
+        placement: "floor_wall"
+        shape: desk
+        rooms: [dressing area]
+      - type: suitcase
+        size_cm: {width: [90, 110], height: [65, 80], depth: [28, 34]}
+        placement: "floor_wall"
+        shape: box
+        rooms: [closet]
   pantry:
     rooms: [pantry, kitchen]
     objects:
@@ -603,7 +757,7 @@ scene_types:
         placement: floor_wall
         shape: shelf
         quantity: [2, 4]
-        holds: [cereal container, canned tomato, flour canister, pasta jar, spice jar, olive oil bottle, honey jar, rice bag, onion basket, preserves mason jar, paper towel multipack]
+        holds: [cereal container, canned tomato, flour canister, pasta jar, spice jar, olive oil bottle, honey jar, rice bag, onion basket, preserves mason jar, paper towel multipack, food can, snack bag, milk carton, spice tower]
         rooms: [pantry]
         materials: [pine, white oak]
       - type: pull-out pantry cabinet
@@ -740,7 +894,7 @@ scene_types:
         size_cm: {width: [150, 300], height: [90, 92], depth: [60, 65]}
         placement: floor_wall
         shape: counter
-        holds: [bread box]
+        holds: [bread box, paper towel holder, coffee press]
         rooms: [kitchen]
         materials: [quartz, granite]
       - type: kitchen fridge
@@ -769,6 +923,45 @@ scene_types:
         placement: floor_corner
         shape: bin
         rooms: [kitchen]
+      - type: food can
+        size_cm: {width: [10, 13], height: [8, 13], depth: [6, 13]}
+        placement: "on_surface"
+        shape: cylinder
+        quantity: [2, 8]
+        rooms: [pantry]
+      - type: snack bag
+        size_cm: {width: [12, 25], height: [19, 32], depth: [4, 10]}
+        placement: "on_surface"
+        shape: bag
+        quantity: [1, 6]
+        rooms: [pantry]
+      - type: milk carton
+        size_cm: {width: [9, 11], height: [23, 28], depth: [9, 11]}
+        placement: "on_surface"
+        shape: box
+        quantity: [1, 4]
+        rooms: [pantry]
+      - type: spice tower
+        size_cm: {width: [14, 18], height: [28, 34], depth: [14, 18]}
+        placement: "on_surface"
+        shape: cylinder
+        rooms: [pantry]
+      - type: wooden crate
+        size_cm: {width: [55, 65], height: [55, 65], depth: [55, 65]}
+        placement: "floor_corner"
+        shape: box
+        quantity: [1, 3]
+        rooms: [pantry]
+      - type: paper towel holder
+        size_cm: {width: [14, 18], height: [26, 32], depth: [14, 18]}
+        placement: "on_surface"
+        shape: cylinder
+        rooms: [kitchen]
+      - type: coffee press
+        size_cm: {width: [14, 18], height: [24, 30], depth: [10, 13]}
+        placement: "on_surface"
+        shape: bottle
+        rooms: [kitchen]
   children room:
     rooms: [children room, playroom]
     objects:
@@ -790,7 +983,7 @@ scene_types:
         size_cm: {width: [90, 110], height: [60, 70], depth: [50, 60]}
         placement: floor_wall
         shape: desk
-        holds: ["kids' bedside lamp", piggy bank, crayon box, pencil cup, toy car]
+        holds: [kids' bedside lamp, piggy bank, crayon box, pencil cup, toy car, toy train, rubik's cube]
         rooms: [children room]
         materials: [birch]
       - type: "kids' desk chair"
@@ -808,20 +1001,20 @@ scene_types:
         size_cm: {width: [70, 90], height: [45, 55], depth: [40, 45]}
         placement: floor_wall
         shape: box
-        holds: [toy dinosaur, soccer ball]
+        holds: [toy dinosaur, soccer ball, teddy bear]
         rooms: [children room]
       - type: cube storage organizer
         size_cm: {width: [70, 110], height: [70, 110], depth: [30, 35]}
         placement: floor_wall
         shape: shelf
-        holds: [toy dinosaur, toy car, "kids' picture book", soccer ball, storage bin basket]
+        holds: [toy dinosaur, toy car, kids' picture book, soccer ball, storage bin basket, wooden toy car]
         rooms: [children room]
         colors: [white, pastel yellow, sky blue]
       - type: "kids' bookshelf"
         size_cm: {width: [60, 90], height: [80, 110], depth: [25, 30]}
         placement: floor_wall
         shape: shelf
-        holds: ["kids' bedside lamp", piggy bank, toy dinosaur, toy car, "kids' picture book", plush unicorn]
+        holds: [kids' bedside lamp, piggy bank, toy dinosaur, toy car, kids' picture book, plush unicorn, mini stereo]
         rooms: [children room]
       - type: teepee play tent
         size_cm: {width: [110, 130], height: [150, 170], depth: [110, 130]}
@@ -919,7 +1112,7 @@ scene_types:
         size_cm: {width: [60, 90], height: [80, 100], depth: [30, 40]}
         placement: floor_wall
         shape: cabinet
-        holds: [toy pot set]
+        holds: [toy pot set, chessboard, wrapped gift]
         rooms: [playroom]
         materials: [birch]
       - type: "kids' art easel"
@@ -946,6 +1139,58 @@ scene_types:
         size_cm: {width: [60, 120], height: [60, 90], depth: [2, 3]}
         placement: wall
         shape: frame
+        rooms: [playroom]
+      - type: teddy bear
+        size_cm: {width: [28, 38], height: [28, 36], depth: [18, 26]}
+        placement: "on_surface"
+        shape: sphere
+        rooms: [children room]
+      - type: toy train
+        size_cm: {width: [26, 34], height: [8, 10], depth: [10, 14]}
+        placement: "on_surface"
+        shape: box
+        rooms: [children room]
+      - type: wooden toy car
+        size_cm: {width: [11, 15], height: [11, 15], depth: [22, 30]}
+        placement: "on_surface"
+        shape: box
+        rooms: [children room]
+      - type: rubik's cube
+        size_cm: {width: [5.5, 6.5], height: [5.5, 6.5], depth: [5.5, 6.5]}
+        placement: "on_surface"
+        shape: box
+        rooms: [children room]
+      - type: children's chair
+        size_cm: {width: [26, 31], height: [47, 55], depth: [26, 31]}
+        placement: "floor_middle"
+        shape: chair
+        quantity: [2, 6]
+        rooms: [children room, playroom]
+      - type: loft bed
+        size_cm: {width: [150, 175], height: [170, 195], depth: [195, 220]}
+        placement: "floor_wall"
+        shape: bed
+        rooms: [children room]
+      - type: wall radiator
+        size_cm: {width: [45, 65], height: [50, 70], depth: [10, 22]}
+        placement: wall
+        shape: box
+        rooms: [children room]
+      - type: mini stereo
+        size_cm: {width: [44, 54], height: [19, 23], depth: [19, 23]}
+        placement: "on_surface"
+        shape: machine
+        rooms: [children room]
+      - type: chessboard
+        size_cm: {width: [28, 33], height: [7, 9], depth: [28, 33]}
+        placement: "on_surface"
+        shape: box
+        rooms: [playroom]
+      - type: wrapped gift
+        size_cm: {width: [20, 26], height: [22, 28], depth: [16, 20]}
+        placement: "on_surface"
+        shape: box
+        quantity: [1, 4]
         rooms: [playroom]
   lobby:
     rooms: [lobby, mail room]
@@ -984,7 +1229,7 @@ scene_types:
         size_cm: {width: [120, 180], height: [75, 85], depth: [35, 45]}
         placement: floor_wall
         shape: table
-        holds: [orchid arrangement, glass vase arrangement, decorative sculpture]
+        holds: [orchid arrangement, glass vase arrangement, decorative sculpture, house keys]
         rooms: [lobby]
         materials: [walnut, brass]
       - type: large potted olive tree
@@ -1122,6 +1367,37 @@ scene_types:
         placement: wall
         shape: sign
         rooms: [mail room]
+      - type: aquarium
+        size_cm: {width: [58, 72], height: [35, 55], depth: [28, 32]}
+        placement: "floor_wall"
+        shape: box
+        rooms: [lobby]
+      - type: yucca plant
+        size_cm: {width: [95, 115], height: [165, 195], depth: [90, 110]}
+        placement: "floor_corner"
+        shape: plant
+        rooms: [lobby]
+      - type: door intercom
+        size_cm: {width: [9, 11], height: [32, 40], depth: [4, 6]}
+        placement: wall
+        shape: screen
+        rooms: [lobby]
+      - type: letter box
+        size_cm: {width: [28, 34], height: [36, 44], depth: [10, 14]}
+        placement: wall
+        shape: box
+        rooms: [mail room]
+      - type: wooden crate
+        size_cm: {width: [55, 65], height: [55, 65], depth: [55, 65]}
+        placement: "floor_corner"
+        shape: box
+        quantity: [1, 3]
+        rooms: [mail room]
+      - type: house keys
+        size_cm: {width: [10, 14], height: [2, 4], depth: [9, 13]}
+        placement: "on_surface"
+        shape: box
+        rooms: [lobby]
   dining room:
     rooms: [dining room, kitchen]
     objects:
@@ -1129,7 +1405,7 @@ scene_types:
         size_cm: {width: [160, 240], height: [74, 77], depth: [85, 110]}
         placement: floor_middle
         shape: table
-        holds: [place setting, wine glass, candelabra, table centerpiece bowl, water pitcher, serving platter, salt and pepper set]
+        holds: [place setting, wine glass, candelabra, table centerpiece bowl, water pitcher, serving platter, salt and pepper set, pillar candle, fork, spoon, roasted chicken]
         rooms: [dining room]
         materials: [oak, walnut]
       - type: dining chair
@@ -1267,7 +1543,7 @@ scene_types:
         size_cm: {width: [150, 250], height: [90, 92], depth: [80, 100]}
         placement: floor_middle
         shape: counter
-        holds: [serving tray]
+        holds: [serving tray, coffee brewer, kitchen knife stand, utensil pot]
         rooms: [kitchen]
         materials: [quartz, oak]
       - type: kitchen range oven
@@ -1296,6 +1572,59 @@ scene_types:
         shape: cabinet
         quantity: [1, 3]
         rooms: [kitchen]
+      - type: pillar candle
+        size_cm: {width: [11, 14], height: [13, 17], depth: [11, 14]}
+        placement: "on_surface"
+        shape: cylinder
+        quantity: [1, 3]
+        rooms: [dining room]
+      - type: fork
+        size_cm: {width: [1.5, 3], height: [0.5, 1.5], depth: [13, 19]}
+        placement: "on_surface"
+        shape: box
+        quantity: [1, 4]
+        rooms: [dining room]
+      - type: spoon
+        size_cm: {width: [2, 4], height: [0.5, 1.5], depth: [15, 20]}
+        placement: "on_surface"
+        shape: box
+        quantity: [1, 4]
+        rooms: [dining room]
+      - type: roasted chicken
+        size_cm: {width: [28, 32], height: [17, 21], depth: [18, 22]}
+        placement: "on_surface"
+        shape: bowl
+        rooms: [dining room]
+      - type: glass door wall cabinet
+        size_cm: {width: [55, 65], height: [68, 76], depth: [35, 42]}
+        placement: wall
+        shape: cabinet
+        rooms: [dining room]
+      - type: cuckoo clock
+        size_cm: {width: [19, 24], height: [62, 78], depth: [16, 20]}
+        placement: wall
+        shape: frame
+        rooms: [dining room]
+      - type: wall radiator
+        size_cm: {width: [45, 65], height: [50, 70], depth: [10, 22]}
+        placement: wall
+        shape: box
+        rooms: [dining room]
+      - type: coffee brewer
+        size_cm: {width: [12, 15], height: [24, 30], depth: [33, 40]}
+        placement: "on_surface"
+        shape: machine
+        rooms: [kitchen]
+      - type: kitchen knife stand
+        size_cm: {width: [8, 11], height: [20, 25], depth: [24, 30]}
+        placement: "on_surface"
+        shape: box
+        rooms: [kitchen]
+      - type: utensil pot
+        size_cm: {width: [10, 13], height: [36, 44], depth: [10, 12]}
+        placement: "on_surface"
+        shape: cylinder
+        rooms: [kitchen]
   corridor:
     rooms: [corridor, foyer]
     objects:
@@ -1303,7 +1632,7 @@ scene_types:
         size_cm: {width: [80, 140], height: [75, 85], depth: [25, 40]}
         placement: floor_wall
         shape: table
-        holds: [key tray, decorative table lamp, ceramic vase, mail organizer, potted trailing ivy, brass candlestick]
+        holds: [key tray, decorative table lamp, ceramic vase, mail organizer, potted trailing ivy, brass candlestick, house keys]
         rooms: [corridor]
         materials: [oak, walnut]
       - type: hallway runner rug
@@ -1431,7 +1760,7 @@ scene_types:
         size_cm: {width: [90, 140], height: [75, 85], depth: [35, 45]}
         placement: floor_wall
         shape: table
-        holds: [glass dish]
+        holds: [glass dish, slippers]
         rooms: [foyer]
       - type: freestanding coat rack
         size_cm: {width: [40, 55], height: [170, 190], depth: [40, 55]}
@@ -1462,6 +1791,41 @@ scene_types:
         placement: wall
         shape: mirror
         rooms: [foyer]
+      - type: wall radiator
+        size_cm: {width: [45, 65], height: [50, 70], depth: [10, 22]}
+        placement: wall
+        shape: box
+        rooms: [corridor]
+      - type: house keys
+        size_cm: {width: [10, 14], height: [2, 4], depth: [9, 13]}
+        placement: "on_surface"
+        shape: box
+        rooms: [corridor]
+      - type: door intercom
+        size_cm: {width: [9, 11], height: [32, 40], depth: [4, 6]}
+        placement: wall
+        shape: screen
+        rooms: [corridor]
+      - type: spider plant
+        size_cm: {width: [55, 66], height: [34, 60], depth: [55, 66]}
+        placement: "floor_corner"
+        shape: plant
+        rooms: [corridor]
+      - type: wall hanger
+        size_cm: {width: [40, 50], height: [7, 9], depth: [5, 7]}
+        placement: wall
+        shape: rack
+        rooms: [foyer]
+      - type: letter box
+        size_cm: {width: [28, 34], height: [36, 44], depth: [10, 14]}
+        placement: wall
+        shape: box
+        rooms: [foyer]
+      - type: slippers
+        size_cm: {width: [22, 26], height: [5, 7], depth: [26, 30]}
+        placement: "on_surface"
+        shape: box
+        rooms: [foyer]
   living room:
     rooms: [living room, reading corner]
     objects:
@@ -1484,7 +1848,7 @@ scene_types:
         size_cm: {width: [90, 140], height: [38, 48], depth: [55, 80]}
         placement: floor_middle
         shape: table
-        holds: [remote control, candle tray, art book, tea cup and saucer]
+        holds: [remote control, candle tray, art book, tea cup and saucer, chessboard]
         relation: {kind: in_front_of, of: sectional sofa}
         rooms: [living room]
         materials: [oak, marble, glass]
@@ -1492,7 +1856,7 @@ scene_types:
         size_cm: {width: [140, 200], height: [45, 60], depth: [40, 50]}
         placement: floor_wall
         shape: cabinet
-        holds: [soundbar, game console box, decorative ceramic vase, speaker pair]
+        holds: [soundbar, game console box, decorative ceramic vase, speaker pair, dvd player, stereo amplifier]
         rooms: [living room]
         materials: [walnut, oak]
       - type: living room side table
@@ -1500,7 +1864,7 @@ scene_types:
         placement: floor_middle
         shape: table
         quantity: [1, 2]
-        holds: [remote control, side table lamp, tea cup and saucer, potted snake plant]
+        holds: [remote control, side table lamp, tea cup and saucer, potted snake plant, cordless phone]
         relation: {kind: beside, of: sectional sofa}
         rooms: [living room]
       - type: entertainment bookshelf
@@ -1508,7 +1872,7 @@ scene_types:
         placement: floor_wall
         shape: shelf
         quantity: [1, 2]
-        holds: [art book, decorative ceramic vase, picture frame, potted snake plant, speaker pair]
+        holds: [art book, decorative ceramic vase, picture frame, potted snake plant, speaker pair, bonsai tree]
         rooms: [living room]
       - type: footstool ottoman
         size_cm: {width: [50, 70], height: [40, 45], depth: [50, 70]}
@@ -1635,7 +1999,7 @@ scene_types:
         size_cm: {width: [60, 90], height: [150, 190], depth: [25, 30]}
         placement: floor_wall
         shape: shelf
-        holds: [reading lamp]
+        holds: [reading lamp, pillar candle, lucky bamboo]
         rooms: [reading corner]
       - type: reading lamp
         size_cm: {width: [20, 30], height: [40, 55], depth: [20, 30]}
@@ -1657,6 +2021,73 @@ scene_types:
         placement: wall
         shape: lamp
         rooms: [reading corner]
+      - type: dvd player
+        size_cm: {width: [40, 46], height: [5, 7], depth: [26, 30]}
+        placement: "on_surface"
+        shape: machine
+        rooms: [living room]
+      - type: stereo amplifier
+        size_cm: {width: [40, 50], height: [15, 19], depth: [35, 43]}
+        placement: "on_surface"
+        shape: machine
+        rooms: [living room]
+      - type: cordless phone
+        size_cm: {width: [10, 12], height: [15, 19], depth: [14, 18]}
+        placement: "on_surface"
+        shape: box
+        rooms: [living room]
+      - type: bonsai tree
+        size_cm: {width: [38, 48], height: [38, 48], depth: [32, 40]}
+        placement: "on_surface"
+        shape: plant
+        rooms: [living room]
+      - type: christmas tree
+        size_cm: {width: [110, 135], height: [180, 210], depth: [110, 135]}
+        placement: "floor_corner"
+        shape: plant
+        rooms: [living room]
+      - type: aquarium
+        size_cm: {width: [58, 72], height: [35, 55], depth: [28, 32]}
+        placement: "floor_wall"
+        shape: box
+        rooms: [living room]
+      - type: wall radiator
+        size_cm: {width: [45, 65], height: [50, 70], depth: [10, 22]}
+        placement: wall
+        shape: box
+        rooms: [living room]
+      - type: sofa bed
+        size_cm: {width: [130, 155], height: [80, 95], depth: [90, 110]}
+        placement: "floor_wall"
+        shape: sofa
+        rooms: [living room]
+      - type: chessboard
+        size_cm: {width: [28, 33], height: [7, 9], depth: [28, 33]}
+        placement: "on_surface"
+        shape: box
+        rooms: [living room]
+      - type: armchair with ottoman
+        size_cm: {width: [70, 85], height: [90, 110], depth: [140, 165]}
+        placement: "floor_corner"
+        shape: chair
+        rooms: [reading corner]
+      - type: tall narrow shelf
+        size_cm: {width: [40, 48], height: [170, 195], depth: [35, 42]}
+        placement: "floor_wall"
+        shape: shelf
+        holds: [pillar candle, lucky bamboo]
+        rooms: [reading corner]
+      - type: pillar candle
+        size_cm: {width: [11, 14], height: [13, 17], depth: [11, 14]}
+        placement: "on_surface"
+        shape: cylinder
+        quantity: [1, 3]
+        rooms: [reading corner]
+      - type: lucky bamboo
+        size_cm: {width: [12, 16], height: [28, 36], depth: [11, 15]}
+        placement: "on_surface"
+        shape: plant
+        rooms: [reading corner]
   bathroom:
     rooms: [bathroom, powder room]
     objects:
@@ -1670,7 +2101,7 @@ scene_types:
         size_cm: {width: [60, 150], height: [80, 90], depth: [45, 55]}
         placement: floor_wall
         shape: cabinet
-        holds: [soap dispenser pump, electric toothbrush, rolled towel stack, bath salt jar, reed diffuser, cotton ball jar, tissue box, potted fern, hair dryer]
+        holds: [soap dispenser pump, electric toothbrush, rolled towel stack, bath salt jar, reed diffuser, cotton ball jar, tissue box, potted fern, hair dryer, hair brush, comb]
         rooms: [bathroom]
         materials: [oak, quartz]
       - type: toilet
@@ -1727,7 +2158,7 @@ scene_types:
         size_cm: {width: [40, 60], height: [3, 5], depth: [12, 15]}
         placement: wall
         shape: shelf
-        holds: [electric toothbrush, shampoo bottle, bath salt jar, reed diffuser, cotton ball jar]
+        holds: [electric toothbrush, shampoo bottle, bath salt jar, reed diffuser, cotton ball jar, medicine bottle]
         rooms: [bathroom]
       - type: toilet paper holder
         size_cm: {width: [15, 18], height: [8, 10], depth: [10, 12]}
@@ -1801,7 +2232,7 @@ scene_types:
         size_cm: {width: [50, 60], height: [80, 90], depth: [40, 50]}
         placement: floor_wall
         shape: cabinet
-        holds: [guest hand towel]
+        holds: [guest hand towel, lipstick]
         rooms: [powder room]
         materials: [porcelain]
       - type: powder room mirror
@@ -1829,6 +2260,43 @@ scene_types:
         placement: floor_middle
         shape: rack
         rooms: [powder room]
+      - type: towel rack
+        size_cm: {width: [50, 65], height: [38, 50], depth: [7, 18]}
+        placement: wall
+        shape: rack
+        rooms: [bathroom]
+      - type: bidet
+        size_cm: {width: [38, 42], height: [48, 54], depth: [50, 58]}
+        placement: "floor_wall"
+        shape: bin
+        rooms: [bathroom]
+      - type: hair brush
+        size_cm: {width: [16, 22], height: [2, 4], depth: [4, 6]}
+        placement: "on_surface"
+        shape: box
+        rooms: [bathroom]
+      - type: comb
+        size_cm: {width: [10, 14], height: [0.3, 1], depth: [3, 5]}
+        placement: "on_surface"
+        shape: box
+        rooms: [bathroom]
+      - type: medicine bottle
+        size_cm: {width: [4, 7], height: [9, 15], depth: [4, 7]}
+        placement: "on_surface"
+        shape: bottle
+        quantity: [1, 3]
+        rooms: [bathroom]
+      - type: toilet paper dispenser
+        size_cm: {width: [14, 22], height: [14, 18], depth: [10, 17]}
+        placement: wall
+        shape: box
+        rooms: [powder room]
+      - type: lipstick
+        size_cm: {width: [1.5, 2.5], height: [8, 11], depth: [1.5, 2.5]}
+        placement: "on_surface"
+        shape: cylinder
+        quantity: [1, 3]
+        rooms: [powder room]
   kitchen:
     rooms: [kitchen, pantry, breakfast nook]
     objects:
@@ -1836,7 +2304,7 @@ scene_types:
         size_cm: {width: [150, 350], height: [90, 92], depth: [60, 65]}
         placement: floor_wall
         shape: counter
-        holds: [microwave oven, drip coffee maker, electric kettle, toaster, knife block, fruit bowl, dish drying rack, utensil crock, spice carousel, cookbook, herb pot]
+        holds: [microwave oven, drip coffee maker, electric kettle, toaster, knife block, fruit bowl, dish drying rack, utensil crock, spice carousel, cookbook, herb pot, kitchen knife, coffee press, countertop oven]
         rooms: [kitchen]
         materials: [quartz, granite, oak]
       - type: kitchen island with stools
@@ -1863,13 +2331,13 @@ scene_types:
         size_cm: {width: [80, 120], height: [90, 92], depth: [60, 65]}
         placement: floor_wall
         shape: counter
-        holds: [dish drying rack, dish soap bottle, herb pot]
+        holds: [dish drying rack, dish soap bottle, herb pot, paper towel holder]
         rooms: [kitchen]
       - type: range cooker
         size_cm: {width: [60, 100], height: [90, 95], depth: [60, 65]}
         placement: floor_wall
         shape: machine
-        holds: [cooking pot, frying pan, utensil crock]
+        holds: [cooking pot, frying pan, utensil crock, moka pot, large pan]
         rooms: [kitchen]
         materials: [stainless steel]
       - type: dishwasher
@@ -1993,7 +2461,7 @@ scene_types:
         size_cm: {width: [80, 120], height: [180, 210], depth: [35, 45]}
         placement: floor_wall
         shape: shelf
-        holds: [canned goods row]
+        holds: [canned goods row, food can, snack bag]
         rooms: [pantry]
       - type: canned goods row
         size_cm: {width: [30, 40], height: [11, 12], depth: [8, 10]}
@@ -2005,7 +2473,7 @@ scene_types:
         size_cm: {width: [80, 110], height: [74, 76], depth: [80, 110]}
         placement: floor_middle
         shape: table
-        holds: [cereal bowl]
+        holds: [cereal bowl, milk carton, apples, butter]
         rooms: [breakfast nook]
         materials: [oak, pine]
       - type: breakfast chair
@@ -2051,6 +2519,69 @@ scene_types:
         placement: wall
         shape: lamp
         rooms: [breakfast nook]
+      - type: kitchen knife
+        size_cm: {width: [3, 5], height: [1.5, 2.5], depth: [22, 30]}
+        placement: "on_surface"
+        shape: box
+        rooms: [kitchen]
+      - type: coffee press
+        size_cm: {width: [14, 18], height: [24, 30], depth: [10, 13]}
+        placement: "on_surface"
+        shape: bottle
+        rooms: [kitchen]
+      - type: moka pot
+        size_cm: {width: [16, 20], height: [13, 17], depth: [8, 10]}
+        placement: "on_surface"
+        shape: bottle
+        rooms: [kitchen]
+      - type: large pan
+        size_cm: {width: [30, 36], height: [25, 31], depth: [24, 30]}
+        placement: "on_surface"
+        shape: bowl
+        rooms: [kitchen]
+      - type: paper towel holder
+        size_cm: {width: [14, 18], height: [26, 32], depth: [14, 18]}
+        placement: "on_surface"
+        shape: cylinder
+        rooms: [kitchen]
+      - type: countertop oven
+        size_cm: {width: [50, 60], height: [32, 40], depth: [44, 50]}
+        placement: "on_surface"
+        shape: machine
+        rooms: [kitchen]
+      - type: glass door wall cabinet
+        size_cm: {width: [55, 65], height: [68, 76], depth: [35, 42]}
+        placement: wall
+        shape: cabinet
+        rooms: [kitchen]
+      - type: food can
+        size_cm: {width: [10, 13], height: [8, 13], depth: [6, 13]}
+        placement: "on_surface"
+        shape: cylinder
+        quantity: [2, 8]
+        rooms: [pantry]
+      - type: snack bag
+        size_cm: {width: [12, 25], height: [19, 32], depth: [4, 10]}
+        placement: "on_surface"
+        shape: bag
+        quantity: [1, 6]
+        rooms: [pantry]
+      - type: milk carton
+        size_cm: {width: [9, 11], height: [23, 28], depth: [9, 11]}
+        placement: "on_surface"
+        shape: box
+        quantity: [1, 4]
+        rooms: [breakfast nook]
+      - type: apples
+        size_cm: {width: [22, 28], height: [14, 18], depth: [22, 28]}
+        placement: "on_surface"
+        shape: bowl
+        rooms: [breakfast nook]
+      - type: butter
+        size_cm: {width: [14, 18], height: [2, 4], depth: [7, 9]}
+        placement: "on_surface"
+        shape: box
+        rooms: [breakfast nook]
   wine cellar:
     rooms: [wine cellar, tasting room]
     objects:
@@ -2081,7 +2612,7 @@ scene_types:
         size_cm: {width: [55, 70], height: [100, 110], depth: [55, 70]}
         placement: floor_middle
         shape: cylinder
-        holds: [wine bottle, wooden wine box, champagne bucket, corkscrew]
+        holds: [wine bottle, wooden wine box, champagne bucket, corkscrew, tall candle]
         rooms: [wine cellar]
         materials: [oak]
       - type: wine refrigerator
@@ -2167,7 +2698,7 @@ scene_types:
         size_cm: {width: [150, 220], height: [75, 77], depth: [80, 100]}
         placement: floor_middle
         shape: table
-        holds: [crystal wine glass, cheese board, wine decanter, spittoon bucket, wine tasting notebook]
+        holds: [crystal wine glass, cheese board, wine decanter, spittoon bucket, wine tasting notebook, roasted chicken, pillar candle]
         rooms: [tasting room]
         materials: [walnut, reclaimed wood]
       - type: tasting chair
@@ -2222,6 +2753,34 @@ scene_types:
         size_cm: {width: [30, 40], height: [40, 60], depth: [25, 35]}
         placement: floor_corner
         shape: machine
+      - type: wooden crate
+        size_cm: {width: [55, 65], height: [55, 65], depth: [55, 65]}
+        placement: "floor_corner"
+        shape: box
+        quantity: [1, 3]
+        rooms: [wine cellar]
+      - type: tall candle
+        size_cm: {width: [10, 12], height: [40, 48], depth: [10, 12]}
+        placement: "on_surface"
+        shape: cylinder
+        quantity: [1, 3]
+        rooms: [wine cellar]
+      - type: cuckoo clock
+        size_cm: {width: [19, 24], height: [62, 78], depth: [16, 20]}
+        placement: wall
+        shape: frame
+        rooms: [wine cellar]
+      - type: roasted chicken
+        size_cm: {width: [28, 32], height: [17, 21], depth: [18, 22]}
+        placement: "on_surface"
+        shape: bowl
+        rooms: [tasting room]
+      - type: pillar candle
+        size_cm: {width: [11, 14], height: [13, 17], depth: [11, 14]}
+        placement: "on_surface"
+        shape: cylinder
+        quantity: [1, 3]
+        rooms: [tasting room]
   garage:
     rooms: [garage, workshop]
     objects:
@@ -2235,7 +2794,7 @@ scene_types:
         placement: floor_wall
         shape: shelf
         quantity: [1, 3]
-        holds: [power drill, toolbox, paint can, storage tote, car wax bottle, motor oil jug, work light]
+        holds: [power drill, toolbox, paint can, storage tote, car wax bottle, motor oil jug, work light, flashlight]
         rooms: [garage]
         materials: [galvanized steel]
       - type: tool chest
@@ -2248,7 +2807,7 @@ scene_types:
         size_cm: {width: [150, 200], height: [85, 95], depth: [60, 75]}
         placement: floor_wall
         shape: desk
-        holds: [power drill, toolbox, car wax bottle, hammer, bench vise, work light]
+        holds: [power drill, toolbox, car wax bottle, hammer, bench vise, work light, hand saw, screwdriver, angle grinder]
         rooms: [garage]
         materials: [plywood, galvanized steel]
       - type: bicycle
@@ -2371,7 +2930,7 @@ scene_types:
         size_cm: {width: [80, 100], height: [70, 80], depth: [40, 50]}
         placement: floor_middle
         shape: table
-        holds: [lumber offcut pile]
+        holds: [lumber offcut pile, work lamp]
         rooms: [workshop]
       - type: lumber offcut pile
         size_cm: {width: [50, 100], height: [10, 25], depth: [20, 30]}
@@ -2386,6 +2945,71 @@ scene_types:
         size_cm: {width: [60, 120], height: [60, 90], depth: [8, 12]}
         placement: wall
         shape: rack
+        rooms: [workshop]
+      - type: workbench with pegboard
+        size_cm: {width: [115, 130], height: [165, 185], depth: [58, 66]}
+        placement: "floor_wall"
+        shape: desk
+        holds: [hand saw, screwdriver, angle grinder, flashlight]
+        rooms: [garage]
+      - type: hand saw
+        size_cm: {width: [55, 68], height: [1.5, 3], depth: [15, 19]}
+        placement: "on_surface"
+        shape: box
+        rooms: [garage]
+      - type: screwdriver
+        size_cm: {width: [22, 28], height: [2.5, 3.5], depth: [2.5, 3.5]}
+        placement: "on_surface"
+        shape: cylinder
+        quantity: [1, 3]
+        rooms: [garage]
+      - type: angle grinder
+        size_cm: {width: [28, 34], height: [11, 15], depth: [46, 56]}
+        placement: "on_surface"
+        shape: machine
+        rooms: [garage]
+      - type: flashlight
+        size_cm: {width: [3.5, 4.5], height: [3.5, 4.5], depth: [13, 17]}
+        placement: "on_surface"
+        shape: cylinder
+        rooms: [garage]
+      - type: wooden crate
+        size_cm: {width: [55, 65], height: [55, 65], depth: [55, 65]}
+        placement: "floor_corner"
+        shape: box
+        quantity: [1, 3]
+        rooms: [garage]
+      - type: open cardboard box
+        size_cm: {width: [75, 90], height: [40, 48], depth: [56, 68]}
+        placement: "floor_corner"
+        shape: box
+        quantity: [1, 3]
+        rooms: [garage]
+      - type: fluorescent strip
+        size_cm: {width: [50, 60], height: [7, 9], depth: [8, 10]}
+        placement: wall
+        shape: lamp
+        quantity: [1, 2]
+        rooms: [garage, workshop]
+      - type: garden hose reel
+        size_cm: {width: [31, 37], height: [42, 50], depth: [25, 30]}
+        placement: "floor_corner"
+        shape: cylinder
+        rooms: [garage]
+      - type: electric water heater
+        size_cm: {width: [38, 48], height: [60, 72], depth: [32, 48]}
+        placement: wall
+        shape: cylinder
+        rooms: [garage]
+      - type: work lamp
+        size_cm: {width: [10, 14], height: [44, 54], depth: [27, 33]}
+        placement: "on_surface"
+        shape: lamp
+        rooms: [workshop]
+      - type: wooden pallet
+        size_cm: {width: [110, 125], height: [11, 14], depth: [110, 125]}
+        placement: "floor_middle"
+        shape: box
         rooms: [workshop]
   sunroom:
     rooms: [sunroom, patio]
@@ -2431,7 +3055,7 @@ scene_types:
         placement: floor_wall
         shape: shelf
         quantity: [1, 2]
-        holds: [potted orchid, succulent terrarium, ceramic planter pot, watering spray bottle, bird feeder]
+        holds: [potted orchid, succulent terrarium, ceramic planter pot, watering spray bottle, bird feeder, potted tulips]
         rooms: [sunroom]
         materials: [wrought iron]
       - type: large potted bird of paradise
@@ -2450,7 +3074,7 @@ scene_types:
         placement: floor_middle
         shape: table
         quantity: [1, 2]
-        holds: [potted orchid, succulent terrarium, lemonade pitcher, lantern candle holder, watering spray bottle]
+        holds: [potted orchid, succulent terrarium, lemonade pitcher, lantern candle holder, watering spray bottle, bonsai tree]
         relation: {kind: beside, of: rattan armchair}
         rooms: [sunroom]
       - type: outdoor jute rug
@@ -2566,6 +3190,57 @@ scene_types:
         shape: lamp
         quantity: [1, 2]
         rooms: [patio]
+      - type: teak chair
+        size_cm: {width: [54, 62], height: [92, 104], depth: [62, 72]}
+        placement: "floor_middle"
+        shape: chair
+        quantity: [1, 4]
+        rooms: [sunroom]
+      - type: snake plant
+        size_cm: {width: [50, 65], height: [85, 110], depth: [45, 65]}
+        placement: "floor_corner"
+        shape: plant
+        rooms: [sunroom]
+      - type: spider plant
+        size_cm: {width: [55, 66], height: [34, 60], depth: [55, 66]}
+        placement: "floor_corner"
+        shape: plant
+        rooms: [sunroom]
+      - type: potted tulips
+        size_cm: {width: [30, 38], height: [33, 45], depth: [24, 46]}
+        placement: "on_surface"
+        shape: plant
+        rooms: [sunroom]
+      - type: bonsai tree
+        size_cm: {width: [38, 48], height: [38, 48], depth: [32, 40]}
+        placement: "on_surface"
+        shape: plant
+        rooms: [sunroom]
+      - type: deck chair
+        size_cm: {width: [60, 75], height: [50, 60], depth: [190, 220]}
+        placement: "floor_middle"
+        shape: chair
+        rooms: [patio]
+      - type: flower box
+        size_cm: {width: [50, 60], height: [17, 21], depth: [14, 18]}
+        placement: "floor_wall"
+        shape: plant
+        rooms: [patio]
+      - type: plant box
+        size_cm: {width: [62, 76], height: [33, 41], depth: [25, 31]}
+        placement: "floor_wall"
+        shape: plant
+        rooms: [patio]
+      - type: porch light
+        size_cm: {width: [16, 20], height: [29, 35], depth: [15, 19]}
+        placement: wall
+        shape: lamp
+        rooms: [patio]
+      - type: garden hose reel
+        size_cm: {width: [31, 37], height: [42, 50], depth: [25, 30]}
+        placement: "floor_corner"
+        shape: cylinder
+        rooms: [patio]
   cabinet:
     rooms: [cabinet, anteroom]
     objects:
@@ -2582,14 +3257,14 @@ scene_types:
         placement: floor_middle
         shape: counter
         quantity: [1, 2]
-        holds: [fossil specimen, seashell collection box, antique pocket watch, magnifying glass, bell jar dome]
+        holds: [fossil specimen, seashell collection box, antique pocket watch, magnifying glass, bell jar dome, watch]
         rooms: [cabinet]
         materials: [walnut, glass]
       - type: antique writing desk
         size_cm: {width: [100, 140], height: [75, 78], depth: [55, 70]}
         placement: floor_wall
         shape: desk
-        holds: [antique pocket watch, brass microscope, leather-bound book, quill and inkwell, magnifying glass, rolled parchment map, brass desk lamp]
+        holds: [antique pocket watch, brass microscope, leather-bound book, quill and inkwell, magnifying glass, rolled parchment map, brass desk lamp, tall candle]
         rooms: [cabinet]
         materials: [mahogany, walnut]
       - type: leather desk chair
@@ -2617,7 +3292,7 @@ scene_types:
         size_cm: {width: [100, 130], height: [80, 95], depth: [70, 90]}
         placement: floor_wall
         shape: cabinet
-        holds: [seashell collection box, brass microscope, astrolabe, rolled parchment map, bell jar dome]
+        holds: [seashell collection box, brass microscope, astrolabe, rolled parchment map, bell jar dome, chessboard]
         rooms: [cabinet]
       - type: taxidermy pedestal
         size_cm: {width: [35, 45], height: [90, 110], depth: [35, 45]}
@@ -2758,6 +3433,37 @@ scene_types:
         placement: wall
         shape: frame
         rooms: [anteroom]
+      - type: cuckoo clock
+        size_cm: {width: [19, 24], height: [62, 78], depth: [16, 20]}
+        placement: wall
+        shape: frame
+        rooms: [cabinet]
+      - type: tall candle
+        size_cm: {width: [10, 12], height: [40, 48], depth: [10, 12]}
+        placement: "on_surface"
+        shape: cylinder
+        quantity: [1, 3]
+        rooms: [cabinet]
+      - type: chessboard
+        size_cm: {width: [28, 33], height: [7, 9], depth: [28, 33]}
+        placement: "on_surface"
+        shape: box
+        rooms: [cabinet]
+      - type: watch
+        size_cm: {width: [3.5, 4.5], height: [4, 6], depth: [7, 9]}
+        placement: "on_surface"
+        shape: box
+        rooms: [cabinet]
+      - type: wall radiator
+        size_cm: {width: [45, 65], height: [50, 70], depth: [10, 22]}
+        placement: wall
+        shape: box
+        rooms: [anteroom]
+      - type: folding room divider
+        size_cm: {width: [165, 190], height: [180, 200], depth: [14, 18]}
+        placement: "floor_wall"
+        shape: screen
+        rooms: [anteroom]
   study room:
     rooms: [study room, reading room]
     objects:
@@ -2765,7 +3471,7 @@ scene_types:
         size_cm: {width: [120, 160], height: [74, 76], depth: [60, 80]}
         placement: floor_wall
         shape: desk
-        holds: [desk lamp with arm, laptop, computer monitor, desk organizer, pen holder, textbook stack, coffee cup, hourglass]
+        holds: [desk lamp with arm, laptop, computer monitor, desk organizer, pen holder, textbook stack, coffee cup, hourglass, work lamp, bonsai tree, retro desktop computer, pencil, text marker]
         rooms: [study room]
         materials: [oak, walnut]
       - type: ergonomic study chair
@@ -2910,7 +3616,7 @@ scene_types:
         size_cm: {width: [120, 180], height: [74, 76], depth: [70, 90]}
         placement: floor_middle
         shape: table
-        holds: ["green banker's lamp"]
+        holds: [green banker's lamp, chessboard]
         rooms: [reading room]
       - type: reading room chair
         size_cm: {width: [45, 52], height: [80, 95], depth: [45, 52]}
@@ -2939,6 +3645,58 @@ scene_types:
         placement: wall
         shape: frame
         rooms: [reading room]
+      - type: work lamp
+        size_cm: {width: [10, 14], height: [44, 54], depth: [27, 33]}
+        placement: "on_surface"
+        shape: lamp
+        rooms: [study room]
+      - type: bonsai tree
+        size_cm: {width: [38, 48], height: [38, 48], depth: [32, 40]}
+        placement: "on_surface"
+        shape: plant
+        rooms: [study room]
+      - type: retro desktop computer
+        size_cm: {width: [38, 46], height: [36, 44], depth: [45, 55]}
+        placement: "on_surface"
+        shape: screen
+        rooms: [study room]
+      - type: pencil
+        size_cm: {width: [0.7, 1.2], height: [0.7, 1.2], depth: [12, 15]}
+        placement: "on_surface"
+        shape: cylinder
+        quantity: [1, 4]
+        rooms: [study room]
+      - type: text marker
+        size_cm: {width: [2.5, 3.5], height: [1.5, 2.5], depth: [9, 11]}
+        placement: "on_surface"
+        shape: cylinder
+        quantity: [1, 3]
+        rooms: [study room]
+      - type: wall radiator
+        size_cm: {width: [45, 65], height: [50, 70], depth: [10, 22]}
+        placement: wall
+        shape: box
+        rooms: [study room]
+      - type: sofa bed
+        size_cm: {width: [130, 155], height: [80, 95], depth: [90, 110]}
+        placement: "floor_wall"
+        shape: sofa
+        rooms: [study room]
+      - type: standing reading lamp
+        size_cm: {width: [36, 44], height: [130, 155], depth: [52, 64]}
+        placement: "floor_corner"
+        shape: lamp
+        rooms: [reading room]
+      - type: armchair with ottoman
+        size_cm: {width: [70, 85], height: [90, 110], depth: [140, 165]}
+        placement: "floor_corner"
+        shape: chair
+        rooms: [reading room]
+      - type: chessboard
+        size_cm: {width: [28, 33], height: [7, 9], depth: [28, 33]}
+        placement: "on_surface"
+        shape: box
+        rooms: [reading room]
   apartment:
     rooms: [apartment, bedroom, kitchen, bathroom]
     objects:
@@ -2952,14 +3710,14 @@ scene_types:
         size_cm: {width: [80, 110], height: [38, 45], depth: [50, 60]}
         placement: floor_middle
         shape: table
-        holds: [houseplant in pot, novel]
+        holds: [houseplant in pot, novel, house keys]
         relation: {kind: in_front_of, of: apartment sofa}
         rooms: [apartment]
       - type: media console
         size_cm: {width: [120, 180], height: [45, 60], depth: [35, 45]}
         placement: floor_wall
         shape: cabinet
-        holds: [smart speaker, houseplant in pot, streaming box]
+        holds: [smart speaker, houseplant in pot, streaming box, dvd player]
         relation: {kind: facing, of: apartment sofa}
         rooms: [apartment]
       - type: bistro dining set table
@@ -3050,7 +3808,7 @@ scene_types:
         placement: floor_wall
         shape: cabinet
         quantity: [1, 2]
-        holds: [bedroom desk lamp, phone charging dock]
+        holds: [bedroom desk lamp, phone charging dock, slippers, smartphone]
         relation: {kind: beside, of: queen bed}
         rooms: [bedroom]
       - type: sliding wardrobe
@@ -3072,7 +3830,7 @@ scene_types:
         size_cm: {width: [180, 300], height: [90, 92], depth: [60, 65]}
         placement: floor_wall
         shape: counter
-        holds: [apartment microwave, coffee pod machine]
+        holds: [apartment microwave, coffee pod machine, coffee press, kitchen knife stand]
         rooms: [kitchen]
       - type: apartment fridge
         size_cm: {width: [55, 70], height: [170, 185], depth: [60, 70]}
@@ -3093,7 +3851,7 @@ scene_types:
         size_cm: {width: [50, 80], height: [80, 90], depth: [40, 50]}
         placement: floor_wall
         shape: cabinet
-        holds: [toiletry bag]
+        holds: [toiletry bag, hair brush]
         rooms: [bathroom]
       - type: bathtub shower combo
         size_cm: {width: [150, 170], height: [55, 60], depth: [70, 75]}
@@ -3136,6 +3894,87 @@ scene_types:
         placement: wall
         shape: mirror
         rooms: [bathroom]
+      - type: sofa bed
+        size_cm: {width: [130, 155], height: [80, 95], depth: [90, 110]}
+        placement: "floor_wall"
+        shape: sofa
+        rooms: [apartment]
+      - type: dvd player
+        size_cm: {width: [40, 46], height: [5, 7], depth: [26, 30]}
+        placement: "on_surface"
+        shape: machine
+        rooms: [apartment]
+      - type: snake plant
+        size_cm: {width: [50, 65], height: [85, 110], depth: [45, 65]}
+        placement: "floor_corner"
+        shape: plant
+        rooms: [apartment]
+      - type: door intercom
+        size_cm: {width: [9, 11], height: [32, 40], depth: [4, 6]}
+        placement: wall
+        shape: screen
+        rooms: [apartment]
+      - type: house keys
+        size_cm: {width: [10, 14], height: [2, 4], depth: [9, 13]}
+        placement: "on_surface"
+        shape: box
+        rooms: [apartment]
+      - type: wall radiator
+        size_cm: {width: [45, 65], height: [50, 70], depth: [10, 22]}
+        placement: wall
+        shape: box
+        rooms: [apartment]
+      - type: slippers
+        size_cm: {width: [22, 26], height: [5, 7], depth: [26, 30]}
+        placement: "on_surface"
+        shape: box
+        rooms: [bedroom]
+      - type: smartphone
+        size_cm: {width: [5, 7], height: [0.7, 1.2], depth: [10, 13]}
+        placement: "on_surface"
+        shape: box
+        rooms: [bedroom]
+      - type: suitcase
+        size_cm: {width: [90, 110], height: [65, 80], depth: [28, 34]}
+        placement: "floor_wall"
+        shape: box
+        rooms: [bedroom]
+      - type: futon
+        size_cm: {width: [130, 150], height: [15, 20], depth: [195, 220]}
+        placement: "floor_wall"
+        shape: bed
+        rooms: [bedroom]
+      - type: coffee press
+        size_cm: {width: [14, 18], height: [24, 30], depth: [10, 13]}
+        placement: "on_surface"
+        shape: bottle
+        rooms: [kitchen]
+      - type: kitchen knife stand
+        size_cm: {width: [8, 11], height: [20, 25], depth: [24, 30]}
+        placement: "on_surface"
+        shape: box
+        rooms: [kitchen]
+      - type: bar chair
+        size_cm: {width: [42, 48], height: [100, 115], depth: [45, 52]}
+        placement: "floor_middle"
+        shape: chair
+        quantity: [2, 4]
+        rooms: [kitchen]
+      - type: towel rack
+        size_cm: {width: [50, 65], height: [38, 50], depth: [7, 18]}
+        placement: wall
+        shape: rack
+        rooms: [bathroom]
+      - type: toilet paper dispenser
+        size_cm: {width: [14, 22], height: [14, 18], depth: [10, 17]}
+        placement: wall
+        shape: box
+        rooms: [bathroom]
+      - type: hair brush
+        size_cm: {width: [16, 22], height: [2, 4], depth: [4, 6]}
+        placement: "on_surface"
+        shape: box
+        rooms: [bathroom]
   home office:
     rooms: [home office, storage closet]
     objects:
@@ -3143,7 +3982,7 @@ scene_types:
         size_cm: {width: [120, 180], height: [70, 125], depth: [65, 80]}
         placement: floor_wall
         shape: desk
-        holds: [dual monitor setup, wireless keyboard, computer mouse, webcam, laptop stand, desk phone, document tray, coffee mug with pens, desk plant, noise-cancelling headset]
+        holds: [dual monitor setup, wireless keyboard, computer mouse, webcam, laptop stand, desk phone, document tray, coffee mug with pens, desk plant, noise-cancelling headset, work lamp, headphones, smartphone]
         rooms: [home office]
         materials: [bamboo, oak, white oak]
       - type: mesh office chair
@@ -3156,7 +3995,7 @@ scene_types:
         size_cm: {width: [120, 180], height: [70, 80], depth: [40, 50]}
         placement: floor_wall
         shape: cabinet
-        holds: [laptop stand, desk phone, document tray, inkjet printer, desk plant, binder row]
+        holds: [laptop stand, desk phone, document tray, inkjet printer, desk plant, binder row, retro desktop computer, briefcase, bonsai tree]
         rooms: [home office]
         materials: [walnut]
       - type: open bookshelf
@@ -3281,7 +4120,7 @@ scene_types:
         size_cm: {width: [60, 90], height: [180, 200], depth: [35, 45]}
         placement: floor_wall
         shape: shelf
-        holds: [paper ream box]
+        holds: [paper ream box, flashlight]
         rooms: [storage closet]
       - type: paper ream box
         size_cm: {width: [22, 30], height: [22, 30], depth: [28, 45]}
@@ -3309,6 +4148,57 @@ scene_types:
         placement: wall
         shape: lamp
         rooms: [storage closet]
+      - type: work lamp
+        size_cm: {width: [10, 14], height: [44, 54], depth: [27, 33]}
+        placement: "on_surface"
+        shape: lamp
+        rooms: [home office]
+      - type: retro desktop computer
+        size_cm: {width: [38, 46], height: [36, 44], depth: [45, 55]}
+        placement: "on_surface"
+        shape: screen
+        rooms: [home office]
+      - type: headphones
+        size_cm: {width: [17, 21], height: [7, 9], depth: [18, 22]}
+        placement: "on_surface"
+        shape: box
+        rooms: [home office]
+      - type: smartphone
+        size_cm: {width: [5, 7], height: [0.7, 1.2], depth: [10, 13]}
+        placement: "on_surface"
+        shape: box
+        rooms: [home office]
+      - type: briefcase
+        size_cm: {width: [36, 44], height: [31, 37], depth: [9, 11]}
+        placement: "on_surface"
+        shape: bag
+        rooms: [home office]
+      - type: bonsai tree
+        size_cm: {width: [38, 48], height: [38, 48], depth: [32, 40]}
+        placement: "on_surface"
+        shape: plant
+        rooms: [home office]
+      - type: air conditioning unit
+        size_cm: {width: [80, 95], height: [25, 31], depth: [18, 22]}
+        placement: wall
+        shape: machine
+        rooms: [home office]
+      - type: snake plant
+        size_cm: {width: [50, 65], height: [85, 110], depth: [45, 65]}
+        placement: "floor_corner"
+        shape: plant
+        rooms: [home office]
+      - type: open cardboard box
+        size_cm: {width: [75, 90], height: [40, 48], depth: [56, 68]}
+        placement: "floor_corner"
+        shape: box
+        quantity: [1, 3]
+        rooms: [storage closet]
+      - type: flashlight
+        size_cm: {width: [3.5, 4.5], height: [3.5, 4.5], depth: [13, 17]}
+        placement: "on_surface"
+        shape: cylinder
+        rooms: [storage closet]
   basement:
     rooms: [basement, utility room]
     objects:
@@ -3329,13 +4219,13 @@ scene_types:
         size_cm: {width: [150, 155], height: [76, 76], depth: [270, 275]}
         placement: floor_middle
         shape: table
-        holds: [ping pong paddle set]
+        holds: [ping pong paddle set, table tennis bat]
         rooms: [basement]
       - type: home bar counter
         size_cm: {width: [150, 250], height: [100, 110], depth: [55, 65]}
         placement: floor_wall
         shape: counter
-        holds: [beer tap tower, pint glass, board game stack, snack bowl, bar mixer bottle, coaster set]
+        holds: [beer tap tower, pint glass, board game stack, snack bowl, bar mixer bottle, coaster set, beer bottle]
         rooms: [basement]
         materials: [reclaimed wood]
       - type: basement bar stool
@@ -3473,7 +4363,7 @@ scene_types:
         size_cm: {width: [90, 120], height: [180, 200], depth: [45, 60]}
         placement: floor_wall
         shape: shelf
-        holds: [storage bin stack]
+        holds: [storage bin stack, flashlight]
         rooms: [utility room]
       - type: storage bin stack
         size_cm: {width: [50, 60], height: [30, 45], depth: [35, 45]}
@@ -3485,6 +4375,71 @@ scene_types:
         size_cm: {width: [35, 45], height: [60, 70], depth: [35, 45]}
         placement: floor_corner
         shape: bin
+      - type: table tennis bat
+        size_cm: {width: [14, 16], height: [1, 2], depth: [23, 27]}
+        placement: "on_surface"
+        shape: box
+        quantity: [1, 2]
+        rooms: [basement]
+      - type: beer bottle
+        size_cm: {width: [5, 7], height: [19, 23], depth: [5, 7]}
+        placement: "on_surface"
+        shape: bottle
+        quantity: [1, 6]
+        rooms: [basement]
+      - type: indoor bike
+        size_cm: {width: [65, 80], height: [120, 145], depth: [90, 110]}
+        placement: "floor_middle"
+        shape: machine
+        rooms: [basement]
+      - type: punching ball
+        size_cm: {width: [42, 50], height: [140, 165], depth: [42, 50]}
+        placement: "floor_middle"
+        shape: cylinder
+        rooms: [basement]
+      - type: dart game
+        size_cm: {width: [42, 48], height: [42, 48], depth: [14, 18]}
+        placement: wall
+        shape: frame
+        rooms: [basement]
+      - type: wooden crate
+        size_cm: {width: [55, 65], height: [55, 65], depth: [55, 65]}
+        placement: "floor_corner"
+        shape: box
+        quantity: [1, 3]
+        rooms: [basement]
+      - type: open cardboard box
+        size_cm: {width: [75, 90], height: [40, 48], depth: [56, 68]}
+        placement: "floor_corner"
+        shape: box
+        quantity: [1, 3]
+        rooms: [basement]
+      - type: wood logs
+        size_cm: {width: [36, 44], height: [29, 35], depth: [63, 77]}
+        placement: "floor_corner"
+        shape: box
+        rooms: [basement]
+      - type: electric water heater
+        size_cm: {width: [38, 48], height: [60, 72], depth: [32, 48]}
+        placement: wall
+        shape: cylinder
+        rooms: [utility room]
+      - type: clothes horse
+        size_cm: {width: [58, 72], height: [80, 95], depth: [85, 105]}
+        placement: "floor_middle"
+        shape: rack
+        rooms: [utility room]
+      - type: flashlight
+        size_cm: {width: [3.5, 4.5], height: [3.5, 4.5], depth: [13, 17]}
+        placement: "on_surface"
+        shape: cylinder
+        rooms: [utility room]
+      - type: fluorescent strip
+        size_cm: {width: [50, 60], height: [7, 9], depth: [8, 10]}
+        placement: wall
+        shape: lamp
+        quantity: [1, 2]
+        rooms: [utility room]
   attic:
     rooms: [attic, storage area]
     objects:
@@ -3493,7 +4448,7 @@ scene_types:
         placement: floor_wall
         shape: box
         quantity: [1, 2]
-        holds: [vintage suitcase, photo album, vinyl record stack, porcelain doll, hat box, quilt stack]
+        holds: [vintage suitcase, photo album, vinyl record stack, porcelain doll, hat box, quilt stack, teddy bear]
         rooms: [attic]
         materials: [leather, oak]
       - type: old rocking chair
@@ -3641,7 +4596,7 @@ scene_types:
         size_cm: {width: [90, 120], height: [150, 180], depth: [40, 50]}
         placement: floor_wall
         shape: shelf
-        holds: [holiday wreath box]
+        holds: [holiday wreath box, flashlight]
         rooms: [storage area]
       - type: holiday wreath box
         size_cm: {width: [40, 45], height: [12, 20], depth: [40, 45]}
@@ -3656,6 +4611,48 @@ scene_types:
         size_cm: {width: [12, 15], height: [20, 25], depth: [12, 15]}
         placement: wall
         shape: lamp
+        rooms: [storage area]
+      - type: suitcase
+        size_cm: {width: [90, 110], height: [65, 80], depth: [28, 34]}
+        placement: "floor_wall"
+        shape: box
+        rooms: [attic]
+      - type: wooden crate
+        size_cm: {width: [55, 65], height: [55, 65], depth: [55, 65]}
+        placement: "floor_corner"
+        shape: box
+        quantity: [1, 3]
+        rooms: [attic, storage area]
+      - type: open cardboard box
+        size_cm: {width: [75, 90], height: [40, 48], depth: [56, 68]}
+        placement: "floor_corner"
+        shape: box
+        quantity: [1, 3]
+        rooms: [attic, storage area]
+      - type: teddy bear
+        size_cm: {width: [28, 38], height: [28, 36], depth: [18, 26]}
+        placement: "on_surface"
+        shape: sphere
+        rooms: [attic]
+      - type: cuckoo clock
+        size_cm: {width: [19, 24], height: [62, 78], depth: [16, 20]}
+        placement: wall
+        shape: frame
+        rooms: [attic]
+      - type: futon
+        size_cm: {width: [130, 150], height: [15, 20], depth: [195, 220]}
+        placement: "floor_wall"
+        shape: bed
+        rooms: [attic]
+      - type: folding room divider
+        size_cm: {width: [165, 190], height: [180, 200], depth: [14, 18]}
+        placement: "floor_wall"
+        shape: screen
+        rooms: [attic]
+      - type: flashlight
+        size_cm: {width: [3.5, 4.5], height: [3.5, 4.5], depth: [13, 17]}
+        placement: "on_surface"
+        shape: cylinder
         rooms: [storage area]
   laundry room:
     rooms: [laundry room, mudroom]
@@ -3678,7 +4675,7 @@ scene_types:
         size_cm: {width: [120, 180], height: [90, 95], depth: [60, 65]}
         placement: floor_wall
         shape: counter
-        holds: [laundry detergent bottle, stain remover spray, clothespin jar, folded laundry pile, wicker laundry basket, clothes iron, dryer ball bag, fabric softener bottle, lint bin]
+        holds: [laundry detergent bottle, stain remover spray, clothespin jar, folded laundry pile, wicker laundry basket, clothes iron, dryer ball bag, fabric softener bottle, lint bin, folded clothes]
         rooms: [laundry room]
         materials: [laminate, maple]
       - type: utility sink cabinet
@@ -3781,13 +4778,13 @@ scene_types:
         size_cm: {width: [90, 150], height: [45, 50], depth: [40, 45]}
         placement: floor_wall
         shape: bench
-        holds: [rain boots]
+        holds: [rain boots, cap]
         rooms: [mudroom]
       - type: boot tray
         size_cm: {width: [60, 80], height: [2, 4], depth: [35, 40]}
         placement: floor_middle
         shape: box
-        holds: [rain boots]
+        holds: [rain boots, slippers]
         rooms: [mudroom]
       - type: mudroom coat hooks
         size_cm: {width: [60, 100], height: [15, 25], depth: [10, 15]}
@@ -3813,4 +4810,41 @@ scene_types:
         size_cm: {width: [25, 30], height: [45, 55], depth: [25, 30]}
         placement: floor_corner
         shape: bin
+        rooms: [mudroom]
+      - type: clothes horse
+        size_cm: {width: [58, 72], height: [80, 95], depth: [85, 105]}
+        placement: "floor_middle"
+        shape: rack
+        rooms: [laundry room]
+      - type: electric water heater
+        size_cm: {width: [38, 48], height: [60, 72], depth: [32, 48]}
+        placement: wall
+        shape: cylinder
+        rooms: [laundry room]
+      - type: folded clothes
+        size_cm: {width: [22, 28], height: [10, 14], depth: [36, 44]}
+        placement: "on_surface"
+        shape: box
+        quantity: [1, 3]
+        rooms: [laundry room]
+      - type: fluorescent strip
+        size_cm: {width: [50, 60], height: [7, 9], depth: [8, 10]}
+        placement: wall
+        shape: lamp
+        quantity: [1, 2]
+        rooms: [laundry room]
+      - type: wall hanger
+        size_cm: {width: [40, 50], height: [7, 9], depth: [5, 7]}
+        placement: wall
+        shape: rack
+        rooms: [mudroom]
+      - type: slippers
+        size_cm: {width: [22, 26], height: [5, 7], depth: [26, 30]}
+        placement: "on_surface"
+        shape: box
+        rooms: [mudroom]
+      - type: cap
+        size_cm: {width: [22, 26], height: [13, 17], depth: [30, 36]}
+        placement: "on_surface"
+        shape: bowl
         rooms: [mudroom]

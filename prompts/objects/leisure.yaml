@@ -17,14 +17,14 @@ scene_types:
         placement: floor_middle
         shape: counter
         quantity: [1, 2]
-        holds: [chafing dish, soup tureen, carving station lamp]
+        holds: [chafing dish, soup tureen, carving station lamp, roasted chicken, steak]
         rooms: [buffet]
         materials: [stainless steel, glass]
       - type: salad bar
         size_cm: {width: [150, 250], height: [90, 95], depth: [80, 100]}
         placement: floor_middle
         shape: counter
-        holds: [salad crock, dressing bottle, fruit platter]
+        holds: [salad crock, dressing bottle, fruit platter, apples]
         rooms: [buffet]
         materials: [stainless steel]
       - type: dessert station
@@ -37,7 +37,7 @@ scene_types:
         size_cm: {width: [120, 180], height: [90, 95], depth: [60, 75]}
         placement: floor_wall
         shape: counter
-        holds: [juice dispenser, coffee urn dispenser, clean plate stack, cutlery holder]
+        holds: [juice dispenser, coffee urn dispenser, clean plate stack, cutlery holder, coffee brewer, creamer]
         rooms: [buffet]
       - type: plate dispenser cart
         size_cm: {width: [45, 55], height: [80, 90], depth: [45, 55]}
@@ -154,7 +154,7 @@ scene_types:
         placement: floor_middle
         shape: table
         quantity: [4, 12]
-        holds: [table salt shaker, table napkin holder]
+        holds: [table salt shaker, table napkin holder, fork, spoon]
         rooms: [dining area]
         materials: [laminate, oak]
       - type: buffet dining chair
@@ -193,7 +193,7 @@ scene_types:
         size_cm: {width: [120, 180], height: [50, 60], depth: [40, 50]}
         placement: floor_wall
         shape: shelf
-        holds: [hotel pan stack]
+        holds: [hotel pan stack, large pan]
         rooms: [kitchen]
       - type: hotel pan stack
         size_cm: {width: [32, 33], height: [10, 20], depth: [53, 53]}
@@ -221,6 +221,48 @@ scene_types:
         shape: frame
         quantity: [1, 3]
         rooms: [dining area]
+      - type: roasted chicken
+        size_cm: {width: [28, 32], height: [17, 21], depth: [18, 22]}
+        placement: "on_surface"
+        shape: bowl
+        rooms: [buffet]
+      - type: steak
+        size_cm: {width: [30, 34], height: [4, 6], depth: [17, 21]}
+        placement: "on_surface"
+        shape: bowl
+        rooms: [buffet]
+      - type: apples
+        size_cm: {width: [22, 28], height: [14, 18], depth: [22, 28]}
+        placement: "on_surface"
+        shape: bowl
+        rooms: [buffet]
+      - type: coffee brewer
+        size_cm: {width: [12, 15], height: [24, 30], depth: [33, 40]}
+        placement: "on_surface"
+        shape: machine
+        rooms: [buffet]
+      - type: creamer
+        size_cm: {width: [11, 13], height: [8, 10], depth: [7, 9]}
+        placement: "on_surface"
+        shape: bowl
+        rooms: [buffet]
+      - type: fork
+        size_cm: {width: [1.5, 3], height: [0.5, 1.5], depth: [13, 19]}
+        placement: "on_surface"
+        shape: box
+        quantity: [1, 4]
+        rooms: [dining area]
+      - type: spoon
+        size_cm: {width: [2, 4], height: [0.5, 1.5], depth: [15, 20]}
+        placement: "on_surface"
+        shape: box
+        quantity: [1, 4]
+        rooms: [dining area]
+      - type: large pan
+        size_cm: {width: [30, 36], height: [25, 31], depth: [24, 30]}
+        placement: "on_surface"
+        shape: bowl
+        rooms: [kitchen]
   fast-food restaurant:
     rooms: [fast-food restaurant, kitchen, restroom]
     objects:
@@ -228,7 +270,7 @@ scene_types:
         size_cm: {width: [200, 400], height: [100, 110], depth: [70, 90]}
         placement: floor_wall
         shape: counter
-        holds: [drink cup dispenser, burger tray, soda cup, pos cash register, "kids' meal box"]
+        holds: [drink cup dispenser, burger tray, soda cup, pos cash register, kids' meal box, hot dog]
         rooms: [fast-food restaurant]
         materials: [laminate, stainless steel]
       - type: self-order kiosk
@@ -249,7 +291,7 @@ scene_types:
         placement: floor_middle
         shape: table
         quantity: [4, 12]
-        holds: [napkin box dispenser, burger tray, soda cup, fries carton, "kids' meal box"]
+        holds: [napkin box dispenser, burger tray, soda cup, fries carton, kids' meal box, hamburger, french fries]
         rooms: [fast-food restaurant]
         materials: [laminate]
       - type: molded plastic chair
@@ -271,7 +313,7 @@ scene_types:
         size_cm: {width: [80, 120], height: [90, 95], depth: [45, 55]}
         placement: floor_wall
         shape: counter
-        holds: [straw dispenser, ketchup pump, napkin box dispenser]
+        holds: [straw dispenser, ketchup pump, napkin box dispenser, snack bag]
         rooms: [fast-food restaurant]
       - type: trash receptacle cabinet
         size_cm: {width: [60, 75], height: [110, 130], depth: [55, 65]}
@@ -383,7 +425,7 @@ scene_types:
         size_cm: {width: [150, 200], height: [90, 95], depth: [70, 80]}
         placement: floor_middle
         shape: counter
-        holds: [heat lamp warmer, bun toaster]
+        holds: [heat lamp warmer, bun toaster, large pan]
         rooms: [kitchen]
       - type: heat lamp warmer
         size_cm: {width: [60, 90], height: [40, 50], depth: [30, 40]}
@@ -441,6 +483,52 @@ scene_types:
         placement: on_surface
         shape: bottle
         rooms: [restroom]
+      - type: hamburger
+        size_cm: {width: [10, 12], height: [8, 10], depth: [10, 12]}
+        placement: "on_surface"
+        shape: bowl
+        quantity: [1, 4]
+        rooms: [fast-food restaurant]
+      - type: french fries
+        size_cm: {width: [18, 22], height: [2, 4], depth: [17, 21]}
+        placement: "on_surface"
+        shape: bowl
+        quantity: [1, 3]
+        rooms: [fast-food restaurant]
+      - type: hot dog
+        size_cm: {width: [19, 23], height: [5, 7], depth: [6, 8]}
+        placement: "on_surface"
+        shape: box
+        quantity: [1, 3]
+        rooms: [fast-food restaurant]
+      - type: snack bag
+        size_cm: {width: [12, 25], height: [19, 32], depth: [4, 10]}
+        placement: "on_surface"
+        shape: bag
+        quantity: [1, 6]
+        rooms: [fast-food restaurant]
+      - type: bar chair
+        size_cm: {width: [42, 48], height: [100, 115], depth: [45, 52]}
+        placement: "floor_middle"
+        shape: chair
+        quantity: [2, 4]
+        rooms: [fast-food restaurant]
+      - type: urinal
+        size_cm: {width: [32, 38], height: [60, 90], depth: [26, 32]}
+        placement: wall
+        shape: bin
+        quantity: [1, 3]
+        rooms: [restroom]
+      - type: toilet paper dispenser
+        size_cm: {width: [14, 22], height: [14, 18], depth: [10, 17]}
+        placement: wall
+        shape: box
+        rooms: [restroom]
+      - type: large pan
+        size_cm: {width: [30, 36], height: [25, 31], depth: [24, 30]}
+        placement: "on_surface"
+        shape: bowl
+        rooms: [kitchen]
   restaurant:
     rooms: [restaurant, kitchen, bar area]
     objects:
@@ -449,7 +537,7 @@ scene_types:
         placement: floor_middle
         shape: table
         quantity: [4, 15]
-        holds: [table candle lantern, bud vase with rose, wine bottle in cooler, bread basket, table setting with cutlery, leather-bound menu, water carafe bottle, pepper mill]
+        holds: [table candle lantern, bud vase with rose, wine bottle in cooler, bread basket, table setting with cutlery, leather-bound menu, water carafe bottle, pepper mill, fork, spoon, steak, tall candle]
         rooms: [restaurant]
         materials: [walnut, marble, oak]
       - type: upholstered dining chair
@@ -478,7 +566,7 @@ scene_types:
         placement: floor_wall
         shape: cabinet
         quantity: [1, 2]
-        holds: [bread basket, water carafe bottle, pepper mill]
+        holds: [bread basket, water carafe bottle, pepper mill, japanese lantern]
         rooms: [restaurant]
       - type: wine display wall
         size_cm: {width: [150, 300], height: [200, 250], depth: [30, 40]}
@@ -581,7 +669,7 @@ scene_types:
         size_cm: {width: [250, 450], height: [105, 115], depth: [60, 75]}
         placement: floor_wall
         shape: counter
-        holds: [liquor bottle, cocktail glass]
+        holds: [liquor bottle, cocktail glass, beer bottle]
         rooms: [bar area]
       - type: bar back shelf
         size_cm: {width: [200, 400], height: [180, 220], depth: [30, 40]}
@@ -622,7 +710,7 @@ scene_types:
         size_cm: {width: [150, 200], height: [120, 150], depth: [50, 60]}
         placement: floor_wall
         shape: counter
-        holds: [plated entree]
+        holds: [plated entree, kitchen knife, roasted chicken]
         rooms: [kitchen]
       - type: plated entree
         size_cm: {width: [28, 30], height: [6, 10], depth: [28, 30]}
@@ -644,6 +732,62 @@ scene_types:
         placement: wall
         shape: mirror
         rooms: [bar area]
+      - type: cafe chair
+        size_cm: {width: [46, 52], height: [80, 90], depth: [48, 56]}
+        placement: "floor_middle"
+        shape: chair
+        quantity: [2, 6]
+        rooms: [restaurant]
+      - type: fork
+        size_cm: {width: [1.5, 3], height: [0.5, 1.5], depth: [13, 19]}
+        placement: "on_surface"
+        shape: box
+        quantity: [1, 4]
+        rooms: [restaurant]
+      - type: spoon
+        size_cm: {width: [2, 4], height: [0.5, 1.5], depth: [15, 20]}
+        placement: "on_surface"
+        shape: box
+        quantity: [1, 4]
+        rooms: [restaurant]
+      - type: steak
+        size_cm: {width: [30, 34], height: [4, 6], depth: [17, 21]}
+        placement: "on_surface"
+        shape: bowl
+        rooms: [restaurant]
+      - type: tall candle
+        size_cm: {width: [10, 12], height: [40, 48], depth: [10, 12]}
+        placement: "on_surface"
+        shape: cylinder
+        quantity: [1, 3]
+        rooms: [restaurant]
+      - type: japanese lantern
+        size_cm: {width: [14, 18], height: [31, 39], depth: [14, 18]}
+        placement: "on_surface"
+        shape: lamp
+        rooms: [restaurant]
+      - type: beer bottle
+        size_cm: {width: [5, 7], height: [19, 23], depth: [5, 7]}
+        placement: "on_surface"
+        shape: bottle
+        quantity: [1, 6]
+        rooms: [bar area]
+      - type: bar chair
+        size_cm: {width: [42, 48], height: [100, 115], depth: [45, 52]}
+        placement: "floor_middle"
+        shape: chair
+        quantity: [2, 4]
+        rooms: [bar area]
+      - type: kitchen knife
+        size_cm: {width: [3, 5], height: [1.5, 2.5], depth: [22, 30]}
+        placement: "on_surface"
+        shape: box
+        rooms: [kitchen]
+      - type: roasted chicken
+        size_cm: {width: [28, 32], height: [17, 21], depth: [18, 22]}
+        placement: "on_surface"
+        shape: bowl
+        rooms: [kitchen]
   bar:
     rooms: [bar, back storage, restroom]
     objects:
@@ -651,14 +795,14 @@ scene_types:
         size_cm: {width: [250, 500], height: [105, 115], depth: [60, 75]}
         placement: floor_wall
         shape: counter
-        holds: [beer tap handle tower, whiskey bottle, cocktail shaker set, beer pint glass, bar mat, lime and garnish tray, bar tip jar, peanut bowl, cocktail coaster stack, bar pos terminal]
+        holds: [beer tap handle tower, whiskey bottle, cocktail shaker set, beer pint glass, bar mat, lime and garnish tray, bar tip jar, peanut bowl, cocktail coaster stack, bar pos terminal, beer bottle]
         rooms: [bar]
         materials: [mahogany, reclaimed wood, copper]
       - type: back bar liquor shelf
         size_cm: {width: [200, 400], height: [180, 240], depth: [30, 40]}
         placement: floor_wall
         shape: shelf
-        holds: [whiskey bottle]
+        holds: [whiskey bottle, small television]
         rooms: [bar]
         materials: [walnut, glass]
       - type: swivel bar stool
@@ -696,7 +840,7 @@ scene_types:
         placement: floor_middle
         shape: table
         quantity: [1, 4]
-        holds: [beer pint glass, peanut bowl, cocktail coaster stack]
+        holds: [beer pint glass, peanut bowl, cocktail coaster stack, pillar candle]
         relation: {kind: in_front_of, of: leather booth seat}
         rooms: [bar]
       - type: under-bar glass washer
@@ -859,6 +1003,56 @@ scene_types:
         placement: on_surface
         shape: bottle
         rooms: [restroom]
+      - type: beer bottle
+        size_cm: {width: [5, 7], height: [19, 23], depth: [5, 7]}
+        placement: "on_surface"
+        shape: bottle
+        quantity: [1, 6]
+        rooms: [bar]
+      - type: bar chair
+        size_cm: {width: [42, 48], height: [100, 115], depth: [45, 52]}
+        placement: "floor_middle"
+        shape: chair
+        quantity: [2, 4]
+        rooms: [bar]
+      - type: dart game
+        size_cm: {width: [42, 48], height: [42, 48], depth: [14, 18]}
+        placement: wall
+        shape: frame
+        rooms: [bar]
+      - type: full-size pool table
+        size_cm: {width: [245, 265], height: [78, 86], depth: [135, 150]}
+        placement: "floor_middle"
+        shape: table
+        rooms: [bar]
+      - type: pillar candle
+        size_cm: {width: [11, 14], height: [13, 17], depth: [11, 14]}
+        placement: "on_surface"
+        shape: cylinder
+        quantity: [1, 3]
+        rooms: [bar]
+      - type: wooden crate
+        size_cm: {width: [55, 65], height: [55, 65], depth: [55, 65]}
+        placement: "floor_corner"
+        shape: box
+        quantity: [1, 3]
+        rooms: [back storage]
+      - type: urinal
+        size_cm: {width: [32, 38], height: [60, 90], depth: [26, 32]}
+        placement: wall
+        shape: bin
+        quantity: [1, 3]
+        rooms: [restroom]
+      - type: toilet paper dispenser
+        size_cm: {width: [14, 22], height: [14, 18], depth: [10, 17]}
+        placement: wall
+        shape: box
+        rooms: [restroom]
+      - type: small television
+        size_cm: {width: [70, 95], height: [48, 70], depth: [10, 16]}
+        placement: "on_surface"
+        shape: screen
+        rooms: [bar]
   game room:
     rooms: [game room, snack corner]
     objects:
@@ -873,7 +1067,7 @@ scene_types:
         size_cm: {width: [120, 150], height: [74, 76], depth: [120, 200]}
         placement: floor_middle
         shape: table
-        holds: [poker chip case, playing card deck, dice set]
+        holds: [poker chip case, playing card deck, dice set, chessboard, beer bottle]
         rooms: [game room]
         materials: [felt, walnut]
       - type: poker chair
@@ -918,7 +1112,7 @@ scene_types:
         size_cm: {width: [80, 120], height: [150, 200], depth: [30, 40]}
         placement: floor_wall
         shape: shelf
-        holds: [poker chip case, playing card deck, dice set, chess set, board game tower]
+        holds: [poker chip case, playing card deck, dice set, chess set, board game tower, table tennis bat]
         rooms: [game room]
       - type: billiard scoring abacus
         size_cm: {width: [80, 100], height: [15, 20], depth: [5, 8]}
@@ -1000,13 +1194,13 @@ scene_types:
         size_cm: {width: [45, 50], height: [50, 85], depth: [45, 50]}
         placement: floor_wall
         shape: cabinet
-        holds: [soda can pyramid]
+        holds: [soda can pyramid, beer bottle]
         rooms: [snack corner]
       - type: snack counter
         size_cm: {width: [100, 150], height: [90, 95], depth: [50, 60]}
         placement: floor_wall
         shape: counter
-        holds: [popcorn maker, soda can pyramid]
+        holds: [popcorn maker, soda can pyramid, snack bag]
         rooms: [snack corner]
       - type: popcorn maker
         size_cm: {width: [30, 40], height: [40, 50], depth: [25, 30]}
@@ -1034,6 +1228,45 @@ scene_types:
         placement: wall
         shape: sign
         rooms: [snack corner]
+      - type: dart game
+        size_cm: {width: [42, 48], height: [42, 48], depth: [14, 18]}
+        placement: wall
+        shape: frame
+        rooms: [game room]
+      - type: indoor table tennis table
+        size_cm: {width: [265, 280], height: [90, 100], depth: [165, 180]}
+        placement: "floor_middle"
+        shape: table
+        rooms: [game room]
+      - type: table tennis bat
+        size_cm: {width: [14, 16], height: [1, 2], depth: [23, 27]}
+        placement: "on_surface"
+        shape: box
+        quantity: [1, 2]
+        rooms: [game room]
+      - type: chessboard
+        size_cm: {width: [28, 33], height: [7, 9], depth: [28, 33]}
+        placement: "on_surface"
+        shape: box
+        rooms: [game room]
+      - type: beer bottle
+        size_cm: {width: [5, 7], height: [19, 23], depth: [5, 7]}
+        placement: "on_surface"
+        shape: bottle
+        quantity: [1, 6]
+        rooms: [game room, snack corner]
+      - type: bar chair
+        size_cm: {width: [42, 48], height: [100, 115], depth: [45, 52]}
+        placement: "floor_middle"
+        shape: chair
+        quantity: [2, 4]
+        rooms: [game room]
+      - type: snack bag
+        size_cm: {width: [12, 25], height: [19, 32], depth: [4, 10]}
+        placement: "on_surface"
+        shape: bag
+        quantity: [1, 6]
+        rooms: [snack corner]
   casino:
     rooms: [casino, cashier cage, high limit room]
     objects:
@@ -1058,7 +1291,7 @@ scene_types:
         placement: floor_middle
         shape: table
         quantity: [1, 6]
-        holds: [dealer card shoe, casino chip rack, chip stack, table limit sign, cocktail drink, dealer tip box, card discard holder]
+        holds: [dealer card shoe, casino chip rack, chip stack, table limit sign, cocktail drink, dealer tip box, card discard holder, beer bottle]
         rooms: [casino]
         materials: [felt, mahogany]
       - type: blackjack player chair
@@ -1239,7 +1472,7 @@ scene_types:
         size_cm: {width: [200, 240], height: [78, 80], depth: [100, 120]}
         placement: floor_middle
         shape: table
-        holds: [high limit champagne flute]
+        holds: [high limit champagne flute, tall candle]
         rooms: [high limit room]
       - type: high limit wall sconce
         size_cm: {width: [20, 30], height: [35, 50], depth: [12, 18]}
@@ -1252,6 +1485,24 @@ scene_types:
         placement: on_surface
         shape: bottle
         quantity: [1, 12]
+        rooms: [high limit room]
+      - type: bar chair
+        size_cm: {width: [42, 48], height: [100, 115], depth: [45, 52]}
+        placement: "floor_middle"
+        shape: chair
+        quantity: [2, 4]
+        rooms: [casino]
+      - type: beer bottle
+        size_cm: {width: [5, 7], height: [19, 23], depth: [5, 7]}
+        placement: "on_surface"
+        shape: bottle
+        quantity: [1, 6]
+        rooms: [casino]
+      - type: tall candle
+        size_cm: {width: [10, 12], height: [40, 48], depth: [10, 12]}
+        placement: "on_surface"
+        shape: cylinder
+        quantity: [1, 3]
         rooms: [high limit room]
   gym:
     rooms: [gym, locker area, studio room]
@@ -1466,6 +1717,36 @@ scene_types:
         shape: bench
         holds: [instructor sound system]
         rooms: [studio room]
+      - type: abdominal bench
+        size_cm: {width: [60, 74], height: [78, 96], depth: [174, 212]}
+        placement: "floor_middle"
+        shape: bench
+        rooms: [gym]
+      - type: fitness tower
+        size_cm: {width: [195, 225], height: [195, 220], depth: [160, 185]}
+        placement: "floor_wall"
+        shape: machine
+        rooms: [gym]
+      - type: punching ball
+        size_cm: {width: [42, 50], height: [140, 165], depth: [42, 50]}
+        placement: "floor_middle"
+        shape: cylinder
+        rooms: [gym]
+      - type: towel rack
+        size_cm: {width: [50, 65], height: [38, 50], depth: [7, 18]}
+        placement: wall
+        shape: rack
+        rooms: [locker area]
+      - type: wall hanger
+        size_cm: {width: [40, 50], height: [7, 9], depth: [5, 7]}
+        placement: wall
+        shape: rack
+        rooms: [locker area]
+      - type: folding room divider
+        size_cm: {width: [165, 190], height: [180, 200], depth: [14, 18]}
+        placement: "floor_wall"
+        shape: screen
+        rooms: [studio room]
   hair salon:
     rooms: [hair salon, wash area, back room]
     objects:
@@ -1481,7 +1762,7 @@ scene_types:
         placement: floor_wall
         shape: cabinet
         quantity: [2, 8]
-        holds: [blow dryer, hair straightener, round brush set, barbicide jar, hairspray can, hair clip tray]
+        holds: [blow dryer, hair straightener, round brush set, barbicide jar, hairspray can, hair clip tray, hair brush, comb]
         rooms: [hair salon]
         materials: [white oak, marble]
       - type: salon mirror
@@ -1530,7 +1811,7 @@ scene_types:
         size_cm: {width: [90, 110], height: [75, 78], depth: [40, 50]}
         placement: floor_middle
         shape: table
-        holds: [nail polish rack]
+        holds: [nail polish rack, lipstick]
         rooms: [hair salon]
       - type: manicure stool
         size_cm: {width: [35, 40], height: [50, 60], depth: [35, 40]}
@@ -1679,6 +1960,37 @@ scene_types:
         placement: floor_middle
         shape: cabinet
         rooms: [wash area]
+      - type: hair brush
+        size_cm: {width: [16, 22], height: [2, 4], depth: [4, 6]}
+        placement: "on_surface"
+        shape: box
+        rooms: [hair salon]
+      - type: comb
+        size_cm: {width: [10, 14], height: [0.3, 1], depth: [3, 5]}
+        placement: "on_surface"
+        shape: box
+        rooms: [hair salon]
+      - type: lipstick
+        size_cm: {width: [1.5, 2.5], height: [8, 11], depth: [1.5, 2.5]}
+        placement: "on_surface"
+        shape: cylinder
+        quantity: [1, 3]
+        rooms: [hair salon]
+      - type: standing reading lamp
+        size_cm: {width: [36, 44], height: [130, 155], depth: [52, 64]}
+        placement: "floor_corner"
+        shape: lamp
+        rooms: [hair salon]
+      - type: towel rack
+        size_cm: {width: [50, 65], height: [38, 50], depth: [7, 18]}
+        placement: wall
+        shape: rack
+        rooms: [wash area]
+      - type: wall hanger
+        size_cm: {width: [40, 50], height: [7, 9], depth: [5, 7]}
+        placement: wall
+        shape: rack
+        rooms: [back room]
   arcade:
     rooms: [arcade, prize counter area, party room]
     objects:
@@ -1791,14 +2103,14 @@ scene_types:
         size_cm: {width: [150, 250], height: [100, 110], depth: [50, 60]}
         placement: floor_wall
         shape: counter
-        holds: [stuffed prize animal, candy prize jar, toy prize bin, prize counter register]
+        holds: [stuffed prize animal, candy prize jar, toy prize bin, prize counter register, snack bag, rubik's cube]
         rooms: [prize counter area]
         materials: [glass]
       - type: prize wall shelf
         size_cm: {width: [150, 300], height: [180, 220], depth: [30, 40]}
         placement: floor_wall
         shape: shelf
-        holds: [stuffed prize animal, candy prize jar]
+        holds: [stuffed prize animal, candy prize jar, teddy bear]
         rooms: [prize counter area]
       - type: ticket counter machine
         size_cm: {width: [40, 50], height: [100, 120], depth: [40, 50]}
@@ -1833,7 +2145,7 @@ scene_types:
         placement: floor_middle
         shape: table
         quantity: [1, 3]
-        holds: [birthday cake, party balloon bunch, pizza box]
+        holds: [birthday cake, party balloon bunch, pizza box, wrapped gift, hamburger]
         rooms: [party room]
       - type: party chair
         size_cm: {width: [42, 48], height: [78, 85], depth: [45, 50]}
@@ -1878,6 +2190,39 @@ scene_types:
         placement: floor_wall
         shape: table
         rooms: [party room]
+      - type: dart game
+        size_cm: {width: [42, 48], height: [42, 48], depth: [14, 18]}
+        placement: wall
+        shape: frame
+        rooms: [arcade]
+      - type: snack bag
+        size_cm: {width: [12, 25], height: [19, 32], depth: [4, 10]}
+        placement: "on_surface"
+        shape: bag
+        quantity: [1, 6]
+        rooms: [prize counter area]
+      - type: teddy bear
+        size_cm: {width: [28, 38], height: [28, 36], depth: [18, 26]}
+        placement: "on_surface"
+        shape: sphere
+        rooms: [prize counter area]
+      - type: rubik's cube
+        size_cm: {width: [5.5, 6.5], height: [5.5, 6.5], depth: [5.5, 6.5]}
+        placement: "on_surface"
+        shape: box
+        rooms: [prize counter area]
+      - type: wrapped gift
+        size_cm: {width: [20, 26], height: [22, 28], depth: [16, 20]}
+        placement: "on_surface"
+        shape: box
+        quantity: [1, 4]
+        rooms: [party room]
+      - type: hamburger
+        size_cm: {width: [10, 12], height: [8, 10], depth: [10, 12]}
+        placement: "on_surface"
+        shape: bowl
+        quantity: [1, 4]
+        rooms: [party room]
   spa:
     rooms: [spa, treatment room, relaxation lounge]
     objects:
@@ -1885,14 +2230,14 @@ scene_types:
         size_cm: {width: [150, 220], height: [100, 110], depth: [55, 70]}
         placement: floor_wall
         shape: counter
-        holds: [essential oil diffuser, orchid in ceramic pot, stacked river stones]
+        holds: [essential oil diffuser, orchid in ceramic pot, stacked river stones, japanese lantern, lucky bamboo]
         rooms: [spa]
         materials: [teak, travertine]
       - type: spa retail display shelf
         size_cm: {width: [80, 120], height: [150, 180], depth: [30, 40]}
         placement: floor_wall
         shape: shelf
-        holds: [essential oil diffuser, spa product jar, stacked river stones]
+        holds: [essential oil diffuser, spa product jar, stacked river stones, bonsai tree]
         rooms: [spa]
         materials: [bamboo, teak]
       - type: indoor zen water fountain
@@ -1987,7 +2332,7 @@ scene_types:
         size_cm: {width: [50, 60], height: [90, 110], depth: [40, 50]}
         placement: floor_wall
         shape: cabinet
-        holds: [massage oil bottle, rolled spa towel, tea light candle tray]
+        holds: [massage oil bottle, rolled spa towel, tea light candle tray, pillar candle]
         rooms: [treatment room]
       - type: facial steamer
         size_cm: {width: [40, 50], height: [120, 150], depth: [40, 50]}
@@ -2029,7 +2374,7 @@ scene_types:
         placement: floor_middle
         shape: table
         quantity: [1, 3]
-        holds: [cucumber water dispenser, herbal tea cup]
+        holds: [cucumber water dispenser, herbal tea cup, pillar candle]
         relation: {kind: beside, of: relaxation lounger}
         rooms: [relaxation lounge]
       - type: cucumber water dispenser
@@ -2063,6 +2408,42 @@ scene_types:
         placement: wall
         shape: lamp
         quantity: [2, 4]
+        rooms: [relaxation lounge]
+      - type: japanese lantern
+        size_cm: {width: [14, 18], height: [31, 39], depth: [14, 18]}
+        placement: "on_surface"
+        shape: lamp
+        rooms: [spa]
+      - type: bonsai tree
+        size_cm: {width: [38, 48], height: [38, 48], depth: [32, 40]}
+        placement: "on_surface"
+        shape: plant
+        rooms: [spa]
+      - type: lucky bamboo
+        size_cm: {width: [12, 16], height: [28, 36], depth: [11, 15]}
+        placement: "on_surface"
+        shape: plant
+        rooms: [spa]
+      - type: stone lantern
+        size_cm: {width: [34, 42], height: [72, 88], depth: [30, 36]}
+        placement: "floor_corner"
+        shape: lamp
+        rooms: [spa]
+      - type: folding room divider
+        size_cm: {width: [165, 190], height: [180, 200], depth: [14, 18]}
+        placement: "floor_wall"
+        shape: screen
+        rooms: [treatment room]
+      - type: pillar candle
+        size_cm: {width: [11, 14], height: [13, 17], depth: [11, 14]}
+        placement: "on_surface"
+        shape: cylinder
+        quantity: [1, 3]
+        rooms: [treatment room, relaxation lounge]
+      - type: snake plant
+        size_cm: {width: [50, 65], height: [85, 110], depth: [45, 65]}
+        placement: "floor_corner"
+        shape: plant
         rooms: [relaxation lounge]
   concert hall:
     rooms: [concert hall, backstage, lobby bar]
@@ -2205,7 +2586,7 @@ scene_types:
         size_cm: {width: [100, 150], height: [75, 78], depth: [45, 55]}
         placement: floor_wall
         shape: desk
-        holds: [makeup mirror with bulbs]
+        holds: [makeup mirror with bulbs, hair brush, lipstick]
         rooms: [backstage]
       - type: makeup mirror with bulbs
         size_cm: {width: [50, 70], height: [60, 80], depth: [10, 15]}
@@ -2222,7 +2603,7 @@ scene_types:
         size_cm: {width: [300, 500], height: [105, 110], depth: [60, 70]}
         placement: floor_wall
         shape: counter
-        holds: [champagne flute, intermission program booklet]
+        holds: [champagne flute, intermission program booklet, beer bottle]
         rooms: [lobby bar]
       - type: lobby cocktail table
         size_cm: {width: [60, 80], height: [105, 110], depth: [60, 80]}
@@ -2270,6 +2651,40 @@ scene_types:
         shape: frame
         quantity: [1, 3]
         rooms: [lobby bar]
+      - type: wall spotlight
+        size_cm: {width: [6, 9], height: [11, 15], depth: [8, 12]}
+        placement: wall
+        shape: lamp
+        quantity: [1, 4]
+        rooms: [concert hall]
+      - type: hair brush
+        size_cm: {width: [16, 22], height: [2, 4], depth: [4, 6]}
+        placement: "on_surface"
+        shape: box
+        rooms: [backstage]
+      - type: lipstick
+        size_cm: {width: [1.5, 2.5], height: [8, 11], depth: [1.5, 2.5]}
+        placement: "on_surface"
+        shape: cylinder
+        quantity: [1, 3]
+        rooms: [backstage]
+      - type: wall hanger
+        size_cm: {width: [40, 50], height: [7, 9], depth: [5, 7]}
+        placement: wall
+        shape: rack
+        rooms: [backstage]
+      - type: beer bottle
+        size_cm: {width: [5, 7], height: [19, 23], depth: [5, 7]}
+        placement: "on_surface"
+        shape: bottle
+        quantity: [1, 6]
+        rooms: [lobby bar]
+      - type: bar chair
+        size_cm: {width: [42, 48], height: [100, 115], depth: [45, 52]}
+        placement: "floor_middle"
+        shape: chair
+        quantity: [2, 4]
+        rooms: [lobby bar]
   ski lodge:
     rooms: [ski lodge, ski rental room, bunk room]
     objects:
@@ -2300,7 +2715,7 @@ scene_types:
         size_cm: {width: [100, 140], height: [40, 48], depth: [60, 80]}
         placement: floor_middle
         shape: table
-        holds: [hot cocoa mug, pine cone bowl, hurricane lantern, wooden checkers set]
+        holds: [hot cocoa mug, pine cone bowl, hurricane lantern, wooden checkers set, chessboard]
         relation: {kind: in_front_of, of: log frame sofa}
         rooms: [ski lodge]
         materials: [pine, cedar]
@@ -2414,7 +2829,7 @@ scene_types:
         size_cm: {width: [150, 200], height: [90, 95], depth: [50, 60]}
         placement: floor_wall
         shape: desk
-        holds: [ski goggles]
+        holds: [ski goggles, hat]
         rooms: [ski rental room]
       - type: boot dryer stand
         size_cm: {width: [50, 70], height: [80, 100], depth: [30, 40]}
@@ -2467,7 +2882,7 @@ scene_types:
         placement: floor_wall
         shape: cabinet
         quantity: [1, 3]
-        holds: [bunk room lantern]
+        holds: [bunk room lantern, flashlight]
         relation: {kind: beside, of: lodge bunk bed}
         rooms: [bunk room]
       - type: bunk room wall hook rail
@@ -2480,6 +2895,46 @@ scene_types:
         placement: on_surface
         shape: lamp
         quantity: [1, 6]
+        rooms: [bunk room]
+      - type: wood logs
+        size_cm: {width: [36, 44], height: [29, 35], depth: [63, 77]}
+        placement: "floor_corner"
+        shape: box
+        rooms: [ski lodge]
+      - type: cuckoo clock
+        size_cm: {width: [19, 24], height: [62, 78], depth: [16, 20]}
+        placement: wall
+        shape: frame
+        rooms: [ski lodge]
+      - type: christmas tree
+        size_cm: {width: [110, 135], height: [180, 210], depth: [110, 135]}
+        placement: "floor_corner"
+        shape: plant
+        rooms: [ski lodge]
+      - type: chessboard
+        size_cm: {width: [28, 33], height: [7, 9], depth: [28, 33]}
+        placement: "on_surface"
+        shape: box
+        rooms: [ski lodge]
+      - type: hat
+        size_cm: {width: [32, 40], height: [13, 17], depth: [38, 46]}
+        placement: "on_surface"
+        shape: bowl
+        rooms: [ski rental room]
+      - type: wall hanger
+        size_cm: {width: [40, 50], height: [7, 9], depth: [5, 7]}
+        placement: wall
+        shape: rack
+        rooms: [ski rental room]
+      - type: sleeping bag
+        size_cm: {width: [80, 95], height: [8, 12], depth: [190, 210]}
+        placement: "floor_middle"
+        shape: rug
+        rooms: [bunk room]
+      - type: flashlight
+        size_cm: {width: [3.5, 4.5], height: [3.5, 4.5], depth: [13, 17]}
+        placement: "on_surface"
+        shape: cylinder
         rooms: [bunk room]
   lounge:
     rooms: [lounge, bar nook]
@@ -2506,7 +2961,7 @@ scene_types:
         placement: floor_middle
         shape: table
         quantity: [1, 3]
-        holds: [cocktail tray, martini glass, brass candle holder, cigar box, crystal ashtray, lounge drinks menu]
+        holds: [cocktail tray, martini glass, brass candle holder, cigar box, crystal ashtray, lounge drinks menu, pillar candle]
         relation: {kind: in_front_of, of: velvet chesterfield sofa}
         rooms: [lounge]
         materials: [black marble, brass]
@@ -2515,7 +2970,7 @@ scene_types:
         placement: floor_middle
         shape: table
         quantity: [2, 4]
-        holds: [cocktail tray, martini glass, brass candle holder, cigar box, brass table lamp, crystal ashtray, lounge drinks menu]
+        holds: [cocktail tray, martini glass, brass candle holder, cigar box, brass table lamp, crystal ashtray, lounge drinks menu, chessboard]
         relation: {kind: beside, of: club lounge armchair}
         rooms: [lounge]
       - type: lounge floor lamp
@@ -2641,7 +3096,7 @@ scene_types:
         size_cm: {width: [100, 150], height: [100, 180], depth: [45, 55]}
         placement: floor_wall
         shape: cabinet
-        holds: [crystal whiskey decanter, ice bucket with tongs]
+        holds: [crystal whiskey decanter, ice bucket with tongs, beer bottle]
         rooms: [bar nook]
       - type: lounge bar stool
         size_cm: {width: [40, 45], height: [65, 75], depth: [40, 45]}
@@ -2675,6 +3130,44 @@ scene_types:
         placement: floor_middle
         shape: chair
         rooms: [bar nook]
+      - type: standing reading lamp
+        size_cm: {width: [36, 44], height: [130, 155], depth: [52, 64]}
+        placement: "floor_corner"
+        shape: lamp
+        rooms: [lounge]
+      - type: armchair with ottoman
+        size_cm: {width: [70, 85], height: [90, 110], depth: [140, 165]}
+        placement: "floor_corner"
+        shape: chair
+        rooms: [lounge]
+      - type: pillar candle
+        size_cm: {width: [11, 14], height: [13, 17], depth: [11, 14]}
+        placement: "on_surface"
+        shape: cylinder
+        quantity: [1, 3]
+        rooms: [lounge]
+      - type: chessboard
+        size_cm: {width: [28, 33], height: [7, 9], depth: [28, 33]}
+        placement: "on_surface"
+        shape: box
+        rooms: [lounge]
+      - type: yucca plant
+        size_cm: {width: [95, 115], height: [165, 195], depth: [90, 110]}
+        placement: "floor_corner"
+        shape: plant
+        rooms: [lounge]
+      - type: beer bottle
+        size_cm: {width: [5, 7], height: [19, 23], depth: [5, 7]}
+        placement: "on_surface"
+        shape: bottle
+        quantity: [1, 6]
+        rooms: [bar nook]
+      - type: bar chair
+        size_cm: {width: [42, 48], height: [100, 115], depth: [45, 52]}
+        placement: "floor_middle"
+        shape: chair
+        quantity: [2, 4]
+        rooms: [bar nook]
   club:
     rooms: [club, vip room, coat check]
     objects:
@@ -2695,7 +3188,7 @@ scene_types:
         size_cm: {width: [300, 500], height: [105, 115], depth: [60, 80]}
         placement: floor_wall
         shape: counter
-        holds: [club cocktail glass, vodka bottle, led bottle glorifier, neon glow stick bundle]
+        holds: [club cocktail glass, vodka bottle, led bottle glorifier, neon glow stick bundle, beer bottle]
         rooms: [club]
         materials: [acrylic, black marble]
       - type: club back bar shelf
@@ -2821,7 +3314,7 @@ scene_types:
         size_cm: {width: [80, 120], height: [40, 50], depth: [60, 80]}
         placement: floor_middle
         shape: table
-        holds: [bottle service ice bucket, sparkler bottle topper]
+        holds: [bottle service ice bucket, sparkler bottle topper, tall candle]
         relation: {kind: in_front_of, of: vip curved sofa}
         rooms: [vip room]
       - type: bottle service ice bucket
@@ -2839,7 +3332,7 @@ scene_types:
         size_cm: {width: [120, 200], height: [105, 110], depth: [50, 60]}
         placement: floor_wall
         shape: counter
-        holds: [coat check ticket roll, coat check tip jar]
+        holds: [coat check ticket roll, coat check tip jar, smartphone]
         rooms: [coat check]
       - type: coat hanger rail
         size_cm: {width: [150, 250], height: [160, 190], depth: [50, 60]}
@@ -2882,4 +3375,38 @@ scene_types:
         size_cm: {width: [40, 60], height: [20, 30], depth: [1, 2]}
         placement: wall
         shape: sign
+        rooms: [coat check]
+      - type: beer bottle
+        size_cm: {width: [5, 7], height: [19, 23], depth: [5, 7]}
+        placement: "on_surface"
+        shape: bottle
+        quantity: [1, 6]
+        rooms: [club]
+      - type: bar chair
+        size_cm: {width: [42, 48], height: [100, 115], depth: [45, 52]}
+        placement: "floor_middle"
+        shape: chair
+        quantity: [2, 4]
+        rooms: [club]
+      - type: wall spotlight
+        size_cm: {width: [6, 9], height: [11, 15], depth: [8, 12]}
+        placement: wall
+        shape: lamp
+        quantity: [1, 4]
+        rooms: [club]
+      - type: tall candle
+        size_cm: {width: [10, 12], height: [40, 48], depth: [10, 12]}
+        placement: "on_surface"
+        shape: cylinder
+        quantity: [1, 3]
+        rooms: [vip room]
+      - type: smartphone
+        size_cm: {width: [5, 7], height: [0.7, 1.2], depth: [10, 13]}
+        placement: "on_surface"
+        shape: box
+        rooms: [coat check]
+      - type: wall hanger
+        size_cm: {width: [40, 50], height: [7, 9], depth: [5, 7]}
+        placement: wall
+        shape: rack
         rooms: [coat check]

@@ -152,7 +152,7 @@ scene_types:
         size_cm: {width: [150, 200], height: [100, 110], depth: [70, 80]}
         placement: floor_wall
         shape: counter
-        holds: [two-way radio charger, cell door control panel]
+        holds: [two-way radio charger, cell door control panel, cordless phone]
         rooms: [guard station]
       - type: guard chair
         size_cm: {width: [60, 70], height: [100, 115], depth: [60, 70]}
@@ -213,6 +213,16 @@ scene_types:
         placement: wall
         shape: sign
         rooms: [visiting room]
+      - type: toilet paper dispenser
+        size_cm: {width: [14, 22], height: [14, 18], depth: [10, 17]}
+        placement: wall
+        shape: box
+        rooms: [prison cell]
+      - type: cordless phone
+        size_cm: {width: [10, 12], height: [15, 19], depth: [14, 18]}
+        placement: "on_surface"
+        shape: box
+        rooms: [guard station]
   library:
     rooms: [library, reading room, "children's section"]
     objects:
@@ -260,7 +270,7 @@ scene_types:
         placement: floor_wall
         shape: desk
         quantity: [1, 4]
-        holds: [library desk lamp, public computer]
+        holds: [library desk lamp, public computer, retro desktop computer]
         rooms: [library]
       - type: online catalog kiosk
         size_cm: {width: [40, 50], height: [110, 130], depth: [40, 50]}
@@ -436,7 +446,7 @@ scene_types:
         placement: floor_wall
         shape: shelf
         quantity: [1, 3]
-        holds: ["children's board book"]
+        holds: [children's board book, teddy bear]
         rooms: ["children's section"]
       - type: "kids' reading alphabet poster"
         size_cm: {width: [60, 90], height: [40, 60], depth: [0.2, 0.5]}
@@ -449,6 +459,37 @@ scene_types:
         shape: book
         quantity: [2, 24]
         rooms: ["children's section"]
+      - type: standing reading lamp
+        size_cm: {width: [36, 44], height: [130, 155], depth: [52, 64]}
+        placement: "floor_corner"
+        shape: lamp
+        rooms: [reading room]
+      - type: armchair with ottoman
+        size_cm: {width: [70, 85], height: [90, 110], depth: [140, 165]}
+        placement: "floor_corner"
+        shape: chair
+        rooms: [reading room]
+      - type: teddy bear
+        size_cm: {width: [28, 38], height: [28, 36], depth: [18, 26]}
+        placement: "on_surface"
+        shape: sphere
+        rooms: [children's section]
+      - type: children's chair
+        size_cm: {width: [26, 31], height: [47, 55], depth: [26, 31]}
+        placement: "floor_middle"
+        shape: chair
+        quantity: [2, 6]
+        rooms: [children's section]
+      - type: wall radiator
+        size_cm: {width: [45, 65], height: [50, 70], depth: [10, 22]}
+        placement: wall
+        shape: box
+        rooms: [library]
+      - type: retro desktop computer
+        size_cm: {width: [38, 46], height: [36, 44], depth: [45, 55]}
+        placement: "on_surface"
+        shape: screen
+        rooms: [library]
   waiting room:
     rooms: [waiting room, reception desk area]
     objects:
@@ -584,7 +625,7 @@ scene_types:
         size_cm: {width: [150, 250], height: [105, 115], depth: [60, 80]}
         placement: floor_wall
         shape: counter
-        holds: [sign-in clipboard, reception computer, appointment bell, pen cup]
+        holds: [sign-in clipboard, reception computer, appointment bell, pen cup, cordless phone, retro desktop computer]
         rooms: [reception desk area]
       - type: receptionist chair
         size_cm: {width: [55, 65], height: [95, 115], depth: [55, 65]}
@@ -625,6 +666,36 @@ scene_types:
         size_cm: {width: [30, 35], height: [30, 35], depth: [4, 5]}
         placement: wall
         shape: frame
+        rooms: [reception desk area]
+      - type: aquarium
+        size_cm: {width: [58, 72], height: [35, 55], depth: [28, 32]}
+        placement: "floor_wall"
+        shape: box
+        rooms: [waiting room]
+      - type: yucca plant
+        size_cm: {width: [95, 115], height: [165, 195], depth: [90, 110]}
+        placement: "floor_corner"
+        shape: plant
+        rooms: [waiting room]
+      - type: snake plant
+        size_cm: {width: [50, 65], height: [85, 110], depth: [45, 65]}
+        placement: "floor_corner"
+        shape: plant
+        rooms: [waiting room]
+      - type: wall radiator
+        size_cm: {width: [45, 65], height: [50, 70], depth: [10, 22]}
+        placement: wall
+        shape: box
+        rooms: [waiting room]
+      - type: cordless phone
+        size_cm: {width: [10, 12], height: [15, 19], depth: [14, 18]}
+        placement: "on_surface"
+        shape: box
+        rooms: [reception desk area]
+      - type: retro desktop computer
+        size_cm: {width: [38, 46], height: [36, 44], depth: [45, 55]}
+        placement: "on_surface"
+        shape: screen
         rooms: [reception desk area]
   museum:
     rooms: [museum, gallery hall, gift shop]
@@ -787,13 +858,13 @@ scene_types:
         placement: floor_wall
         shape: shelf
         quantity: [1, 3]
-        holds: [souvenir mug, exhibition catalogue book]
+        holds: [souvenir mug, exhibition catalogue book, teddy bear]
         rooms: [gift shop]
       - type: gift shop counter
         size_cm: {width: [120, 180], height: [95, 105], depth: [55, 65]}
         placement: floor_wall
         shape: counter
-        holds: [exhibition catalogue book, postcard spinner]
+        holds: [exhibition catalogue book, postcard spinner, wrapped gift]
         rooms: [gift shop]
       - type: souvenir mug
         size_cm: {width: [8, 12], height: [9, 11], depth: [8, 10]}
@@ -831,6 +902,33 @@ scene_types:
         size_cm: {width: [60, 100], height: [20, 40], depth: [2, 4]}
         placement: wall
         shape: sign
+        rooms: [gift shop]
+      - type: wall spotlight
+        size_cm: {width: [6, 9], height: [11, 15], depth: [8, 12]}
+        placement: wall
+        shape: lamp
+        quantity: [1, 4]
+        rooms: [museum]
+      - type: track light
+        size_cm: {width: [90, 110], height: [12, 16], depth: [15, 19]}
+        placement: wall
+        shape: lamp
+        rooms: [museum]
+      - type: folding room divider
+        size_cm: {width: [165, 190], height: [180, 200], depth: [14, 18]}
+        placement: "floor_wall"
+        shape: screen
+        rooms: [gallery hall]
+      - type: wrapped gift
+        size_cm: {width: [20, 26], height: [22, 28], depth: [16, 20]}
+        placement: "on_surface"
+        shape: box
+        quantity: [1, 4]
+        rooms: [gift shop]
+      - type: teddy bear
+        size_cm: {width: [28, 38], height: [28, 36], depth: [18, 26]}
+        placement: "on_surface"
+        shape: sphere
         rooms: [gift shop]
   locker room:
     rooms: [locker room, shower room]
@@ -1001,6 +1099,22 @@ scene_types:
         shape: rug
         rooms: [shower room]
         materials: [rubber]
+      - type: urinal
+        size_cm: {width: [32, 38], height: [60, 90], depth: [26, 32]}
+        placement: wall
+        shape: bin
+        quantity: [1, 3]
+        rooms: [locker room]
+      - type: towel rack
+        size_cm: {width: [50, 65], height: [38, 50], depth: [7, 18]}
+        placement: wall
+        shape: rack
+        rooms: [locker room]
+      - type: shower head
+        size_cm: {width: [20, 28], height: [85, 110], depth: [20, 30]}
+        placement: wall
+        shape: lamp
+        rooms: [shower room]
   town hall:
     rooms: [town hall, council chamber, "clerk's office"]
     objects:
@@ -1173,7 +1287,7 @@ scene_types:
         placement: floor_wall
         shape: desk
         quantity: [1, 3]
-        holds: [rubber stamp rack]
+        holds: [rubber stamp rack, cordless phone, retro desktop computer]
         rooms: ["clerk's office"]
       - type: clerk office chair
         size_cm: {width: [55, 65], height: [95, 110], depth: [55, 65]}
@@ -1207,6 +1321,26 @@ scene_types:
         placement: wall
         shape: frame
         rooms: ["clerk's office"]
+      - type: wall radiator
+        size_cm: {width: [45, 65], height: [50, 70], depth: [10, 22]}
+        placement: wall
+        shape: box
+        rooms: [town hall]
+      - type: yucca plant
+        size_cm: {width: [95, 115], height: [165, 195], depth: [90, 110]}
+        placement: "floor_corner"
+        shape: plant
+        rooms: [town hall]
+      - type: cordless phone
+        size_cm: {width: [10, 12], height: [15, 19], depth: [14, 18]}
+        placement: "on_surface"
+        shape: box
+        rooms: [clerk's office]
+      - type: retro desktop computer
+        size_cm: {width: [38, 46], height: [36, 44], depth: [45, 55]}
+        placement: "on_surface"
+        shape: screen
+        rooms: [clerk's office]
   community center:
     rooms: [community center, multipurpose room, community kitchen]
     objects:
@@ -1261,7 +1395,7 @@ scene_types:
         size_cm: {width: [90, 120], height: [40, 45], depth: [55, 65]}
         placement: floor_middle
         shape: table
-        holds: [card game deck, checkers board, community newsletter pile]
+        holds: [card game deck, checkers board, community newsletter pile, chessboard]
         relation: {kind: in_front_of, of: community lounge couch}
         rooms: [community center]
       - type: upright community piano
@@ -1362,7 +1496,7 @@ scene_types:
         size_cm: {width: [180, 300], height: [90, 92], depth: [60, 65]}
         placement: floor_wall
         shape: counter
-        holds: [slow cooker]
+        holds: [slow cooker, coffee brewer, paper towel holder]
         rooms: [community kitchen]
       - type: commercial refrigerator
         size_cm: {width: [70, 140], height: [200, 210], depth: [75, 85]}
@@ -1399,6 +1533,37 @@ scene_types:
         size_cm: {width: [40, 60], height: [50, 70], depth: [0.5, 1]}
         placement: wall
         shape: frame
+        rooms: [community kitchen]
+      - type: indoor table tennis table
+        size_cm: {width: [265, 280], height: [90, 100], depth: [165, 180]}
+        placement: "floor_middle"
+        shape: table
+        rooms: [community center]
+      - type: chessboard
+        size_cm: {width: [28, 33], height: [7, 9], depth: [28, 33]}
+        placement: "on_surface"
+        shape: box
+        rooms: [community center]
+      - type: cafe chair
+        size_cm: {width: [46, 52], height: [80, 90], depth: [48, 56]}
+        placement: "floor_middle"
+        shape: chair
+        quantity: [2, 6]
+        rooms: [community center]
+      - type: rolling whiteboard
+        size_cm: {width: [115, 135], height: [120, 140], depth: [50, 60]}
+        placement: "floor_wall"
+        shape: screen
+        rooms: [multipurpose room]
+      - type: coffee brewer
+        size_cm: {width: [12, 15], height: [24, 30], depth: [33, 40]}
+        placement: "on_surface"
+        shape: machine
+        rooms: [community kitchen]
+      - type: paper towel holder
+        size_cm: {width: [14, 18], height: [26, 32], depth: [14, 18]}
+        placement: "on_surface"
+        shape: cylinder
         rooms: [community kitchen]
   convention center:
     rooms: [convention center, exhibit hall, registration area]
@@ -1556,7 +1721,7 @@ scene_types:
         size_cm: {width: [200, 400], height: [100, 110], depth: [60, 80]}
         placement: floor_wall
         shape: counter
-        holds: [badge printing station, lanyard box]
+        holds: [badge printing station, lanyard box, smartphone]
         rooms: [registration area]
       - type: badge printing station
         size_cm: {width: [40, 50], height: [20, 30], depth: [40, 50]}
@@ -1597,6 +1762,32 @@ scene_types:
         placement: wall
         shape: sign
         rooms: [registration area]
+      - type: rolling whiteboard
+        size_cm: {width: [115, 135], height: [120, 140], depth: [50, 60]}
+        placement: "floor_wall"
+        shape: screen
+        rooms: [convention center]
+      - type: bar chair
+        size_cm: {width: [42, 48], height: [100, 115], depth: [45, 52]}
+        placement: "floor_middle"
+        shape: chair
+        quantity: [2, 4]
+        rooms: [convention center]
+      - type: folding room divider
+        size_cm: {width: [165, 190], height: [180, 200], depth: [14, 18]}
+        placement: "floor_wall"
+        shape: screen
+        rooms: [exhibit hall]
+      - type: track light
+        size_cm: {width: [90, 110], height: [12, 16], depth: [15, 19]}
+        placement: wall
+        shape: lamp
+        rooms: [exhibit hall]
+      - type: smartphone
+        size_cm: {width: [5, 7], height: [0.7, 1.2], depth: [10, 13]}
+        placement: "on_surface"
+        shape: box
+        rooms: [registration area]
   recreation center:
     rooms: [recreation center, fitness area, sports court]
     objects:
@@ -1610,7 +1801,7 @@ scene_types:
         size_cm: {width: [120, 145], height: [85, 95], depth: [70, 80]}
         placement: floor_middle
         shape: table
-        holds: [foosball ball cup]
+        holds: [foosball ball cup, chessboard]
         rooms: [recreation center]
         materials: [maple]
       - type: air hockey table
@@ -1623,7 +1814,7 @@ scene_types:
         size_cm: {width: [150, 155], height: [76, 76], depth: [270, 275]}
         placement: floor_middle
         shape: table
-        holds: [table tennis paddle pair]
+        holds: [table tennis paddle pair, table tennis bat]
         rooms: [recreation center]
       - type: recreation lounge sofa
         size_cm: {width: [180, 220], height: [80, 90], depth: [80, 90]}
@@ -1789,3 +1980,44 @@ scene_types:
         placement: wall
         shape: screen
         rooms: [sports court]
+      - type: full-size pool table
+        size_cm: {width: [245, 265], height: [78, 86], depth: [135, 150]}
+        placement: "floor_middle"
+        shape: table
+        rooms: [recreation center]
+      - type: chessboard
+        size_cm: {width: [28, 33], height: [7, 9], depth: [28, 33]}
+        placement: "on_surface"
+        shape: box
+        rooms: [recreation center]
+      - type: indoor bike
+        size_cm: {width: [65, 80], height: [120, 145], depth: [90, 110]}
+        placement: "floor_middle"
+        shape: machine
+        rooms: [fitness area]
+      - type: abdominal bench
+        size_cm: {width: [60, 74], height: [78, 96], depth: [174, 212]}
+        placement: "floor_middle"
+        shape: bench
+        rooms: [fitness area]
+      - type: punching ball
+        size_cm: {width: [42, 50], height: [140, 165], depth: [42, 50]}
+        placement: "floor_middle"
+        shape: cylinder
+        rooms: [fitness area]
+      - type: wall basketball net
+        size_cm: {width: [100, 118], height: [98, 112], depth: [55, 66]}
+        placement: wall
+        shape: frame
+        rooms: [sports court]
+      - type: small football goal
+        size_cm: {width: [145, 160], height: [112, 128], depth: [82, 95]}
+        placement: "floor_wall"
+        shape: rack
+        rooms: [sports court]
+      - type: table tennis bat
+        size_cm: {width: [14, 16], height: [1, 2], depth: [23, 27]}
+        placement: "on_surface"
+        shape: box
+        quantity: [1, 2]
+        rooms: [recreation center]

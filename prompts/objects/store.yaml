@@ -63,7 +63,7 @@ scene_types:
         size_cm: {width: [90, 140], height: [85, 95], depth: [50, 65]}
         placement: floor_wall
         shape: counter
-        holds: [espresso machine, napkin dispenser, sugar shaker, paper cup stack]
+        holds: [espresso machine, napkin dispenser, sugar shaker, paper cup stack, coffee brewer, creamer]
         rooms: [bakery]
       - type: menu chalkboard
         size_cm: {width: [80, 150], height: [60, 100], depth: [2, 5]}
@@ -191,7 +191,7 @@ scene_types:
         placement: floor_middle
         shape: table
         quantity: [1, 2]
-        holds: [stand mixer, rolling pin, mixing bowl, kitchen scale]
+        holds: [stand mixer, rolling pin, mixing bowl, kitchen scale, butter, utensil pot]
         rooms: [kitchen]
         materials: [maple, stainless steel]
       - type: cooling rack trolley
@@ -275,6 +275,43 @@ scene_types:
         placement: wall
         shape: lamp
         rooms: [storage room]
+      - type: coffee brewer
+        size_cm: {width: [12, 15], height: [24, 30], depth: [33, 40]}
+        placement: "on_surface"
+        shape: machine
+        rooms: [bakery]
+      - type: creamer
+        size_cm: {width: [11, 13], height: [8, 10], depth: [7, 9]}
+        placement: "on_surface"
+        shape: bowl
+        rooms: [bakery]
+      - type: cafe chair
+        size_cm: {width: [46, 52], height: [80, 90], depth: [48, 56]}
+        placement: "floor_middle"
+        shape: chair
+        quantity: [2, 6]
+        rooms: [bakery]
+      - type: butter
+        size_cm: {width: [14, 18], height: [2, 4], depth: [7, 9]}
+        placement: "on_surface"
+        shape: box
+        rooms: [kitchen]
+      - type: utensil pot
+        size_cm: {width: [10, 13], height: [36, 44], depth: [10, 12]}
+        placement: "on_surface"
+        shape: cylinder
+        rooms: [kitchen]
+      - type: wooden pallet
+        size_cm: {width: [110, 125], height: [11, 14], depth: [110, 125]}
+        placement: "floor_middle"
+        shape: box
+        rooms: [storage room]
+      - type: open cardboard box
+        size_cm: {width: [75, 90], height: [40, 48], depth: [56, 68]}
+        placement: "floor_corner"
+        shape: box
+        quantity: [1, 3]
+        rooms: [storage room]
   grocery store:
     rooms: [grocery store, storage room, office]
     objects:
@@ -291,7 +328,7 @@ scene_types:
         placement: floor_middle
         shape: shelf
         quantity: [2, 6]
-        holds: [cereal box, canned soup]
+        holds: [cereal box, canned soup, food can, snack bag]
         rooms: [grocery store]
         materials: [powder-coated steel]
       - type: refrigerated display case
@@ -299,7 +336,7 @@ scene_types:
         placement: floor_wall
         shape: cabinet
         quantity: [1, 3]
-        holds: [milk jug, juice bottle]
+        holds: [milk jug, juice bottle, beer bottle]
         rooms: [grocery store]
         materials: [glass, stainless steel]
       - type: open dairy cooler
@@ -307,14 +344,14 @@ scene_types:
         placement: floor_wall
         shape: shelf
         quantity: [1, 2]
-        holds: [milk jug, egg carton, juice bottle]
+        holds: [milk jug, egg carton, juice bottle, yogurt bottle, milk carton]
         rooms: [grocery store]
       - type: produce display table
         size_cm: {width: [120, 200], height: [75, 90], depth: [90, 120]}
         placement: floor_middle
         shape: table
         quantity: [1, 3]
-        holds: [produce weighing scale, apple crate, banana bunch]
+        holds: [produce weighing scale, apple crate, banana bunch, apples]
         rooms: [grocery store]
         materials: [reclaimed wood]
       - type: chest freezer
@@ -479,7 +516,7 @@ scene_types:
         size_cm: {width: [120, 160], height: [73, 76], depth: [60, 80]}
         placement: floor_wall
         shape: desk
-        holds: [desktop computer monitor, office cash drawer]
+        holds: [desktop computer monitor, office cash drawer, smartphone]
         rooms: [office]
         materials: [laminate]
       - type: office swivel chair
@@ -518,6 +555,68 @@ scene_types:
         placement: on_surface
         shape: box
         rooms: [office]
+      - type: food can
+        size_cm: {width: [10, 13], height: [8, 13], depth: [6, 13]}
+        placement: "on_surface"
+        shape: cylinder
+        quantity: [2, 8]
+        rooms: [grocery store]
+      - type: snack bag
+        size_cm: {width: [12, 25], height: [19, 32], depth: [4, 10]}
+        placement: "on_surface"
+        shape: bag
+        quantity: [1, 6]
+        rooms: [grocery store]
+      - type: yogurt bottle
+        size_cm: {width: [6, 8], height: [19, 23], depth: [6, 8]}
+        placement: "on_surface"
+        shape: bottle
+        quantity: [2, 8]
+        rooms: [grocery store]
+      - type: milk carton
+        size_cm: {width: [9, 11], height: [23, 28], depth: [9, 11]}
+        placement: "on_surface"
+        shape: box
+        quantity: [1, 4]
+        rooms: [grocery store]
+      - type: apples
+        size_cm: {width: [22, 28], height: [14, 18], depth: [22, 28]}
+        placement: "on_surface"
+        shape: bowl
+        rooms: [grocery store]
+      - type: beer bottle
+        size_cm: {width: [5, 7], height: [19, 23], depth: [5, 7]}
+        placement: "on_surface"
+        shape: bottle
+        quantity: [1, 6]
+        rooms: [grocery store]
+      - type: wooden pallet
+        size_cm: {width: [110, 125], height: [11, 14], depth: [110, 125]}
+        placement: "floor_middle"
+        shape: box
+        rooms: [storage room]
+      - type: wooden crate
+        size_cm: {width: [55, 65], height: [55, 65], depth: [55, 65]}
+        placement: "floor_corner"
+        shape: box
+        quantity: [1, 3]
+        rooms: [storage room]
+      - type: open cardboard box
+        size_cm: {width: [75, 90], height: [40, 48], depth: [56, 68]}
+        placement: "floor_corner"
+        shape: box
+        quantity: [1, 3]
+        rooms: [storage room]
+      - type: smartphone
+        size_cm: {width: [5, 7], height: [0.7, 1.2], depth: [10, 13]}
+        placement: "on_surface"
+        shape: box
+        rooms: [office]
+      - type: wall radiator
+        size_cm: {width: [45, 65], height: [50, 70], depth: [10, 22]}
+        placement: wall
+        shape: box
+        rooms: [office]
   clothing store:
     rooms: [clothing store, fitting room, stockroom]
     objects:
@@ -540,7 +639,7 @@ scene_types:
         placement: floor_middle
         shape: table
         quantity: [1, 3]
-        holds: [folded sweater stack, folded jeans stack]
+        holds: [folded sweater stack, folded jeans stack, hat, folded clothes]
         rooms: [clothing store]
         materials: [oak, white oak]
       - type: nesting display tables
@@ -562,7 +661,7 @@ scene_types:
         size_cm: {width: [150, 250], height: [95, 105], depth: [60, 80]}
         placement: floor_wall
         shape: counter
-        holds: [hat stand, jewelry tray, shopping bag stack, point of sale terminal, sunglasses display stand, clothes hanger bundle]
+        holds: [hat stand, jewelry tray, shopping bag stack, point of sale terminal, sunglasses display stand, clothes hanger bundle, sunglasses]
         rooms: [clothing store]
         materials: [oak, marble]
       - type: full-body mannequin
@@ -603,7 +702,7 @@ scene_types:
         placement: floor_wall
         shape: shelf
         quantity: [1, 3]
-        holds: [folded sweater stack, folded jeans stack, handbag]
+        holds: [folded sweater stack, folded jeans stack, handbag, cap]
         rooms: [clothing store]
       - type: brand logo sign
         size_cm: {width: [80, 200], height: [30, 60], depth: [2, 6]}
@@ -750,6 +849,43 @@ scene_types:
         placement: on_surface
         shape: box
         rooms: [fitting room]
+      - type: hat
+        size_cm: {width: [32, 40], height: [13, 17], depth: [38, 46]}
+        placement: "on_surface"
+        shape: bowl
+        rooms: [clothing store]
+      - type: cap
+        size_cm: {width: [22, 26], height: [13, 17], depth: [30, 36]}
+        placement: "on_surface"
+        shape: bowl
+        rooms: [clothing store]
+      - type: sunglasses
+        size_cm: {width: [13, 17], height: [2.5, 4], depth: [14, 18]}
+        placement: "on_surface"
+        shape: box
+        rooms: [clothing store]
+      - type: folded clothes
+        size_cm: {width: [22, 28], height: [10, 14], depth: [36, 44]}
+        placement: "on_surface"
+        shape: box
+        quantity: [1, 3]
+        rooms: [clothing store]
+      - type: track light
+        size_cm: {width: [90, 110], height: [12, 16], depth: [15, 19]}
+        placement: wall
+        shape: lamp
+        rooms: [clothing store]
+      - type: wall hanger
+        size_cm: {width: [40, 50], height: [7, 9], depth: [5, 7]}
+        placement: wall
+        shape: rack
+        rooms: [fitting room]
+      - type: open cardboard box
+        size_cm: {width: [75, 90], height: [40, 48], depth: [56, 68]}
+        placement: "floor_corner"
+        shape: box
+        quantity: [1, 3]
+        rooms: [stockroom]
   deli:
     rooms: [deli, kitchen, cold storage]
     objects:
@@ -758,7 +894,7 @@ scene_types:
         placement: floor_wall
         shape: counter
         quantity: [1, 2]
-        holds: [cheese wheel, cured ham leg, olive bowl, wrapped sandwich]
+        holds: [cheese wheel, cured ham leg, olive bowl, wrapped sandwich, roasted chicken, steak, yogurt bottle]
         rooms: [deli]
         materials: [glass, stainless steel]
       - type: deli counter
@@ -794,7 +930,7 @@ scene_types:
         placement: floor_middle
         shape: table
         quantity: [2, 5]
-        holds: [mustard squeeze bottle, ketchup bottle, paper napkin holder]
+        holds: [mustard squeeze bottle, ketchup bottle, paper napkin holder, beer bottle]
         rooms: [deli]
         materials: [laminate, marble]
       - type: deli chair
@@ -808,7 +944,7 @@ scene_types:
         size_cm: {width: [60, 100], height: [85, 100], depth: [45, 60]}
         placement: floor_wall
         shape: counter
-        holds: [pickle jar, mustard squeeze bottle, ketchup bottle, paper napkin holder]
+        holds: [pickle jar, mustard squeeze bottle, ketchup bottle, paper napkin holder, paper towel holder]
         rooms: [deli]
       - type: hanging salami rack
         size_cm: {width: [80, 150], height: [40, 70], depth: [15, 25]}
@@ -905,7 +1041,7 @@ scene_types:
         size_cm: {width: [120, 180], height: [85, 95], depth: [60, 76]}
         placement: floor_middle
         shape: table
-        holds: [cutting board]
+        holds: [cutting board, kitchen knife, large pan]
         rooms: [kitchen]
         materials: [stainless steel]
       - type: cutting board
@@ -919,7 +1055,7 @@ scene_types:
         placement: floor_wall
         shape: shelf
         quantity: [2, 4]
-        holds: [ingredient tub]
+        holds: [ingredient tub, milk carton]
         rooms: [cold storage]
         materials: [aluminum]
       - type: ingredient tub
@@ -953,6 +1089,55 @@ scene_types:
         placement: wall
         shape: frame
         rooms: [cold storage]
+      - type: roasted chicken
+        size_cm: {width: [28, 32], height: [17, 21], depth: [18, 22]}
+        placement: "on_surface"
+        shape: bowl
+        rooms: [deli]
+      - type: steak
+        size_cm: {width: [30, 34], height: [4, 6], depth: [17, 21]}
+        placement: "on_surface"
+        shape: bowl
+        rooms: [deli]
+      - type: yogurt bottle
+        size_cm: {width: [6, 8], height: [19, 23], depth: [6, 8]}
+        placement: "on_surface"
+        shape: bottle
+        quantity: [2, 8]
+        rooms: [deli]
+      - type: beer bottle
+        size_cm: {width: [5, 7], height: [19, 23], depth: [5, 7]}
+        placement: "on_surface"
+        shape: bottle
+        quantity: [1, 6]
+        rooms: [deli]
+      - type: paper towel holder
+        size_cm: {width: [14, 18], height: [26, 32], depth: [14, 18]}
+        placement: "on_surface"
+        shape: cylinder
+        rooms: [deli]
+      - type: kitchen knife
+        size_cm: {width: [3, 5], height: [1.5, 2.5], depth: [22, 30]}
+        placement: "on_surface"
+        shape: box
+        rooms: [kitchen]
+      - type: large pan
+        size_cm: {width: [30, 36], height: [25, 31], depth: [24, 30]}
+        placement: "on_surface"
+        shape: bowl
+        rooms: [kitchen]
+      - type: wooden crate
+        size_cm: {width: [55, 65], height: [55, 65], depth: [55, 65]}
+        placement: "floor_corner"
+        shape: box
+        quantity: [1, 3]
+        rooms: [cold storage]
+      - type: milk carton
+        size_cm: {width: [9, 11], height: [23, 28], depth: [9, 11]}
+        placement: "on_surface"
+        shape: box
+        quantity: [1, 4]
+        rooms: [cold storage]
   laundromat:
     rooms: [laundromat, office]
     objects:
@@ -975,7 +1160,7 @@ scene_types:
         placement: floor_middle
         shape: table
         quantity: [1, 3]
-        holds: [detergent bottle, fabric softener jug, folded towel stack, laundry basket, dryer sheet box, lint roller, laundry soap box, hand sanitizer pump, magazine pile, steam iron]
+        holds: [detergent bottle, fabric softener jug, folded towel stack, laundry basket, dryer sheet box, lint roller, laundry soap box, hand sanitizer pump, magazine pile, steam iron, folded clothes]
         rooms: [laundromat]
         materials: [laminate]
       - type: laundry cart
@@ -990,7 +1175,7 @@ scene_types:
         placement: floor_middle
         shape: bench
         quantity: [1, 3]
-        holds: [laundry basket, magazine pile]
+        holds: [laundry basket, magazine pile, smartphone]
         rooms: [laundromat]
       - type: plastic waiting chair
         size_cm: {width: [45, 52], height: [78, 85], depth: [48, 55]}
@@ -1110,7 +1295,7 @@ scene_types:
         size_cm: {width: [100, 140], height: [73, 76], depth: [55, 70]}
         placement: floor_wall
         shape: desk
-        holds: [laptop computer]
+        holds: [laptop computer, cordless phone]
         rooms: [office]
       - type: attendant chair
         size_cm: {width: [50, 60], height: [85, 100], depth: [50, 60]}
@@ -1138,6 +1323,32 @@ scene_types:
         placement: wall
         shape: frame
         rooms: [office]
+      - type: clothes horse
+        size_cm: {width: [58, 72], height: [80, 95], depth: [85, 105]}
+        placement: "floor_middle"
+        shape: rack
+        rooms: [laundromat]
+      - type: folded clothes
+        size_cm: {width: [22, 28], height: [10, 14], depth: [36, 44]}
+        placement: "on_surface"
+        shape: box
+        quantity: [1, 3]
+        rooms: [laundromat]
+      - type: smartphone
+        size_cm: {width: [5, 7], height: [0.7, 1.2], depth: [10, 13]}
+        placement: "on_surface"
+        shape: box
+        rooms: [laundromat]
+      - type: wall radiator
+        size_cm: {width: [45, 65], height: [50, 70], depth: [10, 22]}
+        placement: wall
+        shape: box
+        rooms: [office]
+      - type: cordless phone
+        size_cm: {width: [10, 12], height: [15, 19], depth: [14, 18]}
+        placement: "on_surface"
+        shape: box
+        rooms: [office]
   jewellery shop:
     rooms: [jewellery shop, workshop, vault room]
     objects:
@@ -1146,7 +1357,7 @@ scene_types:
         placement: floor_middle
         shape: counter
         quantity: [2, 6]
-        holds: [ring display tray, necklace bust, watch display stand, earring display tree, ring box, bracelet stand]
+        holds: [ring display tray, necklace bust, watch display stand, earring display tree, ring box, bracelet stand, watch]
         rooms: [jewellery shop]
         materials: [glass, walnut]
       - type: tower display cabinet
@@ -1274,7 +1485,7 @@ scene_types:
         size_cm: {width: [100, 120], height: [90, 95], depth: [55, 65]}
         placement: floor_wall
         shape: desk
-        holds: [polishing machine, ultrasonic cleaner]
+        holds: [polishing machine, ultrasonic cleaner, work lamp, screwdriver]
         rooms: [workshop]
         materials: [beech]
       - type: "jeweler's stool"
@@ -1337,6 +1548,28 @@ scene_types:
         placement: floor_middle
         shape: chair
         rooms: [vault room]
+      - type: watch
+        size_cm: {width: [3.5, 4.5], height: [4, 6], depth: [7, 9]}
+        placement: "on_surface"
+        shape: box
+        rooms: [jewellery shop]
+      - type: wall spotlight
+        size_cm: {width: [6, 9], height: [11, 15], depth: [8, 12]}
+        placement: wall
+        shape: lamp
+        quantity: [1, 4]
+        rooms: [jewellery shop]
+      - type: work lamp
+        size_cm: {width: [10, 14], height: [44, 54], depth: [27, 33]}
+        placement: "on_surface"
+        shape: lamp
+        rooms: [workshop]
+      - type: screwdriver
+        size_cm: {width: [22, 28], height: [2.5, 3.5], depth: [2.5, 3.5]}
+        placement: "on_surface"
+        shape: cylinder
+        quantity: [1, 3]
+        rooms: [workshop]
   bookstore:
     rooms: [bookstore, reading nook, stockroom]
     objects:
@@ -1459,7 +1692,7 @@ scene_types:
         placement: floor_middle
         shape: table
         quantity: [1, 2]
-        holds: [coffee mug, table reading lamp]
+        holds: [coffee mug, table reading lamp, pillar candle]
         relation: {kind: beside, of: wingback reading chair}
         rooms: [reading nook]
       - type: arc floor lamp
@@ -1526,6 +1759,33 @@ scene_types:
         placement: on_surface
         shape: cylinder
         rooms: [stockroom]
+      - type: standing reading lamp
+        size_cm: {width: [36, 44], height: [130, 155], depth: [52, 64]}
+        placement: "floor_corner"
+        shape: lamp
+        rooms: [reading nook]
+      - type: armchair with ottoman
+        size_cm: {width: [70, 85], height: [90, 110], depth: [140, 165]}
+        placement: "floor_corner"
+        shape: chair
+        rooms: [reading nook]
+      - type: pillar candle
+        size_cm: {width: [11, 14], height: [13, 17], depth: [11, 14]}
+        placement: "on_surface"
+        shape: cylinder
+        quantity: [1, 3]
+        rooms: [reading nook]
+      - type: open cardboard box
+        size_cm: {width: [75, 90], height: [40, 48], depth: [56, 68]}
+        placement: "floor_corner"
+        shape: box
+        quantity: [1, 3]
+        rooms: [stockroom]
+      - type: wooden pallet
+        size_cm: {width: [110, 125], height: [11, 14], depth: [110, 125]}
+        placement: "floor_middle"
+        shape: box
+        rooms: [stockroom]
   video store:
     rooms: [video store, back office]
     objects:
@@ -1555,7 +1815,7 @@ scene_types:
         size_cm: {width: [150, 250], height: [95, 105], depth: [55, 70]}
         placement: floor_wall
         shape: counter
-        holds: [membership card reader, dvd rewinder, rental store computer, candy bar box, popcorn bag bundle, movie figurine]
+        holds: [membership card reader, dvd rewinder, rental store computer, candy bar box, popcorn bag bundle, movie figurine, dvd player]
         rooms: [video store]
       - type: dvd return drop box
         size_cm: {width: [45, 60], height: [100, 120], depth: [45, 60]}
@@ -1567,7 +1827,7 @@ scene_types:
         size_cm: {width: [40, 60], height: [120, 150], depth: [30, 40]}
         placement: floor_wall
         shape: rack
-        holds: [candy bar box, popcorn bag bundle]
+        holds: [candy bar box, popcorn bag bundle, snack bag]
         rooms: [video store]
       - type: popcorn machine
         size_cm: {width: [50, 70], height: [140, 170], depth: [40, 55]}
@@ -1666,7 +1926,7 @@ scene_types:
         size_cm: {width: [120, 150], height: [73, 76], depth: [60, 75]}
         placement: floor_wall
         shape: desk
-        holds: [desk lamp]
+        holds: [desk lamp, retro desktop computer]
         rooms: [back office]
       - type: desk chair
         size_cm: {width: [55, 65], height: [90, 110], depth: [55, 65]}
@@ -1694,6 +1954,28 @@ scene_types:
         placement: wall
         shape: frame
         rooms: [back office]
+      - type: dvd player
+        size_cm: {width: [40, 46], height: [5, 7], depth: [26, 30]}
+        placement: "on_surface"
+        shape: machine
+        rooms: [video store]
+      - type: snack bag
+        size_cm: {width: [12, 25], height: [19, 32], depth: [4, 10]}
+        placement: "on_surface"
+        shape: bag
+        quantity: [1, 6]
+        rooms: [video store]
+      - type: retro desktop computer
+        size_cm: {width: [38, 46], height: [36, 44], depth: [45, 55]}
+        placement: "on_surface"
+        shape: screen
+        rooms: [back office]
+      - type: open cardboard box
+        size_cm: {width: [75, 90], height: [40, 48], depth: [56, 68]}
+        placement: "floor_corner"
+        shape: box
+        quantity: [1, 3]
+        rooms: [back office]
   florist shop:
     rooms: [florist shop, workroom, cooler room]
     objects:
@@ -1710,7 +1992,7 @@ scene_types:
         placement: floor_wall
         shape: shelf
         quantity: [1, 4]
-        holds: [flower bouquet, succulent pot, orchid planter, glass vase]
+        holds: [flower bouquet, succulent pot, orchid planter, glass vase, potted tulips]
         rooms: [florist shop]
         materials: [reclaimed wood, wrought iron]
       - type: flower bucket rack
@@ -1725,7 +2007,7 @@ scene_types:
         size_cm: {width: [150, 220], height: [95, 105], depth: [60, 75]}
         placement: floor_wall
         shape: counter
-        holds: [flower bouquet, succulent pot, orchid planter, glass vase, gift card display, florist cash register, wrapping paper roll]
+        holds: [flower bouquet, succulent pot, orchid planter, glass vase, gift card display, florist cash register, wrapping paper roll, lucky bamboo]
         rooms: [florist shop]
         materials: [reclaimed wood]
       - type: potted palm
@@ -1752,7 +2034,7 @@ scene_types:
         placement: floor_wall
         shape: shelf
         quantity: [1, 2]
-        holds: [succulent pot, watering can]
+        holds: [succulent pot, watering can, bonsai tree]
         rooms: [florist shop]
       - type: ribbon spool rack
         size_cm: {width: [60, 100], height: [40, 60], depth: [15, 20]}
@@ -1904,6 +2186,47 @@ scene_types:
         placement: floor_middle
         shape: rack
         rooms: [cooler room]
+      - type: potted tulips
+        size_cm: {width: [30, 38], height: [33, 45], depth: [24, 46]}
+        placement: "on_surface"
+        shape: plant
+        rooms: [florist shop]
+      - type: bonsai tree
+        size_cm: {width: [38, 48], height: [38, 48], depth: [32, 40]}
+        placement: "on_surface"
+        shape: plant
+        rooms: [florist shop]
+      - type: lucky bamboo
+        size_cm: {width: [12, 16], height: [28, 36], depth: [11, 15]}
+        placement: "on_surface"
+        shape: plant
+        rooms: [florist shop]
+      - type: spider plant
+        size_cm: {width: [55, 66], height: [34, 60], depth: [55, 66]}
+        placement: "floor_corner"
+        shape: plant
+        rooms: [florist shop]
+      - type: snake plant
+        size_cm: {width: [50, 65], height: [85, 110], depth: [45, 65]}
+        placement: "floor_corner"
+        shape: plant
+        rooms: [florist shop]
+      - type: flower box
+        size_cm: {width: [50, 60], height: [17, 21], depth: [14, 18]}
+        placement: "floor_wall"
+        shape: plant
+        rooms: [florist shop]
+      - type: plant box
+        size_cm: {width: [62, 76], height: [33, 41], depth: [25, 31]}
+        placement: "floor_wall"
+        shape: plant
+        rooms: [workroom]
+      - type: wooden crate
+        size_cm: {width: [55, 65], height: [55, 65], depth: [55, 65]}
+        placement: "floor_corner"
+        shape: box
+        quantity: [1, 3]
+        rooms: [workroom, cooler room]
   shoe shop:
     rooms: [shoe shop, stockroom]
     objects:
@@ -1928,7 +2251,7 @@ scene_types:
         placement: floor_middle
         shape: table
         quantity: [1, 3]
-        holds: ["men's oxford shoe", "women's high heel", leather ankle boot, "kids' sneaker", sandal pair, shoe cleaning kit]
+        holds: [men's oxford shoe, women's high heel, leather ankle boot, kids' sneaker, sandal pair, shoe cleaning kit, slippers]
         rooms: [shoe shop]
         materials: [walnut]
       - type: try-on bench
@@ -2081,6 +2404,23 @@ scene_types:
         shape: box
         quantity: [2, 20]
         rooms: [stockroom]
+      - type: slippers
+        size_cm: {width: [22, 26], height: [5, 7], depth: [26, 30]}
+        placement: "on_surface"
+        shape: box
+        rooms: [shoe shop]
+      - type: wall spotlight
+        size_cm: {width: [6, 9], height: [11, 15], depth: [8, 12]}
+        placement: wall
+        shape: lamp
+        quantity: [1, 4]
+        rooms: [shoe shop]
+      - type: open cardboard box
+        size_cm: {width: [75, 90], height: [40, 48], depth: [56, 68]}
+        placement: "floor_corner"
+        shape: box
+        quantity: [1, 3]
+        rooms: [stockroom]
   toy store:
     rooms: [toy store, stockroom]
     objects:
@@ -2089,7 +2429,7 @@ scene_types:
         placement: floor_wall
         shape: shelf
         quantity: [3, 8]
-        holds: [stuffed animal, building block set box, toy robot, board game box, puzzle box]
+        holds: [stuffed animal, building block set box, toy robot, board game box, puzzle box, teddy bear]
         rooms: [toy store]
         materials: [birch]
         colors: [red, yellow, royal blue]
@@ -2105,7 +2445,7 @@ scene_types:
         placement: floor_middle
         shape: table
         quantity: [1, 3]
-        holds: [stuffed animal, building block set box, doll house, board game box, puzzle box, rubber duck bucket]
+        holds: [stuffed animal, building block set box, doll house, board game box, puzzle box, rubber duck bucket, toy train, chessboard]
         rooms: [toy store]
         materials: [birch]
       - type: train table
@@ -2134,7 +2474,7 @@ scene_types:
         size_cm: {width: [150, 200], height: [95, 105], depth: [55, 70]}
         placement: floor_wall
         shape: counter
-        holds: [spinning top, rubber duck bucket, toy store register]
+        holds: [spinning top, rubber duck bucket, toy store register, rubik's cube, wrapped gift]
         rooms: [toy store]
       - type: giant teddy bear
         size_cm: {width: [70, 100], height: [100, 150], depth: [60, 80]}
@@ -2166,7 +2506,7 @@ scene_types:
         placement: wall
         shape: shelf
         quantity: [2, 6]
-        holds: [stuffed animal, toy robot, spinning top]
+        holds: [stuffed animal, toy robot, spinning top, wooden toy car]
         rooms: [toy store]
       - type: balloon cluster sign
         size_cm: {width: [50, 90], height: [60, 100], depth: [10, 20]}
@@ -2264,6 +2604,48 @@ scene_types:
         shape: box
         quantity: [2, 20]
         rooms: [stockroom]
+      - type: teddy bear
+        size_cm: {width: [28, 38], height: [28, 36], depth: [18, 26]}
+        placement: "on_surface"
+        shape: sphere
+        rooms: [toy store]
+      - type: toy train
+        size_cm: {width: [26, 34], height: [8, 10], depth: [10, 14]}
+        placement: "on_surface"
+        shape: box
+        rooms: [toy store]
+      - type: wooden toy car
+        size_cm: {width: [11, 15], height: [11, 15], depth: [22, 30]}
+        placement: "on_surface"
+        shape: box
+        rooms: [toy store]
+      - type: rubik's cube
+        size_cm: {width: [5.5, 6.5], height: [5.5, 6.5], depth: [5.5, 6.5]}
+        placement: "on_surface"
+        shape: box
+        rooms: [toy store]
+      - type: chessboard
+        size_cm: {width: [28, 33], height: [7, 9], depth: [28, 33]}
+        placement: "on_surface"
+        shape: box
+        rooms: [toy store]
+      - type: wrapped gift
+        size_cm: {width: [20, 26], height: [22, 28], depth: [16, 20]}
+        placement: "on_surface"
+        shape: box
+        quantity: [1, 4]
+        rooms: [toy store]
+      - type: open cardboard box
+        size_cm: {width: [75, 90], height: [40, 48], depth: [56, 68]}
+        placement: "floor_corner"
+        shape: box
+        quantity: [1, 3]
+        rooms: [stockroom]
+      - type: wooden pallet
+        size_cm: {width: [110, 125], height: [11, 14], depth: [110, 125]}
+        placement: "floor_middle"
+        shape: box
+        rooms: [stockroom]
   furniture store:
     rooms: [furniture store, warehouse]
     objects:
@@ -2327,7 +2709,7 @@ scene_types:
         placement: floor_wall
         shape: cabinet
         quantity: [1, 2]
-        holds: [decorative vase, table lamp, decorative bowl, candle holder, potted monstera, decorative tray]
+        holds: [decorative vase, table lamp, decorative bowl, candle holder, potted monstera, decorative tray, dvd player]
         rooms: [furniture store]
         materials: [walnut, teak]
       - type: display bookcase
@@ -2481,6 +2863,64 @@ scene_types:
         shape: box
         quantity: [1, 12]
         rooms: [warehouse]
+      - type: standing reading lamp
+        size_cm: {width: [36, 44], height: [130, 155], depth: [52, 64]}
+        placement: "floor_corner"
+        shape: lamp
+        rooms: [furniture store]
+      - type: sofa bed
+        size_cm: {width: [130, 155], height: [80, 95], depth: [90, 110]}
+        placement: "floor_wall"
+        shape: sofa
+        rooms: [furniture store]
+      - type: tv unit
+        size_cm: {width: [90, 110], height: [85, 100], depth: [48, 56]}
+        placement: "floor_wall"
+        shape: cabinet
+        holds: [dvd player]
+        rooms: [furniture store]
+      - type: dvd player
+        size_cm: {width: [40, 46], height: [5, 7], depth: [26, 30]}
+        placement: "on_surface"
+        shape: machine
+        rooms: [furniture store]
+      - type: low dresser
+        size_cm: {width: [155, 180], height: [60, 72], depth: [45, 55]}
+        placement: "floor_wall"
+        shape: cabinet
+        rooms: [furniture store]
+      - type: folding room divider
+        size_cm: {width: [165, 190], height: [180, 200], depth: [14, 18]}
+        placement: "floor_wall"
+        shape: screen
+        rooms: [furniture store]
+      - type: tall narrow shelf
+        size_cm: {width: [40, 48], height: [170, 195], depth: [35, 42]}
+        placement: "floor_wall"
+        shape: shelf
+        rooms: [furniture store]
+      - type: armchair with ottoman
+        size_cm: {width: [70, 85], height: [90, 110], depth: [140, 165]}
+        placement: "floor_corner"
+        shape: chair
+        rooms: [furniture store]
+      - type: bar chair
+        size_cm: {width: [42, 48], height: [100, 115], depth: [45, 52]}
+        placement: "floor_middle"
+        shape: chair
+        quantity: [2, 4]
+        rooms: [furniture store]
+      - type: wooden pallet
+        size_cm: {width: [110, 125], height: [11, 14], depth: [110, 125]}
+        placement: "floor_middle"
+        shape: box
+        rooms: [warehouse]
+      - type: open cardboard box
+        size_cm: {width: [75, 90], height: [40, 48], depth: [56, 68]}
+        placement: "floor_corner"
+        shape: box
+        quantity: [1, 3]
+        rooms: [warehouse]
   electronics store:
     rooms: [electronics store, repair room, stockroom]
     objects:
@@ -2503,7 +2943,7 @@ scene_types:
         placement: floor_middle
         shape: counter
         quantity: [1, 3]
-        holds: [display smartphone, tablet on security stand, bluetooth speaker, smartwatch display]
+        holds: [display smartphone, tablet on security stand, bluetooth speaker, smartwatch display, headphones, smartphone, cordless phone]
         rooms: [electronics store]
         materials: [acrylic, laminate]
       - type: accessory pegboard wall
@@ -2518,7 +2958,7 @@ scene_types:
         placement: floor_wall
         shape: shelf
         quantity: [1, 3]
-        holds: [wireless headphones box, bluetooth speaker, game console, coffee maker box]
+        holds: [wireless headphones box, bluetooth speaker, game console, coffee maker box, reflex camera, dvd player, stereo amplifier, mini stereo]
         rooms: [electronics store]
       - type: electronics checkout counter
         size_cm: {width: [150, 220], height: [95, 105], depth: [55, 70]}
@@ -2632,7 +3072,7 @@ scene_types:
         size_cm: {width: [150, 180], height: [90, 95], depth: [70, 80]}
         placement: floor_wall
         shape: desk
-        holds: [soldering station, anti-static mat]
+        holds: [soldering station, anti-static mat, screwdriver, work lamp]
         rooms: [repair room]
         materials: [laminate]
       - type: repair stool
@@ -2695,6 +3135,58 @@ scene_types:
         shape: box
         quantity: [2, 20]
         rooms: [stockroom]
+      - type: headphones
+        size_cm: {width: [17, 21], height: [7, 9], depth: [18, 22]}
+        placement: "on_surface"
+        shape: box
+        rooms: [electronics store]
+      - type: smartphone
+        size_cm: {width: [5, 7], height: [0.7, 1.2], depth: [10, 13]}
+        placement: "on_surface"
+        shape: box
+        rooms: [electronics store]
+      - type: reflex camera
+        size_cm: {width: [11, 13], height: [9, 11], depth: [13, 16]}
+        placement: "on_surface"
+        shape: box
+        rooms: [electronics store]
+      - type: dvd player
+        size_cm: {width: [40, 46], height: [5, 7], depth: [26, 30]}
+        placement: "on_surface"
+        shape: machine
+        rooms: [electronics store]
+      - type: stereo amplifier
+        size_cm: {width: [40, 50], height: [15, 19], depth: [35, 43]}
+        placement: "on_surface"
+        shape: machine
+        rooms: [electronics store]
+      - type: mini stereo
+        size_cm: {width: [44, 54], height: [19, 23], depth: [19, 23]}
+        placement: "on_surface"
+        shape: machine
+        rooms: [electronics store]
+      - type: cordless phone
+        size_cm: {width: [10, 12], height: [15, 19], depth: [14, 18]}
+        placement: "on_surface"
+        shape: box
+        rooms: [electronics store]
+      - type: screwdriver
+        size_cm: {width: [22, 28], height: [2.5, 3.5], depth: [2.5, 3.5]}
+        placement: "on_surface"
+        shape: cylinder
+        quantity: [1, 3]
+        rooms: [repair room]
+      - type: work lamp
+        size_cm: {width: [10, 14], height: [44, 54], depth: [27, 33]}
+        placement: "on_surface"
+        shape: lamp
+        rooms: [repair room]
+      - type: open cardboard box
+        size_cm: {width: [75, 90], height: [40, 48], depth: [56, 68]}
+        placement: "floor_corner"
+        shape: box
+        quantity: [1, 3]
+        rooms: [stockroom]
   craft store:
     rooms: [craft store, workshop room]
     objects:
@@ -2725,7 +3217,7 @@ scene_types:
         placement: floor_middle
         shape: shelf
         quantity: [2, 5]
-        holds: [yarn skein, paint tube set, paintbrush jar, bead organizer box, glue gun, scissors set, blank canvas]
+        holds: [yarn skein, paint tube set, paintbrush jar, bead organizer box, glue gun, scissors set, blank canvas, pencil, text marker]
         rooms: [craft store]
       - type: bead display cabinet
         size_cm: {width: [60, 100], height: [100, 150], depth: [30, 40]}
@@ -2751,7 +3243,7 @@ scene_types:
         size_cm: {width: [150, 200], height: [95, 105], depth: [55, 70]}
         placement: floor_wall
         shape: counter
-        holds: [paint tube set, paintbrush jar, craft store register]
+        holds: [paint tube set, paintbrush jar, craft store register, wrapped gift]
         rooms: [craft store]
       - type: ribbon spool wall rack
         size_cm: {width: [80, 150], height: [60, 100], depth: [15, 25]}
@@ -2839,7 +3331,7 @@ scene_types:
         placement: floor_middle
         shape: table
         quantity: [1, 2]
-        holds: [sewing machine]
+        holds: [sewing machine, work lamp]
         rooms: [workshop room]
       - type: craft stool
         size_cm: {width: [35, 40], height: [60, 75], depth: [35, 40]}
@@ -2867,6 +3359,29 @@ scene_types:
         size_cm: {width: [60, 90], height: [45, 60], depth: [2, 3]}
         placement: wall
         shape: frame
+        rooms: [workshop room]
+      - type: pencil
+        size_cm: {width: [0.7, 1.2], height: [0.7, 1.2], depth: [12, 15]}
+        placement: "on_surface"
+        shape: cylinder
+        quantity: [1, 4]
+        rooms: [craft store]
+      - type: text marker
+        size_cm: {width: [2.5, 3.5], height: [1.5, 2.5], depth: [9, 11]}
+        placement: "on_surface"
+        shape: cylinder
+        quantity: [1, 3]
+        rooms: [craft store]
+      - type: wrapped gift
+        size_cm: {width: [20, 26], height: [22, 28], depth: [16, 20]}
+        placement: "on_surface"
+        shape: box
+        quantity: [1, 4]
+        rooms: [craft store]
+      - type: work lamp
+        size_cm: {width: [10, 14], height: [44, 54], depth: [27, 33]}
+        placement: "on_surface"
+        shape: lamp
         rooms: [workshop room]
   music store:
     rooms: [music store, lesson room, repair shop]
@@ -2928,14 +3443,14 @@ scene_types:
         placement: floor_middle
         shape: counter
         quantity: [1, 2]
-        holds: [ukulele, guitar pedal, guitar string pack, harmonica box, drum stick bundle]
+        holds: [ukulele, guitar pedal, guitar string pack, harmonica box, drum stick bundle, headphones, stereo amplifier]
         rooms: [music store]
         materials: [glass]
       - type: music store counter
         size_cm: {width: [150, 220], height: [95, 105], depth: [55, 70]}
         placement: floor_wall
         shape: counter
-        holds: [ukulele, guitar string pack, metronome, drum stick bundle, music store register]
+        holds: [ukulele, guitar string pack, metronome, drum stick bundle, music store register, mini stereo]
         rooms: [music store]
       - type: vinyl record bin
         size_cm: {width: [80, 120], height: [80, 95], depth: [45, 60]}
@@ -3034,7 +3549,7 @@ scene_types:
         size_cm: {width: [150, 180], height: [90, 95], depth: [60, 75]}
         placement: floor_wall
         shape: desk
-        holds: [string winder]
+        holds: [string winder, screwdriver, work lamp]
         rooms: [repair shop]
       - type: instrument clamp rack
         size_cm: {width: [60, 100], height: [40, 60], depth: [10, 15]}
@@ -3081,6 +3596,32 @@ scene_types:
         shape: stool
         relation: {kind: in_front_of, of: luthier workbench}
         rooms: [repair shop]
+      - type: headphones
+        size_cm: {width: [17, 21], height: [7, 9], depth: [18, 22]}
+        placement: "on_surface"
+        shape: box
+        rooms: [music store]
+      - type: stereo amplifier
+        size_cm: {width: [40, 50], height: [15, 19], depth: [35, 43]}
+        placement: "on_surface"
+        shape: machine
+        rooms: [music store]
+      - type: mini stereo
+        size_cm: {width: [44, 54], height: [19, 23], depth: [19, 23]}
+        placement: "on_surface"
+        shape: machine
+        rooms: [music store]
+      - type: screwdriver
+        size_cm: {width: [22, 28], height: [2.5, 3.5], depth: [2.5, 3.5]}
+        placement: "on_surface"
+        shape: cylinder
+        quantity: [1, 3]
+        rooms: [repair shop]
+      - type: work lamp
+        size_cm: {width: [10, 14], height: [44, 54], depth: [27, 33]}
+        placement: "on_surface"
+        shape: lamp
+        rooms: [repair shop]
   sporting goods store:
     rooms: [sporting goods store, stockroom]
     objects:
@@ -3089,7 +3630,7 @@ scene_types:
         placement: floor_middle
         shape: shelf
         quantity: [2, 5]
-        holds: [basketball, football, tennis racket, baseball glove, water bottle, yoga mat roll, protein powder tub, cycling helmet]
+        holds: [basketball, football, tennis racket, baseball glove, water bottle, yoga mat roll, protein powder tub, cycling helmet, cap, table tennis bat]
         rooms: [sporting goods store]
       - type: ball cage bin
         size_cm: {width: [80, 100], height: [90, 120], depth: [60, 80]}
@@ -3145,7 +3686,7 @@ scene_types:
         size_cm: {width: [150, 220], height: [95, 105], depth: [55, 70]}
         placement: floor_wall
         shape: counter
-        holds: [tennis racket, water bottle, protein powder tub, sports pos terminal]
+        holds: [tennis racket, water bottle, protein powder tub, sports pos terminal, sunglasses]
         rooms: [sporting goods store]
       - type: kayak wall mount
         size_cm: {width: [250, 350], height: [40, 60], depth: [20, 30]}
@@ -3268,4 +3809,41 @@ scene_types:
         placement: on_surface
         shape: box
         quantity: [2, 12]
+        rooms: [stockroom]
+      - type: cap
+        size_cm: {width: [22, 26], height: [13, 17], depth: [30, 36]}
+        placement: "on_surface"
+        shape: bowl
+        rooms: [sporting goods store]
+      - type: table tennis bat
+        size_cm: {width: [14, 16], height: [1, 2], depth: [23, 27]}
+        placement: "on_surface"
+        shape: box
+        quantity: [1, 2]
+        rooms: [sporting goods store]
+      - type: indoor bike
+        size_cm: {width: [65, 80], height: [120, 145], depth: [90, 110]}
+        placement: "floor_middle"
+        shape: machine
+        rooms: [sporting goods store]
+      - type: punching ball
+        size_cm: {width: [42, 50], height: [140, 165], depth: [42, 50]}
+        placement: "floor_middle"
+        shape: cylinder
+        rooms: [sporting goods store]
+      - type: sunglasses
+        size_cm: {width: [13, 17], height: [2.5, 4], depth: [14, 18]}
+        placement: "on_surface"
+        shape: box
+        rooms: [sporting goods store]
+      - type: open cardboard box
+        size_cm: {width: [75, 90], height: [40, 48], depth: [56, 68]}
+        placement: "floor_corner"
+        shape: box
+        quantity: [1, 3]
+        rooms: [stockroom]
+      - type: wooden pallet
+        size_cm: {width: [110, 125], height: [11, 14], depth: [110, 125]}
+        placement: "floor_middle"
+        shape: box
         rooms: [stockroom]

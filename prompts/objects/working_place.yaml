@@ -23,14 +23,14 @@ scene_types:
         size_cm: {width: [80, 100], height: [75, 110], depth: [40, 45]}
         placement: floor_middle
         shape: table
-        holds: [water jug with cup, meal tray, get well card, tissue pack, nurse call remote, pill organizer cup]
+        holds: [water jug with cup, meal tray, get well card, tissue pack, nurse call remote, pill organizer cup, medicine box, small television]
         relation: {kind: beside, of: hospital bed}
         rooms: [hospital room]
       - type: bedside cabinet
         size_cm: {width: [45, 55], height: [75, 85], depth: [40, 50]}
         placement: floor_wall
         shape: cabinet
-        holds: [water jug with cup, get well card, flower arrangement, tissue pack, blood pressure cuff kit, pill organizer cup]
+        holds: [water jug with cup, get well card, flower arrangement, tissue pack, blood pressure cuff kit, pill organizer cup, medicine bottle, cordless phone]
         relation: {kind: beside, of: hospital bed}
         rooms: [hospital room]
       - type: patient recliner chair
@@ -193,6 +193,43 @@ scene_types:
         placement: on_surface
         shape: bottle
         rooms: [patient bathroom]
+      - type: medicine bottle
+        size_cm: {width: [4, 7], height: [9, 15], depth: [4, 7]}
+        placement: "on_surface"
+        shape: bottle
+        quantity: [1, 3]
+        rooms: [hospital room]
+      - type: medicine box
+        size_cm: {width: [9, 13], height: [6, 8], depth: [3, 5]}
+        placement: "on_surface"
+        shape: box
+        quantity: [1, 3]
+        rooms: [hospital room]
+      - type: cordless phone
+        size_cm: {width: [10, 12], height: [15, 19], depth: [14, 18]}
+        placement: "on_surface"
+        shape: box
+        rooms: [hospital room]
+      - type: wall radiator
+        size_cm: {width: [45, 65], height: [50, 70], depth: [10, 22]}
+        placement: wall
+        shape: box
+        rooms: [hospital room]
+      - type: towel rack
+        size_cm: {width: [50, 65], height: [38, 50], depth: [7, 18]}
+        placement: wall
+        shape: rack
+        rooms: [patient bathroom]
+      - type: toilet paper dispenser
+        size_cm: {width: [14, 22], height: [14, 18], depth: [10, 17]}
+        placement: wall
+        shape: box
+        rooms: [patient bathroom]
+      - type: small television
+        size_cm: {width: [70, 95], height: [48, 70], depth: [10, 16]}
+        placement: "on_surface"
+        shape: screen
+        rooms: [hospital room]
   kindergarten:
     rooms: [kindergarten, nap room, cloakroom]
     objects:
@@ -201,7 +238,7 @@ scene_types:
         placement: floor_middle
         shape: table
         quantity: [2, 6]
-        holds: [crayon bucket, finger paint pot, play dough tub set, toy xylophone, shape sorter toy, safety scissors cup]
+        holds: [crayon bucket, finger paint pot, play dough tub set, toy xylophone, shape sorter toy, safety scissors cup, toy train]
         rooms: [kindergarten]
         materials: [birch, laminate]
       - type: preschool chair
@@ -218,7 +255,7 @@ scene_types:
         placement: floor_wall
         shape: shelf
         quantity: [2, 4]
-        holds: [crayon bucket, play dough tub set, picture storybook, safety scissors cup]
+        holds: [crayon bucket, play dough tub set, picture storybook, safety scissors cup, teddy bear]
         rooms: [kindergarten]
         materials: [birch]
       - type: toy bin organizer
@@ -226,7 +263,7 @@ scene_types:
         placement: floor_wall
         shape: shelf
         quantity: [1, 3]
-        holds: [wooden building blocks crate, toy xylophone, shape sorter toy, stacking cups set]
+        holds: [wooden building blocks crate, toy xylophone, shape sorter toy, stacking cups set, wooden toy car]
         rooms: [kindergarten]
       - type: reading corner couch
         size_cm: {width: [100, 140], height: [45, 60], depth: [45, 55]}
@@ -415,6 +452,42 @@ scene_types:
         placement: floor_wall
         shape: rack
         rooms: [cloakroom]
+      - type: children's chair
+        size_cm: {width: [26, 31], height: [47, 55], depth: [26, 31]}
+        placement: "floor_middle"
+        shape: chair
+        quantity: [2, 6]
+        rooms: [kindergarten]
+      - type: teddy bear
+        size_cm: {width: [28, 38], height: [28, 36], depth: [18, 26]}
+        placement: "on_surface"
+        shape: sphere
+        rooms: [kindergarten]
+      - type: wooden toy car
+        size_cm: {width: [11, 15], height: [11, 15], depth: [22, 30]}
+        placement: "on_surface"
+        shape: box
+        rooms: [kindergarten]
+      - type: toy train
+        size_cm: {width: [26, 34], height: [8, 10], depth: [10, 14]}
+        placement: "on_surface"
+        shape: box
+        rooms: [kindergarten]
+      - type: potty
+        size_cm: {width: [27, 33], height: [16, 20], depth: [27, 33]}
+        placement: "floor_corner"
+        shape: bowl
+        rooms: [kindergarten]
+      - type: wall hanger
+        size_cm: {width: [40, 50], height: [7, 9], depth: [5, 7]}
+        placement: wall
+        shape: rack
+        rooms: [cloakroom]
+      - type: wall radiator
+        size_cm: {width: [45, 65], height: [50, 70], depth: [10, 22]}
+        placement: wall
+        shape: box
+        rooms: [nap room]
   restaurant kitchen:
     rooms: [restaurant kitchen, dish room, dry storage]
     objects:
@@ -422,7 +495,7 @@ scene_types:
         size_cm: {width: [90, 150], height: [90, 95], depth: [75, 85]}
         placement: floor_wall
         shape: machine
-        holds: [stock pot, saute pan]
+        holds: [stock pot, saute pan, large pan]
         rooms: [restaurant kitchen]
         materials: [stainless steel]
       - type: combi oven
@@ -441,7 +514,7 @@ scene_types:
         placement: floor_middle
         shape: table
         quantity: [1, 3]
-        holds: [stock pot, cutting board set, "chef's knife roll", sheet pan stack, commercial blender, kitchen order printer]
+        holds: [stock pot, cutting board set, chef's knife roll, sheet pan stack, commercial blender, kitchen order printer, kitchen knife, kitchen knife stand, utensil pot]
         rooms: [restaurant kitchen]
         materials: [stainless steel]
       - type: refrigerated prep station
@@ -493,7 +566,7 @@ scene_types:
         placement: wall
         shape: shelf
         quantity: [1, 3]
-        holds: [squeeze bottle set, spice container row]
+        holds: [squeeze bottle set, spice container row, paper towel holder]
         rooms: [restaurant kitchen]
         materials: [stainless steel]
       - type: kitchen exhaust hood
@@ -587,7 +660,7 @@ scene_types:
         placement: floor_wall
         shape: shelf
         quantity: [2, 4]
-        holds: [flour bag, canned goods case]
+        holds: [flour bag, canned goods case, food can]
         rooms: [dry storage]
       - type: flour bag
         size_cm: {width: [40, 50], height: [15, 20], depth: [60, 70]}
@@ -626,6 +699,43 @@ scene_types:
         placement: wall
         shape: frame
         rooms: [dry storage]
+      - type: large pan
+        size_cm: {width: [30, 36], height: [25, 31], depth: [24, 30]}
+        placement: "on_surface"
+        shape: bowl
+        rooms: [restaurant kitchen]
+      - type: kitchen knife
+        size_cm: {width: [3, 5], height: [1.5, 2.5], depth: [22, 30]}
+        placement: "on_surface"
+        shape: box
+        rooms: [restaurant kitchen]
+      - type: kitchen knife stand
+        size_cm: {width: [8, 11], height: [20, 25], depth: [24, 30]}
+        placement: "on_surface"
+        shape: box
+        rooms: [restaurant kitchen]
+      - type: utensil pot
+        size_cm: {width: [10, 13], height: [36, 44], depth: [10, 12]}
+        placement: "on_surface"
+        shape: cylinder
+        rooms: [restaurant kitchen]
+      - type: paper towel holder
+        size_cm: {width: [14, 18], height: [26, 32], depth: [14, 18]}
+        placement: "on_surface"
+        shape: cylinder
+        rooms: [restaurant kitchen]
+      - type: food can
+        size_cm: {width: [10, 13], height: [8, 13], depth: [6, 13]}
+        placement: "on_surface"
+        shape: cylinder
+        quantity: [2, 8]
+        rooms: [dry storage]
+      - type: wooden crate
+        size_cm: {width: [55, 65], height: [55, 65], depth: [55, 65]}
+        placement: "floor_corner"
+        shape: box
+        quantity: [1, 3]
+        rooms: [dry storage]
   art studio:
     rooms: [art studio, storage room]
     objects:
@@ -648,7 +758,7 @@ scene_types:
         size_cm: {width: [90, 120], height: [75, 110], depth: [60, 80]}
         placement: floor_wall
         shape: desk
-        holds: [sketchbook, charcoal stick box]
+        holds: [sketchbook, charcoal stick box, work lamp, pencil]
         rooms: [art studio]
         materials: [maple]
       - type: drafting stool
@@ -821,6 +931,39 @@ scene_types:
         placement: wall
         shape: lamp
         rooms: [storage room]
+      - type: work lamp
+        size_cm: {width: [10, 14], height: [44, 54], depth: [27, 33]}
+        placement: "on_surface"
+        shape: lamp
+        rooms: [art studio]
+      - type: pencil
+        size_cm: {width: [0.7, 1.2], height: [0.7, 1.2], depth: [12, 15]}
+        placement: "on_surface"
+        shape: cylinder
+        quantity: [1, 4]
+        rooms: [art studio]
+      - type: standing reading lamp
+        size_cm: {width: [36, 44], height: [130, 155], depth: [52, 64]}
+        placement: "floor_corner"
+        shape: lamp
+        rooms: [art studio]
+      - type: folding room divider
+        size_cm: {width: [165, 190], height: [180, 200], depth: [14, 18]}
+        placement: "floor_wall"
+        shape: screen
+        rooms: [art studio]
+      - type: open cardboard box
+        size_cm: {width: [75, 90], height: [40, 48], depth: [56, 68]}
+        placement: "floor_corner"
+        shape: box
+        quantity: [1, 3]
+        rooms: [storage room]
+      - type: wooden crate
+        size_cm: {width: [55, 65], height: [55, 65], depth: [55, 65]}
+        placement: "floor_corner"
+        shape: box
+        quantity: [1, 3]
+        rooms: [storage room]
   classroom:
     rooms: [classroom, "teacher's workroom"]
     objects:
@@ -829,7 +972,7 @@ scene_types:
         placement: floor_middle
         shape: desk
         quantity: [12, 30]
-        holds: [student notebook, pencil case, textbook]
+        holds: [student notebook, pencil case, textbook, pencil]
         rooms: [classroom]
         materials: [laminate]
       - type: student chair
@@ -844,7 +987,7 @@ scene_types:
         size_cm: {width: [120, 150], height: [74, 76], depth: [60, 75]}
         placement: floor_middle
         shape: desk
-        holds: [apple on desk, stapler, paper tray stack, teacher laptop, classroom globe, whiteboard marker cup]
+        holds: [apple on desk, stapler, paper tray stack, teacher laptop, classroom globe, whiteboard marker cup, text marker]
         rooms: [classroom]
         materials: [laminate, oak]
       - type: teacher desk chair
@@ -977,7 +1120,7 @@ scene_types:
         size_cm: {width: [150, 180], height: [74, 76], depth: [75, 90]}
         placement: floor_middle
         shape: table
-        holds: [paper cutter, laminator]
+        holds: [paper cutter, laminator, retro desktop computer, coffee press]
         rooms: ["teacher's workroom"]
       - type: paper cutter
         size_cm: {width: [30, 45], height: [8, 12], depth: [40, 50]}
@@ -1004,6 +1147,44 @@ scene_types:
         placement: wall
         shape: frame
         rooms: ["teacher's workroom"]
+      - type: rolling whiteboard
+        size_cm: {width: [115, 135], height: [120, 140], depth: [50, 60]}
+        placement: "floor_wall"
+        shape: screen
+        rooms: [classroom]
+      - type: pencil
+        size_cm: {width: [0.7, 1.2], height: [0.7, 1.2], depth: [12, 15]}
+        placement: "on_surface"
+        shape: cylinder
+        quantity: [1, 4]
+        rooms: [classroom]
+      - type: text marker
+        size_cm: {width: [2.5, 3.5], height: [1.5, 2.5], depth: [9, 11]}
+        placement: "on_surface"
+        shape: cylinder
+        quantity: [1, 3]
+        rooms: [classroom]
+      - type: children's chair
+        size_cm: {width: [26, 31], height: [47, 55], depth: [26, 31]}
+        placement: "floor_middle"
+        shape: chair
+        quantity: [2, 6]
+        rooms: [classroom]
+      - type: wall radiator
+        size_cm: {width: [45, 65], height: [50, 70], depth: [10, 22]}
+        placement: wall
+        shape: box
+        rooms: [classroom]
+      - type: retro desktop computer
+        size_cm: {width: [38, 46], height: [36, 44], depth: [45, 55]}
+        placement: "on_surface"
+        shape: screen
+        rooms: [teacher's workroom]
+      - type: coffee press
+        size_cm: {width: [14, 18], height: [24, 30], depth: [10, 13]}
+        placement: "on_surface"
+        shape: bottle
+        rooms: [teacher's workroom]
   laboratory:
     rooms: [laboratory, clean room, supply room]
     objects:
@@ -1012,7 +1193,7 @@ scene_types:
         placement: floor_middle
         shape: counter
         quantity: [2, 6]
-        holds: [compound microscope, beaker set, erlenmeyer flask, test tube rack, bunsen burner, benchtop centrifuge, analytical balance, hot plate stirrer, pipette stand, lab notebook, petri dish stack]
+        holds: [compound microscope, beaker set, erlenmeyer flask, test tube rack, bunsen burner, benchtop centrifuge, analytical balance, hot plate stirrer, pipette stand, lab notebook, petri dish stack, medicine bottle]
         rooms: [laboratory]
         materials: [granite, resin]
       - type: wall lab bench
@@ -1177,7 +1358,7 @@ scene_types:
         size_cm: {width: [90, 120], height: [180, 200], depth: [45, 60]}
         placement: floor_wall
         shape: shelf
-        holds: [glove box carton]
+        holds: [glove box carton, medicine box]
         rooms: [supply room]
       - type: liquid nitrogen dewar
         size_cm: {width: [45, 55], height: [80, 100], depth: [45, 55]}
@@ -1215,6 +1396,24 @@ scene_types:
         placement: wall
         shape: frame
         rooms: [supply room]
+      - type: medicine bottle
+        size_cm: {width: [4, 7], height: [9, 15], depth: [4, 7]}
+        placement: "on_surface"
+        shape: bottle
+        quantity: [1, 3]
+        rooms: [laboratory]
+      - type: open cardboard box
+        size_cm: {width: [75, 90], height: [40, 48], depth: [56, 68]}
+        placement: "floor_corner"
+        shape: box
+        quantity: [1, 3]
+        rooms: [supply room]
+      - type: medicine box
+        size_cm: {width: [9, 13], height: [6, 8], depth: [3, 5]}
+        placement: "on_surface"
+        shape: box
+        quantity: [1, 3]
+        rooms: [supply room]
   music studio:
     rooms: [music studio, control room, vocal booth]
     objects:
@@ -1241,7 +1440,7 @@ scene_types:
         placement: floor_middle
         shape: table
         quantity: [1, 2]
-        holds: [synthesizer keyboard, tuning fork box]
+        holds: [synthesizer keyboard, tuning fork box, headphones]
         rooms: [music studio]
       - type: studio upright piano
         size_cm: {width: [140, 150], height: [110, 125], depth: [55, 62]}
@@ -1337,7 +1536,7 @@ scene_types:
         size_cm: {width: [180, 250], height: [90, 100], depth: [90, 110]}
         placement: floor_wall
         shape: desk
-        holds: [studio monitor speaker, digital audio mixing surface, audio interface, studio computer monitor, studio headphones]
+        holds: [studio monitor speaker, digital audio mixing surface, audio interface, studio computer monitor, studio headphones, smartphone]
         rooms: [control room]
       - type: producer chair
         size_cm: {width: [60, 70], height: [110, 125], depth: [60, 70]}
@@ -1371,7 +1570,7 @@ scene_types:
         size_cm: {width: [50, 60], height: [60, 120], depth: [50, 60]}
         placement: floor_wall
         shape: cabinet
-        holds: [studio monitor speaker, audio interface, studio headphones]
+        holds: [studio monitor speaker, audio interface, studio headphones, stereo amplifier]
         rooms: [control room]
       - type: studio headphones
         size_cm: {width: [18, 20], height: [20, 22], depth: [8, 10]}
@@ -1418,6 +1617,26 @@ scene_types:
         quantity: [2, 6]
         rooms: [vocal booth]
         materials: [felt]
+      - type: headphones
+        size_cm: {width: [17, 21], height: [7, 9], depth: [18, 22]}
+        placement: "on_surface"
+        shape: box
+        rooms: [music studio]
+      - type: stereo amplifier
+        size_cm: {width: [40, 50], height: [15, 19], depth: [35, 43]}
+        placement: "on_surface"
+        shape: machine
+        rooms: [control room]
+      - type: smartphone
+        size_cm: {width: [5, 7], height: [0.7, 1.2], depth: [10, 13]}
+        placement: "on_surface"
+        shape: box
+        rooms: [control room]
+      - type: folding room divider
+        size_cm: {width: [165, 190], height: [180, 200], depth: [14, 18]}
+        placement: "floor_wall"
+        shape: screen
+        rooms: [vocal booth]
   operating room:
     rooms: [operating room, scrub room, recovery bay]
     objects:
@@ -1438,7 +1657,7 @@ scene_types:
         size_cm: {width: [120, 150], height: [85, 95], depth: [60, 75]}
         placement: floor_middle
         shape: table
-        holds: [surgical instrument tray, sterile drape pack, scalpel holder, suture kit box, surgical glove box, anesthesia drug tray]
+        holds: [surgical instrument tray, sterile drape pack, scalpel holder, suture kit box, surgical glove box, anesthesia drug tray, medicine bottle]
         rooms: [operating room]
         materials: [stainless steel]
       - type: mayo stand
@@ -1465,7 +1684,7 @@ scene_types:
         size_cm: {width: [90, 120], height: [190, 210], depth: [45, 55]}
         placement: floor_wall
         shape: cabinet
-        holds: [sterile drape pack, suture kit box, iv fluid bag, surgical glove box]
+        holds: [sterile drape pack, suture kit box, iv fluid bag, surgical glove box, medicine box]
         rooms: [operating room]
         materials: [stainless steel, glass]
       - type: surgeon stool
@@ -1560,7 +1779,7 @@ scene_types:
         size_cm: {width: [120, 180], height: [100, 110], depth: [60, 70]}
         placement: floor_wall
         shape: counter
-        holds: [surgical cap box]
+        holds: [surgical cap box, paper towel holder]
         rooms: [scrub room]
         materials: [stainless steel]
       - type: surgical scrub brush dispenser
@@ -1616,6 +1835,28 @@ scene_types:
         shape: screen
         quantity: [1, 4]
         rooms: [recovery bay]
+      - type: medicine bottle
+        size_cm: {width: [4, 7], height: [9, 15], depth: [4, 7]}
+        placement: "on_surface"
+        shape: bottle
+        quantity: [1, 3]
+        rooms: [operating room]
+      - type: medicine box
+        size_cm: {width: [9, 13], height: [6, 8], depth: [3, 5]}
+        placement: "on_surface"
+        shape: box
+        quantity: [1, 3]
+        rooms: [operating room]
+      - type: towel rack
+        size_cm: {width: [50, 65], height: [38, 50], depth: [7, 18]}
+        placement: wall
+        shape: rack
+        rooms: [scrub room]
+      - type: paper towel holder
+        size_cm: {width: [14, 18], height: [26, 32], depth: [14, 18]}
+        placement: "on_surface"
+        shape: cylinder
+        rooms: [scrub room]
   office:
     rooms: [office, break room, copy room]
     objects:
@@ -1624,7 +1865,7 @@ scene_types:
         placement: floor_middle
         shape: desk
         quantity: [2, 12]
-        holds: [desktop pc monitor, office keyboard, ip desk phone, desk stapler, file folder stack, name plate, desk tray organizer, office coffee mug, desk calendar]
+        holds: [desktop pc monitor, office keyboard, ip desk phone, desk stapler, file folder stack, name plate, desk tray organizer, office coffee mug, desk calendar, cordless phone]
         rooms: [office]
         materials: [laminate, felt]
       - type: office desk chair
@@ -1638,7 +1879,7 @@ scene_types:
         size_cm: {width: [160, 200], height: [75, 76], depth: [80, 100]}
         placement: floor_wall
         shape: desk
-        holds: [desktop pc monitor, office keyboard, ip desk phone, desk stapler, file folder stack, name plate, desk tray organizer, office coffee mug, business award plaque, desk calendar]
+        holds: [desktop pc monitor, office keyboard, ip desk phone, desk stapler, file folder stack, name plate, desk tray organizer, office coffee mug, business award plaque, desk calendar, briefcase]
         rooms: [office]
         materials: [walnut, mahogany]
       - type: executive leather chair
@@ -1784,7 +2025,7 @@ scene_types:
         size_cm: {width: [150, 250], height: [90, 92], depth: [60, 65]}
         placement: floor_wall
         shape: counter
-        holds: [office coffee machine, break room microwave]
+        holds: [office coffee machine, break room microwave, coffee brewer, paper towel holder, small television]
         rooms: [break room]
       - type: break room fridge
         size_cm: {width: [60, 75], height: [170, 185], depth: [65, 75]}
@@ -1842,6 +2083,52 @@ scene_types:
         placement: wall
         shape: shelf
         rooms: [copy room]
+      - type: rolling whiteboard
+        size_cm: {width: [115, 135], height: [120, 140], depth: [50, 60]}
+        placement: "floor_wall"
+        shape: screen
+        rooms: [office]
+      - type: air conditioning unit
+        size_cm: {width: [80, 95], height: [25, 31], depth: [18, 22]}
+        placement: wall
+        shape: machine
+        rooms: [office]
+      - type: yucca plant
+        size_cm: {width: [95, 115], height: [165, 195], depth: [90, 110]}
+        placement: "floor_corner"
+        shape: plant
+        rooms: [office]
+      - type: briefcase
+        size_cm: {width: [36, 44], height: [31, 37], depth: [9, 11]}
+        placement: "on_surface"
+        shape: bag
+        rooms: [office]
+      - type: cordless phone
+        size_cm: {width: [10, 12], height: [15, 19], depth: [14, 18]}
+        placement: "on_surface"
+        shape: box
+        rooms: [office]
+      - type: coffee brewer
+        size_cm: {width: [12, 15], height: [24, 30], depth: [33, 40]}
+        placement: "on_surface"
+        shape: machine
+        rooms: [break room]
+      - type: paper towel holder
+        size_cm: {width: [14, 18], height: [26, 32], depth: [14, 18]}
+        placement: "on_surface"
+        shape: cylinder
+        rooms: [break room]
+      - type: open cardboard box
+        size_cm: {width: [75, 90], height: [40, 48], depth: [56, 68]}
+        placement: "floor_corner"
+        shape: box
+        quantity: [1, 3]
+        rooms: [copy room]
+      - type: small television
+        size_cm: {width: [70, 95], height: [48, 70], depth: [10, 16]}
+        placement: "on_surface"
+        shape: screen
+        rooms: [break room]
   computer room:
     rooms: [computer room, server room]
     objects:
@@ -1850,7 +2137,7 @@ scene_types:
         placement: floor_middle
         shape: desk
         quantity: [2, 6]
-        holds: [lcd monitor, computer keyboard, optical mouse, usb headset, webcam on stand, mouse pad, document holder stand]
+        holds: [lcd monitor, computer keyboard, optical mouse, usb headset, webcam on stand, mouse pad, document holder stand, headphones]
         rooms: [computer room]
         materials: [laminate]
       - type: computer lab chair
@@ -1864,7 +2151,7 @@ scene_types:
         size_cm: {width: [120, 160], height: [74, 76], depth: [70, 80]}
         placement: floor_wall
         shape: desk
-        holds: [lcd monitor, computer keyboard, optical mouse, external hard drive, webcam on stand, mouse pad, computer room desk lamp]
+        holds: [lcd monitor, computer keyboard, optical mouse, external hard drive, webcam on stand, mouse pad, computer room desk lamp, retro desktop computer]
         rooms: [computer room]
       - type: instructor chair
         size_cm: {width: [55, 65], height: [95, 110], depth: [55, 65]}
@@ -2007,6 +2294,21 @@ scene_types:
         size_cm: {width: [30, 60], height: [10, 15], depth: [30, 60]}
         placement: floor_corner
         shape: box
+      - type: air conditioning unit
+        size_cm: {width: [80, 95], height: [25, 31], depth: [18, 22]}
+        placement: wall
+        shape: machine
+        rooms: [computer room, server room]
+      - type: headphones
+        size_cm: {width: [17, 21], height: [7, 9], depth: [18, 22]}
+        placement: "on_surface"
+        shape: box
+        rooms: [computer room]
+      - type: retro desktop computer
+        size_cm: {width: [38, 46], height: [36, 44], depth: [45, 55]}
+        placement: "on_surface"
+        shape: screen
+        rooms: [computer room]
   warehouse:
     rooms: [warehouse, loading dock, shipping office]
     objects:
@@ -2174,7 +2476,7 @@ scene_types:
         size_cm: {width: [120, 150], height: [74, 76], depth: [60, 75]}
         placement: floor_wall
         shape: desk
-        holds: [shipping manifest clipboard]
+        holds: [shipping manifest clipboard, cordless phone]
         rooms: [shipping office]
       - type: shipping office chair
         size_cm: {width: [55, 65], height: [95, 110], depth: [55, 65]}
@@ -2217,6 +2519,34 @@ scene_types:
         placement: wall
         shape: frame
         rooms: [shipping office]
+      - type: wooden pallet
+        size_cm: {width: [110, 125], height: [11, 14], depth: [110, 125]}
+        placement: "floor_middle"
+        shape: box
+        rooms: [warehouse, loading dock]
+      - type: wooden crate
+        size_cm: {width: [55, 65], height: [55, 65], depth: [55, 65]}
+        placement: "floor_corner"
+        shape: box
+        quantity: [1, 3]
+        rooms: [warehouse]
+      - type: open cardboard box
+        size_cm: {width: [75, 90], height: [40, 48], depth: [56, 68]}
+        placement: "floor_corner"
+        shape: box
+        quantity: [1, 3]
+        rooms: [warehouse]
+      - type: fluorescent strip
+        size_cm: {width: [50, 60], height: [7, 9], depth: [8, 10]}
+        placement: wall
+        shape: lamp
+        quantity: [1, 2]
+        rooms: [warehouse]
+      - type: cordless phone
+        size_cm: {width: [10, 12], height: [15, 19], depth: [14, 18]}
+        placement: "on_surface"
+        shape: box
+        rooms: [shipping office]
   greenhouse:
     rooms: [greenhouse, potting shed]
     objects:
@@ -2233,7 +2563,7 @@ scene_types:
         placement: floor_middle
         shape: table
         quantity: [2, 6]
-        holds: [seedling tray, terracotta plant pot, potted herb, cactus pot, orchid growing pot]
+        holds: [seedling tray, terracotta plant pot, potted herb, cactus pot, orchid growing pot, potted tulips]
         rooms: [greenhouse]
         materials: [galvanized steel]
       - type: tiered greenhouse shelving
@@ -2241,7 +2571,7 @@ scene_types:
         placement: floor_wall
         shape: shelf
         quantity: [1, 4]
-        holds: [seedling tray, terracotta plant pot, potted herb, cactus pot, orchid growing pot, plant mister]
+        holds: [seedling tray, terracotta plant pot, potted herb, cactus pot, orchid growing pot, plant mister, bonsai tree]
         rooms: [greenhouse]
         materials: [aluminum]
       - type: raised garden bed
@@ -2374,7 +2704,7 @@ scene_types:
         size_cm: {width: [120, 150], height: [85, 95], depth: [50, 60]}
         placement: floor_wall
         shape: table
-        holds: [fertilizer bag, pruning saw]
+        holds: [fertilizer bag, pruning saw, hand saw]
         rooms: [potting shed]
       - type: fertilizer bag
         size_cm: {width: [30, 40], height: [40, 50], depth: [15, 20]}
@@ -2402,6 +2732,51 @@ scene_types:
         size_cm: {width: [45, 55], height: [110, 120], depth: [45, 60]}
         placement: floor_middle
         shape: rack
+        rooms: [potting shed]
+      - type: garden wheelbarrow
+        size_cm: {width: [160, 175], height: [54, 60], depth: [56, 64]}
+        placement: "floor_middle"
+        shape: basket
+        rooms: [greenhouse]
+      - type: garden hose reel
+        size_cm: {width: [31, 37], height: [42, 50], depth: [25, 30]}
+        placement: "floor_corner"
+        shape: cylinder
+        rooms: [greenhouse]
+      - type: snake plant
+        size_cm: {width: [50, 65], height: [85, 110], depth: [45, 65]}
+        placement: "floor_corner"
+        shape: plant
+        rooms: [greenhouse]
+      - type: spider plant
+        size_cm: {width: [55, 66], height: [34, 60], depth: [55, 66]}
+        placement: "floor_corner"
+        shape: plant
+        rooms: [greenhouse]
+      - type: bonsai tree
+        size_cm: {width: [38, 48], height: [38, 48], depth: [32, 40]}
+        placement: "on_surface"
+        shape: plant
+        rooms: [greenhouse]
+      - type: potted tulips
+        size_cm: {width: [30, 38], height: [33, 45], depth: [24, 46]}
+        placement: "on_surface"
+        shape: plant
+        rooms: [greenhouse]
+      - type: plant box
+        size_cm: {width: [62, 76], height: [33, 41], depth: [25, 31]}
+        placement: "floor_wall"
+        shape: plant
+        rooms: [potting shed]
+      - type: flower box
+        size_cm: {width: [50, 60], height: [17, 21], depth: [14, 18]}
+        placement: "floor_wall"
+        shape: plant
+        rooms: [potting shed]
+      - type: hand saw
+        size_cm: {width: [55, 68], height: [1.5, 3], depth: [15, 19]}
+        placement: "on_surface"
+        shape: box
         rooms: [potting shed]
   dental office:
     rooms: [dental office, sterilization room, waiting area]
@@ -2440,7 +2815,7 @@ scene_types:
         size_cm: {width: [150, 300], height: [90, 92], depth: [55, 60]}
         placement: floor_wall
         shape: counter
-        holds: [dental instrument tray, tooth model, mouthwash cup dispenser, dental bib box, curing light, amalgamator, intraoral camera dock, cotton roll dispenser]
+        holds: [dental instrument tray, tooth model, mouthwash cup dispenser, dental bib box, curing light, amalgamator, intraoral camera dock, cotton roll dispenser, medicine box]
         rooms: [dental office]
         materials: [laminate, quartz]
       - type: dental light arm
@@ -2515,7 +2890,7 @@ scene_types:
         size_cm: {width: [180, 300], height: [90, 92], depth: [60, 65]}
         placement: floor_wall
         shape: counter
-        holds: [autoclave, ultrasonic instrument cleaner, sterilization pouch box]
+        holds: [autoclave, ultrasonic instrument cleaner, sterilization pouch box, paper towel holder]
         rooms: [sterilization room]
         materials: [stainless steel]
       - type: ultrasonic instrument cleaner
@@ -2574,6 +2949,32 @@ scene_types:
         size_cm: {width: [21, 30], height: [30, 40], depth: [0.5, 1]}
         placement: wall
         shape: frame
+        rooms: [sterilization room]
+      - type: medicine box
+        size_cm: {width: [9, 13], height: [6, 8], depth: [3, 5]}
+        placement: "on_surface"
+        shape: box
+        quantity: [1, 3]
+        rooms: [dental office]
+      - type: air conditioning unit
+        size_cm: {width: [80, 95], height: [25, 31], depth: [18, 22]}
+        placement: wall
+        shape: machine
+        rooms: [dental office]
+      - type: aquarium
+        size_cm: {width: [58, 72], height: [35, 55], depth: [28, 32]}
+        placement: "floor_wall"
+        shape: box
+        rooms: [waiting area]
+      - type: snake plant
+        size_cm: {width: [50, 65], height: [85, 110], depth: [45, 65]}
+        placement: "floor_corner"
+        shape: plant
+        rooms: [waiting area]
+      - type: paper towel holder
+        size_cm: {width: [14, 18], height: [26, 32], depth: [14, 18]}
+        placement: "on_surface"
+        shape: cylinder
         rooms: [sterilization room]
   "TV studio":
     rooms: [tv studio, control room, green room]
@@ -2741,7 +3142,7 @@ scene_types:
         size_cm: {width: [100, 150], height: [75, 78], depth: [45, 55]}
         placement: floor_wall
         shape: desk
-        holds: [lighted vanity mirror, makeup brush set]
+        holds: [lighted vanity mirror, makeup brush set, hair brush, lipstick]
         rooms: [green room]
       - type: lighted vanity mirror
         size_cm: {width: [50, 70], height: [60, 80], depth: [10, 15]}
@@ -2773,6 +3174,33 @@ scene_types:
         placement: wall
         shape: mirror
         rooms: [green room]
+      - type: track light
+        size_cm: {width: [90, 110], height: [12, 16], depth: [15, 19]}
+        placement: wall
+        shape: lamp
+        rooms: [tv studio]
+      - type: wall spotlight
+        size_cm: {width: [6, 9], height: [11, 15], depth: [8, 12]}
+        placement: wall
+        shape: lamp
+        quantity: [1, 4]
+        rooms: [tv studio]
+      - type: rolling whiteboard
+        size_cm: {width: [115, 135], height: [120, 140], depth: [50, 60]}
+        placement: "floor_wall"
+        shape: screen
+        rooms: [control room]
+      - type: hair brush
+        size_cm: {width: [16, 22], height: [2, 4], depth: [4, 6]}
+        placement: "on_surface"
+        shape: box
+        rooms: [green room]
+      - type: lipstick
+        size_cm: {width: [1.5, 2.5], height: [8, 11], depth: [1.5, 2.5]}
+        placement: "on_surface"
+        shape: cylinder
+        quantity: [1, 3]
+        rooms: [green room]
   meeting room:
     rooms: [meeting room, coffee corner]
     objects:
@@ -2780,7 +3208,7 @@ scene_types:
         size_cm: {width: [180, 300], height: [74, 76], depth: [90, 120]}
         placement: floor_middle
         shape: table
-        holds: [conference speakerphone, meeting notepad, water bottle glass, hdmi cable hub, laptop on table, portable projector]
+        holds: [conference speakerphone, meeting notepad, water bottle glass, hdmi cable hub, laptop on table, portable projector, cordless phone]
         rooms: [meeting room]
         materials: [oak, white oak, laminate]
       - type: meeting chair
@@ -2900,7 +3328,7 @@ scene_types:
         size_cm: {width: [90, 150], height: [90, 92], depth: [50, 60]}
         placement: floor_wall
         shape: counter
-        holds: [single-serve coffee brewer, cup and saucer stack, cookie plate, sugar and creamer caddy, tea bag box]
+        holds: [single-serve coffee brewer, cup and saucer stack, cookie plate, sugar and creamer caddy, tea bag box, coffee brewer, creamer, coffee press]
         rooms: [coffee corner]
       - type: single-serve coffee brewer
         size_cm: {width: [20, 30], height: [30, 40], depth: [30, 35]}
@@ -2946,6 +3374,36 @@ scene_types:
         placement: wall
         shape: sign
         rooms: [coffee corner]
+      - type: air conditioning unit
+        size_cm: {width: [80, 95], height: [25, 31], depth: [18, 22]}
+        placement: wall
+        shape: machine
+        rooms: [meeting room]
+      - type: cordless phone
+        size_cm: {width: [10, 12], height: [15, 19], depth: [14, 18]}
+        placement: "on_surface"
+        shape: box
+        rooms: [meeting room]
+      - type: yucca plant
+        size_cm: {width: [95, 115], height: [165, 195], depth: [90, 110]}
+        placement: "floor_corner"
+        shape: plant
+        rooms: [meeting room]
+      - type: coffee brewer
+        size_cm: {width: [12, 15], height: [24, 30], depth: [33, 40]}
+        placement: "on_surface"
+        shape: machine
+        rooms: [coffee corner]
+      - type: creamer
+        size_cm: {width: [11, 13], height: [8, 10], depth: [7, 9]}
+        placement: "on_surface"
+        shape: bowl
+        rooms: [coffee corner]
+      - type: coffee press
+        size_cm: {width: [14, 18], height: [24, 30], depth: [10, 13]}
+        placement: "on_surface"
+        shape: bottle
+        rooms: [coffee corner]
   school room:
     rooms: [school room, cloak corridor]
     objects:
@@ -2954,7 +3412,7 @@ scene_types:
         placement: floor_middle
         shape: desk
         quantity: [10, 30]
-        holds: [student lunch box, exercise book, wooden ruler, reading primer, abacus, paint box]
+        holds: [student lunch box, exercise book, wooden ruler, reading primer, abacus, paint box, pencil]
         rooms: [school room]
         materials: [oak, pine]
       - type: wooden school chair
@@ -3113,6 +3571,33 @@ scene_types:
         placement: floor_wall
         shape: shelf
         rooms: [cloak corridor]
+      - type: pencil
+        size_cm: {width: [0.7, 1.2], height: [0.7, 1.2], depth: [12, 15]}
+        placement: "on_surface"
+        shape: cylinder
+        quantity: [1, 4]
+        rooms: [school room]
+      - type: children's chair
+        size_cm: {width: [26, 31], height: [47, 55], depth: [26, 31]}
+        placement: "floor_middle"
+        shape: chair
+        quantity: [2, 6]
+        rooms: [school room]
+      - type: wall radiator
+        size_cm: {width: [45, 65], height: [50, 70], depth: [10, 22]}
+        placement: wall
+        shape: box
+        rooms: [school room]
+      - type: cuckoo clock
+        size_cm: {width: [19, 24], height: [62, 78], depth: [16, 20]}
+        placement: wall
+        shape: frame
+        rooms: [school room]
+      - type: wall hanger
+        size_cm: {width: [40, 50], height: [7, 9], depth: [5, 7]}
+        placement: wall
+        shape: rack
+        rooms: [cloak corridor]
   conference room:
     rooms: [conference room, foyer, av closet]
     objects:
@@ -3120,7 +3605,7 @@ scene_types:
         size_cm: {width: [300, 500], height: [74, 76], depth: [120, 160]}
         placement: floor_middle
         shape: table
-        holds: [table microphone, table power outlet box, leather portfolio, pen and notepad set, carafe of water, glass tumbler, conference phone, presenter clicker, table centerpiece orchids]
+        holds: [table microphone, table power outlet box, leather portfolio, pen and notepad set, carafe of water, glass tumbler, conference phone, presenter clicker, table centerpiece orchids, cordless phone]
         rooms: [conference room]
         materials: [walnut, black marble, glass]
       - type: boardroom executive chair
@@ -3297,6 +3782,26 @@ scene_types:
         placement: wall
         shape: rack
         rooms: [av closet]
+      - type: air conditioning unit
+        size_cm: {width: [80, 95], height: [25, 31], depth: [18, 22]}
+        placement: wall
+        shape: machine
+        rooms: [conference room]
+      - type: snake plant
+        size_cm: {width: [50, 65], height: [85, 110], depth: [45, 65]}
+        placement: "floor_corner"
+        shape: plant
+        rooms: [conference room]
+      - type: cordless phone
+        size_cm: {width: [10, 12], height: [15, 19], depth: [14, 18]}
+        placement: "on_surface"
+        shape: box
+        rooms: [conference room]
+      - type: yucca plant
+        size_cm: {width: [95, 115], height: [165, 195], depth: [90, 110]}
+        placement: "floor_corner"
+        shape: plant
+        rooms: [foyer]
   factory floor:
     rooms: [factory floor, quality control room, tool crib]
     objects:
@@ -3323,7 +3828,7 @@ scene_types:
         placement: floor_middle
         shape: table
         quantity: [2, 8]
-        holds: [torque wrench, parts tray, machined metal part, pneumatic screwdriver, safety goggles, work order clipboard, digital caliper]
+        holds: [torque wrench, parts tray, machined metal part, pneumatic screwdriver, safety goggles, work order clipboard, digital caliper, screwdriver, angle grinder]
         rooms: [factory floor]
         materials: [powder-coated steel, plywood]
       - type: belt conveyor section
@@ -3451,7 +3956,7 @@ scene_types:
         size_cm: {width: [150, 200], height: [85, 95], depth: [75, 90]}
         placement: floor_middle
         shape: table
-        holds: [qc computer screen, granite surface plate]
+        holds: [qc computer screen, granite surface plate, work lamp]
         rooms: [quality control room]
       - type: coordinate measuring machine
         size_cm: {width: [100, 150], height: [200, 280], depth: [120, 200]}
@@ -3473,7 +3978,7 @@ scene_types:
         placement: floor_wall
         shape: shelf
         quantity: [2, 4]
-        holds: [drill bit case]
+        holds: [drill bit case, hand saw, flashlight]
         rooms: [tool crib]
       - type: drill bit case
         size_cm: {width: [20, 30], height: [5, 8], depth: [10, 15]}
@@ -3513,6 +4018,49 @@ scene_types:
         placement: wall
         shape: rack
         rooms: [tool crib]
+      - type: screwdriver
+        size_cm: {width: [22, 28], height: [2.5, 3.5], depth: [2.5, 3.5]}
+        placement: "on_surface"
+        shape: cylinder
+        quantity: [1, 3]
+        rooms: [factory floor]
+      - type: angle grinder
+        size_cm: {width: [28, 34], height: [11, 15], depth: [46, 56]}
+        placement: "on_surface"
+        shape: machine
+        rooms: [factory floor]
+      - type: wooden pallet
+        size_cm: {width: [110, 125], height: [11, 14], depth: [110, 125]}
+        placement: "floor_middle"
+        shape: box
+        rooms: [factory floor]
+      - type: wooden crate
+        size_cm: {width: [55, 65], height: [55, 65], depth: [55, 65]}
+        placement: "floor_corner"
+        shape: box
+        quantity: [1, 3]
+        rooms: [factory floor]
+      - type: fluorescent strip
+        size_cm: {width: [50, 60], height: [7, 9], depth: [8, 10]}
+        placement: wall
+        shape: lamp
+        quantity: [1, 2]
+        rooms: [factory floor]
+      - type: work lamp
+        size_cm: {width: [10, 14], height: [44, 54], depth: [27, 33]}
+        placement: "on_surface"
+        shape: lamp
+        rooms: [quality control room]
+      - type: hand saw
+        size_cm: {width: [55, 68], height: [1.5, 3], depth: [15, 19]}
+        placement: "on_surface"
+        shape: box
+        rooms: [tool crib]
+      - type: flashlight
+        size_cm: {width: [3.5, 4.5], height: [3.5, 4.5], depth: [13, 17]}
+        placement: "on_surface"
+        shape: cylinder
+        rooms: [tool crib]
   call center:
     rooms: [call center, break room, supervisor office]
     objects:
@@ -3521,7 +4069,7 @@ scene_types:
         placement: floor_middle
         shape: desk
         quantity: [4, 20]
-        holds: [acoustic desk divider, call center headset, agent dual monitor, agent keyboard, softphone base, script binder, stress ball, sticky note pad, thermal mug]
+        holds: [acoustic desk divider, call center headset, agent dual monitor, agent keyboard, softphone base, script binder, stress ball, sticky note pad, thermal mug, headphones]
         rooms: [call center]
         materials: [laminate]
       - type: call center chair
@@ -3661,7 +4209,7 @@ scene_types:
         size_cm: {width: [150, 250], height: [90, 92], depth: [60, 65]}
         placement: floor_wall
         shape: counter
-        holds: [staff microwave, water boiler]
+        holds: [staff microwave, water boiler, coffee brewer, paper towel holder]
         rooms: [break room]
       - type: staff microwave
         size_cm: {width: [45, 50], height: [27, 30], depth: [35, 38]}
@@ -3678,7 +4226,7 @@ scene_types:
         size_cm: {width: [140, 180], height: [74, 76], depth: [70, 80]}
         placement: floor_wall
         shape: desk
-        holds: [supervisor monitor]
+        holds: [supervisor monitor, cordless phone]
         rooms: [supervisor office]
       - type: supervisor chair
         size_cm: {width: [60, 70], height: [105, 120], depth: [60, 70]}
@@ -3711,6 +4259,36 @@ scene_types:
         placement: wall
         shape: frame
         rooms: [supervisor office]
+      - type: headphones
+        size_cm: {width: [17, 21], height: [7, 9], depth: [18, 22]}
+        placement: "on_surface"
+        shape: box
+        rooms: [call center]
+      - type: air conditioning unit
+        size_cm: {width: [80, 95], height: [25, 31], depth: [18, 22]}
+        placement: wall
+        shape: machine
+        rooms: [call center]
+      - type: snake plant
+        size_cm: {width: [50, 65], height: [85, 110], depth: [45, 65]}
+        placement: "floor_corner"
+        shape: plant
+        rooms: [call center]
+      - type: coffee brewer
+        size_cm: {width: [12, 15], height: [24, 30], depth: [33, 40]}
+        placement: "on_surface"
+        shape: machine
+        rooms: [break room]
+      - type: paper towel holder
+        size_cm: {width: [14, 18], height: [26, 32], depth: [14, 18]}
+        placement: "on_surface"
+        shape: cylinder
+        rooms: [break room]
+      - type: cordless phone
+        size_cm: {width: [10, 12], height: [15, 19], depth: [14, 18]}
+        placement: "on_surface"
+        shape: box
+        rooms: [supervisor office]
   reception area:
     rooms: [reception area, visitor lounge]
     objects:
@@ -3718,7 +4296,7 @@ scene_types:
         size_cm: {width: [200, 350], height: [105, 115], depth: [70, 90]}
         placement: floor_wall
         shape: counter
-        holds: [reception desk monitor, visitor sign-in tablet, reception telephone console, business card stand, fresh flower vase, mint candy bowl, visitor badge holder tray, package drop tray]
+        holds: [reception desk monitor, visitor sign-in tablet, reception telephone console, business card stand, fresh flower vase, mint candy bowl, visitor badge holder tray, package drop tray, cordless phone]
         rooms: [reception area]
         materials: [white oak, quartz, walnut]
       - type: reception task chair
@@ -3871,6 +4449,31 @@ scene_types:
         placement: wall
         shape: frame
         rooms: [visitor lounge]
+      - type: aquarium
+        size_cm: {width: [58, 72], height: [35, 55], depth: [28, 32]}
+        placement: "floor_wall"
+        shape: box
+        rooms: [reception area]
+      - type: yucca plant
+        size_cm: {width: [95, 115], height: [165, 195], depth: [90, 110]}
+        placement: "floor_corner"
+        shape: plant
+        rooms: [reception area]
+      - type: cordless phone
+        size_cm: {width: [10, 12], height: [15, 19], depth: [14, 18]}
+        placement: "on_surface"
+        shape: box
+        rooms: [reception area]
+      - type: snake plant
+        size_cm: {width: [50, 65], height: [85, 110], depth: [45, 65]}
+        placement: "floor_corner"
+        shape: plant
+        rooms: [visitor lounge]
+      - type: armchair with ottoman
+        size_cm: {width: [70, 85], height: [90, 110], depth: [140, 165]}
+        placement: "floor_corner"
+        shape: chair
+        rooms: [visitor lounge]
   nursing station:
     rooms: [nursing station, medication room, staff lounge]
     objects:
@@ -3878,7 +4481,7 @@ scene_types:
         size_cm: {width: [300, 500], height: [105, 115], depth: [70, 90]}
         placement: floor_wall
         shape: counter
-        holds: [station computer monitor, patient chart binder, label printer, wristband printer, multi-line phone, digital thermometer tray, pulse oximeter, glove box pack, barcode medication scanner]
+        holds: [station computer monitor, patient chart binder, label printer, wristband printer, multi-line phone, digital thermometer tray, pulse oximeter, glove box pack, barcode medication scanner, medicine bottle, cordless phone]
         rooms: [nursing station]
         materials: [laminate, quartz]
       - type: nurse task chair
@@ -4013,7 +4616,7 @@ scene_types:
         size_cm: {width: [120, 180], height: [90, 95], depth: [60, 65]}
         placement: floor_wall
         shape: counter
-        holds: [pill bottle, syringe box]
+        holds: [pill bottle, syringe box, medicine box, medicine bottle]
         rooms: [medication room]
       - type: pill bottle
         size_cm: {width: [4, 6], height: [8, 12], depth: [4, 6]}
@@ -4036,7 +4639,7 @@ scene_types:
         size_cm: {width: [80, 110], height: [74, 76], depth: [80, 110]}
         placement: floor_middle
         shape: table
-        holds: [staff coffee pot]
+        holds: [staff coffee pot, coffee brewer]
         rooms: [staff lounge]
       - type: staff coffee pot
         size_cm: {width: [15, 20], height: [30, 35], depth: [15, 20]}
@@ -4065,3 +4668,25 @@ scene_types:
         placement: wall
         shape: frame
         rooms: [staff lounge]
+      - type: medicine bottle
+        size_cm: {width: [4, 7], height: [9, 15], depth: [4, 7]}
+        placement: "on_surface"
+        shape: bottle
+        quantity: [1, 3]
+        rooms: [nursing station, medication room]
+      - type: medicine box
+        size_cm: {width: [9, 13], height: [6, 8], depth: [3, 5]}
+        placement: "on_surface"
+        shape: box
+        quantity: [1, 3]
+        rooms: [medication room]
+      - type: coffee brewer
+        size_cm: {width: [12, 15], height: [24, 30], depth: [33, 40]}
+        placement: "on_surface"
+        shape: machine
+        rooms: [staff lounge]
+      - type: cordless phone
+        size_cm: {width: [10, 12], height: [15, 19], depth: [14, 18]}
+        placement: "on_surface"
+        shape: box
+        rooms: [nursing station]

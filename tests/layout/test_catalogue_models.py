@@ -1,0 +1,69 @@
+"""The catalogue's types for library models no type drew (issue 22, fourth pass: found with
+`python -m bench.unused_models --propose`, each judged by hand): each is in the catalogue, and
+with the built library each has at least one good match (`layout.match`), the renamed models
+(`model_names` in prompts/layout/asset_match.yaml) among them."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from pipeline.config import load_params
+from pipeline.layout.matching import build_matcher
+from pipeline.scene.catalogue import load_catalogue
+from pipeline.scene.library import open_library
+
+REAL_ASSETS = Path(__file__).resolve().parents[2] / "artifacts" / "assets"
+# the types added for the unused models, comma-separated
+NEW_TYPES = sorted(" ".join(t.split()) for t in """
+abdominal bench, air conditioning unit, angle grinder, apples, aquarium, armchair with
+ottoman, baby bed, bar chair, bed pillow, beer bottle, bidet, bonsai tree, briefcase, butter,
+cafe chair, cap, chessboard, children's chair, christmas tree, clothes horse, coffee brewer,
+coffee press, comb, cordless phone, countertop oven, creamer, cuckoo clock, dart game, deck
+chair, door intercom, dressing table, dvd player, electric water heater, fitness tower,
+flashlight, flower box, fluorescent strip, folded clothes, folding room divider, food can,
+fork, french fries, full-size pool table, futon, garden hose reel, garden wheelbarrow, glass
+door wall cabinet, hair brush, hamburger, hand saw, hat, headphones, hot dog, house keys,
+indoor bike, indoor table tennis table, japanese lantern, kitchen knife, kitchen knife stand,
+large pan, letter box, lipstick, loft bed, low dresser, lucky bamboo, medicine bottle,
+medicine box, milk carton, mini stereo, moka pot, open cardboard box, paper towel holder,
+pencil, pillar candle, plant box, porch light, potted tulips, potty, punching ball, reflex
+camera, retro desktop computer, roasted chicken, rolling whiteboard, rubik's cube,
+screwdriver, shower head, sleeping bag, slippers, small football goal, small television,
+smartphone, snack bag, snake plant, sofa bed, spice tower, spider plant, spoon, standing
+reading lamp, steak, stereo amplifier, stone lantern, suitcase, sunglasses, table tennis bat,
+tall candle, tall narrow shelf, teak chair, teddy bear, text marker, toilet paper dispenser,
+towel rack, toy train, track light, tv unit, urinal, utensil pot, wall basketball net, wall
+hanger, wall radiator, wall spotlight, watch, wood logs, wooden crate, wooden pallet, wooden
+toy car, work lamp, workbench with pegboard, wrapped gift, yogurt bottle, yucca plant
+""".split(","))
+# a type -> a model that draws it only once its name says what it is (`model_names`)
+RENAMED = {"pinball machine": "scopia.flipper",
+           "folding room divider": "scopia.japanese_style_screen",
+           "milk carton": "blendswap_cc_0.tetrapak", "angle grinder": "scopia.meuleuse_electrique",
+           "hand saw": "scopia.scie_egoine", "lipstick": "blendswap_cc_by.lipstick",
+           "rolling whiteboard": "blendswap_cc_0.whiteboard"}
+
+
+def test_the_new_types_are_in_the_catalogue_with_a_room_and_a_holder():
+    cat = load_catalogue()
+    by_type = {o.type: (s, o) for s in cat.scene_types() for o in cat.scene(s).objects}
+    assert len(NEW_TYPES) == 130
+    missing = [t for t in NEW_TYPES if t not in by_type]
+    assert not missing, missing
+    for t in NEW_TYPES:
+        scene, entry = by_type[t]
+        assert entry.rooms and set(entry.rooms) <= set(cat.scene(scene).rooms), t
+
+
+@pytest.mark.slow
+@pytest.mark.skipif(not (REAL_ASSETS / "index.parquet").is_file(),
+                    reason="no asset library built (dvc repro -s assets)")
+def test_every_new_type_has_a_good_library_match():
+    matcher = build_matcher(open_library(REAL_ASSETS), load_catalogue(),
+                            load_params().layout.match)
+    unmatched = [t for t in NEW_TYPES if not matcher.good.get(t)]
+    assert not unmatched, unmatched
+    for type_, asset_id in RENAMED.items():
+        assert asset_id in {m.asset_id for m in matcher.good[type_]}, type_
