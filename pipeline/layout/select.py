@@ -25,9 +25,10 @@ from pipeline.scene.meshes import local_surfaces
 from schemas.catalogue import CatalogueObject, SceneCatalogue
 from schemas.house import House, Room
 
-TYPES_PER_M2 = 0.8  # distinct types per room per m2 (the paper: 32 types per ~71 m2 house;
-# secondary rooms hold few catalogue types, so the main room takes more)
-MIN_TYPES, MAX_TYPES = 5, 32
+TYPES_PER_M2 = 1.1  # distinct types per room per m2 (the paper: 32 types per ~71 m2 house;
+# secondary rooms hold few catalogue types, so the main room takes more; 0.8 before the
+# catalogue's types for the unused models: 50-house sample, 28.3 types a house, 1.1 30.7)
+MIN_TYPES, MAX_TYPES = 5, 40
 COUNT_JITTER = 0.15  # the room's object target varies by this share either way
 FLOOR_BUDGET_SHARE = 0.8  # of the coverage limit: placement needs some slack
 WALL_BUDGET_SHARE = 0.35  # of the perimeter: wall objects' total width
