@@ -16,7 +16,7 @@ scene_types:
         size_cm: {width: [140, 200], height: [90, 130], depth: [200, 220]}
         placement: floor_wall
         shape: bed
-        holds: [decorative pillow set, folded duvet, slippers, bed pillow]
+        holds: [decorative pillow set, folded duvet, bed pillow]
         rooms: [bedroom]
         materials: [oak, walnut, linen]
       - type: bedside nightstand
@@ -242,11 +242,6 @@ scene_types:
         placement: on_surface
         shape: box
         rooms: [walk-in closet]
-      - type: slippers
-        size_cm: {width: [22, 26], height: [5, 7], depth: [26, 30]}
-        placement: "on_surface"
-        shape: box
-        rooms: [bedroom]
       - type: watch
         size_cm: {width: [3.5, 4.5], height: [4, 6], depth: [7, 9]}
         placement: "on_surface"
@@ -682,7 +677,7 @@ scene_types:
         size_cm: {width: [80, 120], height: [42, 48], depth: [35, 45]}
         placement: floor_wall
         shape: bench
-        holds: [makeup vanity mirror, slippers]
+        holds: [makeup vanity mirror]
         rooms: [dressing area]
       - type: valet stand
         size_cm: {width: [45, 55], height: [100, 120], depth: [35, 45]}
@@ -734,11 +729,6 @@ scene_types:
         placement: "on_surface"
         shape: box
         rooms: [closet]
-      - type: slippers
-        size_cm: {width: [22, 26], height: [5, 7], depth: [26, 30]}
-        placement: "on_surface"
-        shape: box
-        rooms: [dressing area]
       - type: dressing table
         size_cm: {width: [80, 92], height: [125, 145], depth: [42, 50]}
         placement: "floor_wall"
@@ -1760,7 +1750,7 @@ scene_types:
         size_cm: {width: [90, 140], height: [75, 85], depth: [35, 45]}
         placement: floor_wall
         shape: table
-        holds: [glass dish, slippers]
+        holds: [glass dish]
         rooms: [foyer]
       - type: freestanding coat rack
         size_cm: {width: [40, 55], height: [170, 190], depth: [40, 55]}
@@ -1819,11 +1809,6 @@ scene_types:
       - type: letter box
         size_cm: {width: [28, 34], height: [36, 44], depth: [10, 14]}
         placement: wall
-        shape: box
-        rooms: [foyer]
-      - type: slippers
-        size_cm: {width: [22, 26], height: [5, 7], depth: [26, 30]}
-        placement: "on_surface"
         shape: box
         rooms: [foyer]
   living room:
@@ -2075,7 +2060,6 @@ scene_types:
         size_cm: {width: [40, 48], height: [170, 195], depth: [35, 42]}
         placement: "floor_wall"
         shape: shelf
-        holds: [pillar candle, lucky bamboo]
         rooms: [reading corner]
       - type: pillar candle
         size_cm: {width: [11, 14], height: [13, 17], depth: [11, 14]}
@@ -2950,7 +2934,6 @@ scene_types:
         size_cm: {width: [115, 130], height: [165, 185], depth: [58, 66]}
         placement: "floor_wall"
         shape: desk
-        holds: [hand saw, screwdriver, angle grinder, flashlight]
         rooms: [garage]
       - type: hand saw
         size_cm: {width: [55, 68], height: [1.5, 3], depth: [15, 19]}
@@ -3808,7 +3791,7 @@ scene_types:
         placement: floor_wall
         shape: cabinet
         quantity: [1, 2]
-        holds: [bedroom desk lamp, phone charging dock, slippers, smartphone]
+        holds: [bedroom desk lamp, phone charging dock, smartphone]
         relation: {kind: beside, of: queen bed}
         rooms: [bedroom]
       - type: sliding wardrobe
@@ -3924,11 +3907,6 @@ scene_types:
         placement: wall
         shape: box
         rooms: [apartment]
-      - type: slippers
-        size_cm: {width: [22, 26], height: [5, 7], depth: [26, 30]}
-        placement: "on_surface"
-        shape: box
-        rooms: [bedroom]
       - type: smartphone
         size_cm: {width: [5, 7], height: [0.7, 1.2], depth: [10, 13]}
         placement: "on_surface"

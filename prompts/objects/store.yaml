@@ -2877,7 +2877,6 @@ scene_types:
         size_cm: {width: [90, 110], height: [85, 100], depth: [48, 56]}
         placement: "floor_wall"
         shape: cabinet
-        holds: [dvd player]
         rooms: [furniture store]
       - type: dvd player
         size_cm: {width: [40, 46], height: [5, 7], depth: [26, 30]}
