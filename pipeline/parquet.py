@@ -32,7 +32,8 @@ class RecordFileError(InputError):
 
 class AtomicWriter:
     """A writer whose output appears on `close()` and is discarded by `abort()`: as a context
-    manager it closes on success and aborts on an exception."""
+    manager it closes on success and aborts on an exception, or when closing fails (a disk
+    that fills while the last rows and the footer are written)."""
 
     def close(self) -> None:
         raise NotImplementedError
@@ -44,10 +45,14 @@ class AtomicWriter:
         return self
 
     def __exit__(self, exc_type, exc, tb) -> None:
-        if exc_type is None:
-            self.close()
-        else:
+        if exc_type is not None:
             self.abort()
+            return
+        try:
+            self.close()
+        except BaseException:
+            self.abort()
+            raise
 
 
 class RecordWriter(AtomicWriter):

@@ -143,3 +143,32 @@ def test_sharded_writer_replaces_directory_whole(tmp_path: Path) -> None:
         raise RuntimeError("killed")
     assert len(list(iter_sharded_records(target, Description))) == 10
     assert sorted(p.name for p in tmp_path.iterdir()) == ["steps"]
+
+
+def test_a_writer_whose_close_fails_leaves_no_temporary(tmp_path: Path, monkeypatch) -> None:  # noqa: ANN001
+    """A disk that fills while a writer closes (its last rows, its footer, the rename) is an
+    error like any other: the temporary goes, the last good output stays (the episodes
+    stage's steps were left as `.steps.N.tmp` on a full disk)."""
+    import errno
+
+    import pipeline.parquet as parquet
+    from pipeline.parquet import ShardedRecordWriter, iter_sharded_records
+
+    target = tmp_path / "steps"
+    with ShardedRecordWriter(target, Description, rows_per_shard=4) as writer:
+        writer.write_all(_description(i) for i in range(6))
+
+    def full(*_args: object) -> None:
+        raise OSError(errno.ENOSPC, "No space left on device")
+
+    monkeypatch.setattr(parquet, "replace_dir", full)
+    with pytest.raises(OSError, match="No space"), \
+            ShardedRecordWriter(target, Description, rows_per_shard=4) as writer:
+        writer.write_all(_description(i) for i in range(9))
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["steps"]
+    assert len(list(iter_sharded_records(target, Description))) == 6
+    monkeypatch.setattr(parquet.os, "replace", full)
+    with pytest.raises(OSError, match="No space"), \
+            RecordWriter(tmp_path / "d.parquet", Description) as single:
+        single.write(_description(0))
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["steps"]
