@@ -9,12 +9,10 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from pipeline.episodes.base import Goal
-from pipeline.episodes.goal_cells import candidate_headings as candidate_headings
-from pipeline.episodes.goal_cells import goal_candidate_cells as goal_candidate_cells
 from pipeline.episodes.goal_cells import goal_poses
 from pipeline.episodes.house_sim import HouseSim
 from pipeline.episodes.sight import mask_side
-from pipeline.episodes.view_rules import GoalSearch, GoalView, share_step  # noqa: F401 (theirs)
+from pipeline.episodes.view_rules import GoalSearch, GoalView
 from pipeline.sim.camera import Frame
 from pipeline.sim.raster.render import Rect
 from schemas.episode import Pose

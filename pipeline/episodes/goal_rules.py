@@ -4,10 +4,11 @@ pose shows well enough is rejected with (`no_goal_detail`)."""
 from __future__ import annotations
 
 from pipeline.config import EpisodesParams, SimParams
-from pipeline.episodes.goal import GoalSearch, GoalView, goal_poses
+from pipeline.episodes.goal_cells import goal_poses
 from pipeline.episodes.house_sim import HouseSim
 from pipeline.episodes.sight import face_share, top_distance, view_side
 from pipeline.episodes.targets import readable_sides, unrecognisable_models
+from pipeline.episodes.view_rules import GoalSearch, GoalView
 from schemas.house import HouseObject
 
 

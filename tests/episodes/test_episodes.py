@@ -14,14 +14,8 @@ import pytest
 
 from pipeline.config import Params
 from pipeline.episodes.base import Goal, HouseEpisodes, ReplayFailure
-from pipeline.episodes.goal import (
-    GoalSearch,
-    GoalView,
-    candidate_bound,
-    candidate_headings,
-    find_goal,
-    goal_candidate_cells,
-)
+from pipeline.episodes.goal import candidate_bound, find_goal
+from pipeline.episodes.goal_cells import candidate_headings, goal_candidate_cells
 from pipeline.episodes.house import fit_stratum_weights, house_episodes, targets_models_only
 from pipeline.episodes.house_sim import HouseSim
 from pipeline.episodes.replay import check_moves, encode_frame, record_steps, stored_colour_stats
@@ -35,6 +29,7 @@ from pipeline.episodes.targets import (
     target_order,
     target_stratum,
 )
+from pipeline.episodes.view_rules import GoalSearch, GoalView
 from pipeline.grid import ReachableGrid, compute_grid
 from pipeline.hf_shards import iter_sharded_records
 from pipeline.layout.body import Body
@@ -96,16 +91,6 @@ def build_houses(params: Params) -> list[House]:
 def grid_for(house: House, params: Params) -> ReachableGrid:
     return compute_grid(house, params.grid.cell_size_m, params.sim.agent_radius_m,
                         params.sim.agent_height_m, params.grid.step_over_m)[0]
-
-
-@pytest.fixture(scope="module")
-def params() -> Params:
-    return make_params(PARAMS)
-
-
-@pytest.fixture(scope="module")
-def houses(params) -> list[tuple[House, ReachableGrid]]:
-    return [(h, grid_for(h, params)) for h in build_houses(params)]
 
 
 @pytest.fixture(scope="module")

@@ -6,7 +6,6 @@ cells are fetched at once and its candidate poses kept: the same values each tim
 from __future__ import annotations
 
 import numpy as np
-import pytest
 
 from pipeline.episodes import house_sim as house_sim_module
 from pipeline.episodes.goal import find_goal
@@ -17,18 +16,6 @@ from pipeline.episodes.targets import target_candidates
 from pipeline.sim.camera import Camera
 from pipeline.sim.raster.render import Rasterizer
 from pipeline.sim.world import World
-from tests.episodes.test_episodes import PARAMS, build_houses, grid_for
-from tests.support.tiny import make_params
-
-
-@pytest.fixture(scope="module")
-def params():
-    return make_params(PARAMS)
-
-
-@pytest.fixture(scope="module")
-def houses(params):
-    return [(h, grid_for(h, params)) for h in build_houses(params)]
 
 
 def whole_draws(monkeypatch) -> list[int]:

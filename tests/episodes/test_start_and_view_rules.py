@@ -10,28 +10,17 @@ import numpy as np
 import pytest
 import shapely
 
-from pipeline.episodes.goal import GoalSearch, GoalView, find_goal
+from pipeline.episodes.goal import find_goal
 from pipeline.episodes.goal_rules import goal_rules, no_goal_detail
 from pipeline.episodes.house import house_episodes
 from pipeline.episodes.house_sim import HouseSim
 from pipeline.episodes.sight import cells_beyond_range, face_share
+from pipeline.episodes.view_rules import GoalSearch, GoalView
 from pipeline.geometry import object_footprint
 from pipeline.grid import compute_grid
 from pipeline.sim.camera import Camera
 from pipeline.sim.world import World
-from tests.episodes.test_episodes import PARAMS, build_houses, grid_for
 from tests.grid.test_grid import box_object, two_room_house
-from tests.support.tiny import make_params
-
-
-@pytest.fixture(scope="module")
-def params():
-    return make_params(PARAMS)
-
-
-@pytest.fixture(scope="module")
-def houses(params):
-    return [(h, grid_for(h, params)) for h in build_houses(params)]
 
 
 @pytest.fixture(scope="module")

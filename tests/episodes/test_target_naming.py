@@ -10,8 +10,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from pipeline.config import Params, load_params
-from pipeline.episodes.goal import GoalSearch, GoalView, find_goal
+from pipeline.config import load_params
+from pipeline.episodes.goal import find_goal
 from pipeline.episodes.goal_rules import goal_rules, no_goal_detail
 from pipeline.episodes.house import house_episodes
 from pipeline.episodes.house_sim import HouseSim
@@ -22,23 +22,12 @@ from pipeline.episodes.targets import (
     unrecognisable,
     unrecognisable_models,
 )
+from pipeline.episodes.view_rules import GoalSearch, GoalView
 from pipeline.sim.camera import Camera
 from pipeline.sim.world import World
-from tests.episodes.test_episodes import PARAMS, build_houses, grid_for
 from tests.grid.test_grid import box_object
-from tests.support.tiny import make_params
 
 REPO = Path(__file__).resolve().parents[2]
-
-
-@pytest.fixture(scope="module")
-def params() -> Params:
-    return make_params(PARAMS)
-
-
-@pytest.fixture(scope="module")
-def houses(params):
-    return [(h, grid_for(h, params)) for h in build_houses(params)]
 
 
 def square(ground: tuple[int, int, int], target: tuple[int, int, int], size: int = 60

@@ -12,7 +12,7 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
-from pipeline.episodes.goal import GoalSearch, GoalView, find_goal
+from pipeline.episodes.goal import find_goal
 from pipeline.episodes.goal_rules import goal_rules, no_goal_detail
 from pipeline.episodes.house_sim import HouseSim
 from pipeline.episodes.sight import mean_lightness, top_distance, view_side
@@ -22,17 +22,11 @@ from pipeline.episodes.targets import (
     unrecognisable,
     unrecognisable_models,
 )
+from pipeline.episodes.view_rules import GoalSearch, GoalView
 from pipeline.grid import compute_grid
 from pipeline.sim.camera import Camera
 from pipeline.sim.world import World
-from tests.episodes.test_episodes import PARAMS
 from tests.grid.test_grid import box_object, two_room_house
-from tests.support.tiny import make_params
-
-
-@pytest.fixture(scope="module")
-def params():
-    return make_params(PARAMS)
 
 
 def test_view_side_names_the_side_a_cell_sees():
