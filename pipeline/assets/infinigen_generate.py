@@ -152,13 +152,15 @@ def _corner_order(rank, loop_vert, loop_start, loop_total):
     return rotated, table
 
 
-def canonical(obj, material_index) -> None:
+def canonical(obj, material_index) -> int:
     """obj's mesh rebuilt in an order that depends on its geometry only: every vertex snapped
     to a grid (`snapped`), each face starting at its lowest vertex (by snapped position,
     winding kept), faces sorted by their vertices' positions and material, vertices numbered
     in the order the faces first use them (loose ones dropped); point, face and corner
     attributes (the shaders' UVs and named attributes, material indices) follow. Decimation,
-    UVs and the bake then see the same mesh in every process."""
+    UVs and the bake then see the same mesh in every process. Vertices at one position (the
+    crowded ones `snapped` puts on its finest grid's cell) are told apart by their faces'
+    positions (`neighbourhood`). Returns how many vertices were crowded."""
     import bpy
     import numpy as np
 
@@ -166,12 +168,14 @@ def canonical(obj, material_index) -> None:
     n_v, n_l, n_f = len(mesh.vertices), len(mesh.loops), len(mesh.polygons)
     co = np.empty(n_v * 3, dtype=np.float32)
     mesh.vertices.foreach_get("co", co)
-    position = snapped(co.reshape(-1, 3))
-    _, rank = np.unique(position, axis=0, return_inverse=True)
-    rank = rank.reshape(-1)
+    position, crowded = snapped(co.reshape(-1, 3))
     loop_vert = _get(mesh.loops, "vertex_index", n_l, np.int64)
     loop_start = _get(mesh.polygons, "loop_start", n_f, np.int64)
     loop_total = _get(mesh.polygons, "loop_total", n_f, np.int64)
+    around = neighbourhood(position, loop_vert, loop_total)
+    _, rank = np.unique(np.concatenate([position.astype(np.float64), around], axis=1), axis=0,
+                        return_inverse=True)
+    rank = rank.reshape(-1)
     rotated, table = _corner_order(rank, loop_vert, loop_start, loop_total)
     columns = [material_index] + [table[:, i] for i in range(table.shape[1])]
     face_order = np.lexsort(columns[::-1]) if n_f else np.arange(0)
@@ -197,12 +201,31 @@ def canonical(obj, material_index) -> None:
     new.update(calc_edges=True)
     obj.data = new
     bpy.data.meshes.remove(mesh)
+    return crowded
+
+
+def neighbourhood(position, loop_vert, loop_total):
+    """Per vertex, the sum of the positions of the corners of every face it is in (float64):
+    exact whatever the faces' order, as every position is a multiple of the finest grid's step
+    and the sums stay far inside float64's 53 bits."""
+    import numpy as np
+
+    pos = position.astype(np.float64)
+    face_of = np.repeat(np.arange(len(loop_total)), loop_total)
+    face_sum = np.zeros((len(loop_total), 3))
+    np.add.at(face_sum, face_of, pos[loop_vert])
+    around = np.zeros_like(pos)
+    np.add.at(around, loop_vert, face_sum[face_of])
+    return around
 
 
 def snapped(co):
     """Each vertex on the coarsest grid of SNAP_LEVELS where no other vertex shares its cell
-    (distinct vertices snapped together would stall decimation), else where it was: the float
-    noise sits mostly on such crowded, near-coincident vertices, so finer grids catch it."""
+    (distinct vertices snapped together at 0.12 mm stalled decimation), else, crowded, on the
+    finest grid's cell with the others there: the float noise sits mostly on such
+    near-coincident vertices (within 0.5 um), and where it was left on them it steered the
+    collapse (ToiletFactory seed 3 decimated to 1,013 vertices in one fresh build of four,
+    1,012 in the others). Returns the positions and how many vertices were crowded."""
     import numpy as np
 
     out = co.astype(np.float64)
@@ -213,7 +236,8 @@ def snapped(co):
         alone = todo & (count[cell.reshape(-1)] == 1)
         out[alone] = keys[alone] * step
         todo &= ~alone
-    return out.astype(np.float32)
+    out[todo] = keys[todo] * SNAP_LEVELS[-1]
+    return out.astype(np.float32), int(todo.sum())
 
 
 def _get(collection, prop: str, count: int, dtype):
@@ -449,7 +473,7 @@ def make(job: dict, bake_px: int, max_faces: int) -> dict:
     root = spawn(job["factory"], int(job["seed"]))
     step("spawn")
     obj = one_mesh(root)
-    canonical(obj, material_indices(obj))
+    crowded = canonical(obj, material_indices(obj))
     obj.data.calc_loop_triangles()
     source_faces = len(obj.data.loop_triangles)
     step("join")
@@ -464,7 +488,8 @@ def make(job: dict, bake_px: int, max_faces: int) -> dict:
     tmp = out / "model.tmp.glb"
     export(obj, tmp)
     meta = {"factory": job["factory"], "seed": int(job["seed"]),
-            "source_faces": source_faces, "faces": len(obj.data.loop_triangles)}
+            "source_faces": source_faces, "faces": len(obj.data.loop_triangles),
+            "crowded": crowded}
     (out / "meta.json").write_text(json.dumps(meta, sort_keys=True))
     os.replace(tmp, out / "model.glb")
     purge()

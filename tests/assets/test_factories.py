@@ -89,10 +89,39 @@ def test_snapping_absorbs_float_noise_and_keeps_crowded_vertices_apart() -> None
     co = rng.uniform(-0.5, 0.5, (2000, 3)).astype(np.float32)
     co[1] = co[0] + np.float32(3e-5)  # two distinct vertices 30 um apart
     noisy = co + rng.choice([-1, 0, 1], co.shape) * np.spacing(co)  # one ulp either way
-    a, b = gen.snapped(co), gen.snapped(noisy)
-    assert np.array_equal(a, b)
+    (a, left_a), (b, left_b) = gen.snapped(co), gen.snapped(noisy)
+    assert np.array_equal(a, b) and left_a == left_b == 0
     assert not np.array_equal(a[0], a[1])  # not snapped onto one point
     assert np.abs(a - co).max() <= 2.0 ** -14 + 1e-9
+
+
+def test_crowded_vertices_go_on_the_finest_grid_together_whatever_their_noise() -> None:
+    """Two vertices 0.1 um apart share every grid's cell: both go on the finest one's cell, so
+    the decimation's input carries none of their float noise (ToiletFactory seed 3 came out
+    of it another way in one fresh build of four); at 2 um apart each keeps its own cell."""
+    gen = _generator_module()
+    co = np.float32([[0.1, 0.2, 0.3], [0.1, 0.2, 0.3 + 1e-7], [0.4, 0.5, 0.6]])
+    out, crowded = gen.snapped(co)
+    ulps = np.float32([[1, -1, 1], [-1, 1, 1], [0, 0, 0]])
+    noisy, again = gen.snapped(co + np.spacing(co) * ulps)
+    assert crowded == again == 2 and np.array_equal(out, noisy)
+    assert np.array_equal(out[0], out[1])
+    assert np.all(out[:2] / gen.SNAP_LEVELS[-1] == np.round(out[:2] / gen.SNAP_LEVELS[-1]))
+    co[1, 2] = np.float32(0.3 + 2e-6)
+    out, crowded = gen.snapped(co)
+    assert crowded == 0 and not np.array_equal(out[0], out[1])
+
+
+def test_vertices_at_one_position_are_told_apart_by_their_faces_in_any_order() -> None:
+    """Two coincident vertices of two triangles: their neighbourhood sums differ, and are the
+    same whatever order the faces come in."""
+    gen = _generator_module()
+    pos = np.float32([[0, 0, 0], [0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1], [1, 1, 0]])
+    loops = np.array([0, 2, 3, 1, 4, 5])
+    around = gen.neighbourhood(pos, loops, np.array([3, 3]))
+    assert not np.array_equal(around[0], around[1])
+    swapped = gen.neighbourhood(pos, np.array([1, 4, 5, 0, 2, 3]), np.array([3, 3]))
+    assert np.array_equal(around, swapped)
 
 
 def test_the_decimated_mesh_on_a_grid_absorbs_the_noise_snapping_left() -> None:
