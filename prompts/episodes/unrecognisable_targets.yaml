@@ -289,3 +289,11 @@ models:
   blendswap_cc_0.riggedfan:
     names: all
     seen: loose orange and white shards, not a fan
+  blendswap_cc_by.wirelessofficephone3:
+    names: all
+    seen: a black handset upright in a black cradle, 17 cm; at a Done view's distance a dark
+      blot of 300 to 750 pixels from every side (a Done frame on a dark desk, 2026-12-24 sheet)
+  blendswap_cc_by.clock:
+    names: all
+    seen: a 13 cm pale box with a grey dial on its front, 210 to 300 pixels alone at a Done
+      view's distance; on a nightstand a pale box (2026-12-24 sheet)
