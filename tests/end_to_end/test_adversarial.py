@@ -50,6 +50,13 @@ def _env(**extra: str) -> dict[str, str]:
     return {**env, "DIVSCENE_NO_PROGRESS": "1", **extra}
 
 
+def _as_a_terminal_job() -> None:
+    """The child takes Ctrl-C as a terminal's foreground job does: a test run started in the
+    background (`nohup make test &`) inherits SIGINT ignored, which exec keeps (POSIX), and
+    the stage would rightly go on."""
+    signal.signal(signal.SIGINT, signal.SIG_DFL)
+
+
 def stage(name: str, params: Path, artifacts: Path, timeout: float = 300,
           **env: str) -> subprocess.CompletedProcess:
     return subprocess.run([sys.executable, "-m", f"stages.{name}", "--params", str(params),
@@ -243,7 +250,8 @@ def test_ctrl_c_in_a_stage_is_one_line_and_exit_130(build, tmp_path) -> None:  #
     for importing in (True, False):  # while importing, then in the middle of the work
         proc = subprocess.Popen([sys.executable, "-m", "stages.episodes", "--params", str(two),
                                  "--artifacts", str(artifacts)], cwd=REPO_ROOT, env=_env(),
-                                stderr=subprocess.PIPE, text=True, start_new_session=True)
+                                stderr=subprocess.PIPE, text=True, start_new_session=True,
+                                preexec_fn=_as_a_terminal_job)
         steps_tmp = artifacts / "episodes" / f".steps.{proc.pid}.tmp"  # its steps writer's
         deadline = time.monotonic() + 120
         while time.monotonic() < deadline and proc.poll() is None \
@@ -570,7 +578,7 @@ def test_ctrl_c_stops_a_download_in_seconds_and_the_rerun_resumes(tmp_path) -> N
         proc = subprocess.Popen([sys.executable, "-m", "pipeline.cli", "download", url,
                                  str(dest)], cwd=REPO_ROOT, env=_env(), text=True,
                                 stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                                start_new_session=True)
+                                start_new_session=True, preexec_fn=_as_a_terminal_job)
         partial = dest / ".partial"
         deadline = time.monotonic() + 60
         while time.monotonic() < deadline and not any(
