@@ -33,33 +33,40 @@ def main(argv: list[str] | None = None) -> int:
     budget = factories.TriangleBudget(settings.max_triangles, settings.min_triangles,
                                       settings.full_budget_side_m)
     cache = Path(settings.cache_dir).expanduser()
-    jobs = []
-    for source in (s for s in settings.sources if s.kind == "infinigen"):
-        jobs += factories.plan_infinigen(source.factories, source.seeds, source.bake_px, cache,
-                                         factories.load_table(), budget).jobs
-        bake_px, timeout_s = source.bake_px, source.timeout_s
-    if not jobs:
+    sources = [s for s in settings.sources if s.kind == "infinigen"]
+    same = bad = generated = failed = total = 0
+    for source in sources:  # each with its own bake size (in the cache key) and time limit
+        jobs = factories.plan_infinigen(source.factories, source.seeds, source.bake_px, cache,
+                                        factories.load_table(), budget).jobs
+        if args.reverse:
+            jobs.reverse()
+        again = [dataclasses.replace(j, raw_dir=args.out / j.raw_dir.name) for j in jobs]
+        report = factories.generate(again, factories.infinigen_venv(), args.workers,
+                                    source.timeout_s, source.bake_px, args.out / "generate.log")
+        generated, failed, total = (generated + report.generated, failed + len(report.failed),
+                                    total + len(jobs))
+        for job, new in zip(jobs, again, strict=True):
+            if _same(job.asset_id, job.raw_dir / "model.glb", new.raw_dir / "model.glb"):
+                same += 1
+            else:
+                bad += 1
+    if not total:
         print("infinigen_regenerate: params ask for no Infinigen model", file=sys.stderr)
         return 1
-    if args.reverse:
-        jobs.reverse()
-    again = [dataclasses.replace(j, raw_dir=args.out / j.raw_dir.name) for j in jobs]
-    report = factories.generate(again, factories.infinigen_venv(), args.workers, timeout_s,
-                                bake_px, args.out / "generate.log")
-    same, bad = 0, 0
-    for job, new in zip(jobs, again, strict=True):
-        cached, made = job.raw_dir / "model.glb", new.raw_dir / "model.glb"
-        if not cached.is_file() or not made.is_file():
-            print(f"{job.asset_id}: missing (cached {cached.is_file()}, made {made.is_file()})")
-            bad += 1
-        elif cached.read_bytes() != made.read_bytes():
-            print(f"{job.asset_id}: other bytes than {cached}")
-            bad += 1
-        else:
-            same += 1
-    print(f"{same} of {len(jobs)} models the same bytes as the stage's cache; {bad} not; "
-          f"{report.generated} generated, {len(report.failed)} failed")
+    print(f"{same} of {total} models the same bytes as the stage's cache; {bad} not; "
+          f"{generated} generated, {failed} failed")
     return 1 if bad else 0
+
+
+def _same(asset_id: str, cached: Path, made: Path) -> bool:
+    """Whether both GLBs exist with the same bytes; says why not."""
+    if not cached.is_file() or not made.is_file():
+        print(f"{asset_id}: missing (cached {cached.is_file()}, made {made.is_file()})")
+        return False
+    if cached.read_bytes() != made.read_bytes():
+        print(f"{asset_id}: other bytes than {cached}")
+        return False
+    return True
 
 
 if __name__ == "__main__":
