@@ -157,6 +157,9 @@ episodes:
   start_beyond_class_range: true  # a start farther than sim.visibility_distance_m from every
                                   # object of the target's class (none in reach by turning)
   goal_candidates: 30  # the reachable cells nearest the target a Done view is sought from
+  strata_waves: 5  # the houses draw their targets in this many waves, in order, each wave's
+                   # weights per kind and size asking for what the build's earlier houses
+                   # left short of the pool's shares (pipeline/episodes/strata_plan.py)
   min_target_pixels: 450  # the least target area (pixels) a Done frame shows: 0.5% of 300x300
   min_target_share: 0.8   # the least share of the target's whole silhouette a Done frame shows
   whole_target_in_frame: false  # a Done frame must show the target wholly inside it
@@ -170,6 +173,8 @@ episodes:
                             # CIELab step of 10 or more) from what lies round it in the frame
   dark_target_lightness: 30   # a target this dark in its Done frame (its pixels' mean CIELab
   dark_target_min_pixels: 700 # L*) shows at least this many pixels (a dark radio: a blot)
+  edge_clearance_px: 8  # of the Done views with the target wholly inside the frame, those
+                        # with its silhouette this many pixels clear of every edge come first
   targets_with_model_only: true  # with a library: targets only among objects drawn with a model
   exclude_unrecognisable_models: true  # ... and none whose model does not read as its name
                                        # (prompts/episodes/unrecognisable_targets.yaml)

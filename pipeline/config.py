@@ -333,6 +333,9 @@ class EpisodesParams(Section):
     # a start farther than sim.visibility_distance_m from every object of the target's class
     start_beyond_class_range: bool = _d("episodes.start_beyond_class_range")
     goal_candidates: int = Field(_d("episodes.goal_candidates"), ge=1, le=200)
+    # the houses, in order, draw their targets in this many waves, each wave's strata weights
+    # fitted to what the houses before it gave (pipeline/episodes/strata_plan.py)
+    strata_waves: int = Field(_d("episodes.strata_waves"), ge=1, le=1000)
     # the least target area a Done frame shows
     min_target_pixels: int = Field(_d("episodes.min_target_pixels"), ge=1)
     # the least share of the target's whole silhouette (alone, unoccluded, uncut) it shows
@@ -356,6 +359,9 @@ class EpisodesParams(Section):
     # at least dark_target_min_pixels of them
     dark_target_lightness: float = Field(_d("episodes.dark_target_lightness"), ge=0.0, le=100.0)
     dark_target_min_pixels: int = Field(_d("episodes.dark_target_min_pixels"), ge=0)
+    # of the Done views with the target wholly inside the frame, those with its silhouette
+    # this many pixels clear of every edge are preferred
+    edge_clearance_px: int = Field(_d("episodes.edge_clearance_px"), ge=1, le=100)
     # with a library: targets only among objects drawn with a model (not procedural stand-ins)
     targets_with_model_only: bool = _d("episodes.targets_with_model_only")
     # no target among objects whose model does not read as their name

@@ -59,11 +59,13 @@ class PictureChoice:
             self.items.append((episode, steps))
 
 
-def with_strata(metrics: dict, pool: dict, weights: dict) -> dict:
+def with_strata(metrics: dict, pool: dict, waves: list[dict]) -> dict:
     """The metrics with the build's target pool per stratum (kind, under 0.3 m) and the draw
-    weights each house's targets were drawn with (pipeline/episodes/targets.py TargetDraw)."""
+    weights each wave's houses drew their targets' strata with (pipeline/episodes/targets.py
+    TargetDraw, pipeline/episodes/strata_plan.py)."""
     names = {s: f"{s[0]}/{'small' if s[1] else 'large'}" for s in pool}
     metrics["target_pool"]["strata"] = {names[s]: n for s, n in sorted(pool.items())}
-    metrics["target_pool"]["strata_draw_weights"] = {
-        names[s]: round(v, 4) for s, v in sorted(weights.items())}
+    metrics["target_pool"]["strata_draw_weights"] = {  # a mapping: metrics keep no lists
+        f"wave{k + 1}": {names[s]: round(v, 4) for s, v in sorted(weights.items())}
+        for k, weights in enumerate(waves)}
     return metrics

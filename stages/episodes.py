@@ -12,13 +12,15 @@ pipeline/episodes/.
 from __future__ import annotations
 
 from functools import partial
+from itertools import islice
 from pathlib import Path
 
 from pipeline.checkpoint import Checkpoint
 from pipeline.config import Params
 from pipeline.episodes.base import STAGE, EpisodeError
-from pipeline.episodes.house import build_stratum_weights, house_episodes_from_rows
+from pipeline.episodes.house import build_strata_plan, house_episodes_from_rows
 from pipeline.episodes.metrics import MetricsAccumulator
+from pipeline.episodes.strata_plan import wave_bounds
 from pipeline.episodes_run import PictureChoice, grids_by_house, house_grid_pairs, with_strata
 from pipeline.grid import ReachableGrid
 from pipeline.headline import write_stage_headline
@@ -67,13 +69,11 @@ def run(params: Params, artifacts: Artifacts) -> dict:
         raise StageError(str(exc)) from None
     out = artifacts.stage_dir("episodes")
     assets = artifacts.run_assets(params.sim)
-    # the build's target pool per kind and size, and the weights each house draws its
-    # targets' strata with (pipeline/episodes/targets.py TargetDraw)
+    # the build's target pool per kind and size, whose shares the houses' target draws keep,
+    # wave by wave (pipeline/episodes/strata_plan.py)
     houses = (row.house() for row in iter_records(houses_path, HouseRow)
               if row.house_id in grids)
-    pool, weights = build_stratum_weights(houses, params)
-    fn = partial(house_episodes_from_rows, params=params, assets=assets,
-                 stratum_weights=weights)
+    plan = build_strata_plan(houses, params)
     checkpoint = Checkpoint.for_stage(STAGE, params, artifacts)
     accumulator = MetricsAccumulator()
     skipped: list[Rejection] = []
@@ -85,14 +85,23 @@ def run(params: Params, artifacts: Artifacts) -> dict:
                                  params.episodes.steps_shard_size_mb) as steps:
             total = len(grids)
             pairs = house_grid_pairs(iter_records(houses_path, HouseRow), grids, skipped)
-            for result in checkpoint.map(fn, pairs, _house_id,
-                                         params.execution, "episodes: houses", total,
-                                         files=[assets.library, assets.textures]):
-                episodes.write_all(result.episodes)
-                steps.write_all(result.steps)
-                rejections += result.rejections
-                accumulator.add(result)
-                pictures.add(result)
+            waves = wave_bounds(total, params.episodes.strata_waves)
+            for k, (start, end) in enumerate(waves):
+                fn = partial(house_episodes_from_rows, params=params, assets=assets,
+                             stratum_weights=plan.weights(start))
+                label = "episodes: houses" + (f" (wave {k + 1}/{len(waves)})"
+                                              if len(waves) > 1 else "")
+                for result in checkpoint.map(fn, islice(pairs, end - start), _house_id,
+                                             params.execution, label, end - start,
+                                             files=[assets.library, assets.textures]):
+                    episodes.write_all(result.episodes)
+                    steps.write_all(result.steps)
+                    rejections += result.rejections
+                    accumulator.add(result)
+                    pictures.add(result)
+                    plan.add(result)
+            if next(pairs, None) is not None:  # runs the pairs' own checks to their end
+                raise StageError("episodes: more houses with grids than counted")
         accumulator.houses_skipped = len(skipped)
         accumulator.add_rejections(skipped)
         write_records(out / REJECTED_FILE, Rejection, skipped + rejections)
@@ -100,7 +109,7 @@ def run(params: Params, artifacts: Artifacts) -> dict:
     except (RecordFileError, EpisodeError) as exc:
         raise StageError(str(exc)) from None
     metrics = accumulator.metrics()
-    metrics = write_metrics(out / METRICS_FILE, with_strata(metrics, pool, weights))
+    metrics = write_metrics(out / METRICS_FILE, with_strata(metrics, plan.pool, plan.weights_used))
     write_stage_headline("episodes", out, metrics)
     checkpoint.finish()
     return metrics

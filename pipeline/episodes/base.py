@@ -37,6 +37,10 @@ class HouseEpisodes:
     # per step frame: (distinct colours, pure-white share), for the metrics
     frame_colours: list[tuple[int, float]] = field(default_factory=list)
     library_targets: int = 0  # episodes whose target is drawn with a library model
+    # the strata its target draw drew, and those of them none of whose objects gave an
+    # episode (pipeline/episodes/strata_plan.py fits the next waves' weights from them)
+    strata_drawn: list[tuple[str, bool]] = field(default_factory=list)
+    strata_exhausted: list[tuple[str, bool]] = field(default_factory=list)
 
 
 @dataclass(frozen=True, eq=False)

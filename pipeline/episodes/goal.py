@@ -11,7 +11,7 @@ import numpy as np
 from pipeline.episodes.base import Goal
 from pipeline.episodes.goal_cells import goal_poses
 from pipeline.episodes.house_sim import HouseSim
-from pipeline.episodes.sight import mask_side
+from pipeline.episodes.sight import mask_clear_of_edges, mask_side
 from pipeline.episodes.view_rules import GoalSearch, GoalView
 from pipeline.sim.camera import Frame
 from pipeline.sim.raster.render import Rect
@@ -31,10 +31,11 @@ class GoalCandidate:
     refined: bool = True  # False: cut by the frame, its share bound still 1 (not yet drawn)
 
 
-def candidate_bound(house_sim: HouseSim, target: HouseObject, pose: Pose, min_pixels: int = 0
-                    ) -> tuple[GoalView | None, Rect | None, int, bool]:
+def candidate_bound(house_sim: HouseSim, target: HouseObject, pose: Pose, min_pixels: int = 0,
+                    clearance: int = 1) -> tuple[GoalView | None, Rect | None, int, bool]:
     """The best view the pose can give from its silhouette in the frame (pixels, inside or
-    cut; a share of 1, or for a silhouette inside the frame its exact bound), the rectangle
+    cut, and clear of every edge by `clearance` pixels or not; a share of 1, or for a
+    silhouette inside the frame its exact bound), the rectangle
     holding the target's pixels, the whole silhouette's pixels when known and whether the
     bound is final (a cut silhouette's share is refined by `refine_bound` when needed);
     (None, None, 0, True) without a silhouette pass (TinyRenderer). A silhouette the
@@ -48,8 +49,10 @@ def candidate_bound(house_sim: HouseSim, target: HouseObject, pose: Pose, min_pi
         return GoalView(0, 0.0, False), None, 0, True
     height, width = house_sim.camera.height, house_sim.camera.width
     inside = rect[0] > 0 and rect[1] < height and rect[2] > 0 and rect[3] < width
+    clear = (rect[0] >= clearance and rect[1] <= height - clearance and rect[2] >= clearance
+             and rect[3] <= width - clearance)
     side = min(rect[1] - rect[0], rect[3] - rect[2])
-    view = GoalView(in_frame, 1.0, inside, 0, side, top_cut=rect[0] <= 0)
+    view = GoalView(in_frame, 1.0, inside, 0, side, top_cut=rect[0] <= 0, clear=clear)
     return view, rect, in_frame if inside else 0, inside
 
 
@@ -61,7 +64,7 @@ def refine_bound(house_sim: HouseSim, target: HouseObject, c: GoalCandidate) -> 
     pixels = c.bound.pixels
     c.whole = 0 if beyond else max(whole, pixels)
     c.bound = replace(c.bound, share=pixels / c.whole if c.whole else 0.0, inside=False,
-                      edges=0)
+                      edges=0, clear=False)
     c.refined = True
 
 
@@ -92,7 +95,8 @@ def find_goal(house_sim: HouseSim, target: HouseObject, n_candidates: int,
     house_sim.camera.prefetch_distances(target.id, [grid.position_of(*c) for c, _ in poses])
     for order, ((i, j), heading) in enumerate(poses):
         pose = house_sim.pose_of(i, j, heading)
-        bound, rect, whole, refined = candidate_bound(house_sim, target, pose, rules.min_pixels)
+        bound, rect, whole, refined = candidate_bound(house_sim, target, pose, rules.min_pixels,
+                                                      rules.clearance)
         candidates.append(GoalCandidate(order, (i, j), heading, pose, bound, rect, whole,
                                         refined))
     bounded = all(c.bound is not None for c in candidates)
@@ -114,7 +118,7 @@ def find_goal(house_sim: HouseSim, target: HouseObject, n_candidates: int,
                 refine_bound(house_sim, target, c)
                 heapq.heappush(queue, (rules.key(c.bound, c.order), c.order, c))
                 continue
-        frame, view = candidate_view(house_sim, target, c)
+        frame, view = candidate_view(house_sim, target, c, rules.clearance)
         if (rules.measures_frame() and rules.accepts(view)
                 and (best is None or rules.key(view, c.order) < best[0])):
             frame, view = contrast_view(house_sim, target, c, view)
@@ -126,7 +130,7 @@ def find_goal(house_sim: HouseSim, target: HouseObject, n_candidates: int,
             if c.bound.pixels >= rules.min_pixels:
                 if not c.refined:
                     refine_bound(house_sim, target, c)
-                views.append(candidate_view(house_sim, target, c)[1])
+                views.append(candidate_view(house_sim, target, c, rules.clearance)[1])
         dull = [v for v in views if not rules.accepts(v)
                 and rules.accepts(replace(v, contrast=1.0, lightness=100.0))]
         if dull:  # for the rejection's detail: shown well enough, but not against its ground
@@ -152,21 +156,23 @@ def best_seen(views: Sequence[GoalView], min_pixels: int) -> GoalView | None:
     return max(views, key=lambda v: (v.pixels, v.share))
 
 
-def candidate_view(house_sim: HouseSim, target: HouseObject, c: GoalCandidate
-                   ) -> tuple[Frame | None, GoalView]:
-    """The candidate's frame (None when drawn only inside its rectangle) and view."""
+def candidate_view(house_sim: HouseSim, target: HouseObject, c: GoalCandidate,
+                   clearance: int = 1) -> tuple[Frame | None, GoalView]:
+    """The candidate's frame (None when drawn only inside its rectangle) and view (clear:
+    inside, `clearance` pixels from each edge of the frame)."""
     if c.rect is None and c.bound is not None:  # an empty silhouette: nothing to draw
         return None, GoalView(0, 0.0, False)
     if c.rect is None:  # no silhouette pass: the whole frame, the share from the frame alone
         frame, pixels, edges = house_sim.target_view(target.id, c.pose)
         body = house_sim.world.object_to_body[target.id]
         top_cut = frame.segmentation is not None and bool((frame.segmentation[0] == body).any())
+        clear = edges == 0 and mask_clear_of_edges(frame, body, clearance)
         return frame, GoalView(pixels, 1.0 if edges == 0 else 0.0, edges == 0, edges,
-                               mask_side(frame, body), top_cut=top_cut)
+                               mask_side(frame, body), top_cut=top_cut, clear=clear)
     pixels, edges = house_sim.target_count(target.id, c.pose, c.rect)
     share = min(1.0, pixels / c.whole) if c.whole else 0.0
     return None, GoalView(pixels, share, c.bound.inside, edges, c.bound.side,
-                          top_cut=c.bound.top_cut)
+                          top_cut=c.bound.top_cut, clear=c.bound.clear)
 
 
 def contrast_view(house_sim: HouseSim, target: HouseObject, c: GoalCandidate, view: GoalView,

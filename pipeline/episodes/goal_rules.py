@@ -32,7 +32,8 @@ def goal_rules(target: HouseObject, params: EpisodesParams, sim: SimParams | Non
     return GoalSearch(params.min_target_pixels, params.min_target_share, whole,
                       params.min_target_side_px, params.min_face_share,
                       params.min_target_contrast, top, sides, near,
-                      params.dark_target_lightness, params.dark_target_min_pixels)
+                      params.dark_target_lightness, params.dark_target_min_pixels,
+                      params.edge_clearance_px)
 
 
 def no_goal_detail(house_sim: HouseSim, target: HouseObject, params: EpisodesParams,

@@ -23,6 +23,7 @@ from pipeline.episodes.goal_rules import goal_rules, no_goal_detail
 from pipeline.episodes.house_sim import HouseSim
 from pipeline.episodes.replay import check_moves, record_steps
 from pipeline.episodes.sight import cells_beyond_range
+from pipeline.episodes.strata_plan import StrataPlan
 from pipeline.episodes.targets import (
     SMALL_TARGET_M,
     Stratum,
@@ -190,6 +191,7 @@ def house_episodes(house: House, grid: ReachableGrid, params: Params,
             world.close()
     result.rejections += [stratum_rejection(house, k, s, draw)
                           for k, s in enumerate(draw.exhausted)]
+    result.strata_drawn, result.strata_exhausted = list(draw.drawn), list(draw.exhausted)
     for k in range(len(result.episodes), result.wanted):
         result.rejections.append(_rejection(
             f"{house.house_id}-ep{k}", house, "no_target",
@@ -215,11 +217,10 @@ def stratum_rejection(house: House, k: int, stratum: Stratum, draw: TargetDraw) 
                       f"a stratum drawn again")
 
 
-def build_stratum_weights(houses: Iterable[House], params: Params
-                          ) -> tuple[dict[Stratum, int], dict[Stratum, float]]:
-    """The build's target pool per stratum (every house's candidates), and the draw's weights
-    for `TargetDraw`: fitted so that, a house drawing only among the strata it has, the
-    expected episodes per stratum over the build are the pool's shares (`fit_stratum_weights`)."""
+def build_strata_plan(houses: Iterable[House], params: Params) -> StrataPlan:
+    """The build's target pool per stratum (every house's candidates) and each house's
+    episodes wanted and strata, in order: what the draw's weights are fitted from
+    (`StrataPlan.weights`)."""
     counts: Counter[Stratum] = Counter()
     houses_strata: list[tuple[int, frozenset[Stratum]]] = []
     models_only = targets_models_only(params)
@@ -227,31 +228,18 @@ def build_stratum_weights(houses: Iterable[House], params: Params
         own = stratum_counts(target_candidates(house, params.episodes, models_only))
         counts.update(own)
         houses_strata.append((episodes_wanted(house.split, params.episodes), frozenset(own)))
-    return dict(counts), fit_stratum_weights(dict(counts), houses_strata)
+    return StrataPlan(dict(counts), houses_strata)
 
 
-def fit_stratum_weights(counts: dict[Stratum, int],
-                        houses_strata: Sequence[tuple[int, frozenset[Stratum]]],
-                        rounds: int = 200) -> dict[Stratum, float]:
-    """Weights w such that sum over houses of wanted * w[s] / (sum of w over the house's strata)
-    is the pool's share of s times all episodes wanted (iterative proportional fitting; rounded
-    to 1e-9 so that float noise cannot move a draw)."""
-    strata = sorted(counts)
-    total = sum(counts.values())
-    wanted = sum(n for n, _ in houses_strata)
-    if not strata or not wanted:
-        return {s: float(n) for s, n in counts.items()}
-    w = {s: counts[s] / total for s in strata}
-    for _ in range(rounds):
-        got = dict.fromkeys(strata, 0.0)
-        for n, own in houses_strata:
-            norm = sum(w[s] for s in own)
-            for s in own:
-                got[s] += n * w[s] / norm if norm else 0.0
-        w = {s: w[s] * (counts[s] / total * wanted) / got[s] if got[s] else w[s] for s in strata}
-        norm = sum(w.values())
-        w = {s: v / norm for s, v in w.items()}
-    return {s: round(v, 9) for s, v in w.items()}
+def build_stratum_weights(houses: Iterable[House], params: Params
+                          ) -> tuple[dict[Stratum, int], dict[Stratum, float]]:
+    """The build's target pool per stratum, and the first wave's draw weights for
+    `TargetDraw`: fitted so that, a house drawing only among the strata it has, the expected
+    draws per stratum over the build are the pool's shares (`fit_stratum_weights`)."""
+    plan = build_strata_plan(houses, params)
+    return plan.pool, plan.weights(0)
+
+
 
 
 def house_episodes_from_rows(item: tuple[HouseRow, GridRecord], params: Params,

@@ -77,6 +77,19 @@ def mask_side(frame: Frame, body: int) -> int:
     return int(min(rows.max() - rows.min() + 1, cols.max() - cols.min() + 1))
 
 
+def mask_clear_of_edges(frame: Frame, body: int, margin: int) -> bool:
+    """Whether the body's pixels in the frame keep at least `margin` pixels from every edge
+    (a view with the target so is preferred: `GoalSearch.key`)."""
+    if frame.segmentation is None:
+        return margin <= 1
+    rows, cols = np.nonzero(frame.segmentation == body)
+    if len(rows) == 0:
+        return False
+    height, width = frame.segmentation.shape
+    return bool(rows.min() >= margin and rows.max() <= height - 1 - margin
+                and cols.min() >= margin and cols.max() <= width - 1 - margin)
+
+
 def cells_beyond_range(grid: ReachableGrid, cells: np.ndarray, footprints: Sequence[object],
                        max_distance: float) -> np.ndarray:
     """The rows of `cells` ((n, 2) grid cells) whose centres lie farther than max_distance

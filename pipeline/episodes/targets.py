@@ -204,6 +204,7 @@ class TargetDraw:
         self.tried: set[str] = set()
         self.stratum: Stratum | None = None  # kept until one of its objects gives an episode
         self.exhausted: list[Stratum] = []
+        self.drawn: list[Stratum] = []  # every stratum drawn, in order
 
     def next(self) -> HouseObject | None:
         """The next target to try; None when every object was tried."""
@@ -212,6 +213,7 @@ class TargetDraw:
                 self.stratum = self._draw_stratum()
                 if self.stratum is None:
                     return None
+                self.drawn.append(self.stratum)
             target = next_target(self.order, self.used_types, self.tried, self.stratum)
             if target is not None:
                 self.tried.add(target.id)

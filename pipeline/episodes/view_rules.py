@@ -29,6 +29,7 @@ class GoalView:
     contrast: float = 1.0
     top_cut: bool = False
     lightness: float = 100.0  # its pixels' mean CIELab L* (100 until measured, with contrast)
+    clear: bool = False  # inside, and its silhouette `GoalSearch.clearance` clear of each edge
 
 
 @dataclass(frozen=True)
@@ -56,11 +57,15 @@ class GoalSearch:
     min_distance: float = 0.0  # goal cells at least this far (floor distance) from its box
     dark_lightness: float = 0.0  # a view of the target darker than this (mean L*) ...
     dark_min_pixels: int = 0  # ... shows at least this many of its pixels
+    clearance: int = 1  # pixels from each edge of a silhouette a view ranks `clear` with
 
     def key(self, view: GoalView, order: int) -> tuple[int, int, int, int]:
-        """The least wins: wholly inside the frame, then the share of the silhouette shown
-        (in steps of `SHARE_STEP`), then the most pixels, then the nearer candidate."""
-        return (0 if view.inside else 1, -share_step(view.share), -view.pixels, order)
+        """The least wins: wholly inside the frame (first those `clearance` pixels clear of
+        every edge: a bottle touching the frame's side reads as cut off), then the share of
+        the silhouette shown (in steps of `SHARE_STEP`), then the most pixels, then the
+        nearer candidate."""
+        return (0 if view.clear else 1 if view.inside else 2, -share_step(view.share),
+                -view.pixels, order)
 
     def accepts(self, view: GoalView) -> bool:
         return (view.pixels >= self.min_pixels and view.share >= self.min_share

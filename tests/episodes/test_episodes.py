@@ -16,10 +16,11 @@ from pipeline.config import Params
 from pipeline.episodes.base import Goal, HouseEpisodes, ReplayFailure
 from pipeline.episodes.goal import candidate_bound, find_goal
 from pipeline.episodes.goal_cells import candidate_headings, goal_candidate_cells
-from pipeline.episodes.house import fit_stratum_weights, house_episodes, targets_models_only
+from pipeline.episodes.house import house_episodes, targets_models_only
 from pipeline.episodes.house_sim import HouseSim
 from pipeline.episodes.replay import check_moves, encode_frame, record_steps, stored_colour_stats
 from pipeline.episodes.sight import face_share, outline_contrast
+from pipeline.episodes.strata_plan import StrataPlan, fit_stratum_weights, wave_bounds
 from pipeline.episodes.targets import (
     TargetDraw,
     alike_classes,
@@ -182,7 +183,8 @@ def rules_of(params: Params) -> GoalSearch:
 
 def whole_frame_views(house_sim: HouseSim, target, params: Params) -> list:
     """Every goal candidate's (cell, view) from its whole frame: the target's pixels in the
-    segmentation, and its whole silhouette from a frame 3x wider at the same focal length."""
+    segmentation, and its whole silhouette from a frame 3x wider at the same focal length;
+    clear: inside, the silhouette at least `episodes.edge_clearance_px` from each edge."""
     grid, camera = house_sim.grid, house_sim.camera
     views = []
     cells = goal_candidate_cells(grid, target, 1.5, params.episodes.goal_candidates)
@@ -193,15 +195,20 @@ def whole_frame_views(house_sim: HouseSim, target, params: Params) -> list:
         frame, pixels, edges = house_sim.target_view(target.id, pose)
         silhouette = camera.silhouette(target.id, pose)
         whole, beyond = camera.whole_silhouette(target.id, pose)
-        inside = not (silhouette[0].any() or silhouette[-1].any() or silhouette[:, 0].any()
-                      or silhouette[:, -1].any())
         share = 0.0 if beyond or not whole else min(1.0, pixels / whole)
         rows, cols = np.nonzero(silhouette)
+        inside = len(rows) > 0 and not (silhouette[0].any() or silhouette[-1].any()
+                                        or silhouette[:, 0].any() or silhouette[:, -1].any())
+        margin = params.episodes.edge_clearance_px  # clear: this far from each edge
+        clear = inside and bool(
+            rows.min() >= margin and rows.max() < silhouette.shape[0] - margin
+            and cols.min() >= margin and cols.max() < silhouette.shape[1] - margin)
         side = int(min(np.ptp(rows) + 1, np.ptp(cols) + 1)) if len(rows) else 0
         mask = frame.segmentation == house_sim.world.object_to_body[target.id]
         contrast = outline_contrast(frame.rgb, mask) if pixels else 0.0
         views.append(((i, j, heading), GoalView(pixels, share, inside and pixels > 0, edges,
-                                                side, contrast, bool(silhouette[0].any()))))
+                                                side, contrast, bool(silhouette[0].any()),
+                                                clear=clear and pixels > 0)))
     return views
 
 
@@ -214,15 +221,15 @@ def target_rules(params: Params, target) -> GoalSearch:
              or max(target.size.x, target.size.y, target.size.z) < ep.whole_in_frame_under_m)
     top = target.position.y + target.size.y / 2 > ep.top_in_frame_above_m and not whole
     return GoalSearch(ep.min_target_pixels, ep.min_target_share, whole, ep.min_target_side_px,
-                      0.0, ep.min_target_contrast, top)
+                      0.0, ep.min_target_contrast, top, clearance=ep.edge_clearance_px)
 
 
 def test_done_frames_are_the_best_view(houses, results, params):
     """The Done pose is, among the candidates showing episodes.min_target_pixels and
     min_target_share of the target's whole silhouette (and the rules on small, wall and
     edge-on targets, and the outline standing out from its ground), one with the target
-    wholly inside the frame when any has it, then the largest share (in 5% steps), then the
-    most pixels."""
+    wholly inside the frame when any has it (first one clear of every edge by
+    `edge_clearance_px`), then the largest share (in 5% steps), then the most pixels."""
     house, grid = houses[0]
     with World(house, params.sim) as world:
         house_sim = HouseSim(world, grid, Camera(world))
@@ -693,6 +700,9 @@ def test_stage_tables_and_metrics(stage_runs):
         np.mean([e.n_actions for e in episodes]), abs=1e-4)
     assert metrics["distinct_target_types"] == len({e.target_type for e in episodes})
     assert metrics["frames_rendered"] >= len(steps) - len(episodes)
+    waves = metrics["target_pool"]["strata_draw_weights"]  # 2 houses with grids: a wave each
+    assert list(waves) == ["wave1", "wave2"], waves
+    assert all(sum(w.values()) == pytest.approx(1.0, abs=1e-3) for w in waves.values())
     assert json.loads((out / "metrics.json").read_text()) == metrics
     assert sorted(p.name for p in (out / "pictures").iterdir()) == [f"{episodes[0].episode_id}.png"]
 
@@ -877,3 +887,30 @@ def test_the_draw_weights_give_the_pools_shares_over_houses():
     expected_b = 4 * w[b] / (w[a] + w[b])
     assert abs(expected_b / 8 - 0.4) < 1e-6, w  # the pool's share, not 0.2 (its own share)
     assert fit_stratum_weights(counts, houses) == w
+
+
+def test_waves_split_the_houses_in_order_without_an_empty_one():
+    assert wave_bounds(10, 3) == [(0, 3), (3, 6), (6, 10)]
+    assert wave_bounds(2, 5) == [(0, 1), (1, 2)]
+    assert wave_bounds(7, 1) == [(0, 7)]
+    assert wave_bounds(0, 4) == []
+
+
+def test_a_wave_asks_for_what_the_houses_before_it_left_short():
+    """Two strata of equal pools: the first wave draws them alike; its houses' small things
+    failed half their draws (exhausted), so the next wave weights them above the floor
+    things, by their shortfall over their success; a stratum already past its due is still
+    asked for a little (never a weight of 0)."""
+    a, b = ("floor", False), ("on top", True)
+    plan = StrataPlan({a: 50, b: 50}, [(4, frozenset({a, b}))] * 4)
+    first = plan.weights(0)
+    assert first[a] == first[b]
+    plan.add(HouseEpisodes("h0", "train", 4, strata_drawn=[a, b, b, a, b, a],
+                           strata_exhausted=[b, b]))
+    plan.add(HouseEpisodes("h1", "train", 4, strata_drawn=[a, a, b, b], strata_exhausted=[]))
+    second = plan.weights(2)
+    assert second[b] > 2 * second[a], second  # b gave 3 of its 8 due, a 5 of 8
+    plan.add(HouseEpisodes("h2", "train", 4, strata_drawn=[a] * 8))
+    third = plan.weights(3)
+    assert 0 < third[a] < third[b], third  # a gave 13 of its 8 due: asked for a little
+    assert plan.weights_used == [first, second, third]  # for the metrics

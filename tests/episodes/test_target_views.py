@@ -200,3 +200,41 @@ def test_a_target_only_dark_and_small_is_rejected_with_the_reason(params):
         assert reason == "target_dark_and_small", detail
         lit = replace(rules, dark_lightness=seen.lightness / 2)
         assert find_goal(house_sim, box, ep.goal_candidates, lit)[0] is not None
+
+
+
+def test_a_view_clear_of_the_frames_edges_comes_before_one_inside_them():
+    """Of two views with the target wholly inside, the one `clearance` pixels clear of every
+    edge ranks first, whatever their shares and pixels; a cut view ranks after both."""
+    rules = GoalSearch(450, 0.8, clearance=8)
+    clear = GoalView(600, 0.85, True, clear=True)
+    near_edge = GoalView(3000, 1.0, True)
+    cut = GoalView(5000, 1.0, False)
+    assert rules.key(clear, 5) < rules.key(near_edge, 0) < rules.key(cut, 0)
+    assert rules.accepts(near_edge)  # preferred against, never refused for it
+
+
+def test_the_done_view_keeps_clear_of_the_frames_edges_when_a_view_can(params):
+    """A small box on room A's floor: its Done view's silhouette (drawn alone, by the camera)
+    keeps `edge_clearance_px` from each edge of the frame; asked for a clearance no view
+    can keep, the box still has a Done view, the one the search gives with none."""
+    box = box_object("box-0", "room-a", 2.0, 2.0, (0.25, 0.25, 0.25), rgb=(0.8, 0.3, 0.2))
+    ep = params.episodes.model_copy(update={  # on 128 x 128 frames: the pixel rules off
+        "min_target_contrast": 0.0, "min_target_side_px": 0, "dark_target_min_pixels": 0})
+    world, house_sim = _house_sim([box], params)
+    with world:
+        rules = goal_rules(box, ep, params.sim)
+        assert rules.whole_in_frame and rules.clearance == ep.edge_clearance_px > 1
+        goal, seen = find_goal(house_sim, box, ep.goal_candidates, rules)
+        assert goal is not None and seen.clear
+        pose = house_sim.pose_of(*goal.cell, goal.heading)
+        rows, cols = np.nonzero(house_sim.camera.silhouette(box.id, pose))
+        height, width = house_sim.camera.height, house_sim.camera.width
+        margin = ep.edge_clearance_px
+        assert rows.min() >= margin and rows.max() < height - margin
+        assert cols.min() >= margin and cols.max() < width - margin
+        wide = find_goal(house_sim, box, ep.goal_candidates,
+                         replace(rules, clearance=height // 2))  # no silhouette keeps it
+        plain = find_goal(house_sim, box, ep.goal_candidates, replace(rules, clearance=1))
+        assert wide[0] is not None and not wide[1].clear
+        assert (wide[0].cell, wide[0].heading) == (plain[0].cell, plain[0].heading)
