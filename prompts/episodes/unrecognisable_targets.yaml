@@ -297,3 +297,11 @@ models:
     names: all
     seen: a 13 cm pale box with a grey dial on its front, 210 to 300 pixels alone at a Done
       view's distance; on a nightstand a pale box (2026-12-24 sheet)
+  blendswap_cc_0.flacon:
+    names: all
+    seen: a black glass perfume bottle, 14 cm; in its Done frames a black blot of about 780
+      pixels (mean lightness 15) against the frame's side, on two sheets running (2026-12-24)
+  infinigen.jar_0004:
+    names: all
+    seen: a pale hexagonal jar that reads as one drawn alone, but in its Done frames, seen from
+      close by or against a white shelf, a leaning pale slab (two sheets running, 2026-12-24)
