@@ -11,7 +11,7 @@ import numpy as np
 from pipeline.episodes.base import Goal
 from pipeline.episodes.goal_cells import goal_poses
 from pipeline.episodes.house_sim import HouseSim
-from pipeline.episodes.sight import mask_clear_of_edges, mask_side
+from pipeline.episodes.sight import mask_clear_of_edges, mask_side, rect_clear_of_edges
 from pipeline.episodes.view_rules import GoalSearch, GoalView
 from pipeline.sim.camera import Frame
 from pipeline.sim.raster.render import Rect
@@ -48,9 +48,8 @@ def candidate_bound(house_sim: HouseSim, target: HouseObject, pose: Pose, min_pi
     if rect is None or in_frame == 0:
         return GoalView(0, 0.0, False), None, 0, True
     height, width = house_sim.camera.height, house_sim.camera.width
-    inside = rect[0] > 0 and rect[1] < height and rect[2] > 0 and rect[3] < width
-    clear = (rect[0] >= clearance and rect[1] <= height - clearance and rect[2] >= clearance
-             and rect[3] <= width - clearance)
+    inside = rect_clear_of_edges(rect, height, width, 1)
+    clear = rect_clear_of_edges(rect, height, width, clearance)
     side = min(rect[1] - rect[0], rect[3] - rect[2])
     view = GoalView(in_frame, 1.0, inside, 0, side, top_cut=rect[0] <= 0, clear=clear)
     return view, rect, in_frame if inside else 0, inside

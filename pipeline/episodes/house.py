@@ -240,8 +240,6 @@ def build_stratum_weights(houses: Iterable[House], params: Params
     return plan.pool, plan.weights(0)
 
 
-
-
 def house_episodes_from_rows(item: tuple[HouseRow, GridRecord], params: Params,
                              assets: RunAssets | None = None,
                              stratum_weights: dict[Stratum, float] | None = None

@@ -77,6 +77,13 @@ def mask_side(frame: Frame, body: int) -> int:
     return int(min(rows.max() - rows.min() + 1, cols.max() - cols.min() + 1))
 
 
+def rect_clear_of_edges(rect: Sequence[int], height: int, width: int, margin: int) -> bool:
+    """Whether a (first row, end row, first column, end column) rectangle of a height x width
+    frame keeps at least `margin` pixels from every edge (1: inside, touching none)."""
+    return (rect[0] >= margin and rect[1] <= height - margin and rect[2] >= margin
+            and rect[3] <= width - margin)
+
+
 def mask_clear_of_edges(frame: Frame, body: int, margin: int) -> bool:
     """Whether the body's pixels in the frame keep at least `margin` pixels from every edge
     (a view with the target so is preferred: `GoalSearch.key`)."""
@@ -85,9 +92,8 @@ def mask_clear_of_edges(frame: Frame, body: int, margin: int) -> bool:
     rows, cols = np.nonzero(frame.segmentation == body)
     if len(rows) == 0:
         return False
-    height, width = frame.segmentation.shape
-    return bool(rows.min() >= margin and rows.max() <= height - 1 - margin
-                and cols.min() >= margin and cols.max() <= width - 1 - margin)
+    rect = (int(rows.min()), int(rows.max()) + 1, int(cols.min()), int(cols.max()) + 1)
+    return rect_clear_of_edges(rect, *frame.segmentation.shape, margin)
 
 
 def cells_beyond_range(grid: ReachableGrid, cells: np.ndarray, footprints: Sequence[object],
