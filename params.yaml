@@ -175,6 +175,8 @@ episodes:
   dark_target_min_pixels: 700 # L*) shows at least this many pixels (a dark radio: a blot)
   edge_clearance_px: 8  # of the Done views with the target wholly inside the frame, those
                         # with its silhouette this many pixels clear of every edge come first
+  edge_clearance_required: true  # ... and a target that must be wholly inside is used only
+                                 # from such a view (a mug in the frame's corner reads as cut)
   targets_with_model_only: true  # with a library: targets only among objects drawn with a model
   exclude_unrecognisable_models: true  # ... and none whose model does not read as its name
                                        # (prompts/episodes/unrecognisable_targets.yaml)

@@ -362,6 +362,8 @@ class EpisodesParams(Section):
     # of the Done views with the target wholly inside the frame, those with its silhouette
     # this many pixels clear of every edge are preferred
     edge_clearance_px: int = Field(_d("episodes.edge_clearance_px"), ge=1, le=100)
+    # a target that must be wholly inside the frame is used only from a view that clear
+    edge_clearance_required: bool = _d("episodes.edge_clearance_required")
     # with a library: targets only among objects drawn with a model (not procedural stand-ins)
     targets_with_model_only: bool = _d("episodes.targets_with_model_only")
     # no target among objects whose model does not read as their name

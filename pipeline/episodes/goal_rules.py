@@ -33,7 +33,7 @@ def goal_rules(target: HouseObject, params: EpisodesParams, sim: SimParams | Non
                       params.min_target_side_px, params.min_face_share,
                       params.min_target_contrast, top, sides, near,
                       params.dark_target_lightness, params.dark_target_min_pixels,
-                      params.edge_clearance_px)
+                      params.edge_clearance_px, params.edge_clearance_required)
 
 
 def no_goal_detail(house_sim: HouseSim, target: HouseObject, params: EpisodesParams,
@@ -94,6 +94,13 @@ def no_goal_detail(house_sim: HouseSim, target: HouseObject, params: EpisodesPar
             f"{params.top_in_frame_above_m} m) inside the frame on {params.min_target_pixels} "
             f"pixels and {params.min_target_share:.0%} of its silhouette (the best: "
             f"{seen.share:.0%} on {seen.pixels}, its top cut by the frame's top edge)")
+    if (seen.share >= params.min_target_share and seen.inside and not seen.clear
+            and rules.whole_in_frame and rules.clear_required):
+        return "target_cut_by_frame", (
+            f"{where} shows it wholly inside the frame and {rules.clearance} pixels clear of "
+            f"its edges on {params.min_target_pixels} pixels and "
+            f"{params.min_target_share:.0%} of its silhouette (the best: {seen.share:.0%} on "
+            f"{seen.pixels}, wholly inside but within {rules.clearance} pixels of an edge)")
     if seen.share >= params.min_target_share and not seen.inside:
         return "target_cut_by_frame", (
             f"{where} shows it wholly inside the frame on {params.min_target_pixels} pixels "

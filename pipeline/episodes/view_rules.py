@@ -58,6 +58,7 @@ class GoalSearch:
     dark_lightness: float = 0.0  # a view of the target darker than this (mean L*) ...
     dark_min_pixels: int = 0  # ... shows at least this many of its pixels
     clearance: int = 1  # pixels from each edge of a silhouette a view ranks `clear` with
+    clear_required: bool = False  # only `clear` views (with `whole_in_frame`)
 
     def key(self, view: GoalView, order: int) -> tuple[int, int, int, int]:
         """The least wins: wholly inside the frame (first those `clearance` pixels clear of
@@ -69,7 +70,9 @@ class GoalSearch:
 
     def accepts(self, view: GoalView) -> bool:
         return (view.pixels >= self.min_pixels and view.share >= self.min_share
-                and (view.inside or not self.whole_in_frame) and view.side >= self.min_side
+                and (view.inside or not self.whole_in_frame)
+                and (view.clear or not (self.whole_in_frame and self.clear_required))
+                and view.side >= self.min_side
                 and view.contrast >= self.min_contrast
                 and not (self.top_in_frame and view.top_cut)
                 and not (view.lightness < self.dark_lightness

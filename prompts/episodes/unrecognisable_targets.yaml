@@ -305,3 +305,13 @@ models:
     names: all
     seen: a pale hexagonal jar that reads as one drawn alone, but in its Done frames, seen from
       close by or against a white shelf, a leaning pale slab (two sheets running, 2026-12-24)
+  blendswap_cc_0.box:
+    names: all
+    seen: a blue plastic storage crate, open at the top; its names (parcel box, dock shipping
+      box, corrugated box) are cardboard boxes (a Done frame's blue crate named "parcel box",
+      2026-12-24)
+  blendswap_cc_0.plant:
+    names: all
+    seen: a sapling of bare thin stems with a few small leaves in a red pot; its names (rubber
+      plant, fiddle-leaf plant) have broad leaves (in a Done frame against a dark wall, a
+      tangle of sticks, 2026-12-24)

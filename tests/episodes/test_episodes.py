@@ -214,14 +214,16 @@ def whole_frame_views(house_sim: HouseSim, target, params: Params) -> list:
 
 def target_rules(params: Params, target) -> GoalSearch:
     """The Done view's rules for this target, from the params (not `goal_rules`): whole in
-    the frame when small or on a wall, the least silhouette side, its top inside the frame
-    when above top_in_frame_above_m."""
+    the frame when small or on a wall (and then, with edge_clearance_required, clear of its
+    edges), the least silhouette side, its top inside the frame when above
+    top_in_frame_above_m."""
     ep = params.episodes
     whole = (ep.whole_target_in_frame or target.support == "wall" and ep.whole_in_frame_on_walls
              or max(target.size.x, target.size.y, target.size.z) < ep.whole_in_frame_under_m)
     top = target.position.y + target.size.y / 2 > ep.top_in_frame_above_m and not whole
     return GoalSearch(ep.min_target_pixels, ep.min_target_share, whole, ep.min_target_side_px,
-                      0.0, ep.min_target_contrast, top, clearance=ep.edge_clearance_px)
+                      0.0, ep.min_target_contrast, top, clearance=ep.edge_clearance_px,
+                      clear_required=ep.edge_clearance_required)
 
 
 def test_done_frames_are_the_best_view(houses, results, params):

@@ -211,13 +211,20 @@ def test_a_view_clear_of_the_frames_edges_comes_before_one_inside_them():
     near_edge = GoalView(3000, 1.0, True)
     cut = GoalView(5000, 1.0, False)
     assert rules.key(clear, 5) < rules.key(near_edge, 0) < rules.key(cut, 0)
-    assert rules.accepts(near_edge)  # preferred against, never refused for it
+    assert rules.accepts(near_edge)  # preferred against, not refused for it unless required
+    required = replace(rules, whole_in_frame=True, clear_required=True)
+    assert required.accepts(clear) and not required.accepts(near_edge)
+    assert replace(rules, clear_required=True).accepts(near_edge)  # a target that may be cut
+
+
 
 
 def test_the_done_view_keeps_clear_of_the_frames_edges_when_a_view_can(params):
     """A small box on room A's floor: its Done view's silhouette (drawn alone, by the camera)
     keeps `edge_clearance_px` from each edge of the frame; asked for a clearance no view
-    can keep, the box still has a Done view, the one the search gives with none."""
+    can keep, the box has no Done view (`edge_clearance_required`) and is rejected as cut
+    by the frame, or, when the clearance is only preferred, the view the search gives with
+    none."""
     box = box_object("box-0", "room-a", 2.0, 2.0, (0.25, 0.25, 0.25), rgb=(0.8, 0.3, 0.2))
     ep = params.episodes.model_copy(update={  # on 128 x 128 frames: the pixel rules off
         "min_target_contrast": 0.0, "min_target_side_px": 0, "dark_target_min_pixels": 0})
@@ -233,8 +240,14 @@ def test_the_done_view_keeps_clear_of_the_frames_edges_when_a_view_can(params):
         margin = ep.edge_clearance_px
         assert rows.min() >= margin and rows.max() < height - margin
         assert cols.min() >= margin and cols.max() < width - margin
+        assert rules.clear_required == ep.edge_clearance_required
+        unkept = replace(rules, clearance=height // 2, clear_required=True)  # none keeps it
+        refused, best = find_goal(house_sim, box, ep.goal_candidates, unkept)
+        assert refused is None and best.inside and not best.clear
+        reason, detail = no_goal_detail(house_sim, box, ep, best, unkept)
+        assert reason == "target_cut_by_frame" and "pixels clear of its edges" in detail, detail
         wide = find_goal(house_sim, box, ep.goal_candidates,
-                         replace(rules, clearance=height // 2))  # no silhouette keeps it
+                         replace(unkept, clear_required=False))
         plain = find_goal(house_sim, box, ep.goal_candidates, replace(rules, clearance=1))
         assert wide[0] is not None and not wide[1].clear
         assert (wide[0].cell, wide[0].heading) == (plain[0].cell, plain[0].heading)
