@@ -86,6 +86,9 @@ class Checkpoint:
         directory.mkdir(parents=True, exist_ok=True)
         _remove_stale_temps(directory)
         self._load_index()
+        # an interrupted run's items, not yet reused: stored in the items' order, they come
+        # first in a later map's items (several maps share them: a stage's waves)
+        self._resumed_left = len(self._index)
         marker = directory / FINGERPRINT_FILE
         if not marker.exists():
             _write_atomic(marker, json.dumps(fingerprint, indent=2, sort_keys=True).encode())
@@ -144,8 +147,10 @@ class Checkpoint:
 
         if total is None and isinstance(items, Sized):
             total = len(items)
-        if total is not None:
-            total = max(0, total - self.finished)
+        if total is not None:  # what this map computes: its items less the resumed ones
+            resumed = min(total, self._resumed_left)
+            self._resumed_left -= resumed
+            total -= resumed
         computed = map_ordered(fn, to_compute(), execution, description, total, files)
         try:
             while order or read_one():

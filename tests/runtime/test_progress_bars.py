@@ -30,6 +30,12 @@ for _ in range(5):
 items.close()  # what Checkpoint.map does with map_ordered's results
 ck = Checkpoint("demo", Path(tempfile.mkdtemp()) / "ck", {})
 assert list(ck.map(abs, [-1, -2, -3], str, ExecutionParams(workers=1), "a list")) == [1, 2, 3]
+one = ExecutionParams(workers=1)  # two maps on one checkpoint, as the episodes stage's waves
+assert list(ck.map(abs, iter([-4, -5]), str, one, "a second wave", total=2)) == [4, 5]
+resumed = Checkpoint("demo", ck.directory, {})  # an interrupted run's 5 items, then 2 more
+assert list(resumed.map(abs, iter(range(-1, -5, -1)), str, one, "resumed", total=4)) == [
+    1, 2, 3, 4]
+assert list(resumed.map(abs, iter([-5, -6, -7]), str, one, "resumed 2", total=3)) == [5, 6, 7]
 """
 
 
@@ -51,7 +57,9 @@ def _run(args: list[str], cwd: Path) -> dict[str, tuple[int, str]]:
 
 def test_bars_reach_their_known_total(tmp_path: Path) -> None:
     found = _run([sys.executable, "-c", SCRIPT], tmp_path)
-    assert found == {"closed after its items": (5, "5"), "a list": (3, "3")}, found
+    assert found == {"closed after its items": (5, "5"), "a list": (3, "3"),
+                     "a second wave": (2, "2"),  # "resumed" computes nothing: no bar
+                     "resumed 2": (2, "2")}, found
 
 
 def test_describe_counts_the_descriptions_it_was_asked_for(tmp_path: Path) -> None:
