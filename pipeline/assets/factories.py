@@ -5,10 +5,10 @@ it lives in a venv of its own (requirements-infinigen.txt, built once per machin
 infinigen`, in `infinigen_venv()`), and pipeline/assets/infinigen_generate.py runs in it as a
 subprocess: given (factory, seed) it writes one raw GLB (colours baked to one texture). Raw
 outputs are cached under <assets.cache_dir>/infinigen/<key>/, the key a hash of everything
-that changes them (the generator script, the requirements, factory, seed, bake size), so a
-fresh clone pays generation once and a params change generates only new pairs. Each raw model
-is then converted like the Sweet Home 3D ones (convert.py) to the size range and front of its
-factory in prompts/assets/infinigen.yaml.
+that changes them (the generator script, the requirements, factory, seed, bake size, the numpy
+loops it may use: `NUMPY_AVX512`), so a fresh clone pays generation once and a params change
+generates only new pairs. Each raw model is then converted like the Sweet Home 3D ones
+(convert.py) to the size range and front of its factory in prompts/assets/infinigen.yaml.
 """
 
 from __future__ import annotations
@@ -52,6 +52,11 @@ GENERATOR = Path(__file__).with_name("infinigen_generate.py")
 VENV_ENV = "DIVSCENE_INFINIGEN_VENV"
 READY_TIMEOUT_S = 600.0  # importing bpy and infinigen and reading the gin configs
 SHEET = "infinigen_sheet.png"
+# numpy 1.26's AVX-512 loops give other last bits than its AVX2 ones (BookStackFactory seeds 1
+# and 2 came out other GLBs on an AVX-512 EPYC, and so every stage after assets): the generator's
+# numpy keeps to AVX2 and below on every CPU (a feature the CPU lacks is ignored by numpy)
+NUMPY_AVX512 = ("AVX512F AVX512CD AVX512_KNL AVX512_KNM AVX512_SKX AVX512_CLX AVX512_CNL "
+                "AVX512_ICL")
 FLAT_SIDE = 1e-3  # a model with a side this share of its largest is flat: a failed spawn
 # A raw model still above this multiple of its budget could not be decimated in Blender (parts
 # that are soups of faces); decimating the exported, UV-split mesh shatters it, so it is left out
@@ -166,7 +171,8 @@ def fit_of(entry: FactoryEntry, budget: TriangleBudget) -> dict:
 def raw_key(factory: str, seed: int, bake_px: int, fit: dict) -> str:
     digest = hashlib.sha256()
     for part in (GENERATOR.read_bytes(), REQUIREMENTS.read_bytes(),
-                 f"{factory}|{seed}|{bake_px}|{json.dumps(fit, sort_keys=True)}".encode()):
+                 f"{factory}|{seed}|{bake_px}|{json.dumps(fit, sort_keys=True)}".encode(),
+                 NUMPY_AVX512.encode()):  # a cache made with AVX-512 loops is made again
         digest.update(hashlib.sha256(part).digest())
     return digest.hexdigest()[:24]
 
@@ -280,9 +286,11 @@ def _pinned(cpu: int | None, argv: list[str]) -> list[str]:
 
 
 def _child_env(fd: int) -> dict[str, str]:
-    env = {k: v for k, v in os.environ.items() if not k.startswith(("PYTHON", "VIRTUAL_ENV"))}
+    env = {k: v for k, v in os.environ.items()
+           if not k.startswith(("PYTHON", "VIRTUAL_ENV", "NPY_ENABLE_CPU_FEATURES"))}
     env["DIVSCENE_ANSWER_FD"] = str(fd)
     env["PYTHONHASHSEED"] = "0"  # infinigen iterates sets of strings
+    env["NPY_DISABLE_CPU_FEATURES"] = NUMPY_AVX512
     env.setdefault("OMP_NUM_THREADS", "1")
     return env
 

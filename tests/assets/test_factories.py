@@ -167,6 +167,43 @@ def test_a_generator_process_runs_on_one_cpu_with_its_own_flags() -> None:
     assert fac._pinned(None, ["python", "x"]) == ["python", "x"]
 
 
+@NEEDS_VENV
+def test_the_generators_numpy_runs_no_avx512_loop(monkeypatch: pytest.MonkeyPatch) -> None:
+    """numpy 1.26's AVX-512 loops gave two book stacks other bytes than its AVX2 ones: the
+    generator's environment holds its numpy to AVX2 and below, whatever the CPU has (and a
+    user's NPY_ENABLE_CPU_FEATURES, which numpy refuses beside it, is not passed on)."""
+    monkeypatch.setenv("NPY_ENABLE_CPU_FEATURES", "AVX2")
+    env = fac._child_env(0)
+    assert "NPY_ENABLE_CPU_FEATURES" not in env
+    probe = ("from numpy.core._multiarray_umath import __cpu_features__ as f, "
+             "__cpu_dispatch__ as d; print(sorted(k for k in d if f[k] and 'AVX512' in k))")
+    out = subprocess.run([str(VENV / "bin" / "python"), "-P", "-s", "-c", probe], env=env,
+                         capture_output=True, text=True, check=True).stdout.strip()
+    assert out == "[]"
+
+
+# BookStackFactory seed 2 as the committed build has it (dvc.lock's assets outputs): on an
+# AVX-512 CPU numpy's AVX-512 loops gave it other bytes
+BOOK_STACK_2_SHA256 = "e2a3427dc6b4fdbdc95463ad6a0751a6711e745c75e810b9459b2e59935efead"
+
+
+@pytest.mark.slow
+@NEEDS_VENV
+def test_a_book_stack_comes_out_the_committed_bytes_on_this_cpu(tmp_path: Path) -> None:
+    """The stage's own path (warm, pinned generator processes with the stage's environment)
+    gives the raw model the committed build was made from, on whatever CPU this is."""
+    settings = load_params(REPO_ROOT / "params.yaml").assets
+    (source,) = [s for s in settings.sources if s.kind == "infinigen"]
+    budget = TriangleBudget(settings.max_triangles, settings.min_triangles,
+                            settings.full_budget_side_m)
+    jobs = [j for j in fac.plan_infinigen(["BookStackFactory"], 2, source.bake_px,
+                                          tmp_path / "cache", fac.load_table(), budget).jobs
+            if j.seed == 2]
+    report = fac.generate(jobs, VENV, 1, 600, source.bake_px, tmp_path / "log.txt")
+    assert report.generated == 1, report.failed
+    assert fac.sha256_file(jobs[0].raw_dir / "model.glb") == BOOK_STACK_2_SHA256
+
+
 def test_a_factory_measured_nondeterministic_is_left_out_with_its_reason(tmp_path: Path) -> None:
     table = fac.load_table()
     assert "MicrowaveFactory" in table.nondeterministic
