@@ -21,7 +21,7 @@ import time
 from pathlib import Path
 
 from pipeline.config import load_params
-from pipeline.episodes.house import build_stratum_weights, house_episodes_from_rows
+from pipeline.episodes.house import build_strata_plan, house_episodes_from_rows
 from pipeline.episodes_run import grids_by_house, house_grid_pairs
 from pipeline.parquet import iter_records
 from pipeline.paths import Artifacts
@@ -65,7 +65,8 @@ def main() -> int:
     params = load_params()
     artifacts = Artifacts(args.source)
     items = pairs(artifacts, args.skip + args.houses)
-    _, weights = build_stratum_weights((row.house() for row, _ in items), params)
+    # the first wave's weights: a house on its own draws as the stage's first wave
+    weights = build_strata_plan((row.house() for row, _ in items), params).weights(0)
     assets = artifacts.run_assets(params.sim)
     warm, measured = items[:args.skip], items[args.skip:]
     for item in warm + (measured if args.warm_all else []):

@@ -24,7 +24,7 @@ from bench.profile_episodes import digest_of, pairs
 from pipeline.config import load_params
 from pipeline.episodes import goal as goal_module
 from pipeline.episodes import house as house_module
-from pipeline.episodes.house import build_stratum_weights, house_episodes_from_rows
+from pipeline.episodes.house import build_strata_plan, house_episodes_from_rows
 from pipeline.paths import Artifacts
 from pipeline.sim.raster import render as render_module
 from pipeline.sim.raster.render import Rasterizer
@@ -149,7 +149,8 @@ def main() -> int:
     params = load_params()
     artifacts = Artifacts(args.source)
     items = pairs(artifacts, 1 + args.houses)
-    _, weights = build_stratum_weights((row.house() for row, _ in items), params)
+    # the first wave's weights: a house on its own draws as the stage's first wave
+    weights = build_strata_plan((row.house() for row, _ in items), params).weights(0)
     assets = artifacts.run_assets(params.sim)
     house_episodes_from_rows(items[0], params, assets, weights)
     counts = Counts()

@@ -11,7 +11,7 @@ import numpy as np
 from pipeline.episodes.base import Goal
 from pipeline.episodes.goal_cells import goal_poses
 from pipeline.episodes.house_sim import HouseSim
-from pipeline.episodes.sight import mask_clear_of_edges, mask_side, rect_clear_of_edges
+from pipeline.episodes.sight import mask_extent, rect_clear_of_edges
 from pipeline.episodes.view_rules import GoalSearch, GoalView
 from pipeline.sim.camera import Frame
 from pipeline.sim.raster.render import Rect
@@ -164,10 +164,9 @@ def candidate_view(house_sim: HouseSim, target: HouseObject, c: GoalCandidate,
     if c.rect is None:  # no silhouette pass: the whole frame, the share from the frame alone
         frame, pixels, edges = house_sim.target_view(target.id, c.pose)
         body = house_sim.world.object_to_body[target.id]
-        top_cut = frame.segmentation is not None and bool((frame.segmentation[0] == body).any())
-        clear = edges == 0 and mask_clear_of_edges(frame, body, clearance)
-        return frame, GoalView(pixels, 1.0 if edges == 0 else 0.0, edges == 0, edges,
-                               mask_side(frame, body), top_cut=top_cut, clear=clear)
+        side, top_cut, clear = mask_extent(frame, body, clearance)
+        return frame, GoalView(pixels, 1.0 if edges == 0 else 0.0, edges == 0, edges, side,
+                               top_cut=top_cut, clear=edges == 0 and clear)
     pixels, edges = house_sim.target_count(target.id, c.pose, c.rect)
     share = min(1.0, pixels / c.whole) if c.whole else 0.0
     return None, GoalView(pixels, share, c.bound.inside, edges, c.bound.side,

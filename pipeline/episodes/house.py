@@ -231,15 +231,6 @@ def build_strata_plan(houses: Iterable[House], params: Params) -> StrataPlan:
     return StrataPlan(dict(counts), houses_strata)
 
 
-def build_stratum_weights(houses: Iterable[House], params: Params
-                          ) -> tuple[dict[Stratum, int], dict[Stratum, float]]:
-    """The build's target pool per stratum, and the first wave's draw weights for
-    `TargetDraw`: fitted so that, a house drawing only among the strata it has, the expected
-    draws per stratum over the build are the pool's shares (`fit_stratum_weights`)."""
-    plan = build_strata_plan(houses, params)
-    return plan.pool, plan.weights(0)
-
-
 def house_episodes_from_rows(item: tuple[HouseRow, GridRecord], params: Params,
                              assets: RunAssets | None = None,
                              stratum_weights: dict[Stratum, float] | None = None

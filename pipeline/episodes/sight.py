@@ -1,6 +1,6 @@
 """What a viewer sees of a target, from geometry alone: how square to its widest side a cell
 sees it (`face_share`), which of its sides (`view_side`), how large its pixels' rectangle is
-(`mask_side`), and which cells are out of range of a set of objects (`cells_beyond_range`,
+(`mask_extent`), and which cells are out of range of a set of objects (`cells_beyond_range`,
 the start rule)."""
 
 from __future__ import annotations
@@ -66,15 +66,20 @@ def top_distance(top_m: float, eye_height_m: float, fov_deg: float, horizon_deg:
     return round((top_m - eye_height_m) / math.tan(rise), 4)
 
 
-def mask_side(frame: Frame, body: int) -> int:
-    """The shorter side (pixels) of the rectangle the body's pixels cover in the frame (0:
-    none; the visible pixels, where a silhouette pass gives the unoccluded silhouette's)."""
+def mask_extent(frame: Frame, body: int, margin: int) -> tuple[int, bool, bool]:
+    """The body's pixels in the frame: the shorter side (pixels) of the rectangle they cover
+    (0: none; the visible pixels, where a silhouette pass gives the unoccluded silhouette's),
+    whether they touch the frame's top edge, and whether they keep at least `margin` pixels
+    from every edge (without a segmentation: 0, False, and whether `margin` asks for more than
+    being inside)."""
     if frame.segmentation is None:
-        return 0
+        return 0, False, margin <= 1
     rows, cols = np.nonzero(frame.segmentation == body)
     if len(rows) == 0:
-        return 0
-    return int(min(rows.max() - rows.min() + 1, cols.max() - cols.min() + 1))
+        return 0, False, False
+    rect = (int(rows.min()), int(rows.max()) + 1, int(cols.min()), int(cols.max()) + 1)
+    side = min(rect[1] - rect[0], rect[3] - rect[2])
+    return side, rect[0] == 0, rect_clear_of_edges(rect, *frame.segmentation.shape, margin)
 
 
 def rect_clear_of_edges(rect: Sequence[int], height: int, width: int, margin: int) -> bool:
@@ -82,18 +87,6 @@ def rect_clear_of_edges(rect: Sequence[int], height: int, width: int, margin: in
     frame keeps at least `margin` pixels from every edge (1: inside, touching none)."""
     return (rect[0] >= margin and rect[1] <= height - margin and rect[2] >= margin
             and rect[3] <= width - margin)
-
-
-def mask_clear_of_edges(frame: Frame, body: int, margin: int) -> bool:
-    """Whether the body's pixels in the frame keep at least `margin` pixels from every edge
-    (a view with the target so is preferred: `GoalSearch.key`)."""
-    if frame.segmentation is None:
-        return margin <= 1
-    rows, cols = np.nonzero(frame.segmentation == body)
-    if len(rows) == 0:
-        return False
-    rect = (int(rows.min()), int(rows.max()) + 1, int(cols.min()), int(cols.max()) + 1)
-    return rect_clear_of_edges(rect, *frame.segmentation.shape, margin)
 
 
 def cells_beyond_range(grid: ReachableGrid, cells: np.ndarray, footprints: Sequence[object],
