@@ -76,6 +76,7 @@ stages:
       - prompts/assets/infinigen.yaml
       - prompts/assets/looked_wrong.yaml
       - requirements-infinigen.txt
+      - infinigen-models.lock  # the raw models' bytes the committed build was made from
       - schemas/asset.py
       - schemas/rejection.py
       - artifacts/check/params.ok

@@ -34,7 +34,7 @@ from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
 from pipeline.assets.convert import ConversionError, TargetBox, TriangleBudget, convert, glb_bytes
 from pipeline.assets.views import check_views, hollow_detail, with_twins
-from pipeline.config import AssetSource, AssetsParams, ExecutionParams
+from pipeline.config import AssetSource, AssetsParams, ExecutionParams, load_params
 from pipeline.io import sha256_file
 from pipeline.local_backend import resolve_workers
 from pipeline.paths import PROMPTS_DIR, REPO_ROOT
@@ -48,6 +48,11 @@ LICENCE_TEXT = ("BSD 3-Clause License, Copyright (c) 2023-2024 Princeton Univers
 CREATOR = "Princeton Vision & Learning Lab (Infinigen)"
 TABLE_FILE = PROMPTS_DIR / "assets" / "infinigen.yaml"
 REQUIREMENTS = REPO_ROOT / "requirements-infinigen.txt"
+# sha256 of each raw model the committed build was made from, by cache key: Blender still gives a
+# model other bytes now and then under load (BowlFactory seed 2 in a fresh clone beside CI), so a
+# model that comes out other than recorded is generated again, up to GENERATION_TRIES times
+RECORDED = REPO_ROOT / "infinigen-models.lock"
+GENERATION_TRIES = 4
 GENERATOR = Path(__file__).with_name("infinigen_generate.py")
 VENV_ENV = "DIVSCENE_INFINIGEN_VENV"
 READY_TIMEOUT_S = 600.0  # importing bpy and infinigen and reading the gin configs
@@ -212,6 +217,8 @@ class GenerationReport:
     cached: int = 0
     seconds: list[float] = field(default_factory=list)
     failed: dict[str, tuple[str, str]] = field(default_factory=dict)  # asset id -> reason, why
+    retried: int = 0  # generations made again because the bytes were not the recorded ones
+    unrecorded: list[str] = field(default_factory=list)  # kept other than recorded after tries
 
 
 class _Worker:
@@ -296,13 +303,15 @@ def _child_env(fd: int) -> dict[str, str]:
 
 
 def generate(jobs: list[InfinigenJob], venv: Path, workers: int, timeout_s: float,
-             bake_px: int, log: Path, progress: Callable[[str], None] | None = None
-             ) -> GenerationReport:
+             bake_px: int, log: Path, progress: Callable[[str], None] | None = None,
+             recorded: dict[str, str] | None = None) -> GenerationReport:
     """Generate every job whose raw model is not cached, in `workers` warm processes; a model
     taking longer than timeout_s (its process is killed and a new one started) or failing is
-    reported, not raised."""
+    reported, not raised. A model whose bytes are not the ones `recorded` for its key (default:
+    RECORDED) is generated again, up to GENERATION_TRIES times, then kept and reported."""
+    recorded = load_recorded() if recorded is None else recorded
     report = GenerationReport()
-    todo = [j for j in jobs if not (j.raw_dir / "model.glb").is_file()]
+    todo = [j for j in jobs if not is_cached(j, recorded)]
     report.cached = len(jobs) - len(todo)
     if not todo:
         return report
@@ -326,7 +335,8 @@ def generate(jobs: list[InfinigenJob], venv: Path, workers: int, timeout_s: floa
                         report.failed[job.asset_id] = ("generator_failed",
                                                        f"the generator did not start (see {log})")
                     continue
-            worker = _one(worker, job, timeout_s, report, lock)
+            worker = _tries(worker, job, timeout_s, report, lock, recorded.get(job.raw_dir.name),
+                            lambda: _start(venv, bake_px, log, cpus[index % len(cpus)]))
             if progress:
                 progress(job.asset_id)
         if worker is not None:
@@ -348,6 +358,41 @@ def _start(venv: Path, bake_px: int, log: Path, cpu: int | None = None) -> _Work
     if not ready or not ready.get("ready"):
         worker.close(kill=True)
         return None
+    return worker
+
+
+def is_cached(job: InfinigenJob, recorded: dict[str, str]) -> bool:
+    """Whether the job's raw model is cached with the recorded bytes (any, where none are
+    recorded): a model cached with other bytes is generated again."""
+    model = job.raw_dir / "model.glb"
+    if not model.is_file():
+        return False
+    sha256 = recorded.get(job.raw_dir.name)
+    return sha256 is None or sha256_file(model) == sha256
+
+
+def _tries(worker: _Worker, job: InfinigenJob, timeout_s: float, report: GenerationReport,
+           lock: threading.Lock, sha256: str | None, restart: Callable[[], _Worker | None]
+           ) -> _Worker | None:
+    """`_one`, made again while its bytes are not the recorded `sha256` (none: once)."""
+    model = job.raw_dir / "model.glb"
+    worker = _one(worker, job, timeout_s, report, lock)
+    for _ in range(GENERATION_TRIES - 1):
+        if sha256 is None or not model.is_file() or sha256_file(model) == sha256:
+            return worker
+        worker = worker or restart()
+        if worker is None:
+            break
+        with lock:
+            report.retried += 1
+            report.generated -= 1  # counted again by `_one`
+        worker = _one(worker, job, timeout_s, report, lock)
+        with lock:  # a try that failed leaves the model before it in place
+            if report.failed.pop(job.asset_id, None) is not None:
+                report.generated += 1
+    if sha256 is not None and model.is_file() and sha256_file(model) != sha256:
+        with lock:
+            report.unrecorded.append(job.asset_id)
     return worker
 
 
@@ -424,16 +469,18 @@ def infinigen_jobs(settings: AssetsParams, execution: ExecutionParams) -> Infini
 
 def _generated(jobs: list[InfinigenJob], source: AssetSource, execution: ExecutionParams,
                cache: Path, plan: InfinigenPlan) -> GenerationReport:
-    todo = [j for j in jobs if not (j.raw_dir / "model.glb").is_file()]
+    recorded = load_recorded()
+    todo = [j for j in jobs if not is_cached(j, recorded)]
     if not todo:
         return GenerationReport(cached=len(jobs))
     venv = infinigen_venv()
     problem = venv_problem(venv)
-    if problem is not None:
-        print(f"assets: {len(todo)} of {len(jobs)} Infinigen models left out: {problem}",
+    if problem is not None:  # a model cached with other bytes than recorded stays as it is
+        missing = [j for j in todo if not (j.raw_dir / "model.glb").is_file()]
+        print(f"assets: {len(missing)} of {len(jobs)} Infinigen models left out: {problem}",
               file=sys.stderr, flush=True)
-        report = GenerationReport(cached=len(jobs) - len(todo))
-        report.failed = {j.asset_id: ("source_unavailable", problem) for j in todo}
+        report = GenerationReport(cached=len(jobs) - len(missing))
+        report.failed = {j.asset_id: ("source_unavailable", problem) for j in missing}
         return report
     workers = min(resolve_workers(execution.workers), len(todo))
     print(f"assets: generating {len(todo)} Infinigen models ({len(jobs) - len(todo)} cached) "
@@ -445,8 +492,17 @@ def _generated(jobs: list[InfinigenJob], source: AssetSource, execution: Executi
         if done[0] % 20 == 0 or done[0] == len(todo):
             print(f"assets: Infinigen {done[0]}/{len(todo)}", file=sys.stderr, flush=True)
 
-    return generate(todo, venv, workers, source.timeout_s, source.bake_px,
-                    cache / "infinigen" / "generate.log", progress)
+    report = generate(todo, venv, workers, source.timeout_s, source.bake_px,
+                      cache / "infinigen" / "generate.log", progress, recorded)
+    if report.retried:
+        print(f"assets: Infinigen made {report.retried} generations again: other bytes than "
+              f"{RECORDED.name} records", file=sys.stderr, flush=True)
+    if report.unrecorded:
+        print(f"assets: {len(report.unrecorded)} Infinigen models kept with other bytes than "
+              f"{RECORDED.name} records after {GENERATION_TRIES} tries (this build will not "
+              f"reproduce the committed dvc.lock): {', '.join(report.unrecorded)}",
+              file=sys.stderr, flush=True)
+    return report
 
 
 def _metrics(jobs: list[InfinigenJob], report: GenerationReport, before: dict) -> dict:
@@ -594,10 +650,60 @@ def _python311() -> str:
     return found
 
 
+def load_recorded(path: Path = RECORDED) -> dict[str, str]:
+    """Cache key -> sha256 of the raw model the committed build was made from (none: {})."""
+    if not path.is_file():
+        return {}
+    recorded = {}
+    for number, line in enumerate(path.read_text().splitlines(), 1):
+        if not line.strip() or line.startswith("#"):
+            continue
+        parts = line.split()
+        if len(parts) != 3 or len(parts[1]) != 64:
+            raise InfinigenError(f"{path.name}: line {number}: expected '<key> <sha256> "
+                                 f"<factory>:<seed>', got {line.strip()!r}")
+        recorded[parts[0]] = parts[1]
+    return recorded
+
+
+def record(params_path: Path = REPO_ROOT / "params.yaml", path: Path = RECORDED) -> int:
+    """Write `path` from the cached raw models of params' Infinigen sources (entries of other
+    keys kept): after a deliberate change of the generator, its requirements or the params,
+    once the build is the one to commit. The number of models recorded."""
+    settings = load_params(params_path).assets
+    lines = {}
+    if path.is_file():
+        lines = {ln.split()[0]: ln for ln in path.read_text().splitlines()
+                 if ln.strip() and not ln.startswith("#")}
+    cache = Path(settings.cache_dir).expanduser()
+    if not cache.is_absolute():
+        cache = REPO_ROOT / cache
+    budget = TriangleBudget(settings.max_triangles, settings.min_triangles,
+                            settings.full_budget_side_m)
+    count = 0
+    for source in (s for s in settings.sources if s.kind == "infinigen"):
+        for job in plan_infinigen(source.factories, source.seeds, source.bake_px, cache,
+                                  load_table(), budget).jobs:
+            if (job.raw_dir / "model.glb").is_file():
+                lines[job.raw_dir.name] = (f"{job.raw_dir.name} "
+                                           f"{sha256_file(job.raw_dir / 'model.glb')} "
+                                           f"{job.factory}:{job.seed}")
+                count += 1
+    body = sorted(lines.values(), key=lambda ln: ln.split()[2])
+    path.write_text("# sha256 of each raw Infinigen model the committed build was made from, by "
+                    "cache key\n# (pipeline/assets/factories.py; written by `python -m "
+                    "pipeline.assets.factories record`)\n" + "\n".join(body) + "\n")
+    return count
+
+
 def main(argv: list[str] | None = None) -> int:
-    """`python -m pipeline.assets.factories venv|build`: the venv's path, or build it (the
-    Makefile's `infinigen` target); a venv that cannot be built is one line and exit 1."""
+    """`python -m pipeline.assets.factories venv|build|record`: the venv's path, build it (the
+    Makefile's `infinigen` target; a venv that cannot be built is one line and exit 1), or
+    record the cached raw models' sha256 (`record`)."""
     args = sys.argv[1:] if argv is None else argv
+    if args == ["record"]:
+        print(f"recorded {record()} models in {RECORDED.name}")
+        return 0
     if args == ["venv"]:
         print(infinigen_venv())
         return 0
@@ -609,7 +715,7 @@ def main(argv: list[str] | None = None) -> int:
                   f"libraries", file=sys.stderr)
             return 1
         return 0
-    print("usage: python -m pipeline.assets.factories venv|build", file=sys.stderr)
+    print("usage: python -m pipeline.assets.factories venv|build|record", file=sys.stderr)
     return 2
 
 

@@ -182,26 +182,56 @@ def test_the_generators_numpy_runs_no_avx512_loop(monkeypatch: pytest.MonkeyPatc
     assert out == "[]"
 
 
-# BookStackFactory seed 2 as the committed build has it (dvc.lock's assets outputs): on an
-# AVX-512 CPU numpy's AVX-512 loops gave it other bytes
-BOOK_STACK_2_SHA256 = "e2a3427dc6b4fdbdc95463ad6a0751a6711e745c75e810b9459b2e59935efead"
-
-
-@pytest.mark.slow
-@NEEDS_VENV
-def test_a_book_stack_comes_out_the_committed_bytes_on_this_cpu(tmp_path: Path) -> None:
-    """The stage's own path (warm, pinned generator processes with the stage's environment)
-    gives the raw model the committed build was made from, on whatever CPU this is."""
+def _book_stack_2(cache: Path) -> tuple[fac.InfinigenJob, int]:
+    """BookStackFactory seed 2 as the default params plan it, and their bake size."""
     settings = load_params(REPO_ROOT / "params.yaml").assets
     (source,) = [s for s in settings.sources if s.kind == "infinigen"]
     budget = TriangleBudget(settings.max_triangles, settings.min_triangles,
                             settings.full_budget_side_m)
-    jobs = [j for j in fac.plan_infinigen(["BookStackFactory"], 2, source.bake_px,
-                                          tmp_path / "cache", fac.load_table(), budget).jobs
-            if j.seed == 2]
-    report = fac.generate(jobs, VENV, 1, 600, source.bake_px, tmp_path / "log.txt")
+    (job,) = [j for j in fac.plan_infinigen(["BookStackFactory"], 2, source.bake_px, cache,
+                                            fac.load_table(), budget).jobs if j.seed == 2]
+    return job, source.bake_px
+
+
+@pytest.mark.slow
+@NEEDS_VENV
+def test_a_book_stack_comes_out_the_recorded_bytes_on_this_cpu(tmp_path: Path) -> None:
+    """The stage's own path (warm, pinned generator processes with the stage's environment)
+    gives, at its first try, the raw model the committed build was made from, on whatever CPU
+    this is (on an AVX-512 CPU numpy's AVX-512 loops gave it other bytes)."""
+    job, bake_px = _book_stack_2(tmp_path / "cache")
+    recorded = fac.load_recorded()[job.raw_dir.name]
+    report = fac.generate([job], VENV, 1, 600, bake_px, tmp_path / "log.txt", recorded={})
     assert report.generated == 1, report.failed
-    assert fac.sha256_file(jobs[0].raw_dir / "model.glb") == BOOK_STACK_2_SHA256
+    assert fac.sha256_file(job.raw_dir / "model.glb") == recorded
+
+
+@pytest.mark.slow
+@NEEDS_VENV
+def test_a_model_other_than_recorded_is_made_again_then_kept_and_named(tmp_path: Path) -> None:
+    """Blender still gives a model other bytes now and then under load: one that is not what
+    infinigen-models.lock records is generated again, up to GENERATION_TRIES times, then kept
+    and named; a model cached with other bytes is not taken as cached."""
+    job, bake_px = _book_stack_2(tmp_path / "cache")
+    wrong = {job.raw_dir.name: "0" * 64}
+    report = fac.generate([job], VENV, 1, 600, bake_px, tmp_path / "log.txt", recorded=wrong)
+    assert (report.generated, report.retried) == (1, fac.GENERATION_TRIES - 1)
+    assert report.unrecorded == [job.asset_id] and not report.failed
+    assert not fac.is_cached(job, wrong)
+    assert fac.is_cached(job, fac.load_recorded()) and fac.is_cached(job, {})
+    again = fac.generate([job], VENV, 1, 600, bake_px, tmp_path / "log.txt",
+                         recorded=fac.load_recorded())
+    assert (again.cached, again.generated, again.retried) == (1, 0, 0)
+
+
+def test_the_recorded_models_are_read_and_a_bad_line_is_one_line(tmp_path: Path) -> None:
+    recorded = fac.load_recorded()
+    assert len(recorded) >= 150 and all(len(v) == 64 for v in recorded.values())
+    bad = tmp_path / "infinigen-models.lock"
+    bad.write_text("# header\nabc 123 ChairFactory:1\n")
+    with pytest.raises(fac.InfinigenError, match=r"infinigen-models.lock: line 2: expected"):
+        fac.load_recorded(bad)
+    assert fac.load_recorded(tmp_path / "none") == {}
 
 
 def test_a_factory_measured_nondeterministic_is_left_out_with_its_reason(tmp_path: Path) -> None:
