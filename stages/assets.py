@@ -29,10 +29,10 @@ from pipeline.assets.build import (
     write_texture,
 )
 from pipeline.assets.catalogue import CatalogueError
-from pipeline.assets.convert import TriangleBudget
 from pipeline.assets.factories import (
     InfinigenError,
     InfinigenPlan,
+    budget_of,
     convert_infinigen,
     infinigen_jobs,
     infinigen_sheet,
@@ -75,9 +75,7 @@ def run(params: Params, artifacts: Artifacts) -> dict:
         for fn, jobs in ((convert_job, plan.jobs), (convert_objathor, objathor.jobs),
                          (convert_infinigen, infinigen.jobs)):
             # the worker returns each model's bytes; only this process writes models/
-            work = partial(converted, fn, budget=TriangleBudget(settings.max_triangles,
-                                                                settings.min_triangles,
-                                                                settings.full_budget_side_m),
+            work = partial(converted, fn, budget=budget_of(settings),
                            texture_px=settings.texture_px)
             sources = sorted({str(getattr(j, "archive", None) or getattr(j, "folder", None)
                                   or j.raw_dir) for j in jobs})

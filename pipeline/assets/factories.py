@@ -376,23 +376,21 @@ def _tries(worker: _Worker, job: InfinigenJob, timeout_s: float, report: Generat
            ) -> _Worker | None:
     """`_one`, made again while its bytes are not the recorded `sha256` (none: once)."""
     model = job.raw_dir / "model.glb"
-    worker = _one(worker, job, timeout_s, report, lock)
-    for _ in range(GENERATION_TRIES - 1):
+    for attempt in range(GENERATION_TRIES):
+        if attempt:
+            worker = worker or restart()
+            if worker is None:
+                break
+        worker = _one(worker, job, timeout_s, report, lock)
+        if attempt:  # a model made again is one model; a try that failed leaves the one before
+            with lock:
+                report.retried += 1
+                if report.failed.pop(job.asset_id, None) is None:
+                    report.generated -= 1
         if sha256 is None or not model.is_file() or sha256_file(model) == sha256:
             return worker
-        worker = worker or restart()
-        if worker is None:
-            break
-        with lock:
-            report.retried += 1
-            report.generated -= 1  # counted again by `_one`
-        worker = _one(worker, job, timeout_s, report, lock)
-        with lock:  # a try that failed leaves the model before it in place
-            if report.failed.pop(job.asset_id, None) is not None:
-                report.generated += 1
-    if sha256 is not None and model.is_file() and sha256_file(model) != sha256:
-        with lock:
-            report.unrecorded.append(job.asset_id)
+    with lock:
+        report.unrecorded.append(job.asset_id)
     return worker
 
 
@@ -447,9 +445,8 @@ def infinigen_jobs(settings: AssetsParams, execution: ExecutionParams) -> Infini
         return plan
     table = load_table()
     cache = Path(settings.cache_dir).expanduser()
+    budget = budget_of(settings)
     for source in sources:
-        budget = TriangleBudget(settings.max_triangles, settings.min_triangles,
-                                settings.full_budget_side_m)
         part = plan_infinigen(source.factories, source.seeds, source.bake_px, cache, table,
                               budget)
         plan.rejected.extend(part.rejected)
@@ -650,20 +647,28 @@ def _python311() -> str:
     return found
 
 
-def load_recorded(path: Path = RECORDED) -> dict[str, str]:
-    """Cache key -> sha256 of the raw model the committed build was made from (none: {})."""
-    if not path.is_file():
-        return {}
-    recorded = {}
-    for number, line in enumerate(path.read_text().splitlines(), 1):
+def budget_of(settings: AssetsParams) -> TriangleBudget:
+    return TriangleBudget(settings.max_triangles, settings.min_triangles,
+                          settings.full_budget_side_m)
+
+
+def _recorded_lines(path: Path) -> dict[str, str]:
+    """Cache key -> its line of `path`, each line checked ('<key> <sha256> <factory>:<seed>')."""
+    lines = {}
+    for number, line in enumerate(path.read_text().splitlines() if path.is_file() else [], 1):
         if not line.strip() or line.startswith("#"):
             continue
         parts = line.split()
         if len(parts) != 3 or len(parts[1]) != 64:
             raise InfinigenError(f"{path.name}: line {number}: expected '<key> <sha256> "
                                  f"<factory>:<seed>', got {line.strip()!r}")
-        recorded[parts[0]] = parts[1]
-    return recorded
+        lines[parts[0]] = line.strip()
+    return lines
+
+
+def load_recorded(path: Path = RECORDED) -> dict[str, str]:
+    """Cache key -> sha256 of the raw model the committed build was made from (none: {})."""
+    return {key: line.split()[1] for key, line in _recorded_lines(path).items()}
 
 
 def record(params_path: Path = REPO_ROOT / "params.yaml", path: Path = RECORDED) -> int:
@@ -671,22 +676,17 @@ def record(params_path: Path = REPO_ROOT / "params.yaml", path: Path = RECORDED)
     keys kept): after a deliberate change of the generator, its requirements or the params,
     once the build is the one to commit. The number of models recorded."""
     settings = load_params(params_path).assets
-    lines = {}
-    if path.is_file():
-        lines = {ln.split()[0]: ln for ln in path.read_text().splitlines()
-                 if ln.strip() and not ln.startswith("#")}
+    lines = _recorded_lines(path)
     cache = Path(settings.cache_dir).expanduser()
     if not cache.is_absolute():
         cache = REPO_ROOT / cache
-    budget = TriangleBudget(settings.max_triangles, settings.min_triangles,
-                            settings.full_budget_side_m)
     count = 0
     for source in (s for s in settings.sources if s.kind == "infinigen"):
         for job in plan_infinigen(source.factories, source.seeds, source.bake_px, cache,
-                                  load_table(), budget).jobs:
-            if (job.raw_dir / "model.glb").is_file():
-                lines[job.raw_dir.name] = (f"{job.raw_dir.name} "
-                                           f"{sha256_file(job.raw_dir / 'model.glb')} "
+                                  load_table(), budget_of(settings)).jobs:
+            model = job.raw_dir / "model.glb"
+            if model.is_file():
+                lines[job.raw_dir.name] = (f"{job.raw_dir.name} {sha256_file(model)} "
                                            f"{job.factory}:{job.seed}")
                 count += 1
     body = sorted(lines.values(), key=lambda ln: ln.split()[2])
