@@ -374,11 +374,15 @@ def is_cached(job: InfinigenJob, recorded: dict[str, str]) -> bool:
 def _tries(worker: _Worker, job: InfinigenJob, timeout_s: float, report: GenerationReport,
            lock: threading.Lock, sha256: str | None, restart: Callable[[], _Worker | None]
            ) -> _Worker | None:
-    """`_one`, made again while its bytes are not the recorded `sha256` (none: once)."""
+    """`_one`, made again while its bytes are not the recorded `sha256` (none: once), each
+    time in a new process: a warm process that made other bytes made them again (ToiletFactory
+    seed 4, four times in one process under load; in a new one, the recorded bytes)."""
     model = job.raw_dir / "model.glb"
     for attempt in range(GENERATION_TRIES):
         if attempt:
-            worker = worker or restart()
+            if worker is not None:
+                worker.close()
+            worker = restart()
             if worker is None:
                 break
         worker = _one(worker, job, timeout_s, report, lock)
