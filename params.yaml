@@ -45,15 +45,18 @@ assets:             # free 3D model libraries (pipeline/assets/, README "3D mode
       # their own venv (`make infinigen`); models cached in cache_dir/infinigen/
       factories: [BottleFactory, BowlFactory, CanFactory, CupFactory, FoodBagFactory,
                   FoodBoxFactory, JarFactory, PanFactory, PlateFactory, PotFactory,
-                  WineglassFactory, ChairFactory, BarChairFactory, SofaFactory, ArmChairFactory,
-                  PillowFactory, TableDiningFactory, CoffeeTableFactory, SideTableFactory,
-                  SimpleBookcaseFactory, LargeShelfFactory, SingleCabinetFactory,
-                  SimpleDeskFactory, DeskLampFactory, FloorLampFactory,
-                  BeverageFridgeFactory, DishwasherFactory, OvenFactory,
-                  TVFactory, ToiletFactory, BathroomSinkFactory, BathtubFactory, VaseFactory,
-                  BookStackFactory, WallArtFactory, MirrorFactory, SnakePlantFactory,
-                  SpiderPlantFactory]
+                  WineglassFactory, ChairFactory, BarChairFactory, SofaFactory,
+                  ArmChairFactory, PillowFactory, TableDiningFactory,
+                  CoffeeTableFactory, SideTableFactory, SimpleBookcaseFactory,
+                  LargeShelfFactory, CellShelfFactory, TVStandFactory, SingleCabinetFactory,
+                  SimpleDeskFactory, SidetableDeskFactory, DeskLampFactory, FloorLampFactory,
+                  CeilingLightFactory, BeverageFridgeFactory, DishwasherFactory, OvenFactory,
+                  TVFactory, MonitorFactory, ToiletFactory, BathroomSinkFactory,
+                  StandingSinkFactory, BathtubFactory, TowelFactory, VaseFactory,
+                  BookFactory, BookStackFactory, BookColumnFactory, WallArtFactory,
+                  MirrorFactory, WallShelfFactory, SnakePlantFactory, SpiderPlantFactory]
       seeds: 4          # seeds 1..4 of each factory (0: none)
+      seeds_of: {BookFactory: 8, BottleFactory: 12}  # more of these: the names they draw are many
       timeout_s: 180    # a model taking longer is left out (rejected: timeout)
       bake_px: 256      # the baked colour texture's side
     # - {kind: sh3f, path: /folder/of/sh3f/files}
@@ -74,7 +77,7 @@ layout:
   max_rooms: 5
   mean_room_m2: 30.0
   l_shape_fraction: 0.25
-  objects_per_m2: 2.2
+  objects_per_m2: 2.7
   max_floor_coverage: 0.4
   door_clearance_m: 1.0
   max_house_attempts: 3
@@ -85,7 +88,7 @@ layout:
     max_stretch: 1.5  # a model's proportions change at most this much between two sides
     openings: true   # doors get the libraries' door frames (their clear passage fitted to the
                      # hole), windows their window models (glass left out: the outside shows)
-    prefer_library: 0.2  # share of the types without a model a room leaves out (holders stay);
+    prefer_library: 0.28 # share of the types without a model a room leaves out (holders stay);
                           # the draw prefers types with one, as Holodeck draws from its assets (0: off)
     library_copies: 8.0   # a small type a model draws takes up to this many times its catalogue
                           # maximum (the preference on; the room's budgets still hold)
@@ -95,7 +98,7 @@ layout:
                           # catalogue maximum (the preference on; the room's budgets still hold)
     wall_copies: 3.0      # a wall object a model draws (a picture, a clock) takes up to this many
                           # times its catalogue maximum (the preference on; the wall budget holds)
-    library_share: 0.4    # a room raises counts of types without a model only while this share
+    library_share: 0.85   # a room raises counts of types without a model only while this share
                           # of its objects stays drawn with one (the preference on)
     unmatched_single: true  # a type without a model (not a holder, not named, not around another)
                           # starts at one copy, not its catalogue minimum (the preference on)

@@ -230,9 +230,11 @@ class AssetSource(Section):
     path: str | None = None  # sh3f: a folder of .sh3f files; objathor: a version's folder
     max_assets: int = Field(0, ge=0)  # objathor: the first N uids in sorted order; 0: all
     # infinigen (pipeline/assets/factories.py): factories of prompts/assets/infinigen.yaml
-    # (empty: all of them), seeds 1..seeds of each, a time limit per model, the bake's size
+    # (empty: all of them), seeds 1..seeds of each (1..seeds_of[name] of those it names), a time
+    # limit per model, the bake's size
     factories: list[str] = Field(default_factory=list)
     seeds: int = Field(0, ge=0)
+    seeds_of: dict[str, int] = Field(default_factory=dict)
     timeout_s: float = Field(180.0, gt=0.0)
     bake_px: int = Field(256, ge=8, le=4096)
 
@@ -243,6 +245,12 @@ class AssetSource(Section):
         missing = [name for name in needed if getattr(self, name) is None]
         if missing:
             raise ValueError(f"a {self.kind} source needs {', '.join(missing)}")
+        odd = [f"{k}: {v}" for k, v in self.seeds_of.items() if v < 0]
+        if odd:
+            raise ValueError(f"seeds_of: {', '.join(odd)}: seeds are 0 or more")
+        unasked = sorted(set(self.seeds_of) - set(self.factories)) if self.factories else []
+        if unasked:
+            raise ValueError(f"seeds_of: {', '.join(unasked)} not in factories")
         return self
 
 

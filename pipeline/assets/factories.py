@@ -183,10 +183,16 @@ def raw_key(factory: str, seed: int, bake_px: int, fit: dict) -> str:
 
 
 def plan_infinigen(factories: list[str], seeds: int, bake_px: int, cache: Path,
-                   table: FactoryTable, budget: TriangleBudget) -> InfinigenPlan:
-    """Every (factory, seed) asked for, seeds 1..seeds, factories in the order given (all of
-    the table's when empty); the slow and the nondeterministic factories come back as
-    rejections, unknown names as an error."""
+                   table: FactoryTable, budget: TriangleBudget,
+                   seeds_of: dict[str, int] | None = None) -> InfinigenPlan:
+    """Every (factory, seed) asked for, seeds 1..seeds (1..seeds_of[name] for a factory it
+    names), factories in the order given (all of the table's when empty); the slow and the
+    nondeterministic factories come back as rejections, unknown names as an error."""
+    seeds_of = seeds_of or {}
+    unknown = sorted(set(seeds_of) - set(table.factories))
+    if unknown:
+        raise InfinigenError(f"assets.sources: infinigen seeds_of: {', '.join(unknown)} not in "
+                             f"{TABLE_FILE.relative_to(REPO_ROOT)}")
     plan = InfinigenPlan()
     for name in factories or list(table.factories):
         if name in table.slow:
@@ -201,7 +207,7 @@ def plan_infinigen(factories: list[str], seeds: int, bake_px: int, cache: Path,
             raise InfinigenError(f"assets.sources: infinigen factory {name!r} is not in "
                                  f"{TABLE_FILE.relative_to(REPO_ROOT)}")
         fit = fit_of(entry, budget)
-        for seed in range(1, seeds + 1):
+        for seed in range(1, seeds_of.get(name, seeds) + 1):
             key = raw_key(name, seed, bake_px, fit)
             plan.jobs.append(InfinigenJob(asset_id(name, seed), name, seed, entry,
                                           cache / "infinigen" / key, fit))
@@ -452,7 +458,7 @@ def infinigen_jobs(settings: AssetsParams, execution: ExecutionParams) -> Infini
     budget = budget_of(settings)
     for source in sources:
         part = plan_infinigen(source.factories, source.seeds, source.bake_px, cache, table,
-                              budget)
+                              budget, source.seeds_of)
         plan.rejected.extend(part.rejected)
         report = _generated(part.jobs, source, execution, cache, plan)
         missing = {j.asset_id for j in part.jobs if not (j.raw_dir / "model.glb").is_file()}
@@ -687,7 +693,7 @@ def record(params_path: Path = REPO_ROOT / "params.yaml", path: Path = RECORDED)
     count = 0
     for source in (s for s in settings.sources if s.kind == "infinigen"):
         for job in plan_infinigen(source.factories, source.seeds, source.bake_px, cache,
-                                  load_table(), budget_of(settings)).jobs:
+                                  load_table(), budget_of(settings), source.seeds_of).jobs:
             model = job.raw_dir / "model.glb"
             if model.is_file():
                 lines[job.raw_dir.name] = (f"{job.raw_dir.name} {sha256_file(model)} "

@@ -112,16 +112,21 @@ class Vocabulary:
     # head noun -> the words of a type that keep it from falling back to its head noun
     # (`fallback_queries`; "*": never)
     fallback_unless: dict[str, frozenset[str]] = field(default_factory=dict)
+    # Infinigen factories whose models may be turned any way, whatever the head noun (a closed
+    # book lies or stands, where the libraries' open book does not)
+    any_pose_factories: frozenset[str] = frozenset()
 
     def with_modifiers(self, words: Iterable[str]) -> Vocabulary:
         extra = {self.canonical(w) for w in words}
         return Vocabulary(self.phrases, self.synonyms, self.stopwords, self.tag_noise,
                           self.modifiers | extra, self.generic_tags, self.model_names,
-                          self.any_pose, self.any_yaw, self.fallback_unless)
+                          self.any_pose, self.any_yaw, self.fallback_unless,
+                          self.any_pose_factories)
 
-    def poses(self, head: str | None) -> tuple[str, ...]:
-        """The axes a model of this head noun may be drawn with, the library's own first."""
-        if head in self.any_pose:
+    def poses(self, head: str | None, factory: str | None = None) -> tuple[str, ...]:
+        """The axes a model of this head noun (from this factory) may be drawn with, the
+        library's own first."""
+        if head in self.any_pose or (factory is not None and factory in self.any_pose_factories):
             return (AXES, "zyx", "xzy", "yxz", "yzx", "zxy")
         if head in self.any_yaw:
             return (AXES, "zyx")
@@ -194,7 +199,8 @@ def load_vocabulary(path: Path = VOCAB_FILE) -> Vocabulary:
     for key in ("phrases", "synonyms", "stopwords", "tag_noise", "modifiers"):
         if key not in data:
             raise ValueError(f"{path}: missing key {key!r}")
-    for key in ("stopwords", "tag_noise", "modifiers", "generic_tags", "any_pose", "any_yaw"):
+    for key in ("stopwords", "tag_noise", "modifiers", "generic_tags", "any_pose", "any_yaw",
+                "any_pose_factories"):
         odd = [w for w in data.get(key, []) if not isinstance(w, str)]
         if odd:  # YAML reads a bare on/off/yes/no as a boolean
             raise ValueError(f"{path}: {key}: quote {odd}: not words")
@@ -218,6 +224,7 @@ def load_vocabulary(path: Path = VOCAB_FILE) -> Vocabulary:
                       model_names=dict(names),
                       any_pose=frozenset(singular(w) for w in data.get("any_pose", [])),
                       any_yaw=frozenset(singular(w) for w in data.get("any_yaw", [])),
+                      any_pose_factories=frozenset(data.get("any_pose_factories", [])),
                       fallback_unless={singular(k): frozenset(singular(w) for w in v)
                                       for k, v in fallbacks.items()})
 
@@ -394,7 +401,6 @@ def rank(entry: CatalogueObject, models: Sequence[AssetRecord], index: TextIndex
     """Every model with a positive score for one catalogue object, best first (ties by id)."""
     weights, head = index.query_weights(entry.type)
     companions = index.companions(entry.type)
-    poses = index.vocab.poses(head)
     out = []
     candidates = set().union(*(index.postings.get(t, set()) for t in weights))
     for i in sorted(candidates):
@@ -406,6 +412,7 @@ def rank(entry: CatalogueObject, models: Sequence[AssetRecord], index: TextIndex
         if text == 0.0:
             continue
         own = (m.width_m, m.height_m, m.depth_m)
+        poses = index.vocab.poses(head, m.factory)
         # the pose that fits best; the library's own on a tie
         sf, axes = max(((size_factor(entry.size_cm, turned_dims(own, a), max_stretch), -k, a)
                         for k, a in enumerate(poses)))[::2]

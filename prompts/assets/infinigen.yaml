@@ -346,9 +346,9 @@ factories:
     height_m: [0.8, 0.95]
     yaw_deg: 270
   StandingSinkFactory:
-    name: pedestal sink
+    name: standing sink
     category: Bathroom
-    tags: [pedestal sink, sink, washbasin, bathroom sink]
+    tags: [standing sink, sink, washbasin, bathroom sink]  # not "pedestal": an exhibit's
     placement: floor
     width_m: [0.45, 0.7]
     depth_m: [0.4, 0.55]
@@ -388,6 +388,14 @@ factories:
     width_m: [0.15, 0.35]
     depth_m: [0.12, 0.28]
     height_m: [0.05, 0.3]
+  BookFactory:
+    name: book
+    category: Miscellaneous
+    tags: [book, hardcover book, paperback book, closed book]
+    placement: surface
+    width_m: [0.08, 0.25]
+    depth_m: [0.1, 0.42]
+    height_m: [0.008, 0.05]  # lying closed, as the factory makes it (it may stand: asset_match)
   BookColumnFactory:
     name: row of books
     category: Miscellaneous

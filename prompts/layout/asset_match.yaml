@@ -137,6 +137,7 @@ phrases:
   kitchen range: cooker
   step ladder: ladder
   book shelf: shelf
+  pedestal sink: standing sink
   picture frame: picture
   photo frame: picture
   wall art: picture
@@ -295,6 +296,9 @@ model_names:
 # any_yaw: head nouns whose models may be turned a quarter about the vertical: they have no
 #   front (a stapler, a tray).
 any_pose: [tablet, smartphone, racket, newspaper, ruler, pencil, remote]
+# any_pose_factories: Infinigen factories whose models may be turned any way whatever the head
+#   noun: a closed book lies or stands.
+any_pose_factories: [BookFactory]
 any_yaw: [book, stapler, tray, backpack, box, crate, basket, bin, cushion, pillow, towel, bowl, plate,
   suitcase, briefcase, bag, handbag, puzzle, chessboard, board,
   scissors, knife, fork, spoon, cutlery, bread, butter, soap, sponge, comb, candle]

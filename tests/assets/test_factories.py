@@ -74,6 +74,33 @@ def test_the_plan_names_ids_keys_and_counts_what_it_leaves_out(tmp_path: Path) -
         fac.plan_infinigen(["NoSuchFactory"], 1, 256, tmp_path, table, BUDGET)
 
 
+def test_seeds_of_gives_a_factory_its_own_seed_count(tmp_path: Path) -> None:
+    table = fac.load_table()
+    plan = fac.plan_infinigen(["ChairFactory", "BookFactory"], 2, 256, tmp_path, table, BUDGET,
+                              {"BookFactory": 5})
+    assert [j.asset_id for j in plan.jobs] == [
+        "infinigen.chair_0001", "infinigen.chair_0002",
+        *(f"infinigen.book_{s:04d}" for s in range(1, 6))]
+    with pytest.raises(fac.InfinigenError, match="seeds_of: NoSuchFactory not in"):
+        fac.plan_infinigen(["ChairFactory"], 1, 256, tmp_path, table, BUDGET,
+                           {"NoSuchFactory": 2})
+
+
+def test_seeds_of_names_only_factories_the_source_asks_for() -> None:
+    from pydantic import ValidationError
+
+    from pipeline.config import AssetSource
+
+    with pytest.raises(ValidationError, match="seeds_of: BookFactory not in factories"):
+        AssetSource(kind="infinigen", factories=["ChairFactory"], seeds=2,
+                    seeds_of={"BookFactory": 8})
+    with pytest.raises(ValidationError, match="seeds are 0 or more"):
+        AssetSource(kind="infinigen", factories=["ChairFactory"], seeds=2,
+                    seeds_of={"ChairFactory": -1})
+    assert AssetSource(kind="infinigen", seeds=2, seeds_of={"BookFactory": 8}).seeds_of == {
+        "BookFactory": 8}
+
+
 def _generator_module():
     import importlib.util
 

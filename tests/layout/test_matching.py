@@ -303,6 +303,20 @@ def test_a_turned_stapler_is_drawn_along_its_box(library, tmp_path):
     assert mesh.extents == pytest.approx(size, abs=1e-6)
 
 
+def test_a_closed_factory_book_stands_where_the_catalogue_stands_a_book():
+    """A book lying closed (Infinigen's BookFactory, any_pose_factories) draws a paperback the
+    catalogue stands upright; a library's book, turned about the vertical only, does not."""
+    lying = (0.12, 0.025, 0.19)
+    factory_book = model("infinigen.book_0001", "Book", lying, "Miscellaneous", ["book"],
+                         "surface").model_copy(update={"factory": "BookFactory", "seed": 1})
+    library_book = model("t.book", "Book", lying, "Miscellaneous", ["book"], "surface")
+    standing = entry("paperback novel", ((11, 13), (18, 20), (2, 3)), "on_surface", "book")
+    got = match_table([standing], [factory_book], [], 0.5, 1.5)["paperback novel"]
+    assert got is not None and got.asset_id == "infinigen.book_0001"
+    assert got.axes != "xyz" and got.dims_m[1] == pytest.approx(0.19)
+    assert match_table([standing], [library_book], [], 0.5, 1.5)["paperback novel"] is None
+
+
 def test_axes_turn_a_model_and_never_mirror_it():
     for axes in ("xyz", "zyx", "xzy", "yxz", "yzx", "zxy"):
         rot = axes_matrix(axes)
