@@ -291,6 +291,35 @@ model_names:
   scopia.meuleuse_electrique: angle grinder  # French: an electric angle grinder
   scopia.scie_egoine: hand saw  # French: a hand saw
   blendswap_cc_by.lipstick: lipstick  # its name splits the word
+  # issue 22's fifth pass: unused models whose names say less than they show (judged on a
+  # contact sheet of them), for the catalogue types they are
+  katorlegaz.plate_and_ustensils: place setting  # a plate, a glass, a knife and a fork
+  scopia.ensemble_assiette_couteau_fourchette_cuillere_verre: place setting  # plate, cutlery, two glasses
+  scopia.glasses: sunglasses  # dark lenses
+  scopia.penbox: pen holder  # a cup of pens
+  sweethome3d_default.flowers: flower vase  # cut flowers in a vase
+  sweethome3d_default.bath: freestanding bathtub  # a clawfoot tub
+  sweethome3d_default.fittedbath: built-in bath  # "bath", not "bathtub": the freestanding one is a bathtub
+  blendswap_cc_by.bath_jay_hardy: built-in bath
+  blendswap_cc_0.lowercornercabinet: corner base cabinet
+  scopia.squeezer: citrus juicer
+  scopia.kitchen_tool1: cooking utensil  # a spoon
+  scopia.kitchen_tool2: cooking utensil  # a ladle
+  scopia.kitchen_tool3: cooking utensil  # a spatula
+  scopia.kitchen_tool4: cooking utensil  # a spaghetti server
+  sweethome3d_default.oven: microwave oven  # a black microwave, not an oven
+  scopia.cooker: rice cooker  # a round cooker with a window in its lid
+  blendswap_cc_0.stove: gas hob  # two burners on a plate
+  blendswap_cc_0.mano_cooktop: gas hob  # four burners on a plate
+  scopia.pince_coupante: bolt cutter  # French name
+  sweethome3d_default.hotwaterradiator: radiator  # a wall radiator ("hot water" read as qualifiers)
+  blendswap_cc_0.cartoon_biplane: toy airplane
+  scopia.bathroom_vanity: vanity unit with mirror
+  scopia.double_vanity: vanity unit with mirror
+  scopia.bathroom3: wall-hung washbasin
+  scopia.bathroom4: wall-hung washbasin
+  blendswap_cc_0.augalas: potted plant  # Lithuanian for plant
+  blendswap_cc_by.spatifilum: potted plant  # a peace lily
 # any_pose: head nouns whose models may be turned any way to the catalogue's box, since the
 #   thing lies or stands alike (a tennis racket; not the book, whose model lies open).
 # any_yaw: head nouns whose models may be turned a quarter about the vertical: they have no
@@ -301,7 +330,8 @@ any_pose: [tablet, smartphone, racket, newspaper, ruler, pencil, remote]
 any_pose_factories: [BookFactory]
 any_yaw: [book, stapler, tray, backpack, box, crate, basket, bin, cushion, pillow, towel, bowl, plate,
   suitcase, briefcase, bag, handbag, puzzle, chessboard, board,
-  scissors, knife, fork, spoon, cutlery, bread, butter, soap, sponge, comb, candle]
+  scissors, knife, fork, spoon, cutlery, bread, butter, soap, sponge, comb, candle,
+  pan, drill]  # a pan's handle and a drill's nose point any way on a counter or a bench
 # fallback_unless: a type without a good match of its own falls back to the type without the
 #   scene or room type its name starts with, then to its head noun alone, drawn only by models
 #   whose names say nothing the type does not (pipeline/layout/matching.py fallback_queries):

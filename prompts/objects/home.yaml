@@ -264,7 +264,7 @@ scene_types:
         shape: box
         rooms: [bedroom]
       - type: wall radiator
-        size_cm: {width: [45, 65], height: [50, 70], depth: [10, 22]}
+        size_cm: {width: [45, 72], height: [50, 70], depth: [10, 28]}
         placement: wall
         shape: box
         rooms: [bedroom]
@@ -314,6 +314,16 @@ scene_types:
         placement: "on_surface"
         shape: screen
         rooms: [bedroom]
+      - type: radiator
+        size_cm: {width: [50, 220], height: [45, 85], depth: [12, 42]}
+        placement: floor_wall
+        shape: box
+        rooms: [bedroom]
+      - type: hanging clothes
+        size_cm: {width: [28, 70], height: [100, 160], depth: [48, 66]}
+        placement: wall
+        shape: rack
+        rooms: [walk-in closet]
   nursery:
     rooms: [nursery, storage room]
     objects:
@@ -518,7 +528,7 @@ scene_types:
         shape: bowl
         rooms: [nursery]
       - type: wall radiator
-        size_cm: {width: [45, 65], height: [50, 70], depth: [10, 22]}
+        size_cm: {width: [45, 72], height: [50, 70], depth: [10, 28]}
         placement: wall
         shape: box
         rooms: [nursery]
@@ -738,6 +748,11 @@ scene_types:
         size_cm: {width: [90, 110], height: [65, 80], depth: [28, 34]}
         placement: "floor_wall"
         shape: box
+        rooms: [closet]
+      - type: hanging clothes
+        size_cm: {width: [28, 70], height: [100, 160], depth: [48, 66]}
+        placement: wall
+        shape: rack
         rooms: [closet]
   pantry:
     rooms: [pantry, kitchen]
@@ -973,7 +988,7 @@ scene_types:
         size_cm: {width: [90, 110], height: [60, 70], depth: [50, 60]}
         placement: floor_wall
         shape: desk
-        holds: [kids' bedside lamp, piggy bank, crayon box, pencil cup, toy car, toy train, rubik's cube]
+        holds: [kids' bedside lamp, piggy bank, crayon box, pencil cup, toy car, toy train, rubik's cube, toy airplane]
         rooms: [children room]
         materials: [birch]
       - type: "kids' desk chair"
@@ -1004,7 +1019,7 @@ scene_types:
         size_cm: {width: [60, 90], height: [80, 110], depth: [25, 30]}
         placement: floor_wall
         shape: shelf
-        holds: [kids' bedside lamp, piggy bank, toy dinosaur, toy car, kids' picture book, plush unicorn, mini stereo]
+        holds: [kids' bedside lamp, piggy bank, toy dinosaur, toy car, kids' picture book, plush unicorn, mini stereo, toy airplane]
         rooms: [children room]
       - type: teepee play tent
         size_cm: {width: [110, 130], height: [150, 170], depth: [110, 130]}
@@ -1162,7 +1177,7 @@ scene_types:
         shape: bed
         rooms: [children room]
       - type: wall radiator
-        size_cm: {width: [45, 65], height: [50, 70], depth: [10, 22]}
+        size_cm: {width: [45, 72], height: [50, 70], depth: [10, 28]}
         placement: wall
         shape: box
         rooms: [children room]
@@ -1182,6 +1197,11 @@ scene_types:
         shape: box
         quantity: [1, 4]
         rooms: [playroom]
+      - type: toy airplane
+        size_cm: {width: [12, 16], height: [5, 8], depth: [10, 14]}
+        placement: on_surface
+        shape: box
+        rooms: [children room]
   lobby:
     rooms: [lobby, mail room]
     objects:
@@ -1468,7 +1488,7 @@ scene_types:
         shape: rack
         rooms: [dining room]
       - type: place setting
-        size_cm: {width: [50, 60], height: [5, 10], depth: [35, 40]}
+        size_cm: {width: [27, 60], height: [5, 15], depth: [30, 40]}
         placement: on_surface
         shape: bowl
         quantity: [4, 20]
@@ -1586,7 +1606,7 @@ scene_types:
         shape: bowl
         rooms: [dining room]
       - type: glass door wall cabinet
-        size_cm: {width: [55, 65], height: [68, 76], depth: [35, 42]}
+        size_cm: {width: [30, 65], height: [68, 80], depth: [30, 42]}
         placement: wall
         shape: cabinet
         rooms: [dining room]
@@ -1596,7 +1616,7 @@ scene_types:
         shape: frame
         rooms: [dining room]
       - type: wall radiator
-        size_cm: {width: [45, 65], height: [50, 70], depth: [10, 22]}
+        size_cm: {width: [45, 72], height: [50, 70], depth: [10, 28]}
         placement: wall
         shape: box
         rooms: [dining room]
@@ -1615,6 +1635,11 @@ scene_types:
         placement: "on_surface"
         shape: cylinder
         rooms: [kitchen]
+      - type: radiator
+        size_cm: {width: [50, 220], height: [45, 85], depth: [12, 42]}
+        placement: floor_wall
+        shape: box
+        rooms: [dining room]
   corridor:
     rooms: [corridor, foyer]
     objects:
@@ -1782,7 +1807,7 @@ scene_types:
         shape: mirror
         rooms: [foyer]
       - type: wall radiator
-        size_cm: {width: [45, 65], height: [50, 70], depth: [10, 22]}
+        size_cm: {width: [45, 72], height: [50, 70], depth: [10, 28]}
         placement: wall
         shape: box
         rooms: [corridor]
@@ -2037,7 +2062,7 @@ scene_types:
         shape: box
         rooms: [living room]
       - type: wall radiator
-        size_cm: {width: [45, 65], height: [50, 70], depth: [10, 22]}
+        size_cm: {width: [45, 72], height: [50, 70], depth: [10, 28]}
         placement: wall
         shape: box
         rooms: [living room]
@@ -2072,6 +2097,11 @@ scene_types:
         placement: "on_surface"
         shape: plant
         rooms: [reading corner]
+      - type: radiator
+        size_cm: {width: [50, 220], height: [45, 85], depth: [12, 42]}
+        placement: floor_wall
+        shape: box
+        rooms: [living room]
   bathroom:
     rooms: [bathroom, powder room]
     objects:
@@ -2281,6 +2311,28 @@ scene_types:
         shape: cylinder
         quantity: [1, 3]
         rooms: [powder room]
+      - type: built-in bath
+        size_cm: {width: [160, 190], height: [60, 80], depth: [68, 82]}
+        placement: floor_wall
+        shape: bed
+        rooms: [bathroom]
+        materials: [porcelain]
+      - type: corner bathtub
+        size_cm: {width: [145, 175], height: [70, 90], depth: [145, 175]}
+        placement: floor_corner
+        shape: bed
+        rooms: [bathroom]
+        materials: [porcelain]
+      - type: wall-hung washbasin
+        size_cm: {width: [55, 80], height: [40, 55], depth: [35, 65]}
+        placement: wall
+        shape: bowl
+        rooms: [bathroom]
+      - type: vanity unit with mirror
+        size_cm: {width: [100, 195], height: [195, 225], depth: [35, 70]}
+        placement: floor_wall
+        shape: cabinet
+        rooms: [bathroom]
   kitchen:
     rooms: [kitchen, pantry, breakfast nook]
     objects:
@@ -2288,7 +2340,7 @@ scene_types:
         size_cm: {width: [150, 350], height: [90, 92], depth: [60, 65]}
         placement: floor_wall
         shape: counter
-        holds: [microwave oven, drip coffee maker, electric kettle, toaster, knife block, fruit bowl, dish drying rack, utensil crock, spice carousel, cookbook, herb pot, kitchen knife, coffee press, countertop oven]
+        holds: [microwave oven, drip coffee maker, electric kettle, toaster, knife block, fruit bowl, dish drying rack, utensil crock, spice carousel, cookbook, herb pot, kitchen knife, coffee press, countertop oven, citrus juicer, cooking utensil, gas hob, rice cooker]
         rooms: [kitchen]
         materials: [quartz, granite, oak]
       - type: kitchen island with stools
@@ -2321,7 +2373,7 @@ scene_types:
         size_cm: {width: [60, 100], height: [90, 95], depth: [60, 65]}
         placement: floor_wall
         shape: machine
-        holds: [cooking pot, frying pan, utensil crock, moka pot, large pan]
+        holds: [cooking pot, frying pan, utensil crock, moka pot, large pan, cooking utensil]
         rooms: [kitchen]
         materials: [stainless steel]
       - type: dishwasher
@@ -2347,7 +2399,7 @@ scene_types:
         quantity: [1, 4]
         rooms: [kitchen]
       - type: range hood
-        size_cm: {width: [60, 90], height: [40, 70], depth: [45, 50]}
+        size_cm: {width: [60, 90], height: [12, 70], depth: [45, 55]}
         placement: wall
         shape: machine
         relation: {kind: aligned, of: range cooker}
@@ -2370,7 +2422,7 @@ scene_types:
         holds: [spice carousel, cookbook, herb pot]
         rooms: [kitchen]
       - type: microwave oven
-        size_cm: {width: [45, 55], height: [26, 32], depth: [35, 40]}
+        size_cm: {width: [45, 55], height: [26, 32], depth: [35, 50]}
         placement: on_surface
         shape: machine
         rooms: [kitchen]
@@ -2534,7 +2586,7 @@ scene_types:
         shape: machine
         rooms: [kitchen]
       - type: glass door wall cabinet
-        size_cm: {width: [55, 65], height: [68, 76], depth: [35, 42]}
+        size_cm: {width: [30, 65], height: [68, 80], depth: [30, 42]}
         placement: wall
         shape: cabinet
         rooms: [kitchen]
@@ -2566,6 +2618,31 @@ scene_types:
         placement: "on_surface"
         shape: box
         rooms: [breakfast nook]
+      - type: corner base cabinet
+        size_cm: {width: [75, 90], height: [80, 95], depth: [75, 90]}
+        placement: floor_corner
+        shape: cabinet
+        rooms: [kitchen]
+      - type: citrus juicer
+        size_cm: {width: [13, 18], height: [7, 10], depth: [10, 14]}
+        placement: on_surface
+        shape: bowl
+        rooms: [kitchen]
+      - type: cooking utensil
+        size_cm: {width: [5, 12], height: [2, 6], depth: [30, 52]}
+        placement: on_surface
+        shape: box
+        rooms: [kitchen]
+      - type: gas hob
+        size_cm: {width: [30, 62], height: [4, 7], depth: [45, 62]}
+        placement: on_surface
+        shape: box
+        rooms: [kitchen]
+      - type: rice cooker
+        size_cm: {width: [25, 31], height: [24, 30], depth: [32, 44]}
+        placement: on_surface
+        shape: cylinder
+        rooms: [kitchen]
   wine cellar:
     rooms: [wine cellar, tasting room]
     objects:
@@ -2791,7 +2868,7 @@ scene_types:
         size_cm: {width: [150, 200], height: [85, 95], depth: [60, 75]}
         placement: floor_wall
         shape: desk
-        holds: [power drill, toolbox, car wax bottle, hammer, bench vise, work light, hand saw, screwdriver, angle grinder]
+        holds: [power drill, toolbox, car wax bottle, hammer, bench vise, work light, hand saw, screwdriver, angle grinder, tape measure, bolt cutter]
         rooms: [garage]
         materials: [plywood, galvanized steel]
       - type: bicycle
@@ -2994,6 +3071,16 @@ scene_types:
         placement: "floor_middle"
         shape: box
         rooms: [workshop]
+      - type: tape measure
+        size_cm: {width: [12, 17], height: [4, 7], depth: [2, 4]}
+        placement: on_surface
+        shape: box
+        rooms: [garage]
+      - type: bolt cutter
+        size_cm: {width: [50, 70], height: [3, 5], depth: [15, 21]}
+        placement: on_surface
+        shape: box
+        rooms: [garage]
   sunroom:
     rooms: [sunroom, patio]
     objects:
@@ -3438,7 +3525,7 @@ scene_types:
         shape: box
         rooms: [cabinet]
       - type: wall radiator
-        size_cm: {width: [45, 65], height: [50, 70], depth: [10, 22]}
+        size_cm: {width: [45, 72], height: [50, 70], depth: [10, 28]}
         placement: wall
         shape: box
         rooms: [anteroom]
@@ -3553,7 +3640,7 @@ scene_types:
         shape: box
         rooms: [study room]
       - type: pen holder
-        size_cm: {width: [8, 10], height: [10, 12], depth: [8, 10]}
+        size_cm: {width: [6, 10], height: [10, 20], depth: [7, 10]}
         placement: on_surface
         shape: cylinder
         rooms: [study room]
@@ -3656,7 +3743,7 @@ scene_types:
         quantity: [1, 3]
         rooms: [study room]
       - type: wall radiator
-        size_cm: {width: [45, 65], height: [50, 70], depth: [10, 22]}
+        size_cm: {width: [45, 72], height: [50, 70], depth: [10, 28]}
         placement: wall
         shape: box
         rooms: [study room]
@@ -3680,6 +3767,11 @@ scene_types:
         placement: "on_surface"
         shape: box
         rooms: [reading room]
+      - type: radiator
+        size_cm: {width: [50, 220], height: [45, 85], depth: [12, 42]}
+        placement: floor_wall
+        shape: box
+        rooms: [study room]
   apartment:
     rooms: [apartment, bedroom, kitchen, bathroom]
     objects:
@@ -3903,7 +3995,7 @@ scene_types:
         shape: box
         rooms: [apartment]
       - type: wall radiator
-        size_cm: {width: [45, 65], height: [50, 70], depth: [10, 22]}
+        size_cm: {width: [45, 72], height: [50, 70], depth: [10, 28]}
         placement: wall
         shape: box
         rooms: [apartment]
@@ -4177,6 +4269,11 @@ scene_types:
         placement: "on_surface"
         shape: cylinder
         rooms: [storage closet]
+      - type: radiator
+        size_cm: {width: [50, 220], height: [45, 85], depth: [12, 42]}
+        placement: floor_wall
+        shape: box
+        rooms: [home office]
   basement:
     rooms: [basement, utility room]
     objects:

@@ -67,3 +67,59 @@ def test_every_new_type_has_a_good_library_match():
     assert not unmatched, unmatched
     for type_, asset_id in RENAMED.items():
         assert asset_id in {m.asset_id for m in matcher.good[type_]}, type_
+
+
+# issue 22's fifth pass: types for unused models judged on a contact sheet, and the model each
+# is drawn by (most only once `model_names` says what it is)
+FIFTH_PASS = {
+    "built-in bath": "sweethome3d_default.fittedbath",
+    "corner bathtub": "scopia.corner_bathtub",
+    "wall-hung washbasin": "scopia.bathroom4",
+    "vanity unit with mirror": "scopia.double_vanity",
+    "radiator": "blendswap_cc_0.radiator3",
+    "hanging clothes": "katorlegaz.hanging_clothes2",
+    "corner base cabinet": "blendswap_cc_0.lowercornercabinet",
+    "citrus juicer": "scopia.squeezer",
+    "cooking utensil": "scopia.kitchen_tool3",
+    "gas hob": "blendswap_cc_0.mano_cooktop",
+    "rice cooker": "scopia.cooker",
+    "tape measure": "katorlegaz.tape_measure",
+    "bolt cutter": "scopia.pince_coupante",
+    "toy airplane": "blendswap_cc_0.cartoon_biplane",
+    # existing types a renamed, resized or turned model now draws
+    "place setting": "katorlegaz.plate_and_ustensils",
+    "sunglasses": "scopia.glasses",
+    "pen holder": "scopia.penbox",
+    "freestanding bathtub": "sweethome3d_default.bath",
+    "frying pan": "infinigen.pan_0001",
+    "power drill": "scopia.perceuse_electrique",
+    "microwave oven": "sweethome3d_default.oven",
+    "range hood": "scopia.kitchenhood",
+    "glass door wall cabinet": "blendswap_cc_by.kitchenglassdoorcabinet",
+    "wall radiator": "sweethome3d_default.hotwaterradiator",
+}
+
+
+def test_the_fifth_pass_types_have_a_room_and_a_small_one_a_holder():
+    cat = load_catalogue()
+    for scene in cat.scene_types():
+        objects = cat.scene(scene).objects
+        holds = {t for o in objects for t in o.holds}
+        for entry in objects:
+            if entry.type not in FIFTH_PASS:
+                continue
+            assert entry.rooms and set(entry.rooms) <= set(cat.scene(scene).rooms), entry.type
+            if entry.placement == "on_surface":
+                assert entry.type in holds, (scene, entry.type)
+    found = {o.type for s in cat.scene_types() for o in cat.scene(s).objects}
+    assert not set(FIFTH_PASS) - found
+
+
+@pytest.mark.slow
+@pytest.mark.skipif(not (REAL_ASSETS / "index.parquet").is_file(),
+                    reason="no asset library built (dvc repro -s assets)")
+def test_each_fifth_pass_type_is_drawn_by_its_model():
+    matcher = build_matcher(open_library(REAL_ASSETS), load_catalogue(),
+                            load_params().layout.match)
+    for type_, asset_id in FIFTH_PASS.items():
+        assert asset_id in {m.asset_id for m in matcher.good.get(type_, ())}, type_

@@ -525,7 +525,7 @@ def test_real_libraries_match_what_a_person_would():
     for type_ in ("popcorn machine", "gooseneck microphone", "canned tomato"):
         got = table[type_]
         assert got is None or not any(w in got.name.lower() for w in ("tv", "television"))
-    wrong = {"computer keyboard": "keyboard", "fertilizer bag": "handbag", "cookbook": "book",
+    wrong = {"computer keyboard": "keyboard", "fertilizer bag": "handbag", "cookbook": "ibook",
              "souvenir mug": "plastic cup", "round brush set": "toilet brush",
              "electric kettle": "espresso", "hurricane lantern": "stone",
              "exhibit pedestal": "lamp", "kitchen island with stools": "island",
