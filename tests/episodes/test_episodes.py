@@ -379,13 +379,27 @@ def test_starts_lie_in_the_step_window(houses, results, params):
             assert params.episodes.min_steps <= d <= params.episodes.max_steps
 
 
-def test_targets_are_distinct_types_in_the_height_band(houses, results, params):
+def test_a_target_type_repeats_only_when_its_stratum_has_no_other_type_left(houses, results,
+                                                                          params):
+    """The draw takes a type not yet used in the house first (TargetDraw): an episode repeats
+    a type only once every candidate of its stratum whose type was still unused was tried and
+    refused, each refusal kept as a rejection naming the object. Every target is in the
+    height band and named as its object."""
     ep = params.episodes
     for (house, _), result in zip(houses, results, strict=True):
         objects = {o.id: o for o in house.objects}
-        types = [e.target_type for e in result.episodes]
-        n_types = len({o.name for o in target_candidates(house, ep)})
-        assert len(set(types)) == min(len(types), n_types), house.house_id
+        candidates = target_candidates(house, ep, targets_models_only(params))
+        prefix = f"{house.house_id}/"
+        refused = {r.item_id[len(prefix):].split("/try")[0] for r in result.rejections
+                   if r.item_id.startswith(prefix)}
+        used: set[str] = set()
+        for episode in result.episodes:
+            target = objects[episode.target_object_id]
+            if episode.target_type in used:
+                left = [o.id for o in candidates if o.name not in used
+                        and target_stratum(o) == target_stratum(target)]
+                assert set(left) <= refused, (house.house_id, episode.target_type, left)
+            used.add(episode.target_type)
         for episode in result.episodes:
             target = objects[episode.target_object_id]
             assert episode.target_type == target.name
