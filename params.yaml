@@ -104,8 +104,10 @@ layout:
                           # starts at one copy, not its catalogue minimum (the preference on)
     variety: 0.75         # good matches: a model scoring the threshold and this share of the best
                           # one's score draws the type too (1: the best alone, one look per type)
-    models_per_name: 2    # how many of its type's good matches one display name wears, each name
+    models_per_name: 3    # how many of its type's good matches one display name wears, each name
                           # its own subset; an object wears one of its name's by its seed
+    small_models_per_name: 4  # the same for a small type (on surfaces): a shelf of one name's
+                              # cans or books shows more looks
   split:
     test_scene_types: 16
     valid_houses: 8

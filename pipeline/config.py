@@ -188,6 +188,8 @@ class MatchParams(Section):
     # of a type's good matches, how many one display name wears (each name its own subset,
     # spread over the good models); an object wears one of its name's by its seed
     models_per_name: int = Field(_d("layout.match.models_per_name"), ge=1, le=32)
+    # the same for a small type (on surfaces): a shelf of one name's cans or books shows more looks
+    small_models_per_name: int = Field(_d("layout.match.small_models_per_name"), ge=1, le=32)
 
 
 class LayoutParams(Section):

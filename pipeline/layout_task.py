@@ -52,4 +52,4 @@ def matcher(params: LayoutParams, assets_dir: str | None) -> Matcher | None:
         return None
     m = params.match
     return load_matcher(assets_dir, m.enabled, m.threshold, m.max_stretch, m.openings,
-                        m.variety, m.models_per_name)
+                        m.variety, m.models_per_name, m.small_models_per_name)

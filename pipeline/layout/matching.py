@@ -583,6 +583,7 @@ class Matcher:
     places: tuple[str, ...] = ()  # scene and room type names (`fallback_queries`)
     # catalogue type -> the fallback query its good matches came from (`fallback_queries`)
     fallbacks: dict[str, str] = field(default_factory=dict)
+    small_models_per_name: int = 1  # the same for a type on surfaces (`_is_small` in select)
     _open: dict[str, tuple[Match, ...]] = field(default_factory=dict, repr=False)
     _index: tuple[list[AssetRecord], TextIndex] | None = field(default=None, repr=False)
     _looks: dict[tuple[str, str], tuple[Match, ...]] = field(default_factory=dict, repr=False)
@@ -612,7 +613,9 @@ class Matcher:
         """The good matches an object of this type and display name may wear (`name_looks`)."""
         key = (entry.model_dump_json() if entry.type not in self.good else entry.type, name)
         if key not in self._looks:
-            self._looks[key] = name_looks(name, self.candidates(entry), self.models_per_name)
+            per = self.small_models_per_name if entry.placement == "on_surface" else \
+                self.models_per_name
+            self._looks[key] = name_looks(name, self.candidates(entry), per)
         return self._looks[key]
 
     def choose(self, entry: CatalogueObject, name: str, seed: int) -> Match | None:
@@ -648,7 +651,7 @@ def build_matcher(library: ModelLibrary | None, catalogue: Catalogue,
     table = {t: (ms[0] if ms else None) for t, ms in good.items()}
     return Matcher(table, library, params.max_stretch, params.openings, params.threshold,
                    tuple(context), good, params.variety, params.models_per_name, places,
-                   fallbacks)
+                   fallbacks, params.small_models_per_name)
 
 
 def place_names(catalogue: Catalogue) -> tuple[str, ...]:
@@ -661,13 +664,14 @@ def place_names(catalogue: Catalogue) -> tuple[str, ...]:
 @functools.lru_cache(maxsize=4)
 def load_matcher(assets_dir: str, enabled: bool, threshold: float,
                  max_stretch: float, openings: bool = False, variety: float = 1.0,
-                 models_per_name: int = 1) -> Matcher:
+                 models_per_name: int = 1, small_models_per_name: int = 1) -> Matcher:
     """The matcher of a run, computed once per process (it depends only on the catalogue, the
     index and these params)."""
     from pipeline.scene.catalogue import load_catalogue
 
     params = MatchParams(enabled=enabled, threshold=threshold, max_stretch=max_stretch,
-                         openings=openings, variety=variety, models_per_name=models_per_name)
+                         openings=openings, variety=variety, models_per_name=models_per_name,
+                         small_models_per_name=small_models_per_name)
     return build_matcher(open_library(Path(assets_dir)), load_catalogue(), params)
 
 

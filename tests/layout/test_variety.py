@@ -58,11 +58,21 @@ def _room() -> Room:
                 floor_rgb=(0.5, 0.5, 0.5), wall_material="paint", wall_rgb=(0.9, 0.9, 0.9))
 
 
-def _matcher(models_per_name: int) -> Matcher:
+def _matcher(models_per_name: int, small_models_per_name: int | None = None) -> Matcher:
     table = good([BOTTLE, entry("armchair")],
                  [*BOTTLES, *(model(f"t.arm{i}", "Armchair") for i in range(4))], 0.75)
     return Matcher({t: (ms[0] if ms else None) for t, ms in table.items()}, None, 1.5,
-                   good=table, variety=0.75, models_per_name=models_per_name)
+                   good=table, variety=0.75, models_per_name=models_per_name,
+                   small_models_per_name=small_models_per_name or models_per_name)
+
+
+def test_a_small_type_s_name_wears_small_models_per_name_looks():
+    matcher = _matcher(2, 4)
+    armchair = entry("armchair")
+    assert len(matcher.looks(BOTTLE, "red bottle")) == 4
+    assert len(matcher.looks(armchair, "red armchair")) == 2
+    # the name's looks are the top of one ranking: the 4 start with the 2 a name wore before
+    assert matcher.looks(BOTTLE, "red bottle")[:2] == _matcher(2).looks(BOTTLE, "red bottle")
 
 
 def test_copies_of_a_small_type_vary_and_a_set_of_furniture_matches():
