@@ -57,12 +57,21 @@ def test_the_new_types_are_in_the_catalogue_with_a_room_and_a_holder():
         assert entry.rooms and set(entry.rooms) <= set(cat.scene(scene).rooms), t
 
 
-@pytest.mark.slow
-@pytest.mark.skipif(not (REAL_ASSETS / "index.parquet").is_file(),
-                    reason="no asset library built (dvc repro -s assets)")
-def test_every_new_type_has_a_good_library_match():
-    matcher = build_matcher(open_library(REAL_ASSETS), load_catalogue(),
-                            load_params().layout.match)
+def needs_real_library(test):
+    """Slow, and skipped where the default build's asset library is not built."""
+    skip = pytest.mark.skipif(not (REAL_ASSETS / "index.parquet").is_file(),
+                              reason="no asset library built (dvc repro -s assets)")
+    return pytest.mark.slow(skip(test))
+
+
+@pytest.fixture(scope="module")
+def matcher():
+    """The run's matcher over the built library, built once for the module's tests."""
+    return build_matcher(open_library(REAL_ASSETS), load_catalogue(), load_params().layout.match)
+
+
+@needs_real_library
+def test_every_new_type_has_a_good_library_match(matcher):
     unmatched = [t for t in NEW_TYPES if not matcher.good.get(t)]
     assert not unmatched, unmatched
     for type_, asset_id in RENAMED.items():
@@ -115,11 +124,7 @@ def test_the_fifth_pass_types_have_a_room_and_a_small_one_a_holder():
     assert not set(FIFTH_PASS) - found
 
 
-@pytest.mark.slow
-@pytest.mark.skipif(not (REAL_ASSETS / "index.parquet").is_file(),
-                    reason="no asset library built (dvc repro -s assets)")
-def test_each_fifth_pass_type_is_drawn_by_its_model():
-    matcher = build_matcher(open_library(REAL_ASSETS), load_catalogue(),
-                            load_params().layout.match)
+@needs_real_library
+def test_each_fifth_pass_type_is_drawn_by_its_model(matcher):
     for type_, asset_id in FIFTH_PASS.items():
         assert asset_id in {m.asset_id for m in matcher.good.get(type_, ())}, type_
