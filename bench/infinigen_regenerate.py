@@ -36,8 +36,7 @@ def main(argv: list[str] | None = None) -> int:
     sources = [s for s in settings.sources if s.kind == "infinigen"]
     same = bad = generated = failed = total = 0
     for source in sources:  # each with its own bake size (in the cache key) and time limit
-        jobs = factories.plan_infinigen(source.factories, source.seeds, source.bake_px, cache,
-                                        factories.load_table(), budget, source.seeds_of).jobs
+        jobs = factories.plan_source(source, cache, factories.load_table(), budget).jobs
         if args.reverse:
             jobs.reverse()
         again = [dataclasses.replace(j, raw_dir=args.out / j.raw_dir.name) for j in jobs]

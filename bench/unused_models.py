@@ -46,9 +46,7 @@ def _houses(path: Path) -> list[dict]:
 
 def diagnose(root: Path) -> dict:
     params = load_params().layout.match
-    m = load_matcher(str(root / "assets"), params.enabled, params.threshold, params.max_stretch,
-                     params.openings, params.variety, params.models_per_name,
-                     params.small_models_per_name)
+    m = load_matcher(str(root / "assets"), params)
     assert m.library is not None
     houses = _houses(root / "houses" / "houses.parquet")
     used = Counter(o["asset_id"] for h in houses for o in h["objects"] if o.get("asset_id"))

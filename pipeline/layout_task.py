@@ -50,6 +50,4 @@ def _planner(params: LayoutParams, run_seed: int) -> Planner | None:
 def matcher(params: LayoutParams, assets_dir: str | None) -> Matcher | None:
     if assets_dir is None:
         return None
-    m = params.match
-    return load_matcher(assets_dir, m.enabled, m.threshold, m.max_stretch, m.openings,
-                        m.variety, m.models_per_name, m.small_models_per_name)
+    return load_matcher(assets_dir, params.match)

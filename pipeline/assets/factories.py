@@ -214,6 +214,13 @@ def plan_infinigen(factories: list[str], seeds: int, bake_px: int, cache: Path,
     return plan
 
 
+def plan_source(source: AssetSource, cache: Path, table: FactoryTable,
+                budget: TriangleBudget) -> InfinigenPlan:
+    """`plan_infinigen` of one `kind: infinigen` source of params."""
+    return plan_infinigen(source.factories, source.seeds, source.bake_px, cache, table, budget,
+                          source.seeds_of)
+
+
 # ----- generation (the Infinigen venv's processes) ------------------------------------------
 
 
@@ -457,8 +464,7 @@ def infinigen_jobs(settings: AssetsParams, execution: ExecutionParams) -> Infini
     cache = Path(settings.cache_dir).expanduser()
     budget = budget_of(settings)
     for source in sources:
-        part = plan_infinigen(source.factories, source.seeds, source.bake_px, cache, table,
-                              budget, source.seeds_of)
+        part = plan_source(source, cache, table, budget)
         plan.rejected.extend(part.rejected)
         report = _generated(part.jobs, source, execution, cache, plan)
         missing = {j.asset_id for j in part.jobs if not (j.raw_dir / "model.glb").is_file()}
@@ -692,8 +698,7 @@ def record(params_path: Path = REPO_ROOT / "params.yaml", path: Path = RECORDED)
         cache = REPO_ROOT / cache
     count = 0
     for source in (s for s in settings.sources if s.kind == "infinigen"):
-        for job in plan_infinigen(source.factories, source.seeds, source.bake_px, cache,
-                                  load_table(), budget_of(settings), source.seeds_of).jobs:
+        for job in plan_source(source, cache, load_table(), budget_of(settings)).jobs:
             model = job.raw_dir / "model.glb"
             if model.is_file():
                 lines[job.raw_dir.name] = (f"{job.raw_dir.name} {sha256_file(model)} "

@@ -661,17 +661,17 @@ def place_names(catalogue: Catalogue) -> tuple[str, ...]:
     return tuple(sorted(names))
 
 
-@functools.lru_cache(maxsize=4)
-def load_matcher(assets_dir: str, enabled: bool, threshold: float,
-                 max_stretch: float, openings: bool = False, variety: float = 1.0,
-                 models_per_name: int = 1, small_models_per_name: int = 1) -> Matcher:
+def load_matcher(assets_dir: str, params: MatchParams) -> Matcher:
     """The matcher of a run, computed once per process (it depends only on the catalogue, the
     index and these params)."""
+    return _load_matcher(assets_dir, params.model_dump_json())
+
+
+@functools.lru_cache(maxsize=4)
+def _load_matcher(assets_dir: str, params_json: str) -> Matcher:
     from pipeline.scene.catalogue import load_catalogue
 
-    params = MatchParams(enabled=enabled, threshold=threshold, max_stretch=max_stretch,
-                         openings=openings, variety=variety, models_per_name=models_per_name,
-                         small_models_per_name=small_models_per_name)
+    params = MatchParams.model_validate_json(params_json)
     return build_matcher(open_library(Path(assets_dir)), load_catalogue(), params)
 
 
