@@ -15,7 +15,7 @@ layout:
     test_scene_types: 81  # one test house for each scene type
     valid_houses: 27
 
-assets:  # more Infinigen variants: every factory of prompts/assets/infinigen.yaml, 30 seeds each
+assets:  # more Infinigen variants: the default's factories, twice the seeds of each
   sources:
     - kind: debian
       package: sweethome3d-furniture
@@ -25,8 +25,21 @@ assets:  # more Infinigen variants: every factory of prompts/assets/infinigen.ya
       package: sweethome3d
       version: 7.0.2+dfsg-3
       sha256: 54bce4394ae763da1ffccff8f025565ce7161dc6934371e07480034ef155c411
-    - kind: infinigen
-      factories: []  # all (the table's slow and nondeterministic ones left out by its rules)
-      seeds: 30
+    - kind: infinigen  # not every factory of the table: the default leaves out the ones whose
+      # models looked wrong on a contact sheet of every seed (docs/assets.md)
+      factories: [BottleFactory, BowlFactory, CanFactory, CupFactory, FoodBagFactory,
+                  FoodBoxFactory, JarFactory, PanFactory, PlateFactory, PotFactory,
+                  WineglassFactory, ChairFactory, BarChairFactory, SofaFactory,
+                  ArmChairFactory, PillowFactory, TableDiningFactory,
+                  CoffeeTableFactory, SideTableFactory, SimpleBookcaseFactory,
+                  LargeShelfFactory, CellShelfFactory, TVStandFactory, SingleCabinetFactory,
+                  SimpleDeskFactory, SidetableDeskFactory, DeskLampFactory, FloorLampFactory,
+                  CeilingLightFactory, BeverageFridgeFactory, DishwasherFactory, OvenFactory,
+                  TVFactory, MonitorFactory, ToiletFactory, BathroomSinkFactory,
+                  StandingSinkFactory, BathtubFactory, TowelFactory, VaseFactory,
+                  BookFactory, BookStackFactory, BookColumnFactory, WallArtFactory,
+                  MirrorFactory, WallShelfFactory, SnakePlantFactory, SpiderPlantFactory]
+      seeds: 8
+      seeds_of: {BookFactory: 16, BottleFactory: 24}
       timeout_s: 180
       bake_px: 256
