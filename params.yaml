@@ -77,7 +77,7 @@ layout:
   max_rooms: 5
   mean_room_m2: 30.0
   l_shape_fraction: 0.25
-  objects_per_m2: 2.7
+  objects_per_m2: 2.8
   max_floor_coverage: 0.4
   door_clearance_m: 1.0
   max_house_attempts: 3

@@ -25,11 +25,12 @@ from pipeline.scene.meshes import local_surfaces
 from schemas.catalogue import CatalogueObject, SceneCatalogue
 from schemas.house import House, Room
 
-TYPES_PER_M2 = 1.35  # distinct types per room per m2 (the paper: 32 types per ~71 m2 house;
+TYPES_PER_M2 = 1.4  # distinct types per room per m2 (the paper: 32 types per ~71 m2 house;
 # secondary rooms hold few catalogue types, so the main room takes more; 0.8 before the
 # catalogue's types for the unused models: 50-house sample, 28.3 types a house, 1.1 30.7;
 # 1.35 since rooms leave out more types without a model: 100 houses with prefer_library 0.3,
-# 28.3 types a house at 1.2 and 28.7 at 1.35; with 0.28 and 1.35, 29.0)
+# 28.3 types a house at 1.2 and 28.7 at 1.35; with 0.28 and 1.35, 29.0; 1.4 with the sixth
+# pass's types and objects_per_m2 2.8: 28.7 at 1.35, 29.2 at 1.4)
 MIN_TYPES, MAX_TYPES = 5, 40
 COUNT_JITTER = 0.15  # the room's object target varies by this share either way
 FLOOR_BUDGET_SHARE = 0.8  # of the coverage limit: placement needs some slack

@@ -320,6 +320,35 @@ model_names:
   scopia.bathroom4: wall-hung washbasin
   blendswap_cc_0.augalas: potted plant  # Lithuanian for plant
   blendswap_cc_by.spatifilum: potted plant  # a peace lily
+  # issue 22's sixth pass: models no type drew, judged on a contact sheet, for the types added
+  # for them (a garment laid flat, a pair of shoes, a towel rail, a boombox, ...)
+  scopia.jupe: skirt  # French names
+  scopia.jupe_doeskin: skirt
+  scopia.pantalon_shadows: pair of trousers
+  scopia.short_shadows: shorts
+  scopia.blouson: jacket
+  scopia.robe: dress
+  scopia.chaussette: sock
+  scopia.mocassin: pair of loafers
+  scopia.montre: wristwatch
+  blendswap_cc_0.bootie: pair of ankle boots  # two boots
+  blendswap_cc_0.radiator1: long panel radiator  # 2.2 m wide
+  blendswap_cc_by.arbolito: small christmas tree  # Spanish: a little tree, 38 cm
+  scopia.frame1: standing photo frame
+  scopia.frame2: standing photo frame
+  scopia.shopping_basket: wicker basket with handle
+  blendswap_cc_0.umbrellafolded: folded umbrella
+  blendswap_cc_by.classseat: student chair with writing tablet
+  blendswap_cc_0.caffe_final: cup of coffee on a saucer
+  katorlegaz.bathmat: bath mat  # its name joins the words
+  blendswap_cc_by.boiler: stovetop kettle  # a kettle, not a water heater
+  scopia.basin: plastic washtub  # a red plastic tub
+  blendswap_cc_0.electricguitar: electric guitar on a stand
+  scopia.maceta: potted plant  # Spanish for a flowerpot
+  blendswap_cc_by.white_lily: lilies in a vase
+  scopia.calla_lily_with_roses: lilies and roses in a vase
+  scopia.mp3_base_for_ipad: speaker dock
+  blendswap_cc_by.mp3station: portable stereo  # a boombox
 # any_pose: head nouns whose models may be turned any way to the catalogue's box, since the
 #   thing lies or stands alike (a tennis racket; not the book, whose model lies open).
 # any_yaw: head nouns whose models may be turned a quarter about the vertical: they have no

@@ -16,7 +16,7 @@ scene_types:
         size_cm: {width: [140, 200], height: [90, 130], depth: [200, 220]}
         placement: floor_wall
         shape: bed
-        holds: [decorative pillow set, folded duvet, bed pillow]
+        holds: [decorative pillow set, folded duvet, bed pillow, pair of trousers, jacket, dress, skirt]
         rooms: [bedroom]
         materials: [oak, walnut, linen]
       - type: bedside nightstand
@@ -24,14 +24,14 @@ scene_types:
         placement: floor_wall
         shape: cabinet
         quantity: [1, 2]
-        holds: [bedside table lamp, alarm clock, bedside book stack, framed photo, water carafe, scented candle jar, watch, smartphone]
+        holds: [bedside table lamp, alarm clock, bedside book stack, framed photo, water carafe, scented candle jar, watch, smartphone, wristwatch, standing photo frame, speaker dock]
         relation: {kind: beside, of: double bed}
         rooms: [bedroom]
       - type: chest of drawers
         size_cm: {width: [80, 120], height: [80, 110], depth: [45, 55]}
         placement: floor_wall
         shape: cabinet
-        holds: [jewelry box, perfume bottle, framed photo, scented candle jar, small succulent planter, small television]
+        holds: [jewelry box, perfume bottle, framed photo, scented candle jar, small succulent planter, small television, sock]
         rooms: [bedroom]
         materials: [oak, pine]
       - type: wardrobe
@@ -230,7 +230,7 @@ scene_types:
         size_cm: {width: [90, 120], height: [85, 95], depth: [50, 60]}
         placement: floor_middle
         shape: cabinet
-        holds: [watch box, hat, folded clothes, sunglasses]
+        holds: [watch box, hat, folded clothes, sunglasses, skirt, shorts, pair of loafers]
         rooms: [walk-in closet]
       - type: closet pendant mirror
         size_cm: {width: [40, 60], height: [150, 180], depth: [3, 5]}
@@ -324,6 +324,57 @@ scene_types:
         placement: wall
         shape: rack
         rooms: [walk-in closet]
+      - type: skirt
+        size_cm: {width: [36, 45], height: [2, 5], depth: [29, 45]}
+        placement: on_surface
+        shape: box
+        rooms: [walk-in closet, bedroom]
+      - type: pair of trousers
+        size_cm: {width: [37, 45], height: [2, 4], depth: [89, 109]}
+        placement: on_surface
+        shape: box
+        rooms: [bedroom]
+      - type: shorts
+        size_cm: {width: [34, 42], height: [2, 4], depth: [47, 57]}
+        placement: on_surface
+        shape: box
+        rooms: [walk-in closet]
+      - type: jacket
+        size_cm: {width: [46, 56], height: [2, 5], depth: [66, 80]}
+        placement: on_surface
+        shape: box
+        rooms: [bedroom]
+      - type: dress
+        size_cm: {width: [68, 84], height: [2, 5], depth: [75, 91]}
+        placement: on_surface
+        shape: box
+        rooms: [bedroom]
+      - type: sock
+        size_cm: {width: [20, 24], height: [1, 2], depth: [28, 34]}
+        placement: on_surface
+        shape: box
+        quantity: [1, 2]
+        rooms: [bedroom]
+      - type: pair of loafers
+        size_cm: {width: [20, 24], height: [9, 11], depth: [25, 31]}
+        placement: on_surface
+        shape: box
+        rooms: [walk-in closet]
+      - type: wristwatch
+        size_cm: {width: [3, 5], height: [1, 2], depth: [21, 26]}
+        placement: on_surface
+        shape: box
+        rooms: [bedroom]
+      - type: standing photo frame
+        size_cm: {width: [12, 16], height: [18, 22], depth: [12, 16]}
+        placement: on_surface
+        shape: box
+        rooms: [bedroom]
+      - type: speaker dock
+        size_cm: {width: [23, 29], height: [12, 16], depth: [14, 18]}
+        placement: on_surface
+        shape: box
+        rooms: [bedroom]
   nursery:
     rooms: [nursery, storage room]
     objects:
@@ -563,7 +614,7 @@ scene_types:
         size_cm: {width: [90, 150], height: [85, 95], depth: [55, 70]}
         placement: floor_middle
         shape: cabinet
-        holds: [folded sweater pile, leather handbag, watch winder box, sunglasses tray, jewelry drawer insert, lint brush, wooden hanger set, cedar moth block bag, hat, sunglasses, folded clothes, watch]
+        holds: [folded sweater pile, leather handbag, watch winder box, sunglasses tray, jewelry drawer insert, lint brush, wooden hanger set, cedar moth block bag, hat, sunglasses, folded clothes, watch, jacket, pair of trousers]
         rooms: [closet]
         materials: [white oak, marble]
       - type: shoe wall cubbies
@@ -571,7 +622,7 @@ scene_types:
         placement: floor_wall
         shape: shelf
         quantity: [1, 2]
-        holds: [folded sweater pile, shoe pair, fabric storage box, cedar moth block bag]
+        holds: [folded sweater pile, shoe pair, fabric storage box, cedar moth block bag, pair of ankle boots, pair of loafers]
         rooms: [closet]
       - type: tie and belt rack
         size_cm: {width: [30, 40], height: [40, 60], depth: [8, 12]}
@@ -687,7 +738,7 @@ scene_types:
         size_cm: {width: [80, 120], height: [42, 48], depth: [35, 45]}
         placement: floor_wall
         shape: bench
-        holds: [makeup vanity mirror]
+        holds: [makeup vanity mirror, skirt, wristwatch]
         rooms: [dressing area]
       - type: valet stand
         size_cm: {width: [45, 55], height: [100, 120], depth: [35, 45]}
@@ -753,6 +804,36 @@ scene_types:
         size_cm: {width: [28, 70], height: [100, 160], depth: [48, 66]}
         placement: wall
         shape: rack
+        rooms: [closet]
+      - type: skirt
+        size_cm: {width: [36, 45], height: [2, 5], depth: [29, 45]}
+        placement: on_surface
+        shape: box
+        rooms: [dressing area]
+      - type: jacket
+        size_cm: {width: [46, 56], height: [2, 5], depth: [66, 80]}
+        placement: on_surface
+        shape: box
+        rooms: [closet]
+      - type: pair of ankle boots
+        size_cm: {width: [19, 23], height: [16, 20], depth: [24, 30]}
+        placement: on_surface
+        shape: box
+        rooms: [closet]
+      - type: pair of loafers
+        size_cm: {width: [20, 24], height: [9, 11], depth: [25, 31]}
+        placement: on_surface
+        shape: box
+        rooms: [closet]
+      - type: wristwatch
+        size_cm: {width: [3, 5], height: [1, 2], depth: [21, 26]}
+        placement: on_surface
+        shape: box
+        rooms: [dressing area]
+      - type: pair of trousers
+        size_cm: {width: [37, 45], height: [2, 4], depth: [89, 109]}
+        placement: on_surface
+        shape: box
         rooms: [closet]
   pantry:
     rooms: [pantry, kitchen]
@@ -974,7 +1055,7 @@ scene_types:
         size_cm: {width: [95, 105], height: [70, 100], depth: [195, 205]}
         placement: floor_wall
         shape: bed
-        holds: [plush unicorn]
+        holds: [plush unicorn, sock]
         rooms: [children room]
         materials: [birch, pine]
       - type: bunk bed
@@ -1019,7 +1100,7 @@ scene_types:
         size_cm: {width: [60, 90], height: [80, 110], depth: [25, 30]}
         placement: floor_wall
         shape: shelf
-        holds: [kids' bedside lamp, piggy bank, toy dinosaur, toy car, kids' picture book, plush unicorn, mini stereo, toy airplane]
+        holds: [kids' bedside lamp, piggy bank, toy dinosaur, toy car, kids' picture book, plush unicorn, mini stereo, toy airplane, portable stereo]
         rooms: [children room]
       - type: teepee play tent
         size_cm: {width: [110, 130], height: [150, 170], depth: [110, 130]}
@@ -1202,6 +1283,17 @@ scene_types:
         placement: on_surface
         shape: box
         rooms: [children room]
+      - type: sock
+        size_cm: {width: [20, 24], height: [1, 2], depth: [28, 34]}
+        placement: on_surface
+        shape: box
+        quantity: [1, 2]
+        rooms: [children room]
+      - type: portable stereo
+        size_cm: {width: [36, 44], height: [11, 13], depth: [9, 11]}
+        placement: on_surface
+        shape: box
+        rooms: [children room]
   lobby:
     rooms: [lobby, mail room]
     objects:
@@ -1239,7 +1331,7 @@ scene_types:
         size_cm: {width: [120, 180], height: [75, 85], depth: [35, 45]}
         placement: floor_wall
         shape: table
-        holds: [orchid arrangement, glass vase arrangement, decorative sculpture, house keys]
+        holds: [orchid arrangement, glass vase arrangement, decorative sculpture, house keys, small christmas tree]
         rooms: [lobby]
         materials: [walnut, brass]
       - type: large potted olive tree
@@ -1408,6 +1500,26 @@ scene_types:
         placement: "on_surface"
         shape: box
         rooms: [lobby]
+      - type: small christmas tree
+        size_cm: {width: [23, 29], height: [34, 42], depth: [23, 29]}
+        placement: on_surface
+        shape: plant
+        rooms: [lobby]
+      - type: folded umbrella
+        size_cm: {width: [32, 40], height: [72, 88], depth: [32, 40]}
+        placement: floor_wall
+        shape: lamp
+        rooms: [lobby]
+      - type: potted plant
+        size_cm: {width: [53, 66], height: [29, 66], depth: [32, 72]}
+        placement: floor_wall
+        shape: plant
+        rooms: [lobby]
+      - type: lilies and roses in a vase
+        size_cm: {width: [40, 48], height: [47, 57], depth: [34, 42]}
+        placement: floor_wall
+        shape: plant
+        rooms: [lobby]
   dining room:
     rooms: [dining room, kitchen]
     objects:
@@ -1553,7 +1665,7 @@ scene_types:
         size_cm: {width: [150, 250], height: [90, 92], depth: [80, 100]}
         placement: floor_middle
         shape: counter
-        holds: [serving tray, coffee brewer, kitchen knife stand, utensil pot]
+        holds: [serving tray, coffee brewer, kitchen knife stand, utensil pot, stovetop kettle]
         rooms: [kitchen]
         materials: [quartz, oak]
       - type: kitchen range oven
@@ -1639,6 +1751,26 @@ scene_types:
         size_cm: {width: [50, 220], height: [45, 85], depth: [12, 42]}
         placement: floor_wall
         shape: box
+        rooms: [dining room]
+      - type: long panel radiator
+        size_cm: {width: [190, 240], height: [75, 90], depth: [10, 18]}
+        placement: wall
+        shape: box
+        rooms: [dining room]
+      - type: stovetop kettle
+        size_cm: {width: [16, 20], height: [18, 22], depth: [14, 18]}
+        placement: on_surface
+        shape: bottle
+        rooms: [kitchen]
+      - type: lilies and roses in a vase
+        size_cm: {width: [40, 48], height: [47, 57], depth: [34, 42]}
+        placement: floor_wall
+        shape: plant
+        rooms: [dining room]
+      - type: potted plant
+        size_cm: {width: [53, 66], height: [29, 66], depth: [32, 72]}
+        placement: floor_wall
+        shape: plant
         rooms: [dining room]
   corridor:
     rooms: [corridor, foyer]
@@ -1775,7 +1907,7 @@ scene_types:
         size_cm: {width: [90, 140], height: [75, 85], depth: [35, 45]}
         placement: floor_wall
         shape: table
-        holds: [glass dish]
+        holds: [glass dish, pair of ankle boots]
         rooms: [foyer]
       - type: freestanding coat rack
         size_cm: {width: [40, 55], height: [170, 190], depth: [40, 55]}
@@ -1835,6 +1967,21 @@ scene_types:
         size_cm: {width: [28, 34], height: [36, 44], depth: [10, 14]}
         placement: wall
         shape: box
+        rooms: [foyer]
+      - type: pair of ankle boots
+        size_cm: {width: [19, 23], height: [16, 20], depth: [24, 30]}
+        placement: on_surface
+        shape: box
+        rooms: [foyer]
+      - type: folded umbrella
+        size_cm: {width: [32, 40], height: [72, 88], depth: [32, 40]}
+        placement: floor_wall
+        shape: lamp
+        rooms: [foyer]
+      - type: potted plant
+        size_cm: {width: [53, 66], height: [29, 66], depth: [32, 72]}
+        placement: floor_wall
+        shape: plant
         rooms: [foyer]
   living room:
     rooms: [living room, reading corner]
@@ -1911,7 +2058,7 @@ scene_types:
         size_cm: {width: [120, 180], height: [100, 120], depth: [30, 45]}
         placement: floor_wall
         shape: counter
-        holds: [candle tray, decorative ceramic vase, picture frame]
+        holds: [candle tray, decorative ceramic vase, picture frame, small christmas tree]
         rooms: [living room]
       - type: flat screen tv
         size_cm: {width: [110, 165], height: [65, 95], depth: [5, 8]}
@@ -2009,7 +2156,7 @@ scene_types:
         size_cm: {width: [60, 90], height: [150, 190], depth: [25, 30]}
         placement: floor_wall
         shape: shelf
-        holds: [reading lamp, pillar candle, lucky bamboo]
+        holds: [reading lamp, pillar candle, lucky bamboo, standing photo frame]
         rooms: [reading corner]
       - type: reading lamp
         size_cm: {width: [20, 30], height: [40, 55], depth: [20, 30]}
@@ -2102,6 +2249,36 @@ scene_types:
         placement: floor_wall
         shape: box
         rooms: [living room]
+      - type: long panel radiator
+        size_cm: {width: [190, 240], height: [75, 90], depth: [10, 18]}
+        placement: wall
+        shape: box
+        rooms: [living room]
+      - type: small christmas tree
+        size_cm: {width: [23, 29], height: [34, 42], depth: [23, 29]}
+        placement: on_surface
+        shape: plant
+        rooms: [living room]
+      - type: standing photo frame
+        size_cm: {width: [12, 16], height: [18, 22], depth: [12, 16]}
+        placement: on_surface
+        shape: box
+        rooms: [reading corner]
+      - type: electric guitar on a stand
+        size_cm: {width: [32, 38], height: [99, 121], depth: [29, 35]}
+        placement: floor_wall
+        shape: rack
+        rooms: [living room]
+      - type: potted plant
+        size_cm: {width: [53, 66], height: [29, 66], depth: [32, 72]}
+        placement: floor_wall
+        shape: plant
+        rooms: [living room]
+      - type: lilies in a vase
+        size_cm: {width: [31, 37], height: [46, 56], depth: [26, 32]}
+        placement: floor_wall
+        shape: plant
+        rooms: [living room]
   bathroom:
     rooms: [bathroom, powder room]
     objects:
@@ -2131,7 +2308,7 @@ scene_types:
         rooms: [bathroom]
         materials: [glass, ceramic]
       - type: towel radiator
-        size_cm: {width: [50, 60], height: [80, 120], depth: [8, 12]}
+        size_cm: {width: [43, 60], height: [80, 122], depth: [8, 21]}
         placement: wall
         shape: rack
         rooms: [bathroom]
@@ -2149,7 +2326,7 @@ scene_types:
         rooms: [bathroom]
         materials: [wicker]
       - type: bath mat
-        size_cm: {width: [50, 60], height: [1, 2], depth: [80, 90]}
+        size_cm: {width: [50, 80], height: [1, 2], depth: [42, 90]}
         placement: floor_middle
         shape: rug
         rooms: [bathroom]
@@ -2373,7 +2550,7 @@ scene_types:
         size_cm: {width: [60, 100], height: [90, 95], depth: [60, 65]}
         placement: floor_wall
         shape: machine
-        holds: [cooking pot, frying pan, utensil crock, moka pot, large pan, cooking utensil]
+        holds: [cooking pot, frying pan, utensil crock, moka pot, large pan, cooking utensil, stovetop kettle]
         rooms: [kitchen]
         materials: [stainless steel]
       - type: dishwasher
@@ -2642,6 +2819,16 @@ scene_types:
         size_cm: {width: [25, 31], height: [24, 30], depth: [32, 44]}
         placement: on_surface
         shape: cylinder
+        rooms: [kitchen]
+      - type: wicker basket with handle
+        size_cm: {width: [53, 65], height: [55, 67], depth: [45, 55]}
+        placement: floor_wall
+        shape: basket
+        rooms: [pantry]
+      - type: stovetop kettle
+        size_cm: {width: [16, 20], height: [18, 22], depth: [14, 18]}
+        placement: on_surface
+        shape: bottle
         rooms: [kitchen]
   wine cellar:
     rooms: [wine cellar, tasting room]
@@ -3311,6 +3498,11 @@ scene_types:
         placement: "floor_corner"
         shape: cylinder
         rooms: [patio]
+      - type: wicker basket with handle
+        size_cm: {width: [53, 65], height: [55, 67], depth: [45, 55]}
+        placement: floor_wall
+        shape: basket
+        rooms: [patio]
   cabinet:
     rooms: [cabinet, anteroom]
     objects:
@@ -3541,7 +3733,7 @@ scene_types:
         size_cm: {width: [120, 160], height: [74, 76], depth: [60, 80]}
         placement: floor_wall
         shape: desk
-        holds: [desk lamp with arm, laptop, computer monitor, desk organizer, pen holder, textbook stack, coffee cup, hourglass, work lamp, bonsai tree, retro desktop computer, pencil, text marker]
+        holds: [desk lamp with arm, laptop, computer monitor, desk organizer, pen holder, textbook stack, coffee cup, hourglass, work lamp, bonsai tree, retro desktop computer, pencil, text marker, standing photo frame, cup of coffee on a saucer]
         rooms: [study room]
         materials: [oak, walnut]
       - type: ergonomic study chair
@@ -3772,6 +3964,26 @@ scene_types:
         placement: floor_wall
         shape: box
         rooms: [study room]
+      - type: long panel radiator
+        size_cm: {width: [190, 240], height: [75, 90], depth: [10, 18]}
+        placement: wall
+        shape: box
+        rooms: [study room]
+      - type: standing photo frame
+        size_cm: {width: [12, 16], height: [18, 22], depth: [12, 16]}
+        placement: on_surface
+        shape: box
+        rooms: [study room]
+      - type: cup of coffee on a saucer
+        size_cm: {width: [9, 11], height: [4, 6], depth: [9, 11]}
+        placement: on_surface
+        shape: bowl
+        rooms: [study room]
+      - type: potted plant
+        size_cm: {width: [53, 66], height: [29, 66], depth: [32, 72]}
+        placement: floor_wall
+        shape: plant
+        rooms: [study room]
   apartment:
     rooms: [apartment, bedroom, kitchen, bathroom]
     objects:
@@ -3905,7 +4117,7 @@ scene_types:
         size_cm: {width: [180, 300], height: [90, 92], depth: [60, 65]}
         placement: floor_wall
         shape: counter
-        holds: [apartment microwave, coffee pod machine, coffee press, kitchen knife stand]
+        holds: [apartment microwave, coffee pod machine, coffee press, kitchen knife stand, stovetop kettle]
         rooms: [kitchen]
       - type: apartment fridge
         size_cm: {width: [55, 70], height: [170, 185], depth: [60, 70]}
@@ -4045,6 +4257,16 @@ scene_types:
         placement: "on_surface"
         shape: box
         rooms: [bathroom]
+      - type: stovetop kettle
+        size_cm: {width: [16, 20], height: [18, 22], depth: [14, 18]}
+        placement: on_surface
+        shape: bottle
+        rooms: [kitchen]
+      - type: potted plant
+        size_cm: {width: [53, 66], height: [29, 66], depth: [32, 72]}
+        placement: floor_wall
+        shape: plant
+        rooms: [apartment]
   home office:
     rooms: [home office, storage closet]
     objects:
@@ -4052,7 +4274,7 @@ scene_types:
         size_cm: {width: [120, 180], height: [70, 125], depth: [65, 80]}
         placement: floor_wall
         shape: desk
-        holds: [dual monitor setup, wireless keyboard, computer mouse, webcam, laptop stand, desk phone, document tray, coffee mug with pens, desk plant, noise-cancelling headset, work lamp, headphones, smartphone]
+        holds: [dual monitor setup, wireless keyboard, computer mouse, webcam, laptop stand, desk phone, document tray, coffee mug with pens, desk plant, noise-cancelling headset, work lamp, headphones, smartphone, cup of coffee on a saucer]
         rooms: [home office]
         materials: [bamboo, oak, white oak]
       - type: mesh office chair
@@ -4065,7 +4287,7 @@ scene_types:
         size_cm: {width: [120, 180], height: [70, 80], depth: [40, 50]}
         placement: floor_wall
         shape: cabinet
-        holds: [laptop stand, desk phone, document tray, inkjet printer, desk plant, binder row, retro desktop computer, briefcase, bonsai tree]
+        holds: [laptop stand, desk phone, document tray, inkjet printer, desk plant, binder row, retro desktop computer, briefcase, bonsai tree, standing photo frame]
         rooms: [home office]
         materials: [walnut]
       - type: open bookshelf
@@ -4273,6 +4495,26 @@ scene_types:
         size_cm: {width: [50, 220], height: [45, 85], depth: [12, 42]}
         placement: floor_wall
         shape: box
+        rooms: [home office]
+      - type: long panel radiator
+        size_cm: {width: [190, 240], height: [75, 90], depth: [10, 18]}
+        placement: wall
+        shape: box
+        rooms: [home office]
+      - type: standing photo frame
+        size_cm: {width: [12, 16], height: [18, 22], depth: [12, 16]}
+        placement: on_surface
+        shape: box
+        rooms: [home office]
+      - type: cup of coffee on a saucer
+        size_cm: {width: [9, 11], height: [4, 6], depth: [9, 11]}
+        placement: on_surface
+        shape: bowl
+        rooms: [home office]
+      - type: potted plant
+        size_cm: {width: [53, 66], height: [29, 66], depth: [32, 72]}
+        placement: floor_wall
+        shape: plant
         rooms: [home office]
   basement:
     rooms: [basement, utility room]
@@ -4515,6 +4757,16 @@ scene_types:
         shape: lamp
         quantity: [1, 2]
         rooms: [utility room]
+      - type: air mattress
+        size_cm: {width: [62, 76], height: [14, 18], depth: [164, 200]}
+        placement: floor_wall
+        shape: box
+        rooms: [basement]
+      - type: plastic washtub
+        size_cm: {width: [69, 85], height: [24, 30], depth: [59, 73]}
+        placement: floor_wall
+        shape: bowl
+        rooms: [utility room]
   attic:
     rooms: [attic, storage area]
     objects:
@@ -4729,6 +4981,11 @@ scene_types:
         placement: "on_surface"
         shape: cylinder
         rooms: [storage area]
+      - type: air mattress
+        size_cm: {width: [62, 76], height: [14, 18], depth: [164, 200]}
+        placement: floor_wall
+        shape: box
+        rooms: [attic]
   laundry room:
     rooms: [laundry room, mudroom]
     objects:
@@ -4750,7 +5007,7 @@ scene_types:
         size_cm: {width: [120, 180], height: [90, 95], depth: [60, 65]}
         placement: floor_wall
         shape: counter
-        holds: [laundry detergent bottle, stain remover spray, clothespin jar, folded laundry pile, wicker laundry basket, clothes iron, dryer ball bag, fabric softener bottle, lint bin, folded clothes]
+        holds: [laundry detergent bottle, stain remover spray, clothespin jar, folded laundry pile, wicker laundry basket, clothes iron, dryer ball bag, fabric softener bottle, lint bin, folded clothes, skirt, shorts, sock, pair of trousers]
         rooms: [laundry room]
         materials: [laminate, maple]
       - type: utility sink cabinet
@@ -4923,3 +5180,29 @@ scene_types:
         placement: "on_surface"
         shape: bowl
         rooms: [mudroom]
+      - type: skirt
+        size_cm: {width: [36, 45], height: [2, 5], depth: [29, 45]}
+        placement: on_surface
+        shape: box
+        rooms: [laundry room]
+      - type: shorts
+        size_cm: {width: [34, 42], height: [2, 4], depth: [47, 57]}
+        placement: on_surface
+        shape: box
+        rooms: [laundry room]
+      - type: sock
+        size_cm: {width: [20, 24], height: [1, 2], depth: [28, 34]}
+        placement: on_surface
+        shape: box
+        quantity: [1, 2]
+        rooms: [laundry room]
+      - type: plastic washtub
+        size_cm: {width: [69, 85], height: [24, 30], depth: [59, 73]}
+        placement: floor_wall
+        shape: bowl
+        rooms: [laundry room]
+      - type: pair of trousers
+        size_cm: {width: [37, 45], height: [2, 4], depth: [89, 109]}
+        placement: on_surface
+        shape: box
+        rooms: [laundry room]

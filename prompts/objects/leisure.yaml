@@ -1991,6 +1991,11 @@ scene_types:
         placement: wall
         shape: rack
         rooms: [back room]
+      - type: potted plant
+        size_cm: {width: [53, 66], height: [29, 66], depth: [32, 72]}
+        placement: floor_wall
+        shape: plant
+        rooms: [hair salon]
   arcade:
     rooms: [arcade, prize counter area, party room]
     objects:
@@ -2445,6 +2450,11 @@ scene_types:
         placement: "floor_corner"
         shape: plant
         rooms: [relaxation lounge]
+      - type: potted plant
+        size_cm: {width: [53, 66], height: [29, 66], depth: [32, 72]}
+        placement: floor_wall
+        shape: plant
+        rooms: [relaxation lounge]
   concert hall:
     rooms: [concert hall, backstage, lobby bar]
     objects:
@@ -2685,6 +2695,11 @@ scene_types:
         shape: chair
         quantity: [2, 4]
         rooms: [lobby bar]
+      - type: electric guitar on a stand
+        size_cm: {width: [32, 38], height: [99, 121], depth: [29, 35]}
+        placement: floor_wall
+        shape: rack
+        rooms: [backstage]
   ski lodge:
     rooms: [ski lodge, ski rental room, bunk room]
     objects:
@@ -2935,6 +2950,11 @@ scene_types:
         size_cm: {width: [3.5, 4.5], height: [3.5, 4.5], depth: [13, 17]}
         placement: "on_surface"
         shape: cylinder
+        rooms: [bunk room]
+      - type: air mattress
+        size_cm: {width: [62, 76], height: [14, 18], depth: [164, 200]}
+        placement: floor_wall
+        shape: box
         rooms: [bunk room]
   lounge:
     rooms: [lounge, bar nook]

@@ -525,7 +525,7 @@ scene_types:
         placement: floor_middle
         shape: table
         quantity: [1, 3]
-        holds: [table lamp with linen shade, tissue box cover, health magazine, artificial flower vase, informational leaflet stack]
+        holds: [table lamp with linen shade, tissue box cover, health magazine, artificial flower vase, informational leaflet stack, small christmas tree]
         relation: {kind: beside, of: waiting room chair}
         rooms: [waiting room]
       - type: magazine stand
@@ -697,6 +697,21 @@ scene_types:
         placement: "on_surface"
         shape: screen
         rooms: [reception desk area]
+      - type: small christmas tree
+        size_cm: {width: [23, 29], height: [34, 42], depth: [23, 29]}
+        placement: on_surface
+        shape: plant
+        rooms: [waiting room]
+      - type: folded umbrella
+        size_cm: {width: [32, 40], height: [72, 88], depth: [32, 40]}
+        placement: floor_wall
+        shape: lamp
+        rooms: [waiting room]
+      - type: potted plant
+        size_cm: {width: [53, 66], height: [29, 66], depth: [32, 72]}
+        placement: floor_wall
+        shape: plant
+        rooms: [waiting room]
   museum:
     rooms: [museum, gallery hall, gift shop]
     objects:
@@ -1341,6 +1356,11 @@ scene_types:
         placement: "on_surface"
         shape: screen
         rooms: [clerk's office]
+      - type: long panel radiator
+        size_cm: {width: [190, 240], height: [75, 90], depth: [10, 18]}
+        placement: wall
+        shape: box
+        rooms: [council chamber]
   community center:
     rooms: [community center, multipurpose room, community kitchen]
     objects:
@@ -1496,7 +1516,7 @@ scene_types:
         size_cm: {width: [180, 300], height: [90, 92], depth: [60, 65]}
         placement: floor_wall
         shape: counter
-        holds: [slow cooker, coffee brewer, paper towel holder]
+        holds: [slow cooker, coffee brewer, paper towel holder, stovetop kettle]
         rooms: [community kitchen]
       - type: commercial refrigerator
         size_cm: {width: [70, 140], height: [200, 210], depth: [75, 85]}
@@ -1564,6 +1584,11 @@ scene_types:
         size_cm: {width: [14, 18], height: [26, 32], depth: [14, 18]}
         placement: "on_surface"
         shape: cylinder
+        rooms: [community kitchen]
+      - type: stovetop kettle
+        size_cm: {width: [16, 20], height: [18, 22], depth: [14, 18]}
+        placement: on_surface
+        shape: bottle
         rooms: [community kitchen]
   convention center:
     rooms: [convention center, exhibit hall, registration area]

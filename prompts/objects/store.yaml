@@ -617,6 +617,11 @@ scene_types:
         placement: wall
         shape: box
         rooms: [office]
+      - type: wicker basket with handle
+        size_cm: {width: [53, 65], height: [55, 67], depth: [45, 55]}
+        placement: floor_wall
+        shape: basket
+        rooms: [grocery store]
   clothing store:
     rooms: [clothing store, fitting room, stockroom]
     objects:
@@ -639,7 +644,7 @@ scene_types:
         placement: floor_middle
         shape: table
         quantity: [1, 3]
-        holds: [folded sweater stack, folded jeans stack, hat, folded clothes]
+        holds: [folded sweater stack, folded jeans stack, hat, folded clothes, skirt, pair of trousers, jacket, dress]
         rooms: [clothing store]
         materials: [oak, white oak]
       - type: nesting display tables
@@ -647,7 +652,7 @@ scene_types:
         placement: floor_middle
         shape: table
         quantity: [1, 2]
-        holds: [folded sweater stack, hat stand, handbag, sneaker pair, jewelry tray, sunglasses display stand]
+        holds: [folded sweater stack, hat stand, handbag, sneaker pair, jewelry tray, sunglasses display stand, shorts]
         rooms: [clothing store]
         materials: [walnut, white oak]
       - type: shoe display shelf
@@ -886,6 +891,31 @@ scene_types:
         shape: box
         quantity: [1, 3]
         rooms: [stockroom]
+      - type: skirt
+        size_cm: {width: [36, 45], height: [2, 5], depth: [29, 45]}
+        placement: on_surface
+        shape: box
+        rooms: [clothing store]
+      - type: pair of trousers
+        size_cm: {width: [37, 45], height: [2, 4], depth: [89, 109]}
+        placement: on_surface
+        shape: box
+        rooms: [clothing store]
+      - type: shorts
+        size_cm: {width: [34, 42], height: [2, 4], depth: [47, 57]}
+        placement: on_surface
+        shape: box
+        rooms: [clothing store]
+      - type: jacket
+        size_cm: {width: [46, 56], height: [2, 5], depth: [66, 80]}
+        placement: on_surface
+        shape: box
+        rooms: [clothing store]
+      - type: dress
+        size_cm: {width: [68, 84], height: [2, 5], depth: [75, 91]}
+        placement: on_surface
+        shape: box
+        rooms: [clothing store]
   deli:
     rooms: [deli, kitchen, cold storage]
     objects:
@@ -1160,7 +1190,7 @@ scene_types:
         placement: floor_middle
         shape: table
         quantity: [1, 3]
-        holds: [detergent bottle, fabric softener jug, folded towel stack, laundry basket, dryer sheet box, lint roller, laundry soap box, hand sanitizer pump, magazine pile, steam iron, folded clothes]
+        holds: [detergent bottle, fabric softener jug, folded towel stack, laundry basket, dryer sheet box, lint roller, laundry soap box, hand sanitizer pump, magazine pile, steam iron, folded clothes, pair of trousers, sock, skirt]
         rooms: [laundromat]
         materials: [laminate]
       - type: laundry cart
@@ -1349,6 +1379,27 @@ scene_types:
         placement: "on_surface"
         shape: box
         rooms: [office]
+      - type: pair of trousers
+        size_cm: {width: [37, 45], height: [2, 4], depth: [89, 109]}
+        placement: on_surface
+        shape: box
+        rooms: [laundromat]
+      - type: sock
+        size_cm: {width: [20, 24], height: [1, 2], depth: [28, 34]}
+        placement: on_surface
+        shape: box
+        quantity: [1, 2]
+        rooms: [laundromat]
+      - type: plastic washtub
+        size_cm: {width: [69, 85], height: [24, 30], depth: [59, 73]}
+        placement: floor_wall
+        shape: bowl
+        rooms: [laundromat]
+      - type: skirt
+        size_cm: {width: [36, 45], height: [2, 5], depth: [29, 45]}
+        placement: on_surface
+        shape: box
+        rooms: [laundromat]
   jewellery shop:
     rooms: [jewellery shop, workshop, vault room]
     objects:
@@ -1357,7 +1408,7 @@ scene_types:
         placement: floor_middle
         shape: counter
         quantity: [2, 6]
-        holds: [ring display tray, necklace bust, watch display stand, earring display tree, ring box, bracelet stand, watch]
+        holds: [ring display tray, necklace bust, watch display stand, earring display tree, ring box, bracelet stand, watch, wristwatch]
         rooms: [jewellery shop]
         materials: [glass, walnut]
       - type: tower display cabinet
@@ -1570,6 +1621,11 @@ scene_types:
         shape: cylinder
         quantity: [1, 3]
         rooms: [workshop]
+      - type: wristwatch
+        size_cm: {width: [3, 5], height: [1, 2], depth: [21, 26]}
+        placement: on_surface
+        shape: box
+        rooms: [jewellery shop]
   bookstore:
     rooms: [bookstore, reading nook, stockroom]
     objects:
@@ -2227,6 +2283,21 @@ scene_types:
         shape: box
         quantity: [1, 3]
         rooms: [workroom, cooler room]
+      - type: wicker basket with handle
+        size_cm: {width: [53, 65], height: [55, 67], depth: [45, 55]}
+        placement: floor_wall
+        shape: basket
+        rooms: [florist shop]
+      - type: lilies in a vase
+        size_cm: {width: [31, 37], height: [46, 56], depth: [26, 32]}
+        placement: floor_wall
+        shape: plant
+        rooms: [florist shop]
+      - type: lilies and roses in a vase
+        size_cm: {width: [40, 48], height: [47, 57], depth: [34, 42]}
+        placement: floor_wall
+        shape: plant
+        rooms: [florist shop]
   shoe shop:
     rooms: [shoe shop, stockroom]
     objects:
@@ -2235,7 +2306,7 @@ scene_types:
         placement: wall
         shape: shelf
         quantity: [4, 12]
-        holds: ["men's oxford shoe", "women's high heel", running sneaker, "kids' sneaker", sandal pair]
+        holds: ["men's oxford shoe", "women's high heel", running sneaker, "kids' sneaker", sandal pair, pair of loafers]
         rooms: [shoe shop]
         materials: [white oak, glass]
       - type: shoe display wall unit
@@ -2251,7 +2322,7 @@ scene_types:
         placement: floor_middle
         shape: table
         quantity: [1, 3]
-        holds: [men's oxford shoe, women's high heel, leather ankle boot, kids' sneaker, sandal pair, shoe cleaning kit, slippers]
+        holds: [men's oxford shoe, women's high heel, leather ankle boot, kids' sneaker, sandal pair, shoe cleaning kit, slippers, pair of ankle boots]
         rooms: [shoe shop]
         materials: [walnut]
       - type: try-on bench
@@ -2421,6 +2492,16 @@ scene_types:
         shape: box
         quantity: [1, 3]
         rooms: [stockroom]
+      - type: pair of ankle boots
+        size_cm: {width: [19, 23], height: [16, 20], depth: [24, 30]}
+        placement: on_surface
+        shape: box
+        rooms: [shoe shop]
+      - type: pair of loafers
+        size_cm: {width: [20, 24], height: [9, 11], depth: [25, 31]}
+        placement: on_surface
+        shape: box
+        rooms: [shoe shop]
   toy store:
     rooms: [toy store, stockroom]
     objects:
@@ -2957,7 +3038,7 @@ scene_types:
         placement: floor_wall
         shape: shelf
         quantity: [1, 3]
-        holds: [wireless headphones box, bluetooth speaker, game console, coffee maker box, reflex camera, dvd player, stereo amplifier, mini stereo]
+        holds: [wireless headphones box, bluetooth speaker, game console, coffee maker box, reflex camera, dvd player, stereo amplifier, mini stereo, speaker dock, portable stereo]
         rooms: [electronics store]
       - type: electronics checkout counter
         size_cm: {width: [150, 220], height: [95, 105], depth: [55, 70]}
@@ -3186,6 +3267,16 @@ scene_types:
         shape: box
         quantity: [1, 3]
         rooms: [stockroom]
+      - type: speaker dock
+        size_cm: {width: [23, 29], height: [12, 16], depth: [14, 18]}
+        placement: on_surface
+        shape: box
+        rooms: [electronics store]
+      - type: portable stereo
+        size_cm: {width: [36, 44], height: [11, 13], depth: [9, 11]}
+        placement: on_surface
+        shape: box
+        rooms: [electronics store]
   craft store:
     rooms: [craft store, workshop room]
     objects:
@@ -3449,7 +3540,7 @@ scene_types:
         size_cm: {width: [150, 220], height: [95, 105], depth: [55, 70]}
         placement: floor_wall
         shape: counter
-        holds: [ukulele, guitar string pack, metronome, drum stick bundle, music store register, mini stereo]
+        holds: [ukulele, guitar string pack, metronome, drum stick bundle, music store register, mini stereo, portable stereo]
         rooms: [music store]
       - type: vinyl record bin
         size_cm: {width: [80, 120], height: [80, 95], depth: [45, 60]}
@@ -3621,6 +3712,16 @@ scene_types:
         placement: "on_surface"
         shape: lamp
         rooms: [repair shop]
+      - type: electric guitar on a stand
+        size_cm: {width: [32, 38], height: [99, 121], depth: [29, 35]}
+        placement: floor_wall
+        shape: rack
+        rooms: [music store]
+      - type: portable stereo
+        size_cm: {width: [36, 44], height: [11, 13], depth: [9, 11]}
+        placement: on_surface
+        shape: box
+        rooms: [music store]
   sporting goods store:
     rooms: [sporting goods store, stockroom]
     objects:

@@ -1185,6 +1185,12 @@ scene_types:
         placement: "on_surface"
         shape: bottle
         rooms: [teacher's workroom]
+      - type: student chair with writing tablet
+        size_cm: {width: [56, 68], height: [72, 88], depth: [61, 75]}
+        placement: floor_middle
+        shape: chair
+        quantity: [2, 6]
+        rooms: [classroom]
   laboratory:
     rooms: [laboratory, clean room, supply room]
     objects:
@@ -1637,6 +1643,11 @@ scene_types:
         placement: "floor_wall"
         shape: screen
         rooms: [vocal booth]
+      - type: electric guitar on a stand
+        size_cm: {width: [32, 38], height: [99, 121], depth: [29, 35]}
+        placement: floor_wall
+        shape: rack
+        rooms: [music studio]
   operating room:
     rooms: [operating room, scrub room, recovery bay]
     objects:
@@ -1879,7 +1890,7 @@ scene_types:
         size_cm: {width: [160, 200], height: [75, 76], depth: [80, 100]}
         placement: floor_wall
         shape: desk
-        holds: [desktop pc monitor, office keyboard, ip desk phone, desk stapler, file folder stack, name plate, desk tray organizer, office coffee mug, business award plaque, desk calendar, briefcase]
+        holds: [desktop pc monitor, office keyboard, ip desk phone, desk stapler, file folder stack, name plate, desk tray organizer, office coffee mug, business award plaque, desk calendar, briefcase, standing photo frame]
         rooms: [office]
         materials: [walnut, mahogany]
       - type: executive leather chair
@@ -2025,7 +2036,7 @@ scene_types:
         size_cm: {width: [150, 250], height: [90, 92], depth: [60, 65]}
         placement: floor_wall
         shape: counter
-        holds: [office coffee machine, break room microwave, coffee brewer, paper towel holder, small television]
+        holds: [office coffee machine, break room microwave, coffee brewer, paper towel holder, small television, cup of coffee on a saucer]
         rooms: [break room]
       - type: break room fridge
         size_cm: {width: [60, 75], height: [170, 185], depth: [65, 75]}
@@ -2129,6 +2140,21 @@ scene_types:
         placement: "on_surface"
         shape: screen
         rooms: [break room]
+      - type: standing photo frame
+        size_cm: {width: [12, 16], height: [18, 22], depth: [12, 16]}
+        placement: on_surface
+        shape: box
+        rooms: [office]
+      - type: cup of coffee on a saucer
+        size_cm: {width: [9, 11], height: [4, 6], depth: [9, 11]}
+        placement: on_surface
+        shape: bowl
+        rooms: [break room]
+      - type: potted plant
+        size_cm: {width: [53, 66], height: [29, 66], depth: [32, 72]}
+        placement: floor_wall
+        shape: plant
+        rooms: [office]
   computer room:
     rooms: [computer room, server room]
     objects:
@@ -2778,6 +2804,11 @@ scene_types:
         placement: "on_surface"
         shape: box
         rooms: [potting shed]
+      - type: potted plant
+        size_cm: {width: [53, 66], height: [29, 66], depth: [32, 72]}
+        placement: floor_wall
+        shape: plant
+        rooms: [greenhouse]
   dental office:
     rooms: [dental office, sterilization room, waiting area]
     objects:
@@ -3328,7 +3359,7 @@ scene_types:
         size_cm: {width: [90, 150], height: [90, 92], depth: [50, 60]}
         placement: floor_wall
         shape: counter
-        holds: [single-serve coffee brewer, cup and saucer stack, cookie plate, sugar and creamer caddy, tea bag box, coffee brewer, creamer, coffee press]
+        holds: [single-serve coffee brewer, cup and saucer stack, cookie plate, sugar and creamer caddy, tea bag box, coffee brewer, creamer, coffee press, cup of coffee on a saucer]
         rooms: [coffee corner]
       - type: single-serve coffee brewer
         size_cm: {width: [20, 30], height: [30, 40], depth: [30, 35]}
@@ -3404,6 +3435,22 @@ scene_types:
         placement: "on_surface"
         shape: bottle
         rooms: [coffee corner]
+      - type: student chair with writing tablet
+        size_cm: {width: [56, 68], height: [72, 88], depth: [61, 75]}
+        placement: floor_middle
+        shape: chair
+        quantity: [2, 6]
+        rooms: [meeting room]
+      - type: cup of coffee on a saucer
+        size_cm: {width: [9, 11], height: [4, 6], depth: [9, 11]}
+        placement: on_surface
+        shape: bowl
+        rooms: [coffee corner]
+      - type: potted plant
+        size_cm: {width: [53, 66], height: [29, 66], depth: [32, 72]}
+        placement: floor_wall
+        shape: plant
+        rooms: [meeting room]
   school room:
     rooms: [school room, cloak corridor]
     objects:
@@ -3598,6 +3645,12 @@ scene_types:
         placement: wall
         shape: rack
         rooms: [cloak corridor]
+      - type: student chair with writing tablet
+        size_cm: {width: [56, 68], height: [72, 88], depth: [61, 75]}
+        placement: floor_middle
+        shape: chair
+        quantity: [2, 6]
+        rooms: [school room]
   conference room:
     rooms: [conference room, foyer, av closet]
     objects:
@@ -4209,7 +4262,7 @@ scene_types:
         size_cm: {width: [150, 250], height: [90, 92], depth: [60, 65]}
         placement: floor_wall
         shape: counter
-        holds: [staff microwave, water boiler, coffee brewer, paper towel holder]
+        holds: [staff microwave, water boiler, coffee brewer, paper towel holder, cup of coffee on a saucer]
         rooms: [break room]
       - type: staff microwave
         size_cm: {width: [45, 50], height: [27, 30], depth: [35, 38]}
@@ -4289,6 +4342,11 @@ scene_types:
         placement: "on_surface"
         shape: box
         rooms: [supervisor office]
+      - type: cup of coffee on a saucer
+        size_cm: {width: [9, 11], height: [4, 6], depth: [9, 11]}
+        placement: on_surface
+        shape: bowl
+        rooms: [break room]
   reception area:
     rooms: [reception area, visitor lounge]
     objects:
@@ -4296,7 +4354,7 @@ scene_types:
         size_cm: {width: [200, 350], height: [105, 115], depth: [70, 90]}
         placement: floor_wall
         shape: counter
-        holds: [reception desk monitor, visitor sign-in tablet, reception telephone console, business card stand, fresh flower vase, mint candy bowl, visitor badge holder tray, package drop tray, cordless phone]
+        holds: [reception desk monitor, visitor sign-in tablet, reception telephone console, business card stand, fresh flower vase, mint candy bowl, visitor badge holder tray, package drop tray, cordless phone, small christmas tree]
         rooms: [reception area]
         materials: [white oak, quartz, walnut]
       - type: reception task chair
@@ -4474,6 +4532,21 @@ scene_types:
         placement: "floor_corner"
         shape: chair
         rooms: [visitor lounge]
+      - type: small christmas tree
+        size_cm: {width: [23, 29], height: [34, 42], depth: [23, 29]}
+        placement: on_surface
+        shape: plant
+        rooms: [reception area]
+      - type: folded umbrella
+        size_cm: {width: [32, 40], height: [72, 88], depth: [32, 40]}
+        placement: floor_wall
+        shape: lamp
+        rooms: [visitor lounge]
+      - type: lilies in a vase
+        size_cm: {width: [31, 37], height: [46, 56], depth: [26, 32]}
+        placement: floor_wall
+        shape: plant
+        rooms: [reception area]
   nursing station:
     rooms: [nursing station, medication room, staff lounge]
     objects:

@@ -107,24 +107,48 @@ FIFTH_PASS = {
     "glass door wall cabinet": "blendswap_cc_by.kitchenglassdoorcabinet",
     "wall radiator": "sweethome3d_default.hotwaterradiator",
 }
+# issue 22's sixth pass, the same way: garments laid flat, pairs of shoes, a wristwatch, a
+# boombox, flowers, and the model each type was added for
+SIXTH_PASS = {
+    "skirt": "scopia.jupe", "pair of trousers": "scopia.pantalon_shadows",
+    "shorts": "scopia.short_shadows", "jacket": "scopia.blouson", "dress": "scopia.robe",
+    "sock": "scopia.chaussette", "pair of ankle boots": "blendswap_cc_0.bootie",
+    "pair of loafers": "scopia.mocassin", "wristwatch": "scopia.montre",
+    "long panel radiator": "blendswap_cc_0.radiator1",
+    "small christmas tree": "blendswap_cc_by.arbolito", "standing photo frame": "scopia.frame2",
+    "wicker basket with handle": "scopia.shopping_basket",
+    "folded umbrella": "blendswap_cc_0.umbrellafolded",
+    "student chair with writing tablet": "blendswap_cc_by.classseat",
+    "air mattress": "scopia.air_mattress",
+    "cup of coffee on a saucer": "blendswap_cc_0.caffe_final",
+    "stovetop kettle": "blendswap_cc_by.boiler", "plastic washtub": "scopia.basin",
+    "electric guitar on a stand": "blendswap_cc_0.electricguitar", "potted plant": "scopia.maceta",
+    "lilies in a vase": "blendswap_cc_by.white_lily",
+    "lilies and roses in a vase": "scopia.calla_lily_with_roses",
+    "speaker dock": "scopia.mp3_base_for_ipad", "portable stereo": "blendswap_cc_by.mp3station",
+    # existing types widened to a model's size
+    "towel radiator": "blendswap_cc_by.bathroomradiator", "bath mat": "katorlegaz.bathmat",
+}
 
 
-def test_the_fifth_pass_types_have_a_room_and_a_small_one_a_holder():
+@pytest.mark.parametrize("added", [FIFTH_PASS, SIXTH_PASS], ids=["fifth", "sixth"])
+def test_the_added_types_have_a_room_and_a_small_one_a_holder(added):
     cat = load_catalogue()
     for scene in cat.scene_types():
         objects = cat.scene(scene).objects
         holds = {t for o in objects for t in o.holds}
         for entry in objects:
-            if entry.type not in FIFTH_PASS:
+            if entry.type not in added:
                 continue
             assert entry.rooms and set(entry.rooms) <= set(cat.scene(scene).rooms), entry.type
             if entry.placement == "on_surface":
                 assert entry.type in holds, (scene, entry.type)
     found = {o.type for s in cat.scene_types() for o in cat.scene(s).objects}
-    assert not set(FIFTH_PASS) - found
+    assert not set(added) - found
 
 
 @needs_real_library
-def test_each_fifth_pass_type_is_drawn_by_its_model(matcher):
-    for type_, asset_id in FIFTH_PASS.items():
+@pytest.mark.parametrize("added", [FIFTH_PASS, SIXTH_PASS], ids=["fifth", "sixth"])
+def test_each_added_type_is_drawn_by_its_model(matcher, added):
+    for type_, asset_id in added.items():
         assert asset_id in {m.asset_id for m in matcher.good.get(type_, ())}, type_
