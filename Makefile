@@ -75,7 +75,7 @@ clean:
 # is still in .cache/params.user.yaml: the next `make repro-full` keeps that copy (it never
 # overwrites it), resumes the build and then restores it. Afterwards dvc.lock and artifacts/
 # hold the full-scale build, and `make repro` rebuilds the default one over it.
-repro-full: venv
+repro-full: venv infinigen
 	@set -e; mkdir -p .cache; \
 	test -f .cache/params.user.yaml || cp params.yaml .cache/params.user.yaml; \
 	trap 'mv -f .cache/params.user.yaml params.yaml' EXIT; trap 'exit 130' INT TERM HUP; \
