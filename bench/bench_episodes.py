@@ -38,17 +38,21 @@ import sys
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
+import yaml
+
 from bench.bench_pipeline import link_assets, subset_houses
-from bench.common import machine_info, run_measured, stage_command, tree_digests, write_params
-from pipeline.config import REPO_ROOT, Params, load_params
+from bench.common import machine_info, run_measured, stage_command, tree_digests
+from pipeline.config import REPO_ROOT
 from pipeline.hf_shards import shard_paths
 from pipeline.parquet import count_rows
 from pipeline.paths import Artifacts
 
 RESULTS = Path(__file__).parent / "results" / "episodes.json"
-# the code before the fourth pass at issue 25's point 4 (main at f7cf05a; the third pass's
-# baseline was 83023c2, the second's 4751e6b, the first's 4c1d28c)
-BASELINE_REF = "f7cf05a"
+# The committed code of this tree: beside the working tree, what an uncommitted change gains; on
+# a clean tree, the same code twice (the measure's noise). An older commit (`--baseline REF`)
+# must read the inputs' houses and grids (the fourth pass's baseline was f7cf05a, the third's
+# 83023c2, the second's 4751e6b, the first's 4c1d28c).
+BASELINE_REF = "HEAD"
 TARGET_MS = 7.0  # issue 25: at most 7 ms of CPU a frame
 
 
@@ -67,13 +71,14 @@ def baseline_tree(ref: str) -> Path:
     return tree
 
 
-def stage_params(tree: Path) -> Params:
-    """The tree's params.yaml on one worker, no pictures (a fixed cost, not a per-frame one)."""
-    params = load_params(tree / "params.yaml")
-    return params.model_copy(update={
-        "execution": params.execution.model_copy(update={"workers": 1}),
-        "episodes": params.episodes.model_copy(update={"n_pictures": 0}),
-    })
+def stage_params(tree: Path) -> dict:
+    """The tree's own params.yaml, as that tree's code reads it (not through this tree's
+    Params, whose newer keys an older stage refuses), on one worker with no pictures (a
+    fixed cost, not a per-frame one)."""
+    params = yaml.safe_load((tree / "params.yaml").read_text())
+    params["execution"]["workers"] = 1
+    params["episodes"]["n_pictures"] = 0
+    return params
 
 
 def sample_root(source: Path, work: Path, n: int) -> Path:
@@ -85,14 +90,15 @@ def sample_root(source: Path, work: Path, n: int) -> Path:
     return root
 
 
-def run_once(tree: Path, params: Params, inputs: Path, out: Path) -> dict:
+def run_once(tree: Path, params: dict, inputs: Path, out: Path) -> dict:
     """The stage of `tree` on the inputs' houses, outputs under `out` (fresh)."""
     if out.exists():
         subprocess.run(["rm", "-rf", str(out)], check=True)
     out.mkdir(parents=True)
     for name in ("houses", "grid", "assets"):
         (out / name).symlink_to((inputs / name).resolve(), target_is_directory=True)
-    params_path = write_params(out.parent / f"params-{out.name}.yaml", params)
+    params_path = out.parent / f"params-{out.name}.yaml"
+    params_path.write_text(yaml.safe_dump(params, sort_keys=False))
     measurement = run_measured(stage_command("episodes", params_path, out), cwd=tree)
     episodes = Artifacts(out).episodes
     frames = sum(count_rows(p) for p in shard_paths(episodes / "steps"))

@@ -14,7 +14,8 @@ ratios, in one run.
 3b. every sample stage on `--large-houses` houses: the other point of their fit (layout, grid
    and episodes prepare each library model once per process, which a small sample pays per
    house; the later stages' per-item cost hides in the noise of their fixed cost at 8 houses).
-4. The episodes stage on the other renderer (if `sim.renderer` offers `raster`), same sample.
+4. The episodes stage on the other renderer (if `sim.renderer` offers `raster`), on the small
+   sample (the other is the slow one).
 4b. The episodes stage's CPU per frame, this code beside the code of
    `bench_episodes.BASELINE_REF` on the sample's houses, one worker (bench/bench_episodes.py).
 5. The ROUGE-L filter against the plain rouge-score loop (bench/bench_rouge.py), the planner
@@ -211,15 +212,15 @@ def renderer_episodes(full: Params, fast: PipelineRun, small: PipelineRun, proj:
     other = "raster" if current != "raster" else "tiny"
     if other not in choices:
         return None
-    base = fast.stage("episodes")
-    houses = len(read_records(fast.root / "houses" / "houses.parquet", HouseRow))
+    base = small.stage("episodes")  # the small sample: the other renderer is the slow one
+    houses = len(read_records(small.root / "houses" / "houses.parquet", HouseRow))
     root = work / "artifacts"
-    subset_houses(fast.root, root, houses)
-    link_assets(fast.root, root)
+    subset_houses(small.root, root, houses)
+    link_assets(small.root, root)
     params = sample_params(full, houses, 0)
     params = params.model_copy(update={"sim": params.sim.model_copy(update={"renderer": other})})
     run = run_stage("episodes", params, root)
-    fixed, _, _ = fit(base, small.stage("episodes"))
+    fixed, _, _ = fit(fast.stage("episodes"), base)
     per_item = max(run.measurement.cpu_s - fixed, 0.0) / run.items["episodes"]
     row = next(r for r in proj["stages"] if r["stage"] == "episodes")
     episodes_s = projected_seconds(fixed, per_item, row["full_scale_items"], run.workers)
@@ -339,7 +340,7 @@ def ratio_rows(result: dict) -> list[list[str]]:
     e = result.get("renderer_episodes")
     if e:
         f = e["frames_per_s"]
-        rows.append(["episodes stage, raster vs tiny renderer",
+        rows.append(["episodes stage, raster vs tiny renderer (the small sample)",
                      f"{f['raster']:.1f} vs {f['tiny']:.1f} frames/s",
                      f"{e['raster_speedup']:.2f}x faster ({e['raster_speedup_cpu']:.2f}x in CPU "
                      f"time); full scale with {e['other']}: "

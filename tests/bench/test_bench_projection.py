@@ -141,3 +141,17 @@ def test_episodes_cpu_sides_run_at_the_same_moment(tmp_path, monkeypatch) -> Non
     assert (result["old"]["marginal_ms"], result["new"]["marginal_ms"]) == (11.25, 7.5)
     text = be.summary(result)
     assert "HEAD (before)" in text and "this tree" in text and "1.50x" in text
+
+
+def test_episodes_older_tree_gets_its_own_params_keys(tmp_path) -> None:
+    """An older tree's stage reads its own params.yaml as written (one worker, no pictures):
+    not through this tree's Params, whose newer keys it refuses (make bench failed so on
+    f7cf05a's code: `assets.sources.0.seeds_of: unknown key`)."""
+    import yaml
+
+    import bench.bench_episodes as be
+
+    (tmp_path / "params.yaml").write_text(yaml.safe_dump(
+        {"execution": {"workers": 0}, "episodes": {"n_pictures": 4, "old_only": 1}}))
+    got = be.stage_params(tmp_path)
+    assert got == {"execution": {"workers": 1}, "episodes": {"n_pictures": 0, "old_only": 1}}
