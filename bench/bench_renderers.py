@@ -111,17 +111,21 @@ def timed_world(house: House, sim: SimParams, meshes: list[SceneMesh]) -> tuple[
     return World(house, sim, meshes=meshes), time.process_time() - start
 
 
-def measure_house(house: House, sim: SimParams, n_frames: int) -> dict:
-    meshes = house_meshes(house, str(Artifacts().assets))  # the repository's library
+def measure_house(house: House, sim: SimParams, n_frames: int,
+                  artifacts: Artifacts | None = None) -> dict:
+    """`artifacts`: the root whose asset library the house was laid out with (default: the
+    repository's; `make bench`'s sample houses come from the full profile's library)."""
+    artifacts = artifacts or Artifacts()
+    meshes = house_meshes(house, str(artifacts.assets))
     poses = poses_for(house, sim, n_frames)
     raster_sim = sim.model_copy(update={"renderer": "raster", "shading": "flat"})
     textured_sim = sim.model_copy(update={"renderer": "raster", "shading": "textured"})
-    catalogue = catalogue_or_none(Artifacts().run_assets(sim).textures)
+    catalogue = catalogue_or_none(artifacts.run_assets(sim).textures)
     row: dict = {"house_id": house.house_id, "rooms": len(house.rooms),
                  "objects": len(house.objects), "textures": catalogue is not None}
     tiny_world, row["world_s"] = timed_world(house, sim, meshes)
     raster_world, row["raster_world_s"] = timed_world(house, raster_sim, meshes)
-    textured_meshes = house_meshes(house, str(Artifacts().assets), textures=catalogue)
+    textured_meshes = house_meshes(house, str(artifacts.assets), textures=catalogue)
     textured_world, _ = timed_world(house, textured_sim, textured_meshes)
     cut = cut_never_facing(meshes, sim.eye_height_m)
     cut_world, _ = timed_world(house, sim, cut)

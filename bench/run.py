@@ -148,10 +148,11 @@ def run_all(houses: int, small_houses: int, console: Console, large_houses: int 
                          read_records(fast.root / "houses" / "houses.parquet", HouseRow)]
         console.print(f"local backend and a 2-node Ray cluster on {RAY_HOUSES} houses ...")
         result["ray"] = bench_ray.run(RAY_HOUSES, Artifacts(full_root).assets)
-    console.print("ROUGE-L filter, planner and renderers ...")
-    result["rouge"] = rouge_ratio()
-    result["planner"] = planner_ratio()
-    result["renderers"] = renderer_ratio(sample_houses[:RENDER_HOUSES])
+        console.print("ROUGE-L filter, planner and renderers ...")
+        result["rouge"] = rouge_ratio()
+        result["planner"] = planner_ratio()
+        # the sample's houses wear the full profile's library, kept until here
+        result["renderers"] = renderer_ratio(sample_houses[:RENDER_HOUSES], Artifacts(full_root))
     result["bench_s"] = round(time.perf_counter() - started, 1)
     result["load_average"] = {"start": [round(v, 2) for v in load_before],
                               "end": [round(v, 2) for v in os.getloadavg()]}
@@ -259,14 +260,15 @@ def planner_ratio() -> dict:
             "same_action_counts": True}
 
 
-def renderer_ratio(houses: list[House]) -> dict | None:
-    """bench_renderers on a few sample houses, if that benchmark exists."""
+def renderer_ratio(houses: list[House], artifacts: Artifacts) -> dict | None:
+    """bench_renderers on a few sample houses (laid out from `artifacts`' library), if that
+    benchmark exists."""
     if not (Path(__file__).parent / "bench_renderers.py").exists():
         return None
     from bench import bench_renderers
 
     sim = SimParams(renderer="tiny")  # bench_renderers compares it with raster
-    rows = [bench_renderers.measure_house(h, sim, RENDER_FRAMES) for h in houses]
+    rows = [bench_renderers.measure_house(h, sim, RENDER_FRAMES, artifacts) for h in houses]
     summary = bench_renderers.summarise(rows)
     keys = ("tiny_fps_with_mask", "raster_fps_with_mask", "textured_fps_with_mask",
             "speedup_with_mask", "textured_vs_flat_with_mask", "triangles",
