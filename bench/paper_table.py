@@ -133,8 +133,8 @@ def table(default: dict, sample: dict | None) -> str:
                                   _cells(default))]
     if sample is not None:
         label = sample.get("label", f"{sample['houses']} houses")  # a kept build: says when
-        columns.append((f"ours, full-scale-shaped sample ({label})",
-                        _cells(sample)))
+        title = sample.get("title", "full-scale-shaped sample")  # "full scale" for a full build
+        columns.append((f"ours, {title} ({label})", _cells(sample)))
     lines = ["| | " + " | ".join(name for name, _ in columns) + " |",
              "|---" * (len(columns) + 1) + "|"]
     for key, label in ROWS:
