@@ -150,15 +150,32 @@ def test_is_visible_decisions_agree(views):
     assert sum(a for a, _ in decisions) >= 30 and sum(not a for a, _ in decisions) >= 30
 
 
+def part_ties(v: View, same: np.ndarray, diff: np.ndarray) -> np.ndarray:
+    """Pixels where the two renderers show two of one body's own shades: its parts overlap on
+    one plane there and each lets another part win (TinyRenderer's shade is one the raster
+    shows of that body elsewhere in the frame)."""
+    tie = np.zeros_like(same)
+    bad = same & (diff > 2)
+    for body in np.unique(v.raster.segmentation[bad]):
+        on = same & (v.raster.segmentation == body)
+        shades = np.unique(v.raster.rgb[on & (diff <= 2)], axis=0)
+        where = bad & (v.raster.segmentation == body)
+        tiny = v.tiny.rgb[where]
+        tie[where] = (tiny[:, None, :] == shades[None, :, :]).all(axis=2).any(axis=1)
+    return tie
+
+
 def test_colours_match_where_both_see_the_same_surface(views):
     """Same body, same colour, but for pixels on an edge between two faces and where an
     object's parts overlap on one plane (TinyRenderer z-fights there; here the later part
-    wins)."""
+    wins): a view close to a procedural gondola shelf showed 3% of its pixels so, the shelf's
+    two shades swapped, so a view's bound leaves those ties out; the overall one does not."""
     close, total = 0, 0
     for v in views:
         same = v.tiny.segmentation == v.raster.segmentation
         diff = np.abs(v.tiny.rgb.astype(np.int16) - v.raster.rgb.astype(np.int16)).max(axis=2)
-        assert (diff[same] <= 2).mean() >= 0.97, (v.house_id, v.pose)
+        compared = same & ~part_ties(v, same, diff)
+        assert (diff[compared] <= 2).mean() >= 0.97, (v.house_id, v.pose)
         close, total = close + (diff[same] <= 2).sum(), total + same.sum()
         assert (v.raster.rgb[v.raster.segmentation < 0] == 255).all()  # white background
     assert close / total >= 0.995
