@@ -40,6 +40,17 @@ def shade_reference(rgba: np.ndarray, normals: np.ndarray, lighting: Lighting) -
     return np.minimum(np.floor(colour.astype(np.float32)), 255).astype(np.uint8)
 
 
+def chunk_radii_reference(points: np.ndarray, starts: np.ndarray, sizes: np.ndarray,
+                          centres: np.ndarray) -> np.ndarray:
+    """`scene_kernels.chunk_radii`'s numpy: each chunk's largest distance of a point from
+    its centre."""
+    if not len(starts):
+        return np.zeros(0)
+    d = points - np.repeat(centres, 3 * sizes, axis=0)
+    return np.maximum.reduceat(np.sqrt(d[:, 0] * d[:, 0] + d[:, 1] * d[:, 1] + d[:, 2] * d[:, 2]),
+                               3 * starts)
+
+
 def snap_planes_reference(normals: np.ndarray, offsets: np.ndarray,
                           decimals: int = 6) -> tuple[np.ndarray, np.ndarray]:
     """`scene.snap_planes` in numpy."""

@@ -283,3 +283,28 @@ def mip_texels(image: np.ndarray, texels: np.ndarray, widths: np.ndarray,
                              + np.int64(texels[base + r1 * w + c1, k]))
                     texels[out + i * nw + j, k] = np.uint8((total + 2) // 4)
         base = out
+
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def chunk_radii(points: np.ndarray, starts: np.ndarray, centres: np.ndarray,
+                radii: np.ndarray) -> None:
+    """Each chunk's radius about its centre (chunk k: the points 3 starts[k] up to
+    3 starts[k + 1], the last to the end): the largest sqrt(dx dx + dy dy + dz dz) of its
+    points, summed left to right, a nan winning as np.maximum's does
+    (`reference.raster.chunk_radii_reference`, numpy's reduceat)."""
+    k_chunks = starts.shape[0]
+    n = points.shape[0]
+    for k in range(k_chunks):
+        first = 3 * starts[k]
+        end = 3 * starts[k + 1] if k + 1 < k_chunks else n
+        cx, cy, cz = centres[k, 0], centres[k, 1], centres[k, 2]
+        radius = -np.inf
+        for i in range(first, end):
+            d0 = points[i, 0] - cx
+            d1 = points[i, 1] - cy
+            d2 = points[i, 2] - cz
+            r = np.sqrt(d0 * d0 + d1 * d1 + d2 * d2)
+            if not (radius > r or radius != radius):  # np.maximum(radius, r)
+                radius = r
+        radii[k] = radius

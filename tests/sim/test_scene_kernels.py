@@ -12,6 +12,7 @@ from PIL import Image
 from pipeline.config import SimParams
 from pipeline.memo import BoundedMemo
 from pipeline.reference.raster import (
+    chunk_radii_reference,
     collect_reference,
     snap_planes_reference,
     surface_faces_reference,
@@ -23,6 +24,7 @@ from pipeline.scene.textures import load_catalogue
 from pipeline.sim.camera import Camera
 from pipeline.sim.raster import scene as raster_module
 from pipeline.sim.raster.scene import _collect, snap_planes
+from pipeline.sim.scene_kernels import chunk_radii
 from pipeline.sim.shading import uv_maps
 from pipeline.sim.world import World
 from tests.grid.test_grid import furnished_objects, two_room_house
@@ -86,6 +88,22 @@ def test_uv_maps_kernel_equals_its_numpy_reference():
     ref_maps, ref_valid = uv_maps_reference(corners, uv)
     assert _same(maps, ref_maps) and _same(valid, ref_valid)
     assert (~valid).sum() >= 500 and valid.sum() >= 4000
+
+
+def test_chunk_radii_kernel_equals_its_numpy_reference():
+    """Chunks of one to many triangles, a nan corner in a few, corners at -0.0 and 0.0."""
+    rng = np.random.default_rng(5)
+    sizes = rng.integers(1, 40, 300)
+    starts = np.cumsum(np.r_[0, sizes[:-1]]).astype(np.int64)
+    points = rng.uniform(-5, 5, (3 * int(sizes.sum()), 3))
+    points[rng.integers(0, len(points), 6)] = np.nan
+    points[:9, 1] = np.array([0.0, -0.0] * 5)[:9]
+    centres = (np.minimum.reduceat(points, 3 * starts) + np.maximum.reduceat(points, 3 * starts)
+               ) / 2.0
+    radii = np.empty(len(starts))
+    chunk_radii(points, starts, centres, radii)
+    assert _same(radii, chunk_radii_reference(points, starts, sizes, centres))
+    assert np.isnan(radii).sum() >= 1 and np.isfinite(radii).sum() >= 290
 
 
 def _scene_arrays(scene) -> list[np.ndarray]:

@@ -11,7 +11,13 @@ import numpy as np
 
 from pipeline.memo import BoundedMemo
 from pipeline.scene.textures import Outside, TextureCatalogue, finish_image, tile_size
-from pipeline.sim.scene_kernels import first_of_plane, flat_colours, gather_faces, surface_faces
+from pipeline.sim.scene_kernels import (
+    chunk_radii,
+    first_of_plane,
+    flat_colours,
+    gather_faces,
+    surface_faces,
+)
 from pipeline.sim.shading import Atlas, OutsideLook, Pyramid, SunLight, pyramid_of, uv_maps
 from pipeline.sim.world import KIND_ORDER, LOOK_KEY, SceneMeshLike, World, WorldError, face_order
 
@@ -306,9 +312,8 @@ def scene_triangles(world: World, lighting: Lighting,
     points = tri.reshape(-1, 3)
     centres = (np.minimum.reduceat(points, 3 * starts) + np.maximum.reduceat(points, 3 * starts)
                ) / 2.0 if len(starts) else np.zeros((0, 3))
-    d = points - np.repeat(centres, 3 * sizes, axis=0)
-    radii = (np.maximum.reduceat(np.sqrt(d[:, 0] * d[:, 0] + d[:, 1] * d[:, 1] + d[:, 2] * d[:, 2]),
-                                 3 * starts) if len(starts) else np.zeros(0))
+    radii = np.empty(len(starts))
+    chunk_radii(points, starts, centres, radii)  # reference.raster.chunk_radii_reference
     return SceneTriangles(
         corners=tri, normals=normal, offsets=offset,
         rgb=np.vstack([colour, np.array(BACKGROUND_RGB, dtype=np.uint8)]),
