@@ -15,6 +15,8 @@ arrays as structs on every pixel, and the textured shading took 6.0 ms a frame; 
 
 from __future__ import annotations
 
+import sys
+
 import numpy as np
 from numba import njit
 
@@ -22,6 +24,10 @@ F0 = np.float32(0.0)
 F1 = np.float32(1.0)
 HALF = np.float32(0.5)
 F255 = np.float32(255.0)
+BYTE = np.uint32(0xFF)
+# where R, G and B sit in an atlas texel's uint32 (its bytes R, G, B, 255 in memory)
+CHANNEL_SHIFT = (np.uint32(0), np.uint32(8), np.uint32(16)) if sys.byteorder == "little" else (
+    np.uint32(24), np.uint32(16), np.uint32(8))
 
 
 @njit(cache=True, nogil=True, error_model="numpy", inline="always")
@@ -62,9 +68,9 @@ def _nearest_texel(texels: np.ndarray, base: int, w: int, fu: float, fv: float,
     """out[0:3] = the texel at (fu, fv), clamped below the limits (the footprint >= 1 path)."""
     col = np.int64(np.int32(fu if fu < limit_u else limit_u))
     line = np.int64(np.int32(fv if fv < limit_v else limit_v))
-    at = base + line * w + col
+    word = texels[base + line * w + col]
     for k in range(3):
-        out[k] = np.float32(texels[at, k])
+        out[k] = np.float32((word >> CHANNEL_SHIFT[k]) & BYTE)
 
 
 @njit(cache=True, nogil=True, error_model="numpy", inline="always")
@@ -72,8 +78,9 @@ def sample_texel(texels: np.ndarray, depth: int, offsets: np.ndarray, widths: np
                  heights: np.ndarray, widths_f: np.ndarray, heights_f: np.ndarray,
                  last_level: np.ndarray, texture: int, u: np.float32, v: np.float32,
                  footprint: np.float32, out: np.ndarray) -> None:
-    """One pixel of `Atlas.sample` (float32 u, v, footprint) into out[0:3]; texels (m, 4)
-    uint8."""
+    """One pixel of `Atlas.sample` (float32 u, v, footprint) into out[0:3]; texels (m,)
+    uint32, `Atlas.texels` (one load a texel for its three channels, where a byte each took
+    a tenth more of the textured shading's time)."""
     row = texture * depth + _level(footprint, last_level[texture])
     w = np.int64(widths[row])
     h = np.int64(heights[row])
@@ -90,11 +97,13 @@ def sample_texel(texels: np.ndarray, depth: int, offsets: np.ndarray, widths: np
         a = fu - c0f
         b = fv - r0f
         i00, i01, i10, i11 = _bilinear_rows(base, w, h, c0f, r0f)
+        w00, w01, w10, w11 = texels[i00], texels[i01], texels[i10], texels[i11]
         for k in range(3):
-            t00 = np.float32(texels[i00, k])
-            t01 = np.float32(texels[i01, k])
-            t10 = np.float32(texels[i10, k])
-            t11 = np.float32(texels[i11, k])
+            shift = CHANNEL_SHIFT[k]
+            t00 = np.float32((w00 >> shift) & BYTE)
+            t01 = np.float32((w01 >> shift) & BYTE)
+            t10 = np.float32((w10 >> shift) & BYTE)
+            t11 = np.float32((w11 >> shift) & BYTE)
             upper = t00 + (t01 - t00) * a
             lower = t10 + (t11 - t10) * a
             out[k] = upper + (lower - upper) * b
@@ -771,11 +780,13 @@ def _sample_texel64(texels: np.ndarray, depth: int, offsets: np.ndarray, widths:
         a = fu - c0f
         b = fv - r0f
         i00, i01, i10, i11 = _bilinear_rows(base, w, h, c0f, r0f)
+        w00, w01, w10, w11 = texels[i00], texels[i01], texels[i10], texels[i11]
         for k in range(3):
-            t00 = np.float32(texels[i00, k])
-            t01 = np.float32(texels[i01, k])
-            t10 = np.float32(texels[i10, k])
-            t11 = np.float32(texels[i11, k])
+            shift = CHANNEL_SHIFT[k]
+            t00 = np.float32((w00 >> shift) & BYTE)
+            t01 = np.float32((w01 >> shift) & BYTE)
+            t10 = np.float32((w10 >> shift) & BYTE)
+            t11 = np.float32((w11 >> shift) & BYTE)
             upper = np.float64(t00) + np.float64(t01 - t00) * a
             lower = np.float64(t10) + np.float64(t11 - t10) * a
             out[k] = np.float32(upper + (lower - upper) * b)

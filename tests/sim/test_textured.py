@@ -212,9 +212,8 @@ def test_the_compiled_sampler_gives_the_numpy_samplers_bytes():
     foot = np.exp2(rng.uniform(-3.0, 9.0, n)).astype(np.float32)
     expected = atlas.sample(texture, u, v, foot)
     got = np.empty((n, 3), dtype=np.float32)
-    texels = atlas.texels.view(np.uint8).reshape(-1, 4)
     for k in range(n):
-        sample_texel(texels, atlas.depth, atlas.offsets, atlas.widths, atlas.heights,
+        sample_texel(atlas.texels, atlas.depth, atlas.offsets, atlas.widths, atlas.heights,
                      atlas.widths_f, atlas.heights_f, atlas.last_level, int(texture[k]), u[k],
                      v[k], foot[k], got[k])
     assert (foot < 1.0).sum() > 500 and (foot > 8.0).sum() > 500

@@ -138,7 +138,7 @@ class Rasterizer:
                     np.float32(r[1, 2] / fy), np.float32(r[2, 2]), np.float32(camera.eye[2]),
                     np.float32(DEPTH_SCALE), np.float32(MIN_COS), np.float32(FLOOR_SKY_LIGHT),
                     np.float32((1.0 - FLOOR_SKY_LIGHT) / SKY_LIGHT_HEIGHT_M),
-                    np.float32(SKY_LIGHT_HEIGHT_M), atlas.texels.view(np.uint8).reshape(-1, 4),
+                    np.float32(SKY_LIGHT_HEIGHT_M), atlas.texels,
                     atlas.depth, atlas.offsets, atlas.widths, atlas.heights, atlas.widths_f,
                     atlas.heights_f, atlas.last_level, out)
         look = surf.outside
@@ -149,7 +149,7 @@ class Rasterizer:
                           float(look.haze_m), look.ground_texture, float(look.ground_tile[0]),
                           float(look.ground_tile[1]), float(look.ground_density),
                           float(self._pixel_angle(camera)), np.float32(SKY_SPAN),
-                          np.float32(MIN_COS), atlas.texels.view(np.uint8).reshape(-1, 4),
+                          np.float32(MIN_COS), atlas.texels,
                           atlas.depth, atlas.offsets, atlas.widths, atlas.heights,
                           atlas.widths_f, atlas.heights_f, atlas.last_level, out)
         return out
