@@ -63,6 +63,12 @@ def _bilinear_rows(base: int, w: int, h: int, c0f: float, r0f: float
 
 
 @njit(cache=True, nogil=True, error_model="numpy", inline="always")
+def _channel(word: np.uint32, k: int) -> np.float32:
+    """Channel k (0 R, 1 G, 2 B) of an atlas texel's uint32, as float32."""
+    return np.float32((word >> CHANNEL_SHIFT[k]) & BYTE)
+
+
+@njit(cache=True, nogil=True, error_model="numpy", inline="always")
 def _nearest_texel(texels: np.ndarray, base: int, w: int, fu: float, fv: float,
                    limit_u: float, limit_v: float, out: np.ndarray) -> None:
     """out[0:3] = the texel at (fu, fv), clamped below the limits (the footprint >= 1 path)."""
@@ -70,7 +76,7 @@ def _nearest_texel(texels: np.ndarray, base: int, w: int, fu: float, fv: float,
     line = np.int64(np.int32(fv if fv < limit_v else limit_v))
     word = texels[base + line * w + col]
     for k in range(3):
-        out[k] = np.float32((word >> CHANNEL_SHIFT[k]) & BYTE)
+        out[k] = _channel(word, k)
 
 
 @njit(cache=True, nogil=True, error_model="numpy", inline="always")
@@ -99,11 +105,8 @@ def sample_texel(texels: np.ndarray, depth: int, offsets: np.ndarray, widths: np
         i00, i01, i10, i11 = _bilinear_rows(base, w, h, c0f, r0f)
         w00, w01, w10, w11 = texels[i00], texels[i01], texels[i10], texels[i11]
         for k in range(3):
-            shift = CHANNEL_SHIFT[k]
-            t00 = np.float32((w00 >> shift) & BYTE)
-            t01 = np.float32((w01 >> shift) & BYTE)
-            t10 = np.float32((w10 >> shift) & BYTE)
-            t11 = np.float32((w11 >> shift) & BYTE)
+            t00, t01 = _channel(w00, k), _channel(w01, k)
+            t10, t11 = _channel(w10, k), _channel(w11, k)
             upper = t00 + (t01 - t00) * a
             lower = t10 + (t11 - t10) * a
             out[k] = upper + (lower - upper) * b
@@ -782,11 +785,8 @@ def _sample_texel64(texels: np.ndarray, depth: int, offsets: np.ndarray, widths:
         i00, i01, i10, i11 = _bilinear_rows(base, w, h, c0f, r0f)
         w00, w01, w10, w11 = texels[i00], texels[i01], texels[i10], texels[i11]
         for k in range(3):
-            shift = CHANNEL_SHIFT[k]
-            t00 = np.float32((w00 >> shift) & BYTE)
-            t01 = np.float32((w01 >> shift) & BYTE)
-            t10 = np.float32((w10 >> shift) & BYTE)
-            t11 = np.float32((w11 >> shift) & BYTE)
+            t00, t01 = _channel(w00, k), _channel(w01, k)
+            t10, t11 = _channel(w10, k), _channel(w11, k)
             upper = np.float64(t00) + np.float64(t01 - t00) * a
             lower = np.float64(t10) + np.float64(t11 - t10) * a
             out[k] = np.float32(upper + (lower - upper) * b)

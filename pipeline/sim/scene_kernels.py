@@ -285,7 +285,6 @@ def mip_texels(image: np.ndarray, texels: np.ndarray, widths: np.ndarray,
         base = out
 
 
-
 @njit(cache=True, nogil=True, error_model="numpy")
 def chunk_radii(points: np.ndarray, starts: np.ndarray, centres: np.ndarray,
                 radii: np.ndarray) -> None:
