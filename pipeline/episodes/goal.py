@@ -124,17 +124,8 @@ def find_goal(house_sim: HouseSim, target: HouseObject, n_candidates: int,
         views.append(view)
         if rules.accepts(view) and (best is None or rules.key(view, c.order) < best[0]):
             best = (rules.key(view, c.order), c, view, frame)
-    if best is None:  # for the rejection's detail: the best view of any candidate
-        for c in unrendered:
-            if c.bound.pixels >= rules.min_pixels:
-                if not c.refined:
-                    refine_bound(house_sim, target, c)
-                views.append(candidate_view(house_sim, target, c, rules.clearance)[1])
-        dull = [v for v in views if not rules.accepts(v)
-                and rules.accepts(replace(v, contrast=1.0, lightness=100.0))]
-        if dull:  # for the rejection's detail: shown well enough, but not against its ground
-            return None, max(dull, key=lambda v: (v.contrast, v.share, v.pixels))
-        return None, best_seen(views, rules.min_pixels)
+    if best is None:
+        return None, rejection_view(house_sim, target, rules, views, unrendered)
     _, c, view, frame = best
     if frame is None and not rules.measures_frame():  # the metrics' contrast, of this view alone
         frame, view = contrast_view(house_sim, target, c, view, counted=False)
@@ -142,6 +133,60 @@ def find_goal(house_sim: HouseSim, target: HouseObject, n_candidates: int,
         frame = house_sim.done_frame(c.pose)
     return Goal(c.cell, c.heading, frame, view.pixels, view.edges, view.share,
                 view.contrast), view
+
+
+def rejection_view(house_sim: HouseSim, target: HouseObject, rules: GoalSearch,
+                   views: list[GoalView], unrendered: list[GoalCandidate]) -> GoalView | None:
+    """For a rejection's detail, when no candidate was accepted: of the views drawn whose
+    only fault is their ground (accepted with a full contrast and lightness), the best by
+    contrast; failing any, `best_seen` of every candidate's view, the candidates the search
+    left undrawn included (`undrawn_views`). Only a view the search drew can be dull: the
+    others' contrast is never measured."""
+    dull = [v for v in views if not rules.accepts(v)
+            and rules.accepts(replace(v, contrast=1.0, lightness=100.0))]
+    if dull:
+        return max(dull, key=lambda v: (v.contrast, v.share, v.pixels))
+    return best_seen(views + undrawn_views(house_sim, target, rules, views, unrendered),
+                     rules.min_pixels)
+
+
+def _seen_rank(view: GoalView) -> tuple[bool, float, int]:
+    return view.inside, view.share, view.pixels
+
+
+def undrawn_views(house_sim: HouseSim, target: HouseObject, rules: GoalSearch,
+                  views: Sequence[GoalView], undrawn: Sequence[GoalCandidate]
+                  ) -> list[GoalView]:
+    """The views of the undrawn candidates showing `rules.min_pixels` by their silhouette
+    that `best_seen` could pick, in `undrawn`'s order. They are drawn best bound first
+    (insideness exact, share and pixels at most the bound's), each only while its bound
+    reaches the best view showing `min_pixels` so far: one whose bound ranks below that
+    can be neither `best_seen`'s pick nor tied with it, so the pick is the one drawing them
+    all would give."""
+    large = [_seen_rank(v) for v in views if v.pixels >= rules.min_pixels]
+    best = max(large) if large else None
+    queue = [(_bound_order(c), k, c) for k, c in enumerate(undrawn)
+             if c.bound.pixels >= rules.min_pixels]
+    heapq.heapify(queue)
+    drawn: dict[int, GoalView] = {}
+    while queue:
+        _, k, c = heapq.heappop(queue)
+        if best is not None and _seen_rank(c.bound) < best:
+            break  # taken best bound first: no candidate left can reach the best
+        if not c.refined:
+            refine_bound(house_sim, target, c)
+            heapq.heappush(queue, (_bound_order(c), k, c))
+            continue
+        view = candidate_view(house_sim, target, c, rules.clearance)[1]
+        drawn[k] = view
+        if view.pixels >= rules.min_pixels and (best is None or _seen_rank(view) > best):
+            best = _seen_rank(view)
+    return [drawn[k] for k in sorted(drawn)]
+
+
+def _bound_order(c: GoalCandidate) -> tuple[int, float, int]:
+    inside, share, pixels = _seen_rank(c.bound)
+    return -int(inside), -share, -pixels
 
 
 def best_seen(views: Sequence[GoalView], min_pixels: int) -> GoalView | None:

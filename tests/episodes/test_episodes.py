@@ -327,6 +327,53 @@ def test_the_goal_search_skips_only_candidates_that_cannot_win(houses, params):
     assert found > 0
 
 
+def test_a_rejections_view_draws_only_candidates_that_can_be_the_best_seen(houses, params):
+    """A rejection's detail reads `best_seen` of every candidate's view; `undrawn_views`
+    draws only those whose bound reaches the best so far, and the pick is the one drawing
+    them all gives (the same view, every field), on fewer frames."""
+    from pipeline.episodes.goal import (
+        GoalCandidate,
+        best_seen,
+        candidate_view,
+        refine_bound,
+        undrawn_views,
+    )
+
+    house, grid = houses[0]
+    ep = params.episodes
+    rules = rules_of(params)
+    drawn_pruned = drawn_all = 0
+    with World(house, params.sim) as world:
+        house_sim = HouseSim(world, grid, Camera(world))
+
+        def candidates(target) -> list[GoalCandidate]:
+            poses = [((a, b), h) for a, b in goal_candidate_cells(grid, target, 1.5,
+                                                                   ep.goal_candidates)
+                     for h in candidate_headings(grid.position_of(a, b),
+                                                 (target.position.x, target.position.z))]
+            return [GoalCandidate(order, cell, heading, pose := house_sim.pose_of(*cell, heading),
+                                  *candidate_bound(house_sim, target, pose, rules.min_pixels))
+                    for order, (cell, heading) in enumerate(poses)]
+
+        for target in target_candidates(house, ep)[:12]:
+            before = house_sim.frames_rendered
+            pruned = best_seen(undrawn_views(house_sim, target, rules, [], candidates(target)),
+                               rules.min_pixels)
+            drawn_pruned += house_sim.frames_rendered - before
+            before = house_sim.frames_rendered
+            every = []
+            for c in candidates(target):
+                if c.bound.pixels >= rules.min_pixels:
+                    if not c.refined:
+                        refine_bound(house_sim, target, c)
+                    every.append(candidate_view(house_sim, target, c)[1])
+            drawn_all += house_sim.frames_rendered - before
+            assert pruned == best_seen(every, rules.min_pixels), target.name
+            # never measured, so never dull: a rejection's dull views are the search's own
+            assert all((v.contrast, v.lightness) == (1.0, 100.0) for v in every)
+    assert drawn_pruned < drawn_all
+
+
 def test_the_scissored_goal_search_chooses_what_whole_frames_choose(houses, params,
                                                                    monkeypatch):
     """Counting each candidate's target pixels and cut edges in its frame drawn only inside
