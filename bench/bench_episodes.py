@@ -142,13 +142,17 @@ def run(houses: int, small_houses: int, baseline: str, source: Path, work: Path,
                     runs[side][size] = got
     result = {side: per_frame(runs[side]["small"], runs[side]["big"]) for side in runs}
     identical = all(runs["old"][s]["digests"] == runs["new"][s]["digests"] for s in sizes)
+    differ = sorted({name for s in sizes for name in set(runs["old"][s]["digests"])
+                     | set(runs["new"][s]["digests"])
+                     if runs["old"][s]["digests"].get(name) != runs["new"][s]["digests"].get(name)})
     return {
         "machine": machine_info(), "baseline": baseline, "houses": houses,
         "small_houses": small_houses, "workers": 1, "source": str(source),
         **result,
         "ratio_marginal": round(result["old"]["marginal_ms"] / result["new"]["marginal_ms"], 2),
         "ratio_all_in": round(result["old"]["all_in_ms"] / result["new"]["all_in_ms"], 2),
-        "outputs_identical": identical, "target_ms": TARGET_MS, "repeats": repeats,
+        "outputs_identical": identical, "outputs_differing": differ,
+        "target_ms": TARGET_MS, "repeats": repeats,
         # what issue 25 bounds: this code's marginal CPU a stored frame
         "cpu_ms_per_frame": result["new"]["marginal_ms"],
         "within_target": result["new"]["marginal_ms"] <= TARGET_MS,
@@ -176,9 +180,15 @@ def summary(result: dict) -> str:
                  f"{result['ratio_all_in']:>9.2f}x")
     lines.append(f"  the bound: this tree's {result['cpu_ms_per_frame']} ms (marginal) <= "
                  f"{result['target_ms']:g} ms: {met}; outputs identical: "
-                 f"{result['outputs_identical']}; load average {load['start'][0]} -> "
+                 f"{result['outputs_identical']}{_differing(result)}; load average "
+                 f"{load['start'][0]} -> "
                  f"{load['end'][0]}")
     return "\n".join(lines)
+
+
+def _differing(result: dict) -> str:
+    differ = result.get("outputs_differing") or []
+    return f" (differing: {', '.join(differ)})" if differ else ""
 
 
 def main() -> int:
