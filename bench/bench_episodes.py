@@ -107,6 +107,11 @@ def run_once(tree: Path, params: dict, inputs: Path, out: Path) -> dict:
             "digests": tree_digests(episodes)}
 
 
+def differing_files(old: dict[str, str], new: dict[str, str]) -> list[str]:
+    """The files whose digests differ between two trees' digests (or that one lacks)."""
+    return [name for name in sorted(old.keys() | new.keys()) if old.get(name) != new.get(name)]
+
+
 def per_frame(small: dict, big: dict) -> dict:
     """ms of CPU a frame: all-in at the larger sample, and the slope between the two."""
     slope = (big["cpu_s"] - small["cpu_s"]) / max(big["frames"] - small["frames"], 1)
@@ -141,10 +146,10 @@ def run(houses: int, small_houses: int, baseline: str, source: Path, work: Path,
                 if kept is None or got["cpu_s"] < kept["cpu_s"]:
                     runs[side][size] = got
     result = {side: per_frame(runs[side]["small"], runs[side]["big"]) for side in runs}
-    identical = all(runs["old"][s]["digests"] == runs["new"][s]["digests"] for s in sizes)
-    differ = sorted({name for s in sizes for name in set(runs["old"][s]["digests"])
-                     | set(runs["new"][s]["digests"])
-                     if runs["old"][s]["digests"].get(name) != runs["new"][s]["digests"].get(name)})
+    differ = sorted({name for s in sizes
+                     for name in differing_files(runs["old"][s]["digests"],
+                                                 runs["new"][s]["digests"])})
+    identical = not differ
     return {
         "machine": machine_info(), "baseline": baseline, "houses": houses,
         "small_houses": small_houses, "workers": 1, "source": str(source),
@@ -187,7 +192,7 @@ def summary(result: dict) -> str:
 
 
 def _differing(result: dict) -> str:
-    differ = result.get("outputs_differing") or []
+    differ = result["outputs_differing"]
     return f" (differing: {', '.join(differ)})" if differ else ""
 
 

@@ -196,7 +196,7 @@ def best_seen(views: Sequence[GoalView], min_pixels: int) -> GoalView | None:
         return None
     large = [v for v in views if v.pixels >= min_pixels]
     if large:
-        return max(large, key=lambda v: (v.inside, v.share, v.pixels))
+        return max(large, key=_seen_rank)
     return max(views, key=lambda v: (v.pixels, v.share))
 
 
