@@ -55,7 +55,8 @@ def test_in_order_with_bounded_look_ahead(workers):
 
 def test_a_slow_item_holds_back_its_results_not_the_other_workers(tmp_path):
     # item 0 runs until item 12 has run: more than the 2 x 4 items the pool once kept in
-    # flight behind the oldest one, fewer than look_ahead(2)
+    # flight behind the oldest one, fewer than look_ahead(2). With that old pool it fails
+    # after 60 s without a new item, naming items 1-7 (tried with IN_FLIGHT_PER_WORKER = 4).
     until = 12
     assert until < look_ahead(2)
     items = [(i, str(tmp_path), until) for i in range(30)]
