@@ -250,8 +250,16 @@ def _norm(text: str) -> str:
     return " ".join(re.findall(r"[a-z0-9]+(?:[-'][a-z0-9]+)*", str(text).lower()))
 
 
+@lru_cache(maxsize=4096)
+def whole_words(phrase: str) -> re.Pattern[str]:
+    """`phrase` as whole words of a normalised text (a hyphen joins words), compiled once: the
+    vocabularies' phrases are looked for in every house's texts, more of them than re's own
+    cache holds."""
+    return re.compile(rf"(?<![a-z0-9-]){re.escape(phrase)}(?![a-z0-9-])")
+
+
 def _has(phrase: str, text: str) -> bool:
-    return re.search(rf"(?<![a-z0-9-]){re.escape(phrase)}(?![a-z0-9-])", text) is not None
+    return whole_words(phrase).search(text) is not None
 
 
 def matching_rules(attribute: str, value: str) -> list[Rule]:

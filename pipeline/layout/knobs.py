@@ -20,6 +20,7 @@ from pipeline.layout.effects import (
     house_effects,
     matching_rules,
     resolve_object,
+    whole_words,
 )
 from pipeline.paths import PROMPTS_DIR
 from schemas.description import Attribute
@@ -103,7 +104,7 @@ def _norm(text: str) -> str:
 
 def _find(phrase: str, text: str) -> int:
     """Position of `phrase` as whole words in normalised `text`, or -1."""
-    match = re.search(rf"(?<![a-z0-9-]){re.escape(phrase)}(?![a-z0-9-])", text)
+    match = whole_words(phrase).search(text)
     return match.start() if match else -1
 
 
