@@ -30,6 +30,7 @@ import json
 import shutil
 import sys
 import tempfile
+from collections.abc import Sequence
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
@@ -63,6 +64,12 @@ SAMPLE_STAGES = ("layout", "grid", "episodes", "instruct", "postprocess", "eval"
 # library model is loaded, measured and prepared once per process), and the later stages' cost
 # per item is below the noise of their fixed cost between 8 and 24 houses.
 LARGE_STAGES = SAMPLE_STAGES
+# layout alone on a still larger sample: its fixed CPU (about 25 s: the model matcher's
+# candidate table, built by the stage and by each worker, the pictures, the imports) varies by
+# several seconds run to run, and its cost a house (about 0.15 CPU s) moves the CPU by only
+# about 10 s between 8 and 72 houses: a fit through those once gave 0.008 s a house and 36 s
+# at full scale, where the real full build took 7.4 min
+LAYOUT_HOUSES = 360
 POOLED = {"layout", "grid", "episodes", "eval"}  # stages whose per-house work uses the pool
 # publish runs each config in its own process (as many at once as workers): its projection is
 # the serial rest plus the configs scheduled over the workers in the stage's order
@@ -362,26 +369,28 @@ def side_by_side_seconds(big: StageRun, small: StageRun | None, items: int,
 
 
 def fit_pair(stage: str, sample: PipelineRun, small: PipelineRun | None,
-             large: PipelineRun | None) -> tuple[StageRun, StageRun | None]:
-    """(the larger run, the smaller run) a stage's fit goes through: the large sample and the
-    sample where the large one ran the stage, else the sample and the small one."""
-    run = sample.stage(stage)
-    if large is not None and large.get(stage) is not None:
-        return large.stage(stage), run
-    return run, small.get(stage) if small else None
+             larger: Sequence[PipelineRun] = ()) -> tuple[StageRun, StageRun | None]:
+    """(the larger run, the smaller run) a stage's fit goes through: the two largest of the
+    samples that ran it (by its items)."""
+    runs = [r.stage(stage) for r in (small, sample, *larger)
+            if r is not None and r.get(stage) is not None]
+    runs.sort(key=lambda run: run.items[run.unit])
+    return runs[-1], (runs[-2] if len(runs) > 1 else None)
 
 
 def projection(at_full_scale: list[StageRun], sample: PipelineRun, full: Params,
                small: PipelineRun | None = None, startup: dict[str, float] | None = None,
-               large: PipelineRun | None = None) -> dict:
+               larger: Sequence[PipelineRun] = ()) -> dict:
     """Each stage's projected full-scale seconds (see `fit` and `projected_seconds`); the
-    `at_full_scale` runs (describe, assets) count as measured. `large`: a larger sample of
-    the stages whose per-process caches (library models, match tables, textures) make a small
-    sample's per-house cost too high (LARGE_STAGES); their fit goes through it and the sample."""
+    `at_full_scale` runs (describe, assets) count as measured. `larger`: larger samples of
+    some stages: of LARGE_STAGES, whose per-process caches (library models, match tables,
+    textures) make a small sample's per-house cost too high, and of layout alone, whose cost a
+    house is small beside its fixed cost (see LAYOUT_HOUSES); each stage's fit goes through
+    its two largest samples."""
     items = full_scale_items(full, sample)
     rows = []
     pairs = [(run, None) for run in at_full_scale]
-    pairs += [fit_pair(run.stage, sample, small, large) for run in sample.stages]
+    pairs += [fit_pair(run.stage, sample, small, larger) for run in sample.stages]
     for run, smaller in pairs:
         fixed, per_item, how = fit(run, smaller, (startup or {}).get(run.stage, 0.0))
         n = items[run.stage]
@@ -434,6 +443,8 @@ def main() -> int:
                         help="the second sample size, for each stage's fixed cost")
     parser.add_argument("--large-houses", type=int, default=72,
                         help="the larger sample of LARGE_STAGES (0: none)")
+    parser.add_argument("--layout-houses", type=int, default=LAYOUT_HOUSES,
+                        help="the sample of layout alone (0: none)")
     parser.add_argument("--workers", type=int, default=0, help="0: all cores")
     args = parser.parse_args()
     full = full_profile()
@@ -444,8 +455,11 @@ def main() -> int:
                             args.workers)
         small = run_sample(full, full_root, work / "small" / "artifacts", args.small_houses,
                            args.workers, spread=args.houses)
-        large = (run_sample(full, full_root, work / "large" / "artifacts", args.large_houses,
-                            args.workers, stages=LARGE_STAGES) if args.large_houses else None)
+        larger = [run_sample(full, full_root, work / "large" / "artifacts", args.large_houses,
+                             args.workers, stages=LARGE_STAGES)] if args.large_houses else []
+        if args.layout_houses:
+            larger.append(run_sample(full, full_root, work / "layout" / "artifacts",
+                                     args.layout_houses, args.workers, stages=("layout",)))
         startup = {stage: startup_cpu(stage) for stage in SAMPLE_STAGES}
     result = {
         "houses": args.houses,
@@ -453,8 +467,8 @@ def main() -> int:
         "stages": [s.as_dict() for s in at_full_scale] + [s.as_dict() for s in sample.stages],
         "small_stages": [s.as_dict() for s in small.stages],
         "large_houses": args.large_houses,
-        "large_stages": [s.as_dict() for s in large.stages] if large else [],
-        "projection": projection(at_full_scale, sample, full, small, startup, large),
+        "large_stages": [s.as_dict() for r in larger for s in r.stages],
+        "projection": projection(at_full_scale, sample, full, small, startup, larger),
         "profile_drift": profile_drift(full, load_params()),
     }
     RESULTS.parent.mkdir(parents=True, exist_ok=True)

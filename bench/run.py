@@ -14,6 +14,8 @@ ratios, in one run.
 3b. every sample stage on `--large-houses` houses: the other point of their fit (layout, grid
    and episodes prepare each library model once per process, which a small sample pays per
    house; the later stages' per-item cost hides in the noise of their fixed cost at 8 houses).
+3c. layout alone on `--layout-houses` houses: its fit goes through them and the large sample
+   (its cost a house is small beside the noise of its fixed cost at 72 houses).
 4. The episodes stage on the other renderer (if `sim.renderer` offers `raster`), on the small
    sample (the other is the slow one).
 4b. The episodes stage's CPU per frame, this code beside the code of
@@ -26,6 +28,7 @@ ratios, in one run.
    (bench/bench_ray.py).
 
     .venv/bin/python -m bench.run [--houses 24] [--small-houses 8] [--large-houses 72]
+        [--layout-houses 360]
 
 Prints rich tables and writes bench/results/bench.json and bench/results/bench.md (the table
 docs/benchmarks.md carries). Timings on a shared machine are noisy: ratios are measured in the
@@ -50,6 +53,7 @@ from rich.table import Table
 from bench import bench_episodes, bench_planner, bench_ray, bench_rouge
 from bench.bench_pipeline import (
     LARGE_STAGES,
+    LAYOUT_HOUSES,
     SAMPLE_STAGES,
     PipelineRun,
     StageRun,
@@ -91,12 +95,15 @@ def main() -> int:
     parser.add_argument("--small-houses", type=int, default=8)
     parser.add_argument("--large-houses", type=int, default=72,
                         help="the larger sample every sample stage is fitted through (0: none)")
+    parser.add_argument("--layout-houses", type=int, default=LAYOUT_HOUSES,
+                        help="the sample of layout alone, its fit's larger point (0: none)")
     args = parser.parse_args()
     if not 4 <= args.small_houses < args.houses:  # 4: the split's cap leaves an eval house
         parser.error("need 4 <= --small-houses < --houses")
     os.environ.setdefault("DIVSCENE_NO_PROGRESS", "1")
     console = Console(width=None if sys.stdout.isatty() else 150)
-    result = run_all(args.houses, args.small_houses, console, args.large_houses)
+    result = run_all(args.houses, args.small_houses, console, args.large_houses,
+                     args.layout_houses)
     RESULTS_DIR.mkdir(parents=True, exist_ok=True)
     (RESULTS_DIR / "bench.json").write_text(json.dumps(result, indent=2, sort_keys=True) + "\n")
     (RESULTS_DIR / "bench.md").write_text(markdown(result))
@@ -105,12 +112,13 @@ def main() -> int:
     return 0 if result["workers_comparison"]["outputs"]["identical"] else 1
 
 
-def run_all(houses: int, small_houses: int, console: Console, large_houses: int = 0) -> dict:
+def run_all(houses: int, small_houses: int, console: Console, large_houses: int = 0,
+            layout_houses: int = 0) -> dict:
     started = time.perf_counter()
     load_before = os.getloadavg()
     full = full_profile()
     result: dict = {"machine": machine_info(), "houses": houses, "small_houses": small_houses,
-                    "large_houses": large_houses,
+                    "large_houses": large_houses, "layout_houses": layout_houses,
                     "full_scale_counts": full_scale_counts(full),
                     "profile_drift": profile_drift(full, load_params())}
     with tempfile.TemporaryDirectory(prefix="divscene-bench-") as tmp:
@@ -126,15 +134,20 @@ def run_all(houses: int, small_houses: int, console: Console, large_houses: int 
         result["stages"] = ([s.as_dict() for s in at_full_scale]
                             + [s.as_dict() for s in fast.stages])
         result["small_stages"] = [s.as_dict() for s in small.stages]
-        large = None
+        larger = []
         if large_houses:
             console.print(f"{', '.join(LARGE_STAGES)} on {large_houses} houses ...")
-            large = run_sample(full, full_root, work / "large" / "artifacts", large_houses, 0,
-                               stages=LARGE_STAGES)
-            result["large_stages"] = [s.as_dict() for s in large.stages]
+            larger.append(run_sample(full, full_root, work / "large" / "artifacts",
+                                     large_houses, 0, stages=LARGE_STAGES))
+            result["large_stages"] = [s.as_dict() for s in larger[-1].stages]
+        if layout_houses:
+            console.print(f"layout on {layout_houses} houses ...")
+            larger.append(run_sample(full, full_root, work / "layout" / "artifacts",
+                                     layout_houses, 0, stages=("layout",)))
+            result["layout_stages"] = [s.as_dict() for s in larger[-1].stages]
         startup = {stage: startup_cpu(stage) for stage in SAMPLE_STAGES}
         result["startup_cpu_s"] = {k: round(v, 2) for k, v in startup.items()}
-        result["projection"] = projection(at_full_scale, fast, full, small, startup, large)
+        result["projection"] = projection(at_full_scale, fast, full, small, startup, larger)
         result["workers_comparison"] = workers_comparison(fast, slow)
         result["memory"] = memory_flatness(small, fast)
         console.print("episodes on the other renderer ...")
@@ -453,14 +466,17 @@ def _fit_text(result: dict) -> str:
     small, large = result["small_houses"], result.get("large_houses")
     why = ("layout, grid and episodes warm per-process caches of the library models over their "
            "first houses and the later stages' per-item cost is small beside their fixed cost")
+    layout = result.get("layout_houses")
+    also = (f"; layout's through that one and one of {layout} houses, as its cost a house is "
+            "small beside the noise of its fixed cost" if layout else "")
     if large and set(LARGE_STAGES) == set(SAMPLE_STAGES):
         return (f"each stage's CPU time fitted as fixed + per item through this sample and one "
-                f"of {large} houses, not the memory table's {small}, as {why}")
+                f"of {large} houses, not the memory table's {small}, as {why}{also}")
     text = ("each stage's CPU time fitted as fixed + per item through this sample and one of "
             f"{small} houses")
     if large:
         text += f"; as {why}, {', '.join(LARGE_STAGES)} through this sample and one of {large}"
-    return text
+    return text + also
 
 
 def markdown(result: dict) -> str:

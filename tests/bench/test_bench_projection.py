@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import pytest
 
-from bench.bench_pipeline import StageRun, fit_line, side_by_side_seconds
+from bench.bench_pipeline import PipelineRun, StageRun, fit_line, fit_pair, side_by_side_seconds
 from bench.common import Measurement
 
 
@@ -21,6 +21,27 @@ def test_a_line_through_two_sizes_keeps_the_fixed_cost_fixed() -> None:
     # a slope the noise made negative: an upper bound, the start-up cost held out
     fixed, per_item, how = fit_line((300, 7.0), (100, 8.0), startup_cpu=1.0)
     assert (fixed, per_item * 300, how) == (1.0, 6.0, "upper bound")
+
+
+def test_each_stage_is_fitted_through_its_two_largest_samples(tmp_path) -> None:
+    """layout's own larger sample (360 houses) takes its fit's larger point, the large sample
+    (72) the other; a stage the layout sample did not run keeps the large and the sample."""
+    def run(houses: int, stages: tuple[str, ...]) -> PipelineRun:
+        out = PipelineRun(tmp_path / str(houses), 2)
+        for stage in stages:
+            measurement = Measurement(wall_s=1.0, cpu_s=houses / 10, peak_process_mb=0.0,
+                                      peak_main_mb=0.0, peak_tree_mb=0.0, processes=1)
+            out.stages.append(StageRun(stage, 2, {"houses": houses}, "houses", measurement, 0))
+        return out
+
+    both = ("layout", "grid")
+    small, sample, large, layout = run(8, both), run(24, both), run(72, both), run(360, ("layout",))
+    sizes = {stage: tuple(r.items["houses"] for r in fit_pair(stage, sample, small,
+                                                              [large, layout]))
+             for stage in both}
+    assert sizes == {"layout": (360, 72), "grid": (72, 24)}
+    big, smaller = fit_pair("grid", sample, small)
+    assert (big.items["houses"], smaller.items["houses"]) == (24, 8)
 
 
 def test_configs_side_by_side_add_the_rest_and_the_longest_lane() -> None:
