@@ -60,18 +60,28 @@ def _pool_map(fn: Callable[[T], U], items: Iterator[T], workers: int) -> Iterato
             exhausted = exhausted or _hand_out(pool, fn, items, in_flight, workers)
             if not in_flight:
                 return
-            if not in_flight[0].done():
-                wait([f for f in in_flight if not f.done()], return_when=FIRST_COMPLETED)
+            if in_flight[0].done():
+                yield in_flight.popleft().result()  # a task's error: its own exception here
                 continue
-            yield in_flight.popleft().result()  # a task's error: its own exception here
+            running = [f for f in in_flight if not f.done()]
+            if exhausted or not _room(running, in_flight, workers):
+                wait(running, return_when=FIRST_COMPLETED)
+            # else a worker freed up since the work was handed out (its items done before
+            # `running` was listed): waiting for the rest alone, the oldest, could keep the
+            # other workers idle until it is done
     finally:  # done, failed or closed early: what was not started is dropped, not run
         pool.shutdown(wait=True, cancel_futures=True)
 
 
+def _room(running: Sequence[Future], in_flight: deque[Future], workers: int) -> bool:
+    """Whether `_hand_out` would submit more: fewer than BUSY_PER_WORKER a worker unfinished,
+    the results not taken within look_ahead."""
+    return len(running) < BUSY_PER_WORKER * workers and len(in_flight) < look_ahead(workers)
+
+
 def _hand_out(pool: ProcessPoolExecutor, fn: Callable[[T], U], items: Iterator[T],
               in_flight: deque[Future[U]], workers: int) -> bool:
-    """Submit items while fewer than BUSY_PER_WORKER a worker are unfinished and the results
-    not taken stay within look_ahead; True once the items ran out."""
+    """Submit items while `_room` says so; True once the items ran out."""
     busy = sum(not f.done() for f in in_flight)
     while busy < BUSY_PER_WORKER * workers and len(in_flight) < look_ahead(workers):
         item = next(items, _DONE)

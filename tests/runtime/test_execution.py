@@ -4,6 +4,7 @@ exception, with its own one-line message."""
 
 from __future__ import annotations
 
+import time
 from collections.abc import Iterator
 
 import pytest
@@ -20,6 +21,8 @@ from schemas.house import HouseRow
 from stages import episodes
 from tests.grid.test_grid import furnished_objects, two_room_house
 from tests.support.pool_work import fail_on_three, first_waits_for, square
+
+TWO = ExecutionParams(workers=2)
 
 
 class Counted:
@@ -62,6 +65,25 @@ def test_a_slow_item_holds_back_its_results_not_the_other_workers(tmp_path):
     items = [(i, str(tmp_path), until) for i in range(30)]
     assert list(map_ordered(first_waits_for, items, ExecutionParams(workers=2))) == list(
         range(30))
+
+
+def test_a_worker_that_frees_up_while_work_is_handed_out_is_given_more(tmp_path, monkeypatch):
+    # the other worker finishes every item it was given before the pool lists what is still
+    # running (here: each hand-out then pauses): only the slow oldest item is left, and
+    # waiting for it alone kept that worker idle until it was done. CI met it by chance
+    # under load (the test above, 120 s); with the pause, every run (items 1-3, then 60 s).
+    import pipeline.local_backend as local_backend
+
+    hand_out = local_backend._hand_out
+
+    def pausing(*args):
+        ran_out = hand_out(*args)
+        time.sleep(0.2)
+        return ran_out
+
+    monkeypatch.setattr(local_backend, "_hand_out", pausing)
+    items = [(i, str(tmp_path), 12) for i in range(30)]
+    assert list(map_ordered(first_waits_for, items, TWO)) == list(range(30))
 
 
 def test_a_consumer_that_stops_leaves_the_rest_unread():
