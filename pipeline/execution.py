@@ -13,6 +13,7 @@ from typing import TypeVar
 
 from pipeline.config import ExecutionParams
 from pipeline.local_backend import map_ordered_local
+from pipeline.local_backend import reusing_workers as reusing_workers  # for the stages
 from pipeline.progress import track
 from pipeline.ray_backend import map_ordered_ray
 
@@ -25,6 +26,8 @@ Backend = Callable[[Callable[[T], U], Iterable[T], ExecutionParams, Files], Iter
 # results in input order; `files` are the paths fn's arguments name that it reads (a backend
 # whose workers share no disk with this process carries them there).
 BACKENDS: dict[str, Backend] = {"local": map_ordered_local, "ray": map_ordered_ray}
+# `reusing_workers()`: the local backend's maps inside it share one pool (the Ray backend
+# is not affected)
 
 
 def map_ordered(

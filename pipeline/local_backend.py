@@ -3,7 +3,12 @@ pool, results in input order. Items are read from their iterator as work is hand
 `look_ahead(workers)` ahead of the results taken, so a stream of any length is held a few items
 at a time. Work is handed out whenever a worker frees up, not only when the oldest item is
 done: a slow item (a 50k-face model, a large house) holds back the results behind it, not the
-other workers."""
+other workers.
+
+Inside `reusing_workers()`, successive maps on one number of workers share one pool: its
+workers keep what they loaded (library models, compiled kernels, textures) from one map to the
+next, as the one-worker path keeps it in this process. The episodes stage draws its houses in
+waves, a map each: a pool per wave started cold workers five times over."""
 
 from __future__ import annotations
 
@@ -13,6 +18,7 @@ import signal
 from collections import deque
 from collections.abc import Callable, Iterable, Iterator, Sequence
 from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
+from contextlib import contextmanager
 from itertools import chain, islice
 from multiprocessing import forkserver
 from typing import TypeVar
@@ -49,11 +55,8 @@ def map_ordered_local(fn: Callable[[T], U], items: Iterable[T], execution: Execu
 
 
 def _pool_map(fn: Callable[[T], U], items: Iterator[T], workers: int) -> Iterator[U]:
-    context = multiprocessing.get_context("forkserver")
-    _start_forkserver_deaf_to_ctrl_c()
+    pool, kept = _pool_for(workers)
     in_flight: deque[Future[U]] = deque()  # input order
-    pool = ProcessPoolExecutor(max_workers=workers, mp_context=context,
-                               initializer=_leave_ctrl_c_to_the_parent)
     exhausted = False
     try:
         while True:
@@ -69,8 +72,52 @@ def _pool_map(fn: Callable[[T], U], items: Iterator[T], workers: int) -> Iterato
             # else a worker freed up since the work was handed out (its items done before
             # `running` was listed): waiting for the rest alone, the oldest, could keep the
             # other workers idle until it is done
-    finally:  # done, failed or closed early: what was not started is dropped, not run
-        pool.shutdown(wait=True, cancel_futures=True)
+    finally:  # every result taken (a caller may close it after the last), or else failed or
+        # closed early: then what was not started is dropped, not run
+        if not (kept and exhausted and not in_flight):
+            _discard(pool, workers)
+
+
+# the pools `reusing_workers` keeps, by number of workers; None outside it
+_kept: dict[int, ProcessPoolExecutor] | None = None
+
+
+@contextmanager
+def reusing_workers() -> Iterator[None]:
+    """Maps inside share their pool (one per number of workers), shut down on the way out. A
+    map that fails or is closed early shuts its pool down, and the next map starts another.
+    Nested, the outermost keeps the pools."""
+    global _kept
+    if _kept is not None:
+        yield
+        return
+    _kept = {}
+    try:
+        yield
+    finally:
+        pools, _kept = _kept, None
+        for pool in pools.values():
+            pool.shutdown(wait=True, cancel_futures=True)
+
+
+def _pool_for(workers: int) -> tuple[ProcessPoolExecutor, bool]:
+    """A pool of `workers` and whether `reusing_workers` keeps it after the map."""
+    if _kept is not None and workers in _kept:
+        return _kept[workers], True
+    context = multiprocessing.get_context("forkserver")
+    _start_forkserver_deaf_to_ctrl_c()
+    pool = ProcessPoolExecutor(max_workers=workers, mp_context=context,
+                               initializer=_leave_ctrl_c_to_the_parent)
+    if _kept is None:
+        return pool, False
+    _kept[workers] = pool
+    return pool, True
+
+
+def _discard(pool: ProcessPoolExecutor, workers: int) -> None:
+    if _kept is not None and _kept.get(workers) is pool:
+        del _kept[workers]
+    pool.shutdown(wait=True, cancel_futures=True)
 
 
 def _room(running: Sequence[Future], in_flight: deque[Future], workers: int) -> bool:

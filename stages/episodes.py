@@ -22,6 +22,7 @@ from pipeline.episodes.house import build_strata_plan, house_episodes_from_rows
 from pipeline.episodes.metrics import MetricsAccumulator
 from pipeline.episodes.strata_plan import wave_bounds
 from pipeline.episodes_run import PictureChoice, grids_by_house, house_grid_pairs, with_strata
+from pipeline.execution import reusing_workers
 from pipeline.grid import ReachableGrid
 from pipeline.headline import write_stage_headline
 from pipeline.hf_shards import StepShardsWriter
@@ -86,20 +87,21 @@ def run(params: Params, artifacts: Artifacts) -> dict:
             total = len(grids)
             pairs = house_grid_pairs(iter_records(houses_path, HouseRow), grids, skipped)
             waves = wave_bounds(total, params.episodes.strata_waves)
-            for k, (start, end) in enumerate(waves):
-                fn = partial(house_episodes_from_rows, params=params, assets=assets,
-                             stratum_weights=plan.weights(start))
-                label = "episodes: houses" + (f" (wave {k + 1}/{len(waves)})"
-                                              if len(waves) > 1 else "")
-                for result in checkpoint.map(fn, islice(pairs, end - start), _house_id,
-                                             params.execution, label, end - start,
-                                             files=[assets.library, assets.textures]):
-                    episodes.write_all(result.episodes)
-                    steps.write_all(result.steps)
-                    rejections += result.rejections
-                    accumulator.add(result)
-                    pictures.add(result)
-                    plan.add(result)
+            with reusing_workers():  # one pool for every wave: its workers stay warm
+                for k, (start, end) in enumerate(waves):
+                    fn = partial(house_episodes_from_rows, params=params, assets=assets,
+                                 stratum_weights=plan.weights(start))
+                    label = "episodes: houses" + (f" (wave {k + 1}/{len(waves)})"
+                                                  if len(waves) > 1 else "")
+                    for result in checkpoint.map(fn, islice(pairs, end - start), _house_id,
+                                                 params.execution, label, end - start,
+                                                 files=[assets.library, assets.textures]):
+                        episodes.write_all(result.episodes)
+                        steps.write_all(result.steps)
+                        rejections += result.rejections
+                        accumulator.add(result)
+                        pictures.add(result)
+                        plan.add(result)
             if next(pairs, None) is not None:  # runs the pairs' own checks to their end
                 raise StageError("episodes: more houses with grids than counted")
         accumulator.houses_skipped = len(skipped)

@@ -14,6 +14,7 @@ from pathlib import Path
 
 from pipeline.checkpoint import Checkpoint
 from pipeline.config import LayoutParams, Params
+from pipeline.execution import reusing_workers
 from pipeline.headline import write_stage_headline
 from pipeline.io import atomic_dir
 from pipeline.layout.body import Body
@@ -71,19 +72,20 @@ def run(params: Params, artifacts: Artifacts) -> dict:
     pending, spares = items[:wanted], items[wanted:]
     n_spares_used = 0
     with RecordWriter(unsplit, HouseRow, rows_per_group=ROWS_PER_GROUP) as writer:
-        while pending:
-            try:
-                for row, rejected in checkpoint.map(fn, pending, _house_id, params.execution,
-                                                    "layout", files=[assets_dir]):
-                    if row is not None:
-                        writer.write(row)
-                        keys.append((row.house_id, row.scene_type))
-                    rejections.extend(rejected)
-            except PlannerStopped as exc:
-                raise StageError(str(exc)) from None
-            missing = wanted - len(keys)
-            pending, spares = spares[:missing], spares[missing:]
-            n_spares_used += len(pending)
+        with reusing_workers():  # the spares' pass on the first pass's warm workers
+            while pending:
+                try:
+                    for row, rejected in checkpoint.map(fn, pending, _house_id, params.execution,
+                                                        "layout", files=[assets_dir]):
+                        if row is not None:
+                            writer.write(row)
+                            keys.append((row.house_id, row.scene_type))
+                        rejections.extend(rejected)
+                except PlannerStopped as exc:
+                    raise StageError(str(exc)) from None
+                missing = wanted - len(keys)
+                pending, spares = spares[:missing], spares[missing:]
+                n_spares_used += len(pending)
     splits = assign_splits(keys, params.layout.split, params.seed)
     shares = PlannerShares()
     stats = LayoutStats()

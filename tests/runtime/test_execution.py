@@ -12,7 +12,7 @@ import yaml
 
 from pipeline.checkpoint import Checkpoint
 from pipeline.config import ExecutionParams
-from pipeline.execution import map_ordered
+from pipeline.execution import map_ordered, reusing_workers
 from pipeline.grid import compute_grid
 from pipeline.local_backend import look_ahead
 from pipeline.parquet import write_records
@@ -20,7 +20,7 @@ from schemas.grid import GridRecord
 from schemas.house import HouseRow
 from stages import episodes
 from tests.grid.test_grid import furnished_objects, two_room_house
-from tests.support.pool_work import fail_on_three, first_waits_for, square
+from tests.support.pool_work import fail_on_three, first_waits_for, pid_of, square
 
 TWO = ExecutionParams(workers=2)
 
@@ -125,6 +125,41 @@ def test_checkpoint_map_streams_and_holds_only_keys_of_reused_items(tmp_path):
     for k, (_, taken) in enumerate(seen, start=1):
         # reused items are never sent to the pool; each in-flight one may bring a reused one
         assert taken <= min(40, k + 2 * look_ahead(2) + 1), (k, taken)
+
+
+def pids(results) -> set[int]:
+    return {pid for _, pid in results}
+
+
+def taken_as_checkpoint_takes(n: int) -> set[int]:
+    """n results taken one by one, then the map closed, as Checkpoint.map does after the
+    last: the pool must count it as finished, not as closed early."""
+    results = map_ordered(pid_of, range(n), TWO)
+    got = [next(results) for _ in range(n)]
+    results.close()
+    return pids(got)
+
+
+def test_maps_inside_reusing_workers_share_one_pool_and_outside_do_not():
+    with reusing_workers():
+        first, second = taken_as_checkpoint_takes(20), pids(map_ordered(pid_of, range(20), TWO))
+    assert len(first | second) <= 2  # the same two workers (the episodes stage's waves)
+    alone = taken_as_checkpoint_takes(20)
+    assert alone.isdisjoint(first | second)  # the kept pool was shut down on the way out
+    assert alone.isdisjoint(pids(map_ordered(pid_of, range(20), TWO)))  # a pool per map
+
+
+def test_a_map_failed_or_closed_early_gives_up_its_kept_pool():
+    with reusing_workers():
+        results = map_ordered(pid_of, range(50), TWO)
+        early = pids([next(results) for _ in range(3)])
+        results.close()  # work was still in flight: that pool is shut down
+        after_close = pids(map_ordered(pid_of, range(20), TWO))
+        with pytest.raises(ValueError, match="item 3 is bad"):
+            list(map_ordered(fail_on_three, range(20), TWO))
+        after_error = pids(map_ordered(pid_of, range(20), TWO))
+    assert early.isdisjoint(after_close)
+    assert after_close.isdisjoint(after_error)  # the failed map had taken the kept pool
 
 
 @pytest.mark.slow  # a stage on a pool: the workers import the whole episodes code

@@ -51,3 +51,12 @@ def _ran(folder) -> str:
     """Which items ran, in which process and when (seconds on this machine's clock)."""
     runs = sorted((p.read_text(), p.name) for p in folder.iterdir())
     return ", ".join(f"{name} in {text}" for text, name in runs) or "no other item"
+
+
+def pid_of(x: int) -> tuple[int, int]:
+    """The item and the process that ran it."""
+    import os
+    import time
+
+    time.sleep(0.01)  # long enough that both workers of a pool take items
+    return x, os.getpid()
