@@ -271,6 +271,24 @@ def run_sample(full: Params, full_root: Path, root: Path, n_houses: int, workers
     return run_side_by_side(full, full_root, [(root, workers)], n_houses, stages, spread)[0]
 
 
+def larger_samples(full: Params, full_root: Path, work: Path, large_houses: int,
+                   layout_houses: int, workers: int, say=lambda text: None
+                   ) -> dict[str, PipelineRun]:
+    """The larger samples some stages' fits go through, by their result key: LARGE_STAGES on
+    `large_houses` ("large_stages"), layout alone on `layout_houses` ("layout_stages"); a
+    size of 0 leaves its sample out. `say` is told each one as it starts."""
+    runs = {}
+    if large_houses:
+        say(f"{', '.join(LARGE_STAGES)} on {large_houses} houses ...")
+        runs["large_stages"] = run_sample(full, full_root, work / "large" / "artifacts",
+                                          large_houses, workers, stages=LARGE_STAGES)
+    if layout_houses:
+        say(f"layout on {layout_houses} houses ...")
+        runs["layout_stages"] = run_sample(full, full_root, work / "layout" / "artifacts",
+                                           layout_houses, workers, stages=("layout",))
+    return runs
+
+
 def run_side_by_side(full: Params, full_root: Path, runs: list[tuple[Path, int]],
                      n_houses: int, stages: tuple[str, ...] = SAMPLE_STAGES,
                      spread: int | None = None) -> list[PipelineRun]:
@@ -455,11 +473,8 @@ def main() -> int:
                             args.workers)
         small = run_sample(full, full_root, work / "small" / "artifacts", args.small_houses,
                            args.workers, spread=args.houses)
-        larger = [run_sample(full, full_root, work / "large" / "artifacts", args.large_houses,
-                             args.workers, stages=LARGE_STAGES)] if args.large_houses else []
-        if args.layout_houses:
-            larger.append(run_sample(full, full_root, work / "layout" / "artifacts",
-                                     args.layout_houses, args.workers, stages=("layout",)))
+        larger = list(larger_samples(full, full_root, work, args.large_houses,
+                                     args.layout_houses, args.workers).values())
         startup = {stage: startup_cpu(stage) for stage in SAMPLE_STAGES}
     result = {
         "houses": args.houses,

@@ -61,6 +61,7 @@ from bench.bench_pipeline import (
     fit,
     full_profile,
     full_scale_counts,
+    larger_samples,
     link_assets,
     profile_drift,
     projected_seconds,
@@ -134,17 +135,11 @@ def run_all(houses: int, small_houses: int, console: Console, large_houses: int 
         result["stages"] = ([s.as_dict() for s in at_full_scale]
                             + [s.as_dict() for s in fast.stages])
         result["small_stages"] = [s.as_dict() for s in small.stages]
-        larger = []
-        if large_houses:
-            console.print(f"{', '.join(LARGE_STAGES)} on {large_houses} houses ...")
-            larger.append(run_sample(full, full_root, work / "large" / "artifacts",
-                                     large_houses, 0, stages=LARGE_STAGES))
-            result["large_stages"] = [s.as_dict() for s in larger[-1].stages]
-        if layout_houses:
-            console.print(f"layout on {layout_houses} houses ...")
-            larger.append(run_sample(full, full_root, work / "layout" / "artifacts",
-                                     layout_houses, 0, stages=("layout",)))
-            result["layout_stages"] = [s.as_dict() for s in larger[-1].stages]
+        by_key = larger_samples(full, full_root, work, large_houses, layout_houses, 0,
+                                say=console.print)
+        for key, run in by_key.items():
+            result[key] = [s.as_dict() for s in run.stages]
+        larger = list(by_key.values())
         startup = {stage: startup_cpu(stage) for stage in SAMPLE_STAGES}
         result["startup_cpu_s"] = {k: round(v, 2) for k, v in startup.items()}
         result["projection"] = projection(at_full_scale, fast, full, small, startup, larger)

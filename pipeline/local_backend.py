@@ -67,7 +67,7 @@ def _pool_map(fn: Callable[[T], U], items: Iterator[T], workers: int) -> Iterato
                 yield in_flight.popleft().result()  # a task's error: its own exception here
                 continue
             running = [f for f in in_flight if not f.done()]
-            if exhausted or not _room(running, in_flight, workers):
+            if exhausted or not _room(len(running), in_flight, workers):
                 wait(running, return_when=FIRST_COMPLETED)
             # else a worker freed up since the work was handed out (its items done before
             # `running` was listed): waiting for the rest alone, the oldest, could keep the
@@ -120,17 +120,17 @@ def _discard(pool: ProcessPoolExecutor, workers: int) -> None:
     pool.shutdown(wait=True, cancel_futures=True)
 
 
-def _room(running: Sequence[Future], in_flight: deque[Future], workers: int) -> bool:
-    """Whether `_hand_out` would submit more: fewer than BUSY_PER_WORKER a worker unfinished,
-    the results not taken within look_ahead."""
-    return len(running) < BUSY_PER_WORKER * workers and len(in_flight) < look_ahead(workers)
+def _room(busy: int, in_flight: deque[Future], workers: int) -> bool:
+    """Whether to submit more: fewer than BUSY_PER_WORKER a worker unfinished (`busy`), the
+    results not taken within look_ahead."""
+    return busy < BUSY_PER_WORKER * workers and len(in_flight) < look_ahead(workers)
 
 
 def _hand_out(pool: ProcessPoolExecutor, fn: Callable[[T], U], items: Iterator[T],
               in_flight: deque[Future[U]], workers: int) -> bool:
     """Submit items while `_room` says so; True once the items ran out."""
     busy = sum(not f.done() for f in in_flight)
-    while busy < BUSY_PER_WORKER * workers and len(in_flight) < look_ahead(workers):
+    while _room(busy, in_flight, workers):
         item = next(items, _DONE)
         if item is _DONE:
             return True
